@@ -1,0 +1,388 @@
+//! The command-line subcommands. `main.rs` only hands the arguments here and turns the result
+//! into an exit code: 0 done, 1 done but a sweep stopped short (the valid part was written),
+//! 2 an error (the message names the file, field or option).
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use crate::io::{self, DesignError, TableError};
+use crate::kinematics::{
+    AxleError, AxleModel, AxlePosition, Design, Metric, Motion, SolveOptions, SweepError,
+    SweepRange, SweepSpec, TravelReference,
+};
+use crate::units::{deg_to_rad, m_to_mm, mm_to_m, rad_per_m_to_deg_per_mm, rad_to_deg};
+
+/// The usage text.
+pub const USAGE: &str = "\
+hardpoint: suspension kinematics
+
+USAGE:
+  hardpoint                         summary of the built-in default design
+  hardpoint sweep DESIGN [--axle front|rear] [--motion bump|roll|steer]
+                  [--from A --to B --step S] [--travel-reference wheel-centre|contact-patch]
+                  [--out FILE]      sweep CSV (stdout without --out)
+  hardpoint summary DESIGN          design-position metrics and a short bump table
+  hardpoint export-hardpoints DESIGN --axle front|rear [--out FILE.csv]
+  hardpoint import-hardpoints DESIGN --axle front|rear --csv FILE.csv --out NEW.toml
+
+DESIGN is a design file (.toml) or `default` for the built-in design.
+Ranges are in mm (bump, steer) or degrees (roll). Defaults: bump -80..80 step 1,
+roll -3..3 step 0.1, steer -40..40 step 1.
+Exit status: 0 done, 1 a sweep stopped short (the valid part is written), 2 error.";
+
+/// What went wrong; every message names the file, option or field.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error("{0}\n\n{USAGE}")]
+    Usage(String),
+    #[error("cannot read {}: {source}", path.display())]
+    Read {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("cannot write {}: {source}", path.display())]
+    Write {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{}: {source}", path.display())]
+    Design { path: PathBuf, source: DesignError },
+    #[error("{}: {source}", path.display())]
+    Table { path: PathBuf, source: TableError },
+    #[error("{0}")]
+    Axle(#[from] AxleError),
+    #[error("{0}")]
+    Sweep(#[from] SweepError),
+    #[error("the design has no {0} axle")]
+    NoAxle(&'static str),
+}
+
+/// What a successful run reports.
+#[derive(Debug, PartialEq, Eq)]
+pub enum Outcome {
+    Done,
+    /// A sweep stopped short; the warnings were printed.
+    Partial,
+}
+
+/// Runs the command line (without the program name).
+///
+/// # Errors
+/// [`CliError`] for bad usage, unreadable or malformed files, and unbuildable axles.
+pub fn run(args: &[String]) -> Result<Outcome, CliError> {
+    let Some((command, rest)) = args.split_first() else {
+        let design = io::presets::default_design().map_err(|source| CliError::Design {
+            path: "built-in default".into(),
+            source,
+        })?;
+        print!("{}", summary(&design)?);
+        return Ok(Outcome::Done);
+    };
+    let mut options = Options::parse(rest)?;
+    let result = match command.as_str() {
+        "sweep" => sweep(&mut options),
+        "summary" => {
+            let design = options.design()?;
+            options.finish()?;
+            print!("{}", summary(&design)?);
+            Ok(Outcome::Done)
+        }
+        "export-hardpoints" => export_hardpoints(&mut options),
+        "import-hardpoints" => import_hardpoints(&mut options),
+        "help" | "--help" | "-h" => {
+            println!("{USAGE}");
+            Ok(Outcome::Done)
+        }
+        other => Err(CliError::Usage(format!("unknown command `{other}`"))),
+    };
+    result
+}
+
+/// Parsed `--key value` options and positional arguments.
+struct Options {
+    positional: Vec<String>,
+    named: Vec<(String, String)>,
+}
+
+impl Options {
+    fn parse(args: &[String]) -> Result<Options, CliError> {
+        let mut positional = Vec::new();
+        let mut named = Vec::new();
+        let mut it = args.iter();
+        while let Some(arg) = it.next() {
+            if let Some(key) = arg.strip_prefix("--") {
+                let value = it
+                    .next()
+                    .ok_or_else(|| CliError::Usage(format!("--{key} needs a value")))?;
+                named.push((key.to_owned(), value.clone()));
+            } else {
+                positional.push(arg.clone());
+            }
+        }
+        Ok(Options { positional, named })
+    }
+
+    /// Takes the value of `--key`, if given.
+    fn take(&mut self, key: &str) -> Option<String> {
+        let i = self.named.iter().position(|(k, _)| k == key)?;
+        Some(self.named.remove(i).1)
+    }
+
+    fn take_number(&mut self, key: &str) -> Result<Option<f64>, CliError> {
+        self.take(key)
+            .map(|v| {
+                v.parse::<f64>()
+                    .ok()
+                    .filter(|x| x.is_finite())
+                    .ok_or_else(|| CliError::Usage(format!("--{key}: `{v}` is not a number")))
+            })
+            .transpose()
+    }
+
+    fn take_axle(&mut self, required: bool) -> Result<AxlePosition, CliError> {
+        match self.take("axle").as_deref() {
+            Some("front") => Ok(AxlePosition::Front),
+            Some("rear") => Ok(AxlePosition::Rear),
+            None if !required => Ok(AxlePosition::Front),
+            None => Err(CliError::Usage("--axle front|rear is required".into())),
+            Some(other) => Err(CliError::Usage(format!("--axle: `{other}` is not front or rear"))),
+        }
+    }
+
+    /// Loads the design named by the first positional argument.
+    fn design(&mut self) -> Result<Design, CliError> {
+        if self.positional.is_empty() {
+            return Err(CliError::Usage("missing DESIGN".into()));
+        }
+        let arg = self.positional.remove(0);
+        if arg == "default" {
+            return io::presets::default_design().map_err(|source| CliError::Design {
+                path: "built-in default".into(),
+                source,
+            });
+        }
+        let path = PathBuf::from(arg);
+        let text = read(&path)?;
+        io::parse_design(&text).map_err(|source| CliError::Design { path, source })
+    }
+
+    /// Fails on anything not consumed.
+    fn finish(&self) -> Result<(), CliError> {
+        if let Some((key, _)) = self.named.first() {
+            return Err(CliError::Usage(format!("unknown option --{key}")));
+        }
+        if let Some(arg) = self.positional.first() {
+            return Err(CliError::Usage(format!("unexpected argument `{arg}`")));
+        }
+        Ok(())
+    }
+}
+
+fn read(path: &Path) -> Result<String, CliError> {
+    std::fs::read_to_string(path).map_err(|source| CliError::Read {
+        path: path.to_owned(),
+        source,
+    })
+}
+
+/// Writes `text` to `--out` (through a temporary file and a rename, so a failure never
+/// leaves half a file) or to stdout.
+fn emit(out: Option<String>, text: &str) -> Result<(), CliError> {
+    match out {
+        None => {
+            print!("{text}");
+            Ok(())
+        }
+        Some(path) => {
+            let path = PathBuf::from(path);
+            let write_err = |source| CliError::Write {
+                path: path.clone(),
+                source,
+            };
+            let mut temp = path.clone().into_os_string();
+            temp.push(".tmp");
+            std::fs::write(&temp, text).map_err(write_err)?;
+            std::fs::rename(&temp, &path).map_err(write_err)
+        }
+    }
+}
+
+fn axle_model(design: &Design, position: AxlePosition) -> Result<AxleModel, CliError> {
+    let axle = design
+        .axle(position)
+        .ok_or(CliError::NoAxle(position.name()))?;
+    Ok(AxleModel::from_design(design, position, axle)?)
+}
+
+fn sweep(options: &mut Options) -> Result<Outcome, CliError> {
+    let design = options.design()?;
+    let position = options.take_axle(false)?;
+    let motion = match options.take("motion").as_deref() {
+        None | Some("bump") => Motion::Bump,
+        Some("roll") => Motion::Roll,
+        Some("steer") => Motion::Steer,
+        Some(other) => {
+            return Err(CliError::Usage(format!("--motion: `{other}` is not bump, roll or steer")));
+        }
+    };
+    let reference = match options.take("travel-reference").as_deref() {
+        None | Some("wheel-centre") => TravelReference::WheelCentre,
+        Some("contact-patch") => TravelReference::ContactPatch,
+        Some(other) => {
+            return Err(CliError::Usage(format!(
+                "--travel-reference: `{other}` is not wheel-centre or contact-patch"
+            )));
+        }
+    };
+    let (default_from, default_to, default_step) = match motion {
+        Motion::Bump => (-80.0, 80.0, 1.0),
+        Motion::Roll => (-3.0, 3.0, 0.1),
+        Motion::Steer => (-40.0, 40.0, 1.0),
+    };
+    let from = options.take_number("from")?.unwrap_or(default_from);
+    let to = options.take_number("to")?.unwrap_or(default_to);
+    let step = options.take_number("step")?.unwrap_or(default_step);
+    let out = options.take("out");
+    options.finish()?;
+    let to_si = |v: f64| match motion {
+        Motion::Roll => deg_to_rad(v),
+        Motion::Bump | Motion::Steer => mm_to_m(v),
+    };
+    let model = axle_model(&design, position)?;
+    let spec = SweepSpec {
+        motion,
+        range: SweepRange {
+            from: to_si(from),
+            to: to_si(to),
+            step: to_si(step),
+        },
+        reference,
+    };
+    let sweep = model.sweep(&spec, &SolveOptions::default())?;
+    emit(out, &io::write_sweep_csv(&sweep, model.static_track()))?;
+    for failure in &sweep.failures {
+        eprintln!("warning: {} axle: {failure}", position.name());
+    }
+    Ok(if sweep.failures.is_empty() {
+        Outcome::Done
+    } else {
+        Outcome::Partial
+    })
+}
+
+fn export_hardpoints(options: &mut Options) -> Result<Outcome, CliError> {
+    let design = options.design()?;
+    let position = options.take_axle(true)?;
+    let out = options.take("out");
+    options.finish()?;
+    let axle = design
+        .axle(position)
+        .ok_or(CliError::NoAxle(position.name()))?;
+    emit(out, &io::write_hardpoint_table(&axle.hardpoints))?;
+    Ok(Outcome::Done)
+}
+
+fn import_hardpoints(options: &mut Options) -> Result<Outcome, CliError> {
+    let mut design = options.design()?;
+    let position = options.take_axle(true)?;
+    let csv = options
+        .take("csv")
+        .ok_or_else(|| CliError::Usage("--csv FILE is required".into()))?;
+    let out = options
+        .take("out")
+        .ok_or_else(|| CliError::Usage("--out NEW.toml is required".into()))?;
+    options.finish()?;
+    let csv = PathBuf::from(csv);
+    let text = read(&csv)?;
+    let axle = match position {
+        AxlePosition::Front => design.front.as_mut(),
+        AxlePosition::Rear => design.rear.as_mut(),
+    }
+    .ok_or(CliError::NoAxle(position.name()))?;
+    axle.hardpoints = io::parse_hardpoint_table(&text, axle.topology)
+        .map_err(|source| CliError::Table { path: csv, source })?;
+    axle_model(&design, position)?;
+    emit(Some(out), &io::write_design(&design))?;
+    Ok(Outcome::Done)
+}
+
+/// A metric for people: a number, or `—` and the reason.
+fn show(value: Metric, scale: impl Fn(f64) -> f64, decimals: usize) -> String {
+    match value {
+        Ok(v) => format!("{:.*}", decimals, scale(v)),
+        Err(u) => format!("— ({})", u.0),
+    }
+}
+
+/// Design-position metrics of every axle and a short bump table.
+fn summary(design: &Design) -> Result<String, CliError> {
+    let options = SolveOptions::default();
+    let mut out = format!("{}\n", design.name);
+    for position in [AxlePosition::Front, AxlePosition::Rear] {
+        let Some(axle) = design.axle(position) else { continue };
+        let model = AxleModel::from_design(design, position, axle)?;
+        let spec = SweepSpec {
+            motion: Motion::Bump,
+            range: SweepRange {
+                from: -0.08,
+                to: 0.08,
+                step: 0.02,
+            },
+            reference: TravelReference::WheelCentre,
+        };
+        let sweep = model.sweep(&spec, &options)?;
+        let _ = writeln!(out, "\n{} axle ({})", position.name(), axle.topology.file_name());
+        if let Some(design_step) = sweep.steps.iter().find(|s| s.input == 0.0) {
+            let m = &design_step.metrics.left;
+            let a = &design_step.metrics.axle;
+            let deg = |v: f64| rad_to_deg(v);
+            let mm = |v: f64| m_to_mm(v);
+            let id = |v: f64| v;
+            let rows = [
+                ("camber_deg", show(Ok(m.camber), deg, 3)),
+                ("toe_deg", show(Ok(m.toe), deg, 3)),
+                ("caster_deg", show(m.caster, deg, 2)),
+                ("kpi_deg", show(m.kpi, deg, 2)),
+                ("scrub_radius_mm", show(m.scrub_radius, mm, 1)),
+                ("caster_trail_mm", show(m.caster_trail, mm, 1)),
+                ("mechanical_trail_mm", show(m.mechanical_trail, mm, 1)),
+                ("kingpin_offset_mm", show(m.kingpin_offset, mm, 1)),
+                ("camber_gain_deg_per_mm", show(Ok(m.camber_gain), rad_per_m_to_deg_per_mm, 5)),
+                ("bump_steer_deg_per_mm", show(Ok(m.bump_steer), rad_per_m_to_deg_per_mm, 5)),
+                ("fvsa_mm", show(m.fvsa, mm, 0)),
+                ("svsa_mm", show(m.svsa, mm, 0)),
+                ("roll_centre_z_mm", show(a.roll_centre_z, mm, 1)),
+                ("roll_centre_geometric_z_mm", show(a.roll_centre_geometric_z, mm, 1)),
+                ("anti_brake_pct", show(m.anti_brake, |v| 100.0 * v, 1)),
+                ("anti_drive_pct", show(m.anti_drive, |v| 100.0 * v, 1)),
+                ("spring_motion_ratio", show(m.spring_motion_ratio, id, 3)),
+                ("damper_motion_ratio", show(m.damper_motion_ratio, id, 3)),
+            ];
+            for (name, value) in rows {
+                let _ = writeln!(out, "  {name:<28} {value}");
+            }
+        }
+        let _ = writeln!(
+            out,
+            "\n  {:>9} {:>10} {:>9} {:>12} {:>11} {:>9}",
+            "travel_mm", "camber_deg", "toe_deg", "roll_ctr_mm", "half_trk_mm", "spring_mr"
+        );
+        for step in &sweep.steps {
+            let m = &step.metrics.left;
+            let _ = writeln!(
+                out,
+                "  {:>9.1} {:>10.3} {:>9.3} {:>12} {:>11.2} {:>9}",
+                m_to_mm(step.input),
+                rad_to_deg(m.camber),
+                rad_to_deg(m.toe),
+                show(step.metrics.axle.roll_centre_z, m_to_mm, 1),
+                m_to_mm(m.half_track_change),
+                show(m.spring_motion_ratio, |v| v, 3),
+            );
+        }
+        for failure in &sweep.failures {
+            let _ = writeln!(out, "  warning: {failure}");
+        }
+    }
+    Ok(out)
+}

@@ -1,0 +1,378 @@
+//! Design files (TOML): reading, with errors that name the key and line, and writing.
+//!
+//! The format is documented in README.md ("Design files"). Lengths in mm, angles in degrees,
+//! hardpoints as `[x, y, z]` for the LEFT corner in the ISO 8855 frame. Strict: unknown keys,
+//! unknown or missing points, duplicated keys and non-finite numbers are errors.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::ops::Range;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::kinematics::{
+    AxleDesign, AxleError, AxleModel, AxlePosition, Brakes, Design, Drive, Hardpoints,
+    LowerMount, Topology, Vehicle, WheelSetup,
+};
+use crate::units::{deg_to_rad, mm_to_m, point_mm_to_m, rad_to_deg};
+
+use super::number::{format_decimal, format_mm};
+
+/// The format version this program reads and writes.
+pub const FORMAT_VERSION: i64 = 1;
+
+/// A design file that cannot be read. Lines are 1-based.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DesignError {
+    #[error("line {line}: {message}")]
+    Syntax { line: usize, message: String },
+    #[error("line {line}: `{key}`: {message}")]
+    Field {
+        line: usize,
+        key: String,
+        message: String,
+    },
+    #[error("{0}")]
+    Axle(#[from] AxleError),
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DesignFile {
+    format_version: Spanned<i64>,
+    name: String,
+    vehicle: VehicleFile,
+    front: Option<AxleFile>,
+    rear: Option<AxleFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VehicleFile {
+    wheelbase_mm: Spanned<f64>,
+    cg_height_mm: Spanned<f64>,
+    front_brake_fraction: Spanned<f64>,
+    front_drive_fraction: Spanned<f64>,
+}
+
+#[derive(Deserialize, Clone, Copy)]
+#[serde(rename_all = "snake_case")]
+enum TopologyName {
+    DoubleWishbone,
+    Macpherson,
+    FiveLink,
+}
+
+#[derive(Deserialize, Clone, Copy, Default)]
+#[serde(rename_all = "snake_case")]
+enum BrakesName {
+    #[default]
+    Outboard,
+    Inboard,
+}
+
+#[derive(Deserialize, Clone, Copy, Default)]
+#[serde(rename_all = "snake_case")]
+enum DriveName {
+    #[default]
+    None,
+    HalfShaft,
+    SolidAxle,
+}
+
+#[derive(Deserialize, Clone, Copy)]
+#[serde(rename_all = "snake_case")]
+enum MountName {
+    Lca,
+    Uca,
+    Knuckle,
+}
+
+type PointTable = Spanned<BTreeMap<String, Spanned<[f64; 3]>>>;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AxleFile {
+    topology: TopologyName,
+    #[serde(default)]
+    brakes: BrakesName,
+    #[serde(default)]
+    drive: DriveName,
+    steer_link: Option<Spanned<String>>,
+    spring_lower_on: Option<MountName>,
+    damper_lower_on: Option<MountName>,
+    hardpoints: PointTable,
+    right_hardpoints: Option<PointTable>,
+    wheel: WheelFile,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WheelFile {
+    static_camber_deg: Spanned<f64>,
+    static_toe_deg: Spanned<f64>,
+    tyre_loaded_radius_mm: Spanned<f64>,
+}
+
+/// Reads a design from TOML text and checks that every axle can be built.
+///
+/// # Errors
+/// [`DesignError`] naming the key and line: a syntax error, an unknown key or point, a missing
+/// point or field, a non-finite or out-of-range number, or an axle that cannot be assembled.
+pub fn parse_design(text: &str) -> Result<Design, DesignError> {
+    let file: DesignFile = toml::from_str(text).map_err(|e| DesignError::Syntax {
+        line: line_of(text, e.span().unwrap_or(0..0)),
+        message: e.message().trim().to_owned(),
+    })?;
+    let field = |span: Range<usize>, key: &str, message: String| DesignError::Field {
+        line: line_of(text, span),
+        key: key.to_owned(),
+        message,
+    };
+    if *file.format_version.get_ref() != FORMAT_VERSION {
+        return Err(field(
+            file.format_version.span(),
+            "format_version",
+            format!(
+                "this program reads version {FORMAT_VERSION}, the file is version {}",
+                file.format_version.get_ref()
+            ),
+        ));
+    }
+    let number = |value: &Spanned<f64>, key: &str, range: Range<f64>| {
+        let v = *value.get_ref();
+        if !v.is_finite() {
+            return Err(field(value.span(), key, format!("must be a finite number (got {v})")));
+        }
+        if !range.contains(&v) {
+            return Err(field(
+                value.span(),
+                key,
+                format!("{v} is outside {} to {}", range.start, range.end),
+            ));
+        }
+        Ok(v)
+    };
+    let v = &file.vehicle;
+    let vehicle = Vehicle {
+        wheelbase: mm_to_m(number(&v.wheelbase_mm, "vehicle.wheelbase_mm", 100.0..20_000.0)?),
+        cg_height: mm_to_m(number(&v.cg_height_mm, "vehicle.cg_height_mm", 10.0..5_000.0)?),
+        front_brake_fraction: number(&v.front_brake_fraction, "vehicle.front_brake_fraction", 0.0..1.000_001)?,
+        front_drive_fraction: number(&v.front_drive_fraction, "vehicle.front_drive_fraction", 0.0..1.000_001)?,
+    };
+    let axle = |position: AxlePosition, file: &AxleFile| -> Result<AxleDesign, DesignError> {
+        let prefix = position.name();
+        let topology = match file.topology {
+            TopologyName::DoubleWishbone => Topology::DoubleWishbone,
+            TopologyName::Macpherson => Topology::MacPherson,
+            TopologyName::FiveLink => Topology::FiveLink,
+        };
+        let points = |table: &PointTable, key: &str| -> Result<Hardpoints, DesignError> {
+            let mut out = Hardpoints::default();
+            for (name, value) in table.get_ref() {
+                let key = format!("{prefix}.{key}.{name}");
+                if !topology.knows_point(name) {
+                    return Err(field(
+                        value.span(),
+                        &key,
+                        format!(
+                            "not a {} point; expected one of: {}",
+                            topology.file_name(),
+                            [topology.required_points(), topology.optional_points()]
+                                .concat()
+                                .join(", ")
+                        ),
+                    ));
+                }
+                let xyz = *value.get_ref();
+                if let Some(bad) = xyz.iter().find(|c| !c.is_finite()) {
+                    return Err(field(value.span(), &key, format!("must be finite (got {bad})")));
+                }
+                out.set(name, point_mm_to_m(xyz));
+            }
+            Ok(out)
+        };
+        let hardpoints = points(&file.hardpoints, "hardpoints")?;
+        if let Some(missing) = topology
+            .required_points()
+            .iter()
+            .find(|name| hardpoints.get(name).is_none())
+        {
+            return Err(field(
+                file.hardpoints.span(),
+                &format!("{prefix}.hardpoints"),
+                format!("missing point `{missing}` (a {} needs it)", topology.file_name()),
+            ));
+        }
+        let right_overrides = match &file.right_hardpoints {
+            Some(table) => points(table, "right_hardpoints")?,
+            None => Hardpoints::default(),
+        };
+        let steer_link = match (&file.steer_link, topology) {
+            (Some(link), Topology::FiveLink) => {
+                let n = link
+                    .get_ref()
+                    .strip_prefix("link")
+                    .and_then(|n| n.parse::<u8>().ok())
+                    .filter(|n| (1..=5).contains(n));
+                Some(n.ok_or_else(|| {
+                    field(link.span(), &format!("{prefix}.steer_link"), format!("must be link1 to link5 (got `{}`)", link.get_ref()))
+                })?)
+            }
+            (None, Topology::FiveLink) => {
+                return Err(field(
+                    file.hardpoints.span(),
+                    &format!("{prefix}.steer_link"),
+                    "a five_link axle must name its steer (toe) link, e.g. steer_link = \"link5\"".into(),
+                ));
+            }
+            (Some(link), _) => {
+                return Err(field(
+                    link.span(),
+                    &format!("{prefix}.steer_link"),
+                    "only a five_link axle has a steer_link; the tie rod steers this one".into(),
+                ));
+            }
+            (None, _) => None,
+        };
+        let mount = |name: Option<MountName>| match name {
+            Some(MountName::Lca) => LowerMount::Lca,
+            Some(MountName::Uca) => LowerMount::Uca,
+            Some(MountName::Knuckle) => LowerMount::Knuckle,
+            None => AxleDesign::default_lower_mount(topology),
+        };
+        let w = &file.wheel;
+        let wheel = WheelSetup {
+            static_camber: deg_to_rad(number(&w.static_camber_deg, &format!("{prefix}.wheel.static_camber_deg"), -30.0..30.0)?),
+            static_toe: deg_to_rad(number(&w.static_toe_deg, &format!("{prefix}.wheel.static_toe_deg"), -30.0..30.0)?),
+            tyre_loaded_radius: mm_to_m(number(&w.tyre_loaded_radius_mm, &format!("{prefix}.wheel.tyre_loaded_radius_mm"), 50.0..2_000.0)?),
+        };
+        Ok(AxleDesign {
+            topology,
+            brakes: match file.brakes {
+                BrakesName::Outboard => Brakes::Outboard,
+                BrakesName::Inboard => Brakes::Inboard,
+            },
+            drive: match file.drive {
+                DriveName::None => Drive::None,
+                DriveName::HalfShaft => Drive::HalfShaft,
+                DriveName::SolidAxle => Drive::SolidAxle,
+            },
+            steer_link,
+            spring_lower_on: mount(file.spring_lower_on),
+            damper_lower_on: mount(file.damper_lower_on),
+            hardpoints,
+            right_overrides,
+            wheel,
+        })
+    };
+    let front = file.front.as_ref().map(|a| axle(AxlePosition::Front, a)).transpose()?;
+    let rear = file.rear.as_ref().map(|a| axle(AxlePosition::Rear, a)).transpose()?;
+    if front.is_none() && rear.is_none() {
+        return Err(DesignError::Syntax {
+            line: 1,
+            message: "the design has no axle: add a [front] or [rear] table".into(),
+        });
+    }
+    let design = Design {
+        name: file.name,
+        vehicle,
+        front,
+        rear,
+    };
+    for position in [AxlePosition::Front, AxlePosition::Rear] {
+        if let Some(axle) = design.axle(position) {
+            AxleModel::from_design(&design, position, axle)?;
+        }
+    }
+    Ok(design)
+}
+
+/// Writes a design as TOML that [`parse_design`] reads back to an equal design (coordinates
+/// to the nanometre, see [`format_mm`]).
+pub fn write_design(design: &Design) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "format_version = {FORMAT_VERSION}");
+    let _ = writeln!(out, "name = {}", toml_string(&design.name));
+    let v = &design.vehicle;
+    let _ = writeln!(out, "\n[vehicle]");
+    let _ = writeln!(out, "wheelbase_mm = {}", format_mm(v.wheelbase));
+    let _ = writeln!(out, "cg_height_mm = {}", format_mm(v.cg_height));
+    let _ = writeln!(out, "front_brake_fraction = {}", format_decimal(v.front_brake_fraction));
+    let _ = writeln!(out, "front_drive_fraction = {}", format_decimal(v.front_drive_fraction));
+    for position in [AxlePosition::Front, AxlePosition::Rear] {
+        let Some(axle) = design.axle(position) else { continue };
+        let p = position.name();
+        let _ = writeln!(out, "\n[{p}]");
+        let _ = writeln!(out, "topology = \"{}\"", axle.topology.file_name());
+        let brakes = match axle.brakes {
+            Brakes::Outboard => "outboard",
+            Brakes::Inboard => "inboard",
+        };
+        let drive = match axle.drive {
+            Drive::None => "none",
+            Drive::HalfShaft => "half_shaft",
+            Drive::SolidAxle => "solid_axle",
+        };
+        let _ = writeln!(out, "brakes = \"{brakes}\"\ndrive = \"{drive}\"");
+        if let Some(n) = axle.steer_link {
+            let _ = writeln!(out, "steer_link = \"link{n}\"");
+        }
+        let mount = |m: LowerMount| match m {
+            LowerMount::Lca => "lca",
+            LowerMount::Uca => "uca",
+            LowerMount::Knuckle => "knuckle",
+        };
+        let _ = writeln!(out, "spring_lower_on = \"{}\"", mount(axle.spring_lower_on));
+        if axle.topology != Topology::MacPherson {
+            let _ = writeln!(out, "damper_lower_on = \"{}\"", mount(axle.damper_lower_on));
+        }
+        let table = |out: &mut String, name: &str, points: &Hardpoints| {
+            let _ = writeln!(out, "\n[{p}.{name}]");
+            for (point, xyz) in &points.0 {
+                let _ = writeln!(
+                    out,
+                    "{point} = [{}, {}, {}]",
+                    format_mm(xyz.x),
+                    format_mm(xyz.y),
+                    format_mm(xyz.z)
+                );
+            }
+        };
+        table(&mut out, "hardpoints", &axle.hardpoints);
+        if !axle.right_overrides.0.is_empty() {
+            table(&mut out, "right_hardpoints", &axle.right_overrides);
+        }
+        let w = &axle.wheel;
+        let _ = writeln!(out, "\n[{p}.wheel]");
+        let _ = writeln!(out, "static_camber_deg = {}", format_decimal(rad_to_deg(w.static_camber)));
+        let _ = writeln!(out, "static_toe_deg = {}", format_decimal(rad_to_deg(w.static_toe)));
+        let _ = writeln!(out, "tyre_loaded_radius_mm = {}", format_mm(w.tyre_loaded_radius));
+    }
+    out
+}
+
+/// A TOML basic string.
+fn toml_string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            c if c.is_control() => {
+                let _ = write!(out, "\\u{:04X}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// The 1-based line of a byte offset.
+fn line_of(text: &str, span: Range<usize>) -> usize {
+    let end = span.start.min(text.len());
+    text.as_bytes()[..end].iter().filter(|b| **b == b'\n').count() + 1
+}

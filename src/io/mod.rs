@@ -1,0 +1,12 @@
+//! Files: design TOML, hardpoint-table CSV, sweep CSV, the built-in presets. The only module
+//! that knows serde; everything it hands the core is checked (finite, in range, complete).
+
+pub mod design_file;
+pub mod hardpoint_csv;
+pub mod number;
+pub mod presets;
+pub mod sweep_csv;
+
+pub use design_file::{DesignError, parse_design, write_design};
+pub use hardpoint_csv::{TableError, parse_hardpoint_table, write_hardpoint_table};
+pub use sweep_csv::{sweep_columns, write_sweep_csv};

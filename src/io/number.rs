@@ -1,0 +1,45 @@
+//! How numbers are written to files, so that what is written reads back the same.
+
+use crate::units::m_to_mm;
+
+/// Decimal places written for lengths in mm and angles in degrees: 1e-9 mm is a nanometre,
+/// far below any manufacturing tolerance, and enough that a value typed with up to nine
+/// decimals is written back character for character.
+const DECIMALS: usize = 9;
+
+/// A value with [`DECIMALS`] places, trailing zeros trimmed: `123.4`, `-0.5`, `0`.
+///
+/// Rounding to a fixed number of places (rather than printing the shortest round-trip form of
+/// the binary value) hides the m <-> mm conversion error: 123.4 mm stored as 0.1234 m comes back
+/// as 123.39999999999999 mm, which this writes as `123.4`.
+pub fn format_decimal(value: f64) -> String {
+    let mut s = format!("{value:.DECIMALS$}");
+    if s.contains('.') {
+        while s.ends_with('0') {
+            s.pop();
+        }
+        if s.ends_with('.') {
+            s.pop();
+        }
+    }
+    if s == "-0" { "0".into() } else { s }
+}
+
+/// A length given in metres, written in mm.
+pub fn format_mm(metres: f64) -> String {
+    format_decimal(m_to_mm(metres))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn conversion_noise_is_hidden() {
+        assert_eq!(format_mm(123.4 / 1000.0), "123.4");
+        assert_eq!(format_decimal(-0.0), "0");
+        assert_eq!(format_decimal(-1e-12), "0");
+        assert_eq!(format_decimal(1500.0), "1500");
+        assert_eq!(format_decimal(-2.25), "-2.25");
+    }
+}

@@ -1,0 +1,255 @@
+//! The editable design: plain data in SI units, left-corner hardpoints in the ISO 8855 vehicle
+//! frame (see the module doc of [`crate::kinematics`]). Files map onto it in `crate::io`.
+
+use std::collections::BTreeMap;
+
+use glam::DVec3;
+
+/// Suspension topology of one axle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Topology {
+    /// Upper and lower A-arms (each two rods sharing the outer ball joint) and a tie rod.
+    DoubleWishbone,
+    /// Lower A-arm, a strut whose knuckle-fixed axis passes through the body-side top mount, and
+    /// a tie rod.
+    MacPherson,
+    /// Five ball-jointed rods; one of them (`steer_link`) is the toe or steering link.
+    FiveLink,
+}
+
+impl Topology {
+    /// The name used in design files (`double_wishbone`, `macpherson`, `five_link`).
+    pub fn file_name(self) -> &'static str {
+        match self {
+            Topology::DoubleWishbone => "double_wishbone",
+            Topology::MacPherson => "macpherson",
+            Topology::FiveLink => "five_link",
+        }
+    }
+
+    /// Hardpoints this topology cannot be built without (left corner).
+    pub fn required_points(self) -> &'static [&'static str] {
+        match self {
+            Topology::DoubleWishbone => &[
+                "lca_front",
+                "lca_rear",
+                "lca_outer",
+                "uca_front",
+                "uca_rear",
+                "uca_outer",
+                "tierod_inner",
+                "tierod_outer",
+                "wheel_center",
+            ],
+            Topology::MacPherson => &[
+                "lca_front",
+                "lca_rear",
+                "lca_outer",
+                "strut_top",
+                "strut_lower",
+                "tierod_inner",
+                "tierod_outer",
+                "wheel_center",
+            ],
+            Topology::FiveLink => &[
+                "link1_inner",
+                "link1_outer",
+                "link2_inner",
+                "link2_outer",
+                "link3_inner",
+                "link3_outer",
+                "link4_inner",
+                "link4_outer",
+                "link5_inner",
+                "link5_outer",
+                "wheel_center",
+            ],
+        }
+    }
+
+    /// Hardpoints this topology accepts but does not need (spring and damper ends).
+    pub fn optional_points(self) -> &'static [&'static str] {
+        match self {
+            Topology::MacPherson => &["spring_lower", "spring_upper"],
+            Topology::DoubleWishbone | Topology::FiveLink => &[
+                "spring_lower",
+                "spring_upper",
+                "damper_lower",
+                "damper_upper",
+            ],
+        }
+    }
+
+    /// Whether `name` is a point of this topology.
+    pub fn knows_point(self, name: &str) -> bool {
+        self.required_points().contains(&name) || self.optional_points().contains(&name)
+    }
+
+    /// Whether the point sits on the body (or subframe) rather than on the knuckle or an arm.
+    pub fn is_body_point(name: &str) -> bool {
+        name.ends_with("_inner")
+            || name.ends_with("_front")
+            || name.ends_with("_rear")
+            || name.ends_with("_upper")
+            || name == "strut_top"
+    }
+}
+
+/// Where the brake torque is reacted, which sets the anti-dive reaction point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Brakes {
+    /// Brakes at the wheel: the force acts at the contact patch.
+    Outboard,
+    /// Brakes on the body: the force acts at the wheel centre.
+    Inboard,
+}
+
+/// How the axle is driven, which sets the anti-squat reaction point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Drive {
+    /// Not driven: the anti-drive column is undefined.
+    None,
+    /// Body-mounted differential with half shafts: the force acts at the wheel centre.
+    HalfShaft,
+    /// Axle-housed drive: the force acts at the contact patch.
+    SolidAxle,
+}
+
+/// The body a spring's or damper's lower end is fixed to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LowerMount {
+    /// The lower control arm (rotating about `lca_front`–`lca_rear`).
+    Lca,
+    /// The upper control arm (rotating about `uca_front`–`uca_rear`).
+    Uca,
+    /// The knuckle (for a MacPherson strut, the strut tube is knuckle-fixed).
+    Knuckle,
+}
+
+/// Wheel set-up at the design position.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WheelSetup {
+    /// Static camber (rad), + = top outward.
+    pub static_camber: f64,
+    /// Static toe (rad), + = toe-in.
+    pub static_toe: f64,
+    /// Loaded tyre radius (m): wheel centre to contact patch in the wheel plane.
+    pub tyre_loaded_radius: f64,
+}
+
+/// Named points (m, vehicle frame). Ordered by name so files and tables come out stable.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Hardpoints(pub BTreeMap<String, DVec3>);
+
+impl Hardpoints {
+    /// The point called `name`, if any.
+    pub fn get(&self, name: &str) -> Option<DVec3> {
+        self.0.get(name).copied()
+    }
+
+    /// Sets (or adds) a point.
+    pub fn set(&mut self, name: &str, point: DVec3) {
+        self.0.insert(name.to_owned(), point);
+    }
+
+    /// The same points mirrored in the vehicle's XZ plane (Y -> -Y).
+    pub fn mirrored(&self) -> Hardpoints {
+        Hardpoints(
+            self.0
+                .iter()
+                .map(|(name, p)| (name.clone(), mirror_y(*p)))
+                .collect(),
+        )
+    }
+}
+
+/// Mirrors a point or vector in the vehicle XZ plane (Y -> -Y).
+pub fn mirror_y(v: DVec3) -> DVec3 {
+    DVec3::new(v.x, -v.y, v.z)
+}
+
+/// One axle: topology, load paths and the left-corner hardpoints.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AxleDesign {
+    pub topology: Topology,
+    pub brakes: Brakes,
+    pub drive: Drive,
+    /// Five-link only: which link (1 to 5) is the steering or toe link.
+    pub steer_link: Option<u8>,
+    pub spring_lower_on: LowerMount,
+    pub damper_lower_on: LowerMount,
+    /// Left corner (Y > 0).
+    pub hardpoints: Hardpoints,
+    /// Right-corner points that differ from the mirrored left ones, in the vehicle frame (Y < 0).
+    pub right_overrides: Hardpoints,
+    pub wheel: WheelSetup,
+}
+
+impl AxleDesign {
+    /// The default lower mount of springs and dampers for a topology: the lower arm for a double
+    /// wishbone, the knuckle (strut tube or upright) otherwise.
+    pub fn default_lower_mount(topology: Topology) -> LowerMount {
+        match topology {
+            Topology::DoubleWishbone => LowerMount::Lca,
+            Topology::MacPherson | Topology::FiveLink => LowerMount::Knuckle,
+        }
+    }
+
+    /// The right corner's points in the vehicle frame: mirrored left points with the overrides.
+    pub fn right_hardpoints(&self) -> Hardpoints {
+        let mut right = self.hardpoints.mirrored();
+        for (name, p) in &self.right_overrides.0 {
+            right.set(name, *p);
+        }
+        right
+    }
+}
+
+/// Whole-vehicle data the axle metrics need.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Vehicle {
+    /// Front to rear axle (m); the rear wheel centres sit at X = -wheelbase.
+    pub wheelbase: f64,
+    /// Static CG height above ground (m), used by the anti-geometry.
+    pub cg_height: f64,
+    /// Share of the braking force on the front axle (0..=1).
+    pub front_brake_fraction: f64,
+    /// Share of the drive force on the front axle (0..=1).
+    pub front_drive_fraction: f64,
+}
+
+/// Front or rear.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AxlePosition {
+    Front,
+    Rear,
+}
+
+impl AxlePosition {
+    /// `front` or `rear`.
+    pub fn name(self) -> &'static str {
+        match self {
+            AxlePosition::Front => "front",
+            AxlePosition::Rear => "rear",
+        }
+    }
+}
+
+/// A whole design: what a design file holds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Design {
+    pub name: String,
+    pub vehicle: Vehicle,
+    pub front: Option<AxleDesign>,
+    pub rear: Option<AxleDesign>,
+}
+
+impl Design {
+    /// The axle at `position`, if the design has one.
+    pub fn axle(&self, position: AxlePosition) -> Option<&AxleDesign> {
+        match position {
+            AxlePosition::Front => self.front.as_ref(),
+            AxlePosition::Rear => self.rear.as_ref(),
+        }
+    }
+}

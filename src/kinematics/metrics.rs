@@ -1,0 +1,319 @@
+//! Per-corner metrics (CONVENTIONS.md "Metric definitions") from a solved pose and its twists.
+//!
+//! All values are in the LEFT-corner frame (ISO 8855, Y outboard); a right corner is solved
+//! mirrored into that frame, so its signed metrics (camber + top out, toe + in, scrub + intercept
+//! inboard, ...) read exactly like the left's. Angles in rad, lengths in m, rates per metre of
+//! travel at the sweep's travel reference.
+
+use glam::DVec3;
+
+use super::corner::{CornerModel, GeometricRcDef, Mount, SteerAxisDef, Strut};
+use super::design::{AxlePosition, Brakes, Drive};
+use super::solver::{CornerState, SolveOptions};
+
+/// Why a metric has no value at this pose. Written as an empty CSV field, "—"/"∞" in the UI.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Undefined(pub &'static str);
+
+/// A metric that may be undefined.
+pub type Metric = Result<f64, Undefined>;
+
+/// What the corner metrics need to know about the vehicle around the corner.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CornerContext {
+    pub position: AxlePosition,
+    pub brakes: Brakes,
+    pub drive: Drive,
+    /// m.
+    pub wheelbase: f64,
+    /// Static CG height (m).
+    pub cg_height: f64,
+    /// This axle's share of the braking force (0..=1).
+    pub brake_share: f64,
+    /// This axle's share of the drive force (0..=1).
+    pub drive_share: f64,
+}
+
+/// The steer axis: a point on it and its unit direction, pointing up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SteerAxis {
+    pub point: DVec3,
+    pub direction: DVec3,
+}
+
+/// Metrics of one corner at one pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CornerMetrics {
+    pub wheel_center: DVec3,
+    pub contact_patch: DVec3,
+    /// Velocity of the knuckle-fixed point at the contact patch per metre of travel.
+    pub contact_patch_velocity: DVec3,
+    pub camber: f64,
+    pub toe: f64,
+    pub camber_gain: f64,
+    pub bump_steer: f64,
+    pub steer_axis: Result<SteerAxis, Undefined>,
+    pub caster: Metric,
+    pub kpi: Metric,
+    /// Where the steer axis meets the ground (the horizontal plane through the contact patch).
+    pub steer_axis_ground: Result<DVec3, Undefined>,
+    pub scrub_radius: Metric,
+    pub caster_trail: Metric,
+    pub mechanical_trail: Metric,
+    pub kingpin_offset: Metric,
+    /// Front-view instant centre (y, z).
+    pub fvic: Result<(f64, f64), Undefined>,
+    /// Side-view instant centre (x, z).
+    pub svic: Result<(f64, f64), Undefined>,
+    pub fvsa: Metric,
+    pub svsa: Metric,
+    /// Anti-dive (front) or anti-lift (rear) under braking, as a fraction (1 = 100 %).
+    pub anti_brake: Metric,
+    /// Anti-squat (rear) or anti-lift (front) under drive, as a fraction.
+    pub anti_drive: Metric,
+    pub half_track_change: f64,
+    pub wheelbase_change: f64,
+    pub spring_motion_ratio: Metric,
+    pub damper_motion_ratio: Metric,
+    /// The classical front-view instant centre (arm planes), homogeneous (y, z, w): w = 0 at
+    /// infinity.
+    pub geometric_fvic: Result<[f64; 3], Undefined>,
+}
+
+const NO_SPRING: Undefined = Undefined("no spring points in the design");
+const NO_DAMPER: Undefined = Undefined("no damper points in the design");
+
+impl CornerMetrics {
+    /// Computes every corner metric at `state`. `design_patch` is the contact patch at the
+    /// design position (for track and wheelbase change).
+    pub fn from_state(
+        model: &CornerModel,
+        state: &CornerState,
+        context: &CornerContext,
+        design_patch: DVec3,
+        options: &SolveOptions,
+    ) -> CornerMetrics {
+        let pose = &state.pose;
+        let twist = &state.per_travel;
+        let wheel_center = pose.point(model.wheel_center);
+        let contact_patch = model.contact_patch(pose);
+        let spin = pose.vector(model.spin_axis);
+        let spin_rate = twist.omega.cross(spin);
+
+        let steer_axis = steer_axis(model, state, options);
+        let caster = steer_axis.map(|a| (-a.direction.x).atan2(a.direction.z));
+        let kpi = steer_axis.map(|a| (-a.direction.y).atan2(a.direction.z));
+        let steer_axis_ground = steer_axis.map(|a| axis_at_height(&a, contact_patch.z));
+        let scrub_radius = steer_axis_ground.map(|g| contact_patch.y - g.y);
+        let caster_trail = steer_axis_ground.map(|g| g.x - contact_patch.x);
+        let mechanical_trail = match (caster_trail, caster) {
+            (Ok(t), Ok(c)) => Ok(t * c.cos()),
+            (Err(e), _) | (_, Err(e)) => Err(e),
+        };
+        let kingpin_offset =
+            steer_axis.map(|a| wheel_center.y - axis_at_height(&a, wheel_center.z).y);
+
+        let far = 1.0 / options.min_rotation_rate;
+        let screw = twist.screw_axis(options.min_rotation_rate);
+        let fvic = screw
+            .ok_or(Undefined("the knuckle translates: instant centre at infinity"))
+            .and_then(|(p, d)| pierce(p, d, 0, contact_patch.x, far))
+            .map(|ic| (ic.y, ic.z));
+        let svic = screw
+            .ok_or(Undefined("the knuckle translates: instant centre at infinity"))
+            .and_then(|(p, d)| pierce(p, d, 1, contact_patch.y, far))
+            .map(|ic| (ic.x, ic.z));
+        let toward_other_axle = match context.position {
+            AxlePosition::Front => -1.0,
+            AxlePosition::Rear => 1.0,
+        };
+        let fvsa = fvic.map(|(y, _)| contact_patch.y - y);
+        let svsa = svic.map(|(x, _)| (x - contact_patch.x) * toward_other_axle);
+
+        let anti = |point: DVec3, share: f64| -> Metric {
+            let v = twist.velocity_of(point);
+            if v.z.abs() < 1e-9 {
+                return Err(Undefined("the reaction point does not move vertically"));
+            }
+            // Side-view force line perpendicular to the reaction point's path; tan θ is the
+            // path's fore-aft slope, + when the wheel moves away from the other axle in bump.
+            let tan_theta = -toward_other_axle * v.x / v.z;
+            Ok(share * tan_theta * context.wheelbase / context.cg_height)
+        };
+        let brake_point = match context.brakes {
+            Brakes::Outboard => contact_patch,
+            Brakes::Inboard => wheel_center,
+        };
+        let anti_brake = anti(brake_point, context.brake_share);
+        let anti_drive = match context.drive {
+            Drive::None => Err(Undefined("the axle is not driven")),
+            Drive::HalfShaft => anti(wheel_center, context.drive_share),
+            Drive::SolidAxle => anti(contact_patch, context.drive_share),
+        };
+
+        CornerMetrics {
+            wheel_center,
+            contact_patch,
+            contact_patch_velocity: twist.velocity_of(contact_patch),
+            camber: (-spin.z).atan2(spin.y),
+            toe: spin.x.atan2(spin.y),
+            camber_gain: (-spin_rate.z * spin.y + spin.z * spin_rate.y)
+                / (spin.y * spin.y + spin.z * spin.z),
+            bump_steer: (spin_rate.x * spin.y - spin.x * spin_rate.y)
+                / (spin.x * spin.x + spin.y * spin.y),
+            steer_axis,
+            caster,
+            kpi,
+            steer_axis_ground,
+            scrub_radius,
+            caster_trail,
+            mechanical_trail,
+            kingpin_offset,
+            fvic,
+            svic,
+            fvsa,
+            svsa,
+            anti_brake,
+            anti_drive,
+            half_track_change: contact_patch.y - design_patch.y,
+            wheelbase_change: contact_patch.x - design_patch.x,
+            spring_motion_ratio: model
+                .spring
+                .as_ref()
+                .map(|s| motion_ratio(s, state))
+                .ok_or(NO_SPRING),
+            damper_motion_ratio: model
+                .damper
+                .as_ref()
+                .map(|s| motion_ratio(s, state))
+                .ok_or(NO_DAMPER),
+            geometric_fvic: geometric_fvic(model, state, contact_patch.x),
+        }
+    }
+}
+
+/// The steer axis (CONVENTIONS.md): through the ball joints (double wishbone), from the lower
+/// ball joint to the top mount (MacPherson), or the instant screw axis of rack motion at fixed
+/// travel (multi-link). Oriented upward.
+fn steer_axis(
+    model: &CornerModel,
+    state: &CornerState,
+    options: &SolveOptions,
+) -> Result<SteerAxis, Undefined> {
+    let (point, direction) = match model.steer_axis {
+        SteerAxisDef::KnucklePoints { lower, upper } => {
+            let lower = state.pose.point(lower);
+            (lower, (state.pose.point(upper) - lower).normalize())
+        }
+        SteerAxisDef::KnuckleToBody { lower, top } => {
+            let lower = state.pose.point(lower);
+            (lower, (top - lower).normalize())
+        }
+        SteerAxisDef::RackScrewAxis => state
+            .per_rack
+            .screw_axis(options.min_rotation_rate)
+            .ok_or(Undefined("rack motion does not turn the knuckle"))?,
+    };
+    let direction = if direction.z < 0.0 { -direction } else { direction };
+    if direction.z < 1e-6 {
+        return Err(Undefined("the steer axis is horizontal"));
+    }
+    Ok(SteerAxis { point, direction })
+}
+
+/// The point of the axis at height z (the axis is not horizontal).
+fn axis_at_height(axis: &SteerAxis, z: f64) -> DVec3 {
+    axis.point + axis.direction * ((z - axis.point.z) / axis.direction.z)
+}
+
+/// Where the line `point + t·dir` crosses the plane `coord[axis] = value`.
+fn pierce(point: DVec3, dir: DVec3, axis: usize, value: f64, far: f64) -> Result<DVec3, Undefined> {
+    if dir[axis].abs() < 1e-12 {
+        return Err(Undefined("the instant axis lies in the view plane: centre at infinity"));
+    }
+    let hit = point + dir * ((value - point[axis]) / dir[axis]);
+    if hit.length() > far {
+        return Err(Undefined("instant centre beyond 10 km: treated as at infinity"));
+    }
+    Ok(hit)
+}
+
+/// Position and velocity (per metre of travel) of a strut's lower end.
+///
+/// On an arm the point turns with the arm about its pivot axis â (through the inner points);
+/// the arm's angular rate follows from its outer ball joint o, which the knuckle carries:
+///
+/// ```text
+/// ω_arm = â (â · (r × v_o)) / |r|²,   r = component of (o − front) normal to â
+/// ```
+fn lower_end(strut: &Strut, state: &CornerState) -> (DVec3, DVec3) {
+    match strut.mount {
+        Mount::Knuckle => {
+            let p = state.pose.point(strut.lower);
+            (p, state.per_travel.velocity_of(p))
+        }
+        Mount::Arm(arm) => {
+            let axis = (arm.rear - arm.front).normalize();
+            let normal_part = |v: DVec3| v - axis * axis.dot(v);
+            let outer_now = state.pose.point(arm.outer);
+            let r0 = normal_part(arm.outer - arm.front);
+            let r = normal_part(outer_now - arm.front);
+            let angle = axis.dot(r0.cross(r)).atan2(r0.dot(r));
+            let rotation = glam::DMat3::from_axis_angle(axis, angle);
+            let p = arm.front + rotation * (strut.lower - arm.front);
+            let v_outer = state.per_travel.velocity_of(outer_now);
+            let arm_rate = axis * (axis.dot(r.cross(v_outer)) / r.length_squared());
+            (p, arm_rate.cross(p - arm.front))
+        }
+    }
+}
+
+/// Motion ratio: the rate of shortening of the spring (or damper) per unit wheel travel,
+/// from the twist (CONVENTIONS.md):
+///
+/// ```text
+/// MR = −dl/dz = (u − x)·ẋ / |u − x|,   u = upper (body), x = lower end, ẋ its velocity
+/// ```
+fn motion_ratio(strut: &Strut, state: &CornerState) -> f64 {
+    let (lower, velocity) = lower_end(strut, state);
+    let along = strut.upper - lower;
+    along.dot(velocity) / along.length()
+}
+
+/// The classical front-view instant centre: where the arm planes (double wishbone) or the
+/// lower-arm plane and the plane through the top mount normal to the strut (MacPherson) cross
+/// the front-view plane X = x_cp, intersected there. Homogeneous (y, z, w) so parallel planes
+/// give a point at infinity (w = 0) rather than no answer.
+fn geometric_fvic(
+    model: &CornerModel,
+    state: &CornerState,
+    x_cp: f64,
+) -> Result<[f64; 3], Undefined> {
+    // Plane n·x = d as the front-view line n_y y + n_z z + (n_x x_cp − d) = 0.
+    let trace = |normal: DVec3, through: DVec3| -> DVec3 {
+        let n = normal.normalize();
+        DVec3::new(n.y, n.z, n.x * x_cp - n.dot(through))
+    };
+    let arm_plane = |arm: &super::corner::Arm| {
+        let outer = state.pose.point(arm.outer);
+        trace((arm.rear - arm.front).cross(outer - arm.front), arm.front)
+    };
+    let (first, second) = match &model.geometric_rc {
+        GeometricRcDef::TwoArms { lower, upper } => (arm_plane(lower), arm_plane(upper)),
+        GeometricRcDef::ArmAndStrut { lower } => {
+            let Some(strut) = &model.strut_axis else {
+                return Err(Undefined("no strut"));
+            };
+            let axis = state.pose.vector(strut.top - strut.lower);
+            (arm_plane(lower), trace(axis, strut.top))
+        }
+        GeometricRcDef::Undefined => {
+            return Err(Undefined("no classical construction for a five-link"));
+        }
+    };
+    let ic = first.cross(second);
+    if ic.length() < 1e-12 {
+        return Err(Undefined("the arm planes coincide"));
+    }
+    Ok(ic.to_array())
+}

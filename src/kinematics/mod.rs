@@ -1,0 +1,40 @@
+//! The kinematics core: pure geometry and numerics, no GUI, no files, no serialisation.
+//!
+//! # Frame, units and signs
+//!
+//! ISO 8855 vehicle frame: X forward, Y left, Z up, right-handed; origin on the ground at the
+//! static design position, on the centreline, at the front axle (the rear axle sits at
+//! X = −wheelbase). Everything here is SI (m, rad) in `f64`. Hardpoints are those of the LEFT
+//! corner; the right corner is the mirror image (Y → −Y) unless the design overrides a point,
+//! and is solved mirrored back into the left frame, so each wheel's signed metrics read alike.
+//! Travel is + in bump, roll is + when the body leans right, rack travel is + toward +Y, a steer
+//! angle is + when the front of the wheel turns left. `shared/CONVENTIONS.md` defines every
+//! metric and sign; [`metrics`] and [`axle`] implement them.
+//!
+//! # How a corner is solved
+//!
+//! The knuckle is one rigid body with six degrees of freedom, held by five kinematic
+//! constraints ([`corner`]: ball-jointed rods, the MacPherson strut axis) and driven by one
+//! (wheel travel). [`solver`] runs Newton's method with the analytic Jacobian, warm-started by
+//! a first-order predictor; the same Jacobian gives the knuckle's twist per unit travel and per
+//! unit rack, from which [`metrics`] computes every rate exactly. [`sweep`] walks an axle
+//! through a motion.
+
+pub mod axle;
+pub mod corner;
+pub mod design;
+pub mod metrics;
+pub mod pose;
+pub mod solver;
+pub mod sweep;
+
+pub use axle::{AxleError, AxleMetrics, AxleModel, AxleState, AxleStepMetrics, Side};
+pub use corner::{CornerModel, ModelError};
+pub use design::{
+    AxleDesign, AxlePosition, Brakes, Design, Drive, Hardpoints, LowerMount, Topology, Vehicle,
+    WheelSetup,
+};
+pub use metrics::{CornerMetrics, Metric, Undefined};
+pub use pose::{Pose, Twist};
+pub use solver::{CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
+pub use sweep::{Motion, RangeError, Sweep, SweepError, SweepFailure, SweepRange, SweepSpec, SweepStep};

@@ -1,0 +1,338 @@
+//! Newton's method on a corner's six constraint equations, with the analytic Jacobian, and the
+//! instantaneous twists (per unit travel, per unit rack) that every rate metric is built from.
+//!
+//! Unknowns: a twist increment ξ = (δω, δv0) of the knuckle (see [`Twist`]). Rows: the five
+//! kinematic constraints of the topology and one drive (the wheel's travel). The Jacobian row of
+//! each constraint is its rate of change under a unit twist, derived by hand below; solving
+//! `J ξ = e_drive` gives the twist per unit travel exactly (implicit function theorem), so no
+//! rate anywhere comes from differencing samples.
+
+use glam::DVec3;
+use nalgebra::{Matrix6, Vector6};
+
+use super::corner::CornerModel;
+use super::pose::{Pose, Twist};
+
+/// Solver tolerances. `Default` suits millimetre-scale suspension geometry.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SolveOptions {
+    /// Largest constraint residual (m) accepted as solved. 1e-13 m keeps every link length to
+    /// 1e-10 mm; Newton converges quadratically, so tightening costs at most one iteration, but
+    /// below ~1e-15 m rounding of metre-sized coordinates stops it converging.
+    pub residual_tolerance: f64,
+    /// Newton iterations before a step is abandoned. From a first-order predicted start a
+    /// normal step needs 2 or 3; many more means the step is near a lock-up.
+    pub max_iterations: usize,
+    /// Smallest |pivot| / largest |pivot| of the Jacobian's LU factorisation accepted; below it
+    /// the pose is treated as singular (a link in line with another, a strut at its stop).
+    pub min_pivot_ratio: f64,
+    /// How many times a failing step is halved to home in on the travel where the mechanism
+    /// locks. 12 halvings of a 1 mm step find it to 0.25 µm.
+    pub max_step_halvings: u32,
+    /// Rotation rates (rad per m of input) below this count as none: the instant centre is at
+    /// infinity. 1e-4 rad/m puts it beyond 10 km.
+    pub min_rotation_rate: f64,
+}
+
+impl Default for SolveOptions {
+    fn default() -> Self {
+        SolveOptions {
+            residual_tolerance: 1e-13,
+            max_iterations: 25,
+            min_pivot_ratio: 1e-9,
+            max_step_halvings: 12,
+            min_rotation_rate: 1e-4,
+        }
+    }
+}
+
+/// Where wheel travel is measured.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum TravelReference {
+    /// The wheel-centre Z (the default, as CONVENTIONS.md says).
+    #[default]
+    WheelCentre,
+    /// The contact-patch Z (the Lotus convention).
+    ContactPatch,
+}
+
+/// The inputs a corner is driven by.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CornerInput {
+    /// Wheel travel (m) from the design position, + = bump, at the travel reference.
+    pub travel: f64,
+    /// Rack travel (m) along the corner frame's +Y.
+    pub rack: f64,
+}
+
+/// A solved corner: its pose and its twists per unit input, at one input.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CornerState {
+    pub input: CornerInput,
+    pub pose: Pose,
+    /// Knuckle twist per metre of wheel travel (rack held).
+    pub per_travel: Twist,
+    /// Knuckle twist per metre of rack travel (wheel travel held).
+    pub per_rack: Twist,
+    /// Newton iterations the step took.
+    pub iterations: usize,
+}
+
+/// Why a corner could not reach an input.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SolveError {
+    #[error("{constraint} cannot be met: residual {residual_mm:.4} mm after {iterations} iterations")]
+    NoConvergence {
+        constraint: String,
+        residual_mm: f64,
+        iterations: usize,
+    },
+    #[error(
+        "singular pose: {constraint} has lost its hold (Jacobian pivot ratio {pivot_ratio:.1e}); a link is in line with its neighbour or at full stretch"
+    )]
+    Singular {
+        constraint: String,
+        pivot_ratio: f64,
+    },
+}
+
+impl SolveError {
+    /// The constraint that could not be met.
+    pub fn constraint(&self) -> &str {
+        match self {
+            SolveError::NoConvergence { constraint, .. } | SolveError::Singular { constraint, .. } => {
+                constraint
+            }
+        }
+    }
+}
+
+/// Residuals Φ (m), the Jacobian ∂Φ/∂ξ and the rack sensitivity ∂Φ/∂s at one pose.
+struct Linearisation {
+    residual: Vector6<f64>,
+    jacobian: Matrix6<f64>,
+    per_rack: Vector6<f64>,
+}
+
+impl CornerModel {
+    /// The design-position height (m) of the travel reference point.
+    fn reference_height(&self, pose: &Pose, reference: TravelReference) -> f64 {
+        match reference {
+            TravelReference::WheelCentre => pose.point(self.wheel_center).z,
+            TravelReference::ContactPatch => self.contact_patch(pose).z,
+        }
+    }
+
+    /// The contact patch: the lowest point of the rigid disc of radius R in the wheel plane.
+    ///
+    /// ```text
+    /// cp = wc + R · unit(s_z s − e_z)
+    /// ```
+    /// s = unit spin axis (CONVENTIONS.md "contact patch").
+    pub fn contact_patch(&self, pose: &Pose) -> DVec3 {
+        let wc = pose.point(self.wheel_center);
+        let s = pose.vector(self.spin_axis);
+        let down = s * s.z - DVec3::Z;
+        wc + down.normalize_or_zero() * self.tyre_radius
+    }
+
+    /// Builds Φ, J and ∂Φ/∂s. Rows and their Jacobian rows `[∂/∂ω | ∂/∂v0]`:
+    ///
+    /// ```text
+    /// rod:    Φ = |d| − L, d = x_k − x_b          row = [x_k × d̂ | d̂],  ∂Φ/∂s = −d̂·e_y (rack rods)
+    /// strut:  Φ = (t − a)·n, a = R l + p, n = R n0  row = [n × t | −n]
+    /// drive (wheel centre):  Φ = wc_z − z0 − z      row = [wc × e_z | e_z]
+    /// drive (contact patch): Φ = cp_z − z0 − z      row = [wc × e_z + R s_z/√(1−s_z²) (s × e_z) | e_z]
+    /// ```
+    /// The strut row: d/dt[(t − a)·n] = −(v0 + ω×a)·n + (t − a)·(ω×n) = ω·(n×t) − n·v0.
+    /// The contact-patch row: cp_z = wc_z − R √(1 − s_z²) and ṡ = ω × s, so
+    /// ṡ_z = ω·(s × e_z).
+    fn linearise(
+        &self,
+        pose: &Pose,
+        target: CornerInput,
+        reference: TravelReference,
+        reference_z0: f64,
+    ) -> Linearisation {
+        let mut residual = Vector6::zeros();
+        let mut jacobian = Matrix6::zeros();
+        let mut per_rack = Vector6::zeros();
+        let mut set_row = |row: usize, phi: f64, ang: DVec3, lin: DVec3| {
+            residual[row] = phi;
+            for k in 0..3 {
+                jacobian[(row, k)] = ang[k];
+                jacobian[(row, 3 + k)] = lin[k];
+            }
+        };
+        let mut row = 0;
+        for rod in &self.rods {
+            let body = if rod.rack_driven {
+                rod.body + DVec3::Y * target.rack
+            } else {
+                rod.body
+            };
+            let xk = pose.point(rod.knuckle);
+            let d = xk - body;
+            let len = d.length();
+            let dir = d / len;
+            set_row(row, len - rod.length, xk.cross(dir), dir);
+            if rod.rack_driven {
+                per_rack[row] = -dir.y;
+            }
+            row += 1;
+        }
+        if let Some(strut) = &self.strut_axis {
+            let a = pose.point(strut.lower);
+            for n0 in strut.normals {
+                let n = pose.vector(n0);
+                set_row(row, (strut.top - a).dot(n), n.cross(strut.top), -n);
+                row += 1;
+            }
+        }
+        let wc = pose.point(self.wheel_center);
+        let target_z = reference_z0 + target.travel;
+        match reference {
+            TravelReference::WheelCentre => {
+                set_row(row, wc.z - target_z, wc.cross(DVec3::Z), DVec3::Z);
+            }
+            TravelReference::ContactPatch => {
+                let s = pose.vector(self.spin_axis);
+                let cos_camber = (1.0 - s.z * s.z).sqrt();
+                let ang = wc.cross(DVec3::Z) + s.cross(DVec3::Z) * (self.tyre_radius * s.z / cos_camber);
+                let cp_z = wc.z - self.tyre_radius * cos_camber;
+                set_row(row, cp_z - target_z, ang, DVec3::Z);
+            }
+        }
+        Linearisation {
+            residual,
+            jacobian,
+            per_rack,
+        }
+    }
+
+    /// The corner at its design position (zero travel, zero rack), with its twists.
+    ///
+    /// # Errors
+    /// [`SolveError::Singular`] when the design position itself is a singular pose (for
+    /// example two links in line, or five links that do not fix the knuckle).
+    pub fn solve_design(
+        &self,
+        reference: TravelReference,
+        options: &SolveOptions,
+    ) -> Result<CornerState, SolveError> {
+        let z0 = self.reference_height(&Pose::IDENTITY, reference);
+        self.newton(Pose::IDENTITY, CornerInput::default(), reference, z0, options)
+    }
+
+    /// Solves the corner at `target`, starting from the solved `from` and its twists.
+    ///
+    /// The start is the first-order prediction `from.pose` displaced by
+    /// `ξ_z Δz + ξ_s Δs` (the twists times the input change), so Newton begins within
+    /// O(Δ²) of the answer.
+    ///
+    /// # Errors
+    /// [`SolveError`] naming the constraint that could not be met.
+    pub fn solve_from(
+        &self,
+        from: &CornerState,
+        target: CornerInput,
+        reference: TravelReference,
+        reference_z0: f64,
+        options: &SolveOptions,
+    ) -> Result<CornerState, SolveError> {
+        let predictor = from
+            .per_travel
+            .scaled(target.travel - from.input.travel)
+            .plus(&from.per_rack.scaled(target.rack - from.input.rack));
+        let start = from.pose.displaced(&predictor);
+        self.newton(start, target, reference, reference_z0, options)
+    }
+
+    /// Height of the travel reference at the design position (m); the `reference_z0` of
+    /// [`CornerModel::solve_from`].
+    pub fn design_reference_height(&self, reference: TravelReference) -> f64 {
+        self.reference_height(&Pose::IDENTITY, reference)
+    }
+
+    fn newton(
+        &self,
+        start: Pose,
+        target: CornerInput,
+        reference: TravelReference,
+        reference_z0: f64,
+        options: &SolveOptions,
+    ) -> Result<CornerState, SolveError> {
+        let mut pose = start;
+        let mut best: Option<(f64, usize, f64)> = None; // (max residual, row, signed residual)
+        for iteration in 0..=options.max_iterations {
+            let lin = self.linearise(&pose, target, reference, reference_z0);
+            let (worst_row, worst) = lin
+                .residual
+                .iter()
+                .enumerate()
+                .fold((0, 0.0_f64), |acc, (i, r)| if r.abs() > acc.1.abs() { (i, *r) } else { acc });
+            if !worst.is_finite() {
+                break;
+            }
+            if best.is_none_or(|b| worst.abs() < b.0) {
+                best = Some((worst.abs(), worst_row, worst));
+            }
+            let lu = lin.jacobian.lu();
+            let pivots = lu.u().diagonal().map(f64::abs);
+            let pivot_ratio = pivots.min() / pivots.max();
+            if pivot_ratio.is_nan() || pivot_ratio < options.min_pivot_ratio {
+                return Err(SolveError::Singular {
+                    constraint: self.row_label(weakest_row(&lin.jacobian)),
+                    pivot_ratio: if pivot_ratio.is_nan() { 0.0 } else { pivot_ratio },
+                });
+            }
+            if worst.abs() <= options.residual_tolerance {
+                let mut drive = Vector6::zeros();
+                drive[5] = 1.0;
+                let per_travel = lu.solve(&drive);
+                let per_rack = lu.solve(&(-lin.per_rack));
+                let (Some(per_travel), Some(per_rack)) = (per_travel, per_rack) else {
+                    break;
+                };
+                return Ok(CornerState {
+                    input: target,
+                    pose,
+                    per_travel: Twist::from_array(&per_travel.into()),
+                    per_rack: Twist::from_array(&per_rack.into()),
+                    iterations: iteration,
+                });
+            }
+            if iteration == options.max_iterations {
+                break;
+            }
+            let Some(step) = lu.solve(&(-lin.residual)) else {
+                break;
+            };
+            pose = pose.displaced(&Twist::from_array(&step.into()));
+        }
+        let (residual, row, _) = best.unwrap_or((f64::INFINITY, 5, f64::INFINITY));
+        Err(SolveError::NoConvergence {
+            constraint: self.row_label(row),
+            residual_mm: residual * 1e3,
+            iterations: options.max_iterations,
+        })
+    }
+}
+
+/// The constraint row most nearly dependent on the others: the largest component of the left
+/// singular vector of the smallest singular value (the combination of rows that has lost rank).
+/// The drive row is skipped unless it alone is to blame.
+fn weakest_row(jacobian: &Matrix6<f64>) -> usize {
+    let svd = jacobian.svd(true, false);
+    let Some(u) = svd.u else { return 5 };
+    let smallest = svd
+        .singular_values
+        .iter()
+        .enumerate()
+        .fold((0, f64::INFINITY), |acc, (i, s)| if *s < acc.1 { (i, *s) } else { acc })
+        .0;
+    let column = u.column(smallest);
+    (0..5)
+        .max_by(|a, b| column[*a].abs().total_cmp(&column[*b].abs()))
+        .unwrap_or(5)
+}

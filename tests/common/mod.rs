@@ -1,0 +1,137 @@
+//! Shared helpers for the integration tests: designs built in code, sweeps, checks.
+#![allow(dead_code)]
+
+use glam::DVec3;
+use hardpoint::kinematics::{
+    AxleDesign, AxleModel, AxlePosition, Brakes, CornerModel, CornerState, Design, Drive,
+    Hardpoints, LowerMount, Motion, SolveOptions, Sweep, SweepRange, SweepSpec, Topology,
+    TravelReference, Vehicle, WheelSetup,
+};
+
+/// A front double-wishbone axle from points in metres, zero camber and toe, R = 0.3 m.
+pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
+    let mut hardpoints = Hardpoints::default();
+    for (name, p) in points {
+        hardpoints.set(name, DVec3::from_array(*p));
+    }
+    Design {
+        name: "test".into(),
+        vehicle: Vehicle {
+            wheelbase: 2.6,
+            cg_height: 0.5,
+            front_brake_fraction: 0.7,
+            front_drive_fraction: 0.0,
+        },
+        front: Some(AxleDesign {
+            topology: Topology::DoubleWishbone,
+            brakes: Brakes::Outboard,
+            drive: Drive::None,
+            steer_link: None,
+            spring_lower_on: LowerMount::Lca,
+            damper_lower_on: LowerMount::Lca,
+            hardpoints,
+            right_overrides: Hardpoints::default(),
+            wheel: WheelSetup {
+                static_camber: 0.0,
+                static_toe: 0.0,
+                tyre_loaded_radius: 0.3,
+            },
+        }),
+        rear: None,
+    }
+}
+
+/// A planar double wishbone: both pivot axes parallel to X, every knuckle point of the arms in
+/// the plane X = 0, and a tie rod that is the lower arm moved 0.15 m back, so the knuckle moves
+/// in the front-view plane only (no yaw, no pitch).
+pub fn planar_double_wishbone(
+    lower: ([f64; 2], [f64; 2]),
+    upper: ([f64; 2], [f64; 2]),
+) -> Design {
+    let ((li_y, li_z), (lo_y, lo_z)) = ((lower.0[0], lower.0[1]), (lower.1[0], lower.1[1]));
+    let ((ui_y, ui_z), (uo_y, uo_z)) = ((upper.0[0], upper.0[1]), (upper.1[0], upper.1[1]));
+    double_wishbone(&[
+        ("lca_front", [0.2, li_y, li_z]),
+        ("lca_rear", [-0.2, li_y, li_z]),
+        ("lca_outer", [0.0, lo_y, lo_z]),
+        ("uca_front", [0.15, ui_y, ui_z]),
+        ("uca_rear", [-0.15, ui_y, ui_z]),
+        ("uca_outer", [0.0, uo_y, uo_z]),
+        ("tierod_inner", [-0.15, li_y, li_z]),
+        ("tierod_outer", [-0.15, lo_y, lo_z]),
+        ("wheel_center", [0.0, 0.78, 0.3]),
+        ("spring_lower", [0.0, 0.6, 0.14]),
+        ("spring_upper", [0.02, 0.55, 0.6]),
+    ])
+}
+
+/// The axle model of `position`.
+pub fn axle(design: &Design, position: AxlePosition) -> AxleModel {
+    let axle = design.axle(position).expect("axle present");
+    AxleModel::from_design(design, position, axle).expect("axle builds")
+}
+
+/// Sweeps with the default options; range in mm (bump, steer) or deg (roll).
+pub fn sweep(
+    model: &AxleModel,
+    motion: Motion,
+    from: f64,
+    to: f64,
+    step: f64,
+    reference: TravelReference,
+) -> Sweep {
+    let scale = match motion {
+        Motion::Roll => 1f64.to_radians(),
+        Motion::Bump | Motion::Steer => 1e-3,
+    };
+    let spec = SweepSpec {
+        motion,
+        range: SweepRange {
+            from: from * scale,
+            to: to * scale,
+            step: step * scale,
+        },
+        reference,
+    };
+    model.sweep(&spec, &SolveOptions::default()).expect("sweep starts")
+}
+
+/// The largest violation (m) of any kinematic constraint, computed from the public geometry
+/// alone: rod lengths, and the strut axis passing through the top mount.
+pub fn max_constraint_error(model: &CornerModel, state: &CornerState) -> f64 {
+    let mut worst: f64 = 0.0;
+    for rod in &model.rods {
+        let body = if rod.rack_driven {
+            rod.body + DVec3::Y * state.input.rack
+        } else {
+            rod.body
+        };
+        let length = (state.pose.point(rod.knuckle) - body).length();
+        worst = worst.max((length - rod.length).abs());
+    }
+    if let Some(strut) = &model.strut_axis {
+        let lower = state.pose.point(strut.lower);
+        let axis = state.pose.vector(strut.top - strut.lower).normalize();
+        let off = (strut.top - lower) - axis * axis.dot(strut.top - lower);
+        worst = worst.max(off.length());
+    }
+    worst
+}
+
+/// Asserts |a − b| ≤ tol, printing both.
+#[track_caller]
+pub fn assert_near(a: f64, b: f64, tol: f64, what: &str) {
+    assert!(
+        (a - b).abs() <= tol,
+        "{what}: {a} vs {b} (difference {:e}, tolerance {tol:e})",
+        (a - b).abs()
+    );
+}
+
+/// Every shipped preset, parsed.
+pub fn presets() -> Vec<(&'static str, Design)> {
+    hardpoint::io::presets::PRESETS
+        .iter()
+        .map(|(name, text)| (*name, hardpoint::io::parse_design(text).expect("preset parses")))
+        .collect()
+}
