@@ -263,19 +263,16 @@ impl CornerModel {
         options: &SolveOptions,
     ) -> Result<CornerState, SolveError> {
         let mut pose = start;
-        let mut best: Option<(f64, usize, f64)> = None; // (max residual, row, signed residual)
+        // The iterate closest to a solution, and its Jacobian, to name the constraint at fault.
+        let mut best: Option<(f64, Matrix6<f64>)> = None;
         for iteration in 0..=options.max_iterations {
             let lin = self.linearise(&pose, target, reference, reference_z0);
-            let (worst_row, worst) = lin
-                .residual
-                .iter()
-                .enumerate()
-                .fold((0, 0.0_f64), |acc, (i, r)| if r.abs() > acc.1.abs() { (i, *r) } else { acc });
+            let worst = lin.residual.amax();
             if !worst.is_finite() {
                 break;
             }
-            if best.is_none_or(|b| worst.abs() < b.0) {
-                best = Some((worst.abs(), worst_row, worst));
+            if best.as_ref().is_none_or(|b| worst.abs() < b.0) {
+                best = Some((worst.abs(), lin.jacobian));
             }
             let lu = lin.jacobian.lu();
             let pivots = lu.u().diagonal().map(f64::abs);
@@ -310,7 +307,10 @@ impl CornerModel {
             };
             pose = pose.displaced(&Twist::from_array(&step.into()));
         }
-        let (residual, row, _) = best.unwrap_or((f64::INFINITY, 5, f64::INFINITY));
+        let (residual, row) = match best {
+            Some((residual, jacobian)) => (residual, weakest_row(&jacobian)),
+            None => (f64::INFINITY, 5),
+        };
         Err(SolveError::NoConvergence {
             constraint: self.row_label(row),
             residual_mm: residual * 1e3,
@@ -319,20 +319,18 @@ impl CornerModel {
     }
 }
 
-/// The constraint row most nearly dependent on the others: the largest component of the left
-/// singular vector of the smallest singular value (the combination of rows that has lost rank).
-/// The drive row is skipped unless it alone is to blame.
+/// The constraint to blame for a lost rank: the kinematic row whose removal leaves the
+/// best-conditioned system (the largest smallest singular value of the other five rows). At a
+/// dead point (a tie rod in line with its steering arm, an arm at full stretch) the rows have
+/// become dependent; removing the one that locked restores a healthy mechanism.
 fn weakest_row(jacobian: &Matrix6<f64>) -> usize {
-    let svd = jacobian.svd(true, false);
-    let Some(u) = svd.u else { return 5 };
-    let smallest = svd
-        .singular_values
-        .iter()
-        .enumerate()
-        .fold((0, f64::INFINITY), |acc, (i, s)| if *s < acc.1 { (i, *s) } else { acc })
-        .0;
-    let column = u.column(smallest);
     (0..5)
-        .max_by(|a, b| column[*a].abs().total_cmp(&column[*b].abs()))
-        .unwrap_or(5)
+        .map(|skip| {
+            let rows: Vec<_> = (0..6).filter(|r| *r != skip).map(|r| jacobian.row(r)).collect();
+            let reduced = nalgebra::OMatrix::<f64, nalgebra::U5, nalgebra::U6>::from_rows(&rows);
+            let smallest = reduced.singular_values().min();
+            (skip, smallest)
+        })
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map_or(5, |(row, _)| row)
 }
