@@ -1,1 +1,51 @@
-fn main() {}
+//! A 161-step bump sweep (−80 to +80 mm, 1 mm steps) of a whole axle, both corners, with every
+//! metric, for each topology; plus the roll and steer sweeps of the default design.
+//! `cargo bench` prints the time per sweep; divide by 161 for the time per step.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use hardpoint::io::presets::preset;
+use hardpoint::kinematics::{
+    AxleModel, AxlePosition, Motion, SolveOptions, SweepRange, SweepSpec, TravelReference,
+};
+use std::hint::black_box;
+
+fn model(name: &str, position: AxlePosition) -> AxleModel {
+    let design = preset(name).expect("preset exists").expect("preset parses");
+    let axle = design.axle(position).expect("axle");
+    AxleModel::from_design(&design, position, axle).expect("builds")
+}
+
+fn spec(motion: Motion, from: f64, to: f64, step: f64) -> SweepSpec {
+    SweepSpec {
+        motion,
+        range: SweepRange { from, to, step },
+        reference: TravelReference::WheelCentre,
+    }
+}
+
+fn sweeps(c: &mut Criterion) {
+    let options = SolveOptions::default();
+    let bump = spec(Motion::Bump, -0.08, 0.08, 0.001);
+    for (label, name, position) in [
+        ("bump_161/double_wishbone", "saloon", AxlePosition::Front),
+        ("bump_161/macpherson", "hatchback", AxlePosition::Front),
+        ("bump_161/five_link", "hatchback", AxlePosition::Rear),
+    ] {
+        let axle = model(name, position);
+        c.bench_function(label, |b| {
+            b.iter(|| axle.sweep(black_box(&bump), &options).expect("sweeps"))
+        });
+    }
+    let axle = model("saloon", AxlePosition::Front);
+    let roll = spec(Motion::Roll, -3f64.to_radians(), 3f64.to_radians(), 0.1f64.to_radians());
+    c.bench_function("roll_61/double_wishbone", |b| {
+        b.iter(|| axle.sweep(black_box(&roll), &options).expect("sweeps"))
+    });
+    let steer = spec(Motion::Steer, -0.04, 0.04, 0.001);
+    c.bench_function("steer_81/double_wishbone", |b| {
+        b.iter(|| axle.sweep(black_box(&steer), &options).expect("sweeps"))
+    });
+}
+
+criterion_group!(benches, sweeps);
+criterion_main!(benches);

@@ -245,7 +245,10 @@ fn the_right_wheel_mirrors_the_left() {
             if design.axle(position).is_none() {
                 continue;
             }
-            let model = axle(&design, position);
+            let mut model = axle(&design, position);
+            assert!(model.symmetric);
+            // Solve the right corner on its own (mirrored points, mirrored rack), not shared.
+            model.symmetric = false;
             let bump = sweep(&model, Motion::Bump, -80.0, 80.0, 10.0, WC);
             for s in &bump.steps {
                 let (l, r) = (&s.metrics.left, &s.metrics.right);
@@ -319,5 +322,23 @@ fn ackermann_ideal_angle_satisfies_the_cot_relation() {
         // The wheel on the side the car turns to steers more.
         let turning_left = a.steer_left + a.steer_right > 0.0;
         assert_eq!(turning_left, a.steer_left.abs() > a.steer_right.abs());
+    }
+}
+
+#[test]
+fn a_right_side_override_moves_only_the_right_wheel() {
+    let (_, mut design) = presets().into_iter().next().expect("preset");
+    let front = design.front.as_mut().expect("front");
+    let mirrored = front.right_hardpoints().get("tierod_inner").expect("point");
+    front.right_overrides.set("tierod_inner", mirrored + glam::DVec3::new(0.0, 0.0, 0.01));
+    let model = axle(&design, AxlePosition::Front);
+    assert!(!model.symmetric);
+    let plain = axle(&presets()[0].1, AxlePosition::Front);
+    let (a, b) = (sweep(&model, Motion::Bump, -40.0, 40.0, 10.0, WC), sweep(&plain, Motion::Bump, -40.0, 40.0, 10.0, WC));
+    for (s, t) in a.steps.iter().zip(&b.steps) {
+        assert_eq!(s.metrics.left, t.metrics.left, "left wheel unchanged");
+        if s.input != 0.0 {
+            assert!((s.metrics.right.toe - t.metrics.right.toe).abs() > 1e-5, "right toe changes in bump");
+        }
     }
 }

@@ -83,3 +83,13 @@ fn every_preset_sweeps_every_motion_and_the_reimported_design_sweeps_identically
         }
     }
 }
+
+#[test]
+fn right_side_overrides_round_trip() {
+    let (_, mut design) = presets().into_iter().next().expect("preset");
+    let front = design.front.as_mut().expect("front");
+    front.right_overrides.set("tierod_inner", glam::DVec3::new(-0.145, -0.375, 0.2));
+    let text = write_design(&design);
+    assert!(text.contains("[front.right_hardpoints]\ntierod_inner = [-145, -375, 200]"), "{text}");
+    assert_eq!(parse_design(&text).expect("parses"), design);
+}

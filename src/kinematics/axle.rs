@@ -23,6 +23,10 @@ pub struct AxleModel {
     /// The right corner mirrored into the left frame (Y -> -Y).
     pub right: CornerModel,
     pub context: CornerContext,
+    /// Whether the right corner is the exact mirror of the left (no right-side overrides):
+    /// then a corner input that is the same on both sides is solved once, the right wheel's
+    /// state and metrics being bit-identical to the left's.
+    pub symmetric: bool,
 }
 
 /// An axle that could not be built, naming the side.
@@ -63,6 +67,7 @@ impl AxleModel {
         };
         Ok(AxleModel {
             position,
+            symmetric: left == right,
             left,
             right,
             context: CornerContext {
@@ -294,13 +299,17 @@ impl AxleModel {
             design_patch(&self.left),
             options,
         );
-        let right = CornerMetrics::from_state(
-            &self.right,
-            &state.right,
-            &self.context,
-            design_patch(&self.right),
-            options,
-        );
+        let right = if self.symmetric && state.left == state.right {
+            left
+        } else {
+            CornerMetrics::from_state(
+                &self.right,
+                &state.right,
+                &self.context,
+                design_patch(&self.right),
+                options,
+            )
+        };
         let (left_design, right_design) = match design {
             Some(d) => (d.left, d.right),
             None => (left, right),

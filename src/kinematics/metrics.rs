@@ -258,8 +258,12 @@ fn lower_end(strut: &Strut, state: &CornerState) -> (DVec3, DVec3) {
             let outer_now = state.pose.point(arm.outer);
             let r0 = normal_part(arm.outer - arm.front);
             let r = normal_part(outer_now - arm.front);
-            let angle = axis.dot(r0.cross(r)).atan2(r0.dot(r));
-            let rotation = glam::DMat3::from_axis_angle(axis, angle);
+            // The arm's rotation maps the frame (â, r̂0, â × r̂0) onto (â, r̂, â × r̂).
+            let frame = |r: DVec3| {
+                let r = r.normalize();
+                glam::DMat3::from_cols(axis, r, axis.cross(r))
+            };
+            let rotation = frame(r) * frame(r0).transpose();
             let p = arm.front + rotation * (strut.lower - arm.front);
             let v_outer = state.per_travel.velocity_of(outer_now);
             let arm_rate = axis * (axis.dot(r.cross(v_outer)) / r.length_squared());

@@ -76,6 +76,11 @@ pub struct CornerState {
     pub per_rack: Twist,
     /// Newton iterations the step took.
     pub iterations: usize,
+    /// The input change of the step that reached this state.
+    pub last_step: CornerInput,
+    /// What Newton added to the first-order prediction on that step (the sum of its updates):
+    /// ½ ξ' Δ² to leading order, the second-order term the next prediction reuses.
+    pub correction: Twist,
 }
 
 /// Why a corner could not reach an input.
@@ -240,12 +245,32 @@ impl CornerModel {
         reference_z0: f64,
         options: &SolveOptions,
     ) -> Result<CornerState, SolveError> {
+        let step = CornerInput {
+            travel: target.travel - from.input.travel,
+            rack: target.rack - from.input.rack,
+        };
         let predictor = from
             .per_travel
-            .scaled(target.travel - from.input.travel)
-            .plus(&from.per_rack.scaled(target.rack - from.input.rack));
-        let start = from.pose.displaced(&predictor);
-        self.newton(start, target, reference, reference_z0, options)
+            .scaled(step.travel)
+            .plus(&from.per_rack.scaled(step.rack));
+        let mut start = from.pose.displaced(&predictor);
+        let mut applied = Twist::default();
+        // Second order: when this step continues the last one (step = k · last_step, k > 0),
+        // the last correction scaled by k² predicts this one's (Taylor: ½ ξ' Δ²).
+        let last = from.last_step;
+        let last_sq = last.travel * last.travel + last.rack * last.rack;
+        if last_sq > 0.0 {
+            let k = (step.travel * last.travel + step.rack * last.rack) / last_sq;
+            let along = (step.travel - k * last.travel).abs() + (step.rack - k * last.rack).abs();
+            if k > 0.0 && along <= 1e-12 * (1.0 + k) {
+                applied = from.correction.scaled(k * k);
+                start = start.displaced(&applied);
+            }
+        }
+        let mut state = self.newton(start, target, reference, reference_z0, options)?;
+        state.last_step = step;
+        state.correction = state.correction.plus(&applied);
+        Ok(state)
     }
 
     /// Height of the travel reference at the design position (m); the `reference_z0` of
@@ -263,6 +288,7 @@ impl CornerModel {
         options: &SolveOptions,
     ) -> Result<CornerState, SolveError> {
         let mut pose = start;
+        let mut correction = Twist::default();
         // The iterate closest to a solution, and its Jacobian, to name the constraint at fault.
         let mut best: Option<(f64, Matrix6<f64>)> = None;
         for iteration in 0..=options.max_iterations {
@@ -297,6 +323,8 @@ impl CornerModel {
                     per_travel: Twist::from_array(&per_travel.into()),
                     per_rack: Twist::from_array(&per_rack.into()),
                     iterations: iteration,
+                    last_step: CornerInput::default(),
+                    correction,
                 });
             }
             if iteration == options.max_iterations {
@@ -305,7 +333,9 @@ impl CornerModel {
             let Some(step) = lu.solve(&(-lin.residual)) else {
                 break;
             };
-            pose = pose.displaced(&Twist::from_array(&step.into()));
+            let update = Twist::from_array(&step.into());
+            correction = correction.plus(&update);
+            pose = pose.displaced(&update);
         }
         let (residual, row) = match best {
             Some((residual, jacobian)) => (residual, weakest_row(&jacobian)),

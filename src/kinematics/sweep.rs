@@ -222,10 +222,15 @@ impl<'a> Walker<'a> {
                 .solve_from(from, input, self.reference, z0, self.options)
                 .map_err(|e| (side, e))
         };
-        Ok(AxleState {
-            left: corner(Side::Left, &self.axle.left, &from.left, inputs.0, self.z0.0)?,
-            right: corner(Side::Right, &self.axle.right, &from.right, inputs.1, self.z0.1)?,
-        })
+        let left = corner(Side::Left, &self.axle.left, &from.left, inputs.0, self.z0.0)?;
+        // A symmetric axle with equal inputs on both sides (parallel bump): the right corner is
+        // the same problem from the same start, so its answer is the left's, bit for bit.
+        let right = if self.axle.symmetric && inputs.0 == inputs.1 && from.left == from.right {
+            left
+        } else {
+            corner(Side::Right, &self.axle.right, &from.right, inputs.1, self.z0.1)?
+        };
+        Ok(AxleState { left, right })
     }
 
     /// Moves from `from` (at sweep input `at`) to `target`, halving the step on failure to
@@ -254,10 +259,11 @@ impl<'a> Walker<'a> {
     /// Walks from `start` (input 0) through `values`, outward on each side.
     fn walk(&self, motion: Motion, base: CornerInput, start: &AxleState, values: &[f64]) -> Sweep {
         let mut steps = Vec::with_capacity(values.len());
+        // The negative side is walked first into its own vector, then reversed and joined.
         let mut failures = Vec::new();
         let ascending: Vec<f64> = values.iter().copied().filter(|v| *v >= 0.0).collect();
         let descending: Vec<f64> = values.iter().rev().copied().filter(|v| *v < 0.0).collect();
-        let mut negative_side = Vec::new();
+        let mut negative_side = Vec::with_capacity(descending.len() + ascending.len());
         for (side_values, out) in [(&descending, &mut negative_side), (&ascending, &mut steps)] {
             let mut state = *start;
             let mut at = 0.0;
