@@ -37,7 +37,12 @@ fn sweeps(c: &mut Criterion) {
         });
     }
     let axle = model("saloon", AxlePosition::Front);
-    let roll = spec(Motion::Roll, -3f64.to_radians(), 3f64.to_radians(), 0.1f64.to_radians());
+    let roll = spec(
+        Motion::Roll,
+        -3f64.to_radians(),
+        3f64.to_radians(),
+        0.1f64.to_radians(),
+    );
     c.bench_function("roll_61/double_wishbone", |b| {
         b.iter(|| axle.sweep(black_box(&roll), &options).expect("sweeps"))
     });

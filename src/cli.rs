@@ -79,7 +79,7 @@ pub fn run(args: &[String]) -> Result<Outcome, CliError> {
         return Ok(Outcome::Done);
     };
     let mut options = Options::parse(rest)?;
-    let result = match command.as_str() {
+    match command.as_str() {
         "sweep" => sweep(&mut options),
         "summary" => {
             let design = options.design()?;
@@ -94,8 +94,7 @@ pub fn run(args: &[String]) -> Result<Outcome, CliError> {
             Ok(Outcome::Done)
         }
         other => Err(CliError::Usage(format!("unknown command `{other}`"))),
-    };
-    result
+    }
 }
 
 /// Parsed `--key value` options and positional arguments.
@@ -145,7 +144,9 @@ impl Options {
             Some("rear") => Ok(AxlePosition::Rear),
             None if !required => Ok(AxlePosition::Front),
             None => Err(CliError::Usage("--axle front|rear is required".into())),
-            Some(other) => Err(CliError::Usage(format!("--axle: `{other}` is not front or rear"))),
+            Some(other) => Err(CliError::Usage(format!(
+                "--axle: `{other}` is not front or rear"
+            ))),
         }
     }
 
@@ -222,7 +223,9 @@ fn sweep(options: &mut Options) -> Result<Outcome, CliError> {
         Some("roll") => Motion::Roll,
         Some("steer") => Motion::Steer,
         Some(other) => {
-            return Err(CliError::Usage(format!("--motion: `{other}` is not bump, roll or steer")));
+            return Err(CliError::Usage(format!(
+                "--motion: `{other}` is not bump, roll or steer"
+            )));
         }
     };
     let reference = match options.take("travel-reference").as_deref() {
@@ -319,7 +322,9 @@ fn summary(design: &Design) -> Result<String, CliError> {
     let options = SolveOptions::default();
     let mut out = format!("{}\n", design.name);
     for position in [AxlePosition::Front, AxlePosition::Rear] {
-        let Some(axle) = design.axle(position) else { continue };
+        let Some(axle) = design.axle(position) else {
+            continue;
+        };
         let model = AxleModel::from_design(design, position, axle)?;
         let spec = SweepSpec {
             motion: Motion::Bump,
@@ -331,7 +336,12 @@ fn summary(design: &Design) -> Result<String, CliError> {
             reference: TravelReference::WheelCentre,
         };
         let sweep = model.sweep(&spec, &options)?;
-        let _ = writeln!(out, "\n{} axle ({})", position.name(), axle.topology.file_name());
+        let _ = writeln!(
+            out,
+            "\n{} axle ({})",
+            position.name(),
+            axle.topology.file_name()
+        );
         if let Some(design_step) = sweep.steps.iter().find(|s| s.input == 0.0) {
             let m = &design_step.metrics.left;
             let a = &design_step.metrics.axle;
@@ -347,12 +357,21 @@ fn summary(design: &Design) -> Result<String, CliError> {
                 ("caster_trail_mm", show(m.caster_trail, mm, 1)),
                 ("mechanical_trail_mm", show(m.mechanical_trail, mm, 1)),
                 ("kingpin_offset_mm", show(m.kingpin_offset, mm, 1)),
-                ("camber_gain_deg_per_mm", show(Ok(m.camber_gain), rad_per_m_to_deg_per_mm, 5)),
-                ("bump_steer_deg_per_mm", show(Ok(m.bump_steer), rad_per_m_to_deg_per_mm, 5)),
+                (
+                    "camber_gain_deg_per_mm",
+                    show(Ok(m.camber_gain), rad_per_m_to_deg_per_mm, 5),
+                ),
+                (
+                    "bump_steer_deg_per_mm",
+                    show(Ok(m.bump_steer), rad_per_m_to_deg_per_mm, 5),
+                ),
                 ("fvsa_mm", show(m.fvsa, mm, 0)),
                 ("svsa_mm", show(m.svsa, mm, 0)),
                 ("roll_centre_z_mm", show(a.roll_centre_z, mm, 1)),
-                ("roll_centre_geometric_z_mm", show(a.roll_centre_geometric_z, mm, 1)),
+                (
+                    "roll_centre_geometric_z_mm",
+                    show(a.roll_centre_geometric_z, mm, 1),
+                ),
                 ("anti_brake_pct", show(m.anti_brake, |v| 100.0 * v, 1)),
                 ("anti_drive_pct", show(m.anti_drive, |v| 100.0 * v, 1)),
                 ("spring_motion_ratio", show(m.spring_motion_ratio, id, 3)),

@@ -4,6 +4,9 @@
 //! [`io`] reads and writes design files, hardpoint tables and sweep CSVs; [`units`] holds the
 //! only unit conversions; [`cli`] runs the command-line subcommands.
 
+// No unwrap or expect in shipped code (HOUSE-STYLE.md); tests may.
+#![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
 pub mod cli;
 pub mod io;
 pub mod kinematics;

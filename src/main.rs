@@ -1,6 +1,8 @@
 //! Thin entry point: hand the arguments to `hardpoint::cli` and turn the outcome into an exit
 //! code (0 done, 1 a sweep stopped short, 2 error).
 
+#![warn(clippy::unwrap_used, clippy::expect_used)]
+
 use std::process::ExitCode;
 
 use hardpoint::cli::{self, Outcome};

@@ -59,7 +59,10 @@ mod tests {
         assert!((rad_to_deg(deg_to_rad(37.25)) - 37.25).abs() < 1e-12);
         let rate = 0.0123;
         assert!((deg_per_mm_to_rad_per_m(rad_per_m_to_deg_per_mm(rate)) - rate).abs() < 1e-15);
-        assert_eq!(point_m_to_mm(point_mm_to_m([1.0, -2.0, 3.0])), [1.0, -2.0, 3.0]);
+        assert_eq!(
+            point_m_to_mm(point_mm_to_m([1.0, -2.0, 3.0])),
+            [1.0, -2.0, 3.0]
+        );
     }
 
     #[test]

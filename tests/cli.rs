@@ -30,43 +30,88 @@ fn no_arguments_prints_the_default_design_summary() {
     let out = hardpoint(&[]);
     assert!(out.status.success(), "{}", stderr(&out));
     let text = stdout(&out);
-    assert!(text.contains("front axle (double_wishbone)") && text.contains("roll_centre_z_mm"), "{text}");
+    assert!(
+        text.contains("front axle (double_wishbone)") && text.contains("roll_centre_z_mm"),
+        "{text}"
+    );
 }
 
 #[test]
 fn sweep_writes_the_documented_csv() {
     let path = scratch("bump.csv");
-    let out = hardpoint(&["sweep", "presets/saloon.toml", "--out", path.to_str().expect("utf8")]);
+    let out = hardpoint(&[
+        "sweep",
+        "presets/saloon.toml",
+        "--out",
+        path.to_str().expect("utf8"),
+    ]);
     assert!(out.status.success(), "{}", stderr(&out));
     let csv = std::fs::read_to_string(&path).expect("written");
     let header: Vec<&str> = csv.lines().next().expect("header").split(',').collect();
     assert_eq!(&header[..3], &["travel_mm", "camber_deg", "toe_deg"]);
-    for column in ["camber_gain_deg_per_mm", "bump_steer_deg_per_mm", "fvsa_mm", "right_camber_deg", "roll_centre_z_mm", "spring_motion_ratio", "undefined"] {
+    for column in [
+        "camber_gain_deg_per_mm",
+        "bump_steer_deg_per_mm",
+        "fvsa_mm",
+        "right_camber_deg",
+        "roll_centre_z_mm",
+        "spring_motion_ratio",
+        "undefined",
+    ] {
         assert!(header.contains(&column), "{column}");
     }
     assert_eq!(csv.lines().count(), 162, "161 steps and a header");
-    let zero = csv.lines().find(|l| l.starts_with("0,")).expect("design row");
-    assert!(zero.starts_with("0,-0.5"), "static camber at zero travel: {zero}");
+    let zero = csv
+        .lines()
+        .find(|l| l.starts_with("0,"))
+        .expect("design row");
+    assert!(
+        zero.starts_with("0,-0.5"),
+        "static camber at zero travel: {zero}"
+    );
 }
 
 #[test]
 fn roll_and_steer_sweeps_name_their_input_and_extra_columns() {
-    let out = hardpoint(&["sweep", "default", "--motion", "roll", "--from", "-1", "--to", "1", "--step", "0.5"]);
+    let out = hardpoint(&[
+        "sweep", "default", "--motion", "roll", "--from", "-1", "--to", "1", "--step", "0.5",
+    ]);
     assert!(out.status.success(), "{}", stderr(&out));
     let text = stdout(&out);
-    assert!(text.starts_with("roll_deg,") && text.contains("roll_camber_deg_per_deg"), "{text}");
+    assert!(
+        text.starts_with("roll_deg,") && text.contains("roll_camber_deg_per_deg"),
+        "{text}"
+    );
     assert_eq!(text.lines().count(), 6);
-    let out = hardpoint(&["sweep", "default", "--motion", "steer", "--axle", "front", "--travel-reference", "contact-patch"]);
+    let out = hardpoint(&[
+        "sweep",
+        "default",
+        "--motion",
+        "steer",
+        "--axle",
+        "front",
+        "--travel-reference",
+        "contact-patch",
+    ]);
     let text = stdout(&out);
-    assert!(text.starts_with("rack_mm,") && text.contains("ackermann_error_deg") && text.contains("turning_radius_mm"));
+    assert!(
+        text.starts_with("rack_mm,")
+            && text.contains("ackermann_error_deg")
+            && text.contains("turning_radius_mm")
+    );
 }
 
 #[test]
 fn a_sweep_that_locks_writes_the_valid_part_and_exits_1() {
-    let out = hardpoint(&["sweep", "default", "--motion", "steer", "--from", "-150", "--to", "150", "--step", "5"]);
+    let out = hardpoint(&[
+        "sweep", "default", "--motion", "steer", "--from", "-150", "--to", "150", "--step", "5",
+    ]);
     assert_eq!(out.status.code(), Some(1));
     let err = stderr(&out);
-    assert!(err.contains("tie rod") && err.contains("locks between rack"), "{err}");
+    assert!(
+        err.contains("tie rod") && err.contains("locks between rack"),
+        "{err}"
+    );
     assert!(stdout(&out).lines().count() > 30);
 }
 
@@ -79,7 +124,9 @@ fn errors_go_to_stderr_with_exit_2() {
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("cannot read no/such/file.toml"));
     let bad = scratch("bad.toml");
-    let text = hardpoint::io::presets::PRESETS[0].1.replace("wheelbase_mm = 2800", "wheelbase_mm = \"long\"");
+    let text = hardpoint::io::presets::PRESETS[0]
+        .1
+        .replace("wheelbase_mm = 2800", "wheelbase_mm = \"long\"");
     std::fs::write(&bad, text).expect("write");
     let out = hardpoint(&["sweep", bad.to_str().expect("utf8")]);
     assert_eq!(out.status.code(), Some(2));
@@ -94,16 +141,34 @@ fn errors_go_to_stderr_with_exit_2() {
 fn export_then_import_hardpoints_reproduces_the_design() {
     let csv = scratch("front.csv");
     let toml = scratch("again.toml");
-    let out = hardpoint(&["export-hardpoints", "presets/hatchback.toml", "--axle", "rear", "--out", csv.to_str().expect("utf8")]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let table = std::fs::read_to_string(&csv).expect("csv");
-    assert!(table.starts_with("name,x_mm,y_mm,z_mm\n") && table.contains("link5_inner,-2800,340,215\n"), "{table}");
     let out = hardpoint(&[
-        "import-hardpoints", "presets/hatchback.toml", "--axle", "rear",
-        "--csv", csv.to_str().expect("utf8"), "--out", toml.to_str().expect("utf8"),
+        "export-hardpoints",
+        "presets/hatchback.toml",
+        "--axle",
+        "rear",
+        "--out",
+        csv.to_str().expect("utf8"),
     ]);
     assert!(out.status.success(), "{}", stderr(&out));
-    let original = hardpoint::io::parse_design(hardpoint::io::presets::PRESETS[1].1).expect("preset");
-    let again = hardpoint::io::parse_design(&std::fs::read_to_string(&toml).expect("toml")).expect("parses");
+    let table = std::fs::read_to_string(&csv).expect("csv");
+    assert!(
+        table.starts_with("name,x_mm,y_mm,z_mm\n") && table.contains("link5_inner,-2800,340,215\n"),
+        "{table}"
+    );
+    let out = hardpoint(&[
+        "import-hardpoints",
+        "presets/hatchback.toml",
+        "--axle",
+        "rear",
+        "--csv",
+        csv.to_str().expect("utf8"),
+        "--out",
+        toml.to_str().expect("utf8"),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let original =
+        hardpoint::io::parse_design(hardpoint::io::presets::PRESETS[1].1).expect("preset");
+    let again = hardpoint::io::parse_design(&std::fs::read_to_string(&toml).expect("toml"))
+        .expect("parses");
     assert_eq!(original, again);
 }

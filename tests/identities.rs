@@ -22,7 +22,11 @@ fn parallel_equal_length_arms_give_zero_camber_change() {
         let m = &step.metrics.left;
         assert_near(m.camber, 0.0, 1e-12, "camber");
         assert_near(m.camber_gain, 0.0, 1e-12, "camber gain");
-        assert!(m.fvic.is_err(), "instant centre must be at infinity, got {:?}", m.fvic);
+        assert!(
+            m.fvic.is_err(),
+            "instant centre must be at infinity, got {:?}",
+            m.fvic
+        );
         assert!(m.fvsa.is_err());
     }
 }
@@ -34,7 +38,11 @@ fn horizontal_parallel_arms_put_the_roll_centre_on_the_ground() {
     let model = axle(&design, AxlePosition::Front);
     let sweep = sweep(&model, Motion::Bump, 0.0, 0.0, 1.0, WC);
     let design_step = &sweep.steps[0];
-    let rc = design_step.metrics.axle.roll_centre_z.expect("kinematic roll centre height");
+    let rc = design_step
+        .metrics
+        .axle
+        .roll_centre_z
+        .expect("kinematic roll centre height");
     assert_near(rc, 0.0, 1e-9, "kinematic roll centre height");
     let rc_geometric = design_step
         .metrics
@@ -52,11 +60,20 @@ fn camber_gain_is_minus_one_over_fvsa_for_a_planar_double_wishbone() {
     let design = planar_double_wishbone(([0.35, 0.15], [0.75, 0.11]), ([0.48, 0.47], [0.72, 0.48]));
     let model = axle(&design, AxlePosition::Front);
     let sweep = sweep(&model, Motion::Bump, -60.0, 60.0, 20.0, WC);
-    let design_step = sweep.steps.iter().find(|s| s.input == 0.0).expect("design step");
+    let design_step = sweep
+        .steps
+        .iter()
+        .find(|s| s.input == 0.0)
+        .expect("design step");
     let m = &design_step.metrics.left;
     let fvsa = m.fvsa.expect("finite FVSA");
     assert!(fvsa > 0.0, "instant centre inboard");
-    assert_near(m.camber_gain, -1.0 / fvsa, 1e-9 * (1.0 / fvsa).abs(), "camber gain vs -1/FVSA");
+    assert_near(
+        m.camber_gain,
+        -1.0 / fvsa,
+        1e-9 * (1.0 / fvsa).abs(),
+        "camber gain vs -1/FVSA",
+    );
     // Planar: the knuckle neither yaws nor pitches.
     assert_near(m.bump_steer, 0.0, 1e-12, "bump steer");
     assert!(m.svic.is_err(), "no side-view rotation");
@@ -67,10 +84,29 @@ fn camber_gain_is_minus_one_over_fvsa_for_a_planar_double_wishbone() {
     let y_cp = m.contact_patch.y;
     let by_hand = z_ic * y_cp / (y_cp - y_ic);
     let rc = design_step.metrics.axle.roll_centre_z.expect("roll centre");
-    assert_near(rc, by_hand, 1e-9, "kinematic roll centre vs hand construction");
-    let rc_geometric = design_step.metrics.axle.roll_centre_geometric_z.expect("geometric");
-    assert_near(rc_geometric, by_hand, 1e-9, "geometric roll centre vs hand construction");
-    assert_near(design_step.metrics.axle.roll_centre_y.expect("y"), 0.0, 1e-12, "roll centre y");
+    assert_near(
+        rc,
+        by_hand,
+        1e-9,
+        "kinematic roll centre vs hand construction",
+    );
+    let rc_geometric = design_step
+        .metrics
+        .axle
+        .roll_centre_geometric_z
+        .expect("geometric");
+    assert_near(
+        rc_geometric,
+        by_hand,
+        1e-9,
+        "geometric roll centre vs hand construction",
+    );
+    assert_near(
+        design_step.metrics.axle.roll_centre_y.expect("y"),
+        0.0,
+        1e-12,
+        "roll centre y",
+    );
 }
 
 /// Central difference of a corner quantity over travel, from solved poses.
@@ -87,7 +123,9 @@ fn central_difference(
             travel: at.input.travel + dz,
             rack: at.input.rack,
         };
-        model.solve_from(at, input, WC, z0, &options).expect("small step solves")
+        model
+            .solve_from(at, input, WC, z0, &options)
+            .expect("small step solves")
     };
     (f(&solve(h)) - f(&solve(-h))) / (2.0 * h)
 }
@@ -122,21 +160,39 @@ fn rates_from_the_twist_equal_central_finite_differences() {
                     let spin = s.pose.vector(corner.spin_axis);
                     spin.x.atan2(spin.y)
                 };
-                close(m.camber_gain, central_difference(corner, state, h, camber), "camber gain");
-                close(m.bump_steer, central_difference(corner, state, h, toe), "bump steer");
+                close(
+                    m.camber_gain,
+                    central_difference(corner, state, h, camber),
+                    "camber gain",
+                );
+                close(
+                    m.bump_steer,
+                    central_difference(corner, state, h, toe),
+                    "bump steer",
+                );
                 // Every knuckle point's velocity, which is all the twist is.
-                for point in [corner.wheel_center, corner.rods[0].knuckle, corner.rods[4 % corner.rods.len()].knuckle] {
+                for point in [
+                    corner.wheel_center,
+                    corner.rods[0].knuckle,
+                    corner.rods[4 % corner.rods.len()].knuckle,
+                ] {
                     let v = state.per_travel.velocity_of(state.pose.point(point));
                     for k in 0..3 {
-                        let numeric = central_difference(corner, state, h, |s| s.pose.point(point)[k]);
+                        let numeric =
+                            central_difference(corner, state, h, |s| s.pose.point(point)[k]);
                         close(v[k], numeric, "point velocity");
                     }
                 }
-                if let (Some(spring), Ok(mr)) = (&corner.spring, m.spring_motion_ratio) {
-                    if matches!(spring.mount, hardpoint::kinematics::corner::Mount::Knuckle) {
-                        let length = |s: &CornerState| -(spring.upper - s.pose.point(spring.lower)).length();
-                        close(mr, central_difference(corner, state, h, length), "spring motion ratio");
-                    }
+                if let (Some(spring), Ok(mr)) = (&corner.spring, m.spring_motion_ratio)
+                    && matches!(spring.mount, hardpoint::kinematics::corner::Mount::Knuckle)
+                {
+                    let length =
+                        |s: &CornerState| -(spring.upper - s.pose.point(spring.lower)).length();
+                    close(
+                        mr,
+                        central_difference(corner, state, h, length),
+                        "spring motion ratio",
+                    );
                 }
             }
         }
@@ -146,11 +202,16 @@ fn rates_from_the_twist_equal_central_finite_differences() {
 #[test]
 fn arm_mounted_motion_ratio_equals_finite_difference_of_spring_length() {
     use hardpoint::kinematics::corner::Mount;
-    let (_, design) = presets().into_iter().find(|(n, _)| *n == "saloon").expect("saloon");
+    let (_, design) = presets()
+        .into_iter()
+        .find(|(n, _)| *n == "saloon")
+        .expect("saloon");
     let model = axle(&design, AxlePosition::Front);
     let corner = &model.left;
     let spring = corner.spring.expect("spring");
-    let Mount::Arm(arm) = spring.mount else { panic!("saloon spring is on the lower arm") };
+    let Mount::Arm(arm) = spring.mount else {
+        panic!("saloon spring is on the lower arm")
+    };
     // The spring's lower end rotates with the lower arm; find the arm angle from its outer
     // ball joint and rotate the design point by it, independently of the code under test.
     let spring_length = |s: &CornerState| {
@@ -159,14 +220,18 @@ fn arm_mounted_motion_ratio_equals_finite_difference_of_spring_length() {
         let r0 = perp(arm.outer - arm.front);
         let r = perp(s.pose.point(arm.outer) - arm.front);
         let angle = axis.dot(r0.cross(r)).atan2(r0.dot(r));
-        let lower = arm.front + glam::DMat3::from_axis_angle(axis, angle) * (spring.lower - arm.front);
+        let lower =
+            arm.front + glam::DMat3::from_axis_angle(axis, angle) * (spring.lower - arm.front);
         (spring.upper - lower).length()
     };
     let sweep = sweep(&model, Motion::Bump, -50.0, 50.0, 25.0, WC);
     for step in &sweep.steps {
         let numeric = -central_difference(corner, &step.state.left, 1e-5, spring_length);
         let analytic = step.metrics.left.spring_motion_ratio.expect("spring");
-        assert!((analytic - numeric).abs() < 1e-6 * analytic.abs(), "{analytic} vs {numeric}");
+        assert!(
+            (analytic - numeric).abs() < 1e-6 * analytic.abs(),
+            "{analytic} vs {numeric}"
+        );
     }
 }
 
@@ -181,14 +246,23 @@ fn rack_twist_equals_finite_difference_of_rack_travel() {
         let h = 1e-5;
         let solve = |rack: f64| {
             corner
-                .solve_from(&design_state, CornerInput { travel: 0.0, rack }, WC, z0, &options)
+                .solve_from(
+                    &design_state,
+                    CornerInput { travel: 0.0, rack },
+                    WC,
+                    z0,
+                    &options,
+                )
                 .expect("rack step")
         };
         let (plus, minus) = (solve(h), solve(-h));
         let p = corner.wheel_center + glam::DVec3::new(0.1, 0.05, 0.2);
         let numeric = (plus.pose.point(p) - minus.pose.point(p)) / (2.0 * h);
         let analytic = design_state.per_rack.velocity_of(p);
-        assert!((numeric - analytic).length() < 1e-6 * analytic.length(), "{name}: {analytic} vs {numeric}");
+        assert!(
+            (numeric - analytic).length() < 1e-6 * analytic.length(),
+            "{name}: {analytic} vs {numeric}"
+        );
     }
 }
 
@@ -207,11 +281,21 @@ fn every_link_length_is_preserved_at_every_step() {
             ] {
                 for reference in [TravelReference::WheelCentre, TravelReference::ContactPatch] {
                     let sweep = sweep(&model, motion, from, to, step, reference);
-                    assert!(sweep.failures.is_empty(), "{name} {motion:?}: {:?}", sweep.failures);
+                    assert!(
+                        sweep.failures.is_empty(),
+                        "{name} {motion:?}: {:?}",
+                        sweep.failures
+                    );
                     for s in &sweep.steps {
-                        for (corner, state) in [(&model.left, &s.state.left), (&model.right, &s.state.right)] {
+                        for (corner, state) in
+                            [(&model.left, &s.state.left), (&model.right, &s.state.right)]
+                        {
                             let err = max_constraint_error(corner, state);
-                            assert!(err < 1e-12, "{name} {motion:?} at {}: constraint error {err:e} m", s.input);
+                            assert!(
+                                err < 1e-12,
+                                "{name} {motion:?} at {}: constraint error {err:e} m",
+                                s.input
+                            );
                         }
                     }
                 }
@@ -226,13 +310,23 @@ fn contact_patch_reference_moves_the_patch_by_the_travel() {
         let model = axle(&design, AxlePosition::Front);
         let cp0 = model.left.contact_patch(&Pose::IDENTITY).z;
         let wc0 = model.left.wheel_center.z;
-        let sweep = sweep(&model, Motion::Bump, -50.0, 50.0, 10.0, TravelReference::ContactPatch);
+        let sweep = sweep(
+            &model,
+            Motion::Bump,
+            -50.0,
+            50.0,
+            10.0,
+            TravelReference::ContactPatch,
+        );
         for s in &sweep.steps {
             let m = &s.metrics.left;
             assert_near(m.contact_patch.z - cp0, s.input, 1e-12, name);
             if s.input != 0.0 {
                 // With camber changing, the wheel centre travels a different amount.
-                assert!((m.wheel_center.z - wc0 - s.input).abs() > 1e-9, "{name}: references differ");
+                assert!(
+                    (m.wheel_center.z - wc0 - s.input).abs() > 1e-9,
+                    "{name}: references differ"
+                );
             }
         }
     }
@@ -255,7 +349,12 @@ fn the_right_wheel_mirrors_the_left() {
                 assert_near(l.camber, r.camber, 1e-12, name);
                 assert_near(l.toe, r.toe, 1e-12, name);
                 assert_near(l.camber_gain, r.camber_gain, 1e-10, name);
-                assert_near(l.scrub_radius.expect("scrub"), r.scrub_radius.expect("scrub"), 1e-12, name);
+                assert_near(
+                    l.scrub_radius.expect("scrub"),
+                    r.scrub_radius.expect("scrub"),
+                    1e-12,
+                    name,
+                );
                 assert_near(l.wheel_center.y, r.wheel_center.y, 1e-12, name);
                 assert_near(s.metrics.axle.roll_centre_y.expect("rc y"), 0.0, 1e-9, name);
             }
@@ -282,22 +381,34 @@ fn the_right_wheel_mirrors_the_left() {
 fn every_sweep_passes_through_the_design_position_at_zero_input() {
     for (name, design) in presets() {
         for position in [AxlePosition::Front, AxlePosition::Rear] {
-            let Some(axle_design) = design.axle(position) else { continue };
+            let Some(axle_design) = design.axle(position) else {
+                continue;
+            };
             let model = axle(&design, position);
             for motion in [Motion::Bump, Motion::Roll, Motion::Steer] {
                 for reference in [TravelReference::WheelCentre, TravelReference::ContactPatch] {
                     let sweep = sweep(&model, motion, -20.0, 20.0, 2.5, reference);
-                    let at_zero = sweep.steps.iter().find(|s| s.input == 0.0).expect("zero step");
+                    let at_zero = sweep
+                        .steps
+                        .iter()
+                        .find(|s| s.input == 0.0)
+                        .expect("zero step");
                     for state in [&at_zero.state.left, &at_zero.state.right] {
                         assert!(
-                            (state.pose.rotation - glam::DMat3::IDENTITY).abs_diff_eq(glam::DMat3::ZERO, 1e-12)
+                            (state.pose.rotation - glam::DMat3::IDENTITY)
+                                .abs_diff_eq(glam::DMat3::ZERO, 1e-12)
                                 && state.pose.translation.length() < 1e-12,
                             "{name} {motion:?}: pose at zero is not the design pose: {:?}",
                             state.pose
                         );
                     }
                     let m = &at_zero.metrics.left;
-                    assert_near(m.camber, axle_design.wheel.static_camber, 1e-12, "static camber");
+                    assert_near(
+                        m.camber,
+                        axle_design.wheel.static_camber,
+                        1e-12,
+                        "static camber",
+                    );
                     assert_near(m.toe, axle_design.wheel.static_toe, 1e-12, "static toe");
                     assert_near(m.half_track_change, 0.0, 1e-12, "half-track change");
                 }
@@ -318,7 +429,12 @@ fn ackermann_ideal_angle_satisfies_the_cot_relation() {
         let ideal = a.ackermann_ideal_outer.expect("ideal outer angle");
         let track = l.steer_axis_ground.expect("left").y + r.steer_axis_ground.expect("right").y;
         let lhs = 1.0 / ideal.tan() - 1.0 / inner.tan();
-        assert_near(lhs, track / design.vehicle.wheelbase, 1e-12, "cot δo − cot δi = t/l");
+        assert_near(
+            lhs,
+            track / design.vehicle.wheelbase,
+            1e-12,
+            "cot δo − cot δi = t/l",
+        );
         // The wheel on the side the car turns to steers more.
         let turning_left = a.steer_left + a.steer_right > 0.0;
         assert_eq!(turning_left, a.steer_left.abs() > a.steer_right.abs());
@@ -330,15 +446,23 @@ fn a_right_side_override_moves_only_the_right_wheel() {
     let (_, mut design) = presets().into_iter().next().expect("preset");
     let front = design.front.as_mut().expect("front");
     let mirrored = front.right_hardpoints().get("tierod_inner").expect("point");
-    front.right_overrides.set("tierod_inner", mirrored + glam::DVec3::new(0.0, 0.0, 0.01));
+    front
+        .right_overrides
+        .set("tierod_inner", mirrored + glam::DVec3::new(0.0, 0.0, 0.01));
     let model = axle(&design, AxlePosition::Front);
     assert!(!model.symmetric);
     let plain = axle(&presets()[0].1, AxlePosition::Front);
-    let (a, b) = (sweep(&model, Motion::Bump, -40.0, 40.0, 10.0, WC), sweep(&plain, Motion::Bump, -40.0, 40.0, 10.0, WC));
+    let (a, b) = (
+        sweep(&model, Motion::Bump, -40.0, 40.0, 10.0, WC),
+        sweep(&plain, Motion::Bump, -40.0, 40.0, 10.0, WC),
+    );
     for (s, t) in a.steps.iter().zip(&b.steps) {
         assert_eq!(s.metrics.left, t.metrics.left, "left wheel unchanged");
         if s.input != 0.0 {
-            assert!((s.metrics.right.toe - t.metrics.right.toe).abs() > 1e-5, "right toe changes in bump");
+            assert!(
+                (s.metrics.right.toe - t.metrics.right.toe).abs() > 1e-5,
+                "right toe changes in bump"
+            );
         }
     }
 }

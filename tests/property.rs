@@ -63,7 +63,12 @@ fn perturbed_presets_solve_with_invariants_or_fail_with_a_documented_error() {
                 };
                 for (motion, from, to, step) in [
                     (Motion::Bump, -0.08, 0.08, 0.002),
-                    (Motion::Roll, -3f64.to_radians(), 3f64.to_radians(), 0.25f64.to_radians()),
+                    (
+                        Motion::Roll,
+                        -3f64.to_radians(),
+                        3f64.to_radians(),
+                        0.25f64.to_radians(),
+                    ),
                     (Motion::Steer, -0.04, 0.04, 0.002),
                 ] {
                     let spec = SweepSpec {
@@ -80,9 +85,15 @@ fn perturbed_presets_solve_with_invariants_or_fail_with_a_documented_error() {
                         Err(e) => panic!("{name} case {case}: unexpected {e}"),
                     };
                     for s in &sweep.steps {
-                        for (corner, state) in [(&model.left, &s.state.left), (&model.right, &s.state.right)] {
+                        for (corner, state) in
+                            [(&model.left, &s.state.left), (&model.right, &s.state.right)]
+                        {
                             let err = max_constraint_error(corner, state);
-                            assert!(err < 1e-12, "{name} case {case} {motion:?} at {}: {err:e} m", s.input);
+                            assert!(
+                                err < 1e-12,
+                                "{name} case {case} {motion:?} at {}: {err:e} m",
+                                s.input
+                            );
                         }
                         if motion == Motion::Bump {
                             let z0 = model.left.wheel_center.z;
@@ -97,14 +108,18 @@ fn perturbed_presets_solve_with_invariants_or_fail_with_a_documented_error() {
                             let label = model.left.row_label(row);
                             f.error.constraint() == label
                         });
-                        assert!(known, "{name} case {case}: failure names no constraint: {f}");
+                        assert!(
+                            known,
+                            "{name} case {case}: failure names no constraint: {f}"
+                        );
                         assert!(f.to_string().contains("locks between"), "{f}");
                     }
                     let csv = write_sweep_csv(&sweep, model.static_track());
                     for line in csv.lines().skip(1) {
                         let fields: Vec<&str> = line.split(',').collect();
                         for field in &fields[..fields.len() - 1] {
-                            let finite = field.is_empty() || field.parse::<f64>().is_ok_and(f64::is_finite);
+                            let finite =
+                                field.is_empty() || field.parse::<f64>().is_ok_and(f64::is_finite);
                             assert!(finite, "{name} case {case}: `{field}` in CSV");
                         }
                     }
@@ -113,5 +128,8 @@ fn perturbed_presets_solve_with_invariants_or_fail_with_a_documented_error() {
         }
     }
     eprintln!("{solved_steps} steps solved, {failures} documented failures");
-    assert!(solved_steps > 10_000, "the property test exercised the solver ({solved_steps} steps, {failures} failures)");
+    assert!(
+        solved_steps > 10_000,
+        "the property test exercised the solver ({solved_steps} steps, {failures} failures)"
+    );
 }

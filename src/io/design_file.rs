@@ -12,8 +12,8 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use crate::kinematics::{
-    AxleDesign, AxleError, AxleModel, AxlePosition, Brakes, Design, Drive, Hardpoints,
-    LowerMount, Topology, Vehicle, WheelSetup,
+    AxleDesign, AxleError, AxleModel, AxlePosition, Brakes, Design, Drive, Hardpoints, LowerMount,
+    Topology, Vehicle, WheelSetup,
 };
 use crate::units::{deg_to_rad, mm_to_m, point_mm_to_m, rad_to_deg};
 
@@ -143,7 +143,11 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
     let number = |value: &Spanned<f64>, key: &str, range: Range<f64>| {
         let v = *value.get_ref();
         if !v.is_finite() {
-            return Err(field(value.span(), key, format!("must be a finite number (got {v})")));
+            return Err(field(
+                value.span(),
+                key,
+                format!("must be a finite number (got {v})"),
+            ));
         }
         if !range.contains(&v) {
             return Err(field(
@@ -156,10 +160,26 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
     };
     let v = &file.vehicle;
     let vehicle = Vehicle {
-        wheelbase: mm_to_m(number(&v.wheelbase_mm, "vehicle.wheelbase_mm", 100.0..20_000.0)?),
-        cg_height: mm_to_m(number(&v.cg_height_mm, "vehicle.cg_height_mm", 10.0..5_000.0)?),
-        front_brake_fraction: number(&v.front_brake_fraction, "vehicle.front_brake_fraction", 0.0..1.000_001)?,
-        front_drive_fraction: number(&v.front_drive_fraction, "vehicle.front_drive_fraction", 0.0..1.000_001)?,
+        wheelbase: mm_to_m(number(
+            &v.wheelbase_mm,
+            "vehicle.wheelbase_mm",
+            100.0..20_000.0,
+        )?),
+        cg_height: mm_to_m(number(
+            &v.cg_height_mm,
+            "vehicle.cg_height_mm",
+            10.0..5_000.0,
+        )?),
+        front_brake_fraction: number(
+            &v.front_brake_fraction,
+            "vehicle.front_brake_fraction",
+            0.0..1.000_001,
+        )?,
+        front_drive_fraction: number(
+            &v.front_drive_fraction,
+            "vehicle.front_drive_fraction",
+            0.0..1.000_001,
+        )?,
     };
     let axle = |position: AxlePosition, file: &AxleFile| -> Result<AxleDesign, DesignError> {
         let prefix = position.name();
@@ -187,7 +207,11 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
                 }
                 let xyz = *value.get_ref();
                 if let Some(bad) = xyz.iter().find(|c| !c.is_finite()) {
-                    return Err(field(value.span(), &key, format!("must be finite (got {bad})")));
+                    return Err(field(
+                        value.span(),
+                        &key,
+                        format!("must be finite (got {bad})"),
+                    ));
                 }
                 out.set(name, point_mm_to_m(xyz));
             }
@@ -202,7 +226,10 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
             return Err(field(
                 file.hardpoints.span(),
                 &format!("{prefix}.hardpoints"),
-                format!("missing point `{missing}` (a {} needs it)", topology.file_name()),
+                format!(
+                    "missing point `{missing}` (a {} needs it)",
+                    topology.file_name()
+                ),
             ));
         }
         let right_overrides = match &file.right_hardpoints {
@@ -217,14 +244,19 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
                     .and_then(|n| n.parse::<u8>().ok())
                     .filter(|n| (1..=5).contains(n));
                 Some(n.ok_or_else(|| {
-                    field(link.span(), &format!("{prefix}.steer_link"), format!("must be link1 to link5 (got `{}`)", link.get_ref()))
+                    field(
+                        link.span(),
+                        &format!("{prefix}.steer_link"),
+                        format!("must be link1 to link5 (got `{}`)", link.get_ref()),
+                    )
                 })?)
             }
             (None, Topology::FiveLink) => {
                 return Err(field(
                     file.hardpoints.span(),
                     &format!("{prefix}.steer_link"),
-                    "a five_link axle must name its steer (toe) link, e.g. steer_link = \"link5\"".into(),
+                    "a five_link axle must name its steer (toe) link, e.g. steer_link = \"link5\""
+                        .into(),
                 ));
             }
             (Some(link), _) => {
@@ -244,9 +276,21 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
         };
         let w = &file.wheel;
         let wheel = WheelSetup {
-            static_camber: deg_to_rad(number(&w.static_camber_deg, &format!("{prefix}.wheel.static_camber_deg"), -30.0..30.0)?),
-            static_toe: deg_to_rad(number(&w.static_toe_deg, &format!("{prefix}.wheel.static_toe_deg"), -30.0..30.0)?),
-            tyre_loaded_radius: mm_to_m(number(&w.tyre_loaded_radius_mm, &format!("{prefix}.wheel.tyre_loaded_radius_mm"), 50.0..2_000.0)?),
+            static_camber: deg_to_rad(number(
+                &w.static_camber_deg,
+                &format!("{prefix}.wheel.static_camber_deg"),
+                -30.0..30.0,
+            )?),
+            static_toe: deg_to_rad(number(
+                &w.static_toe_deg,
+                &format!("{prefix}.wheel.static_toe_deg"),
+                -30.0..30.0,
+            )?),
+            tyre_loaded_radius: mm_to_m(number(
+                &w.tyre_loaded_radius_mm,
+                &format!("{prefix}.wheel.tyre_loaded_radius_mm"),
+                50.0..2_000.0,
+            )?),
         };
         Ok(AxleDesign {
             topology,
@@ -267,8 +311,16 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
             wheel,
         })
     };
-    let front = file.front.as_ref().map(|a| axle(AxlePosition::Front, a)).transpose()?;
-    let rear = file.rear.as_ref().map(|a| axle(AxlePosition::Rear, a)).transpose()?;
+    let front = file
+        .front
+        .as_ref()
+        .map(|a| axle(AxlePosition::Front, a))
+        .transpose()?;
+    let rear = file
+        .rear
+        .as_ref()
+        .map(|a| axle(AxlePosition::Rear, a))
+        .transpose()?;
     if front.is_none() && rear.is_none() {
         return Err(DesignError::Syntax {
             line: 1,
@@ -299,10 +351,20 @@ pub fn write_design(design: &Design) -> String {
     let _ = writeln!(out, "\n[vehicle]");
     let _ = writeln!(out, "wheelbase_mm = {}", format_mm(v.wheelbase));
     let _ = writeln!(out, "cg_height_mm = {}", format_mm(v.cg_height));
-    let _ = writeln!(out, "front_brake_fraction = {}", format_decimal(v.front_brake_fraction));
-    let _ = writeln!(out, "front_drive_fraction = {}", format_decimal(v.front_drive_fraction));
+    let _ = writeln!(
+        out,
+        "front_brake_fraction = {}",
+        format_decimal(v.front_brake_fraction)
+    );
+    let _ = writeln!(
+        out,
+        "front_drive_fraction = {}",
+        format_decimal(v.front_drive_fraction)
+    );
     for position in [AxlePosition::Front, AxlePosition::Rear] {
-        let Some(axle) = design.axle(position) else { continue };
+        let Some(axle) = design.axle(position) else {
+            continue;
+        };
         let p = position.name();
         let _ = writeln!(out, "\n[{p}]");
         let _ = writeln!(out, "topology = \"{}\"", axle.topology.file_name());
@@ -346,9 +408,21 @@ pub fn write_design(design: &Design) -> String {
         }
         let w = &axle.wheel;
         let _ = writeln!(out, "\n[{p}.wheel]");
-        let _ = writeln!(out, "static_camber_deg = {}", format_decimal(rad_to_deg(w.static_camber)));
-        let _ = writeln!(out, "static_toe_deg = {}", format_decimal(rad_to_deg(w.static_toe)));
-        let _ = writeln!(out, "tyre_loaded_radius_mm = {}", format_mm(w.tyre_loaded_radius));
+        let _ = writeln!(
+            out,
+            "static_camber_deg = {}",
+            format_decimal(rad_to_deg(w.static_camber))
+        );
+        let _ = writeln!(
+            out,
+            "static_toe_deg = {}",
+            format_decimal(rad_to_deg(w.static_toe))
+        );
+        let _ = writeln!(
+            out,
+            "tyre_loaded_radius_mm = {}",
+            format_mm(w.tyre_loaded_radius)
+        );
     }
     out
 }
@@ -374,5 +448,9 @@ fn toml_string(s: &str) -> String {
 /// The 1-based line of a byte offset.
 fn line_of(text: &str, span: Range<usize>) -> usize {
     let end = span.start.min(text.len());
-    text.as_bytes()[..end].iter().filter(|b| **b == b'\n').count() + 1
+    text.as_bytes()[..end]
+        .iter()
+        .filter(|b| **b == b'\n')
+        .count()
+        + 1
 }

@@ -69,7 +69,11 @@ pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<Hardpoint
         .map(|(i, l)| (i + 1, l.trim()))
         .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
     let (header_line, header) = rows.next().ok_or(TableError::Empty)?;
-    let normalised: String = header.split(',').map(str::trim).collect::<Vec<_>>().join(",");
+    let normalised: String = header
+        .split(',')
+        .map(str::trim)
+        .collect::<Vec<_>>()
+        .join(",");
     if normalised != HEADER {
         return Err(TableError::Header {
             line: header_line,

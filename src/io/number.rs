@@ -7,7 +7,7 @@ use crate::units::m_to_mm;
 /// decimals is written back character for character.
 const DECIMALS: usize = 9;
 
-/// A value with [`DECIMALS`] places, trailing zeros trimmed: `123.4`, `-0.5`, `0`.
+/// A value with nine decimal places, trailing zeros trimmed: `123.4`, `-0.5`, `0`.
 ///
 /// Rounding to a fixed number of places (rather than printing the shortest round-trip form of
 /// the binary value) hides the m <-> mm conversion error: 123.4 mm stored as 0.1234 m comes back

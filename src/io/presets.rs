@@ -8,7 +8,10 @@ use super::design_file::{DesignError, parse_design};
 pub const PRESETS: &[(&str, &str)] = &[
     ("saloon", include_str!("../../presets/saloon.toml")),
     ("hatchback", include_str!("../../presets/hatchback.toml")),
-    ("formula_student", include_str!("../../presets/formula_student.toml")),
+    (
+        "formula_student",
+        include_str!("../../presets/formula_student.toml"),
+    ),
 ];
 
 /// The built-in default design (the double-wishbone saloon).

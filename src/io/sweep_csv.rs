@@ -47,8 +47,12 @@ fn mm(v: Metric) -> Metric {
 const WHEEL_COLUMNS: &[WheelColumn] = &[
     col("camber_deg", |m| Ok(rad_to_deg(m.camber))),
     col("toe_deg", |m| Ok(rad_to_deg(m.toe))),
-    col("camber_gain_deg_per_mm", |m| Ok(rad_per_m_to_deg_per_mm(m.camber_gain))),
-    col("bump_steer_deg_per_mm", |m| Ok(rad_per_m_to_deg_per_mm(m.bump_steer))),
+    col("camber_gain_deg_per_mm", |m| {
+        Ok(rad_per_m_to_deg_per_mm(m.camber_gain))
+    }),
+    col("bump_steer_deg_per_mm", |m| {
+        Ok(rad_per_m_to_deg_per_mm(m.bump_steer))
+    }),
     col("caster_deg", |m| deg(m.caster)),
     col("kpi_deg", |m| deg(m.kpi)),
     col("scrub_radius_mm", |m| mm(m.scrub_radius)),
@@ -195,10 +199,17 @@ pub fn write_sweep_csv(sweep: &Sweep, track: f64) -> String {
                 undefined.push(format!("{name}: {reason}"));
             }
         };
-        for (prefix, metrics, right) in [("", &step.metrics.left, false), ("right_", &step.metrics.right, true)] {
+        for (prefix, metrics, right) in [
+            ("", &step.metrics.left, false),
+            ("right_", &step.metrics.right, true),
+        ] {
             for c in WHEEL_COLUMNS {
                 let value = (c.value)(metrics);
-                let value = if right && c.lateral_coordinate { value.map(|v| -v) } else { value };
+                let value = if right && c.lateral_coordinate {
+                    value.map(|v| -v)
+                } else {
+                    value
+                };
                 push(format!("{prefix}{}", c.name), value, &mut fields);
             }
         }

@@ -138,7 +138,11 @@ impl AxleMetrics {
         let ground = line_through(cp_left, cp_right);
 
         let force_line = |cp: DVec3, velocity: DVec3| {
-            DVec3::new(velocity.y, velocity.z, -(velocity.y * cp.x + velocity.z * cp.y))
+            DVec3::new(
+                velocity.y,
+                velocity.z,
+                -(velocity.y * cp.x + velocity.z * cp.y),
+            )
         };
         let v_right = right.contact_patch_velocity;
         let kinematic = meet(
@@ -291,7 +295,8 @@ impl AxleModel {
         design: Option<&AxleStepMetrics>,
         options: &SolveOptions,
     ) -> AxleStepMetrics {
-        let design_patch = |corner: &CornerModel| corner.contact_patch(&super::pose::Pose::IDENTITY);
+        let design_patch =
+            |corner: &CornerModel| corner.contact_patch(&super::pose::Pose::IDENTITY);
         let left = CornerMetrics::from_state(
             &self.left,
             &state.left,

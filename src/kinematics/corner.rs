@@ -113,9 +113,7 @@ pub struct CornerModel {
 pub enum ModelError {
     #[error("missing hardpoint `{0}`")]
     MissingPoint(String),
-    #[error(
-        "{label} is {length_mm:.3} mm long; links must be at least 1 mm: two points coincide?"
-    )]
+    #[error("{label} is {length_mm:.3} mm long; links must be at least 1 mm: two points coincide?")]
     ZeroLengthLink { label: String, length_mm: f64 },
     #[error("`{present}` is given but `{missing}` is not: give both ends or neither")]
     HalfStrut {
@@ -170,9 +168,21 @@ impl CornerModel {
                     outer: pt("uca_outer")?,
                 };
                 let rods = vec![
-                    rod("lower arm front leg", "lca_front", "lca_outer", points, false)?,
+                    rod(
+                        "lower arm front leg",
+                        "lca_front",
+                        "lca_outer",
+                        points,
+                        false,
+                    )?,
                     rod("lower arm rear leg", "lca_rear", "lca_outer", points, false)?,
-                    rod("upper arm front leg", "uca_front", "uca_outer", points, false)?,
+                    rod(
+                        "upper arm front leg",
+                        "uca_front",
+                        "uca_outer",
+                        points,
+                        false,
+                    )?,
                     rod("upper arm rear leg", "uca_rear", "uca_outer", points, false)?,
                     rod("tie rod", "tierod_inner", "tierod_outer", points, true)?,
                 ];
@@ -198,7 +208,13 @@ impl CornerModel {
                 let n1 = axis.any_orthonormal_vector();
                 let n2 = axis.cross(n1);
                 let rods = vec![
-                    rod("lower arm front leg", "lca_front", "lca_outer", points, false)?,
+                    rod(
+                        "lower arm front leg",
+                        "lca_front",
+                        "lca_outer",
+                        points,
+                        false,
+                    )?,
                     rod("lower arm rear leg", "lca_rear", "lca_outer", points, false)?,
                     rod("tie rod", "tierod_inner", "tierod_outer", points, true)?,
                 ];

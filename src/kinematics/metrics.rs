@@ -116,11 +116,15 @@ impl CornerMetrics {
         let far = 1.0 / options.min_rotation_rate;
         let screw = twist.screw_axis(options.min_rotation_rate);
         let fvic = screw
-            .ok_or(Undefined("the knuckle translates: instant centre at infinity"))
+            .ok_or(Undefined(
+                "the knuckle translates: instant centre at infinity",
+            ))
             .and_then(|(p, d)| pierce(p, d, 0, contact_patch.x, far))
             .map(|ic| (ic.y, ic.z));
         let svic = screw
-            .ok_or(Undefined("the knuckle translates: instant centre at infinity"))
+            .ok_or(Undefined(
+                "the knuckle translates: instant centre at infinity",
+            ))
             .and_then(|(p, d)| pierce(p, d, 1, contact_patch.y, far))
             .map(|ic| (ic.x, ic.z));
         let toward_other_axle = match context.position {
@@ -214,7 +218,11 @@ fn steer_axis(
             .screw_axis(options.min_rotation_rate)
             .ok_or(Undefined("rack motion does not turn the knuckle"))?,
     };
-    let direction = if direction.z < 0.0 { -direction } else { direction };
+    let direction = if direction.z < 0.0 {
+        -direction
+    } else {
+        direction
+    };
     if direction.z < 1e-6 {
         return Err(Undefined("the steer axis is horizontal"));
     }
@@ -229,11 +237,15 @@ fn axis_at_height(axis: &SteerAxis, z: f64) -> DVec3 {
 /// Where the line `point + t·dir` crosses the plane `coord[axis] = value`.
 fn pierce(point: DVec3, dir: DVec3, axis: usize, value: f64, far: f64) -> Result<DVec3, Undefined> {
     if dir[axis].abs() < 1e-12 {
-        return Err(Undefined("the instant axis lies in the view plane: centre at infinity"));
+        return Err(Undefined(
+            "the instant axis lies in the view plane: centre at infinity",
+        ));
     }
     let hit = point + dir * ((value - point[axis]) / dir[axis]);
     if hit.length() > far {
-        return Err(Undefined("instant centre beyond 10 km: treated as at infinity"));
+        return Err(Undefined(
+            "instant centre beyond 10 km: treated as at infinity",
+        ));
     }
     Ok(hit)
 }

@@ -37,4 +37,6 @@ pub use design::{
 pub use metrics::{CornerMetrics, Metric, Undefined};
 pub use pose::{Pose, Twist};
 pub use solver::{CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
-pub use sweep::{Motion, RangeError, Sweep, SweepError, SweepFailure, SweepRange, SweepSpec, SweepStep};
+pub use sweep::{
+    Motion, RangeError, Sweep, SweepError, SweepFailure, SweepRange, SweepSpec, SweepStep,
+};

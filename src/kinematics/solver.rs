@@ -86,7 +86,9 @@ pub struct CornerState {
 /// Why a corner could not reach an input.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SolveError {
-    #[error("{constraint} cannot be met: residual {residual_mm:.4} mm after {iterations} iterations")]
+    #[error(
+        "{constraint} cannot be met: residual {residual_mm:.4} mm after {iterations} iterations"
+    )]
     NoConvergence {
         constraint: String,
         residual_mm: f64,
@@ -105,9 +107,8 @@ impl SolveError {
     /// The constraint that could not be met.
     pub fn constraint(&self) -> &str {
         match self {
-            SolveError::NoConvergence { constraint, .. } | SolveError::Singular { constraint, .. } => {
-                constraint
-            }
+            SolveError::NoConvergence { constraint, .. }
+            | SolveError::Singular { constraint, .. } => constraint,
         }
     }
 }
@@ -203,7 +204,8 @@ impl CornerModel {
             TravelReference::ContactPatch => {
                 let s = pose.vector(self.spin_axis);
                 let cos_camber = (1.0 - s.z * s.z).sqrt();
-                let ang = wc.cross(DVec3::Z) + s.cross(DVec3::Z) * (self.tyre_radius * s.z / cos_camber);
+                let ang =
+                    wc.cross(DVec3::Z) + s.cross(DVec3::Z) * (self.tyre_radius * s.z / cos_camber);
                 let cp_z = wc.z - self.tyre_radius * cos_camber;
                 set_row(row, cp_z - target_z, ang, DVec3::Z);
             }
@@ -226,7 +228,13 @@ impl CornerModel {
         options: &SolveOptions,
     ) -> Result<CornerState, SolveError> {
         let z0 = self.reference_height(&Pose::IDENTITY, reference);
-        self.newton(Pose::IDENTITY, CornerInput::default(), reference, z0, options)
+        self.newton(
+            Pose::IDENTITY,
+            CornerInput::default(),
+            reference,
+            z0,
+            options,
+        )
     }
 
     /// Solves the corner at `target`, starting from the solved `from` and its twists.
@@ -306,7 +314,11 @@ impl CornerModel {
             if pivot_ratio.is_nan() || pivot_ratio < options.min_pivot_ratio {
                 return Err(SolveError::Singular {
                     constraint: self.row_label(weakest_row(&lin.jacobian)),
-                    pivot_ratio: if pivot_ratio.is_nan() { 0.0 } else { pivot_ratio },
+                    pivot_ratio: if pivot_ratio.is_nan() {
+                        0.0
+                    } else {
+                        pivot_ratio
+                    },
                 });
             }
             if worst.abs() <= options.residual_tolerance {
@@ -356,7 +368,10 @@ impl CornerModel {
 fn weakest_row(jacobian: &Matrix6<f64>) -> usize {
     (0..5)
         .map(|skip| {
-            let rows: Vec<_> = (0..6).filter(|r| *r != skip).map(|r| jacobian.row(r)).collect();
+            let rows: Vec<_> = (0..6)
+                .filter(|r| *r != skip)
+                .map(|r| jacobian.row(r))
+                .collect();
             let reduced = nalgebra::OMatrix::<f64, nalgebra::U5, nalgebra::U6>::from_rows(&rows);
             let smallest = reduced.singular_values().min();
             (skip, smallest)

@@ -43,7 +43,12 @@ impl Motion {
 
     /// Each corner's input (in its own left frame) at sweep input `value`, on top of `base`.
     /// The right corner is solved mirrored, so rack travel toward +Y is −Y in its frame.
-    fn corner_inputs(self, value: f64, track: f64, base: CornerInput) -> (CornerInput, CornerInput) {
+    fn corner_inputs(
+        self,
+        value: f64,
+        track: f64,
+        base: CornerInput,
+    ) -> (CornerInput, CornerInput) {
         let (travel_left, travel_right, rack) = match self {
             Motion::Bump => (base.travel + value, base.travel + value, base.rack),
             Motion::Roll => {
@@ -175,6 +180,14 @@ pub enum SweepError {
     },
 }
 
+/// Where continuation stopped: the last input solved, the first that could not be, and why.
+struct Stuck {
+    last_valid: f64,
+    failed_at: f64,
+    side: Side,
+    error: SolveError,
+}
+
 /// A solver for one axle with a fixed travel reference: the design state, the design metrics,
 /// and continuation from any solved state.
 struct Walker<'a> {
@@ -216,7 +229,11 @@ impl<'a> Walker<'a> {
         Ok((walker, state))
     }
 
-    fn solve(&self, from: &AxleState, inputs: (CornerInput, CornerInput)) -> Result<AxleState, (Side, SolveError)> {
+    fn solve(
+        &self,
+        from: &AxleState,
+        inputs: (CornerInput, CornerInput),
+    ) -> Result<AxleState, (Side, SolveError)> {
         let corner = |side, model: &super::corner::CornerModel, from: &CornerState, input, z0| {
             model
                 .solve_from(from, input, self.reference, z0, self.options)
@@ -228,7 +245,13 @@ impl<'a> Walker<'a> {
         let right = if self.axle.symmetric && inputs.0 == inputs.1 && from.left == from.right {
             left
         } else {
-            corner(Side::Right, &self.axle.right, &from.right, inputs.1, self.z0.1)?
+            corner(
+                Side::Right,
+                &self.axle.right,
+                &from.right,
+                inputs.1,
+                self.z0.1,
+            )?
         };
         Ok(AxleState { left, right })
     }
@@ -243,11 +266,16 @@ impl<'a> Walker<'a> {
         at: f64,
         target: f64,
         halvings_left: u32,
-    ) -> Result<AxleState, Box<(AxleState, f64, f64, Side, SolveError)>> {
+    ) -> Result<AxleState, Stuck> {
         let inputs = motion.corner_inputs(target, self.track, base);
         match self.solve(from, inputs) {
             Ok(state) => Ok(state),
-            Err((side, error)) if halvings_left == 0 => Err(Box::new((*from, at, target, side, error))),
+            Err((side, error)) if halvings_left == 0 => Err(Stuck {
+                last_valid: at,
+                failed_at: target,
+                side,
+                error,
+            }),
             Err(_) => {
                 let mid = 0.5 * (at + target);
                 let halfway = self.advance(motion, base, from, at, mid, halvings_left - 1)?;
@@ -268,15 +296,32 @@ impl<'a> Walker<'a> {
             let mut state = *start;
             let mut at = 0.0;
             for &value in side_values {
-                match self.advance(motion, base, &state, at, value, self.options.max_step_halvings) {
+                match self.advance(
+                    motion,
+                    base,
+                    &state,
+                    at,
+                    value,
+                    self.options.max_step_halvings,
+                ) {
                     Ok(next) => {
                         state = next;
                         at = value;
-                        let metrics = self.axle.metrics(&state, Some(&self.design_metrics), self.options);
-                        out.push(SweepStep { input: value, state, metrics });
+                        let metrics =
+                            self.axle
+                                .metrics(&state, Some(&self.design_metrics), self.options);
+                        out.push(SweepStep {
+                            input: value,
+                            state,
+                            metrics,
+                        });
                     }
-                    Err(failure) => {
-                        let (_, last_valid, failed_at, side, error) = *failure;
+                    Err(Stuck {
+                        last_valid,
+                        failed_at,
+                        side,
+                        error,
+                    }) => {
                         failures.push(SweepFailure {
                             motion,
                             error,
@@ -336,7 +381,10 @@ impl AxleModel {
             let found = steer.steps.iter().find(|s| s.input == rack_value);
             let sweep = match found {
                 Some(step) => {
-                    let base = CornerInput { travel: 0.0, rack: rack_value };
+                    let base = CornerInput {
+                        travel: 0.0,
+                        rack: rack_value,
+                    };
                     walker.walk(Motion::Bump, base, &step.state, &travels)
                 }
                 None => Sweep {

@@ -44,10 +44,7 @@ pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
 /// A planar double wishbone: both pivot axes parallel to X, every knuckle point of the arms in
 /// the plane X = 0, and a tie rod that is the lower arm moved 0.15 m back, so the knuckle moves
 /// in the front-view plane only (no yaw, no pitch).
-pub fn planar_double_wishbone(
-    lower: ([f64; 2], [f64; 2]),
-    upper: ([f64; 2], [f64; 2]),
-) -> Design {
+pub fn planar_double_wishbone(lower: ([f64; 2], [f64; 2]), upper: ([f64; 2], [f64; 2])) -> Design {
     let ((li_y, li_z), (lo_y, lo_z)) = ((lower.0[0], lower.0[1]), (lower.1[0], lower.1[1]));
     let ((ui_y, ui_z), (uo_y, uo_z)) = ((upper.0[0], upper.0[1]), (upper.1[0], upper.1[1]));
     double_wishbone(&[
@@ -93,7 +90,9 @@ pub fn sweep(
         },
         reference,
     };
-    model.sweep(&spec, &SolveOptions::default()).expect("sweep starts")
+    model
+        .sweep(&spec, &SolveOptions::default())
+        .expect("sweep starts")
 }
 
 /// The largest violation (m) of any kinematic constraint, computed from the public geometry
@@ -132,6 +131,11 @@ pub fn assert_near(a: f64, b: f64, tol: f64, what: &str) {
 pub fn presets() -> Vec<(&'static str, Design)> {
     hardpoint::io::presets::PRESETS
         .iter()
-        .map(|(name, text)| (*name, hardpoint::io::parse_design(text).expect("preset parses")))
+        .map(|(name, text)| {
+            (
+                *name,
+                hardpoint::io::parse_design(text).expect("preset parses"),
+            )
+        })
         .collect()
 }
