@@ -473,25 +473,58 @@ fn the_travel_by_rack_grid_agrees_with_the_single_sweeps() {
     let (_, design) = presets().into_iter().next().expect("preset");
     let model = axle(&design, AxlePosition::Front);
     let options = SolveOptions::default();
-    let travel = SweepRange { from: -0.05, to: 0.05, step: 0.01 };
-    let rack = SweepRange { from: -0.03, to: 0.03, step: 0.01 };
-    let grid = model.sweep_grid(&travel, &rack, WC, &options).expect("grid");
+    let travel = SweepRange {
+        from: -0.05,
+        to: 0.05,
+        step: 0.01,
+    };
+    let rack = SweepRange {
+        from: -0.03,
+        to: 0.03,
+        step: 0.01,
+    };
+    let grid = model
+        .sweep_grid(&travel, &rack, WC, &options)
+        .expect("grid");
     assert_eq!(grid.len(), 7);
     let bump = sweep(&model, Motion::Bump, -50.0, 50.0, 10.0, WC);
     let steer = sweep(&model, Motion::Steer, -30.0, 30.0, 10.0, WC);
     for (rack_value, row) in &grid {
         assert!(row.failures.is_empty());
         assert_eq!(row.steps.len(), 11);
-        let at_zero_travel = row.steps.iter().find(|s| s.input == 0.0).expect("zero travel");
-        let on_steer = steer.steps.iter().find(|s| (s.input - rack_value).abs() < 1e-12).expect("rack");
-        assert_near(at_zero_travel.metrics.left.toe, on_steer.metrics.left.toe, 1e-12, "toe at (0, rack)");
+        let at_zero_travel = row
+            .steps
+            .iter()
+            .find(|s| s.input == 0.0)
+            .expect("zero travel");
+        let on_steer = steer
+            .steps
+            .iter()
+            .find(|s| (s.input - rack_value).abs() < 1e-12)
+            .expect("rack");
+        assert_near(
+            at_zero_travel.metrics.left.toe,
+            on_steer.metrics.left.toe,
+            1e-12,
+            "toe at (0, rack)",
+        );
         for s in &row.steps {
             assert_near(s.state.left.input.rack, *rack_value, 0.0, "rack held");
-            assert_near(s.metrics.left.wheel_center.z - model.left.wheel_center.z, s.input, 1e-12, "travel");
+            assert_near(
+                s.metrics.left.wheel_center.z - model.left.wheel_center.z,
+                s.input,
+                1e-12,
+                "travel",
+            );
         }
         if *rack_value == 0.0 {
             for (g, b) in row.steps.iter().zip(&bump.steps) {
-                assert_near(g.metrics.left.camber, b.metrics.left.camber, 1e-12, "rack 0 row is the bump sweep");
+                assert_near(
+                    g.metrics.left.camber,
+                    b.metrics.left.camber,
+                    1e-12,
+                    "rack 0 row is the bump sweep",
+                );
             }
         }
     }
