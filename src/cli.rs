@@ -24,6 +24,10 @@ USAGE:
   hardpoint summary DESIGN          design-position metrics and a short bump table
   hardpoint export-hardpoints DESIGN --axle front|rear [--out FILE.csv]
   hardpoint import-hardpoints DESIGN --axle front|rear --csv FILE.csv --out NEW.toml
+  hardpoint render DESIGN --out FILE.png [--width W --height H] [--view front|rear|side|top|iso]
+                  [--travel MM | --roll DEG | --rack MM] [--axle front|rear|both]
+                  [--show steer-axis,front-view,side-view,roll-axis] [--wheels solid|hidden]
+                  [--timing]
 
 DESIGN is a design file (.toml) or `default` for the built-in design.
 Ranges are in mm (bump, steer) or degrees (roll). Defaults: bump -80..80 step 1,
@@ -55,6 +59,12 @@ pub enum CliError {
     Sweep(#[from] SweepError),
     #[error("the design has no {0} axle")]
     NoAxle(&'static str),
+    #[error("{0}")]
+    Pose(#[from] crate::kinematics::PoseError),
+    #[error("{0}")]
+    Render(#[from] crate::render::RenderError),
+    #[error("{0}")]
+    Png(#[from] crate::io::png_image::PngError),
 }
 
 /// What a successful run reports.
@@ -89,6 +99,7 @@ pub fn run(args: &[String]) -> Result<Outcome, CliError> {
         }
         "export-hardpoints" => export_hardpoints(&mut options),
         "import-hardpoints" => import_hardpoints(&mut options),
+        "render" => render(&mut options),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
             Ok(Outcome::Done)
@@ -96,6 +107,9 @@ pub fn run(args: &[String]) -> Result<Outcome, CliError> {
         other => Err(CliError::Usage(format!("unknown command `{other}`"))),
     }
 }
+
+/// Options that take no value.
+const FLAGS: &[&str] = &["timing"];
 
 /// Parsed `--key value` options and positional arguments.
 struct Options {
@@ -110,6 +124,10 @@ impl Options {
         let mut it = args.iter();
         while let Some(arg) = it.next() {
             if let Some(key) = arg.strip_prefix("--") {
+                if FLAGS.contains(&key) {
+                    named.push((key.to_owned(), String::new()));
+                    continue;
+                }
                 let value = it
                     .next()
                     .ok_or_else(|| CliError::Usage(format!("--{key} needs a value")))?;
@@ -194,17 +212,7 @@ fn emit(out: Option<String>, text: &str) -> Result<(), CliError> {
             print!("{text}");
             Ok(())
         }
-        Some(path) => {
-            let path = PathBuf::from(path);
-            let write_err = |source| CliError::Write {
-                path: path.clone(),
-                source,
-            };
-            let mut temp = path.clone().into_os_string();
-            temp.push(".tmp");
-            std::fs::write(&temp, text).map_err(write_err)?;
-            std::fs::rename(&temp, &path).map_err(write_err)
-        }
+        Some(path) => write_bytes(&PathBuf::from(path), text.as_bytes()),
     }
 }
 
@@ -404,4 +412,163 @@ fn summary(design: &Design) -> Result<String, CliError> {
         }
     }
     Ok(out)
+}
+
+/// Solves each requested axle at the requested pose: travel and roll move both axles, rack
+/// only the front one (the rear stays at its design position).
+fn posed_axles(
+    design: &Design,
+    axles: &[AxlePosition],
+    motion: Motion,
+    value: f64,
+) -> Result<Vec<(AxleModel, crate::kinematics::SweepStep)>, CliError> {
+    let options = SolveOptions::default();
+    let mut out = Vec::new();
+    for &position in axles {
+        let model = axle_model(design, position)?;
+        let value = if motion == Motion::Steer && position == AxlePosition::Rear {
+            0.0
+        } else {
+            value
+        };
+        let step = model.solve_at(motion, value, TravelReference::WheelCentre, &options)?;
+        out.push((model, step));
+    }
+    Ok(out)
+}
+
+fn render(options: &mut Options) -> Result<Outcome, CliError> {
+    use crate::render::{
+        Camera, Construction, Offscreen, PosedAxle, Scene, SceneOptions, StandardView,
+    };
+    let started = std::time::Instant::now();
+    let design = options.design()?;
+    let out = options
+        .take("out")
+        .ok_or_else(|| CliError::Usage("--out FILE.png is required".into()))?;
+    let size = |options: &mut Options, key: &str, default: f64| -> Result<u32, CliError> {
+        let v = options.take_number(key)?.unwrap_or(default);
+        if v.fract() != 0.0 || !(16.0..=8192.0).contains(&v) {
+            return Err(CliError::Usage(format!(
+                "--{key}: {v} is not a whole number of pixels in 16..=8192"
+            )));
+        }
+        Ok(v as u32)
+    };
+    let width = size(options, "width", 1280.0)?;
+    let height = size(options, "height", 800.0)?;
+    let view_name = options.take("view").unwrap_or_else(|| "iso".into());
+    let view = StandardView::from_name(&view_name).ok_or_else(|| {
+        CliError::Usage(format!(
+            "--view: `{view_name}` is not front, rear, side, top or iso"
+        ))
+    })?;
+    let mut pose = (Motion::Bump, 0.0);
+    let mut given = 0;
+    for (key, motion) in [
+        ("travel", Motion::Bump),
+        ("roll", Motion::Roll),
+        ("rack", Motion::Steer),
+    ] {
+        if let Some(v) = options.take_number(key)? {
+            given += 1;
+            pose = (
+                motion,
+                if motion == Motion::Roll {
+                    deg_to_rad(v)
+                } else {
+                    mm_to_m(v)
+                },
+            );
+        }
+    }
+    if given > 1 {
+        return Err(CliError::Usage(
+            "give at most one of --travel, --roll, --rack".into(),
+        ));
+    }
+    let axles: Vec<AxlePosition> = match options.take("axle").as_deref() {
+        None | Some("both") => [AxlePosition::Front, AxlePosition::Rear]
+            .into_iter()
+            .filter(|p| design.axle(*p).is_some())
+            .collect(),
+        Some("front") => vec![AxlePosition::Front],
+        Some("rear") => vec![AxlePosition::Rear],
+        Some(other) => {
+            return Err(CliError::Usage(format!(
+                "--axle: `{other}` is not front, rear or both"
+            )));
+        }
+    };
+    let mut construction = Construction::default();
+    if let Some(list) = options.take("show") {
+        for item in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+            match item {
+                "steer-axis" => construction.steer_axis = true,
+                "front-view" => construction.front_view = true,
+                "side-view" => construction.side_view = true,
+                "roll-axis" => construction.roll_axis = true,
+                other => {
+                    return Err(CliError::Usage(format!(
+                        "--show: `{other}` is not steer-axis, front-view, side-view or roll-axis"
+                    )));
+                }
+            }
+        }
+    }
+    let hide_wheels = match options.take("wheels").as_deref() {
+        None | Some("solid") => false,
+        Some("hidden") => true,
+        Some(other) => {
+            return Err(CliError::Usage(format!(
+                "--wheels: `{other}` is not solid or hidden"
+            )));
+        }
+    };
+    let timing = options.take("timing").is_some();
+    options.finish()?;
+    let solved = posed_axles(&design, &axles, pose.0, pose.1)?;
+    let posed: Vec<PosedAxle<'_>> = solved
+        .iter()
+        .map(|(model, step)| PosedAxle { model, step: *step })
+        .collect();
+    let scene = Scene::build(
+        &posed,
+        &SceneOptions {
+            construction,
+            hide_wheels,
+            ..SceneOptions::default()
+        },
+    );
+    let camera = Camera::standard(view, scene.min, scene.max, width as f32 / height as f32);
+    let solved_at = started.elapsed();
+    let mut target = Offscreen::new(width, height)?;
+    let device_at = started.elapsed();
+    let image = target.render(&scene, &camera)?;
+    let rendered_at = started.elapsed();
+    let png = crate::io::png_image::encode_png(image.width, image.height, &image.pixels)?;
+    write_bytes(&PathBuf::from(out), &png)?;
+    if timing {
+        eprintln!(
+            "adapter: {}; load+solve {:.1} ms, device {:.1} ms, render+readback {:.1} ms, total {:.1} ms",
+            target.adapter_name,
+            solved_at.as_secs_f64() * 1e3,
+            (device_at - solved_at).as_secs_f64() * 1e3,
+            (rendered_at - device_at).as_secs_f64() * 1e3,
+            started.elapsed().as_secs_f64() * 1e3
+        );
+    }
+    Ok(Outcome::Done)
+}
+
+/// Writes bytes through a temporary file and a rename.
+fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    let write_err = |source| CliError::Write {
+        path: path.to_owned(),
+        source,
+    };
+    let mut temp = path.as_os_str().to_owned();
+    temp.push(".tmp");
+    std::fs::write(&temp, bytes).map_err(write_err)?;
+    std::fs::rename(&temp, path).map_err(write_err)
 }

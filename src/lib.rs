@@ -10,4 +10,5 @@
 pub mod cli;
 pub mod io;
 pub mod kinematics;
+pub mod render;
 pub mod units;

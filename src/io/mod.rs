@@ -4,6 +4,7 @@
 pub mod design_file;
 pub mod hardpoint_csv;
 pub mod number;
+pub mod png_image;
 pub mod presets;
 pub mod sweep_csv;
 

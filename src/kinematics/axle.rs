@@ -9,7 +9,7 @@ use super::metrics::{CornerContext, CornerMetrics, Metric, Undefined};
 use super::solver::{CornerState, SolveOptions};
 
 /// Which wheel.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Side {
     Left,
     Right,

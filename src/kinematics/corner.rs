@@ -19,6 +19,8 @@ const MIN_LINK_LENGTH: f64 = 1e-3;
 pub struct Rod {
     /// Human name with its points, for messages: `lower arm front leg (lca_front–lca_outer)`.
     pub label: String,
+    /// Name of the body-side point.
+    pub inner_point: &'static str,
     /// Name of the knuckle-side point.
     pub outer_point: &'static str,
     /// Body-side point (m) at zero rack travel.
@@ -373,6 +375,7 @@ fn rod(
     }
     Ok(Rod {
         label,
+        inner_point: inner,
         outer_point: outer,
         body,
         knuckle,

@@ -219,7 +219,7 @@ pub struct Vehicle {
 }
 
 /// Front or rear.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum AxlePosition {
     Front,
     Rear,

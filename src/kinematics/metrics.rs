@@ -258,7 +258,7 @@ fn pierce(point: DVec3, dir: DVec3, axis: usize, value: f64, far: f64) -> Result
 /// ```text
 /// ω_arm = â (â · (r × v_o)) / |r|²,   r = component of (o − front) normal to â
 /// ```
-fn lower_end(strut: &Strut, state: &CornerState) -> (DVec3, DVec3) {
+pub(crate) fn lower_end(strut: &Strut, state: &CornerState) -> (DVec3, DVec3) {
     match strut.mount {
         Mount::Knuckle => {
             let p = state.pose.point(strut.lower);

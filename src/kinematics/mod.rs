@@ -25,6 +25,7 @@ pub mod corner;
 pub mod design;
 pub mod metrics;
 pub mod pose;
+pub mod posed;
 pub mod solver;
 pub mod sweep;
 
@@ -36,7 +37,9 @@ pub use design::{
 };
 pub use metrics::{CornerMetrics, Metric, Undefined};
 pub use pose::{Pose, Twist};
+pub use posed::{LinkKind, PosedCorner, PosedPoint};
 pub use solver::{CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
 pub use sweep::{
-    Motion, RangeError, Sweep, SweepError, SweepFailure, SweepRange, SweepSpec, SweepStep,
+    Motion, PoseError, RangeError, Sweep, SweepError, SweepFailure, SweepRange, SweepSpec,
+    SweepStep,
 };

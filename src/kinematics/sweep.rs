@@ -188,6 +188,15 @@ struct Stuck {
     error: SolveError,
 }
 
+/// Why the axle cannot be posed at an input.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PoseError {
+    #[error(transparent)]
+    Sweep(#[from] SweepError),
+    #[error(transparent)]
+    Locked(Box<SweepFailure>),
+}
+
 /// A solver for one axle with a fixed travel reference: the design state, the design metrics,
 /// and continuation from any solved state.
 struct Walker<'a> {
@@ -358,6 +367,41 @@ impl AxleModel {
         let values = spec.range.values()?;
         let (walker, design) = Walker::new(self, spec.reference, options)?;
         Ok(walker.walk(spec.motion, CornerInput::default(), &design, &values))
+    }
+
+    /// The axle at one input (the 3D view's pose), reached from the design position in steps of
+    /// at most 5 mm (or 0.5° of roll).
+    ///
+    /// # Errors
+    /// [`PoseError::Sweep`] when the design position is singular, [`PoseError::Locked`] when
+    /// the mechanism locks on the way.
+    pub fn solve_at(
+        &self,
+        motion: Motion,
+        value: f64,
+        reference: TravelReference,
+        options: &SolveOptions,
+    ) -> Result<SweepStep, PoseError> {
+        let largest_step = match motion {
+            Motion::Roll => 0.5f64.to_radians(),
+            Motion::Bump | Motion::Steer => 0.005,
+        };
+        let steps = (value.abs() / largest_step).ceil().max(1.0) as usize;
+        let values: Vec<f64> = (0..=steps)
+            .map(|k| value * k as f64 / steps as f64)
+            .collect();
+        let (walker, design) = Walker::new(self, reference, options)?;
+        let mut sweep = walker.walk(motion, CornerInput::default(), &design, &values);
+        if let Some(failure) = sweep.failures.pop() {
+            return Err(PoseError::Locked(Box::new(failure)));
+        }
+        let last = if value < 0.0 {
+            sweep.steps.first()
+        } else {
+            sweep.steps.last()
+        };
+        last.copied()
+            .ok_or(PoseError::Sweep(SweepError::Range(RangeError::Step(value))))
     }
 
     /// A combined grid: for each rack value, a parallel-travel sweep at that rack.

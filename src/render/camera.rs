@@ -1,0 +1,340 @@
+//! The orbit camera: where it looks from, the matrices, and projection to pixels.
+//!
+//! World space is the ISO 8855 vehicle frame in metres (f32 for the GPU). Clip space is
+//! wgpu's: x, y in [−1, 1] with y up, depth in [0, 1]. Pixels have their origin at the top-left
+//! corner of the viewport, y down, the centre of pixel (i, j) at (i + 0.5, j + 0.5).
+
+use glam::{Mat4, Vec2, Vec3, Vec4Swizzles};
+
+/// The standard views.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StandardView {
+    /// From ahead, looking rearward (the car's left is on the right of the image).
+    Front,
+    /// From behind, looking forward.
+    Rear,
+    /// From the left, looking right (the front of the car on the left of the image).
+    Side,
+    /// From above, the front of the car up.
+    Top,
+    /// From ahead, left and above, in perspective.
+    Iso,
+}
+
+impl StandardView {
+    /// By name, as the command line spells it.
+    pub fn from_name(name: &str) -> Option<StandardView> {
+        Some(match name {
+            "front" => StandardView::Front,
+            "rear" => StandardView::Rear,
+            "side" => StandardView::Side,
+            "top" => StandardView::Top,
+            "iso" => StandardView::Iso,
+            _ => return None,
+        })
+    }
+}
+
+/// Perspective or orthographic projection.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Projection {
+    /// Vertical field of view (rad).
+    Perspective { fov_y: f32 },
+    /// Height of the view volume (m).
+    Orthographic { height: f32 },
+}
+
+/// An orbit camera around `target`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    pub target: Vec3,
+    /// Eye to target (m).
+    pub distance: f32,
+    /// Azimuth of the eye about +Z from +X toward +Y (rad): 0 = in front, π/2 = on the left.
+    pub yaw: f32,
+    /// Elevation of the eye (rad): π/2 = straight above.
+    pub pitch: f32,
+    pub projection: Projection,
+}
+
+/// Limit of the elevation short of straight up or down, where the up vector switches.
+const PITCH_LIMIT: f32 = std::f32::consts::FRAC_PI_2 - 1e-4;
+
+impl Camera {
+    /// A standard view of a box from `min` to `max`, fitted with a margin.
+    pub fn standard(view: StandardView, min: Vec3, max: Vec3, aspect: f32) -> Camera {
+        use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+        let (yaw, pitch, projection) = match view {
+            StandardView::Front => (0.0, 0.0, Projection::Orthographic { height: 1.0 }),
+            StandardView::Rear => (PI, 0.0, Projection::Orthographic { height: 1.0 }),
+            StandardView::Side => (FRAC_PI_2, 0.0, Projection::Orthographic { height: 1.0 }),
+            StandardView::Top => (PI, FRAC_PI_2, Projection::Orthographic { height: 1.0 }),
+            StandardView::Iso => (FRAC_PI_4, 0.5, Projection::Perspective { fov_y: 0.6 }),
+        };
+        let mut camera = Camera {
+            target: (min + max) * 0.5,
+            distance: 1.0,
+            yaw,
+            pitch,
+            projection,
+        };
+        camera.fit(min, max, aspect);
+        camera
+    }
+
+    /// Moves back (or sizes the orthographic volume) so the box fits with a 10 % margin.
+    pub fn fit(&mut self, min: Vec3, max: Vec3, aspect: f32) {
+        self.target = (min + max) * 0.5;
+        let radius = ((max - min).length() * 0.5).max(0.05);
+        let (right, up) = (self.right(), self.up());
+        let target = self.target;
+        match &mut self.projection {
+            Projection::Perspective { fov_y } => {
+                // Far enough back that every corner is inside both half-angles:
+                // d ≥ depth toward the eye + lateral offset / tan(half-angle), plus 5 %.
+                let tan_v = (*fov_y * 0.5).tan();
+                let tan_h = tan_v * aspect.max(1e-3);
+                let back = right.cross(up);
+                let needed = box_corners(min, max).fold(radius, |d: f32, c| {
+                    let c = c - target;
+                    d.max(c.dot(back) + (c.dot(right).abs() / tan_h).max(c.dot(up).abs() / tan_v))
+                });
+                self.distance = needed * 1.05;
+            }
+            Projection::Orthographic { height } => {
+                // The box's extent across the view, not its diagonal: views are axis-aligned.
+                let corners = box_corners(min, max).map(|c| c - target);
+                let (w, h) = corners.fold((0.0f32, 0.0f32), |(w, h), c| {
+                    (w.max(c.dot(right).abs()), h.max(c.dot(up).abs()))
+                });
+                *height = (2.0 * h).max(2.0 * w / aspect.max(1e-3)) * 1.1;
+                self.distance = radius * 4.0 + 1.0;
+            }
+        }
+    }
+
+    /// Unit vector from the target to the eye.
+    pub fn backward(&self) -> Vec3 {
+        let pitch = self.pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT);
+        Vec3::new(
+            pitch.cos() * self.yaw.cos(),
+            pitch.cos() * self.yaw.sin(),
+            pitch.sin(),
+        )
+    }
+
+    /// The eye position.
+    pub fn eye(&self) -> Vec3 {
+        self.target + self.backward() * self.distance
+    }
+
+    /// Screen-up in world space: +Z tilted toward the eye's elevation; looking straight down it
+    /// is the horizontal direction opposite the eye's azimuth.
+    pub fn up(&self) -> Vec3 {
+        self.backward().cross(self.right()).normalize()
+    }
+
+    /// Screen-right in world space.
+    pub fn right(&self) -> Vec3 {
+        // Horizontal and perpendicular to the yaw direction, so it never degenerates.
+        Vec3::new(-self.yaw.sin(), self.yaw.cos(), 0.0)
+    }
+
+    /// `view_from_world`: the right-handed look-at matrix.
+    pub fn view_from_world(&self) -> Mat4 {
+        glam::camera::rh::view::look_at_mat4(self.eye(), self.target, self.up())
+    }
+
+    /// `clip_from_view` for a viewport of `aspect` = width / height (wgpu depth range [0, 1]).
+    pub fn clip_from_view(&self, aspect: f32) -> Mat4 {
+        let near = (self.distance * 0.01).max(0.001);
+        let far = self.distance * 10.0 + 10.0;
+        match self.projection {
+            Projection::Perspective { fov_y } => {
+                glam::camera::rh::proj::directx::perspective(fov_y, aspect, near, far)
+            }
+            Projection::Orthographic { height } => {
+                let (h, w) = (height * 0.5, height * 0.5 * aspect);
+                glam::camera::rh::proj::directx::orthographic(-w, w, -h, h, near, far)
+            }
+        }
+    }
+
+    /// `clip_from_world = clip_from_view * view_from_world`.
+    pub fn clip_from_world(&self, aspect: f32) -> Mat4 {
+        self.clip_from_view(aspect) * self.view_from_world()
+    }
+
+    /// Where a world point lands, in pixels of a `size` viewport, and its depth in [0, 1];
+    /// `None` behind the eye.
+    pub fn project(&self, point: Vec3, size: Vec2) -> Option<(Vec2, f32)> {
+        let clip = self.clip_from_world(size.x / size.y) * point.extend(1.0);
+        if clip.w <= 0.0 {
+            return None;
+        }
+        let ndc = clip.xyz() / clip.w;
+        let pixel = Vec2::new((ndc.x + 1.0) * 0.5 * size.x, (1.0 - ndc.y) * 0.5 * size.y);
+        Some((pixel, ndc.z))
+    }
+
+    /// The ray through a pixel: origin on the near plane and unit direction into the scene.
+    pub fn ray(&self, pixel: Vec2, size: Vec2) -> Ray {
+        let ndc = Vec2::new(pixel.x / size.x * 2.0 - 1.0, 1.0 - pixel.y / size.y * 2.0);
+        let world_from_clip = self.clip_from_world(size.x / size.y).inverse();
+        let near = world_from_clip.project_point3(ndc.extend(0.0));
+        let far = world_from_clip.project_point3(ndc.extend(1.0));
+        Ray {
+            origin: near,
+            direction: (far - near).normalize(),
+        }
+    }
+
+    /// Orbits by pixel deltas (0.01 rad a pixel).
+    pub fn orbit(&mut self, delta: Vec2) {
+        self.yaw -= delta.x * 0.01;
+        self.pitch = (self.pitch + delta.y * 0.01).clamp(-PITCH_LIMIT, PITCH_LIMIT);
+    }
+
+    /// Pans by pixel deltas in a viewport of `size`, so the scene follows the pointer.
+    pub fn pan(&mut self, delta: Vec2, size: Vec2) {
+        let metres_per_pixel = match self.projection {
+            Projection::Perspective { fov_y } => 2.0 * self.distance * (fov_y * 0.5).tan() / size.y,
+            Projection::Orthographic { height } => height / size.y,
+        };
+        self.target += (-self.right() * delta.x + self.up() * delta.y) * metres_per_pixel;
+    }
+
+    /// Zooms by a factor (> 1 = closer).
+    pub fn zoom(&mut self, factor: f32) {
+        let factor = factor.clamp(0.01, 100.0);
+        match &mut self.projection {
+            Projection::Perspective { .. } => self.distance /= factor,
+            Projection::Orthographic { height } => *height /= factor,
+        }
+    }
+}
+
+/// The eight corners of an axis-aligned box.
+fn box_corners(min: Vec3, max: Vec3) -> impl Iterator<Item = Vec3> {
+    (0..8).map(move |i| {
+        Vec3::new(
+            if i & 1 == 0 { min.x } else { max.x },
+            if i & 2 == 0 { min.y } else { max.y },
+            if i & 4 == 0 { min.z } else { max.z },
+        )
+    })
+}
+
+/// A ray in world space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ray {
+    pub origin: Vec3,
+    /// Unit length.
+    pub direction: Vec3,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn near(a: Vec2, b: Vec2, tol: f32) -> bool {
+        (a - b).length() <= tol
+    }
+
+    #[test]
+    fn front_view_puts_the_left_side_on_the_right_of_the_image() {
+        let camera = Camera {
+            target: Vec3::ZERO,
+            distance: 5.0,
+            yaw: 0.0,
+            pitch: 0.0,
+            projection: Projection::Orthographic { height: 2.0 },
+        };
+        let size = Vec2::new(800.0, 400.0);
+        // Height 2 m over 400 px: 200 px per metre; the centre is (400, 200).
+        let (centre, _) = camera.project(Vec3::ZERO, size).expect("in front");
+        assert!(near(centre, Vec2::new(400.0, 200.0), 1e-3), "{centre}");
+        let (left_wheel, _) = camera
+            .project(Vec3::new(0.0, 0.5, 0.25), size)
+            .expect("in front");
+        assert!(
+            near(left_wheel, Vec2::new(500.0, 150.0), 1e-3),
+            "{left_wheel}"
+        );
+    }
+
+    #[test]
+    fn side_view_puts_the_front_on_the_left_and_top_view_the_front_up() {
+        let size = Vec2::new(400.0, 400.0);
+        let side = Camera::standard(StandardView::Side, Vec3::splat(-1.0), Vec3::splat(1.0), 1.0);
+        let (front, _) = side
+            .project(Vec3::new(0.5, 0.0, 0.0), size)
+            .expect("visible");
+        assert!(front.x < 200.0 - 10.0, "{front}");
+        let top = Camera::standard(StandardView::Top, Vec3::splat(-1.0), Vec3::splat(1.0), 1.0);
+        let (ahead, _) = top
+            .project(Vec3::new(0.5, 0.0, 0.0), size)
+            .expect("visible");
+        assert!(
+            ahead.y < 200.0 - 10.0 && (ahead.x - 200.0).abs() < 1e-3,
+            "{ahead}"
+        );
+        let (left, _) = top
+            .project(Vec3::new(0.0, 0.5, 0.0), size)
+            .expect("visible");
+        assert!(
+            left.x < 200.0 - 10.0,
+            "the car's left is on the image's left from above: {left}"
+        );
+    }
+
+    #[test]
+    fn perspective_projects_the_target_to_the_centre_and_nearer_points_shallower() {
+        let camera = Camera::standard(StandardView::Iso, Vec3::splat(-1.0), Vec3::splat(1.0), 1.5);
+        let size = Vec2::new(1200.0, 800.0);
+        let (centre, depth) = camera.project(camera.target, size).expect("visible");
+        assert!(near(centre, Vec2::new(600.0, 400.0), 1e-2), "{centre}");
+        let towards_eye = camera.target + camera.backward() * 0.5;
+        let (_, nearer) = camera.project(towards_eye, size).expect("visible");
+        assert!(nearer < depth && depth < 1.0 && nearer > 0.0);
+    }
+
+    #[test]
+    fn the_ray_through_a_projected_point_passes_through_it() {
+        let camera = Camera::standard(StandardView::Iso, Vec3::splat(-1.0), Vec3::splat(1.0), 1.5);
+        let size = Vec2::new(1200.0, 800.0);
+        let point = Vec3::new(0.3, -0.4, 0.2);
+        let (pixel, _) = camera.project(point, size).expect("visible");
+        let ray = camera.ray(pixel, size);
+        let t = (point - ray.origin).dot(ray.direction);
+        let closest = ray.origin + ray.direction * t;
+        assert!((closest - point).length() < 1e-4, "{closest} vs {point}");
+    }
+
+    #[test]
+    fn fit_keeps_the_whole_box_in_view() {
+        for view in [
+            StandardView::Front,
+            StandardView::Side,
+            StandardView::Top,
+            StandardView::Iso,
+        ] {
+            let (min, max) = (Vec3::new(-3.0, -0.8, 0.0), Vec3::new(0.3, 0.8, 0.7));
+            let camera = Camera::standard(view, min, max, 1.6);
+            let size = Vec2::new(1280.0, 800.0);
+            for i in 0..8 {
+                let corner = Vec3::new(
+                    if i & 1 == 0 { min.x } else { max.x },
+                    if i & 2 == 0 { min.y } else { max.y },
+                    if i & 4 == 0 { min.z } else { max.z },
+                );
+                let (p, depth) = camera.project(corner, size).expect("in front");
+                assert!(
+                    p.x >= 0.0 && p.x <= size.x && p.y >= 0.0 && p.y <= size.y,
+                    "{view:?} {p}"
+                );
+                assert!((0.0..=1.0).contains(&depth));
+            }
+        }
+    }
+}

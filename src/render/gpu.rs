@@ -1,0 +1,535 @@
+//! The wgpu side: pipelines, buffers, and drawing a [`Scene`] into a render pass; and an
+//! offscreen target that renders headless (Mesa's lavapipe or llvmpipe work) and reads the
+//! image back. Three draw calls a frame: spheres, cylinders (both instanced), lines.
+
+use std::borrow::Cow;
+
+use glam::Vec3;
+use wgpu::util::DeviceExt;
+
+use super::camera::Camera;
+use super::mesh::{Mesh, Vertex, unit_cylinder, unit_sphere};
+use super::scene::{Instance, LineVertex, Scene};
+
+/// Depth buffer format.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// Offscreen colour format: sRGB, so the PNG bytes are what the shaders meant.
+pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// Multisampling of the offscreen target.
+pub const OFFSCREEN_SAMPLES: u32 = 4;
+
+/// Why the GPU could not render.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    #[error(
+        "no graphics adapter: {0}. Headless, install Mesa's software drivers (mesa-vulkan-drivers, libegl-mesa0)"
+    )]
+    NoAdapter(String),
+    #[error("the graphics device could not be opened: {0}")]
+    Device(String),
+    #[error("image size {width}x{height} px is outside 16..=8192")]
+    Size { width: u32, height: u32 },
+    #[error("reading the image back failed: {0}")]
+    Readback(String),
+}
+
+/// Uniforms shared by both shaders (matches `Globals` in `shaders/*.wgsl`).
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct Globals {
+    clip_from_world: [[f32; 4]; 4],
+    eye: [f32; 4],
+    light: [f32; 4],
+}
+
+struct GpuMesh {
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    index_count: u32,
+}
+
+impl GpuMesh {
+    fn new(device: &wgpu::Device, mesh: &Mesh, label: &str) -> GpuMesh {
+        GpuMesh {
+            vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents: bytemuck::cast_slice(&mesh.vertices),
+                usage: wgpu::BufferUsages::VERTEX,
+            }),
+            indices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents: bytemuck::cast_slice(&mesh.indices),
+                usage: wgpu::BufferUsages::INDEX,
+            }),
+            index_count: mesh.indices.len() as u32,
+        }
+    }
+}
+
+/// A vertex or instance buffer that grows to fit.
+struct GrowingBuffer {
+    buffer: wgpu::Buffer,
+    capacity: u64,
+    label: &'static str,
+}
+
+impl GrowingBuffer {
+    fn new(device: &wgpu::Device, label: &'static str) -> GrowingBuffer {
+        let capacity = 4096;
+        GrowingBuffer {
+            buffer: Self::allocate(device, label, capacity),
+            capacity,
+            label,
+        }
+    }
+
+    fn allocate(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    }
+
+    fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
+        let needed = bytes.len() as u64;
+        if needed > self.capacity {
+            self.capacity = needed.next_power_of_two();
+            self.buffer = Self::allocate(device, self.label, self.capacity);
+        }
+        if !bytes.is_empty() {
+            queue.write_buffer(&self.buffer, 0, bytes);
+        }
+    }
+}
+
+/// The pipelines and buffers that draw a scene. Create one per target format; `prepare` with
+/// each new scene or camera, then `paint` inside a render pass with a depth attachment.
+pub struct SceneRenderer {
+    mesh_pipeline: wgpu::RenderPipeline,
+    line_pipeline: wgpu::RenderPipeline,
+    globals: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    sphere: GpuMesh,
+    cylinder: GpuMesh,
+    instances: GrowingBuffer,
+    lines: GrowingBuffer,
+    sphere_count: u32,
+    cylinder_count: u32,
+    line_vertex_count: u32,
+}
+
+/// The mesh shader source.
+pub const MESH_SHADER: &str = include_str!("../../shaders/mesh.wgsl");
+/// The line shader source.
+pub const LINE_SHADER: &str = include_str!("../../shaders/line.wgsl");
+
+impl SceneRenderer {
+    /// Pipelines for a colour target of `format` with `samples` samples and a
+    /// [`DEPTH_FORMAT`] depth attachment.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> SceneRenderer {
+        let globals = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("hardpoint globals"),
+            size: std::mem::size_of::<Globals>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("hardpoint globals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("hardpoint globals"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: globals.as_entire_binding(),
+            }],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("hardpoint"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let shader = |label, source: &'static str| {
+            device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(label),
+                source: wgpu::ShaderSource::Wgsl(Cow::Borrowed(source)),
+            })
+        };
+        let mesh_shader = shader("mesh.wgsl", MESH_SHADER);
+        let line_shader = shader("line.wgsl", LINE_SHADER);
+        let vertex_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+        let instance_attributes = wgpu::vertex_attr_array![
+            2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4
+        ];
+        let line_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4];
+        let depth = Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        });
+        let target = [Some(wgpu::ColorTargetState {
+            format,
+            blend: Some(wgpu::BlendState::REPLACE),
+            write_mask: wgpu::ColorWrites::ALL,
+        })];
+        let multisample = wgpu::MultisampleState {
+            count: samples,
+            mask: !0,
+            alpha_to_coverage_enabled: false,
+        };
+        let pipeline = |label,
+                        module: &wgpu::ShaderModule,
+                        buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
+                        topology| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    buffers,
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology,
+                    cull_mode: if topology == wgpu::PrimitiveTopology::TriangleList {
+                        Some(wgpu::Face::Back)
+                    } else {
+                        None
+                    },
+                    ..wgpu::PrimitiveState::default()
+                },
+                depth_stencil: depth.clone(),
+                multisample,
+                fragment: Some(wgpu::FragmentState {
+                    module,
+                    entry_point: Some("fs_main"),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    targets: &target,
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let mesh_pipeline = pipeline(
+            "hardpoint meshes",
+            &mesh_shader,
+            &[
+                Some(wgpu::VertexBufferLayout {
+                    array_stride: std::mem::size_of::<Vertex>() as u64,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &vertex_attributes,
+                }),
+                Some(wgpu::VertexBufferLayout {
+                    array_stride: std::mem::size_of::<Instance>() as u64,
+                    step_mode: wgpu::VertexStepMode::Instance,
+                    attributes: &instance_attributes,
+                }),
+            ],
+            wgpu::PrimitiveTopology::TriangleList,
+        );
+        let line_pipeline = pipeline(
+            "hardpoint lines",
+            &line_shader,
+            &[Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<LineVertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &line_attributes,
+            })],
+            wgpu::PrimitiveTopology::LineList,
+        );
+        SceneRenderer {
+            mesh_pipeline,
+            line_pipeline,
+            globals,
+            bind_group,
+            sphere: GpuMesh::new(device, &unit_sphere(12, 20), "sphere"),
+            cylinder: GpuMesh::new(device, &unit_cylinder(28), "cylinder"),
+            instances: GrowingBuffer::new(device, "hardpoint instances"),
+            lines: GrowingBuffer::new(device, "hardpoint lines"),
+            sphere_count: 0,
+            cylinder_count: 0,
+            line_vertex_count: 0,
+        }
+    }
+
+    /// Uploads the scene and the camera for a viewport of `aspect` = width / height.
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+        camera: &Camera,
+        aspect: f32,
+    ) {
+        // Key light from ahead, left and above, fixed to the view so shading never goes flat.
+        let light =
+            (camera.backward() * 0.6 + camera.up() * 0.7 - camera.right() * 0.4).normalize();
+        let globals = Globals {
+            clip_from_world: camera.clip_from_world(aspect).to_cols_array_2d(),
+            eye: camera.eye().extend(1.0).to_array(),
+            light: light.extend(0.0).to_array(),
+        };
+        queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
+        let mut instances = Vec::with_capacity(scene.spheres.len() + scene.cylinders.len());
+        instances.extend_from_slice(&scene.spheres);
+        instances.extend_from_slice(&scene.cylinders);
+        self.instances
+            .write(device, queue, bytemuck::cast_slice(&instances));
+        self.lines
+            .write(device, queue, bytemuck::cast_slice(&scene.lines));
+        self.sphere_count = scene.spheres.len() as u32;
+        self.cylinder_count = scene.cylinders.len() as u32;
+        self.line_vertex_count = scene.lines.len() as u32;
+    }
+
+    /// Draws the prepared scene.
+    pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        if self.line_vertex_count > 0 {
+            pass.set_pipeline(&self.line_pipeline);
+            pass.set_vertex_buffer(0, self.lines.buffer.slice(..));
+            pass.draw(0..self.line_vertex_count, 0..1);
+        }
+        pass.set_pipeline(&self.mesh_pipeline);
+        pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
+        for (mesh, range) in [
+            (&self.sphere, 0..self.sphere_count),
+            (
+                &self.cylinder,
+                self.sphere_count..self.sphere_count + self.cylinder_count,
+            ),
+        ] {
+            if range.is_empty() {
+                continue;
+            }
+            pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.index_count, 0, range);
+        }
+    }
+}
+
+/// An RGBA8 image (sRGB), rows top to bottom.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RgbaImage {
+    pub width: u32,
+    pub height: u32,
+    pub pixels: Vec<u8>,
+}
+
+/// A headless device with a multisampled colour + depth target and a readback buffer.
+pub struct Offscreen {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    renderer: SceneRenderer,
+    width: u32,
+    height: u32,
+    msaa: wgpu::TextureView,
+    depth: wgpu::TextureView,
+    resolved: wgpu::Texture,
+    readback: wgpu::Buffer,
+    padded_row: u32,
+    /// Which adapter renders, for reports.
+    pub adapter_name: String,
+}
+
+impl Offscreen {
+    /// Opens a device (any backend wgpu finds; `WGPU_BACKEND` picks one) and a target of
+    /// `width` × `height` pixels.
+    ///
+    /// # Errors
+    /// [`RenderError`] when no adapter or device is available or the size is out of range.
+    pub fn new(width: u32, height: u32) -> Result<Offscreen, RenderError> {
+        if !(16..=8192).contains(&width) || !(16..=8192).contains(&height) {
+            return Err(RenderError::Size { width, height });
+        }
+        let instance =
+            wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::default(),
+            force_fallback_adapter: false,
+            compatible_surface: None,
+            apply_limit_buckets: false,
+        }))
+        .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        let adapter_name = adapter.get_info().name;
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("hardpoint offscreen"),
+            required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+            ..wgpu::DeviceDescriptor::default()
+        }))
+        .map_err(|e| RenderError::Device(e.to_string()))?;
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let texture = |label, format, samples, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let msaa = texture(
+            "msaa colour",
+            OFFSCREEN_FORMAT,
+            OFFSCREEN_SAMPLES,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        )
+        .create_view(&wgpu::TextureViewDescriptor::default());
+        let depth = texture(
+            "depth",
+            DEPTH_FORMAT,
+            OFFSCREEN_SAMPLES,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        )
+        .create_view(&wgpu::TextureViewDescriptor::default());
+        let resolved = texture(
+            "resolved colour",
+            OFFSCREEN_FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
+        let padded_row = (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: u64::from(padded_row) * u64::from(height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let renderer = SceneRenderer::new(&device, OFFSCREEN_FORMAT, OFFSCREEN_SAMPLES);
+        Ok(Offscreen {
+            device,
+            queue,
+            renderer,
+            width,
+            height,
+            msaa,
+            depth,
+            resolved,
+            readback,
+            padded_row,
+            adapter_name,
+        })
+    }
+
+    /// Renders the scene from the camera on a white background and reads the image back.
+    ///
+    /// # Errors
+    /// [`RenderError::Readback`] when the GPU cannot map the result.
+    pub fn render(&mut self, scene: &Scene, camera: &Camera) -> Result<RgbaImage, RenderError> {
+        let aspect = self.width as f32 / self.height as f32;
+        self.renderer
+            .prepare(&self.device, &self.queue, scene, camera, aspect);
+        let resolved_view = self
+            .resolved
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("hardpoint offscreen"),
+            });
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &self.msaa,
+                    depth_slice: None,
+                    resolve_target: Some(&resolved_view),
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
+                        store: wgpu::StoreOp::Discard,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &self.depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            self.renderer.paint(&mut pass);
+        }
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &self.resolved,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &self.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(self.padded_row),
+                    rows_per_image: Some(self.height),
+                },
+            },
+            wgpu::Extent3d {
+                width: self.width,
+                height: self.height,
+                depth_or_array_layers: 1,
+            },
+        );
+        self.queue.submit([encoder.finish()]);
+        let slice = self.readback.slice(..);
+        let (sender, receiver) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |result| {
+            let _ = sender.send(result);
+        });
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        receiver
+            .recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let mut pixels = Vec::with_capacity((self.width * self.height * 4) as usize);
+        {
+            let mapped = slice
+                .get_mapped_range()
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
+            for row in mapped.chunks(self.padded_row as usize) {
+                pixels.extend_from_slice(&row[..(self.width * 4) as usize]);
+            }
+        }
+        self.readback.unmap();
+        Ok(RgbaImage {
+            width: self.width,
+            height: self.height,
+            pixels,
+        })
+    }
+}
+
+/// A camera's light direction helper for tests: unit, so shading stays in range.
+pub fn light_direction(camera: &Camera) -> Vec3 {
+    (camera.backward() * 0.6 + camera.up() * 0.7 - camera.right() * 0.4).normalize()
+}

@@ -1,0 +1,128 @@
+//! The unit meshes every object is an instance of: a sphere of radius 1 at the origin and a
+//! closed cylinder of radius 1 from z = 0 to z = 1.
+
+use std::f32::consts::TAU;
+
+/// A vertex: position and unit normal, in the mesh's own frame.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Vertex {
+    pub position: [f32; 3],
+    pub normal: [f32; 3],
+}
+
+/// Triangles (counter-clockwise seen from outside).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Mesh {
+    pub vertices: Vec<Vertex>,
+    pub indices: Vec<u32>,
+}
+
+/// A UV sphere of radius 1: `rings` latitude bands, `segments` around.
+pub fn unit_sphere(rings: u32, segments: u32) -> Mesh {
+    let mut mesh = Mesh::default();
+    for ring in 0..=rings {
+        let polar = std::f32::consts::PI * ring as f32 / rings as f32;
+        for segment in 0..=segments {
+            let azimuth = TAU * segment as f32 / segments as f32;
+            let n = [
+                polar.sin() * azimuth.cos(),
+                polar.sin() * azimuth.sin(),
+                polar.cos(),
+            ];
+            mesh.vertices.push(Vertex {
+                position: n,
+                normal: n,
+            });
+        }
+    }
+    let row = segments + 1;
+    for ring in 0..rings {
+        for segment in 0..segments {
+            let a = ring * row + segment;
+            let b = a + row;
+            mesh.indices
+                .extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
+        }
+    }
+    mesh
+}
+
+/// A closed cylinder of radius 1 along +Z from 0 to 1: smooth sides, flat caps.
+pub fn unit_cylinder(segments: u32) -> Mesh {
+    let mut mesh = Mesh::default();
+    for segment in 0..=segments {
+        let angle = TAU * segment as f32 / segments as f32;
+        let (x, y) = (angle.cos(), angle.sin());
+        for z in [0.0, 1.0] {
+            mesh.vertices.push(Vertex {
+                position: [x, y, z],
+                normal: [x, y, 0.0],
+            });
+        }
+    }
+    for segment in 0..segments {
+        let a = segment * 2;
+        mesh.indices
+            .extend_from_slice(&[a, a + 2, a + 1, a + 1, a + 2, a + 3]);
+    }
+    for (z, normal_z) in [(0.0f32, -1.0f32), (1.0, 1.0)] {
+        let centre = mesh.vertices.len() as u32;
+        mesh.vertices.push(Vertex {
+            position: [0.0, 0.0, z],
+            normal: [0.0, 0.0, normal_z],
+        });
+        for segment in 0..=segments {
+            let angle = TAU * segment as f32 / segments as f32;
+            mesh.vertices.push(Vertex {
+                position: [angle.cos(), angle.sin(), z],
+                normal: [0.0, 0.0, normal_z],
+            });
+        }
+        for segment in 0..segments {
+            let (a, b) = (centre + 1 + segment, centre + 2 + segment);
+            if normal_z > 0.0 {
+                mesh.indices.extend_from_slice(&[centre, a, b]);
+            } else {
+                mesh.indices.extend_from_slice(&[centre, b, a]);
+            }
+        }
+    }
+    mesh
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Twice the signed volume by the divergence theorem: positive when every triangle winds
+    /// counter-clockwise seen from outside.
+    fn volume(mesh: &Mesh) -> f32 {
+        mesh.indices
+            .chunks(3)
+            .map(|t| {
+                let p = |i: u32| glam::Vec3::from_array(mesh.vertices[i as usize].position);
+                p(t[0]).dot(p(t[1]).cross(p(t[2]))) / 6.0
+            })
+            .sum()
+    }
+
+    #[test]
+    fn meshes_are_closed_outward_and_of_the_right_size() {
+        let sphere = unit_sphere(24, 32);
+        let v = volume(&sphere);
+        assert!(
+            (v - 4.0 / 3.0 * std::f32::consts::PI).abs() < 0.05,
+            "sphere volume {v}"
+        );
+        let cylinder = unit_cylinder(64);
+        let v = volume(&cylinder);
+        assert!(
+            (v - std::f32::consts::PI).abs() < 0.01,
+            "cylinder volume {v}"
+        );
+        for m in [&sphere, &cylinder] {
+            assert!(m.indices.iter().all(|i| (*i as usize) < m.vertices.len()));
+        }
+    }
+}

@@ -1,0 +1,15 @@
+//! The 3D view: scene building (CPU, testable), camera and picking maths, and the wgpu
+//! renderer that draws a scene into any render pass, on screen or offscreen into a PNG.
+//!
+//! Frame: the ISO 8855 vehicle frame in metres, as `f32`. Depends on `kinematics` (what to
+//! draw) and wgpu; never on egui or files.
+
+pub mod camera;
+pub mod gpu;
+pub mod mesh;
+pub mod picking;
+pub mod scene;
+
+pub use camera::{Camera, Projection, Ray, StandardView};
+pub use gpu::{Offscreen, RenderError, SceneRenderer};
+pub use scene::{Construction, PointId, PosedAxle, Scene, SceneOptions};

@@ -1,0 +1,261 @@
+//! The renderer: shader validation (no GPU needed) and image snapshots rendered headless on
+//! Mesa's software rasteriser.
+//!
+//! Snapshot threshold: a pixel differs when any channel differs by more than
+//! `CHANNEL_TOLERANCE` (of 255); a snapshot fails when more than `MAX_DIFFERING` of its pixels
+//! differ. Software rendering is deterministic run to run, so the tolerance only absorbs
+//! rasteriser rounding between Mesa builds; a moved hardpoint or a lost object changes far more
+//! pixels (see `the_comparison_catches_a_moved_point_and_a_lost_object`).
+//! `UPDATE_SNAPSHOTS=1 cargo test --test render` rewrites the goldens; a failure leaves
+//! `NAME.new.png` and `NAME.diff.png` beside the golden.
+
+mod common;
+
+use std::path::PathBuf;
+
+use hardpoint::io::png_image::{decode_png, encode_png};
+use hardpoint::kinematics::{
+    AxleModel, AxlePosition, Design, Motion, SolveOptions, TravelReference,
+};
+use hardpoint::render::{
+    Camera, Construction, Offscreen, PosedAxle, Scene, SceneOptions, StandardView,
+};
+
+const CHANNEL_TOLERANCE: u8 = 24;
+const MAX_DIFFERING: f64 = 0.0001;
+const WIDTH: u32 = 640;
+const HEIGHT: u32 = 400;
+
+#[test]
+fn shaders_parse_and_validate_with_naga() {
+    for (name, source) in [
+        ("mesh.wgsl", hardpoint::render::gpu::MESH_SHADER),
+        ("line.wgsl", hardpoint::render::gpu::LINE_SHADER),
+    ] {
+        let module = naga::front::wgsl::parse_str(source)
+            .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::empty(),
+        )
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{name}: {e:?}"));
+        for entry in ["vs_main", "fs_main"] {
+            assert!(
+                module.entry_points.iter().any(|e| e.name == entry),
+                "{name} lacks {entry}"
+            );
+        }
+    }
+}
+
+fn preset(name: &str) -> Design {
+    hardpoint::io::presets::preset(name)
+        .expect("exists")
+        .expect("parses")
+}
+
+/// Renders axles of a design posed by `motion`/`value` (rack only on the front axle).
+fn render(
+    design: &Design,
+    axles: &[AxlePosition],
+    motion: Motion,
+    value: f64,
+    view: StandardView,
+    options: SceneOptions,
+) -> Vec<u8> {
+    let models: Vec<AxleModel> = axles
+        .iter()
+        .map(|p| AxleModel::from_design(design, *p, design.axle(*p).expect("axle")).expect("model"))
+        .collect();
+    let posed: Vec<PosedAxle<'_>> = models
+        .iter()
+        .map(|model| PosedAxle {
+            model,
+            step: model
+                .solve_at(
+                    motion,
+                    value,
+                    TravelReference::WheelCentre,
+                    &SolveOptions::default(),
+                )
+                .expect("poses"),
+        })
+        .collect();
+    let scene = Scene::build(&posed, &options);
+    let camera = Camera::standard(view, scene.min, scene.max, WIDTH as f32 / HEIGHT as f32);
+    let mut target =
+        Offscreen::new(WIDTH, HEIGHT).expect("a software adapter (install mesa-vulkan-drivers)");
+    target.render(&scene, &camera).expect("renders").pixels
+}
+
+/// Fraction of pixels that differ by more than the tolerance, and a diff image.
+fn compare(a: &[u8], b: &[u8]) -> (f64, Vec<u8>) {
+    let mut differing = 0usize;
+    let mut diff = Vec::with_capacity(a.len());
+    for (pa, pb) in a.chunks(4).zip(b.chunks(4)) {
+        let off = pa
+            .iter()
+            .zip(pb)
+            .take(3)
+            .any(|(x, y)| x.abs_diff(*y) > CHANNEL_TOLERANCE);
+        differing += usize::from(off);
+        let faded = [pa[0] / 3 + 170, pa[1] / 3 + 170, pa[2] / 3 + 170, 255];
+        diff.extend_from_slice(if off { &[255, 0, 0, 255] } else { &faded });
+    }
+    (differing as f64 / (a.len() / 4) as f64, diff)
+}
+
+fn check_snapshot(name: &str, pixels: &[u8]) {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots");
+    let golden = dir.join(format!("{name}.png"));
+    let png = encode_png(WIDTH, HEIGHT, pixels).expect("encodes");
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+        std::fs::write(&golden, &png).expect("writes golden");
+        return;
+    }
+    let bytes = std::fs::read(&golden).unwrap_or_else(|_| {
+        panic!(
+            "no golden {}: run with UPDATE_SNAPSHOTS=1",
+            golden.display()
+        )
+    });
+    let (w, h, expected) = decode_png(&bytes).expect("golden decodes");
+    assert_eq!((w, h), (WIDTH, HEIGHT), "golden size");
+    let (fraction, diff) = compare(&expected, pixels);
+    if fraction > MAX_DIFFERING {
+        std::fs::write(dir.join(format!("{name}.new.png")), &png).expect("writes");
+        std::fs::write(
+            dir.join(format!("{name}.diff.png")),
+            encode_png(WIDTH, HEIGHT, &diff).expect("encodes"),
+        )
+        .expect("writes");
+        panic!(
+            "{name}: {:.3} % of pixels differ (limit {:.3} %); see tests/snapshots/{name}.diff.png",
+            fraction * 100.0,
+            MAX_DIFFERING * 100.0
+        );
+    }
+}
+
+#[test]
+fn snapshot_default_design_iso_at_design_position() {
+    let design = hardpoint::io::presets::default_design().expect("default");
+    let pixels = render(
+        &design,
+        &[AxlePosition::Front, AxlePosition::Rear],
+        Motion::Bump,
+        0.0,
+        StandardView::Iso,
+        SceneOptions::default(),
+    );
+    check_snapshot("default_iso", &pixels);
+}
+
+#[test]
+fn snapshot_front_view_at_full_bump_with_the_roll_centre_construction() {
+    let design = hardpoint::io::presets::default_design().expect("default");
+    let options = SceneOptions {
+        construction: Construction {
+            front_view: true,
+            steer_axis: true,
+            ..Construction::default()
+        },
+        ..SceneOptions::default()
+    };
+    let pixels = render(
+        &design,
+        &[AxlePosition::Front],
+        Motion::Bump,
+        0.08,
+        StandardView::Front,
+        options,
+    );
+    check_snapshot("default_front_full_bump_roll_centre", &pixels);
+}
+
+#[test]
+fn snapshot_five_link_rear_side_view() {
+    let options = SceneOptions {
+        construction: Construction {
+            side_view: true,
+            ..Construction::default()
+        },
+        hide_wheels: true,
+        ..SceneOptions::default()
+    };
+    let pixels = render(
+        &preset("hatchback"),
+        &[AxlePosition::Rear],
+        Motion::Bump,
+        0.0,
+        StandardView::Side,
+        options,
+    );
+    check_snapshot("hatchback_rear_side", &pixels);
+}
+
+#[test]
+fn the_comparison_catches_a_moved_point_and_a_lost_object() {
+    let design = hardpoint::io::presets::default_design().expect("default");
+    let both = [AxlePosition::Front, AxlePosition::Rear];
+    let reference = render(
+        &design,
+        &both,
+        Motion::Bump,
+        0.0,
+        StandardView::Iso,
+        SceneOptions::default(),
+    );
+    assert_eq!(
+        compare(&reference, &reference).0,
+        0.0,
+        "rendering is deterministic"
+    );
+    for (view, axles, shift) in [
+        (StandardView::Iso, &both[..], 0.02),
+        (StandardView::Front, &both[..1], 0.005),
+    ] {
+        let before = render(
+            &design,
+            axles,
+            Motion::Bump,
+            0.0,
+            view,
+            SceneOptions::default(),
+        );
+        let mut moved = design.clone();
+        let front = moved.front.as_mut().expect("front");
+        let p = front.hardpoints.get("uca_front").expect("point");
+        front
+            .hardpoints
+            .set("uca_front", p + glam::DVec3::new(0.0, -shift, 0.0));
+        let after = render(
+            &moved,
+            axles,
+            Motion::Bump,
+            0.0,
+            view,
+            SceneOptions::default(),
+        );
+        let (fraction, _) = compare(&before, &after);
+        assert!(
+            fraction > MAX_DIFFERING,
+            "{view:?}: moving a hardpoint {shift} m changes {:.4} % of pixels",
+            fraction * 100.0
+        );
+    }
+    let lost = SceneOptions {
+        hide_wheels: true,
+        ..SceneOptions::default()
+    };
+    let (fraction, _) = compare(
+        &reference,
+        &render(&design, &both, Motion::Bump, 0.0, StandardView::Iso, lost),
+    );
+    assert!(
+        fraction > 0.02,
+        "losing the wheels changes {:.3} % of pixels",
+        fraction * 100.0
+    );
+}
