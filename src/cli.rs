@@ -27,7 +27,7 @@ USAGE:
   hardpoint render DESIGN --out FILE.png [--width W --height H] [--view front|rear|side|top|iso]
                   [--travel MM | --roll DEG | --rack MM] [--axle front|rear|both]
                   [--show steer-axis,front-view,side-view,roll-axis] [--wheels solid|hidden]
-                  [--timing]
+                  [--samples 4|1] [--labels] [--timing]
 
 DESIGN is a design file (.toml) or `default` for the built-in design.
 Ranges are in mm (bump, steer) or degrees (roll). Defaults: bump -80..80 step 1,
@@ -109,7 +109,7 @@ pub fn run(args: &[String]) -> Result<Outcome, CliError> {
 }
 
 /// Options that take no value.
-const FLAGS: &[&str] = &["timing"];
+const FLAGS: &[&str] = &["timing", "labels"];
 
 /// Parsed `--key value` options and positional arguments.
 struct Options {
@@ -525,7 +525,13 @@ fn render(options: &mut Options) -> Result<Outcome, CliError> {
             )));
         }
     };
+    let samples = match options.take_number("samples")? {
+        None => crate::render::gpu::OFFSCREEN_SAMPLES,
+        Some(v) if v == 1.0 || v == 4.0 => v as u32,
+        Some(v) => return Err(CliError::Usage(format!("--samples: {v} is not 1 or 4"))),
+    };
     let timing = options.take("timing").is_some();
+    let labels = options.take("labels").is_some();
     options.finish()?;
     let solved = posed_axles(&design, &axles, pose.0, pose.1)?;
     let posed: Vec<PosedAxle<'_>> = solved
@@ -537,14 +543,16 @@ fn render(options: &mut Options) -> Result<Outcome, CliError> {
         &SceneOptions {
             construction,
             hide_wheels,
+            labels,
             ..SceneOptions::default()
         },
     );
     let camera = Camera::standard(view, scene.min, scene.max, width as f32 / height as f32);
     let solved_at = started.elapsed();
-    let mut target = Offscreen::new(width, height)?;
+    let mut target = Offscreen::with_samples(width, height, samples)?;
     let device_at = started.elapsed();
-    let image = target.render(&scene, &camera)?;
+    let mut image = target.render(&scene, &camera)?;
+    crate::render::labels::stamp_labels(&mut image, &scene.labels, &camera);
     let rendered_at = started.elapsed();
     let png = crate::io::png_image::encode_png(image.width, image.height, &image.pixels)?;
     write_bytes(&PathBuf::from(out), &png)?;

@@ -172,3 +172,59 @@ fn export_then_import_hardpoints_reproduces_the_design() {
         .expect("parses");
     assert_eq!(original, again);
 }
+
+#[test]
+fn render_writes_a_png_of_the_requested_size() {
+    let path = scratch("front.png");
+    let out = hardpoint(&[
+        "render",
+        "default",
+        "--out",
+        path.to_str().expect("utf8"),
+        "--width",
+        "320",
+        "--height",
+        "200",
+        "--view",
+        "front",
+        "--travel",
+        "40",
+        "--axle",
+        "front",
+        "--show",
+        "front-view,steer-axis",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let (w, h, pixels) =
+        hardpoint::io::png_image::decode_png(&std::fs::read(&path).expect("png")).expect("decodes");
+    assert_eq!((w, h), (320, 200));
+    let not_white = pixels
+        .chunks(4)
+        .filter(|p| p[0] < 200 || p[1] < 200 || p[2] < 200)
+        .count();
+    assert!(
+        not_white > 2000,
+        "the image shows the suspension ({not_white} dark pixels)"
+    );
+    let out = hardpoint(&[
+        "render",
+        "default",
+        "--out",
+        path.to_str().expect("utf8"),
+        "--view",
+        "diagonal",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("`diagonal` is not front, rear, side, top or iso"));
+    let out = hardpoint(&[
+        "render",
+        "default",
+        "--out",
+        path.to_str().expect("utf8"),
+        "--travel",
+        "5",
+        "--roll",
+        "1",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -12,10 +12,10 @@ use super::mesh::{Mesh, Vertex, unit_cylinder, unit_sphere};
 use super::scene::{Instance, LineVertex, Scene};
 
 /// Depth buffer format.
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 /// Offscreen colour format: sRGB, so the PNG bytes are what the shaders meant.
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-/// Multisampling of the offscreen target.
+/// Default multisampling of the offscreen target (1 or 4: what every adapter supports).
 pub const OFFSCREEN_SAMPLES: u32 = 4;
 
 /// Why the GPU could not render.
@@ -29,6 +29,8 @@ pub enum RenderError {
     Device(String),
     #[error("image size {width}x{height} px is outside 16..=8192")]
     Size { width: u32, height: u32 },
+    #[error("{0} samples a pixel: use 1 or 4")]
+    Samples(u32),
     #[error("reading the image back failed: {0}")]
     Readback(String),
 }
@@ -257,8 +259,8 @@ impl SceneRenderer {
             line_pipeline,
             globals,
             bind_group,
-            sphere: GpuMesh::new(device, &unit_sphere(12, 20), "sphere"),
-            cylinder: GpuMesh::new(device, &unit_cylinder(28), "cylinder"),
+            sphere: GpuMesh::new(device, &unit_sphere(8, 14), "sphere"),
+            cylinder: GpuMesh::new(device, &unit_cylinder(24), "cylinder"),
             instances: GrowingBuffer::new(device, "hardpoint instances"),
             lines: GrowingBuffer::new(device, "hardpoint lines"),
             sphere_count: 0,
@@ -344,19 +346,32 @@ pub struct Offscreen {
     resolved: wgpu::Texture,
     readback: wgpu::Buffer,
     padded_row: u32,
+    samples: u32,
     /// Which adapter renders, for reports.
     pub adapter_name: String,
 }
 
 impl Offscreen {
     /// Opens a device (any backend wgpu finds; `WGPU_BACKEND` picks one) and a target of
-    /// `width` × `height` pixels.
+    /// `width` × `height` pixels with [`OFFSCREEN_SAMPLES`] samples a pixel.
     ///
     /// # Errors
     /// [`RenderError`] when no adapter or device is available or the size is out of range.
     pub fn new(width: u32, height: u32) -> Result<Offscreen, RenderError> {
+        Offscreen::with_samples(width, height, OFFSCREEN_SAMPLES)
+    }
+
+    /// As [`Offscreen::new`] with 1 (no multisampling) or 4 samples a pixel. On a software
+    /// rasteriser 4× multisampling costs about four times the fill time.
+    ///
+    /// # Errors
+    /// As [`Offscreen::new`]; [`RenderError::Samples`] for another count.
+    pub fn with_samples(width: u32, height: u32, samples: u32) -> Result<Offscreen, RenderError> {
         if !(16..=8192).contains(&width) || !(16..=8192).contains(&height) {
             return Err(RenderError::Size { width, height });
+        }
+        if samples != 1 && samples != 4 {
+            return Err(RenderError::Samples(samples));
         }
         let instance =
             wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
@@ -394,14 +409,14 @@ impl Offscreen {
         let msaa = texture(
             "msaa colour",
             OFFSCREEN_FORMAT,
-            OFFSCREEN_SAMPLES,
+            samples,
             wgpu::TextureUsages::RENDER_ATTACHMENT,
         )
         .create_view(&wgpu::TextureViewDescriptor::default());
         let depth = texture(
             "depth",
             DEPTH_FORMAT,
-            OFFSCREEN_SAMPLES,
+            samples,
             wgpu::TextureUsages::RENDER_ATTACHMENT,
         )
         .create_view(&wgpu::TextureViewDescriptor::default());
@@ -419,7 +434,7 @@ impl Offscreen {
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        let renderer = SceneRenderer::new(&device, OFFSCREEN_FORMAT, OFFSCREEN_SAMPLES);
+        let renderer = SceneRenderer::new(&device, OFFSCREEN_FORMAT, samples);
         Ok(Offscreen {
             device,
             queue,
@@ -431,6 +446,7 @@ impl Offscreen {
             resolved,
             readback,
             padded_row,
+            samples,
             adapter_name,
         })
     }
@@ -454,14 +470,26 @@ impl Offscreen {
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &self.msaa,
-                    depth_slice: None,
-                    resolve_target: Some(&resolved_view),
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
-                        store: wgpu::StoreOp::Discard,
-                    },
+                color_attachments: &[Some(if self.samples > 1 {
+                    wgpu::RenderPassColorAttachment {
+                        view: &self.msaa,
+                        depth_slice: None,
+                        resolve_target: Some(&resolved_view),
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
+                            store: wgpu::StoreOp::Discard,
+                        },
+                    }
+                } else {
+                    wgpu::RenderPassColorAttachment {
+                        view: &resolved_view,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    }
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &self.depth,

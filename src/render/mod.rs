@@ -6,10 +6,11 @@
 
 pub mod camera;
 pub mod gpu;
+pub mod labels;
 pub mod mesh;
 pub mod picking;
 pub mod scene;
 
 pub use camera::{Camera, Projection, Ray, StandardView};
-pub use gpu::{Offscreen, RenderError, SceneRenderer};
+pub use gpu::{Offscreen, RenderError, RgbaImage, SceneRenderer};
 pub use scene::{Construction, PointId, PosedAxle, Scene, SceneOptions};
