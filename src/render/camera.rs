@@ -337,4 +337,37 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn orbit_pan_and_zoom_move_the_view_as_a_user_expects() {
+        let size = Vec2::new(800.0, 600.0);
+        let mut camera = Camera::standard(
+            StandardView::Iso,
+            Vec3::splat(-1.0),
+            Vec3::splat(1.0),
+            800.0 / 600.0,
+        );
+        let point = Vec3::new(0.2, 0.1, 0.0);
+        let (before, _) = camera.project(point, size).expect("visible");
+        // Panning by a pixel delta moves the scene with the pointer.
+        camera.pan(Vec2::new(30.0, -20.0), size);
+        let (after, _) = camera.project(point, size).expect("visible");
+        assert!(
+            (after - before - Vec2::new(30.0, -20.0)).length() < 1.5,
+            "{before} -> {after}"
+        );
+        // Zooming in brings the eye closer and keeps the target centred.
+        let distance = camera.distance;
+        camera.zoom(2.0);
+        assert!((camera.distance - distance / 2.0).abs() < 1e-5);
+        let (centre, _) = camera.project(camera.target, size).expect("visible");
+        assert!(near(centre, size * 0.5, 1e-2));
+        // Orbiting keeps the distance and never flips over the pole.
+        camera.orbit(Vec2::new(50.0, 1e6));
+        assert!(
+            camera.pitch < std::f32::consts::FRAC_PI_2
+                && (camera.eye() - camera.target).length() > 0.0
+        );
+        assert!((camera.eye() - camera.target).length() - camera.distance < 1e-4);
+    }
 }
