@@ -52,5 +52,17 @@ fn sweeps(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, sweeps);
+/// One full update of the app: both axles, bump + roll + steer sweeps, every metric, the pose.
+fn full_update(c: &mut Criterion) {
+    use hardpoint::analysis::{Analysis, AnalysisSettings};
+    let settings = AnalysisSettings::default();
+    for name in ["saloon", "hatchback", "formula_student"] {
+        let design = preset(name).expect("preset exists").expect("preset parses");
+        c.bench_function(&format!("full_update/{name}"), |b| {
+            b.iter(|| Analysis::compute(black_box(&design), &settings))
+        });
+    }
+}
+
+criterion_group!(benches, sweeps, full_update);
 criterion_main!(benches);

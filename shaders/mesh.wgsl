@@ -6,11 +6,26 @@ struct Globals {
     clip_from_world: mat4x4<f32>,
     // xyz: eye position (world).
     eye: vec4<f32>,
-    // xyz: unit direction toward the key light (world).
+    // xyz: unit direction toward the key light (world); w = 1 when the target is not sRGB and
+    // the shader must encode its linear colour itself (egui's swapchain), 0 otherwise.
     light: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;
+
+// The sRGB transfer function (IEC 61966-2-1), for targets that do not apply it themselves.
+fn encode_srgb(linear: vec3<f32>) -> vec3<f32> {
+    let low = linear * 12.92;
+    let high = 1.055 * pow(linear, vec3<f32>(1.0 / 2.4)) - 0.055;
+    return select(high, low, linear <= vec3<f32>(0.0031308));
+}
+
+fn output(linear: vec3<f32>) -> vec4<f32> {
+    if globals.light.w > 0.5 {
+        return vec4<f32>(encode_srgb(linear), 1.0);
+    }
+    return vec4<f32>(linear, 1.0);
+}
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -54,5 +69,5 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     let half_vector = normalize(globals.light.xyz + to_eye);
     let specular = pow(max(dot(n, half_vector), 0.0), 48.0) * 0.25;
     let shade = 0.28 + 0.42 * key + 0.38 * head;
-    return vec4<f32>(in.color.rgb * shade + vec3<f32>(specular), 1.0);
+    return output(in.color.rgb * shade + vec3<f32>(specular));
 }

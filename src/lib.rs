@@ -7,6 +7,7 @@
 // No unwrap or expect in shipped code (HOUSE-STYLE.md); tests may.
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+pub mod analysis;
 pub mod cli;
 pub mod io;
 pub mod kinematics;

@@ -109,6 +109,8 @@ impl GrowingBuffer {
 /// The pipelines and buffers that draw a scene. Create one per target format; `prepare` with
 /// each new scene or camera, then `paint` inside a render pass with a depth attachment.
 pub struct SceneRenderer {
+    /// Whether the shaders must apply the sRGB encoding (the target format does not).
+    encode_srgb: bool,
     mesh_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
     globals: wgpu::Buffer,
@@ -255,6 +257,7 @@ impl SceneRenderer {
             wgpu::PrimitiveTopology::LineList,
         );
         SceneRenderer {
+            encode_srgb: !format.is_srgb(),
             mesh_pipeline,
             line_pipeline,
             globals,
@@ -284,7 +287,9 @@ impl SceneRenderer {
         let globals = Globals {
             clip_from_world: camera.clip_from_world(aspect).to_cols_array_2d(),
             eye: camera.eye().extend(1.0).to_array(),
-            light: light.extend(0.0).to_array(),
+            light: light
+                .extend(if self.encode_srgb { 1.0 } else { 0.0 })
+                .to_array(),
         };
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
         let mut instances = Vec::with_capacity(scene.spheres.len() + scene.cylinders.len());
