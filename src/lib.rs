@@ -8,8 +8,10 @@
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 pub mod analysis;
+pub mod app;
 pub mod cli;
 pub mod io;
 pub mod kinematics;
 pub mod render;
+pub mod ui;
 pub mod units;

@@ -26,8 +26,8 @@ fn stderr(o: &Output) -> String {
 }
 
 #[test]
-fn no_arguments_prints_the_default_design_summary() {
-    let out = hardpoint(&[]);
+fn summary_prints_the_default_design_metrics() {
+    let out = hardpoint(&["summary", "default"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let text = stdout(&out);
     assert!(

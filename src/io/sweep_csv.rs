@@ -222,3 +222,40 @@ pub fn write_sweep_csv(sweep: &Sweep, track: f64) -> String {
     }
     out
 }
+
+/// The value of a left-wheel or axle column at one step, in the column's edge unit, by its
+/// CSV name; `None` for a name that is neither. What the app's plots and readout show.
+pub fn metric_value(name: &str, step: &SweepStep) -> Option<Metric> {
+    if let Some(c) = WHEEL_COLUMNS.iter().find(|c| c.name == name) {
+        return Some((c.value)(&step.metrics.left));
+    }
+    AXLE_COLUMNS
+        .iter()
+        .chain(STEER_COLUMNS)
+        .find(|c| c.name == name)
+        .map(|c| (c.value)(step, 0.0))
+}
+
+/// Every name [`metric_value`] knows: the left wheel's columns, then the axle's and the
+/// steering ones.
+pub fn metric_names() -> Vec<&'static str> {
+    WHEEL_COLUMNS
+        .iter()
+        .map(|c| c.name)
+        .chain(AXLE_COLUMNS.iter().chain(STEER_COLUMNS).map(|c| c.name))
+        .collect()
+}
+
+/// The unit of a column, from its name's suffix, for axis labels.
+pub fn unit_of(name: &str) -> &'static str {
+    [
+        ("_deg_per_mm", "deg/mm"),
+        ("_deg_per_deg", "deg/deg"),
+        ("_deg", "deg"),
+        ("_mm", "mm"),
+        ("_pct", "%"),
+    ]
+    .iter()
+    .find(|(suffix, _)| name.ends_with(suffix))
+    .map_or("", |(_, unit)| unit)
+}

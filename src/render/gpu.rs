@@ -4,7 +4,6 @@
 
 use std::borrow::Cow;
 
-use glam::Vec3;
 use wgpu::util::DeviceExt;
 
 use super::camera::Camera;
@@ -339,19 +338,140 @@ pub struct RgbaImage {
     pub pixels: Vec<u8>,
 }
 
-/// A headless device with a multisampled colour + depth target and a readback buffer.
+/// A colour + depth target of its own (multisampled or not) that a scene is drawn into: the
+/// offscreen renderer reads it back, the app shows it as an egui texture.
+pub struct RenderTarget {
+    pub width: u32,
+    pub height: u32,
+    samples: u32,
+    msaa: Option<wgpu::TextureView>,
+    depth: wgpu::TextureView,
+    /// The single-sampled result.
+    pub resolved: wgpu::Texture,
+    resolved_view: wgpu::TextureView,
+}
+
+impl RenderTarget {
+    /// A target of `width` × `height` pixels in `format` with `samples` (1 or 4) samples; the
+    /// result can be copied from and sampled.
+    pub fn new(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        format: wgpu::TextureFormat,
+        samples: u32,
+    ) -> RenderTarget {
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let texture = |label, format, samples, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let view = |t: &wgpu::Texture| t.create_view(&wgpu::TextureViewDescriptor::default());
+        let msaa = (samples > 1).then(|| {
+            view(&texture(
+                "msaa colour",
+                format,
+                samples,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            ))
+        });
+        let depth = view(&texture(
+            "depth",
+            DEPTH_FORMAT,
+            samples,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        ));
+        let resolved = texture(
+            "resolved colour",
+            format,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::TEXTURE_BINDING,
+        );
+        let resolved_view = view(&resolved);
+        RenderTarget {
+            width,
+            height,
+            samples,
+            msaa,
+            depth,
+            resolved,
+            resolved_view,
+        }
+    }
+
+    /// The result, for sampling (an egui native texture).
+    pub fn view(&self) -> &wgpu::TextureView {
+        &self.resolved_view
+    }
+
+    /// Records the scene's render pass, on a white background, into `encoder`.
+    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, renderer: &SceneRenderer) {
+        let color = match &self.msaa {
+            Some(msaa) => wgpu::RenderPassColorAttachment {
+                view: msaa,
+                depth_slice: None,
+                resolve_target: Some(&self.resolved_view),
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
+                    store: wgpu::StoreOp::Discard,
+                },
+            },
+            None => wgpu::RenderPassColorAttachment {
+                view: &self.resolved_view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
+                    store: wgpu::StoreOp::Store,
+                },
+            },
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("scene"),
+            color_attachments: &[Some(color)],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &self.depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        renderer.paint(&mut pass);
+    }
+
+    /// Samples a pixel (1 or 4).
+    pub fn samples(&self) -> u32 {
+        self.samples
+    }
+}
+
+/// A headless device with a render target and a readback buffer.
 pub struct Offscreen {
     device: wgpu::Device,
     queue: wgpu::Queue,
     renderer: SceneRenderer,
-    width: u32,
-    height: u32,
-    msaa: wgpu::TextureView,
-    depth: wgpu::TextureView,
-    resolved: wgpu::Texture,
+    target: RenderTarget,
     readback: wgpu::Buffer,
     padded_row: u32,
-    samples: u32,
     /// Which adapter renders, for reports.
     pub adapter_name: String,
 }
@@ -394,43 +514,7 @@ impl Offscreen {
             ..wgpu::DeviceDescriptor::default()
         }))
         .map_err(|e| RenderError::Device(e.to_string()))?;
-        let size = wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        };
-        let texture = |label, format, samples, usage| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size,
-                mip_level_count: 1,
-                sample_count: samples,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
-        let msaa = texture(
-            "msaa colour",
-            OFFSCREEN_FORMAT,
-            samples,
-            wgpu::TextureUsages::RENDER_ATTACHMENT,
-        )
-        .create_view(&wgpu::TextureViewDescriptor::default());
-        let depth = texture(
-            "depth",
-            DEPTH_FORMAT,
-            samples,
-            wgpu::TextureUsages::RENDER_ATTACHMENT,
-        )
-        .create_view(&wgpu::TextureViewDescriptor::default());
-        let resolved = texture(
-            "resolved colour",
-            OFFSCREEN_FORMAT,
-            1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        );
+        let target = RenderTarget::new(&device, width, height, OFFSCREEN_FORMAT, samples);
         let padded_row = (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
             * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
@@ -444,14 +528,9 @@ impl Offscreen {
             device,
             queue,
             renderer,
-            width,
-            height,
-            msaa,
-            depth,
-            resolved,
+            target,
             readback,
             padded_row,
-            samples,
             adapter_name,
         })
     }
@@ -461,58 +540,23 @@ impl Offscreen {
     /// # Errors
     /// [`RenderError::Readback`] when the GPU cannot map the result.
     pub fn render(&mut self, scene: &Scene, camera: &Camera) -> Result<RgbaImage, RenderError> {
-        let aspect = self.width as f32 / self.height as f32;
-        self.renderer
-            .prepare(&self.device, &self.queue, scene, camera, aspect);
-        let resolved_view = self
-            .resolved
-            .create_view(&wgpu::TextureViewDescriptor::default());
+        let (width, height) = (self.target.width, self.target.height);
+        self.renderer.prepare(
+            &self.device,
+            &self.queue,
+            scene,
+            camera,
+            width as f32 / height as f32,
+        );
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("hardpoint offscreen"),
             });
-        {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("scene"),
-                color_attachments: &[Some(if self.samples > 1 {
-                    wgpu::RenderPassColorAttachment {
-                        view: &self.msaa,
-                        depth_slice: None,
-                        resolve_target: Some(&resolved_view),
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
-                            store: wgpu::StoreOp::Discard,
-                        },
-                    }
-                } else {
-                    wgpu::RenderPassColorAttachment {
-                        view: &resolved_view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
-                            store: wgpu::StoreOp::Store,
-                        },
-                    }
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &self.depth,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            self.renderer.paint(&mut pass);
-        }
+        self.target.encode(&mut encoder, &self.renderer);
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
-                texture: &self.resolved,
+                texture: &self.target.resolved,
                 mip_level: 0,
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,
@@ -522,12 +566,12 @@ impl Offscreen {
                 layout: wgpu::TexelCopyBufferLayout {
                     offset: 0,
                     bytes_per_row: Some(self.padded_row),
-                    rows_per_image: Some(self.height),
+                    rows_per_image: Some(height),
                 },
             },
             wgpu::Extent3d {
-                width: self.width,
-                height: self.height,
+                width,
+                height,
                 depth_or_array_layers: 1,
             },
         );
@@ -544,25 +588,20 @@ impl Offscreen {
             .recv()
             .map_err(|e| RenderError::Readback(e.to_string()))?
             .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let mut pixels = Vec::with_capacity((self.width * self.height * 4) as usize);
+        let mut pixels = Vec::with_capacity((width * height * 4) as usize);
         {
             let mapped = slice
                 .get_mapped_range()
                 .map_err(|e| RenderError::Readback(e.to_string()))?;
             for row in mapped.chunks(self.padded_row as usize) {
-                pixels.extend_from_slice(&row[..(self.width * 4) as usize]);
+                pixels.extend_from_slice(&row[..(width * 4) as usize]);
             }
         }
         self.readback.unmap();
         Ok(RgbaImage {
-            width: self.width,
-            height: self.height,
+            width,
+            height,
             pixels,
         })
     }
-}
-
-/// A camera's light direction helper for tests: unit, so shading stays in range.
-pub fn light_direction(camera: &Camera) -> Vec3 {
-    (camera.backward() * 0.6 + camera.up() * 0.7 - camera.right() * 0.4).normalize()
 }

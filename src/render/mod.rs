@@ -12,5 +12,5 @@ pub mod picking;
 pub mod scene;
 
 pub use camera::{Camera, Projection, Ray, StandardView};
-pub use gpu::{Offscreen, RenderError, RgbaImage, SceneRenderer};
+pub use gpu::{Offscreen, RenderError, RenderTarget, RgbaImage, SceneRenderer};
 pub use scene::{Construction, PointId, PosedAxle, Scene, SceneOptions};

@@ -1,0 +1,144 @@
+//! The menu bar and the motion toolbar.
+
+use eframe::egui;
+
+use crate::app::{AxlesShown, Command, HardpointApp, MotionChoice};
+use crate::io::presets::PRESETS;
+
+/// File, Edit and View menus, then the motion and pose controls.
+pub fn menu_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
+    egui::MenuBar::new().ui(ui, |ui| {
+        ui.menu_button("File", |ui| {
+            ui.menu_button("New from preset", |ui| {
+                for (i, (name, _)) in PRESETS.iter().enumerate() {
+                    if ui.button(*name).clicked() {
+                        app.commands.push(Command::NewFromPreset(i));
+                    }
+                }
+            });
+            if ui.button("Open…").clicked() {
+                app.commands.push(Command::OpenDialog);
+            }
+            ui.menu_button("Open recent", |ui| {
+                for path in app.ui.recent.clone() {
+                    if ui.button(path.display().to_string()).clicked() {
+                        app.commands.push(Command::Open(path));
+                    }
+                }
+            });
+            if ui.button("Save").clicked() {
+                app.commands.push(Command::Save);
+            }
+            if ui.button("Save as…").clicked() {
+                app.commands.push(Command::SaveAsDialog);
+            }
+            ui.separator();
+            if ui.button("Export hardpoint table (CSV)…").clicked() {
+                app.commands.push(Command::ExportHardpointsDialog);
+            }
+            if ui.button("Export curves (CSV)…").clicked() {
+                app.commands.push(Command::ExportCurvesDialog);
+            }
+            if ui.button("Export view (PNG)…").clicked() {
+                app.commands.push(Command::ExportViewDialog);
+            }
+            ui.separator();
+            if ui.button("Quit").clicked() {
+                app.commands.push(Command::Quit);
+            }
+        });
+        ui.menu_button("Edit", |ui| {
+            let (can_undo, can_redo) = app.can_undo();
+            if ui
+                .add_enabled(can_undo, egui::Button::new("Undo"))
+                .clicked()
+            {
+                app.commands.push(Command::Undo);
+            }
+            if ui
+                .add_enabled(can_redo, egui::Button::new("Redo"))
+                .clicked()
+            {
+                app.commands.push(Command::Redo);
+            }
+            ui.separator();
+            if ui.button("Set as baseline").clicked() {
+                app.commands.push(Command::SetBaseline);
+            }
+            if ui
+                .add_enabled(app.baseline.is_some(), egui::Button::new("Clear baseline"))
+                .clicked()
+            {
+                app.commands.push(Command::ClearBaseline);
+            }
+            ui.separator();
+            ui.checkbox(&mut app.ui.symmetric, "Edit left and right together");
+        });
+        ui.menu_button("View", |ui| {
+            ui.checkbox(&mut app.ui.steer_axis, "Steer axis");
+            ui.checkbox(&mut app.ui.front_view, "Front-view ICs and roll centre");
+            ui.checkbox(&mut app.ui.side_view, "Side-view IC and anti line");
+            ui.checkbox(&mut app.ui.roll_axis, "Roll axis");
+            ui.checkbox(&mut app.ui.labels, "Labels");
+            ui.checkbox(&mut app.ui.hide_wheels, "Hide wheels");
+        });
+        ui.separator();
+        let before = app.ui.motion;
+        egui::ComboBox::from_label("motion")
+            .selected_text(motion_name(app.ui.motion))
+            .show_ui(ui, |ui| {
+                for m in [MotionChoice::Bump, MotionChoice::Roll, MotionChoice::Steer] {
+                    ui.selectable_value(&mut app.ui.motion, m, motion_name(m));
+                }
+            });
+        if app.ui.motion != before {
+            app.ui.pose_value = 0.0;
+        }
+        let (range, unit) = match app.ui.motion {
+            MotionChoice::Bump => (-80.0..=80.0, " mm"),
+            MotionChoice::Roll => (-3.0..=3.0, "°"),
+            MotionChoice::Steer => (-40.0..=40.0, " mm"),
+        };
+        ui.add(
+            egui::Slider::new(&mut app.ui.pose_value, range)
+                .suffix(unit)
+                .text("pose"),
+        );
+        if ui
+            .button("0")
+            .on_hover_text("back to the design position")
+            .clicked()
+        {
+            app.ui.pose_value = 0.0;
+        }
+        ui.separator();
+        egui::ComboBox::from_label("shown")
+            .selected_text(match app.ui.shown {
+                AxlesShown::Front => "front axle",
+                AxlesShown::Rear => "rear axle",
+                AxlesShown::Both => "both axles",
+            })
+            .show_ui(ui, |ui| {
+                ui.selectable_value(&mut app.ui.shown, AxlesShown::Front, "front axle");
+                ui.selectable_value(&mut app.ui.shown, AxlesShown::Rear, "rear axle");
+                ui.selectable_value(&mut app.ui.shown, AxlesShown::Both, "both axles");
+            });
+        ui.label("snap");
+        ui.add(
+            egui::DragValue::new(&mut app.ui.snap_mm)
+                .range(0.0..=10.0)
+                .speed(0.1)
+                .suffix(" mm"),
+        )
+        .on_hover_text("dragged coordinates snap to this step; 0 = off");
+    });
+}
+
+/// The motion's name as the UI shows it.
+pub fn motion_name(m: MotionChoice) -> &'static str {
+    match m {
+        MotionChoice::Bump => "bump",
+        MotionChoice::Roll => "roll",
+        MotionChoice::Steer => "steer (rack)",
+    }
+}

@@ -1,0 +1,265 @@
+//! The real app, driven headless with egui_kittest on the software renderer: the table, the
+//! viewport drag, undo, failure handling, and snapshots of the window.
+
+use eframe::egui;
+use egui::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use hardpoint::app::HardpointApp;
+use hardpoint::kinematics::{AxlePosition, Motion, Side};
+use hardpoint::render::PointId;
+
+fn harness() -> Harness<'static, HardpointApp> {
+    let mut harness = Harness::builder()
+        .with_size([1440.0, 900.0])
+        .wgpu()
+        .build_eframe(|cc| {
+            let mut app = HardpointApp::new(cc, None);
+            // Dialogs are never opened from tests.
+            app.picker = Box::new(|_| None);
+            app
+        });
+    harness.run_steps(3);
+    harness
+}
+
+fn uca_outer_z(app: &HardpointApp) -> f64 {
+    app.design
+        .front
+        .as_ref()
+        .expect("front")
+        .hardpoints
+        .get("uca_outer")
+        .expect("point")
+        .z
+}
+
+fn camber_at_full_bump(app: &HardpointApp) -> f64 {
+    let front = app
+        .analysis
+        .axle(AxlePosition::Front)
+        .expect("front solved");
+    front
+        .sweep(Motion::Bump)
+        .steps
+        .last()
+        .expect("steps")
+        .metrics
+        .left
+        .camber
+}
+
+/// Types a value into the table cell `column` (0 = x, 1 = y, 2 = z) of `point`.
+fn type_into_table(
+    harness: &mut Harness<'_, HardpointApp>,
+    point: &str,
+    column: usize,
+    text: &str,
+) {
+    harness.get_by_role_and_label(Role::Button, point).click();
+    harness.run();
+    let cells = harness
+        .get_all_by_role_and_label(Role::SpinButton, point)
+        .collect::<Vec<_>>();
+    assert_eq!(cells.len(), 3, "three coordinate cells for {point}");
+    cells[column].focus();
+    harness.run();
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    harness.run();
+    // The focused cell edits as text in place (the spin button holds the text run).
+    let cells = harness
+        .get_all_by_role_and_label(Role::SpinButton, point)
+        .collect::<Vec<_>>();
+    cells[column].type_text(text);
+    harness.run();
+    harness.key_press(egui::Key::Enter);
+    harness.run();
+}
+
+#[test]
+fn typing_a_coordinate_in_the_table_moves_the_point_and_the_curves() {
+    let mut harness = harness();
+    let camber_before = camber_at_full_bump(harness.state());
+    type_into_table(&mut harness, "uca_outer", 2, "470");
+    let app = harness.state();
+    assert!(
+        (uca_outer_z(app) - 0.470).abs() < 1e-12,
+        "z is now {} m",
+        uca_outer_z(app)
+    );
+    assert_eq!(
+        app.selected,
+        Some(PointId {
+            axle: AxlePosition::Front,
+            side: Side::Left,
+            name: "uca_outer"
+        })
+    );
+    let camber_after = camber_at_full_bump(app);
+    assert!(
+        (camber_after - camber_before).abs() > 1e-4,
+        "camber at full bump changed: {camber_before} -> {camber_after}"
+    );
+    assert!(app.title().ends_with('*'), "unsaved mark: {}", app.title());
+}
+
+#[test]
+fn undo_restores_the_design_exactly_and_redo_reapplies_it() {
+    let mut harness = harness();
+    let original = harness.state().design.clone();
+    type_into_table(&mut harness, "uca_outer", 2, "470");
+    let edited = harness.state().design.clone();
+    assert_ne!(edited, original);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    assert_eq!(
+        harness.state().design,
+        original,
+        "one undo restores the design"
+    );
+    harness.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::Z,
+    );
+    harness.run();
+    assert_eq!(harness.state().design, edited, "redo reapplies it");
+}
+
+#[test]
+fn dragging_a_point_with_z_held_moves_it_along_z_only_and_is_one_undo_step() {
+    let mut harness = harness();
+    let original = harness.state().design.clone();
+    let id = PointId {
+        axle: AxlePosition::Front,
+        side: Side::Left,
+        name: "uca_outer",
+    };
+    // Where the point is on screen: the viewport's rect and the app's camera.
+    let (start, rect) = {
+        let app = harness.state();
+        let scene = hardpoint::ui::viewport_ui::scene_of(app);
+        let p = scene
+            .pickable
+            .iter()
+            .find(|p| p.id == id)
+            .expect("pickable")
+            .position;
+        let rect = harness.get_by_label("3D view").rect();
+        let size = glam::Vec2::new(rect.width(), rect.height());
+        let (pixel, _) = app.camera.project(p, size).expect("visible");
+        (rect.min + egui::vec2(pixel.x, pixel.y), rect)
+    };
+    assert!(rect.contains(start));
+    harness.hover_at(start);
+    harness.run();
+    harness.key_down(egui::Key::Z);
+    harness.drag_at(start);
+    harness.run();
+    for k in 1..=10 {
+        harness.hover_at(start + egui::vec2(0.0, -4.0 * k as f32));
+        harness.run();
+    }
+    harness.drop_at(start + egui::vec2(0.0, -40.0));
+    harness.key_up(egui::Key::Z);
+    harness.run();
+    let app = harness.state();
+    let before = original
+        .front
+        .as_ref()
+        .expect("front")
+        .hardpoints
+        .get("uca_outer")
+        .expect("p");
+    let after = app
+        .design
+        .front
+        .as_ref()
+        .expect("front")
+        .hardpoints
+        .get("uca_outer")
+        .expect("p");
+    assert!(
+        (after.x - before.x).abs() < 1e-12 && (after.y - before.y).abs() < 1e-12,
+        "{before} -> {after}"
+    );
+    assert!(
+        after.z > before.z + 0.005,
+        "dragging up raised the point: {before} -> {after}"
+    );
+    // Snapped to the 0.5 mm grid.
+    let mm = after.z * 1000.0;
+    assert!((mm * 2.0 - (mm * 2.0).round()).abs() < 1e-6, "{mm} mm");
+    assert_eq!(app.selected, Some(id));
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    assert_eq!(
+        harness.state().design,
+        original,
+        "the whole drag is one undo step"
+    );
+}
+
+#[test]
+fn an_edit_that_locks_the_mechanism_is_kept_and_explained() {
+    let mut harness = harness();
+    // The tie rod's inner end moved out to 45 mm from its outer end: too short a tie rod, it
+    // locks part-way through bump and rebound.
+    type_into_table(&mut harness, "tierod_inner", 1, "690");
+    let app = harness.state();
+    let y = app
+        .design
+        .front
+        .as_ref()
+        .expect("front")
+        .hardpoints
+        .get("tierod_inner")
+        .expect("p")
+        .y;
+    assert!((y - 0.690).abs() < 1e-12, "the edit is kept: {y}");
+    let problems = app.analysis.problems();
+    assert!(!problems.is_empty(), "the failure is reported");
+    assert!(
+        problems.iter().any(|p| p.contains("locks between")),
+        "{problems:?}"
+    );
+    let bump = &app.analysis.axle(AxlePosition::Front).expect("front").bump;
+    assert!(
+        !bump.steps.is_empty() && !bump.failures.is_empty(),
+        "the valid part of the curve is kept"
+    );
+    let status = harness.get_by_label_contains("locks between");
+    assert!(
+        format!("{status:?}").contains("tie rod"),
+        "the status line names the tie rod"
+    );
+}
+
+#[test]
+fn snapshot_main_window_on_the_default_design() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    harness.snapshot("app_main_window");
+}
+
+#[test]
+fn snapshot_main_window_with_a_baseline_overlay() {
+    let mut harness = harness();
+    harness
+        .state_mut()
+        .commands
+        .push(hardpoint::app::Command::SetBaseline);
+    harness.run();
+    type_into_table(&mut harness, "uca_outer", 2, "470");
+    harness.run_steps(2);
+    assert!(harness.state().baseline.is_some());
+    harness.snapshot("app_baseline_overlay");
+}
+
+#[test]
+fn the_symbols_the_readout_uses_are_in_the_bundled_font() {
+    // A glyph missing from egui's bundled font would panic here (and show as tofu in the app).
+    let mut harness = Harness::new_ui(|ui| {
+        ui.label("∞ — Δ ° · …");
+    });
+    harness.run();
+}
