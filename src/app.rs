@@ -121,6 +121,10 @@ pub struct UiState {
     /// Edit left and right together (the right corner mirrors the left).
     pub symmetric: bool,
     pub recent: Vec<PathBuf>,
+    /// Sweep ranges: bump ± mm, roll ± deg, rack ± mm.
+    pub bump_range_mm: f64,
+    pub roll_range_deg: f64,
+    pub rack_range_mm: f64,
     /// Camera: target (m), distance (m), yaw, pitch (rad).
     pub camera: Option<([f32; 3], f32, f32, f32)>,
 }
@@ -154,6 +158,9 @@ impl Default for UiState {
             snap_mm: 0.5,
             symmetric: true,
             recent: Vec::new(),
+            bump_range_mm: 80.0,
+            roll_range_deg: 3.0,
+            rack_range_mm: 40.0,
             camera: None,
         }
     }

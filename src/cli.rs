@@ -17,7 +17,8 @@ pub const USAGE: &str = "\
 hardpoint: suspension kinematics
 
 USAGE:
-  hardpoint                         summary of the built-in default design
+  hardpoint                         the window on the built-in default design
+  hardpoint DESIGN.toml             the window on a design file
   hardpoint sweep DESIGN [--axle front|rear] [--motion bump|roll|steer]
                   [--from A --to B --step S] [--travel-reference wheel-centre|contact-patch]
                   [--out FILE]      sweep CSV (stdout without --out)

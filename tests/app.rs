@@ -227,6 +227,13 @@ fn an_edit_that_locks_the_mechanism_is_kept_and_explained() {
         !bump.steps.is_empty() && !bump.failures.is_empty(),
         "the valid part of the curve is kept"
     );
+    let flagged = hardpoint::ui::viewport_ui::scene_of(app);
+    let red = flagged
+        .spheres
+        .iter()
+        .filter(|s| s.color[0] > 0.7 && s.color[1] < 0.05)
+        .count();
+    assert_eq!(red, 2, "the tie rod's two points are highlighted");
     let status = harness.get_by_label_contains("locks between");
     assert!(
         format!("{status:?}").contains("tie rod"),

@@ -60,6 +60,8 @@ pub struct SceneOptions {
     pub labels: bool,
     /// Leave out the wheels (to see the links in a side view).
     pub hide_wheels: bool,
+    /// Points of a constraint that cannot be met, drawn red and larger.
+    pub flagged: [Option<PointId>; 2],
 }
 
 /// A text label at a world position (drawn by the UI layer, which has fonts).
@@ -139,6 +141,9 @@ impl Palette {
     }
     fn selected() -> [f32; 4] {
         srgb(1.0, 0.85, 0.0)
+    }
+    fn flagged() -> [f32; 4] {
+        srgb(0.90, 0.05, 0.05)
     }
     fn hovered() -> [f32; 4] {
         srgb(0.10, 0.80, 0.90)
@@ -333,7 +338,9 @@ impl Scene {
                 name: point.name,
             };
             let position = v3(point.position);
-            let (radius, color) = if options.selected == Some(id) {
+            let (radius, color) = if options.flagged.contains(&Some(id)) {
+                (JOINT_RADIUS * 1.6, Palette::flagged())
+            } else if options.selected == Some(id) {
                 (JOINT_RADIUS * 1.6, Palette::selected())
             } else if options.hovered == Some(id) {
                 (JOINT_RADIUS * 1.35, Palette::hovered())

@@ -94,11 +94,12 @@ pub fn menu_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
         if app.ui.motion != before {
             app.ui.pose_value = 0.0;
         }
-        let (range, unit) = match app.ui.motion {
-            MotionChoice::Bump => (-80.0..=80.0, " mm"),
-            MotionChoice::Roll => (-3.0..=3.0, "°"),
-            MotionChoice::Steer => (-40.0..=40.0, " mm"),
+        let (half, unit) = match app.ui.motion {
+            MotionChoice::Bump => (app.ui.bump_range_mm, " mm"),
+            MotionChoice::Roll => (app.ui.roll_range_deg, "°"),
+            MotionChoice::Steer => (app.ui.rack_range_mm, " mm"),
         };
+        let range = -half..=half;
         ui.add(
             egui::Slider::new(&mut app.ui.pose_value, range)
                 .suffix(unit)
@@ -111,6 +112,32 @@ pub fn menu_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
         {
             app.ui.pose_value = 0.0;
         }
+        ui.menu_button("Ranges…", |ui| {
+            egui::Grid::new("ranges").show(ui, |ui| {
+                ui.label("bump ±");
+                ui.add(
+                    egui::DragValue::new(&mut app.ui.bump_range_mm)
+                        .range(1.0..=300.0)
+                        .suffix(" mm"),
+                );
+                ui.end_row();
+                ui.label("roll ±");
+                ui.add(
+                    egui::DragValue::new(&mut app.ui.roll_range_deg)
+                        .range(0.1..=10.0)
+                        .speed(0.05)
+                        .suffix("°"),
+                );
+                ui.end_row();
+                ui.label("rack ±");
+                ui.add(
+                    egui::DragValue::new(&mut app.ui.rack_range_mm)
+                        .range(1.0..=200.0)
+                        .suffix(" mm"),
+                );
+                ui.end_row();
+            });
+        });
         ui.separator();
         egui::ComboBox::from_label("shown")
             .selected_text(match app.ui.shown {

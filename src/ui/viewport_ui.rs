@@ -118,8 +118,53 @@ pub fn scene_of(app: &HardpointApp) -> Scene {
             hovered: app.hovered,
             labels: app.ui.labels,
             hide_wheels: app.ui.hide_wheels,
+            flagged: flagged_points(app),
         },
     )
+}
+
+/// The two points of the first constraint that cannot be met (its label ends with
+/// `(inner–outer)`), on the side that failed.
+fn flagged_points(app: &HardpointApp) -> [Option<PointId>; 2] {
+    for position in [AxlePosition::Front, AxlePosition::Rear] {
+        let Some(axle) = app.analysis.axle(position) else {
+            continue;
+        };
+        let Some(topology) = app.design.axle(position).map(|a| a.topology) else {
+            continue;
+        };
+        let failure = [&axle.bump, &axle.roll, &axle.steer]
+            .into_iter()
+            .find_map(|s| s.failures.first());
+        let Some(failure) = failure else { continue };
+        let side = if failure.side == "right" {
+            Side::Right
+        } else {
+            Side::Left
+        };
+        let label = failure.error.constraint();
+        let names = label
+            .rsplit_once('(')
+            .and_then(|(_, rest)| rest.strip_suffix(')'))
+            .map(|pair| pair.split('–').collect::<Vec<_>>())
+            .unwrap_or_default();
+        let known = |name: &str| {
+            [topology.required_points(), topology.optional_points()]
+                .concat()
+                .into_iter()
+                .find(|n| *n == name)
+                .map(|name| PointId {
+                    axle: position,
+                    side,
+                    name,
+                })
+        };
+        return [
+            names.first().and_then(|n| known(n)),
+            names.get(1).and_then(|n| known(n)),
+        ];
+    }
+    [None, None]
 }
 
 /// Renders the current view offscreen as PNG bytes (File ▸ Export view), through the same
