@@ -3,31 +3,17 @@
 //! the CPU cost of building the scene.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use hardpoint::kinematics::{AxleModel, AxlePosition, Motion, SolveOptions, TravelReference};
+use hardpoint::kinematics::{AxlePosition, Motion};
 use hardpoint::render::{Camera, Offscreen, PosedAxle, Scene, SceneOptions, StandardView};
 use std::hint::black_box;
 
 fn render(c: &mut Criterion) {
     let design = hardpoint::io::presets::default_design().expect("default design");
-    let models: Vec<AxleModel> = [AxlePosition::Front, AxlePosition::Rear]
+    let both = [AxlePosition::Front, AxlePosition::Rear];
+    let solved = hardpoint::analysis::pose_axles(&design, &both, Motion::Bump, 0.0).expect("poses");
+    let posed: Vec<PosedAxle<'_>> = solved
         .iter()
-        .map(|p| {
-            AxleModel::from_design(&design, *p, design.axle(*p).expect("axle")).expect("model")
-        })
-        .collect();
-    let posed: Vec<PosedAxle<'_>> = models
-        .iter()
-        .map(|model| PosedAxle {
-            model,
-            step: model
-                .solve_at(
-                    Motion::Bump,
-                    0.0,
-                    TravelReference::WheelCentre,
-                    &SolveOptions::default(),
-                )
-                .expect("pose"),
-        })
+        .map(|(model, step)| PosedAxle { model, step: *step })
         .collect();
     let options = SceneOptions::default();
     c.bench_function("scene_build/full_car", |b| {

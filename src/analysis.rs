@@ -132,6 +132,47 @@ impl Analysis {
     }
 }
 
+/// Why axles could not be posed for a picture.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PoseAxlesError {
+    #[error("the design has no {0} axle")]
+    NoAxle(&'static str),
+    #[error(transparent)]
+    Axle(#[from] AxleError),
+    #[error(transparent)]
+    Pose(#[from] PoseError),
+}
+
+/// Builds and poses each requested axle: travel and roll move every axle, rack travel only the
+/// front one (the rear stays at its design position). What `render` and the image tests draw.
+///
+/// # Errors
+/// [`PoseAxlesError`] when an axle is missing, cannot be built or cannot reach the pose.
+pub fn pose_axles(
+    design: &Design,
+    positions: &[AxlePosition],
+    motion: Motion,
+    value: f64,
+) -> Result<Vec<(AxleModel, SweepStep)>, PoseAxlesError> {
+    let options = SolveOptions::default();
+    positions
+        .iter()
+        .map(|&position| {
+            let axle = design
+                .axle(position)
+                .ok_or(PoseAxlesError::NoAxle(position.name()))?;
+            let model = AxleModel::from_design(design, position, axle)?;
+            let value = if motion == Motion::Steer && position == AxlePosition::Rear {
+                0.0
+            } else {
+                value
+            };
+            let step = model.solve_at(motion, value, TravelReference::WheelCentre, &options)?;
+            Ok((model, step))
+        })
+        .collect()
+}
+
 fn analyse(
     design: &Design,
     position: AxlePosition,

@@ -61,7 +61,7 @@ pub enum CliError {
     #[error("the design has no {0} axle")]
     NoAxle(&'static str),
     #[error("{0}")]
-    Pose(#[from] crate::kinematics::PoseError),
+    Pose(#[from] crate::analysis::PoseAxlesError),
     #[error("{0}")]
     Render(#[from] crate::render::RenderError),
     #[error("{0}")]
@@ -415,29 +415,6 @@ fn summary(design: &Design) -> Result<String, CliError> {
     Ok(out)
 }
 
-/// Solves each requested axle at the requested pose: travel and roll move both axles, rack
-/// only the front one (the rear stays at its design position).
-fn posed_axles(
-    design: &Design,
-    axles: &[AxlePosition],
-    motion: Motion,
-    value: f64,
-) -> Result<Vec<(AxleModel, crate::kinematics::SweepStep)>, CliError> {
-    let options = SolveOptions::default();
-    let mut out = Vec::new();
-    for &position in axles {
-        let model = axle_model(design, position)?;
-        let value = if motion == Motion::Steer && position == AxlePosition::Rear {
-            0.0
-        } else {
-            value
-        };
-        let step = model.solve_at(motion, value, TravelReference::WheelCentre, &options)?;
-        out.push((model, step));
-    }
-    Ok(out)
-}
-
 fn render(options: &mut Options) -> Result<Outcome, CliError> {
     use crate::render::{
         Camera, Construction, Offscreen, PosedAxle, Scene, SceneOptions, StandardView,
@@ -534,7 +511,7 @@ fn render(options: &mut Options) -> Result<Outcome, CliError> {
     let timing = options.take("timing").is_some();
     let labels = options.take("labels").is_some();
     options.finish()?;
-    let solved = posed_axles(&design, &axles, pose.0, pose.1)?;
+    let solved = crate::analysis::pose_axles(&design, &axles, pose.0, pose.1)?;
     let posed: Vec<PosedAxle<'_>> = solved
         .iter()
         .map(|(model, step)| PosedAxle { model, step: *step })

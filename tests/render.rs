@@ -14,9 +14,7 @@ mod common;
 use std::path::PathBuf;
 
 use hardpoint::io::png_image::{decode_png, encode_png};
-use hardpoint::kinematics::{
-    AxleModel, AxlePosition, Design, Motion, SolveOptions, TravelReference,
-};
+use hardpoint::kinematics::{AxlePosition, Design, Motion};
 use hardpoint::render::{
     Camera, Construction, Offscreen, PosedAxle, Scene, SceneOptions, StandardView,
 };
@@ -64,23 +62,10 @@ fn render(
     view: StandardView,
     options: SceneOptions,
 ) -> Vec<u8> {
-    let models: Vec<AxleModel> = axles
+    let solved = hardpoint::analysis::pose_axles(design, axles, motion, value).expect("poses");
+    let posed: Vec<PosedAxle<'_>> = solved
         .iter()
-        .map(|p| AxleModel::from_design(design, *p, design.axle(*p).expect("axle")).expect("model"))
-        .collect();
-    let posed: Vec<PosedAxle<'_>> = models
-        .iter()
-        .map(|model| PosedAxle {
-            model,
-            step: model
-                .solve_at(
-                    motion,
-                    value,
-                    TravelReference::WheelCentre,
-                    &SolveOptions::default(),
-                )
-                .expect("poses"),
-        })
+        .map(|(model, step)| PosedAxle { model, step: *step })
         .collect();
     let scene = Scene::build(&posed, &options);
     let camera = Camera::standard(view, scene.min, scene.max, WIDTH as f32 / HEIGHT as f32);

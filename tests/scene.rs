@@ -1,8 +1,6 @@
 //! The 3D scene as data: what is drawn and picked, without a GPU.
 
-use hardpoint::kinematics::{
-    AxleModel, AxlePosition, Design, Motion, Side, SolveOptions, TravelReference,
-};
+use hardpoint::kinematics::{AxlePosition, Design, Motion, Side};
 use hardpoint::render::scene::Pickable;
 use hardpoint::render::{Construction, PointId, PosedAxle, Scene, SceneOptions};
 
@@ -11,27 +9,12 @@ fn default_design() -> Design {
 }
 
 fn scene(design: &Design, travel: f64, options: &SceneOptions) -> Scene {
-    let models: Vec<AxleModel> = [AxlePosition::Front, AxlePosition::Rear]
+    let both = [AxlePosition::Front, AxlePosition::Rear];
+    let solved =
+        hardpoint::analysis::pose_axles(design, &both, Motion::Bump, travel).expect("poses");
+    let posed: Vec<PosedAxle<'_>> = solved
         .iter()
-        .filter_map(|p| {
-            design
-                .axle(*p)
-                .map(|a| AxleModel::from_design(design, *p, a).expect("model"))
-        })
-        .collect();
-    let posed: Vec<PosedAxle<'_>> = models
-        .iter()
-        .map(|model| PosedAxle {
-            model,
-            step: model
-                .solve_at(
-                    Motion::Bump,
-                    travel,
-                    TravelReference::WheelCentre,
-                    &SolveOptions::default(),
-                )
-                .expect("pose"),
-        })
+        .map(|(model, step)| PosedAxle { model, step: *step })
         .collect();
     Scene::build(&posed, options)
 }

@@ -169,15 +169,10 @@ impl CornerModel {
                     rear: pt("uca_rear")?,
                     outer: pt("uca_outer")?,
                 };
+                let [lca_front_leg, lca_rear_leg] = lower_arm_legs(points)?;
                 let rods = vec![
-                    rod(
-                        "lower arm front leg",
-                        "lca_front",
-                        "lca_outer",
-                        points,
-                        false,
-                    )?,
-                    rod("lower arm rear leg", "lca_rear", "lca_outer", points, false)?,
+                    lca_front_leg,
+                    lca_rear_leg,
                     rod(
                         "upper arm front leg",
                         "uca_front",
@@ -209,15 +204,10 @@ impl CornerModel {
                 let axis = axis.normalize();
                 let n1 = axis.any_orthonormal_vector();
                 let n2 = axis.cross(n1);
+                let [lca_front_leg, lca_rear_leg] = lower_arm_legs(points)?;
                 let rods = vec![
-                    rod(
-                        "lower arm front leg",
-                        "lca_front",
-                        "lca_outer",
-                        points,
-                        false,
-                    )?,
-                    rod("lower arm rear leg", "lca_rear", "lca_outer", points, false)?,
+                    lca_front_leg,
+                    lca_rear_leg,
                     rod("tie rod", "tierod_inner", "tierod_outer", points, true)?,
                 ];
                 let strut = StrutAxis {
@@ -350,6 +340,20 @@ impl CornerModel {
 /// ```
 pub fn design_spin_axis(wheel: &WheelSetup) -> DVec3 {
     DVec3::new(wheel.static_toe.tan(), 1.0, -wheel.static_camber.tan()).normalize()
+}
+
+/// The two legs of the lower A-arm, which double wishbones and struts share.
+fn lower_arm_legs(points: &Hardpoints) -> Result<[Rod; 2], ModelError> {
+    Ok([
+        rod(
+            "lower arm front leg",
+            "lca_front",
+            "lca_outer",
+            points,
+            false,
+        )?,
+        rod("lower arm rear leg", "lca_rear", "lca_outer", points, false)?,
+    ])
 }
 
 fn rod(

@@ -303,7 +303,31 @@ impl SceneRenderer {
         self.line_vertex_count = scene.lines.len() as u32;
     }
 
-    /// Draws the prepared scene.
+    /// Uploads the scene and camera, draws them into `target` and submits the work.
+    pub fn draw_into(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &RenderTarget,
+        scene: &Scene,
+        camera: &Camera,
+    ) -> wgpu::CommandEncoder {
+        self.prepare(
+            device,
+            queue,
+            scene,
+            camera,
+            target.width as f32 / target.height as f32,
+        );
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("hardpoint scene"),
+        });
+        target.encode(&mut encoder, self);
+        encoder
+    }
+
+    /// Draws the prepared scene (the caller's render pass needs a [`DEPTH_FORMAT`] depth
+    /// attachment).
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>) {
         pass.set_bind_group(0, &self.bind_group, &[]);
         if self.line_vertex_count > 0 {
@@ -541,19 +565,9 @@ impl Offscreen {
     /// [`RenderError::Readback`] when the GPU cannot map the result.
     pub fn render(&mut self, scene: &Scene, camera: &Camera) -> Result<RgbaImage, RenderError> {
         let (width, height) = (self.target.width, self.target.height);
-        self.renderer.prepare(
-            &self.device,
-            &self.queue,
-            scene,
-            camera,
-            width as f32 / height as f32,
-        );
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("hardpoint offscreen"),
-            });
-        self.target.encode(&mut encoder, &self.renderer);
+        let mut encoder =
+            self.renderer
+                .draw_into(&self.device, &self.queue, &self.target, scene, camera);
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
                 texture: &self.target.resolved,

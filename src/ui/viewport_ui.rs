@@ -74,19 +74,9 @@ impl ViewGpu {
         let Some((target, id)) = &self.target else {
             return egui::TextureId::default();
         };
-        self.renderer.prepare(
-            &self.device,
-            &self.queue,
-            scene,
-            camera,
-            width as f32 / height as f32,
-        );
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("view"),
-            });
-        target.encode(&mut encoder, &self.renderer);
+        let encoder = self
+            .renderer
+            .draw_into(&self.device, &self.queue, target, scene, camera);
         self.queue.submit([encoder.finish()]);
         *id
     }
