@@ -123,10 +123,16 @@ pub struct SceneRenderer {
     line_vertex_count: u32,
 }
 
-/// The mesh shader source.
-pub const MESH_SHADER: &str = include_str!("../../shaders/mesh.wgsl");
-/// The line shader source.
-pub const LINE_SHADER: &str = include_str!("../../shaders/line.wgsl");
+/// The mesh shader source: the shared prelude, then `mesh.wgsl`.
+pub const MESH_SHADER: &str = concat!(
+    include_str!("../../shaders/common.wgsl"),
+    include_str!("../../shaders/mesh.wgsl")
+);
+/// The line shader source: the shared prelude, then `line.wgsl`.
+pub const LINE_SHADER: &str = concat!(
+    include_str!("../../shaders/common.wgsl"),
+    include_str!("../../shaders/line.wgsl")
+);
 
 impl SceneRenderer {
     /// Pipelines for a colour target of `format` with `samples` samples and a
