@@ -256,3 +256,120 @@ mod tests {
         );
     }
 }
+
+/// Why the ride and roll figures cannot be computed for a design.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RideInputError {
+    #[error(
+        "the design has no mass data: add mass_kg, cg_x_mm and pitch_gyradius_mm (or pitch_inertia_kg_m2) to [vehicle]"
+    )]
+    NoMass,
+    #[error("the design needs both a front and a rear axle for ride and roll")]
+    OneAxle,
+    #[error("the {0} axle has no elastic data: add unsprung_mass_kg and a [{0}.spring] table")]
+    NoElastics(&'static str),
+    #[error("the {0} axle has no spring: add a [{0}.spring] table")]
+    NoSpring(&'static str),
+    #[error("the {axle} axle could not be solved at its design position: {message}")]
+    Geometry { axle: &'static str, message: String },
+    #[error(
+        "the {0} axle has no spring points, so no motion ratio: add spring_lower and spring_upper, or give wheel_rate_n_per_mm"
+    )]
+    NoMotionRatio(&'static str),
+}
+
+/// The inputs of [`crate::ride::ride_report`] for a design: its mass and elastic data, and its
+/// geometry at the design position (motion ratios, kinematic roll-centre heights, tracks, wheel
+/// centre heights) from the analysis.
+///
+/// # Errors
+/// [`RideInputError`] naming what the design lacks.
+pub fn ride_inputs(
+    design: &Design,
+    analysis: &Analysis,
+) -> Result<
+    (
+        crate::ride::MassData,
+        [crate::ride::AxleElastics; 2],
+        [crate::ride::AxleGeometry; 2],
+    ),
+    RideInputError,
+> {
+    use crate::kinematics::{BarSpec, SpringSpec};
+    use crate::ride::{AntiRollBar, AxleElastics, AxleGeometry, MassData, SpringRate};
+    let mass = design.vehicle.mass.ok_or(RideInputError::NoMass)?;
+    let mass_data = MassData {
+        mass: mass.mass,
+        cg_x: mass.cg_x,
+        cg_height: design.vehicle.cg_height,
+        pitch_inertia: mass.pitch_inertia(),
+        wheelbase: design.vehicle.wheelbase,
+    };
+    let mut elastics = Vec::with_capacity(2);
+    let mut geometry = Vec::with_capacity(2);
+    for position in [AxlePosition::Front, AxlePosition::Rear] {
+        let name = position.name();
+        let axle = design.axle(position).ok_or(RideInputError::OneAxle)?;
+        let e = axle.elastics.ok_or(RideInputError::NoElastics(name))?;
+        let spring = match e.spring.ok_or(RideInputError::NoSpring(name))? {
+            SpringSpec::AtSpring(k) => SpringRate::AtSpring(k),
+            SpringSpec::AtWheel(k) => SpringRate::AtWheel(k),
+        };
+        let arb = e.arb.map(|arb| AntiRollBar {
+            torsional_rate: match arb.bar {
+                BarSpec::Rate(rate) => rate,
+                BarSpec::Round {
+                    diameter,
+                    inner_diameter,
+                    active_length,
+                    shear_modulus,
+                } => AntiRollBar::bar_rate(diameter, inner_diameter, active_length, shear_modulus),
+            },
+            lever_arm: arb.lever_arm,
+            motion_ratio: arb.motion_ratio,
+        });
+        elastics.push(AxleElastics {
+            unsprung_mass: e.unsprung_mass,
+            tyre_rate: e.tyre_rate,
+            spring,
+            arb,
+            damper_rate: e.damper.map(|d| d.rate),
+        });
+        let solved = analysis
+            .axle(position)
+            .ok_or_else(|| RideInputError::Geometry {
+                axle: name,
+                message: analysis.problems().first().cloned().unwrap_or_default(),
+            })?;
+        let step = solved
+            .bump
+            .steps
+            .iter()
+            .find(|s| s.input == 0.0)
+            .ok_or_else(|| RideInputError::Geometry {
+                axle: name,
+                message: "no design-position step".into(),
+            })?;
+        let m = &step.metrics;
+        let spring_mr = match (m.left.spring_motion_ratio, spring) {
+            (Ok(mr), _) => mr,
+            (Err(_), SpringRate::AtWheel(_)) => 1.0,
+            (Err(_), SpringRate::AtSpring(_)) => return Err(RideInputError::NoMotionRatio(name)),
+        };
+        geometry.push(AxleGeometry {
+            spring_motion_ratio: spring_mr,
+            damper_motion_ratio: m.left.damper_motion_ratio.ok(),
+            roll_centre_height: m.axle.roll_centre_z.map_err(|u| RideInputError::Geometry {
+                axle: name,
+                message: format!("roll centre: {}", u.0),
+            })?,
+            track: solved.model.static_track(),
+            wheel_centre_height: m.left.wheel_center.z - m.left.contact_patch.z,
+        });
+    }
+    Ok((
+        mass_data,
+        [elastics[0], elastics[1]],
+        [geometry[0], geometry[1]],
+    ))
+}

@@ -530,6 +530,7 @@ fn default_design() -> Design {
                 cg_height: 0.5,
                 front_brake_fraction: 0.6,
                 front_drive_fraction: 0.0,
+                mass: None,
             },
             front: None,
             rear: None,

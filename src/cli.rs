@@ -29,6 +29,7 @@ USAGE:
                   [--travel MM | --roll DEG | --rack MM] [--axle front|rear|both]
                   [--show steer-axis,front-view,side-view,roll-axis] [--wheels solid|hidden]
                   [--samples 4|1] [--labels] [--timing]
+  hardpoint ride DESIGN [--preset olley_comfort|olley_sport|formula_student|track] [--json]
 
 DESIGN is a design file (.toml) or `default` for the built-in design.
 Ranges are in mm (bump, steer) or degrees (roll). Defaults: bump -80..80 step 1,
@@ -66,6 +67,14 @@ pub enum CliError {
     Render(#[from] crate::render::RenderError),
     #[error("{0}")]
     Png(#[from] crate::io::png_image::PngError),
+    #[error("{0}")]
+    RideInput(#[from] crate::analysis::RideInputError),
+    #[error("{0}")]
+    Ride(#[from] crate::ride::RideError),
+    #[error("{0}")]
+    Preset(#[from] crate::ride::PresetError),
+    #[error("ride preset {0}")]
+    RidePreset(String),
 }
 
 /// What a successful run reports.
@@ -101,6 +110,7 @@ pub fn run(args: &[String]) -> Result<Outcome, CliError> {
         "export-hardpoints" => export_hardpoints(&mut options),
         "import-hardpoints" => import_hardpoints(&mut options),
         "render" => render(&mut options),
+        "ride" => ride(&mut options),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
             Ok(Outcome::Done)
@@ -110,7 +120,7 @@ pub fn run(args: &[String]) -> Result<Outcome, CliError> {
 }
 
 /// Options that take no value.
-const FLAGS: &[&str] = &["timing", "labels"];
+const FLAGS: &[&str] = &["timing", "labels", "json"];
 
 /// Parsed `--key value` options and positional arguments.
 struct Options {
@@ -557,4 +567,61 @@ fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
     temp.push(".tmp");
     std::fs::write(&temp, bytes).map_err(write_err)?;
     std::fs::rename(&temp, path).map_err(write_err)
+}
+
+fn ride(options: &mut Options) -> Result<Outcome, CliError> {
+    use crate::io::ride_preset::{RIDE_PRESETS, ride_preset};
+    let design = options.design()?;
+    let preset_name = options.take("preset");
+    let json = options.take("json").is_some();
+    options.finish()?;
+    let reference = preset_name
+        .clone()
+        .unwrap_or_else(|| "olley_comfort".into());
+    let preset = match ride_preset(&reference) {
+        Some(Ok(p)) => p,
+        Some(Err(e)) => return Err(CliError::RidePreset(format!("{reference}: {e}"))),
+        None => {
+            let known: Vec<&str> = RIDE_PRESETS.iter().map(|(n, _)| *n).collect();
+            return Err(CliError::Usage(format!(
+                "--preset: `{reference}` is not one of {}",
+                known.join(", ")
+            )));
+        }
+    };
+    let analysis =
+        crate::analysis::Analysis::compute(&design, &crate::analysis::AnalysisSettings::default());
+    let (mass, elastics, geometry) = crate::analysis::ride_inputs(&design, &analysis)?;
+    let setup = match preset_name {
+        Some(_) => Some(crate::ride::apply_preset(
+            &mass,
+            [&elastics[0], &elastics[1]],
+            [&geometry[0], &geometry[1]],
+            &preset,
+        )?),
+        None => None,
+    };
+    let used = setup.as_ref().map_or(elastics, |s| s.elastics);
+    let report =
+        crate::ride::ride_report(&mass, [&used[0], &used[1]], [&geometry[0], &geometry[1]])?;
+    let checks = crate::ride::olley_checks(&report, &mass, &preset);
+    let text = if json {
+        crate::io::ride_json::ride_json(
+            &design.name,
+            &preset.name,
+            &report,
+            &checks,
+            setup.as_ref(),
+        )
+    } else {
+        crate::io::ride_json::ride_text(
+            &design.name,
+            &preset.name,
+            &report,
+            &checks,
+            setup.as_ref(),
+        )
+    };
+    print!("{text}");
+    Ok(Outcome::Done)
 }

@@ -13,5 +13,6 @@ pub mod cli;
 pub mod io;
 pub mod kinematics;
 pub mod render;
+pub mod ride;
 pub mod ui;
 pub mod units;

@@ -128,7 +128,7 @@ fn out_of_range_and_wrong_values_are_explained() {
         1,
     ));
     assert!(
-        err.contains("trailing_arm") && err.contains("line 13"),
+        err.contains("trailing_arm") && err.contains("line 17"),
         "{err}"
     );
     let hatchback = PRESETS[1].1;

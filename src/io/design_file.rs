@@ -12,12 +12,16 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use crate::kinematics::{
-    AxleDesign, AxleError, AxleModel, AxlePosition, Brakes, Design, Drive, Hardpoints, LowerMount,
-    Topology, Vehicle, WheelSetup,
+    ArbSpec, AxleDesign, AxleError, AxleModel, AxlePosition, BarSpec, Brakes, DamperSpec, Design,
+    Drive, ElasticSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, SpringSpec, Topology,
+    Vehicle, WheelSetup,
 };
 use crate::units::{deg_to_rad, mm_to_m, point_mm_to_m, rad_to_deg};
 
 use super::number::{format_decimal, format_mm};
+
+/// Shear modulus of spring steel (GPa), when a bar does not give its own.
+pub const STEEL_SHEAR_MODULUS_GPA: f64 = 79.3;
 
 /// The format version this program reads and writes.
 pub const FORMAT_VERSION: i64 = 1;
@@ -54,6 +58,38 @@ struct VehicleFile {
     cg_height_mm: Spanned<f64>,
     front_brake_fraction: Spanned<f64>,
     front_drive_fraction: Spanned<f64>,
+    mass_kg: Option<Spanned<f64>>,
+    cg_x_mm: Option<Spanned<f64>>,
+    pitch_gyradius_mm: Option<Spanned<f64>>,
+    pitch_inertia_kg_m2: Option<Spanned<f64>>,
+    roll_inertia_kg_m2: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SpringFile {
+    rate_n_per_mm: Option<Spanned<f64>>,
+    wheel_rate_n_per_mm: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ArbFile {
+    torsional_rate_nm_per_deg: Option<Spanned<f64>>,
+    diameter_mm: Option<Spanned<f64>>,
+    inner_diameter_mm: Option<Spanned<f64>>,
+    active_length_mm: Option<Spanned<f64>>,
+    shear_modulus_gpa: Option<Spanned<f64>>,
+    lever_arm_mm: Spanned<f64>,
+    motion_ratio: Spanned<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DamperFile {
+    rate_n_s_per_m: Spanned<f64>,
+    bump_n_s_per_m: Option<Spanned<f64>>,
+    rebound_n_s_per_m: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize, Clone, Copy)]
@@ -105,6 +141,11 @@ struct AxleFile {
     hardpoints: PointTable,
     right_hardpoints: Option<PointTable>,
     wheel: WheelFile,
+    unsprung_mass_kg: Option<Spanned<f64>>,
+    tyre_rate_n_per_mm: Option<Spanned<f64>>,
+    spring: Option<Spanned<SpringFile>>,
+    arb: Option<Spanned<ArbFile>>,
+    damper: Option<Spanned<DamperFile>>,
 }
 
 #[derive(Deserialize)]
@@ -180,7 +221,54 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
             "vehicle.front_drive_fraction",
             0.0..1.000_001,
         )?,
+        mass: None,
     };
+    // Optional numbers: each finite and in range, named by its key when not.
+    let optional = |value: &Option<Spanned<f64>>,
+                    key: &str,
+                    range: Range<f64>|
+     -> Result<Option<f64>, DesignError> {
+        value.as_ref().map(|v| number(v, key, range)).transpose()
+    };
+    const POSITIVE: Range<f64> = 1e-9..1e12;
+    let mut vehicle = vehicle;
+    if let Some(mass) = &v.mass_kg {
+        let mass_kg = number(mass, "vehicle.mass_kg", POSITIVE)?;
+        let cg_x = v.cg_x_mm.as_ref().ok_or_else(|| {
+            field(
+                mass.span(),
+                "vehicle.cg_x_mm",
+                "required with mass_kg: X of the sprung CG (negative, behind the front axle)"
+                    .into(),
+            )
+        })?;
+        let pitch = match (&v.pitch_gyradius_mm, &v.pitch_inertia_kg_m2) {
+            (Some(k), None) => {
+                PitchSpec::Gyradius(mm_to_m(number(k, "vehicle.pitch_gyradius_mm", POSITIVE)?))
+            }
+            (None, Some(i)) => {
+                PitchSpec::Inertia(number(i, "vehicle.pitch_inertia_kg_m2", POSITIVE)?)
+            }
+            _ => {
+                return Err(field(
+                    mass.span(),
+                    "vehicle.pitch_gyradius_mm",
+                    "give one of pitch_gyradius_mm or pitch_inertia_kg_m2 with mass_kg".into(),
+                ));
+            }
+        };
+        vehicle.mass = Some(MassProperties {
+            mass: mass_kg,
+            cg_x: mm_to_m(number(cg_x, "vehicle.cg_x_mm", -20_000.0..20_000.0)?),
+            pitch,
+            roll_inertia: optional(
+                &v.roll_inertia_kg_m2,
+                "vehicle.roll_inertia_kg_m2",
+                POSITIVE,
+            )?,
+        });
+    }
+    let vehicle = vehicle;
     let axle = |position: AxlePosition, file: &AxleFile| -> Result<AxleDesign, DesignError> {
         let prefix = position.name();
         let topology = match file.topology {
@@ -292,7 +380,151 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
                 50.0..2_000.0,
             )?),
         };
+        let elastics = match &file.unsprung_mass_kg {
+            None => {
+                if let Some(span) = file
+                    .spring
+                    .as_ref()
+                    .map(Spanned::span)
+                    .or_else(|| file.arb.as_ref().map(Spanned::span))
+                    .or_else(|| file.damper.as_ref().map(Spanned::span))
+                {
+                    return Err(field(
+                        span,
+                        &format!("{prefix}.unsprung_mass_kg"),
+                        "required with springs, bars or dampers".into(),
+                    ));
+                }
+                None
+            }
+            Some(unsprung) => {
+                let key = |k: &str| format!("{prefix}.{k}");
+                let spring = match &file.spring {
+                    None => None,
+                    Some(spring) => Some(
+                        match (
+                            &spring.get_ref().rate_n_per_mm,
+                            &spring.get_ref().wheel_rate_n_per_mm,
+                        ) {
+                            (Some(r), None) => SpringSpec::AtSpring(
+                                1e3 * number(r, &key("spring.rate_n_per_mm"), POSITIVE)?,
+                            ),
+                            (None, Some(r)) => SpringSpec::AtWheel(
+                                1e3 * number(r, &key("spring.wheel_rate_n_per_mm"), POSITIVE)?,
+                            ),
+                            _ => {
+                                return Err(field(
+                                    spring.span(),
+                                    &key("spring"),
+                                    "give one of rate_n_per_mm or wheel_rate_n_per_mm".into(),
+                                ));
+                            }
+                        },
+                    ),
+                };
+                let arb = match &file.arb {
+                    None => None,
+                    Some(arb_span) => {
+                        let arb = arb_span.get_ref();
+                        let bar = match (&arb.torsional_rate_nm_per_deg, &arb.diameter_mm) {
+                            (Some(rate), None) => BarSpec::Rate(
+                                number(rate, &key("arb.torsional_rate_nm_per_deg"), POSITIVE)?
+                                    .to_degrees(),
+                            ),
+                            (None, Some(d)) => {
+                                let length = arb.active_length_mm.as_ref().ok_or_else(|| {
+                                    field(
+                                        d.span(),
+                                        &key("arb.active_length_mm"),
+                                        "required with diameter_mm".into(),
+                                    )
+                                })?;
+                                BarSpec::Round {
+                                    diameter: mm_to_m(number(
+                                        d,
+                                        &key("arb.diameter_mm"),
+                                        POSITIVE,
+                                    )?),
+                                    inner_diameter: mm_to_m(
+                                        optional(
+                                            &arb.inner_diameter_mm,
+                                            &key("arb.inner_diameter_mm"),
+                                            0.0..1e6,
+                                        )?
+                                        .unwrap_or(0.0),
+                                    ),
+                                    active_length: mm_to_m(number(
+                                        length,
+                                        &key("arb.active_length_mm"),
+                                        POSITIVE,
+                                    )?),
+                                    shear_modulus: 1e9
+                                        * optional(
+                                            &arb.shear_modulus_gpa,
+                                            &key("arb.shear_modulus_gpa"),
+                                            POSITIVE,
+                                        )?
+                                        .unwrap_or(STEEL_SHEAR_MODULUS_GPA),
+                                }
+                            }
+                            _ => {
+                                return Err(field(arb_span.span(), &key("arb"), "give one of torsional_rate_nm_per_deg or diameter_mm (with active_length_mm)".into()));
+                            }
+                        };
+                        Some(ArbSpec {
+                            bar,
+                            lever_arm: mm_to_m(number(
+                                &arb.lever_arm_mm,
+                                &key("arb.lever_arm_mm"),
+                                POSITIVE,
+                            )?),
+                            motion_ratio: number(
+                                &arb.motion_ratio,
+                                &key("arb.motion_ratio"),
+                                POSITIVE,
+                            )?,
+                        })
+                    }
+                };
+                let damper = match &file.damper {
+                    None => None,
+                    Some(d) => {
+                        let d = d.get_ref();
+                        Some(DamperSpec {
+                            rate: number(
+                                &d.rate_n_s_per_m,
+                                &key("damper.rate_n_s_per_m"),
+                                POSITIVE,
+                            )?,
+                            bump: optional(
+                                &d.bump_n_s_per_m,
+                                &key("damper.bump_n_s_per_m"),
+                                POSITIVE,
+                            )?,
+                            rebound: optional(
+                                &d.rebound_n_s_per_m,
+                                &key("damper.rebound_n_s_per_m"),
+                                POSITIVE,
+                            )?,
+                        })
+                    }
+                };
+                Some(ElasticSetup {
+                    unsprung_mass: number(unsprung, &key("unsprung_mass_kg"), POSITIVE)?,
+                    tyre_rate: optional(
+                        &file.tyre_rate_n_per_mm,
+                        &key("tyre_rate_n_per_mm"),
+                        POSITIVE,
+                    )?
+                    .map(|r| 1e3 * r),
+                    spring,
+                    arb,
+                    damper,
+                })
+            }
+        };
         Ok(AxleDesign {
+            elastics,
             topology,
             brakes: match file.brakes {
                 BrakesName::Outboard => Brakes::Outboard,
@@ -361,6 +593,21 @@ pub fn write_design(design: &Design) -> String {
         "front_drive_fraction = {}",
         format_decimal(v.front_drive_fraction)
     );
+    if let Some(m) = &v.mass {
+        let _ = writeln!(out, "mass_kg = {}", format_decimal(m.mass));
+        let _ = writeln!(out, "cg_x_mm = {}", format_mm(m.cg_x));
+        match m.pitch {
+            PitchSpec::Gyradius(k) => {
+                let _ = writeln!(out, "pitch_gyradius_mm = {}", format_mm(k));
+            }
+            PitchSpec::Inertia(i) => {
+                let _ = writeln!(out, "pitch_inertia_kg_m2 = {}", format_decimal(i));
+            }
+        }
+        if let Some(i) = m.roll_inertia {
+            let _ = writeln!(out, "roll_inertia_kg_m2 = {}", format_decimal(i));
+        }
+    }
     for position in [AxlePosition::Front, AxlePosition::Rear] {
         let Some(axle) = design.axle(position) else {
             continue;
@@ -390,6 +637,16 @@ pub fn write_design(design: &Design) -> String {
         if axle.topology != Topology::MacPherson {
             let _ = writeln!(out, "damper_lower_on = \"{}\"", mount(axle.damper_lower_on));
         }
+        if let Some(e) = &axle.elastics {
+            let _ = writeln!(
+                out,
+                "unsprung_mass_kg = {}",
+                format_decimal(e.unsprung_mass)
+            );
+            if let Some(kt) = e.tyre_rate {
+                let _ = writeln!(out, "tyre_rate_n_per_mm = {}", format_decimal(kt / 1e3));
+            }
+        }
         let table = |out: &mut String, name: &str, points: &Hardpoints| {
             let _ = writeln!(out, "\n[{p}.{name}]");
             for (point, xyz) in &points.0 {
@@ -405,6 +662,9 @@ pub fn write_design(design: &Design) -> String {
         table(&mut out, "hardpoints", &axle.hardpoints);
         if !axle.right_overrides.0.is_empty() {
             table(&mut out, "right_hardpoints", &axle.right_overrides);
+        }
+        if let Some(e) = &axle.elastics {
+            write_elastics(&mut out, p, e);
         }
         let w = &axle.wheel;
         let _ = writeln!(out, "\n[{p}.wheel]");
@@ -425,6 +685,63 @@ pub fn write_design(design: &Design) -> String {
         );
     }
     out
+}
+
+/// The spring, bar and damper tables of an axle.
+fn write_elastics(out: &mut String, p: &str, e: &ElasticSetup) {
+    let per_mm = |n_per_m: f64| format_decimal(n_per_m / 1e3);
+    if let Some(spring) = e.spring {
+        let _ = writeln!(out, "\n[{p}.spring]");
+        match spring {
+            SpringSpec::AtSpring(k) => {
+                let _ = writeln!(out, "rate_n_per_mm = {}", per_mm(k));
+            }
+            SpringSpec::AtWheel(k) => {
+                let _ = writeln!(out, "wheel_rate_n_per_mm = {}", per_mm(k));
+            }
+        }
+    }
+    if let Some(arb) = e.arb {
+        let _ = writeln!(out, "\n[{p}.arb]");
+        match arb.bar {
+            BarSpec::Rate(rate) => {
+                let _ = writeln!(
+                    out,
+                    "torsional_rate_nm_per_deg = {}",
+                    format_decimal(rate.to_radians())
+                );
+            }
+            BarSpec::Round {
+                diameter,
+                inner_diameter,
+                active_length,
+                shear_modulus,
+            } => {
+                let _ = writeln!(out, "diameter_mm = {}", format_mm(diameter));
+                if inner_diameter > 0.0 {
+                    let _ = writeln!(out, "inner_diameter_mm = {}", format_mm(inner_diameter));
+                }
+                let _ = writeln!(out, "active_length_mm = {}", format_mm(active_length));
+                let _ = writeln!(
+                    out,
+                    "shear_modulus_gpa = {}",
+                    format_decimal(shear_modulus / 1e9)
+                );
+            }
+        }
+        let _ = writeln!(out, "lever_arm_mm = {}", format_mm(arb.lever_arm));
+        let _ = writeln!(out, "motion_ratio = {}", format_decimal(arb.motion_ratio));
+    }
+    if let Some(d) = e.damper {
+        let _ = writeln!(out, "\n[{p}.damper]");
+        let _ = writeln!(out, "rate_n_s_per_m = {}", format_decimal(d.rate));
+        if let Some(b) = d.bump {
+            let _ = writeln!(out, "bump_n_s_per_m = {}", format_decimal(b));
+        }
+        if let Some(r) = d.rebound {
+            let _ = writeln!(out, "rebound_n_s_per_m = {}", format_decimal(r));
+        }
+    }
 }
 
 /// A TOML basic string.

@@ -6,6 +6,8 @@ pub mod hardpoint_csv;
 pub mod number;
 pub mod png_image;
 pub mod presets;
+pub mod ride_json;
+pub mod ride_preset;
 pub mod sweep_csv;
 
 pub use design_file::{DesignError, parse_design, write_design};

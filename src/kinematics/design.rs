@@ -183,6 +183,8 @@ pub struct AxleDesign {
     /// Right-corner points that differ from the mirrored left ones, in the vehicle frame (Y < 0).
     pub right_overrides: Hardpoints,
     pub wheel: WheelSetup,
+    /// Springs, bar, dampers and unsprung mass, if the design gives them.
+    pub elastics: Option<ElasticSetup>,
 }
 
 impl AxleDesign {
@@ -216,6 +218,89 @@ pub struct Vehicle {
     pub front_brake_fraction: f64,
     /// Share of the drive force on the front axle (0..=1).
     pub front_drive_fraction: f64,
+    /// Sprung-mass data for ride and roll, if the design gives it.
+    pub mass: Option<MassProperties>,
+}
+
+/// The sprung mass and its inertias (SI).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MassProperties {
+    /// Sprung mass (kg).
+    pub mass: f64,
+    /// X of the sprung CG (m): negative, behind the front axle.
+    pub cg_x: f64,
+    /// Pitch inertia about the CG, as the design gives it.
+    pub pitch: PitchSpec,
+    /// Roll inertia about the CG (kg·m²), if given.
+    pub roll_inertia: Option<f64>,
+}
+
+/// The pitch inertia, as a radius of gyration (m) or directly (kg·m²).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PitchSpec {
+    Gyradius(f64),
+    Inertia(f64),
+}
+
+impl MassProperties {
+    /// Pitch inertia about the CG (kg·m²): m k² for a gyradius k.
+    pub fn pitch_inertia(&self) -> f64 {
+        match self.pitch {
+            PitchSpec::Gyradius(k) => self.mass * k * k,
+            PitchSpec::Inertia(i) => i,
+        }
+    }
+}
+
+/// Springs, bar and dampers of one axle (SI; per wheel).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ElasticSetup {
+    /// Unsprung mass per wheel (kg).
+    pub unsprung_mass: f64,
+    /// Tyre vertical rate (N/m); `None` = rigid.
+    pub tyre_rate: Option<f64>,
+    pub spring: Option<SpringSpec>,
+    pub arb: Option<ArbSpec>,
+    pub damper: Option<DamperSpec>,
+}
+
+/// A spring rate, at the spring or at the wheel (N/m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SpringSpec {
+    AtSpring(f64),
+    AtWheel(f64),
+}
+
+/// An anti-roll bar.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArbSpec {
+    pub bar: BarSpec,
+    /// Lever arm (m).
+    pub lever_arm: f64,
+    /// Droplink travel per wheel travel.
+    pub motion_ratio: f64,
+}
+
+/// How the bar's torsional stiffness is given.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BarSpec {
+    /// Torsional rate (N·m/rad).
+    Rate(f64),
+    /// A round bar: outer and inner diameters, active length (m), shear modulus (Pa).
+    Round {
+        diameter: f64,
+        inner_diameter: f64,
+        active_length: f64,
+        shear_modulus: f64,
+    },
+}
+
+/// A damper rate at the damper (N·s/m), optionally split into bump and rebound.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DamperSpec {
+    pub rate: f64,
+    pub bump: Option<f64>,
+    pub rebound: Option<f64>,
 }
 
 /// Front or rear.

@@ -32,8 +32,8 @@ pub mod sweep;
 pub use axle::{AxleError, AxleMetrics, AxleModel, AxleState, AxleStepMetrics, Side};
 pub use corner::{CornerModel, ModelError};
 pub use design::{
-    AxleDesign, AxlePosition, Brakes, Design, Drive, Hardpoints, LowerMount, Topology, Vehicle,
-    WheelSetup,
+    ArbSpec, AxleDesign, AxlePosition, BarSpec, Brakes, DamperSpec, Design, Drive, ElasticSetup,
+    Hardpoints, LowerMount, MassProperties, PitchSpec, SpringSpec, Topology, Vehicle, WheelSetup,
 };
 pub use metrics::{CornerMetrics, Metric, Undefined};
 pub use pose::{Pose, Twist};

@@ -21,6 +21,7 @@ pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
             cg_height: 0.5,
             front_brake_fraction: 0.7,
             front_drive_fraction: 0.0,
+            mass: None,
         },
         front: Some(AxleDesign {
             topology: Topology::DoubleWishbone,
@@ -36,6 +37,7 @@ pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
                 static_toe: 0.0,
                 tyre_loaded_radius: 0.3,
             },
+            elastics: None,
         }),
         rear: None,
     }

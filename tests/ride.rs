@@ -1,0 +1,150 @@
+//! Ride and roll on the shipped designs: the presets meet their own checks, the command line
+//! gives the documented JSON, bad elastic data gets a clear error.
+
+use hardpoint::analysis::{Analysis, AnalysisSettings, ride_inputs};
+use hardpoint::io::parse_design;
+use hardpoint::io::presets::PRESETS;
+use hardpoint::io::ride_preset::{RIDE_PRESETS, parse_ride_preset};
+use hardpoint::ride::{apply_preset, olley_checks, ride_report};
+
+#[test]
+fn every_ride_preset_meets_its_own_checks_on_every_shipped_design() {
+    for (design_name, text) in PRESETS {
+        let design = parse_design(text).expect("design");
+        let analysis = Analysis::compute(&design, &AnalysisSettings::default());
+        let (mass, elastics, geometry) = ride_inputs(&design, &analysis).expect("ride data");
+        for (preset_name, preset_text) in RIDE_PRESETS {
+            let preset = parse_ride_preset(preset_text).expect("preset");
+            let setup = apply_preset(
+                &mass,
+                [&elastics[0], &elastics[1]],
+                [&geometry[0], &geometry[1]],
+                &preset,
+            )
+            .unwrap_or_else(|e| panic!("{preset_name} on {design_name}: {e}"));
+            let report = ride_report(
+                &mass,
+                [&setup.elastics[0], &setup.elastics[1]],
+                [&geometry[0], &geometry[1]],
+            )
+            .expect("report");
+            for check in olley_checks(&report, &mass, &preset) {
+                assert!(
+                    check.pass,
+                    "{preset_name} on {design_name}: {} = {} (limit {})",
+                    check.name, check.value, check.limit
+                );
+            }
+            // The frequencies the springs were chosen for.
+            let (lo, hi) = preset.front_frequency;
+            assert!((report.front.ride_frequency - 0.5 * (lo + hi)).abs() < 1e-9);
+            assert!(
+                (report.rear.ride_frequency / report.front.ride_frequency
+                    - preset.rear_to_front_ratio)
+                    .abs()
+                    < 1e-9
+            );
+        }
+    }
+}
+
+#[test]
+fn ride_json_has_the_documented_fields() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args(["ride", "default", "--preset", "olley_sport", "--json"])
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json = String::from_utf8(out.stdout).expect("utf8");
+    for key in [
+        "\"bounce_frequency_hz\"",
+        "\"pitch_frequency_hz\"",
+        "\"bounce_centre_x_mm\"",
+        "\"pitch_centre_x_mm\"",
+        "\"roll_gradient_deg_per_g\"",
+        "\"front_lateral_load_transfer_share\"",
+        "\"olley_checks\"",
+        "\"front\"",
+        "\"rear\"",
+        "\"spring_motion_ratio\"",
+        "\"wheel_rate_n_per_mm\"",
+        "\"ride_rate_n_per_mm\"",
+        "\"ride_frequency_hz\"",
+        "\"roll_centre_height_mm\"",
+        "\"roll_rate_springs_nm_per_rad\"",
+        "\"roll_rate_arb_nm_per_rad\"",
+        "\"optimal_damping_wheel_n_s_per_m\"",
+        "\"optimal_damping_damper_n_s_per_m\"",
+        "\"damping_ratio\"",
+        "\"name\"",
+        "\"pass\"",
+        "\"value\"",
+        "\"limit\"",
+        "\"setup\"",
+    ] {
+        assert!(json.contains(key), "{key} missing from\n{json}");
+    }
+    assert!(!json.contains("NaN") && !json.contains("inf"), "{json}");
+    assert!(
+        json.contains("\"pass\": true") && !json.contains("\"pass\": false"),
+        "an applied preset meets its checks"
+    );
+}
+
+#[test]
+fn bad_elastic_data_gets_a_clear_error() {
+    let saloon = PRESETS[0].1;
+    let negative = saloon.replacen("rate_n_per_mm = 42", "rate_n_per_mm = -42", 1);
+    let err = parse_design(&negative)
+        .expect_err("negative rate")
+        .to_string();
+    let line = negative
+        .lines()
+        .position(|l| l.contains("-42"))
+        .expect("line")
+        + 1;
+    assert!(
+        err.contains("front.spring.rate_n_per_mm") && err.contains(&format!("line {line}")),
+        "{err}"
+    );
+    let zero_mass = saloon.replace("mass_kg = 1400", "mass_kg = 0");
+    assert!(
+        parse_design(&zero_mass)
+            .expect_err("zero mass")
+            .to_string()
+            .contains("vehicle.mass_kg")
+    );
+    let no_unsprung = saloon.replacen("unsprung_mass_kg = 45\n", "", 1);
+    assert!(
+        parse_design(&no_unsprung)
+            .expect_err("no unsprung")
+            .to_string()
+            .contains("front.unsprung_mass_kg")
+    );
+    let both = saloon.replacen(
+        "rate_n_per_mm = 42",
+        "rate_n_per_mm = 42\nwheel_rate_n_per_mm = 20",
+        1,
+    );
+    assert!(
+        parse_design(&both)
+            .expect_err("both")
+            .to_string()
+            .contains("give one of")
+    );
+    // No mass data: the ride command says what to add.
+    let bare = saloon.replace("mass_kg = 1400\n", "");
+    let design = parse_design(&bare).expect("still a valid kinematic design");
+    let analysis = Analysis::compute(&design, &AnalysisSettings::default());
+    let err = ride_inputs(&design, &analysis)
+        .expect_err("no mass")
+        .to_string();
+    assert!(
+        err.contains("mass_kg") && err.contains("[vehicle]"),
+        "{err}"
+    );
+}
