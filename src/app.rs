@@ -121,6 +121,10 @@ pub struct UiState {
     /// Edit left and right together (the right corner mirrors the left).
     pub symmetric: bool,
     pub recent: Vec<PathBuf>,
+    /// The Ride & roll window is open.
+    pub ride_window: bool,
+    /// The ride preset chosen (index into the shipped ones).
+    pub ride_preset: usize,
     /// Sweep ranges: bump ± mm, roll ± deg, rack ± mm.
     pub bump_range_mm: f64,
     pub roll_range_deg: f64,
@@ -158,6 +162,8 @@ impl Default for UiState {
             snap_mm: 0.5,
             symmetric: true,
             recent: Vec::new(),
+            ride_window: false,
+            ride_preset: 0,
             bump_range_mm: 80.0,
             roll_range_deg: 3.0,
             rack_range_mm: 40.0,
@@ -302,6 +308,44 @@ impl HardpointApp {
             let problems = self.analysis.problems();
             self.status = problems.first().cloned().unwrap_or_default();
         }
+    }
+
+    /// The ride and roll figures of the current design, the checks against the chosen preset,
+    /// the mass data, and the set-up that preset asks for; or what the design lacks.
+    #[allow(clippy::type_complexity)]
+    pub fn ride(
+        &self,
+    ) -> Result<
+        (
+            crate::ride::RideReport,
+            Vec<crate::ride::Check>,
+            crate::ride::MassData,
+            Result<crate::ride::PresetSetup, crate::ride::PresetError>,
+        ),
+        String,
+    > {
+        let (name, text) = io::ride_preset::RIDE_PRESETS
+            .get(self.ui.ride_preset)
+            .or(io::ride_preset::RIDE_PRESETS.first())
+            .ok_or("no ride presets")?;
+        let preset =
+            io::ride_preset::parse_ride_preset(text).map_err(|e| format!("{name}: {e}"))?;
+        let (mass, elastics, geometry) = crate::analysis::ride_inputs(&self.design, &self.analysis)
+            .map_err(|e| e.to_string())?;
+        let report = crate::ride::ride_report(
+            &mass,
+            [&elastics[0], &elastics[1]],
+            [&geometry[0], &geometry[1]],
+        )
+        .map_err(|e| e.to_string())?;
+        let checks = crate::ride::olley_checks(&report, &mass, &preset);
+        let setup = crate::ride::apply_preset(
+            &mass,
+            [&elastics[0], &elastics[1]],
+            [&geometry[0], &geometry[1]],
+            &preset,
+        );
+        Ok((report, checks, mass, setup))
     }
 
     /// Whether the design differs from what was saved or opened.

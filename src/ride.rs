@@ -79,6 +79,33 @@ impl AntiRollBar {
     }
 }
 
+/// One figure of an axle for tables: its label (with unit) and how to read it.
+pub type AxleFigure = (&'static str, fn(&AxleRide) -> Option<f64>);
+
+/// The figures the text report and the app's table show, in order.
+pub const AXLE_FIGURES: &[AxleFigure] = &[
+    ("spring motion ratio", |r| Some(r.spring_motion_ratio)),
+    ("wheel rate (N/mm)", |r| Some(r.wheel_rate / 1e3)),
+    ("ride rate (N/mm)", |r| Some(r.ride_rate / 1e3)),
+    ("ride frequency (Hz)", |r| Some(r.ride_frequency)),
+    ("roll centre height (mm)", |r| {
+        Some(r.roll_centre_height * 1e3)
+    }),
+    ("roll rate, springs (N·m/deg)", |r| {
+        Some(r.roll_rate_springs.to_radians())
+    }),
+    ("roll rate, bar (N·m/deg)", |r| {
+        Some(r.roll_rate_arb.to_radians())
+    }),
+    ("optimal damping at wheel (N·s/m)", |r| {
+        Some(r.optimal_damping_wheel)
+    }),
+    ("optimal damping at damper (N·s/m)", |r| {
+        r.optimal_damping_damper
+    }),
+    ("damping ratio", |r| r.damping_ratio),
+];
+
 /// Whole-car mass data.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MassData {

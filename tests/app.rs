@@ -270,3 +270,40 @@ fn the_symbols_the_readout_uses_are_in_the_bundled_font() {
     });
     harness.run();
 }
+
+#[test]
+fn the_ride_window_shows_live_figures_and_applies_a_preset_as_one_undo_step() {
+    let mut harness = harness();
+    harness.state_mut().ui.ride_window = true;
+    harness.run();
+    harness.get_by_label_contains("front share of lateral load transfer");
+    let original = harness.state().design.clone();
+    let frequency = |app: &HardpointApp| app.ride().expect("ride").0.front.ride_frequency;
+    let before = frequency(harness.state());
+    harness
+        .get_by_label("Apply the preset's springs, bars and dampers to the design")
+        .click();
+    harness.run();
+    assert_ne!(harness.state().design, original, "the set-up changed");
+    let after = frequency(harness.state());
+    assert!(
+        (after - 1.15).abs() < 1e-9,
+        "Olley comfort's front frequency: {before} -> {after}"
+    );
+    let (_, checks, _, _) = harness.state().ride().expect("ride");
+    assert!(checks.iter().all(|c| c.pass), "{checks:?}");
+    // Moving a hardpoint changes the ride figures live (the spring motion ratio changes).
+    type_into_table(&mut harness, "spring_lower", 1, "600");
+    let moved = frequency(harness.state());
+    assert!((moved - after).abs() > 1e-3, "{after} -> {moved}");
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    assert_eq!(
+        harness.state().design,
+        original,
+        "two undo steps: the edit, then the preset"
+    );
+    harness.snapshot("app_ride_window");
+}

@@ -162,9 +162,6 @@ pub fn ride_json(
     out
 }
 
-/// One figure of an axle, for the text table.
-type AxleValue = fn(&AxleRide) -> Option<f64>;
-
 /// The report as a text table for people.
 pub fn ride_text(
     design: &str,
@@ -198,29 +195,8 @@ pub fn ride_text(
         report.front_load_transfer_share
     );
     let _ = writeln!(out, "  {:<34} {:>12} {:>12}", "", "front", "rear");
-    let rows: [(&str, AxleValue); 10] = [
-        ("spring motion ratio", |r| Some(r.spring_motion_ratio)),
-        ("wheel rate (N/mm)", |r| Some(r.wheel_rate / 1e3)),
-        ("ride rate (N/mm)", |r| Some(r.ride_rate / 1e3)),
-        ("ride frequency (Hz)", |r| Some(r.ride_frequency)),
-        ("roll centre height (mm)", |r| {
-            Some(r.roll_centre_height * 1e3)
-        }),
-        ("roll rate, springs (N·m/deg)", |r| {
-            Some(r.roll_rate_springs.to_radians())
-        }),
-        ("roll rate, bar (N·m/deg)", |r| {
-            Some(r.roll_rate_arb.to_radians())
-        }),
-        ("optimal damping at wheel (N·s/m)", |r| {
-            Some(r.optimal_damping_wheel)
-        }),
-        ("optimal damping at damper (N·s/m)", |r| {
-            r.optimal_damping_damper
-        }),
-        ("damping ratio", |r| r.damping_ratio),
-    ];
-    for (label, value) in rows {
+    let rows = crate::ride::AXLE_FIGURES;
+    for (label, value) in rows.iter().copied() {
         let show = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.3}"));
         let _ = writeln!(
             out,

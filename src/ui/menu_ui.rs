@@ -81,6 +81,8 @@ pub fn menu_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
             ui.checkbox(&mut app.ui.roll_axis, "Roll axis");
             ui.checkbox(&mut app.ui.labels, "Labels");
             ui.checkbox(&mut app.ui.hide_wheels, "Hide wheels");
+            ui.separator();
+            ui.checkbox(&mut app.ui.ride_window, "Ride & roll");
         });
         ui.separator();
         let before = app.ui.motion;

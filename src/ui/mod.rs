@@ -6,6 +6,7 @@ use eframe::egui;
 pub mod menu_ui;
 pub mod plots_ui;
 pub mod readout_ui;
+pub mod ride_ui;
 pub mod table_ui;
 pub mod viewport_ui;
 
@@ -56,6 +57,7 @@ pub fn main_ui(ui: &mut egui::Ui, app: &mut HardpointApp, frame: &mut eframe::Fr
         .default_size(300.0)
         .show(ui, |ui| readout_ui::readout_ui(ui, app));
     egui::CentralPanel::no_frame().show(ui, |ui| viewport_ui::viewport_ui(ui, app, frame));
+    ride_ui::ride_ui(ui.ctx(), app);
     discard_prompt_ui(ui.ctx(), app);
 }
 
