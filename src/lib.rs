@@ -10,6 +10,7 @@
 pub mod analysis;
 pub mod app;
 pub mod cli;
+pub mod handling;
 pub mod io;
 pub mod kinematics;
 pub mod render;
