@@ -373,3 +373,114 @@ pub fn ride_inputs(
         [geometry[0], geometry[1]],
     ))
 }
+
+/// Why the handling model cannot be built for a design.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum HandlingInputError {
+    #[error(
+        "the design has no [handling] table: add speed_kph, steering_ratio, yaw_inertia_kg_m2 and the tyres' cornering stiffnesses"
+    )]
+    NoHandling,
+    #[error(transparent)]
+    Ride(#[from] RideInputError),
+    #[error("{0}")]
+    RideReport(#[from] crate::ride::RideError),
+    #[error("the {0} axle's roll sweep has no design-position step")]
+    NoRollStep(&'static str),
+}
+
+/// The handling model of a design at `speed` (m/s): roll steer and roll camber from the roll
+/// sweep's twist at the design position, roll stiffness, damping and roll arm from the ride
+/// module, tyre data from `[handling]`.
+///
+/// Roll steer of an axle (rad per rad of roll): with z_L = −(t/2)φ, z_R = +(t/2)φ and steer
+/// angles −Δtoe_L, +Δtoe_R, ε = (t/4)(bump steer_L + bump steer_R). Camber force per rad of roll:
+/// each tyre's inclination to the ground is its body camber change plus the body roll, so
+/// G = C_γ (dγ_L/dφ − dγ_R/dφ − 2) = C_γ (−(t/2)(camber gain_L + camber gain_R) − 2).
+/// Load sensitivity: C = C_0 (1 − s (ΔF_z / F_z)²) with ΔF_z the axle's lateral load transfer at
+/// 0.4 g and F_z the static wheel load; steer compliance D: C / (1 + C D).
+///
+/// # Errors
+/// [`HandlingInputError`] naming what the design lacks.
+pub fn handling_model(
+    design: &Design,
+    analysis: &Analysis,
+    speed: f64,
+) -> Result<crate::handling::HandlingModel, HandlingInputError> {
+    use crate::handling::{AxleHandling, HandlingModel};
+    let h = design
+        .vehicle
+        .handling
+        .ok_or(HandlingInputError::NoHandling)?;
+    let (mass, elastics, geometry) = ride_inputs(design, analysis)?;
+    let report = crate::ride::ride_report(
+        &mass,
+        [&elastics[0], &elastics[1]],
+        [&geometry[0], &geometry[1]],
+    )?;
+    let sprung = mass.mass;
+    let unsprung = 2.0 * (elastics[0].unsprung_mass + elastics[1].unsprung_mass);
+    let a = -mass.cg_x;
+    let b = mass.wheelbase - a;
+    let roll_inertia = design
+        .vehicle
+        .mass
+        .and_then(|m| m.roll_inertia)
+        .unwrap_or(0.0)
+        + sprung * report.roll_arm.powi(2);
+    let mut damping = 0.0;
+    let mut axles = Vec::with_capacity(2);
+    for (k, position) in [AxlePosition::Front, AxlePosition::Rear]
+        .into_iter()
+        .enumerate()
+    {
+        let solved = analysis
+            .axle(position)
+            .ok_or(HandlingInputError::NoRollStep(position.name()))?;
+        let step = solved
+            .roll
+            .steps
+            .iter()
+            .find(|s| s.input == 0.0)
+            .ok_or(HandlingInputError::NoRollStep(position.name()))?;
+        let t = geometry[k].track;
+        let (l, r) = (&step.metrics.left, &step.metrics.right);
+        let roll_steer = t / 4.0 * (l.bump_steer + r.bump_steer);
+        let roll_camber_force =
+            h.camber_stiffness * (-(t / 2.0) * (l.camber_gain + r.camber_gain) - 2.0);
+        let ride = if k == 0 { &report.front } else { &report.rear };
+        let static_load = (ride.corner_sprung_mass + elastics[k].unsprung_mass) * crate::ride::G;
+        let transfer = 0.4 * ride.load_transfer();
+        let (c0, compliance) = if k == 0 {
+            (2.0 * h.front_cornering_stiffness, h.front_steer_compliance)
+        } else {
+            (2.0 * h.rear_cornering_stiffness, h.rear_steer_compliance)
+        };
+        let loaded = c0 * (1.0 - h.load_sensitivity * (transfer / static_load).powi(2)).max(0.05);
+        let cornering_stiffness = loaded / (1.0 + loaded * compliance);
+        if let (Some(c), Some(mr)) = (elastics[k].damper_rate, geometry[k].damper_motion_ratio) {
+            damping += c * mr * mr * t * t / 2.0;
+        }
+        axles.push(AxleHandling {
+            cornering_stiffness,
+            roll_steer,
+            roll_camber_force,
+        });
+    }
+    Ok(HandlingModel {
+        speed,
+        mass: sprung + unsprung,
+        sprung_mass: sprung,
+        roll_arm: report.roll_arm,
+        a,
+        b,
+        yaw_inertia: h.yaw_inertia,
+        roll_inertia,
+        product_inertia: h.roll_yaw_product,
+        roll_stiffness: report.front.roll_rate() + report.rear.roll_rate(),
+        roll_damping: damping,
+        steering_ratio: h.steering_ratio,
+        front: axles[0],
+        rear: axles[1],
+    })
+}

@@ -123,6 +123,9 @@ pub struct UiState {
     pub recent: Vec<PathBuf>,
     /// The Ride & roll window is open.
     pub ride_window: bool,
+    /// The Handling window is open, and its speed (km/h).
+    pub handling_window: bool,
+    pub handling_speed_kph: f64,
     /// The ride preset chosen (index into the shipped ones).
     pub ride_preset: usize,
     /// Sweep ranges: bump ± mm, roll ± deg, rack ± mm.
@@ -163,6 +166,8 @@ impl Default for UiState {
             symmetric: true,
             recent: Vec::new(),
             ride_window: false,
+            handling_window: false,
+            handling_speed_kph: 100.0,
             ride_preset: 0,
             bump_range_mm: 80.0,
             roll_range_deg: 3.0,
@@ -203,6 +208,8 @@ pub struct HardpointApp {
     pub analysis: Analysis,
     analysed: Option<(Design, AnalysisSettings)>,
     pub baseline: Option<Analysis>,
+    /// The design the baseline was taken from.
+    pub baseline_design: Option<Design>,
     pub ui: UiState,
     pub camera: Camera,
     pub selected: Option<PointId>,
@@ -269,6 +276,7 @@ impl HardpointApp {
             },
             analysed: None,
             baseline: None,
+            baseline_design: None,
             ui,
             camera,
             selected: None,
@@ -346,6 +354,22 @@ impl HardpointApp {
             &preset,
         );
         Ok((report, checks, mass, setup))
+    }
+
+    /// The handling report of the current design (or of the baseline) at the window's speed.
+    pub fn handling(&self, baseline: bool) -> Result<crate::handling::HandlingReport, String> {
+        let (design, analysis) = if baseline {
+            (
+                self.baseline_design.as_ref().ok_or("no baseline")?,
+                self.baseline.as_ref().ok_or("no baseline")?,
+            )
+        } else {
+            (&self.design, &self.analysis)
+        };
+        let speed = self.ui.handling_speed_kph.clamp(1.0, 500.0) / 3.6;
+        let model =
+            crate::analysis::handling_model(design, analysis, speed).map_err(|e| e.to_string())?;
+        model.report().map_err(|e| e.to_string())
     }
 
     /// Whether the design differs from what was saved or opened.
@@ -544,9 +568,13 @@ impl HardpointApp {
             Command::Redo => self.redo(),
             Command::SetBaseline => {
                 self.baseline = Some(self.analysis.clone());
+                self.baseline_design = Some(self.design.clone());
                 self.status = "baseline set: plots show it dashed, the readout the change".into();
             }
-            Command::ClearBaseline => self.baseline = None,
+            Command::ClearBaseline => {
+                self.baseline = None;
+                self.baseline_design = None;
+            }
             Command::Quit => ctx.send_viewport_cmd(egui::ViewportCommand::Close),
         }
     }
@@ -575,6 +603,7 @@ fn default_design() -> Design {
                 front_brake_fraction: 0.6,
                 front_drive_fraction: 0.0,
                 mass: None,
+                handling: None,
             },
             front: None,
             rear: None,

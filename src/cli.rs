@@ -30,6 +30,7 @@ USAGE:
                   [--show steer-axis,front-view,side-view,roll-axis] [--wheels solid|hidden]
                   [--samples 4|1] [--labels] [--timing]
   hardpoint ride DESIGN [--preset olley_comfort|olley_sport|formula_student|track] [--json]
+  hardpoint handling DESIGN [--speed-kph V] [--json]
 
 DESIGN is a design file (.toml) or `default` for the built-in design.
 Ranges are in mm (bump, steer) or degrees (roll). Defaults: bump -80..80 step 1,
@@ -75,6 +76,10 @@ pub enum CliError {
     Preset(#[from] crate::ride::PresetError),
     #[error("ride preset {0}")]
     RidePreset(String),
+    #[error("{0}")]
+    HandlingInput(#[from] crate::analysis::HandlingInputError),
+    #[error("{0}")]
+    Handling(#[from] crate::handling::HandlingError),
 }
 
 /// What a successful run reports.
@@ -111,6 +116,7 @@ pub fn run(args: &[String]) -> Result<Outcome, CliError> {
         "import-hardpoints" => import_hardpoints(&mut options),
         "render" => render(&mut options),
         "ride" => ride(&mut options),
+        "handling" => handling(&mut options),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
             Ok(Outcome::Done)
@@ -623,5 +629,38 @@ fn ride(options: &mut Options) -> Result<Outcome, CliError> {
         )
     };
     print!("{text}");
+    Ok(Outcome::Done)
+}
+
+fn handling(options: &mut Options) -> Result<Outcome, CliError> {
+    let design = options.design()?;
+    let speed = options.take_number("speed-kph")?;
+    let json = options.take("json").is_some();
+    options.finish()?;
+    let analysis =
+        crate::analysis::Analysis::compute(&design, &crate::analysis::AnalysisSettings::default());
+    let default_speed = design.vehicle.handling.map_or(100.0 / 3.6, |h| h.speed);
+    let speed = match speed {
+        Some(v) if v > 0.0 && v <= 500.0 => v / 3.6,
+        Some(v) => {
+            return Err(CliError::Usage(format!(
+                "--speed-kph: {v} is not in 0 to 500"
+            )));
+        }
+        None => default_speed,
+    };
+    let model = crate::analysis::handling_model(&design, &analysis, speed)?;
+    let report = model.report()?;
+    if json {
+        print!(
+            "{}",
+            crate::io::handling_json::handling_json(&design.name, &report)
+        );
+    } else {
+        print!(
+            "{}",
+            crate::io::handling_json::handling_text(&design.name, &report)
+        );
+    }
     Ok(Outcome::Done)
 }

@@ -226,6 +226,78 @@ impl HandlingModel {
     }
 }
 
+/// Everything the handling command and panel report.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HandlingReport {
+    pub speed: f64,
+    /// Understeer gradient (rad per m/s²).
+    pub understeer_gradient: f64,
+    /// Characteristic speed sqrt(L / K) for an understeering car, critical speed sqrt(−L / K)
+    /// for an oversteering one (m/s); `None` for neutral steer.
+    pub characteristic_speed: Option<f64>,
+    pub critical_speed: Option<f64>,
+    /// Steady-state yaw rate per steering-wheel angle (1/s).
+    pub yaw_rate_gain: f64,
+    /// Steady-state sideslip per steering-wheel angle (rad/rad).
+    pub sideslip_gain: f64,
+    /// Steady-state roll angle per lateral acceleration (rad per m/s²).
+    pub roll_gradient: f64,
+    /// Frequency response from 0.05 to 4 Hz.
+    pub response: Vec<ResponsePoint>,
+    /// At 0.5 Hz.
+    pub at_half_hz: ResponsePoint,
+    /// Frequency of the largest yaw-rate gain (Hz) and that gain over the steady-state gain.
+    pub yaw_rate_resonance: f64,
+    pub yaw_rate_peak_ratio: f64,
+}
+
+/// The frequencies of the response: 0.05 to 4 Hz, 80 points evenly spaced in log f.
+pub fn response_frequencies() -> Vec<f64> {
+    let (lo, hi, n) = (0.05f64, 4.0f64, 80);
+    (0..n)
+        .map(|k| lo * (hi / lo).powf(k as f64 / (n - 1) as f64))
+        .collect()
+}
+
+impl HandlingModel {
+    /// The full report.
+    ///
+    /// # Errors
+    /// As [`HandlingModel::state_space`].
+    pub fn report(&self) -> Result<HandlingReport, HandlingError> {
+        let (r, ay, phi) = self.steady_state()?;
+        let ss = self.state_space()?;
+        let x = ss.a.lu().solve(&(-ss.b)).ok_or(HandlingError::Singular)?;
+        let k = self.understeer_gradient()?;
+        let l = self.a + self.b;
+        let response = response_frequencies()
+            .into_iter()
+            .map(|f| self.response(f))
+            .collect::<Result<Vec<_>, _>>()?;
+        let peak = response
+            .iter()
+            .copied()
+            .fold(None::<ResponsePoint>, |best, p| match best {
+                Some(b) if b.yaw_rate_gain >= p.yaw_rate_gain => Some(b),
+                _ => Some(p),
+            })
+            .ok_or(HandlingError::Singular)?;
+        Ok(HandlingReport {
+            speed: self.speed,
+            understeer_gradient: k,
+            characteristic_speed: (k > 1e-12).then(|| (l / k).sqrt()),
+            critical_speed: (k < -1e-12).then(|| (-l / k).sqrt()),
+            yaw_rate_gain: r,
+            sideslip_gain: x[0] / self.speed,
+            roll_gradient: phi / ay,
+            at_half_hz: self.response(0.5)?,
+            yaw_rate_resonance: peak.frequency,
+            yaw_rate_peak_ratio: peak.yaw_rate_gain / r.abs(),
+            response,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -307,3 +307,45 @@ fn the_ride_window_shows_live_figures_and_applies_a_preset_as_one_undo_step() {
     );
     harness.snapshot("app_ride_window");
 }
+
+#[test]
+fn the_handling_window_updates_with_the_geometry_and_shows_the_baseline() {
+    let mut harness = harness();
+    harness.state_mut().ui.handling_window = true;
+    harness.run();
+    harness.get_by_label("0.5 Hz yaw-rate gain (1/s)");
+    let before = harness
+        .state()
+        .handling(false)
+        .expect("handling")
+        .at_half_hz
+        .yaw_rate_gain;
+    harness
+        .state_mut()
+        .commands
+        .push(hardpoint::app::Command::SetBaseline);
+    harness.run();
+    type_into_table(&mut harness, "tierod_inner", 2, "170");
+    let after = harness
+        .state()
+        .handling(false)
+        .expect("handling")
+        .at_half_hz
+        .yaw_rate_gain;
+    assert!((after - before).abs() > 1e-6, "{before} -> {after}");
+    let baseline = harness
+        .state()
+        .handling(true)
+        .expect("baseline")
+        .at_half_hz
+        .yaw_rate_gain;
+    assert!(
+        (baseline - before).abs() < 1e-12,
+        "the baseline keeps the old figures"
+    );
+    harness
+        .get_all_by_label_contains("Δ")
+        .next()
+        .expect("deltas shown");
+    harness.snapshot("app_handling_window");
+}

@@ -13,8 +13,8 @@ use toml::Spanned;
 
 use crate::kinematics::{
     ArbSpec, AxleDesign, AxleError, AxleModel, AxlePosition, BarSpec, Brakes, DamperSpec, Design,
-    Drive, ElasticSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, SpringSpec, Topology,
-    Vehicle, WheelSetup,
+    Drive, ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec,
+    SpringSpec, Topology, Vehicle, WheelSetup,
 };
 use crate::units::{deg_to_rad, mm_to_m, point_mm_to_m, rad_to_deg};
 
@@ -47,6 +47,7 @@ struct DesignFile {
     format_version: Spanned<i64>,
     name: String,
     vehicle: VehicleFile,
+    handling: Option<HandlingFile>,
     front: Option<AxleFile>,
     rear: Option<AxleFile>,
 }
@@ -63,6 +64,21 @@ struct VehicleFile {
     pitch_gyradius_mm: Option<Spanned<f64>>,
     pitch_inertia_kg_m2: Option<Spanned<f64>>,
     roll_inertia_kg_m2: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct HandlingFile {
+    speed_kph: Spanned<f64>,
+    steering_ratio: Spanned<f64>,
+    yaw_inertia_kg_m2: Spanned<f64>,
+    roll_yaw_product_kg_m2: Option<Spanned<f64>>,
+    front_cornering_stiffness_n_per_deg: Spanned<f64>,
+    rear_cornering_stiffness_n_per_deg: Spanned<f64>,
+    camber_stiffness_n_per_deg: Option<Spanned<f64>>,
+    load_sensitivity: Option<Spanned<f64>>,
+    front_steer_compliance_deg_per_kn: Option<Spanned<f64>>,
+    rear_steer_compliance_deg_per_kn: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -222,6 +238,7 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
             0.0..1.000_001,
         )?,
         mass: None,
+        handling: None,
     };
     // Optional numbers: each finite and in range, named by its key when not.
     let optional = |value: &Option<Spanned<f64>>,
@@ -266,6 +283,56 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
                 "vehicle.roll_inertia_kg_m2",
                 POSITIVE,
             )?,
+        });
+    }
+    if let Some(h) = &file.handling {
+        let per_deg = |v: f64| v.to_degrees();
+        vehicle.handling = Some(HandlingSetup {
+            speed: number(&h.speed_kph, "handling.speed_kph", 1.0..500.0)? / 3.6,
+            steering_ratio: number(&h.steering_ratio, "handling.steering_ratio", 1.0..100.0)?,
+            yaw_inertia: number(&h.yaw_inertia_kg_m2, "handling.yaw_inertia_kg_m2", POSITIVE)?,
+            roll_yaw_product: optional(
+                &h.roll_yaw_product_kg_m2,
+                "handling.roll_yaw_product_kg_m2",
+                -1e6..1e6,
+            )?
+            .unwrap_or(0.0),
+            front_cornering_stiffness: per_deg(number(
+                &h.front_cornering_stiffness_n_per_deg,
+                "handling.front_cornering_stiffness_n_per_deg",
+                POSITIVE,
+            )?),
+            rear_cornering_stiffness: per_deg(number(
+                &h.rear_cornering_stiffness_n_per_deg,
+                "handling.rear_cornering_stiffness_n_per_deg",
+                POSITIVE,
+            )?),
+            camber_stiffness: per_deg(
+                optional(
+                    &h.camber_stiffness_n_per_deg,
+                    "handling.camber_stiffness_n_per_deg",
+                    0.0..1e9,
+                )?
+                .unwrap_or(0.0),
+            ),
+            load_sensitivity: optional(&h.load_sensitivity, "handling.load_sensitivity", 0.0..1.0)?
+                .unwrap_or(0.0),
+            front_steer_compliance: optional(
+                &h.front_steer_compliance_deg_per_kn,
+                "handling.front_steer_compliance_deg_per_kn",
+                0.0..100.0,
+            )?
+            .unwrap_or(0.0)
+            .to_radians()
+                / 1e3,
+            rear_steer_compliance: optional(
+                &h.rear_steer_compliance_deg_per_kn,
+                "handling.rear_steer_compliance_deg_per_kn",
+                0.0..100.0,
+            )?
+            .unwrap_or(0.0)
+            .to_radians()
+                / 1e3,
         });
     }
     let vehicle = vehicle;
@@ -607,6 +674,48 @@ pub fn write_design(design: &Design) -> String {
         if let Some(i) = m.roll_inertia {
             let _ = writeln!(out, "roll_inertia_kg_m2 = {}", format_decimal(i));
         }
+    }
+    if let Some(h) = &v.handling {
+        let per_deg = |v: f64| format_decimal(v.to_radians());
+        let _ = writeln!(out, "\n[handling]");
+        let _ = writeln!(out, "speed_kph = {}", format_decimal(h.speed * 3.6));
+        let _ = writeln!(out, "steering_ratio = {}", format_decimal(h.steering_ratio));
+        let _ = writeln!(out, "yaw_inertia_kg_m2 = {}", format_decimal(h.yaw_inertia));
+        let _ = writeln!(
+            out,
+            "roll_yaw_product_kg_m2 = {}",
+            format_decimal(h.roll_yaw_product)
+        );
+        let _ = writeln!(
+            out,
+            "front_cornering_stiffness_n_per_deg = {}",
+            per_deg(h.front_cornering_stiffness)
+        );
+        let _ = writeln!(
+            out,
+            "rear_cornering_stiffness_n_per_deg = {}",
+            per_deg(h.rear_cornering_stiffness)
+        );
+        let _ = writeln!(
+            out,
+            "camber_stiffness_n_per_deg = {}",
+            per_deg(h.camber_stiffness)
+        );
+        let _ = writeln!(
+            out,
+            "load_sensitivity = {}",
+            format_decimal(h.load_sensitivity)
+        );
+        let _ = writeln!(
+            out,
+            "front_steer_compliance_deg_per_kn = {}",
+            format_decimal((h.front_steer_compliance * 1e3).to_degrees())
+        );
+        let _ = writeln!(
+            out,
+            "rear_steer_compliance_deg_per_kn = {}",
+            format_decimal((h.rear_steer_compliance * 1e3).to_degrees())
+        );
     }
     for position in [AxlePosition::Front, AxlePosition::Rear] {
         let Some(axle) = design.axle(position) else {

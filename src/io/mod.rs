@@ -2,6 +2,7 @@
 //! that knows serde; everything it hands the core is checked (finite, in range, complete).
 
 pub mod design_file;
+pub mod handling_json;
 pub mod hardpoint_csv;
 pub mod number;
 pub mod png_image;

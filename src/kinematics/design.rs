@@ -220,6 +220,32 @@ pub struct Vehicle {
     pub front_drive_fraction: f64,
     /// Sprung-mass data for ride and roll, if the design gives it.
     pub mass: Option<MassProperties>,
+    /// Tyre and inertia data for the handling model, if the design gives it.
+    pub handling: Option<HandlingSetup>,
+}
+
+/// What the handling model needs beyond geometry, mass and rates (SI).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HandlingSetup {
+    /// Default forward speed (m/s).
+    pub speed: f64,
+    /// Steering-wheel angle per road-wheel angle.
+    pub steering_ratio: f64,
+    /// Yaw inertia of the whole car (kg·m²).
+    pub yaw_inertia: f64,
+    /// Roll-yaw product of inertia (kg·m²).
+    pub roll_yaw_product: f64,
+    /// Cornering stiffness per tyre (N/rad).
+    pub front_cornering_stiffness: f64,
+    pub rear_cornering_stiffness: f64,
+    /// Camber stiffness per tyre (N/rad).
+    pub camber_stiffness: f64,
+    /// Fraction of an axle's cornering stiffness lost when the load transfer equals the static
+    /// wheel load (the loss goes with its square).
+    pub load_sensitivity: f64,
+    /// Steer compliance of each axle (rad of steer per N of axle lateral force).
+    pub front_steer_compliance: f64,
+    pub rear_steer_compliance: f64,
 }
 
 /// The sprung mass and its inertias (SI).

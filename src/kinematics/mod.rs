@@ -33,7 +33,8 @@ pub use axle::{AxleError, AxleMetrics, AxleModel, AxleState, AxleStepMetrics, Si
 pub use corner::{CornerModel, ModelError};
 pub use design::{
     ArbSpec, AxleDesign, AxlePosition, BarSpec, Brakes, DamperSpec, Design, Drive, ElasticSetup,
-    Hardpoints, LowerMount, MassProperties, PitchSpec, SpringSpec, Topology, Vehicle, WheelSetup,
+    HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, SpringSpec, Topology,
+    Vehicle, WheelSetup,
 };
 pub use metrics::{CornerMetrics, Metric, Undefined};
 pub use pose::{Pose, Twist};

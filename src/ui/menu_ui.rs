@@ -83,6 +83,7 @@ pub fn menu_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
             ui.checkbox(&mut app.ui.hide_wheels, "Hide wheels");
             ui.separator();
             ui.checkbox(&mut app.ui.ride_window, "Ride & roll");
+            ui.checkbox(&mut app.ui.handling_window, "Handling");
         });
         ui.separator();
         let before = app.ui.motion;

@@ -3,6 +3,7 @@
 
 use eframe::egui;
 
+pub mod handling_ui;
 pub mod menu_ui;
 pub mod plots_ui;
 pub mod readout_ui;
@@ -58,6 +59,7 @@ pub fn main_ui(ui: &mut egui::Ui, app: &mut HardpointApp, frame: &mut eframe::Fr
         .show(ui, |ui| readout_ui::readout_ui(ui, app));
     egui::CentralPanel::no_frame().show(ui, |ui| viewport_ui::viewport_ui(ui, app, frame));
     ride_ui::ride_ui(ui.ctx(), app);
+    handling_ui::handling_ui(ui.ctx(), app);
     discard_prompt_ui(ui.ctx(), app);
 }
 

@@ -22,6 +22,7 @@ pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
             front_brake_fraction: 0.7,
             front_drive_fraction: 0.0,
             mass: None,
+            handling: None,
         },
         front: Some(AxleDesign {
             topology: Topology::DoubleWishbone,

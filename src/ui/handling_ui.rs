@@ -1,0 +1,137 @@
+//! The Handling window: Bode plots of yaw rate, lateral acceleration and roll angle per
+//! steering-wheel angle with the 0.5 Hz indices marked, the steady-state figures, and the
+//! baseline's curves dashed, all from the current geometry.
+
+use eframe::egui;
+use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
+
+use crate::app::HardpointApp;
+use crate::handling::{HandlingReport, ResponsePoint};
+use crate::io::handling_json::roll_per_g;
+use crate::ride::G;
+
+/// The window, when View ▸ Handling is on.
+pub fn handling_ui(ctx: &egui::Context, app: &mut HardpointApp) {
+    let mut open = app.ui.handling_window;
+    egui::Window::new("Handling")
+        .open(&mut open)
+        .default_width(640.0)
+        .show(ctx, |ui| {
+            ui.add(
+                egui::Slider::new(&mut app.ui.handling_speed_kph, 20.0..=250.0)
+                    .suffix(" km/h")
+                    .text("speed"),
+            );
+            let current = match app.handling(false) {
+                Ok(r) => r,
+                Err(message) => {
+                    ui.label(format!("— {message}"));
+                    return;
+                }
+            };
+            let baseline = app.handling(true).ok();
+            figures_ui(ui, &current, baseline.as_ref());
+            let log_f = |p: &ResponsePoint| p.frequency.log10();
+            type Pick = fn(&ResponsePoint) -> f64;
+            let plots: [(&str, &str, Pick, Pick); 3] = [
+                ("yaw rate", "1/s", |p| p.yaw_rate_gain, |p| p.yaw_rate_phase),
+                (
+                    "lateral acceleration",
+                    "g/rad",
+                    |p| p.lateral_acceleration_gain / G,
+                    |p| p.lateral_acceleration_phase,
+                ),
+                (
+                    "roll angle",
+                    "deg/deg",
+                    |p| p.roll_angle_gain,
+                    |p| p.roll_angle_phase,
+                ),
+            ];
+            let width = (ui.available_width() / 3.0 - 8.0).max(150.0);
+            for (row, unit_of) in [(0usize, "gain"), (1, "phase")] {
+                ui.horizontal(|ui| {
+                    for (name, unit, gain, phase) in plots {
+                        let value = if row == 0 { gain } else { phase };
+                        let label = if row == 0 {
+                            format!("{name} gain [{unit}]")
+                        } else {
+                            format!("{name} phase [deg]")
+                        };
+                        Plot::new(("handling", name, unit_of))
+                            .width(width)
+                            .height(150.0)
+                            .x_axis_label("frequency [Hz]")
+                            .x_axis_formatter(|mark, _| format!("{:.2}", 10f64.powf(mark.value)))
+                            .y_axis_label(label)
+                            .legend(Legend::default())
+                            .allow_scroll(false)
+                            .show(ui, |plot| {
+                                let points = |r: &HandlingReport| -> Vec<[f64; 2]> {
+                                    r.response.iter().map(|p| [log_f(p), value(p)]).collect()
+                                };
+                                plot.line(
+                                    Line::new("current", PlotPoints::from(points(&current)))
+                                        .width(2.0),
+                                );
+                                if let Some(b) = &baseline {
+                                    plot.line(
+                                        Line::new("baseline", PlotPoints::from(points(b)))
+                                            .style(LineStyle::dashed_loose()),
+                                    );
+                                }
+                                plot.vline(
+                                    VLine::new("0.5 Hz", 0.5f64.log10()).color(egui::Color32::GRAY),
+                                );
+                            });
+                    }
+                });
+            }
+        });
+    app.ui.handling_window = open;
+}
+
+/// A figure of the report.
+type Figure = fn(&HandlingReport) -> f64;
+
+/// Steady-state and 0.5 Hz figures, with the change from the baseline.
+fn figures_ui(ui: &mut egui::Ui, r: &HandlingReport, baseline: Option<&HandlingReport>) {
+    let rows: [(&str, Figure); 8] = [
+        ("understeer gradient (deg/g)", |r| {
+            (r.understeer_gradient * G).to_degrees()
+        }),
+        ("steady yaw-rate gain (1/s)", |r| r.yaw_rate_gain),
+        ("roll gradient (deg/g)", |r| {
+            (r.roll_gradient * G).to_degrees()
+        }),
+        ("yaw-rate resonance (Hz)", |r| r.yaw_rate_resonance),
+        ("0.5 Hz yaw-rate gain (1/s)", |r| r.at_half_hz.yaw_rate_gain),
+        ("0.5 Hz roll-angle gain (deg/g)", |r| {
+            roll_per_g(&r.at_half_hz)
+        }),
+        ("0.5 Hz lateral-acceleration delay (s)", |r| {
+            ResponsePoint::delay(r.at_half_hz.lateral_acceleration_phase, 0.5)
+        }),
+        ("0.5 Hz yaw-rate delay (s)", |r| {
+            ResponsePoint::delay(r.at_half_hz.yaw_rate_phase, 0.5)
+        }),
+    ];
+    egui::Grid::new("handling figures")
+        .striped(true)
+        .num_columns(3)
+        .show(ui, |ui| {
+            for (label, value) in rows {
+                ui.label(label);
+                ui.monospace(format!("{:.4}", value(r)));
+                match baseline {
+                    Some(b) if (value(r) - value(b)).abs() > 1e-9 => {
+                        ui.monospace(format!("Δ {:+.4}", value(r) - value(b)));
+                    }
+                    _ => {
+                        ui.label("");
+                    }
+                }
+                ui.end_row();
+            }
+        });
+}
