@@ -226,6 +226,27 @@ impl HandlingModel {
     }
 }
 
+/// A swept-sine (linear chirp) steering-wheel input of `amplitude` (rad) from `f0` to `f1` Hz
+/// over `duration` s, and the instantaneous frequency at time t:
+///
+/// ```text
+/// δ_sw(t) = A sin(2π (f0 t + (f1 − f0) t² / (2T))),   f(t) = f0 + (f1 − f0) t / T
+/// ```
+pub fn swept_sine(
+    amplitude: f64,
+    f0: f64,
+    f1: f64,
+    duration: f64,
+) -> (impl Fn(f64) -> f64, impl Fn(f64) -> f64) {
+    let rate = (f1 - f0) / duration;
+    (
+        move |t: f64| {
+            amplitude * (2.0 * std::f64::consts::PI * (f0 * t + 0.5 * rate * t * t)).sin()
+        },
+        move |t: f64| f0 + rate * t,
+    )
+}
+
 /// Everything the handling command and panel report.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HandlingReport {
@@ -415,6 +436,30 @@ mod tests {
                 (phase - p.yaw_rate_phase).abs() < 1.0,
                 "{f} Hz: {phase} vs {}",
                 p.yaw_rate_phase
+            );
+        }
+    }
+
+    #[test]
+    fn a_slow_swept_sine_traces_the_frequency_response_gain() {
+        // Quasi-steady: over a slow sweep the yaw-rate amplitude at each moment is the gain at
+        // the instantaneous frequency times the input amplitude.
+        let m = car();
+        let (amplitude, f0, f1, duration) = (0.02, 0.2, 2.0, 240.0);
+        let (steer, frequency) = swept_sine(amplitude, f0, f1, duration);
+        let run = m.simulate(&steer, 2e-3, duration).expect("runs");
+        for f in [0.4, 0.5, 1.0, 1.5] {
+            let t_f = (f - f0) / (f1 - f0) * duration;
+            let period = 1.0 / f;
+            let peak = run
+                .iter()
+                .filter(|(t, _, _)| (t - t_f).abs() <= period)
+                .map(|(_, x, _)| x[1].abs())
+                .fold(0.0, f64::max);
+            let expected = m.response(frequency(t_f)).expect("response").yaw_rate_gain * amplitude;
+            assert!(
+                (peak - expected).abs() < 0.03 * expected,
+                "{f} Hz: swept {peak} vs response {expected}"
             );
         }
     }
