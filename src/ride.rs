@@ -431,6 +431,17 @@ mod tests {
         }
     }
 
+    /// A 1000 kg car with its CG midway between axles 2.6 m apart.
+    fn symmetric_mass() -> MassData {
+        MassData {
+            mass: 1000.0,
+            cg_x: -1.3,
+            cg_height: 0.5,
+            pitch_inertia: 1500.0,
+            wheelbase: 2.6,
+        }
+    }
+
     fn geometry(mr: f64) -> AxleGeometry {
         AxleGeometry {
             spring_motion_ratio: mr,
@@ -478,13 +489,7 @@ mod tests {
 
     #[test]
     fn symmetric_car_pitches_about_its_cg() {
-        let mass = MassData {
-            mass: 1000.0,
-            cg_x: -1.3,
-            cg_height: 0.5,
-            pitch_inertia: 1500.0,
-            wheelbase: 2.6,
-        };
+        let mass = symmetric_mass();
         let a = axle(25_000.0);
         let g = geometry(0.8);
         let report = ride_report(&mass, [&a, &a], [&g, &g]).expect("ride");
@@ -494,13 +499,7 @@ mod tests {
 
     #[test]
     fn wheel_rate_scales_with_the_motion_ratio_squared_and_the_tyre_is_in_series() {
-        let mass = MassData {
-            mass: 1000.0,
-            cg_x: -1.3,
-            cg_height: 0.5,
-            pitch_inertia: 1500.0,
-            wheelbase: 2.6,
-        };
+        let mass = symmetric_mass();
         let mut e = axle(0.0);
         e.spring = SpringRate::AtSpring(40_000.0);
         e.tyre_rate = Some(250_000.0);
@@ -538,10 +537,7 @@ mod tests {
     fn bad_elastic_data_is_named() {
         let mass = MassData {
             mass: 0.0,
-            cg_x: -1.3,
-            cg_height: 0.5,
-            pitch_inertia: 1500.0,
-            wheelbase: 2.6,
+            ..symmetric_mass()
         };
         let a = axle(25_000.0);
         let g = geometry(0.8);
@@ -569,13 +565,7 @@ mod tests {
 
     #[test]
     fn stiffer_roll_means_less_roll_and_more_transfer_at_that_axle() {
-        let mass = MassData {
-            mass: 1000.0,
-            cg_x: -1.3,
-            cg_height: 0.5,
-            pitch_inertia: 1500.0,
-            wheelbase: 2.6,
-        };
+        let mass = symmetric_mass();
         let plain = axle(25_000.0);
         let mut barred = plain;
         barred.arb = Some(AntiRollBar {
