@@ -2,15 +2,10 @@
 
 use std::fmt::Write as _;
 
+use super::number::json_number as num;
+
 use crate::handling::{HandlingReport, ResponsePoint};
 use crate::ride::G;
-
-fn num(v: Option<f64>) -> String {
-    match v {
-        Some(v) if v.is_finite() => format!("{}", v + 0.0),
-        _ => "null".into(),
-    }
-}
 
 /// Roll angle per lateral acceleration at a response point, in deg/g.
 pub fn roll_per_g(p: &ResponsePoint) -> f64 {

@@ -2,15 +2,9 @@
 
 use std::fmt::Write as _;
 
-use crate::ride::{AxleRide, Check, PresetSetup, RideReport, SpringRate};
+use super::number::json_number as num;
 
-/// A JSON number, or `null` for a value that does not exist or is not finite.
-fn num(v: Option<f64>) -> String {
-    match v {
-        Some(v) if v.is_finite() => format!("{}", v + 0.0),
-        _ => "null".into(),
-    }
-}
+use crate::ride::{AxleRide, Check, PresetSetup, RideReport, SpringRate};
 
 /// A JSON string.
 fn string(s: &str) -> String {
