@@ -128,7 +128,8 @@ fn out_of_range_and_wrong_values_are_explained() {
         1,
     ));
     assert!(
-        err.contains("trailing_arm") && err.contains("line 17"),
+        err.contains("trailing_arm")
+            && err.contains(&format!("line {}", line_of(saloon(), "topology"))),
         "{err}"
     );
     let hatchback = PRESETS[1].1;
