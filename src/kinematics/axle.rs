@@ -4,7 +4,7 @@
 use glam::{DVec3, Vec3Swizzles};
 
 use super::corner::{CornerModel, ModelError};
-use super::design::{AxleDesign, AxlePosition, Design, mirror_y};
+use super::design::{AxleDesign, AxlePosition, Design};
 use super::metrics::{CornerContext, CornerMetrics, Metric, Undefined};
 use super::solver::{CornerState, SolveOptions};
 
@@ -80,14 +80,6 @@ impl AxleModel {
                 drive_share,
             },
         })
-    }
-
-    /// The corner model of one side (the right one in the left frame).
-    pub fn corner(&self, side: Side) -> &CornerModel {
-        match side {
-            Side::Left => &self.left,
-            Side::Right => &self.right,
-        }
     }
 
     /// Static track at the contact patches (m).
@@ -265,11 +257,6 @@ fn ackermann(
         outer,
         ideal_outer,
     })
-}
-
-/// Mirrors a right corner's left-frame vector back into the vehicle frame.
-pub fn right_to_vehicle(v: DVec3) -> DVec3 {
-    mirror_y(v)
 }
 
 /// Solved states of both corners at one step.

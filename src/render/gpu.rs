@@ -373,7 +373,6 @@ pub struct RgbaImage {
 pub struct RenderTarget {
     pub width: u32,
     pub height: u32,
-    samples: u32,
     msaa: Option<wgpu::TextureView>,
     depth: wgpu::TextureView,
     /// The single-sampled result.
@@ -435,7 +434,6 @@ impl RenderTarget {
         RenderTarget {
             width,
             height,
-            samples,
             msaa,
             depth,
             resolved,
@@ -486,11 +484,6 @@ impl RenderTarget {
             multiview_mask: None,
         });
         renderer.paint(&mut pass);
-    }
-
-    /// Samples a pixel (1 or 4).
-    pub fn samples(&self) -> u32 {
-        self.samples
     }
 }
 
