@@ -49,19 +49,27 @@ pub struct AxleAnalysis {
     pub model: AxleModel,
     pub bump: Sweep,
     pub roll: Sweep,
-    pub steer: Sweep,
+    /// The rack sweep; `None` for a rear axle, which has no steering (its toe links are held).
+    pub steer: Option<Sweep>,
     /// The pose the view shows, or why the mechanism cannot reach it.
     pub pose: Result<SweepStep, PoseError>,
 }
 
 impl AxleAnalysis {
-    /// The sweep of a motion.
-    pub fn sweep(&self, motion: Motion) -> &Sweep {
+    /// The sweep of a motion; `None` for a steer sweep of an axle that does not steer.
+    pub fn sweep(&self, motion: Motion) -> Option<&Sweep> {
         match motion {
-            Motion::Bump => &self.bump,
-            Motion::Roll => &self.roll,
-            Motion::Steer => &self.steer,
+            Motion::Bump => Some(&self.bump),
+            Motion::Roll => Some(&self.roll),
+            Motion::Steer => self.steer.as_ref(),
         }
+    }
+
+    /// The sweeps that were computed.
+    pub fn sweeps(&self) -> impl Iterator<Item = &Sweep> {
+        [Some(&self.bump), Some(&self.roll), self.steer.as_ref()]
+            .into_iter()
+            .flatten()
     }
 }
 
@@ -117,7 +125,7 @@ impl Analysis {
                 None => {}
                 Some(Err(e)) => out.push(e.to_string()),
                 Some(Ok(a)) => {
-                    for sweep in [&a.bump, &a.roll, &a.steer] {
+                    for sweep in a.sweeps() {
                         for f in &sweep.failures {
                             out.push(format!("{name} axle: {f}"));
                         }
@@ -198,7 +206,10 @@ fn analyse(
     };
     let bump = sweep(Motion::Bump, settings.bump)?;
     let roll = sweep(Motion::Roll, settings.roll)?;
-    let steer = sweep(Motion::Steer, settings.steer)?;
+    let steer = match position {
+        AxlePosition::Front => Some(sweep(Motion::Steer, settings.steer)?),
+        AxlePosition::Rear => None,
+    };
     let (motion, value) = settings.pose;
     let value = if motion == Motion::Steer && position == AxlePosition::Rear {
         0.0
@@ -231,7 +242,7 @@ mod tests {
             );
             let front = analysis.axle(AxlePosition::Front).expect("front");
             assert_eq!(front.bump.steps.len(), 81);
-            assert_eq!(front.sweep(Motion::Roll).steps.len(), 61);
+            assert_eq!(front.roll.steps.len(), 61);
             assert!(front.pose.is_ok());
         }
     }
@@ -343,9 +354,7 @@ pub fn ride_inputs(
             })?;
         let step = solved
             .bump
-            .steps
-            .iter()
-            .find(|s| s.input == 0.0)
+            .design_step()
             .ok_or_else(|| RideInputError::Geometry {
                 axle: name,
                 message: "no design-position step".into(),
@@ -419,8 +428,14 @@ pub fn handling_model(
         [&geometry[0], &geometry[1]],
     )?;
     let sprung = mass.mass;
-    let unsprung = 2.0 * (elastics[0].unsprung_mass + elastics[1].unsprung_mass);
-    let a = -mass.cg_x;
+    let (unsprung_front, unsprung_rear) = (
+        2.0 * elastics[0].unsprung_mass,
+        2.0 * elastics[1].unsprung_mass,
+    );
+    let total = sprung + unsprung_front + unsprung_rear;
+    // a, b from the whole car's CG, as the total mass in the lateral and yaw equations needs:
+    // x_cg = (m_s x_s + m_u,f · 0 + m_u,r · (−L)) / m (vehicle frame, front axle at X = 0).
+    let a = -(sprung * mass.cg_x - unsprung_rear * mass.wheelbase) / total;
     let b = mass.wheelbase - a;
     let roll_inertia = design
         .vehicle
@@ -439,9 +454,7 @@ pub fn handling_model(
             .ok_or(HandlingInputError::NoRollStep(position.name()))?;
         let step = solved
             .roll
-            .steps
-            .iter()
-            .find(|s| s.input == 0.0)
+            .design_step()
             .ok_or(HandlingInputError::NoRollStep(position.name()))?;
         let t = geometry[k].track;
         let (l, r) = (&step.metrics.left, &step.metrics.right);
@@ -469,7 +482,7 @@ pub fn handling_model(
     }
     Ok(HandlingModel {
         speed,
-        mass: sprung + unsprung,
+        mass: total,
         sprung_mass: sprung,
         roll_arm: report.roll_arm,
         a,

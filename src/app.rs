@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::analysis::{Analysis, AnalysisSettings};
 use crate::io::{self, presets::PRESETS};
+use crate::kinematics::SweepRange;
 use crate::kinematics::{AxlePosition, Design, Motion};
 use crate::render::{Camera, Construction, PointId, StandardView};
 use crate::units::{deg_to_rad, mm_to_m};
@@ -97,6 +98,11 @@ pub enum AxlesShown {
     #[default]
     Both,
 }
+
+/// The half-ranges "Ranges…" offers (bump ± mm, roll ± deg, rack ± mm).
+pub const BUMP_RANGE_MM: (f64, f64) = (1.0, 300.0);
+pub const ROLL_RANGE_DEG: (f64, f64) = (0.1, 10.0);
+pub const RACK_RANGE_MM: (f64, f64) = (1.0, 200.0);
 
 /// UI state that persists between runs (leniently: unknown or missing fields take defaults).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -222,6 +228,12 @@ pub struct HardpointApp {
     edit_open: bool,
     /// A command waiting for "discard unsaved changes?".
     pub pending_discard: Option<Command>,
+    /// The user chose "Discard" for the next command that would discard changes: it runs
+    /// without asking again. Reset once it has run, whatever its outcome (a cancelled dialog or
+    /// a file that fails to load leaves the edits unsaved and marked so).
+    pub discard_confirmed: bool,
+    /// Quit ran: the close request that follows is not asked about again.
+    quitting: bool,
     pub picker: PathPicker,
     pub view: Option<crate::ui::viewport_ui::ViewGpu>,
     /// The title last sent to the window (sent again only when it changes).
@@ -288,6 +300,8 @@ impl HardpointApp {
             redo: Vec::new(),
             edit_open: false,
             pending_discard: None,
+            discard_confirmed: false,
+            quitting: false,
             picker: Box::new(rfd_picker),
             view: None,
             shown_title: None,
@@ -296,9 +310,27 @@ impl HardpointApp {
         app
     }
 
-    /// The analysis settings the UI state asks for.
+    /// The analysis settings the UI state asks for: the sweep ranges of "Ranges…" (±, with 40
+    /// steps a side for bump and rack, 30 for roll: the defaults' 2 mm, 1 mm and 0.1°) and
+    /// the pose.
     pub fn settings(&self) -> AnalysisSettings {
+        // A persisted state is read leniently: a range outside what the menu offers is clamped.
+        let symmetric = |half: f64, (lo, hi): (f64, f64), steps: f64, to_si: fn(f64) -> f64| {
+            let half = to_si(if half.is_finite() {
+                half.clamp(lo, hi)
+            } else {
+                lo
+            });
+            SweepRange {
+                from: -half,
+                to: half,
+                step: half / steps,
+            }
+        };
         AnalysisSettings {
+            bump: symmetric(self.ui.bump_range_mm, BUMP_RANGE_MM, 40.0, mm_to_m),
+            roll: symmetric(self.ui.roll_range_deg, ROLL_RANGE_DEG, 30.0, deg_to_rad),
+            steer: symmetric(self.ui.rack_range_mm, RACK_RANGE_MM, 40.0, mm_to_m),
             pose: (
                 self.ui.motion.motion(),
                 self.ui.motion.to_si(self.ui.pose_value),
@@ -444,8 +476,11 @@ impl HardpointApp {
         }
     }
 
+    /// A new or opened design starts a new history: undo never brings back a design that
+    /// belongs to another file (whose path Save would then overwrite).
     fn replace_design(&mut self, design: Design) {
-        self.undo.push(std::mem::replace(&mut self.design, design));
+        self.design = design;
+        self.undo.clear();
         self.redo.clear();
         self.saved = self.design.clone();
         self.selected = None;
@@ -493,10 +528,16 @@ impl HardpointApp {
 
     /// Runs one command; commands that would discard unsaved changes ask first.
     pub fn run(&mut self, command: Command, ctx: &egui::Context) {
-        if Self::discards_changes(&command) && self.is_modified() && self.pending_discard.is_none()
-        {
-            self.pending_discard = Some(command);
-            return;
+        if Self::discards_changes(&command) {
+            if self.is_modified() && !self.discard_confirmed {
+                self.pending_discard = Some(command);
+                return;
+            }
+            // Confirmed (or nothing to lose): this command uses up the confirmation; an
+            // Open dialog passes it on to the Open it runs.
+            if !matches!(command, Command::OpenDialog) {
+                self.discard_confirmed = false;
+            }
         }
         match command {
             Command::NewFromPreset(i) => {
@@ -512,12 +553,10 @@ impl HardpointApp {
                 }
             }
             Command::Open(path) => self.open(&path),
-            Command::OpenDialog => {
-                if let Some(path) = (self.picker)(Dialog::OpenDesign) {
-                    self.pending_discard = None;
-                    self.run(Command::Open(path), ctx);
-                }
-            }
+            Command::OpenDialog => match (self.picker)(Dialog::OpenDesign) {
+                Some(path) => self.run(Command::Open(path), ctx),
+                None => self.discard_confirmed = false,
+            },
             Command::Save => match self.path.clone() {
                 Some(path) => self.save_to(&path),
                 None => self.run(Command::SaveAsDialog, ctx),
@@ -542,16 +581,22 @@ impl HardpointApp {
             Command::ExportCurvesDialog => {
                 if let Some(path) = (self.picker)(Dialog::ExportCsv) {
                     let position = self.ui.table_axle.position();
-                    match self.analysis.axle(position) {
-                        Some(a) => {
-                            let csv = io::write_sweep_csv(
-                                a.sweep(self.ui.motion.motion()),
-                                a.model.static_track(),
-                            );
+                    let motion = self.ui.motion.motion();
+                    match self
+                        .analysis
+                        .axle(position)
+                        .and_then(|a| Some((a, a.sweep(motion)?)))
+                    {
+                        Some((a, sweep)) => {
+                            let csv = io::write_sweep_csv(sweep, a.model.static_track());
                             self.write_export(&path, csv.as_bytes());
                         }
                         None => {
-                            self.status = format!("no {} axle results to export", position.name())
+                            self.status = format!(
+                                "no {} axle {} results to export",
+                                position.name(),
+                                motion.input_column()
+                            )
                         }
                     }
                 }
@@ -575,7 +620,10 @@ impl HardpointApp {
                 self.baseline = None;
                 self.baseline_design = None;
             }
-            Command::Quit => ctx.send_viewport_cmd(egui::ViewportCommand::Close),
+            Command::Quit => {
+                self.quitting = true;
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            }
         }
     }
 
@@ -642,6 +690,7 @@ impl eframe::App for HardpointApp {
         }
         if ctx.input(|i| i.viewport().close_requested())
             && self.is_modified()
+            && !self.quitting
             && self.pending_discard.is_none()
         {
             ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);

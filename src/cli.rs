@@ -367,7 +367,7 @@ fn summary(design: &Design) -> Result<String, CliError> {
             position.name(),
             axle.topology.file_name()
         );
-        if let Some(design_step) = sweep.steps.iter().find(|s| s.input == 0.0) {
+        if let Some(design_step) = sweep.design_step() {
             let m = &design_step.metrics.left;
             let a = &design_step.metrics.axle;
             let deg = |v: f64| rad_to_deg(v);

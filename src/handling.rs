@@ -155,8 +155,8 @@ impl HandlingModel {
         Ok((x[1], self.speed * x[1], x[2]))
     }
 
-    /// Understeer gradient (rad per m/s² of lateral acceleration): δ = L r / u + K a_y at the
-    /// road wheels, from the steady state.
+    /// Understeer gradient (rad per m/s² of lateral acceleration), on the road-wheel basis:
+    /// δ = δ_sw / steering ratio = L r / u + K a_y, from the steady state (+ = understeer).
     ///
     /// # Errors
     /// As [`HandlingModel::steady_state`].
@@ -267,9 +267,11 @@ pub struct HandlingReport {
     pub response: Vec<ResponsePoint>,
     /// At 0.5 Hz.
     pub at_half_hz: ResponsePoint,
-    /// Frequency of the largest yaw-rate gain (Hz) and that gain over the steady-state gain.
-    pub yaw_rate_resonance: f64,
-    pub yaw_rate_peak_ratio: f64,
+    /// Frequency of the yaw-rate gain's peak (Hz), located on the continuous response to
+    /// 1e-6 Hz, and that gain over the steady-state gain; `None` when the gain has no peak
+    /// between 0.05 and 4 Hz (it only falls, or still rises at 4 Hz).
+    pub yaw_rate_resonance: Option<f64>,
+    pub yaw_rate_peak_ratio: Option<f64>,
 }
 
 /// The frequencies of the response: 0.05 to 4 Hz, 80 points evenly spaced in log f.
@@ -295,14 +297,7 @@ impl HandlingModel {
             .into_iter()
             .map(|f| self.response(f))
             .collect::<Result<Vec<_>, _>>()?;
-        let peak = response
-            .iter()
-            .copied()
-            .fold(None::<ResponsePoint>, |best, p| match best {
-                Some(b) if b.yaw_rate_gain >= p.yaw_rate_gain => Some(b),
-                _ => Some(p),
-            })
-            .ok_or(HandlingError::Singular)?;
+        let peak = self.yaw_rate_peak(&response)?;
         Ok(HandlingReport {
             speed: self.speed,
             understeer_gradient: k,
@@ -312,10 +307,59 @@ impl HandlingModel {
             sideslip_gain: x[0] / self.speed,
             roll_gradient: phi / ay,
             at_half_hz: self.response(0.5)?,
-            yaw_rate_resonance: peak.frequency,
-            yaw_rate_peak_ratio: peak.yaw_rate_gain / r.abs(),
+            yaw_rate_resonance: peak.map(|p| p.frequency),
+            yaw_rate_peak_ratio: peak.map(|p| p.yaw_rate_gain / r.abs()),
             response,
         })
+    }
+}
+
+impl HandlingModel {
+    /// The yaw-rate gain's interior maximum: bracketed by the sampled `response` (a sample
+    /// higher than both neighbours), then refined by golden-section search in log f on the
+    /// continuous |r/δ_sw|(f) to 1e-6 Hz. `None` when the largest sample is an end point.
+    ///
+    /// Source: Kiefer (1953), golden-section search; Press et al., Numerical Recipes §10.2.
+    fn yaw_rate_peak(
+        &self,
+        response: &[ResponsePoint],
+    ) -> Result<Option<ResponsePoint>, HandlingError> {
+        let Some(best) = (0..response.len()).max_by(|&i, &j| {
+            response[i]
+                .yaw_rate_gain
+                .total_cmp(&response[j].yaw_rate_gain)
+        }) else {
+            return Ok(None);
+        };
+        if best == 0 || best + 1 == response.len() {
+            return Ok(None);
+        }
+        let gain = |log_f: f64| self.response(log_f.exp()).map(|p| p.yaw_rate_gain);
+        let ratio = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut lo, mut hi) = (
+            response[best - 1].frequency.ln(),
+            response[best + 1].frequency.ln(),
+        );
+        let mut x1 = hi - ratio * (hi - lo);
+        let mut x2 = lo + ratio * (hi - lo);
+        let (mut g1, mut g2) = (gain(x1)?, gain(x2)?);
+        // Until the bracket in f (not log f) is below 1e-7 Hz.
+        while hi.exp() - lo.exp() > 1e-7 {
+            if g1 < g2 {
+                lo = x1;
+                x1 = x2;
+                g1 = g2;
+                x2 = lo + ratio * (hi - lo);
+                g2 = gain(x2)?;
+            } else {
+                hi = x2;
+                x2 = x1;
+                g2 = g1;
+                x1 = hi - ratio * (hi - lo);
+                g1 = gain(x1)?;
+            }
+        }
+        self.response((0.5 * (lo + hi)).exp()).map(Some)
     }
 }
 
@@ -400,6 +444,69 @@ mod tests {
         // Understeer gradient = m/L (b/C_f − a/C_r), rad per m/s².
         let kus = m.understeer_gradient().expect("kus");
         assert!((kus - m.mass / l * (m.b / cf - m.a / cr)).abs() < 1e-12);
+    }
+
+    /// The bicycle model's yaw-rate peak by hand: with r/δ = (n1 s + n0)/(p2 s² + p1 s + p0),
+    /// x = ω² and |H|² = (n0² + n1² x)/((p0 − p2 x)² + p1² x), d|H|²/dx = 0 gives
+    /// n1² p2² x² + 2 n0² p2² x − (n1² p0² − n0² (p1² − 2 p0 p2)) = 0; the positive root is
+    /// the peak, and there is none when the constant term is not negative.
+    fn bicycle_peak_hz(m: &HandlingModel) -> Option<f64> {
+        let (u, a, b, cf, cr, mass, iz) = (
+            m.speed,
+            m.a,
+            m.b,
+            m.front.cornering_stiffness,
+            m.rear.cornering_stiffness,
+            m.mass,
+            m.yaw_inertia,
+        );
+        let l = a + b;
+        let (n1, n0) = (a * cf * mass, cf * cr * l / u);
+        let (c1, c2) = ((cf + cr) / u, (a * a * cf + b * b * cr) / u);
+        let (d12, d21) = (mass * u + (a * cf - b * cr) / u, (a * cf - b * cr) / u);
+        let (p2, p1, p0) = (mass * iz, mass * c2 + iz * c1, c1 * c2 - d12 * d21);
+        let (qa, qb) = (n1 * n1 * p2 * p2, 2.0 * n0 * n0 * p2 * p2);
+        let qc = -(n1 * n1 * p0 * p0 - n0 * n0 * (p1 * p1 - 2.0 * p0 * p2));
+        if qc >= 0.0 {
+            return None;
+        }
+        let x = (-qb + (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa);
+        Some(x.sqrt() / (2.0 * std::f64::consts::PI))
+    }
+
+    #[test]
+    fn the_yaw_rate_resonance_is_the_continuous_peak_or_none() {
+        let (mut peaks, mut none) = (0, 0);
+        for kph in [10.0, 30.0, 60.0, 100.0, 140.0, 180.0] {
+            let mut m = car();
+            m.roll_arm = 0.0;
+            m.speed = kph / 3.6;
+            let report = m.report().expect("report");
+            match (
+                bicycle_peak_hz(&m).filter(|f| (0.05..4.0).contains(f)),
+                report.yaw_rate_resonance,
+            ) {
+                (Some(expected), Some(found)) => {
+                    assert!(
+                        (found - expected).abs() < 1e-6,
+                        "{kph} km/h: resonance {found} Hz, by hand {expected} Hz"
+                    );
+                    let steady = report.yaw_rate_gain.abs();
+                    let peak = m.response(expected).expect("response").yaw_rate_gain;
+                    let ratio = report.yaw_rate_peak_ratio.expect("ratio");
+                    assert!((ratio - peak / steady).abs() < 1e-9, "{kph} km/h: ratio");
+                    peaks += 1;
+                }
+                (None, None) => none += 1,
+                (expected, found) => {
+                    panic!("{kph} km/h: by hand {expected:?}, reported {found:?}")
+                }
+            }
+        }
+        assert!(
+            peaks > 0 && none > 0,
+            "both cases exercised: {peaks} peaks, {none} none"
+        );
     }
 
     #[test]

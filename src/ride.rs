@@ -255,8 +255,10 @@ pub struct RideReport {
 ///
 /// Roll (RCVD §18.4): roll axis height at the CG h_ra = h_f + (h_r − h_f) a / L, roll arm
 /// h' = h − h_ra, gradient φ/a_y = m g h' / (K_φF + K_φR − m g h') (rad per g). Lateral load
-/// transfer per g at an axle of track t: elastic (K_φ,axle / ΣK_φ) m g h' / t, geometric
-/// m_axle g h_rc / t, unsprung 2 m_u g h_wc / t.
+/// transfer per g at an axle of track t: elastic K_φ,axle φ / t (= (K_φ,axle / ΣK_φ) m g h'
+/// (1 + φ) / t: the roll moment includes the rolled sprung CG's offset, m g h' φ), geometric
+/// m_axle g h_rc / t, unsprung 2 m_u g h_wc / t. So Σ transfer × track is the overturning
+/// moment m g (h + h' φ) + Σ 2 m_u g h_wc exactly.
 ///
 /// # Errors
 /// [`RideError`] for non-positive masses or rates, a zero motion ratio, a CG outside the
@@ -359,8 +361,10 @@ pub fn ride_report(
         return Err(RideError::RollsOver { stiffness, moment });
     }
     let roll_gradient = moment / (stiffness - moment);
-    front.load_transfer_elastic = front.roll_rate() / stiffness * moment / geometry[0].track;
-    rear.load_transfer_elastic = rear.roll_rate() / stiffness * moment / geometry[1].track;
+    // The elastic part carries the whole moment the springs and bars resist: m g h' and the
+    // sprung CG's lateral shift under roll, m g h' φ, i.e. K_φ,axle φ (φ per g).
+    front.load_transfer_elastic = front.roll_rate() * roll_gradient / geometry[0].track;
+    rear.load_transfer_elastic = rear.roll_rate() * roll_gradient / geometry[1].track;
     let share = front.load_transfer() / (front.load_transfer() + rear.load_transfer());
     Ok(RideReport {
         front,
@@ -585,6 +589,48 @@ mod tests {
         let moment = 1000.0 * G * (0.5 - 0.05);
         assert!((without.roll_gradient - moment / (k - moment)).abs() < 1e-12);
     }
+
+    #[test]
+    fn load_transfer_times_track_is_the_overturning_moment() {
+        // Unequal axles (roll centres, tracks, rates) so no term cancels by symmetry.
+        let mass = MassData {
+            mass: 1200.0,
+            cg_x: -1.1,
+            cg_height: 0.52,
+            pitch_inertia: 1800.0,
+            wheelbase: 2.7,
+        };
+        let mut front = axle(30_000.0);
+        front.arb = Some(AntiRollBar {
+            torsional_rate: 1500.0,
+            lever_arm: 0.22,
+            motion_ratio: 0.55,
+        });
+        let rear = AxleElastics {
+            unsprung_mass: 35.0,
+            ..axle(24_000.0)
+        };
+        let g_front = geometry(0.9);
+        let g_rear = AxleGeometry {
+            roll_centre_height: 0.11,
+            track: 1.52,
+            wheel_centre_height: 0.31,
+            ..geometry(0.9)
+        };
+        let r = ride_report(&mass, [&front, &rear], [&g_front, &g_rear]).expect("ride");
+        let transfer_moment =
+            r.front.load_transfer() * g_front.track + r.rear.load_transfer() * g_rear.track;
+        // Per g: the sprung mass at its height, its rolled offset h' φ, the unsprung masses.
+        let roll_axis = 0.05 + (0.11 - 0.05) * 1.1 / 2.7;
+        let h_prime = 0.52 - roll_axis;
+        let overturning = 1200.0 * G * (0.52 + h_prime * r.roll_gradient)
+            + 2.0 * 40.0 * G * 0.3
+            + 2.0 * 35.0 * G * 0.31;
+        assert!(
+            (transfer_moment - overturning).abs() < 1e-9 * overturning,
+            "Σ ΔF t = {transfer_moment}, overturning moment {overturning}"
+        );
+    }
 }
 
 /// Olley-style targets: a band for the front ride frequency and the other figures a set-up is
@@ -795,8 +841,9 @@ pub fn apply_preset(
     let moment = mass.mass * G * current.roll_arm;
     let target_total = moment * (1.0 + 1.0 / preset.roll_gradient);
     let s = preset.front_load_transfer_share;
-    let a_f = moment / geometry[0].track;
-    let a_r = moment / geometry[1].track;
+    // Elastic transfer per unit stiffness fraction at the target gradient (see ride_report).
+    let a_f = moment * (1.0 + preset.roll_gradient) / geometry[0].track;
+    let a_r = moment * (1.0 + preset.roll_gradient) / geometry[1].track;
     let g_f = current.front.load_transfer_geometric + current.front.load_transfer_unsprung;
     let g_r = current.rear.load_transfer_geometric + current.rear.load_transfer_unsprung;
     let x = (s * (a_r + g_r) - (1.0 - s) * g_f) / ((1.0 - s) * a_f + s * a_r);

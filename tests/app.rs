@@ -5,8 +5,8 @@ use eframe::egui;
 use egui::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use hardpoint::app::HardpointApp;
-use hardpoint::kinematics::{AxlePosition, Motion, Side};
+use hardpoint::app::{Command, HardpointApp};
+use hardpoint::kinematics::{AxlePosition, Side};
 use hardpoint::render::PointId;
 
 fn harness() -> Harness<'static, HardpointApp> {
@@ -39,14 +39,7 @@ fn camber_at_full_bump(app: &HardpointApp) -> f64 {
         .analysis
         .axle(AxlePosition::Front)
         .expect("front solved");
-    front
-        .sweep(Motion::Bump)
-        .steps
-        .last()
-        .expect("steps")
-        .metrics
-        .left
-        .camber
+    front.bump.steps.last().expect("steps").metrics.left.camber
 }
 
 /// Types a value into the table cell `column` (0 = x, 1 = y, 2 = z) of `point`.
@@ -219,7 +212,7 @@ fn an_edit_that_locks_the_mechanism_is_kept_and_explained() {
     let problems = app.analysis.problems();
     assert!(!problems.is_empty(), "the failure is reported");
     assert!(
-        problems.iter().any(|p| p.contains("locks between")),
+        problems.iter().any(|p| p.contains("locks at")),
         "{problems:?}"
     );
     let bump = &app.analysis.axle(AxlePosition::Front).expect("front").bump;
@@ -234,7 +227,7 @@ fn an_edit_that_locks_the_mechanism_is_kept_and_explained() {
         .filter(|s| s.color[0] > 0.7 && s.color[1] < 0.05)
         .count();
     assert_eq!(red, 2, "the tie rod's two points are highlighted");
-    let status = harness.get_by_label_contains("locks between");
+    let status = harness.get_by_label_contains("locks at");
     assert!(
         format!("{status:?}").contains("tie rod"),
         "the status line names the tie rod"
@@ -251,10 +244,7 @@ fn snapshot_main_window_on_the_default_design() {
 #[test]
 fn snapshot_main_window_with_a_baseline_overlay() {
     let mut harness = harness();
-    harness
-        .state_mut()
-        .commands
-        .push(hardpoint::app::Command::SetBaseline);
+    harness.state_mut().commands.push(Command::SetBaseline);
     harness.run();
     type_into_table(&mut harness, "uca_outer", 2, "470");
     harness.run_steps(2);
@@ -264,11 +254,28 @@ fn snapshot_main_window_with_a_baseline_overlay() {
 
 #[test]
 fn the_symbols_the_readout_uses_are_in_the_bundled_font() {
-    // A glyph missing from egui's bundled font would panic here (and show as tofu in the app).
+    // A glyph missing from egui's bundled font shows as tofu in the app.
+    let symbols = "∞—Δ°·…±×²–";
     let mut harness = Harness::new_ui(|ui| {
-        ui.label("∞ — Δ ° · …");
+        ui.label("x");
     });
     harness.run();
+    for family in [
+        egui::FontId::proportional(14.0),
+        egui::FontId::monospace(14.0),
+    ] {
+        let missing: String = symbols
+            .chars()
+            .filter(|c| !harness.ctx.fonts_mut(|f| f.has_glyph(&family, *c)))
+            .collect();
+        assert!(missing.is_empty(), "{family:?} lacks {missing:?}");
+    }
+    // And the check can fail: a glyph no bundled font has.
+    assert!(
+        !harness
+            .ctx
+            .fonts_mut(|f| f.has_glyph(&egui::FontId::proportional(14.0), '\u{10FFFD}'))
+    );
 }
 
 #[test]
@@ -320,10 +327,7 @@ fn the_handling_window_updates_with_the_geometry_and_shows_the_baseline() {
         .expect("handling")
         .at_half_hz
         .yaw_rate_gain;
-    harness
-        .state_mut()
-        .commands
-        .push(hardpoint::app::Command::SetBaseline);
+    harness.state_mut().commands.push(Command::SetBaseline);
     harness.run();
     type_into_table(&mut harness, "tierod_inner", 2, "170");
     let after = harness
@@ -348,4 +352,134 @@ fn the_handling_window_updates_with_the_geometry_and_shows_the_baseline() {
         .next()
         .expect("deltas shown");
     harness.snapshot("app_handling_window");
+}
+
+#[test]
+fn a_cancelled_or_failed_open_after_discard_keeps_the_edits_unsaved_and_quit_still_asks() {
+    let mut harness = harness();
+    type_into_table(&mut harness, "uca_outer", 2, "470");
+    let edited = harness.state().design.clone();
+    // File > Open, "Discard", then the dialog is cancelled (the test picker returns None).
+    harness.state_mut().commands.push(Command::OpenDialog);
+    harness.run();
+    assert_eq!(harness.state().pending_discard, Some(Command::OpenDialog));
+    // A new egui window is laid out invisibly on its first frame.
+    harness.run_steps(2);
+    harness.get_by_label("Discard").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().design, edited, "the edits are still there");
+    assert!(harness.state().is_modified(), "and still count as unsaved");
+    // A file that fails to load: the same, and the status says why.
+    let missing = std::path::PathBuf::from("/no/such/design.toml");
+    harness
+        .state_mut()
+        .commands
+        .push(Command::Open(missing.clone()));
+    harness.run();
+    assert_eq!(
+        harness.state().pending_discard,
+        Some(Command::Open(missing))
+    );
+    harness.run_steps(2);
+    harness.get_by_label("Discard").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().design, edited);
+    assert!(harness.state().is_modified());
+    assert!(
+        harness.state().status.contains("cannot read"),
+        "{}",
+        harness.state().status
+    );
+    // Quit asks again rather than closing on unsaved work.
+    harness.state_mut().commands.push(Command::Quit);
+    harness.run();
+    assert_eq!(harness.state().pending_discard, Some(Command::Quit));
+}
+
+#[test]
+fn opening_a_file_starts_a_new_history_so_undo_cannot_save_the_old_design_over_it() {
+    let dir = std::env::temp_dir().join(format!("hardpoint-open-history-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("hatchback.toml");
+    let text = hardpoint::io::presets::PRESETS
+        .iter()
+        .find(|(name, _)| *name == "hatchback")
+        .expect("preset")
+        .1;
+    std::fs::write(&file, text).expect("writes");
+    let mut harness = harness();
+    type_into_table(&mut harness, "uca_outer", 2, "470");
+    harness.state_mut().commands.push(Command::Save);
+    harness.state_mut().path = Some(dir.join("saloon.toml"));
+    harness.run();
+    assert!(!harness.state().is_modified(), "saved");
+    harness
+        .state_mut()
+        .commands
+        .push(Command::Open(file.clone()));
+    harness.run();
+    let opened = harness.state().design.clone();
+    assert_eq!(
+        opened.name,
+        hardpoint::io::parse_design(text).expect("parses").name
+    );
+    assert_eq!(harness.state().can_undo(), (false, false), "a new history");
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    assert_eq!(
+        harness.state().design,
+        opened,
+        "undo does not bring the old design back"
+    );
+    assert_eq!(harness.state().path.as_deref(), Some(file.as_path()));
+    harness.state_mut().commands.push(Command::Save);
+    harness.run();
+    let saved = hardpoint::io::parse_design(&std::fs::read_to_string(&file).expect("reads"))
+        .expect("parses");
+    assert_eq!(
+        saved, opened,
+        "Save writes the opened design to its own file"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn ranges_set_the_swept_ranges() {
+    let mut harness = harness();
+    harness.state_mut().ui.bump_range_mm = 50.0;
+    harness.state_mut().ui.roll_range_deg = 1.5;
+    harness.state_mut().ui.rack_range_mm = 20.0;
+    harness.run();
+    let front = harness
+        .state()
+        .analysis
+        .axle(AxlePosition::Front)
+        .expect("front");
+    let ends = |s: &hardpoint::kinematics::Sweep| {
+        (
+            s.steps.first().expect("steps").input,
+            s.steps.last().expect("steps").input,
+        )
+    };
+    let (lo, hi) = ends(&front.bump);
+    assert!(
+        (lo + 0.050).abs() < 1e-12 && (hi - 0.050).abs() < 1e-12,
+        "bump {lo}..{hi}"
+    );
+    let (lo, hi) = ends(&front.roll);
+    assert!(
+        (hi - 1.5f64.to_radians()).abs() < 1e-12 && (lo + hi).abs() < 1e-12,
+        "roll"
+    );
+    let (lo, hi) = ends(front.steer.as_ref().expect("the front steers"));
+    assert!(
+        (lo + 0.020).abs() < 1e-12 && (hi - 0.020).abs() < 1e-12,
+        "rack {lo}..{hi}"
+    );
+    let rear = harness
+        .state()
+        .analysis
+        .axle(AxlePosition::Rear)
+        .expect("rear");
+    assert!(rear.steer.is_none(), "the rear axle has no rack sweep");
 }

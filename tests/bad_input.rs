@@ -182,7 +182,7 @@ fn a_tie_rod_too_short_to_reach_names_the_tie_rod_and_the_rack_travel_where_it_l
             text.contains("tie rod (tierod_inner–tierod_outer)"),
             "{text}"
         );
-        assert!(text.contains("the mechanism locks between rack"), "{text}");
+        assert!(text.contains("the mechanism locks at rack"), "{text}");
         assert!(
             (f.failed_at - f.last_valid).abs() < 1e-5,
             "lock located to 10 µm: {f:?}"
@@ -221,8 +221,8 @@ fn a_wheel_driven_past_where_the_arms_reach_reports_the_travel_where_it_locks() 
     let text = failure.to_string();
     assert!(
         text.contains("left corner")
-            && text.contains("cannot be met")
-            && text.contains("locks between travel"),
+            && text.contains("dead point")
+            && text.contains("locks at travel"),
         "{text}"
     );
     assert!(failure.last_valid < -0.1, "{failure:?}");

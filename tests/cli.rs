@@ -109,7 +109,7 @@ fn a_sweep_that_locks_writes_the_valid_part_and_exits_1() {
     assert_eq!(out.status.code(), Some(1));
     let err = stderr(&out);
     assert!(
-        err.contains("tie rod") && err.contains("locks between rack"),
+        err.contains("tie rod") && err.contains("locks at rack"),
         "{err}"
     );
     assert!(stdout(&out).lines().count() > 30);

@@ -109,14 +109,19 @@ fn camber_gain_is_minus_one_over_fvsa_for_a_planar_double_wishbone() {
     );
 }
 
-/// Central difference of a corner quantity over travel, from solved poses.
+/// Central difference of a corner quantity over travel, from solved poses. The poses are
+/// solved to 1e-15 m (not the default 1e-13): with h = 10 µm the difference carries the
+/// residual divided by h, and the default would leave 1e-8 of noise in a rate.
 fn central_difference(
     model: &CornerModel,
     at: &CornerState,
     h: f64,
     f: impl Fn(&CornerState) -> f64,
 ) -> f64 {
-    let options = SolveOptions::default();
+    let options = SolveOptions {
+        residual_tolerance: 1e-15,
+        ..SolveOptions::default()
+    };
     let z0 = model.design_reference_height(WC);
     let solve = |dz: f64| {
         let input = CornerInput {
@@ -152,9 +157,10 @@ fn rates_from_the_twist_equal_central_finite_differences() {
                         "{what}: {label}: twist {analytic} vs finite difference {numeric}"
                     );
                 };
+                // CONVENTIONS.md: camber = asin(−s_z).
                 let camber = |s: &CornerState| {
                     let spin = s.pose.vector(corner.spin_axis);
-                    (-spin.z).atan2(spin.y)
+                    (-spin.z).asin()
                 };
                 let toe = |s: &CornerState| {
                     let spin = s.pose.vector(corner.spin_axis);
@@ -528,4 +534,105 @@ fn the_travel_by_rack_grid_agrees_with_the_single_sweeps() {
             }
         }
     }
+}
+
+/// The kinematic roll centre as a front-view point (vehicle Y, Z), rebuilt from the reported
+/// Y and height above the ground line through both contact patches (CONVENTIONS.md).
+fn roll_centre_point(step: &hardpoint::kinematics::SweepStep) -> Option<glam::DVec2> {
+    let (y, height) = (
+        step.metrics.axle.roll_centre_y.ok()?,
+        step.metrics.axle.roll_centre_z.ok()?,
+    );
+    let left = step.metrics.left.contact_patch;
+    let right = step.metrics.right.contact_patch;
+    let (l, r) = (
+        glam::DVec2::new(left.y, left.z),
+        glam::DVec2::new(-right.y, right.z),
+    );
+    // Unit normal of the ground line, pointing up.
+    let along = (l - r).normalize();
+    let up = glam::DVec2::new(-along.y, along.x);
+    let up = if up.y < 0.0 { -up } else { up };
+    // The point at Y = y whose distance from the ground line along `up` is `height`.
+    let on_ground = r + along * ((y - r.x) / along.x);
+    let z = on_ground.y + height / up.y;
+    Some(glam::DVec2::new(y, z))
+}
+
+#[test]
+fn contact_patch_fvic_and_roll_centre_are_collinear_and_the_svic_slope_gives_the_anti_percentage() {
+    use hardpoint::kinematics::{Brakes, Drive};
+    let mut checked = 0;
+    for (name, design) in presets() {
+        for position in [AxlePosition::Front, AxlePosition::Rear] {
+            let Some(axle_design) = design.axle(position) else {
+                continue;
+            };
+            let model = axle(&design, position);
+            let context = model.context;
+            let toward_other_axle = match position {
+                AxlePosition::Front => -1.0,
+                AxlePosition::Rear => 1.0,
+            };
+            for (motion, from, to, step) in [
+                (Motion::Bump, -80.0, 80.0, 20.0),
+                (Motion::Roll, -3.0, 3.0, 1.0),
+            ] {
+                for s in &sweep(&model, motion, from, to, step, WC).steps {
+                    let what = format!("{name} {} {motion:?} at {}", position.name(), s.input);
+                    let rc = roll_centre_point(s);
+                    for (metrics, mirror) in [(&s.metrics.left, 1.0), (&s.metrics.right, -1.0)] {
+                        let cp = glam::DVec2::new(metrics.contact_patch.y, metrics.contact_patch.z);
+                        // Front view: the roll centre on the line from the patch to the FVIC.
+                        if let (Ok((y, z)), Some(rc)) = (metrics.fvic, rc) {
+                            let ic = glam::DVec2::new(y, z);
+                            let to_ic = (ic - cp).normalize();
+                            let rc_left_frame = glam::DVec2::new(mirror * rc.x, rc.y);
+                            let off_line = to_ic.perp_dot(rc_left_frame - cp);
+                            assert!(
+                                off_line.abs() < 1e-9,
+                                "{what}: roll centre {:.6} mm off the line cp→FVIC",
+                                off_line * 1e3
+                            );
+                            checked += 1;
+                        }
+                        // Side view: anti % from the slope reaction point → SVIC.
+                        let Ok((svic_x, svic_z)) = metrics.svic else {
+                            continue;
+                        };
+                        let slope_pct = |reaction: glam::DVec3, share: f64| {
+                            let tan_theta =
+                                toward_other_axle * (svic_z - reaction.z) / (svic_x - reaction.x);
+                            share * tan_theta * context.wheelbase / context.cg_height
+                        };
+                        let brake_point = match axle_design.brakes {
+                            Brakes::Outboard => metrics.contact_patch,
+                            Brakes::Inboard => metrics.wheel_center,
+                        };
+                        assert_near(
+                            metrics.anti_brake.expect("anti-brake defined"),
+                            slope_pct(brake_point, context.brake_share),
+                            1e-9,
+                            &format!("{what}: anti-brake vs SVIC slope"),
+                        );
+                        let drive_point = match axle_design.drive {
+                            Drive::None => continue,
+                            Drive::HalfShaft => metrics.wheel_center,
+                            Drive::SolidAxle => metrics.contact_patch,
+                        };
+                        assert_near(
+                            metrics.anti_drive.expect("anti-drive defined"),
+                            slope_pct(drive_point, context.drive_share),
+                            1e-9,
+                            &format!("{what}: anti-drive vs SVIC slope"),
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        checked > 100,
+        "only {checked} front-view constructions checked"
+    );
 }

@@ -4,31 +4,12 @@
 
 mod common;
 
-use common::{max_constraint_error, presets};
-use glam::DVec3;
+use common::{Rng, max_constraint_error, presets};
 use hardpoint::io::write_sweep_csv;
 use hardpoint::kinematics::{
     AxleModel, AxlePosition, Motion, SolveError, SolveOptions, SweepError, SweepRange, SweepSpec,
     TravelReference,
 };
-
-/// SplitMix64 (Steele, Lea, Flood 2014): a tiny, fixed-seed generator.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [−1, 1).
-    fn symmetric(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-}
 
 const CASES_PER_AXLE: usize = 24;
 
@@ -44,16 +25,8 @@ fn perturbed_presets_solve_with_invariants_or_fail_with_a_documented_error() {
                 continue;
             }
             for case in 0..CASES_PER_AXLE {
-                let mut perturbed = design.clone();
-                let axle = match position {
-                    AxlePosition::Front => perturbed.front.as_mut(),
-                    AxlePosition::Rear => perturbed.rear.as_mut(),
-                }
-                .expect("axle");
-                for point in axle.hardpoints.0.values_mut() {
-                    *point += DVec3::new(rng.symmetric(), rng.symmetric(), rng.symmetric()) * 0.020;
-                }
-                let axle = axle.clone();
+                let perturbed = rng.perturbed(&design, position, 0.020);
+                let axle = perturbed.axle(position).expect("axle").clone();
                 let model = match AxleModel::from_design(&perturbed, position, &axle) {
                     Ok(model) => model,
                     Err(e) => {
@@ -112,7 +85,7 @@ fn perturbed_presets_solve_with_invariants_or_fail_with_a_documented_error() {
                             known,
                             "{name} case {case}: failure names no constraint: {f}"
                         );
-                        assert!(f.to_string().contains("locks between"), "{f}");
+                        assert!(f.to_string().contains("locks at"), "{f}");
                     }
                     let csv = write_sweep_csv(&sweep, model.static_track());
                     for line in csv.lines().skip(1) {

@@ -6,7 +6,8 @@
 //! differ. Software rendering is deterministic run to run, so the tolerance only absorbs
 //! rasteriser rounding between Mesa builds; a moved hardpoint or a lost object changes far more
 //! pixels (see `the_comparison_catches_a_moved_point_and_a_lost_object`).
-//! `UPDATE_SNAPSHOTS=1 cargo test --test render` rewrites the goldens; a failure leaves
+//! `UPDATE_SNAPSHOTS=1 cargo test --test render` rewrites the goldens (`UPDATE_SNAPSHOTS=0`
+//! compares, as egui_kittest reads it); a failure leaves
 //! `NAME.new.png` and `NAME.diff.png` beside the golden.
 
 mod common;
@@ -91,11 +92,21 @@ fn compare(a: &[u8], b: &[u8]) -> (f64, Vec<u8>) {
     (differing as f64 / (a.len() / 4) as f64, diff)
 }
 
+/// Whether `UPDATE_SNAPSHOTS` asks for the goldens to be rewritten, read as egui_kittest reads
+/// it: `1`/`true`/`yes`/`on`/`force` rewrite, `0`/`false`/`no`/`off` (or unset) compare.
+fn update_snapshots() -> bool {
+    match std::env::var("UPDATE_SNAPSHOTS").as_deref() {
+        Err(_) | Ok("0" | "false" | "no" | "off") => false,
+        Ok("1" | "true" | "yes" | "on" | "force") => true,
+        Ok(other) => panic!("Unsupported value for UPDATE_SNAPSHOTS: {other:?}"),
+    }
+}
+
 fn check_snapshot(name: &str, pixels: &[u8]) {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots");
     let golden = dir.join(format!("{name}.png"));
     let png = encode_png(WIDTH, HEIGHT, pixels).expect("encodes");
-    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+    if update_snapshots() {
         std::fs::write(&golden, &png).expect("writes golden");
         return;
     }
@@ -192,11 +203,15 @@ fn the_comparison_catches_a_moved_point_and_a_lost_object() {
         StandardView::Iso,
         SceneOptions::default(),
     );
-    assert_eq!(
-        compare(&reference, &reference).0,
+    let again = render(
+        &design,
+        &both,
+        Motion::Bump,
         0.0,
-        "rendering is deterministic"
+        StandardView::Iso,
+        SceneOptions::default(),
     );
+    assert!(reference == again, "rendering twice gives the same bytes");
     for (view, axles, shift) in [
         (StandardView::Iso, &both[..], 0.02),
         (StandardView::Front, &both[..1], 0.005),

@@ -2,113 +2,77 @@
 
 use std::fmt::Write as _;
 
-use super::number::json_number as num;
+use serde_json::{Value, json};
 
 use crate::handling::{HandlingReport, ResponsePoint};
 use crate::ride::G;
+use crate::units::{mps_to_kph, rad_to_deg};
 
 /// Roll angle per lateral acceleration at a response point, in deg/g.
 pub fn roll_per_g(p: &ResponsePoint) -> f64 {
-    (p.roll_angle_gain / p.lateral_acceleration_gain * G).to_degrees()
+    rad_to_deg(p.roll_angle_gain / p.lateral_acceleration_gain * G)
 }
 
-/// The report as JSON. Gains are per radian of steering-wheel angle.
+/// The report as JSON (serde_json: strings escaped, non-finite numbers as `null`). Gains are
+/// per radian of steering-wheel angle; the field names carry their units.
 pub fn handling_json(design: &str, report: &HandlingReport) -> String {
     let h = &report.at_half_hz;
-    let mut out = String::from("{\n");
-    let _ = writeln!(out, "  \"design\": \"{}\",", design.replace('"', "'"));
-    let _ = writeln!(out, "  \"speed_kph\": {},", num(Some(report.speed * 3.6)));
-    let _ = writeln!(
-        out,
-        "  \"understeer_gradient_deg_per_g\": {},",
-        num(Some((report.understeer_gradient * G).to_degrees()))
-    );
-    let _ = writeln!(
-        out,
-        "  \"characteristic_speed_kph\": {},",
-        num(report.characteristic_speed.map(|v| v * 3.6))
-    );
-    let _ = writeln!(
-        out,
-        "  \"critical_speed_kph\": {},",
-        num(report.critical_speed.map(|v| v * 3.6))
-    );
-    let _ = writeln!(
-        out,
-        "  \"yaw_rate_gain_steady_per_s\": {},",
-        num(Some(report.yaw_rate_gain))
-    );
-    let _ = writeln!(
-        out,
-        "  \"sideslip_gain_steady\": {},",
-        num(Some(report.sideslip_gain))
-    );
-    let _ = writeln!(
-        out,
-        "  \"roll_gradient_deg_per_g\": {},",
-        num(Some((report.roll_gradient * G).to_degrees()))
-    );
-    let _ = writeln!(
-        out,
-        "  \"yaw_rate_resonance_hz\": {},",
-        num(Some(report.yaw_rate_resonance))
-    );
-    let _ = writeln!(
-        out,
-        "  \"yaw_rate_peak_ratio\": {},",
-        num(Some(report.yaw_rate_peak_ratio))
-    );
-    let _ = writeln!(
-        out,
-        "  \"at_0_5_hz\": {{\"yaw_rate_gain_per_s\": {}, \"roll_angle_gain_deg_per_g\": {}, \"lateral_acceleration_delay_s\": {}, \"yaw_rate_delay_s\": {}}},",
-        num(Some(h.yaw_rate_gain)),
-        num(Some(roll_per_g(h))),
-        num(Some(ResponsePoint::delay(
-            h.lateral_acceleration_phase,
-            h.frequency
-        ))),
-        num(Some(ResponsePoint::delay(h.yaw_rate_phase, h.frequency))),
-    );
-    let rows: Vec<String> = report
+    let per_g_deg = |v: f64| rad_to_deg(v * G);
+    let response: Vec<Value> = report
         .response
         .iter()
         .map(|p| {
-            format!(
-                "    {{\"frequency_hz\": {}, \"yaw_rate_gain_per_s\": {}, \"yaw_rate_phase_deg\": {}, \"lateral_acceleration_gain_m_per_s2_per_rad\": {}, \"lateral_acceleration_phase_deg\": {}, \"roll_angle_gain_deg_per_deg\": {}, \"roll_angle_phase_deg\": {}}}",
-                num(Some(p.frequency)),
-                num(Some(p.yaw_rate_gain)),
-                num(Some(p.yaw_rate_phase)),
-                num(Some(p.lateral_acceleration_gain)),
-                num(Some(p.lateral_acceleration_phase)),
-                num(Some(p.roll_angle_gain)),
-                num(Some(p.roll_angle_phase)),
-            )
+            json!({
+                "frequency_hz": p.frequency,
+                "yaw_rate_gain_per_s": p.yaw_rate_gain,
+                "yaw_rate_phase_deg": p.yaw_rate_phase,
+                "lateral_acceleration_gain_m_per_s2_per_rad": p.lateral_acceleration_gain,
+                "lateral_acceleration_phase_deg": p.lateral_acceleration_phase,
+                "roll_angle_gain_deg_per_deg": p.roll_angle_gain,
+                "roll_angle_phase_deg": p.roll_angle_phase,
+            })
         })
         .collect();
-    let _ = writeln!(
-        out,
-        "  \"frequency_response\": [\n{}\n  ]",
-        rows.join(",\n")
-    );
-    out.push_str("}\n");
-    out
+    let value = json!({
+        "design": design,
+        "speed_kph": mps_to_kph(report.speed),
+        "understeer_gradient_deg_per_g": per_g_deg(report.understeer_gradient),
+        "characteristic_speed_kph": report.characteristic_speed.map(mps_to_kph),
+        "critical_speed_kph": report.critical_speed.map(mps_to_kph),
+        "yaw_rate_gain_steady_per_s": report.yaw_rate_gain,
+        "sideslip_gain_steady": report.sideslip_gain,
+        "roll_gradient_deg_per_g": per_g_deg(report.roll_gradient),
+        "yaw_rate_resonance_hz": report.yaw_rate_resonance,
+        "yaw_rate_peak_ratio": report.yaw_rate_peak_ratio,
+        "at_0_5_hz": {
+            "yaw_rate_gain_per_s": h.yaw_rate_gain,
+            "roll_angle_gain_deg_per_g": roll_per_g(h),
+            "lateral_acceleration_delay_s": ResponsePoint::delay(h.lateral_acceleration_phase, h.frequency),
+            "yaw_rate_delay_s": ResponsePoint::delay(h.yaw_rate_phase, h.frequency),
+        },
+        "frequency_response": response,
+    });
+    super::json::pretty(&value)
 }
 
 /// The report as text.
 pub fn handling_text(design: &str, report: &HandlingReport) -> String {
     let h = &report.at_half_hz;
-    let mut out = format!("{design}: handling at {:.0} km/h\n\n", report.speed * 3.6);
+    let mut out = format!(
+        "{design}: handling at {:.0} km/h\n\n",
+        mps_to_kph(report.speed)
+    );
     let _ = writeln!(
         out,
         "  understeer gradient      {:.2} deg/g",
-        (report.understeer_gradient * G).to_degrees()
+        rad_to_deg(report.understeer_gradient * G)
     );
     match (report.characteristic_speed, report.critical_speed) {
         (Some(v), _) => {
-            let _ = writeln!(out, "  characteristic speed     {:.0} km/h", v * 3.6);
+            let _ = writeln!(out, "  characteristic speed     {:.0} km/h", mps_to_kph(v));
         }
         (_, Some(v)) => {
-            let _ = writeln!(out, "  critical speed           {:.0} km/h", v * 3.6);
+            let _ = writeln!(out, "  critical speed           {:.0} km/h", mps_to_kph(v));
         }
         _ => {
             let _ = writeln!(out, "  neutral steer");
@@ -122,13 +86,22 @@ pub fn handling_text(design: &str, report: &HandlingReport) -> String {
     let _ = writeln!(
         out,
         "  roll gradient            {:.2} deg/g",
-        (report.roll_gradient * G).to_degrees()
+        rad_to_deg(report.roll_gradient * G)
     );
-    let _ = writeln!(
-        out,
-        "  yaw-rate resonance       {:.2} Hz, peak ratio {:.3}",
-        report.yaw_rate_resonance, report.yaw_rate_peak_ratio
-    );
+    match (report.yaw_rate_resonance, report.yaw_rate_peak_ratio) {
+        (Some(f), Some(ratio)) => {
+            let _ = writeln!(
+                out,
+                "  yaw-rate resonance       {f:.3} Hz, peak ratio {ratio:.3}"
+            );
+        }
+        _ => {
+            let _ = writeln!(
+                out,
+                "  yaw-rate resonance       — (the gain only falls from 0.05 to 4 Hz)"
+            );
+        }
+    }
     let _ = writeln!(
         out,
         "  at 0.5 Hz: yaw-rate gain {:.4} 1/s, roll {:.2} deg/g, lateral-acceleration delay {:.3} s, yaw-rate delay {:.3} s",

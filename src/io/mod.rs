@@ -4,6 +4,7 @@
 pub mod design_file;
 pub mod handling_json;
 pub mod hardpoint_csv;
+pub mod json;
 pub mod number;
 pub mod png_image;
 pub mod presets;

@@ -30,14 +30,6 @@ pub fn format_mm(metres: f64) -> String {
     format_decimal(m_to_mm(metres))
 }
 
-/// A JSON number, or `null` for a value that does not exist or is not finite (JSON has no NaN).
-pub fn json_number(v: Option<f64>) -> String {
-    match v {
-        Some(v) if v.is_finite() => format!("{}", v + 0.0),
-        _ => "null".into(),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -49,8 +41,5 @@ mod tests {
         assert_eq!(format_decimal(-1e-12), "0");
         assert_eq!(format_decimal(1500.0), "1500");
         assert_eq!(format_decimal(-2.25), "-2.25");
-        assert_eq!(json_number(Some(f64::NAN)), "null");
-        assert_eq!(json_number(Some(-0.0)), "0");
-        assert_eq!(json_number(None), "null");
     }
 }

@@ -331,15 +331,18 @@ impl CornerModel {
     }
 }
 
-/// The unit spin axis at design position, pointing outboard, from static camber γ and toe α
-/// (left corner): the direction whose front-view angle from the Y axis is γ (top outward) and
-/// whose top-view angle is α (toe-in), as CONVENTIONS.md measures them.
+/// The unit spin axis at design position, pointing outboard, from static camber γ and toe δ
+/// (left corner), as CONVENTIONS.md defines them: camber = asin(−s_z) (the wheel plane to the
+/// vertical, + top outward), toe = atan2(s_x, s_y) (top view, + toe-in), so both read back
+/// exactly.
 ///
 /// ```text
-/// s = normalize(tan α, 1, −tan γ)
+/// s = (sin δ cos γ, cos δ cos γ, −sin γ)
 /// ```
 pub fn design_spin_axis(wheel: &WheelSetup) -> DVec3 {
-    DVec3::new(wheel.static_toe.tan(), 1.0, -wheel.static_camber.tan()).normalize()
+    let (sin_toe, cos_toe) = wheel.static_toe.sin_cos();
+    let (sin_camber, cos_camber) = wheel.static_camber.sin_cos();
+    DVec3::new(sin_toe * cos_camber, cos_toe * cos_camber, -sin_camber)
 }
 
 /// The two legs of the lower A-arm, which double wishbones and struts share.

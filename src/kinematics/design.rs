@@ -233,7 +233,9 @@ pub struct HandlingSetup {
     pub steering_ratio: f64,
     /// Yaw inertia of the whole car (kg·m²).
     pub yaw_inertia: f64,
-    /// Roll-yaw product of inertia (kg·m²).
+    /// Roll-yaw product of inertia of the sprung mass I_xz = ∫ x z dm (kg·m²), in ISO 8855 body
+    /// axes through the sprung CG (x forward, z up): + when the mass ahead of the CG sits
+    /// higher than the mass behind it. It enters as I_z ṙ − I_xz ṗ and I_x ṗ − I_xz ṙ (Segel).
     pub roll_yaw_product: f64,
     /// Cornering stiffness per tyre (N/rad).
     pub front_cornering_stiffness: f64,
@@ -257,7 +259,8 @@ pub struct MassProperties {
     pub cg_x: f64,
     /// Pitch inertia about the CG, as the design gives it.
     pub pitch: PitchSpec,
-    /// Roll inertia about the CG (kg·m²), if given.
+    /// Roll inertia of the sprung mass about the longitudinal (X) axis through its CG (kg·m²),
+    /// if given; the handling model adds m_s h'² to move it to the roll axis.
     pub roll_inertia: Option<f64>,
 }
 

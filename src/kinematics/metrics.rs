@@ -113,35 +113,31 @@ impl CornerMetrics {
         let kingpin_offset =
             steer_axis.map(|a| wheel_center.y - axis_at_height(&a, wheel_center.z).y);
 
-        let far = 1.0 / options.min_rotation_rate;
-        let screw = twist.screw_axis(options.min_rotation_rate);
-        let fvic = screw
-            .ok_or(Undefined(
-                "the knuckle translates: instant centre at infinity",
-            ))
-            .and_then(|(p, d)| pierce(p, d, 0, contact_patch.x, far))
-            .map(|ic| (ic.y, ic.z));
-        let svic = screw
-            .ok_or(Undefined(
-                "the knuckle translates: instant centre at infinity",
-            ))
-            .and_then(|(p, d)| pierce(p, d, 1, contact_patch.y, far))
-            .map(|ic| (ic.x, ic.z));
         let toward_other_axle = match context.position {
             AxlePosition::Front => -1.0,
             AxlePosition::Rear => 1.0,
         };
+        let patch_velocity = twist.velocity_of(contact_patch);
+        let far = 1.0 / options.min_rotation_rate;
+        let v = patch_velocity;
+        let fvic = view_pole(twist.omega.x, -v.z, v.y, far)
+            .map(|(dy, dz)| (contact_patch.y + dy, contact_patch.z + dz));
+        let svic = view_pole(twist.omega.y, v.z, -v.x, far)
+            .map(|(dx, dz)| (contact_patch.x + dx, contact_patch.z + dz));
         let fvsa = fvic.map(|(y, _)| contact_patch.y - y);
         let svsa = svic.map(|(x, _)| (x - contact_patch.x) * toward_other_axle);
 
+        // Side view: the line from the reaction point r to the SVIC, homogeneous so it is
+        // defined with the SVIC at infinity too (ω_y → 0 leaves the path normal (v_z, −v_x)):
+        //   ω_y (SVIC − r) = ω_y (cp − r) + (v_z, −v_x)      (x, z components)
+        // tan θ is its slope, + when the SVIC is above r on the side toward the other axle.
         let anti = |point: DVec3, share: f64| -> Metric {
-            let v = twist.velocity_of(point);
-            if v.z.abs() < 1e-9 {
-                return Err(Undefined("the reaction point does not move vertically"));
+            let run = twist.omega.y * (contact_patch.x - point.x) + patch_velocity.z;
+            let rise = twist.omega.y * (contact_patch.z - point.z) - patch_velocity.x;
+            if run.abs() < 1e-12 {
+                return Err(Undefined("the side-view force line is vertical"));
             }
-            // Side-view force line perpendicular to the reaction point's path; tan θ is the
-            // path's fore-aft slope, + when the wheel moves away from the other axle in bump.
-            let tan_theta = -toward_other_axle * v.x / v.z;
+            let tan_theta = toward_other_axle * rise / run;
             Ok(share * tan_theta * context.wheelbase / context.cg_height)
         };
         let brake_point = match context.brakes {
@@ -158,11 +154,12 @@ impl CornerMetrics {
         CornerMetrics {
             wheel_center,
             contact_patch,
-            contact_patch_velocity: twist.velocity_of(contact_patch),
-            camber: (-spin.z).atan2(spin.y),
+            contact_patch_velocity: patch_velocity,
+            // Camber = asin(−s_z), the wheel plane to the vertical (not its front-view
+            // projection); d/dz asin(−s_z) = −ṡ_z / √(1 − s_z²).
+            camber: (-spin.z).clamp(-1.0, 1.0).asin(),
             toe: spin.x.atan2(spin.y),
-            camber_gain: (-spin_rate.z * spin.y + spin.z * spin_rate.y)
-                / (spin.y * spin.y + spin.z * spin.z),
+            camber_gain: -spin_rate.z / (1.0 - spin.z * spin.z).sqrt(),
             bump_steer: (spin_rate.x * spin.y - spin.x * spin_rate.y)
                 / (spin.x * spin.x + spin.y * spin.y),
             steer_axis,
@@ -234,20 +231,29 @@ fn axis_at_height(axis: &SteerAxis, z: f64) -> DVec3 {
     axis.point + axis.direction * ((z - axis.point.z) / axis.direction.z)
 }
 
-/// Where the line `point + t·dir` crosses the plane `coord[axis] = value`.
-fn pierce(point: DVec3, dir: DVec3, axis: usize, value: f64, far: f64) -> Result<DVec3, Undefined> {
-    if dir[axis].abs() < 1e-12 {
+/// The velocity pole of a view (CONVENTIONS.md "instant centres") as an offset from the
+/// contact patch in the view's two in-plane axes: the point cp + r of the view plane whose
+/// velocity v_cp + ω × r has no in-plane component. With ω_n the rotation rate about the view's
+/// normal that is `r = (p, q) / ω_n`:
+///
+/// ```text
+/// front view (normal X; axes Y, Z):  FVIC − cp = (−v_z, v_y) / ω_x
+/// side view  (normal Y; axes X, Z):  SVIC − cp = ( v_z, −v_x) / ω_y
+/// ```
+/// v = the knuckle-fixed contact patch's velocity per metre of travel (left frame).
+fn view_pole(omega_normal: f64, p: f64, q: f64, far: f64) -> Result<(f64, f64), Undefined> {
+    let offset = (p / omega_normal, q / omega_normal);
+    if !(offset.0.is_finite() && offset.1.is_finite()) {
         return Err(Undefined(
-            "the instant axis lies in the view plane: centre at infinity",
+            "the knuckle does not turn in this view: centre at infinity",
         ));
     }
-    let hit = point + dir * ((value - point[axis]) / dir[axis]);
-    if hit.length() > far {
+    if offset.0.hypot(offset.1) > far {
         return Err(Undefined(
             "instant centre beyond 10 km: treated as at infinity",
         ));
     }
-    Ok(hit)
+    Ok(offset)
 }
 
 /// Position and velocity (per metre of travel) of a strut's lower end.

@@ -26,9 +26,23 @@ pub struct SolveOptions {
     /// Smallest |pivot| / largest |pivot| of the Jacobian's LU factorisation accepted; below it
     /// the pose is treated as singular (a link in line with another, a strut at its stop).
     pub min_pivot_ratio: f64,
-    /// How many times a failing step is halved to home in on the travel where the mechanism
-    /// locks. 12 halvings of a 1 mm step find it to 0.25 µm.
-    pub max_step_halvings: u32,
+    /// Continuation: the largest wheel-centre displacement (m) one step may predict. A longer
+    /// requested step is split into sub-steps, so the answer never depends on the grid: 5 mm
+    /// keeps Newton within its quadratic basin on every shipped design.
+    pub max_step_translation: f64,
+    /// Continuation: the largest knuckle rotation (rad) one step may predict (0.02 rad ≈ 1.1°).
+    pub max_step_rotation: f64,
+    /// Continuation: Newton iterations a step may take before it is rejected and halved. A
+    /// smooth step needs 1 or 2 from the second-order predictor; more means a fold is near.
+    pub max_step_iterations: usize,
+    /// Continuation: the Newton correction may move the wheel centre (and turn the knuckle) by
+    /// at most this fraction of what the predictor moved it; a larger correction means the
+    /// solution left the branch it started on, and the step is halved.
+    pub max_correction_ratio: f64,
+    /// Continuation: a rejected step is halved until it is shorter than this (m of travel or
+    /// rack, rad of roll); the mechanism is then reported locked there. 1e-7 finds a lock to
+    /// 0.1 µm whatever the sweep's step.
+    pub lock_tolerance: f64,
     /// Rotation rates (rad per m of input) below this count as none: the instant centre is at
     /// infinity. 1e-4 rad/m puts it beyond 10 km.
     pub min_rotation_rate: f64,
@@ -40,7 +54,11 @@ impl Default for SolveOptions {
             residual_tolerance: 1e-13,
             max_iterations: 25,
             min_pivot_ratio: 1e-9,
-            max_step_halvings: 12,
+            max_step_translation: 0.005,
+            max_step_rotation: 0.02,
+            max_step_iterations: 8,
+            max_correction_ratio: 0.5,
+            lock_tolerance: 1e-7,
             min_rotation_rate: 1e-4,
         }
     }
@@ -76,6 +94,10 @@ pub struct CornerState {
     pub per_rack: Twist,
     /// Newton iterations the step took.
     pub iterations: usize,
+    /// The sign of det J at this pose (±1). It flips where the mechanism passes a dead point
+    /// (a fold of the solution curve): continuation that sees it flip has jumped to another
+    /// assembly branch and reports the lock instead.
+    pub orientation: f64,
     /// The input change of the step that reached this state.
     pub last_step: CornerInput,
     /// What Newton added to the first-order prediction on that step (the sum of its updates):
@@ -101,6 +123,10 @@ pub enum SolveError {
         constraint: String,
         pivot_ratio: f64,
     },
+    #[error("{constraint} reaches a dead point (beyond it lies only another assembly branch)")]
+    Fold { constraint: String },
+    #[error("too many continuation steps ({steps}) without reaching the requested input")]
+    NoProgress { steps: usize },
 }
 
 impl SolveError {
@@ -108,7 +134,9 @@ impl SolveError {
     pub fn constraint(&self) -> &str {
         match self {
             SolveError::NoConvergence { constraint, .. }
-            | SolveError::Singular { constraint, .. } => constraint,
+            | SolveError::Singular { constraint, .. }
+            | SolveError::Fold { constraint } => constraint,
+            SolveError::NoProgress { .. } => "continuation",
         }
     }
 }
@@ -334,6 +362,7 @@ impl CornerModel {
                     pose,
                     per_travel: Twist::from_array(&per_travel.into()),
                     per_rack: Twist::from_array(&per_rack.into()),
+                    orientation: lu.determinant().signum(),
                     iterations: iteration,
                     last_step: CornerInput::default(),
                     correction,
@@ -358,6 +387,20 @@ impl CornerModel {
             residual_mm: residual * 1e3,
             iterations: options.max_iterations,
         })
+    }
+}
+
+impl CornerModel {
+    /// The constraint nearest to locking at a solved pose (see [`weakest_row`]): what a fold
+    /// found between two steps is blamed on.
+    pub fn locking_constraint(
+        &self,
+        state: &CornerState,
+        reference: TravelReference,
+        reference_z0: f64,
+    ) -> String {
+        let lin = self.linearise(&state.pose, state.input, reference, reference_z0);
+        self.row_label(weakest_row(&lin.jacobian))
     }
 }
 

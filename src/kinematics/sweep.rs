@@ -7,6 +7,7 @@
 //! valid part on that side and records a [`SweepFailure`].
 
 use super::axle::{AxleModel, AxleState, AxleStepMetrics, Side};
+use super::corner::CornerModel;
 use super::solver::{CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
 use crate::units::{m_to_mm, rad_to_deg};
 
@@ -38,6 +39,39 @@ impl Motion {
             Motion::Bump => format!("travel {:.3} mm", m_to_mm(value)),
             Motion::Roll => format!("roll {:.4} deg", rad_to_deg(value)),
             Motion::Steer => format!("rack {:.3} mm", m_to_mm(value)),
+        }
+    }
+
+    /// d(corner input)/d(sweep input) of each corner at sweep input `value` (see
+    /// [`Motion::corner_inputs`]): roll's travel z = (t/2) tan φ has dz/dφ = (t/2)/cos²φ.
+    fn corner_input_rates(self, value: f64, track: f64) -> (CornerInput, CornerInput) {
+        let (travel_left, travel_right, rack) = match self {
+            Motion::Bump => (1.0, 1.0, 0.0),
+            Motion::Roll => {
+                let dz = 0.5 * track / value.cos().powi(2);
+                (-dz, dz, 0.0)
+            }
+            Motion::Steer => (0.0, 0.0, 1.0),
+        };
+        (
+            CornerInput {
+                travel: travel_left,
+                rack,
+            },
+            CornerInput {
+                travel: travel_right,
+                rack: -rack,
+            },
+        )
+    }
+
+    /// A lock position in its edge unit, to the precision continuation locates it
+    /// ([`SolveOptions::lock_tolerance`], 1e-7 m or rad).
+    pub fn describe_lock(self, value: f64) -> String {
+        match self {
+            Motion::Bump => format!("travel {:.4} mm", m_to_mm(value)),
+            Motion::Roll => format!("roll {:.5} deg", rad_to_deg(value)),
+            Motion::Steer => format!("rack {:.4} mm", m_to_mm(value)),
         }
     }
 
@@ -81,22 +115,30 @@ pub struct SweepRange {
 /// A range that cannot be swept.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RangeError {
-    #[error("sweep step must be positive and finite (got {0})")]
+    /// The step (SI) is not finite or below [`SweepRange::MIN_STEP`].
+    #[error("sweep step must be at least 1e-6 mm (or 1e-9 rad of roll)")]
     Step(f64),
-    #[error("sweep range must run from a lower to a higher value (from {from}, to {to})")]
+    /// `from` > `to`, or either is not finite.
+    #[error("sweep range must run from a lower to a higher finite value")]
     Order { from: f64, to: f64 },
     #[error("sweep range has {0} steps; at most 100000 are allowed")]
     TooMany(f64),
 }
 
 impl SweepRange {
+    /// The smallest step accepted, in SI (1e-9 m = 1e-6 mm, or 1e-9 rad): below it the CSV's
+    /// nine-decimal input column could not tell the rows apart.
+    pub const MIN_STEP: f64 = 1e-9;
+
     /// The input values: `from + k·step` up to `to`, with `to` itself appended when the step
-    /// does not divide the range.
+    /// does not divide the range, and the design position (0) inserted where the range holds
+    /// it and the grid misses it, so every sweep has the design row exactly.
     ///
     /// # Errors
-    /// A non-positive step, a reversed range, or more than 100 000 steps.
+    /// A step that is not positive or is below [`SweepRange::MIN_STEP`], a reversed range, or
+    /// more than 100 000 steps.
     pub fn values(&self) -> Result<Vec<f64>, RangeError> {
-        if !(self.step.is_finite() && self.step > 0.0) {
+        if !(self.step.is_finite() && self.step >= Self::MIN_STEP) {
             return Err(RangeError::Step(self.step));
         }
         if !(self.from.is_finite() && self.to.is_finite() && self.from <= self.to) {
@@ -116,6 +158,17 @@ impl SweepRange {
         if self.to - values[whole] > 1e-9 * self.step {
             values.push(self.to);
         }
+        if self.from <= 0.0 && self.to >= 0.0 {
+            let at = values.partition_point(|v| *v < 0.0);
+            // A grid value within rounding of zero is the design position itself.
+            match values.get_mut(at) {
+                Some(v) if v.abs() <= 1e-9 * self.step => *v = 0.0,
+                _ => match at.checked_sub(1).and_then(|i| values.get_mut(i)) {
+                    Some(v) if v.abs() <= 1e-9 * self.step => *v = 0.0,
+                    _ => values.insert(at, 0.0),
+                },
+            }
+        }
         Ok(values)
     }
 }
@@ -131,9 +184,8 @@ pub struct SweepStep {
 /// Where a sweep stopped on one side of the design position.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error(
-    "{side} corner: {error}; the mechanism locks between {} (last solved) and {} (requested {})",
-    motion.describe_input(*last_valid),
-    motion.describe_input(*failed_at),
+    "{side} corner: {error}; the mechanism locks at {} (requested {})",
+    motion.describe_lock(*last_valid),
     motion.describe_input(*requested)
 )]
 pub struct SweepFailure {
@@ -156,7 +208,17 @@ pub struct SweepFailure {
 pub struct Sweep {
     pub motion: Motion,
     pub steps: Vec<SweepStep>,
+    /// The index in `steps` of the design position (input exactly 0); `None` only when the
+    /// range does not hold 0 or the design position is cut off by a lock on a side.
+    pub design_index: Option<usize>,
     pub failures: Vec<SweepFailure>,
+}
+
+impl Sweep {
+    /// The design-position step (input exactly 0), where the range holds it.
+    pub fn design_step(&self) -> Option<&SweepStep> {
+        self.design_index.and_then(|i| self.steps.get(i))
+    }
 }
 
 /// Settings of one sweep.
@@ -265,8 +327,82 @@ impl<'a> Walker<'a> {
         Ok(AxleState { left, right })
     }
 
-    /// Moves from `from` (at sweep input `at`) to `target`, halving the step on failure to
-    /// find where the mechanism locks.
+    /// The largest sweep-input step from `state` (at sweep input `at`) whose predicted motion
+    /// stays within [`SolveOptions::max_step_translation`] at either wheel centre and
+    /// [`SolveOptions::max_step_rotation`] of either knuckle.
+    ///
+    /// ```text
+    /// ξ = ξ_z dz/du + ξ_s ds/du          (per corner, u = the sweep input)
+    /// h = min(max_translation / |v_ξ(wc)|, max_rotation / |ω_ξ|)
+    /// ```
+    fn step_limit(&self, motion: Motion, state: &AxleState, at: f64) -> f64 {
+        let (rate_left, rate_right) = motion.corner_input_rates(at, self.track);
+        let limit = |model: &CornerModel, corner: &CornerState, rate: CornerInput| {
+            let twist = corner
+                .per_travel
+                .scaled(rate.travel)
+                .plus(&corner.per_rack.scaled(rate.rack));
+            let moved = twist.velocity_of(corner.pose.point(model.wheel_center));
+            let by_translation = self.options.max_step_translation / moved.length();
+            let by_rotation = self.options.max_step_rotation / twist.omega.length();
+            by_translation.min(by_rotation)
+        };
+        limit(&self.axle.left, &state.left, rate_left).min(limit(
+            &self.axle.right,
+            &state.right,
+            rate_right,
+        ))
+    }
+
+    /// One continuation step of both corners from `from` to sweep input `target`, accepted only
+    /// when it stays on the branch it started on: Newton converged within
+    /// [`SolveOptions::max_step_iterations`], det J kept its sign (no dead point passed), and
+    /// the correction stayed below [`SolveOptions::max_correction_ratio`] of the prediction.
+    fn step(
+        &self,
+        motion: Motion,
+        base: CornerInput,
+        from: &AxleState,
+        target: f64,
+    ) -> Result<AxleState, (Side, SolveError)> {
+        let inputs = motion.corner_inputs(target, self.track, base);
+        let next = self.solve(from, inputs)?;
+        for (side, model, before, after) in [
+            (Side::Left, &self.axle.left, &from.left, &next.left),
+            (Side::Right, &self.axle.right, &from.right, &next.right),
+        ] {
+            let z0 = match side {
+                Side::Left => self.z0.0,
+                Side::Right => self.z0.1,
+            };
+            if after.orientation != before.orientation {
+                let constraint = model.locking_constraint(before, self.reference, z0);
+                return Err((side, SolveError::Fold { constraint }));
+            }
+            let wc = before.pose.point(model.wheel_center);
+            let step = after.last_step;
+            let predicted = before
+                .per_travel
+                .scaled(step.travel)
+                .plus(&before.per_rack.scaled(step.rack));
+            let ratio = self.options.max_correction_ratio;
+            let jumped = after.correction.velocity_of(wc).length()
+                > ratio * predicted.velocity_of(wc).length() + 1e-9
+                || after.correction.omega.length() > ratio * predicted.omega.length() + 1e-9;
+            if after.iterations > self.options.max_step_iterations || jumped {
+                // Near a dead point the tangent blows up: treat it as one.
+                let constraint = model.locking_constraint(before, self.reference, z0);
+                return Err((side, SolveError::Fold { constraint }));
+            }
+        }
+        Ok(next)
+    }
+
+    /// Moves from `from` (at sweep input `at`) to `target` by adaptive continuation: sub-steps
+    /// no longer than [`Walker::step_limit`], each checked by [`Walker::step`]; a rejected step
+    /// is halved (and the next ones may grow again), and a step that still fails when shorter
+    /// than [`SolveOptions::lock_tolerance`] is where the mechanism locks. So the result does
+    /// not depend on how far apart the requested inputs are.
     fn advance(
         &self,
         motion: Motion,
@@ -274,23 +410,58 @@ impl<'a> Walker<'a> {
         from: &AxleState,
         at: f64,
         target: f64,
-        halvings_left: u32,
     ) -> Result<AxleState, Stuck> {
-        let inputs = motion.corner_inputs(target, self.track, base);
-        match self.solve(from, inputs) {
-            Ok(state) => Ok(state),
-            Err((side, error)) if halvings_left == 0 => Err(Stuck {
-                last_valid: at,
-                failed_at: target,
-                side,
-                error,
-            }),
-            Err(_) => {
-                let mid = 0.5 * (at + target);
-                let halfway = self.advance(motion, base, from, at, mid, halvings_left - 1)?;
-                self.advance(motion, base, &halfway, mid, target, halvings_left - 1)
+        // A sub-step can be no shorter than the tolerance, so this bounds the work of any call.
+        const MAX_SUB_STEPS: usize = 200_000;
+        let mut state = *from;
+        let mut at = at;
+        let mut cap = f64::INFINITY;
+        for _ in 0..MAX_SUB_STEPS {
+            let remaining = target - at;
+            if remaining == 0.0 {
+                return Ok(state);
+            }
+            let length = remaining
+                .abs()
+                .min(self.step_limit(motion, &state, at))
+                .min(cap);
+            let next = if length >= remaining.abs() {
+                target
+            } else {
+                at + length.copysign(remaining)
+            };
+            match self.step(motion, base, &state, next) {
+                Ok(solved) => {
+                    state = solved;
+                    at = next;
+                    cap *= 2.0;
+                }
+                Err((side, error)) if length <= self.options.lock_tolerance => {
+                    // Newton failing on a step this short is the dead point itself.
+                    let error = match error {
+                        SolveError::NoConvergence { constraint, .. } => {
+                            SolveError::Fold { constraint }
+                        }
+                        other => other,
+                    };
+                    return Err(Stuck {
+                        last_valid: at,
+                        failed_at: next,
+                        side,
+                        error,
+                    });
+                }
+                Err(_) => cap = 0.5 * length,
             }
         }
+        Err(Stuck {
+            last_valid: at,
+            failed_at: target,
+            side: Side::Left,
+            error: SolveError::NoProgress {
+                steps: MAX_SUB_STEPS,
+            },
+        })
     }
 
     /// Walks from `start` (input 0) through `values`, outward on each side.
@@ -305,14 +476,7 @@ impl<'a> Walker<'a> {
             let mut state = *start;
             let mut at = 0.0;
             for &value in side_values {
-                match self.advance(
-                    motion,
-                    base,
-                    &state,
-                    at,
-                    value,
-                    self.options.max_step_halvings,
-                ) {
+                match self.advance(motion, base, &state, at, value) {
                     Ok(next) => {
                         state = next;
                         at = value;
@@ -349,9 +513,11 @@ impl<'a> Walker<'a> {
         }
         negative_side.reverse();
         negative_side.extend(steps);
+        let design_index = negative_side.iter().position(|s| s.input == 0.0);
         Sweep {
             motion,
             steps: negative_side,
+            design_index,
             failures,
         }
     }
@@ -369,8 +535,8 @@ impl AxleModel {
         Ok(walker.walk(spec.motion, CornerInput::default(), &design, &values))
     }
 
-    /// The axle at one input (the 3D view's pose), reached from the design position in steps of
-    /// at most 5 mm (or 0.5° of roll).
+    /// The axle at one input (the 3D view's pose), reached from the design position by the
+    /// same adaptive continuation as a sweep, so it is the pose a sweep through `value` shows.
     ///
     /// # Errors
     /// [`PoseError::Sweep`] when the design position is singular, [`PoseError::Locked`] when
@@ -382,25 +548,27 @@ impl AxleModel {
         reference: TravelReference,
         options: &SolveOptions,
     ) -> Result<SweepStep, PoseError> {
-        let largest_step = match motion {
-            Motion::Roll => 0.5f64.to_radians(),
-            Motion::Bump | Motion::Steer => 0.005,
+        if !value.is_finite() {
+            return Err(PoseError::Sweep(SweepError::Range(RangeError::Order {
+                from: value,
+                to: value,
+            })));
+        }
+        // Continuation from the design (never a direct jump): the walk sub-steps as it must.
+        let values = if value < 0.0 {
+            vec![value, 0.0]
+        } else {
+            vec![0.0, value]
         };
-        let steps = (value.abs() / largest_step).ceil().max(1.0) as usize;
-        let values: Vec<f64> = (0..=steps)
-            .map(|k| value * k as f64 / steps as f64)
-            .collect();
         let (walker, design) = Walker::new(self, reference, options)?;
         let mut sweep = walker.walk(motion, CornerInput::default(), &design, &values);
         if let Some(failure) = sweep.failures.pop() {
             return Err(PoseError::Locked(Box::new(failure)));
         }
-        let last = if value < 0.0 {
-            sweep.steps.first()
-        } else {
-            sweep.steps.last()
-        };
-        last.copied()
+        sweep
+            .steps
+            .into_iter()
+            .find(|s| s.input == value)
             .ok_or(PoseError::Sweep(SweepError::Range(RangeError::Step(value))))
     }
 
@@ -434,6 +602,7 @@ impl AxleModel {
                 None => Sweep {
                     motion: Motion::Bump,
                     steps: Vec::new(),
+                    design_index: None,
                     failures: steer.failures.clone(),
                 },
             };

@@ -117,8 +117,21 @@ mod tests {
         stamp_text(&mut image, Vec2::new(2.0, 2.0), "L1");
         let dark = image.pixels.chunks(4).filter(|p| p[0] == 20).count();
         assert_eq!(dark, 11 + 10, "L has 11 dots, 1 has 10");
-        // Clipped at the edge without panicking.
+        // Clipped at the edge: at (35, 8) in a 40×12 image the first W shows its five columns
+        // and its top four rows, nothing of the rest; far outside nothing is drawn.
+        let visible_w: u32 = glyph('W')[..4].iter().map(|row| row.count_ones()).sum();
         stamp_text(&mut image, Vec2::new(35.0, 8.0), "WWW");
+        let dark_after = image.pixels.chunks(4).filter(|p| p[0] == 20).count();
+        assert_eq!(
+            dark_after,
+            dark + visible_w as usize,
+            "only the visible part is drawn"
+        );
         stamp_text(&mut image, Vec2::new(-100.0, -100.0), "X");
+        let dark_outside = image.pixels.chunks(4).filter(|p| p[0] == 20).count();
+        assert_eq!(
+            dark_outside, dark_after,
+            "nothing drawn from outside the image"
+        );
     }
 }

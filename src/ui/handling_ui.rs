@@ -9,6 +9,7 @@ use crate::app::HardpointApp;
 use crate::handling::{HandlingReport, ResponsePoint};
 use crate::io::handling_json::roll_per_g;
 use crate::ride::G;
+use crate::units::rad_to_deg;
 
 /// The window, when View ▸ Handling is on.
 pub fn handling_ui(ctx: &egui::Context, app: &mut HardpointApp) {
@@ -91,29 +92,34 @@ pub fn handling_ui(ctx: &egui::Context, app: &mut HardpointApp) {
     app.ui.handling_window = open;
 }
 
-/// A figure of the report.
-type Figure = fn(&HandlingReport) -> f64;
+/// A figure of the report; `None` where it does not exist (no resonance peak).
+type Figure = fn(&HandlingReport) -> Option<f64>;
 
 /// Steady-state and 0.5 Hz figures, with the change from the baseline.
 fn figures_ui(ui: &mut egui::Ui, r: &HandlingReport, baseline: Option<&HandlingReport>) {
     let rows: [(&str, Figure); 8] = [
         ("understeer gradient (deg/g)", |r| {
-            (r.understeer_gradient * G).to_degrees()
+            Some(rad_to_deg(r.understeer_gradient * G))
         }),
-        ("steady yaw-rate gain (1/s)", |r| r.yaw_rate_gain),
+        ("steady yaw-rate gain (1/s)", |r| Some(r.yaw_rate_gain)),
         ("roll gradient (deg/g)", |r| {
-            (r.roll_gradient * G).to_degrees()
+            Some(rad_to_deg(r.roll_gradient * G))
         }),
         ("yaw-rate resonance (Hz)", |r| r.yaw_rate_resonance),
-        ("0.5 Hz yaw-rate gain (1/s)", |r| r.at_half_hz.yaw_rate_gain),
+        ("0.5 Hz yaw-rate gain (1/s)", |r| {
+            Some(r.at_half_hz.yaw_rate_gain)
+        }),
         ("0.5 Hz roll-angle gain (deg/g)", |r| {
-            roll_per_g(&r.at_half_hz)
+            Some(roll_per_g(&r.at_half_hz))
         }),
         ("0.5 Hz lateral-acceleration delay (s)", |r| {
-            ResponsePoint::delay(r.at_half_hz.lateral_acceleration_phase, 0.5)
+            Some(ResponsePoint::delay(
+                r.at_half_hz.lateral_acceleration_phase,
+                0.5,
+            ))
         }),
         ("0.5 Hz yaw-rate delay (s)", |r| {
-            ResponsePoint::delay(r.at_half_hz.yaw_rate_phase, 0.5)
+            Some(ResponsePoint::delay(r.at_half_hz.yaw_rate_phase, 0.5))
         }),
     ];
     egui::Grid::new("handling figures")
@@ -122,10 +128,11 @@ fn figures_ui(ui: &mut egui::Ui, r: &HandlingReport, baseline: Option<&HandlingR
         .show(ui, |ui| {
             for (label, value) in rows {
                 ui.label(label);
-                ui.monospace(format!("{:.4}", value(r)));
-                match baseline {
-                    Some(b) if (value(r) - value(b)).abs() > 1e-9 => {
-                        ui.monospace(format!("Δ {:+.4}", value(r) - value(b)));
+                let now = value(r);
+                ui.monospace(now.map_or("— (no peak)".to_owned(), |v| format!("{v:.4}")));
+                match (now, baseline.and_then(value)) {
+                    (Some(now), Some(then)) if (now - then).abs() > 1e-9 => {
+                        ui.monospace(format!("Δ {:+.4}", now - then));
                     }
                     _ => {
                         ui.label("");

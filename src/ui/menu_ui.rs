@@ -2,7 +2,9 @@
 
 use eframe::egui;
 
-use crate::app::{AxlesShown, Command, HardpointApp, MotionChoice};
+use crate::app::{
+    AxlesShown, BUMP_RANGE_MM, Command, HardpointApp, MotionChoice, RACK_RANGE_MM, ROLL_RANGE_DEG,
+};
 use crate::io::presets::PRESETS;
 
 /// File, Edit and View menus, then the motion and pose controls.
@@ -120,14 +122,14 @@ pub fn menu_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
                 ui.label("bump ±");
                 ui.add(
                     egui::DragValue::new(&mut app.ui.bump_range_mm)
-                        .range(1.0..=300.0)
+                        .range(BUMP_RANGE_MM.0..=BUMP_RANGE_MM.1)
                         .suffix(" mm"),
                 );
                 ui.end_row();
                 ui.label("roll ±");
                 ui.add(
                     egui::DragValue::new(&mut app.ui.roll_range_deg)
-                        .range(0.1..=10.0)
+                        .range(ROLL_RANGE_DEG.0..=ROLL_RANGE_DEG.1)
                         .speed(0.05)
                         .suffix("°"),
                 );
@@ -135,7 +137,7 @@ pub fn menu_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
                 ui.label("rack ±");
                 ui.add(
                     egui::DragValue::new(&mut app.ui.rack_range_mm)
-                        .range(1.0..=200.0)
+                        .range(RACK_RANGE_MM.0..=RACK_RANGE_MM.1)
                         .suffix(" mm"),
                 );
                 ui.end_row();

@@ -96,8 +96,9 @@ fn discard_prompt_ui(ctx: &egui::Context, app: &mut HardpointApp) {
             ui.label("The design has unsaved changes. Discard them?");
             ui.horizontal(|ui| {
                 if ui.button("Discard").clicked() {
-                    // Mark as saved so the command goes through, then run it.
-                    app.saved = app.design.clone();
+                    // The command runs once without asking; the edits stay marked unsaved
+                    // until it actually replaces the design.
+                    app.discard_confirmed = true;
                     app.pending_discard = None;
                     app.commands.push(command);
                 }

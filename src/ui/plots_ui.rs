@@ -61,15 +61,22 @@ pub fn plots_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
             motion.input_column()
         ));
     });
-    let Some(current) = app.analysis.axle(position).map(|a| a.sweep(motion).clone()) else {
+    let Some(solved) = app.analysis.axle(position) else {
         ui.label("— no curves: the axle cannot be solved (see the status line)");
+        return;
+    };
+    let Some(current) = solved.sweep(motion) else {
+        ui.label(format!(
+            "— the {} axle does not steer: no rack sweep",
+            position.name()
+        ));
         return;
     };
     let baseline = app
         .baseline
         .as_ref()
         .and_then(|b| b.axle(position))
-        .map(|a| a.sweep(motion).clone());
+        .and_then(|a| a.sweep(motion));
     let marker = if app.ui.motion == MotionChoice::Steer
         && position == crate::kinematics::AxlePosition::Rear
     {
@@ -99,10 +106,10 @@ pub fn plots_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
                         .allow_scroll(false)
                         .show(ui, |plot| {
                             plot.line(
-                                Line::new("current", PlotPoints::from(series(&current, name)))
+                                Line::new("current", PlotPoints::from(series(current, name)))
                                     .width(2.0),
                             );
-                            if let Some(b) = &baseline {
+                            if let Some(b) = baseline {
                                 plot.line(
                                     Line::new("baseline", PlotPoints::from(series(b, name)))
                                         .style(LineStyle::dashed_loose())

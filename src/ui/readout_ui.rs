@@ -5,7 +5,7 @@ use eframe::egui;
 
 use crate::app::HardpointApp;
 use crate::io::sweep_csv::{metric_value, unit_of};
-use crate::kinematics::{Motion, SweepStep};
+use crate::kinematics::SweepStep;
 
 const GROUPS: &[(&str, &[&str])] = &[
     (
@@ -56,7 +56,7 @@ const GROUPS: &[(&str, &[&str])] = &[
 
 /// The design-position step of a bump sweep.
 fn design_step(sweep: &crate::kinematics::Sweep) -> Option<&SweepStep> {
-    sweep.steps.iter().find(|s| s.input == 0.0)
+    sweep.design_step()
 }
 
 /// The readout panel.
@@ -66,7 +66,7 @@ pub fn readout_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
     let Some(current) = app
         .analysis
         .axle(position)
-        .and_then(|a| design_step(a.sweep(Motion::Bump)))
+        .and_then(|a| design_step(&a.bump))
     else {
         ui.label("— no solution (see the status line)");
         return;
@@ -75,7 +75,7 @@ pub fn readout_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
         .baseline
         .as_ref()
         .and_then(|b| b.axle(position))
-        .and_then(|a| design_step(a.sweep(Motion::Bump)));
+        .and_then(|a| design_step(&a.bump));
     egui::ScrollArea::vertical().show(ui, |ui| {
         for (group, names) in GROUPS {
             egui::CollapsingHeader::new(*group)

@@ -123,9 +123,7 @@ fn flagged_points(app: &HardpointApp) -> [Option<PointId>; 2] {
         let Some(topology) = app.design.axle(position).map(|a| a.topology) else {
             continue;
         };
-        let failure = [&axle.bump, &axle.roll, &axle.steer]
-            .into_iter()
-            .find_map(|s| s.failures.first());
+        let failure = axle.sweeps().find_map(|s| s.failures.first());
         let Some(failure) = failure else { continue };
         let side = if failure.side == "right" {
             Side::Right

@@ -142,3 +142,36 @@ pub fn presets() -> Vec<(&'static str, Design)> {
         })
         .collect()
 }
+
+/// SplitMix64 (Steele, Lea, Flood 2014): a tiny, fixed-seed generator for property tests.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [−1, 1).
+    pub fn symmetric(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    }
+
+    /// `design` with every hardpoint of the axle at `position` moved by up to ±`amplitude` (m)
+    /// in each axis.
+    pub fn perturbed(&mut self, design: &Design, position: AxlePosition, amplitude: f64) -> Design {
+        let mut perturbed = design.clone();
+        let axle = match position {
+            AxlePosition::Front => perturbed.front.as_mut(),
+            AxlePosition::Rear => perturbed.rear.as_mut(),
+        }
+        .expect("axle");
+        for point in axle.hardpoints.0.values_mut() {
+            *point += DVec3::new(self.symmetric(), self.symmetric(), self.symmetric()) * amplitude;
+        }
+        perturbed
+    }
+}
