@@ -147,8 +147,12 @@ pub enum PoseAxlesError {
     NoAxle(&'static str),
     #[error(transparent)]
     Axle(#[from] AxleError),
-    #[error(transparent)]
-    Pose(#[from] PoseError),
+    #[error("{axle} axle: {source}")]
+    Pose {
+        axle: &'static str,
+        #[source]
+        source: PoseError,
+    },
 }
 
 /// Builds and poses each requested axle: travel and roll move every axle, rack travel only the
@@ -175,7 +179,12 @@ pub fn pose_axles(
             } else {
                 value
             };
-            let step = model.solve_at(motion, value, TravelReference::WheelCentre, &options)?;
+            let step = model
+                .solve_at(motion, value, TravelReference::WheelCentre, &options)
+                .map_err(|source| PoseAxlesError::Pose {
+                    axle: position.name(),
+                    source,
+                })?;
             Ok((model, step))
         })
         .collect()

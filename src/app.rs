@@ -460,8 +460,8 @@ impl HardpointApp {
 
     /// Opens a design file; on error the current design stays and the status says why.
     pub fn open(&mut self, path: &Path) {
-        let result = std::fs::read_to_string(path)
-            .map_err(|e| format!("cannot read {}: {e}", path.display()))
+        let result = io::files::read_text(path)
+            .map_err(|e| e.to_string())
             .and_then(|text| {
                 io::parse_design(&text).map_err(|e| format!("{}: {e}", path.display()))
             });
@@ -494,21 +494,18 @@ impl HardpointApp {
         self.ui.recent.truncate(8);
     }
 
-    /// Saves to `path` through a temporary file and a rename, so a crash never leaves half a
-    /// design.
+    /// Saves to `path` atomically ([`io::files::write_atomically`]), so a crash or a full disk
+    /// never leaves half a design; on failure the design stays unsaved and the status says why.
     pub fn save_to(&mut self, path: &Path) {
         let text = io::write_design(&self.design);
-        let mut temp = path.as_os_str().to_owned();
-        temp.push(".tmp");
-        let result = std::fs::write(&temp, text).and_then(|()| std::fs::rename(&temp, path));
-        match result {
+        match io::files::write_atomically(path, text.as_bytes()) {
             Ok(()) => {
                 self.saved = self.design.clone();
                 self.path = Some(path.to_owned());
                 self.remember(path);
                 self.status = format!("saved {}", path.display());
             }
-            Err(e) => self.status = format!("cannot save {}: {e}", path.display()),
+            Err(e) => self.status = format!("not saved: {e}"),
         }
     }
 
@@ -572,7 +569,8 @@ impl HardpointApp {
                     match self.design.axle(position) {
                         Some(axle) => self.write_export(
                             &path,
-                            io::write_hardpoint_table(&axle.hardpoints).as_bytes(),
+                            io::write_hardpoint_table(&axle.hardpoints, &axle.right_overrides)
+                                .as_bytes(),
                         ),
                         None => self.status = format!("the design has no {} axle", position.name()),
                     }
@@ -628,11 +626,9 @@ impl HardpointApp {
     }
 
     fn write_export(&mut self, path: &Path, bytes: &[u8]) {
-        let mut temp = path.as_os_str().to_owned();
-        temp.push(".tmp");
-        match std::fs::write(&temp, bytes).and_then(|()| std::fs::rename(&temp, path)) {
+        match io::files::write_atomically(path, bytes) {
             Ok(()) => self.status = format!("exported {}", path.display()),
-            Err(e) => self.status = format!("cannot write {}: {e}", path.display()),
+            Err(e) => self.status = e.to_string(),
         }
     }
 }

@@ -231,14 +231,12 @@ fn a_wheel_driven_past_where_the_arms_reach_reports_the_travel_where_it_locks() 
 #[test]
 fn hardpoint_table_errors_name_the_line_and_field() {
     let dw = Topology::DoubleWishbone;
-    let good = hardpoint::io::write_hardpoint_table(
-        &parse_design(saloon())
-            .expect("saloon")
-            .front
-            .expect("front")
-            .hardpoints,
-    );
-    let cases: [(String, &str); 6] = [
+    let front = parse_design(saloon())
+        .expect("saloon")
+        .front
+        .expect("front");
+    let good = hardpoint::io::write_hardpoint_table(&front.hardpoints, &front.right_overrides);
+    let cases: [(String, &str); 9] = [
         (
             good.replace("name,x_mm,y_mm,z_mm", "name,x,y,z"),
             "line 1: expected the header",
@@ -261,7 +259,19 @@ fn hardpoint_table_errors_name_the_line_and_field() {
         ),
         (
             format!("{good}lca_front,1,2,3\n"),
-            "`lca_front` appears twice",
+            "`lca_front` (left) appears twice",
+        ),
+        (
+            good.replacen(",124\n", ",1e9\n", 1),
+            "`z_mm` = 1000000000 mm is beyond ±100000 mm",
+        ),
+        (
+            "name,x_mm,y_mm,z_mm,side\nlca_front,1,2,3,middle\n".to_owned(),
+            "`side` is `middle`, expected left or right",
+        ),
+        (
+            good.replace("z_mm\n", "z_mm,side\n"),
+            "expected 5 fields (name,x_mm,y_mm,z_mm,side), found 4",
         ),
     ];
     for (text, expected) in cases {

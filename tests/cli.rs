@@ -119,7 +119,11 @@ fn a_sweep_that_locks_writes_the_valid_part_and_exits_1() {
 fn errors_go_to_stderr_with_exit_2() {
     let out = hardpoint(&["sweep", "default", "--colour", "red"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("unknown option --colour"));
+    assert!(
+        stderr(&out).contains("unexpected argument '--colour'"),
+        "{}",
+        stderr(&out)
+    );
     let out = hardpoint(&["sweep", "no/such/file.toml"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("cannot read no/such/file.toml"));
@@ -134,7 +138,11 @@ fn errors_go_to_stderr_with_exit_2() {
     assert!(err.contains("bad.toml: line 7"), "{err}");
     let out = hardpoint(&["sweep", "default", "--from", "5", "--to", "-5"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("from a lower to a higher value"));
+    assert!(
+        stderr(&out).contains("--from 5 mm is above --to -5 mm"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
@@ -215,7 +223,12 @@ fn render_writes_a_png_of_the_requested_size() {
         "diagonal",
     ]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("`diagonal` is not front, rear, side, top or iso"));
+    let err = stderr(&out);
+    assert!(
+        err.contains("invalid value 'diagonal' for '--view <VIEW>'")
+            && err.contains("front, rear, side, top, iso"),
+        "{err}"
+    );
     let out = hardpoint(&[
         "render",
         "default",

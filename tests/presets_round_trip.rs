@@ -62,13 +62,35 @@ fn every_preset_exports_and_reimports_its_hardpoint_tables_exactly() {
             let Some(axle_design) = design.axle(position) else {
                 continue;
             };
-            let csv = write_hardpoint_table(&axle_design.hardpoints);
+            let csv = write_hardpoint_table(&axle_design.hardpoints, &axle_design.right_overrides);
             assert!(csv.starts_with("name,x_mm,y_mm,z_mm\n"));
             let back = parse_hardpoint_table(&csv, axle_design.topology).expect("reimport");
-            assert_eq!(back, axle_design.hardpoints, "{name} {}", position.name());
-            assert_eq!(write_hardpoint_table(&back), csv);
+            assert_eq!(
+                back.left,
+                axle_design.hardpoints,
+                "{name} {}",
+                position.name()
+            );
+            assert_eq!(back.right, axle_design.right_overrides);
+            assert_eq!(write_hardpoint_table(&back.left, &back.right), csv);
         }
     }
+}
+
+#[test]
+fn right_side_overrides_survive_export_and_import() {
+    let (_, design) = presets().into_iter().next().expect("a preset");
+    let mut axle_design = design.front.clone().expect("front");
+    let mirrored = axle_design.hardpoints.mirrored();
+    let moved = mirrored.get("tierod_inner").expect("point") + glam::DVec3::new(0.0, 0.0, 0.004);
+    axle_design.right_overrides.set("tierod_inner", moved);
+    let csv = write_hardpoint_table(&axle_design.hardpoints, &axle_design.right_overrides);
+    assert!(csv.starts_with("name,x_mm,y_mm,z_mm,side\n"), "{csv}");
+    assert!(csv.contains(",right\n"), "{csv}");
+    let back = parse_hardpoint_table(&csv, axle_design.topology).expect("reimport");
+    assert_eq!(back.left, axle_design.hardpoints);
+    assert_eq!(back.right, axle_design.right_overrides);
+    assert_eq!(write_hardpoint_table(&back.left, &back.right), csv);
 }
 
 #[test]

@@ -12,9 +12,9 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use crate::kinematics::{
-    ArbSpec, AxleDesign, AxleError, AxleModel, AxlePosition, BarSpec, Brakes, DamperSpec, Design,
-    Drive, ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec,
-    SpringSpec, Topology, Vehicle, WheelSetup,
+    ArbSpec, AxleDesign, AxleModel, AxlePosition, BarSpec, Brakes, DamperSpec, Design, Drive,
+    ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, SolveOptions,
+    SpringSpec, Topology, TravelReference, Vehicle, WheelSetup,
 };
 use crate::units::{deg_to_rad, mm_to_m, point_mm_to_m, rad_to_deg};
 
@@ -37,8 +37,27 @@ pub enum DesignError {
         key: String,
         message: String,
     },
-    #[error("{0}")]
-    Axle(#[from] AxleError),
+    /// An axle that cannot be assembled or solved at its design position.
+    #[error("{axle} axle{}: {message}{}", side.map_or(String::new(), |s| format!(", {s} corner")), point_lines(points))]
+    Geometry {
+        axle: &'static str,
+        side: Option<&'static str>,
+        message: String,
+        /// The points the message names, with their lines.
+        points: Vec<(String, usize)>,
+    },
+}
+
+/// " (`lca_front` on line 12, `lca_outer` on line 14)", or nothing.
+fn point_lines(points: &[(String, usize)]) -> String {
+    if points.is_empty() {
+        return String::new();
+    }
+    let list: Vec<String> = points
+        .iter()
+        .map(|(name, line)| format!("`{name}` on line {line}"))
+        .collect();
+    format!(" ({})", list.join(", "))
 }
 
 #[derive(Deserialize)]
@@ -141,7 +160,11 @@ enum MountName {
     Knuckle,
 }
 
-type PointTable = Spanned<BTreeMap<String, Spanned<[f64; 3]>>>;
+type PointTable = Spanned<BTreeMap<String, Spanned<Vec<f64>>>>;
+
+/// The largest hardpoint coordinate accepted (mm), as for hardpoint tables: a typo of orders
+/// of magnitude is an error, not a 1e9 mm point that no view or writer can handle.
+const MAX_COORDINATE_MM: f64 = super::hardpoint_csv::MAX_COORDINATE_MM;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -178,9 +201,20 @@ struct WheelFile {
 /// [`DesignError`] naming the key and line: a syntax error, an unknown key or point, a missing
 /// point or field, a non-finite or out-of-range number, or an axle that cannot be assembled.
 pub fn parse_design(text: &str) -> Result<Design, DesignError> {
-    let file: DesignFile = toml::from_str(text).map_err(|e| DesignError::Syntax {
-        line: line_of(text, e.span().unwrap_or(0..0)),
-        message: e.message().trim().to_owned(),
+    let file: DesignFile = toml::from_str(text).map_err(|e| {
+        let span = e.span().unwrap_or(0..0);
+        let message = e.message().trim().to_owned();
+        match key_at(text, span.start) {
+            Some(key) => DesignError::Field {
+                line: line_of(text, span),
+                key,
+                message,
+            },
+            None => DesignError::Syntax {
+                line: line_of(text, span),
+                message,
+            },
+        }
     })?;
     let field = |span: Range<usize>, key: &str, message: String| DesignError::Field {
         line: line_of(text, span),
@@ -360,12 +394,29 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
                         ),
                     ));
                 }
-                let xyz = *value.get_ref();
+                let &[x, y, z] = value.get_ref().as_slice() else {
+                    return Err(field(
+                        value.span(),
+                        &key,
+                        format!(
+                            "expected three coordinates [x, y, z] in mm, found {}",
+                            value.get_ref().len()
+                        ),
+                    ));
+                };
+                let xyz = [x, y, z];
                 if let Some(bad) = xyz.iter().find(|c| !c.is_finite()) {
                     return Err(field(
                         value.span(),
                         &key,
                         format!("must be finite (got {bad})"),
+                    ));
+                }
+                if let Some(far) = xyz.iter().find(|c| c.abs() > MAX_COORDINATE_MM) {
+                    return Err(field(
+                        value.span(),
+                        &key,
+                        format!("{far} mm is beyond ±{MAX_COORDINATE_MM} mm"),
                     ));
                 }
                 out.set(name, point_mm_to_m(xyz));
@@ -632,12 +683,53 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
         front,
         rear,
     };
-    for position in [AxlePosition::Front, AxlePosition::Rear] {
-        if let Some(axle) = design.axle(position) {
-            AxleModel::from_design(&design, position, axle)?;
+    // Assemble each axle and solve its design position: a zero-length link, coincident inner
+    // points or a singular design position is reported with the lines of the points involved.
+    for (position, axle_file) in [
+        (AxlePosition::Front, file.front.as_ref()),
+        (AxlePosition::Rear, file.rear.as_ref()),
+    ] {
+        let (Some(axle), Some(axle_file)) = (design.axle(position), axle_file) else {
+            continue;
+        };
+        let geometry = |side: &'static str, message: String| DesignError::Geometry {
+            axle: position.name(),
+            side: Some(side),
+            points: points_named_in(&message, axle_file, text),
+            message,
+        };
+        let model = AxleModel::from_design(&design, position, axle)
+            .map_err(|e| geometry(e.side, e.source.to_string()))?;
+        for (side, corner) in [("left", &model.left), ("right", &model.right)] {
+            corner
+                .solve_design(TravelReference::WheelCentre, &SolveOptions::default())
+                .map_err(|e| geometry(side, format!("the design position is singular: {e}")))?;
         }
     }
     Ok(design)
+}
+
+/// The points of an axle whose names a message mentions, with the line each is given on
+/// (the left table first, then the right-side overrides).
+fn points_named_in(message: &str, axle: &AxleFile, text: &str) -> Vec<(String, usize)> {
+    let mut found: Vec<(String, usize)> = Vec::new();
+    let tables = [Some(&axle.hardpoints), axle.right_hardpoints.as_ref()];
+    for table in tables.into_iter().flatten() {
+        for (name, value) in table.get_ref() {
+            let mentioned = message.match_indices(name.as_str()).any(|(i, _)| {
+                // Whole names only: `lca_front` must not match inside `xlca_front_2`.
+                let before = message[..i].chars().next_back();
+                let after = message[i + name.len()..].chars().next();
+                let is_name_char =
+                    |c: Option<char>| c.is_some_and(|c| c.is_alphanumeric() || c == '_');
+                !is_name_char(before) && !is_name_char(after)
+            });
+            if mentioned && !found.iter().any(|(n, _)| n == name) {
+                found.push((name.clone(), line_of(text, value.span())));
+            }
+        }
+    }
+    found
 }
 
 /// Writes a design as TOML that [`parse_design`] reads back to an equal design (coordinates
@@ -869,6 +961,36 @@ fn toml_string(s: &str) -> String {
     }
     out.push('"');
     out
+}
+
+/// The dotted key whose value (or key) sits at byte `offset`: the `key =` on that line, under
+/// the nearest `[table]` header above it (`vehicle.wheelbase_mm`). What the parser's own
+/// messages (a wrong type, a duplicate key, a number that overflows, an unknown variant) lack.
+fn key_at(text: &str, offset: usize) -> Option<String> {
+    let offset = offset.min(text.len());
+    let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
+    let line = text.get(line_start..line_end)?;
+    let (key, _) = line.split_once('=')?;
+    let key = key.trim().trim_matches('"');
+    let is_key = |k: &str| {
+        !k.is_empty()
+            && k.chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
+    };
+    if !is_key(key) {
+        return None;
+    }
+    let table = text[..line_start].lines().rev().find_map(|l| {
+        let l = l.trim();
+        let inner = l.strip_prefix('[')?.trim_start_matches('[');
+        let (name, _) = inner.split_once(']')?;
+        Some(name.trim().to_owned())
+    });
+    Some(match table {
+        Some(table) if !table.is_empty() => format!("{table}.{key}"),
+        _ => key.to_owned(),
+    })
 }
 
 /// The 1-based line of a byte offset.

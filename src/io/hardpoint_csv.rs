@@ -1,7 +1,12 @@
 //! Hardpoint tables as CSV (CONVENTIONS.md): header `name,x_mm,y_mm,z_mm`, one row per point,
 //! left corner, ISO 8855. Lines starting with `#` are comments; blank lines are skipped.
+//!
+//! Right-side overrides (points of the right corner that are not the mirror of the left) travel
+//! in a fifth column, `side`: header `name,x_mm,y_mm,z_mm,side`, `left` (the default, also for
+//! an empty field) or `right`; a right row gives the point where it really is (Y < 0). A table
+//! without overrides is written in the four-column form.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 use crate::kinematics::{Hardpoints, Topology};
 use crate::units::point_mm_to_m;
@@ -11,29 +16,52 @@ use super::number::format_mm;
 /// The header line.
 pub const HEADER: &str = "name,x_mm,y_mm,z_mm";
 
+/// The header line of a table with right-side overrides.
+pub const HEADER_WITH_SIDE: &str = "name,x_mm,y_mm,z_mm,side";
+
+/// The largest coordinate accepted (mm): 100 m, far outside any vehicle, so that a typo of
+/// orders of magnitude is an error and not a 1e9 mm point.
+pub const MAX_COORDINATE_MM: f64 = 100_000.0;
+
 /// A hardpoint table that cannot be read. Lines are 1-based.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TableError {
-    #[error("line {line}: expected the header `{HEADER}`, found `{found}`")]
+    #[error(
+        "line {line}: expected the header `{HEADER}` (or `{HEADER_WITH_SIDE}`), found `{found}`"
+    )]
     Header { line: usize, found: String },
-    #[error("line {line}: expected 4 fields (name,x_mm,y_mm,z_mm), found {found}")]
-    FieldCount { line: usize, found: usize },
+    #[error("line {line}: expected {expected} fields ({header}), found {found}")]
+    FieldCount {
+        line: usize,
+        expected: usize,
+        header: &'static str,
+        found: usize,
+    },
     #[error("line {line}: `{column}` is not a finite number: `{value}`")]
     Number {
         line: usize,
         column: &'static str,
         value: String,
     },
+    #[error("line {line}: `{column}` = {value} mm is beyond ±{MAX_COORDINATE_MM} mm")]
+    OutOfRange {
+        line: usize,
+        column: &'static str,
+        value: f64,
+    },
+    #[error("line {line}: `side` is `{value}`, expected left or right")]
+    Side { line: usize, value: String },
     #[error("line {line}: `{name}` is not a {topology} point")]
     UnknownPoint {
         line: usize,
         name: String,
         topology: &'static str,
     },
-    #[error("line {line}: `{name}` appears twice (first on line {first})")]
+    #[error("line {line}: `{name}` ({side}) appears twice (first on line {first})")]
     Duplicate {
         line: usize,
         name: String,
+        side: &'static str,
         first: usize,
     },
     #[error("the table has no row for {}", .0.join(", "))]
@@ -42,27 +70,45 @@ pub enum TableError {
     Empty,
 }
 
-/// Writes a hardpoint table (left corner), points in name order.
-pub fn write_hardpoint_table(points: &Hardpoints) -> String {
-    let mut out = String::from(HEADER);
+/// A table read back: the left corner's points and the right-side overrides.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct HardpointTable {
+    pub left: Hardpoints,
+    /// Right-corner points in the vehicle frame (Y < 0); empty when the right is the mirror.
+    pub right: Hardpoints,
+}
+
+/// Writes a hardpoint table: the left corner in name order, then the right-side overrides.
+pub fn write_hardpoint_table(left: &Hardpoints, right_overrides: &Hardpoints) -> String {
+    let with_side = !right_overrides.0.is_empty();
+    let mut out = String::from(if with_side { HEADER_WITH_SIDE } else { HEADER });
     out.push('\n');
-    for (name, p) in &points.0 {
-        out.push_str(&format!(
-            "{name},{},{},{}\n",
-            format_mm(p.x),
-            format_mm(p.y),
-            format_mm(p.z)
-        ));
+    for (side, points) in [("left", left), ("right", right_overrides)] {
+        for (name, p) in &points.0 {
+            out.push_str(&format!(
+                "{name},{},{},{}",
+                format_mm(p.x),
+                format_mm(p.y),
+                format_mm(p.z)
+            ));
+            if with_side {
+                out.push(',');
+                out.push_str(side);
+            }
+            out.push('\n');
+        }
     }
     out
 }
 
-/// Reads a hardpoint table for `topology`: every required point must be there, every name must
-/// belong to the topology, none twice.
+/// Reads a hardpoint table for `topology`: every required left point must be there, every name
+/// must belong to the topology, none twice on a side, every coordinate within
+/// ±[`MAX_COORDINATE_MM`].
 ///
 /// # Errors
 /// [`TableError`] naming the line and the field.
-pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<Hardpoints, TableError> {
+pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<HardpointTable, TableError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut rows = text
         .lines()
         .enumerate()
@@ -74,19 +120,25 @@ pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<Hardpoint
         .map(str::trim)
         .collect::<Vec<_>>()
         .join(",");
-    if normalised != HEADER {
-        return Err(TableError::Header {
-            line: header_line,
-            found: header.to_owned(),
-        });
-    }
-    let mut points = Hardpoints::default();
-    let mut first_seen = std::collections::BTreeMap::new();
+    let (columns, header_text) = match normalised.as_str() {
+        HEADER => (4, HEADER),
+        HEADER_WITH_SIDE => (5, HEADER_WITH_SIDE),
+        _ => {
+            return Err(TableError::Header {
+                line: header_line,
+                found: header.to_owned(),
+            });
+        }
+    };
+    let mut table = HardpointTable::default();
+    let mut first_seen = BTreeMap::new();
     for (line, row) in rows {
         let fields: Vec<&str> = row.split(',').map(str::trim).collect();
-        if fields.len() != 4 {
+        if fields.len() != columns {
             return Err(TableError::FieldCount {
                 line,
+                expected: columns,
+                header: header_text,
                 found: fields.len(),
             });
         }
@@ -98,16 +150,27 @@ pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<Hardpoint
                 topology: topology.file_name(),
             });
         }
-        if let Some(first) = first_seen.insert(name.to_owned(), line) {
+        let side = match fields.get(4).copied() {
+            None | Some("" | "left") => "left",
+            Some("right") => "right",
+            Some(other) => {
+                return Err(TableError::Side {
+                    line,
+                    value: other.to_owned(),
+                });
+            }
+        };
+        if let Some(first) = first_seen.insert((name.to_owned(), side), line) {
             return Err(TableError::Duplicate {
                 line,
                 name: name.to_owned(),
+                side,
                 first,
             });
         }
         let mut xyz = [0.0; 3];
         for (k, column) in ["x_mm", "y_mm", "z_mm"].into_iter().enumerate() {
-            xyz[k] = fields[k + 1]
+            let value = fields[k + 1]
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
@@ -116,10 +179,23 @@ pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<Hardpoint
                     column,
                     value: fields[k + 1].to_owned(),
                 })?;
+            if value.abs() > MAX_COORDINATE_MM {
+                return Err(TableError::OutOfRange {
+                    line,
+                    column,
+                    value,
+                });
+            }
+            xyz[k] = value;
         }
+        let points = if side == "left" {
+            &mut table.left
+        } else {
+            &mut table.right
+        };
         points.set(name, point_mm_to_m(xyz));
     }
-    let present: BTreeSet<&str> = points.0.keys().map(String::as_str).collect();
+    let present: BTreeSet<&str> = table.left.0.keys().map(String::as_str).collect();
     let missing: Vec<&'static str> = topology
         .required_points()
         .iter()
@@ -129,5 +205,5 @@ pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<Hardpoint
     if !missing.is_empty() {
         return Err(TableError::Missing(missing));
     }
-    Ok(points)
+    Ok(table)
 }

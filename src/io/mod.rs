@@ -2,6 +2,7 @@
 //! that knows serde; everything it hands the core is checked (finite, in range, complete).
 
 pub mod design_file;
+pub mod files;
 pub mod handling_json;
 pub mod hardpoint_csv;
 pub mod json;
@@ -13,5 +14,5 @@ pub mod ride_preset;
 pub mod sweep_csv;
 
 pub use design_file::{DesignError, parse_design, write_design};
-pub use hardpoint_csv::{TableError, parse_hardpoint_table, write_hardpoint_table};
-pub use sweep_csv::{sweep_columns, write_sweep_csv};
+pub use hardpoint_csv::{HardpointTable, TableError, parse_hardpoint_table, write_hardpoint_table};
+pub use sweep_csv::{sweep_columns, write_sweep_csv, write_sweep_csv_bytes};

@@ -183,20 +183,45 @@ pub fn sweep_columns(motion: Motion) -> Vec<String> {
 }
 
 /// Writes the sweep as CSV. `track` is the axle's static track (m), for the roll columns.
-/// Metrics are written in Rust's shortest round-trip form, so a spreadsheet reads back exactly
-/// what was computed; the input column to nine decimals (`-10`, not `-10.000000000000002`).
+/// Metrics are written in their shortest round-trip form (so a spreadsheet reads back exactly
+/// what was computed; `1e-7` style for very small or large magnitudes), the input column to nine
+/// decimals (`-10`, not `-10.000000000000002`).
 pub fn write_sweep_csv(sweep: &Sweep, track: f64) -> String {
-    let names = sweep_columns(sweep.motion);
-    let mut out = names.join(",");
+    let mut out = String::new();
+    write_sweep_csv_into(&mut out, sweep, track);
+    out
+}
+
+/// [`write_sweep_csv`] as bytes, for files and standard output.
+pub fn write_sweep_csv_bytes(sweep: &Sweep, track: f64) -> Vec<u8> {
+    write_sweep_csv(sweep, track).into_bytes()
+}
+
+/// Appends the CSV to `out`: one buffer for the whole table and one reused for the `undefined`
+/// column, no allocation per number (a row of 60 numbers costs about 1 µs).
+fn write_sweep_csv_into(out: &mut String, sweep: &Sweep, track: f64) {
+    let motion_columns = motion_columns(sweep.motion);
+    out.reserve((sweep.steps.len() + 1) * 1024);
+    out.push_str(&sweep_columns(sweep.motion).join(","));
     out.push('\n');
+    let mut undefined = String::new();
+    let mut number = zmij::Buffer::new();
     for step in &sweep.steps {
-        let mut fields = vec![format_decimal(input_value(sweep.motion, step.input))];
-        let mut undefined: Vec<String> = Vec::new();
-        let mut push = |name: String, value: Metric, fields: &mut Vec<String>| match value {
-            Ok(v) => fields.push((v + 0.0).to_string()),
-            Err(Undefined(reason)) => {
-                fields.push(String::new());
-                undefined.push(format!("{name}: {reason}"));
+        undefined.clear();
+        out.push_str(&format_decimal(input_value(sweep.motion, step.input)));
+        let mut push = |out: &mut String, prefix: &str, name: &str, value: Metric| {
+            out.push(',');
+            match value {
+                Ok(v) => push_shortest(out, &mut number, v),
+                Err(Undefined(reason)) => {
+                    if !undefined.is_empty() {
+                        undefined.push_str("; ");
+                    }
+                    undefined.push_str(prefix);
+                    undefined.push_str(name);
+                    undefined.push_str(": ");
+                    undefined.push_str(reason);
+                }
             }
         };
         for (prefix, metrics, right) in [
@@ -210,17 +235,26 @@ pub fn write_sweep_csv(sweep: &Sweep, track: f64) -> String {
                 } else {
                     value
                 };
-                push(format!("{prefix}{}", c.name), value, &mut fields);
+                push(out, prefix, c.name, value);
             }
         }
-        for c in AXLE_COLUMNS.iter().chain(motion_columns(sweep.motion)) {
-            push(c.name.to_owned(), (c.value)(step, track), &mut fields);
+        for c in AXLE_COLUMNS.iter().chain(motion_columns) {
+            push(out, "", c.name, (c.value)(step, track));
         }
-        fields.push(undefined.join("; "));
-        out.push_str(&fields.join(","));
+        out.push(',');
+        out.push_str(&undefined);
         out.push('\n');
     }
-    out
+}
+
+/// The shortest decimal that reads back as `v` (zmij, Ryu-class speed), `-0` as `0` and an
+/// integral value without `.0`; a non-finite value (never produced by the metrics) as empty.
+fn push_shortest(out: &mut String, buffer: &mut zmij::Buffer, v: f64) {
+    if !v.is_finite() {
+        return;
+    }
+    let text = buffer.format_finite(v + 0.0);
+    out.push_str(text.strip_suffix(".0").unwrap_or(text));
 }
 
 /// The value of a left-wheel or axle column at one step, in the column's edge unit, by its

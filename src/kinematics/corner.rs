@@ -5,6 +5,7 @@
 use glam::DVec3;
 
 use super::design::{AxleDesign, Hardpoints, LowerMount, Topology, WheelSetup};
+use crate::units::m_to_mm;
 
 /// Shortest link accepted (m): shorter ones are almost always two points typed the same.
 const MIN_LINK_LENGTH: f64 = 1e-3;
@@ -129,7 +130,9 @@ pub enum ModelError {
     },
     #[error("five-link needs `steer_link` = 1 to 5 (got {0:?})")]
     SteerLink(Option<u8>),
-    #[error("the lower arm's inner points coincide: its pivot axis is undefined")]
+    #[error(
+        "the lower arm's inner points lca_front and lca_rear coincide: its pivot axis is undefined"
+    )]
     DegenerateArm,
     #[error("tyre_loaded_radius must be positive (got {0} m)")]
     TyreRadius(f64),
@@ -377,7 +380,7 @@ fn rod(
     if length < MIN_LINK_LENGTH {
         return Err(ModelError::ZeroLengthLink {
             label,
-            length_mm: length * 1e3,
+            length_mm: m_to_mm(length),
         });
     }
     Ok(Rod {
@@ -397,6 +400,13 @@ fn strut_between(
     lower: &'static str,
 ) -> Result<Option<(DVec3, DVec3)>, ModelError> {
     match (points.get(upper), points.get(lower)) {
+        // A spring or damper of no length has no direction: no motion ratio, no force line.
+        (Some(u), Some(l)) if (u - l).length() < MIN_LINK_LENGTH => {
+            Err(ModelError::ZeroLengthLink {
+                label: format!("the {} ({upper}–{lower})", lower.trim_end_matches("_lower")),
+                length_mm: m_to_mm((u - l).length()),
+            })
+        }
         (Some(u), Some(l)) => Ok(Some((u, l))),
         (None, None) => Ok(None),
         (Some(_), None) => Err(ModelError::HalfStrut {

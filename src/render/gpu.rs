@@ -499,6 +499,35 @@ pub struct Offscreen {
     pub adapter_name: String,
 }
 
+/// An adapter for offscreen work: Vulkan first (on a machine without a GPU, Mesa's lavapipe),
+/// then whatever backends `WGPU_BACKEND` (or wgpu's default) allows. Vulkan alone is tried first
+/// because merely creating the GL backend makes Mesa's EGL print warnings on standard error
+/// (`XDG_RUNTIME_DIR is invalid`) even when it is never used.
+fn offscreen_adapter() -> Result<wgpu::Adapter, RenderError> {
+    let from_env = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+    let mut tries = Vec::with_capacity(2);
+    if std::env::var_os("WGPU_BACKEND").is_none() {
+        let mut vulkan = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        vulkan.backends = wgpu::Backends::VULKAN;
+        tries.push(vulkan);
+    }
+    tries.push(from_env);
+    let mut last_error = String::from("no backend enabled");
+    for descriptor in tries {
+        let instance = wgpu::Instance::new(descriptor);
+        match pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::default(),
+            force_fallback_adapter: false,
+            compatible_surface: None,
+            apply_limit_buckets: false,
+        })) {
+            Ok(adapter) => return Ok(adapter),
+            Err(e) => last_error = e.to_string(),
+        }
+    }
+    Err(RenderError::NoAdapter(last_error))
+}
+
 impl Offscreen {
     /// Opens a device (any backend wgpu finds; `WGPU_BACKEND` picks one) and a target of
     /// `width` × `height` pixels with [`OFFSCREEN_SAMPLES`] samples a pixel.
@@ -521,15 +550,7 @@ impl Offscreen {
         if samples != 1 && samples != 4 {
             return Err(RenderError::Samples(samples));
         }
-        let instance =
-            wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
-        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
-            power_preference: wgpu::PowerPreference::default(),
-            force_fallback_adapter: false,
-            compatible_surface: None,
-            apply_limit_buckets: false,
-        }))
-        .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        let adapter = offscreen_adapter()?;
         let adapter_name = adapter.get_info().name;
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("hardpoint offscreen"),

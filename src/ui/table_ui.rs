@@ -3,6 +3,7 @@
 use eframe::egui;
 
 use crate::app::{AxleChoice, HardpointApp};
+use crate::io::hardpoint_csv::MAX_COORDINATE_MM;
 use crate::kinematics::{Side, Topology};
 use crate::render::PointId;
 use crate::units::{m_to_mm, mm_to_m};
@@ -80,7 +81,13 @@ pub fn table_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
                     for k in 0..3 {
                         let mut mm = m_to_mm(point[k]);
                         let response = ui
-                            .add(egui::DragValue::new(&mut mm).speed(0.5).max_decimals(3))
+                            .add(
+                                egui::DragValue::new(&mut mm)
+                                    .speed(0.5)
+                                    .max_decimals(3)
+                                    // The same bound as design files: ±100 m.
+                                    .range(-MAX_COORDINATE_MM..=MAX_COORDINATE_MM),
+                            )
                             .labelled_by(label.id);
                         if response.changed() && mm.is_finite() {
                             point[k] = mm_to_m(mm);

@@ -1,0 +1,560 @@
+//! The command-line subcommands. `main.rs` parses the arguments ([`args`]) and hands the
+//! subcommand here; the outcome becomes the exit status: 0 done, 1 done but a sweep stopped
+//! short (the valid part was written), 2 an error (the message names the file, field or
+//! option). Output goes to standard output or, with `--out`, through
+//! [`crate::io::files::write_atomically`]; a closed pipe ends the program quietly.
+
+pub mod args;
+
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+use args::{AxleChoice, AxlesChoice, Command, MotionChoice, ReferenceChoice, ShowChoice};
+
+use crate::io::files::{self, FileError};
+use crate::io::{self, DesignError, TableError};
+use crate::kinematics::{
+    AxleError, AxleModel, AxlePosition, Design, Metric, Motion, SolveOptions, SweepError,
+    SweepRange, SweepSpec, TravelReference,
+};
+use crate::units::{
+    deg_to_rad, kph_to_mps, m_to_mm, mm_to_m, mps_to_kph, rad_per_m_to_deg_per_mm, rad_to_deg,
+};
+
+/// The slowest speed the handling model is run at (km/h): below it the yaw and lateral gains
+/// grow as 1/u and the linear tyre model has no meaning.
+pub const MIN_SPEED_KPH: f64 = 1.0;
+
+/// What went wrong; every message names the file, option or field, in the user's units.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error("{0}")]
+    Usage(String),
+    #[error(transparent)]
+    File(#[from] FileError),
+    #[error("{}: {source}", path.display())]
+    Design { path: PathBuf, source: DesignError },
+    #[error("{}: {source}", path.display())]
+    Table { path: PathBuf, source: TableError },
+    #[error("{}: {source}", path.display())]
+    Axle { path: PathBuf, source: AxleError },
+    #[error("{}: {source}", path.display())]
+    Sweep { path: PathBuf, source: SweepError },
+    #[error("{}: the design has no {axle} axle", path.display())]
+    NoAxle { path: PathBuf, axle: &'static str },
+    #[error("{}: {source}", path.display())]
+    Pose {
+        path: PathBuf,
+        source: crate::analysis::PoseAxlesError,
+    },
+    #[error("{0}")]
+    Render(#[from] crate::render::RenderError),
+    #[error("{0}")]
+    Png(#[from] crate::io::png_image::PngError),
+    #[error("{}: {message}", path.display())]
+    Ride { path: PathBuf, message: String },
+    #[error("{}: {message}", path.display())]
+    Handling { path: PathBuf, message: String },
+    #[error("--out {} is also an input of this command; write to another file", out.display())]
+    OutIsInput { out: PathBuf },
+    #[error("cannot write to standard output: {0}")]
+    Stdout(std::io::Error),
+    /// Standard output was closed (`| head`): not an error to report.
+    #[error("standard output was closed")]
+    BrokenPipe,
+}
+
+/// What a successful run reports.
+#[derive(Debug, PartialEq, Eq)]
+pub enum Outcome {
+    Done,
+    /// A sweep stopped short; the warnings were printed.
+    Partial,
+}
+
+/// Runs a subcommand.
+///
+/// # Errors
+/// [`CliError`] for bad values, unreadable or malformed files, unbuildable axles and failed
+/// writes.
+pub fn run(command: Command) -> Result<Outcome, CliError> {
+    match command {
+        Command::Sweep(a) => sweep(a),
+        Command::Summary(a) => {
+            let (design, path) = load(&a.design)?;
+            emit(None, &[], summary(&design, &path)?.as_bytes())?;
+            Ok(Outcome::Done)
+        }
+        Command::ExportHardpoints(a) => {
+            let (design, path) = load(&a.design.design)?;
+            let position = position(a.axle);
+            let axle = design.axle(position).ok_or(CliError::NoAxle {
+                path: path.clone(),
+                axle: position.name(),
+            })?;
+            let table = io::write_hardpoint_table(&axle.hardpoints, &axle.right_overrides);
+            emit(a.out.as_deref(), &[&path], table.as_bytes())?;
+            Ok(Outcome::Done)
+        }
+        Command::ImportHardpoints(a) => import_hardpoints(a),
+        Command::Render(a) => render(a),
+        Command::Ride(a) => ride(a),
+        Command::Handling(a) => handling(a),
+    }
+}
+
+/// Writes a warning to standard error; a closed or full stderr is not worth failing for.
+pub fn warn(message: &str) {
+    let _ = writeln!(std::io::stderr(), "warning: {message}");
+}
+
+fn position(axle: AxleChoice) -> AxlePosition {
+    match axle {
+        AxleChoice::Front => AxlePosition::Front,
+        AxleChoice::Rear => AxlePosition::Rear,
+    }
+}
+
+/// Loads the design named on the command line (`default`: the built-in one) and the path
+/// its messages name.
+fn load(arg: &Path) -> Result<(Design, PathBuf), CliError> {
+    if arg.as_os_str() == "default" {
+        let path = PathBuf::from("built-in default");
+        let design = io::presets::default_design().map_err(|source| CliError::Design {
+            path: path.clone(),
+            source,
+        })?;
+        return Ok((design, path));
+    }
+    let text = files::read_text(arg)?;
+    let design = io::parse_design(&text).map_err(|source| CliError::Design {
+        path: arg.to_owned(),
+        source,
+    })?;
+    Ok((design, arg.to_owned()))
+}
+
+/// Writes `bytes` to `out` (atomically) or to standard output. `inputs` are the files this
+/// command read: `out` may not be one of them.
+fn emit(out: Option<&Path>, inputs: &[&Path], bytes: &[u8]) -> Result<(), CliError> {
+    match out {
+        None => write_stdout(bytes),
+        Some(path) => {
+            if inputs.iter().any(|input| files::same_file(path, input)) {
+                return Err(CliError::OutIsInput {
+                    out: path.to_owned(),
+                });
+            }
+            Ok(files::write_atomically(path, bytes)?)
+        }
+    }
+}
+
+/// Writes to standard output, flushed; a closed pipe is [`CliError::BrokenPipe`].
+fn write_stdout(bytes: &[u8]) -> Result<(), CliError> {
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_all(bytes)
+        .and_then(|()| stdout.flush())
+        .map_err(|e| match e.kind() {
+            std::io::ErrorKind::BrokenPipe => CliError::BrokenPipe,
+            _ => CliError::Stdout(e),
+        })
+}
+
+fn axle_model(design: &Design, path: &Path, position: AxlePosition) -> Result<AxleModel, CliError> {
+    let axle = design.axle(position).ok_or(CliError::NoAxle {
+        path: path.to_owned(),
+        axle: position.name(),
+    })?;
+    AxleModel::from_design(design, position, axle).map_err(|source| CliError::Axle {
+        path: path.to_owned(),
+        source,
+    })
+}
+
+/// The largest travel or rack input accepted (mm): any suspension locks long before 10 m.
+const MAX_INPUT_MM: f64 = 10_000.0;
+/// The largest roll accepted (deg): the opposite travel (t/2) tan φ is unbounded at 90°.
+const MAX_ROLL_DEG: f64 = 80.0;
+
+/// Checks a sweep range or pose in the user's units, before anything is solved.
+fn check_input(motion: Motion, key: &str, value: f64) -> Result<(), CliError> {
+    let (limit, unit) = match motion {
+        Motion::Roll => (MAX_ROLL_DEG, "deg"),
+        Motion::Bump | Motion::Steer => (MAX_INPUT_MM, "mm"),
+    };
+    if value.abs() > limit {
+        return Err(CliError::Usage(format!(
+            "--{key}: {value} {unit} is beyond ±{limit} {unit}"
+        )));
+    }
+    Ok(())
+}
+
+fn to_si(motion: Motion, value: f64) -> f64 {
+    match motion {
+        Motion::Roll => deg_to_rad(value),
+        Motion::Bump | Motion::Steer => mm_to_m(value),
+    }
+}
+
+fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
+    let (design, path) = load(&a.design.design)?;
+    let position = position(a.axle);
+    let motion = match a.motion {
+        MotionChoice::Bump => Motion::Bump,
+        MotionChoice::Roll => Motion::Roll,
+        MotionChoice::Steer => Motion::Steer,
+    };
+    let reference = match a.travel_reference {
+        ReferenceChoice::WheelCentre => TravelReference::WheelCentre,
+        ReferenceChoice::ContactPatch => TravelReference::ContactPatch,
+    };
+    let (default_from, default_to, default_step) = match motion {
+        Motion::Bump => (-80.0, 80.0, 1.0),
+        Motion::Roll => (-3.0, 3.0, 0.1),
+        Motion::Steer => (-40.0, 40.0, 1.0),
+    };
+    let from = a.from.unwrap_or(default_from);
+    let to = a.to.unwrap_or(default_to);
+    let step = a.step.unwrap_or(default_step);
+    let unit = if motion == Motion::Roll { "deg" } else { "mm" };
+    check_input(motion, "from", from)?;
+    check_input(motion, "to", to)?;
+    if from > to {
+        return Err(CliError::Usage(format!(
+            "--from {from} {unit} is above --to {to} {unit}: the range runs from the lower value to the higher"
+        )));
+    }
+    if step < 1e-6 {
+        return Err(CliError::Usage(format!(
+            "--step {step} {unit}: the step must be at least 1e-6 {unit}"
+        )));
+    }
+    if (to - from) / step > 100_000.0 {
+        return Err(CliError::Usage(format!(
+            "--step {step} {unit} gives {:.0} steps from {from} to {to}; at most 100000 are allowed",
+            (to - from) / step
+        )));
+    }
+    let model = axle_model(&design, &path, position)?;
+    let spec = SweepSpec {
+        motion,
+        range: SweepRange {
+            from: to_si(motion, from),
+            to: to_si(motion, to),
+            step: to_si(motion, step),
+        },
+        reference,
+    };
+    let sweep = model
+        .sweep(&spec, &SolveOptions::default())
+        .map_err(|source| CliError::Sweep {
+            path: path.clone(),
+            source,
+        })?;
+    let csv = io::write_sweep_csv_bytes(&sweep, model.static_track());
+    emit(a.out.as_deref(), &[&path], &csv)?;
+    for failure in &sweep.failures {
+        warn(&format!("{} axle: {failure}", position.name()));
+    }
+    Ok(if sweep.failures.is_empty() {
+        Outcome::Done
+    } else {
+        Outcome::Partial
+    })
+}
+
+fn import_hardpoints(a: args::ImportArgs) -> Result<Outcome, CliError> {
+    let (mut design, path) = load(&a.design.design)?;
+    let position = position(a.axle);
+    let text = files::read_text(&a.csv)?;
+    let axle = match position {
+        AxlePosition::Front => design.front.as_mut(),
+        AxlePosition::Rear => design.rear.as_mut(),
+    }
+    .ok_or(CliError::NoAxle {
+        path: path.clone(),
+        axle: position.name(),
+    })?;
+    let table =
+        io::parse_hardpoint_table(&text, axle.topology).map_err(|source| CliError::Table {
+            path: a.csv.clone(),
+            source,
+        })?;
+    axle.hardpoints = table.left;
+    axle.right_overrides = table.right;
+    axle_model(&design, &a.csv, position)?;
+    emit(
+        Some(&a.out),
+        &[&path, &a.csv],
+        io::write_design(&design).as_bytes(),
+    )?;
+    Ok(Outcome::Done)
+}
+
+fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
+    use crate::render::{
+        Camera, Construction, Offscreen, PosedAxle, Scene, SceneOptions, StandardView,
+    };
+    let started = std::time::Instant::now();
+    let (design, path) = load(&a.design.design)?;
+    let view = match a.view {
+        args::ViewChoice::Front => StandardView::Front,
+        args::ViewChoice::Rear => StandardView::Rear,
+        args::ViewChoice::Side => StandardView::Side,
+        args::ViewChoice::Top => StandardView::Top,
+        args::ViewChoice::Iso => StandardView::Iso,
+    };
+    let (motion, value, key) = match (a.travel, a.roll, a.rack) {
+        (Some(v), _, _) => (Motion::Bump, v, "travel"),
+        (_, Some(v), _) => (Motion::Roll, v, "roll"),
+        (_, _, Some(v)) => (Motion::Steer, v, "rack"),
+        _ => (Motion::Bump, 0.0, "travel"),
+    };
+    check_input(motion, key, value)?;
+    let axles: Vec<AxlePosition> = match a.axle {
+        AxlesChoice::Both => [AxlePosition::Front, AxlePosition::Rear]
+            .into_iter()
+            .filter(|p| design.axle(*p).is_some())
+            .collect(),
+        AxlesChoice::Front => vec![AxlePosition::Front],
+        AxlesChoice::Rear => vec![AxlePosition::Rear],
+    };
+    let mut construction = Construction::default();
+    for item in &a.show {
+        match item {
+            ShowChoice::SteerAxis => construction.steer_axis = true,
+            ShowChoice::FrontView => construction.front_view = true,
+            ShowChoice::SideView => construction.side_view = true,
+            ShowChoice::RollAxis => construction.roll_axis = true,
+        }
+    }
+    let solved = crate::analysis::pose_axles(&design, &axles, motion, to_si(motion, value))
+        .map_err(|source| CliError::Pose {
+            path: path.clone(),
+            source,
+        })?;
+    let posed: Vec<PosedAxle<'_>> = solved
+        .iter()
+        .map(|(model, step)| PosedAxle { model, step: *step })
+        .collect();
+    let scene = Scene::build(
+        &posed,
+        &SceneOptions {
+            construction,
+            hide_wheels: a.wheels == args::WheelsChoice::Hidden,
+            labels: a.labels,
+            ..SceneOptions::default()
+        },
+    );
+    let camera = Camera::standard(view, scene.min, scene.max, a.width as f32 / a.height as f32);
+    let solved_at = started.elapsed();
+    let mut target = Offscreen::with_samples(a.width, a.height, a.samples)?;
+    let device_at = started.elapsed();
+    let mut image = target.render(&scene, &camera)?;
+    crate::render::labels::stamp_labels(&mut image, &scene.labels, &camera);
+    let rendered_at = started.elapsed();
+    let png = crate::io::png_image::encode_png(image.width, image.height, &image.pixels)?;
+    emit(Some(&a.out), &[&path], &png)?;
+    if a.timing {
+        let _ = writeln!(
+            std::io::stderr(),
+            "adapter: {}; load+solve {:.1} ms, device {:.1} ms, render+readback {:.1} ms, total {:.1} ms",
+            target.adapter_name,
+            solved_at.as_secs_f64() * 1e3,
+            (device_at - solved_at).as_secs_f64() * 1e3,
+            (rendered_at - device_at).as_secs_f64() * 1e3,
+            started.elapsed().as_secs_f64() * 1e3
+        );
+    }
+    Ok(Outcome::Done)
+}
+
+fn ride(a: args::RideArgs) -> Result<Outcome, CliError> {
+    use crate::io::ride_preset::{RIDE_PRESETS, ride_preset};
+    let (design, path) = load(&a.design.design)?;
+    let failed = |message: String| CliError::Ride {
+        path: path.clone(),
+        message,
+    };
+    let reference = a.preset.clone().unwrap_or_else(|| "olley_comfort".into());
+    let preset = match ride_preset(&reference) {
+        Some(Ok(p)) => p,
+        Some(Err(e)) => return Err(failed(format!("ride preset {reference}: {e}"))),
+        None => {
+            let known: Vec<&str> = RIDE_PRESETS.iter().map(|(n, _)| *n).collect();
+            return Err(CliError::Usage(format!(
+                "--preset: `{reference}` is not one of {}",
+                known.join(", ")
+            )));
+        }
+    };
+    let analysis =
+        crate::analysis::Analysis::compute(&design, &crate::analysis::AnalysisSettings::default());
+    let (mass, elastics, geometry) =
+        crate::analysis::ride_inputs(&design, &analysis).map_err(|e| failed(e.to_string()))?;
+    let setup = match a.preset {
+        Some(_) => Some(
+            crate::ride::apply_preset(
+                &mass,
+                [&elastics[0], &elastics[1]],
+                [&geometry[0], &geometry[1]],
+                &preset,
+            )
+            .map_err(|e| failed(e.to_string()))?,
+        ),
+        None => None,
+    };
+    let used = setup.as_ref().map_or(elastics, |s| s.elastics);
+    let report =
+        crate::ride::ride_report(&mass, [&used[0], &used[1]], [&geometry[0], &geometry[1]])
+            .map_err(|e| failed(e.to_string()))?;
+    let checks = crate::ride::olley_checks(&report, &mass, &preset);
+    let write = if a.json {
+        crate::io::ride_json::ride_json
+    } else {
+        crate::io::ride_json::ride_text
+    };
+    let text = write(&design.name, &preset.name, &report, &checks, setup.as_ref());
+    emit(None, &[], text.as_bytes())?;
+    Ok(Outcome::Done)
+}
+
+fn handling(a: args::HandlingArgs) -> Result<Outcome, CliError> {
+    let (design, path) = load(&a.design.design)?;
+    let failed = |message: String| CliError::Handling {
+        path: path.clone(),
+        message,
+    };
+    let speed = match a.speed_kph {
+        Some(v) if (MIN_SPEED_KPH..=500.0).contains(&v) => kph_to_mps(v),
+        Some(v) => {
+            return Err(CliError::Usage(format!(
+                "--speed-kph: {v} km/h is not in {MIN_SPEED_KPH} to 500 km/h"
+            )));
+        }
+        None => design
+            .vehicle
+            .handling
+            .map_or(kph_to_mps(100.0), |h| h.speed),
+    };
+    let analysis =
+        crate::analysis::Analysis::compute(&design, &crate::analysis::AnalysisSettings::default());
+    let model = crate::analysis::handling_model(&design, &analysis, speed)
+        .map_err(|e| failed(e.to_string()))?;
+    let report = model
+        .report()
+        .map_err(|e| failed(format!("at {:.1} km/h: {e}", mps_to_kph(speed))))?;
+    let text = if a.json {
+        crate::io::handling_json::handling_json(&design.name, &report)
+    } else {
+        crate::io::handling_json::handling_text(&design.name, &report)
+    };
+    emit(None, &[], text.as_bytes())?;
+    Ok(Outcome::Done)
+}
+
+/// A metric for people: a number, or `—` and the reason.
+fn show(value: Metric, scale: impl Fn(f64) -> f64, decimals: usize) -> String {
+    match value {
+        Ok(v) => format!("{:.*}", decimals, scale(v)),
+        Err(u) => format!("— ({})", u.0),
+    }
+}
+
+/// Design-position metrics of every axle and a short bump table.
+fn summary(design: &Design, path: &Path) -> Result<String, CliError> {
+    let options = SolveOptions::default();
+    let mut out = format!("{}\n", design.name);
+    for position in [AxlePosition::Front, AxlePosition::Rear] {
+        let Some(axle) = design.axle(position) else {
+            continue;
+        };
+        let model = axle_model(design, path, position)?;
+        let spec = SweepSpec {
+            motion: Motion::Bump,
+            range: SweepRange {
+                from: -0.08,
+                to: 0.08,
+                step: 0.02,
+            },
+            reference: TravelReference::WheelCentre,
+        };
+        let sweep = model
+            .sweep(&spec, &options)
+            .map_err(|source| CliError::Sweep {
+                path: path.to_owned(),
+                source,
+            })?;
+        let _ = writeln!(
+            out,
+            "\n{} axle ({})",
+            position.name(),
+            axle.topology.file_name()
+        );
+        if let Some(design_step) = sweep.design_step() {
+            let m = &design_step.metrics.left;
+            let a = &design_step.metrics.axle;
+            let deg = |v: f64| rad_to_deg(v);
+            let mm = |v: f64| m_to_mm(v);
+            let id = |v: f64| v;
+            let rows = [
+                ("camber_deg", show(Ok(m.camber), deg, 3)),
+                ("toe_deg", show(Ok(m.toe), deg, 3)),
+                ("caster_deg", show(m.caster, deg, 2)),
+                ("kpi_deg", show(m.kpi, deg, 2)),
+                ("scrub_radius_mm", show(m.scrub_radius, mm, 1)),
+                ("caster_trail_mm", show(m.caster_trail, mm, 1)),
+                ("mechanical_trail_mm", show(m.mechanical_trail, mm, 1)),
+                ("kingpin_offset_mm", show(m.kingpin_offset, mm, 1)),
+                (
+                    "camber_gain_deg_per_mm",
+                    show(Ok(m.camber_gain), rad_per_m_to_deg_per_mm, 5),
+                ),
+                (
+                    "bump_steer_deg_per_mm",
+                    show(Ok(m.bump_steer), rad_per_m_to_deg_per_mm, 5),
+                ),
+                ("fvsa_mm", show(m.fvsa, mm, 0)),
+                ("svsa_mm", show(m.svsa, mm, 0)),
+                ("roll_centre_z_mm", show(a.roll_centre_z, mm, 1)),
+                (
+                    "roll_centre_geometric_z_mm",
+                    show(a.roll_centre_geometric_z, mm, 1),
+                ),
+                ("anti_brake_pct", show(m.anti_brake, |v| 100.0 * v, 1)),
+                ("anti_drive_pct", show(m.anti_drive, |v| 100.0 * v, 1)),
+                ("spring_motion_ratio", show(m.spring_motion_ratio, id, 3)),
+                ("damper_motion_ratio", show(m.damper_motion_ratio, id, 3)),
+            ];
+            for (name, value) in rows {
+                let _ = writeln!(out, "  {name:<28} {value}");
+            }
+        }
+        let _ = writeln!(
+            out,
+            "\n  {:>9} {:>10} {:>9} {:>12} {:>11} {:>9}",
+            "travel_mm", "camber_deg", "toe_deg", "roll_ctr_mm", "half_trk_mm", "spring_mr"
+        );
+        for step in &sweep.steps {
+            let m = &step.metrics.left;
+            let _ = writeln!(
+                out,
+                "  {:>9.1} {:>10.3} {:>9.3} {:>12} {:>11.2} {:>9}",
+                m_to_mm(step.input),
+                rad_to_deg(m.camber),
+                rad_to_deg(m.toe),
+                show(step.metrics.axle.roll_centre_z, m_to_mm, 1),
+                m_to_mm(m.half_track_change),
+                show(m.spring_motion_ratio, |v| v, 3),
+            );
+        }
+        for failure in &sweep.failures {
+            let _ = writeln!(out, "  warning: {failure}");
+        }
+    }
+    Ok(out)
+}
