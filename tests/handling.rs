@@ -58,7 +58,7 @@ fn front_toe_in_in_bump_adds_roll_oversteer_and_raises_the_yaw_gain() {
 }
 
 #[test]
-fn handling_json_has_the_documented_fields() {
+fn handling_json_values_satisfy_the_steady_state_identities() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
         .args(["handling", "default", "--speed-kph", "80", "--json"])
         .output()
@@ -68,21 +68,50 @@ fn handling_json_has_the_documented_fields() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let json = String::from_utf8(out.stdout).expect("utf8");
-    for key in [
-        "\"speed_kph\": 80",
-        "\"understeer_gradient_deg_per_g\"",
-        "\"yaw_rate_resonance_hz\"",
-        "\"at_0_5_hz\"",
-        "\"yaw_rate_gain_per_s\"",
-        "\"roll_angle_gain_deg_per_g\"",
-        "\"lateral_acceleration_delay_s\"",
-        "\"yaw_rate_delay_s\"",
-        "\"frequency_response\"",
-        "\"frequency_hz\"",
-        "\"yaw_rate_phase_deg\"",
-    ] {
-        assert!(json.contains(key), "{key} missing from\n{json}");
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    let num = |v: &serde_json::Value| v.as_f64().unwrap_or_else(|| panic!("a number: {v}"));
+    let near = |a: f64, b: f64, what: &str| {
+        assert!((a - b).abs() <= 1e-9 * b.abs(), "{what}: {a} vs {b}");
+    };
+    let design = hardpoint::io::presets::default_design().expect("default");
+    let handling = design.vehicle.handling.expect("handling data");
+    let (l, g) = (design.vehicle.wheelbase, hardpoint::ride::G);
+    assert_eq!(num(&json["speed_kph"]), 80.0);
+    let u = 80.0 / 3.6;
+    // K on the road-wheel basis, rad per m/s².
+    let k = num(&json["understeer_gradient_deg_per_g"]).to_radians() / g;
+    assert!(k > 0.0, "the saloon understeers");
+    near(
+        num(&json["characteristic_speed_kph"]),
+        (l / k).sqrt() * 3.6,
+        "characteristic speed √(L/K)",
+    );
+    assert!(
+        json["critical_speed_kph"].is_null(),
+        "no critical speed when understeering"
+    );
+    // δ = L r / u + K a_y with a_y = u r: r/δ_sw = u / (L + K u²) / steering ratio.
+    near(
+        num(&json["yaw_rate_gain_steady_per_s"]),
+        u / (l + k * u * u) / handling.steering_ratio,
+        "steady yaw-rate gain",
+    );
+    let rows = json["frequency_response"].as_array().expect("rows");
+    assert_eq!(rows.len(), 80);
+    let freqs: Vec<f64> = rows.iter().map(|r| num(&r["frequency_hz"])).collect();
+    assert!((freqs[0] - 0.05).abs() < 1e-12 && (freqs[79] - 4.0).abs() < 1e-9);
+    assert!(freqs.windows(2).all(|w| w[1] > w[0]));
+    // The resonance, when there is one, is at least as high as every sampled gain.
+    if let Some(ratio) = json["yaw_rate_peak_ratio"].as_f64() {
+        let steady = num(&json["yaw_rate_gain_steady_per_s"]);
+        for r in rows {
+            assert!(num(&r["yaw_rate_gain_per_s"]) <= ratio * steady * (1.0 + 1e-12));
+        }
+        let f = num(&json["yaw_rate_resonance_hz"]);
+        assert!((0.05..4.0).contains(&f));
+    } else {
+        assert!(json["yaw_rate_resonance_hz"].is_null());
     }
-    assert!(!json.contains("NaN") && !json.contains("inf"));
+    let text = String::from_utf8(out.stdout).expect("utf8");
+    assert!(!text.contains("NaN") && !text.contains("inf"));
 }

@@ -636,3 +636,142 @@ fn contact_patch_fvic_and_roll_centre_are_collinear_and_the_svic_slope_gives_the
         "only {checked} front-view constructions checked"
     );
 }
+
+#[test]
+fn contact_patch_travel_rates_equal_central_finite_differences() {
+    const CP: TravelReference = TravelReference::ContactPatch;
+    let options = SolveOptions {
+        residual_tolerance: 1e-15,
+        ..SolveOptions::default()
+    };
+    let h = 1e-5;
+    for (name, design) in presets() {
+        for position in [AxlePosition::Front, AxlePosition::Rear] {
+            if design.axle(position).is_none() {
+                continue;
+            }
+            let model = axle(&design, position);
+            let corner = &model.left;
+            let z0 = corner.design_reference_height(CP);
+            for step in &sweep(&model, Motion::Bump, -60.0, 60.0, 30.0, CP).steps {
+                let at = &step.state.left;
+                let solve = |dz: f64| {
+                    let input = CornerInput {
+                        travel: at.input.travel + dz,
+                        rack: at.input.rack,
+                    };
+                    corner
+                        .solve_from(at, input, CP, z0, &options)
+                        .expect("small step solves")
+                };
+                let (plus, minus) = (solve(h), solve(-h));
+                let fd = |f: &dyn Fn(&CornerState) -> f64| (f(&plus) - f(&minus)) / (2.0 * h);
+                let what = format!(
+                    "{name} {} at {} m of patch travel",
+                    position.name(),
+                    step.input
+                );
+                let m = &step.metrics.left;
+                let spin = |s: &CornerState| s.pose.vector(corner.spin_axis);
+                let close = |analytic: f64, numeric: f64, label: &str| {
+                    let scale = analytic.abs().max(numeric.abs()).max(1e-3);
+                    assert!(
+                        (analytic - numeric).abs() <= 1e-6 * scale,
+                        "{what}: {label}: twist {analytic} vs finite difference {numeric}"
+                    );
+                };
+                close(m.camber_gain, fd(&|s| (-spin(s).z).asin()), "camber gain");
+                close(
+                    m.bump_steer,
+                    fd(&|s| spin(s).x.atan2(spin(s).y)),
+                    "bump steer",
+                );
+                // The drive holds the patch: it rises exactly with the input.
+                close(
+                    1.0,
+                    fd(&|s| corner.contact_patch(&s.pose).z),
+                    "patch height rate",
+                );
+                let wc = at.pose.point(corner.wheel_center);
+                let v = at.per_travel.velocity_of(wc);
+                for k in 0..3 {
+                    close(
+                        v[k],
+                        fd(&|s| s.pose.point(corner.wheel_center)[k]),
+                        "wc velocity",
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn right_side_overrides_match_an_independently_mirrored_design_in_roll_and_steer() {
+    // Design A: the saloon with three right-side points moved. Design B: A seen in a mirror,
+    // built by hand: its left corner is A's right corner mirrored, its right overrides are A's
+    // left points where they differ. Rolling A by φ is rolling B by −φ; rack s on A is −s on B.
+    let (_, saloon) = presets().into_iter().next().expect("saloon");
+    let mut a = saloon.clone();
+    let front = a.front.as_mut().expect("front");
+    for (point, shift) in [
+        ("tierod_inner", glam::DVec3::new(0.0, 0.0, 0.006)),
+        ("uca_outer", glam::DVec3::new(0.004, -0.003, 0.0)),
+        ("lca_rear", glam::DVec3::new(0.0, 0.0, -0.005)),
+    ] {
+        let mirrored =
+            front.hardpoints.get(point).expect("point") * glam::DVec3::new(1.0, -1.0, 1.0);
+        front.right_overrides.set(point, mirrored + shift);
+    }
+    let a_front = a.front.clone().expect("front");
+    let mut b = saloon.clone();
+    let b_front = b.front.as_mut().expect("front");
+    b_front.hardpoints = a_front.right_hardpoints().mirrored();
+    b_front.right_overrides = hardpoint::kinematics::Hardpoints::default();
+    for name in a_front.right_overrides.0.keys() {
+        let left = a_front.hardpoints.get(name).expect("point");
+        b_front
+            .right_overrides
+            .set(name, left * glam::DVec3::new(1.0, -1.0, 1.0));
+    }
+    let (ma, mb) = (axle(&a, AxlePosition::Front), axle(&b, AxlePosition::Front));
+    assert!(!ma.symmetric && !mb.symmetric);
+    for (motion, from, to, step) in [
+        (Motion::Roll, -3.0, 3.0, 0.5),
+        (Motion::Steer, -30.0, 30.0, 5.0),
+        (Motion::Bump, -40.0, 40.0, 10.0),
+    ] {
+        let (sa, sb) = (
+            sweep(&ma, motion, from, to, step, WC),
+            sweep(&mb, motion, from, to, step, WC),
+        );
+        let mirror_input = |x: f64| if motion == Motion::Bump { x } else { -x };
+        for x in &sa.steps {
+            let y = sb
+                .steps
+                .iter()
+                .find(|y| (y.input - mirror_input(x.input)).abs() < 1e-12)
+                .expect("the mirrored input is on the grid");
+            let what = format!("{motion:?} at {}", x.input);
+            for (u, v) in [
+                (&x.metrics.right, &y.metrics.left),
+                (&x.metrics.left, &y.metrics.right),
+            ] {
+                assert_near(u.camber, v.camber, 1e-10, &format!("{what}: camber"));
+                assert_near(u.toe, v.toe, 1e-10, &format!("{what}: toe"));
+                assert_near(
+                    u.camber_gain,
+                    v.camber_gain,
+                    1e-9,
+                    &format!("{what}: camber gain"),
+                );
+                assert_near(
+                    u.wheel_center.distance(v.wheel_center),
+                    0.0,
+                    1e-10,
+                    &format!("{what}: wheel centre (left frame)"),
+                );
+            }
+        }
+    }
+}

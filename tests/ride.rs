@@ -49,7 +49,7 @@ fn every_ride_preset_meets_its_own_checks_on_every_shipped_design() {
 }
 
 #[test]
-fn ride_json_has_the_documented_fields() {
+fn ride_json_values_satisfy_the_hand_identities() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
         .args(["ride", "default", "--preset", "olley_sport", "--json"])
         .output()
@@ -59,39 +59,52 @@ fn ride_json_has_the_documented_fields() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let json = String::from_utf8(out.stdout).expect("utf8");
-    for key in [
-        "\"bounce_frequency_hz\"",
-        "\"pitch_frequency_hz\"",
-        "\"bounce_centre_x_mm\"",
-        "\"pitch_centre_x_mm\"",
-        "\"roll_gradient_deg_per_g\"",
-        "\"front_lateral_load_transfer_share\"",
-        "\"olley_checks\"",
-        "\"front\"",
-        "\"rear\"",
-        "\"spring_motion_ratio\"",
-        "\"wheel_rate_n_per_mm\"",
-        "\"ride_rate_n_per_mm\"",
-        "\"ride_frequency_hz\"",
-        "\"roll_centre_height_mm\"",
-        "\"roll_rate_springs_nm_per_rad\"",
-        "\"roll_rate_arb_nm_per_rad\"",
-        "\"optimal_damping_wheel_n_s_per_m\"",
-        "\"optimal_damping_damper_n_s_per_m\"",
-        "\"damping_ratio\"",
-        "\"name\"",
-        "\"pass\"",
-        "\"value\"",
-        "\"limit\"",
-        "\"setup\"",
-    ] {
-        assert!(json.contains(key), "{key} missing from\n{json}");
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    let design = parse_design(PRESETS[0].1).expect("default");
+    assert_eq!(json["design"], design.name.as_str());
+    assert_eq!(json["preset"], "Olley sport");
+    let num = |v: &serde_json::Value| v.as_f64().unwrap_or_else(|| panic!("a number: {v}"));
+    let near = |a: f64, b: f64, what: &str| {
+        assert!(
+            (a - b).abs() <= 1e-9 * b.abs().max(1.0),
+            "{what}: {a} vs {b}"
+        );
+    };
+    for axle in ["front", "rear"] {
+        let a = &json[axle];
+        let setup = &json["setup"][axle];
+        // Wheel rate = spring rate × MR² (CONVENTIONS.md motion ratio).
+        let mr = num(&a["spring_motion_ratio"]);
+        near(
+            num(&a["wheel_rate_n_per_mm"]),
+            num(&setup["spring_rate_n_per_mm"]) * mr * mr,
+            "wheel rate",
+        );
+        // f = √(k_ride / m_corner) / 2π, k in N/m.
+        let f = (num(&a["ride_rate_n_per_mm"]) * 1e3 / num(&a["corner_sprung_mass_kg"])).sqrt()
+            / (2.0 * std::f64::consts::PI);
+        near(num(&a["ride_frequency_hz"]), f, "ride frequency");
+        // Total transfer is the sum of its parts.
+        near(
+            num(&a["lateral_load_transfer_n_per_g"]),
+            num(&a["lateral_load_transfer_elastic_n_per_g"])
+                + num(&a["lateral_load_transfer_geometric_n_per_g"])
+                + num(&a["lateral_load_transfer_unsprung_n_per_g"]),
+            "load transfer parts",
+        );
     }
-    assert!(!json.contains("NaN") && !json.contains("inf"), "{json}");
+    let front = num(&json["front"]["lateral_load_transfer_n_per_g"]);
+    let rear = num(&json["rear"]["lateral_load_transfer_n_per_g"]);
+    near(
+        num(&json["front_lateral_load_transfer_share"]),
+        front / (front + rear),
+        "front share",
+    );
+    let checks = json["olley_checks"].as_array().expect("checks");
+    assert!(!checks.is_empty());
     assert!(
-        json.contains("\"pass\": true") && !json.contains("\"pass\": false"),
-        "an applied preset meets its checks"
+        checks.iter().all(|c| c["pass"] == true),
+        "an applied preset meets its checks: {checks:?}"
     );
 }
 
