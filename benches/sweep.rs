@@ -1,6 +1,7 @@
 //! A 161-step bump sweep (−80 to +80 mm, 1 mm steps) of a whole axle, both corners, with every
 //! metric, for each topology; plus the roll and steer sweeps of the default design.
-//! `cargo bench` prints the time per sweep; divide by 161 for the time per step.
+//! `cargo bench` prints the time per sweep; divide by 161 for the time per step. Also: one app
+//! update, and writing a 1601-row sweep CSV.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use hardpoint::io::presets::preset;
@@ -64,5 +65,20 @@ fn full_update(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, sweeps, full_update);
+/// Writing the sweep CSV: 1601 rows of every column (bump, 0.1 mm steps), per table.
+fn csv(c: &mut Criterion) {
+    let axle = model("saloon", AxlePosition::Front);
+    let sweep = axle
+        .sweep(
+            &spec(Motion::Bump, -0.08, 0.08, 0.0001),
+            &SolveOptions::default(),
+        )
+        .expect("sweeps");
+    let track = axle.static_track();
+    c.bench_function("csv_1601_rows/double_wishbone", |b| {
+        b.iter(|| hardpoint::io::write_sweep_csv(black_box(&sweep), track))
+    });
+}
+
+criterion_group!(benches, sweeps, full_update, csv);
 criterion_main!(benches);

@@ -394,8 +394,11 @@ mod tests {
         }
     }
 
-    /// The bicycle model's r/δ at s (road-wheel δ), written out by hand.
-    fn bicycle(m: &HandlingModel, s: Complex<f64>) -> Complex<f64> {
+    /// The bicycle model's r/δ (road-wheel δ) written out by hand as
+    /// (n1 s + n0) / (p2 s² + p1 s + p0): from the 2×2 system
+    /// [[s m + c1, m u + d], [d, s I_z + c2]] with c1 = (C_f + C_r)/u,
+    /// c2 = (a² C_f + b² C_r)/u, d = (a C_f − b C_r)/u; returns (n1, n0, p2, p1, p0).
+    fn bicycle_coefficients(m: &HandlingModel) -> (f64, f64, f64, f64, f64) {
         let (u, a, b, cf, cr, mass, iz) = (
             m.speed,
             m.a,
@@ -406,12 +409,24 @@ mod tests {
             m.yaw_inertia,
         );
         let l = a + b;
-        let n = s * (a * cf * mass) + cf * cr * l / u;
-        let d11 = s * mass + (cf + cr) / u;
-        let d22 = s * iz + (a * a * cf + b * b * cr) / u;
-        let d12 = mass * u + (a * cf - b * cr) / u;
-        let d21 = (a * cf - b * cr) / u;
-        n / (d11 * d22 - d12 * d21)
+        let (c1, c2, d) = (
+            (cf + cr) / u,
+            (a * a * cf + b * b * cr) / u,
+            (a * cf - b * cr) / u,
+        );
+        (
+            a * cf * mass,
+            cf * cr * l / u,
+            mass * iz,
+            mass * c2 + iz * c1,
+            c1 * c2 - (mass * u + d) * d,
+        )
+    }
+
+    /// The bicycle model's r/δ at s.
+    fn bicycle(m: &HandlingModel, s: Complex<f64>) -> Complex<f64> {
+        let (n1, n0, p2, p1, p0) = bicycle_coefficients(m);
+        (s * n1 + n0) / (s * s * p2 + s * p1 + p0)
     }
 
     #[test]
@@ -451,20 +466,7 @@ mod tests {
     /// n1² p2² x² + 2 n0² p2² x − (n1² p0² − n0² (p1² − 2 p0 p2)) = 0; the positive root is
     /// the peak, and there is none when the constant term is not negative.
     fn bicycle_peak_hz(m: &HandlingModel) -> Option<f64> {
-        let (u, a, b, cf, cr, mass, iz) = (
-            m.speed,
-            m.a,
-            m.b,
-            m.front.cornering_stiffness,
-            m.rear.cornering_stiffness,
-            m.mass,
-            m.yaw_inertia,
-        );
-        let l = a + b;
-        let (n1, n0) = (a * cf * mass, cf * cr * l / u);
-        let (c1, c2) = ((cf + cr) / u, (a * a * cf + b * b * cr) / u);
-        let (d12, d21) = (mass * u + (a * cf - b * cr) / u, (a * cf - b * cr) / u);
-        let (p2, p1, p0) = (mass * iz, mass * c2 + iz * c1, c1 * c2 - d12 * d21);
+        let (n1, n0, p2, p1, p0) = bicycle_coefficients(m);
         let (qa, qb) = (n1 * n1 * p2 * p2, 2.0 * n0 * n0 * p2 * p2);
         let qc = -(n1 * n1 * p0 * p0 - n0 * n0 * (p1 * p1 - 2.0 * p0 * p2));
         if qc >= 0.0 {

@@ -176,9 +176,14 @@ fn export_then_import_hardpoints_reproduces_the_design() {
     assert!(out.status.success(), "{}", stderr(&out));
     let original =
         hardpoint::io::parse_design(hardpoint::io::presets::PRESETS[1].1).expect("preset");
-    let again = hardpoint::io::parse_design(&std::fs::read_to_string(&toml).expect("toml"))
-        .expect("parses");
+    let written = std::fs::read_to_string(&toml).expect("toml");
+    let again = hardpoint::io::parse_design(&written).expect("parses");
     assert_eq!(original, again);
+    // The design's own text is edited, not rewritten: every comment survives.
+    let source = std::fs::read_to_string("presets/hatchback.toml").expect("preset");
+    for line in source.lines().filter(|l| l.trim_start().starts_with('#')) {
+        assert!(written.contains(line), "comment lost: `{line}`");
+    }
 }
 
 #[test]

@@ -4,11 +4,8 @@
 
 mod common;
 
-use common::{Rng, presets};
-use hardpoint::kinematics::{
-    AxleModel, AxlePosition, Motion, SolveOptions, Sweep, SweepError, SweepRange, SweepSpec,
-    TravelReference,
-};
+use common::{Rng, presets, try_sweep};
+use hardpoint::kinematics::{AxleModel, AxlePosition, Motion, Sweep, SweepError, TravelReference};
 
 const STEPS: [f64; 4] = [0.25, 1.0, 5.0, 25.0];
 
@@ -106,22 +103,9 @@ fn check(name: &str, model: &AxleModel) -> Option<usize> {
     let mut compared = 0;
     for motion in [Motion::Bump, Motion::Roll, Motion::Steer] {
         let (from, to) = range(motion);
-        let scale = match motion {
-            Motion::Roll => 1f64.to_radians(),
-            Motion::Bump | Motion::Steer => 1e-3,
-        };
         let mut sweeps = Vec::with_capacity(STEPS.len());
         for step in STEPS {
-            let spec = SweepSpec {
-                motion,
-                range: SweepRange {
-                    from: from * scale,
-                    to: to * scale,
-                    step: step * scale,
-                },
-                reference: TravelReference::WheelCentre,
-            };
-            match model.sweep(&spec, &SolveOptions::default()) {
+            match try_sweep(model, motion, from, to, step, TravelReference::WheelCentre) {
                 Ok(sweep) => sweeps.push(sweep),
                 Err(SweepError::Design { .. }) => return None,
                 Err(e) => panic!("{name}: {e}"),

@@ -606,26 +606,36 @@ fn contact_patch_fvic_and_roll_centre_are_collinear_and_the_svic_slope_gives_the
                             share * tan_theta * context.wheelbase / context.cg_height
                         };
                         let brake_point = match axle_design.brakes {
-                            Brakes::Outboard => metrics.contact_patch,
-                            Brakes::Inboard => metrics.wheel_center,
+                            Brakes::Outboard => Some(metrics.contact_patch),
+                            Brakes::Inboard => Some(metrics.wheel_center),
                         };
-                        assert_near(
-                            metrics.anti_brake.expect("anti-brake defined"),
-                            slope_pct(brake_point, context.brake_share),
-                            1e-9,
-                            &format!("{what}: anti-brake vs SVIC slope"),
-                        );
                         let drive_point = match axle_design.drive {
-                            Drive::None => continue,
-                            Drive::HalfShaft => metrics.wheel_center,
-                            Drive::SolidAxle => metrics.contact_patch,
+                            Drive::None => None,
+                            Drive::HalfShaft => Some(metrics.wheel_center),
+                            Drive::SolidAxle => Some(metrics.contact_patch),
                         };
-                        assert_near(
-                            metrics.anti_drive.expect("anti-drive defined"),
-                            slope_pct(drive_point, context.drive_share),
-                            1e-9,
-                            &format!("{what}: anti-drive vs SVIC slope"),
-                        );
+                        for (label, reported, point, share) in [
+                            (
+                                "anti-brake",
+                                metrics.anti_brake,
+                                brake_point,
+                                context.brake_share,
+                            ),
+                            (
+                                "anti-drive",
+                                metrics.anti_drive,
+                                drive_point,
+                                context.drive_share,
+                            ),
+                        ] {
+                            let Some(point) = point else { continue };
+                            assert_near(
+                                reported.expect("anti-geometry defined"),
+                                slope_pct(point, share),
+                                1e-9,
+                                &format!("{what}: {label} vs SVIC slope"),
+                            );
+                        }
                     }
                 }
             }

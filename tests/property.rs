@@ -30,8 +30,9 @@ fn perturbed_presets_solve_with_invariants_or_fail_with_a_documented_error() {
                 let model = match AxleModel::from_design(&perturbed, position, &axle) {
                     Ok(model) => model,
                     Err(e) => {
-                        assert!(!e.to_string().is_empty());
-                        continue;
+                        // Perturbing by ±20 mm cannot make a link shorter than 1 mm from the
+                        // shipped lengths, nor a point vanish: building must succeed.
+                        panic!("{name} case {case}: the perturbed axle does not build: {e}");
                     }
                 };
                 for (motion, from, to, step) in [

@@ -267,8 +267,16 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
     })
 }
 
+/// Replaces an axle's points from a table, editing the design's own text so its comments and
+/// layout survive ([`io::design_edit`]); the result is read back and must be the design with
+/// the new points.
 fn import_hardpoints(a: args::ImportArgs) -> Result<Outcome, CliError> {
     let (mut design, path) = load(&a.design.design)?;
+    let source_text = if a.design.design.as_os_str() == "default" {
+        io::presets::PRESETS[0].1.to_owned()
+    } else {
+        files::read_text(&a.design.design)?
+    };
     let position = position(a.axle);
     let text = files::read_text(&a.csv)?;
     let axle = match position {
@@ -284,14 +292,22 @@ fn import_hardpoints(a: args::ImportArgs) -> Result<Outcome, CliError> {
             path: a.csv.clone(),
             source,
         })?;
-    axle.hardpoints = table.left;
-    axle.right_overrides = table.right;
+    axle.hardpoints = table.left.clone();
+    axle.right_overrides = table.right.clone();
     axle_model(&design, &a.csv, position)?;
-    emit(
-        Some(&a.out),
-        &[&path, &a.csv],
-        io::write_design(&design).as_bytes(),
-    )?;
+    let edited = io::design_edit::replace_hardpoints(&source_text, position, &table)
+        .map_err(|e| CliError::Usage(format!("{}: {e}", path.display())))?;
+    // The edited text must read back as exactly the design with the new points.
+    let back = io::parse_design(&edited).map_err(|source| CliError::Design {
+        path: a.out.clone(),
+        source,
+    })?;
+    let text = if back == design {
+        edited
+    } else {
+        io::write_design(&design)
+    };
+    emit(Some(&a.out), &[&path, &a.csv], text.as_bytes())?;
     Ok(Outcome::Done)
 }
 

@@ -1,6 +1,7 @@
 //! Files: design TOML, hardpoint-table CSV, sweep CSV, the built-in presets. The only module
 //! that knows serde; everything it hands the core is checked (finite, in range, complete).
 
+pub mod design_edit;
 pub mod design_file;
 pub mod files;
 pub mod handling_json;

@@ -53,16 +53,7 @@ impl Motion {
             }
             Motion::Steer => (0.0, 0.0, 1.0),
         };
-        (
-            CornerInput {
-                travel: travel_left,
-                rack,
-            },
-            CornerInput {
-                travel: travel_right,
-                rack: -rack,
-            },
-        )
+        mirrored_pair(travel_left, travel_right, rack)
     }
 
     /// A lock position in its edge unit, to the precision continuation locates it
@@ -91,17 +82,23 @@ impl Motion {
             }
             Motion::Steer => (base.travel, base.travel, base.rack + value),
         };
-        (
-            CornerInput {
-                travel: travel_left,
-                rack,
-            },
-            CornerInput {
-                travel: travel_right,
-                rack: -rack,
-            },
-        )
+        mirrored_pair(travel_left, travel_right, rack)
     }
+}
+
+/// The two corners' inputs, each in its own left frame: the right corner is solved mirrored, so
+/// rack travel toward +Y is −Y in its frame.
+fn mirrored_pair(travel_left: f64, travel_right: f64, rack: f64) -> (CornerInput, CornerInput) {
+    (
+        CornerInput {
+            travel: travel_left,
+            rack,
+        },
+        CornerInput {
+            travel: travel_right,
+            rack: -rack,
+        },
+    )
 }
 
 /// Inputs from `from` to `to` in steps of `step` (SI: m, or rad for roll).

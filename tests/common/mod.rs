@@ -80,6 +80,18 @@ pub fn sweep(
     step: f64,
     reference: TravelReference,
 ) -> Sweep {
+    try_sweep(model, motion, from, to, step, reference).expect("sweep starts")
+}
+
+/// [`sweep`], or why it could not start (a design position that is singular).
+pub fn try_sweep(
+    model: &AxleModel,
+    motion: Motion,
+    from: f64,
+    to: f64,
+    step: f64,
+    reference: TravelReference,
+) -> Result<Sweep, hardpoint::kinematics::SweepError> {
     let scale = match motion {
         Motion::Roll => 1f64.to_radians(),
         Motion::Bump | Motion::Steer => 1e-3,
@@ -93,9 +105,7 @@ pub fn sweep(
         },
         reference,
     };
-    model
-        .sweep(&spec, &SolveOptions::default())
-        .expect("sweep starts")
+    model.sweep(&spec, &SolveOptions::default())
 }
 
 /// The largest violation (m) of any kinematic constraint, computed from the public geometry
