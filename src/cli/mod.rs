@@ -138,29 +138,36 @@ fn load(arg: &Path) -> Result<(Design, PathBuf), CliError> {
 /// Writes `bytes` to `out` (atomically) or to standard output. `inputs` are the files this
 /// command read: `out` may not be one of them.
 fn emit(out: Option<&Path>, inputs: &[&Path], bytes: &[u8]) -> Result<(), CliError> {
+    emit_with(out, inputs, |w| w.write_all(bytes))
+}
+
+/// [`emit`] with the contents streamed by `write` through a buffer; a closed standard output
+/// is [`CliError::BrokenPipe`].
+fn emit_with(
+    out: Option<&Path>,
+    inputs: &[&Path],
+    write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> Result<(), CliError> {
     match out {
-        None => write_stdout(bytes),
+        None => {
+            let mut stdout =
+                std::io::BufWriter::with_capacity(256 * 1024, std::io::stdout().lock());
+            write(&mut stdout)
+                .and_then(|()| stdout.flush())
+                .map_err(|e| match e.kind() {
+                    std::io::ErrorKind::BrokenPipe => CliError::BrokenPipe,
+                    _ => CliError::Stdout(e),
+                })
+        }
         Some(path) => {
             if inputs.iter().any(|input| files::same_file(path, input)) {
                 return Err(CliError::OutIsInput {
                     out: path.to_owned(),
                 });
             }
-            Ok(files::write_atomically(path, bytes)?)
+            Ok(files::write_atomically_with(path, write)?)
         }
     }
-}
-
-/// Writes to standard output, flushed; a closed pipe is [`CliError::BrokenPipe`].
-fn write_stdout(bytes: &[u8]) -> Result<(), CliError> {
-    let mut stdout = std::io::stdout().lock();
-    stdout
-        .write_all(bytes)
-        .and_then(|()| stdout.flush())
-        .map_err(|e| match e.kind() {
-            std::io::ErrorKind::BrokenPipe => CliError::BrokenPipe,
-            _ => CliError::Stdout(e),
-        })
 }
 
 fn axle_model(design: &Design, path: &Path, position: AxlePosition) -> Result<AxleModel, CliError> {
@@ -255,8 +262,10 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
             path: path.clone(),
             source,
         })?;
-    let csv = io::write_sweep_csv_bytes(&sweep, model.static_track());
-    emit(a.out.as_deref(), &[&path], &csv)?;
+    let track = model.static_track();
+    emit_with(a.out.as_deref(), &[&path], |w| {
+        io::sweep_csv::write_sweep_csv_to(w, &sweep, track)
+    })?;
     for failure in &sweep.failures {
         warn(&format!("{} axle: {failure}", position.name()));
     }

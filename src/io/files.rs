@@ -113,6 +113,18 @@ pub fn same_file(a: &Path, b: &Path) -> bool {
 /// # Errors
 /// [`FileError::Write`] naming `path`: an empty path, a directory, a full disk, no permission.
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
+    write_atomically_with(path, |out| out.write_all(bytes))
+}
+
+/// [`write_atomically`] with the contents streamed by `write` (through a buffer), so a large
+/// output never has to be held in memory whole.
+///
+/// # Errors
+/// As [`write_atomically`], and whatever `write` returns.
+pub fn write_atomically_with(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), FileError> {
     let write_err = |source| FileError::Write {
         path: path.to_owned(),
         source,
@@ -135,16 +147,17 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
         ))),
         Ok(m) if !m.is_file() => {
             // A device, FIFO or socket: written in place, never renamed over.
-            let mut file = OpenOptions::new()
+            let file = OpenOptions::new()
                 .write(true)
                 .open(&target)
                 .map_err(write_err)?;
-            file.write_all(bytes)
-                .and_then(|()| file.flush())
+            let mut out = std::io::BufWriter::new(file);
+            write(&mut out)
+                .and_then(|()| out.flush())
                 .map_err(write_err)
         }
-        Ok(m) => replace_regular(&target, bytes, Some(m.permissions())).map_err(write_err),
-        Err(_) => replace_regular(&target, bytes, None).map_err(write_err),
+        Ok(m) => replace_regular(&target, write, Some(m.permissions())).map_err(write_err),
+        Err(_) => replace_regular(&target, write, None).map_err(write_err),
     }
 }
 
@@ -196,12 +209,14 @@ fn temporary_beside(target: &Path) -> std::io::Result<(PathBuf, File)> {
 /// any failure.
 fn replace_regular(
     target: &Path,
-    bytes: &[u8],
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
     permissions: Option<fs::Permissions>,
 ) -> std::io::Result<()> {
-    let (temp, mut file) = temporary_beside(target)?;
+    let (temp, file) = temporary_beside(target)?;
     let result = (|| {
-        file.write_all(bytes)?;
+        let mut out = std::io::BufWriter::with_capacity(256 * 1024, file);
+        write(&mut out)?;
+        let file = out.into_inner().map_err(|e| e.into_error())?;
         file.sync_all()?;
         if let Some(p) = permissions {
             fs::set_permissions(&temp, p)?;

@@ -10,6 +10,7 @@
 use crate::kinematics::{CornerMetrics, Metric, Motion, Sweep, SweepStep, Undefined};
 use crate::units::{m_to_mm, rad_per_m_to_deg_per_mm, rad_to_deg};
 
+#[cfg(test)]
 use super::number::format_decimal;
 
 /// A per-wheel column: its name, its value in edge units, whether it is a lateral coordinate
@@ -188,27 +189,73 @@ pub fn sweep_columns(motion: Motion) -> Vec<String> {
 /// decimals (`-10`, not `-10.000000000000002`).
 pub fn write_sweep_csv(sweep: &Sweep, track: f64) -> String {
     let mut out = String::new();
-    write_sweep_csv_into(&mut out, sweep, track);
+    // Appending to a String cannot fail.
+    let _ = write_rows(sweep, track, |chunk| {
+        out.push_str(chunk);
+        Ok(())
+    });
     out
 }
 
-/// [`write_sweep_csv`] as bytes, for files and standard output.
-pub fn write_sweep_csv_bytes(sweep: &Sweep, track: f64) -> Vec<u8> {
-    write_sweep_csv(sweep, track).into_bytes()
+/// [`write_sweep_csv`] streamed to `out` block by block, so a long sweep never holds its
+/// whole text in memory.
+///
+/// # Errors
+/// What `out` reports (a full disk, a closed pipe).
+pub fn write_sweep_csv_to(
+    out: &mut dyn std::io::Write,
+    sweep: &Sweep,
+    track: f64,
+) -> std::io::Result<()> {
+    write_rows(sweep, track, |chunk| out.write_all(chunk.as_bytes()))
 }
 
-/// Appends the CSV to `out`: one buffer for the whole table and one reused for the `undefined`
-/// column, no allocation per number (a row of 60 numbers costs about 1 µs).
-fn write_sweep_csv_into(out: &mut String, sweep: &Sweep, track: f64) {
-    let motion_columns = motion_columns(sweep.motion);
-    out.reserve((sweep.steps.len() + 1) * 1024);
-    out.push_str(&sweep_columns(sweep.motion).join(","));
-    out.push('\n');
+/// Formats the table and hands it to `flush` in order, in blocks of [`BLOCK_ROWS`] rows. A long
+/// sweep's blocks are formatted on every core at once (numbers are most of the cost of a
+/// sweep written to a file: 60 shortest round-trip numbers a row, about 2 µs on one core);
+/// a short one on this thread.
+fn write_rows(
+    sweep: &Sweep,
+    track: f64,
+    mut flush: impl FnMut(&str) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    let mut header = sweep_columns(sweep.motion).join(",");
+    header.push('\n');
+    flush(&header)?;
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get().min(8));
+    for wave in sweep.steps.chunks(BLOCK_ROWS * threads) {
+        if threads == 1 || wave.len() <= BLOCK_ROWS {
+            flush(&format_rows(wave, sweep.motion, track))?;
+            continue;
+        }
+        let blocks: Vec<std::thread::Result<String>> = std::thread::scope(|scope| {
+            let handles: Vec<_> = wave
+                .chunks(BLOCK_ROWS)
+                .map(|block| scope.spawn(move || format_rows(block, sweep.motion, track)))
+                .collect();
+            handles.into_iter().map(|h| h.join()).collect()
+        });
+        for block in blocks {
+            let text =
+                block.map_err(|_| std::io::Error::other("a CSV formatting thread failed"))?;
+            flush(&text)?;
+        }
+    }
+    Ok(())
+}
+
+/// Rows per block handed to one thread (about 2.3 MB of text).
+const BLOCK_ROWS: usize = 2048;
+
+/// The rows of `steps`, formatted into one buffer (no allocation per number or row).
+fn format_rows(steps: &[SweepStep], motion: Motion, track: f64) -> String {
+    let motion_columns = motion_columns(motion);
+    let mut out = String::with_capacity(steps.len() * 1280);
     let mut undefined = String::new();
     let mut number = zmij::Buffer::new();
-    for step in &sweep.steps {
+    for step in steps {
         undefined.clear();
-        out.push_str(&format_decimal(input_value(sweep.motion, step.input)));
+        push_decimal(&mut out, input_value(motion, step.input));
         let mut push = |out: &mut String, prefix: &str, name: &str, value: Metric| {
             out.push(',');
             match value {
@@ -235,15 +282,35 @@ fn write_sweep_csv_into(out: &mut String, sweep: &Sweep, track: f64) {
                 } else {
                     value
                 };
-                push(out, prefix, c.name, value);
+                push(&mut out, prefix, c.name, value);
             }
         }
         for c in AXLE_COLUMNS.iter().chain(motion_columns) {
-            push(out, "", c.name, (c.value)(step, track));
+            push(&mut out, "", c.name, (c.value)(step, track));
         }
         out.push(',');
         out.push_str(&undefined);
         out.push('\n');
+    }
+    out
+}
+
+/// [`format_decimal`] appended to `out` without an intermediate allocation.
+fn push_decimal(out: &mut String, value: f64) {
+    use std::fmt::Write as _;
+    let start = out.len();
+    let _ = write!(out, "{value:.9}");
+    if out[start..].contains('.') {
+        while out.ends_with('0') {
+            out.pop();
+        }
+        if out.ends_with('.') {
+            out.pop();
+        }
+    }
+    if &out[start..] == "-0" {
+        out.truncate(start);
+        out.push('0');
     }
 }
 
@@ -292,4 +359,34 @@ pub fn unit_of(name: &str) -> &'static str {
     .iter()
     .find(|(suffix, _)| name.ends_with(suffix))
     .map_or("", |(_, unit)| unit)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_input_column_is_written_as_format_decimal_writes_it() {
+        for v in [
+            0.0,
+            -0.0,
+            -1e-12,
+            10.0,
+            -10.000000000000002,
+            0.1 + 0.2,
+            1e-6,
+            123.456789,
+        ] {
+            let mut out = String::from("x");
+            push_decimal(&mut out, v);
+            assert_eq!(&out[1..], format_decimal(v), "{v}");
+        }
+        let mut buffer = zmij::Buffer::new();
+        for (v, text) in [(80.0, "80"), (-0.0, "0"), (1e-7, "1e-7"), (0.25, "0.25")] {
+            let mut out = String::new();
+            push_shortest(&mut out, &mut buffer, v);
+            assert_eq!(out, text);
+            assert_eq!(out.parse::<f64>().expect("reads back"), v + 0.0);
+        }
+    }
 }

@@ -461,62 +461,73 @@ impl<'a> Walker<'a> {
         })
     }
 
-    /// Walks from `start` (input 0) through `values`, outward on each side.
+    /// Walks from `start` (input 0) through `values` (ascending), outward on each side.
     fn walk(&self, motion: Motion, base: CornerInput, start: &AxleState, values: &[f64]) -> Sweep {
+        // The negative side is walked first, outward from the design, and reversed in place;
+        // the positive side follows in the same vector (no copy of either half).
         let mut steps = Vec::with_capacity(values.len());
-        // The negative side is walked first into its own vector, then reversed and joined.
+        let split = values.partition_point(|v| *v < 0.0);
+        let (negative, positive) = values.split_at(split);
         let mut failures = Vec::new();
-        let ascending: Vec<f64> = values.iter().copied().filter(|v| *v >= 0.0).collect();
-        let descending: Vec<f64> = values.iter().rev().copied().filter(|v| *v < 0.0).collect();
-        let mut negative_side = Vec::with_capacity(descending.len() + ascending.len());
-        for (side_values, out) in [(&descending, &mut negative_side), (&ascending, &mut steps)] {
-            let mut state = *start;
-            let mut at = 0.0;
-            for &value in side_values {
-                match self.advance(motion, base, &state, at, value) {
-                    Ok(next) => {
-                        state = next;
-                        at = value;
-                        let metrics =
-                            self.axle
-                                .metrics(&state, Some(&self.design_metrics), self.options);
-                        out.push(SweepStep {
-                            input: value,
-                            state,
-                            metrics,
-                        });
-                    }
-                    Err(Stuck {
-                        last_valid,
-                        failed_at,
-                        side,
-                        error,
-                    }) => {
-                        failures.push(SweepFailure {
-                            motion,
-                            error,
-                            side: match side {
-                                Side::Left => "left",
-                                Side::Right => "right",
-                            },
-                            last_valid,
-                            failed_at,
-                            requested: value,
-                        });
-                        break;
-                    }
-                }
-            }
-        }
-        negative_side.reverse();
-        negative_side.extend(steps);
-        let design_index = negative_side.iter().position(|s| s.input == 0.0);
+        failures.extend(self.walk_side(motion, base, start, negative.iter().rev(), &mut steps));
+        steps.reverse();
+        failures.extend(self.walk_side(motion, base, start, positive.iter(), &mut steps));
+        let design_index = steps.iter().position(|s| s.input == 0.0);
         Sweep {
             motion,
-            steps: negative_side,
+            steps,
             design_index,
             failures,
         }
+    }
+
+    /// Walks from `start` through `values` in order, appending each solved step to `steps`;
+    /// stops at the first lock and returns it.
+    fn walk_side<'v>(
+        &self,
+        motion: Motion,
+        base: CornerInput,
+        start: &AxleState,
+        values: impl Iterator<Item = &'v f64>,
+        steps: &mut Vec<SweepStep>,
+    ) -> Option<SweepFailure> {
+        let mut state = *start;
+        let mut at = 0.0;
+        for &value in values {
+            match self.advance(motion, base, &state, at, value) {
+                Ok(next) => {
+                    state = next;
+                    at = value;
+                    let metrics =
+                        self.axle
+                            .metrics(&state, Some(&self.design_metrics), self.options);
+                    steps.push(SweepStep {
+                        input: value,
+                        state,
+                        metrics,
+                    });
+                }
+                Err(Stuck {
+                    last_valid,
+                    failed_at,
+                    side,
+                    error,
+                }) => {
+                    return Some(SweepFailure {
+                        motion,
+                        error,
+                        side: match side {
+                            Side::Left => "left",
+                            Side::Right => "right",
+                        },
+                        last_valid,
+                        failed_at,
+                        requested: value,
+                    });
+                }
+            }
+        }
+        None
     }
 }
 
