@@ -12,6 +12,8 @@
 
 use std::f64::consts::PI;
 
+use crate::units::{m_to_mm, n_per_m_to_n_per_mm, nm_per_rad_to_nm_per_deg};
+
 /// Standard gravity (m/s²).
 pub const G: f64 = 9.80665;
 
@@ -153,12 +155,22 @@ pub enum RideError {
     RollsOver { stiffness: f64, moment: f64 },
 }
 
-fn positive(what: &'static str, value: f64) -> Result<f64, RideError> {
+/// `value` (SI) if it is positive; otherwise an error naming `what` with the value in the
+/// user's unit (`to_user` converts it, as the key's suffix says).
+fn positive(what: &'static str, value: f64, to_user: fn(f64) -> f64) -> Result<f64, RideError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(RideError::NotPositive { what, value })
+        Err(RideError::NotPositive {
+            what,
+            value: to_user(value),
+        })
     }
+}
+
+/// A value whose user unit is its SI unit (kg, kg·m², a ratio).
+fn same(v: f64) -> f64 {
+    v
 }
 
 /// Springs in series: `k1 k2 / (k1 + k2)`; a rigid second spring leaves the first.
@@ -268,9 +280,9 @@ pub fn ride_report(
     elastics: [&AxleElastics; 2],
     geometry: [&AxleGeometry; 2],
 ) -> Result<RideReport, RideError> {
-    let m = positive("vehicle.mass_kg", mass.mass)?;
-    let inertia = positive("vehicle pitch inertia", mass.pitch_inertia)?;
-    let wheelbase = positive("vehicle.wheelbase_mm", mass.wheelbase)?;
+    let m = positive("vehicle.mass_kg", mass.mass, same)?;
+    let inertia = positive("vehicle pitch inertia (kg·m²)", mass.pitch_inertia, same)?;
+    let wheelbase = positive("vehicle.wheelbase_mm", mass.wheelbase, m_to_mm)?;
     let a = -mass.cg_x;
     if !(a > 0.0 && a < wheelbase) {
         return Err(RideError::CgOutside {
@@ -290,15 +302,18 @@ pub fn ride_report(
                 value: g.spring_motion_ratio,
             });
         }
-        positive("unsprung_mass_kg", e.unsprung_mass)?;
+        positive("unsprung_mass_kg", e.unsprung_mass, same)?;
         if let Some(kt) = e.tyre_rate {
-            positive("tyre_rate_n_per_mm", kt)?;
+            positive("tyre_rate_n_per_mm", kt, n_per_m_to_n_per_mm)?;
         }
         let wheel_rate = match e.spring {
             SpringRate::AtSpring(k) => {
-                positive("spring.rate_n_per_mm", k)? * g.spring_motion_ratio.powi(2)
+                positive("spring.rate_n_per_mm", k, n_per_m_to_n_per_mm)?
+                    * g.spring_motion_ratio.powi(2)
             }
-            SpringRate::AtWheel(k) => positive("spring.wheel_rate_n_per_mm", k)?,
+            SpringRate::AtWheel(k) => {
+                positive("spring.wheel_rate_n_per_mm", k, n_per_m_to_n_per_mm)?
+            }
         };
         let ride_rate = in_series(wheel_rate, e.tyre_rate);
         let corner = axle_mass[k] / 2.0;
@@ -308,9 +323,13 @@ pub fn ride_report(
                 .map_or(1.0, |kt| ((kt + 2.0 * wheel_rate) / kt).sqrt());
         let arb_rate = match &e.arb {
             Some(arb) => {
-                positive("arb torsional rate", arb.torsional_rate)?;
-                positive("arb.lever_arm_mm", arb.lever_arm)?;
-                positive("arb.motion_ratio", arb.motion_ratio)?;
+                positive(
+                    "arb.torsional_rate_nm_per_deg",
+                    arb.torsional_rate,
+                    nm_per_rad_to_nm_per_deg,
+                )?;
+                positive("arb.lever_arm_mm", arb.lever_arm, m_to_mm)?;
+                positive("arb.motion_ratio", arb.motion_ratio, same)?;
                 arb.roll_rate(g.track)
             }
             None => 0.0,
@@ -555,11 +574,15 @@ mod tests {
             mass: 1000.0,
             ..mass
         };
-        let negative = axle(-5.0);
+        // −5000 N/m is reported in the key's unit: −5 N/mm.
+        let negative = axle(-5_000.0);
         let err = ride_report(&mass, [&negative, &a], [&g, &g])
             .expect_err("negative")
             .to_string();
-        assert!(err.contains("wheel_rate") && err.contains("-5"), "{err}");
+        assert!(
+            err.contains("wheel_rate_n_per_mm") && err.contains("(got -5)"),
+            "{err}"
+        );
         let zero = geometry(0.0);
         let err = ride_report(&mass, [&a, &a], [&zero, &g])
             .expect_err("mr 0")

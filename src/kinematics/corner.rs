@@ -134,7 +134,7 @@ pub enum ModelError {
         "the lower arm's inner points lca_front and lca_rear coincide: its pivot axis is undefined"
     )]
     DegenerateArm,
-    #[error("tyre_loaded_radius must be positive (got {0} m)")]
+    #[error("tyre_loaded_radius_mm must be positive (got {0} mm)")]
     TyreRadius(f64),
 }
 
@@ -155,7 +155,7 @@ impl CornerModel {
         };
         let wheel = axle.wheel;
         if wheel.tyre_loaded_radius.is_nan() || wheel.tyre_loaded_radius <= 0.0 {
-            return Err(ModelError::TyreRadius(wheel.tyre_loaded_radius));
+            return Err(ModelError::TyreRadius(m_to_mm(wheel.tyre_loaded_radius)));
         }
         let lca = || -> Result<Arm, ModelError> {
             Ok(Arm {

@@ -239,6 +239,15 @@ pub enum SweepError {
     },
 }
 
+/// Why a continuation step was not accepted.
+enum Rejection {
+    /// Newton failed (or the pose is singular).
+    Solver(SolveError),
+    /// The step left its branch: det J changed sign, or Newton needed too many iterations or
+    /// too large a correction (the signs of a dead point near or passed).
+    Fold,
+}
+
 /// Where continuation stopped: the last input solved, the first that could not be, and why.
 struct Stuck {
     last_valid: f64,
@@ -361,20 +370,17 @@ impl<'a> Walker<'a> {
         base: CornerInput,
         from: &AxleState,
         target: f64,
-    ) -> Result<AxleState, (Side, SolveError)> {
+    ) -> Result<AxleState, (Side, Rejection)> {
         let inputs = motion.corner_inputs(target, self.track, base);
-        let next = self.solve(from, inputs)?;
+        let next = self
+            .solve(from, inputs)
+            .map_err(|(side, e)| (side, Rejection::Solver(e)))?;
         for (side, model, before, after) in [
             (Side::Left, &self.axle.left, &from.left, &next.left),
             (Side::Right, &self.axle.right, &from.right, &next.right),
         ] {
-            let z0 = match side {
-                Side::Left => self.z0.0,
-                Side::Right => self.z0.1,
-            };
             if after.orientation != before.orientation {
-                let constraint = model.locking_constraint(before, self.reference, z0);
-                return Err((side, SolveError::Fold { constraint }));
+                return Err((side, Rejection::Fold));
             }
             let wc = before.pose.point(model.wheel_center);
             let step = after.last_step;
@@ -388,8 +394,7 @@ impl<'a> Walker<'a> {
                 || after.correction.omega.length() > ratio * predicted.omega.length() + 1e-9;
             if after.iterations > self.options.max_step_iterations || jumped {
                 // Near a dead point the tangent blows up: treat it as one.
-                let constraint = model.locking_constraint(before, self.reference, z0);
-                return Err((side, SolveError::Fold { constraint }));
+                return Err((side, Rejection::Fold));
             }
         }
         Ok(next)
@@ -433,13 +438,23 @@ impl<'a> Walker<'a> {
                     at = next;
                     cap *= 2.0;
                 }
-                Err((side, error)) if length <= self.options.lock_tolerance => {
-                    // Newton failing on a step this short is the dead point itself.
-                    let error = match error {
-                        SolveError::NoConvergence { constraint, .. } => {
+                Err((side, rejection)) if length <= self.options.lock_tolerance => {
+                    // Newton failing on a step this short is the dead point itself; the
+                    // constraint to blame is read off the last pose solved.
+                    let error = match rejection {
+                        Rejection::Solver(SolveError::NoConvergence { constraint, .. }) => {
                             SolveError::Fold { constraint }
                         }
-                        other => other,
+                        Rejection::Solver(other) => other,
+                        Rejection::Fold => {
+                            let (model, corner, z0) = match side {
+                                Side::Left => (&self.axle.left, &state.left, self.z0.0),
+                                Side::Right => (&self.axle.right, &state.right, self.z0.1),
+                            };
+                            SolveError::Fold {
+                                constraint: model.locking_constraint(corner, self.reference, z0),
+                            }
+                        }
                     };
                     return Err(Stuck {
                         last_valid: at,
