@@ -247,3 +247,42 @@ fn a_successful_render_prints_nothing_on_stderr() {
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(stderr(&out).is_empty(), "stderr: {}", stderr(&out));
 }
+
+#[test]
+fn a_full_disk_leaves_the_old_file_whole_and_no_temporary_file() {
+    // A 64 KiB tmpfs: the 180 kB sweep cannot fit. Needs root (CI and the developers'
+    // machines run as root); elsewhere the test says so and checks nothing.
+    let dir = scratch("smallfs");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let mounted = Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=64k", "tmpfs"])
+        .arg(&dir)
+        .status()
+        .is_ok_and(|s| s.success());
+    if !mounted {
+        eprintln!("skipped: cannot mount a small tmpfs here (not root?)");
+        return;
+    }
+    let target = dir.join("out.csv");
+    std::fs::write(&target, "old content\n").expect("writes");
+    let out = hardpoint(&[
+        OsStr::new("sweep"),
+        OsStr::new("default"),
+        OsStr::new("--out"),
+        target.as_os_str(),
+    ]);
+    let kept = std::fs::read_to_string(&target);
+    let entries: Vec<String> = std::fs::read_dir(&dir)
+        .expect("lists")
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    let _ = Command::new("umount").arg(&dir).status();
+    fails_cleanly(&out, "No space left on device");
+    assert_eq!(
+        kept.expect("reads"),
+        "old content\n",
+        "the old file is whole"
+    );
+    assert_eq!(entries, ["out.csv"], "no temporary file left");
+}

@@ -391,8 +391,8 @@ impl CornerModel {
 }
 
 impl CornerModel {
-    /// The constraint nearest to locking at a solved pose (see [`weakest_row`]): what a fold
-    /// found between two steps is blamed on.
+    /// The constraint nearest to locking at a solved pose (the kinematic row whose removal best
+    /// restores the Jacobian's rank): what a fold found between two steps is blamed on.
     pub fn locking_constraint(
         &self,
         state: &CornerState,
