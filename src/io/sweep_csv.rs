@@ -253,6 +253,7 @@ fn format_rows(steps: &[SweepStep], motion: Motion, track: f64) -> String {
     let mut out = String::with_capacity(steps.len() * 1280);
     let mut undefined = String::new();
     let mut number = zmij::Buffer::new();
+    let mut fields = Vec::with_capacity(WHEEL_COLUMNS.len());
     for step in steps {
         undefined.clear();
         push_decimal(&mut out, input_value(motion, step.input));
@@ -271,18 +272,24 @@ fn format_rows(steps: &[SweepStep], motion: Motion, track: f64) -> String {
                 }
             }
         };
-        for (prefix, metrics, right) in [
-            ("", &step.metrics.left, false),
-            ("right_", &step.metrics.right, true),
-        ] {
-            for c in WHEEL_COLUMNS {
-                let value = (c.value)(metrics);
-                let value = if right && c.lateral_coordinate {
-                    value.map(|v| -v)
-                } else {
-                    value
-                };
-                push(&mut out, prefix, c.name, value);
+        // The left wheel; where the right wheel's metrics are the left's (a symmetric axle in
+        // bump), its fields are the left's text again, only the lateral coordinates negated,
+        // which saves formatting 25 of a row's 60 numbers.
+        fields.clear();
+        for c in WHEEL_COLUMNS {
+            let start = out.len();
+            push(&mut out, "", c.name, (c.value)(&step.metrics.left));
+            fields.push(start..out.len());
+        }
+        let mirrored = step.metrics.right == step.metrics.left;
+        for (c, field) in WHEEL_COLUMNS.iter().zip(&fields) {
+            let value = (c.value)(&step.metrics.right);
+            if c.lateral_coordinate {
+                push(&mut out, "right_", c.name, value.map(|v| -v));
+            } else if mirrored && value.is_ok() {
+                out.extend_from_within(field.clone());
+            } else {
+                push(&mut out, "right_", c.name, value);
             }
         }
         for c in AXLE_COLUMNS.iter().chain(motion_columns) {
