@@ -257,6 +257,21 @@ mod tests {
     }
 
     #[test]
+    fn the_handling_model_uses_the_whole_cars_mass_and_cg() {
+        // The saloon: 1400 kg sprung at X = −1260 mm, 2 × 45 kg unsprung at the front axle
+        // (X = 0), 2 × 50 kg at the rear (X = −2800 mm): the car's CG by moments, by hand.
+        let design = crate::io::presets::default_design().expect("default");
+        let analysis = Analysis::compute(&design, &AnalysisSettings::default());
+        let model = handling_model(&design, &analysis, 100.0 / 3.6).expect("model");
+        let mass = 1400.0 + 2.0 * 45.0 + 2.0 * 50.0;
+        let x_cg = (1400.0 * -1.260 + 90.0 * 0.0 + 100.0 * -2.800) / mass;
+        assert!((model.mass - mass).abs() < 1e-9, "mass {}", model.mass);
+        assert!((model.a - -x_cg).abs() < 1e-12, "a {} vs {}", model.a, -x_cg);
+        assert!((model.a + model.b - 2.8).abs() < 1e-12, "a + b is the wheelbase");
+        assert!((model.sprung_mass - 1400.0).abs() < 1e-9);
+    }
+
+    #[test]
     fn an_unreachable_pose_is_reported_and_the_sweeps_are_kept() {
         let design = crate::io::presets::default_design().expect("default");
         let settings = AnalysisSettings {
