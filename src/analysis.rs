@@ -266,8 +266,16 @@ mod tests {
         let mass = 1400.0 + 2.0 * 45.0 + 2.0 * 50.0;
         let x_cg = (1400.0 * -1.260 + 90.0 * 0.0 + 100.0 * -2.800) / mass;
         assert!((model.mass - mass).abs() < 1e-9, "mass {}", model.mass);
-        assert!((model.a - -x_cg).abs() < 1e-12, "a {} vs {}", model.a, -x_cg);
-        assert!((model.a + model.b - 2.8).abs() < 1e-12, "a + b is the wheelbase");
+        assert!(
+            (model.a - -x_cg).abs() < 1e-12,
+            "a {} vs {}",
+            model.a,
+            -x_cg
+        );
+        assert!(
+            (model.a + model.b - 2.8).abs() < 1e-12,
+            "a + b is the wheelbase"
+        );
         assert!((model.sprung_mass - 1400.0).abs() < 1e-9);
     }
 

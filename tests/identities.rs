@@ -118,18 +118,29 @@ fn central_difference(
     h: f64,
     f: impl Fn(&CornerState) -> f64,
 ) -> f64 {
+    central_difference_at(model, at, h, WC, f)
+}
+
+/// [`central_difference`] over travel measured at `reference`.
+fn central_difference_at(
+    model: &CornerModel,
+    at: &CornerState,
+    h: f64,
+    reference: TravelReference,
+    f: impl Fn(&CornerState) -> f64,
+) -> f64 {
     let options = SolveOptions {
         residual_tolerance: 1e-15,
         ..SolveOptions::default()
     };
-    let z0 = model.design_reference_height(WC);
+    let z0 = model.design_reference_height(reference);
     let solve = |dz: f64| {
         let input = CornerInput {
             travel: at.input.travel + dz,
             rack: at.input.rack,
         };
         model
-            .solve_from(at, input, WC, z0, &options)
+            .solve_from(at, input, reference, z0, &options)
             .expect("small step solves")
     };
     (f(&solve(h)) - f(&solve(-h))) / (2.0 * h)
@@ -650,10 +661,6 @@ fn contact_patch_fvic_and_roll_centre_are_collinear_and_the_svic_slope_gives_the
 #[test]
 fn contact_patch_travel_rates_equal_central_finite_differences() {
     const CP: TravelReference = TravelReference::ContactPatch;
-    let options = SolveOptions {
-        residual_tolerance: 1e-15,
-        ..SolveOptions::default()
-    };
     let h = 1e-5;
     for (name, design) in presets() {
         for position in [AxlePosition::Front, AxlePosition::Rear] {
@@ -662,20 +669,10 @@ fn contact_patch_travel_rates_equal_central_finite_differences() {
             }
             let model = axle(&design, position);
             let corner = &model.left;
-            let z0 = corner.design_reference_height(CP);
             for step in &sweep(&model, Motion::Bump, -60.0, 60.0, 30.0, CP).steps {
                 let at = &step.state.left;
-                let solve = |dz: f64| {
-                    let input = CornerInput {
-                        travel: at.input.travel + dz,
-                        rack: at.input.rack,
-                    };
-                    corner
-                        .solve_from(at, input, CP, z0, &options)
-                        .expect("small step solves")
-                };
-                let (plus, minus) = (solve(h), solve(-h));
-                let fd = |f: &dyn Fn(&CornerState) -> f64| (f(&plus) - f(&minus)) / (2.0 * h);
+                let fd =
+                    |f: &dyn Fn(&CornerState) -> f64| central_difference_at(corner, at, h, CP, f);
                 let what = format!(
                     "{name} {} at {} m of patch travel",
                     position.name(),
