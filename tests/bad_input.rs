@@ -287,3 +287,60 @@ fn hardpoint_table_errors_name_the_line_and_field() {
         .to_string();
     assert!(numbered.starts_with("line "), "{numbered}");
 }
+
+#[test]
+fn errors_the_toml_parser_finds_name_the_key_and_line() {
+    let saloon = saloon();
+    let line_of = |text: &str, needle: &str| {
+        text.lines()
+            .position(|l| l.contains(needle))
+            .expect("the damaged line")
+            + 1
+    };
+    for (damaged, needle, key) in [
+        (
+            saloon.replacen("wheelbase_mm = 2800", "wheelbase_mm = \"long\"", 1),
+            "\"long\"",
+            "vehicle.wheelbase_mm",
+        ),
+        (
+            saloon.replacen(
+                "wheelbase_mm = 2800",
+                "wheelbase_mm = 2800\nwheelbase_mm = 2900",
+                1,
+            ),
+            "2900",
+            "vehicle.wheelbase_mm",
+        ),
+        (
+            saloon.replacen(
+                "wheelbase_mm = 2800",
+                "wheelbase_mm = 99999999999999999999",
+                1,
+            ),
+            "99999999999999999999",
+            "vehicle.wheelbase_mm",
+        ),
+        (
+            saloon.replacen(
+                "topology = \"double_wishbone\"",
+                "topology = \"trailing_arm\"",
+                1,
+            ),
+            "trailing_arm",
+            "front.topology",
+        ),
+        (
+            saloon.replacen("[front.wheel]", "[front.wheels]", 1),
+            "[front.wheels]",
+            "front.wheels",
+        ),
+    ] {
+        let err = parse_design(&damaged).expect_err("rejected").to_string();
+        let line = line_of(&damaged, needle);
+        assert!(
+            err.contains(&format!("line {line}: `{key}`")),
+            "expected line {line} and `{key}` in: {err}"
+        );
+    }
+}

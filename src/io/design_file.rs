@@ -964,13 +964,18 @@ fn toml_string(s: &str) -> String {
 }
 
 /// The dotted key whose value (or key) sits at byte `offset`: the `key =` on that line, under
-/// the nearest `[table]` header above it (`vehicle.wheelbase_mm`). What the parser's own
+/// the nearest `[table]` header above it (`vehicle.wheelbase_mm`), or the header itself. What the parser's own
 /// messages (a wrong type, a duplicate key, a number that overflows, an unknown variant) lack.
 fn key_at(text: &str, offset: usize) -> Option<String> {
     let offset = offset.min(text.len());
     let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
     let line_end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
     let line = text.get(line_start..line_end)?;
+    // A table header (`[front.wheels]`): the table is the key.
+    if let Some(inner) = line.trim().strip_prefix('[') {
+        let name = inner.trim_start_matches('[').split(']').next()?.trim();
+        return (!name.is_empty()).then(|| name.to_owned());
+    }
     let (key, _) = line.split_once('=')?;
     let key = key.trim().trim_matches('"');
     let is_key = |k: &str| {
