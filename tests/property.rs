@@ -79,8 +79,7 @@ fn perturbed_presets_solve_with_invariants_or_fail_with_a_documented_error() {
                     for f in &sweep.failures {
                         failures += 1;
                         let known = (0..6).any(|row| {
-                            let label = model.left.row_label(row);
-                            f.error.constraint() == label
+                            f.error.constraint() == Some(&model.left.row_constraint(row))
                         });
                         assert!(
                             known,

@@ -15,6 +15,22 @@ pub enum Side {
     Right,
 }
 
+impl Side {
+    /// `left` or `right`, as messages and files write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Side::Left => "left",
+            Side::Right => "right",
+        }
+    }
+}
+
+impl std::fmt::Display for Side {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// An axle ready to solve.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AxleModel {

@@ -5,6 +5,7 @@
 use glam::DVec3;
 
 use super::design::{AxleDesign, Hardpoints, LowerMount, Topology, WheelSetup};
+use super::solver::Constraint;
 use crate::units::m_to_mm;
 
 /// Shortest link accepted (m): shorter ones are almost always two points typed the same.
@@ -322,15 +323,25 @@ impl CornerModel {
         self.rods.len() + if self.strut_axis.is_some() { 2 } else { 0 }
     }
 
-    /// Name of constraint row `row` (rods first, then the strut's two rows, then the drive).
-    pub fn row_label(&self, row: usize) -> String {
+    /// Constraint row `row` (rods first, then the strut's two rows, then the drive): its label
+    /// and the points it joins.
+    pub fn row_constraint(&self, row: usize) -> Constraint {
         if let Some(rod) = self.rods.get(row) {
-            return rod.label.clone();
+            return Constraint {
+                label: rod.label.clone(),
+                points: vec![rod.inner_point, rod.outer_point],
+            };
         }
         if self.strut_axis.is_some() && row < self.rods.len() + 2 {
-            return "strut axis through the top mount (strut_lower–strut_top)".into();
+            return Constraint {
+                label: "strut axis through the top mount (strut_lower–strut_top)".into(),
+                points: vec!["strut_top", "strut_lower"],
+            };
         }
-        "travel drive (wheel moved to the requested travel)".into()
+        Constraint {
+            label: "travel drive (wheel moved to the requested travel)".into(),
+            points: Vec::new(),
+        }
     }
 }
 

@@ -39,7 +39,7 @@ pub use design::{
 pub use metrics::{CornerMetrics, Metric, Undefined};
 pub use pose::{Pose, Twist};
 pub use posed::{LinkKind, PosedCorner, PosedPoint};
-pub use solver::{CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
+pub use solver::{Constraint, CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
 pub use sweep::{
     Motion, PoseError, RangeError, Sweep, SweepError, SweepFailure, SweepRange, SweepSpec,
     SweepStep,

@@ -105,6 +105,21 @@ pub struct CornerState {
     pub correction: Twist,
 }
 
+/// A constraint of a corner as a failure names it: its label for people (`tie rod
+/// (tierod_inner–tierod_outer)`) and the hardpoints it joins, body side first, so a view can
+/// highlight them without reading the label; none for the travel drive.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Constraint {
+    pub label: String,
+    pub points: Vec<&'static str>,
+}
+
+impl std::fmt::Display for Constraint {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.label)
+    }
+}
+
 /// Why a corner could not reach an input.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SolveError {
@@ -112,7 +127,7 @@ pub enum SolveError {
         "{constraint} cannot be met: residual {residual_mm:.4} mm after {iterations} iterations"
     )]
     NoConvergence {
-        constraint: String,
+        constraint: Constraint,
         residual_mm: f64,
         iterations: usize,
     },
@@ -120,23 +135,23 @@ pub enum SolveError {
         "singular pose: {constraint} has lost its hold (Jacobian pivot ratio {pivot_ratio:.1e}); a link is in line with its neighbour or at full stretch"
     )]
     Singular {
-        constraint: String,
+        constraint: Constraint,
         pivot_ratio: f64,
     },
     #[error("{constraint} reaches a dead point (beyond it lies only another assembly branch)")]
-    Fold { constraint: String },
+    Fold { constraint: Constraint },
     #[error("too many continuation steps ({steps}) without reaching the requested input")]
     NoProgress { steps: usize },
 }
 
 impl SolveError {
-    /// The constraint that could not be met.
-    pub fn constraint(&self) -> &str {
+    /// The constraint that could not be met; `None` when continuation itself gave up.
+    pub fn constraint(&self) -> Option<&Constraint> {
         match self {
             SolveError::NoConvergence { constraint, .. }
             | SolveError::Singular { constraint, .. }
-            | SolveError::Fold { constraint } => constraint,
-            SolveError::NoProgress { .. } => "continuation",
+            | SolveError::Fold { constraint } => Some(constraint),
+            SolveError::NoProgress { .. } => None,
         }
     }
 }
@@ -341,7 +356,7 @@ impl CornerModel {
             let pivot_ratio = pivots.min() / pivots.max();
             if pivot_ratio.is_nan() || pivot_ratio < options.min_pivot_ratio {
                 return Err(SolveError::Singular {
-                    constraint: self.row_label(weakest_row(&lin.jacobian)),
+                    constraint: self.row_constraint(weakest_row(&lin.jacobian)),
                     pivot_ratio: if pivot_ratio.is_nan() {
                         0.0
                     } else {
@@ -383,7 +398,7 @@ impl CornerModel {
             None => (f64::INFINITY, 5),
         };
         Err(SolveError::NoConvergence {
-            constraint: self.row_label(row),
+            constraint: self.row_constraint(row),
             residual_mm: residual * 1e3,
             iterations: options.max_iterations,
         })
@@ -398,9 +413,9 @@ impl CornerModel {
         state: &CornerState,
         reference: TravelReference,
         reference_z0: f64,
-    ) -> String {
+    ) -> Constraint {
         let lin = self.linearise(&state.pose, state.input, reference, reference_z0);
-        self.row_label(weakest_row(&lin.jacobian))
+        self.row_constraint(weakest_row(&lin.jacobian))
     }
 }
 

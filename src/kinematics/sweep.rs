@@ -189,11 +189,11 @@ pub struct SweepFailure {
     pub motion: Motion,
     #[source]
     pub error: SolveError,
-    /// "left" or "right".
-    pub side: &'static str,
+    /// The corner that locked.
+    pub side: Side,
     /// The furthest input solved.
     pub last_valid: f64,
-    /// The nearest input beyond it that could not be solved (to within the step halvings).
+    /// The nearest input beyond it that could not be solved (within the lock tolerance).
     pub failed_at: f64,
     /// The grid input the sweep was trying to reach.
     pub requested: f64,
@@ -531,10 +531,7 @@ impl<'a> Walker<'a> {
                     return Some(SweepFailure {
                         motion,
                         error,
-                        side: match side {
-                            Side::Left => "left",
-                            Side::Right => "right",
-                        },
+                        side,
                         last_valid,
                         failed_at,
                         requested: value,

@@ -113,8 +113,7 @@ pub fn scene_of(app: &HardpointApp) -> Scene {
     )
 }
 
-/// The two points of the first constraint that cannot be met (its label ends with
-/// `(inner–outer)`), on the side that failed.
+/// The points of the first constraint that cannot be met, on the side that failed.
 fn flagged_points(app: &HardpointApp) -> [Option<PointId>; 2] {
     for position in [AxlePosition::Front, AxlePosition::Rear] {
         let Some(axle) = app.analysis.axle(position) else {
@@ -125,17 +124,11 @@ fn flagged_points(app: &HardpointApp) -> [Option<PointId>; 2] {
         };
         let failure = axle.sweeps().find_map(|s| s.failures.first());
         let Some(failure) = failure else { continue };
-        let side = if failure.side == "right" {
-            Side::Right
-        } else {
-            Side::Left
-        };
-        let label = failure.error.constraint();
-        let names = label
-            .rsplit_once('(')
-            .and_then(|(_, rest)| rest.strip_suffix(')'))
-            .map(|pair| pair.split('–').collect::<Vec<_>>())
-            .unwrap_or_default();
+        let side = failure.side;
+        let names: &[&str] = failure
+            .error
+            .constraint()
+            .map_or(&[], |c| c.points.as_slice());
         let known = |name: &str| {
             [topology.required_points(), topology.optional_points()]
                 .concat()
