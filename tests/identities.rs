@@ -121,6 +121,16 @@ fn central_difference(
     central_difference_at(model, at, h, WC, f)
 }
 
+/// A rate from the twist against its finite difference: to 1e-6 of the larger (at least 1e-3).
+#[track_caller]
+fn assert_rate_matches(analytic: f64, numeric: f64, what: &str) {
+    let scale = analytic.abs().max(numeric.abs()).max(1e-3);
+    assert!(
+        (analytic - numeric).abs() <= 1e-6 * scale,
+        "{what}: twist {analytic} vs finite difference {numeric}"
+    );
+}
+
 /// [`central_difference`] over travel measured at `reference`.
 fn central_difference_at(
     model: &CornerModel,
@@ -162,11 +172,7 @@ fn rates_from_the_twist_equal_central_finite_differences() {
                 let m = &step.metrics.left;
                 let what = format!("{name} {} at {} m", position.name(), step.input);
                 let close = |analytic: f64, numeric: f64, label: &str| {
-                    let scale = analytic.abs().max(numeric.abs()).max(1e-3);
-                    assert!(
-                        (analytic - numeric).abs() <= 1e-6 * scale,
-                        "{what}: {label}: twist {analytic} vs finite difference {numeric}"
-                    );
+                    assert_rate_matches(analytic, numeric, &format!("{what}: {label}"));
                 };
                 // CONVENTIONS.md: camber = asin(−s_z).
                 let camber = |s: &CornerState| {
@@ -681,11 +687,7 @@ fn contact_patch_travel_rates_equal_central_finite_differences() {
                 let m = &step.metrics.left;
                 let spin = |s: &CornerState| s.pose.vector(corner.spin_axis);
                 let close = |analytic: f64, numeric: f64, label: &str| {
-                    let scale = analytic.abs().max(numeric.abs()).max(1e-3);
-                    assert!(
-                        (analytic - numeric).abs() <= 1e-6 * scale,
-                        "{what}: {label}: twist {analytic} vs finite difference {numeric}"
-                    );
+                    assert_rate_matches(analytic, numeric, &format!("{what}: {label}"));
                 };
                 close(m.camber_gain, fd(&|s| (-spin(s).z).asin()), "camber gain");
                 close(

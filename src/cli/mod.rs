@@ -119,20 +119,26 @@ fn position(axle: AxleChoice) -> AxlePosition {
 /// Loads the design named on the command line (`default`: the built-in one) and the path
 /// its messages name.
 fn load(arg: &Path) -> Result<(Design, PathBuf), CliError> {
-    if arg.as_os_str() == "default" {
-        let path = PathBuf::from("built-in default");
-        let design = io::presets::default_design().map_err(|source| CliError::Design {
-            path: path.clone(),
-            source,
-        })?;
-        return Ok((design, path));
-    }
-    let text = files::read_text(arg)?;
+    let (_, design, path) = load_with_text(arg)?;
+    Ok((design, path))
+}
+
+/// [`load`], with the text the design was read from (the built-in preset's for `default`),
+/// read once.
+fn load_with_text(arg: &Path) -> Result<(String, Design, PathBuf), CliError> {
+    let (text, path) = if arg.as_os_str() == "default" {
+        (
+            io::presets::PRESETS[0].1.to_owned(),
+            PathBuf::from("built-in default"),
+        )
+    } else {
+        (files::read_text(arg)?, arg.to_owned())
+    };
     let design = io::parse_design(&text).map_err(|source| CliError::Design {
-        path: arg.to_owned(),
+        path: path.clone(),
         source,
     })?;
-    Ok((design, arg.to_owned()))
+    Ok((text, design, path))
 }
 
 /// Writes `bytes` to `out` (atomically) or to standard output. `inputs` are the files this
@@ -280,12 +286,7 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
 /// layout survive ([`io::design_edit`]); the result is read back and must be the design with
 /// the new points.
 fn import_hardpoints(a: args::ImportArgs) -> Result<Outcome, CliError> {
-    let (mut design, path) = load(&a.design.design)?;
-    let source_text = if a.design.design.as_os_str() == "default" {
-        io::presets::PRESETS[0].1.to_owned()
-    } else {
-        files::read_text(&a.design.design)?
-    };
+    let (source_text, mut design, path) = load_with_text(&a.design.design)?;
     let position = position(a.axle);
     let text = files::read_text(&a.csv)?;
     let axle = match position {

@@ -577,8 +577,10 @@ impl AxleModel {
         // Continuation from the design (never a direct jump): the walk sub-steps as it must.
         let values = if value < 0.0 {
             vec![value, 0.0]
-        } else {
+        } else if value > 0.0 {
             vec![0.0, value]
+        } else {
+            vec![0.0]
         };
         let (walker, design) = Walker::new(self, reference, options)?;
         let mut sweep = walker.walk(motion, CornerInput::default(), &design, &values);
