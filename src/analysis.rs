@@ -402,7 +402,7 @@ pub fn ride_inputs(
             damper_motion_ratio: m.left.damper_motion_ratio.ok(),
             roll_centre_height: m.axle.roll_centre_z.map_err(|u| RideInputError::Geometry {
                 axle: name,
-                message: format!("roll centre: {}", u.0),
+                message: format!("roll centre: {u}"),
             })?,
             track: solved.model.static_track(),
             wheel_centre_height: m.left.wheel_center.z - m.left.contact_patch.z,

@@ -363,6 +363,11 @@ impl HandlingModel {
     }
 }
 
+/// Roll angle per lateral acceleration at a response point, in deg/g.
+pub fn roll_per_g(p: &ResponsePoint) -> f64 {
+    crate::units::rad_to_deg(p.roll_angle_gain / p.lateral_acceleration_gain * G)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

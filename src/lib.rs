@@ -10,9 +10,11 @@
 pub mod analysis;
 pub mod app;
 pub mod cli;
+pub mod design_path;
 pub mod handling;
 pub mod io;
 pub mod kinematics;
+pub mod metric;
 pub mod render;
 pub mod ride;
 pub mod ui;

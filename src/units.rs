@@ -82,6 +82,130 @@ pub fn nm_per_deg_to_nm_per_rad(rate: f64) -> f64 {
     rate.to_degrees()
 }
 
+/// A torsional or cornering rate per degree (N·m/deg, N/deg) to per radian.
+pub fn per_deg_to_per_rad(rate: f64) -> f64 {
+    rate.to_degrees()
+}
+
+/// A rate per radian to per degree.
+pub fn per_rad_to_per_deg(rate: f64) -> f64 {
+    rate.to_radians()
+}
+
+/// Newtons per kilonewton.
+const N_PER_KN: f64 = 1e3;
+
+/// A compliance in deg/kN to rad/N.
+pub fn deg_per_kn_to_rad_per_n(compliance: f64) -> f64 {
+    compliance.to_radians() / N_PER_KN
+}
+
+/// A compliance in rad/N to deg/kN.
+pub fn rad_per_n_to_deg_per_kn(compliance: f64) -> f64 {
+    (compliance * N_PER_KN).to_degrees()
+}
+
+/// Pascals per gigapascal.
+const PA_PER_GPA: f64 = 1e9;
+
+/// A modulus in GPa to Pa.
+pub fn gpa_to_pa(gpa: f64) -> f64 {
+    PA_PER_GPA * gpa
+}
+
+/// A modulus in Pa to GPa.
+pub fn pa_to_gpa(pa: f64) -> f64 {
+    pa / PA_PER_GPA
+}
+
+/// A fraction (1 = all) to per cent.
+pub fn fraction_to_pct(fraction: f64) -> f64 {
+    100.0 * fraction
+}
+
+/// The unit of a number at the edge (files, CSV, UI), and its conversion from and to the SI
+/// value inside. Each conversion is the function above for it, so a value converted through
+/// a `Unit` is bit-for-bit the one converted directly.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Unit {
+    /// mm (inside: m).
+    Mm,
+    /// degrees (inside: rad).
+    Deg,
+    /// deg/mm (inside: rad/m).
+    DegPerMm,
+    /// deg/deg: a ratio of angles, the same inside.
+    DegPerDeg,
+    /// per cent (inside: a fraction).
+    Pct,
+    /// km/h (inside: m/s).
+    Kph,
+    /// N/mm (inside: N/m).
+    NPerMm,
+    /// N·m/deg (inside: N·m/rad).
+    NmPerDeg,
+    /// N/deg (inside: N/rad).
+    NPerDeg,
+    /// deg/kN (inside: rad/N).
+    DegPerKn,
+    /// GPa (inside: Pa).
+    Gpa,
+    /// A quantity whose edge unit is its SI unit (kg, kg·m², N·s/m, a ratio).
+    Si(&'static str),
+}
+
+impl Unit {
+    /// The edge value as SI.
+    pub fn to_si(self, value: f64) -> f64 {
+        match self {
+            Unit::Mm => mm_to_m(value),
+            Unit::Deg => deg_to_rad(value),
+            Unit::DegPerMm => deg_per_mm_to_rad_per_m(value),
+            Unit::Pct => value / 100.0,
+            Unit::Kph => kph_to_mps(value),
+            Unit::NPerMm => n_per_mm_to_n_per_m(value),
+            Unit::NmPerDeg | Unit::NPerDeg => per_deg_to_per_rad(value),
+            Unit::DegPerKn => deg_per_kn_to_rad_per_n(value),
+            Unit::Gpa => gpa_to_pa(value),
+            Unit::DegPerDeg | Unit::Si(_) => value,
+        }
+    }
+
+    /// The SI value in the edge unit.
+    pub fn from_si(self, value: f64) -> f64 {
+        match self {
+            Unit::Mm => m_to_mm(value),
+            Unit::Deg => rad_to_deg(value),
+            Unit::DegPerMm => rad_per_m_to_deg_per_mm(value),
+            Unit::Pct => fraction_to_pct(value),
+            Unit::Kph => mps_to_kph(value),
+            Unit::NPerMm => n_per_m_to_n_per_mm(value),
+            Unit::NmPerDeg | Unit::NPerDeg => per_rad_to_per_deg(value),
+            Unit::DegPerKn => rad_per_n_to_deg_per_kn(value),
+            Unit::Gpa => pa_to_gpa(value),
+            Unit::DegPerDeg | Unit::Si(_) => value,
+        }
+    }
+
+    /// The unit as axis labels and messages write it: `mm`, `deg/mm`, `%`; empty for a ratio.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Unit::Mm => "mm",
+            Unit::Deg => "deg",
+            Unit::DegPerMm => "deg/mm",
+            Unit::DegPerDeg => "deg/deg",
+            Unit::Pct => "%",
+            Unit::Kph => "km/h",
+            Unit::NPerMm => "N/mm",
+            Unit::NmPerDeg => "N·m/deg",
+            Unit::NPerDeg => "N/deg",
+            Unit::DegPerKn => "deg/kN",
+            Unit::Gpa => "GPa",
+            Unit::Si(symbol) => symbol,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -101,6 +225,34 @@ mod tests {
             point_m_to_mm(point_mm_to_m([1.0, -2.0, 3.0])),
             [1.0, -2.0, 3.0]
         );
+    }
+
+    #[test]
+    fn every_unit_converts_both_ways() {
+        let units = [
+            Unit::Mm,
+            Unit::Deg,
+            Unit::DegPerMm,
+            Unit::DegPerDeg,
+            Unit::Pct,
+            Unit::Kph,
+            Unit::NPerMm,
+            Unit::NmPerDeg,
+            Unit::NPerDeg,
+            Unit::DegPerKn,
+            Unit::Gpa,
+            Unit::Si("kg"),
+        ];
+        for unit in units {
+            let v = 12.375;
+            let back = unit.from_si(unit.to_si(v));
+            assert!((back - v).abs() < 1e-12 * v, "{unit:?}");
+        }
+        // By hand: 1 deg/kN is π/180 × 1e-3 rad/N; 2 GPa is 2e9 Pa; 36 km/h is 10 m/s.
+        assert!((Unit::DegPerKn.to_si(1.0) - std::f64::consts::PI / 180e3).abs() < 1e-18);
+        assert_eq!(Unit::Gpa.to_si(2.0), 2e9);
+        assert_eq!(Unit::Kph.to_si(36.0), 10.0);
+        assert_eq!(Unit::Pct.from_si(0.25), 25.0);
     }
 
     #[test]

@@ -6,8 +6,9 @@ use egui::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use hardpoint::app::{Command, HardpointApp};
+use hardpoint::kinematics::PointId;
 use hardpoint::kinematics::{AxlePosition, Side};
-use hardpoint::render::PointId;
+use hardpoint::render::PointRef;
 
 fn harness() -> Harness<'static, HardpointApp> {
     let mut harness = Harness::builder()
@@ -29,14 +30,14 @@ fn uca_outer_z(app: &HardpointApp) -> f64 {
         .as_ref()
         .expect("front")
         .hardpoints
-        .get("uca_outer")
+        .get(PointId::UcaOuter)
         .expect("point")
         .z
 }
 
 fn camber_at_full_bump(app: &HardpointApp) -> f64 {
     let front = app
-        .analysis
+        .analysis()
         .axle(AxlePosition::Front)
         .expect("front solved");
     front.bump.steps.last().expect("steps").metrics.left.camber
@@ -81,11 +82,11 @@ fn typing_a_coordinate_in_the_table_moves_the_point_and_the_curves() {
         uca_outer_z(app)
     );
     assert_eq!(
-        app.selected,
-        Some(PointId {
+        app.view.selected,
+        Some(PointRef {
             axle: AxlePosition::Front,
             side: Side::Left,
-            name: "uca_outer"
+            point: PointId::UcaOuter,
         })
     );
     let camber_after = camber_at_full_bump(app);
@@ -122,15 +123,15 @@ fn undo_restores_the_design_exactly_and_redo_reapplies_it() {
 fn dragging_a_point_with_z_held_moves_it_along_z_only_and_is_one_undo_step() {
     let mut harness = harness();
     let original = harness.state().design.clone();
-    let id = PointId {
+    let id = PointRef {
         axle: AxlePosition::Front,
         side: Side::Left,
-        name: "uca_outer",
+        point: PointId::UcaOuter,
     };
     // Where the point is on screen: the viewport's rect and the app's camera.
     let (start, rect) = {
         let app = harness.state();
-        let scene = hardpoint::ui::viewport_ui::scene_of(app);
+        let scene = app.scene();
         let p = scene
             .pickable
             .iter()
@@ -139,7 +140,7 @@ fn dragging_a_point_with_z_held_moves_it_along_z_only_and_is_one_undo_step() {
             .position;
         let rect = harness.get_by_label("3D view").rect();
         let size = glam::Vec2::new(rect.width(), rect.height());
-        let (pixel, _) = app.camera.project(p, size).expect("visible");
+        let (pixel, _) = app.view.camera.project(p, size).expect("visible");
         (rect.min + egui::vec2(pixel.x, pixel.y), rect)
     };
     assert!(rect.contains(start));
@@ -161,7 +162,7 @@ fn dragging_a_point_with_z_held_moves_it_along_z_only_and_is_one_undo_step() {
         .as_ref()
         .expect("front")
         .hardpoints
-        .get("uca_outer")
+        .get(PointId::UcaOuter)
         .expect("p");
     let after = app
         .design
@@ -169,7 +170,7 @@ fn dragging_a_point_with_z_held_moves_it_along_z_only_and_is_one_undo_step() {
         .as_ref()
         .expect("front")
         .hardpoints
-        .get("uca_outer")
+        .get(PointId::UcaOuter)
         .expect("p");
     assert!(
         (after.x - before.x).abs() < 1e-12 && (after.y - before.y).abs() < 1e-12,
@@ -182,7 +183,7 @@ fn dragging_a_point_with_z_held_moves_it_along_z_only_and_is_one_undo_step() {
     // Snapped to the 0.5 mm grid.
     let mm = after.z * 1000.0;
     assert!((mm * 2.0 - (mm * 2.0).round()).abs() < 1e-6, "{mm} mm");
-    assert_eq!(app.selected, Some(id));
+    assert_eq!(app.view.selected, Some(id));
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     harness.run();
     assert_eq!(
@@ -205,22 +206,26 @@ fn an_edit_that_locks_the_mechanism_is_kept_and_explained() {
         .as_ref()
         .expect("front")
         .hardpoints
-        .get("tierod_inner")
+        .get(PointId::TierodInner)
         .expect("p")
         .y;
     assert!((y - 0.690).abs() < 1e-12, "the edit is kept: {y}");
-    let problems = app.analysis.problems();
+    let problems = app.analysis().problems();
     assert!(!problems.is_empty(), "the failure is reported");
     assert!(
         problems.iter().any(|p| p.contains("locks at")),
         "{problems:?}"
     );
-    let bump = &app.analysis.axle(AxlePosition::Front).expect("front").bump;
+    let bump = &app
+        .analysis()
+        .axle(AxlePosition::Front)
+        .expect("front")
+        .bump;
     assert!(
         !bump.steps.is_empty() && !bump.failures.is_empty(),
         "the valid part of the curve is kept"
     );
-    let flagged = hardpoint::ui::viewport_ui::scene_of(app);
+    let flagged = app.scene();
     let red = flagged
         .spheres
         .iter()
@@ -281,11 +286,11 @@ fn the_symbols_the_readout_uses_are_in_the_bundled_font() {
 #[test]
 fn the_ride_window_shows_live_figures_and_applies_a_preset_as_one_undo_step() {
     let mut harness = harness();
-    harness.state_mut().ui.ride_window = true;
+    harness.state_mut().view.ui.ride_window = true;
     harness.run();
     harness.get_by_label_contains("front share of lateral load transfer");
     let original = harness.state().design.clone();
-    let frequency = |app: &HardpointApp| app.ride().expect("ride").0.front.ride_frequency;
+    let frequency = |app: &HardpointApp| app.ride().expect("ride").report.front.ride_frequency;
     let before = frequency(harness.state());
     harness
         .get_by_label("Apply the preset's springs, bars and dampers to the design")
@@ -297,7 +302,7 @@ fn the_ride_window_shows_live_figures_and_applies_a_preset_as_one_undo_step() {
         (after - 1.15).abs() < 1e-9,
         "Olley comfort's front frequency: {before} -> {after}"
     );
-    let (_, checks, _, _) = harness.state().ride().expect("ride");
+    let checks = &harness.state().ride().expect("ride").checks;
     assert!(checks.iter().all(|c| c.pass), "{checks:?}");
     // Moving a hardpoint changes the ride figures live (the spring motion ratio changes).
     type_into_table(&mut harness, "spring_lower", 1, "600");
@@ -318,7 +323,7 @@ fn the_ride_window_shows_live_figures_and_applies_a_preset_as_one_undo_step() {
 #[test]
 fn the_handling_window_updates_with_the_geometry_and_shows_the_baseline() {
     let mut harness = harness();
-    harness.state_mut().ui.handling_window = true;
+    harness.state_mut().view.ui.handling_window = true;
     harness.run();
     harness.get_by_label("0.5 Hz yaw-rate gain (1/s)");
     let before = harness
@@ -446,13 +451,13 @@ fn opening_a_file_starts_a_new_history_so_undo_cannot_save_the_old_design_over_i
 #[test]
 fn ranges_set_the_swept_ranges() {
     let mut harness = harness();
-    harness.state_mut().ui.bump_range_mm = 50.0;
-    harness.state_mut().ui.roll_range_deg = 1.5;
-    harness.state_mut().ui.rack_range_mm = 20.0;
+    harness.state_mut().view.ui.bump_range_mm = 50.0;
+    harness.state_mut().view.ui.roll_range_deg = 1.5;
+    harness.state_mut().view.ui.rack_range_mm = 20.0;
     harness.run();
     let front = harness
         .state()
-        .analysis
+        .analysis()
         .axle(AxlePosition::Front)
         .expect("front");
     let ends = |s: &hardpoint::kinematics::Sweep| {
@@ -478,7 +483,7 @@ fn ranges_set_the_swept_ranges() {
     );
     let rear = harness
         .state()
-        .analysis
+        .analysis()
         .axle(AxlePosition::Rear)
         .expect("rear");
     assert!(rear.steer.is_none(), "the rear axle has no rack sweep");

@@ -7,6 +7,7 @@ mod common;
 
 use common::{assert_near, axle, presets, sweep};
 use glam::DVec3;
+use hardpoint::kinematics::PointId;
 use hardpoint::kinematics::{
     AxleDesign, AxlePosition, Brakes, Design, Drive, Hardpoints, LowerMount, Motion, Topology,
     TravelReference,
@@ -19,7 +20,10 @@ const WC: TravelReference = TravelReference::WheelCentre;
 fn design_wheel(axle: &AxleDesign) -> (DVec3, DVec3, DVec3) {
     let (g, d) = (axle.wheel.static_camber, axle.wheel.static_toe);
     let s = DVec3::new(d.sin() * g.cos(), d.cos() * g.cos(), -g.sin());
-    let wc = axle.hardpoints.get("wheel_center").expect("wheel centre");
+    let wc = axle
+        .hardpoints
+        .get(PointId::WheelCenter)
+        .expect("wheel centre");
     let cp = wc + (s * s.z - DVec3::Z).normalize() * axle.wheel.tyre_loaded_radius;
     (s, wc, cp)
 }
@@ -36,8 +40,8 @@ fn steer_axis_metrics_at_design_position_follow_from_the_hardpoints_on_every_pre
             // The steer axis by CONVENTIONS.md: ball joints (DW), lower joint to top mount
             // (MacPherson); a five-link's is kinematic (screw axis), not checked here.
             let (lower, upper) = match axle_design.topology {
-                Topology::DoubleWishbone => ("lca_outer", "uca_outer"),
-                Topology::MacPherson => ("lca_outer", "strut_top"),
+                Topology::DoubleWishbone => (PointId::LcaOuter, PointId::UcaOuter),
+                Topology::MacPherson => (PointId::LcaOuter, PointId::StrutTop),
                 Topology::FiveLink => continue,
             };
             let (l, u) = (points.get(lower).expect("l"), points.get(upper).expect("u"));
@@ -133,11 +137,12 @@ fn swing_arm(
         (b + DVec3::new(0.30, 0.00, 0.05), b),
         (b + DVec3::new(0.00, 0.00, -0.30), b),
     ];
-    for (k, (inner, outer)) in links.iter().enumerate() {
-        hardpoints.set(&format!("link{}_inner", k + 1), *inner);
-        hardpoints.set(&format!("link{}_outer", k + 1), *outer);
+    for ((inner, outer), n) in links.iter().zip(1u8..) {
+        let (inner_id, outer_id) = PointId::link(n).expect("link 1 to 5");
+        hardpoints.set(inner_id, *inner);
+        hardpoints.set(outer_id, *outer);
     }
-    hardpoints.set("wheel_center", DVec3::new(x_wc, 0.78, 0.30));
+    hardpoints.set(PointId::WheelCenter, DVec3::new(x_wc, 0.78, 0.30));
     let mut design = common::double_wishbone(&[]);
     let axle = AxleDesign {
         topology: Topology::FiveLink,
@@ -229,22 +234,23 @@ fn a_side_view_swing_arm_puts_the_svic_at_its_pivot_and_gives_anti_geometry_from
 fn a_five_link_laid_out_as_a_double_wishbone_gives_the_double_wishbones_numbers() {
     let (_, saloon) = presets().into_iter().next().expect("saloon");
     let dw = saloon.front.clone().expect("front");
-    let p = |n: &str| dw.hardpoints.get(n).expect("point");
+    let p = |n: PointId| dw.hardpoints.get(n).expect("point");
     let mut hardpoints = Hardpoints::default();
-    for (k, (inner, outer)) in [
-        ("lca_front", "lca_outer"),
-        ("lca_rear", "lca_outer"),
-        ("uca_front", "uca_outer"),
-        ("uca_rear", "uca_outer"),
-        ("tierod_inner", "tierod_outer"),
+    for ((inner, outer), n) in [
+        (PointId::LcaFront, PointId::LcaOuter),
+        (PointId::LcaRear, PointId::LcaOuter),
+        (PointId::UcaFront, PointId::UcaOuter),
+        (PointId::UcaRear, PointId::UcaOuter),
+        (PointId::TierodInner, PointId::TierodOuter),
     ]
-    .iter()
-    .enumerate()
+    .into_iter()
+    .zip(1u8..)
     {
-        hardpoints.set(&format!("link{}_inner", k + 1), p(inner));
-        hardpoints.set(&format!("link{}_outer", k + 1), p(outer));
+        let (inner_id, outer_id) = PointId::link(n).expect("link 1 to 5");
+        hardpoints.set(inner_id, p(inner));
+        hardpoints.set(outer_id, p(outer));
     }
-    hardpoints.set("wheel_center", p("wheel_center"));
+    hardpoints.set(PointId::WheelCenter, p(PointId::WheelCenter));
     let mut five = saloon.clone();
     five.front = Some(AxleDesign {
         topology: Topology::FiveLink,

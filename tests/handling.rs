@@ -3,6 +3,7 @@
 use hardpoint::analysis::{Analysis, AnalysisSettings, handling_model};
 use hardpoint::io::parse_design;
 use hardpoint::io::presets::PRESETS;
+use hardpoint::kinematics::PointId;
 
 #[test]
 fn every_shipped_design_has_a_stable_handling_report() {
@@ -43,10 +44,10 @@ fn front_toe_in_in_bump_adds_roll_oversteer_and_raises_the_yaw_gain() {
     let (steer0, gain0) = gain(&design);
     let mut changed = design.clone();
     let front = changed.front.as_mut().expect("front");
-    let p = front.hardpoints.get("tierod_inner").expect("point");
+    let p = front.hardpoints.get(PointId::TierodInner).expect("point");
     front
         .hardpoints
-        .set("tierod_inner", p + glam::DVec3::new(0.0, 0.0, -0.02));
+        .set(PointId::TierodInner, p + glam::DVec3::new(0.0, 0.0, -0.02));
     let (steer1, gain1) = gain(&changed);
     assert!(steer1 != steer0, "the roll steer follows the geometry");
     // More roll steer toward the turn (oversteer) gives more yaw gain, and the other way.

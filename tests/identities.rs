@@ -3,6 +3,7 @@
 mod common;
 
 use common::{assert_near, axle, max_constraint_error, planar_double_wishbone, presets, sweep};
+use hardpoint::kinematics::PointId;
 use hardpoint::kinematics::{
     AxlePosition, CornerInput, CornerModel, CornerState, Motion, Pose, SolveOptions,
     TravelReference,
@@ -167,7 +168,7 @@ fn rates_from_the_twist_equal_central_finite_differences() {
             let model = axle(&design, position);
             let sweep = sweep(&model, Motion::Bump, -60.0, 60.0, 30.0, WC);
             for step in &sweep.steps {
-                let corner = &model.left;
+                let corner = model.left();
                 let state = &step.state.left;
                 let m = &step.metrics.left;
                 let what = format!("{name} {} at {} m", position.name(), step.input);
@@ -176,11 +177,11 @@ fn rates_from_the_twist_equal_central_finite_differences() {
                 };
                 // CONVENTIONS.md: camber = asin(−s_z).
                 let camber = |s: &CornerState| {
-                    let spin = s.pose.vector(corner.spin_axis);
+                    let spin = s.pose.vector(corner.spin_axis());
                     (-spin.z).asin()
                 };
                 let toe = |s: &CornerState| {
-                    let spin = s.pose.vector(corner.spin_axis);
+                    let spin = s.pose.vector(corner.spin_axis());
                     spin.x.atan2(spin.y)
                 };
                 close(
@@ -195,9 +196,9 @@ fn rates_from_the_twist_equal_central_finite_differences() {
                 );
                 // Every knuckle point's velocity, which is all the twist is.
                 for point in [
-                    corner.wheel_center,
-                    corner.rods[0].knuckle,
-                    corner.rods[4 % corner.rods.len()].knuckle,
+                    corner.wheel_center(),
+                    corner.rods()[0].knuckle,
+                    corner.rods()[4 % corner.rods().len()].knuckle,
                 ] {
                     let v = state.per_travel.velocity_of(state.pose.point(point));
                     for k in 0..3 {
@@ -206,7 +207,7 @@ fn rates_from_the_twist_equal_central_finite_differences() {
                         close(v[k], numeric, "point velocity");
                     }
                 }
-                if let (Some(spring), Ok(mr)) = (&corner.spring, m.spring_motion_ratio)
+                if let (Some(spring), Ok(mr)) = (corner.spring(), m.spring_motion_ratio)
                     && matches!(spring.mount, hardpoint::kinematics::corner::Mount::Knuckle)
                 {
                     let length =
@@ -230,8 +231,8 @@ fn arm_mounted_motion_ratio_equals_finite_difference_of_spring_length() {
         .find(|(n, _)| *n == "saloon")
         .expect("saloon");
     let model = axle(&design, AxlePosition::Front);
-    let corner = &model.left;
-    let spring = corner.spring.expect("spring");
+    let corner = model.left();
+    let spring = *corner.spring().expect("spring");
     let Mount::Arm(arm) = spring.mount else {
         panic!("saloon spring is on the lower arm")
     };
@@ -263,7 +264,7 @@ fn rack_twist_equals_finite_difference_of_rack_travel() {
     let options = SolveOptions::default();
     for (name, design) in presets() {
         let model = axle(&design, AxlePosition::Front);
-        let corner = &model.left;
+        let corner = model.left();
         let z0 = corner.design_reference_height(WC);
         let design_state = corner.solve_design(WC, &options).expect("design");
         let h = 1e-5;
@@ -279,7 +280,7 @@ fn rack_twist_equals_finite_difference_of_rack_travel() {
                 .expect("rack step")
         };
         let (plus, minus) = (solve(h), solve(-h));
-        let p = corner.wheel_center + glam::DVec3::new(0.1, 0.05, 0.2);
+        let p = corner.wheel_center() + glam::DVec3::new(0.1, 0.05, 0.2);
         let numeric = (plus.pose.point(p) - minus.pose.point(p)) / (2.0 * h);
         let analytic = design_state.per_rack.velocity_of(p);
         assert!(
@@ -310,9 +311,10 @@ fn every_link_length_is_preserved_at_every_step() {
                         sweep.failures
                     );
                     for s in &sweep.steps {
-                        for (corner, state) in
-                            [(&model.left, &s.state.left), (&model.right, &s.state.right)]
-                        {
+                        for (corner, state) in [
+                            (model.left(), &s.state.left),
+                            (model.right(), &s.state.right),
+                        ] {
                             let err = max_constraint_error(corner, state);
                             assert!(
                                 err < 1e-12,
@@ -331,8 +333,8 @@ fn every_link_length_is_preserved_at_every_step() {
 fn contact_patch_reference_moves_the_patch_by_the_travel() {
     for (name, design) in presets() {
         let model = axle(&design, AxlePosition::Front);
-        let cp0 = model.left.contact_patch(&Pose::IDENTITY).z;
-        let wc0 = model.left.wheel_center.z;
+        let cp0 = model.left().contact_patch(&Pose::IDENTITY).z;
+        let wc0 = model.left().wheel_center().z;
         let sweep = sweep(
             &model,
             Motion::Bump,
@@ -362,10 +364,10 @@ fn the_right_wheel_mirrors_the_left() {
             if design.axle(position).is_none() {
                 continue;
             }
-            let mut model = axle(&design, position);
-            assert!(model.symmetric);
+            let model = axle(&design, position);
+            assert!(model.is_symmetric());
             // Solve the right corner on its own (mirrored points, mirrored rack), not shared.
-            model.symmetric = false;
+            let model = model.solving_both_corners();
             let bump = sweep(&model, Motion::Bump, -80.0, 80.0, 10.0, WC);
             for s in &bump.steps {
                 let (l, r) = (&s.metrics.left, &s.metrics.right);
@@ -468,12 +470,16 @@ fn ackermann_ideal_angle_satisfies_the_cot_relation() {
 fn a_right_side_override_moves_only_the_right_wheel() {
     let (_, mut design) = presets().into_iter().next().expect("preset");
     let front = design.front.as_mut().expect("front");
-    let mirrored = front.right_hardpoints().get("tierod_inner").expect("point");
-    front
-        .right_overrides
-        .set("tierod_inner", mirrored + glam::DVec3::new(0.0, 0.0, 0.01));
+    let mirrored = front
+        .right_hardpoints()
+        .get(PointId::TierodInner)
+        .expect("point");
+    front.right_overrides.set(
+        PointId::TierodInner,
+        mirrored + glam::DVec3::new(0.0, 0.0, 0.01),
+    );
     let model = axle(&design, AxlePosition::Front);
-    assert!(!model.symmetric);
+    assert!(!model.is_symmetric());
     let plain = axle(&presets()[0].1, AxlePosition::Front);
     let (a, b) = (
         sweep(&model, Motion::Bump, -40.0, 40.0, 10.0, WC),
@@ -534,7 +540,7 @@ fn the_travel_by_rack_grid_agrees_with_the_single_sweeps() {
         for s in &row.steps {
             assert_near(s.state.left.input.rack, *rack_value, 0.0, "rack held");
             assert_near(
-                s.metrics.left.wheel_center.z - model.left.wheel_center.z,
+                s.metrics.left.wheel_center.z - model.left().wheel_center().z,
                 s.input,
                 1e-12,
                 "travel",
@@ -586,7 +592,7 @@ fn contact_patch_fvic_and_roll_centre_are_collinear_and_the_svic_slope_gives_the
                 continue;
             };
             let model = axle(&design, position);
-            let context = model.context;
+            let context = model.context();
             let toward_other_axle = match position {
                 AxlePosition::Front => -1.0,
                 AxlePosition::Rear => 1.0,
@@ -674,7 +680,7 @@ fn contact_patch_travel_rates_equal_central_finite_differences() {
                 continue;
             }
             let model = axle(&design, position);
-            let corner = &model.left;
+            let corner = model.left();
             for step in &sweep(&model, Motion::Bump, -60.0, 60.0, 30.0, CP).steps {
                 let at = &step.state.left;
                 let fd =
@@ -685,7 +691,7 @@ fn contact_patch_travel_rates_equal_central_finite_differences() {
                     step.input
                 );
                 let m = &step.metrics.left;
-                let spin = |s: &CornerState| s.pose.vector(corner.spin_axis);
+                let spin = |s: &CornerState| s.pose.vector(corner.spin_axis());
                 let close = |analytic: f64, numeric: f64, label: &str| {
                     assert_rate_matches(analytic, numeric, &format!("{what}: {label}"));
                 };
@@ -701,12 +707,12 @@ fn contact_patch_travel_rates_equal_central_finite_differences() {
                     fd(&|s| corner.contact_patch(&s.pose).z),
                     "patch height rate",
                 );
-                let wc = at.pose.point(corner.wheel_center);
+                let wc = at.pose.point(corner.wheel_center());
                 let v = at.per_travel.velocity_of(wc);
                 for k in 0..3 {
                     close(
                         v[k],
-                        fd(&|s| s.pose.point(corner.wheel_center)[k]),
+                        fd(&|s| s.pose.point(corner.wheel_center())[k]),
                         "wc velocity",
                     );
                 }
@@ -724,9 +730,9 @@ fn right_side_overrides_match_an_independently_mirrored_design_in_roll_and_steer
     let mut a = saloon.clone();
     let front = a.front.as_mut().expect("front");
     for (point, shift) in [
-        ("tierod_inner", glam::DVec3::new(0.0, 0.0, 0.006)),
-        ("uca_outer", glam::DVec3::new(0.004, -0.003, 0.0)),
-        ("lca_rear", glam::DVec3::new(0.0, 0.0, -0.005)),
+        (PointId::TierodInner, glam::DVec3::new(0.0, 0.0, 0.006)),
+        (PointId::UcaOuter, glam::DVec3::new(0.004, -0.003, 0.0)),
+        (PointId::LcaRear, glam::DVec3::new(0.0, 0.0, -0.005)),
     ] {
         let mirrored =
             front.hardpoints.get(point).expect("point") * glam::DVec3::new(1.0, -1.0, 1.0);
@@ -737,14 +743,14 @@ fn right_side_overrides_match_an_independently_mirrored_design_in_roll_and_steer
     let b_front = b.front.as_mut().expect("front");
     b_front.hardpoints = a_front.right_hardpoints().mirrored();
     b_front.right_overrides = hardpoint::kinematics::Hardpoints::default();
-    for name in a_front.right_overrides.0.keys() {
+    for (name, _) in a_front.right_overrides.iter() {
         let left = a_front.hardpoints.get(name).expect("point");
         b_front
             .right_overrides
             .set(name, left * glam::DVec3::new(1.0, -1.0, 1.0));
     }
     let (ma, mb) = (axle(&a, AxlePosition::Front), axle(&b, AxlePosition::Front));
-    assert!(!ma.symmetric && !mb.symmetric);
+    assert!(!ma.is_symmetric() && !mb.is_symmetric());
     for (motion, from, to, step) in [
         (Motion::Roll, -3.0, 3.0, 0.5),
         (Motion::Steer, -30.0, 30.0, 5.0),

@@ -6,6 +6,7 @@ use common::{axle, presets, sweep};
 use hardpoint::io::{
     parse_design, parse_hardpoint_table, write_design, write_hardpoint_table, write_sweep_csv,
 };
+use hardpoint::kinematics::PointId;
 use hardpoint::kinematics::{AxlePosition, Motion, TravelReference};
 
 #[test]
@@ -82,8 +83,9 @@ fn right_side_overrides_survive_export_and_import() {
     let (_, design) = presets().into_iter().next().expect("a preset");
     let mut axle_design = design.front.clone().expect("front");
     let mirrored = axle_design.hardpoints.mirrored();
-    let moved = mirrored.get("tierod_inner").expect("point") + glam::DVec3::new(0.0, 0.0, 0.004);
-    axle_design.right_overrides.set("tierod_inner", moved);
+    let moved =
+        mirrored.get(PointId::TierodInner).expect("point") + glam::DVec3::new(0.0, 0.0, 0.004);
+    axle_design.right_overrides.set(PointId::TierodInner, moved);
     let csv = write_hardpoint_table(&axle_design.hardpoints, &axle_design.right_overrides);
     assert!(csv.starts_with("name,x_mm,y_mm,z_mm,side\n"), "{csv}");
     assert!(csv.contains(",right\n"), "{csv}");
@@ -131,7 +133,7 @@ fn right_side_overrides_round_trip() {
     let front = design.front.as_mut().expect("front");
     front
         .right_overrides
-        .set("tierod_inner", glam::DVec3::new(-0.145, -0.375, 0.2));
+        .set(PointId::TierodInner, glam::DVec3::new(-0.145, -0.375, 0.2));
     let text = write_design(&design);
     assert!(
         text.contains("[front.right_hardpoints]\ntierod_inner = [-145, -375, 200]"),

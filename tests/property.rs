@@ -59,9 +59,10 @@ fn perturbed_presets_solve_with_invariants_or_fail_with_a_documented_error() {
                         Err(e) => panic!("{name} case {case}: unexpected {e}"),
                     };
                     for s in &sweep.steps {
-                        for (corner, state) in
-                            [(&model.left, &s.state.left), (&model.right, &s.state.right)]
-                        {
+                        for (corner, state) in [
+                            (model.left(), &s.state.left),
+                            (model.right(), &s.state.right),
+                        ] {
                             let err = max_constraint_error(corner, state);
                             assert!(
                                 err < 1e-12,
@@ -70,7 +71,7 @@ fn perturbed_presets_solve_with_invariants_or_fail_with_a_documented_error() {
                             );
                         }
                         if motion == Motion::Bump {
-                            let z0 = model.left.wheel_center.z;
+                            let z0 = model.left().wheel_center().z;
                             let dz = s.metrics.left.wheel_center.z - z0;
                             assert!((dz - s.input).abs() < 1e-12, "travel drive holds");
                         }
@@ -79,7 +80,7 @@ fn perturbed_presets_solve_with_invariants_or_fail_with_a_documented_error() {
                     for f in &sweep.failures {
                         failures += 1;
                         let known = (0..6).any(|row| {
-                            f.error.constraint() == Some(&model.left.row_constraint(row))
+                            f.error.constraint() == Some(&model.left().row_constraint(row))
                         });
                         assert!(
                             known,

@@ -12,6 +12,7 @@
 
 mod common;
 
+use hardpoint::kinematics::PointId;
 use std::path::PathBuf;
 
 use hardpoint::io::png_image::{decode_png, encode_png};
@@ -226,10 +227,10 @@ fn the_comparison_catches_a_moved_point_and_a_lost_object() {
         );
         let mut moved = design.clone();
         let front = moved.front.as_mut().expect("front");
-        let p = front.hardpoints.get("uca_front").expect("point");
+        let p = front.hardpoints.get(PointId::UcaFront).expect("point");
         front
             .hardpoints
-            .set("uca_front", p + glam::DVec3::new(0.0, -shift, 0.0));
+            .set(PointId::UcaFront, p + glam::DVec3::new(0.0, -shift, 0.0));
         let after = render(
             &moved,
             axles,

@@ -1,8 +1,9 @@
 //! The 3D scene as data: what is drawn and picked, without a GPU.
 
+use hardpoint::kinematics::PointId;
 use hardpoint::kinematics::{AxlePosition, Design, Motion, Side};
 use hardpoint::render::scene::Pickable;
-use hardpoint::render::{Construction, PointId, PosedAxle, Scene, SceneOptions};
+use hardpoint::render::{Construction, PointRef, PosedAxle, Scene, SceneOptions};
 
 fn default_design() -> Design {
     hardpoint::io::presets::default_design().expect("default")
@@ -19,12 +20,12 @@ fn scene(design: &Design, travel: f64, options: &SceneOptions) -> Scene {
     Scene::build(&posed, options)
 }
 
-fn find(scene: &Scene, axle: AxlePosition, side: Side, name: &str) -> Pickable {
+fn find(scene: &Scene, axle: AxlePosition, side: Side, point: PointId) -> Pickable {
     *scene
         .pickable
         .iter()
-        .find(|p| p.id.axle == axle && p.id.side == side && p.id.name == name)
-        .unwrap_or_else(|| panic!("{name} not pickable"))
+        .find(|p| p.id.axle == axle && p.id.side == side && p.id.point == point)
+        .unwrap_or_else(|| panic!("{point} not pickable"))
 }
 
 #[test]
@@ -34,7 +35,7 @@ fn every_hardpoint_of_both_corners_is_pickable_and_the_right_side_is_the_mirror(
     // Thirteen double-wishbone points per corner, two corners, two axles.
     assert_eq!(s.pickable.len(), 13 * 4);
     let front = design.front.as_ref().expect("front");
-    for (name, p) in &front.hardpoints.0 {
+    for (name, p) in front.hardpoints.iter() {
         let left = find(&s, AxlePosition::Front, Side::Left, name);
         let right = find(&s, AxlePosition::Front, Side::Right, name);
         assert!(
@@ -46,11 +47,13 @@ fn every_hardpoint_of_both_corners_is_pickable_and_the_right_side_is_the_mirror(
                 .length()
                 < 1e-6
         );
-        assert_eq!(
-            left.on_body,
-            hardpoint::kinematics::Topology::is_body_point(name),
-            "{name}"
-        );
+        // CONVENTIONS.md: *_inner, *_front, *_rear, *_upper, strut_top are on the body.
+        let n = name.name();
+        let by_name = ["_inner", "_front", "_rear", "_upper"]
+            .iter()
+            .any(|s| n.ends_with(s))
+            || n == "strut_top";
+        assert_eq!(left.on_body, by_name, "{name}");
     }
 }
 
@@ -62,11 +65,11 @@ fn travel_moves_knuckle_points_and_leaves_body_points() {
         scene(&design, 0.05, &SceneOptions::default()),
     );
     for p in &a.pickable {
-        let q = find(&b, p.id.axle, p.id.side, p.id.name);
+        let q = find(&b, p.id.axle, p.id.side, p.id.point);
         let moved = (q.position - p.position).length();
         if p.on_body {
             assert!(moved < 1e-6, "{:?} moved {moved}", p.id);
-        } else if p.id.name == "wheel_center" {
+        } else if p.id.point == PointId::WheelCenter {
             assert!((q.position.z - p.position.z - 0.05).abs() < 1e-5);
         } else {
             assert!(moved > 1e-3, "{:?} did not move", p.id);
@@ -78,15 +81,15 @@ fn travel_moves_knuckle_points_and_leaves_body_points() {
 fn the_selected_and_hovered_points_are_highlighted_larger() {
     let design = default_design();
     let plain = scene(&design, 0.0, &SceneOptions::default());
-    let selected = PointId {
+    let selected = PointRef {
         axle: AxlePosition::Front,
         side: Side::Left,
-        name: "uca_outer",
+        point: PointId::UcaOuter,
     };
-    let hovered = PointId {
+    let hovered = PointRef {
         axle: AxlePosition::Rear,
         side: Side::Right,
-        name: "lca_front",
+        point: PointId::LcaFront,
     };
     let lit = scene(
         &design,

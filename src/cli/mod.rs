@@ -33,8 +33,9 @@ pub enum CliError {
     Usage(String),
     #[error(transparent)]
     File(#[from] FileError),
-    #[error("{}: {source}", path.display())]
-    Design { path: PathBuf, source: DesignError },
+    /// A design file that cannot be read; the error names the file.
+    #[error("{0}")]
+    Design(Box<DesignError>),
     #[error("{}: {source}", path.display())]
     Table { path: PathBuf, source: TableError },
     #[error("{}: {source}", path.display())]
@@ -134,10 +135,8 @@ fn load_with_text(arg: &Path) -> Result<(String, Design, PathBuf), CliError> {
     } else {
         (files::read_text(arg)?, arg.to_owned())
     };
-    let design = io::parse_design(&text).map_err(|source| CliError::Design {
-        path: path.clone(),
-        source,
-    })?;
+    let design = io::parse_design(&text)
+        .map_err(|source| CliError::Design(Box::new(source.in_file(&path))))?;
     Ok((text, design, path))
 }
 
@@ -308,10 +307,8 @@ fn import_hardpoints(a: args::ImportArgs) -> Result<Outcome, CliError> {
     let edited = io::design_edit::replace_hardpoints(&source_text, position, &table)
         .map_err(|e| CliError::Usage(format!("{}: {e}", path.display())))?;
     // The edited text must read back as exactly the design with the new points.
-    let back = io::parse_design(&edited).map_err(|source| CliError::Design {
-        path: a.out.clone(),
-        source,
-    })?;
+    let back = io::parse_design(&edited)
+        .map_err(|source| CliError::Design(Box::new(source.in_file(&a.out))))?;
     let text = if back == design {
         edited
     } else {
@@ -487,7 +484,7 @@ fn handling(a: args::HandlingArgs) -> Result<Outcome, CliError> {
 fn show(value: Metric, scale: impl Fn(f64) -> f64, decimals: usize) -> String {
     match value {
         Ok(v) => format!("{:.*}", decimals, scale(v)),
-        Err(u) => format!("— ({})", u.0),
+        Err(u) => format!("— ({u})"),
     }
 }
 

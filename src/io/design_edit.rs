@@ -4,7 +4,7 @@
 
 use toml_edit::{Array, DocumentMut, Item, Table, Value};
 
-use crate::kinematics::{AxlePosition, Hardpoints};
+use crate::kinematics::{AxlePosition, Hardpoints, PointId};
 
 use super::hardpoint_csv::HardpointTable;
 use super::number::format_mm;
@@ -44,7 +44,7 @@ pub fn replace_hardpoints(
         ("hardpoints", &table.left),
         ("right_hardpoints", &table.right),
     ] {
-        if points.0.is_empty() && key == "right_hardpoints" {
+        if points.is_empty() && key == "right_hardpoints" {
             axle.remove(key);
             continue;
         }
@@ -66,12 +66,13 @@ fn set_points(table: &mut dyn toml_edit::TableLike, points: &Hardpoints) {
     let stale: Vec<String> = table
         .iter()
         .map(|(k, _)| k.to_owned())
-        .filter(|k| points.get(k).is_none())
+        .filter(|k| PointId::from_name(k).is_none_or(|id| points.get(id).is_none()))
         .collect();
     for key in stale {
         table.remove(&key);
     }
-    for (name, p) in &points.0 {
+    for (id, p) in points.iter() {
+        let name = id.name();
         let mut array = Array::new();
         for c in [p.x, p.y, p.z] {
             // `230` stays an integer and `190.75` a float, as a person writes them.
@@ -98,6 +99,7 @@ fn set_points(table: &mut dyn toml_edit::TableLike, points: &Hardpoints) {
 mod tests {
     use super::*;
     use crate::io::{parse_design, presets::PRESETS};
+    use crate::kinematics::PointId;
 
     #[test]
     fn comments_and_untouched_lines_survive_a_hardpoint_replacement() {
@@ -112,10 +114,10 @@ mod tests {
         let design = parse_design(&text).expect("parses");
         let front = design.front.as_ref().expect("front");
         let mut left = front.hardpoints.clone();
-        let moved = left.get("lca_front").expect("p") + glam::DVec3::new(0.0, 0.0, 0.0025);
-        left.set("lca_front", moved);
+        let moved = left.get(PointId::LcaFront).expect("p") + glam::DVec3::new(0.0, 0.0, 0.0025);
+        left.set(PointId::LcaFront, moved);
         let mut right = Hardpoints::default();
-        right.set("tierod_inner", glam::DVec3::new(-0.145, -0.375, 0.2));
+        right.set(PointId::TierodInner, glam::DVec3::new(-0.145, -0.375, 0.2));
         let edited = replace_hardpoints(
             &text,
             AxlePosition::Front,

@@ -4,14 +4,9 @@ use std::fmt::Write as _;
 
 use serde_json::{Value, json};
 
-use crate::handling::{HandlingReport, ResponsePoint};
+use crate::handling::{HandlingReport, ResponsePoint, roll_per_g};
 use crate::ride::G;
 use crate::units::{mps_to_kph, rad_to_deg};
-
-/// Roll angle per lateral acceleration at a response point, in deg/g.
-pub fn roll_per_g(p: &ResponsePoint) -> f64 {
-    rad_to_deg(p.roll_angle_gain / p.lateral_acceleration_gain * G)
-}
 
 /// The report as JSON (serde_json: strings escaped, non-finite numbers as `null`). Gains are
 /// per radian of steering-wheel angle; the field names carry their units.

@@ -6,9 +6,9 @@
 //! an empty field) or `right`; a right row gives the point where it really is (Y < 0). A table
 //! without overrides is written in the four-column form.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeMap;
 
-use crate::kinematics::{Hardpoints, Topology};
+use crate::kinematics::{Hardpoints, PointId, Side, Topology};
 use crate::units::point_mm_to_m;
 
 use super::number::format_mm;
@@ -57,17 +57,23 @@ pub enum TableError {
         name: String,
         topology: &'static str,
     },
-    #[error("line {line}: `{name}` ({side}) appears twice (first on line {first})")]
+    #[error("line {line}: `{point}` ({side}) appears twice (first on line {first})")]
     Duplicate {
         line: usize,
-        name: String,
-        side: &'static str,
+        point: PointId,
+        side: Side,
         first: usize,
     },
-    #[error("the table has no row for {}", .0.join(", "))]
-    Missing(Vec<&'static str>),
+    #[error("the table has no row for {}", names(.0))]
+    Missing(Vec<PointId>),
     #[error("the table is empty: no header")]
     Empty,
+}
+
+/// "a, b, c".
+fn names(points: &[PointId]) -> String {
+    let names: Vec<&str> = points.iter().map(|p| p.name()).collect();
+    names.join(", ")
 }
 
 /// A table read back: the left corner's points and the right-side overrides.
@@ -80,11 +86,11 @@ pub struct HardpointTable {
 
 /// Writes a hardpoint table: the left corner in name order, then the right-side overrides.
 pub fn write_hardpoint_table(left: &Hardpoints, right_overrides: &Hardpoints) -> String {
-    let with_side = !right_overrides.0.is_empty();
+    let with_side = !right_overrides.is_empty();
     let mut out = String::from(if with_side { HEADER_WITH_SIDE } else { HEADER });
     out.push('\n');
-    for (side, points) in [("left", left), ("right", right_overrides)] {
-        for (name, p) in &points.0 {
+    for (side, points) in [(Side::Left, left), (Side::Right, right_overrides)] {
+        for (name, p) in points.iter() {
             out.push_str(&format!(
                 "{name},{},{},{}",
                 format_mm(p.x),
@@ -93,7 +99,7 @@ pub fn write_hardpoint_table(left: &Hardpoints, right_overrides: &Hardpoints) ->
             ));
             if with_side {
                 out.push(',');
-                out.push_str(side);
+                out.push_str(side.name());
             }
             out.push('\n');
         }
@@ -143,16 +149,16 @@ pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<Hardpoint
             });
         }
         let name = fields[0];
-        if !topology.knows_point(name) {
+        let Some(point) = PointId::from_name(name).filter(|p| topology.knows_point(*p)) else {
             return Err(TableError::UnknownPoint {
                 line,
                 name: name.to_owned(),
                 topology: topology.file_name(),
             });
-        }
+        };
         let side = match fields.get(4).copied() {
-            None | Some("" | "left") => "left",
-            Some("right") => "right",
+            None | Some("" | "left") => Side::Left,
+            Some("right") => Side::Right,
             Some(other) => {
                 return Err(TableError::Side {
                     line,
@@ -160,10 +166,10 @@ pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<Hardpoint
                 });
             }
         };
-        if let Some(first) = first_seen.insert((name.to_owned(), side), line) {
+        if let Some(first) = first_seen.insert((point, side), line) {
             return Err(TableError::Duplicate {
                 line,
-                name: name.to_owned(),
+                point,
                 side,
                 first,
             });
@@ -188,19 +194,17 @@ pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<Hardpoint
             }
             xyz[k] = value;
         }
-        let points = if side == "left" {
-            &mut table.left
-        } else {
-            &mut table.right
+        let points = match side {
+            Side::Left => &mut table.left,
+            Side::Right => &mut table.right,
         };
-        points.set(name, point_mm_to_m(xyz));
+        points.set(point, point_mm_to_m(xyz));
     }
-    let present: BTreeSet<&str> = table.left.0.keys().map(String::as_str).collect();
-    let missing: Vec<&'static str> = topology
+    let missing: Vec<PointId> = topology
         .required_points()
         .iter()
         .copied()
-        .filter(|n| !present.contains(n))
+        .filter(|p| table.left.get(*p).is_none())
         .collect();
     if !missing.is_empty() {
         return Err(TableError::Missing(missing));

@@ -7,180 +7,42 @@
 //! top outward, toe + in, ...), so a symmetric design gives equal columns; coordinates
 //! (`*_x_mm`, `*_y_mm`, `*_z_mm`) are true vehicle-frame positions, so right-wheel Y is negative.
 
-use crate::kinematics::{CornerMetrics, Metric, Motion, Sweep, SweepStep, Undefined};
-use crate::units::{m_to_mm, rad_per_m_to_deg_per_mm, rad_to_deg};
+use crate::kinematics::{Metric, Motion, Side, Sweep, SweepStep, Undefined};
+use crate::metric::{MetricId, Scope, motion_scope};
 
 #[cfg(test)]
 use super::number::format_decimal;
 
-/// A per-wheel column: its name, its value in edge units, whether it is a lateral coordinate
-/// (mirrored for the right wheel).
-struct WheelColumn {
-    name: &'static str,
-    value: fn(&CornerMetrics) -> Metric,
-    lateral_coordinate: bool,
-}
-
-const fn col(name: &'static str, value: fn(&CornerMetrics) -> Metric) -> WheelColumn {
-    WheelColumn {
-        name,
-        value,
-        lateral_coordinate: false,
-    }
-}
-
-const fn lateral(name: &'static str, value: fn(&CornerMetrics) -> Metric) -> WheelColumn {
-    WheelColumn {
-        name,
-        value,
-        lateral_coordinate: true,
-    }
-}
-
-fn deg(v: Metric) -> Metric {
-    v.map(rad_to_deg)
-}
-
-fn mm(v: Metric) -> Metric {
-    v.map(m_to_mm)
-}
-
-const WHEEL_COLUMNS: &[WheelColumn] = &[
-    col("camber_deg", |m| Ok(rad_to_deg(m.camber))),
-    col("toe_deg", |m| Ok(rad_to_deg(m.toe))),
-    col("camber_gain_deg_per_mm", |m| {
-        Ok(rad_per_m_to_deg_per_mm(m.camber_gain))
-    }),
-    col("bump_steer_deg_per_mm", |m| {
-        Ok(rad_per_m_to_deg_per_mm(m.bump_steer))
-    }),
-    col("caster_deg", |m| deg(m.caster)),
-    col("kpi_deg", |m| deg(m.kpi)),
-    col("scrub_radius_mm", |m| mm(m.scrub_radius)),
-    col("caster_trail_mm", |m| mm(m.caster_trail)),
-    col("mechanical_trail_mm", |m| mm(m.mechanical_trail)),
-    col("kingpin_offset_mm", |m| mm(m.kingpin_offset)),
-    lateral("fvic_y_mm", |m| mm(m.fvic.map(|ic| ic.0))),
-    col("fvic_z_mm", |m| mm(m.fvic.map(|ic| ic.1))),
-    col("svic_x_mm", |m| mm(m.svic.map(|ic| ic.0))),
-    col("svic_z_mm", |m| mm(m.svic.map(|ic| ic.1))),
-    col("fvsa_mm", |m| mm(m.fvsa)),
-    col("svsa_mm", |m| mm(m.svsa)),
-    col("anti_brake_pct", |m| m.anti_brake.map(|a| 100.0 * a)),
-    col("anti_drive_pct", |m| m.anti_drive.map(|a| 100.0 * a)),
-    col("half_track_change_mm", |m| Ok(m_to_mm(m.half_track_change))),
-    col("wheelbase_change_mm", |m| Ok(m_to_mm(m.wheelbase_change))),
-    col("spring_motion_ratio", |m| m.spring_motion_ratio),
-    col("damper_motion_ratio", |m| m.damper_motion_ratio),
-    col("wheel_center_x_mm", |m| Ok(m_to_mm(m.wheel_center.x))),
-    lateral("wheel_center_y_mm", |m| Ok(m_to_mm(m.wheel_center.y))),
-    col("wheel_center_z_mm", |m| Ok(m_to_mm(m.wheel_center.z))),
-    col("contact_patch_x_mm", |m| Ok(m_to_mm(m.contact_patch.x))),
-    lateral("contact_patch_y_mm", |m| Ok(m_to_mm(m.contact_patch.y))),
-    col("contact_patch_z_mm", |m| Ok(m_to_mm(m.contact_patch.z))),
-];
-
-/// An axle-level or motion-specific column.
-struct StepColumn {
-    name: &'static str,
-    value: fn(&SweepStep, f64) -> Metric,
-}
-
-const AXLE_COLUMNS: &[StepColumn] = &[
-    StepColumn {
-        name: "roll_centre_y_mm",
-        value: |s, _| mm(s.metrics.axle.roll_centre_y),
-    },
-    StepColumn {
-        name: "roll_centre_z_mm",
-        value: |s, _| mm(s.metrics.axle.roll_centre_z),
-    },
-    StepColumn {
-        name: "roll_centre_geometric_z_mm",
-        value: |s, _| mm(s.metrics.axle.roll_centre_geometric_z),
-    },
-];
-
-/// Roll camber and roll steer: d(camber)/d(roll) = camber gain × dz/dφ, with the wheel's
-/// travel z_L = −(t/2) tan φ, z_R = +(t/2) tan φ, so dz/dφ = ∓(t/2) sec² φ (t = static track,
-/// the second argument).
-fn roll_rate(step: &SweepStep, track: f64, rate: f64, right: bool) -> Metric {
-    let sign = if right { 1.0 } else { -1.0 };
-    let dz_dphi = sign * 0.5 * track / step.input.cos().powi(2);
-    Ok(rate * dz_dphi)
-}
-
-const ROLL_COLUMNS: &[StepColumn] = &[
-    StepColumn {
-        name: "roll_camber_deg_per_deg",
-        value: |s, t| roll_rate(s, t, s.metrics.left.camber_gain, false),
-    },
-    StepColumn {
-        name: "right_roll_camber_deg_per_deg",
-        value: |s, t| roll_rate(s, t, s.metrics.right.camber_gain, true),
-    },
-    StepColumn {
-        name: "roll_steer_deg_per_deg",
-        value: |s, t| roll_rate(s, t, s.metrics.left.bump_steer, false),
-    },
-    StepColumn {
-        name: "right_roll_steer_deg_per_deg",
-        value: |s, t| roll_rate(s, t, s.metrics.right.bump_steer, true),
-    },
-];
-
-const STEER_COLUMNS: &[StepColumn] = &[
-    StepColumn {
-        name: "steer_left_deg",
-        value: |s, _| Ok(rad_to_deg(s.metrics.axle.steer_left)),
-    },
-    StepColumn {
-        name: "steer_right_deg",
-        value: |s, _| Ok(rad_to_deg(s.metrics.axle.steer_right)),
-    },
-    StepColumn {
-        name: "ackermann_ideal_outer_deg",
-        value: |s, _| deg(s.metrics.axle.ackermann_ideal_outer),
-    },
-    StepColumn {
-        name: "ackermann_error_deg",
-        value: |s, _| deg(s.metrics.axle.ackermann_error),
-    },
-    StepColumn {
-        name: "ackermann_pct",
-        value: |s, _| s.metrics.axle.ackermann_fraction.map(|f| 100.0 * f),
-    },
-    StepColumn {
-        name: "turning_radius_mm",
-        value: |s, _| mm(s.metrics.axle.turning_radius),
-    },
-];
-
-fn motion_columns(motion: Motion) -> &'static [StepColumn] {
-    match motion {
-        Motion::Bump => &[],
-        Motion::Roll => ROLL_COLUMNS,
-        Motion::Steer => STEER_COLUMNS,
-    }
+/// The metrics of one scope, in CSV order.
+fn scope(scope: Scope) -> Vec<MetricId> {
+    MetricId::in_scope(scope).collect()
 }
 
 /// The input in its edge unit.
 fn input_value(motion: Motion, input: f64) -> f64 {
-    match motion {
-        Motion::Roll => rad_to_deg(input),
-        Motion::Bump | Motion::Steer => m_to_mm(input),
-    }
+    motion.input_unit().from_si(input)
 }
 
 /// The header: every column name, in order.
 pub fn sweep_columns(motion: Motion) -> Vec<String> {
+    let wheel = scope(Scope::Wheel);
     let mut names = vec![motion.input_column().to_owned()];
-    names.extend(WHEEL_COLUMNS.iter().map(|c| c.name.to_owned()));
-    names.extend(WHEEL_COLUMNS.iter().map(|c| format!("right_{}", c.name)));
-    names.extend(AXLE_COLUMNS.iter().map(|c| c.name.to_owned()));
-    names.extend(motion_columns(motion).iter().map(|c| c.name.to_owned()));
+    names.extend(wheel.iter().map(|m| m.column().to_owned()));
+    names.extend(wheel.iter().map(|m| format!("right_{}", m.column())));
+    names.extend(MetricId::in_scope(Scope::Axle).map(|m| m.column().to_owned()));
+    for m in motion_metrics(motion) {
+        names.push(m.column().to_owned());
+        if m.scope() == Scope::Roll {
+            names.push(format!("right_{}", m.column()));
+        }
+    }
     names.push("undefined".into());
     names
+}
+
+/// The motion's own metrics (roll rates, steering), in CSV order.
+fn motion_metrics(motion: Motion) -> Vec<MetricId> {
+    motion_scope(motion).map(scope).unwrap_or_default()
 }
 
 /// Writes the sweep as CSV. `track` is the axle's static track (m), for the roll columns.
@@ -249,11 +111,13 @@ const BLOCK_ROWS: usize = 2048;
 
 /// The rows of `steps`, formatted into one buffer (no allocation per number or row).
 fn format_rows(steps: &[SweepStep], motion: Motion, track: f64) -> String {
-    let motion_columns = motion_columns(motion);
+    let wheel_metrics = scope(Scope::Wheel);
+    let axle_metrics = scope(Scope::Axle);
+    let motion_metrics = motion_metrics(motion);
     let mut out = String::with_capacity(steps.len() * 1280);
     let mut undefined = String::new();
     let mut number = zmij::Buffer::new();
-    let mut fields = Vec::with_capacity(WHEEL_COLUMNS.len());
+    let mut fields = Vec::with_capacity(wheel_metrics.len());
     for step in steps {
         undefined.clear();
         push_decimal(&mut out, input_value(motion, step.input));
@@ -261,14 +125,14 @@ fn format_rows(steps: &[SweepStep], motion: Motion, track: f64) -> String {
             out.push(',');
             match value {
                 Ok(v) => push_shortest(out, &mut number, v),
-                Err(Undefined(reason)) => {
+                Err(reason) => {
                     if !undefined.is_empty() {
                         undefined.push_str("; ");
                     }
                     undefined.push_str(prefix);
                     undefined.push_str(name);
                     undefined.push_str(": ");
-                    undefined.push_str(reason);
+                    undefined.push_str(Undefined::reason(reason));
                 }
             }
         };
@@ -276,24 +140,33 @@ fn format_rows(steps: &[SweepStep], motion: Motion, track: f64) -> String {
         // bump), its fields are the left's text again, only the lateral coordinates negated,
         // which saves formatting 25 of a row's 60 numbers.
         fields.clear();
-        for c in WHEEL_COLUMNS {
+        for m in &wheel_metrics {
             let start = out.len();
-            push(&mut out, "", c.name, (c.value)(&step.metrics.left));
+            let value = m.wheel_value(&step.metrics.left).unwrap_or(Ok(f64::NAN));
+            push(&mut out, "", m.column(), value);
             fields.push(start..out.len());
         }
         let mirrored = step.metrics.right == step.metrics.left;
-        for (c, field) in WHEEL_COLUMNS.iter().zip(&fields) {
-            let value = (c.value)(&step.metrics.right);
-            if c.lateral_coordinate {
-                push(&mut out, "right_", c.name, value.map(|v| -v));
+        for (m, field) in wheel_metrics.iter().zip(&fields) {
+            let value = m.wheel_value(&step.metrics.right).unwrap_or(Ok(f64::NAN));
+            if m.is_lateral_coordinate() {
+                push(&mut out, "right_", m.column(), value.map(|v| -v));
             } else if mirrored && value.is_ok() {
                 out.extend_from_within(field.clone());
             } else {
-                push(&mut out, "right_", c.name, value);
+                push(&mut out, "right_", m.column(), value);
             }
         }
-        for c in AXLE_COLUMNS.iter().chain(motion_columns) {
-            push(&mut out, "", c.name, (c.value)(step, track));
+        for m in axle_metrics.iter().chain(&motion_metrics) {
+            push(&mut out, "", m.column(), m.value(step, Side::Left, track));
+            if m.scope() == Scope::Roll {
+                push(
+                    &mut out,
+                    "right_",
+                    m.column(),
+                    m.value(step, Side::Right, track),
+                );
+            }
         }
         out.push(',');
         out.push_str(&undefined);
@@ -329,43 +202,6 @@ fn push_shortest(out: &mut String, buffer: &mut zmij::Buffer, v: f64) {
     }
     let text = buffer.format_finite(v + 0.0);
     out.push_str(text.strip_suffix(".0").unwrap_or(text));
-}
-
-/// The value of a left-wheel or axle column at one step, in the column's edge unit, by its
-/// CSV name; `None` for a name that is neither. What the app's plots and readout show.
-pub fn metric_value(name: &str, step: &SweepStep) -> Option<Metric> {
-    if let Some(c) = WHEEL_COLUMNS.iter().find(|c| c.name == name) {
-        return Some((c.value)(&step.metrics.left));
-    }
-    AXLE_COLUMNS
-        .iter()
-        .chain(STEER_COLUMNS)
-        .find(|c| c.name == name)
-        .map(|c| (c.value)(step, 0.0))
-}
-
-/// Every name [`metric_value`] knows: the left wheel's columns, then the axle's and the
-/// steering ones.
-pub fn metric_names() -> Vec<&'static str> {
-    WHEEL_COLUMNS
-        .iter()
-        .map(|c| c.name)
-        .chain(AXLE_COLUMNS.iter().chain(STEER_COLUMNS).map(|c| c.name))
-        .collect()
-}
-
-/// The unit of a column, from its name's suffix, for axis labels.
-pub fn unit_of(name: &str) -> &'static str {
-    [
-        ("_deg_per_mm", "deg/mm"),
-        ("_deg_per_deg", "deg/deg"),
-        ("_deg", "deg"),
-        ("_mm", "mm"),
-        ("_pct", "%"),
-    ]
-    .iter()
-    .find(|(suffix, _)| name.ends_with(suffix))
-    .map_or("", |(_, unit)| unit)
 }
 
 #[cfg(test)]

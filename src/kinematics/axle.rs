@@ -9,7 +9,7 @@ use super::metrics::{CornerContext, CornerMetrics, Metric, Undefined};
 use super::solver::{CornerState, SolveOptions};
 
 /// Which wheel.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Side {
     Left,
     Right,
@@ -34,15 +34,16 @@ impl std::fmt::Display for Side {
 /// An axle ready to solve.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AxleModel {
-    pub position: AxlePosition,
-    pub left: CornerModel,
+    pub(super) position: AxlePosition,
+    pub(super) left: CornerModel,
     /// The right corner mirrored into the left frame (Y -> -Y).
-    pub right: CornerModel,
-    pub context: CornerContext,
+    pub(super) right: CornerModel,
+    pub(super) context: CornerContext,
     /// Whether the right corner is the exact mirror of the left (no right-side overrides):
     /// then a corner input that is the same on both sides is solved once, the right wheel's
-    /// state and metrics being bit-identical to the left's.
-    pub symmetric: bool,
+    /// state and metrics being bit-identical to the left's. Set only by
+    /// [`AxleModel::from_design`], from the two corners themselves.
+    pub(super) symmetric: bool,
 }
 
 /// An axle that could not be built, naming the side.
@@ -50,7 +51,7 @@ pub struct AxleModel {
 #[error("{axle} axle, {side} corner: {source}")]
 pub struct AxleError {
     pub axle: &'static str,
-    pub side: &'static str,
+    pub side: Side,
     #[source]
     pub source: ModelError,
 }
@@ -72,10 +73,10 @@ impl AxleModel {
                 source,
             }
         };
-        let left = CornerModel::from_hardpoints(axle, &axle.hardpoints).map_err(err("left"))?;
+        let left = CornerModel::from_hardpoints(axle, &axle.hardpoints).map_err(err(Side::Left))?;
         let right_in_left_frame = axle.right_hardpoints().mirrored();
         let right =
-            CornerModel::from_hardpoints(axle, &right_in_left_frame).map_err(err("right"))?;
+            CornerModel::from_hardpoints(axle, &right_in_left_frame).map_err(err(Side::Right))?;
         let v = &design.vehicle;
         let (brake_share, drive_share) = match position {
             AxlePosition::Front => (v.front_brake_fraction, v.front_drive_fraction),
@@ -96,6 +97,38 @@ impl AxleModel {
                 drive_share,
             },
         })
+    }
+
+    /// Front or rear.
+    pub fn position(&self) -> AxlePosition {
+        self.position
+    }
+
+    /// The left corner.
+    pub fn left(&self) -> &CornerModel {
+        &self.left
+    }
+
+    /// The right corner, mirrored into the left frame (Y -> -Y).
+    pub fn right(&self) -> &CornerModel {
+        &self.right
+    }
+
+    /// What the corner metrics know of the vehicle around this axle.
+    pub fn context(&self) -> &CornerContext {
+        &self.context
+    }
+
+    /// Whether the right corner is the exact mirror of the left.
+    pub fn is_symmetric(&self) -> bool {
+        self.symmetric
+    }
+
+    /// The same axle with the right corner always solved on its own, even when it mirrors the
+    /// left (to test that sharing the left's solution changes nothing).
+    pub fn solving_both_corners(mut self) -> AxleModel {
+        self.symmetric = false;
+        self
     }
 
     /// Static track at the contact patches (m).
@@ -221,12 +254,12 @@ fn meet(first: DVec3, second: DVec3, ground: DVec3) -> (Metric, Metric) {
     let point = first.cross(second);
     if !point.is_finite() {
         return (
-            Err(Undefined("a contact patch does not move")),
-            Err(Undefined("a contact patch does not move")),
+            Err(Undefined::ContactPatchStill),
+            Err(Undefined::ContactPatchStill),
         );
     }
     if point.length() < 1e-12 {
-        const COINCIDENT: Undefined = Undefined("left and right lines coincide");
+        const COINCIDENT: Undefined = Undefined::LinesCoincide;
         if first.y.abs() < 1e-12 {
             return (Err(COINCIDENT), Err(COINCIDENT));
         }
@@ -235,7 +268,7 @@ fn meet(first: DVec3, second: DVec3, ground: DVec3) -> (Metric, Metric) {
     }
     let (y, z) = (point.x / point.z, point.y / point.z);
     if !(y.is_finite() && z.is_finite()) || y.abs().max(z.abs()) > 1e4 {
-        const PARALLEL: Undefined = Undefined("left and right lines are parallel: at infinity");
+        const PARALLEL: Undefined = Undefined::LinesParallel;
         return (Err(PARALLEL), Err(PARALLEL));
     }
     (Ok(y), Ok(height_above_ground(y, z)))
@@ -265,7 +298,7 @@ fn ackermann(
         (-steer_right, -steer_left)
     };
     if inner.abs() < 1e-4 || outer <= 0.0 {
-        return Err(Undefined("wheels straight ahead"));
+        return Err(Undefined::StraightAhead);
     }
     let ideal_outer = (1.0 / (1.0 / inner.tan() + track / wheelbase)).atan();
     Ok(Ackermann {

@@ -5,6 +5,7 @@
 use glam::DVec3;
 
 use super::design::{AxleDesign, Hardpoints, LowerMount, Topology, WheelSetup};
+use super::points::PointId;
 use super::solver::Constraint;
 use crate::units::m_to_mm;
 
@@ -19,12 +20,10 @@ const MIN_LINK_LENGTH: f64 = 1e-3;
 /// An A-arm is two rods that share the outer ball joint.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Rod {
-    /// Human name with its points, for messages: `lower arm front leg (lca_front–lca_outer)`.
-    pub label: String,
-    /// Name of the body-side point.
-    pub inner_point: &'static str,
-    /// Name of the knuckle-side point.
-    pub outer_point: &'static str,
+    /// The rod as people name it: `lower arm front leg`, `tie rod`, `link3`.
+    pub name: &'static str,
+    /// Body-side point, knuckle-side point.
+    pub ends: [PointId; 2],
     /// Body-side point (m) at zero rack travel.
     pub body: DVec3,
     /// Knuckle-side point (m) at the design position.
@@ -33,6 +32,16 @@ pub struct Rod {
     pub length: f64,
     /// Whether the body end rides on the steering rack (moves along +Y with rack travel).
     pub rack_driven: bool,
+}
+
+impl Rod {
+    /// The rod as a failure names it.
+    pub fn constraint(&self) -> Constraint {
+        Constraint::Rod {
+            name: self.name,
+            ends: self.ends,
+        }
+    }
 }
 
 /// MacPherson strut: the knuckle-fixed strut axis passes through the body-side top mount.
@@ -97,33 +106,36 @@ pub enum GeometricRcDef {
 }
 
 /// A corner, ready to solve: the constraints and the geometry its metrics read.
-/// Everything is in the frame of a LEFT corner (a right corner is mirrored into it).
+/// Everything is in the frame of a LEFT corner (a right corner is mirrored into it). Built only
+/// by [`CornerModel::from_hardpoints`], which keeps the invariant the solver relies on: five
+/// kinematic rows (rods, plus two for a strut axis).
 #[derive(Clone, Debug, PartialEq)]
 pub struct CornerModel {
-    pub rods: Vec<Rod>,
-    pub strut_axis: Option<StrutAxis>,
-    pub wheel_center: DVec3,
+    pub(super) rods: Vec<Rod>,
+    pub(super) strut_axis: Option<StrutAxis>,
+    pub(super) wheel_center: DVec3,
     /// Unit spin axis at the design position, pointing outboard (+Y for a left corner).
-    pub spin_axis: DVec3,
-    pub tyre_radius: f64,
-    pub steer_axis: SteerAxisDef,
-    pub geometric_rc: GeometricRcDef,
-    pub spring: Option<Strut>,
-    pub damper: Option<Strut>,
+    pub(super) spin_axis: DVec3,
+    pub(super) tyre_radius: f64,
+    pub(super) steer_axis: SteerAxisDef,
+    pub(super) geometric_rc: GeometricRcDef,
+    pub(super) spring: Option<Strut>,
+    pub(super) damper: Option<Strut>,
 }
 
 /// Why a corner could not be built from its hardpoints.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModelError {
     #[error("missing hardpoint `{0}`")]
-    MissingPoint(String),
-    #[error("{label} is {length_mm:.3} mm long; links must be at least 1 mm: two points coincide?")]
-    ZeroLengthLink { label: String, length_mm: f64 },
-    #[error("`{present}` is given but `{missing}` is not: give both ends or neither")]
-    HalfStrut {
-        present: &'static str,
-        missing: &'static str,
+    MissingPoint(PointId),
+    #[error("{name} ({}–{}) is {length_mm:.3} mm long; links must be at least 1 mm: two points coincide?", ends[0], ends[1])]
+    ZeroLengthLink {
+        name: &'static str,
+        ends: [PointId; 2],
+        length_mm: f64,
     },
+    #[error("`{present}` is given but `{missing}` is not: give both ends or neither")]
+    HalfStrut { present: PointId, missing: PointId },
     #[error("{what} cannot be mounted on the {mount}: this topology has no such arm")]
     NoSuchArm {
         what: &'static str,
@@ -139,6 +151,32 @@ pub enum ModelError {
     TyreRadius(f64),
 }
 
+impl ModelError {
+    /// The hardpoints the error is about (to show their lines, or highlight them).
+    pub fn points(&self) -> Vec<PointId> {
+        match self {
+            ModelError::MissingPoint(p) => vec![*p],
+            ModelError::ZeroLengthLink { ends, .. } => ends.to_vec(),
+            ModelError::HalfStrut { present, missing } => vec![*present, *missing],
+            ModelError::DegenerateArm => vec![PointId::LcaFront, PointId::LcaRear],
+            ModelError::NoSuchArm { .. } | ModelError::SteerLink(_) | ModelError::TyreRadius(_) => {
+                Vec::new()
+            }
+        }
+    }
+}
+
+/// The kinematic parts of one topology: its rods, the strut axis, the steer-axis and
+/// roll-centre constructions, and the arms a spring or damper may sit on.
+struct Linkage {
+    rods: Vec<Rod>,
+    strut_axis: Option<StrutAxis>,
+    steer_axis: SteerAxisDef,
+    geometric_rc: GeometricRcDef,
+    lower_arm: Option<Arm>,
+    upper_arm: Option<Arm>,
+}
+
 impl CornerModel {
     /// Builds a corner from left-frame hardpoints (m).
     ///
@@ -149,173 +187,92 @@ impl CornerModel {
         axle: &AxleDesign,
         points: &Hardpoints,
     ) -> Result<CornerModel, ModelError> {
-        let pt = |name: &str| {
-            points
-                .get(name)
-                .ok_or_else(|| ModelError::MissingPoint(name.to_owned()))
-        };
         let wheel = axle.wheel;
         if wheel.tyre_loaded_radius.is_nan() || wheel.tyre_loaded_radius <= 0.0 {
             return Err(ModelError::TyreRadius(m_to_mm(wheel.tyre_loaded_radius)));
         }
-        let lca = || -> Result<Arm, ModelError> {
-            Ok(Arm {
-                front: pt("lca_front")?,
-                rear: pt("lca_rear")?,
-                outer: pt("lca_outer")?,
-            })
+        let linkage = match axle.topology {
+            Topology::DoubleWishbone => double_wishbone(points)?,
+            Topology::MacPherson => macpherson(points)?,
+            Topology::FiveLink => five_link(points, axle.steer_link)?,
         };
-        let (rods, strut_axis, steer_axis, geometric_rc, uca) = match axle.topology {
-            Topology::DoubleWishbone => {
-                let lower = lca()?;
-                let upper = Arm {
-                    front: pt("uca_front")?,
-                    rear: pt("uca_rear")?,
-                    outer: pt("uca_outer")?,
-                };
-                let [lca_front_leg, lca_rear_leg] = lower_arm_legs(points)?;
-                let rods = vec![
-                    lca_front_leg,
-                    lca_rear_leg,
-                    rod(
-                        "upper arm front leg",
-                        "uca_front",
-                        "uca_outer",
-                        points,
-                        false,
-                    )?,
-                    rod("upper arm rear leg", "uca_rear", "uca_outer", points, false)?,
-                    rod("tie rod", "tierod_inner", "tierod_outer", points, true)?,
-                ];
-                let steer = SteerAxisDef::KnucklePoints {
-                    lower: lower.outer,
-                    upper: upper.outer,
-                };
-                let rc = GeometricRcDef::TwoArms { lower, upper };
-                (rods, None, steer, rc, Some(upper))
-            }
-            Topology::MacPherson => {
-                let lower = lca()?;
-                let top = pt("strut_top")?;
-                let strut_lower = pt("strut_lower")?;
-                let axis = top - strut_lower;
-                if axis.length() < MIN_LINK_LENGTH {
-                    return Err(ModelError::ZeroLengthLink {
-                        label: "strut (strut_lower–strut_top)".into(),
-                        length_mm: axis.length() * 1e3,
-                    });
-                }
-                let axis = axis.normalize();
-                let n1 = axis.any_orthonormal_vector();
-                let n2 = axis.cross(n1);
-                let [lca_front_leg, lca_rear_leg] = lower_arm_legs(points)?;
-                let rods = vec![
-                    lca_front_leg,
-                    lca_rear_leg,
-                    rod("tie rod", "tierod_inner", "tierod_outer", points, true)?,
-                ];
-                let strut = StrutAxis {
-                    top,
-                    lower: strut_lower,
-                    normals: [n1, n2],
-                };
-                let steer = SteerAxisDef::KnuckleToBody {
-                    lower: lower.outer,
-                    top,
-                };
-                (
-                    rods,
-                    Some(strut),
-                    steer,
-                    GeometricRcDef::ArmAndStrut { lower },
-                    None,
-                )
-            }
-            Topology::FiveLink => {
-                let steer_link = match axle.steer_link {
-                    Some(n @ 1..=5) => n,
-                    other => return Err(ModelError::SteerLink(other)),
-                };
-                const LINKS: [(&str, &str, &str); 5] = [
-                    ("link1", "link1_inner", "link1_outer"),
-                    ("link2", "link2_inner", "link2_outer"),
-                    ("link3", "link3_inner", "link3_outer"),
-                    ("link4", "link4_inner", "link4_outer"),
-                    ("link5", "link5_inner", "link5_outer"),
-                ];
-                let rods = LINKS
-                    .iter()
-                    .zip(1u8..)
-                    .map(|(&(label, inner, outer), n)| {
-                        rod(label, inner, outer, points, n == steer_link)
-                    })
-                    .collect::<Result<Vec<_>, _>>()?;
-                (
-                    rods,
-                    None,
-                    SteerAxisDef::RackScrewAxis,
-                    GeometricRcDef::Undefined,
-                    None,
-                )
-            }
-        };
-        let lower_arm = match axle.topology {
-            Topology::FiveLink => None,
-            _ => Some(lca()?),
-        };
-        if let Some(arm) = lower_arm
+        if let Some(arm) = linkage.lower_arm
             && (arm.front - arm.rear).length() < MIN_LINK_LENGTH
         {
             return Err(ModelError::DegenerateArm);
         }
-        let mount = |what: &'static str, on: LowerMount| match on {
-            LowerMount::Knuckle => Ok(Mount::Knuckle),
-            LowerMount::Lca => lower_arm.map(Mount::Arm).ok_or(ModelError::NoSuchArm {
-                what,
-                mount: "lower arm (lca)",
-            }),
-            LowerMount::Uca => uca.map(Mount::Arm).ok_or(ModelError::NoSuchArm {
-                what,
-                mount: "upper arm (uca)",
-            }),
-        };
-        let spring = strut_between(points, "spring_upper", "spring_lower")?
-            .map(|(upper, lower)| -> Result<Strut, ModelError> {
-                Ok(Strut {
-                    upper,
-                    lower,
-                    mount: mount("spring", axle.spring_lower_on)?,
-                })
+        let spring = strut_between(
+            points,
+            PointId::SpringUpper,
+            PointId::SpringLower,
+            "the spring",
+        )?
+        .map(|(upper, lower)| -> Result<Strut, ModelError> {
+            Ok(Strut {
+                upper,
+                lower,
+                mount: linkage.mount("spring", axle.spring_lower_on)?,
             })
-            .transpose()?;
-        let damper = match &strut_axis {
+        })
+        .transpose()?;
+        let damper = match &linkage.strut_axis {
             // A MacPherson strut is its own damper.
             Some(axis) => Some(Strut {
                 upper: axis.top,
                 lower: axis.lower,
                 mount: Mount::Knuckle,
             }),
-            None => strut_between(points, "damper_upper", "damper_lower")?
-                .map(|(upper, lower)| -> Result<Strut, ModelError> {
-                    Ok(Strut {
-                        upper,
-                        lower,
-                        mount: mount("damper", axle.damper_lower_on)?,
-                    })
+            None => strut_between(
+                points,
+                PointId::DamperUpper,
+                PointId::DamperLower,
+                "the damper",
+            )?
+            .map(|(upper, lower)| -> Result<Strut, ModelError> {
+                Ok(Strut {
+                    upper,
+                    lower,
+                    mount: linkage.mount("damper", axle.damper_lower_on)?,
                 })
-                .transpose()?,
+            })
+            .transpose()?,
         };
         Ok(CornerModel {
-            rods,
-            strut_axis,
-            wheel_center: pt("wheel_center")?,
+            rods: linkage.rods,
+            strut_axis: linkage.strut_axis,
+            wheel_center: point(points, PointId::WheelCenter)?,
             spin_axis: design_spin_axis(&wheel),
             tyre_radius: wheel.tyre_loaded_radius,
-            steer_axis,
-            geometric_rc,
+            steer_axis: linkage.steer_axis,
+            geometric_rc: linkage.geometric_rc,
             spring,
             damper,
         })
+    }
+
+    /// The rods, in constraint-row order.
+    pub fn rods(&self) -> &[Rod] {
+        &self.rods
+    }
+
+    /// The wheel centre at the design position (m, left frame).
+    pub fn wheel_center(&self) -> DVec3 {
+        self.wheel_center
+    }
+
+    /// The unit spin axis at the design position, outboard.
+    pub fn spin_axis(&self) -> DVec3 {
+        self.spin_axis
+    }
+
+    /// The spring, if the design gives its points.
+    pub fn spring(&self) -> Option<&Strut> {
+        self.spring.as_ref()
+    }
+
+    /// The MacPherson strut axis, if the topology has one.
+    pub fn strut_axis(&self) -> Option<&StrutAxis> {
+        self.strut_axis.as_ref()
     }
 
     /// Number of kinematic constraint rows (rods + strut rows); always 5 for a valid topology.
@@ -323,26 +280,126 @@ impl CornerModel {
         self.rods.len() + if self.strut_axis.is_some() { 2 } else { 0 }
     }
 
-    /// Constraint row `row` (rods first, then the strut's two rows, then the drive): its label
-    /// and the points it joins.
+    /// Constraint row `row` (rods first, then the strut's two rows, then the drive).
     pub fn row_constraint(&self, row: usize) -> Constraint {
         if let Some(rod) = self.rods.get(row) {
-            return Constraint {
-                label: rod.label.clone(),
-                points: vec![rod.inner_point, rod.outer_point],
-            };
+            return rod.constraint();
         }
         if self.strut_axis.is_some() && row < self.rods.len() + 2 {
-            return Constraint {
-                label: "strut axis through the top mount (strut_lower–strut_top)".into(),
-                points: vec!["strut_top", "strut_lower"],
-            };
+            return Constraint::StrutAxis;
         }
-        Constraint {
-            label: "travel drive (wheel moved to the requested travel)".into(),
-            points: Vec::new(),
+        Constraint::TravelDrive
+    }
+}
+
+impl Linkage {
+    /// What the lower end of a spring or damper (`what`) is fixed to.
+    fn mount(&self, what: &'static str, on: LowerMount) -> Result<Mount, ModelError> {
+        match on {
+            LowerMount::Knuckle => Ok(Mount::Knuckle),
+            LowerMount::Lca => self.lower_arm.map(Mount::Arm).ok_or(ModelError::NoSuchArm {
+                what,
+                mount: "lower arm (lca)",
+            }),
+            LowerMount::Uca => self.upper_arm.map(Mount::Arm).ok_or(ModelError::NoSuchArm {
+                what,
+                mount: "upper arm (uca)",
+            }),
         }
     }
+}
+
+/// Double wishbone: the two A-arms (two rods each) and the tie rod; the steer axis through the
+/// outer ball joints; the roll centre from the arm planes.
+fn double_wishbone(points: &Hardpoints) -> Result<Linkage, ModelError> {
+    use PointId::*;
+    let lower = arm(points, [LcaFront, LcaRear, LcaOuter])?;
+    let upper = arm(points, [UcaFront, UcaRear, UcaOuter])?;
+    let [lca_front_leg, lca_rear_leg] = lower_arm_legs(points)?;
+    let rods = vec![
+        lca_front_leg,
+        lca_rear_leg,
+        rod("upper arm front leg", [UcaFront, UcaOuter], points, false)?,
+        rod("upper arm rear leg", [UcaRear, UcaOuter], points, false)?,
+        rod("tie rod", [TierodInner, TierodOuter], points, true)?,
+    ];
+    Ok(Linkage {
+        rods,
+        strut_axis: None,
+        steer_axis: SteerAxisDef::KnucklePoints {
+            lower: lower.outer,
+            upper: upper.outer,
+        },
+        geometric_rc: GeometricRcDef::TwoArms { lower, upper },
+        lower_arm: Some(lower),
+        upper_arm: Some(upper),
+    })
+}
+
+/// MacPherson: the lower A-arm, the tie rod and the strut axis through the top mount; the steer
+/// axis from the lower ball joint to the top mount.
+fn macpherson(points: &Hardpoints) -> Result<Linkage, ModelError> {
+    use PointId::*;
+    let lower = arm(points, [LcaFront, LcaRear, LcaOuter])?;
+    let top = point(points, StrutTop)?;
+    let strut_lower = point(points, StrutLower)?;
+    let axis = top - strut_lower;
+    if axis.length() < MIN_LINK_LENGTH {
+        return Err(ModelError::ZeroLengthLink {
+            name: "strut",
+            ends: [StrutLower, StrutTop],
+            length_mm: m_to_mm(axis.length()),
+        });
+    }
+    let axis = axis.normalize();
+    let n1 = axis.any_orthonormal_vector();
+    let n2 = axis.cross(n1);
+    let [lca_front_leg, lca_rear_leg] = lower_arm_legs(points)?;
+    let rods = vec![
+        lca_front_leg,
+        lca_rear_leg,
+        rod("tie rod", [TierodInner, TierodOuter], points, true)?,
+    ];
+    Ok(Linkage {
+        rods,
+        strut_axis: Some(StrutAxis {
+            top,
+            lower: strut_lower,
+            normals: [n1, n2],
+        }),
+        steer_axis: SteerAxisDef::KnuckleToBody {
+            lower: lower.outer,
+            top,
+        },
+        geometric_rc: GeometricRcDef::ArmAndStrut { lower },
+        lower_arm: Some(lower),
+        upper_arm: None,
+    })
+}
+
+/// Five-link: five rods, link `steer_link` on the rack; the steer axis is the rack screw axis
+/// and there is no classical roll-centre construction.
+fn five_link(points: &Hardpoints, steer_link: Option<u8>) -> Result<Linkage, ModelError> {
+    let steer_link = match steer_link {
+        Some(n @ 1..=5) => n,
+        other => return Err(ModelError::SteerLink(other)),
+    };
+    const NAMES: [&str; 5] = ["link1", "link2", "link3", "link4", "link5"];
+    let rods = (1u8..=5)
+        .zip(NAMES)
+        .map(|(n, name)| {
+            let (inner, outer) = PointId::link(n).ok_or(ModelError::SteerLink(Some(n)))?;
+            rod(name, [inner, outer], points, n == steer_link)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Linkage {
+        rods,
+        strut_axis: None,
+        steer_axis: SteerAxisDef::RackScrewAxis,
+        geometric_rc: GeometricRcDef::Undefined,
+        lower_arm: None,
+        upper_arm: None,
+    })
 }
 
 /// The unit spin axis at design position, pointing outboard, from static camber γ and toe δ
@@ -359,45 +416,48 @@ pub fn design_spin_axis(wheel: &WheelSetup) -> DVec3 {
     DVec3::new(sin_toe * cos_camber, cos_toe * cos_camber, -sin_camber)
 }
 
+/// A point the topology requires.
+fn point(points: &Hardpoints, id: PointId) -> Result<DVec3, ModelError> {
+    points.get(id).ok_or(ModelError::MissingPoint(id))
+}
+
+/// An arm from its front and rear inner points and its outer ball joint.
+fn arm(points: &Hardpoints, [front, rear, outer]: [PointId; 3]) -> Result<Arm, ModelError> {
+    Ok(Arm {
+        front: point(points, front)?,
+        rear: point(points, rear)?,
+        outer: point(points, outer)?,
+    })
+}
+
 /// The two legs of the lower A-arm, which double wishbones and struts share.
 fn lower_arm_legs(points: &Hardpoints) -> Result<[Rod; 2], ModelError> {
+    use PointId::*;
     Ok([
-        rod(
-            "lower arm front leg",
-            "lca_front",
-            "lca_outer",
-            points,
-            false,
-        )?,
-        rod("lower arm rear leg", "lca_rear", "lca_outer", points, false)?,
+        rod("lower arm front leg", [LcaFront, LcaOuter], points, false)?,
+        rod("lower arm rear leg", [LcaRear, LcaOuter], points, false)?,
     ])
 }
 
 fn rod(
-    name: &str,
-    inner: &'static str,
-    outer: &'static str,
+    name: &'static str,
+    ends: [PointId; 2],
     points: &Hardpoints,
     rack_driven: bool,
 ) -> Result<Rod, ModelError> {
-    let body = points
-        .get(inner)
-        .ok_or_else(|| ModelError::MissingPoint(inner.into()))?;
-    let knuckle = points
-        .get(outer)
-        .ok_or_else(|| ModelError::MissingPoint(outer.into()))?;
-    let label = format!("{name} ({inner}–{outer})");
+    let body = point(points, ends[0])?;
+    let knuckle = point(points, ends[1])?;
     let length = (knuckle - body).length();
     if length < MIN_LINK_LENGTH {
         return Err(ModelError::ZeroLengthLink {
-            label,
+            name,
+            ends,
             length_mm: m_to_mm(length),
         });
     }
     Ok(Rod {
-        label,
-        inner_point: inner,
-        outer_point: outer,
+        name,
+        ends,
         body,
         knuckle,
         length,
@@ -405,16 +465,19 @@ fn rod(
     })
 }
 
+/// A spring's or damper's two ends, if given (both or neither).
 fn strut_between(
     points: &Hardpoints,
-    upper: &'static str,
-    lower: &'static str,
+    upper: PointId,
+    lower: PointId,
+    what: &'static str,
 ) -> Result<Option<(DVec3, DVec3)>, ModelError> {
     match (points.get(upper), points.get(lower)) {
         // A spring or damper of no length has no direction: no motion ratio, no force line.
         (Some(u), Some(l)) if (u - l).length() < MIN_LINK_LENGTH => {
             Err(ModelError::ZeroLengthLink {
-                label: format!("the {} ({upper}–{lower})", lower.trim_end_matches("_lower")),
+                name: what,
+                ends: [upper, lower],
                 length_mm: m_to_mm((u - l).length()),
             })
         }

@@ -1,9 +1,8 @@
 //! The editable design: plain data in SI units, left-corner hardpoints in the ISO 8855 vehicle
 //! frame (see the module doc of [`crate::kinematics`]). Files map onto it in `crate::io`.
 
-use std::collections::BTreeMap;
-
-use glam::DVec3;
+use super::points::PointId;
+pub use super::points::{Hardpoints, mirror_y};
 
 /// Suspension topology of one axle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -28,70 +27,75 @@ impl Topology {
     }
 
     /// Hardpoints this topology cannot be built without (left corner).
-    pub fn required_points(self) -> &'static [&'static str] {
-        match self {
-            Topology::DoubleWishbone => &[
-                "lca_front",
-                "lca_rear",
-                "lca_outer",
-                "uca_front",
-                "uca_rear",
-                "uca_outer",
-                "tierod_inner",
-                "tierod_outer",
-                "wheel_center",
-            ],
-            Topology::MacPherson => &[
-                "lca_front",
-                "lca_rear",
-                "lca_outer",
-                "strut_top",
-                "strut_lower",
-                "tierod_inner",
-                "tierod_outer",
-                "wheel_center",
-            ],
-            Topology::FiveLink => &[
-                "link1_inner",
-                "link1_outer",
-                "link2_inner",
-                "link2_outer",
-                "link3_inner",
-                "link3_outer",
-                "link4_inner",
-                "link4_outer",
-                "link5_inner",
-                "link5_outer",
-                "wheel_center",
-            ],
-        }
+    pub fn required_points(self) -> &'static [PointId] {
+        let all = self.points();
+        &all[..all.len() - self.optional_points().len()]
     }
 
     /// Hardpoints this topology accepts but does not need (spring and damper ends).
-    pub fn optional_points(self) -> &'static [&'static str] {
+    pub fn optional_points(self) -> &'static [PointId] {
+        let all = self.points();
+        let optional = match self {
+            Topology::MacPherson => 2,
+            Topology::DoubleWishbone | Topology::FiveLink => 4,
+        };
+        &all[all.len() - optional..]
+    }
+
+    /// Every point this topology knows: the required ones, then the optional ones.
+    pub fn points(self) -> &'static [PointId] {
+        use PointId::*;
         match self {
-            Topology::MacPherson => &["spring_lower", "spring_upper"],
-            Topology::DoubleWishbone | Topology::FiveLink => &[
-                "spring_lower",
-                "spring_upper",
-                "damper_lower",
-                "damper_upper",
+            Topology::DoubleWishbone => &[
+                LcaFront,
+                LcaRear,
+                LcaOuter,
+                UcaFront,
+                UcaRear,
+                UcaOuter,
+                TierodInner,
+                TierodOuter,
+                WheelCenter,
+                SpringLower,
+                SpringUpper,
+                DamperLower,
+                DamperUpper,
+            ],
+            Topology::MacPherson => &[
+                LcaFront,
+                LcaRear,
+                LcaOuter,
+                StrutTop,
+                StrutLower,
+                TierodInner,
+                TierodOuter,
+                WheelCenter,
+                SpringLower,
+                SpringUpper,
+            ],
+            Topology::FiveLink => &[
+                Link1Inner,
+                Link1Outer,
+                Link2Inner,
+                Link2Outer,
+                Link3Inner,
+                Link3Outer,
+                Link4Inner,
+                Link4Outer,
+                Link5Inner,
+                Link5Outer,
+                WheelCenter,
+                SpringLower,
+                SpringUpper,
+                DamperLower,
+                DamperUpper,
             ],
         }
     }
 
-    /// Whether `name` is a point of this topology.
-    pub fn knows_point(self, name: &str) -> bool {
-        self.required_points().contains(&name) || self.optional_points().contains(&name)
-    }
-
-    /// Whether the point sits on the body (or subframe) rather than on the knuckle or an arm.
-    pub fn is_body_point(name: &str) -> bool {
-        name.ends_with("_inner")
-            || name.ends_with("_front")
-            || name.ends_with("_rear")
-            || name.ends_with("_upper")
-            || name == "strut_top"
+    /// Whether `point` is a point of this topology.
+    pub fn knows_point(self, point: PointId) -> bool {
+        self.points().contains(&point)
     }
 }
 
@@ -137,37 +141,6 @@ pub struct WheelSetup {
     pub tyre_loaded_radius: f64,
 }
 
-/// Named points (m, vehicle frame). Ordered by name so files and tables come out stable.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Hardpoints(pub BTreeMap<String, DVec3>);
-
-impl Hardpoints {
-    /// The point called `name`, if any.
-    pub fn get(&self, name: &str) -> Option<DVec3> {
-        self.0.get(name).copied()
-    }
-
-    /// Sets (or adds) a point.
-    pub fn set(&mut self, name: &str, point: DVec3) {
-        self.0.insert(name.to_owned(), point);
-    }
-
-    /// The same points mirrored in the vehicle's XZ plane (Y -> -Y).
-    pub fn mirrored(&self) -> Hardpoints {
-        Hardpoints(
-            self.0
-                .iter()
-                .map(|(name, p)| (name.clone(), mirror_y(*p)))
-                .collect(),
-        )
-    }
-}
-
-/// Mirrors a point or vector in the vehicle XZ plane (Y -> -Y).
-pub fn mirror_y(v: DVec3) -> DVec3 {
-    DVec3::new(v.x, -v.y, v.z)
-}
-
 /// One axle: topology, load paths and the left-corner hardpoints.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AxleDesign {
@@ -200,8 +173,8 @@ impl AxleDesign {
     /// The right corner's points in the vehicle frame: mirrored left points with the overrides.
     pub fn right_hardpoints(&self) -> Hardpoints {
         let mut right = self.hardpoints.mirrored();
-        for (name, p) in &self.right_overrides.0 {
-            right.set(name, *p);
+        for (id, p) in self.right_overrides.iter() {
+            right.set(id, p);
         }
         right
     }
@@ -364,6 +337,14 @@ impl Design {
         match position {
             AxlePosition::Front => self.front.as_ref(),
             AxlePosition::Rear => self.rear.as_ref(),
+        }
+    }
+
+    /// The axle at `position`, to edit.
+    pub fn axle_mut(&mut self, position: AxlePosition) -> Option<&mut AxleDesign> {
+        match position {
+            AxlePosition::Front => self.front.as_mut(),
+            AxlePosition::Rear => self.rear.as_mut(),
         }
     }
 }

@@ -11,9 +11,73 @@ use super::corner::{CornerModel, GeometricRcDef, Mount, SteerAxisDef, Strut};
 use super::design::{AxlePosition, Brakes, Drive};
 use super::solver::{CornerState, SolveOptions};
 
-/// Why a metric has no value at this pose. Written as an empty CSV field, "—"/"∞" in the UI.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Undefined(pub &'static str);
+/// Why a metric has no value at this pose. Written as an empty CSV field with
+/// [`Undefined::reason`] in the `undefined` column; "∞" in the UI where
+/// [`Undefined::at_infinity`], "—" otherwise.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Undefined {
+    NoSpring,
+    NoDamper,
+    /// Anti-geometry: the side-view line from the reaction point to the SVIC is vertical.
+    VerticalForceLine,
+    NotDriven,
+    /// Multi-link steer axis: rack travel does not rotate the knuckle.
+    RackDoesNotTurnKnuckle,
+    HorizontalSteerAxis,
+    /// An instant centre: the knuckle does not turn in that view.
+    NoTurnInView,
+    /// An instant centre more than 10 km away.
+    BeyondTenKilometres,
+    NoStrut,
+    /// The geometric roll centre of a five-link.
+    NoClassicalConstruction,
+    ArmPlanesCoincide,
+    /// A roll centre: a contact patch has no velocity to draw a line along.
+    ContactPatchStill,
+    /// A roll centre: the left and right lines are one line.
+    LinesCoincide,
+    /// A roll centre: the left and right lines are parallel.
+    LinesParallel,
+    /// Ackermann: the wheels point straight ahead.
+    StraightAhead,
+}
+
+impl Undefined {
+    /// The reason as the CSV's `undefined` column and the UI's tooltips give it.
+    pub fn reason(self) -> &'static str {
+        match self {
+            Undefined::NoSpring => "no spring points in the design",
+            Undefined::NoDamper => "no damper points in the design",
+            Undefined::VerticalForceLine => "the side-view force line is vertical",
+            Undefined::NotDriven => "the axle is not driven",
+            Undefined::RackDoesNotTurnKnuckle => "rack motion does not turn the knuckle",
+            Undefined::HorizontalSteerAxis => "the steer axis is horizontal",
+            Undefined::NoTurnInView => "the knuckle does not turn in this view: centre at infinity",
+            Undefined::BeyondTenKilometres => "instant centre beyond 10 km: treated as at infinity",
+            Undefined::NoStrut => "no strut",
+            Undefined::NoClassicalConstruction => "no classical construction for a five-link",
+            Undefined::ArmPlanesCoincide => "the arm planes coincide",
+            Undefined::ContactPatchStill => "a contact patch does not move",
+            Undefined::LinesCoincide => "left and right lines coincide",
+            Undefined::LinesParallel => "left and right lines are parallel: at infinity",
+            Undefined::StraightAhead => "wheels straight ahead",
+        }
+    }
+
+    /// Whether the value is undefined because it lies at infinity (a length or a centre).
+    pub fn at_infinity(self) -> bool {
+        matches!(
+            self,
+            Undefined::NoTurnInView | Undefined::BeyondTenKilometres | Undefined::LinesParallel
+        )
+    }
+}
+
+impl std::fmt::Display for Undefined {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.reason())
+    }
+}
 
 /// A metric that may be undefined.
 pub type Metric = Result<f64, Undefined>;
@@ -80,8 +144,8 @@ pub struct CornerMetrics {
     pub geometric_fvic: Result<[f64; 3], Undefined>,
 }
 
-const NO_SPRING: Undefined = Undefined("no spring points in the design");
-const NO_DAMPER: Undefined = Undefined("no damper points in the design");
+const NO_SPRING: Undefined = Undefined::NoSpring;
+const NO_DAMPER: Undefined = Undefined::NoDamper;
 
 impl CornerMetrics {
     /// Computes every corner metric at `state`. `design_patch` is the contact patch at the
@@ -135,7 +199,7 @@ impl CornerMetrics {
             let run = twist.omega.y * (contact_patch.x - point.x) + patch_velocity.z;
             let rise = twist.omega.y * (contact_patch.z - point.z) - patch_velocity.x;
             if run.abs() < 1e-12 {
-                return Err(Undefined("the side-view force line is vertical"));
+                return Err(Undefined::VerticalForceLine);
             }
             let tan_theta = toward_other_axle * rise / run;
             Ok(share * tan_theta * context.wheelbase / context.cg_height)
@@ -146,7 +210,7 @@ impl CornerMetrics {
         };
         let anti_brake = anti(brake_point, context.brake_share);
         let anti_drive = match context.drive {
-            Drive::None => Err(Undefined("the axle is not driven")),
+            Drive::None => Err(Undefined::NotDriven),
             Drive::HalfShaft => anti(wheel_center, context.drive_share),
             Drive::SolidAxle => anti(contact_patch, context.drive_share),
         };
@@ -213,7 +277,7 @@ fn steer_axis(
         SteerAxisDef::RackScrewAxis => state
             .per_rack
             .screw_axis(options.min_rotation_rate)
-            .ok_or(Undefined("rack motion does not turn the knuckle"))?,
+            .ok_or(Undefined::RackDoesNotTurnKnuckle)?,
     };
     let direction = if direction.z < 0.0 {
         -direction
@@ -221,7 +285,7 @@ fn steer_axis(
         direction
     };
     if direction.z < 1e-6 {
-        return Err(Undefined("the steer axis is horizontal"));
+        return Err(Undefined::HorizontalSteerAxis);
     }
     Ok(SteerAxis { point, direction })
 }
@@ -244,14 +308,10 @@ fn axis_at_height(axis: &SteerAxis, z: f64) -> DVec3 {
 fn view_pole(omega_normal: f64, p: f64, q: f64, far: f64) -> Result<(f64, f64), Undefined> {
     let offset = (p / omega_normal, q / omega_normal);
     if !(offset.0.is_finite() && offset.1.is_finite()) {
-        return Err(Undefined(
-            "the knuckle does not turn in this view: centre at infinity",
-        ));
+        return Err(Undefined::NoTurnInView);
     }
     if offset.0.hypot(offset.1) > far {
-        return Err(Undefined(
-            "instant centre beyond 10 km: treated as at infinity",
-        ));
+        return Err(Undefined::BeyondTenKilometres);
     }
     Ok(offset)
 }
@@ -324,18 +384,18 @@ fn geometric_fvic(
         GeometricRcDef::TwoArms { lower, upper } => (arm_plane(lower), arm_plane(upper)),
         GeometricRcDef::ArmAndStrut { lower } => {
             let Some(strut) = &model.strut_axis else {
-                return Err(Undefined("no strut"));
+                return Err(Undefined::NoStrut);
             };
             let axis = state.pose.vector(strut.top - strut.lower);
             (arm_plane(lower), trace(axis, strut.top))
         }
         GeometricRcDef::Undefined => {
-            return Err(Undefined("no classical construction for a five-link"));
+            return Err(Undefined::NoClassicalConstruction);
         }
     };
     let ic = first.cross(second);
     if ic.length() < 1e-12 {
-        return Err(Undefined("the arm planes coincide"));
+        return Err(Undefined::ArmPlanesCoincide);
     }
     Ok(ic.to_array())
 }

@@ -24,6 +24,7 @@ pub mod axle;
 pub mod corner;
 pub mod design;
 pub mod metrics;
+pub mod points;
 pub mod pose;
 pub mod posed;
 pub mod solver;
@@ -37,6 +38,7 @@ pub use design::{
     Vehicle, WheelSetup,
 };
 pub use metrics::{CornerMetrics, Metric, Undefined};
+pub use points::{Mounting, Part, PointId};
 pub use pose::{Pose, Twist};
 pub use posed::{LinkKind, PosedCorner, PosedPoint};
 pub use solver::{Constraint, CornerInput, CornerState, SolveError, SolveOptions, TravelReference};

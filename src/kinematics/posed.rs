@@ -5,6 +5,7 @@ use glam::DVec3;
 
 use super::corner::CornerModel;
 use super::metrics::lower_end;
+use super::points::PointId;
 use super::solver::CornerState;
 
 /// What a link is, for drawing.
@@ -18,13 +19,11 @@ pub enum LinkKind {
     Strut,
 }
 
-/// A named hardpoint where it is now.
+/// A hardpoint where it is now.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PosedPoint {
-    pub name: &'static str,
+    pub id: PointId,
     pub position: DVec3,
-    /// Fixed to the body (or moving only with the rack).
-    pub on_body: bool,
 }
 
 /// A posed corner: points, links, the knuckle's points, wheel, spring and damper.
@@ -51,13 +50,9 @@ impl CornerModel {
         let mut points = Vec::with_capacity(16);
         let mut links = Vec::with_capacity(6);
         let mut knuckle_points = Vec::with_capacity(6);
-        let push = |points: &mut Vec<PosedPoint>, name, position, on_body| {
-            if !points.iter().any(|p: &PosedPoint| p.name == name) {
-                points.push(PosedPoint {
-                    name,
-                    position,
-                    on_body,
-                });
+        let push = |points: &mut Vec<PosedPoint>, id, position| {
+            if !points.iter().any(|p: &PosedPoint| p.id == id) {
+                points.push(PosedPoint { id, position });
             }
         };
         for rod in &self.rods {
@@ -67,8 +62,9 @@ impl CornerModel {
                 rod.body
             };
             let outer = pose.point(rod.knuckle);
-            push(&mut points, rod.inner_point, inner, true);
-            push(&mut points, rod.outer_point, outer, false);
+            let [inner_point, outer_point] = rod.ends;
+            push(&mut points, inner_point, inner);
+            push(&mut points, outer_point, outer);
             if !knuckle_points.contains(&outer) {
                 knuckle_points.push(outer);
             }
@@ -81,13 +77,13 @@ impl CornerModel {
         }
         if let Some(strut) = &self.strut_axis {
             let lower = pose.point(strut.lower);
-            push(&mut points, "strut_top", strut.top, true);
-            push(&mut points, "strut_lower", lower, false);
+            push(&mut points, PointId::StrutTop, strut.top);
+            push(&mut points, PointId::StrutLower, lower);
             knuckle_points.push(lower);
             links.push((lower, strut.top, LinkKind::Strut));
         }
         let wheel_center = pose.point(self.wheel_center);
-        push(&mut points, "wheel_center", wheel_center, false);
+        push(&mut points, PointId::WheelCenter, wheel_center);
         knuckle_points.push(wheel_center);
         let ends = |strut: &super::corner::Strut| {
             let (lower, _) = lower_end(strut, state);
@@ -95,14 +91,14 @@ impl CornerModel {
         };
         let spring = self.spring.as_ref().map(ends);
         if let Some((upper, lower)) = spring {
-            push(&mut points, "spring_upper", upper, true);
-            push(&mut points, "spring_lower", lower, false);
+            push(&mut points, PointId::SpringUpper, upper);
+            push(&mut points, PointId::SpringLower, lower);
         }
         // A MacPherson strut is its own damper: its points are already named.
         let damper = self.damper.as_ref().map(ends);
         if let (Some((upper, lower)), None) = (damper, &self.strut_axis) {
-            push(&mut points, "damper_upper", upper, true);
-            push(&mut points, "damper_lower", lower, false);
+            push(&mut points, PointId::DamperUpper, upper);
+            push(&mut points, PointId::DamperLower, lower);
         }
         PosedCorner {
             points,

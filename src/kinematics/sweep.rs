@@ -33,6 +33,14 @@ impl Motion {
         }
     }
 
+    /// The unit of the input column (mm of travel or rack, degrees of roll).
+    pub fn input_unit(self) -> crate::units::Unit {
+        match self {
+            Motion::Roll => crate::units::Unit::Deg,
+            Motion::Bump | Motion::Steer => crate::units::Unit::Mm,
+        }
+    }
+
     /// An input value in its edge unit, for messages.
     pub fn describe_input(self, value: f64) -> String {
         match self {

@@ -4,7 +4,7 @@
 
 use glam::{DVec3, Mat4, Quat, Vec3};
 
-use crate::kinematics::{AxleModel, AxlePosition, LinkKind, PosedCorner, Side, SweepStep};
+use crate::kinematics::{AxleModel, AxlePosition, LinkKind, PointId, PosedCorner, Side, SweepStep};
 
 /// Per-instance data of a mesh: its transform from the unit mesh and a linear-RGB colour.
 #[repr(C)]
@@ -22,18 +22,18 @@ pub struct LineVertex {
     pub color: [f32; 4],
 }
 
-/// A hardpoint of one corner: which axle, which side, which name.
+/// A hardpoint of one corner in the view: which axle, which side, which point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct PointId {
+pub struct PointRef {
     pub axle: AxlePosition,
     pub side: Side,
-    pub name: &'static str,
+    pub point: PointId,
 }
 
 /// A pickable point and where it is drawn.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pickable {
-    pub id: PointId,
+    pub id: PointRef,
     pub position: Vec3,
     pub on_body: bool,
 }
@@ -55,13 +55,13 @@ pub struct Construction {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SceneOptions {
     pub construction: Construction,
-    pub selected: Option<PointId>,
-    pub hovered: Option<PointId>,
+    pub selected: Option<PointRef>,
+    pub hovered: Option<PointRef>,
     pub labels: bool,
     /// Leave out the wheels (to see the links in a side view).
     pub hide_wheels: bool,
     /// Points of a constraint that cannot be met, drawn red and larger.
-    pub flagged: [Option<PointId>; 2],
+    pub flagged: [Option<PointRef>; 2],
 }
 
 /// A text label at a world position (drawn by the UI layer, which has fonts).
@@ -241,21 +241,21 @@ impl Scene {
         let mut roll_centres = Vec::new();
         for axle in axles {
             let posed = [
-                (Side::Left, axle.model.left.posed(&axle.step.state.left)),
+                (Side::Left, axle.model.left().posed(&axle.step.state.left)),
                 (
                     Side::Right,
-                    mirrored(axle.model.right.posed(&axle.step.state.right)),
+                    mirrored(axle.model.right().posed(&axle.step.state.right)),
                 ),
             ];
             for (side, corner) in &posed {
-                scene.corner(axle.model.position, *side, corner, options);
+                scene.corner(axle.model.position(), *side, corner, options);
             }
-            if axle.model.position == AxlePosition::Front {
+            if axle.model.position() == AxlePosition::Front {
                 // The steering rack joins the two tie-rod inner points.
                 let inner = |c: &PosedCorner| {
                     c.points
                         .iter()
-                        .find(|p| p.name == "tierod_inner")
+                        .find(|p| p.id == PointId::TierodInner)
                         .map(|p| v3(p.position))
                 };
                 if let (Some(l), Some(r)) = (inner(&posed[0].1), inner(&posed[1].1)) {
@@ -332,10 +332,10 @@ impl Scene {
         }
         self.include(v3(corner.contact_patch));
         for point in &corner.points {
-            let id = PointId {
+            let id = PointRef {
                 axle,
                 side,
-                name: point.name,
+                point: point.id,
             };
             let position = v3(point.position);
             let (radius, color) = if options.flagged.contains(&Some(id)) {
@@ -344,7 +344,7 @@ impl Scene {
                 (JOINT_RADIUS * 1.6, Palette::selected())
             } else if options.hovered == Some(id) {
                 (JOINT_RADIUS * 1.35, Palette::hovered())
-            } else if point.on_body {
+            } else if point.id.on_body() {
                 (JOINT_RADIUS, Palette::body_point())
             } else {
                 (JOINT_RADIUS, Palette::knuckle_point())
@@ -354,11 +354,11 @@ impl Scene {
             self.pickable.push(Pickable {
                 id,
                 position,
-                on_body: point.on_body,
+                on_body: point.id.on_body(),
             });
             if options.labels {
                 self.labels.push(Label {
-                    text: point.name.to_owned(),
+                    text: point.id.name().to_owned(),
                     position,
                 });
             }

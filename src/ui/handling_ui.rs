@@ -5,33 +5,33 @@
 use eframe::egui;
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
 
-use crate::app::HardpointApp;
-use crate::handling::{HandlingReport, ResponsePoint};
-use crate::io::handling_json::roll_per_g;
+use super::{Shown, ViewState};
+use crate::handling::{HandlingReport, ResponsePoint, roll_per_g};
 use crate::ride::G;
 use crate::units::rad_to_deg;
 
 /// The window, when View ▸ Handling is on.
-pub fn handling_ui(ctx: &egui::Context, app: &mut HardpointApp) {
-    let mut open = app.ui.handling_window;
+pub fn handling_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Shown<'_>) {
+    let mut open = view.ui.handling_window;
     egui::Window::new("Handling")
         .open(&mut open)
         .default_width(640.0)
         .show(ctx, |ui| {
             ui.add(
-                egui::Slider::new(&mut app.ui.handling_speed_kph, 20.0..=250.0)
+                egui::Slider::new(&mut view.ui.handling_speed_kph, 20.0..=250.0)
                     .suffix(" km/h")
                     .text("speed"),
             );
-            let current = match app.handling(false) {
-                Ok(r) => r,
-                Err(message) => {
+            let current = match shown.handling {
+                Some(Ok(r)) => r,
+                Some(Err(message)) => {
                     ui.label(format!("— {message}"));
                     return;
                 }
+                None => return,
             };
-            let baseline = app.handling(true).ok();
-            figures_ui(ui, &current, baseline.as_ref());
+            let baseline = shown.baseline_handling;
+            figures_ui(ui, current, baseline);
             let log_f = |p: &ResponsePoint| p.frequency.log10();
             type Pick = fn(&ResponsePoint) -> f64;
             let plots: [(&str, &str, Pick, Pick); 3] = [
@@ -72,10 +72,10 @@ pub fn handling_ui(ctx: &egui::Context, app: &mut HardpointApp) {
                                     r.response.iter().map(|p| [log_f(p), value(p)]).collect()
                                 };
                                 plot.line(
-                                    Line::new("current", PlotPoints::from(points(&current)))
+                                    Line::new("current", PlotPoints::from(points(current)))
                                         .width(2.0),
                                 );
-                                if let Some(b) = &baseline {
+                                if let Some(b) = baseline {
                                     plot.line(
                                         Line::new("baseline", PlotPoints::from(points(b)))
                                             .style(LineStyle::dashed_loose()),
@@ -89,7 +89,7 @@ pub fn handling_ui(ctx: &egui::Context, app: &mut HardpointApp) {
                 });
             }
         });
-    app.ui.handling_window = open;
+    view.ui.handling_window = open;
 }
 
 /// A figure of the report; `None` where it does not exist (no resonance peak).

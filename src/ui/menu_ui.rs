@@ -2,111 +2,119 @@
 
 use eframe::egui;
 
-use crate::app::{
-    AxlesShown, BUMP_RANGE_MM, Command, HardpointApp, MotionChoice, RACK_RANGE_MM, ROLL_RANGE_DEG,
+use super::{
+    AxlesShown, BUMP_RANGE_MM, Command, MotionChoice, RACK_RANGE_MM, ROLL_RANGE_DEG, Shown,
+    ViewState,
 };
-use crate::io::presets::PRESETS;
 
 /// File, Edit and View menus, then the motion and pose controls.
-pub fn menu_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
+pub fn menu_ui(
+    ui: &mut egui::Ui,
+    view: &mut ViewState,
+    shown: &Shown<'_>,
+    commands: &mut Vec<Command>,
+) {
     egui::MenuBar::new().ui(ui, |ui| {
         ui.menu_button("File", |ui| {
             ui.menu_button("New from preset", |ui| {
-                for (i, (name, _)) in PRESETS.iter().enumerate() {
+                for (i, name) in shown.design_presets.iter().enumerate() {
                     if ui.button(*name).clicked() {
-                        app.commands.push(Command::NewFromPreset(i));
+                        commands.push(Command::NewFromPreset(i));
                     }
                 }
             });
             if ui.button("Open…").clicked() {
-                app.commands.push(Command::OpenDialog);
+                commands.push(Command::OpenDialog);
             }
             ui.menu_button("Open recent", |ui| {
-                for path in app.ui.recent.clone() {
+                for path in view.ui.recent.clone() {
                     if ui.button(path.display().to_string()).clicked() {
-                        app.commands.push(Command::Open(path));
+                        commands.push(Command::Open(path));
                     }
                 }
             });
             if ui.button("Save").clicked() {
-                app.commands.push(Command::Save);
+                commands.push(Command::Save);
             }
             if ui.button("Save as…").clicked() {
-                app.commands.push(Command::SaveAsDialog);
+                commands.push(Command::SaveAsDialog);
             }
             ui.separator();
             if ui.button("Export hardpoint table (CSV)…").clicked() {
-                app.commands.push(Command::ExportHardpointsDialog);
+                commands.push(Command::ExportHardpointsDialog);
             }
             if ui.button("Export curves (CSV)…").clicked() {
-                app.commands.push(Command::ExportCurvesDialog);
+                commands.push(Command::ExportCurvesDialog);
             }
             if ui.button("Export view (PNG)…").clicked() {
-                app.commands.push(Command::ExportViewDialog);
+                commands.push(Command::ExportViewDialog);
             }
             ui.separator();
             if ui.button("Quit").clicked() {
-                app.commands.push(Command::Quit);
+                commands.push(Command::Quit);
             }
         });
         ui.menu_button("Edit", |ui| {
-            let (can_undo, can_redo) = app.can_undo();
+            let (can_undo, can_redo) = (shown.can_undo, shown.can_redo);
             if ui
                 .add_enabled(can_undo, egui::Button::new("Undo"))
                 .clicked()
             {
-                app.commands.push(Command::Undo);
+                commands.push(Command::Undo);
             }
             if ui
                 .add_enabled(can_redo, egui::Button::new("Redo"))
                 .clicked()
             {
-                app.commands.push(Command::Redo);
+                commands.push(Command::Redo);
             }
             ui.separator();
             if ui.button("Set as baseline").clicked() {
-                app.commands.push(Command::SetBaseline);
+                commands.push(Command::SetBaseline);
             }
             if ui
-                .add_enabled(app.baseline.is_some(), egui::Button::new("Clear baseline"))
+                .add_enabled(
+                    shown.baseline.is_some(),
+                    egui::Button::new("Clear baseline"),
+                )
                 .clicked()
             {
-                app.commands.push(Command::ClearBaseline);
+                commands.push(Command::ClearBaseline);
             }
             ui.separator();
-            ui.checkbox(&mut app.ui.symmetric, "Edit left and right together");
+            ui.checkbox(&mut view.ui.symmetric, "Edit left and right together");
         });
         ui.menu_button("View", |ui| {
-            ui.checkbox(&mut app.ui.steer_axis, "Steer axis");
-            ui.checkbox(&mut app.ui.front_view, "Front-view ICs and roll centre");
-            ui.checkbox(&mut app.ui.side_view, "Side-view IC and anti line");
-            ui.checkbox(&mut app.ui.roll_axis, "Roll axis");
-            ui.checkbox(&mut app.ui.labels, "Labels");
-            ui.checkbox(&mut app.ui.hide_wheels, "Hide wheels");
+            ui.checkbox(&mut view.ui.steer_axis, "Steer axis");
+            ui.checkbox(&mut view.ui.front_view, "Front-view ICs and roll centre");
+            ui.checkbox(&mut view.ui.side_view, "Side-view IC and anti line");
+            ui.checkbox(&mut view.ui.roll_axis, "Roll axis");
+            ui.checkbox(&mut view.ui.labels, "Labels");
+            ui.checkbox(&mut view.ui.hide_wheels, "Hide wheels");
             ui.separator();
-            ui.checkbox(&mut app.ui.ride_window, "Ride & roll");
-            ui.checkbox(&mut app.ui.handling_window, "Handling");
+            ui.checkbox(&mut view.ui.ride_window, "Ride & roll");
+            ui.checkbox(&mut view.ui.handling_window, "Handling");
         });
         ui.separator();
-        let before = app.ui.motion;
+        let before = view.ui.motion;
         egui::ComboBox::from_label("motion")
-            .selected_text(motion_name(app.ui.motion))
+            .selected_text(motion_name(view.ui.motion))
             .show_ui(ui, |ui| {
                 for m in [MotionChoice::Bump, MotionChoice::Roll, MotionChoice::Steer] {
-                    ui.selectable_value(&mut app.ui.motion, m, motion_name(m));
+                    ui.selectable_value(&mut view.ui.motion, m, motion_name(m));
                 }
             });
-        if app.ui.motion != before {
-            app.ui.pose_value = 0.0;
+        if view.ui.motion != before {
+            view.ui.pose_value = 0.0;
         }
-        let (half, unit) = match app.ui.motion {
-            MotionChoice::Bump => (app.ui.bump_range_mm, " mm"),
-            MotionChoice::Roll => (app.ui.roll_range_deg, "°"),
-            MotionChoice::Steer => (app.ui.rack_range_mm, " mm"),
+        let (half, unit) = match view.ui.motion {
+            MotionChoice::Bump => (view.ui.bump_range_mm, " mm"),
+            MotionChoice::Roll => (view.ui.roll_range_deg, "°"),
+            MotionChoice::Steer => (view.ui.rack_range_mm, " mm"),
         };
         let range = -half..=half;
         ui.add(
-            egui::Slider::new(&mut app.ui.pose_value, range)
+            egui::Slider::new(&mut view.ui.pose_value, range)
                 .suffix(unit)
                 .text("pose"),
         );
@@ -115,20 +123,20 @@ pub fn menu_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
             .on_hover_text("back to the design position")
             .clicked()
         {
-            app.ui.pose_value = 0.0;
+            view.ui.pose_value = 0.0;
         }
         ui.menu_button("Ranges…", |ui| {
             egui::Grid::new("ranges").show(ui, |ui| {
                 ui.label("bump ±");
                 ui.add(
-                    egui::DragValue::new(&mut app.ui.bump_range_mm)
+                    egui::DragValue::new(&mut view.ui.bump_range_mm)
                         .range(BUMP_RANGE_MM.0..=BUMP_RANGE_MM.1)
                         .suffix(" mm"),
                 );
                 ui.end_row();
                 ui.label("roll ±");
                 ui.add(
-                    egui::DragValue::new(&mut app.ui.roll_range_deg)
+                    egui::DragValue::new(&mut view.ui.roll_range_deg)
                         .range(ROLL_RANGE_DEG.0..=ROLL_RANGE_DEG.1)
                         .speed(0.05)
                         .suffix("°"),
@@ -136,7 +144,7 @@ pub fn menu_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
                 ui.end_row();
                 ui.label("rack ±");
                 ui.add(
-                    egui::DragValue::new(&mut app.ui.rack_range_mm)
+                    egui::DragValue::new(&mut view.ui.rack_range_mm)
                         .range(RACK_RANGE_MM.0..=RACK_RANGE_MM.1)
                         .suffix(" mm"),
                 );
@@ -145,19 +153,19 @@ pub fn menu_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
         });
         ui.separator();
         egui::ComboBox::from_label("shown")
-            .selected_text(match app.ui.shown {
+            .selected_text(match view.ui.shown {
                 AxlesShown::Front => "front axle",
                 AxlesShown::Rear => "rear axle",
                 AxlesShown::Both => "both axles",
             })
             .show_ui(ui, |ui| {
-                ui.selectable_value(&mut app.ui.shown, AxlesShown::Front, "front axle");
-                ui.selectable_value(&mut app.ui.shown, AxlesShown::Rear, "rear axle");
-                ui.selectable_value(&mut app.ui.shown, AxlesShown::Both, "both axles");
+                ui.selectable_value(&mut view.ui.shown, AxlesShown::Front, "front axle");
+                ui.selectable_value(&mut view.ui.shown, AxlesShown::Rear, "rear axle");
+                ui.selectable_value(&mut view.ui.shown, AxlesShown::Both, "both axles");
             });
         ui.label("snap");
         ui.add(
-            egui::DragValue::new(&mut app.ui.snap_mm)
+            egui::DragValue::new(&mut view.ui.snap_mm)
                 .range(0.0..=10.0)
                 .speed(0.1)
                 .suffix(" mm"),

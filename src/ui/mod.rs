@@ -1,17 +1,53 @@
-//! The panels of the window, one file each. Every function is `*_ui`; they edit the app's
-//! fields directly and push commands for side effects, never solve or touch files themselves.
+//! The panels of the window, one file each. Every function is `*_ui`. Data flows one way: the
+//! UI reads a [`Shown`] (the design and everything derived from it, computed once per design
+//! revision by the app), edits only its own [`ViewState`], and asks for every change to the
+//! design and every side effect with a [`Command`]. It never solves, touches files or holds
+//! GPU resources (it paints the 3D view through a [`ViewPainter`]).
 
 use eframe::egui;
 
+pub mod command;
 pub mod handling_ui;
 pub mod menu_ui;
 pub mod plots_ui;
 pub mod readout_ui;
 pub mod ride_ui;
+pub mod state;
 pub mod table_ui;
 pub mod viewport_ui;
 
-use crate::app::{Command, HardpointApp};
+pub use command::Command;
+pub use ride_ui::RideFigures;
+pub use state::{
+    AxleChoice, AxlesShown, BUMP_RANGE_MM, DragState, MotionChoice, RACK_RANGE_MM, ROLL_RANGE_DEG,
+    UiState, ViewState,
+};
+pub use viewport_ui::ViewPainter;
+
+use crate::analysis::Analysis;
+use crate::handling::HandlingReport;
+use crate::kinematics::Design;
+
+/// What the UI draws this frame, read-only.
+pub struct Shown<'a> {
+    pub design: &'a Design,
+    pub analysis: &'a Analysis,
+    pub baseline: Option<&'a Analysis>,
+    /// The Ride & roll window's figures (computed while it is open), or why there are none.
+    pub ride: Option<&'a Result<RideFigures, String>>,
+    /// The Handling window's report and the baseline's (computed while it is open).
+    pub handling: Option<&'a Result<HandlingReport, String>>,
+    pub baseline_handling: Option<&'a HandlingReport>,
+    /// The last file operation's outcome.
+    pub status: &'a str,
+    pub can_undo: bool,
+    pub can_redo: bool,
+    /// A command waits for "discard unsaved changes?".
+    pub asking_to_discard: bool,
+    /// The shipped designs and ride presets, by name.
+    pub design_presets: &'a [&'a str],
+    pub ride_presets: &'a [&'a str],
+}
 
 /// Keyboard shortcuts: Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo, Ctrl+S save, Ctrl+O open,
 /// Ctrl+Q quit.
@@ -42,34 +78,42 @@ pub fn shortcuts_ui(ctx: &egui::Context, commands: &mut Vec<Command>) {
 }
 
 /// The whole window: menu and toolbar, table, readout, plots, status line, 3D view.
-pub fn main_ui(ui: &mut egui::Ui, app: &mut HardpointApp, frame: &mut eframe::Frame) {
-    egui::Panel::top("menu").show(ui, |ui| menu_ui::menu_ui(ui, app));
-    egui::Panel::bottom("status").show(ui, |ui| status_ui(ui, app));
+pub fn main_ui(
+    ui: &mut egui::Ui,
+    view: &mut ViewState,
+    shown: &Shown<'_>,
+    commands: &mut Vec<Command>,
+    painter: Option<&mut dyn ViewPainter>,
+) {
+    egui::Panel::top("menu").show(ui, |ui| menu_ui::menu_ui(ui, view, shown, commands));
+    egui::Panel::bottom("status").show(ui, |ui| status_ui(ui, shown));
     egui::Panel::bottom("plots")
         .resizable(true)
         .default_size(300.0)
-        .show(ui, |ui| plots_ui::plots_ui(ui, app));
+        .show(ui, |ui| plots_ui::plots_ui(ui, view, shown));
     egui::Panel::left("table")
         .resizable(true)
         .default_size(330.0)
-        .show(ui, |ui| table_ui::table_ui(ui, app));
+        .show(ui, |ui| table_ui::table_ui(ui, view, shown, commands));
     egui::Panel::right("readout")
         .resizable(true)
         .default_size(300.0)
-        .show(ui, |ui| readout_ui::readout_ui(ui, app));
-    egui::CentralPanel::no_frame().show(ui, |ui| viewport_ui::viewport_ui(ui, app, frame));
-    ride_ui::ride_ui(ui.ctx(), app);
-    handling_ui::handling_ui(ui.ctx(), app);
-    discard_prompt_ui(ui.ctx(), app);
+        .show(ui, |ui| readout_ui::readout_ui(ui, view, shown));
+    egui::CentralPanel::no_frame().show(ui, |ui| {
+        viewport_ui::viewport_ui(ui, view, shown, commands, painter)
+    });
+    ride_ui::ride_ui(ui.ctx(), view, shown, commands);
+    handling_ui::handling_ui(ui.ctx(), view, shown);
+    discard_prompt_ui(ui.ctx(), shown, commands);
 }
 
 /// The status line: the first problem of the analysis (where a sweep locks and which link), or
 /// the last file operation.
-fn status_ui(ui: &mut egui::Ui, app: &HardpointApp) {
+fn status_ui(ui: &mut egui::Ui, shown: &Shown<'_>) {
     ui.horizontal(|ui| {
-        let problems = app.analysis.problems();
+        let problems = shown.analysis.problems();
         if problems.is_empty() {
-            ui.label(&app.status);
+            ui.label(shown.status);
         } else {
             ui.colored_label(
                 egui::Color32::from_rgb(190, 30, 30),
@@ -84,10 +128,10 @@ fn status_ui(ui: &mut egui::Ui, app: &HardpointApp) {
 }
 
 /// "Discard unsaved changes?" before New, Open or Quit.
-fn discard_prompt_ui(ctx: &egui::Context, app: &mut HardpointApp) {
-    let Some(command) = app.pending_discard.clone() else {
+fn discard_prompt_ui(ctx: &egui::Context, shown: &Shown<'_>, commands: &mut Vec<Command>) {
+    if !shown.asking_to_discard {
         return;
-    };
+    }
     egui::Window::new("Unsaved changes")
         .collapsible(false)
         .resizable(false)
@@ -96,14 +140,10 @@ fn discard_prompt_ui(ctx: &egui::Context, app: &mut HardpointApp) {
             ui.label("The design has unsaved changes. Discard them?");
             ui.horizontal(|ui| {
                 if ui.button("Discard").clicked() {
-                    // The command runs once without asking; the edits stay marked unsaved
-                    // until it actually replaces the design.
-                    app.discard_confirmed = true;
-                    app.pending_discard = None;
-                    app.commands.push(command);
+                    commands.push(Command::Discard(true));
                 }
                 if ui.button("Cancel").clicked() {
-                    app.pending_discard = None;
+                    commands.push(Command::Discard(false));
                 }
             });
         });

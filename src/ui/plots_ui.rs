@@ -6,50 +6,43 @@ use eframe::egui;
 
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
 
-use crate::app::{HardpointApp, MotionChoice};
-use crate::io::sweep_csv::{metric_names, metric_value, unit_of};
-use crate::kinematics::{Motion, Sweep};
-use crate::units::{m_to_mm, rad_to_deg};
+use super::{MotionChoice, Shown, ViewState};
+use crate::kinematics::{Motion, Side, Sweep};
+use crate::metric::MetricId;
 
 /// The input of a step in the motion's edge unit.
 fn input(motion: Motion, value: f64) -> f64 {
-    match motion {
-        Motion::Roll => rad_to_deg(value),
-        Motion::Bump | Motion::Steer => m_to_mm(value),
-    }
+    motion.input_unit().from_si(value)
 }
 
-/// The (input, value) points of a metric; undefined values break the line.
-fn series(sweep: &Sweep, name: &str) -> Vec<[f64; 2]> {
+/// The (input, value) points of a metric (left wheel); undefined values break the line.
+fn series(sweep: &Sweep, metric: MetricId) -> Vec<[f64; 2]> {
     sweep
         .steps
         .iter()
         .map(|s| {
-            let y = match metric_value(name, s) {
-                Some(Ok(v)) => v,
-                _ => f64::NAN,
-            };
+            let y = metric.value(s, Side::Left, 0.0).unwrap_or(f64::NAN);
             [input(sweep.motion, s.input), y]
         })
         .collect()
 }
 
 /// The plot area: a picker, then the chosen plots in a grid.
-pub fn plots_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
-    let position = app.ui.table_axle.position();
-    let motion = app.ui.motion.motion();
+pub fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_>) {
+    let position = view.ui.table_axle.position();
+    let motion = view.ui.motion.motion();
     ui.horizontal(|ui| {
         ui.menu_button("Choose plots…", |ui| {
             egui::ScrollArea::vertical()
                 .max_height(400.0)
                 .show(ui, |ui| {
-                    for name in metric_names() {
-                        let mut on = app.ui.plots.iter().any(|p| p == name);
-                        if ui.checkbox(&mut on, name).changed() {
+                    for metric in MetricId::plottable() {
+                        let mut on = view.ui.plots.contains(&metric);
+                        if ui.checkbox(&mut on, metric.column()).changed() {
                             if on {
-                                app.ui.plots.push(name.to_owned());
+                                view.ui.plots.push(metric);
                             } else {
-                                app.ui.plots.retain(|p| p != name);
+                                view.ui.plots.retain(|p| *p != metric);
                             }
                         }
                     }
@@ -61,7 +54,7 @@ pub fn plots_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
             motion.input_column()
         ));
     });
-    let Some(solved) = app.analysis.axle(position) else {
+    let Some(solved) = shown.analysis.axle(position) else {
         ui.label("— no curves: the axle cannot be solved (see the status line)");
         return;
     };
@@ -72,33 +65,33 @@ pub fn plots_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
         ));
         return;
     };
-    let baseline = app
+    let baseline = shown
         .baseline
-        .as_ref()
         .and_then(|b| b.axle(position))
         .and_then(|a| a.sweep(motion));
-    let marker = if app.ui.motion == MotionChoice::Steer
+    let marker = if view.ui.motion == MotionChoice::Steer
         && position == crate::kinematics::AxlePosition::Rear
     {
         0.0
     } else {
-        app.ui.pose_value
+        view.ui.pose_value
     };
     let columns = 3usize;
     let width = ((ui.available_width() - 12.0 * columns as f32) / columns as f32).max(120.0);
     let height = 200.0;
-    let plots = app.ui.plots.clone();
+    let plots = view.ui.plots.clone();
     egui::ScrollArea::vertical().show(ui, |ui| {
         for row in plots.chunks(columns) {
             ui.horizontal(|ui| {
-                for name in row {
-                    let unit = unit_of(name);
-                    Plot::new(("plot", name.as_str()))
+                for &metric in row {
+                    let name = metric.column();
+                    let unit = metric.unit().symbol();
+                    Plot::new(("plot", name))
                         .width(width)
                         .height(height)
                         .x_axis_label(motion.input_column())
                         .y_axis_label(if unit.is_empty() {
-                            name.clone()
+                            name.to_owned()
                         } else {
                             format!("{name} [{unit}]")
                         })
@@ -106,12 +99,12 @@ pub fn plots_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
                         .allow_scroll(false)
                         .show(ui, |plot| {
                             plot.line(
-                                Line::new("current", PlotPoints::from(series(current, name)))
+                                Line::new("current", PlotPoints::from(series(current, metric)))
                                     .width(2.0),
                             );
                             if let Some(b) = baseline {
                                 plot.line(
-                                    Line::new("baseline", PlotPoints::from(series(b, name)))
+                                    Line::new("baseline", PlotPoints::from(series(b, metric)))
                                         .style(LineStyle::dashed_loose())
                                         .width(1.5),
                                 );

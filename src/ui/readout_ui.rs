@@ -3,111 +3,51 @@
 
 use eframe::egui;
 
-use crate::app::HardpointApp;
-use crate::io::sweep_csv::{metric_value, unit_of};
-use crate::kinematics::SweepStep;
-
-const GROUPS: &[(&str, &[&str])] = &[
-    (
-        "Wheel alignment",
-        &[
-            "camber_deg",
-            "toe_deg",
-            "half_track_change_mm",
-            "wheelbase_change_mm",
-        ],
-    ),
-    (
-        "Steer axis",
-        &[
-            "caster_deg",
-            "kpi_deg",
-            "scrub_radius_mm",
-            "caster_trail_mm",
-            "mechanical_trail_mm",
-            "kingpin_offset_mm",
-        ],
-    ),
-    (
-        "Roll and pitch geometry",
-        &[
-            "roll_centre_z_mm",
-            "roll_centre_geometric_z_mm",
-            "fvic_y_mm",
-            "fvic_z_mm",
-            "fvsa_mm",
-            "svic_x_mm",
-            "svic_z_mm",
-            "svsa_mm",
-            "anti_brake_pct",
-            "anti_drive_pct",
-        ],
-    ),
-    (
-        "Rates and ratios",
-        &[
-            "camber_gain_deg_per_mm",
-            "bump_steer_deg_per_mm",
-            "spring_motion_ratio",
-            "damper_motion_ratio",
-        ],
-    ),
-];
-
-/// The design-position step of a bump sweep.
-fn design_step(sweep: &crate::kinematics::Sweep) -> Option<&SweepStep> {
-    sweep.design_step()
-}
+use super::{Shown, ViewState};
+use crate::kinematics::Side;
+use crate::metric::{Group, MetricId};
 
 /// The readout panel.
-pub fn readout_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
-    let position = app.ui.table_axle.position();
+pub fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>) {
+    let position = view.ui.table_axle.position();
     ui.heading(format!("{} axle at design position", position.name()));
-    let Some(current) = app
+    let Some(current) = shown
         .analysis
         .axle(position)
-        .and_then(|a| design_step(&a.bump))
+        .and_then(|a| a.bump.design_step())
     else {
         ui.label("— no solution (see the status line)");
         return;
     };
-    let baseline = app
+    let baseline = shown
         .baseline
-        .as_ref()
         .and_then(|b| b.axle(position))
-        .and_then(|a| design_step(&a.bump));
+        .and_then(|a| a.bump.design_step());
+    let value = |id: MetricId, step: &crate::kinematics::SweepStep| id.value(step, Side::Left, 0.0);
     egui::ScrollArea::vertical().show(ui, |ui| {
-        for (group, names) in GROUPS {
-            egui::CollapsingHeader::new(*group)
+        for group in Group::ALL {
+            egui::CollapsingHeader::new(group.title())
                 .default_open(true)
                 .show(ui, |ui| {
-                    egui::Grid::new(group)
+                    egui::Grid::new(group.title())
                         .num_columns(3)
                         .striped(true)
                         .show(ui, |ui| {
-                            for name in *names {
-                                ui.label(*name);
-                                match metric_value(name, current) {
-                                    Some(Ok(v)) => {
-                                        ui.monospace(format_value(v, unit_of(name)));
+                            for &id in group.members() {
+                                ui.label(id.column());
+                                let now = value(id, current);
+                                match now {
+                                    Ok(v) => {
+                                        ui.monospace(format_value(v, id.unit().symbol()));
                                     }
-                                    Some(Err(reason)) => {
-                                        let symbol = if reason.0.contains("infinity") {
-                                            "∞"
-                                        } else {
-                                            "—"
-                                        };
-                                        ui.monospace(symbol).on_hover_text(reason.0);
-                                    }
-                                    None => {
-                                        ui.label("");
+                                    Err(reason) => {
+                                        let symbol =
+                                            if reason.at_infinity() { "∞" } else { "—" };
+                                        ui.monospace(symbol).on_hover_text(reason.reason());
                                     }
                                 }
-                                match (
-                                    baseline.and_then(|b| metric_value(name, b)),
-                                    metric_value(name, current),
-                                ) {
-                                    (Some(Ok(b)), Some(Ok(c))) if (c - b).abs() > 1e-9 => {
+                                match (baseline.map(|b| value(id, b)), now) {
+                                    (Some(Ok(b)), Ok(c)) if (c - b).abs() > 1e-9 => {
                                         ui.monospace(format!("Δ {:+.4}", c - b));
                                     }
                                     _ => {

@@ -4,35 +4,49 @@
 
 use eframe::egui;
 
-use crate::app::HardpointApp;
-use crate::io::ride_preset::RIDE_PRESETS;
-use crate::kinematics::{ArbSpec, BarSpec, DamperSpec, ElasticSetup, SpringSpec};
-use crate::ride::{AxleElastics, MassData, Mode, RideReport, SpringRate};
+use super::{Command, Shown, ViewState};
+use crate::ride::{Check, MassData, Mode, PresetError, PresetSetup, RideReport};
+
+/// What the window shows: the design's ride and roll figures, the checks against the chosen
+/// preset, the mass data, and the set-up that preset asks for (or why it cannot be met).
+#[derive(Clone, Debug)]
+pub struct RideFigures {
+    pub report: RideReport,
+    pub checks: Vec<Check>,
+    pub mass: MassData,
+    pub setup: Result<PresetSetup, PresetError>,
+}
 
 /// The window, when View ▸ Ride & roll is on.
-pub fn ride_ui(ctx: &egui::Context, app: &mut HardpointApp) {
-    let mut open = app.ui.ride_window;
+pub fn ride_ui(
+    ctx: &egui::Context,
+    view: &mut ViewState,
+    shown: &Shown<'_>,
+    commands: &mut Vec<Command>,
+) {
+    let mut open = view.ui.ride_window;
     egui::Window::new("Ride & roll").open(&mut open).default_width(520.0).show(ctx, |ui| {
-        let preset_name = RIDE_PRESETS.get(app.ui.ride_preset).map_or("olley_comfort", |(n, _)| n);
+        let preset_name = shown.ride_presets.get(view.ui.ride_preset).copied().unwrap_or("olley_comfort");
         egui::ComboBox::from_label("preset")
             .selected_text(preset_name)
             .show_ui(ui, |ui| {
-                for (i, (name, _)) in RIDE_PRESETS.iter().enumerate() {
-                    ui.selectable_value(&mut app.ui.ride_preset, i, *name);
+                for (i, name) in shown.ride_presets.iter().enumerate() {
+                    ui.selectable_value(&mut view.ui.ride_preset, i, *name);
                 }
             });
-        let ride = match app.ride() {
-            Ok(r) => r,
-            Err(message) => {
+        let figures = match shown.ride {
+            Some(Ok(r)) => r,
+            Some(Err(message)) => {
                 ui.label(format!("— {message}"));
                 return;
             }
+            None => return,
         };
-        let (report, checks, mass, preset_setup) = ride;
-        match &preset_setup {
+        let RideFigures { report, checks, mass, setup } = figures;
+        match setup {
             Ok(setup) => {
                 if ui.button("Apply the preset's springs, bars and dampers to the design").clicked() {
-                    apply(app, &setup.elastics);
+                    commands.push(Command::ApplyRideSetup(Box::new(setup.elastics)));
                 }
             }
             Err(e) => {
@@ -47,7 +61,7 @@ pub fn ride_ui(ctx: &egui::Context, app: &mut HardpointApp) {
             report.roll_gradient.to_degrees(),
             report.front_load_transfer_share
         ));
-        modes_ui(ui, &report, &mass);
+        modes_ui(ui, report, mass);
         egui::Grid::new("ride table").striped(true).num_columns(3).show(ui, |ui| {
             ui.strong("");
             ui.strong("front");
@@ -71,38 +85,7 @@ pub fn ride_ui(ctx: &egui::Context, app: &mut HardpointApp) {
             );
         }
     });
-    app.ui.ride_window = open;
-}
-
-/// Puts a preset's set-up into the design (springs at the spring, bars as torsional rates).
-fn apply(app: &mut HardpointApp, elastics: &[AxleElastics; 2]) {
-    for (axle, e) in [app.design.front.as_mut(), app.design.rear.as_mut()]
-        .into_iter()
-        .zip(elastics)
-    {
-        let Some(axle) = axle else { continue };
-        let Some(current) = axle.elastics else {
-            continue;
-        };
-        axle.elastics = Some(ElasticSetup {
-            spring: Some(match e.spring {
-                SpringRate::AtSpring(k) => SpringSpec::AtSpring(k),
-                SpringRate::AtWheel(k) => SpringSpec::AtWheel(k),
-            }),
-            arb: e.arb.map(|bar| ArbSpec {
-                bar: BarSpec::Rate(bar.torsional_rate),
-                lever_arm: bar.lever_arm,
-                motion_ratio: bar.motion_ratio,
-            }),
-            damper: e.damper_rate.map(|rate| DamperSpec {
-                rate,
-                bump: None,
-                rebound: None,
-            }),
-            ..current
-        });
-    }
-    app.status = "applied the ride preset's springs, bars and dampers (undo with Ctrl+Z)".into();
+    view.ui.ride_window = open;
 }
 
 /// The two mode shapes over a side view: wheels at the axles, the body line at rest (grey) and

@@ -2,29 +2,30 @@
 
 use eframe::egui;
 
-use crate::app::{AxleChoice, HardpointApp};
+use super::{AxleChoice, Command, Shown, ViewState};
 use crate::io::hardpoint_csv::MAX_COORDINATE_MM;
-use crate::kinematics::{Side, Topology};
-use crate::render::PointId;
-use crate::units::{m_to_mm, mm_to_m};
+use crate::kinematics::Side;
+use crate::render::PointRef;
+use crate::units::Unit;
 
 /// The table of the chosen axle. Left-corner coordinates by default; with symmetric editing
 /// off, a Right tab edits right-side overrides (vehicle frame, Y < 0).
-pub fn table_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
+pub fn table_ui(
+    ui: &mut egui::Ui,
+    view: &mut ViewState,
+    shown: &Shown<'_>,
+    commands: &mut Vec<Command>,
+) {
     ui.horizontal(|ui| {
-        ui.selectable_value(&mut app.ui.table_axle, AxleChoice::Front, "Front");
-        ui.selectable_value(&mut app.ui.table_axle, AxleChoice::Rear, "Rear");
+        ui.selectable_value(&mut view.ui.table_axle, AxleChoice::Front, "Front");
+        ui.selectable_value(&mut view.ui.table_axle, AxleChoice::Rear, "Rear");
     });
-    let position = app.ui.table_axle.position();
-    let symmetric = app.ui.symmetric;
-    let side = match app.selected {
-        Some(p) if p.axle == position && !symmetric => p.side,
+    let position = view.ui.table_axle.position();
+    let side = match view.selected {
+        Some(p) if p.axle == position && !view.ui.symmetric => p.side,
         _ => Side::Left,
     };
-    let Some(axle) = (match position {
-        crate::kinematics::AxlePosition::Front => app.design.front.as_mut(),
-        crate::kinematics::AxlePosition::Rear => app.design.rear.as_mut(),
-    }) else {
+    let Some(axle) = shown.design.axle(position) else {
         ui.label(format!("The design has no {} axle.", position.name()));
         return;
     };
@@ -36,6 +37,14 @@ pub fn table_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
             Side::Right => "right (overrides)",
         }
     ));
+    let right;
+    let points = match side {
+        Side::Left => &axle.hardpoints,
+        Side::Right => {
+            right = axle.right_hardpoints();
+            &right
+        }
+    };
     let mut select = None;
     egui::ScrollArea::vertical().show(ui, |ui| {
         egui::Grid::new("hardpoints")
@@ -46,40 +55,26 @@ pub fn table_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
                     ui.strong(header);
                 }
                 ui.end_row();
-                let names: Vec<String> = axle.hardpoints.0.keys().cloned().collect();
-                for name in names {
-                    let Some(&static_name) = [
-                        axle.topology.required_points(),
-                        axle.topology.optional_points(),
-                    ]
-                    .concat()
-                    .iter()
-                    .find(|n| **n == name) else {
-                        continue;
-                    };
-                    let id = PointId {
+                // The left corner's points, shown at the side's coordinates.
+                for (id, _) in axle.hardpoints.iter() {
+                    let mut point = points.get(id).unwrap_or_default();
+                    let id = PointRef {
                         axle: position,
                         side,
-                        name: static_name,
+                        point: id,
                     };
-                    let selected = app.selected == Some(id);
-                    let label = ui.selectable_label(selected, &name);
+                    let label = ui.selectable_label(view.selected == Some(id), id.point.name());
                     if label.clicked() {
                         select = Some(id);
                     }
-                    ui.label(if Topology::is_body_point(&name) {
+                    ui.label(if id.point.on_body() {
                         "body"
                     } else {
                         "knuckle"
                     });
-                    let mut point = match side {
-                        Side::Left => axle.hardpoints.get(&name),
-                        Side::Right => axle.right_hardpoints().get(&name),
-                    }
-                    .unwrap_or_default();
                     let mut changed = false;
                     for k in 0..3 {
-                        let mut mm = m_to_mm(point[k]);
+                        let mut mm = Unit::Mm.from_si(point[k]);
                         let response = ui
                             .add(
                                 egui::DragValue::new(&mut mm)
@@ -90,7 +85,7 @@ pub fn table_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
                             )
                             .labelled_by(label.id);
                         if response.changed() && mm.is_finite() {
-                            point[k] = mm_to_m(mm);
+                            point[k] = Unit::Mm.to_si(mm);
                             changed = true;
                         }
                         if response.gained_focus() || response.drag_started() {
@@ -98,16 +93,16 @@ pub fn table_ui(ui: &mut egui::Ui, app: &mut HardpointApp) {
                         }
                     }
                     if changed {
-                        match side {
-                            Side::Left => axle.hardpoints.set(&name, point),
-                            Side::Right => axle.right_overrides.set(&name, point),
-                        }
+                        commands.push(Command::MovePoint {
+                            point: id,
+                            to: point,
+                        });
                     }
                     ui.end_row();
                 }
             });
     });
     if let Some(id) = select {
-        app.selected = Some(id);
+        view.selected = Some(id);
     }
 }

@@ -4,7 +4,7 @@
 use glam::DVec3;
 use hardpoint::kinematics::{
     AxleDesign, AxleModel, AxlePosition, Brakes, CornerModel, CornerState, Design, Drive,
-    Hardpoints, LowerMount, Motion, SolveOptions, Sweep, SweepRange, SweepSpec, Topology,
+    Hardpoints, LowerMount, Motion, PointId, SolveOptions, Sweep, SweepRange, SweepSpec, Topology,
     TravelReference, Vehicle, WheelSetup,
 };
 
@@ -12,7 +12,8 @@ use hardpoint::kinematics::{
 pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
     let mut hardpoints = Hardpoints::default();
     for (name, p) in points {
-        hardpoints.set(name, DVec3::from_array(*p));
+        let id = PointId::from_name(name).expect("a hardpoint name");
+        hardpoints.set(id, DVec3::from_array(*p));
     }
     Design {
         name: "test".into(),
@@ -112,7 +113,7 @@ pub fn try_sweep(
 /// alone: rod lengths, and the strut axis passing through the top mount.
 pub fn max_constraint_error(model: &CornerModel, state: &CornerState) -> f64 {
     let mut worst: f64 = 0.0;
-    for rod in &model.rods {
+    for rod in model.rods() {
         let body = if rod.rack_driven {
             rod.body + DVec3::Y * state.input.rack
         } else {
@@ -121,7 +122,7 @@ pub fn max_constraint_error(model: &CornerModel, state: &CornerState) -> f64 {
         let length = (state.pose.point(rod.knuckle) - body).length();
         worst = worst.max((length - rod.length).abs());
     }
-    if let Some(strut) = &model.strut_axis {
+    if let Some(strut) = model.strut_axis() {
         let lower = state.pose.point(strut.lower);
         let axis = state.pose.vector(strut.top - strut.lower).normalize();
         let off = (strut.top - lower) - axis * axis.dot(strut.top - lower);
@@ -179,7 +180,7 @@ impl Rng {
             AxlePosition::Rear => perturbed.rear.as_mut(),
         }
         .expect("axle");
-        for point in axle.hardpoints.0.values_mut() {
+        for point in axle.hardpoints.values_mut() {
             *point += DVec3::new(self.symmetric(), self.symmetric(), self.symmetric()) * amplitude;
         }
         perturbed

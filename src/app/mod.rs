@@ -1,37 +1,27 @@
-//! The eframe app: owns the design (plain data, undoable), the analysis derived from it, the
-//! UI state (persisted) and the GPU resources of the 3D view (absent without wgpu). UI
-//! functions (`crate::ui`) edit the design and push [`Command`]s; this module runs them after
-//! the UI pass: files, dialogs, undo, baseline.
+//! The eframe app: owns the design (plain data, undoable), what is derived from it (cached per
+//! design revision, [`derived`]), the UI's state (persisted) and the GPU resources of the 3D
+//! view (absent without wgpu). Each frame the UI (`crate::ui`) reads a [`Shown`] and pushes
+//! [`Command`]s; this module runs them after the UI pass: edits, files, dialogs, undo,
+//! baseline. The UI never sees this type.
 
 use std::path::{Path, PathBuf};
 
 use eframe::egui;
-use serde::{Deserialize, Serialize};
 
-use crate::analysis::{Analysis, AnalysisSettings};
+use crate::analysis::Analysis;
+use crate::handling::HandlingReport;
 use crate::io::{self, presets::PRESETS};
-use crate::kinematics::SweepRange;
-use crate::kinematics::{AxlePosition, Design, Motion};
-use crate::render::{Camera, Construction, PointId, StandardView};
-use crate::units::{deg_to_rad, mm_to_m};
+use crate::kinematics::{Design, Side};
+use crate::render::PointRef;
+use crate::ride::AxleElastics;
+use crate::ui::{RideFigures, Shown, UiState, ViewState};
 
-/// A side effect the UI asks for; run after the UI pass.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Command {
-    NewFromPreset(usize),
-    Open(PathBuf),
-    OpenDialog,
-    Save,
-    SaveAsDialog,
-    ExportHardpointsDialog,
-    ExportCurvesDialog,
-    ExportViewDialog,
-    Undo,
-    Redo,
-    SetBaseline,
-    ClearBaseline,
-    Quit,
-}
+mod derived;
+mod view_gpu;
+
+pub use crate::ui::Command;
+pub use derived::Derived;
+pub use view_gpu::ViewGpu;
 
 /// Which file dialog to show.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -46,182 +36,21 @@ pub enum Dialog {
 /// from tests).
 pub type PathPicker = Box<dyn FnMut(Dialog) -> Option<PathBuf>>;
 
-/// The motion the plots and the pose slider use.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum MotionChoice {
-    #[default]
-    Bump,
-    Roll,
-    Steer,
-}
-
-impl MotionChoice {
-    pub fn motion(self) -> Motion {
-        match self {
-            MotionChoice::Bump => Motion::Bump,
-            MotionChoice::Roll => Motion::Roll,
-            MotionChoice::Steer => Motion::Steer,
-        }
-    }
-
-    /// The input in SI from the edge unit (mm or deg).
-    pub fn to_si(self, value: f64) -> f64 {
-        match self {
-            MotionChoice::Roll => deg_to_rad(value),
-            MotionChoice::Bump | MotionChoice::Steer => mm_to_m(value),
-        }
-    }
-}
-
-/// Front or rear, persisted.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum AxleChoice {
-    #[default]
-    Front,
-    Rear,
-}
-
-impl AxleChoice {
-    pub fn position(self) -> AxlePosition {
-        match self {
-            AxleChoice::Front => AxlePosition::Front,
-            AxleChoice::Rear => AxlePosition::Rear,
-        }
-    }
-}
-
-/// What the 3D view shows.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum AxlesShown {
-    Front,
-    Rear,
-    #[default]
-    Both,
-}
-
-/// The half-ranges "Ranges…" offers (bump ± mm, roll ± deg, rack ± mm).
-pub const BUMP_RANGE_MM: (f64, f64) = (1.0, 300.0);
-pub const ROLL_RANGE_DEG: (f64, f64) = (0.1, 10.0);
-pub const RACK_RANGE_MM: (f64, f64) = (1.0, 200.0);
-
-/// UI state that persists between runs (leniently: unknown or missing fields take defaults).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct UiState {
-    /// Metric columns plotted (CONVENTIONS.md names).
-    pub plots: Vec<String>,
-    pub motion: MotionChoice,
-    /// Pose input in mm (bump, steer) or deg (roll).
-    pub pose_value: f64,
-    /// The axle the table and readout show.
-    pub table_axle: AxleChoice,
-    pub shown: AxlesShown,
-    pub steer_axis: bool,
-    pub front_view: bool,
-    pub side_view: bool,
-    pub roll_axis: bool,
-    pub labels: bool,
-    pub hide_wheels: bool,
-    /// Snap dragged coordinates to this many mm (0 = off).
-    pub snap_mm: f64,
-    /// Edit left and right together (the right corner mirrors the left).
-    pub symmetric: bool,
-    pub recent: Vec<PathBuf>,
-    /// The Ride & roll window is open.
-    pub ride_window: bool,
-    /// The Handling window is open, and its speed (km/h).
-    pub handling_window: bool,
-    pub handling_speed_kph: f64,
-    /// The ride preset chosen (index into the shipped ones).
-    pub ride_preset: usize,
-    /// Sweep ranges: bump ± mm, roll ± deg, rack ± mm.
-    pub bump_range_mm: f64,
-    pub roll_range_deg: f64,
-    pub rack_range_mm: f64,
-    /// Camera: target (m), distance (m), yaw, pitch (rad).
-    pub camera: Option<([f32; 3], f32, f32, f32)>,
-}
-
-impl Default for UiState {
-    fn default() -> Self {
-        UiState {
-            plots: [
-                "camber_deg",
-                "toe_deg",
-                "roll_centre_z_mm",
-                "caster_deg",
-                "kpi_deg",
-                "scrub_radius_mm",
-                "anti_brake_pct",
-                "spring_motion_ratio",
-                "half_track_change_mm",
-            ]
-            .map(String::from)
-            .to_vec(),
-            motion: MotionChoice::Bump,
-            pose_value: 0.0,
-            table_axle: AxleChoice::Front,
-            shown: AxlesShown::Both,
-            steer_axis: false,
-            front_view: false,
-            side_view: false,
-            roll_axis: false,
-            labels: false,
-            hide_wheels: false,
-            snap_mm: 0.5,
-            symmetric: true,
-            recent: Vec::new(),
-            ride_window: false,
-            handling_window: false,
-            handling_speed_kph: 100.0,
-            ride_preset: 0,
-            bump_range_mm: 80.0,
-            roll_range_deg: 3.0,
-            rack_range_mm: 40.0,
-            camera: None,
-        }
-    }
-}
-
-impl UiState {
-    /// The construction geometry switched on.
-    pub fn construction(&self) -> Construction {
-        Construction {
-            steer_axis: self.steer_axis,
-            front_view: self.front_view,
-            side_view: self.side_view,
-            roll_axis: self.roll_axis,
-        }
-    }
-}
-
-/// A drag of a hardpoint in the 3D view.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DragState {
-    pub point: PointId,
-    /// World position where the drag started.
-    pub start_world: glam::Vec3,
-    /// The design coordinate (m) of the point when the drag started.
-    pub start_design: glam::DVec3,
-}
-
 /// The application.
 pub struct HardpointApp {
     pub design: Design,
     /// What was last saved or opened (for the unsaved-changes mark).
     pub saved: Design,
     pub path: Option<PathBuf>,
-    pub analysis: Analysis,
-    analysed: Option<(Design, AnalysisSettings)>,
-    pub baseline: Option<Analysis>,
-    /// The design the baseline was taken from.
-    pub baseline_design: Option<Design>,
-    pub ui: UiState,
-    pub camera: Camera,
-    pub selected: Option<PointId>,
-    pub hovered: Option<PointId>,
-    pub drag: Option<DragState>,
+    /// The analysis, ride and handling figures of the current design, each computed once per
+    /// design revision (and setting).
+    pub derived: Derived,
+    /// The baseline: its design, analysis, and handling report (computed while shown).
+    pub baseline: Option<(Design, Derived)>,
+    /// The UI's own state: persisted settings, camera, selection, drag.
+    pub view: ViewState,
     pub status: String,
+    /// Commands the UI (or a test) asked for, run after the UI pass.
     pub commands: Vec<Command>,
     undo: Vec<Design>,
     redo: Vec<Design>,
@@ -235,12 +64,59 @@ pub struct HardpointApp {
     /// Quit ran: the close request that follows is not asked about again.
     quitting: bool,
     pub picker: PathPicker,
-    pub view: Option<crate::ui::viewport_ui::ViewGpu>,
+    pub gpu: Option<ViewGpu>,
     /// The title last sent to the window (sent again only when it changes).
     shown_title: Option<String>,
 }
 
 const UI_STATE_KEY: &str = "hardpoint-ui";
+
+/// The names of the shipped designs (File menu) and ride presets (Ride & roll window).
+struct Presets {
+    designs: Vec<&'static str>,
+    rides: Vec<&'static str>,
+}
+
+impl Presets {
+    fn new() -> Presets {
+        Presets {
+            designs: PRESETS.iter().map(|(name, _)| *name).collect(),
+            rides: io::ride_preset::RIDE_PRESETS
+                .iter()
+                .map(|(name, _)| *name)
+                .collect(),
+        }
+    }
+}
+
+/// What the UI draws, from the app's parts (borrowed one by one, so the view state can be
+/// lent to the UI mutably beside it).
+fn shown<'a>(
+    design: &'a Design,
+    derived: &'a Derived,
+    baseline: &'a Option<(Design, Derived)>,
+    status: &'a str,
+    (can_undo, can_redo): (bool, bool),
+    asking_to_discard: bool,
+    presets: &'a Presets,
+) -> Shown<'a> {
+    Shown {
+        design,
+        analysis: &derived.analysis,
+        baseline: baseline.as_ref().map(|(_, b)| &b.analysis),
+        ride: derived.ride_cached(),
+        handling: derived.handling_cached(),
+        baseline_handling: baseline
+            .as_ref()
+            .and_then(|(_, b)| b.handling_cached()?.as_ref().ok()),
+        status,
+        can_undo,
+        can_redo,
+        asking_to_discard,
+        design_presets: &presets.designs,
+        ride_presets: &presets.rides,
+    }
+}
 
 impl HardpointApp {
     /// The app on `design` (or the built-in default), with UI state from storage if any.
@@ -250,10 +126,7 @@ impl HardpointApp {
             .and_then(|s| eframe::get_value(s, UI_STATE_KEY))
             .unwrap_or_default();
         let mut app = HardpointApp::with_ui_state(ui);
-        app.view = cc
-            .wgpu_render_state
-            .as_ref()
-            .map(crate::ui::viewport_ui::ViewGpu::new);
+        app.gpu = cc.wgpu_render_state.as_ref().map(ViewGpu::new);
         if let Some(path) = file {
             app.open(&path);
         }
@@ -263,37 +136,13 @@ impl HardpointApp {
     /// The app on the built-in default design, without GPU or storage (tests, benchmarks).
     pub fn with_ui_state(ui: UiState) -> HardpointApp {
         let design = default_design();
-        let camera = match ui.camera {
-            Some((target, distance, yaw, pitch)) => Camera {
-                target: glam::Vec3::from_array(target),
-                distance,
-                yaw,
-                pitch,
-                projection: crate::render::Projection::Perspective { fov_y: 0.6 },
-            },
-            None => Camera::standard(
-                StandardView::Iso,
-                glam::Vec3::new(-3.2, -1.0, 0.0),
-                glam::Vec3::new(0.4, 1.0, 0.8),
-                1.6,
-            ),
-        };
         let mut app = HardpointApp {
             saved: design.clone(),
             design,
             path: None,
-            analysis: Analysis {
-                front: None,
-                rear: None,
-            },
-            analysed: None,
+            derived: Derived::default(),
             baseline: None,
-            baseline_design: None,
-            ui,
-            camera,
-            selected: None,
-            hovered: None,
-            drag: None,
+            view: ViewState::new(ui),
             status: String::new(),
             commands: Vec::new(),
             undo: Vec::new(),
@@ -303,105 +152,64 @@ impl HardpointApp {
             discard_confirmed: false,
             quitting: false,
             picker: Box::new(rfd_picker),
-            view: None,
+            gpu: None,
             shown_title: None,
         };
         app.refresh();
         app
     }
 
-    /// The analysis settings the UI state asks for: the sweep ranges of "Ranges…" (±, with 40
-    /// steps a side for bump and rack, 30 for roll: the defaults' 2 mm, 1 mm and 0.1°) and
-    /// the pose.
-    pub fn settings(&self) -> AnalysisSettings {
-        // A persisted state is read leniently: a range outside what the menu offers is clamped.
-        let symmetric = |half: f64, (lo, hi): (f64, f64), steps: f64, to_si: fn(f64) -> f64| {
-            let half = to_si(if half.is_finite() {
-                half.clamp(lo, hi)
-            } else {
-                lo
-            });
-            SweepRange {
-                from: -half,
-                to: half,
-                step: half / steps,
-            }
-        };
-        AnalysisSettings {
-            bump: symmetric(self.ui.bump_range_mm, BUMP_RANGE_MM, 40.0, mm_to_m),
-            roll: symmetric(self.ui.roll_range_deg, ROLL_RANGE_DEG, 30.0, deg_to_rad),
-            steer: symmetric(self.ui.rack_range_mm, RACK_RANGE_MM, 40.0, mm_to_m),
-            pose: (
-                self.ui.motion.motion(),
-                self.ui.motion.to_si(self.ui.pose_value),
-            ),
-            ..AnalysisSettings::default()
-        }
+    /// The current analysis.
+    pub fn analysis(&self) -> &Analysis {
+        &self.derived.analysis
     }
 
-    /// Recomputes the analysis if the design or the settings changed.
+    /// Brings what is derived from the design up to date: the analysis when the design or the
+    /// sweep settings changed, the ride figures and the handling report when their window is
+    /// open and they are stale. Nothing is recomputed for a frame that changed neither.
     pub fn refresh(&mut self) {
-        let settings = self.settings();
-        if self.analysed.as_ref() != Some(&(self.design.clone(), settings)) {
-            self.analysis = Analysis::compute(&self.design, &settings);
-            self.analysed = Some((self.design.clone(), settings));
-            let problems = self.analysis.problems();
+        let ui = &self.view.ui;
+        if self.derived.update(&self.design, ui) {
+            let problems = self.derived.analysis.problems();
             self.status = problems.first().cloned().unwrap_or_default();
         }
+        if let Some((design, baseline)) = &mut self.baseline {
+            baseline.update(design, ui);
+        }
     }
 
-    /// The ride and roll figures of the current design, the checks against the chosen preset,
-    /// the mass data, and the set-up that preset asks for; or what the design lacks.
-    #[allow(clippy::type_complexity)]
-    pub fn ride(
-        &self,
-    ) -> Result<
-        (
-            crate::ride::RideReport,
-            Vec<crate::ride::Check>,
-            crate::ride::MassData,
-            Result<crate::ride::PresetSetup, crate::ride::PresetError>,
-        ),
-        String,
-    > {
-        let (name, text) = io::ride_preset::RIDE_PRESETS
-            .get(self.ui.ride_preset)
-            .or(io::ride_preset::RIDE_PRESETS.first())
-            .ok_or("no ride presets")?;
-        let preset =
-            io::ride_preset::parse_ride_preset(text).map_err(|e| format!("{name}: {e}"))?;
-        let (mass, elastics, geometry) = crate::analysis::ride_inputs(&self.design, &self.analysis)
-            .map_err(|e| e.to_string())?;
-        let report = crate::ride::ride_report(
-            &mass,
-            [&elastics[0], &elastics[1]],
-            [&geometry[0], &geometry[1]],
-        )
-        .map_err(|e| e.to_string())?;
-        let checks = crate::ride::olley_checks(&report, &mass, &preset);
-        let setup = crate::ride::apply_preset(
-            &mass,
-            [&elastics[0], &elastics[1]],
-            [&geometry[0], &geometry[1]],
-            &preset,
-        );
-        Ok((report, checks, mass, setup))
+    /// The ride figures of the current design against the chosen preset, as the Ride & roll
+    /// window shows them (computed while it is open).
+    ///
+    /// # Errors
+    /// What the design lacks for them, or that the window is closed.
+    pub fn ride(&self) -> Result<&RideFigures, String> {
+        match self.derived.ride_cached() {
+            Some(figures) => figures.as_ref().map_err(Clone::clone),
+            None => Err("the Ride & roll window is closed".into()),
+        }
     }
 
-    /// The handling report of the current design (or of the baseline) at the window's speed.
-    pub fn handling(&self, baseline: bool) -> Result<crate::handling::HandlingReport, String> {
-        let (design, analysis) = if baseline {
-            (
-                self.baseline_design.as_ref().ok_or("no baseline")?,
-                self.baseline.as_ref().ok_or("no baseline")?,
-            )
+    /// The handling report of the current design (or of the baseline) as the Handling window
+    /// shows it (computed while it is open).
+    ///
+    /// # Errors
+    /// No baseline, the window closed, or what the design lacks for the model.
+    pub fn handling(&self, baseline: bool) -> Result<&HandlingReport, String> {
+        let derived = if baseline {
+            &self.baseline.as_ref().ok_or("no baseline")?.1
         } else {
-            (&self.design, &self.analysis)
+            &self.derived
         };
-        let speed = self.ui.handling_speed_kph.clamp(1.0, 500.0) / 3.6;
-        let model =
-            crate::analysis::handling_model(design, analysis, speed).map_err(|e| e.to_string())?;
-        model.report().map_err(|e| e.to_string())
+        match derived.handling_cached() {
+            Some(report) => report.as_ref().map_err(Clone::clone),
+            None => Err("the Handling window is closed".into()),
+        }
+    }
+
+    /// The 3D view's scene as the UI draws it now.
+    pub fn scene(&self) -> crate::render::Scene {
+        crate::ui::viewport_ui::scene_of(&self.view, &self.shown(&Presets::new()))
     }
 
     /// Whether the design differs from what was saved or opened.
@@ -462,9 +270,7 @@ impl HardpointApp {
     pub fn open(&mut self, path: &Path) {
         let result = io::files::read_text(path)
             .map_err(|e| e.to_string())
-            .and_then(|text| {
-                io::parse_design(&text).map_err(|e| format!("{}: {e}", path.display()))
-            });
+            .and_then(|text| io::parse_design(&text).map_err(|e| e.in_file(path).to_string()));
         match result {
             Ok(design) => {
                 self.replace_design(design);
@@ -483,15 +289,16 @@ impl HardpointApp {
         self.undo.clear();
         self.redo.clear();
         self.saved = self.design.clone();
-        self.selected = None;
-        self.drag = None;
+        self.view.selected = None;
+        self.view.drag = None;
         self.edit_open = false;
     }
 
     fn remember(&mut self, path: &Path) {
-        self.ui.recent.retain(|p| p != path);
-        self.ui.recent.insert(0, path.to_owned());
-        self.ui.recent.truncate(8);
+        let recent = &mut self.view.ui.recent;
+        recent.retain(|p| p != path);
+        recent.insert(0, path.to_owned());
+        recent.truncate(8);
     }
 
     /// Saves to `path` atomically ([`io::files::write_atomically`]), so a crash or a full disk
@@ -537,6 +344,34 @@ impl HardpointApp {
             }
         }
         match command {
+            Command::MovePoint { point, to } => {
+                let before = self.design.clone();
+                move_point(&mut self.design, point, to, self.view.ui.symmetric);
+                if self.design != before {
+                    self.note_edit(before);
+                }
+            }
+            Command::ApplyRideSetup(elastics) => {
+                let before = self.design.clone();
+                apply_ride_setup(&mut self.design, &elastics);
+                if self.design != before {
+                    self.note_edit(before);
+                    // A button press is a whole edit of its own.
+                    self.close_edit();
+                }
+                self.status =
+                    "applied the ride preset's springs, bars and dampers (undo with Ctrl+Z)".into();
+            }
+            Command::Discard(confirmed) => {
+                if let Some(waiting) = self.pending_discard.take()
+                    && confirmed
+                {
+                    // The command runs once without asking; the edits stay marked unsaved
+                    // until it actually replaces the design.
+                    self.discard_confirmed = true;
+                    self.run(waiting, ctx);
+                }
+            }
             Command::NewFromPreset(i) => {
                 if let Some((name, text)) = PRESETS.get(i) {
                     match io::parse_design(text) {
@@ -565,7 +400,7 @@ impl HardpointApp {
             }
             Command::ExportHardpointsDialog => {
                 if let Some(path) = (self.picker)(Dialog::ExportCsv) {
-                    let position = self.ui.table_axle.position();
+                    let position = self.view.ui.table_axle.position();
                     match self.design.axle(position) {
                         Some(axle) => self.write_export(
                             &path,
@@ -578,9 +413,10 @@ impl HardpointApp {
             }
             Command::ExportCurvesDialog => {
                 if let Some(path) = (self.picker)(Dialog::ExportCsv) {
-                    let position = self.ui.table_axle.position();
-                    let motion = self.ui.motion.motion();
+                    let position = self.view.ui.table_axle.position();
+                    let motion = self.view.ui.motion.motion();
                     match self
+                        .derived
                         .analysis
                         .axle(position)
                         .and_then(|a| Some((a, a.sweep(motion)?)))
@@ -601,7 +437,7 @@ impl HardpointApp {
             }
             Command::ExportViewDialog => {
                 if let Some(path) = (self.picker)(Dialog::ExportPng) {
-                    match crate::ui::viewport_ui::render_png(self, 1600, 1000) {
+                    match self.render_png(1600, 1000) {
                         Ok(png) => self.write_export(&path, &png),
                         Err(e) => self.status = e,
                     }
@@ -610,14 +446,10 @@ impl HardpointApp {
             Command::Undo => self.undo(),
             Command::Redo => self.redo(),
             Command::SetBaseline => {
-                self.baseline = Some(self.analysis.clone());
-                self.baseline_design = Some(self.design.clone());
+                self.baseline = Some((self.design.clone(), self.derived.clone()));
                 self.status = "baseline set: plots show it dashed, the readout the change".into();
             }
-            Command::ClearBaseline => {
-                self.baseline = None;
-                self.baseline_design = None;
-            }
+            Command::ClearBaseline => self.baseline = None,
             Command::Quit => {
                 self.quitting = true;
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
@@ -630,6 +462,80 @@ impl HardpointApp {
             Ok(()) => self.status = format!("exported {}", path.display()),
             Err(e) => self.status = e.to_string(),
         }
+    }
+
+    /// What the UI draws this frame.
+    fn shown<'a>(&'a self, presets: &'a Presets) -> Shown<'a> {
+        shown(
+            &self.design,
+            &self.derived,
+            &self.baseline,
+            &self.status,
+            self.can_undo(),
+            self.pending_discard.is_some(),
+            presets,
+        )
+    }
+
+    /// Renders the current view offscreen as PNG bytes (File ▸ Export view), through the same
+    /// renderer as the `render` command.
+    pub fn render_png(&self, width: u32, height: u32) -> Result<Vec<u8>, String> {
+        let scene = self.scene();
+        let camera = &self.view.camera;
+        let mut target = crate::render::Offscreen::new(width, height).map_err(|e| e.to_string())?;
+        let mut image = target.render(&scene, camera).map_err(|e| e.to_string())?;
+        crate::render::labels::stamp_labels(&mut image, &scene.labels, camera);
+        io::png_image::encode_png(image.width, image.height, &image.pixels)
+            .map_err(|e| e.to_string())
+    }
+}
+
+/// Moves a point to a new design coordinate (vehicle frame, on its own side): with symmetric
+/// editing a right-side point moves its left twin mirrored; otherwise a right-side point
+/// becomes an override.
+fn move_point(design: &mut Design, id: PointRef, to: glam::DVec3, symmetric: bool) {
+    let Some(axle) = design.axle_mut(id.axle) else {
+        return;
+    };
+    match (id.side, symmetric) {
+        (Side::Left, _) => axle.hardpoints.set(id.point, to),
+        (Side::Right, true) => axle
+            .hardpoints
+            .set(id.point, crate::kinematics::design::mirror_y(to)),
+        (Side::Right, false) => axle.right_overrides.set(id.point, to),
+    }
+}
+
+/// Puts a preset's set-up into the design (springs as the preset gives them, bars as
+/// torsional rates, dampers as one rate), on the axles that have elastic data.
+fn apply_ride_setup(design: &mut Design, elastics: &[AxleElastics; 2]) {
+    use crate::kinematics::{ArbSpec, BarSpec, DamperSpec, ElasticSetup, SpringSpec};
+    use crate::ride::SpringRate;
+    for (axle, e) in [design.front.as_mut(), design.rear.as_mut()]
+        .into_iter()
+        .zip(elastics)
+    {
+        let Some(axle) = axle else { continue };
+        let Some(current) = axle.elastics else {
+            continue;
+        };
+        axle.elastics = Some(ElasticSetup {
+            spring: Some(match e.spring {
+                SpringRate::AtSpring(k) => SpringSpec::AtSpring(k),
+                SpringRate::AtWheel(k) => SpringSpec::AtWheel(k),
+            }),
+            arb: e.arb.map(|bar| ArbSpec {
+                bar: BarSpec::Rate(bar.torsional_rate),
+                lever_arm: bar.lever_arm,
+                motion_ratio: bar.motion_ratio,
+            }),
+            damper: e.damper_rate.map(|rate| DamperSpec {
+                rate,
+                bump: None,
+                rebound: None,
+            }),
+            ..current
+        });
     }
 }
 
@@ -670,7 +576,7 @@ fn rfd_picker(dialog: Dialog) -> Option<PathBuf> {
 }
 
 impl eframe::App for HardpointApp {
-    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         // Files dropped on the window open like File > Open.
         let dropped: Vec<PathBuf> = ctx.input(|i| {
@@ -693,16 +599,27 @@ impl eframe::App for HardpointApp {
             self.pending_discard = Some(Command::Quit);
         }
         crate::ui::shortcuts_ui(&ctx, &mut self.commands);
-        let before = self.design.clone();
-        crate::ui::main_ui(ui, self, frame);
-        if self.design != before {
-            self.note_edit(before);
-        }
+        let presets = Presets::new();
+        // The view state is the UI's own; the rest it only reads.
+        let shown = shown(
+            &self.design,
+            &self.derived,
+            &self.baseline,
+            &self.status,
+            (!self.undo.is_empty(), !self.redo.is_empty()),
+            self.pending_discard.is_some(),
+            &presets,
+        );
+        let painter = self
+            .gpu
+            .as_mut()
+            .map(|g| g as &mut dyn crate::ui::ViewPainter);
+        crate::ui::main_ui(ui, &mut self.view, &shown, &mut self.commands, painter);
+        self.run_commands(&ctx);
         let pointer_down = ctx.input(|i| i.pointer.any_down());
         if !pointer_down && ctx.memory(|m| m.focused().is_none()) {
             self.close_edit();
         }
-        self.run_commands(&ctx);
         self.refresh();
         let title = self.title();
         if self.shown_title.as_deref() != Some(title.as_str()) {
@@ -712,8 +629,6 @@ impl eframe::App for HardpointApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        let c = &self.camera;
-        self.ui.camera = Some((c.target.to_array(), c.distance, c.yaw, c.pitch));
-        eframe::set_value(storage, UI_STATE_KEY, &self.ui);
+        eframe::set_value(storage, UI_STATE_KEY, &self.view.to_persist());
     }
 }

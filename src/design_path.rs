@@ -1,0 +1,798 @@
+//! Paths into a design: `front.hardpoints.tierod_inner.z`, `rear.spring.rate_n_per_mm`,
+//! `vehicle.cg_height_mm`. A path is the design file's dotted key (README "Design files"),
+//! a hardpoint's coordinate being its point key plus `.x`, `.y` or `.z`. It is resolved once,
+//! against a design, to a typed accessor with its unit ([`DesignPath`]): what a study varies and
+//! what any future scripting addresses. Values go in and out in the path's edge unit (mm, deg,
+//! N/mm, ...), converted through [`Unit`].
+
+use crate::kinematics::{
+    AxleDesign, AxlePosition, BarSpec, Design, ElasticSetup, HandlingSetup, MassProperties,
+    PitchSpec, PointId, SpringSpec,
+};
+use crate::units::Unit;
+
+/// A path that does not name a value of the design, with what exists where it went wrong.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("`{path}`: {problem}{}", listing(prefix, choices))]
+pub struct PathError {
+    pub path: String,
+    pub problem: String,
+    /// The part of the path that resolved (`front.hardpoints`).
+    pub prefix: String,
+    /// What may follow it in this design.
+    pub choices: Vec<String>,
+}
+
+/// "; front.hardpoints has: a, b", or nothing when there is nothing to list.
+fn listing(prefix: &str, choices: &[String]) -> String {
+    if choices.is_empty() {
+        return String::new();
+    }
+    let at = if prefix.is_empty() {
+        "the design"
+    } else {
+        prefix
+    };
+    format!("; {at} has: {}", choices.join(", "))
+}
+
+/// A resolved path: where its value lives and its unit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DesignPath {
+    text: String,
+    target: Target,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Target {
+    /// A number of a table (`FIELDS[index]`), of an axle's tables where `axle` is set.
+    Field {
+        index: usize,
+        axle: Option<AxlePosition>,
+    },
+    /// One coordinate (0 = x, 1 = y, 2 = z) of a hardpoint; `right` for a right-side override.
+    Point {
+        axle: AxlePosition,
+        right: bool,
+        point: PointId,
+        axis: usize,
+    },
+}
+
+/// A number in one of the design's tables: its table (`vehicle`, `handling`, or an axle's:
+/// `""` for the axle's own keys, `wheel`, `spring`, `arb`, `damper`), its key and unit, and how
+/// to read and write it in SI (`None` where the design does not give it).
+struct Field {
+    table: &'static str,
+    key: &'static str,
+    unit: Unit,
+    get: fn(&Design, AxlePosition) -> Option<f64>,
+    set: fn(&mut Design, AxlePosition, f64) -> Option<()>,
+}
+
+fn mass(d: &Design) -> Option<&MassProperties> {
+    d.vehicle.mass.as_ref()
+}
+
+fn mass_mut(d: &mut Design) -> Option<&mut MassProperties> {
+    d.vehicle.mass.as_mut()
+}
+
+fn handling(d: &Design) -> Option<&HandlingSetup> {
+    d.vehicle.handling.as_ref()
+}
+
+fn handling_mut(d: &mut Design) -> Option<&mut HandlingSetup> {
+    d.vehicle.handling.as_mut()
+}
+
+fn elastics(d: &Design, p: AxlePosition) -> Option<&ElasticSetup> {
+    d.axle(p)?.elastics.as_ref()
+}
+
+fn elastics_mut(d: &mut Design, p: AxlePosition) -> Option<&mut ElasticSetup> {
+    d.axle_mut(p)?.elastics.as_mut()
+}
+
+fn axle_mut(d: &mut Design, p: AxlePosition) -> Option<&mut AxleDesign> {
+    d.axle_mut(p)
+}
+
+/// The bar's round-bar dimensions, if it is given as one.
+fn round_bar(d: &Design, p: AxlePosition) -> Option<[f64; 4]> {
+    match elastics(d, p)?.arb?.bar {
+        BarSpec::Round {
+            diameter,
+            inner_diameter,
+            active_length,
+            shear_modulus,
+        } => Some([diameter, inner_diameter, active_length, shear_modulus]),
+        BarSpec::Rate(_) => None,
+    }
+}
+
+/// Sets one of the round bar's dimensions (0 diameter, 1 inner, 2 length, 3 modulus).
+fn set_round_bar(d: &mut Design, p: AxlePosition, which: usize, v: f64) -> Option<()> {
+    let arb = elastics_mut(d, p)?.arb.as_mut()?;
+    match &mut arb.bar {
+        BarSpec::Round {
+            diameter,
+            inner_diameter,
+            active_length,
+            shear_modulus,
+        } => {
+            *[diameter, inner_diameter, active_length, shear_modulus][which] = v;
+            Some(())
+        }
+        BarSpec::Rate(_) => None,
+    }
+}
+
+const RATIO: Unit = Unit::Si("");
+const KG: Unit = Unit::Si("kg");
+const KG_M2: Unit = Unit::Si("kg·m²");
+const N_S_PER_M: Unit = Unit::Si("N·s/m");
+
+/// Every number a design can give, by table and key (the design file's names and units).
+const FIELDS: &[Field] = &[
+    Field {
+        table: "vehicle",
+        key: "wheelbase_mm",
+        unit: Unit::Mm,
+        get: |d, _| Some(d.vehicle.wheelbase),
+        set: |d, _, v| {
+            d.vehicle.wheelbase = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "vehicle",
+        key: "cg_height_mm",
+        unit: Unit::Mm,
+        get: |d, _| Some(d.vehicle.cg_height),
+        set: |d, _, v| {
+            d.vehicle.cg_height = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "vehicle",
+        key: "front_brake_fraction",
+        unit: RATIO,
+        get: |d, _| Some(d.vehicle.front_brake_fraction),
+        set: |d, _, v| {
+            d.vehicle.front_brake_fraction = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "vehicle",
+        key: "front_drive_fraction",
+        unit: RATIO,
+        get: |d, _| Some(d.vehicle.front_drive_fraction),
+        set: |d, _, v| {
+            d.vehicle.front_drive_fraction = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "vehicle",
+        key: "mass_kg",
+        unit: KG,
+        get: |d, _| Some(mass(d)?.mass),
+        set: |d, _, v| {
+            mass_mut(d)?.mass = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "vehicle",
+        key: "cg_x_mm",
+        unit: Unit::Mm,
+        get: |d, _| Some(mass(d)?.cg_x),
+        set: |d, _, v| {
+            mass_mut(d)?.cg_x = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "vehicle",
+        key: "pitch_gyradius_mm",
+        unit: Unit::Mm,
+        get: |d, _| match mass(d)?.pitch {
+            PitchSpec::Gyradius(k) => Some(k),
+            PitchSpec::Inertia(_) => None,
+        },
+        set: |d, _, v| match &mut mass_mut(d)?.pitch {
+            PitchSpec::Gyradius(k) => {
+                *k = v;
+                Some(())
+            }
+            PitchSpec::Inertia(_) => None,
+        },
+    },
+    Field {
+        table: "vehicle",
+        key: "pitch_inertia_kg_m2",
+        unit: KG_M2,
+        get: |d, _| match mass(d)?.pitch {
+            PitchSpec::Inertia(i) => Some(i),
+            PitchSpec::Gyradius(_) => None,
+        },
+        set: |d, _, v| match &mut mass_mut(d)?.pitch {
+            PitchSpec::Inertia(i) => {
+                *i = v;
+                Some(())
+            }
+            PitchSpec::Gyradius(_) => None,
+        },
+    },
+    Field {
+        table: "vehicle",
+        key: "roll_inertia_kg_m2",
+        unit: KG_M2,
+        get: |d, _| mass(d)?.roll_inertia,
+        set: |d, _, v| {
+            *mass_mut(d)?.roll_inertia.as_mut()? = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "handling",
+        key: "speed_kph",
+        unit: Unit::Kph,
+        get: |d, _| Some(handling(d)?.speed),
+        set: |d, _, v| {
+            handling_mut(d)?.speed = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "handling",
+        key: "steering_ratio",
+        unit: RATIO,
+        get: |d, _| Some(handling(d)?.steering_ratio),
+        set: |d, _, v| {
+            handling_mut(d)?.steering_ratio = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "handling",
+        key: "yaw_inertia_kg_m2",
+        unit: KG_M2,
+        get: |d, _| Some(handling(d)?.yaw_inertia),
+        set: |d, _, v| {
+            handling_mut(d)?.yaw_inertia = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "handling",
+        key: "roll_yaw_product_kg_m2",
+        unit: KG_M2,
+        get: |d, _| Some(handling(d)?.roll_yaw_product),
+        set: |d, _, v| {
+            handling_mut(d)?.roll_yaw_product = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "handling",
+        key: "front_cornering_stiffness_n_per_deg",
+        unit: Unit::NPerDeg,
+        get: |d, _| Some(handling(d)?.front_cornering_stiffness),
+        set: |d, _, v| {
+            handling_mut(d)?.front_cornering_stiffness = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "handling",
+        key: "rear_cornering_stiffness_n_per_deg",
+        unit: Unit::NPerDeg,
+        get: |d, _| Some(handling(d)?.rear_cornering_stiffness),
+        set: |d, _, v| {
+            handling_mut(d)?.rear_cornering_stiffness = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "handling",
+        key: "camber_stiffness_n_per_deg",
+        unit: Unit::NPerDeg,
+        get: |d, _| Some(handling(d)?.camber_stiffness),
+        set: |d, _, v| {
+            handling_mut(d)?.camber_stiffness = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "handling",
+        key: "load_sensitivity",
+        unit: RATIO,
+        get: |d, _| Some(handling(d)?.load_sensitivity),
+        set: |d, _, v| {
+            handling_mut(d)?.load_sensitivity = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "handling",
+        key: "front_steer_compliance_deg_per_kn",
+        unit: Unit::DegPerKn,
+        get: |d, _| Some(handling(d)?.front_steer_compliance),
+        set: |d, _, v| {
+            handling_mut(d)?.front_steer_compliance = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "handling",
+        key: "rear_steer_compliance_deg_per_kn",
+        unit: Unit::DegPerKn,
+        get: |d, _| Some(handling(d)?.rear_steer_compliance),
+        set: |d, _, v| {
+            handling_mut(d)?.rear_steer_compliance = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "wheel",
+        key: "static_camber_deg",
+        unit: Unit::Deg,
+        get: |d, p| Some(d.axle(p)?.wheel.static_camber),
+        set: |d, p, v| {
+            axle_mut(d, p)?.wheel.static_camber = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "wheel",
+        key: "static_toe_deg",
+        unit: Unit::Deg,
+        get: |d, p| Some(d.axle(p)?.wheel.static_toe),
+        set: |d, p, v| {
+            axle_mut(d, p)?.wheel.static_toe = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "wheel",
+        key: "tyre_loaded_radius_mm",
+        unit: Unit::Mm,
+        get: |d, p| Some(d.axle(p)?.wheel.tyre_loaded_radius),
+        set: |d, p, v| {
+            axle_mut(d, p)?.wheel.tyre_loaded_radius = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "",
+        key: "unsprung_mass_kg",
+        unit: KG,
+        get: |d, p| Some(elastics(d, p)?.unsprung_mass),
+        set: |d, p, v| {
+            elastics_mut(d, p)?.unsprung_mass = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "",
+        key: "tyre_rate_n_per_mm",
+        unit: Unit::NPerMm,
+        get: |d, p| elastics(d, p)?.tyre_rate,
+        set: |d, p, v| {
+            *elastics_mut(d, p)?.tyre_rate.as_mut()? = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "spring",
+        key: "rate_n_per_mm",
+        unit: Unit::NPerMm,
+        get: |d, p| match elastics(d, p)?.spring? {
+            SpringSpec::AtSpring(k) => Some(k),
+            SpringSpec::AtWheel(_) => None,
+        },
+        set: |d, p, v| match elastics_mut(d, p)?.spring.as_mut()? {
+            SpringSpec::AtSpring(k) => {
+                *k = v;
+                Some(())
+            }
+            SpringSpec::AtWheel(_) => None,
+        },
+    },
+    Field {
+        table: "spring",
+        key: "wheel_rate_n_per_mm",
+        unit: Unit::NPerMm,
+        get: |d, p| match elastics(d, p)?.spring? {
+            SpringSpec::AtWheel(k) => Some(k),
+            SpringSpec::AtSpring(_) => None,
+        },
+        set: |d, p, v| match elastics_mut(d, p)?.spring.as_mut()? {
+            SpringSpec::AtWheel(k) => {
+                *k = v;
+                Some(())
+            }
+            SpringSpec::AtSpring(_) => None,
+        },
+    },
+    Field {
+        table: "arb",
+        key: "torsional_rate_nm_per_deg",
+        unit: Unit::NmPerDeg,
+        get: |d, p| match elastics(d, p)?.arb?.bar {
+            BarSpec::Rate(r) => Some(r),
+            BarSpec::Round { .. } => None,
+        },
+        set: |d, p, v| match &mut elastics_mut(d, p)?.arb.as_mut()?.bar {
+            BarSpec::Rate(r) => {
+                *r = v;
+                Some(())
+            }
+            BarSpec::Round { .. } => None,
+        },
+    },
+    Field {
+        table: "arb",
+        key: "diameter_mm",
+        unit: Unit::Mm,
+        get: |d, p| Some(round_bar(d, p)?[0]),
+        set: |d, p, v| set_round_bar(d, p, 0, v),
+    },
+    Field {
+        table: "arb",
+        key: "inner_diameter_mm",
+        unit: Unit::Mm,
+        get: |d, p| Some(round_bar(d, p)?[1]),
+        set: |d, p, v| set_round_bar(d, p, 1, v),
+    },
+    Field {
+        table: "arb",
+        key: "active_length_mm",
+        unit: Unit::Mm,
+        get: |d, p| Some(round_bar(d, p)?[2]),
+        set: |d, p, v| set_round_bar(d, p, 2, v),
+    },
+    Field {
+        table: "arb",
+        key: "shear_modulus_gpa",
+        unit: Unit::Gpa,
+        get: |d, p| Some(round_bar(d, p)?[3]),
+        set: |d, p, v| set_round_bar(d, p, 3, v),
+    },
+    Field {
+        table: "arb",
+        key: "lever_arm_mm",
+        unit: Unit::Mm,
+        get: |d, p| Some(elastics(d, p)?.arb?.lever_arm),
+        set: |d, p, v| {
+            elastics_mut(d, p)?.arb.as_mut()?.lever_arm = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "arb",
+        key: "motion_ratio",
+        unit: RATIO,
+        get: |d, p| Some(elastics(d, p)?.arb?.motion_ratio),
+        set: |d, p, v| {
+            elastics_mut(d, p)?.arb.as_mut()?.motion_ratio = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "damper",
+        key: "rate_n_s_per_m",
+        unit: N_S_PER_M,
+        get: |d, p| Some(elastics(d, p)?.damper?.rate),
+        set: |d, p, v| {
+            elastics_mut(d, p)?.damper.as_mut()?.rate = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "damper",
+        key: "bump_n_s_per_m",
+        unit: N_S_PER_M,
+        get: |d, p| elastics(d, p)?.damper?.bump,
+        set: |d, p, v| {
+            *elastics_mut(d, p)?.damper.as_mut()?.bump.as_mut()? = v;
+            Some(())
+        },
+    },
+    Field {
+        table: "damper",
+        key: "rebound_n_s_per_m",
+        unit: N_S_PER_M,
+        get: |d, p| elastics(d, p)?.damper?.rebound,
+        set: |d, p, v| {
+            *elastics_mut(d, p)?.damper.as_mut()?.rebound.as_mut()? = v;
+            Some(())
+        },
+    },
+];
+
+/// The tables of an axle whose numbers are [`FIELDS`] (`""` being the axle's own keys).
+const AXLE_TABLES: [&str; 5] = ["", "wheel", "spring", "arb", "damper"];
+
+/// The coordinate keys of a point.
+const AXES: [&str; 3] = ["x", "y", "z"];
+
+impl DesignPath {
+    /// Resolves `path` against `design`: the value must exist in it.
+    ///
+    /// # Errors
+    /// [`PathError`] naming the first segment that does not resolve and listing what the
+    /// design has there.
+    pub fn resolve(path: &str, design: &Design) -> Result<DesignPath, PathError> {
+        let segments: Vec<&str> = path.split('.').collect();
+        let fail = |depth: usize, problem: &str, choices: Vec<String>| PathError {
+            path: path.to_owned(),
+            problem: problem.to_owned(),
+            prefix: segments[..depth.min(segments.len())].join("."),
+            choices,
+        };
+        let target = match segments.as_slice() {
+            ["vehicle" | "handling", rest @ ..] => {
+                let table = segments[0];
+                let index = field_index(table, rest, design, None)
+                    .map_err(|choices| fail(1, "no such number", choices))?;
+                Target::Field { index, axle: None }
+            }
+            [axle @ ("front" | "rear"), rest @ ..] => {
+                let position = if *axle == "front" {
+                    AxlePosition::Front
+                } else {
+                    AxlePosition::Rear
+                };
+                let axle_design = design
+                    .axle(position)
+                    .ok_or_else(|| fail(0, "the design has no such axle", top_level(design)))?;
+                match rest {
+                    [table @ ("hardpoints" | "right_hardpoints"), rest @ ..] => {
+                        let right = *table == "right_hardpoints";
+                        let points = if right {
+                            &axle_design.right_overrides
+                        } else {
+                            &axle_design.hardpoints
+                        };
+                        let given = || points.iter().map(|(p, _)| p.name().to_owned()).collect();
+                        let [name, rest @ ..] = rest else {
+                            return Err(fail(2, "a point and a coordinate follow", given()));
+                        };
+                        let point = PointId::from_name(name)
+                            .filter(|p| points.get(*p).is_some())
+                            .ok_or_else(|| fail(2, "no such point", given()))?;
+                        let axis = match rest {
+                            [axis] => AXES.iter().position(|a| a == axis),
+                            _ => None,
+                        }
+                        .ok_or_else(|| {
+                            fail(3, "a coordinate follows", AXES.map(String::from).to_vec())
+                        })?;
+                        Target::Point {
+                            axle: position,
+                            right,
+                            point,
+                            axis,
+                        }
+                    }
+                    [table, rest @ ..] if AXLE_TABLES[1..].contains(table) => {
+                        let index = field_index(table, rest, design, Some(position))
+                            .map_err(|choices| fail(2, "no such number", choices))?;
+                        Target::Field {
+                            index,
+                            axle: Some(position),
+                        }
+                    }
+                    keys => {
+                        let index =
+                            field_index("", keys, design, Some(position)).map_err(|_| {
+                                fail(1, "no such table or number", axle_keys(design, position))
+                            })?;
+                        Target::Field {
+                            index,
+                            axle: Some(position),
+                        }
+                    }
+                }
+            }
+            _ => return Err(fail(0, "no such table", top_level(design))),
+        };
+        Ok(DesignPath {
+            text: path.to_owned(),
+            target,
+        })
+    }
+
+    /// The path as written.
+    pub fn as_str(&self) -> &str {
+        &self.text
+    }
+
+    /// The unit [`DesignPath::get`] and [`DesignPath::set`] use.
+    pub fn unit(&self) -> Unit {
+        match self.target {
+            Target::Field { index, .. } => FIELDS[index].unit,
+            Target::Point { .. } => Unit::Mm,
+        }
+    }
+
+    /// The value in `design`, in the path's unit; `None` where the design no longer gives it.
+    pub fn get(&self, design: &Design) -> Option<f64> {
+        let si = match self.target {
+            Target::Field { index, axle } => {
+                (FIELDS[index].get)(design, axle.unwrap_or(AxlePosition::Front))
+            }
+            Target::Point {
+                axle,
+                right,
+                point,
+                axis,
+            } => {
+                let a = design.axle(axle)?;
+                let points = if right {
+                    &a.right_overrides
+                } else {
+                    &a.hardpoints
+                };
+                Some(points.get(point)?[axis])
+            }
+        }?;
+        Some(self.unit().from_si(si))
+    }
+
+    /// Sets the value in `design` (given in the path's unit). Whether the result is a design
+    /// that can be built is for the analysis to say, as for any edit.
+    ///
+    /// # Errors
+    /// A value that is not finite, or a design that no longer gives it.
+    pub fn set(&self, design: &mut Design, value: f64) -> Result<(), PathError> {
+        let fail = |problem: String| PathError {
+            path: self.text.clone(),
+            problem,
+            prefix: self.text.clone(),
+            choices: Vec::new(),
+        };
+        if !value.is_finite() {
+            return Err(fail(format!("{value} is not a finite number")));
+        }
+        let si = self.unit().to_si(value);
+        let done = match self.target {
+            Target::Field { index, axle } => {
+                (FIELDS[index].set)(design, axle.unwrap_or(AxlePosition::Front), si)
+            }
+            Target::Point {
+                axle,
+                right,
+                point,
+                axis,
+            } => design.axle_mut(axle).and_then(|a| {
+                let points = if right {
+                    &mut a.right_overrides
+                } else {
+                    &mut a.hardpoints
+                };
+                let mut p = points.get(point)?;
+                p[axis] = si;
+                points.set(point, p);
+                Some(())
+            }),
+        };
+        done.ok_or_else(|| fail("the design no longer gives this value".into()))
+    }
+
+    /// Every path `design` gives a value for, in file order.
+    pub fn all(design: &Design) -> Vec<String> {
+        let mut paths: Vec<String> = ["vehicle", "handling"]
+            .iter()
+            .flat_map(|table| field_keys(table, design, None))
+            .map(|(table, key)| format!("{table}.{key}"))
+            .collect();
+        for position in [AxlePosition::Front, AxlePosition::Rear] {
+            let Some(axle) = design.axle(position) else {
+                continue;
+            };
+            let p = position.name();
+            for (table, points) in [
+                ("hardpoints", &axle.hardpoints),
+                ("right_hardpoints", &axle.right_overrides),
+            ] {
+                for (point, _) in points.iter() {
+                    for axis in AXES {
+                        paths.push(format!("{p}.{table}.{point}.{axis}"));
+                    }
+                }
+            }
+            for table in AXLE_TABLES {
+                for (table, key) in field_keys(table, design, Some(position)) {
+                    paths.push(if table.is_empty() {
+                        format!("{p}.{key}")
+                    } else {
+                        format!("{p}.{table}.{key}")
+                    });
+                }
+            }
+        }
+        paths
+    }
+}
+
+impl std::fmt::Display for DesignPath {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.text)
+    }
+}
+
+/// The keys of `table` the design gives a value for.
+fn field_keys(
+    table: &str,
+    design: &Design,
+    axle: Option<AxlePosition>,
+) -> impl Iterator<Item = (&'static str, &'static str)> {
+    let position = axle.unwrap_or(AxlePosition::Front);
+    FIELDS
+        .iter()
+        .filter(move |f| f.table == table && (f.get)(design, position).is_some())
+        .map(|f| (f.table, f.key))
+        .collect::<Vec<_>>()
+        .into_iter()
+}
+
+/// The field `rest` (one key) of `table`, or the keys the design gives there.
+fn field_index(
+    table: &str,
+    rest: &[&str],
+    design: &Design,
+    axle: Option<AxlePosition>,
+) -> Result<usize, Vec<String>> {
+    let position = axle.unwrap_or(AxlePosition::Front);
+    let found = match rest {
+        [key] => FIELDS
+            .iter()
+            .position(|f| f.table == table && f.key == *key && (f.get)(design, position).is_some()),
+        _ => None,
+    };
+    found.ok_or_else(|| {
+        field_keys(table, design, axle)
+            .map(|(_, key)| key.to_owned())
+            .collect()
+    })
+}
+
+/// What may start a path in `design`.
+fn top_level(design: &Design) -> Vec<String> {
+    let mut out = vec!["vehicle".to_owned()];
+    if design.vehicle.handling.is_some() {
+        out.push("handling".into());
+    }
+    for position in [AxlePosition::Front, AxlePosition::Rear] {
+        if design.axle(position).is_some() {
+            out.push(position.name().into());
+        }
+    }
+    out
+}
+
+/// What may follow an axle's name in `design`: its tables and its own numbers.
+fn axle_keys(design: &Design, position: AxlePosition) -> Vec<String> {
+    let mut out = vec!["hardpoints".to_owned()];
+    if design
+        .axle(position)
+        .is_some_and(|a| !a.right_overrides.is_empty())
+    {
+        out.push("right_hardpoints".into());
+    }
+    for table in AXLE_TABLES {
+        let keys: Vec<_> = field_keys(table, design, Some(position)).collect();
+        if table.is_empty() {
+            out.extend(keys.iter().map(|(_, k)| (*k).to_owned()));
+        } else if !keys.is_empty() {
+            out.push(table.to_owned());
+        }
+    }
+    out
+}

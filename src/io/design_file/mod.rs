@@ -1,0 +1,67 @@
+//! Design files (TOML): reading, with errors that name the file, line, key and the expected
+//! form, and writing.
+//!
+//! The format is documented in README.md ("Design files"). Lengths in mm, angles in degrees,
+//! hardpoints as `[x, y, z]` for the LEFT corner in the ISO 8855 frame. Strict: unknown keys,
+//! unknown or missing points, duplicated keys and non-finite numbers are errors.
+//!
+//! [`schema`] is what serde reads, [`read`] turns it into a [`Design`] one table at a time,
+//! [`write`] writes a design back.
+//!
+//! [`Design`]: crate::kinematics::Design
+
+use std::path::{Path, PathBuf};
+
+mod read;
+mod schema;
+mod write;
+
+pub use read::parse_design;
+pub use write::write_design;
+
+/// Shear modulus of spring steel (GPa), when a bar does not give its own.
+pub const STEEL_SHEAR_MODULUS_GPA: f64 = 79.3;
+
+/// The format version this program reads and writes.
+pub const FORMAT_VERSION: i64 = 1;
+
+/// A design file that cannot be read: where (file, 1-based line, dotted key), what is wrong,
+/// and what the key expects. Every reading error is one of these.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DesignError {
+    /// The file, once the caller that read it has named it ([`DesignError::in_file`]).
+    pub file: Option<PathBuf>,
+    pub line: usize,
+    /// The dotted key (`front.hardpoints.lca_front`); `None` for a syntax error between keys.
+    pub key: Option<String>,
+    pub message: String,
+    /// The form the key takes (`[x, y, z] in mm`), where the message does not already say it.
+    pub expected: Option<String>,
+}
+
+impl DesignError {
+    /// The same error, naming the file it came from.
+    pub fn in_file(mut self, path: &Path) -> DesignError {
+        self.file = Some(path.to_owned());
+        self
+    }
+}
+
+impl std::fmt::Display for DesignError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if let Some(file) = &self.file {
+            write!(f, "{}: ", file.display())?;
+        }
+        write!(f, "line {}: ", self.line)?;
+        if let Some(key) = &self.key {
+            write!(f, "`{key}`: ")?;
+        }
+        f.write_str(&self.message)?;
+        if let Some(expected) = &self.expected {
+            write!(f, " (expected {expected})")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for DesignError {}

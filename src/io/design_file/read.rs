@@ -1,0 +1,767 @@
+//! Design TOML → [`Design`], one small function per table. Each checks its numbers (finite, in
+//! range) and converts them to SI through [`Unit`]; every error is a [`DesignError`] with the
+//! line and dotted key of the value at fault.
+
+use std::ops::Range;
+
+use toml::Spanned;
+
+use super::schema::{
+    ArbFile, AxleFile, BrakesName, DamperFile, DesignFile, DriveName, HandlingFile, MountName,
+    PointTable, SpringFile, TopologyName, VehicleFile, WheelFile,
+};
+use super::{DesignError, FORMAT_VERSION, STEEL_SHEAR_MODULUS_GPA};
+use crate::io::hardpoint_csv::MAX_COORDINATE_MM;
+use crate::kinematics::{
+    ArbSpec, AxleDesign, AxleModel, AxlePosition, BarSpec, Brakes, DamperSpec, Design, Drive,
+    ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, PointId,
+    SolveOptions, SpringSpec, Topology, TravelReference, Vehicle, WheelSetup,
+};
+use crate::units::{Unit, point_mm_to_m};
+
+/// Any positive quantity (a mass, a rate, an inertia).
+const POSITIVE: Range<f64> = 1e-9..1e12;
+
+/// Reads a design from TOML text and checks that every axle can be built and solved at its
+/// design position.
+///
+/// # Errors
+/// [`DesignError`] naming the key and line: a syntax error, an unknown key or point, a missing
+/// point or field, a non-finite or out-of-range number, or an axle that cannot be assembled.
+pub fn parse_design(text: &str) -> Result<Design, DesignError> {
+    let reader = Reader { text };
+    let file: DesignFile = toml::from_str(text).map_err(|e| reader.toml_error(&e))?;
+    if *file.format_version.get_ref() != FORMAT_VERSION {
+        return Err(reader.error(
+            file.format_version.span(),
+            "format_version",
+            format!(
+                "this program reads version {FORMAT_VERSION}, the file is version {}",
+                file.format_version.get_ref()
+            ),
+        ));
+    }
+    let mut vehicle = reader.vehicle(&file.vehicle)?;
+    vehicle.handling = file
+        .handling
+        .as_ref()
+        .map(|h| reader.handling(h))
+        .transpose()?;
+    let front = file
+        .front
+        .as_ref()
+        .map(|a| reader.axle(AxlePosition::Front, a))
+        .transpose()?;
+    let rear = file
+        .rear
+        .as_ref()
+        .map(|a| reader.axle(AxlePosition::Rear, a))
+        .transpose()?;
+    if front.is_none() && rear.is_none() {
+        return Err(DesignError {
+            file: None,
+            line: 1,
+            key: None,
+            message: "the design has no axle".into(),
+            expected: Some("a [front] or [rear] table".into()),
+        });
+    }
+    let design = Design {
+        name: file.name,
+        vehicle,
+        front,
+        rear,
+    };
+    for (position, axle_file) in [
+        (AxlePosition::Front, file.front.as_ref()),
+        (AxlePosition::Rear, file.rear.as_ref()),
+    ] {
+        if let (Some(axle), Some(axle_file)) = (design.axle(position), axle_file) {
+            reader.check_geometry(&design, position, axle, axle_file)?;
+        }
+    }
+    Ok(design)
+}
+
+/// The text being read, for the lines and keys of errors.
+struct Reader<'a> {
+    text: &'a str,
+}
+
+impl Reader<'_> {
+    /// An error at `span` about `key`.
+    fn error(&self, span: Range<usize>, key: &str, message: String) -> DesignError {
+        DesignError {
+            file: None,
+            line: line_of(self.text, span),
+            key: Some(key.to_owned()),
+            message,
+            expected: None,
+        }
+    }
+
+    /// [`Reader::error`] with the form the key expects.
+    fn expected(
+        &self,
+        span: Range<usize>,
+        key: &str,
+        message: String,
+        expected: &str,
+    ) -> DesignError {
+        DesignError {
+            expected: Some(expected.to_owned()),
+            ..self.error(span, key, message)
+        }
+    }
+
+    /// What the TOML parser or serde reported, with the key at its position where there is one.
+    fn toml_error(&self, e: &toml::de::Error) -> DesignError {
+        let span = e.span().unwrap_or(0..0);
+        DesignError {
+            file: None,
+            line: line_of(self.text, span.clone()),
+            key: key_at(self.text, span.start),
+            message: e.message().trim().to_owned(),
+            expected: None,
+        }
+    }
+
+    /// A finite number in `range` (edge units), converted to SI by `unit`.
+    fn number(
+        &self,
+        value: &Spanned<f64>,
+        key: &str,
+        range: Range<f64>,
+        unit: Unit,
+    ) -> Result<f64, DesignError> {
+        let v = *value.get_ref();
+        if !v.is_finite() {
+            return Err(self.error(
+                value.span(),
+                key,
+                format!("must be a finite number (got {v})"),
+            ));
+        }
+        if !range.contains(&v) {
+            return Err(self.error(
+                value.span(),
+                key,
+                format!("{v} is outside {} to {}", range.start, range.end),
+            ));
+        }
+        Ok(unit.to_si(v))
+    }
+
+    /// [`Reader::number`] for an optional key.
+    fn optional(
+        &self,
+        value: &Option<Spanned<f64>>,
+        key: &str,
+        range: Range<f64>,
+        unit: Unit,
+    ) -> Result<Option<f64>, DesignError> {
+        value
+            .as_ref()
+            .map(|v| self.number(v, key, range, unit))
+            .transpose()
+    }
+
+    /// `[vehicle]`: wheelbase, CG height, brake and drive split, and the sprung mass if given.
+    fn vehicle(&self, v: &VehicleFile) -> Result<Vehicle, DesignError> {
+        let ratio = Unit::Si("");
+        Ok(Vehicle {
+            wheelbase: self.number(
+                &v.wheelbase_mm,
+                "vehicle.wheelbase_mm",
+                100.0..20_000.0,
+                Unit::Mm,
+            )?,
+            cg_height: self.number(
+                &v.cg_height_mm,
+                "vehicle.cg_height_mm",
+                10.0..5_000.0,
+                Unit::Mm,
+            )?,
+            front_brake_fraction: self.number(
+                &v.front_brake_fraction,
+                "vehicle.front_brake_fraction",
+                0.0..1.000_001,
+                ratio,
+            )?,
+            front_drive_fraction: self.number(
+                &v.front_drive_fraction,
+                "vehicle.front_drive_fraction",
+                0.0..1.000_001,
+                ratio,
+            )?,
+            mass: v.mass_kg.as_ref().map(|m| self.mass(v, m)).transpose()?,
+            handling: None,
+        })
+    }
+
+    /// The sprung mass keys of `[vehicle]`, given `mass_kg`.
+    fn mass(&self, v: &VehicleFile, mass: &Spanned<f64>) -> Result<MassProperties, DesignError> {
+        let kg_m2 = Unit::Si("kg·m²");
+        let mass_kg = self.number(mass, "vehicle.mass_kg", POSITIVE, Unit::Si("kg"))?;
+        let cg_x = v.cg_x_mm.as_ref().ok_or_else(|| {
+            self.error(
+                mass.span(),
+                "vehicle.cg_x_mm",
+                "required with mass_kg: X of the sprung CG (negative, behind the front axle)"
+                    .into(),
+            )
+        })?;
+        let pitch = match (&v.pitch_gyradius_mm, &v.pitch_inertia_kg_m2) {
+            (Some(k), None) => PitchSpec::Gyradius(self.number(
+                k,
+                "vehicle.pitch_gyradius_mm",
+                POSITIVE,
+                Unit::Mm,
+            )?),
+            (None, Some(i)) => PitchSpec::Inertia(self.number(
+                i,
+                "vehicle.pitch_inertia_kg_m2",
+                POSITIVE,
+                kg_m2,
+            )?),
+            _ => {
+                return Err(self.error(
+                    mass.span(),
+                    "vehicle.pitch_gyradius_mm",
+                    "give one of pitch_gyradius_mm or pitch_inertia_kg_m2 with mass_kg".into(),
+                ));
+            }
+        };
+        Ok(MassProperties {
+            mass: mass_kg,
+            cg_x: self.number(cg_x, "vehicle.cg_x_mm", -20_000.0..20_000.0, Unit::Mm)?,
+            pitch,
+            roll_inertia: self.optional(
+                &v.roll_inertia_kg_m2,
+                "vehicle.roll_inertia_kg_m2",
+                POSITIVE,
+                kg_m2,
+            )?,
+        })
+    }
+
+    /// `[handling]`: speed, steering ratio, inertias, tyre stiffnesses, compliances.
+    fn handling(&self, h: &HandlingFile) -> Result<HandlingSetup, DesignError> {
+        let kg_m2 = Unit::Si("kg·m²");
+        let ratio = Unit::Si("");
+        Ok(HandlingSetup {
+            speed: self.number(&h.speed_kph, "handling.speed_kph", 1.0..500.0, Unit::Kph)?,
+            steering_ratio: self.number(
+                &h.steering_ratio,
+                "handling.steering_ratio",
+                1.0..100.0,
+                ratio,
+            )?,
+            yaw_inertia: self.number(
+                &h.yaw_inertia_kg_m2,
+                "handling.yaw_inertia_kg_m2",
+                POSITIVE,
+                kg_m2,
+            )?,
+            roll_yaw_product: self
+                .optional(
+                    &h.roll_yaw_product_kg_m2,
+                    "handling.roll_yaw_product_kg_m2",
+                    -1e6..1e6,
+                    kg_m2,
+                )?
+                .unwrap_or(0.0),
+            front_cornering_stiffness: self.number(
+                &h.front_cornering_stiffness_n_per_deg,
+                "handling.front_cornering_stiffness_n_per_deg",
+                POSITIVE,
+                Unit::NPerDeg,
+            )?,
+            rear_cornering_stiffness: self.number(
+                &h.rear_cornering_stiffness_n_per_deg,
+                "handling.rear_cornering_stiffness_n_per_deg",
+                POSITIVE,
+                Unit::NPerDeg,
+            )?,
+            camber_stiffness: self
+                .optional(
+                    &h.camber_stiffness_n_per_deg,
+                    "handling.camber_stiffness_n_per_deg",
+                    0.0..1e9,
+                    Unit::NPerDeg,
+                )?
+                .unwrap_or(0.0),
+            load_sensitivity: self
+                .optional(
+                    &h.load_sensitivity,
+                    "handling.load_sensitivity",
+                    0.0..1.0,
+                    ratio,
+                )?
+                .unwrap_or(0.0),
+            front_steer_compliance: self
+                .optional(
+                    &h.front_steer_compliance_deg_per_kn,
+                    "handling.front_steer_compliance_deg_per_kn",
+                    0.0..100.0,
+                    Unit::DegPerKn,
+                )?
+                .unwrap_or(0.0),
+            rear_steer_compliance: self
+                .optional(
+                    &h.rear_steer_compliance_deg_per_kn,
+                    "handling.rear_steer_compliance_deg_per_kn",
+                    0.0..100.0,
+                    Unit::DegPerKn,
+                )?
+                .unwrap_or(0.0),
+        })
+    }
+
+    /// `[front]` or `[rear]` with its sub-tables.
+    fn axle(&self, position: AxlePosition, file: &AxleFile) -> Result<AxleDesign, DesignError> {
+        let prefix = position.name();
+        let topology = match file.topology {
+            TopologyName::DoubleWishbone => Topology::DoubleWishbone,
+            TopologyName::Macpherson => Topology::MacPherson,
+            TopologyName::FiveLink => Topology::FiveLink,
+        };
+        let hardpoints =
+            self.points(&file.hardpoints, &format!("{prefix}.hardpoints"), topology)?;
+        if let Some(missing) = topology
+            .required_points()
+            .iter()
+            .find(|id| hardpoints.get(**id).is_none())
+        {
+            return Err(self.error(
+                file.hardpoints.span(),
+                &format!("{prefix}.hardpoints"),
+                format!(
+                    "missing point `{missing}` (a {} needs it)",
+                    topology.file_name()
+                ),
+            ));
+        }
+        let right_overrides = match &file.right_hardpoints {
+            Some(table) => self.points(table, &format!("{prefix}.right_hardpoints"), topology)?,
+            None => Hardpoints::default(),
+        };
+        let mount = |name: Option<MountName>| match name {
+            Some(MountName::Lca) => LowerMount::Lca,
+            Some(MountName::Uca) => LowerMount::Uca,
+            Some(MountName::Knuckle) => LowerMount::Knuckle,
+            None => AxleDesign::default_lower_mount(topology),
+        };
+        Ok(AxleDesign {
+            steer_link: self.steer_link(file, prefix, topology)?,
+            wheel: self.wheel(&file.wheel, prefix)?,
+            elastics: self.elastics(file, prefix)?,
+            topology,
+            brakes: match file.brakes {
+                BrakesName::Outboard => Brakes::Outboard,
+                BrakesName::Inboard => Brakes::Inboard,
+            },
+            drive: match file.drive {
+                DriveName::None => Drive::None,
+                DriveName::HalfShaft => Drive::HalfShaft,
+                DriveName::SolidAxle => Drive::SolidAxle,
+            },
+            spring_lower_on: mount(file.spring_lower_on),
+            damper_lower_on: mount(file.damper_lower_on),
+            hardpoints,
+            right_overrides,
+        })
+    }
+
+    /// A `hardpoints` or `right_hardpoints` table: points of the topology, three finite
+    /// coordinates each within ±[`MAX_COORDINATE_MM`].
+    fn points(
+        &self,
+        table: &PointTable,
+        table_key: &str,
+        topology: Topology,
+    ) -> Result<Hardpoints, DesignError> {
+        let mut out = Hardpoints::default();
+        for (name, value) in table.get_ref() {
+            let key = format!("{table_key}.{name}");
+            let known = PointId::from_name(name).filter(|id| topology.knows_point(*id));
+            let Some(id) = known else {
+                let names: Vec<&str> = topology.points().iter().map(|p| p.name()).collect();
+                return Err(self.error(
+                    value.span(),
+                    &key,
+                    format!(
+                        "not a {} point; expected one of: {}",
+                        topology.file_name(),
+                        names.join(", ")
+                    ),
+                ));
+            };
+            let &[x, y, z] = value.get_ref().as_slice() else {
+                return Err(self.expected(
+                    value.span(),
+                    &key,
+                    format!("found {} coordinates", value.get_ref().len()),
+                    "three coordinates [x, y, z] in mm",
+                ));
+            };
+            let xyz = [x, y, z];
+            if let Some(bad) = xyz.iter().find(|c| !c.is_finite()) {
+                return Err(self.error(value.span(), &key, format!("must be finite (got {bad})")));
+            }
+            if let Some(far) = xyz.iter().find(|c| c.abs() > MAX_COORDINATE_MM) {
+                return Err(self.error(
+                    value.span(),
+                    &key,
+                    format!("{far} mm is beyond ±{MAX_COORDINATE_MM} mm"),
+                ));
+            }
+            out.set(id, point_mm_to_m(xyz));
+        }
+        Ok(out)
+    }
+
+    /// `steer_link`: required on a five-link, refused elsewhere.
+    fn steer_link(
+        &self,
+        file: &AxleFile,
+        prefix: &str,
+        topology: Topology,
+    ) -> Result<Option<u8>, DesignError> {
+        let key = format!("{prefix}.steer_link");
+        match (&file.steer_link, topology) {
+            (Some(link), Topology::FiveLink) => {
+                let n = link
+                    .get_ref()
+                    .strip_prefix("link")
+                    .and_then(|n| n.parse::<u8>().ok())
+                    .filter(|n| (1..=5).contains(n));
+                n.map(Some).ok_or_else(|| {
+                    self.error(
+                        link.span(),
+                        &key,
+                        format!("must be link1 to link5 (got `{}`)", link.get_ref()),
+                    )
+                })
+            }
+            (None, Topology::FiveLink) => Err(self.error(
+                file.hardpoints.span(),
+                &key,
+                "a five_link axle must name its steer (toe) link, e.g. steer_link = \"link5\""
+                    .into(),
+            )),
+            (Some(link), _) => Err(self.error(
+                link.span(),
+                &key,
+                "only a five_link axle has a steer_link; the tie rod steers this one".into(),
+            )),
+            (None, _) => Ok(None),
+        }
+    }
+
+    /// `[axle.wheel]`: static camber and toe, loaded radius.
+    fn wheel(&self, w: &WheelFile, prefix: &str) -> Result<WheelSetup, DesignError> {
+        Ok(WheelSetup {
+            static_camber: self.number(
+                &w.static_camber_deg,
+                &format!("{prefix}.wheel.static_camber_deg"),
+                -30.0..30.0,
+                Unit::Deg,
+            )?,
+            static_toe: self.number(
+                &w.static_toe_deg,
+                &format!("{prefix}.wheel.static_toe_deg"),
+                -30.0..30.0,
+                Unit::Deg,
+            )?,
+            tyre_loaded_radius: self.number(
+                &w.tyre_loaded_radius_mm,
+                &format!("{prefix}.wheel.tyre_loaded_radius_mm"),
+                50.0..2_000.0,
+                Unit::Mm,
+            )?,
+        })
+    }
+
+    /// The unsprung mass, tyre rate and the spring, bar and damper tables; `unsprung_mass_kg`
+    /// is required with any of them.
+    fn elastics(&self, file: &AxleFile, prefix: &str) -> Result<Option<ElasticSetup>, DesignError> {
+        let key = |k: &str| format!("{prefix}.{k}");
+        let Some(unsprung) = &file.unsprung_mass_kg else {
+            let first = file
+                .spring
+                .as_ref()
+                .map(Spanned::span)
+                .or_else(|| file.arb.as_ref().map(Spanned::span))
+                .or_else(|| file.damper.as_ref().map(Spanned::span));
+            return match first {
+                Some(span) => Err(self.error(
+                    span,
+                    &key("unsprung_mass_kg"),
+                    "required with springs, bars or dampers".into(),
+                )),
+                None => Ok(None),
+            };
+        };
+        Ok(Some(ElasticSetup {
+            spring: file
+                .spring
+                .as_ref()
+                .map(|s| self.spring(s, prefix))
+                .transpose()?,
+            arb: file.arb.as_ref().map(|a| self.arb(a, prefix)).transpose()?,
+            damper: file
+                .damper
+                .as_ref()
+                .map(|d| self.damper(d.get_ref(), prefix))
+                .transpose()?,
+            unsprung_mass: self.number(
+                unsprung,
+                &key("unsprung_mass_kg"),
+                POSITIVE,
+                Unit::Si("kg"),
+            )?,
+            tyre_rate: self.optional(
+                &file.tyre_rate_n_per_mm,
+                &key("tyre_rate_n_per_mm"),
+                POSITIVE,
+                Unit::NPerMm,
+            )?,
+        }))
+    }
+
+    /// `[axle.spring]`: a rate at the spring or at the wheel.
+    fn spring(
+        &self,
+        spring: &Spanned<SpringFile>,
+        prefix: &str,
+    ) -> Result<SpringSpec, DesignError> {
+        let s = spring.get_ref();
+        match (&s.rate_n_per_mm, &s.wheel_rate_n_per_mm) {
+            (Some(r), None) => Ok(SpringSpec::AtSpring(self.number(
+                r,
+                &format!("{prefix}.spring.rate_n_per_mm"),
+                POSITIVE,
+                Unit::NPerMm,
+            )?)),
+            (None, Some(r)) => Ok(SpringSpec::AtWheel(self.number(
+                r,
+                &format!("{prefix}.spring.wheel_rate_n_per_mm"),
+                POSITIVE,
+                Unit::NPerMm,
+            )?)),
+            _ => Err(self.expected(
+                spring.span(),
+                &format!("{prefix}.spring"),
+                "give one of rate_n_per_mm or wheel_rate_n_per_mm".into(),
+                "rate_n_per_mm = k or wheel_rate_n_per_mm = k",
+            )),
+        }
+    }
+
+    /// `[axle.arb]`: a torsional rate or a round bar, its lever arm and motion ratio.
+    fn arb(&self, arb_span: &Spanned<ArbFile>, prefix: &str) -> Result<ArbSpec, DesignError> {
+        let key = |k: &str| format!("{prefix}.arb.{k}");
+        let arb = arb_span.get_ref();
+        let bar = match (&arb.torsional_rate_nm_per_deg, &arb.diameter_mm) {
+            (Some(rate), None) => BarSpec::Rate(self.number(
+                rate,
+                &key("torsional_rate_nm_per_deg"),
+                POSITIVE,
+                Unit::NmPerDeg,
+            )?),
+            (None, Some(d)) => {
+                let length = arb.active_length_mm.as_ref().ok_or_else(|| {
+                    self.error(
+                        d.span(),
+                        &key("active_length_mm"),
+                        "required with diameter_mm".into(),
+                    )
+                })?;
+                BarSpec::Round {
+                    diameter: self.number(d, &key("diameter_mm"), POSITIVE, Unit::Mm)?,
+                    inner_diameter: self
+                        .optional(
+                            &arb.inner_diameter_mm,
+                            &key("inner_diameter_mm"),
+                            0.0..1e6,
+                            Unit::Mm,
+                        )?
+                        .unwrap_or(0.0),
+                    active_length: self.number(
+                        length,
+                        &key("active_length_mm"),
+                        POSITIVE,
+                        Unit::Mm,
+                    )?,
+                    shear_modulus: self
+                        .optional(
+                            &arb.shear_modulus_gpa,
+                            &key("shear_modulus_gpa"),
+                            POSITIVE,
+                            Unit::Gpa,
+                        )?
+                        .unwrap_or(Unit::Gpa.to_si(STEEL_SHEAR_MODULUS_GPA)),
+                }
+            }
+            _ => {
+                return Err(self.expected(
+                    arb_span.span(),
+                    &format!("{prefix}.arb"),
+                    "give one of torsional_rate_nm_per_deg or diameter_mm (with active_length_mm)"
+                        .into(),
+                    "torsional_rate_nm_per_deg, or diameter_mm and active_length_mm",
+                ));
+            }
+        };
+        Ok(ArbSpec {
+            bar,
+            lever_arm: self.number(&arb.lever_arm_mm, &key("lever_arm_mm"), POSITIVE, Unit::Mm)?,
+            motion_ratio: self.number(
+                &arb.motion_ratio,
+                &key("motion_ratio"),
+                POSITIVE,
+                Unit::Si(""),
+            )?,
+        })
+    }
+
+    /// `[axle.damper]`: a rate, optionally split into bump and rebound.
+    fn damper(&self, d: &DamperFile, prefix: &str) -> Result<DamperSpec, DesignError> {
+        let key = |k: &str| format!("{prefix}.damper.{k}");
+        let n_s_per_m = Unit::Si("N·s/m");
+        Ok(DamperSpec {
+            rate: self.number(
+                &d.rate_n_s_per_m,
+                &key("rate_n_s_per_m"),
+                POSITIVE,
+                n_s_per_m,
+            )?,
+            bump: self.optional(
+                &d.bump_n_s_per_m,
+                &key("bump_n_s_per_m"),
+                POSITIVE,
+                n_s_per_m,
+            )?,
+            rebound: self.optional(
+                &d.rebound_n_s_per_m,
+                &key("rebound_n_s_per_m"),
+                POSITIVE,
+                n_s_per_m,
+            )?,
+        })
+    }
+
+    /// Assembles the axle and solves its design position: a zero-length link, coincident inner
+    /// points or a singular design position is reported at the first point involved, with the
+    /// lines of all of them.
+    fn check_geometry(
+        &self,
+        design: &Design,
+        position: AxlePosition,
+        axle: &AxleDesign,
+        file: &AxleFile,
+    ) -> Result<(), DesignError> {
+        let geometry = |side: &str, message: String, points: &[PointId]| {
+            let lines = point_lines(self.text, file, points);
+            let line = lines
+                .first()
+                .map_or_else(|| line_of(self.text, file.hardpoints.span()), |(_, l)| *l);
+            let listed: Vec<String> = lines
+                .iter()
+                .map(|(id, line)| format!("`{id}` on line {line}"))
+                .collect();
+            let listed = if listed.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", listed.join(", "))
+            };
+            DesignError {
+                file: None,
+                line,
+                key: Some(format!("{}.hardpoints", position.name())),
+                message: format!("{} axle, {side} corner: {message}{listed}", position.name()),
+                expected: None,
+            }
+        };
+        let model = AxleModel::from_design(design, position, axle)
+            .map_err(|e| geometry(e.side.name(), e.source.to_string(), &e.source.points()))?;
+        for (side, corner) in [("left", model.left()), ("right", model.right())] {
+            corner
+                .solve_design(TravelReference::WheelCentre, &SolveOptions::default())
+                .map_err(|e| {
+                    let points = e.constraint().map_or(&[][..], |c| c.points());
+                    geometry(
+                        side,
+                        format!("the design position is singular: {e}"),
+                        points,
+                    )
+                })?;
+        }
+        Ok(())
+    }
+}
+
+/// The lines `points` are given on (the left table first, then the right-side overrides).
+fn point_lines(text: &str, axle: &AxleFile, points: &[PointId]) -> Vec<(PointId, usize)> {
+    let mut found = Vec::new();
+    for table in [Some(&axle.hardpoints), axle.right_hardpoints.as_ref()]
+        .into_iter()
+        .flatten()
+    {
+        for &id in points {
+            if let Some(value) = table.get_ref().get(id.name())
+                && !found.iter().any(|(p, _)| *p == id)
+            {
+                found.push((id, line_of(text, value.span())));
+            }
+        }
+    }
+    found
+}
+
+/// The dotted key whose value (or key) sits at byte `offset`: the `key =` on that line, under
+/// the nearest `[table]` header above it (`vehicle.wheelbase_mm`), or the header itself. What
+/// the parser's own messages (a wrong type, a duplicate key, a number that overflows, an
+/// unknown variant) lack.
+fn key_at(text: &str, offset: usize) -> Option<String> {
+    let offset = offset.min(text.len());
+    let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
+    let line = text.get(line_start..line_end)?;
+    // A table header (`[front.wheels]`): the table is the key.
+    if let Some(inner) = line.trim().strip_prefix('[') {
+        let name = inner.trim_start_matches('[').split(']').next()?.trim();
+        return (!name.is_empty()).then(|| name.to_owned());
+    }
+    let (key, _) = line.split_once('=')?;
+    let key = key.trim().trim_matches('"');
+    let is_key = |k: &str| {
+        !k.is_empty()
+            && k.chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
+    };
+    if !is_key(key) {
+        return None;
+    }
+    let table = text[..line_start].lines().rev().find_map(|l| {
+        let l = l.trim();
+        let inner = l.strip_prefix('[')?.trim_start_matches('[');
+        let (name, _) = inner.split_once(']')?;
+        Some(name.trim().to_owned())
+    });
+    Some(match table {
+        Some(table) if !table.is_empty() => format!("{table}.{key}"),
+        _ => key.to_owned(),
+    })
+}
+
+/// The 1-based line of a byte offset.
+fn line_of(text: &str, span: Range<usize>) -> usize {
+    let end = span.start.min(text.len());
+    text.as_bytes()[..end]
+        .iter()
+        .filter(|b| **b == b'\n')
+        .count()
+        + 1
+}

@@ -1,0 +1,138 @@
+//! The design file's tables as serde reads them: every key a file may hold, each value with
+//! its span (for the line an error names). Strict: unknown keys are errors.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct DesignFile {
+    pub(super) format_version: Spanned<i64>,
+    pub(super) name: String,
+    pub(super) vehicle: VehicleFile,
+    pub(super) handling: Option<HandlingFile>,
+    pub(super) front: Option<AxleFile>,
+    pub(super) rear: Option<AxleFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct VehicleFile {
+    pub(super) wheelbase_mm: Spanned<f64>,
+    pub(super) cg_height_mm: Spanned<f64>,
+    pub(super) front_brake_fraction: Spanned<f64>,
+    pub(super) front_drive_fraction: Spanned<f64>,
+    pub(super) mass_kg: Option<Spanned<f64>>,
+    pub(super) cg_x_mm: Option<Spanned<f64>>,
+    pub(super) pitch_gyradius_mm: Option<Spanned<f64>>,
+    pub(super) pitch_inertia_kg_m2: Option<Spanned<f64>>,
+    pub(super) roll_inertia_kg_m2: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct HandlingFile {
+    pub(super) speed_kph: Spanned<f64>,
+    pub(super) steering_ratio: Spanned<f64>,
+    pub(super) yaw_inertia_kg_m2: Spanned<f64>,
+    pub(super) roll_yaw_product_kg_m2: Option<Spanned<f64>>,
+    pub(super) front_cornering_stiffness_n_per_deg: Spanned<f64>,
+    pub(super) rear_cornering_stiffness_n_per_deg: Spanned<f64>,
+    pub(super) camber_stiffness_n_per_deg: Option<Spanned<f64>>,
+    pub(super) load_sensitivity: Option<Spanned<f64>>,
+    pub(super) front_steer_compliance_deg_per_kn: Option<Spanned<f64>>,
+    pub(super) rear_steer_compliance_deg_per_kn: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct SpringFile {
+    pub(super) rate_n_per_mm: Option<Spanned<f64>>,
+    pub(super) wheel_rate_n_per_mm: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct ArbFile {
+    pub(super) torsional_rate_nm_per_deg: Option<Spanned<f64>>,
+    pub(super) diameter_mm: Option<Spanned<f64>>,
+    pub(super) inner_diameter_mm: Option<Spanned<f64>>,
+    pub(super) active_length_mm: Option<Spanned<f64>>,
+    pub(super) shear_modulus_gpa: Option<Spanned<f64>>,
+    pub(super) lever_arm_mm: Spanned<f64>,
+    pub(super) motion_ratio: Spanned<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct DamperFile {
+    pub(super) rate_n_s_per_m: Spanned<f64>,
+    pub(super) bump_n_s_per_m: Option<Spanned<f64>>,
+    pub(super) rebound_n_s_per_m: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize, Clone, Copy)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum TopologyName {
+    DoubleWishbone,
+    Macpherson,
+    FiveLink,
+}
+
+#[derive(Deserialize, Clone, Copy, Default)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum BrakesName {
+    #[default]
+    Outboard,
+    Inboard,
+}
+
+#[derive(Deserialize, Clone, Copy, Default)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum DriveName {
+    #[default]
+    None,
+    HalfShaft,
+    SolidAxle,
+}
+
+#[derive(Deserialize, Clone, Copy)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum MountName {
+    Lca,
+    Uca,
+    Knuckle,
+}
+
+pub(super) type PointTable = Spanned<BTreeMap<String, Spanned<Vec<f64>>>>;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct AxleFile {
+    pub(super) topology: TopologyName,
+    #[serde(default)]
+    pub(super) brakes: BrakesName,
+    #[serde(default)]
+    pub(super) drive: DriveName,
+    pub(super) steer_link: Option<Spanned<String>>,
+    pub(super) spring_lower_on: Option<MountName>,
+    pub(super) damper_lower_on: Option<MountName>,
+    pub(super) hardpoints: PointTable,
+    pub(super) right_hardpoints: Option<PointTable>,
+    pub(super) wheel: WheelFile,
+    pub(super) unsprung_mass_kg: Option<Spanned<f64>>,
+    pub(super) tyre_rate_n_per_mm: Option<Spanned<f64>>,
+    pub(super) spring: Option<Spanned<SpringFile>>,
+    pub(super) arb: Option<Spanned<ArbFile>>,
+    pub(super) damper: Option<Spanned<DamperFile>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct WheelFile {
+    pub(super) static_camber_deg: Spanned<f64>,
+    pub(super) static_toe_deg: Spanned<f64>,
+    pub(super) tyre_loaded_radius_mm: Spanned<f64>,
+}

@@ -1,0 +1,250 @@
+//! [`Design`] → design TOML that [`super::parse_design`] reads back to an equal design.
+
+use std::fmt::Write as _;
+
+use crate::io::number::{format_decimal, format_mm};
+use crate::kinematics::{
+    AxlePosition, BarSpec, Brakes, Design, Drive, ElasticSetup, Hardpoints, LowerMount, PitchSpec,
+    SpringSpec, Topology,
+};
+use crate::units::{
+    mps_to_kph, n_per_m_to_n_per_mm, pa_to_gpa, per_rad_to_per_deg, rad_per_n_to_deg_per_kn,
+    rad_to_deg,
+};
+
+use super::FORMAT_VERSION;
+
+/// Writes a design as TOML that [`parse_design`] reads back to an equal design (coordinates
+/// to the nanometre, see [`format_mm`]).
+pub fn write_design(design: &Design) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "format_version = {FORMAT_VERSION}");
+    let _ = writeln!(out, "name = {}", toml_string(&design.name));
+    let v = &design.vehicle;
+    let _ = writeln!(out, "\n[vehicle]");
+    let _ = writeln!(out, "wheelbase_mm = {}", format_mm(v.wheelbase));
+    let _ = writeln!(out, "cg_height_mm = {}", format_mm(v.cg_height));
+    let _ = writeln!(
+        out,
+        "front_brake_fraction = {}",
+        format_decimal(v.front_brake_fraction)
+    );
+    let _ = writeln!(
+        out,
+        "front_drive_fraction = {}",
+        format_decimal(v.front_drive_fraction)
+    );
+    if let Some(m) = &v.mass {
+        let _ = writeln!(out, "mass_kg = {}", format_decimal(m.mass));
+        let _ = writeln!(out, "cg_x_mm = {}", format_mm(m.cg_x));
+        match m.pitch {
+            PitchSpec::Gyradius(k) => {
+                let _ = writeln!(out, "pitch_gyradius_mm = {}", format_mm(k));
+            }
+            PitchSpec::Inertia(i) => {
+                let _ = writeln!(out, "pitch_inertia_kg_m2 = {}", format_decimal(i));
+            }
+        }
+        if let Some(i) = m.roll_inertia {
+            let _ = writeln!(out, "roll_inertia_kg_m2 = {}", format_decimal(i));
+        }
+    }
+    if let Some(h) = &v.handling {
+        let per_deg = |v: f64| format_decimal(per_rad_to_per_deg(v));
+        let _ = writeln!(out, "\n[handling]");
+        let _ = writeln!(out, "speed_kph = {}", format_decimal(mps_to_kph(h.speed)));
+        let _ = writeln!(out, "steering_ratio = {}", format_decimal(h.steering_ratio));
+        let _ = writeln!(out, "yaw_inertia_kg_m2 = {}", format_decimal(h.yaw_inertia));
+        let _ = writeln!(
+            out,
+            "roll_yaw_product_kg_m2 = {}",
+            format_decimal(h.roll_yaw_product)
+        );
+        let _ = writeln!(
+            out,
+            "front_cornering_stiffness_n_per_deg = {}",
+            per_deg(h.front_cornering_stiffness)
+        );
+        let _ = writeln!(
+            out,
+            "rear_cornering_stiffness_n_per_deg = {}",
+            per_deg(h.rear_cornering_stiffness)
+        );
+        let _ = writeln!(
+            out,
+            "camber_stiffness_n_per_deg = {}",
+            per_deg(h.camber_stiffness)
+        );
+        let _ = writeln!(
+            out,
+            "load_sensitivity = {}",
+            format_decimal(h.load_sensitivity)
+        );
+        let _ = writeln!(
+            out,
+            "front_steer_compliance_deg_per_kn = {}",
+            format_decimal(rad_per_n_to_deg_per_kn(h.front_steer_compliance))
+        );
+        let _ = writeln!(
+            out,
+            "rear_steer_compliance_deg_per_kn = {}",
+            format_decimal(rad_per_n_to_deg_per_kn(h.rear_steer_compliance))
+        );
+    }
+    for position in [AxlePosition::Front, AxlePosition::Rear] {
+        let Some(axle) = design.axle(position) else {
+            continue;
+        };
+        let p = position.name();
+        let _ = writeln!(out, "\n[{p}]");
+        let _ = writeln!(out, "topology = \"{}\"", axle.topology.file_name());
+        let brakes = match axle.brakes {
+            Brakes::Outboard => "outboard",
+            Brakes::Inboard => "inboard",
+        };
+        let drive = match axle.drive {
+            Drive::None => "none",
+            Drive::HalfShaft => "half_shaft",
+            Drive::SolidAxle => "solid_axle",
+        };
+        let _ = writeln!(out, "brakes = \"{brakes}\"\ndrive = \"{drive}\"");
+        if let Some(n) = axle.steer_link {
+            let _ = writeln!(out, "steer_link = \"link{n}\"");
+        }
+        let mount = |m: LowerMount| match m {
+            LowerMount::Lca => "lca",
+            LowerMount::Uca => "uca",
+            LowerMount::Knuckle => "knuckle",
+        };
+        let _ = writeln!(out, "spring_lower_on = \"{}\"", mount(axle.spring_lower_on));
+        if axle.topology != Topology::MacPherson {
+            let _ = writeln!(out, "damper_lower_on = \"{}\"", mount(axle.damper_lower_on));
+        }
+        if let Some(e) = &axle.elastics {
+            let _ = writeln!(
+                out,
+                "unsprung_mass_kg = {}",
+                format_decimal(e.unsprung_mass)
+            );
+            if let Some(kt) = e.tyre_rate {
+                let _ = writeln!(
+                    out,
+                    "tyre_rate_n_per_mm = {}",
+                    format_decimal(n_per_m_to_n_per_mm(kt))
+                );
+            }
+        }
+        let table = |out: &mut String, name: &str, points: &Hardpoints| {
+            let _ = writeln!(out, "\n[{p}.{name}]");
+            for (point, xyz) in points.iter() {
+                let _ = writeln!(
+                    out,
+                    "{point} = [{}, {}, {}]",
+                    format_mm(xyz.x),
+                    format_mm(xyz.y),
+                    format_mm(xyz.z)
+                );
+            }
+        };
+        table(&mut out, "hardpoints", &axle.hardpoints);
+        if !axle.right_overrides.is_empty() {
+            table(&mut out, "right_hardpoints", &axle.right_overrides);
+        }
+        if let Some(e) = &axle.elastics {
+            write_elastics(&mut out, p, e);
+        }
+        let w = &axle.wheel;
+        let _ = writeln!(out, "\n[{p}.wheel]");
+        let _ = writeln!(
+            out,
+            "static_camber_deg = {}",
+            format_decimal(rad_to_deg(w.static_camber))
+        );
+        let _ = writeln!(
+            out,
+            "static_toe_deg = {}",
+            format_decimal(rad_to_deg(w.static_toe))
+        );
+        let _ = writeln!(
+            out,
+            "tyre_loaded_radius_mm = {}",
+            format_mm(w.tyre_loaded_radius)
+        );
+    }
+    out
+}
+
+/// The spring, bar and damper tables of an axle.
+fn write_elastics(out: &mut String, p: &str, e: &ElasticSetup) {
+    let per_mm = |n_per_m: f64| format_decimal(n_per_m_to_n_per_mm(n_per_m));
+    if let Some(spring) = e.spring {
+        let _ = writeln!(out, "\n[{p}.spring]");
+        match spring {
+            SpringSpec::AtSpring(k) => {
+                let _ = writeln!(out, "rate_n_per_mm = {}", per_mm(k));
+            }
+            SpringSpec::AtWheel(k) => {
+                let _ = writeln!(out, "wheel_rate_n_per_mm = {}", per_mm(k));
+            }
+        }
+    }
+    if let Some(arb) = e.arb {
+        let _ = writeln!(out, "\n[{p}.arb]");
+        match arb.bar {
+            BarSpec::Rate(rate) => {
+                let _ = writeln!(
+                    out,
+                    "torsional_rate_nm_per_deg = {}",
+                    format_decimal(per_rad_to_per_deg(rate))
+                );
+            }
+            BarSpec::Round {
+                diameter,
+                inner_diameter,
+                active_length,
+                shear_modulus,
+            } => {
+                let _ = writeln!(out, "diameter_mm = {}", format_mm(diameter));
+                if inner_diameter > 0.0 {
+                    let _ = writeln!(out, "inner_diameter_mm = {}", format_mm(inner_diameter));
+                }
+                let _ = writeln!(out, "active_length_mm = {}", format_mm(active_length));
+                let _ = writeln!(
+                    out,
+                    "shear_modulus_gpa = {}",
+                    format_decimal(pa_to_gpa(shear_modulus))
+                );
+            }
+        }
+        let _ = writeln!(out, "lever_arm_mm = {}", format_mm(arb.lever_arm));
+        let _ = writeln!(out, "motion_ratio = {}", format_decimal(arb.motion_ratio));
+    }
+    if let Some(d) = e.damper {
+        let _ = writeln!(out, "\n[{p}.damper]");
+        let _ = writeln!(out, "rate_n_s_per_m = {}", format_decimal(d.rate));
+        if let Some(b) = d.bump {
+            let _ = writeln!(out, "bump_n_s_per_m = {}", format_decimal(b));
+        }
+        if let Some(r) = d.rebound {
+            let _ = writeln!(out, "rebound_n_s_per_m = {}", format_decimal(r));
+        }
+    }
+}
+
+/// A TOML basic string.
+fn toml_string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            c if c.is_control() => {
+                let _ = write!(out, "\\u{:04X}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}

@@ -1,0 +1,453 @@
+//! The one registry of metrics: every number a sweep reports, with its identity
+//! ([`MetricId`]), its CSV column (CONVENTIONS.md names), its edge unit, a label for people,
+//! the readout group it belongs to and how it is computed from a solved step. The CSV writer,
+//! the plots, the readout (and the studies and reports that follow) all index it; none of them
+//! looks a metric up by name, except where a name comes in from outside (persisted UI state).
+//!
+//! Values come out of the kinematics in SI; [`MetricId::value`] converts them to the edge unit
+//! through [`Unit`], the same conversion the CSV has always used.
+
+use crate::kinematics::{AxleMetrics, CornerMetrics, Metric, Motion, Side, SweepStep};
+use crate::units::Unit;
+
+/// Which part of a step a metric reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Scope {
+    /// One value per wheel (the right wheel's column is prefixed `right_`).
+    Wheel,
+    /// One value for the axle.
+    Axle,
+    /// Per wheel, in a roll sweep only (the input is the roll angle).
+    Roll,
+    /// For the axle, in a rack sweep only.
+    Steer,
+}
+
+/// The readout's groups, as engineers read them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Group {
+    WheelAlignment,
+    SteerAxis,
+    RollAndPitch,
+    RatesAndRatios,
+}
+
+impl Group {
+    /// Every group, in readout order.
+    pub const ALL: [Group; 4] = [
+        Group::WheelAlignment,
+        Group::SteerAxis,
+        Group::RollAndPitch,
+        Group::RatesAndRatios,
+    ];
+
+    /// The heading.
+    pub fn title(self) -> &'static str {
+        match self {
+            Group::WheelAlignment => "Wheel alignment",
+            Group::SteerAxis => "Steer axis",
+            Group::RollAndPitch => "Roll and pitch geometry",
+            Group::RatesAndRatios => "Rates and ratios",
+        }
+    }
+
+    /// The group's metrics in readout order.
+    pub fn members(self) -> &'static [MetricId] {
+        use MetricId::*;
+        match self {
+            Group::WheelAlignment => &[Camber, Toe, HalfTrackChange, WheelbaseChange],
+            Group::SteerAxis => &[
+                Caster,
+                Kpi,
+                ScrubRadius,
+                CasterTrail,
+                MechanicalTrail,
+                KingpinOffset,
+            ],
+            Group::RollAndPitch => &[
+                RollCentreZ,
+                RollCentreGeometricZ,
+                FvicY,
+                FvicZ,
+                Fvsa,
+                SvicX,
+                SvicZ,
+                Svsa,
+                AntiBrake,
+                AntiDrive,
+            ],
+            Group::RatesAndRatios => &[CamberGain, BumpSteer, SpringMotionRatio, DamperMotionRatio],
+        }
+    }
+}
+
+/// How a metric's SI value is computed.
+#[derive(Clone, Copy)]
+enum Compute {
+    Wheel(fn(&CornerMetrics) -> Metric),
+    Axle(fn(&AxleMetrics) -> Metric),
+    /// A per-travel rate of the wheel, turned into a rate per roll angle.
+    RollRate(fn(&CornerMetrics) -> f64),
+}
+
+/// What the registry says about one metric.
+struct MetricInfo {
+    column: &'static str,
+    label: &'static str,
+    unit: Unit,
+    scope: Scope,
+    /// A lateral coordinate: the right wheel's column is the true (negative) vehicle-frame Y.
+    lateral: bool,
+    compute: Compute,
+}
+
+const fn wheel(
+    column: &'static str,
+    label: &'static str,
+    unit: Unit,
+    value: fn(&CornerMetrics) -> Metric,
+) -> MetricInfo {
+    MetricInfo {
+        column,
+        label,
+        unit,
+        scope: Scope::Wheel,
+        lateral: false,
+        compute: Compute::Wheel(value),
+    }
+}
+
+const fn lateral(
+    column: &'static str,
+    label: &'static str,
+    value: fn(&CornerMetrics) -> Metric,
+) -> MetricInfo {
+    MetricInfo {
+        lateral: true,
+        ..wheel(column, label, Unit::Mm, value)
+    }
+}
+
+const fn axle(
+    column: &'static str,
+    label: &'static str,
+    unit: Unit,
+    scope: Scope,
+    value: fn(&AxleMetrics) -> Metric,
+) -> MetricInfo {
+    MetricInfo {
+        column,
+        label,
+        unit,
+        scope,
+        lateral: false,
+        compute: Compute::Axle(value),
+    }
+}
+
+const fn roll(
+    column: &'static str,
+    label: &'static str,
+    rate: fn(&CornerMetrics) -> f64,
+) -> MetricInfo {
+    MetricInfo {
+        column,
+        label,
+        unit: Unit::DegPerDeg,
+        scope: Scope::Roll,
+        lateral: false,
+        compute: Compute::RollRate(rate),
+    }
+}
+
+const RATIO: Unit = Unit::Si("");
+
+macro_rules! metrics {
+    ($($id:ident => $info:expr,)*) => {
+        /// A metric's identity. Its column, unit, label and computation come from one table.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        pub enum MetricId {
+            $($id,)*
+        }
+
+        impl MetricId {
+            /// Every metric, in CSV order within each scope.
+            pub const ALL: &'static [MetricId] = &[$(MetricId::$id,)*];
+        }
+
+        const TABLE: &[MetricInfo] = &[$($info,)*];
+    };
+}
+
+metrics! {
+    Camber => wheel("camber_deg", "camber", Unit::Deg, |m| Ok(m.camber)),
+    Toe => wheel("toe_deg", "toe", Unit::Deg, |m| Ok(m.toe)),
+    CamberGain => wheel("camber_gain_deg_per_mm", "camber gain", Unit::DegPerMm, |m| {
+        Ok(m.camber_gain)
+    }),
+    BumpSteer => wheel("bump_steer_deg_per_mm", "bump steer", Unit::DegPerMm, |m| {
+        Ok(m.bump_steer)
+    }),
+    Caster => wheel("caster_deg", "caster", Unit::Deg, |m| m.caster),
+    Kpi => wheel("kpi_deg", "kingpin inclination", Unit::Deg, |m| m.kpi),
+    ScrubRadius => wheel("scrub_radius_mm", "scrub radius", Unit::Mm, |m| m.scrub_radius),
+    CasterTrail => wheel("caster_trail_mm", "caster trail", Unit::Mm, |m| m.caster_trail),
+    MechanicalTrail => wheel("mechanical_trail_mm", "mechanical trail", Unit::Mm, |m| {
+        m.mechanical_trail
+    }),
+    KingpinOffset => wheel("kingpin_offset_mm", "kingpin offset", Unit::Mm, |m| {
+        m.kingpin_offset
+    }),
+    FvicY => lateral("fvic_y_mm", "front-view IC y", |m| m.fvic.map(|ic| ic.0)),
+    FvicZ => wheel("fvic_z_mm", "front-view IC z", Unit::Mm, |m| m.fvic.map(|ic| ic.1)),
+    SvicX => wheel("svic_x_mm", "side-view IC x", Unit::Mm, |m| m.svic.map(|ic| ic.0)),
+    SvicZ => wheel("svic_z_mm", "side-view IC z", Unit::Mm, |m| m.svic.map(|ic| ic.1)),
+    Fvsa => wheel("fvsa_mm", "front-view swing arm", Unit::Mm, |m| m.fvsa),
+    Svsa => wheel("svsa_mm", "side-view swing arm", Unit::Mm, |m| m.svsa),
+    AntiBrake => wheel("anti_brake_pct", "anti-dive / anti-lift (braking)", Unit::Pct, |m| {
+        m.anti_brake
+    }),
+    AntiDrive => wheel("anti_drive_pct", "anti-squat / anti-lift (drive)", Unit::Pct, |m| {
+        m.anti_drive
+    }),
+    HalfTrackChange => wheel("half_track_change_mm", "half-track change", Unit::Mm, |m| {
+        Ok(m.half_track_change)
+    }),
+    WheelbaseChange => wheel("wheelbase_change_mm", "wheelbase change", Unit::Mm, |m| {
+        Ok(m.wheelbase_change)
+    }),
+    SpringMotionRatio => wheel("spring_motion_ratio", "spring motion ratio", RATIO, |m| {
+        m.spring_motion_ratio
+    }),
+    DamperMotionRatio => wheel("damper_motion_ratio", "damper motion ratio", RATIO, |m| {
+        m.damper_motion_ratio
+    }),
+    WheelCenterX => wheel("wheel_center_x_mm", "wheel centre x", Unit::Mm, |m| {
+        Ok(m.wheel_center.x)
+    }),
+    WheelCenterY => lateral("wheel_center_y_mm", "wheel centre y", |m| Ok(m.wheel_center.y)),
+    WheelCenterZ => wheel("wheel_center_z_mm", "wheel centre z", Unit::Mm, |m| {
+        Ok(m.wheel_center.z)
+    }),
+    ContactPatchX => wheel("contact_patch_x_mm", "contact patch x", Unit::Mm, |m| {
+        Ok(m.contact_patch.x)
+    }),
+    ContactPatchY => lateral("contact_patch_y_mm", "contact patch y", |m| {
+        Ok(m.contact_patch.y)
+    }),
+    ContactPatchZ => wheel("contact_patch_z_mm", "contact patch z", Unit::Mm, |m| {
+        Ok(m.contact_patch.z)
+    }),
+    RollCentreY => axle("roll_centre_y_mm", "roll centre y", Unit::Mm, Scope::Axle, |a| {
+        a.roll_centre_y
+    }),
+    RollCentreZ => axle("roll_centre_z_mm", "roll centre height", Unit::Mm, Scope::Axle, |a| {
+        a.roll_centre_z
+    }),
+    RollCentreGeometricZ => axle(
+        "roll_centre_geometric_z_mm",
+        "geometric roll centre height",
+        Unit::Mm,
+        Scope::Axle,
+        |a| a.roll_centre_geometric_z,
+    ),
+    RollCamber => roll("roll_camber_deg_per_deg", "roll camber", |m| m.camber_gain),
+    RollSteer => roll("roll_steer_deg_per_deg", "roll steer", |m| m.bump_steer),
+    SteerLeft => axle("steer_left_deg", "left steer angle", Unit::Deg, Scope::Steer, |a| {
+        Ok(a.steer_left)
+    }),
+    SteerRight => axle("steer_right_deg", "right steer angle", Unit::Deg, Scope::Steer, |a| {
+        Ok(a.steer_right)
+    }),
+    AckermannIdealOuter => axle(
+        "ackermann_ideal_outer_deg",
+        "ideal outer angle",
+        Unit::Deg,
+        Scope::Steer,
+        |a| a.ackermann_ideal_outer,
+    ),
+    AckermannError => axle(
+        "ackermann_error_deg",
+        "Ackermann error",
+        Unit::Deg,
+        Scope::Steer,
+        |a| a.ackermann_error,
+    ),
+    Ackermann => axle("ackermann_pct", "Ackermann", Unit::Pct, Scope::Steer, |a| {
+        a.ackermann_fraction
+    }),
+    TurningRadius => axle(
+        "turning_radius_mm",
+        "turning radius",
+        Unit::Mm,
+        Scope::Steer,
+        |a| a.turning_radius,
+    ),
+}
+
+impl MetricId {
+    fn info(self) -> &'static MetricInfo {
+        &TABLE[self as usize]
+    }
+
+    /// The CSV column (the left wheel's, for a per-wheel metric): `camber_deg`.
+    pub fn column(self) -> &'static str {
+        self.info().column
+    }
+
+    /// The name people read: `camber gain`.
+    pub fn label(self) -> &'static str {
+        self.info().label
+    }
+
+    /// The unit of [`MetricId::value`].
+    pub fn unit(self) -> Unit {
+        self.info().unit
+    }
+
+    pub fn scope(self) -> Scope {
+        self.info().scope
+    }
+
+    /// Whether the right wheel's value is a true (negative) vehicle-frame Y.
+    pub fn is_lateral_coordinate(self) -> bool {
+        self.info().lateral
+    }
+
+    /// The metric whose CSV column is `column`: for names that come from outside.
+    pub fn from_column(column: &str) -> Option<MetricId> {
+        TABLE
+            .iter()
+            .position(|info| info.column == column)
+            .map(|i| MetricId::ALL[i])
+    }
+
+    /// The metrics of a scope, in CSV order.
+    pub fn in_scope(scope: Scope) -> impl Iterator<Item = MetricId> {
+        MetricId::ALL
+            .iter()
+            .copied()
+            .filter(move |m| m.scope() == scope)
+    }
+
+    /// The metrics a sweep of `motion` reports for its left wheel and axle, in CSV order: what
+    /// the plots offer (the roll rates only in roll, the steering ones only in a rack sweep).
+    pub fn plottable() -> impl Iterator<Item = MetricId> {
+        MetricId::ALL
+            .iter()
+            .copied()
+            .filter(|m| matches!(m.scope(), Scope::Wheel | Scope::Axle | Scope::Steer))
+    }
+
+    /// The value at `step` for the wheel on `side` (axle metrics ignore it), in the edge unit,
+    /// in the vehicle frame. `track` is the axle's static track (m), for the roll rates.
+    ///
+    /// Roll rates: d(camber)/d(roll) = camber gain × dz/dφ, with the wheel's travel
+    /// z_L = −(t/2) tan φ, z_R = +(t/2) tan φ, so dz/dφ = ∓(t/2) sec² φ (t = static track).
+    pub fn value(self, step: &SweepStep, side: Side, track: f64) -> Metric {
+        let wheel = match side {
+            Side::Left => &step.metrics.left,
+            Side::Right => &step.metrics.right,
+        };
+        let si = self.si_value(wheel, &step.metrics.axle, step.input, side, track);
+        let unit = self.unit();
+        let flip = self.is_lateral_coordinate() && side == Side::Right;
+        si.map(|v| {
+            let v = unit.from_si(v);
+            if flip { -v } else { v }
+        })
+    }
+
+    /// The SI value (left-frame for a wheel) from a wheel's and the axle's metrics.
+    fn si_value(
+        self,
+        wheel: &CornerMetrics,
+        axle: &AxleMetrics,
+        input: f64,
+        side: Side,
+        track: f64,
+    ) -> Metric {
+        match self.info().compute {
+            Compute::Wheel(f) => f(wheel),
+            Compute::Axle(f) => f(axle),
+            Compute::RollRate(rate) => {
+                let sign = match side {
+                    Side::Left => -1.0,
+                    Side::Right => 1.0,
+                };
+                let dz_dphi = sign * 0.5 * track / input.cos().powi(2);
+                Ok(rate(wheel) * dz_dphi)
+            }
+        }
+    }
+
+    /// A per-wheel metric's value in the edge unit, in the wheel's own (left) frame: what the
+    /// CSV writer formats (it negates the right wheel's lateral coordinates itself).
+    pub fn wheel_value(self, wheel: &CornerMetrics) -> Option<Metric> {
+        match self.info().compute {
+            Compute::Wheel(f) => Some(f(wheel).map(|v| self.unit().from_si(v))),
+            Compute::Axle(_) | Compute::RollRate(_) => None,
+        }
+    }
+}
+
+impl std::fmt::Display for MetricId {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.column())
+    }
+}
+
+/// The metrics a sweep of `motion` has beyond the per-wheel and axle ones.
+pub fn motion_scope(motion: Motion) -> Option<Scope> {
+    match motion {
+        Motion::Bump => None,
+        Motion::Roll => Some(Scope::Roll),
+        Motion::Steer => Some(Scope::Steer),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn columns_are_unique_and_read_back() {
+        for &id in MetricId::ALL {
+            assert_eq!(MetricId::from_column(id.column()), Some(id));
+            assert_eq!(
+                MetricId::ALL
+                    .iter()
+                    .filter(|m| m.column() == id.column())
+                    .count(),
+                1
+            );
+        }
+    }
+
+    #[test]
+    fn every_column_ends_in_its_unit() {
+        for &id in MetricId::ALL {
+            let suffix = match id.unit() {
+                Unit::Mm => "_mm",
+                Unit::Deg => "_deg",
+                Unit::DegPerMm => "_deg_per_mm",
+                Unit::DegPerDeg => "_deg_per_deg",
+                Unit::Pct => "_pct",
+                _ => "_ratio",
+            };
+            assert!(id.column().ends_with(suffix), "{id}");
+        }
+    }
+
+    #[test]
+    fn readout_groups_hold_distinct_per_wheel_or_axle_metrics() {
+        let mut seen = Vec::new();
+        for group in Group::ALL {
+            for &id in group.members() {
+                assert!(!seen.contains(&id), "{id} twice");
+                assert!(matches!(id.scope(), Scope::Wheel | Scope::Axle), "{id}");
+                seen.push(id);
+            }
+        }
+    }
+}

@@ -1,0 +1,38 @@
+//! What the UI asks the app to do: every change to the design and every side effect (files,
+//! dialogs, undo, baseline) goes through one of these; the app runs them after the UI pass.
+
+use std::path::PathBuf;
+
+use glam::DVec3;
+
+use crate::render::PointRef;
+use crate::ride::AxleElastics;
+
+/// A request from the UI.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    /// Move a hardpoint to a design coordinate (m, vehicle frame, on its own side). With
+    /// symmetric editing a right-side point moves its left twin mirrored; without, it becomes
+    /// a right-side override.
+    MovePoint {
+        point: PointRef,
+        to: DVec3,
+    },
+    /// Put a ride preset's springs, bars and dampers into the design (front, rear).
+    ApplyRideSetup(Box<[AxleElastics; 2]>),
+    /// The answer to "discard unsaved changes?": run the waiting command, or drop it.
+    Discard(bool),
+    NewFromPreset(usize),
+    Open(PathBuf),
+    OpenDialog,
+    Save,
+    SaveAsDialog,
+    ExportHardpointsDialog,
+    ExportCurvesDialog,
+    ExportViewDialog,
+    Undo,
+    Redo,
+    SetBaseline,
+    ClearBaseline,
+    Quit,
+}

@@ -1,0 +1,258 @@
+//! The UI's own state: what is shown and how (persisted between runs), the camera, the
+//! selection and a drag in progress. The UI edits it directly; the design it never edits, it
+//! asks for changes with [`super::Command`]s.
+
+use std::path::PathBuf;
+
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use crate::analysis::AnalysisSettings;
+use crate::kinematics::{AxlePosition, Motion, SweepRange};
+use crate::metric::MetricId;
+use crate::render::{Camera, Construction, PointRef, Projection, StandardView};
+use crate::units::Unit;
+
+/// The motion the plots and the pose slider use.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum MotionChoice {
+    #[default]
+    Bump,
+    Roll,
+    Steer,
+}
+
+impl MotionChoice {
+    pub fn motion(self) -> Motion {
+        match self {
+            MotionChoice::Bump => Motion::Bump,
+            MotionChoice::Roll => Motion::Roll,
+            MotionChoice::Steer => Motion::Steer,
+        }
+    }
+
+    /// The input in SI from the edge unit (mm or deg).
+    pub fn to_si(self, value: f64) -> f64 {
+        self.motion().input_unit().to_si(value)
+    }
+}
+
+/// Front or rear, persisted.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum AxleChoice {
+    #[default]
+    Front,
+    Rear,
+}
+
+impl AxleChoice {
+    pub fn position(self) -> AxlePosition {
+        match self {
+            AxleChoice::Front => AxlePosition::Front,
+            AxleChoice::Rear => AxlePosition::Rear,
+        }
+    }
+}
+
+/// What the 3D view shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum AxlesShown {
+    Front,
+    Rear,
+    #[default]
+    Both,
+}
+
+/// The half-ranges "Ranges…" offers (bump ± mm, roll ± deg, rack ± mm).
+pub const BUMP_RANGE_MM: (f64, f64) = (1.0, 300.0);
+pub const ROLL_RANGE_DEG: (f64, f64) = (0.1, 10.0);
+pub const RACK_RANGE_MM: (f64, f64) = (1.0, 200.0);
+
+/// UI state that persists between runs (leniently: unknown or missing fields take defaults).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct UiState {
+    /// Metrics plotted (persisted by CSV column name; names this version lacks are dropped).
+    #[serde(serialize_with = "columns_out", deserialize_with = "columns_in")]
+    pub plots: Vec<MetricId>,
+    pub motion: MotionChoice,
+    /// Pose input in mm (bump, steer) or deg (roll).
+    pub pose_value: f64,
+    /// The axle the table and readout show.
+    pub table_axle: AxleChoice,
+    pub shown: AxlesShown,
+    pub steer_axis: bool,
+    pub front_view: bool,
+    pub side_view: bool,
+    pub roll_axis: bool,
+    pub labels: bool,
+    pub hide_wheels: bool,
+    /// Snap dragged coordinates to this many mm (0 = off).
+    pub snap_mm: f64,
+    /// Edit left and right together (the right corner mirrors the left).
+    pub symmetric: bool,
+    pub recent: Vec<PathBuf>,
+    /// The Ride & roll window is open.
+    pub ride_window: bool,
+    /// The Handling window is open, and its speed (km/h).
+    pub handling_window: bool,
+    pub handling_speed_kph: f64,
+    /// The ride preset chosen (index into the shipped ones).
+    pub ride_preset: usize,
+    /// Sweep ranges: bump ± mm, roll ± deg, rack ± mm.
+    pub bump_range_mm: f64,
+    pub roll_range_deg: f64,
+    pub rack_range_mm: f64,
+    /// Camera: target (m), distance (m), yaw, pitch (rad).
+    pub camera: Option<([f32; 3], f32, f32, f32)>,
+}
+
+impl Default for UiState {
+    fn default() -> Self {
+        UiState {
+            plots: vec![
+                MetricId::Camber,
+                MetricId::Toe,
+                MetricId::RollCentreZ,
+                MetricId::Caster,
+                MetricId::Kpi,
+                MetricId::ScrubRadius,
+                MetricId::AntiBrake,
+                MetricId::SpringMotionRatio,
+                MetricId::HalfTrackChange,
+            ],
+            motion: MotionChoice::Bump,
+            pose_value: 0.0,
+            table_axle: AxleChoice::Front,
+            shown: AxlesShown::Both,
+            steer_axis: false,
+            front_view: false,
+            side_view: false,
+            roll_axis: false,
+            labels: false,
+            hide_wheels: false,
+            snap_mm: 0.5,
+            symmetric: true,
+            recent: Vec::new(),
+            ride_window: false,
+            handling_window: false,
+            handling_speed_kph: 100.0,
+            ride_preset: 0,
+            bump_range_mm: 80.0,
+            roll_range_deg: 3.0,
+            rack_range_mm: 40.0,
+            camera: None,
+        }
+    }
+}
+
+impl UiState {
+    /// The construction geometry switched on.
+    pub fn construction(&self) -> Construction {
+        Construction {
+            steer_axis: self.steer_axis,
+            front_view: self.front_view,
+            side_view: self.side_view,
+            roll_axis: self.roll_axis,
+        }
+    }
+}
+
+/// A drag of a hardpoint in the 3D view.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DragState {
+    pub point: PointRef,
+    /// World position where the drag started.
+    pub start_world: glam::Vec3,
+    /// The design coordinate (m) of the point when the drag started.
+    pub start_design: glam::DVec3,
+}
+
+fn columns_out<S: Serializer>(plots: &[MetricId], s: S) -> Result<S::Ok, S::Error> {
+    s.collect_seq(plots.iter().map(|m| m.column()))
+}
+
+fn columns_in<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<MetricId>, D::Error> {
+    let names = Vec::<String>::deserialize(d)?;
+    Ok(names
+        .iter()
+        .filter_map(|n| MetricId::from_column(n))
+        .collect())
+}
+
+impl UiState {
+    /// The analysis settings the UI state asks for: the sweep ranges of "Ranges…" (±, with 40
+    /// steps a side for bump and rack, 30 for roll: the defaults' 2 mm, 1 mm and 0.1°) and
+    /// the pose.
+    pub fn analysis_settings(&self) -> AnalysisSettings {
+        // A persisted state is read leniently: a range outside what the menu offers is clamped.
+        let symmetric = |half: f64, (lo, hi): (f64, f64), steps: f64, unit: Unit| {
+            let half = unit.to_si(if half.is_finite() {
+                half.clamp(lo, hi)
+            } else {
+                lo
+            });
+            SweepRange {
+                from: -half,
+                to: half,
+                step: half / steps,
+            }
+        };
+        AnalysisSettings {
+            bump: symmetric(self.bump_range_mm, BUMP_RANGE_MM, 40.0, Unit::Mm),
+            roll: symmetric(self.roll_range_deg, ROLL_RANGE_DEG, 30.0, Unit::Deg),
+            steer: symmetric(self.rack_range_mm, RACK_RANGE_MM, 40.0, Unit::Mm),
+            pose: (self.motion.motion(), self.motion.to_si(self.pose_value)),
+            ..AnalysisSettings::default()
+        }
+    }
+
+    /// The camera the state was left with, or the standard iso view.
+    pub fn camera(&self) -> Camera {
+        match self.camera {
+            Some((target, distance, yaw, pitch)) => Camera {
+                target: glam::Vec3::from_array(target),
+                distance,
+                yaw,
+                pitch,
+                projection: Projection::Perspective { fov_y: 0.6 },
+            },
+            None => Camera::standard(
+                StandardView::Iso,
+                glam::Vec3::new(-3.2, -1.0, 0.0),
+                glam::Vec3::new(0.4, 1.0, 0.8),
+                1.6,
+            ),
+        }
+    }
+}
+
+/// Everything the UI owns: its persisted state, the camera, the selection, a drag.
+pub struct ViewState {
+    pub ui: UiState,
+    pub camera: Camera,
+    pub selected: Option<PointRef>,
+    pub hovered: Option<PointRef>,
+    pub drag: Option<DragState>,
+}
+
+impl ViewState {
+    /// The view of a persisted state.
+    pub fn new(ui: UiState) -> ViewState {
+        ViewState {
+            camera: ui.camera(),
+            ui,
+            selected: None,
+            hovered: None,
+            drag: None,
+        }
+    }
+
+    /// The state to persist (with the camera as it is now).
+    pub fn to_persist(&self) -> UiState {
+        let c = &self.camera;
+        UiState {
+            camera: Some((c.target.to_array(), c.distance, c.yaw, c.pitch)),
+            ..self.ui.clone()
+        }
+    }
+}
