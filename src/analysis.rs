@@ -1,12 +1,13 @@
 //! Everything the app shows, derived from a design: for each axle its bump, roll and steer
 //! sweeps with every metric, and the pose at the current motion input. Pure and synchronous:
 //! the app recomputes it whenever the design changes (every frame of a drag), so it must stay a
-//! small part of a frame (see `benches/analysis.rs`).
+//! small part of a frame (see `benches/sweep.rs`, `full_update`).
 
 use crate::kinematics::{
     AxleError, AxleModel, AxlePosition, Design, Motion, PoseError, SolveOptions, Sweep, SweepError,
     SweepRange, SweepSpec, SweepStep, TravelReference,
 };
+use crate::units::deg_to_rad;
 
 /// The ranges swept (SI: m, rad) and the pose shown.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,9 +29,9 @@ impl Default for AnalysisSettings {
                 step: 0.002,
             },
             roll: SweepRange {
-                from: -3f64.to_radians(),
-                to: 3f64.to_radians(),
-                step: 0.1f64.to_radians(),
+                from: deg_to_rad(-3.0),
+                to: deg_to_rad(3.0),
+                step: deg_to_rad(0.1),
             },
             steer: SweepRange {
                 from: -0.04,

@@ -25,6 +25,7 @@
 use nalgebra::{Complex, Matrix4, Vector4};
 
 use crate::ride::G;
+use crate::units::rad_to_deg;
 
 /// One axle's tyre and roll-steer data.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -184,7 +185,7 @@ impl HandlingModel {
         let v_dot = jw * x[0];
         let lateral = v_dot + Complex::new(self.speed, 0.0) * x[1];
         let roll = x[2];
-        let phase = |c: Complex<f64>| c.im.atan2(c.re).to_degrees();
+        let phase = |c: Complex<f64>| rad_to_deg(c.im.atan2(c.re));
         Ok(ResponsePoint {
             frequency,
             yaw_rate_gain: yaw.norm(),
@@ -365,7 +366,7 @@ impl HandlingModel {
 
 /// Roll angle per lateral acceleration at a response point, in deg/g.
 pub fn roll_per_g(p: &ResponsePoint) -> f64 {
-    crate::units::rad_to_deg(p.roll_angle_gain / p.lateral_acceleration_gain * G)
+    rad_to_deg(p.roll_angle_gain / p.lateral_acceleration_gain * G)
 }
 
 #[cfg(test)]

@@ -12,7 +12,7 @@
 
 use std::f64::consts::PI;
 
-use crate::units::{m_to_mm, n_per_m_to_n_per_mm, nm_per_rad_to_nm_per_deg};
+use crate::units::{m_to_mm, n_per_m_to_n_per_mm, nm_per_rad_to_nm_per_deg, rad_to_deg};
 
 /// Standard gravity (m/s²).
 pub const G: f64 = 9.80665;
@@ -87,17 +87,21 @@ pub type AxleFigure = (&'static str, fn(&AxleRide) -> Option<f64>);
 /// The figures the text report and the app's table show, in order.
 pub const AXLE_FIGURES: &[AxleFigure] = &[
     ("spring motion ratio", |r| Some(r.spring_motion_ratio)),
-    ("wheel rate (N/mm)", |r| Some(r.wheel_rate / 1e3)),
-    ("ride rate (N/mm)", |r| Some(r.ride_rate / 1e3)),
+    ("wheel rate (N/mm)", |r| {
+        Some(n_per_m_to_n_per_mm(r.wheel_rate))
+    }),
+    ("ride rate (N/mm)", |r| {
+        Some(n_per_m_to_n_per_mm(r.ride_rate))
+    }),
     ("ride frequency (Hz)", |r| Some(r.ride_frequency)),
     ("roll centre height (mm)", |r| {
-        Some(r.roll_centre_height * 1e3)
+        Some(m_to_mm(r.roll_centre_height))
     }),
     ("roll rate, springs (N·m/deg)", |r| {
-        Some(r.roll_rate_springs.to_radians())
+        Some(nm_per_rad_to_nm_per_deg(r.roll_rate_springs))
     }),
     ("roll rate, bar (N·m/deg)", |r| {
-        Some(r.roll_rate_arb.to_radians())
+        Some(nm_per_rad_to_nm_per_deg(r.roll_rate_arb))
     }),
     ("optimal damping at wheel (N·s/m)", |r| {
         Some(r.optimal_damping_wheel)
@@ -286,8 +290,8 @@ pub fn ride_report(
     let a = -mass.cg_x;
     if !(a > 0.0 && a < wheelbase) {
         return Err(RideError::CgOutside {
-            cg_x_mm: mass.cg_x * 1e3,
-            wheelbase_mm: wheelbase * 1e3,
+            cg_x_mm: m_to_mm(mass.cg_x),
+            wheelbase_mm: m_to_mm(wheelbase),
         });
     }
     let b = wheelbase - a;
@@ -699,8 +703,8 @@ pub fn olley_checks(report: &RideReport, mass: &MassData, preset: &RidePreset) -
     let (fb, fp) = (report.bounce.frequency, report.pitch.frequency);
     let closeness = fb.max(fp) / fb.min(fp);
     let node = report.pitch.node_x.unwrap_or(f64::INFINITY);
-    let gradient = report.roll_gradient.to_degrees();
-    let target = preset.roll_gradient.to_degrees();
+    let gradient = rad_to_deg(report.roll_gradient);
+    let target = rad_to_deg(preset.roll_gradient);
     let mut checks = vec![
         check(
             "front ride frequency at least the band's low end (Hz)",
@@ -729,14 +733,14 @@ pub fn olley_checks(report: &RideReport, mass: &MassData, preset: &RidePreset) -
         check(
             "pitch centre behind the front axle (x_mm)",
             node <= 0.0,
-            node * 1e3,
+            m_to_mm(node),
             0.0,
         ),
         check(
             "pitch centre ahead of the rear axle (x_mm)",
             node >= -mass.wheelbase,
-            node * 1e3,
-            -mass.wheelbase * 1e3,
+            m_to_mm(node),
+            m_to_mm(-mass.wheelbase),
         ),
         check(
             "roll gradient at most 5 % above target (deg/g)",
@@ -844,8 +848,8 @@ pub fn apply_preset(
             Some(kt) if kt <= ride_rate * 1.001 => {
                 return Err(PresetError::TyreTooSoft {
                     axle: names[k],
-                    ride_n_per_mm: ride_rate / 1e3,
-                    tyre_n_per_mm: kt / 1e3,
+                    ride_n_per_mm: n_per_m_to_n_per_mm(ride_rate),
+                    tyre_n_per_mm: n_per_m_to_n_per_mm(kt),
                 });
             }
             Some(kt) => ride_rate * kt / (kt - ride_rate),

@@ -19,7 +19,8 @@ use crate::kinematics::{
     SweepRange, SweepSpec, TravelReference,
 };
 use crate::units::{
-    deg_to_rad, kph_to_mps, m_to_mm, mm_to_m, mps_to_kph, rad_per_m_to_deg_per_mm, rad_to_deg,
+    deg_to_rad, fraction_to_pct, kph_to_mps, m_to_mm, mm_to_m, mps_to_kph, rad_per_m_to_deg_per_mm,
+    rad_to_deg,
 };
 
 /// The slowest speed the handling model is run at (km/h): below it the yaw and lateral gains
@@ -548,8 +549,8 @@ fn summary(design: &Design, path: &Path) -> Result<String, CliError> {
                     "roll_centre_geometric_z_mm",
                     show(a.roll_centre_geometric_z, mm, 1),
                 ),
-                ("anti_brake_pct", show(m.anti_brake, |v| 100.0 * v, 1)),
-                ("anti_drive_pct", show(m.anti_drive, |v| 100.0 * v, 1)),
+                ("anti_brake_pct", show(m.anti_brake, fraction_to_pct, 1)),
+                ("anti_drive_pct", show(m.anti_drive, fraction_to_pct, 1)),
                 ("spring_motion_ratio", show(m.spring_motion_ratio, id, 3)),
                 ("damper_motion_ratio", show(m.damper_motion_ratio, id, 3)),
             ];

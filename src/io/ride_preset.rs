@@ -3,6 +3,7 @@
 use serde::Deserialize;
 
 use crate::ride::RidePreset;
+use crate::units::deg_to_rad;
 
 /// The shipped presets: (file stem, TOML text).
 pub const RIDE_PRESETS: &[(&str, &str)] = &[
@@ -81,8 +82,8 @@ pub fn parse_ride_preset(text: &str) -> Result<RidePreset, RidePresetError> {
             file.roll_gradient_deg_per_g,
             0.0,
             30.0,
-        )?
-        .to_radians(),
+        )
+        .map(deg_to_rad)?,
         front_load_transfer_share: check(
             "front_lateral_load_transfer_share",
             file.front_lateral_load_transfer_share,

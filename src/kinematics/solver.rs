@@ -430,7 +430,7 @@ impl CornerModel {
         };
         Err(SolveError::NoConvergence {
             constraint: self.row_constraint(row),
-            residual_mm: residual * 1e3,
+            residual_mm: crate::units::m_to_mm(residual),
             iterations: options.max_iterations,
         })
     }

@@ -121,7 +121,7 @@ pub struct SweepRange {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RangeError {
     /// The step (SI) is not finite or below [`SweepRange::MIN_STEP`].
-    #[error("sweep step must be at least 1e-6 mm (or 1e-9 rad of roll)")]
+    #[error("sweep step must be at least 1e-6 mm (or 5.7e-8 deg of roll)")]
     Step(f64),
     /// `from` > `to`, or either is not finite.
     #[error("sweep range must run from a lower to a higher finite value")]

@@ -58,7 +58,7 @@ pub fn ride_ui(
             "bounce {:.2} Hz, pitch {:.2} Hz; roll gradient {:.2} deg/g; front share of lateral load transfer {:.3}",
             report.bounce.frequency,
             report.pitch.frequency,
-            report.roll_gradient.to_degrees(),
+            crate::units::rad_to_deg(report.roll_gradient),
             report.front_load_transfer_share
         ));
         modes_ui(ui, report, mass);
