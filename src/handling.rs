@@ -91,7 +91,7 @@ pub struct ResponsePoint {
 
 impl ResponsePoint {
     /// Delay of a response from its phase: t = −phase / 360 / f.
-    pub fn delay(phase_deg: f64, frequency: f64) -> f64 {
+    pub(crate) fn delay(phase_deg: f64, frequency: f64) -> f64 {
         -phase_deg / 360.0 / frequency
     }
 }
@@ -150,7 +150,7 @@ impl HandlingModel {
     ///
     /// # Errors
     /// As [`HandlingModel::state_space`], or [`HandlingError::Singular`] past the critical speed.
-    pub fn steady_state(&self) -> Result<(f64, f64, f64), HandlingError> {
+    pub(crate) fn steady_state(&self) -> Result<(f64, f64, f64), HandlingError> {
         let ss = self.state_space()?;
         let x = ss.a.lu().solve(&(-ss.b)).ok_or(HandlingError::Singular)?;
         Ok((x[1], self.speed * x[1], x[2]))
@@ -161,7 +161,7 @@ impl HandlingModel {
     ///
     /// # Errors
     /// As [`HandlingModel::steady_state`].
-    pub fn understeer_gradient(&self) -> Result<f64, HandlingError> {
+    pub(crate) fn understeer_gradient(&self) -> Result<f64, HandlingError> {
         let (r, ay, _) = self.steady_state()?;
         let delta = 1.0 / self.steering_ratio;
         Ok((delta - (self.a + self.b) * r / self.speed) / ay)
@@ -276,7 +276,7 @@ pub struct HandlingReport {
 }
 
 /// The frequencies of the response: 0.05 to 4 Hz, 80 points evenly spaced in log f.
-pub fn response_frequencies() -> Vec<f64> {
+pub(crate) fn response_frequencies() -> Vec<f64> {
     let (lo, hi, n) = (0.05f64, 4.0f64, 80);
     (0..n)
         .map(|k| lo * (hi / lo).powf(k as f64 / (n - 1) as f64))
@@ -365,7 +365,7 @@ impl HandlingModel {
 }
 
 /// Roll angle per lateral acceleration at a response point, in deg/g.
-pub fn roll_per_g(p: &ResponsePoint) -> f64 {
+pub(crate) fn roll_per_g(p: &ResponsePoint) -> f64 {
     rad_to_deg(p.roll_angle_gain / p.lateral_acceleration_gain * G)
 }
 

@@ -52,7 +52,7 @@ impl Group {
     }
 
     /// The group's metrics in readout order.
-    pub fn members(self) -> &'static [MetricId] {
+    pub(crate) fn members(self) -> &'static [MetricId] {
         use MetricId::*;
         match self {
             Group::WheelAlignment => &[Camber, Toe, HalfTrackChange, WheelbaseChange],
@@ -305,17 +305,17 @@ impl MetricId {
         self.info().unit
     }
 
-    pub fn scope(self) -> Scope {
+    pub(crate) fn scope(self) -> Scope {
         self.info().scope
     }
 
     /// Whether the right wheel's value is a true (negative) vehicle-frame Y.
-    pub fn is_lateral_coordinate(self) -> bool {
+    pub(crate) fn is_lateral_coordinate(self) -> bool {
         self.info().lateral
     }
 
     /// The metric whose CSV column is `column`: for names that come from outside.
-    pub fn from_column(column: &str) -> Option<MetricId> {
+    pub(crate) fn from_column(column: &str) -> Option<MetricId> {
         TABLE
             .iter()
             .position(|info| info.column == column)
@@ -323,7 +323,7 @@ impl MetricId {
     }
 
     /// The metrics of a scope, in CSV order.
-    pub fn in_scope(scope: Scope) -> impl Iterator<Item = MetricId> {
+    pub(crate) fn in_scope(scope: Scope) -> impl Iterator<Item = MetricId> {
         MetricId::ALL
             .iter()
             .copied()
@@ -332,7 +332,7 @@ impl MetricId {
 
     /// The metrics a sweep of `motion` reports for its left wheel and axle, in CSV order: what
     /// the plots offer (the roll rates only in roll, the steering ones only in a rack sweep).
-    pub fn plottable() -> impl Iterator<Item = MetricId> {
+    pub(crate) fn plottable() -> impl Iterator<Item = MetricId> {
         MetricId::ALL
             .iter()
             .copied()
@@ -383,7 +383,7 @@ impl MetricId {
 
     /// A per-wheel metric's value in the edge unit, in the wheel's own (left) frame: what the
     /// CSV writer formats (it negates the right wheel's lateral coordinates itself).
-    pub fn wheel_value(self, wheel: &CornerMetrics) -> Option<Metric> {
+    pub(crate) fn wheel_value(self, wheel: &CornerMetrics) -> Option<Metric> {
         match self.info().compute {
             Compute::Wheel(f) => Some(f(wheel).map(|v| self.unit().from_si(v))),
             Compute::Axle(_) | Compute::RollRate(_) => None,
@@ -398,7 +398,7 @@ impl std::fmt::Display for MetricId {
 }
 
 /// The metrics a sweep of `motion` has beyond the per-wheel and axle ones.
-pub fn motion_scope(motion: Motion) -> Option<Scope> {
+pub(crate) fn motion_scope(motion: Motion) -> Option<Scope> {
     match motion {
         Motion::Bump => None,
         Motion::Roll => Some(Scope::Roll),

@@ -12,7 +12,7 @@
 
 use std::f64::consts::PI;
 
-use crate::units::{m_to_mm, n_per_m_to_n_per_mm, nm_per_rad_to_nm_per_deg, rad_to_deg};
+use crate::units::{m_to_mm, n_per_m_to_n_per_mm, per_rad_to_per_deg, rad_to_deg};
 
 /// Standard gravity (m/s²).
 pub const G: f64 = 9.80665;
@@ -59,13 +59,18 @@ impl AntiRollBar {
     /// K_θ = G_s J / ℓ,   J = π (D⁴ − d⁴) / 32
     /// ```
     /// G_s shear modulus (Pa), ℓ active length (m), D and d outer and inner diameters (m).
-    pub fn bar_rate(outer: f64, inner: f64, active_length: f64, shear_modulus: f64) -> f64 {
+    pub(crate) fn bar_rate(outer: f64, inner: f64, active_length: f64, shear_modulus: f64) -> f64 {
         shear_modulus * PI * (outer.powi(4) - inner.powi(4)) / 32.0 / active_length
     }
 
     /// The outer diameter (m) giving torsional rate `rate` for a wall ratio d/D (0 = solid):
     /// the inverse of [`AntiRollBar::bar_rate`].
-    pub fn diameter_for(rate: f64, wall_ratio: f64, active_length: f64, shear_modulus: f64) -> f64 {
+    pub(crate) fn diameter_for(
+        rate: f64,
+        wall_ratio: f64,
+        active_length: f64,
+        shear_modulus: f64,
+    ) -> f64 {
         (32.0 * rate * active_length / (PI * shear_modulus * (1.0 - wall_ratio.powi(4)))).powf(0.25)
     }
 
@@ -76,7 +81,7 @@ impl AntiRollBar {
     /// ```text
     /// K_φ,arb = K_θ (MR · t / ℓ_arm)²
     /// ```
-    pub fn roll_rate(&self, track: f64) -> f64 {
+    pub(crate) fn roll_rate(&self, track: f64) -> f64 {
         self.torsional_rate * (self.motion_ratio * track / self.lever_arm).powi(2)
     }
 }
@@ -85,7 +90,7 @@ impl AntiRollBar {
 pub type AxleFigure = (&'static str, fn(&AxleRide) -> Option<f64>);
 
 /// The figures the text report and the app's table show, in order.
-pub const AXLE_FIGURES: &[AxleFigure] = &[
+pub(crate) const AXLE_FIGURES: &[AxleFigure] = &[
     ("spring motion ratio", |r| Some(r.spring_motion_ratio)),
     ("wheel rate (N/mm)", |r| {
         Some(n_per_m_to_n_per_mm(r.wheel_rate))
@@ -98,10 +103,10 @@ pub const AXLE_FIGURES: &[AxleFigure] = &[
         Some(m_to_mm(r.roll_centre_height))
     }),
     ("roll rate, springs (N·m/deg)", |r| {
-        Some(nm_per_rad_to_nm_per_deg(r.roll_rate_springs))
+        Some(per_rad_to_per_deg(r.roll_rate_springs))
     }),
     ("roll rate, bar (N·m/deg)", |r| {
-        Some(nm_per_rad_to_nm_per_deg(r.roll_rate_arb))
+        Some(per_rad_to_per_deg(r.roll_rate_arb))
     }),
     ("optimal damping at wheel (N·s/m)", |r| {
         Some(r.optimal_damping_wheel)
@@ -178,7 +183,7 @@ fn same(v: f64) -> f64 {
 }
 
 /// Springs in series: `k1 k2 / (k1 + k2)`; a rigid second spring leaves the first.
-pub fn in_series(k1: f64, k2: Option<f64>) -> f64 {
+pub(crate) fn in_series(k1: f64, k2: Option<f64>) -> f64 {
     match k2 {
         Some(k2) => k1 * k2 / (k1 + k2),
         None => k1,
@@ -219,12 +224,12 @@ pub struct AxleRide {
 
 impl AxleRide {
     /// Total lateral load transfer per g (N).
-    pub fn load_transfer(&self) -> f64 {
+    pub(crate) fn load_transfer(&self) -> f64 {
         self.load_transfer_elastic + self.load_transfer_geometric + self.load_transfer_unsprung
     }
 
     /// Total roll rate (N·m/rad).
-    pub fn roll_rate(&self) -> f64 {
+    pub(crate) fn roll_rate(&self) -> f64 {
         self.roll_rate_springs + self.roll_rate_arb
     }
 }
@@ -330,7 +335,7 @@ pub fn ride_report(
                 positive(
                     "arb.torsional_rate_nm_per_deg",
                     arb.torsional_rate,
-                    nm_per_rad_to_nm_per_deg,
+                    per_rad_to_per_deg,
                 )?;
                 positive("arb.lever_arm_mm", arb.lever_arm, m_to_mm)?;
                 positive("arb.motion_ratio", arb.motion_ratio, same)?;
@@ -787,8 +792,8 @@ pub struct BarSize {
 }
 
 /// Active length (m) and shear modulus (Pa) assumed for sizing a bar the design does not have.
-pub const BAR_LENGTH: f64 = 0.8;
-pub const STEEL_SHEAR_MODULUS: f64 = 79.3e9;
+pub(crate) const BAR_LENGTH: f64 = 0.8;
+pub(crate) const STEEL_SHEAR_MODULUS: f64 = 79.3e9;
 
 /// Why a preset cannot be met on this geometry.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -6,46 +6,46 @@
 
 use glam::DVec3;
 
+/// The largest hardpoint coordinate any edge accepts (mm): 100 m, far outside any vehicle, so
+/// that a typo of orders of magnitude is an error (design files, tables) or a stop (the UI's
+/// fields), not a 1e9 mm point no view or writer can handle.
+pub const MAX_COORDINATE_MM: f64 = 100_000.0;
+
 /// Millimetres per metre.
 const MM_PER_M: f64 = 1000.0;
 
 /// Length in mm to metres.
-pub fn mm_to_m(mm: f64) -> f64 {
+pub(crate) fn mm_to_m(mm: f64) -> f64 {
     mm / MM_PER_M
 }
 
 /// Length in metres to mm.
-pub fn m_to_mm(m: f64) -> f64 {
+pub(crate) fn m_to_mm(m: f64) -> f64 {
     m * MM_PER_M
 }
 
 /// A point given in mm to metres.
-pub fn point_mm_to_m(mm: [f64; 3]) -> DVec3 {
+pub(crate) fn point_mm_to_m(mm: [f64; 3]) -> DVec3 {
     DVec3::from_array(mm) / MM_PER_M
 }
 
-/// A point in metres to mm.
-pub fn point_m_to_mm(m: DVec3) -> [f64; 3] {
-    (m * MM_PER_M).to_array()
-}
-
 /// Angle in degrees to radians.
-pub fn deg_to_rad(deg: f64) -> f64 {
+pub(crate) fn deg_to_rad(deg: f64) -> f64 {
     deg.to_radians()
 }
 
 /// Angle in radians to degrees.
-pub fn rad_to_deg(rad: f64) -> f64 {
+pub(crate) fn rad_to_deg(rad: f64) -> f64 {
     rad.to_degrees()
 }
 
 /// An angle rate per metre of travel (rad/m) to degrees per mm (deg/mm).
-pub fn rad_per_m_to_deg_per_mm(rate: f64) -> f64 {
+pub(crate) fn rad_per_m_to_deg_per_mm(rate: f64) -> f64 {
     rate.to_degrees() / MM_PER_M
 }
 
 /// Degrees per mm (deg/mm) to rad/m.
-pub fn deg_per_mm_to_rad_per_m(rate: f64) -> f64 {
+pub(crate) fn deg_per_mm_to_rad_per_m(rate: f64) -> f64 {
     rate.to_radians() * MM_PER_M
 }
 
@@ -53,42 +53,32 @@ pub fn deg_per_mm_to_rad_per_m(rate: f64) -> f64 {
 const KPH_PER_MPS: f64 = 3.6;
 
 /// Speed in km/h to m/s.
-pub fn kph_to_mps(kph: f64) -> f64 {
+pub(crate) fn kph_to_mps(kph: f64) -> f64 {
     kph / KPH_PER_MPS
 }
 
 /// Speed in m/s to km/h.
-pub fn mps_to_kph(mps: f64) -> f64 {
+pub(crate) fn mps_to_kph(mps: f64) -> f64 {
     mps * KPH_PER_MPS
 }
 
 /// A linear rate (or force per length) in N/m to N/mm.
-pub fn n_per_m_to_n_per_mm(rate: f64) -> f64 {
+pub(crate) fn n_per_m_to_n_per_mm(rate: f64) -> f64 {
     rate / MM_PER_M
 }
 
 /// A linear rate in N/mm to N/m.
-pub fn n_per_mm_to_n_per_m(rate: f64) -> f64 {
+pub(crate) fn n_per_mm_to_n_per_m(rate: f64) -> f64 {
     rate * MM_PER_M
 }
 
-/// A torsional rate in N·m/rad to N·m/deg.
-pub fn nm_per_rad_to_nm_per_deg(rate: f64) -> f64 {
-    rate.to_radians()
-}
-
-/// A torsional rate in N·m/deg to N·m/rad.
-pub fn nm_per_deg_to_nm_per_rad(rate: f64) -> f64 {
-    rate.to_degrees()
-}
-
 /// A torsional or cornering rate per degree (N·m/deg, N/deg) to per radian.
-pub fn per_deg_to_per_rad(rate: f64) -> f64 {
+pub(crate) fn per_deg_to_per_rad(rate: f64) -> f64 {
     rate.to_degrees()
 }
 
 /// A rate per radian to per degree.
-pub fn per_rad_to_per_deg(rate: f64) -> f64 {
+pub(crate) fn per_rad_to_per_deg(rate: f64) -> f64 {
     rate.to_radians()
 }
 
@@ -96,12 +86,12 @@ pub fn per_rad_to_per_deg(rate: f64) -> f64 {
 const N_PER_KN: f64 = 1e3;
 
 /// A compliance in deg/kN to rad/N.
-pub fn deg_per_kn_to_rad_per_n(compliance: f64) -> f64 {
+pub(crate) fn deg_per_kn_to_rad_per_n(compliance: f64) -> f64 {
     compliance.to_radians() / N_PER_KN
 }
 
 /// A compliance in rad/N to deg/kN.
-pub fn rad_per_n_to_deg_per_kn(compliance: f64) -> f64 {
+pub(crate) fn rad_per_n_to_deg_per_kn(compliance: f64) -> f64 {
     (compliance * N_PER_KN).to_degrees()
 }
 
@@ -109,17 +99,17 @@ pub fn rad_per_n_to_deg_per_kn(compliance: f64) -> f64 {
 const PA_PER_GPA: f64 = 1e9;
 
 /// A modulus in GPa to Pa.
-pub fn gpa_to_pa(gpa: f64) -> f64 {
+pub(crate) fn gpa_to_pa(gpa: f64) -> f64 {
     PA_PER_GPA * gpa
 }
 
 /// A modulus in Pa to GPa.
-pub fn pa_to_gpa(pa: f64) -> f64 {
+pub(crate) fn pa_to_gpa(pa: f64) -> f64 {
     pa / PA_PER_GPA
 }
 
 /// A fraction (1 = all) to per cent.
-pub fn fraction_to_pct(fraction: f64) -> f64 {
+pub(crate) fn fraction_to_pct(fraction: f64) -> f64 {
     100.0 * fraction
 }
 
@@ -171,7 +161,9 @@ impl Unit {
         }
     }
 
-    /// The SI value in the edge unit.
+    /// The SI value in the edge unit. (`self` is the unit, not the value: "this unit, from
+    /// SI".)
+    #[allow(clippy::wrong_self_convention)]
     pub fn from_si(self, value: f64) -> f64 {
         match self {
             Unit::Mm => m_to_mm(value),
@@ -218,12 +210,12 @@ mod tests {
         assert!((deg_per_mm_to_rad_per_m(rad_per_m_to_deg_per_mm(rate)) - rate).abs() < 1e-15);
         assert!((mps_to_kph(kph_to_mps(100.0)) - 100.0).abs() < 1e-12);
         assert!((n_per_m_to_n_per_mm(n_per_mm_to_n_per_m(25.0)) - 25.0).abs() < 1e-12);
-        assert!((nm_per_rad_to_nm_per_deg(nm_per_deg_to_nm_per_rad(7.0)) - 7.0).abs() < 1e-12);
+        assert!((per_rad_to_per_deg(per_deg_to_per_rad(7.0)) - 7.0).abs() < 1e-12);
         // 1 N·m/deg is 57.3 N·m/rad: a degree is the smaller angle.
-        assert!((nm_per_deg_to_nm_per_rad(1.0) - 57.29577951308232).abs() < 1e-12);
+        assert!((per_deg_to_per_rad(1.0) - 57.29577951308232).abs() < 1e-12);
         assert_eq!(
-            point_m_to_mm(point_mm_to_m([1.0, -2.0, 3.0])),
-            [1.0, -2.0, 3.0]
+            point_mm_to_m([1000.0, -2000.0, 3000.0]),
+            DVec3::new(1.0, -2.0, 3.0)
         );
     }
 

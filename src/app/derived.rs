@@ -92,12 +92,12 @@ impl Derived {
     }
 
     /// The ride figures, if computed for the current design.
-    pub fn ride_cached(&self) -> Option<&Result<RideFigures, String>> {
+    pub(crate) fn ride_cached(&self) -> Option<&Result<RideFigures, String>> {
         self.ride.as_ref().map(|(_, f)| f)
     }
 
     /// The handling report, if computed for the current design.
-    pub fn handling_cached(&self) -> Option<&Result<HandlingReport, String>> {
+    pub(crate) fn handling_cached(&self) -> Option<&Result<HandlingReport, String>> {
         self.handling.as_ref().map(|(_, r)| r)
     }
 }

@@ -1,5 +1,5 @@
 //! The eframe app: owns the design (plain data, undoable), what is derived from it (cached per
-//! design revision, [`derived`]), the UI's state (persisted) and the GPU resources of the 3D
+//! design revision, `derived`), the UI's state (persisted) and the GPU resources of the 3D
 //! view (absent without wgpu). Each frame the UI (`crate::ui`) reads a [`Shown`] and pushes
 //! [`Command`]s; this module runs them after the UI pass: edits, files, dialogs, undo,
 //! baseline. The UI never sees this type.
@@ -134,7 +134,7 @@ impl HardpointApp {
     }
 
     /// The app on the built-in default design, without GPU or storage (tests, benchmarks).
-    pub fn with_ui_state(ui: UiState) -> HardpointApp {
+    pub(crate) fn with_ui_state(ui: UiState) -> HardpointApp {
         let design = default_design();
         let mut app = HardpointApp {
             saved: design.clone(),
@@ -167,7 +167,7 @@ impl HardpointApp {
     /// Brings what is derived from the design up to date: the analysis when the design or the
     /// sweep settings changed, the ride figures and the handling report when their window is
     /// open and they are stale. Nothing is recomputed for a frame that changed neither.
-    pub fn refresh(&mut self) {
+    pub(crate) fn refresh(&mut self) {
         let ui = &self.view.ui;
         if self.derived.update(&self.design, ui) {
             let problems = self.derived.analysis.problems();
@@ -231,7 +231,7 @@ impl HardpointApp {
 
     /// Records an edit: call with the design as it was before the change. Consecutive changes
     /// while an edit is open (one drag, one typed value) are one undo step.
-    pub fn note_edit(&mut self, before: Design) {
+    pub(crate) fn note_edit(&mut self, before: Design) {
         if !self.edit_open {
             self.undo.push(before);
             self.redo.clear();
@@ -240,7 +240,7 @@ impl HardpointApp {
     }
 
     /// Closes the open edit (pointer released, no widget focused).
-    pub fn close_edit(&mut self) {
+    pub(crate) fn close_edit(&mut self) {
         self.edit_open = false;
     }
 
@@ -303,7 +303,7 @@ impl HardpointApp {
 
     /// Saves to `path` atomically ([`io::files::write_atomically`]), so a crash or a full disk
     /// never leaves half a design; on failure the design stays unsaved and the status says why.
-    pub fn save_to(&mut self, path: &Path) {
+    pub(crate) fn save_to(&mut self, path: &Path) {
         let text = io::write_design(&self.design);
         match io::files::write_atomically(path, text.as_bytes()) {
             Ok(()) => {
@@ -317,7 +317,7 @@ impl HardpointApp {
     }
 
     /// Runs the queued commands.
-    pub fn run_commands(&mut self, ctx: &egui::Context) {
+    pub(crate) fn run_commands(&mut self, ctx: &egui::Context) {
         for command in std::mem::take(&mut self.commands) {
             self.run(command, ctx);
         }
@@ -479,7 +479,7 @@ impl HardpointApp {
 
     /// Renders the current view offscreen as PNG bytes (File ▸ Export view), through the same
     /// renderer as the `render` command.
-    pub fn render_png(&self, width: u32, height: u32) -> Result<Vec<u8>, String> {
+    pub(crate) fn render_png(&self, width: u32, height: u32) -> Result<Vec<u8>, String> {
         let scene = self.scene();
         let camera = &self.view.camera;
         let mut target = crate::render::Offscreen::new(width, height).map_err(|e| e.to_string())?;

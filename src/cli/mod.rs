@@ -25,7 +25,7 @@ use crate::units::{
 
 /// The slowest speed the handling model is run at (km/h): below it the yaw and lateral gains
 /// grow as 1/u and the linear tyre model has no meaning.
-pub const MIN_SPEED_KPH: f64 = 1.0;
+pub(crate) const MIN_SPEED_KPH: f64 = 1.0;
 
 /// What went wrong; every message names the file, option or field, in the user's units.
 #[derive(Debug, thiserror::Error)]

@@ -27,7 +27,7 @@ pub enum EditError {
 ///
 /// # Errors
 /// [`EditError`] for text that is not TOML or lacks the axle.
-pub fn replace_hardpoints(
+pub(crate) fn replace_hardpoints(
     text: &str,
     position: AxlePosition,
     table: &HardpointTable,

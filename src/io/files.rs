@@ -70,7 +70,7 @@ pub fn read_text(path: &Path) -> Result<String, FileError> {
 ///
 /// # Errors
 /// The line number of the first byte that is not UTF-8.
-pub fn text_from_bytes(bytes: Vec<u8>) -> Result<String, usize> {
+pub(crate) fn text_from_bytes(bytes: Vec<u8>) -> Result<String, usize> {
     match String::from_utf8(bytes) {
         Ok(text) => Ok(match text.strip_prefix('\u{feff}') {
             Some(rest) => rest.to_owned(),
@@ -89,7 +89,7 @@ pub fn text_from_bytes(bytes: Vec<u8>) -> Result<String, usize> {
 
 /// Whether two paths name the same existing file (same device and inode on Unix), so that an
 /// output never overwrites the input it is made from.
-pub fn same_file(a: &Path, b: &Path) -> bool {
+pub(crate) fn same_file(a: &Path, b: &Path) -> bool {
     match (fs::metadata(a), fs::metadata(b)) {
         (Ok(ma), Ok(mb)) => {
             #[cfg(unix)]
@@ -121,7 +121,7 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), FileError> {
 ///
 /// # Errors
 /// As [`write_atomically`], and whatever `write` returns.
-pub fn write_atomically_with(
+pub(crate) fn write_atomically_with(
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Result<(), FileError> {

@@ -10,7 +10,7 @@ use crate::units::{mps_to_kph, rad_to_deg};
 
 /// The report as JSON (serde_json: strings escaped, non-finite numbers as `null`). Gains are
 /// per radian of steering-wheel angle; the field names carry their units.
-pub fn handling_json(design: &str, report: &HandlingReport) -> String {
+pub(crate) fn handling_json(design: &str, report: &HandlingReport) -> String {
     let h = &report.at_half_hz;
     let per_g_deg = |v: f64| rad_to_deg(v * G);
     let response: Vec<Value> = report
@@ -51,7 +51,7 @@ pub fn handling_json(design: &str, report: &HandlingReport) -> String {
 }
 
 /// The report as text.
-pub fn handling_text(design: &str, report: &HandlingReport) -> String {
+pub(crate) fn handling_text(design: &str, report: &HandlingReport) -> String {
     let h = &report.at_half_hz;
     let mut out = format!(
         "{design}: handling at {:.0} km/h\n\n",

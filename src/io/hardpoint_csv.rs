@@ -14,14 +14,12 @@ use crate::units::point_mm_to_m;
 use super::number::format_mm;
 
 /// The header line.
-pub const HEADER: &str = "name,x_mm,y_mm,z_mm";
+pub(crate) const HEADER: &str = "name,x_mm,y_mm,z_mm";
 
 /// The header line of a table with right-side overrides.
-pub const HEADER_WITH_SIDE: &str = "name,x_mm,y_mm,z_mm,side";
+pub(crate) const HEADER_WITH_SIDE: &str = "name,x_mm,y_mm,z_mm,side";
 
-/// The largest coordinate accepted (mm): 100 m, far outside any vehicle, so that a typo of
-/// orders of magnitude is an error and not a 1e9 mm point.
-pub const MAX_COORDINATE_MM: f64 = 100_000.0;
+pub use crate::units::MAX_COORDINATE_MM;
 
 /// A hardpoint table that cannot be read. Lines are 1-based.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -4,7 +4,7 @@
 use serde_json::Value;
 
 /// `value` pretty-printed (two-space indent), with a final newline.
-pub fn pretty(value: &Value) -> String {
+pub(crate) fn pretty(value: &Value) -> String {
     format!("{value:#}\n")
 }
 

@@ -16,4 +16,4 @@ pub mod sweep_csv;
 
 pub use design_file::{DesignError, parse_design, write_design};
 pub use hardpoint_csv::{HardpointTable, TableError, parse_hardpoint_table, write_hardpoint_table};
-pub use sweep_csv::{sweep_columns, write_sweep_csv, write_sweep_csv_to};
+pub use sweep_csv::write_sweep_csv;

@@ -12,7 +12,7 @@ const DECIMALS: usize = 9;
 /// Rounding to a fixed number of places (rather than printing the shortest round-trip form of
 /// the binary value) hides the m <-> mm conversion error: 123.4 mm stored as 0.1234 m comes back
 /// as 123.39999999999999 mm, which this writes as `123.4`.
-pub fn format_decimal(value: f64) -> String {
+pub(crate) fn format_decimal(value: f64) -> String {
     let mut s = format!("{value:.DECIMALS$}");
     if s.contains('.') {
         while s.ends_with('0') {
@@ -26,7 +26,7 @@ pub fn format_decimal(value: f64) -> String {
 }
 
 /// A length given in metres, written in mm.
-pub fn format_mm(metres: f64) -> String {
+pub(crate) fn format_mm(metres: f64) -> String {
     format_decimal(m_to_mm(metres))
 }
 

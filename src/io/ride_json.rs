@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use serde_json::{Value, json};
 
 use crate::ride::{AxleRide, Check, PresetSetup, RideReport, SpringRate};
-use crate::units::{m_to_mm, n_per_m_to_n_per_mm, nm_per_rad_to_nm_per_deg, rad_to_deg};
+use crate::units::{m_to_mm, n_per_m_to_n_per_mm, per_rad_to_per_deg, rad_to_deg};
 
 fn axle_json(ride: &AxleRide) -> Value {
     json!({
@@ -38,7 +38,7 @@ fn setup_json(setup: &PresetSetup, k: usize) -> Value {
     json!({
         "spring_rate_n_per_mm": spring,
         "arb_roll_rate_nm_per_rad": bar.map(|b| b.roll_rate),
-        "arb_torsional_rate_nm_per_deg": bar.map(|b| nm_per_rad_to_nm_per_deg(b.torsional_rate)),
+        "arb_torsional_rate_nm_per_deg": bar.map(|b| per_rad_to_per_deg(b.torsional_rate)),
         "arb_solid_diameter_mm": bar.map(|b| m_to_mm(b.solid_diameter)),
         "arb_tube_diameter_mm": bar.map(|b| m_to_mm(b.tube_diameter)),
         "damper_rate_n_s_per_m": e.damper_rate,
@@ -46,7 +46,7 @@ fn setup_json(setup: &PresetSetup, k: usize) -> Value {
 }
 
 /// The report as JSON (serde_json; the field names carry their units).
-pub fn ride_json(
+pub(crate) fn ride_json(
     design: &str,
     preset: &str,
     report: &RideReport,
@@ -80,7 +80,7 @@ pub fn ride_json(
 }
 
 /// The report as a text table for people.
-pub fn ride_text(
+pub(crate) fn ride_text(
     design: &str,
     preset: &str,
     report: &RideReport,
@@ -137,7 +137,7 @@ pub fn ride_text(
             let bar = setup.bars[k].map_or("no bar".to_owned(), |b| {
                 format!(
                     "bar {:.1} N·m/deg (solid {:.1} mm, tube {:.1} mm)",
-                    nm_per_rad_to_nm_per_deg(b.torsional_rate),
+                    per_rad_to_per_deg(b.torsional_rate),
                     m_to_mm(b.solid_diameter),
                     m_to_mm(b.tube_diameter)
                 )

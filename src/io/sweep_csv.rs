@@ -24,7 +24,7 @@ fn input_value(motion: Motion, input: f64) -> f64 {
 }
 
 /// The header: every column name, in order.
-pub fn sweep_columns(motion: Motion) -> Vec<String> {
+pub(crate) fn sweep_columns(motion: Motion) -> Vec<String> {
     let wheel = scope(Scope::Wheel);
     let mut names = vec![motion.input_column().to_owned()];
     names.extend(wheel.iter().map(|m| m.column().to_owned()));
@@ -64,7 +64,7 @@ pub fn write_sweep_csv(sweep: &Sweep, track: f64) -> String {
 ///
 /// # Errors
 /// What `out` reports (a full disk, a closed pipe).
-pub fn write_sweep_csv_to(
+pub(crate) fn write_sweep_csv_to(
     out: &mut dyn std::io::Write,
     sweep: &Sweep,
     track: f64,

@@ -167,7 +167,7 @@ impl AxleMetrics {
     /// patch's force line is perpendicular to that patch's velocity relative to the body; the
     /// roll centre is where the left and right lines meet. Lines are homogeneous
     /// `(a, b, c)`: a y + b z + c = 0, so two lines meet at `l1 × l2`, parallel ones at infinity.
-    pub fn from_corners(
+    pub(crate) fn from_corners(
         left: &CornerMetrics,
         right: &CornerMetrics,
         left_design: &CornerMetrics,

@@ -275,11 +275,6 @@ impl CornerModel {
         self.strut_axis.as_ref()
     }
 
-    /// Number of kinematic constraint rows (rods + strut rows); always 5 for a valid topology.
-    pub fn constraint_rows(&self) -> usize {
-        self.rods.len() + if self.strut_axis.is_some() { 2 } else { 0 }
-    }
-
     /// Constraint row `row` (rods first, then the strut's two rows, then the drive).
     pub fn row_constraint(&self, row: usize) -> Constraint {
         if let Some(rod) = self.rods.get(row) {
@@ -410,7 +405,7 @@ fn five_link(points: &Hardpoints, steer_link: Option<u8>) -> Result<Linkage, Mod
 /// ```text
 /// s = (sin δ cos γ, cos δ cos γ, −sin γ)
 /// ```
-pub fn design_spin_axis(wheel: &WheelSetup) -> DVec3 {
+pub(crate) fn design_spin_axis(wheel: &WheelSetup) -> DVec3 {
     let (sin_toe, cos_toe) = wheel.static_toe.sin_cos();
     let (sin_camber, cos_camber) = wheel.static_camber.sin_cos();
     DVec3::new(sin_toe * cos_camber, cos_toe * cos_camber, -sin_camber)

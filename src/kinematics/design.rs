@@ -1,8 +1,9 @@
 //! The editable design: plain data in SI units, left-corner hardpoints in the ISO 8855 vehicle
 //! frame (see the module doc of [`crate::kinematics`]). Files map onto it in `crate::io`.
 
+pub use super::points::Hardpoints;
 use super::points::PointId;
-pub use super::points::{Hardpoints, mirror_y};
+pub(crate) use super::points::mirror_y;
 
 /// Suspension topology of one axle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -27,13 +28,13 @@ impl Topology {
     }
 
     /// Hardpoints this topology cannot be built without (left corner).
-    pub fn required_points(self) -> &'static [PointId] {
+    pub(crate) fn required_points(self) -> &'static [PointId] {
         let all = self.points();
         &all[..all.len() - self.optional_points().len()]
     }
 
     /// Hardpoints this topology accepts but does not need (spring and damper ends).
-    pub fn optional_points(self) -> &'static [PointId] {
+    pub(crate) fn optional_points(self) -> &'static [PointId] {
         let all = self.points();
         let optional = match self {
             Topology::MacPherson => 2,
@@ -94,7 +95,7 @@ impl Topology {
     }
 
     /// Whether `point` is a point of this topology.
-    pub fn knows_point(self, point: PointId) -> bool {
+    pub(crate) fn knows_point(self, point: PointId) -> bool {
         self.points().contains(&point)
     }
 }
@@ -163,7 +164,7 @@ pub struct AxleDesign {
 impl AxleDesign {
     /// The default lower mount of springs and dampers for a topology: the lower arm for a double
     /// wishbone, the knuckle (strut tube or upright) otherwise.
-    pub fn default_lower_mount(topology: Topology) -> LowerMount {
+    pub(crate) fn default_lower_mount(topology: Topology) -> LowerMount {
         match topology {
             Topology::DoubleWishbone => LowerMount::Lca,
             Topology::MacPherson | Topology::FiveLink => LowerMount::Knuckle,
@@ -246,7 +247,7 @@ pub enum PitchSpec {
 
 impl MassProperties {
     /// Pitch inertia about the CG (kg·m²): m k² for a gyradius k.
-    pub fn pitch_inertia(&self) -> f64 {
+    pub(crate) fn pitch_inertia(&self) -> f64 {
         match self.pitch {
             PitchSpec::Gyradius(k) => self.mass * k * k,
             PitchSpec::Inertia(i) => i,
@@ -341,7 +342,7 @@ impl Design {
     }
 
     /// The axle at `position`, to edit.
-    pub fn axle_mut(&mut self, position: AxlePosition) -> Option<&mut AxleDesign> {
+    pub(crate) fn axle_mut(&mut self, position: AxlePosition) -> Option<&mut AxleDesign> {
         match position {
             AxlePosition::Front => self.front.as_mut(),
             AxlePosition::Rear => self.rear.as_mut(),

@@ -150,7 +150,7 @@ const NO_DAMPER: Undefined = Undefined::NoDamper;
 impl CornerMetrics {
     /// Computes every corner metric at `state`. `design_patch` is the contact patch at the
     /// design position (for track and wheelbase change).
-    pub fn from_state(
+    pub(crate) fn from_state(
         model: &CornerModel,
         state: &CornerState,
         context: &CornerContext,

@@ -168,7 +168,7 @@ impl PointId {
     }
 
     /// What the point is fixed to.
-    pub fn mounting(self) -> Mounting {
+    pub(crate) fn mounting(self) -> Mounting {
         self.info().mounting
     }
 
@@ -273,7 +273,7 @@ impl FromIterator<(PointId, DVec3)> for Hardpoints {
 }
 
 /// Mirrors a point or vector in the vehicle XZ plane (Y -> -Y).
-pub fn mirror_y(v: DVec3) -> DVec3 {
+pub(crate) fn mirror_y(v: DVec3) -> DVec3 {
     DVec3::new(v.x, -v.y, v.z)
 }
 

@@ -32,7 +32,7 @@ impl Twist {
     }
 
     /// The twist times a scalar.
-    pub fn scaled(&self, k: f64) -> Twist {
+    pub(crate) fn scaled(&self, k: f64) -> Twist {
         Twist {
             omega: self.omega * k,
             velocity_at_origin: self.velocity_at_origin * k,
@@ -54,7 +54,7 @@ impl Twist {
     /// ```
     /// (the point where the velocity is parallel to ω). `None` when |ω| is below
     /// `min_rate`: the motion is a pure translation and the axis lies at infinity.
-    pub fn screw_axis(&self, min_rate: f64) -> Option<(DVec3, DVec3)> {
+    pub(crate) fn screw_axis(&self, min_rate: f64) -> Option<(DVec3, DVec3)> {
         let rate_sq = self.omega.length_squared();
         if rate_sq <= min_rate * min_rate {
             return None;
@@ -99,7 +99,7 @@ impl Pose {
     /// R' = exp([ω]×) R,   p' = exp([ω]×) p + v0
     /// ```
     /// To first order every point moves by v0 + ω × x, which is what Newton's method assumes.
-    pub fn displaced(&self, twist: &Twist) -> Pose {
+    pub(crate) fn displaced(&self, twist: &Twist) -> Pose {
         let angle = twist.omega.length();
         let step = if angle > 1e-300 {
             DMat3::from_axis_angle(twist.omega / angle, angle)

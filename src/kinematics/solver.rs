@@ -439,7 +439,7 @@ impl CornerModel {
 impl CornerModel {
     /// The constraint nearest to locking at a solved pose (the kinematic row whose removal best
     /// restores the Jacobian's rank): what a fold found between two steps is blamed on.
-    pub fn locking_constraint(
+    pub(crate) fn locking_constraint(
         &self,
         state: &CornerState,
         reference: TravelReference,

@@ -25,7 +25,7 @@ pub enum Motion {
 
 impl Motion {
     /// The CSV name of the input column.
-    pub fn input_column(self) -> &'static str {
+    pub(crate) fn input_column(self) -> &'static str {
         match self {
             Motion::Bump => "travel_mm",
             Motion::Roll => "roll_deg",
@@ -34,7 +34,7 @@ impl Motion {
     }
 
     /// The unit of the input column (mm of travel or rack, degrees of roll).
-    pub fn input_unit(self) -> crate::units::Unit {
+    pub(crate) fn input_unit(self) -> crate::units::Unit {
         match self {
             Motion::Roll => crate::units::Unit::Deg,
             Motion::Bump | Motion::Steer => crate::units::Unit::Mm,
@@ -42,7 +42,7 @@ impl Motion {
     }
 
     /// An input value in its edge unit, for messages.
-    pub fn describe_input(self, value: f64) -> String {
+    pub(crate) fn describe_input(self, value: f64) -> String {
         match self {
             Motion::Bump => format!("travel {:.3} mm", m_to_mm(value)),
             Motion::Roll => format!("roll {:.4} deg", rad_to_deg(value)),
@@ -66,7 +66,7 @@ impl Motion {
 
     /// A lock position in its edge unit, to the precision continuation locates it
     /// ([`SolveOptions::lock_tolerance`], 1e-7 m or rad).
-    pub fn describe_lock(self, value: f64) -> String {
+    pub(crate) fn describe_lock(self, value: f64) -> String {
         match self {
             Motion::Bump => format!("travel {:.4} mm", m_to_mm(value)),
             Motion::Roll => format!("roll {:.5} deg", rad_to_deg(value)),
@@ -142,7 +142,7 @@ impl SweepRange {
     /// # Errors
     /// A step that is not positive or is below [`SweepRange::MIN_STEP`], a reversed range, or
     /// more than 100 000 steps.
-    pub fn values(&self) -> Result<Vec<f64>, RangeError> {
+    pub(crate) fn values(&self) -> Result<Vec<f64>, RangeError> {
         if !(self.step.is_finite() && self.step >= Self::MIN_STEP) {
             return Err(RangeError::Step(self.step));
         }
@@ -569,7 +569,7 @@ impl AxleModel {
     /// # Errors
     /// [`PoseError::Sweep`] when the design position is singular, [`PoseError::Locked`] when
     /// the mechanism locks on the way.
-    pub fn solve_at(
+    pub(crate) fn solve_at(
         &self,
         motion: Motion,
         value: f64,

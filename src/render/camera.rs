@@ -114,7 +114,7 @@ impl Camera {
     }
 
     /// Unit vector from the target to the eye.
-    pub fn backward(&self) -> Vec3 {
+    pub(crate) fn backward(&self) -> Vec3 {
         let pitch = self.pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT);
         Vec3::new(
             pitch.cos() * self.yaw.cos(),
@@ -124,7 +124,7 @@ impl Camera {
     }
 
     /// The eye position.
-    pub fn eye(&self) -> Vec3 {
+    pub(crate) fn eye(&self) -> Vec3 {
         self.target + self.backward() * self.distance
     }
 
@@ -141,12 +141,12 @@ impl Camera {
     }
 
     /// `view_from_world`: the right-handed look-at matrix.
-    pub fn view_from_world(&self) -> Mat4 {
+    pub(crate) fn view_from_world(&self) -> Mat4 {
         glam::camera::rh::view::look_at_mat4(self.eye(), self.target, self.up())
     }
 
     /// `clip_from_view` for a viewport of `aspect` = width / height (wgpu depth range [0, 1]).
-    pub fn clip_from_view(&self, aspect: f32) -> Mat4 {
+    pub(crate) fn clip_from_view(&self, aspect: f32) -> Mat4 {
         let near = (self.distance * 0.01).max(0.001);
         let far = self.distance * 10.0 + 10.0;
         match self.projection {
@@ -161,7 +161,7 @@ impl Camera {
     }
 
     /// `clip_from_world = clip_from_view * view_from_world`.
-    pub fn clip_from_world(&self, aspect: f32) -> Mat4 {
+    pub(crate) fn clip_from_world(&self, aspect: f32) -> Mat4 {
         self.clip_from_view(aspect) * self.view_from_world()
     }
 
@@ -178,7 +178,7 @@ impl Camera {
     }
 
     /// The ray through a pixel: origin on the near plane and unit direction into the scene.
-    pub fn ray(&self, pixel: Vec2, size: Vec2) -> Ray {
+    pub(crate) fn ray(&self, pixel: Vec2, size: Vec2) -> Ray {
         let ndc = Vec2::new(pixel.x / size.x * 2.0 - 1.0, 1.0 - pixel.y / size.y * 2.0);
         let world_from_clip = self.clip_from_world(size.x / size.y).inverse();
         let near = world_from_clip.project_point3(ndc.extend(0.0));
@@ -190,13 +190,13 @@ impl Camera {
     }
 
     /// Orbits by pixel deltas (0.01 rad a pixel).
-    pub fn orbit(&mut self, delta: Vec2) {
+    pub(crate) fn orbit(&mut self, delta: Vec2) {
         self.yaw -= delta.x * 0.01;
         self.pitch = (self.pitch + delta.y * 0.01).clamp(-PITCH_LIMIT, PITCH_LIMIT);
     }
 
     /// Pans by pixel deltas in a viewport of `size`, so the scene follows the pointer.
-    pub fn pan(&mut self, delta: Vec2, size: Vec2) {
+    pub(crate) fn pan(&mut self, delta: Vec2, size: Vec2) {
         let metres_per_pixel = match self.projection {
             Projection::Perspective { fov_y } => 2.0 * self.distance * (fov_y * 0.5).tan() / size.y,
             Projection::Orthographic { height } => height / size.y,
@@ -205,7 +205,7 @@ impl Camera {
     }
 
     /// Zooms by a factor (> 1 = closer).
-    pub fn zoom(&mut self, factor: f32) {
+    pub(crate) fn zoom(&mut self, factor: f32) {
         let factor = factor.clamp(0.01, 100.0);
         match &mut self.projection {
             Projection::Perspective { .. } => self.distance /= factor,

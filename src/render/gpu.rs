@@ -11,11 +11,11 @@ use super::mesh::{Mesh, Vertex, unit_cylinder, unit_sphere};
 use super::scene::{Instance, LineVertex, Scene};
 
 /// Depth buffer format.
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
+pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 /// Offscreen colour format: sRGB, so the PNG bytes are what the shaders meant.
-pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+pub(crate) const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// Default multisampling of the offscreen target (1 or 4: what every adapter supports).
-pub const OFFSCREEN_SAMPLES: u32 = 4;
+pub(crate) const OFFSCREEN_SAMPLES: u32 = 4;
 
 /// Why the GPU could not render.
 #[derive(Debug, thiserror::Error)]
@@ -136,7 +136,7 @@ pub const LINE_SHADER: &str = concat!(
 
 impl SceneRenderer {
     /// Pipelines for a colour target of `format` with `samples` samples and a
-    /// [`DEPTH_FORMAT`] depth attachment.
+    /// `DEPTH_FORMAT` depth attachment.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> SceneRenderer {
         let globals = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("hardpoint globals"),
@@ -278,7 +278,7 @@ impl SceneRenderer {
     }
 
     /// Uploads the scene and the camera for a viewport of `aspect` = width / height.
-    pub fn prepare(
+    pub(crate) fn prepare(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
@@ -310,7 +310,7 @@ impl SceneRenderer {
     }
 
     /// Uploads the scene and camera, draws them into `target` and submits the work.
-    pub fn draw_into(
+    pub(crate) fn draw_into(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
@@ -334,7 +334,7 @@ impl SceneRenderer {
 
     /// Draws the prepared scene (the caller's render pass needs a [`DEPTH_FORMAT`] depth
     /// attachment).
-    pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>) {
+    pub(crate) fn paint(&self, pass: &mut wgpu::RenderPass<'_>) {
         pass.set_bind_group(0, &self.bind_group, &[]);
         if self.line_vertex_count > 0 {
             pass.set_pipeline(&self.line_pipeline);
@@ -447,7 +447,7 @@ impl RenderTarget {
     }
 
     /// Records the scene's render pass, on a white background, into `encoder`.
-    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, renderer: &SceneRenderer) {
+    pub(crate) fn encode(&self, encoder: &mut wgpu::CommandEncoder, renderer: &SceneRenderer) {
         let color = match &self.msaa {
             Some(msaa) => wgpu::RenderPassColorAttachment {
                 view: msaa,
@@ -530,7 +530,7 @@ fn offscreen_adapter() -> Result<wgpu::Adapter, RenderError> {
 
 impl Offscreen {
     /// Opens a device (any backend wgpu finds; `WGPU_BACKEND` picks one) and a target of
-    /// `width` × `height` pixels with [`OFFSCREEN_SAMPLES`] samples a pixel.
+    /// `width` × `height` pixels with `OFFSCREEN_SAMPLES` samples a pixel.
     ///
     /// # Errors
     /// [`RenderError`] when no adapter or device is available or the size is out of range.

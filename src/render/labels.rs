@@ -60,7 +60,7 @@ const SCALE: i32 = 1;
 const ADVANCE: i32 = 6;
 
 /// Stamps `text` with its top-left corner at `at` (pixels), dark on a white halo.
-pub fn stamp_text(image: &mut RgbaImage, at: Vec2, text: &str) {
+pub(crate) fn stamp_text(image: &mut RgbaImage, at: Vec2, text: &str) {
     let (w, h) = (image.width as i32, image.height as i32);
     let mut put = |x: i32, y: i32, value: u8| {
         if (0..w).contains(&x) && (0..h).contains(&y) {
@@ -94,7 +94,7 @@ pub fn stamp_text(image: &mut RgbaImage, at: Vec2, text: &str) {
 }
 
 /// Stamps every label next to where its point projects.
-pub fn stamp_labels(image: &mut RgbaImage, labels: &[Label], camera: &Camera) {
+pub(crate) fn stamp_labels(image: &mut RgbaImage, labels: &[Label], camera: &Camera) {
     let size = Vec2::new(image.width as f32, image.height as f32);
     for label in labels {
         if let Some((pixel, _)) = camera.project(label.position, size) {

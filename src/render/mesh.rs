@@ -19,7 +19,7 @@ pub struct Mesh {
 }
 
 /// A UV sphere of radius 1: `rings` latitude bands, `segments` around.
-pub fn unit_sphere(rings: u32, segments: u32) -> Mesh {
+pub(crate) fn unit_sphere(rings: u32, segments: u32) -> Mesh {
     let mut mesh = Mesh::default();
     for ring in 0..=rings {
         let polar = std::f32::consts::PI * ring as f32 / rings as f32;
@@ -49,7 +49,7 @@ pub fn unit_sphere(rings: u32, segments: u32) -> Mesh {
 }
 
 /// A closed cylinder of radius 1 along +Z from 0 to 1: smooth sides, flat caps.
-pub fn unit_cylinder(segments: u32) -> Mesh {
+pub(crate) fn unit_cylinder(segments: u32) -> Mesh {
     let mut mesh = Mesh::default();
     for segment in 0..=segments {
         let angle = TAU * segment as f32 / segments as f32;

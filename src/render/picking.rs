@@ -7,7 +7,7 @@ use super::camera::{Camera, Ray};
 
 /// The index of the point nearest the cursor on screen within `radius_px`, preferring the one
 /// nearer the eye when two are equally near on screen (within a pixel).
-pub fn pick_nearest(
+pub(crate) fn pick_nearest(
     camera: &Camera,
     size: Vec2,
     cursor: Vec2,
@@ -35,7 +35,7 @@ pub fn pick_nearest(
 }
 
 /// Where a ray meets the plane through `point` with normal `normal`; `None` when parallel.
-pub fn ray_plane(ray: &Ray, point: Vec3, normal: Vec3) -> Option<Vec3> {
+pub(crate) fn ray_plane(ray: &Ray, point: Vec3, normal: Vec3) -> Option<Vec3> {
     let denominator = ray.direction.dot(normal);
     if denominator.abs() < 1e-6 {
         return None;
@@ -46,13 +46,18 @@ pub fn ray_plane(ray: &Ray, point: Vec3, normal: Vec3) -> Option<Vec3> {
 
 /// Dragging in the view plane: the point under the cursor on the plane through `start` facing
 /// the eye.
-pub fn drag_in_view_plane(camera: &Camera, size: Vec2, cursor: Vec2, start: Vec3) -> Option<Vec3> {
+pub(crate) fn drag_in_view_plane(
+    camera: &Camera,
+    size: Vec2,
+    cursor: Vec2,
+    start: Vec3,
+) -> Option<Vec3> {
     ray_plane(&camera.ray(cursor, size), start, camera.backward())
 }
 
 /// Dragging along an axis: the point of the line `start + t·axis` nearest the cursor's ray.
 /// `None` when the axis points along the ray (no unique answer).
-pub fn drag_along_axis(
+pub(crate) fn drag_along_axis(
     camera: &Camera,
     size: Vec2,
     cursor: Vec2,

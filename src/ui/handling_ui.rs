@@ -11,7 +11,7 @@ use crate::ride::G;
 use crate::units::rad_to_deg;
 
 /// The window, when View ▸ Handling is on.
-pub fn handling_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Shown<'_>) {
+pub(crate) fn handling_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Shown<'_>) {
     let mut open = view.ui.handling_window;
     egui::Window::new("Handling")
         .open(&mut open)

@@ -8,7 +8,7 @@ use super::{
 };
 
 /// File, Edit and View menus, then the motion and pose controls.
-pub fn menu_ui(
+pub(crate) fn menu_ui(
     ui: &mut egui::Ui,
     view: &mut ViewState,
     shown: &Shown<'_>,
@@ -175,7 +175,7 @@ pub fn menu_ui(
 }
 
 /// The motion's name as the UI shows it.
-pub fn motion_name(m: MotionChoice) -> &'static str {
+pub(crate) fn motion_name(m: MotionChoice) -> &'static str {
     match m {
         MotionChoice::Bump => "bump",
         MotionChoice::Roll => "roll",

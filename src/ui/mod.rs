@@ -18,10 +18,8 @@ pub mod viewport_ui;
 
 pub use command::Command;
 pub use ride_ui::RideFigures;
-pub use state::{
-    AxleChoice, AxlesShown, BUMP_RANGE_MM, DragState, MotionChoice, RACK_RANGE_MM, ROLL_RANGE_DEG,
-    UiState, ViewState,
-};
+pub use state::{AxleChoice, AxlesShown, DragState, MotionChoice, UiState, ViewState};
+pub(crate) use state::{BUMP_RANGE_MM, RACK_RANGE_MM, ROLL_RANGE_DEG};
 pub use viewport_ui::ViewPainter;
 
 use crate::analysis::Analysis;
@@ -51,7 +49,7 @@ pub struct Shown<'a> {
 
 /// Keyboard shortcuts: Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo, Ctrl+S save, Ctrl+O open,
 /// Ctrl+Q quit.
-pub fn shortcuts_ui(ctx: &egui::Context, commands: &mut Vec<Command>) {
+pub(crate) fn shortcuts_ui(ctx: &egui::Context, commands: &mut Vec<Command>) {
     use egui::{Key, KeyboardShortcut, Modifiers};
     let shortcut = |m, k| KeyboardShortcut::new(m, k);
     let redo_shift = shortcut(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z);
@@ -78,7 +76,7 @@ pub fn shortcuts_ui(ctx: &egui::Context, commands: &mut Vec<Command>) {
 }
 
 /// The whole window: menu and toolbar, table, readout, plots, status line, 3D view.
-pub fn main_ui(
+pub(crate) fn main_ui(
     ui: &mut egui::Ui,
     view: &mut ViewState,
     shown: &Shown<'_>,

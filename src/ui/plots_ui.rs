@@ -28,7 +28,7 @@ fn series(sweep: &Sweep, metric: MetricId) -> Vec<[f64; 2]> {
 }
 
 /// The plot area: a picker, then the chosen plots in a grid.
-pub fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_>) {
+pub(crate) fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_>) {
     let position = view.ui.table_axle.position();
     let motion = view.ui.motion.motion();
     ui.horizontal(|ui| {

@@ -8,7 +8,7 @@ use crate::kinematics::Side;
 use crate::metric::{Group, MetricId};
 
 /// The readout panel.
-pub fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>) {
+pub(crate) fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>) {
     let position = view.ui.table_axle.position();
     ui.heading(format!("{} axle at design position", position.name()));
     let Some(current) = shown
@@ -63,7 +63,7 @@ pub fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>) {
 }
 
 /// A value with its unit and sensible decimals.
-pub fn format_value(v: f64, unit: &str) -> String {
+pub(crate) fn format_value(v: f64, unit: &str) -> String {
     let decimals = match unit {
         "deg/mm" => 5,
         "deg" => 3,

@@ -18,7 +18,7 @@ pub struct RideFigures {
 }
 
 /// The window, when View ▸ Ride & roll is on.
-pub fn ride_ui(
+pub(crate) fn ride_ui(
     ctx: &egui::Context,
     view: &mut ViewState,
     shown: &Shown<'_>,

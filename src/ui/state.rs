@@ -31,7 +31,7 @@ impl MotionChoice {
     }
 
     /// The input in SI from the edge unit (mm or deg).
-    pub fn to_si(self, value: f64) -> f64 {
+    pub(crate) fn to_si(self, value: f64) -> f64 {
         self.motion().input_unit().to_si(value)
     }
 }
@@ -63,9 +63,9 @@ pub enum AxlesShown {
 }
 
 /// The half-ranges "Ranges…" offers (bump ± mm, roll ± deg, rack ± mm).
-pub const BUMP_RANGE_MM: (f64, f64) = (1.0, 300.0);
-pub const ROLL_RANGE_DEG: (f64, f64) = (0.1, 10.0);
-pub const RACK_RANGE_MM: (f64, f64) = (1.0, 200.0);
+pub(crate) const BUMP_RANGE_MM: (f64, f64) = (1.0, 300.0);
+pub(crate) const ROLL_RANGE_DEG: (f64, f64) = (0.1, 10.0);
+pub(crate) const RACK_RANGE_MM: (f64, f64) = (1.0, 200.0);
 
 /// UI state that persists between runs (leniently: unknown or missing fields take defaults).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -183,7 +183,7 @@ impl UiState {
     /// The analysis settings the UI state asks for: the sweep ranges of "Ranges…" (±, with 40
     /// steps a side for bump and rack, 30 for roll: the defaults' 2 mm, 1 mm and 0.1°) and
     /// the pose.
-    pub fn analysis_settings(&self) -> AnalysisSettings {
+    pub(crate) fn analysis_settings(&self) -> AnalysisSettings {
         // A persisted state is read leniently: a range outside what the menu offers is clamped.
         let symmetric = |half: f64, (lo, hi): (f64, f64), steps: f64, unit: Unit| {
             let half = unit.to_si(if half.is_finite() {
@@ -248,7 +248,7 @@ impl ViewState {
     }
 
     /// The state to persist (with the camera as it is now).
-    pub fn to_persist(&self) -> UiState {
+    pub(crate) fn to_persist(&self) -> UiState {
         let c = &self.camera;
         UiState {
             camera: Some((c.target.to_array(), c.distance, c.yaw, c.pitch)),

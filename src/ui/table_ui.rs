@@ -3,14 +3,13 @@
 use eframe::egui;
 
 use super::{AxleChoice, Command, Shown, ViewState};
-use crate::io::hardpoint_csv::MAX_COORDINATE_MM;
 use crate::kinematics::Side;
 use crate::render::PointRef;
-use crate::units::Unit;
+use crate::units::{MAX_COORDINATE_MM, Unit};
 
 /// The table of the chosen axle. Left-corner coordinates by default; with symmetric editing
 /// off, a Right tab edits right-side overrides (vehicle frame, Y < 0).
-pub fn table_ui(
+pub(crate) fn table_ui(
     ui: &mut egui::Ui,
     view: &mut ViewState,
     shown: &Shown<'_>,

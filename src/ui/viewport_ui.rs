@@ -21,7 +21,7 @@ pub trait ViewPainter {
 
 /// The axles shown, each posed: the current solution, or where an axle cannot be solved,
 /// nothing for it (the status line says why; the table keeps the edit).
-pub fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
+pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
     let positions: &[AxlePosition] = match view.ui.shown {
         AxlesShown::Front => &[AxlePosition::Front],
         AxlesShown::Rear => &[AxlePosition::Rear],
@@ -73,7 +73,7 @@ fn flagged_points(shown: &Shown<'_>) -> [Option<PointRef>; 2] {
 }
 
 /// The design coordinate (m, vehicle frame) of a point as the table shows it.
-pub fn design_point(design: &Design, id: PointRef) -> Option<DVec3> {
+pub(crate) fn design_point(design: &Design, id: PointRef) -> Option<DVec3> {
     let axle = design.axle(id.axle)?;
     match id.side {
         Side::Left => axle.hardpoints.get(id.point),
@@ -91,7 +91,7 @@ fn snapped(point: DVec3, snap_mm: f64) -> DVec3 {
 }
 
 /// The view panel.
-pub fn viewport_ui(
+pub(crate) fn viewport_ui(
     ui: &mut egui::Ui,
     view: &mut ViewState,
     shown: &Shown<'_>,

@@ -5,8 +5,8 @@
 //! hardpoints as `[x, y, z]` for the LEFT corner in the ISO 8855 frame. Strict: unknown keys,
 //! unknown or missing points, duplicated keys and non-finite numbers are errors.
 //!
-//! [`schema`] is what serde reads, [`read`] turns it into a [`Design`] one table at a time,
-//! [`write`] writes a design back.
+//! `schema` is what serde reads, `read` turns it into a [`Design`] one table at a time,
+//! `write` writes a design back.
 //!
 //! [`Design`]: crate::kinematics::Design
 
@@ -20,10 +20,10 @@ pub use read::parse_design;
 pub use write::write_design;
 
 /// Shear modulus of spring steel (GPa), when a bar does not give its own.
-pub const STEEL_SHEAR_MODULUS_GPA: f64 = 79.3;
+pub(crate) const STEEL_SHEAR_MODULUS_GPA: f64 = 79.3;
 
 /// The format version this program reads and writes.
-pub const FORMAT_VERSION: i64 = 1;
+pub(crate) const FORMAT_VERSION: i64 = 1;
 
 /// A design file that cannot be read: where (file, 1-based line, dotted key), what is wrong,
 /// and what the key expects. Every reading error is one of these.

@@ -11,13 +11,12 @@ use super::schema::{
     PointTable, SpringFile, TopologyName, VehicleFile, WheelFile,
 };
 use super::{DesignError, FORMAT_VERSION, STEEL_SHEAR_MODULUS_GPA};
-use crate::io::hardpoint_csv::MAX_COORDINATE_MM;
 use crate::kinematics::{
     ArbSpec, AxleDesign, AxleModel, AxlePosition, BarSpec, Brakes, DamperSpec, Design, Drive,
     ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, PointId,
     SolveOptions, SpringSpec, Topology, TravelReference, Vehicle, WheelSetup,
 };
-use crate::units::{Unit, point_mm_to_m};
+use crate::units::{MAX_COORDINATE_MM, Unit, point_mm_to_m};
 
 /// Any positive quantity (a mass, a rate, an inertia).
 const POSITIVE: Range<f64> = 1e-9..1e12;

@@ -14,8 +14,8 @@ use crate::units::{
 
 use super::FORMAT_VERSION;
 
-/// Writes a design as TOML that [`parse_design`] reads back to an equal design (coordinates
-/// to the nanometre, see [`format_mm`]).
+/// Writes a design as TOML that [`super::parse_design`] reads back to an equal design (coordinates
+/// to the nanometre, see `format_mm`).
 pub fn write_design(design: &Design) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "format_version = {FORMAT_VERSION}");
