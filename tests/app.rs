@@ -488,3 +488,81 @@ fn ranges_set_the_swept_ranges() {
         .expect("rear");
     assert!(rear.steer.is_none(), "the rear axle has no rack sweep");
 }
+
+#[test]
+fn frames_that_change_nothing_recompute_nothing() {
+    let mut harness = harness();
+    harness.state_mut().view.ui.ride_window = true;
+    harness.state_mut().view.ui.handling_window = true;
+    harness.run();
+    // The derived figures are the same allocations frame after frame: computed once per
+    // design revision, not per frame (a recomputation builds the new figures while the old
+    // are still held, so it always has new addresses).
+    let addresses = |app: &HardpointApp| {
+        let bump = &app
+            .analysis()
+            .axle(AxlePosition::Front)
+            .expect("front")
+            .bump;
+        (
+            bump.steps.as_ptr() as usize,
+            app.ride().expect("ride").checks.as_ptr() as usize,
+            app.handling(false).expect("handling").response.as_ptr() as usize,
+        )
+    };
+    let before = addresses(harness.state());
+    harness.run_steps(5);
+    assert_eq!(
+        addresses(harness.state()),
+        before,
+        "recomputed without a change"
+    );
+    // An edit recomputes them.
+    type_into_table(&mut harness, "uca_outer", 2, "470");
+    let after = addresses(harness.state());
+    assert_ne!(after.0, before.0, "the sweeps follow the edit");
+    assert_ne!(after.1, before.1, "the ride figures follow the edit");
+    assert_ne!(after.2, before.2, "the handling report follows the edit");
+}
+
+#[test]
+fn moving_a_right_side_point_edits_the_left_mirrored_or_an_override() {
+    let mut harness = harness();
+    let right = PointRef {
+        axle: AxlePosition::Front,
+        side: Side::Right,
+        point: PointId::TierodInner,
+    };
+    let to = glam::DVec3::new(-0.1, -0.4, 0.2);
+    harness
+        .state_mut()
+        .commands
+        .push(Command::MovePoint { point: right, to });
+    harness.run();
+    let front = |app: &HardpointApp| app.design.front.clone().expect("front");
+    let left = front(harness.state()).hardpoints.get(PointId::TierodInner);
+    assert_eq!(
+        left,
+        Some(glam::DVec3::new(-0.1, 0.4, 0.2)),
+        "mirrored to the left"
+    );
+    assert!(front(harness.state()).right_overrides.is_empty());
+    harness.state_mut().view.ui.symmetric = false;
+    let moved = glam::DVec3::new(-0.1, -0.41, 0.2);
+    harness.state_mut().commands.push(Command::MovePoint {
+        point: right,
+        to: moved,
+    });
+    harness.run();
+    let after = front(harness.state());
+    assert_eq!(
+        after.hardpoints.get(PointId::TierodInner),
+        left,
+        "left untouched"
+    );
+    assert_eq!(after.right_overrides.get(PointId::TierodInner), Some(moved));
+    assert_eq!(
+        after.right_hardpoints().get(PointId::TierodInner),
+        Some(moved)
+    );
+}

@@ -17,11 +17,16 @@ pub struct Derived {
     pub analysis: Analysis,
     /// The design and settings `analysis` belongs to.
     analysed: Option<(Design, AnalysisSettings)>,
-    /// The ride figures and the preset index they were computed for.
-    ride: Option<(usize, Result<RideFigures, String>)>,
-    /// The handling report and the speed (km/h) it was computed at.
-    handling: Option<(f64, Result<HandlingReport, String>)>,
+    /// Counts the analyses computed: what the ride and handling figures were computed from.
+    revision: u64,
+    /// The ride figures, the revision and the preset index they were computed for.
+    ride: Option<(Key, Result<RideFigures, String>)>,
+    /// The handling report, the revision and the speed (km/h, as bits) it was computed at.
+    handling: Option<(Key, Result<HandlingReport, String>)>,
 }
+
+/// What a ride or handling figure was computed from: the analysis revision and a setting.
+type Key = (u64, u64);
 
 impl Default for Derived {
     fn default() -> Self {
@@ -31,6 +36,7 @@ impl Default for Derived {
                 rear: None,
             },
             analysed: None,
+            revision: 0,
             ride: None,
             handling: None,
         }
@@ -49,8 +55,8 @@ impl Derived {
         if !fresh {
             self.analysis = Analysis::compute(design, &settings);
             self.analysed = Some((design.clone(), settings));
-            self.ride = None;
-            self.handling = None;
+            // The ride and handling figures are now stale (kept until recomputed).
+            self.revision += 1;
         }
         if ui.ride_window {
             self.ride(design, ui);
@@ -63,32 +69,27 @@ impl Derived {
 
     /// The ride figures for the UI's preset, computed now if stale.
     pub fn ride(&mut self, design: &Design, ui: &UiState) -> &Result<RideFigures, String> {
-        let preset = ui.ride_preset;
-        if self.ride.as_ref().is_some_and(|(p, _)| *p != preset) {
-            self.ride = None;
+        let key = (self.revision, ui.ride_preset as u64);
+        if self.ride.as_ref().is_none_or(|(k, _)| *k != key) {
+            let figures = ride_figures(design, &self.analysis, ui.ride_preset);
+            self.ride = Some((key, figures));
         }
-        let analysis = &self.analysis;
-        &self
-            .ride
-            .get_or_insert_with(|| (preset, ride_figures(design, analysis, preset)))
-            .1
+        let (_, figures) = self.ride.get_or_insert_with(|| (key, Err(String::new())));
+        figures
     }
 
     /// The handling report at the UI's speed, computed now if stale.
     pub fn handling(&mut self, design: &Design, ui: &UiState) -> &Result<HandlingReport, String> {
         let speed = ui.handling_speed_kph;
-        if self
-            .handling
-            .as_ref()
-            .is_some_and(|(s, _)| s.to_bits() != speed.to_bits())
-        {
-            self.handling = None;
+        let key = (self.revision, speed.to_bits());
+        if self.handling.as_ref().is_none_or(|(k, _)| *k != key) {
+            let report = handling_report(design, &self.analysis, speed);
+            self.handling = Some((key, report));
         }
-        let analysis = &self.analysis;
-        &self
+        let (_, report) = self
             .handling
-            .get_or_insert_with(|| (speed, handling_report(design, analysis, speed)))
-            .1
+            .get_or_insert_with(|| (key, Err(String::new())));
+        report
     }
 
     /// The ride figures, if computed for the current design.
