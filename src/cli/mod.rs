@@ -15,13 +15,11 @@ use args::{AxleChoice, AxlesChoice, Command, MotionChoice, ReferenceChoice, Show
 use crate::io::files::{self, FileError};
 use crate::io::{self, DesignError, TableError};
 use crate::kinematics::{
-    AxleError, AxleModel, AxlePosition, Design, Metric, Motion, SolveOptions, SweepError,
+    AxleError, AxleModel, AxlePosition, Design, Metric, Motion, Side, SolveOptions, SweepError,
     SweepRange, SweepSpec, TravelReference,
 };
-use crate::units::{
-    deg_to_rad, fraction_to_pct, kph_to_mps, m_to_mm, mm_to_m, mps_to_kph, rad_per_m_to_deg_per_mm,
-    rad_to_deg,
-};
+use crate::metric::MetricId;
+use crate::units::{deg_to_rad, kph_to_mps, mm_to_m, mps_to_kph};
 
 /// The slowest speed the handling model is run at (km/h): below it the yaw and lateral gains
 /// grow as 1/u and the linear tyre model has no meaning.
@@ -481,13 +479,35 @@ fn handling(a: args::HandlingArgs) -> Result<Outcome, CliError> {
     Ok(Outcome::Done)
 }
 
-/// A metric for people: a number, or `—` and the reason.
-fn show(value: Metric, scale: impl Fn(f64) -> f64, decimals: usize) -> String {
+/// A metric for people: a number to `decimals`, or `—` and the reason.
+fn show(value: Metric, decimals: usize) -> String {
     match value {
-        Ok(v) => format!("{:.*}", decimals, scale(v)),
+        Ok(v) => format!("{v:.decimals$}"),
         Err(u) => format!("— ({u})"),
     }
 }
+
+/// The design-position metrics the summary lists, with the decimals each is shown to.
+const SUMMARY: &[(MetricId, usize)] = &[
+    (MetricId::Camber, 3),
+    (MetricId::Toe, 3),
+    (MetricId::Caster, 2),
+    (MetricId::Kpi, 2),
+    (MetricId::ScrubRadius, 1),
+    (MetricId::CasterTrail, 1),
+    (MetricId::MechanicalTrail, 1),
+    (MetricId::KingpinOffset, 1),
+    (MetricId::CamberGain, 5),
+    (MetricId::BumpSteer, 5),
+    (MetricId::Fvsa, 0),
+    (MetricId::Svsa, 0),
+    (MetricId::RollCentreZ, 1),
+    (MetricId::RollCentreGeometricZ, 1),
+    (MetricId::AntiBrake, 1),
+    (MetricId::AntiDrive, 1),
+    (MetricId::SpringMotionRatio, 3),
+    (MetricId::DamperMotionRatio, 3),
+];
 
 /// Design-position metrics of every axle and a short bump table.
 fn summary(design: &Design, path: &Path) -> Result<String, CliError> {
@@ -520,42 +540,9 @@ fn summary(design: &Design, path: &Path) -> Result<String, CliError> {
             axle.topology.file_name()
         );
         if let Some(design_step) = sweep.design_step() {
-            let m = &design_step.metrics.left;
-            let a = &design_step.metrics.axle;
-            let deg = |v: f64| rad_to_deg(v);
-            let mm = |v: f64| m_to_mm(v);
-            let id = |v: f64| v;
-            let rows = [
-                ("camber_deg", show(Ok(m.camber), deg, 3)),
-                ("toe_deg", show(Ok(m.toe), deg, 3)),
-                ("caster_deg", show(m.caster, deg, 2)),
-                ("kpi_deg", show(m.kpi, deg, 2)),
-                ("scrub_radius_mm", show(m.scrub_radius, mm, 1)),
-                ("caster_trail_mm", show(m.caster_trail, mm, 1)),
-                ("mechanical_trail_mm", show(m.mechanical_trail, mm, 1)),
-                ("kingpin_offset_mm", show(m.kingpin_offset, mm, 1)),
-                (
-                    "camber_gain_deg_per_mm",
-                    show(Ok(m.camber_gain), rad_per_m_to_deg_per_mm, 5),
-                ),
-                (
-                    "bump_steer_deg_per_mm",
-                    show(Ok(m.bump_steer), rad_per_m_to_deg_per_mm, 5),
-                ),
-                ("fvsa_mm", show(m.fvsa, mm, 0)),
-                ("svsa_mm", show(m.svsa, mm, 0)),
-                ("roll_centre_z_mm", show(a.roll_centre_z, mm, 1)),
-                (
-                    "roll_centre_geometric_z_mm",
-                    show(a.roll_centre_geometric_z, mm, 1),
-                ),
-                ("anti_brake_pct", show(m.anti_brake, fraction_to_pct, 1)),
-                ("anti_drive_pct", show(m.anti_drive, fraction_to_pct, 1)),
-                ("spring_motion_ratio", show(m.spring_motion_ratio, id, 3)),
-                ("damper_motion_ratio", show(m.damper_motion_ratio, id, 3)),
-            ];
-            for (name, value) in rows {
-                let _ = writeln!(out, "  {name:<28} {value}");
+            for &(metric, decimals) in SUMMARY {
+                let value = show(metric.value(design_step, Side::Left, 0.0), decimals);
+                let _ = writeln!(out, "  {:<28} {value}", metric.column());
             }
         }
         let _ = writeln!(
@@ -564,16 +551,16 @@ fn summary(design: &Design, path: &Path) -> Result<String, CliError> {
             "travel_mm", "camber_deg", "toe_deg", "roll_ctr_mm", "half_trk_mm", "spring_mr"
         );
         for step in &sweep.steps {
-            let m = &step.metrics.left;
+            let value = |metric: MetricId, decimals| show(metric.value(step, Side::Left, 0.0), decimals);
             let _ = writeln!(
                 out,
-                "  {:>9.1} {:>10.3} {:>9.3} {:>12} {:>11.2} {:>9}",
-                m_to_mm(step.input),
-                rad_to_deg(m.camber),
-                rad_to_deg(m.toe),
-                show(step.metrics.axle.roll_centre_z, m_to_mm, 1),
-                m_to_mm(m.half_track_change),
-                show(m.spring_motion_ratio, |v| v, 3),
+                "  {:>9.1} {:>10} {:>9} {:>12} {:>11} {:>9}",
+                Motion::Bump.input_unit().from_si(step.input),
+                value(MetricId::Camber, 3),
+                value(MetricId::Toe, 3),
+                value(MetricId::RollCentreZ, 1),
+                value(MetricId::HalfTrackChange, 2),
+                value(MetricId::SpringMotionRatio, 3),
             );
         }
         for failure in &sweep.failures {
