@@ -551,7 +551,8 @@ fn summary(design: &Design, path: &Path) -> Result<String, CliError> {
             "travel_mm", "camber_deg", "toe_deg", "roll_ctr_mm", "half_trk_mm", "spring_mr"
         );
         for step in &sweep.steps {
-            let value = |metric: MetricId, decimals| show(metric.value(step, Side::Left, 0.0), decimals);
+            let value =
+                |metric: MetricId, decimals| show(metric.value(step, Side::Left, 0.0), decimals);
             let _ = writeln!(
                 out,
                 "  {:>9.1} {:>10} {:>9} {:>12} {:>11} {:>9}",

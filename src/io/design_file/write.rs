@@ -4,8 +4,8 @@ use std::fmt::Write as _;
 
 use crate::io::number::{format_decimal, format_mm};
 use crate::kinematics::{
-    AxlePosition, BarSpec, Brakes, Design, Drive, ElasticSetup, Hardpoints, LowerMount, PitchSpec,
-    SpringSpec, Topology,
+    AxleDesign, AxlePosition, BarSpec, Brakes, Design, Drive, ElasticSetup, HandlingSetup,
+    Hardpoints, LowerMount, MassProperties, PitchSpec, SpringSpec, Topology,
 };
 use crate::units::{
     mps_to_kph, n_per_m_to_n_per_mm, pa_to_gpa, per_rad_to_per_deg, rad_per_n_to_deg_per_kn,
@@ -35,143 +35,156 @@ pub fn write_design(design: &Design) -> String {
         format_decimal(v.front_drive_fraction)
     );
     if let Some(m) = &v.mass {
-        let _ = writeln!(out, "mass_kg = {}", format_decimal(m.mass));
-        let _ = writeln!(out, "cg_x_mm = {}", format_mm(m.cg_x));
-        match m.pitch {
-            PitchSpec::Gyradius(k) => {
-                let _ = writeln!(out, "pitch_gyradius_mm = {}", format_mm(k));
-            }
-            PitchSpec::Inertia(i) => {
-                let _ = writeln!(out, "pitch_inertia_kg_m2 = {}", format_decimal(i));
-            }
-        }
-        if let Some(i) = m.roll_inertia {
-            let _ = writeln!(out, "roll_inertia_kg_m2 = {}", format_decimal(i));
-        }
+        write_mass(&mut out, m);
     }
     if let Some(h) = &v.handling {
-        let per_deg = |v: f64| format_decimal(per_rad_to_per_deg(v));
-        let _ = writeln!(out, "\n[handling]");
-        let _ = writeln!(out, "speed_kph = {}", format_decimal(mps_to_kph(h.speed)));
-        let _ = writeln!(out, "steering_ratio = {}", format_decimal(h.steering_ratio));
-        let _ = writeln!(out, "yaw_inertia_kg_m2 = {}", format_decimal(h.yaw_inertia));
-        let _ = writeln!(
-            out,
-            "roll_yaw_product_kg_m2 = {}",
-            format_decimal(h.roll_yaw_product)
-        );
-        let _ = writeln!(
-            out,
-            "front_cornering_stiffness_n_per_deg = {}",
-            per_deg(h.front_cornering_stiffness)
-        );
-        let _ = writeln!(
-            out,
-            "rear_cornering_stiffness_n_per_deg = {}",
-            per_deg(h.rear_cornering_stiffness)
-        );
-        let _ = writeln!(
-            out,
-            "camber_stiffness_n_per_deg = {}",
-            per_deg(h.camber_stiffness)
-        );
-        let _ = writeln!(
-            out,
-            "load_sensitivity = {}",
-            format_decimal(h.load_sensitivity)
-        );
-        let _ = writeln!(
-            out,
-            "front_steer_compliance_deg_per_kn = {}",
-            format_decimal(rad_per_n_to_deg_per_kn(h.front_steer_compliance))
-        );
-        let _ = writeln!(
-            out,
-            "rear_steer_compliance_deg_per_kn = {}",
-            format_decimal(rad_per_n_to_deg_per_kn(h.rear_steer_compliance))
-        );
+        write_handling(&mut out, h);
     }
     for position in [AxlePosition::Front, AxlePosition::Rear] {
-        let Some(axle) = design.axle(position) else {
-            continue;
-        };
-        let p = position.name();
-        let _ = writeln!(out, "\n[{p}]");
-        let _ = writeln!(out, "topology = \"{}\"", axle.topology.file_name());
-        let brakes = match axle.brakes {
-            Brakes::Outboard => "outboard",
-            Brakes::Inboard => "inboard",
-        };
-        let drive = match axle.drive {
-            Drive::None => "none",
-            Drive::HalfShaft => "half_shaft",
-            Drive::SolidAxle => "solid_axle",
-        };
-        let _ = writeln!(out, "brakes = \"{brakes}\"\ndrive = \"{drive}\"");
-        if let Some(n) = axle.steer_link {
-            let _ = writeln!(out, "steer_link = \"link{n}\"");
+        if let Some(axle) = design.axle(position) {
+            write_axle(&mut out, position.name(), axle);
         }
-        let mount = |m: LowerMount| match m {
-            LowerMount::Lca => "lca",
-            LowerMount::Uca => "uca",
-            LowerMount::Knuckle => "knuckle",
-        };
-        let _ = writeln!(out, "spring_lower_on = \"{}\"", mount(axle.spring_lower_on));
-        if axle.topology != Topology::MacPherson {
-            let _ = writeln!(out, "damper_lower_on = \"{}\"", mount(axle.damper_lower_on));
-        }
-        if let Some(e) = &axle.elastics {
-            let _ = writeln!(
-                out,
-                "unsprung_mass_kg = {}",
-                format_decimal(e.unsprung_mass)
-            );
-            if let Some(kt) = e.tyre_rate {
-                let _ = writeln!(
-                    out,
-                    "tyre_rate_n_per_mm = {}",
-                    format_decimal(n_per_m_to_n_per_mm(kt))
-                );
-            }
-        }
-        let table = |out: &mut String, name: &str, points: &Hardpoints| {
-            let _ = writeln!(out, "\n[{p}.{name}]");
-            for (point, xyz) in points.iter() {
-                let _ = writeln!(
-                    out,
-                    "{point} = [{}, {}, {}]",
-                    format_mm(xyz.x),
-                    format_mm(xyz.y),
-                    format_mm(xyz.z)
-                );
-            }
-        };
-        table(&mut out, "hardpoints", &axle.hardpoints);
-        if !axle.right_overrides.is_empty() {
-            table(&mut out, "right_hardpoints", &axle.right_overrides);
-        }
-        if let Some(e) = &axle.elastics {
-            write_elastics(&mut out, p, e);
-        }
-        let w = &axle.wheel;
-        let _ = writeln!(out, "\n[{p}.wheel]");
-        let _ = writeln!(
-            out,
-            "static_camber_deg = {}",
-            format_decimal(rad_to_deg(w.static_camber))
-        );
-        let _ = writeln!(
-            out,
-            "static_toe_deg = {}",
-            format_decimal(rad_to_deg(w.static_toe))
-        );
-        let _ = writeln!(
-            out,
-            "tyre_loaded_radius_mm = {}",
-            format_mm(w.tyre_loaded_radius)
-        );
     }
     out
+}
+
+/// The sprung-mass keys of `[vehicle]`.
+fn write_mass(out: &mut String, m: &MassProperties) {
+    let _ = writeln!(out, "mass_kg = {}", format_decimal(m.mass));
+    let _ = writeln!(out, "cg_x_mm = {}", format_mm(m.cg_x));
+    match m.pitch {
+        PitchSpec::Gyradius(k) => {
+            let _ = writeln!(out, "pitch_gyradius_mm = {}", format_mm(k));
+        }
+        PitchSpec::Inertia(i) => {
+            let _ = writeln!(out, "pitch_inertia_kg_m2 = {}", format_decimal(i));
+        }
+    }
+    if let Some(i) = m.roll_inertia {
+        let _ = writeln!(out, "roll_inertia_kg_m2 = {}", format_decimal(i));
+    }
+}
+
+/// The `[handling]` table.
+fn write_handling(out: &mut String, h: &HandlingSetup) {
+    let per_deg = |v: f64| format_decimal(per_rad_to_per_deg(v));
+    let _ = writeln!(out, "\n[handling]");
+    let _ = writeln!(out, "speed_kph = {}", format_decimal(mps_to_kph(h.speed)));
+    let _ = writeln!(out, "steering_ratio = {}", format_decimal(h.steering_ratio));
+    let _ = writeln!(out, "yaw_inertia_kg_m2 = {}", format_decimal(h.yaw_inertia));
+    let _ = writeln!(
+        out,
+        "roll_yaw_product_kg_m2 = {}",
+        format_decimal(h.roll_yaw_product)
+    );
+    let _ = writeln!(
+        out,
+        "front_cornering_stiffness_n_per_deg = {}",
+        per_deg(h.front_cornering_stiffness)
+    );
+    let _ = writeln!(
+        out,
+        "rear_cornering_stiffness_n_per_deg = {}",
+        per_deg(h.rear_cornering_stiffness)
+    );
+    let _ = writeln!(
+        out,
+        "camber_stiffness_n_per_deg = {}",
+        per_deg(h.camber_stiffness)
+    );
+    let _ = writeln!(
+        out,
+        "load_sensitivity = {}",
+        format_decimal(h.load_sensitivity)
+    );
+    let _ = writeln!(
+        out,
+        "front_steer_compliance_deg_per_kn = {}",
+        format_decimal(rad_per_n_to_deg_per_kn(h.front_steer_compliance))
+    );
+    let _ = writeln!(
+        out,
+        "rear_steer_compliance_deg_per_kn = {}",
+        format_decimal(rad_per_n_to_deg_per_kn(h.rear_steer_compliance))
+    );
+}
+
+/// The `[p]` table of one axle and its sub-tables.
+fn write_axle(out: &mut String, p: &str, axle: &AxleDesign) {
+    let _ = writeln!(out, "\n[{p}]");
+    let _ = writeln!(out, "topology = \"{}\"", axle.topology.file_name());
+    let brakes = match axle.brakes {
+        Brakes::Outboard => "outboard",
+        Brakes::Inboard => "inboard",
+    };
+    let drive = match axle.drive {
+        Drive::None => "none",
+        Drive::HalfShaft => "half_shaft",
+        Drive::SolidAxle => "solid_axle",
+    };
+    let _ = writeln!(out, "brakes = \"{brakes}\"\ndrive = \"{drive}\"");
+    if let Some(n) = axle.steer_link {
+        let _ = writeln!(out, "steer_link = \"link{n}\"");
+    }
+    let mount = |m: LowerMount| match m {
+        LowerMount::Lca => "lca",
+        LowerMount::Uca => "uca",
+        LowerMount::Knuckle => "knuckle",
+    };
+    let _ = writeln!(out, "spring_lower_on = \"{}\"", mount(axle.spring_lower_on));
+    if axle.topology != Topology::MacPherson {
+        let _ = writeln!(out, "damper_lower_on = \"{}\"", mount(axle.damper_lower_on));
+    }
+    if let Some(e) = &axle.elastics {
+        let _ = writeln!(
+            out,
+            "unsprung_mass_kg = {}",
+            format_decimal(e.unsprung_mass)
+        );
+        if let Some(kt) = e.tyre_rate {
+            let _ = writeln!(
+                out,
+                "tyre_rate_n_per_mm = {}",
+                format_decimal(n_per_m_to_n_per_mm(kt))
+            );
+        }
+    }
+    let table = |out: &mut String, name: &str, points: &Hardpoints| {
+        let _ = writeln!(out, "\n[{p}.{name}]");
+        for (point, xyz) in points.iter() {
+            let _ = writeln!(
+                out,
+                "{point} = [{}, {}, {}]",
+                format_mm(xyz.x),
+                format_mm(xyz.y),
+                format_mm(xyz.z)
+            );
+        }
+    };
+    table(out, "hardpoints", &axle.hardpoints);
+    if !axle.right_overrides.is_empty() {
+        table(out, "right_hardpoints", &axle.right_overrides);
+    }
+    if let Some(e) = &axle.elastics {
+        write_elastics(out, p, e);
+    }
+    let w = &axle.wheel;
+    let _ = writeln!(out, "\n[{p}.wheel]");
+    let _ = writeln!(
+        out,
+        "static_camber_deg = {}",
+        format_decimal(rad_to_deg(w.static_camber))
+    );
+    let _ = writeln!(
+        out,
+        "static_toe_deg = {}",
+        format_decimal(rad_to_deg(w.static_toe))
+    );
+    let _ = writeln!(
+        out,
+        "tyre_loaded_radius_mm = {}",
+        format_mm(w.tyre_loaded_radius)
+    );
 }
 
 /// The spring, bar and damper tables of an axle.
