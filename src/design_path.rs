@@ -133,68 +133,32 @@ const KG: Unit = Unit::Si("kg");
 const KG_M2: Unit = Unit::Si("kg·m²");
 const N_S_PER_M: Unit = Unit::Si("N·s/m");
 
+/// A field whose value sits at one place of the design (read through `$get`, written
+/// through `$set`, both place expressions that may use `?`).
+macro_rules! field {
+    ($table:literal, $key:literal, $unit:expr, |$d:ident, $p:pat_param| $get:expr, $set:expr) => {
+        Field {
+            table: $table,
+            key: $key,
+            unit: $unit,
+            get: |$d, $p| Some($get),
+            set: |$d, $p, v| {
+                $set = v;
+                Some(())
+            },
+        }
+    };
+}
+
 /// Every number a design can give, by table and key (the design file's names and units).
+#[rustfmt::skip]
 const FIELDS: &[Field] = &[
-    Field {
-        table: "vehicle",
-        key: "wheelbase_mm",
-        unit: Unit::Mm,
-        get: |d, _| Some(d.vehicle.wheelbase),
-        set: |d, _, v| {
-            d.vehicle.wheelbase = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "vehicle",
-        key: "cg_height_mm",
-        unit: Unit::Mm,
-        get: |d, _| Some(d.vehicle.cg_height),
-        set: |d, _, v| {
-            d.vehicle.cg_height = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "vehicle",
-        key: "front_brake_fraction",
-        unit: RATIO,
-        get: |d, _| Some(d.vehicle.front_brake_fraction),
-        set: |d, _, v| {
-            d.vehicle.front_brake_fraction = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "vehicle",
-        key: "front_drive_fraction",
-        unit: RATIO,
-        get: |d, _| Some(d.vehicle.front_drive_fraction),
-        set: |d, _, v| {
-            d.vehicle.front_drive_fraction = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "vehicle",
-        key: "mass_kg",
-        unit: KG,
-        get: |d, _| Some(mass(d)?.mass),
-        set: |d, _, v| {
-            mass_mut(d)?.mass = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "vehicle",
-        key: "cg_x_mm",
-        unit: Unit::Mm,
-        get: |d, _| Some(mass(d)?.cg_x),
-        set: |d, _, v| {
-            mass_mut(d)?.cg_x = v;
-            Some(())
-        },
-    },
+    field!("vehicle", "wheelbase_mm", Unit::Mm, |d, _| d.vehicle.wheelbase, d.vehicle.wheelbase),
+    field!("vehicle", "cg_height_mm", Unit::Mm, |d, _| d.vehicle.cg_height, d.vehicle.cg_height),
+    field!("vehicle", "front_brake_fraction", RATIO, |d, _| d.vehicle.front_brake_fraction, d.vehicle.front_brake_fraction),
+    field!("vehicle", "front_drive_fraction", RATIO, |d, _| d.vehicle.front_drive_fraction, d.vehicle.front_drive_fraction),
+    field!("vehicle", "mass_kg", KG, |d, _| mass(d)?.mass, mass_mut(d)?.mass),
+    field!("vehicle", "cg_x_mm", Unit::Mm, |d, _| mass(d)?.cg_x, mass_mut(d)?.cg_x),
     Field {
         table: "vehicle",
         key: "pitch_gyradius_mm",
@@ -237,146 +201,20 @@ const FIELDS: &[Field] = &[
             Some(())
         },
     },
-    Field {
-        table: "handling",
-        key: "speed_kph",
-        unit: Unit::Kph,
-        get: |d, _| Some(handling(d)?.speed),
-        set: |d, _, v| {
-            handling_mut(d)?.speed = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "handling",
-        key: "steering_ratio",
-        unit: RATIO,
-        get: |d, _| Some(handling(d)?.steering_ratio),
-        set: |d, _, v| {
-            handling_mut(d)?.steering_ratio = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "handling",
-        key: "yaw_inertia_kg_m2",
-        unit: KG_M2,
-        get: |d, _| Some(handling(d)?.yaw_inertia),
-        set: |d, _, v| {
-            handling_mut(d)?.yaw_inertia = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "handling",
-        key: "roll_yaw_product_kg_m2",
-        unit: KG_M2,
-        get: |d, _| Some(handling(d)?.roll_yaw_product),
-        set: |d, _, v| {
-            handling_mut(d)?.roll_yaw_product = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "handling",
-        key: "front_cornering_stiffness_n_per_deg",
-        unit: Unit::NPerDeg,
-        get: |d, _| Some(handling(d)?.front_cornering_stiffness),
-        set: |d, _, v| {
-            handling_mut(d)?.front_cornering_stiffness = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "handling",
-        key: "rear_cornering_stiffness_n_per_deg",
-        unit: Unit::NPerDeg,
-        get: |d, _| Some(handling(d)?.rear_cornering_stiffness),
-        set: |d, _, v| {
-            handling_mut(d)?.rear_cornering_stiffness = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "handling",
-        key: "camber_stiffness_n_per_deg",
-        unit: Unit::NPerDeg,
-        get: |d, _| Some(handling(d)?.camber_stiffness),
-        set: |d, _, v| {
-            handling_mut(d)?.camber_stiffness = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "handling",
-        key: "load_sensitivity",
-        unit: RATIO,
-        get: |d, _| Some(handling(d)?.load_sensitivity),
-        set: |d, _, v| {
-            handling_mut(d)?.load_sensitivity = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "handling",
-        key: "front_steer_compliance_deg_per_kn",
-        unit: Unit::DegPerKn,
-        get: |d, _| Some(handling(d)?.front_steer_compliance),
-        set: |d, _, v| {
-            handling_mut(d)?.front_steer_compliance = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "handling",
-        key: "rear_steer_compliance_deg_per_kn",
-        unit: Unit::DegPerKn,
-        get: |d, _| Some(handling(d)?.rear_steer_compliance),
-        set: |d, _, v| {
-            handling_mut(d)?.rear_steer_compliance = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "wheel",
-        key: "static_camber_deg",
-        unit: Unit::Deg,
-        get: |d, p| Some(d.axle(p)?.wheel.static_camber),
-        set: |d, p, v| {
-            axle_mut(d, p)?.wheel.static_camber = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "wheel",
-        key: "static_toe_deg",
-        unit: Unit::Deg,
-        get: |d, p| Some(d.axle(p)?.wheel.static_toe),
-        set: |d, p, v| {
-            axle_mut(d, p)?.wheel.static_toe = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "wheel",
-        key: "tyre_loaded_radius_mm",
-        unit: Unit::Mm,
-        get: |d, p| Some(d.axle(p)?.wheel.tyre_loaded_radius),
-        set: |d, p, v| {
-            axle_mut(d, p)?.wheel.tyre_loaded_radius = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "",
-        key: "unsprung_mass_kg",
-        unit: KG,
-        get: |d, p| Some(elastics(d, p)?.unsprung_mass),
-        set: |d, p, v| {
-            elastics_mut(d, p)?.unsprung_mass = v;
-            Some(())
-        },
-    },
+    field!("handling", "speed_kph", Unit::Kph, |d, _| handling(d)?.speed, handling_mut(d)?.speed),
+    field!("handling", "steering_ratio", RATIO, |d, _| handling(d)?.steering_ratio, handling_mut(d)?.steering_ratio),
+    field!("handling", "yaw_inertia_kg_m2", KG_M2, |d, _| handling(d)?.yaw_inertia, handling_mut(d)?.yaw_inertia),
+    field!("handling", "roll_yaw_product_kg_m2", KG_M2, |d, _| handling(d)?.roll_yaw_product, handling_mut(d)?.roll_yaw_product),
+    field!("handling", "front_cornering_stiffness_n_per_deg", Unit::NPerDeg, |d, _| handling(d)?.front_cornering_stiffness, handling_mut(d)?.front_cornering_stiffness),
+    field!("handling", "rear_cornering_stiffness_n_per_deg", Unit::NPerDeg, |d, _| handling(d)?.rear_cornering_stiffness, handling_mut(d)?.rear_cornering_stiffness),
+    field!("handling", "camber_stiffness_n_per_deg", Unit::NPerDeg, |d, _| handling(d)?.camber_stiffness, handling_mut(d)?.camber_stiffness),
+    field!("handling", "load_sensitivity", RATIO, |d, _| handling(d)?.load_sensitivity, handling_mut(d)?.load_sensitivity),
+    field!("handling", "front_steer_compliance_deg_per_kn", Unit::DegPerKn, |d, _| handling(d)?.front_steer_compliance, handling_mut(d)?.front_steer_compliance),
+    field!("handling", "rear_steer_compliance_deg_per_kn", Unit::DegPerKn, |d, _| handling(d)?.rear_steer_compliance, handling_mut(d)?.rear_steer_compliance),
+    field!("wheel", "static_camber_deg", Unit::Deg, |d, p| d.axle(p)?.wheel.static_camber, axle_mut(d, p)?.wheel.static_camber),
+    field!("wheel", "static_toe_deg", Unit::Deg, |d, p| d.axle(p)?.wheel.static_toe, axle_mut(d, p)?.wheel.static_toe),
+    field!("wheel", "tyre_loaded_radius_mm", Unit::Mm, |d, p| d.axle(p)?.wheel.tyre_loaded_radius, axle_mut(d, p)?.wheel.tyre_loaded_radius),
+    field!("", "unsprung_mass_kg", KG, |d, p| elastics(d, p)?.unsprung_mass, elastics_mut(d, p)?.unsprung_mass),
     Field {
         table: "",
         key: "tyre_rate_n_per_mm",
@@ -463,36 +301,9 @@ const FIELDS: &[Field] = &[
         get: |d, p| Some(round_bar(d, p)?[3]),
         set: |d, p, v| set_round_bar(d, p, 3, v),
     },
-    Field {
-        table: "arb",
-        key: "lever_arm_mm",
-        unit: Unit::Mm,
-        get: |d, p| Some(elastics(d, p)?.arb?.lever_arm),
-        set: |d, p, v| {
-            elastics_mut(d, p)?.arb.as_mut()?.lever_arm = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "arb",
-        key: "motion_ratio",
-        unit: RATIO,
-        get: |d, p| Some(elastics(d, p)?.arb?.motion_ratio),
-        set: |d, p, v| {
-            elastics_mut(d, p)?.arb.as_mut()?.motion_ratio = v;
-            Some(())
-        },
-    },
-    Field {
-        table: "damper",
-        key: "rate_n_s_per_m",
-        unit: N_S_PER_M,
-        get: |d, p| Some(elastics(d, p)?.damper?.rate),
-        set: |d, p, v| {
-            elastics_mut(d, p)?.damper.as_mut()?.rate = v;
-            Some(())
-        },
-    },
+    field!("arb", "lever_arm_mm", Unit::Mm, |d, p| elastics(d, p)?.arb?.lever_arm, elastics_mut(d, p)?.arb.as_mut()?.lever_arm),
+    field!("arb", "motion_ratio", RATIO, |d, p| elastics(d, p)?.arb?.motion_ratio, elastics_mut(d, p)?.arb.as_mut()?.motion_ratio),
+    field!("damper", "rate_n_s_per_m", N_S_PER_M, |d, p| elastics(d, p)?.damper?.rate, elastics_mut(d, p)?.damper.as_mut()?.rate),
     Field {
         table: "damper",
         key: "bump_n_s_per_m",
