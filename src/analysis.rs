@@ -530,3 +530,23 @@ pub fn handling_model(
         rear: axles[1],
     })
 }
+
+/// Why the ride figures or the handling report of a design are not there.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FiguresError {
+    #[error(transparent)]
+    RideInput(#[from] RideInputError),
+    #[error(transparent)]
+    Ride(#[from] crate::ride::RideError),
+    #[error(transparent)]
+    HandlingInput(#[from] HandlingInputError),
+    #[error(transparent)]
+    Handling(#[from] crate::handling::HandlingError),
+    #[error("no ride preset is available")]
+    NoRidePreset,
+    /// Not computed: the window that shows them is closed.
+    #[error("the {0} window is closed")]
+    NotShown(&'static str),
+    #[error("no baseline is set")]
+    NoBaseline,
+}

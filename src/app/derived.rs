@@ -3,11 +3,10 @@
 //! pose, whenever the design or the sweep settings change), and the ride figures and handling
 //! report (while their windows are open, or when asked for).
 
-use crate::analysis::{Analysis, AnalysisSettings};
+use crate::analysis::{Analysis, AnalysisSettings, FiguresError};
 use crate::handling::HandlingReport;
-use crate::io::ride_preset::{RIDE_PRESETS, parse_ride_preset};
 use crate::kinematics::Design;
-use crate::ride::{apply_preset, olley_checks, ride_report};
+use crate::ride::{RidePreset, apply_preset, olley_checks, ride_report};
 use crate::ui::{RideFigures, UiState};
 use crate::units::kph_to_mps;
 
@@ -20,13 +19,16 @@ pub struct Derived {
     /// Counts the analyses computed: what the ride and handling figures were computed from.
     revision: u64,
     /// The ride figures, the revision and the preset index they were computed for.
-    ride: Option<(Key, Result<RideFigures, String>)>,
+    ride: (Key, Result<RideFigures, FiguresError>),
     /// The handling report, the revision and the speed (km/h, as bits) it was computed at.
-    handling: Option<(Key, Result<HandlingReport, String>)>,
+    handling: (Key, Result<HandlingReport, FiguresError>),
 }
 
 /// What a ride or handling figure was computed from: the analysis revision and a setting.
 type Key = (u64, u64);
+
+/// The key of figures never computed (no revision is `u64::MAX`).
+const NEVER: Key = (u64::MAX, u64::MAX);
 
 impl Default for Derived {
     fn default() -> Self {
@@ -37,8 +39,8 @@ impl Default for Derived {
             },
             analysed: None,
             revision: 0,
-            ride: None,
-            handling: None,
+            ride: (NEVER, Err(FiguresError::NotShown("Ride & roll"))),
+            handling: (NEVER, Err(FiguresError::NotShown("Handling"))),
         }
     }
 }
@@ -46,7 +48,7 @@ impl Default for Derived {
 impl Derived {
     /// Brings the figures up to date with `design` and the UI's settings; whether the
     /// analysis was recomputed.
-    pub fn update(&mut self, design: &Design, ui: &UiState) -> bool {
+    pub fn update(&mut self, design: &Design, ui: &UiState, presets: &[RidePreset]) -> bool {
         let settings = ui.analysis_settings();
         let fresh = match &self.analysed {
             Some((d, s)) => d == design && *s == settings,
@@ -59,7 +61,7 @@ impl Derived {
             self.revision += 1;
         }
         if ui.ride_window {
-            self.ride(design, ui);
+            self.ride(design, ui, presets);
         }
         if ui.handling_window {
             self.handling(design, ui);
@@ -67,62 +69,63 @@ impl Derived {
         !fresh
     }
 
-    /// The ride figures for the UI's preset, computed now if stale.
-    pub fn ride(&mut self, design: &Design, ui: &UiState) -> &Result<RideFigures, String> {
+    /// The ride figures for the UI's choice among `presets`, computed now if stale.
+    pub fn ride(
+        &mut self,
+        design: &Design,
+        ui: &UiState,
+        presets: &[RidePreset],
+    ) -> &Result<RideFigures, FiguresError> {
         let key = (self.revision, ui.ride_preset as u64);
-        if self.ride.as_ref().is_none_or(|(k, _)| *k != key) {
-            let figures = ride_figures(design, &self.analysis, ui.ride_preset);
-            self.ride = Some((key, figures));
+        if self.ride.0 != key {
+            let preset = presets.get(ui.ride_preset).or(presets.first());
+            self.ride = (key, ride_figures(design, &self.analysis, preset));
         }
-        let (_, figures) = self.ride.get_or_insert_with(|| (key, Err(String::new())));
-        figures
+        &self.ride.1
     }
 
     /// The handling report at the UI's speed, computed now if stale.
-    pub fn handling(&mut self, design: &Design, ui: &UiState) -> &Result<HandlingReport, String> {
+    pub fn handling(
+        &mut self,
+        design: &Design,
+        ui: &UiState,
+    ) -> &Result<HandlingReport, FiguresError> {
         let speed = ui.handling_speed_kph;
         let key = (self.revision, speed.to_bits());
-        if self.handling.as_ref().is_none_or(|(k, _)| *k != key) {
-            let report = handling_report(design, &self.analysis, speed);
-            self.handling = Some((key, report));
+        if self.handling.0 != key {
+            self.handling = (key, handling_report(design, &self.analysis, speed));
         }
-        let (_, report) = self
-            .handling
-            .get_or_insert_with(|| (key, Err(String::new())));
-        report
+        &self.handling.1
     }
 
     /// The ride figures, if computed for the current design.
-    pub(crate) fn ride_cached(&self) -> Option<&Result<RideFigures, String>> {
-        self.ride.as_ref().map(|(_, f)| f)
+    pub(crate) fn ride_cached(&self) -> Option<&Result<RideFigures, FiguresError>> {
+        let ((revision, _), figures) = &self.ride;
+        (*revision == self.revision).then_some(figures)
     }
 
     /// The handling report, if computed for the current design.
-    pub(crate) fn handling_cached(&self) -> Option<&Result<HandlingReport, String>> {
-        self.handling.as_ref().map(|(_, r)| r)
+    pub(crate) fn handling_cached(&self) -> Option<&Result<HandlingReport, FiguresError>> {
+        let ((revision, _), report) = &self.handling;
+        (*revision == self.revision).then_some(report)
     }
 }
 
-/// The ride and roll figures of a design, the checks against ride preset `preset`, the mass
-/// data, and the set-up that preset asks for; or what the design lacks.
+/// The ride and roll figures of a design, the checks against `preset`, the mass data, and the
+/// set-up the preset asks for; or what the design lacks.
 fn ride_figures(
     design: &Design,
     analysis: &Analysis,
-    preset: usize,
-) -> Result<RideFigures, String> {
-    let (name, text) = RIDE_PRESETS
-        .get(preset)
-        .or(RIDE_PRESETS.first())
-        .ok_or("no ride presets")?;
-    let preset = parse_ride_preset(text).map_err(|e| format!("{name}: {e}"))?;
-    let (mass, elastics, geometry) =
-        crate::analysis::ride_inputs(design, analysis).map_err(|e| e.to_string())?;
+    preset: Option<&RidePreset>,
+) -> Result<RideFigures, FiguresError> {
+    let preset = preset.ok_or(FiguresError::NoRidePreset)?;
+    let (mass, elastics, geometry) = crate::analysis::ride_inputs(design, analysis)?;
     let elastics = [&elastics[0], &elastics[1]];
     let geometry = [&geometry[0], &geometry[1]];
-    let report = ride_report(&mass, elastics, geometry).map_err(|e| e.to_string())?;
+    let report = ride_report(&mass, elastics, geometry)?;
     Ok(RideFigures {
-        checks: olley_checks(&report, &mass, &preset),
-        setup: apply_preset(&mass, elastics, geometry, &preset),
+        checks: olley_checks(&report, &mass, preset),
+        setup: apply_preset(&mass, elastics, geometry, preset),
         report,
         mass,
     })
@@ -133,9 +136,8 @@ fn handling_report(
     design: &Design,
     analysis: &Analysis,
     speed_kph: f64,
-) -> Result<HandlingReport, String> {
+) -> Result<HandlingReport, FiguresError> {
     let speed = kph_to_mps(speed_kph.clamp(1.0, 500.0));
-    let model =
-        crate::analysis::handling_model(design, analysis, speed).map_err(|e| e.to_string())?;
-    model.report().map_err(|e| e.to_string())
+    let model = crate::analysis::handling_model(design, analysis, speed)?;
+    Ok(model.report()?)
 }

@@ -8,12 +8,12 @@ use std::path::{Path, PathBuf};
 
 use eframe::egui;
 
-use crate::analysis::Analysis;
+use crate::analysis::{Analysis, FiguresError};
 use crate::handling::HandlingReport;
 use crate::io::{self, presets::PRESETS};
 use crate::kinematics::{Design, Side};
 use crate::render::PointRef;
-use crate::ride::AxleElastics;
+use crate::ride::{AxleElastics, RidePreset};
 use crate::ui::{RideFigures, Shown, UiState, ViewState};
 
 mod derived;
@@ -22,6 +22,15 @@ mod view_gpu;
 pub use crate::ui::Command;
 pub use derived::Derived;
 pub use view_gpu::ViewGpu;
+
+/// Why File ▸ Export view could not make its PNG.
+#[derive(Debug, thiserror::Error)]
+pub enum ExportError {
+    #[error(transparent)]
+    Render(#[from] crate::render::RenderError),
+    #[error(transparent)]
+    Png(#[from] io::png_image::PngError),
+}
 
 /// Which file dialog to show.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -65,26 +74,33 @@ pub struct HardpointApp {
     quitting: bool,
     pub picker: PathPicker,
     pub gpu: Option<ViewGpu>,
+    presets: Presets,
     /// The title last sent to the window (sent again only when it changes).
     shown_title: Option<String>,
 }
 
 const UI_STATE_KEY: &str = "hardpoint-ui";
 
-/// The names of the shipped designs (File menu) and ride presets (Ride & roll window).
-struct Presets {
+/// The shipped designs' names (File menu) and the ride presets (Ride & roll window), read
+/// once. A ride preset that does not parse is left out (tests/ride.rs parses every one).
+pub struct Presets {
     designs: Vec<&'static str>,
-    rides: Vec<&'static str>,
+    ride_names: Vec<&'static str>,
+    rides: Vec<RidePreset>,
 }
 
 impl Presets {
     fn new() -> Presets {
+        let (ride_names, rides) = io::ride_preset::RIDE_PRESETS
+            .iter()
+            .filter_map(|(name, text)| {
+                Some((*name, io::ride_preset::parse_ride_preset(text).ok()?))
+            })
+            .unzip();
         Presets {
             designs: PRESETS.iter().map(|(name, _)| *name).collect(),
-            rides: io::ride_preset::RIDE_PRESETS
-                .iter()
-                .map(|(name, _)| *name)
-                .collect(),
+            ride_names,
+            rides,
         }
     }
 }
@@ -114,7 +130,7 @@ fn shown<'a>(
         can_redo,
         asking_to_discard,
         design_presets: &presets.designs,
-        ride_presets: &presets.rides,
+        ride_presets: &presets.ride_names,
     }
 }
 
@@ -153,6 +169,7 @@ impl HardpointApp {
             quitting: false,
             picker: Box::new(rfd_picker),
             gpu: None,
+            presets: Presets::new(),
             shown_title: None,
         };
         app.refresh();
@@ -169,12 +186,12 @@ impl HardpointApp {
     /// open and they are stale. Nothing is recomputed for a frame that changed neither.
     pub(crate) fn refresh(&mut self) {
         let ui = &self.view.ui;
-        if self.derived.update(&self.design, ui) {
+        if self.derived.update(&self.design, ui, &self.presets.rides) {
             let problems = self.derived.analysis.problems();
             self.status = problems.first().cloned().unwrap_or_default();
         }
         if let Some((design, baseline)) = &mut self.baseline {
-            baseline.update(design, ui);
+            baseline.update(design, ui, &self.presets.rides);
         }
     }
 
@@ -183,10 +200,10 @@ impl HardpointApp {
     ///
     /// # Errors
     /// What the design lacks for them, or that the window is closed.
-    pub fn ride(&self) -> Result<&RideFigures, String> {
+    pub fn ride(&self) -> Result<&RideFigures, FiguresError> {
         match self.derived.ride_cached() {
             Some(figures) => figures.as_ref().map_err(Clone::clone),
-            None => Err("the Ride & roll window is closed".into()),
+            None => Err(FiguresError::NotShown("Ride & roll")),
         }
     }
 
@@ -195,21 +212,21 @@ impl HardpointApp {
     ///
     /// # Errors
     /// No baseline, the window closed, or what the design lacks for the model.
-    pub fn handling(&self, baseline: bool) -> Result<&HandlingReport, String> {
+    pub fn handling(&self, baseline: bool) -> Result<&HandlingReport, FiguresError> {
         let derived = if baseline {
-            &self.baseline.as_ref().ok_or("no baseline")?.1
+            &self.baseline.as_ref().ok_or(FiguresError::NoBaseline)?.1
         } else {
             &self.derived
         };
         match derived.handling_cached() {
             Some(report) => report.as_ref().map_err(Clone::clone),
-            None => Err("the Handling window is closed".into()),
+            None => Err(FiguresError::NotShown("Handling")),
         }
     }
 
     /// The 3D view's scene as the UI draws it now.
     pub fn scene(&self) -> crate::render::Scene {
-        crate::ui::viewport_ui::scene_of(&self.view, &self.shown(&Presets::new()))
+        crate::ui::viewport_ui::scene_of(&self.view, &self.shown())
     }
 
     /// Whether the design differs from what was saved or opened.
@@ -439,7 +456,7 @@ impl HardpointApp {
                 if let Some(path) = (self.picker)(Dialog::ExportPng) {
                     match self.render_png(1600, 1000) {
                         Ok(png) => self.write_export(&path, &png),
-                        Err(e) => self.status = e,
+                        Err(e) => self.status = format!("not exported: {e}"),
                     }
                 }
             }
@@ -465,7 +482,7 @@ impl HardpointApp {
     }
 
     /// What the UI draws this frame.
-    fn shown<'a>(&'a self, presets: &'a Presets) -> Shown<'a> {
+    fn shown(&self) -> Shown<'_> {
         shown(
             &self.design,
             &self.derived,
@@ -473,20 +490,23 @@ impl HardpointApp {
             &self.status,
             self.can_undo(),
             self.pending_discard.is_some(),
-            presets,
+            &self.presets,
         )
     }
 
     /// Renders the current view offscreen as PNG bytes (File ▸ Export view), through the same
     /// renderer as the `render` command.
-    pub(crate) fn render_png(&self, width: u32, height: u32) -> Result<Vec<u8>, String> {
+    pub(crate) fn render_png(&self, width: u32, height: u32) -> Result<Vec<u8>, ExportError> {
         let scene = self.scene();
         let camera = &self.view.camera;
-        let mut target = crate::render::Offscreen::new(width, height).map_err(|e| e.to_string())?;
-        let mut image = target.render(&scene, camera).map_err(|e| e.to_string())?;
+        let mut target = crate::render::Offscreen::new(width, height)?;
+        let mut image = target.render(&scene, camera)?;
         crate::render::labels::stamp_labels(&mut image, &scene.labels, camera);
-        io::png_image::encode_png(image.width, image.height, &image.pixels)
-            .map_err(|e| e.to_string())
+        Ok(io::png_image::encode_png(
+            image.width,
+            image.height,
+            &image.pixels,
+        )?)
     }
 }
 
@@ -599,7 +619,6 @@ impl eframe::App for HardpointApp {
             self.pending_discard = Some(Command::Quit);
         }
         crate::ui::shortcuts_ui(&ctx, &mut self.commands);
-        let presets = Presets::new();
         // The view state is the UI's own; the rest it only reads.
         let shown = shown(
             &self.design,
@@ -608,7 +627,7 @@ impl eframe::App for HardpointApp {
             &self.status,
             (!self.undo.is_empty(), !self.redo.is_empty()),
             self.pending_discard.is_some(),
-            &presets,
+            &self.presets,
         );
         let painter = self
             .gpu

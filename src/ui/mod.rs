@@ -22,7 +22,7 @@ pub use state::{AxleChoice, AxlesShown, DragState, MotionChoice, UiState, ViewSt
 pub(crate) use state::{BUMP_RANGE_MM, RACK_RANGE_MM, ROLL_RANGE_DEG};
 pub use viewport_ui::ViewPainter;
 
-use crate::analysis::Analysis;
+use crate::analysis::{Analysis, FiguresError};
 use crate::handling::HandlingReport;
 use crate::kinematics::Design;
 
@@ -32,9 +32,9 @@ pub struct Shown<'a> {
     pub analysis: &'a Analysis,
     pub baseline: Option<&'a Analysis>,
     /// The Ride & roll window's figures (computed while it is open), or why there are none.
-    pub ride: Option<&'a Result<RideFigures, String>>,
+    pub ride: Option<&'a Result<RideFigures, FiguresError>>,
     /// The Handling window's report and the baseline's (computed while it is open).
-    pub handling: Option<&'a Result<HandlingReport, String>>,
+    pub handling: Option<&'a Result<HandlingReport, FiguresError>>,
     pub baseline_handling: Option<&'a HandlingReport>,
     /// The last file operation's outcome.
     pub status: &'a str,
