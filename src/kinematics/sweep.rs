@@ -215,7 +215,7 @@ pub struct Sweep {
     pub steps: Vec<SweepStep>,
     /// The index in `steps` of the design position (input exactly 0); `None` only when the
     /// range does not hold 0 or the design position is cut off by a lock on a side.
-    pub design_index: Option<usize>,
+    pub(crate) design_index: Option<usize>,
     pub failures: Vec<SweepFailure>,
 }
 
