@@ -10,6 +10,7 @@
 pub mod analysis;
 pub mod app;
 pub mod cli;
+pub mod compliance;
 pub mod design_path;
 pub mod handling;
 pub mod io;

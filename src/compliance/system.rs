@@ -1,0 +1,920 @@
+//! A quasi-static multibody system: rigid parts with six degrees of freedom each, ideal joints
+//! as constraints, bushings, springs and a bar as elastic elements, loads at the contact patch,
+//! and Newton's method on the equilibrium equations with the analytic tangent stiffness.
+//!
+//! # Formulation
+//!
+//! Each moving part b has a pose (R_b, p_b) (crate::kinematics::Pose) and is perturbed by a
+//! twist ξ_b = (ω_b, v_b): x → exp([ω_b]×) x + v_b, so a part point moves, to second order, by
+//!
+//! ```text
+//! δx = v + ω × x + ½ ω × (ω × x)
+//! ```
+//! The potential φ(ξ) (elastic energy minus the loads' work) and the constraints Φ(ξ) = 0 are
+//! expanded to second order in ξ at the current poses; Newton solves the stationarity of the
+//! Lagrangian L = φ + λ·Φ:
+//!
+//! ```text
+//! [ ∇²L  Gᵀ ] [ ξ ]   [ −∇φ ]
+//! [ G    0  ] [ λ ] = [ −Φ  ]        G = ∂Φ/∂ξ
+//! ```
+//! then displaces every part by its ξ (the exponential map, as the kinematic solver does). ∇²L
+//! holds the elastic terms (the elements' stiffness mapped through the point kinematics) and the
+//! geometric ones (each force, reaction and multiplier times the second variation of where it
+//! acts); both are exact, so the step is a true Newton step (quadratic convergence), and the
+//! tangent is what a finite difference of the energy gives (tested).
+//!
+//! Frame: ISO 8855 vehicle frame, SI (m, rad, N); the body (ground of the rig) is fixed.
+
+use glam::{DMat3, DVec3};
+use nalgebra::{DMatrix, DVector};
+
+use super::jet::{Jet, exp_rotation, log_rotation, mat_mul_const, mat_vec_const};
+use crate::kinematics::Pose;
+
+/// What a point or element is fixed to: the (fixed) body, or moving part `i`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Body {
+    Ground,
+    Part(usize),
+}
+
+/// A point fixed to a part, given where it is at the design position (m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Point {
+    pub body: Body,
+    pub at: DVec3,
+}
+
+/// A force–deflection law in one direction of a bushing: linear, or piecewise linear through
+/// `(deflection, force)` points (SI), extended with the end slopes; odd-symmetric when only one
+/// side is given. The force is the restoring one's magnitude: F = −s(d).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Stiffness {
+    Linear(f64),
+    Curve(Vec<(f64, f64)>),
+}
+
+impl Stiffness {
+    /// s(d), s'(d) and the energy e(d) = ∫₀ᵈ s.
+    pub(crate) fn eval(&self, d: f64) -> (f64, f64, f64) {
+        match self {
+            Stiffness::Linear(k) => (k * d, *k, 0.5 * k * d * d),
+            Stiffness::Curve(points) => curve_eval(points, d),
+        }
+    }
+}
+
+/// A curve through `points` (sorted by deflection, passing through the origin or mirrored
+/// through it when all deflections are ≥ 0): s(d), s'(d) and ∫₀ᵈ s.
+fn curve_eval(points: &[(f64, f64)], d: f64) -> (f64, f64, f64) {
+    let mirrored = points.first().is_some_and(|p| p.0 >= 0.0);
+    if mirrored && d < 0.0 {
+        let (s, ds, e) = curve_eval(points, -d);
+        return (-s, ds, e);
+    }
+    let law = |x: f64| -> (f64, f64) {
+        let mut i = 0;
+        while i + 2 < points.len() && x > points[i + 1].0 {
+            i += 1;
+        }
+        let ((x0, f0), (x1, f1)) = (points[i], points[i + 1]);
+        let slope = (f1 - f0) / (x1 - x0);
+        (f0 + slope * (x - x0), slope)
+    };
+    let (s, ds) = law(d);
+    // The law is linear between breakpoints: the integral is a sum of trapezoids.
+    let (lo, hi) = if d < 0.0 { (d, 0.0) } else { (0.0, d) };
+    let mut cuts: Vec<f64> = points
+        .iter()
+        .map(|p| p.0)
+        .filter(|x| *x > lo && *x < hi)
+        .collect();
+    cuts.insert(0, lo);
+    cuts.push(hi);
+    let mut area = 0.0;
+    for pair in cuts.windows(2) {
+        area += 0.5 * (law(pair[0]).0 + law(pair[1]).0) * (pair[1] - pair[0]);
+    }
+    (s, ds, if d < 0.0 { -area } else { area })
+}
+
+/// A bushing between a body-side part and the part a hardpoint joins (CONVENTIONS.md
+/// "Compliance and K&C"): local frame fixed in the body-side part, deflection d (translation of
+/// the part's point relative to the body-side point) and θ (rotation vector of R_side⁻¹ R_part),
+/// both in the local frame; force on the part −s(d), torque −s(θ), per local axis.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Bushing {
+    pub side: Body,
+    pub part: Body,
+    /// The hardpoint (m, design position).
+    pub at: DVec3,
+    /// Columns: the local axes x_b, y_b, z_b in the vehicle frame at the design position.
+    pub frame: DMat3,
+    pub translational: [Stiffness; 3],
+    pub rotational: [Stiffness; 3],
+}
+
+/// A coil spring between two points: force along the line, pushing them apart,
+/// F = preload + k (free − length).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Spring {
+    pub upper: Point,
+    pub lower: Point,
+    pub rate: f64,
+    pub preload: f64,
+    /// The length at which the force is the preload (m): the design length.
+    pub length: f64,
+}
+
+/// The anti-roll bar as equal and opposite vertical forces at the wheel centres,
+/// F = k (Δz_left − Δz_right) (CONVENTIONS.md, until the bar's points exist).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Bar {
+    pub left: Point,
+    pub right: Point,
+    pub rate: f64,
+}
+
+/// A wheel: its knuckle, wheel centre and spin axis at the design position, loaded radius; the
+/// pad under it holds the contact patch at `pad_z` and carries the applied loads.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Wheel {
+    pub knuckle: usize,
+    pub center: DVec3,
+    pub spin: DVec3,
+    pub radius: f64,
+    /// The pad height (m): the contact patch is held there.
+    pub pad_z: f64,
+    /// Force applied at the contact patch (N, vehicle axes; its z is ignored: the pad holds z).
+    pub patch_force: DVec3,
+    /// Force applied at the wheel centre (N; traction through half shafts).
+    pub center_force: DVec3,
+    /// Moment applied to the wheel (N·m, vehicle axes).
+    pub moment: DVec3,
+}
+
+/// One constraint between parts.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Joint {
+    /// A spherical joint: the two points coincide (3 rows).
+    Ball(Point, Point),
+    /// A rigid link: the distance between the points stays `length` (1 row).
+    Rod(Point, Point, f64),
+    /// A revolute about a body's line: `a` is held at its body point, and `b` on the line
+    /// through its body point along `axis` (5 rows: 3 + the 2 components normal to `axis`).
+    Hinge {
+        part: usize,
+        side: Body,
+        front: DVec3,
+        rear: DVec3,
+    },
+    /// MacPherson: the knuckle's strut axis (through `lower`, along the knuckle-fixed `axis`)
+    /// passes through `top` (2 rows).
+    StrutAxis {
+        top: Point,
+        knuckle: usize,
+        lower: DVec3,
+        axis: DVec3,
+    },
+}
+
+impl Joint {
+    fn rows(&self) -> usize {
+        match self {
+            Joint::Ball(..) => 3,
+            Joint::Rod(..) => 1,
+            Joint::Hinge { .. } => 5,
+            Joint::StrutAxis { .. } => 2,
+        }
+    }
+}
+
+/// The whole system and its current state.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct System {
+    pub poses: Vec<Pose>,
+    /// Multipliers of the constraint rows (joints, then one pad row per wheel).
+    pub multipliers: Vec<f64>,
+    pub bushings: Vec<Bushing>,
+    pub springs: Vec<Spring>,
+    pub bar: Option<Bar>,
+    pub joints: Vec<Joint>,
+    pub wheels: Vec<Wheel>,
+    /// Constant forces (N, vehicle axes) at part points.
+    pub point_loads: Vec<(Point, DVec3)>,
+}
+
+/// Why an equilibrium was not found.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum EquilibriumError {
+    #[error("the equilibrium equations are singular: a part is free to move (a zero stiffness?)")]
+    Singular,
+    #[error("Newton did not converge in {0} iterations (force residual {1:.3e} N)")]
+    NoConvergence(usize, f64),
+}
+
+/// The linearised system at the current state.
+pub(crate) struct Linearised {
+    /// ∇φ in twist coordinates (6 per part).
+    pub gradient: DVector<f64>,
+    /// ∇²L: the tangent stiffness, elastic and geometric.
+    pub hessian: DMatrix<f64>,
+    /// Φ and G = ∂Φ/∂ξ.
+    pub residual: DVector<f64>,
+    pub jacobian: DMatrix<f64>,
+    /// The potential φ at ξ = 0 (energy minus the loads' work), for tests.
+    pub potential: f64,
+}
+
+fn skew(v: DVec3) -> DMat3 {
+    DMat3::from_cols(
+        DVec3::new(0.0, v.z, -v.y),
+        DVec3::new(-v.z, 0.0, v.x),
+        DVec3::new(v.y, -v.x, 0.0),
+    )
+}
+
+/// The second variation of a point's position contracted with a force g:
+/// g · ½ω×(ω×x) = ½ ωᵀ S ω,  S = ½(g xᵀ + x gᵀ) − (g·x) I.
+fn second_variation(x: DVec3, g: DVec3) -> DMat3 {
+    let outer = |a: DVec3, b: DVec3| DMat3::from_cols(a * b.x, a * b.y, a * b.z);
+    (outer(g, x) + outer(x, g)) * 0.5 - DMat3::IDENTITY * g.dot(x)
+}
+
+/// Accumulates gradients and Hessians in twist coordinates.
+struct Assembly {
+    gradient: DVector<f64>,
+    hessian: DMatrix<f64>,
+}
+
+impl Assembly {
+    fn add_grad(&mut self, body: Body, omega: DVec3, v: DVec3) {
+        if let Body::Part(b) = body {
+            for k in 0..3 {
+                self.gradient[6 * b + k] += omega[k];
+                self.gradient[6 * b + 3 + k] += v[k];
+            }
+        }
+    }
+
+    fn add_block(&mut self, a: Body, a_off: usize, b: Body, b_off: usize, m: DMat3) {
+        if let (Body::Part(i), Body::Part(j)) = (a, b) {
+            for r in 0..3 {
+                for c in 0..3 {
+                    self.hessian[(6 * i + a_off + r, 6 * j + b_off + c)] += m.col(c)[r];
+                }
+            }
+        }
+    }
+
+    /// A force-like gradient g (∂E/∂x) acting at part point x (current position).
+    fn point_grad(&mut self, body: Body, x: DVec3, g: DVec3) {
+        self.add_grad(body, x.cross(g), g);
+        self.add_block(body, 0, body, 0, second_variation(x, g));
+    }
+
+    /// A Hessian block ∂²E/∂x_a∂x_b between two part points, mapped by δx = v + ω × x, i.e.
+    /// B = [−[x]× | I]: adds Bₐᵀ H B_b.
+    fn point_pair(&mut self, a: Body, xa: DVec3, b: Body, xb: DVec3, h: DMat3) {
+        let (sa, sb) = (skew(xa), skew(xb));
+        // Bᵀ = [[x]×ᵀ... ] : ω rows get −[x]×ᵀ = [x]× ; v rows get I.
+        self.add_block(a, 0, b, 0, sa * h * sb.transpose());
+        self.add_block(a, 0, b, 3, sa * h);
+        self.add_block(a, 3, b, 0, h * sb.transpose());
+        self.add_block(a, 3, b, 3, h);
+    }
+
+    /// Both orderings of a symmetric pair (a ≠ b), or one block when a = b.
+    fn point_pair_sym(&mut self, a: Body, xa: DVec3, b: Body, xb: DVec3, h: DMat3) {
+        self.point_pair(a, xa, b, xb, h);
+        self.point_pair(b, xb, a, xa, h.transpose());
+    }
+}
+
+impl System {
+    fn parts(&self) -> usize {
+        self.poses.len()
+    }
+
+    /// Constraint rows: the joints', then one pad row per wheel.
+    pub(crate) fn rows(&self) -> usize {
+        self.joints.iter().map(Joint::rows).sum::<usize>() + self.wheels.len()
+    }
+
+    fn place(&self, p: &Point) -> DVec3 {
+        match p.body {
+            Body::Ground => p.at,
+            Body::Part(i) => self.poses[i].point(p.at),
+        }
+    }
+
+    fn pose(&self, body: Body) -> Pose {
+        match body {
+            Body::Ground => Pose::IDENTITY,
+            Body::Part(i) => self.poses[i],
+        }
+    }
+
+    /// The contact patch of `wheel` now and the jets of its offset R·unit(s_z s − e_z) from the
+    /// wheel centre, as functions of the knuckle's rotation increment ω.
+    pub(crate) fn patch(&self, wheel: &Wheel) -> (DVec3, DVec3, [Jet; 3]) {
+        let pose = self.poses[wheel.knuckle];
+        let center = pose.point(wheel.center);
+        let spin = pose.vector(wheel.spin);
+        let q = exp_rotation();
+        let s = mat_vec_const(&q, spin);
+        let down = [s[0] * s[2], s[1] * s[2], s[2] * s[2] - Jet::constant(1.0)];
+        let norm = (down[0] * down[0] + down[1] * down[1] + down[2] * down[2]).sqrt();
+        let inv = norm.recip();
+        let offset = down.map(|d| (d * inv).scale(wheel.radius));
+        let patch = center + DVec3::new(offset[0].value, offset[1].value, offset[2].value);
+        (patch, center, offset)
+    }
+
+    /// A linear functional c·cp of a wheel's contact patch added to the assembly as a potential
+    /// (gradient, Hessian), returning its value.
+    fn patch_functional(&self, asm: &mut Assembly, wheel: &Wheel, c: DVec3) -> f64 {
+        let (patch, center, offset) = self.patch(wheel);
+        let knuckle = Body::Part(wheel.knuckle);
+        asm.point_grad(knuckle, center, c);
+        let mut grad = DVec3::ZERO;
+        let mut hess = DMat3::ZERO;
+        for (k, jet) in offset.iter().enumerate() {
+            grad += DVec3::from_array(jet.grad) * c[k];
+            hess += DMat3::from_cols_array_2d(&jet.hess) * c[k];
+        }
+        asm.add_grad(knuckle, grad, DVec3::ZERO);
+        asm.add_block(knuckle, 0, knuckle, 0, hess);
+        c.dot(patch)
+    }
+
+    /// Everything Newton needs at the current state.
+    pub(crate) fn linearise(&self) -> Linearised {
+        let n = 6 * self.parts();
+        let m = self.rows();
+        let mut asm = Assembly {
+            gradient: DVector::zeros(n),
+            hessian: DMatrix::zeros(n, n),
+        };
+        let mut potential = 0.0;
+        for b in &self.bushings {
+            potential += self.add_bushing(&mut asm, b);
+        }
+        for s in &self.springs {
+            let (xa, xb) = (self.place(&s.upper), self.place(&s.lower));
+            let d = xb - xa;
+            let length = d.length();
+            let dir = d / length;
+            let stretch = length - s.length;
+            potential += -s.preload * length + 0.5 * s.rate * stretch * stretch;
+            let de = -s.preload + s.rate * stretch;
+            let h = outer(dir, dir) * s.rate + (DMat3::IDENTITY - outer(dir, dir)) * (de / length);
+            asm.point_grad(s.lower.body, xb, dir * de);
+            asm.point_grad(s.upper.body, xa, -dir * de);
+            asm.point_pair(s.lower.body, xb, s.lower.body, xb, h);
+            asm.point_pair(s.upper.body, xa, s.upper.body, xa, h);
+            asm.point_pair_sym(s.lower.body, xb, s.upper.body, xa, -h);
+        }
+        if let Some(bar) = &self.bar {
+            let (xl, xr) = (self.place(&bar.left), self.place(&bar.right));
+            let diff = (xl.z - bar.left.at.z) - (xr.z - bar.right.at.z);
+            potential += 0.5 * bar.rate * diff * diff;
+            let zz = outer(DVec3::Z, DVec3::Z) * bar.rate;
+            asm.point_grad(bar.left.body, xl, DVec3::Z * (bar.rate * diff));
+            asm.point_grad(bar.right.body, xr, -DVec3::Z * (bar.rate * diff));
+            asm.point_pair(bar.left.body, xl, bar.left.body, xl, zz);
+            asm.point_pair(bar.right.body, xr, bar.right.body, xr, zz);
+            asm.point_pair_sym(bar.left.body, xl, bar.right.body, xr, -zz);
+        }
+        for (at, force) in &self.point_loads {
+            let x = self.place(at);
+            asm.point_grad(at.body, x, -*force);
+            potential -= force.dot(x);
+        }
+        for w in &self.wheels {
+            // The loads' work: −F·cp − F_wc·wc − M·ω (a constant moment has no second variation
+            // in these coordinates).
+            let f = DVec3::new(w.patch_force.x, w.patch_force.y, 0.0);
+            potential += self.patch_functional(&mut asm, w, -f);
+            let knuckle = Body::Part(w.knuckle);
+            let center = self.poses[w.knuckle].point(w.center);
+            asm.point_grad(knuckle, center, -w.center_force);
+            potential -= w.center_force.dot(center);
+            asm.add_grad(knuckle, -w.moment, DVec3::ZERO);
+        }
+        let mut lin = self.constraints(asm, m);
+        lin.potential = potential;
+        lin
+    }
+
+    /// Constraint rows, their Jacobian and the multipliers' geometric stiffness.
+    fn constraints(&self, mut asm: Assembly, m: usize) -> Linearised {
+        let n = 6 * self.parts();
+        let mut residual = DVector::zeros(m);
+        let mut jacobian = DMatrix::zeros(m, n);
+        let mut row = 0;
+        // One row: value, and its gradient through a scratch assembly whose Hessian (times the
+        // multiplier) goes into the main one.
+        let add_row = |row: usize,
+                           value: f64,
+                           scratch: Assembly,
+                           residual: &mut DVector<f64>,
+                           jacobian: &mut DMatrix<f64>,
+                           asm: &mut Assembly| {
+            residual[row] = value;
+            for c in 0..n {
+                jacobian[(row, c)] = scratch.gradient[c];
+            }
+            let lambda = self.multipliers.get(row).copied().unwrap_or(0.0);
+            asm.hessian += scratch.hessian * lambda;
+        };
+        let scratch = || Assembly {
+            gradient: DVector::zeros(n),
+            hessian: DMatrix::zeros(n, n),
+        };
+        for joint in &self.joints {
+            match joint {
+                Joint::Ball(a, b) => {
+                    let (xa, xb) = (self.place(a), self.place(b));
+                    for k in 0..3 {
+                        let e = DVec3::from_array(std::array::from_fn(|i| f64::from(i == k)));
+                        let mut s = scratch();
+                        s.point_grad(b.body, xb, e);
+                        s.point_grad(a.body, xa, -e);
+                        add_row(row, (xb - xa)[k], s, &mut residual, &mut jacobian, &mut asm);
+                        row += 1;
+                    }
+                }
+                Joint::Rod(a, b, length) => {
+                    let (xa, xb) = (self.place(a), self.place(b));
+                    let d = xb - xa;
+                    let l = d.length();
+                    let dir = d / l;
+                    let h = (DMat3::IDENTITY - outer(dir, dir)) / l;
+                    let mut s = scratch();
+                    s.point_grad(b.body, xb, dir);
+                    s.point_grad(a.body, xa, -dir);
+                    s.point_pair(b.body, xb, b.body, xb, h);
+                    s.point_pair(a.body, xa, a.body, xa, h);
+                    s.point_pair_sym(b.body, xb, a.body, xa, -h);
+                    add_row(row, l - length, s, &mut residual, &mut jacobian, &mut asm);
+                    row += 1;
+                }
+                Joint::Hinge {
+                    part,
+                    side,
+                    front,
+                    rear,
+                } => {
+                    let arm = Body::Part(*part);
+                    let side_pose = self.pose(*side);
+                    let here = |p: DVec3| self.poses[*part].point(p);
+                    let there = |p: DVec3| side_pose.point(p);
+                    for k in 0..3 {
+                        let e = DVec3::from_array(std::array::from_fn(|i| f64::from(i == k)));
+                        let mut s = scratch();
+                        s.point_grad(arm, here(*front), e);
+                        s.point_grad(*side, there(*front), -e);
+                        let value = (here(*front) - there(*front))[k];
+                        add_row(row, value, s, &mut residual, &mut jacobian, &mut asm);
+                        row += 1;
+                    }
+                    // The rear point stays on the pivot axis: its offset from the side's rear
+                    // point has no component along the side-fixed normals n₁, n₂.
+                    let axis = (*rear - *front).normalize();
+                    let n1 = axis.any_orthonormal_vector();
+                    let n2 = axis.cross(n1);
+                    for n0 in [n1, n2] {
+                        let normal = side_pose.vector(n0);
+                        let offset = here(*rear) - there(*rear);
+                        let mut s = scratch();
+                        s.point_grad(arm, here(*rear), normal);
+                        s.point_grad(*side, there(*rear), -normal);
+                        // The side-fixed normal turns with the side: offset·δn.
+                        if let Body::Part(_) = side {
+                            s.add_grad(*side, normal.cross(offset), DVec3::ZERO);
+                            s.add_block(*side, 0, *side, 0, second_variation(normal, offset));
+                            s.point_pair_vector(arm, here(*rear), *side, normal, DMat3::IDENTITY);
+                            s.point_pair_vector(
+                                *side,
+                                there(*rear),
+                                *side,
+                                normal,
+                                -DMat3::IDENTITY,
+                            );
+                        }
+                        add_row(
+                            row,
+                            offset.dot(normal),
+                            s,
+                            &mut residual,
+                            &mut jacobian,
+                            &mut asm,
+                        );
+                        row += 1;
+                    }
+                }
+                Joint::StrutAxis {
+                    top,
+                    knuckle,
+                    lower,
+                    axis,
+                } => {
+                    let k = Body::Part(*knuckle);
+                    let pose = self.poses[*knuckle];
+                    let t = self.place(top);
+                    let l = pose.point(*lower);
+                    let n1 = axis.any_orthonormal_vector();
+                    let n2 = axis.cross(n1);
+                    for n0 in [n1, n2] {
+                        let n = pose.vector(n0);
+                        let offset = t - l;
+                        let mut s = scratch();
+                        s.point_grad(top.body, t, n);
+                        s.point_grad(k, l, -n);
+                        s.add_grad(k, n.cross(offset), DVec3::ZERO);
+                        s.add_block(k, 0, k, 0, second_variation(n, offset));
+                        s.point_pair_vector(top.body, t, k, n, DMat3::IDENTITY);
+                        s.point_pair_vector(k, l, k, n, -DMat3::IDENTITY);
+                        add_row(row, offset.dot(n), s, &mut residual, &mut jacobian, &mut asm);
+                        row += 1;
+                    }
+                }
+            }
+        }
+        for w in &self.wheels {
+            let mut s = scratch();
+            let z = self.patch_functional(&mut s, w, DVec3::Z);
+            add_row(row, z - w.pad_z, s, &mut residual, &mut jacobian, &mut asm);
+            row += 1;
+        }
+        Linearised {
+            gradient: asm.gradient,
+            hessian: asm.hessian,
+            residual,
+            jacobian,
+            potential: 0.0,
+        }
+    }
+
+    /// A bushing's energy, with its gradient and Hessian added (module docs of `bushing` math:
+    /// the deflection as a function of the relative twist, see `relative_deflection`).
+    fn add_bushing(&self, asm: &mut Assembly, b: &Bushing) -> f64 {
+        let side = self.pose(b.side);
+        let part = self.pose(b.part);
+        let ri = side.rotation;
+        // Relative rotation and the part's point in side coordinates.
+        let r_rel = ri.transpose() * part.rotation;
+        let xj = part.point(b.at);
+        let z = ri.transpose() * xj;
+        let q = ri.transpose() * side.translation;
+        let d0 = z - q - b.at;
+        // Translation: d(w,u) = exp(w) z − q + u − P; local e = Fᵀ d.
+        let f = b.frame;
+        let local = f.transpose() * d0;
+        let mut energy = 0.0;
+        let mut gd_local = DVec3::ZERO;
+        let mut hd_local = DVec3::ZERO;
+        for k in 0..3 {
+            let (s, ds, e) = b.translational[k].eval(local[k]);
+            energy += e;
+            gd_local[k] = s;
+            hd_local[k] = ds;
+        }
+        let gd = f * gd_local;
+        let hd = f * DMat3::from_diagonal(hd_local) * f.transpose();
+        let sz = skew(z);
+        let g_w_t = z.cross(gd);
+        let g_u = gd;
+        // ∂d/∂w = −[z]×, ∂d/∂u = I, ½ w×(w×z) second order.
+        let h_ww_t = sz.transpose() * hd * sz + second_variation(z, gd);
+        let h_wu = sz * hd;
+        let h_uu = hd;
+        // Rotation: θ(w) = log(exp(w) R_rel) in side coordinates, local Fᵀθ.
+        let cols = [r_rel.x_axis, r_rel.y_axis, r_rel.z_axis];
+        let theta = log_rotation(&mat_mul_const(&exp_rotation(), cols));
+        let mut rot_energy = Jet::constant(0.0);
+        for k in 0..3 {
+            let axis = f.col(k);
+            let local = theta[0].scale(axis.x) + theta[1].scale(axis.y) + theta[2].scale(axis.z);
+            let (s, ds, e) = b.rotational[k].eval(local.value);
+            rot_energy = rot_energy + local.chain(e, s, ds);
+        }
+        energy += rot_energy.value;
+        let g_w = g_w_t + DVec3::from_array(rot_energy.grad);
+        let h_ww = h_ww_t + DMat3::from_cols_array_2d(&rot_energy.hess);
+        // Map (w, u) = R_iᵀ(ω_j − ω_i, v_j − v_i) + second-order terms to both parts' twists.
+        let (gw, gu) = (ri * g_w, ri * g_u);
+        let rot = |m: DMat3| ri * m * ri.transpose();
+        let (hww, hwu, huu) = (rot(h_ww), rot(h_wu), rot(h_uu));
+        for (body, sign) in [(b.part, 1.0), (b.side, -1.0)] {
+            asm.add_grad(body, gw * sign, gu * sign);
+        }
+        for (a, sa) in [(b.part, 1.0), (b.side, -1.0)] {
+            for (c, sc) in [(b.part, 1.0), (b.side, -1.0)] {
+                let s = sa * sc;
+                asm.add_block(a, 0, c, 0, hww * s);
+                asm.add_block(a, 0, c, 3, hwu * s);
+                asm.add_block(a, 3, c, 0, hwu.transpose() * s);
+                asm.add_block(a, 3, c, 3, huu * s);
+            }
+        }
+        // Second-order terms of the relative twist: w₂ = −½ R_iᵀ(ω_i × ω_j),
+        // u₂ = −R_iᵀ(ω_i × (v_j − v_i)).
+        let (skw, sku) = (skew(gw), skew(gu));
+        asm.add_block(b.side, 0, b.part, 0, skw * 0.5);
+        asm.add_block(b.part, 0, b.side, 0, skw.transpose() * 0.5);
+        asm.add_block(b.side, 0, b.part, 3, sku);
+        asm.add_block(b.part, 3, b.side, 0, sku.transpose());
+        asm.add_block(b.side, 0, b.side, 3, -sku);
+        asm.add_block(b.side, 3, b.side, 0, -sku.transpose());
+        energy
+    }
+
+    /// Newton to equilibrium from the current state.
+    ///
+    /// # Errors
+    /// A singular system or no convergence in `max_iterations`.
+    pub(crate) fn solve(&mut self, max_iterations: usize) -> Result<usize, EquilibriumError> {
+        let n = 6 * self.parts();
+        let m = self.rows();
+        if self.multipliers.len() != m {
+            self.multipliers = vec![0.0; m];
+        }
+        let mut last = f64::INFINITY;
+        for iteration in 0..max_iterations {
+            let lin = self.linearise();
+            let force = &lin.gradient + lin.jacobian.transpose() * DVector::from_vec(self.multipliers.clone());
+            let force_norm = force.amax();
+            let residual_norm = lin.residual.amax();
+            last = force_norm;
+            if residual_norm < 1e-12 && force_norm < 1e-7 && iteration > 0 {
+                return Ok(iteration);
+            }
+            let mut kkt = DMatrix::zeros(n + m, n + m);
+            kkt.view_mut((0, 0), (n, n)).copy_from(&lin.hessian);
+            kkt.view_mut((0, n), (n, m)).copy_from(&lin.jacobian.transpose());
+            kkt.view_mut((n, 0), (m, n)).copy_from(&lin.jacobian);
+            let mut rhs = DVector::zeros(n + m);
+            rhs.rows_mut(0, n).copy_from(&(-&lin.gradient));
+            rhs.rows_mut(n, m).copy_from(&(-&lin.residual));
+            let solution = kkt.lu().solve(&rhs).ok_or(EquilibriumError::Singular)?;
+            if !solution.iter().all(|x| x.is_finite()) {
+                return Err(EquilibriumError::Singular);
+            }
+            for (i, pose) in self.poses.iter_mut().enumerate() {
+                let twist = crate::kinematics::Twist {
+                    omega: DVec3::new(solution[6 * i], solution[6 * i + 1], solution[6 * i + 2]),
+                    velocity_at_origin: DVec3::new(
+                        solution[6 * i + 3],
+                        solution[6 * i + 4],
+                        solution[6 * i + 5],
+                    ),
+                };
+                *pose = pose.displaced(&twist);
+            }
+            self.multipliers = solution.rows(n, m).iter().copied().collect();
+        }
+        Err(EquilibriumError::NoConvergence(max_iterations, last))
+    }
+}
+
+impl Assembly {
+    /// The cross term between a part point x (on `a`) and a part-fixed direction n (on `b`,
+    /// turning as δn = ω_b × n) of a function whose mixed second derivative ∂²f/∂x∂n is `h`:
+    /// adds Bₐᵀ h [−[n]× | 0] and its transpose.
+    fn point_pair_vector(&mut self, a: Body, xa: DVec3, b: Body, n: DVec3, h: DMat3) {
+        let sa = skew(xa);
+        let sn = skew(n);
+        let ab_w = sa * h * sn.transpose();
+        let ab_v = h * sn.transpose();
+        self.add_block(a, 0, b, 0, ab_w);
+        self.add_block(a, 3, b, 0, ab_v);
+        self.add_block(b, 0, a, 0, ab_w.transpose());
+        self.add_block(b, 0, a, 3, ab_v.transpose());
+    }
+}
+
+fn outer(a: DVec3, b: DVec3) -> DMat3 {
+    DMat3::from_cols(a * b.x, a * b.y, a * b.z)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn linear(k: [f64; 3]) -> [Stiffness; 3] {
+        k.map(Stiffness::Linear)
+    }
+
+    fn empty(parts: usize) -> System {
+        System {
+            poses: vec![Pose::IDENTITY; parts],
+            multipliers: Vec::new(),
+            bushings: Vec::new(),
+            springs: Vec::new(),
+            bar: None,
+            joints: Vec::new(),
+            wheels: Vec::new(),
+            point_loads: Vec::new(),
+        }
+    }
+
+    fn bushing(side: Body, part: Body, at: DVec3, frame: DMat3, t: [f64; 3], r: [f64; 3]) -> Bushing {
+        Bushing {
+            side,
+            part,
+            at,
+            frame,
+            translational: linear(t),
+            rotational: linear(r),
+        }
+    }
+
+    #[test]
+    fn one_bushing_deflects_by_force_over_stiffness_in_its_own_frame() {
+        // A part on one bushing whose frame is turned 30° about Z; a force along the bushing's
+        // x axis at the bushing point: d = F / k_x along x_b, nothing else.
+        let frame = DMat3::from_rotation_z(0.5236);
+        let at = DVec3::new(0.2, 0.5, 0.3);
+        let mut s = empty(1);
+        s.bushings.push(bushing(Body::Ground, Body::Part(0), at, frame, [2e6, 5e6, 8e6], [1e4, 2e4, 3e4]));
+        let force = frame.x_axis * 1500.0;
+        s.point_loads.push((Point { body: Body::Part(0), at }, force));
+        s.solve(20).expect("equilibrium");
+        let moved = s.poses[0].point(at) - at;
+        assert!((moved - frame.x_axis * (1500.0 / 2e6)).length() < 1e-12, "{moved}");
+        // A moment about z_b through a lever: a couple of forces ±F 0.1 m apart along y_b.
+        let mut s = empty(1);
+        s.bushings.push(bushing(Body::Ground, Body::Part(0), at, frame, [2e6, 5e6, 8e6], [1e4, 2e4, 3e4]));
+        let lever = frame.x_axis * 0.05;
+        let f = frame.y_axis * 200.0;
+        s.point_loads.push((Point { body: Body::Part(0), at: at + lever }, f));
+        s.point_loads.push((Point { body: Body::Part(0), at: at - lever }, -f));
+        s.solve(30).expect("equilibrium");
+        // Torque 200 × 0.1 = 20 N·m about z_b: θ = 20 / 3e4 rad exactly (the couple turns with
+        // the part but stays a pure moment of 20 N·m about z_b: the law is linear in θ).
+        let r = s.poses[0].rotation;
+        let turned = r * frame.x_axis;
+        let angle = turned.dot(frame.y_axis).atan2(turned.dot(frame.x_axis));
+        // The couple's arms turn with the part, so the moment is F·0.1·cos θ: solve θ by hand.
+        let mut theta = 0.0;
+        for _ in 0..50 {
+            theta = 20.0 * f64::cos(theta) / 3e4;
+        }
+        assert!((angle - theta).abs() < 1e-12, "{angle} vs {theta}");
+    }
+
+    #[test]
+    fn bushings_in_series_and_in_parallel_add_as_springs_do() {
+        let at = DVec3::new(0.0, 0.4, 0.2);
+        let load = DVec3::new(0.0, 0.0, 900.0);
+        // Series: ground –k1– part 0 –k2– part 1, load on part 1: δ = F (1/k1 + 1/k2).
+        let mut s = empty(2);
+        s.bushings.push(bushing(Body::Ground, Body::Part(0), at, DMat3::IDENTITY, [1e6, 1e6, 3e5], [1e5; 3]));
+        s.bushings.push(bushing(Body::Part(0), Body::Part(1), at, DMat3::IDENTITY, [1e6, 1e6, 6e5], [1e5; 3]));
+        s.point_loads.push((Point { body: Body::Part(1), at }, load));
+        s.solve(20).expect("equilibrium");
+        let dz = s.poses[1].point(at).z - at.z;
+        assert!((dz - 900.0 * (1.0 / 3e5 + 1.0 / 6e5)).abs() < 1e-12, "{dz}");
+        // Parallel: two bushings from the ground to one part at the same point: k1 + k2.
+        let mut s = empty(1);
+        s.bushings.push(bushing(Body::Ground, Body::Part(0), at, DMat3::IDENTITY, [1e6, 1e6, 3e5], [1e5; 3]));
+        s.bushings.push(bushing(Body::Ground, Body::Part(0), at, DMat3::IDENTITY, [1e6, 1e6, 6e5], [1e5; 3]));
+        s.point_loads.push((Point { body: Body::Part(0), at }, load));
+        s.solve(20).expect("equilibrium");
+        let dz = s.poses[0].point(at).z - at.z;
+        assert!((dz - 900.0 / 9e5).abs() < 1e-12, "{dz}");
+    }
+
+    #[test]
+    fn a_piecewise_curve_is_followed_and_mirrored() {
+        let curve = Stiffness::Curve(vec![(0.0, 0.0), (0.002, 900.0), (0.006, 20_000.0)]);
+        let (s1, k1, e1) = curve.eval(0.001);
+        assert!((s1 - 450.0).abs() < 1e-9 && (k1 - 450_000.0).abs() < 1e-6);
+        assert!((e1 - 0.5 * 450.0 * 0.001).abs() < 1e-12);
+        let (s2, k2, e2) = curve.eval(-0.004);
+        let slope = (20_000.0 - 900.0) / 0.004;
+        assert!((s2 + 900.0 + slope * 0.002).abs() < 1e-9 && (k2 - slope).abs() < 1e-6);
+        let expected = 0.5 * 900.0 * 0.002 + 0.5 * (900.0 + 900.0 + slope * 0.002) * 0.002;
+        assert!((e2 - expected).abs() < 1e-12, "{e2} vs {expected}");
+    }
+
+    /// The Lagrangian φ + λ·Φ after displacing every part by ξ.
+    fn lagrangian(s: &System, xi: &[f64]) -> f64 {
+        let mut moved = s.clone();
+        for (i, pose) in moved.poses.iter_mut().enumerate() {
+            let twist = crate::kinematics::Twist {
+                omega: DVec3::new(xi[6 * i], xi[6 * i + 1], xi[6 * i + 2]),
+                velocity_at_origin: DVec3::new(xi[6 * i + 3], xi[6 * i + 4], xi[6 * i + 5]),
+            };
+            *pose = pose.displaced(&twist);
+        }
+        let lin = moved.linearise();
+        lin.potential + lin.residual.iter().zip(&s.multipliers).map(|(r, l)| r * l).sum::<f64>()
+    }
+
+    #[test]
+    fn the_tangent_stiffness_is_the_second_difference_of_the_lagrangian() {
+        // Two parts, off equilibrium: a bushing with a turned frame and a curve, a second
+        // bushing between the parts, a spring, a ball joint, a rod, a hinge, a strut axis and a
+        // wheel with its pad and loads; every multiplier non-zero.
+        let frame = DMat3::from_euler(glam::EulerRot::XYZ, 0.3, -0.2, 0.5);
+        let mut s = empty(3);
+        s.bushings.push(Bushing {
+            side: Body::Ground,
+            part: Body::Part(0),
+            at: DVec3::new(0.1, 0.3, 0.2),
+            frame,
+            translational: [
+                Stiffness::Curve(vec![(0.0, 0.0), (0.001, 2000.0), (0.01, 60_000.0)]),
+                Stiffness::Linear(4e6),
+                Stiffness::Linear(3e6),
+            ],
+            rotational: linear([30.0, 500.0, 700.0]),
+        });
+        s.bushings.push(bushing(Body::Part(0), Body::Part(1), DVec3::new(0.3, 0.6, 0.25), frame.transpose(), [1e6, 2e6, 3e6], [100.0, 200.0, 300.0]));
+        s.springs.push(Spring {
+            upper: Point { body: Body::Ground, at: DVec3::new(0.0, 0.5, 0.6) },
+            lower: Point { body: Body::Part(1), at: DVec3::new(0.02, 0.62, 0.15) },
+            rate: 3e4,
+            preload: 2500.0,
+            length: 0.47,
+        });
+        s.joints.push(Joint::Ball(
+            Point { body: Body::Part(1), at: DVec3::new(0.0, 0.7, 0.1) },
+            Point { body: Body::Part(2), at: DVec3::new(0.0, 0.7, 0.1) },
+        ));
+        s.joints.push(Joint::Rod(
+            Point { body: Body::Part(0), at: DVec3::new(-0.15, 0.35, 0.2) },
+            Point { body: Body::Part(2), at: DVec3::new(-0.14, 0.73, 0.18) },
+            0.381,
+        ));
+        s.joints.push(Joint::Hinge { part: 1, side: Body::Part(0), front: DVec3::new(0.2, 0.35, 0.1), rear: DVec3::new(-0.2, 0.36, 0.12) });
+        s.joints.push(Joint::StrutAxis {
+            top: Point { body: Body::Part(0), at: DVec3::new(0.02, 0.6, 0.7) },
+            knuckle: 2,
+            lower: DVec3::new(0.0, 0.68, 0.3),
+            axis: DVec3::new(0.02, -0.1, 1.0).normalize(),
+        });
+        s.wheels.push(Wheel {
+            knuckle: 2,
+            center: DVec3::new(0.0, 0.78, 0.3),
+            spin: DVec3::new(0.01, 0.99, -0.02).normalize(),
+            radius: 0.3,
+            pad_z: 0.001,
+            patch_force: DVec3::new(-800.0, 1500.0, 0.0),
+            center_force: DVec3::new(300.0, 0.0, 0.0),
+            // A constant moment has no potential (its work depends on the path): its share of
+            // the gradient is −M, with no second variation; checked on its own below.
+            moment: DVec3::ZERO,
+        });
+        // Off the design position, every part turned and moved a little.
+        for (i, pose) in s.poses.iter_mut().enumerate() {
+            let k = i as f64 + 1.0;
+            *pose = pose.displaced(&crate::kinematics::Twist {
+                omega: DVec3::new(0.01 * k, -0.02, 0.015 * k),
+                velocity_at_origin: DVec3::new(0.002, -0.001 * k, 0.003),
+            });
+        }
+        s.multipliers = (0..s.rows()).map(|r| 100.0 + 37.0 * r as f64).collect();
+        let lin = s.linearise();
+        let n = 18;
+        let h = 1e-4;
+        let at = |xi: &[f64]| lagrangian(&s, xi);
+        let lambda = nalgebra::DVector::from_vec(s.multipliers.clone());
+        let gradient = &lin.gradient + lin.jacobian.transpose() * lambda;
+        let mut worst: f64 = 0.0;
+        for i in 0..n {
+            let mut e = vec![0.0; n];
+            e[i] = h;
+            let minus: Vec<f64> = e.iter().map(|x| -x).collect();
+            let g = (at(&e) - at(&minus)) / (2.0 * h);
+            assert!((gradient[i] - g).abs() < 1e-4 * (1.0 + g.abs()), "gradient {i}: {} vs {g}", gradient[i]);
+            for j in 0..n {
+                let mut pp = vec![0.0; n];
+                let mut pm = vec![0.0; n];
+                let mut mp = vec![0.0; n];
+                let mut mm = vec![0.0; n];
+                pp[i] += h; pp[j] += h;
+                pm[i] += h; pm[j] -= h;
+                mp[i] -= h; mp[j] += h;
+                mm[i] -= h; mm[j] -= h;
+                let fd = (at(&pp) - at(&pm) - at(&mp) + at(&mm)) / (4.0 * h * h);
+                let k = lin.hessian[(i, j)];
+                worst = worst.max((k - fd).abs() / (1.0 + fd.abs()));
+                assert!((k - fd).abs() < 1e-4 * (1.0 + fd.abs()), "K[{i}][{j}] = {k}, difference {fd}");
+            }
+        }
+        assert!(worst < 1e-4, "{worst}");
+        let mut with_moment = s.clone();
+        with_moment.wheels[0].moment = DVec3::new(10.0, -20.0, 120.0);
+        let moved = with_moment.linearise();
+        for k in 0..3 {
+            let expected = lin.gradient[12 + k] - with_moment.wheels[0].moment[k];
+            assert!((moved.gradient[12 + k] - expected).abs() < 1e-9);
+        }
+        assert_eq!(moved.hessian, lin.hessian);
+    }
+}
