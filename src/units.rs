@@ -140,6 +140,10 @@ pub enum Unit {
     DegPerKn,
     /// GPa (inside: Pa).
     Gpa,
+    /// mm per kN (inside: m/N).
+    MmPerKn,
+    /// deg per 100 N·m (inside: rad/(N·m)).
+    DegPer100Nm,
     /// A quantity whose edge unit is its SI unit (kg, kg·m², N·s/m, a ratio).
     Si(&'static str),
 }
@@ -157,6 +161,8 @@ impl Unit {
             Unit::NmPerDeg | Unit::NPerDeg => per_deg_to_per_rad(value),
             Unit::DegPerKn => deg_per_kn_to_rad_per_n(value),
             Unit::Gpa => gpa_to_pa(value),
+            Unit::MmPerKn => mm_to_m(value) / N_PER_KN,
+            Unit::DegPer100Nm => deg_to_rad(value) / 100.0,
             Unit::DegPerDeg | Unit::Si(_) => value,
         }
     }
@@ -175,6 +181,8 @@ impl Unit {
             Unit::NmPerDeg | Unit::NPerDeg => per_rad_to_per_deg(value),
             Unit::DegPerKn => rad_per_n_to_deg_per_kn(value),
             Unit::Gpa => pa_to_gpa(value),
+            Unit::MmPerKn => m_to_mm(value * N_PER_KN),
+            Unit::DegPer100Nm => rad_to_deg(value * 100.0),
             Unit::DegPerDeg | Unit::Si(_) => value,
         }
     }
@@ -193,6 +201,8 @@ impl Unit {
             Unit::NPerDeg => "N/deg",
             Unit::DegPerKn => "deg/kN",
             Unit::Gpa => "GPa",
+            Unit::MmPerKn => "mm/kN",
+            Unit::DegPer100Nm => "deg/100 N·m",
             Unit::Si(symbol) => symbol,
         }
     }
@@ -233,6 +243,8 @@ mod tests {
             Unit::NPerDeg,
             Unit::DegPerKn,
             Unit::Gpa,
+            Unit::MmPerKn,
+            Unit::DegPer100Nm,
             Unit::Si("kg"),
         ];
         for unit in units {

@@ -259,6 +259,7 @@ fn a_five_link_laid_out_as_a_double_wishbone_gives_the_double_wishbones_numbers(
         damper_lower_on: LowerMount::Knuckle,
         hardpoints,
         elastics: None,
+        compliance: Default::default(),
         ..dw.clone()
     });
     let (a, b) = (

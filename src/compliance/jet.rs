@@ -129,7 +129,11 @@ pub(crate) type JetMat = [[Jet; 3]; 3];
 pub(crate) fn exp_rotation() -> JetMat {
     let w = [Jet::variable(0), Jet::variable(1), Jet::variable(2)];
     let zero = Jet::constant(0.0);
-    let skew = [[zero, -w[2], w[1]], [w[2], zero, -w[0]], [-w[1], w[0], zero]];
+    let skew = [
+        [zero, -w[2], w[1]],
+        [w[2], zero, -w[0]],
+        [-w[1], w[0], zero],
+    ];
     let mut out = [[zero; 3]; 3];
     for i in 0..3 {
         for j in 0..3 {
@@ -190,7 +194,9 @@ pub(crate) fn log_rotation(m: &JetMat) -> JetVec {
         let phi2 = c.scale(2.0) + (c * c).scale(1.0 / 3.0) + (c * c * c).scale(4.0 / 45.0);
         let phi4 = phi2 * phi2;
         let phi6 = phi4 * phi2;
-        (Jet::constant(1.0) + phi2.scale(1.0 / 6.0) + phi4.scale(7.0 / 360.0)
+        (Jet::constant(1.0)
+            + phi2.scale(1.0 / 6.0)
+            + phi4.scale(7.0 / 360.0)
             + phi6.scale(31.0 / 15120.0))
         .scale(0.5)
     };
@@ -243,11 +249,15 @@ mod tests {
             for k in 0..3 {
                 assert!((theta[k].value - at0[k]).abs() < 1e-14, "value {k}");
                 for i in 0..3 {
-                    let e = DVec3::from_array(std::array::from_fn(|n| if n == i { h } else { 0.0 }));
+                    let e =
+                        DVec3::from_array(std::array::from_fn(|n| if n == i { h } else { 0.0 }));
                     let d = (plain(e, r0)[k] - plain(-e, r0)[k]) / (2.0 * h);
                     assert!((theta[k].grad[i] - d).abs() < 1e-8, "grad {k} {i}");
                     for j in 0..3 {
-                        let f = DVec3::from_array(std::array::from_fn(|n| if n == j { h } else { 0.0 }));
+                        let f =
+                            DVec3::from_array(std::array::from_fn(
+                                |n| if n == j { h } else { 0.0 },
+                            ));
                         let dd = (plain(e + f, r0)[k] - plain(e - f, r0)[k] - plain(f - e, r0)[k]
                             + plain(-e - f, r0)[k])
                             / (4.0 * h * h);

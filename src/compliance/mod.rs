@@ -1,7 +1,11 @@
 //! Compliance: the quasi-static equilibrium of an axle whose joints may be bushings, on a
 //! K&C rig (CONVENTIONS.md "Compliance and K&C"). Pure: no GUI, no files.
 
+mod axle;
 pub(crate) mod jet;
+mod rig;
 pub(crate) mod system;
 
+pub use axle::{KcAxle, KcError};
+pub use rig::{Gradient, KcFailure, KcStep, KcSweep, KcTest, KcWheel, gradients};
 pub use system::{EquilibriumError, Stiffness};

@@ -417,11 +417,11 @@ impl System {
         // One row: value, and its gradient through a scratch assembly whose Hessian (times the
         // multiplier) goes into the main one.
         let add_row = |row: usize,
-                           value: f64,
-                           scratch: Assembly,
-                           residual: &mut DVector<f64>,
-                           jacobian: &mut DMatrix<f64>,
-                           asm: &mut Assembly| {
+                       value: f64,
+                       scratch: Assembly,
+                       residual: &mut DVector<f64>,
+                       jacobian: &mut DMatrix<f64>,
+                       asm: &mut Assembly| {
             residual[row] = value;
             for c in 0..n {
                 jacobian[(row, c)] = scratch.gradient[c];
@@ -537,7 +537,14 @@ impl System {
                         s.add_block(k, 0, k, 0, second_variation(n, offset));
                         s.point_pair_vector(top.body, t, k, n, DMat3::IDENTITY);
                         s.point_pair_vector(k, l, k, n, -DMat3::IDENTITY);
-                        add_row(row, offset.dot(n), s, &mut residual, &mut jacobian, &mut asm);
+                        add_row(
+                            row,
+                            offset.dot(n),
+                            s,
+                            &mut residual,
+                            &mut jacobian,
+                            &mut asm,
+                        );
                         row += 1;
                     }
                 }
@@ -643,18 +650,24 @@ impl System {
             self.multipliers = vec![0.0; m];
         }
         let mut last = f64::INFINITY;
+        let mut last_step = f64::INFINITY;
         for iteration in 0..max_iterations {
             let lin = self.linearise();
-            let force = &lin.gradient + lin.jacobian.transpose() * DVector::from_vec(self.multipliers.clone());
+            let lambda = DVector::from_vec(self.multipliers.clone());
+            let force = &lin.gradient + lin.jacobian.transpose() * lambda;
             let force_norm = force.amax();
             let residual_norm = lin.residual.amax();
             last = force_norm;
-            if residual_norm < 1e-12 && force_norm < 1e-7 && iteration > 0 {
+            // Converged: the constraints hold, and the forces balance to 1e-7 N, or (with very
+            // stiff elements, where a rounding of the positions is already a large force) the
+            // last Newton step moved nothing by more than 1e-11 m or rad.
+            if iteration > 0 && residual_norm < 1e-12 && (force_norm < 1e-7 || last_step < 1e-11) {
                 return Ok(iteration);
             }
             let mut kkt = DMatrix::zeros(n + m, n + m);
             kkt.view_mut((0, 0), (n, n)).copy_from(&lin.hessian);
-            kkt.view_mut((0, n), (n, m)).copy_from(&lin.jacobian.transpose());
+            kkt.view_mut((0, n), (n, m))
+                .copy_from(&lin.jacobian.transpose());
             kkt.view_mut((n, 0), (m, n)).copy_from(&lin.jacobian);
             let mut rhs = DVector::zeros(n + m);
             rhs.rows_mut(0, n).copy_from(&(-&lin.gradient));
@@ -663,6 +676,7 @@ impl System {
             if !solution.iter().all(|x| x.is_finite()) {
                 return Err(EquilibriumError::Singular);
             }
+            last_step = solution.rows(0, n).amax();
             for (i, pose) in self.poses.iter_mut().enumerate() {
                 let twist = crate::kinematics::Twist {
                     omega: DVec3::new(solution[6 * i], solution[6 * i + 1], solution[6 * i + 2]),
@@ -721,7 +735,14 @@ mod tests {
         }
     }
 
-    fn bushing(side: Body, part: Body, at: DVec3, frame: DMat3, t: [f64; 3], r: [f64; 3]) -> Bushing {
+    fn bushing(
+        side: Body,
+        part: Body,
+        at: DVec3,
+        frame: DMat3,
+        t: [f64; 3],
+        r: [f64; 3],
+    ) -> Bushing {
         Bushing {
             side,
             part,
@@ -736,22 +757,57 @@ mod tests {
     fn one_bushing_deflects_by_force_over_stiffness_in_its_own_frame() {
         // A part on one bushing whose frame is turned 30° about Z; a force along the bushing's
         // x axis at the bushing point: d = F / k_x along x_b, nothing else.
-        let frame = DMat3::from_rotation_z(0.5236);
+        let frame = DMat3::from_rotation_z(std::f64::consts::FRAC_PI_6);
         let at = DVec3::new(0.2, 0.5, 0.3);
         let mut s = empty(1);
-        s.bushings.push(bushing(Body::Ground, Body::Part(0), at, frame, [2e6, 5e6, 8e6], [1e4, 2e4, 3e4]));
+        s.bushings.push(bushing(
+            Body::Ground,
+            Body::Part(0),
+            at,
+            frame,
+            [2e6, 5e6, 8e6],
+            [1e4, 2e4, 3e4],
+        ));
         let force = frame.x_axis * 1500.0;
-        s.point_loads.push((Point { body: Body::Part(0), at }, force));
+        s.point_loads.push((
+            Point {
+                body: Body::Part(0),
+                at,
+            },
+            force,
+        ));
         s.solve(20).expect("equilibrium");
         let moved = s.poses[0].point(at) - at;
-        assert!((moved - frame.x_axis * (1500.0 / 2e6)).length() < 1e-12, "{moved}");
+        assert!(
+            (moved - frame.x_axis * (1500.0 / 2e6)).length() < 1e-12,
+            "{moved}"
+        );
         // A moment about z_b through a lever: a couple of forces ±F 0.1 m apart along y_b.
         let mut s = empty(1);
-        s.bushings.push(bushing(Body::Ground, Body::Part(0), at, frame, [2e6, 5e6, 8e6], [1e4, 2e4, 3e4]));
+        s.bushings.push(bushing(
+            Body::Ground,
+            Body::Part(0),
+            at,
+            frame,
+            [2e6, 5e6, 8e6],
+            [1e4, 2e4, 3e4],
+        ));
         let lever = frame.x_axis * 0.05;
         let f = frame.y_axis * 200.0;
-        s.point_loads.push((Point { body: Body::Part(0), at: at + lever }, f));
-        s.point_loads.push((Point { body: Body::Part(0), at: at - lever }, -f));
+        s.point_loads.push((
+            Point {
+                body: Body::Part(0),
+                at: at + lever,
+            },
+            f,
+        ));
+        s.point_loads.push((
+            Point {
+                body: Body::Part(0),
+                at: at - lever,
+            },
+            -f,
+        ));
         s.solve(30).expect("equilibrium");
         // Torque 200 × 0.1 = 20 N·m about z_b: θ = 20 / 3e4 rad exactly (the couple turns with
         // the part but stays a pure moment of 20 N·m about z_b: the law is linear in θ).
@@ -772,17 +828,57 @@ mod tests {
         let load = DVec3::new(0.0, 0.0, 900.0);
         // Series: ground –k1– part 0 –k2– part 1, load on part 1: δ = F (1/k1 + 1/k2).
         let mut s = empty(2);
-        s.bushings.push(bushing(Body::Ground, Body::Part(0), at, DMat3::IDENTITY, [1e6, 1e6, 3e5], [1e5; 3]));
-        s.bushings.push(bushing(Body::Part(0), Body::Part(1), at, DMat3::IDENTITY, [1e6, 1e6, 6e5], [1e5; 3]));
-        s.point_loads.push((Point { body: Body::Part(1), at }, load));
+        s.bushings.push(bushing(
+            Body::Ground,
+            Body::Part(0),
+            at,
+            DMat3::IDENTITY,
+            [1e6, 1e6, 3e5],
+            [1e5; 3],
+        ));
+        s.bushings.push(bushing(
+            Body::Part(0),
+            Body::Part(1),
+            at,
+            DMat3::IDENTITY,
+            [1e6, 1e6, 6e5],
+            [1e5; 3],
+        ));
+        s.point_loads.push((
+            Point {
+                body: Body::Part(1),
+                at,
+            },
+            load,
+        ));
         s.solve(20).expect("equilibrium");
         let dz = s.poses[1].point(at).z - at.z;
         assert!((dz - 900.0 * (1.0 / 3e5 + 1.0 / 6e5)).abs() < 1e-12, "{dz}");
         // Parallel: two bushings from the ground to one part at the same point: k1 + k2.
         let mut s = empty(1);
-        s.bushings.push(bushing(Body::Ground, Body::Part(0), at, DMat3::IDENTITY, [1e6, 1e6, 3e5], [1e5; 3]));
-        s.bushings.push(bushing(Body::Ground, Body::Part(0), at, DMat3::IDENTITY, [1e6, 1e6, 6e5], [1e5; 3]));
-        s.point_loads.push((Point { body: Body::Part(0), at }, load));
+        s.bushings.push(bushing(
+            Body::Ground,
+            Body::Part(0),
+            at,
+            DMat3::IDENTITY,
+            [1e6, 1e6, 3e5],
+            [1e5; 3],
+        ));
+        s.bushings.push(bushing(
+            Body::Ground,
+            Body::Part(0),
+            at,
+            DMat3::IDENTITY,
+            [1e6, 1e6, 6e5],
+            [1e5; 3],
+        ));
+        s.point_loads.push((
+            Point {
+                body: Body::Part(0),
+                at,
+            },
+            load,
+        ));
         s.solve(20).expect("equilibrium");
         let dz = s.poses[0].point(at).z - at.z;
         assert!((dz - 900.0 / 9e5).abs() < 1e-12, "{dz}");
@@ -812,7 +908,13 @@ mod tests {
             *pose = pose.displaced(&twist);
         }
         let lin = moved.linearise();
-        lin.potential + lin.residual.iter().zip(&s.multipliers).map(|(r, l)| r * l).sum::<f64>()
+        lin.potential
+            + lin
+                .residual
+                .iter()
+                .zip(&s.multipliers)
+                .map(|(r, l)| r * l)
+                .sum::<f64>()
     }
 
     #[test]
@@ -834,26 +936,59 @@ mod tests {
             ],
             rotational: linear([30.0, 500.0, 700.0]),
         });
-        s.bushings.push(bushing(Body::Part(0), Body::Part(1), DVec3::new(0.3, 0.6, 0.25), frame.transpose(), [1e6, 2e6, 3e6], [100.0, 200.0, 300.0]));
+        s.bushings.push(bushing(
+            Body::Part(0),
+            Body::Part(1),
+            DVec3::new(0.3, 0.6, 0.25),
+            frame.transpose(),
+            [1e6, 2e6, 3e6],
+            [100.0, 200.0, 300.0],
+        ));
         s.springs.push(Spring {
-            upper: Point { body: Body::Ground, at: DVec3::new(0.0, 0.5, 0.6) },
-            lower: Point { body: Body::Part(1), at: DVec3::new(0.02, 0.62, 0.15) },
+            upper: Point {
+                body: Body::Ground,
+                at: DVec3::new(0.0, 0.5, 0.6),
+            },
+            lower: Point {
+                body: Body::Part(1),
+                at: DVec3::new(0.02, 0.62, 0.15),
+            },
             rate: 3e4,
             preload: 2500.0,
             length: 0.47,
         });
         s.joints.push(Joint::Ball(
-            Point { body: Body::Part(1), at: DVec3::new(0.0, 0.7, 0.1) },
-            Point { body: Body::Part(2), at: DVec3::new(0.0, 0.7, 0.1) },
+            Point {
+                body: Body::Part(1),
+                at: DVec3::new(0.0, 0.7, 0.1),
+            },
+            Point {
+                body: Body::Part(2),
+                at: DVec3::new(0.0, 0.7, 0.1),
+            },
         ));
         s.joints.push(Joint::Rod(
-            Point { body: Body::Part(0), at: DVec3::new(-0.15, 0.35, 0.2) },
-            Point { body: Body::Part(2), at: DVec3::new(-0.14, 0.73, 0.18) },
+            Point {
+                body: Body::Part(0),
+                at: DVec3::new(-0.15, 0.35, 0.2),
+            },
+            Point {
+                body: Body::Part(2),
+                at: DVec3::new(-0.14, 0.73, 0.18),
+            },
             0.381,
         ));
-        s.joints.push(Joint::Hinge { part: 1, side: Body::Part(0), front: DVec3::new(0.2, 0.35, 0.1), rear: DVec3::new(-0.2, 0.36, 0.12) });
+        s.joints.push(Joint::Hinge {
+            part: 1,
+            side: Body::Part(0),
+            front: DVec3::new(0.2, 0.35, 0.1),
+            rear: DVec3::new(-0.2, 0.36, 0.12),
+        });
         s.joints.push(Joint::StrutAxis {
-            top: Point { body: Body::Part(0), at: DVec3::new(0.02, 0.6, 0.7) },
+            top: Point {
+                body: Body::Part(0),
+                at: DVec3::new(0.02, 0.6, 0.7),
+            },
             knuckle: 2,
             lower: DVec3::new(0.0, 0.68, 0.3),
             axis: DVec3::new(0.02, -0.1, 1.0).normalize(),
@@ -891,20 +1026,31 @@ mod tests {
             e[i] = h;
             let minus: Vec<f64> = e.iter().map(|x| -x).collect();
             let g = (at(&e) - at(&minus)) / (2.0 * h);
-            assert!((gradient[i] - g).abs() < 1e-4 * (1.0 + g.abs()), "gradient {i}: {} vs {g}", gradient[i]);
+            assert!(
+                (gradient[i] - g).abs() < 1e-4 * (1.0 + g.abs()),
+                "gradient {i}: {} vs {g}",
+                gradient[i]
+            );
             for j in 0..n {
                 let mut pp = vec![0.0; n];
                 let mut pm = vec![0.0; n];
                 let mut mp = vec![0.0; n];
                 let mut mm = vec![0.0; n];
-                pp[i] += h; pp[j] += h;
-                pm[i] += h; pm[j] -= h;
-                mp[i] -= h; mp[j] += h;
-                mm[i] -= h; mm[j] -= h;
+                pp[i] += h;
+                pp[j] += h;
+                pm[i] += h;
+                pm[j] -= h;
+                mp[i] -= h;
+                mp[j] += h;
+                mm[i] -= h;
+                mm[j] -= h;
                 let fd = (at(&pp) - at(&pm) - at(&mp) + at(&mm)) / (4.0 * h * h);
                 let k = lin.hessian[(i, j)];
                 worst = worst.max((k - fd).abs() / (1.0 + fd.abs()));
-                assert!((k - fd).abs() < 1e-4 * (1.0 + fd.abs()), "K[{i}][{j}] = {k}, difference {fd}");
+                assert!(
+                    (k - fd).abs() < 1e-4 * (1.0 + fd.abs()),
+                    "K[{i}][{j}] = {k}, difference {fd}"
+                );
             }
         }
         assert!(worst < 1e-4, "{worst}");

@@ -265,6 +265,11 @@ impl CornerModel {
         self.spin_axis
     }
 
+    /// The loaded tyre radius (m).
+    pub fn tyre_radius(&self) -> f64 {
+        self.tyre_radius
+    }
+
     /// The spring, if the design gives its points.
     pub fn spring(&self) -> Option<&Strut> {
         self.spring.as_ref()

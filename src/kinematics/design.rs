@@ -4,6 +4,7 @@
 pub use super::points::Hardpoints;
 use super::points::PointId;
 pub(crate) use super::points::mirror_y;
+use glam::DVec3;
 
 /// Suspension topology of one axle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -159,6 +160,75 @@ pub struct AxleDesign {
     pub wheel: WheelSetup,
     /// Springs, bar, dampers and unsprung mass, if the design gives them.
     pub elastics: Option<ElasticSetup>,
+    /// Bushings, subframe and the K&C rig's static load (CONVENTIONS.md "Compliance and K&C").
+    pub compliance: ComplianceSetup,
+}
+
+/// What makes an axle compliant, and the rig's reference load. Empty by default: every joint
+/// ideal, no subframe, no static load.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ComplianceSetup {
+    /// Static vertical tyre force of one wheel (N) in the reference state.
+    pub static_load: f64,
+    /// Whether the tie rods' inner ends sit on the subframe.
+    pub rack_on_subframe: bool,
+    /// Bushings by hardpoint, in point order.
+    pub bushings: Vec<(PointId, BushingSpec)>,
+    pub subframe: Option<SubframeSpec>,
+}
+
+impl ComplianceSetup {
+    /// The bushing at `point`, if any.
+    pub fn bushing(&self, point: PointId) -> Option<&BushingSpec> {
+        self.bushings
+            .iter()
+            .find(|(p, _)| *p == point)
+            .map(|(_, b)| b)
+    }
+
+    /// Whether the axle has anything compliant.
+    pub fn is_rigid(&self) -> bool {
+        self.bushings.is_empty() && self.subframe.is_none()
+    }
+}
+
+/// A bushing's stiffness (SI: N/m, N·m/rad), with optional force–deflection curves per local
+/// direction (x, y, z, rx, ry, rz; SI pairs) that replace the constant.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BushingSpec {
+    pub form: BushingForm,
+    pub curves: [Option<Vec<(f64, f64)>>; 6],
+}
+
+/// How a bushing's frame and rates are given.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BushingForm {
+    /// x_b along `axis` (default: the arm's pivot axis, front → rear inner point; a link's own
+    /// axis; otherwise vehicle X): radial rate in y_b and z_b, axial in x_b, conical about y_b
+    /// and z_b, torsional about x_b.
+    Axisymmetric {
+        radial: f64,
+        axial: f64,
+        conical: f64,
+        torsional: f64,
+        axis: Option<DVec3>,
+    },
+    /// Any frame (`frame_y` is made orthogonal to `frame_x`), rates along and about its axes.
+    Orthotropic {
+        frame_x: DVec3,
+        frame_y: DVec3,
+        translational: [f64; 3],
+        rotational: [f64; 3],
+    },
+}
+
+/// A subframe: one rigid body for the axle on its mount bushings, carrying body-side points.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SubframeSpec {
+    /// Body-side points that sit on the subframe (both sides).
+    pub carries: Vec<PointId>,
+    /// Its mount points (left side; the right ones mirrored), each with a bushing.
+    pub mounts: Vec<PointId>,
 }
 
 impl AxleDesign {

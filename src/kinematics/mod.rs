@@ -33,9 +33,9 @@ pub mod sweep;
 pub use axle::{AxleError, AxleMetrics, AxleModel, AxleState, AxleStepMetrics, Side};
 pub use corner::{CornerModel, ModelError};
 pub use design::{
-    ArbSpec, AxleDesign, AxlePosition, BarSpec, Brakes, DamperSpec, Design, Drive, ElasticSetup,
-    HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, SpringSpec, Topology,
-    Vehicle, WheelSetup,
+    ArbSpec, AxleDesign, AxlePosition, BarSpec, Brakes, BushingForm, BushingSpec, ComplianceSetup,
+    DamperSpec, Design, Drive, ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties,
+    PitchSpec, SpringSpec, SubframeSpec, Topology, Vehicle, WheelSetup,
 };
 pub use metrics::{CornerMetrics, Metric, Undefined};
 pub use points::{Mounting, Part, PointId};

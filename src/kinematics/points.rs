@@ -141,6 +141,9 @@ points! {
     SpringUpper => body("spring_upper", Part::Spring),
     StrutLower => moving("strut_lower", Part::Strut),
     StrutTop => body("strut_top", Part::Strut),
+    SubframeFront => body("subframe_front", Part::Subframe),
+    SubframeMid => body("subframe_mid", Part::Subframe),
+    SubframeRear => body("subframe_rear", Part::Subframe),
     TierodInner => body("tierod_inner", Part::Steering),
     TierodOuter => moving("tierod_outer", Part::Steering),
     UcaFront => body("uca_front", Part::UpperArm),
@@ -298,6 +301,9 @@ mod tests {
         // CONVENTIONS.md: *_inner, *_front, *_rear, *_upper, strut_top on the body; the rest
         // move. The actuation points the rule does not cover are listed by hand there.
         let rocker_or_bar_exceptions = [
+            PointId::SubframeFront,
+            PointId::SubframeMid,
+            PointId::SubframeRear,
             PointId::PushrodInner,
             PointId::ArbLinkUpper,
             PointId::ArbPivot,

@@ -40,6 +40,7 @@ pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
                 tyre_loaded_radius: 0.3,
             },
             elastics: None,
+            compliance: Default::default(),
         }),
         rear: None,
     }

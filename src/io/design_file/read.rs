@@ -4,17 +4,20 @@
 
 use std::ops::Range;
 
+use glam::DVec3;
 use toml::Spanned;
 
 use super::schema::{
-    ArbFile, AxleFile, BrakesName, DamperFile, DesignFile, DriveName, HandlingFile, MountName,
-    PointTable, SpringFile, TopologyName, VehicleFile, WheelFile,
+    ArbFile, AxleFile, BrakesName, BushingFile, CurveValue, DamperFile, DesignFile, DriveName,
+    HandlingFile, MountName, PointTable, RackName, SpringFile, SubframeFile, TopologyName,
+    VectorValue, VehicleFile, WheelFile,
 };
 use super::{DesignError, FORMAT_VERSION, STEEL_SHEAR_MODULUS_GPA};
 use crate::kinematics::{
-    ArbSpec, AxleDesign, AxleModel, AxlePosition, BarSpec, Brakes, DamperSpec, Design, Drive,
-    ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, PointId,
-    SolveOptions, SpringSpec, Topology, TravelReference, Vehicle, WheelSetup,
+    ArbSpec, AxleDesign, AxleModel, AxlePosition, BarSpec, Brakes, BushingForm, BushingSpec,
+    ComplianceSetup, DamperSpec, Design, Drive, ElasticSetup, HandlingSetup, Hardpoints,
+    LowerMount, MassProperties, Part, PitchSpec, PointId, SolveOptions, SpringSpec, SubframeSpec,
+    Topology, TravelReference, Vehicle, WheelSetup,
 };
 use crate::units::{MAX_COORDINATE_MM, Unit, point_mm_to_m};
 
@@ -325,8 +328,18 @@ impl Reader<'_> {
             TopologyName::Macpherson => Topology::MacPherson,
             TopologyName::FiveLink => Topology::FiveLink,
         };
-        let hardpoints =
-            self.points(&file.hardpoints, &format!("{prefix}.hardpoints"), topology)?;
+        let subframe = file
+            .subframe
+            .as_ref()
+            .map(|sf| self.subframe(sf, prefix, topology))
+            .transpose()?;
+        let mounts = subframe.as_ref().map_or(&[][..], |s| s.mounts.as_slice());
+        let hardpoints = self.points(
+            &file.hardpoints,
+            &format!("{prefix}.hardpoints"),
+            topology,
+            mounts,
+        )?;
         if let Some(missing) = topology
             .required_points()
             .iter()
@@ -342,7 +355,12 @@ impl Reader<'_> {
             ));
         }
         let right_overrides = match &file.right_hardpoints {
-            Some(table) => self.points(table, &format!("{prefix}.right_hardpoints"), topology)?,
+            Some(table) => self.points(
+                table,
+                &format!("{prefix}.right_hardpoints"),
+                topology,
+                mounts,
+            )?,
             None => Hardpoints::default(),
         };
         let mount = |name: Option<MountName>| match name {
@@ -351,7 +369,9 @@ impl Reader<'_> {
             Some(MountName::Knuckle) => LowerMount::Knuckle,
             None => AxleDesign::default_lower_mount(topology),
         };
+        let compliance = self.compliance(file, prefix, topology, &hardpoints, subframe)?;
         Ok(AxleDesign {
+            compliance,
             steer_link: self.steer_link(file, prefix, topology)?,
             wheel: self.wheel(&file.wheel, prefix)?,
             elastics: self.elastics(file, prefix)?,
@@ -379,13 +399,20 @@ impl Reader<'_> {
         table: &PointTable,
         table_key: &str,
         topology: Topology,
+        mounts: &[PointId],
     ) -> Result<Hardpoints, DesignError> {
         let mut out = Hardpoints::default();
         for (name, value) in table.get_ref() {
             let key = format!("{table_key}.{name}");
-            let known = PointId::from_name(name).filter(|id| topology.knows_point(*id));
+            let known = PointId::from_name(name)
+                .filter(|id| topology.knows_point(*id) || mounts.contains(id));
             let Some(id) = known else {
-                let names: Vec<&str> = topology.points().iter().map(|p| p.name()).collect();
+                let names: Vec<&str> = topology
+                    .points()
+                    .iter()
+                    .chain(mounts)
+                    .map(|p| p.name())
+                    .collect();
                 return Err(self.error(
                     value.span(),
                     &key,
@@ -651,6 +678,335 @@ impl Reader<'_> {
         })
     }
 
+    /// `[axle.subframe]`: the body-side points it carries and its mounts (`subframe_front`,
+    /// `subframe_mid`, `subframe_rear`).
+    fn subframe(
+        &self,
+        table: &Spanned<SubframeFile>,
+        prefix: &str,
+        topology: Topology,
+    ) -> Result<SubframeSpec, DesignError> {
+        let file = table.get_ref();
+        let mut carries = Vec::new();
+        for name in file.carries.get_ref() {
+            let key = format!("{prefix}.subframe.carries");
+            let point = PointId::from_name(name.get_ref())
+                .filter(|p| topology.knows_point(*p))
+                .ok_or_else(|| {
+                    self.error(
+                        name.span(),
+                        &key,
+                        format!(
+                            "`{}` is not a {} point",
+                            name.get_ref(),
+                            topology.file_name()
+                        ),
+                    )
+                })?;
+            if !point.on_body() {
+                return Err(self.expected(
+                    name.span(),
+                    &key,
+                    format!(
+                        "`{point}` is on the {}, not on the body",
+                        point.part().label()
+                    ),
+                    "body-side points (lca_front, uca_rear, tierod_inner, link1_inner, ...)",
+                ));
+            }
+            carries.push(point);
+        }
+        let mut mounts = Vec::new();
+        for name in file.mounts.get_ref() {
+            let mount = PointId::from_name(name.get_ref())
+                .filter(|p| p.part() == Part::Subframe)
+                .ok_or_else(|| {
+                    self.expected(
+                        name.span(),
+                        &format!("{prefix}.subframe.mounts"),
+                        format!("`{}` is not a subframe mount", name.get_ref()),
+                        "subframe_front, subframe_mid or subframe_rear",
+                    )
+                })?;
+            mounts.push(mount);
+        }
+        if mounts.is_empty() {
+            return Err(self.error(
+                file.mounts.span(),
+                &format!("{prefix}.subframe.mounts"),
+                "a subframe needs at least one mount".into(),
+            ));
+        }
+        Ok(SubframeSpec { carries, mounts })
+    }
+
+    /// `[axle.kc]`, `[axle.bushings.*]` and the subframe read above, checked together: bushings
+    /// only at joints the axle has, a bushing at every mount, the rack on a subframe only where
+    /// there is one.
+    fn compliance(
+        &self,
+        file: &AxleFile,
+        prefix: &str,
+        topology: Topology,
+        hardpoints: &Hardpoints,
+        subframe: Option<SubframeSpec>,
+    ) -> Result<ComplianceSetup, DesignError> {
+        let mut out = ComplianceSetup::default();
+        if let Some(kc) = &file.kc {
+            let kc_file = kc.get_ref();
+            out.static_load = self
+                .optional(
+                    &kc_file.static_load_n,
+                    &format!("{prefix}.kc.static_load_n"),
+                    0.0..1e6,
+                    Unit::Si("N"),
+                )?
+                .unwrap_or(0.0);
+            if let Some(rack) = &kc_file.rack_on {
+                out.rack_on_subframe = *rack.get_ref() == RackName::Subframe;
+                if out.rack_on_subframe && subframe.is_none() {
+                    return Err(self.error(
+                        rack.span(),
+                        &format!("{prefix}.kc.rack_on"),
+                        "the rack sits on the subframe, but the axle has no [subframe]".into(),
+                    ));
+                }
+            }
+        }
+        let mounts = subframe.as_ref().map_or(&[][..], |s| s.mounts.as_slice());
+        if let Some(table) = &file.bushings {
+            for (name, value) in table.get_ref() {
+                let key = format!("{prefix}.bushings.{name}");
+                let allowed = |p: &PointId| bushing_point(*p, topology) || mounts.contains(p);
+                let point = PointId::from_name(name)
+                    .filter(allowed)
+                    .filter(|p| hardpoints.get(*p).is_some());
+                let Some(point) = point else {
+                    let names: Vec<&str> = topology
+                        .points()
+                        .iter()
+                        .chain(mounts)
+                        .filter(|p| allowed(p) && hardpoints.get(**p).is_some())
+                        .map(|p| p.name())
+                        .collect();
+                    return Err(self.error(
+                        value.span(),
+                        &key,
+                        format!(
+                            "no joint of this axle to put a bushing on; expected one of: {}",
+                            names.join(", ")
+                        ),
+                    ));
+                };
+                if point == PointId::StrutTop {
+                    return Err(self.error(
+                        value.span(),
+                        &key,
+                        "a top-mount bushing (the piston rod as a part) is not supported yet"
+                            .into(),
+                    ));
+                }
+                out.bushings.push((point, self.bushing(value, &key)?));
+            }
+        }
+        out.bushings.sort_by_key(|(p, _)| *p);
+        if let (Some(sf), Some(table)) = (&subframe, &file.subframe) {
+            for mount in &sf.mounts {
+                if out.bushing(*mount).is_none() {
+                    return Err(self.error(
+                        table.span(),
+                        &format!("{prefix}.bushings.{mount}"),
+                        format!("the subframe mount `{mount}` needs a bushing"),
+                    ));
+                }
+                if hardpoints.get(*mount).is_none() {
+                    return Err(self.error(
+                        table.span(),
+                        &format!("{prefix}.hardpoints.{mount}"),
+                        format!("the subframe mount `{mount}` needs its point"),
+                    ));
+                }
+            }
+        }
+        out.subframe = subframe;
+        Ok(out)
+    }
+
+    /// One `[axle.bushings.POINT]` table: the axisymmetric rates or the orthotropic ones.
+    fn bushing(&self, table: &Spanned<BushingFile>, key: &str) -> Result<BushingSpec, DesignError> {
+        let b = table.get_ref();
+        let rate = |v: &Spanned<f64>, k: &str, unit: Unit| {
+            self.number(v, &format!("{key}.{k}"), POSITIVE, unit)
+        };
+        let no_frame = b.frame_x.is_none() && b.frame_y.is_none();
+        let form = match (
+            (&b.radial_n_per_mm, &b.axial_n_per_mm),
+            (&b.conical_nm_per_deg, &b.torsional_nm_per_deg),
+            (&b.translational_n_per_mm, &b.rotational_nm_per_deg),
+        ) {
+            ((Some(radial), Some(axial)), (Some(conical), Some(torsional)), (None, None))
+                if no_frame =>
+            {
+                BushingForm::Axisymmetric {
+                    radial: rate(radial, "radial_n_per_mm", Unit::NPerMm)?,
+                    axial: rate(axial, "axial_n_per_mm", Unit::NPerMm)?,
+                    conical: rate(conical, "conical_nm_per_deg", Unit::NmPerDeg)?,
+                    torsional: rate(torsional, "torsional_nm_per_deg", Unit::NmPerDeg)?,
+                    axis: b
+                        .axis
+                        .as_ref()
+                        .map(|a| self.direction(a, &format!("{key}.axis")))
+                        .transpose()?,
+                }
+            }
+            ((None, None), (None, None), (Some(translational), Some(rotational)))
+                if b.axis.is_none() =>
+            {
+                let frame_x = match &b.frame_x {
+                    Some(v) => self.direction(v, &format!("{key}.frame_x"))?,
+                    None => DVec3::X,
+                };
+                let frame_y = match &b.frame_y {
+                    Some(v) => self.direction(v, &format!("{key}.frame_y"))?,
+                    None => DVec3::Y,
+                };
+                if frame_x.cross(frame_y).length() < 1e-6 {
+                    return Err(self.error(
+                        table.span(),
+                        &format!("{key}.frame_y"),
+                        "frame_y is parallel to frame_x".into(),
+                    ));
+                }
+                BushingForm::Orthotropic {
+                    frame_x,
+                    frame_y,
+                    translational: self.rates(
+                        translational,
+                        &format!("{key}.translational_n_per_mm"),
+                        Unit::NPerMm,
+                    )?,
+                    rotational: self.rates(
+                        rotational,
+                        &format!("{key}.rotational_nm_per_deg"),
+                        Unit::NmPerDeg,
+                    )?,
+                }
+            }
+            _ => {
+                return Err(self.expected(
+                    table.span(),
+                    key,
+                    "give either the axisymmetric rates or the orthotropic ones, in full".into(),
+                    "radial_n_per_mm, axial_n_per_mm, conical_nm_per_deg and \
+                     torsional_nm_per_deg (and an optional axis); or translational_n_per_mm \
+                     and rotational_nm_per_deg (and an optional frame_x, frame_y)",
+                ));
+            }
+        };
+        let curves = [
+            (&b.curve_x_mm_n, "curve_x_mm_n", Unit::Mm, Unit::Si("N")),
+            (&b.curve_y_mm_n, "curve_y_mm_n", Unit::Mm, Unit::Si("N")),
+            (&b.curve_z_mm_n, "curve_z_mm_n", Unit::Mm, Unit::Si("N")),
+            (
+                &b.curve_rx_deg_nm,
+                "curve_rx_deg_nm",
+                Unit::Deg,
+                Unit::Si("N·m"),
+            ),
+            (
+                &b.curve_ry_deg_nm,
+                "curve_ry_deg_nm",
+                Unit::Deg,
+                Unit::Si("N·m"),
+            ),
+            (
+                &b.curve_rz_deg_nm,
+                "curve_rz_deg_nm",
+                Unit::Deg,
+                Unit::Si("N·m"),
+            ),
+        ];
+        let mut parsed: [Option<Vec<(f64, f64)>>; 6] = Default::default();
+        for (slot, (curve, k, d_unit, f_unit)) in parsed.iter_mut().zip(curves) {
+            *slot = curve
+                .as_ref()
+                .map(|c| self.curve(c, &format!("{key}.{k}"), d_unit, f_unit))
+                .transpose()?;
+        }
+        Ok(BushingSpec {
+            form,
+            curves: parsed,
+        })
+    }
+
+    /// Three positive rates `[x, y, z]`.
+    fn rates(&self, v: &VectorValue, key: &str, unit: Unit) -> Result<[f64; 3], DesignError> {
+        let &[x, y, z] = v.get_ref().as_slice() else {
+            return Err(self.expected(
+                v.span(),
+                key,
+                format!("found {} numbers", v.get_ref().len()),
+                "three rates [x, y, z]",
+            ));
+        };
+        let mut out = [0.0; 3];
+        for (o, value) in out.iter_mut().zip([x, y, z]) {
+            *o = self.number(&Spanned::new(v.span(), value), key, POSITIVE, unit)?;
+        }
+        Ok(out)
+    }
+
+    /// A direction `[x, y, z]`: three finite numbers, not all zero; returned as a unit vector.
+    fn direction(&self, v: &VectorValue, key: &str) -> Result<DVec3, DesignError> {
+        let &[x, y, z] = v.get_ref().as_slice() else {
+            return Err(self.expected(
+                v.span(),
+                key,
+                format!("found {} numbers", v.get_ref().len()),
+                "a direction [x, y, z]",
+            ));
+        };
+        let d = DVec3::new(x, y, z);
+        if !d.is_finite() || d.length() < 1e-9 {
+            return Err(self.expected(
+                v.span(),
+                key,
+                format!("[{x}, {y}, {z}] has no direction"),
+                "a non-zero direction [x, y, z]",
+            ));
+        }
+        Ok(d.normalize())
+    }
+
+    /// A force–deflection curve: at least two `[deflection, force]` pairs, deflections and forces
+    /// rising, through `[0, 0]` (mirrored when no deflection is negative).
+    fn curve(
+        &self,
+        c: &CurveValue,
+        key: &str,
+        deflection: Unit,
+        force: Unit,
+    ) -> Result<Vec<(f64, f64)>, DesignError> {
+        let form = "pairs [[deflection, force], ...] through [0, 0], deflections and forces rising";
+        let mut points = Vec::new();
+        for pair in c.get_ref() {
+            let &[d, f] = pair.as_slice() else {
+                return Err(self.expected(c.span(), key, "a pair is not two numbers".into(), form));
+            };
+            if !(d.is_finite() && f.is_finite()) {
+                return Err(self.expected(c.span(), key, "a number is not finite".into(), form));
+            }
+            points.push((deflection.to_si(d), force.to_si(f)));
+        }
+        let rising = points
+            .windows(2)
+            .all(|w| w[1].0 > w[0].0 && w[1].1 > w[0].1);
+        if points.len() < 2 || !rising || !points.contains(&(0.0, 0.0)) {
+            return Err(self.expected(c.span(), key, "not a usable curve".into(), form));
+        }
+        Ok(points)
+    }
+
     /// Assembles the axle and solves its design position: a zero-length link, coincident inner
     /// points or a singular design position is reported at the first point involved, with the
     /// lines of all of them.
@@ -699,6 +1055,14 @@ impl Reader<'_> {
         }
         Ok(())
     }
+}
+
+/// Whether a bushing may replace the joint at `point` on this topology: a body-side joint
+/// (not a spring or damper end) or a five-link's outer link end.
+fn bushing_point(point: PointId, topology: Topology) -> bool {
+    let joint = !matches!(point.part(), Part::Spring | Part::Damper);
+    let outer_link = matches!(point.part(), Part::Link(_)) && !point.on_body();
+    topology.knows_point(point) && joint && (point.on_body() || outer_link)
 }
 
 /// The lines `points` are given on (the left table first, then the right-side overrides).

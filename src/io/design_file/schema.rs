@@ -127,6 +127,59 @@ pub(super) struct AxleFile {
     pub(super) spring: Option<Spanned<SpringFile>>,
     pub(super) arb: Option<Spanned<ArbFile>>,
     pub(super) damper: Option<Spanned<DamperFile>>,
+    pub(super) kc: Option<Spanned<KcFile>>,
+    pub(super) bushings: Option<Spanned<BTreeMap<String, Spanned<BushingFile>>>>,
+    pub(super) subframe: Option<Spanned<SubframeFile>>,
+}
+
+/// `[axle.kc]`: the K&C rig's reference.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct KcFile {
+    pub(super) static_load_n: Option<Spanned<f64>>,
+    pub(super) rack_on: Option<Spanned<RackName>>,
+}
+
+#[derive(Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum RackName {
+    Body,
+    Subframe,
+}
+
+/// A vector `[x, y, z]` with its span.
+pub(super) type VectorValue = Spanned<Vec<f64>>;
+
+/// A force–deflection curve `[[deflection, force], ...]` with its span.
+pub(super) type CurveValue = Spanned<Vec<Vec<f64>>>;
+
+/// `[axle.bushings.POINT]`: axisymmetric or orthotropic rates, optional curves.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct BushingFile {
+    pub(super) radial_n_per_mm: Option<Spanned<f64>>,
+    pub(super) axial_n_per_mm: Option<Spanned<f64>>,
+    pub(super) conical_nm_per_deg: Option<Spanned<f64>>,
+    pub(super) torsional_nm_per_deg: Option<Spanned<f64>>,
+    pub(super) axis: Option<VectorValue>,
+    pub(super) frame_x: Option<VectorValue>,
+    pub(super) frame_y: Option<VectorValue>,
+    pub(super) translational_n_per_mm: Option<VectorValue>,
+    pub(super) rotational_nm_per_deg: Option<VectorValue>,
+    pub(super) curve_x_mm_n: Option<CurveValue>,
+    pub(super) curve_y_mm_n: Option<CurveValue>,
+    pub(super) curve_z_mm_n: Option<CurveValue>,
+    pub(super) curve_rx_deg_nm: Option<CurveValue>,
+    pub(super) curve_ry_deg_nm: Option<CurveValue>,
+    pub(super) curve_rz_deg_nm: Option<CurveValue>,
+}
+
+/// `[axle.subframe]`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct SubframeFile {
+    pub(super) carries: Spanned<Vec<Spanned<String>>>,
+    pub(super) mounts: Spanned<Vec<Spanned<String>>>,
 }
 
 #[derive(Deserialize)]

@@ -3,12 +3,15 @@
 use std::fmt::Write as _;
 
 use crate::io::number::{format_decimal, format_mm};
+use glam::DVec3;
+
 use crate::kinematics::{
-    AxleDesign, AxlePosition, BarSpec, Brakes, Design, Drive, ElasticSetup, HandlingSetup,
-    Hardpoints, LowerMount, MassProperties, PitchSpec, SpringSpec, Topology,
+    AxleDesign, AxlePosition, BarSpec, Brakes, BushingForm, ComplianceSetup, Design, Drive,
+    ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, PointId,
+    SpringSpec, Topology,
 };
 use crate::units::{
-    mps_to_kph, n_per_m_to_n_per_mm, pa_to_gpa, per_rad_to_per_deg, rad_per_n_to_deg_per_kn,
+    Unit, mps_to_kph, n_per_m_to_n_per_mm, pa_to_gpa, per_rad_to_per_deg, rad_per_n_to_deg_per_kn,
     rad_to_deg,
 };
 
@@ -185,6 +188,96 @@ fn write_axle(out: &mut String, p: &str, axle: &AxleDesign) {
         "tyre_loaded_radius_mm = {}",
         format_mm(w.tyre_loaded_radius)
     );
+    write_compliance(out, p, &axle.compliance);
+}
+
+/// The `[p.kc]`, `[p.subframe]` and `[p.bushings.POINT]` tables, when the axle has them.
+fn write_compliance(out: &mut String, p: &str, c: &ComplianceSetup) {
+    if c.static_load != 0.0 || c.rack_on_subframe {
+        let _ = writeln!(out, "\n[{p}.kc]");
+        let _ = writeln!(out, "static_load_n = {}", format_decimal(c.static_load));
+        let rack = if c.rack_on_subframe {
+            "subframe"
+        } else {
+            "body"
+        };
+        let _ = writeln!(out, "rack_on = \"{rack}\"");
+    }
+    if let Some(sf) = &c.subframe {
+        let list = |points: &[PointId]| {
+            let names: Vec<String> = points.iter().map(|p| format!("\"{p}\"")).collect();
+            names.join(", ")
+        };
+        let _ = writeln!(out, "\n[{p}.subframe]");
+        let _ = writeln!(out, "carries = [{}]", list(&sf.carries));
+        let _ = writeln!(out, "mounts = [{}]", list(&sf.mounts));
+    }
+    let vector = |v: DVec3| {
+        format!(
+            "[{}, {}, {}]",
+            format_decimal(v.x),
+            format_decimal(v.y),
+            format_decimal(v.z)
+        )
+    };
+    for (point, b) in &c.bushings {
+        let _ = writeln!(out, "\n[{p}.bushings.{point}]");
+        let per_mm = |k: f64| format_decimal(n_per_m_to_n_per_mm(k));
+        let per_deg = |k: f64| format_decimal(per_rad_to_per_deg(k));
+        match b.form {
+            BushingForm::Axisymmetric {
+                radial,
+                axial,
+                conical,
+                torsional,
+                axis,
+            } => {
+                let _ = writeln!(out, "radial_n_per_mm = {}", per_mm(radial));
+                let _ = writeln!(out, "axial_n_per_mm = {}", per_mm(axial));
+                let _ = writeln!(out, "conical_nm_per_deg = {}", per_deg(conical));
+                let _ = writeln!(out, "torsional_nm_per_deg = {}", per_deg(torsional));
+                if let Some(axis) = axis {
+                    let _ = writeln!(out, "axis = {}", vector(axis));
+                }
+            }
+            BushingForm::Orthotropic {
+                frame_x,
+                frame_y,
+                translational,
+                rotational,
+            } => {
+                let _ = writeln!(out, "frame_x = {}", vector(frame_x));
+                let _ = writeln!(out, "frame_y = {}", vector(frame_y));
+                let t = translational.map(per_mm).join(", ");
+                let r = rotational.map(per_deg).join(", ");
+                let _ = writeln!(out, "translational_n_per_mm = [{t}]");
+                let _ = writeln!(out, "rotational_nm_per_deg = [{r}]");
+            }
+        }
+        let names = [
+            ("curve_x_mm_n", Unit::Mm),
+            ("curve_y_mm_n", Unit::Mm),
+            ("curve_z_mm_n", Unit::Mm),
+            ("curve_rx_deg_nm", Unit::Deg),
+            ("curve_ry_deg_nm", Unit::Deg),
+            ("curve_rz_deg_nm", Unit::Deg),
+        ];
+        for ((name, unit), curve) in names.iter().zip(&b.curves) {
+            if let Some(points) = curve {
+                let pairs: Vec<String> = points
+                    .iter()
+                    .map(|(d, f)| {
+                        format!(
+                            "[{}, {}]",
+                            format_decimal(unit.from_si(*d)),
+                            format_decimal(*f)
+                        )
+                    })
+                    .collect();
+                let _ = writeln!(out, "{name} = [{}]", pairs.join(", "));
+            }
+        }
+    }
 }
 
 /// The spring, bar and damper tables of an axle.

@@ -1,0 +1,555 @@
+//! An axle on the K&C rig (CONVENTIONS.md "Compliance and K&C"): both corners, the subframe,
+//! the springs and the bar built from a design as one `System`, its reference state, and the
+//! parts of it the rig reads (wheels, knuckles).
+//!
+//! Parts: the knuckle of each corner; every control arm (its inner joints a hinge when both are
+//! ideal, a ball and a bushing, or two bushings; its outer joint a ball); a tie rod or a
+//! five-link link is a rigid distance when both its ends are ideal, otherwise a part of its own
+//! (ball at the ideal end, bushing at the other); the subframe, when the axle has one, on its
+//! mount bushings (left and mirrored right), carrying the points it lists. The right corner is
+//! built where it really is (vehicle frame, Y < 0), its bushing frames mirrored.
+
+use glam::{DMat3, DVec3};
+
+use super::system::{Bar, Body, Bushing, Joint, Point, Spring, Stiffness, System, Wheel};
+use crate::kinematics::{
+    AxleDesign, AxleModel, AxlePosition, BarSpec, BushingForm, BushingSpec, ComplianceSetup,
+    CornerModel, Design, Hardpoints, LowerMount, Motion, PointId, Pose, Side, SolveOptions,
+    SpringSpec, SweepRange, SweepSpec, Topology, TravelReference, design::mirror_y,
+};
+
+/// Why an axle cannot be put on the rig.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum KcError {
+    #[error("the design has no {0} axle")]
+    NoAxle(&'static str),
+    #[error("{0}")]
+    Geometry(String),
+    #[error(
+        "{axle} axle: `{point}` has no bushing, so `{other}` and it must sit on the same part (body or subframe)"
+    )]
+    SplitHinge {
+        axle: &'static str,
+        point: PointId,
+        other: PointId,
+    },
+    #[error("{axle} axle: the reference state has no equilibrium: {source}")]
+    Reference {
+        axle: &'static str,
+        source: super::EquilibriumError,
+    },
+}
+
+/// One wheel's place in the system.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct RigWheel {
+    /// Index in `System::wheels` (and of the pad row after the joints' rows).
+    pub wheel: usize,
+    pub side: Side,
+    pub design_center: DVec3,
+    pub design_patch: DVec3,
+    /// The spin axis at the design position (vehicle frame, outboard).
+    pub design_spin: DVec3,
+}
+
+/// An axle ready for the rig: the system in its reference state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KcAxle {
+    pub(crate) position: AxlePosition,
+    pub(crate) reference: System,
+    pub(crate) wheels: [RigWheel; 2],
+    /// Static track at the contact patches (m).
+    pub(crate) track: f64,
+    /// Whether anything is compliant (bushings or a subframe).
+    pub(crate) compliant: bool,
+}
+
+/// Builds the system while it is assembled.
+struct Builder<'a> {
+    system: System,
+    axle: &'a AxleDesign,
+    compliance: &'a ComplianceSetup,
+    subframe: Option<usize>,
+    position: AxlePosition,
+}
+
+impl KcAxle {
+    /// The axle at `position` of `design` on the rig, in its reference state: springs preloaded
+    /// to carry `static_load_n` through the all-rigid mechanism, pads at the design contact
+    /// patch height, solved to equilibrium.
+    ///
+    /// # Errors
+    /// No such axle, an axle that cannot be built, or no reference equilibrium.
+    pub fn from_design(design: &Design, position: AxlePosition) -> Result<KcAxle, KcError> {
+        KcAxle::build(design, position, true)
+    }
+
+    /// The same axle with every joint ideal and no subframe: the kinematic reference the
+    /// gradients are compared with.
+    ///
+    /// # Errors
+    /// As [`KcAxle::from_design`].
+    pub fn rigid(design: &Design, position: AxlePosition) -> Result<KcAxle, KcError> {
+        KcAxle::build(design, position, false)
+    }
+
+    fn build(design: &Design, position: AxlePosition, compliant: bool) -> Result<KcAxle, KcError> {
+        let axle = design
+            .axle(position)
+            .ok_or(KcError::NoAxle(position.name()))?;
+        let model = AxleModel::from_design(design, position, axle)
+            .map_err(|e| KcError::Geometry(e.to_string()))?;
+        let rigid = ComplianceSetup {
+            static_load: axle.compliance.static_load,
+            ..ComplianceSetup::default()
+        };
+        let compliance = if compliant { &axle.compliance } else { &rigid };
+        let mut b = Builder {
+            system: System {
+                poses: Vec::new(),
+                multipliers: Vec::new(),
+                bushings: Vec::new(),
+                springs: Vec::new(),
+                bar: None,
+                joints: Vec::new(),
+                wheels: Vec::new(),
+                point_loads: Vec::new(),
+            },
+            axle,
+            compliance,
+            subframe: None,
+            position,
+        };
+        if let Some(sf) = &compliance.subframe {
+            let part = b.part();
+            b.subframe = Some(part);
+            for side in [Side::Left, Side::Right] {
+                let points = side_points(axle, side);
+                for mount in &sf.mounts {
+                    if let (Some(at), Some(spec)) = (points.get(*mount), compliance.bushing(*mount))
+                    {
+                        let bushing =
+                            b.bushing(spec, side, Body::Ground, Body::Part(part), at, DVec3::X);
+                        b.system.bushings.push(bushing);
+                    }
+                }
+            }
+        }
+        let ratios = motion_ratios(&model);
+        let mut wheels = Vec::new();
+        for (side, corner, ratio) in [
+            (Side::Left, model.left(), ratios[0]),
+            (Side::Right, model.right(), ratios[1]),
+        ] {
+            wheels.push(b.corner(side, corner, ratio)?);
+        }
+        if let Some(rate) = bar_rate(axle) {
+            let [l, r] = [&wheels[0], &wheels[1]];
+            b.system.bar = Some(Bar {
+                left: Point {
+                    body: Body::Part(b.system.wheels[l.wheel].knuckle),
+                    at: l.design_center,
+                },
+                right: Point {
+                    body: Body::Part(b.system.wheels[r.wheel].knuckle),
+                    at: r.design_center,
+                },
+                rate,
+            });
+        }
+        let mut system = b.system;
+        system.solve(30).map_err(|source| KcError::Reference {
+            axle: position.name(),
+            source,
+        })?;
+        let wheels = [wheels[0], wheels[1]];
+        Ok(KcAxle {
+            position,
+            reference: system,
+            track: wheels[0].design_patch.y - wheels[1].design_patch.y,
+            wheels,
+            compliant: compliant && !axle.compliance.is_rigid(),
+        })
+    }
+
+    /// Front or rear.
+    pub fn position(&self) -> AxlePosition {
+        self.position
+    }
+
+    /// Whether the axle has bushings or a subframe.
+    pub fn is_compliant(&self) -> bool {
+        self.compliant
+    }
+}
+
+/// A corner's hardpoints where they are (vehicle frame): the left's, or the mirrored left with
+/// the right-side overrides.
+fn side_points(axle: &AxleDesign, side: Side) -> Hardpoints {
+    match side {
+        Side::Left => axle.hardpoints.clone(),
+        Side::Right => axle.right_hardpoints(),
+    }
+}
+
+/// Mirrors a left-frame vector to the right side (Y → −Y).
+fn to_side(side: Side, v: DVec3) -> DVec3 {
+    match side {
+        Side::Left => v,
+        Side::Right => mirror_y(v),
+    }
+}
+
+/// The bar as a vertical coupling of the wheel centres: F = k (Δz_L − Δz_R) with
+/// k = K_θ (MR / ℓ_arm)², so a roll φ (Δz_L − Δz_R = t φ, moment F t) gives the ride module's
+/// K_φ,arb = K_θ (MR t / ℓ_arm)².
+fn bar_rate(axle: &AxleDesign) -> Option<f64> {
+    let arb = axle.elastics?.arb?;
+    let torsional = match arb.bar {
+        BarSpec::Rate(rate) => rate,
+        BarSpec::Round {
+            diameter,
+            inner_diameter,
+            active_length,
+            shear_modulus,
+        } => crate::ride::AntiRollBar::bar_rate(
+            diameter,
+            inner_diameter,
+            active_length,
+            shear_modulus,
+        ),
+    };
+    Some(torsional * (arb.motion_ratio / arb.lever_arm).powi(2))
+}
+
+/// Each corner's spring motion ratio at the design position, per wheel-centre travel and per
+/// contact-patch travel (None without spring points).
+fn motion_ratios(model: &AxleModel) -> [Option<(f64, f64)>; 2] {
+    let at = |reference| {
+        let spec = SweepSpec {
+            motion: Motion::Bump,
+            range: SweepRange {
+                from: 0.0,
+                to: 0.0,
+                step: 1e-3,
+            },
+            reference,
+        };
+        model
+            .sweep(&spec, &SolveOptions::default())
+            .ok()
+            .and_then(|s| s.design_step().copied())
+    };
+    let (Some(wc), Some(cp)) = (
+        at(TravelReference::WheelCentre),
+        at(TravelReference::ContactPatch),
+    ) else {
+        return [None; 2];
+    };
+    let pair = |a: Result<f64, _>, b: Result<f64, _>| Some((a.ok()?, b.ok()?));
+    [
+        pair(
+            wc.metrics.left.spring_motion_ratio,
+            cp.metrics.left.spring_motion_ratio,
+        ),
+        pair(
+            wc.metrics.right.spring_motion_ratio,
+            cp.metrics.right.spring_motion_ratio,
+        ),
+    ]
+}
+
+impl Builder<'_> {
+    fn part(&mut self) -> usize {
+        self.system.poses.push(Pose::IDENTITY);
+        self.system.poses.len() - 1
+    }
+
+    /// The part a body-side point sits on: the subframe when it carries the point, else the body.
+    fn side_of(&self, point: PointId) -> Body {
+        let carried = self.compliance.subframe.as_ref().is_some_and(|sf| {
+            sf.carries.contains(&point)
+                || (point == PointId::TierodInner && self.compliance.rack_on_subframe)
+        });
+        match (carried, self.subframe) {
+            (true, Some(sf)) => Body::Part(sf),
+            _ => Body::Ground,
+        }
+    }
+
+    /// A bushing of `spec` between `side` and `part` at `at`, its frame for `side_of_car`.
+    fn bushing(
+        &self,
+        spec: &BushingSpec,
+        side_of_car: Side,
+        side: Body,
+        part: Body,
+        at: DVec3,
+        default_axis: DVec3,
+    ) -> Bushing {
+        let (frame, t, r) = match spec.form {
+            BushingForm::Axisymmetric {
+                radial,
+                axial,
+                conical,
+                torsional,
+                axis,
+            } => {
+                let x = axis
+                    .map_or(default_axis, |a| to_side(side_of_car, a))
+                    .normalize();
+                let y = x.any_orthonormal_vector();
+                (
+                    DMat3::from_cols(x, y, x.cross(y)),
+                    [axial, radial, radial],
+                    [torsional, conical, conical],
+                )
+            }
+            BushingForm::Orthotropic {
+                frame_x,
+                frame_y,
+                translational,
+                rotational,
+            } => {
+                let x = to_side(side_of_car, frame_x.normalize());
+                let y0 = to_side(side_of_car, frame_y);
+                let y = (y0 - x * x.dot(y0)).normalize();
+                (
+                    DMat3::from_cols(x, y, x.cross(y)),
+                    translational,
+                    rotational,
+                )
+            }
+        };
+        let law = |k: usize, rate: f64| match &spec.curves[k] {
+            Some(points) => Stiffness::Curve(points.clone()),
+            None => Stiffness::Linear(rate),
+        };
+        Bushing {
+            side,
+            part,
+            at,
+            frame,
+            translational: [law(0, t[0]), law(1, t[1]), law(2, t[2])],
+            rotational: [law(3, r[0]), law(4, r[1]), law(5, r[2])],
+        }
+    }
+
+    /// One corner: its knuckle, arms or links, tie rod, strut, spring and pad.
+    /// `ratio`: the spring's motion ratio per wheel-centre and per contact-patch travel.
+    fn corner(
+        &mut self,
+        side: Side,
+        corner: &CornerModel,
+        ratio: Option<(f64, f64)>,
+    ) -> Result<RigWheel, KcError> {
+        let points = side_points(self.axle, side);
+        let at = |p: PointId| points.get(p).unwrap_or_default();
+        let knuckle = self.part();
+        let mut arms = [None, None];
+        match self.axle.topology {
+            Topology::DoubleWishbone => {
+                use PointId::*;
+                arms[0] = Some(self.arm(side, &points, knuckle, [LcaFront, LcaRear, LcaOuter])?);
+                arms[1] = Some(self.arm(side, &points, knuckle, [UcaFront, UcaRear, UcaOuter])?);
+                self.link(side, &points, knuckle, TierodInner, TierodOuter);
+            }
+            Topology::MacPherson => {
+                use PointId::*;
+                arms[0] = Some(self.arm(side, &points, knuckle, [LcaFront, LcaRear, LcaOuter])?);
+                self.link(side, &points, knuckle, TierodInner, TierodOuter);
+                let (top, lower) = (at(StrutTop), at(StrutLower));
+                self.system.joints.push(Joint::StrutAxis {
+                    top: Point {
+                        body: self.side_of(StrutTop),
+                        at: top,
+                    },
+                    knuckle,
+                    lower,
+                    axis: (top - lower).normalize(),
+                });
+            }
+            Topology::FiveLink => {
+                for n in 1..=5 {
+                    if let Some((inner, outer)) = PointId::link(n) {
+                        self.link(side, &points, knuckle, inner, outer);
+                    }
+                }
+            }
+        }
+        if let (Some(_), Some(elastics), Some((mr_wc, mr_cp))) =
+            (corner.spring(), self.axle.elastics, ratio)
+            && let Some(spec) = elastics.spring
+        {
+            // A wheel rate k_w is k_w / MR² at the spring; the preload P = F_z / MR_cp carries
+            // the static load through the all-rigid mechanism (virtual work F_z δz_cp = P δ(−L)).
+            let rate = match spec {
+                SpringSpec::AtSpring(k) => Some(k),
+                SpringSpec::AtWheel(k) => (mr_wc.abs() > 1e-6).then(|| k / (mr_wc * mr_wc)),
+            };
+            let preload = if mr_cp.abs() > 1e-6 {
+                self.compliance.static_load / mr_cp
+            } else {
+                0.0
+            };
+            let lower_body = match (self.axle.topology, self.axle.spring_lower_on) {
+                (Topology::MacPherson, _) | (_, LowerMount::Knuckle) => Some(knuckle),
+                (_, LowerMount::Lca) => arms[0],
+                (_, LowerMount::Uca) => arms[1],
+            };
+            if let (Some(rate), Some(lower_body)) = (rate, lower_body) {
+                let (upper, lower) = (at(PointId::SpringUpper), at(PointId::SpringLower));
+                self.system.springs.push(Spring {
+                    upper: Point {
+                        body: self.side_of(PointId::SpringUpper),
+                        at: upper,
+                    },
+                    lower: Point {
+                        body: Body::Part(lower_body),
+                        at: lower,
+                    },
+                    rate,
+                    preload,
+                    length: (upper - lower).length(),
+                });
+            }
+        }
+        let center = at(PointId::WheelCenter);
+        let spin = to_side(side, corner.spin_axis());
+        let patch = to_side(side, corner.contact_patch(&Pose::IDENTITY));
+        self.system.wheels.push(Wheel {
+            knuckle,
+            center,
+            spin,
+            radius: corner.tyre_radius(),
+            pad_z: patch.z,
+            patch_force: DVec3::ZERO,
+            center_force: DVec3::ZERO,
+            moment: DVec3::ZERO,
+        });
+        Ok(RigWheel {
+            wheel: self.system.wheels.len() - 1,
+            side,
+            design_center: center,
+            design_patch: patch,
+            design_spin: spin,
+        })
+    }
+
+    /// A control arm as a part: inner joints a hinge (both ideal), a ball and a bushing, or two
+    /// bushings (axis default: front → rear inner point); the outer joint a ball to the knuckle.
+    fn arm(
+        &mut self,
+        side: Side,
+        points: &Hardpoints,
+        knuckle: usize,
+        [front_id, rear_id, outer_id]: [PointId; 3],
+    ) -> Result<usize, KcError> {
+        let at = |p: PointId| points.get(p).unwrap_or_default();
+        let (front, rear, outer) = (at(front_id), at(rear_id), at(outer_id));
+        let arm = self.part();
+        let axis = (rear - front).normalize();
+        let spec = |p: PointId| self.compliance.bushing(p).cloned();
+        match (spec(front_id), spec(rear_id)) {
+            (None, None) => {
+                let body = self.side_of(front_id);
+                if self.side_of(rear_id) != body {
+                    return Err(KcError::SplitHinge {
+                        axle: self.position.name(),
+                        point: front_id,
+                        other: rear_id,
+                    });
+                }
+                self.system.joints.push(Joint::Hinge {
+                    part: arm,
+                    side: body,
+                    front,
+                    rear,
+                });
+            }
+            (front_spec, rear_spec) => {
+                for (id, p, spec) in [(front_id, front, front_spec), (rear_id, rear, rear_spec)] {
+                    let body = self.side_of(id);
+                    match spec {
+                        Some(spec) => {
+                            let b = self.bushing(&spec, side, body, Body::Part(arm), p, axis);
+                            self.system.bushings.push(b);
+                        }
+                        None => self.system.joints.push(Joint::Ball(
+                            Point { body, at: p },
+                            Point {
+                                body: Body::Part(arm),
+                                at: p,
+                            },
+                        )),
+                    }
+                }
+            }
+        }
+        self.system.joints.push(Joint::Ball(
+            Point {
+                body: Body::Part(arm),
+                at: outer,
+            },
+            Point {
+                body: Body::Part(knuckle),
+                at: outer,
+            },
+        ));
+        Ok(arm)
+    }
+
+    /// A two-ended link (tie rod, five-link rod): a rigid distance when both ends are ideal,
+    /// else a part with a bushing at each bushed end (axis default: inner → outer) and a ball
+    /// at an ideal one.
+    fn link(
+        &mut self,
+        side: Side,
+        points: &Hardpoints,
+        knuckle: usize,
+        inner_id: PointId,
+        outer_id: PointId,
+    ) {
+        let at = |p: PointId| points.get(p).unwrap_or_default();
+        let (inner, outer) = (at(inner_id), at(outer_id));
+        let body = self.side_of(inner_id);
+        let (inner_spec, outer_spec) = (
+            self.compliance.bushing(inner_id).cloned(),
+            self.compliance.bushing(outer_id).cloned(),
+        );
+        if inner_spec.is_none() && outer_spec.is_none() {
+            self.system.joints.push(Joint::Rod(
+                Point { body, at: inner },
+                Point {
+                    body: Body::Part(knuckle),
+                    at: outer,
+                },
+                (outer - inner).length(),
+            ));
+            return;
+        }
+        let link = Body::Part(self.part());
+        let axis = (outer - inner).normalize();
+        for (p, spec, side_body, part_body) in [
+            (inner, inner_spec, body, link),
+            (outer, outer_spec, link, Body::Part(knuckle)),
+        ] {
+            match spec {
+                Some(spec) => {
+                    let b = self.bushing(&spec, side, side_body, part_body, p, axis);
+                    self.system.bushings.push(b);
+                }
+                None => self.system.joints.push(Joint::Ball(
+                    Point {
+                        body: side_body,
+                        at: p,
+                    },
+                    Point {
+                        body: part_body,
+                        at: p,
+                    },
+                )),
+            }
+        }
+    }
+}

@@ -1,0 +1,534 @@
+//! The K&C rig's tests and gradients (CONVENTIONS.md "Compliance and K&C"): each test walks the
+//! load from the reference state by continuation (the previous equilibrium starts the next,
+//! a step that fails is halved), the left wheel reported; the gradients are slopes at zero
+//! added load from the tangent stiffness (implicit function theorem on the equilibrium
+//! equations), never from differencing solutions.
+
+use glam::DVec3;
+use nalgebra::DVector;
+
+use super::axle::{KcAxle, KcError, RigWheel};
+use super::system::{EquilibriumError, System};
+use crate::kinematics::{AxlePosition, Design, RangeError, Side, SweepRange};
+use crate::units::Unit;
+
+/// One of the rig's tests.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum KcTest {
+    /// Both pads travel together (mm, + bump).
+    Vertical,
+    /// Opposite pad travel: the left at +z, the right at −z (reverse wheel jump).
+    Roll,
+    /// Lateral force Fy at both contact patches, in phase (N, + toward +Y).
+    Lateral,
+    /// Longitudinal force Fx at the contact patches (N, + forward; braking is −).
+    Braking,
+    /// Longitudinal force Fx at the wheel centres (half-shaft traction).
+    Traction,
+    /// Aligning moment Mz at both wheels (N·m, + about +Z).
+    Aligning,
+}
+
+impl KcTest {
+    pub const ALL: [KcTest; 6] = [
+        KcTest::Vertical,
+        KcTest::Roll,
+        KcTest::Lateral,
+        KcTest::Braking,
+        KcTest::Traction,
+        KcTest::Aligning,
+    ];
+
+    /// The name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            KcTest::Vertical => "vertical",
+            KcTest::Roll => "roll",
+            KcTest::Lateral => "lateral",
+            KcTest::Braking => "braking",
+            KcTest::Traction => "traction",
+            KcTest::Aligning => "aligning",
+        }
+    }
+
+    /// The load column of the CSV.
+    pub fn load_column(self) -> &'static str {
+        match self {
+            KcTest::Vertical | KcTest::Roll => "travel_mm",
+            KcTest::Lateral => "fy_n",
+            KcTest::Braking | KcTest::Traction => "fx_n",
+            KcTest::Aligning => "mz_nm",
+        }
+    }
+
+    /// The load's edge unit.
+    pub fn unit(self) -> Unit {
+        match self {
+            KcTest::Vertical | KcTest::Roll => Unit::Mm,
+            KcTest::Lateral | KcTest::Braking | KcTest::Traction => Unit::Si("N"),
+            KcTest::Aligning => Unit::Si("N·m"),
+        }
+    }
+
+    /// CONVENTIONS.md's range in SI, in 60 intervals (61 load steps).
+    pub fn default_range(self) -> SweepRange {
+        let half = match self {
+            KcTest::Vertical | KcTest::Roll => 0.08,
+            KcTest::Lateral | KcTest::Braking | KcTest::Traction => 3000.0,
+            KcTest::Aligning => 300.0,
+        };
+        SweepRange {
+            from: -half,
+            to: half,
+            step: half / 30.0,
+        }
+    }
+}
+
+/// One wheel at one load (vehicle frame; angles of the wheel in its own left frame).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KcWheel {
+    /// Toe (rad, + in) and camber (rad, + top out), as the sweeps define them.
+    pub toe: f64,
+    pub camber: f64,
+    /// Wheel-centre displacement from the design position (m).
+    pub wheel_center_delta: DVec3,
+    pub contact_patch: DVec3,
+    /// The pad's vertical force on the tyre (N, + up).
+    pub vertical_force: f64,
+}
+
+/// The rig at one load.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KcStep {
+    /// The load (SI: m of pad travel, N, N·m).
+    pub load: f64,
+    pub left: KcWheel,
+    pub right: KcWheel,
+    /// Roll test: the tangent roll stiffness −dM/dφ (N·m/rad), M = Σ y_cp F_z,
+    /// φ = atan((z_R − z_L)/t).
+    pub roll_stiffness: Option<f64>,
+}
+
+/// Where a test stopped: the last load that held and the one that did not.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[error("no equilibrium at {requested} (the last at {last}): {error}")]
+pub struct KcFailure {
+    pub requested: f64,
+    pub last: f64,
+    pub error: EquilibriumError,
+}
+
+/// A test's results: every step that held, in load order, and where it stopped short.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KcSweep {
+    pub test: KcTest,
+    pub steps: Vec<KcStep>,
+    pub failures: Vec<KcFailure>,
+}
+
+/// A gradient of the K&C summary: compliant, and the all-rigid value beside it (`None` where
+/// it is infinite).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gradient {
+    pub name: &'static str,
+    pub unit: Unit,
+    pub compliant: Option<f64>,
+    pub kinematic: Option<f64>,
+}
+
+/// Newton iterations one load step may take.
+const ITERATIONS: usize = 25;
+
+/// Halvings of a failing step before the test stops.
+const HALVINGS: usize = 12;
+
+impl KcAxle {
+    /// The system with `test`'s load at `value` (SI) on both wheels.
+    fn loaded(&self, system: &mut System, test: KcTest, value: f64) {
+        for rig in &self.wheels {
+            let wheel = &mut system.wheels[rig.wheel];
+            let base = &self.reference.wheels[rig.wheel];
+            wheel.pad_z = base.pad_z;
+            wheel.patch_force = DVec3::ZERO;
+            wheel.center_force = DVec3::ZERO;
+            wheel.moment = DVec3::ZERO;
+            match test {
+                KcTest::Vertical => wheel.pad_z += value,
+                KcTest::Roll => {
+                    wheel.pad_z += if rig.side == Side::Left {
+                        value
+                    } else {
+                        -value
+                    };
+                }
+                KcTest::Lateral => wheel.patch_force.y = value,
+                KcTest::Braking => wheel.patch_force.x = value,
+                KcTest::Traction => wheel.center_force.x = value,
+                KcTest::Aligning => wheel.moment.z = value,
+            }
+        }
+    }
+
+    /// Runs `test` over `range` (SI), by continuation from the reference state.
+    ///
+    /// # Errors
+    /// A range that cannot be swept.
+    pub fn run(&self, test: KcTest, range: &SweepRange) -> Result<KcSweep, RangeError> {
+        let values = range.values()?;
+        let split = values.partition_point(|v| *v < 0.0);
+        let mut steps = Vec::with_capacity(values.len());
+        let mut failures = Vec::new();
+        let (below, above) = values.split_at(split);
+        for side in [above, below] {
+            let ascending = side.first().is_some_and(|v| *v >= 0.0);
+            let ordered: Vec<f64> = if ascending {
+                side.to_vec()
+            } else {
+                side.iter().rev().copied().collect()
+            };
+            let mut system = self.reference.clone();
+            let mut at = 0.0;
+            let mut walked = Vec::new();
+            for target in ordered {
+                match self.walk(&mut system, test, at, target) {
+                    Ok(()) => {
+                        at = target;
+                        walked.push(self.step(&system, test, target));
+                    }
+                    Err((last, error)) => {
+                        failures.push(KcFailure {
+                            requested: target,
+                            last,
+                            error,
+                        });
+                        break;
+                    }
+                }
+            }
+            if !ascending {
+                walked.reverse();
+                steps.splice(0..0, walked);
+            } else {
+                steps.extend(walked);
+            }
+        }
+        Ok(KcSweep {
+            test,
+            steps,
+            failures,
+        })
+    }
+
+    /// The elastic energy (J: bushings, springs, bar) of the equilibrium under `test`'s load at
+    /// `value` (SI), reached by continuation from the reference state.
+    ///
+    /// # Errors
+    /// Where no equilibrium is found on the way.
+    pub fn elastic_energy_at(&self, test: KcTest, value: f64) -> Result<f64, KcFailure> {
+        let mut system = self.reference.clone();
+        self.walk(&mut system, test, 0.0, value)
+            .map_err(|(last, error)| KcFailure {
+                requested: value,
+                last,
+                error,
+            })?;
+        let mut unloaded = system;
+        for wheel in &mut unloaded.wheels {
+            wheel.patch_force = DVec3::ZERO;
+            wheel.center_force = DVec3::ZERO;
+            wheel.moment = DVec3::ZERO;
+        }
+        unloaded.point_loads.clear();
+        Ok(unloaded.linearise().potential)
+    }
+
+    /// Moves the load from `from` to `to`, halving steps that fail; the last load that held
+    /// and why on failure.
+    fn walk(
+        &self,
+        system: &mut System,
+        test: KcTest,
+        from: f64,
+        to: f64,
+    ) -> Result<(), (f64, EquilibriumError)> {
+        let mut at = from;
+        let mut step = to - from;
+        let mut halvings = 0;
+        while at != to {
+            let next = if (to - at).abs() <= step.abs() {
+                to
+            } else {
+                at + step
+            };
+            let mut trial = system.clone();
+            self.loaded(&mut trial, test, next);
+            match trial.solve(ITERATIONS) {
+                Ok(_) => {
+                    *system = trial;
+                    at = next;
+                }
+                Err(error) => {
+                    halvings += 1;
+                    if halvings > HALVINGS {
+                        return Err((at, error));
+                    }
+                    step *= 0.5;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The rig's readings at a solved state.
+    fn step(&self, system: &System, test: KcTest, load: f64) -> KcStep {
+        let read = |rig: &RigWheel| wheel_reading(system, rig, self.pad_row(rig));
+        KcStep {
+            load,
+            left: read(&self.wheels[0]),
+            right: read(&self.wheels[1]),
+            roll_stiffness: (test == KcTest::Roll).then(|| self.roll_stiffness(system)),
+        }
+    }
+
+    /// The constraint row of a wheel's pad (after every joint's rows).
+    fn pad_row(&self, rig: &RigWheel) -> usize {
+        self.reference.rows() - self.reference.wheels.len() + rig.wheel
+    }
+
+    /// −dM/dφ at a solved roll-test state from the tangent: the pads move d z_L = +1,
+    /// d z_R = −1; dF_z = −dλ_pad; M = Σ y_cp F_z.
+    fn roll_stiffness(&self, system: &System) -> f64 {
+        let pads = self
+            .wheels
+            .map(|w| (w, if w.side == Side::Left { 1.0 } else { -1.0 }));
+        let Some((dxi, dlambda)) = tangent(system, &[], &pads.map(|(w, s)| (self.pad_row(&w), s)))
+        else {
+            return f64::NAN;
+        };
+        let mut dm = 0.0;
+        let mut dz = [0.0; 2];
+        for (k, (rig, rate)) in pads.iter().enumerate() {
+            let reading = wheel_reading(system, rig, self.pad_row(rig));
+            let dfz = -dlambda[self.pad_row(rig)];
+            let dy = patch_rate(system, rig, &dxi).y;
+            dm += dy * reading.vertical_force + reading.contact_patch.y * dfz;
+            dz[k] = *rate;
+        }
+        let (zl, zr) = (
+            wheel_reading(system, &self.wheels[0], self.pad_row(&self.wheels[0]))
+                .contact_patch
+                .z,
+            wheel_reading(system, &self.wheels[1], self.pad_row(&self.wheels[1]))
+                .contact_patch
+                .z,
+        );
+        let ratio = (zr - zl) / self.track;
+        let dphi = (dz[1] - dz[0]) / self.track / (1.0 + ratio * ratio);
+        -dm / dphi
+    }
+}
+
+/// A wheel's readings at a solved state.
+fn wheel_reading(system: &System, rig: &RigWheel, pad_row: usize) -> KcWheel {
+    let wheel = &system.wheels[rig.wheel];
+    let pose = system.poses[wheel.knuckle];
+    let spin = left_frame(rig.side, pose.vector(wheel.spin));
+    let (patch, center, _) = system.patch(wheel);
+    KcWheel {
+        toe: spin.x.atan2(spin.y),
+        camber: (-spin.z).asin(),
+        wheel_center_delta: center - rig.design_center,
+        contact_patch: patch,
+        vertical_force: -system.multipliers.get(pad_row).copied().unwrap_or(0.0),
+    }
+}
+
+/// A vehicle-frame vector of a wheel seen in that wheel's left frame (the right mirrored).
+fn left_frame(side: Side, v: DVec3) -> DVec3 {
+    match side {
+        Side::Left => v,
+        Side::Right => DVec3::new(v.x, -v.y, v.z),
+    }
+}
+
+/// The knuckle twist of a wheel within a system-wide twist vector.
+fn knuckle_twist(system: &System, rig: &RigWheel, dxi: &DVector<f64>) -> (DVec3, DVec3) {
+    let k = system.wheels[rig.wheel].knuckle;
+    let at = |i: usize| DVec3::new(dxi[6 * k + i], dxi[6 * k + i + 1], dxi[6 * k + i + 2]);
+    (at(0), at(3))
+}
+
+/// The rate of a wheel's contact patch for a system twist rate `dxi`.
+fn patch_rate(system: &System, rig: &RigWheel, dxi: &DVector<f64>) -> DVec3 {
+    let wheel = &system.wheels[rig.wheel];
+    let (_, center, offset) = system.patch(wheel);
+    let (omega, v) = knuckle_twist(system, rig, dxi);
+    let turn = DVec3::new(
+        DVec3::from_array(offset[0].grad).dot(omega),
+        DVec3::from_array(offset[1].grad).dot(omega),
+        DVec3::from_array(offset[2].grad).dot(omega),
+    );
+    v + omega.cross(center) + turn
+}
+
+/// Rates of toe and camber (rad per unit) and of the wheel centre for a system twist rate.
+fn angle_rates(system: &System, rig: &RigWheel, dxi: &DVector<f64>) -> (f64, f64, DVec3) {
+    let wheel = &system.wheels[rig.wheel];
+    let pose = system.poses[wheel.knuckle];
+    let (omega, v) = knuckle_twist(system, rig, dxi);
+    let spin = pose.vector(wheel.spin);
+    let s = left_frame(rig.side, spin);
+    let ds = left_frame(rig.side, omega.cross(spin));
+    let toe = (s.y * ds.x - s.x * ds.y) / (s.x * s.x + s.y * s.y);
+    let camber = -ds.z / (1.0 - s.z * s.z).sqrt();
+    let center = pose.point(wheel.center);
+    (toe, camber, v + omega.cross(center))
+}
+
+/// The state's rate of change (dξ, dλ) for a unit load rate: `forces` are (part index, force
+/// rate at a twist slot: the derivative of −∇φ), `pads` (pad row, d pad_z). Solves the
+/// equilibrium's tangent system (implicit function theorem):
+///
+/// ```text
+/// [ ∇²L  Gᵀ ] [dξ]   [ −∂∇φ/∂p ]
+/// [ G    0  ] [dλ] = [ ∂pad/∂p  ]
+/// ```
+fn tangent(
+    system: &System,
+    forces: &[(usize, f64)],
+    pads: &[(usize, f64)],
+) -> Option<(DVector<f64>, DVector<f64>)> {
+    let lin = system.linearise();
+    let n = lin.gradient.len();
+    let m = lin.residual.len();
+    let mut kkt = nalgebra::DMatrix::zeros(n + m, n + m);
+    kkt.view_mut((0, 0), (n, n)).copy_from(&lin.hessian);
+    kkt.view_mut((0, n), (n, m))
+        .copy_from(&lin.jacobian.transpose());
+    kkt.view_mut((n, 0), (m, n)).copy_from(&lin.jacobian);
+    let mut rhs = DVector::zeros(n + m);
+    for &(slot, value) in forces {
+        rhs[slot] += value;
+    }
+    for &(row, value) in pads {
+        rhs[n + row] += value;
+    }
+    let x = kkt.lu().solve(&rhs)?;
+    x.iter()
+        .all(|v| v.is_finite())
+        .then(|| (x.rows(0, n).into_owned(), x.rows(n, m).into_owned()))
+}
+
+/// The force-rate vector of a unit force `direction` at both wheels' contact patches (−∂∇φ/∂F
+/// = ∇(direction·cp)), or at their wheel centres.
+fn load_rates(
+    system: &System,
+    wheels: &[RigWheel; 2],
+    direction: DVec3,
+    at_center: bool,
+) -> Vec<(usize, f64)> {
+    let mut out = Vec::new();
+    for rig in wheels {
+        let wheel = &system.wheels[rig.wheel];
+        let k = wheel.knuckle;
+        let (_, center, offset) = system.patch(wheel);
+        // ∂(c·cp)/∂ω = center × c + Σ c_k ∇offset_k (patch), center × c (centre); ∂/∂v = c.
+        let mut omega = center.cross(direction);
+        if !at_center {
+            for (i, jet) in offset.iter().enumerate() {
+                omega += DVec3::from_array(jet.grad) * direction[i];
+            }
+        }
+        for i in 0..3 {
+            out.push((6 * k + i, omega[i]));
+            out.push((6 * k + 3 + i, direction[i]));
+        }
+    }
+    out
+}
+
+/// The gradients of `axle` (its reference state): compliance steer and camber, lateral
+/// stiffness, brake steer, recession, aligning steer, wheel rate and roll stiffness, left wheel,
+/// SI; `None` where infinite.
+fn slopes(axle: &KcAxle) -> [Option<f64>; 8] {
+    let system = &axle.reference;
+    let left = &axle.wheels[0];
+    let lateral = tangent(
+        system,
+        &load_rates(system, &axle.wheels, DVec3::Y, false),
+        &[],
+    );
+    let braking = tangent(
+        system,
+        &load_rates(system, &axle.wheels, DVec3::X, false),
+        &[],
+    );
+    let moments: Vec<(usize, f64)> = axle
+        .wheels
+        .iter()
+        .map(|w| (6 * system.wheels[w.wheel].knuckle + 2, 1.0))
+        .collect();
+    let aligning = tangent(system, &moments, &[]);
+    let pads: Vec<(usize, f64)> = axle.wheels.iter().map(|w| (axle.pad_row(w), 1.0)).collect();
+    let vertical = tangent(system, &[], &pads);
+    let mut out = [None; 8];
+    if let Some((dxi, _)) = &lateral {
+        let (toe, camber, _) = angle_rates(system, left, dxi);
+        out[0] = Some(toe);
+        out[1] = Some(camber);
+        let dy = patch_rate(system, left, dxi).y;
+        out[2] = (dy.abs() > 1e-15).then(|| 1.0 / dy);
+    }
+    if let Some((dxi, _)) = &braking {
+        let (toe, _, center) = angle_rates(system, left, dxi);
+        out[3] = Some(toe);
+        out[4] = Some(center.x);
+    }
+    if let Some((dxi, _)) = &aligning {
+        out[5] = Some(angle_rates(system, left, dxi).0);
+    }
+    if let Some((_, dlambda)) = &vertical {
+        out[6] = Some(-dlambda[axle.pad_row(left)]);
+    }
+    out[7] = Some(axle.roll_stiffness(system));
+    out
+}
+
+/// The K&C summary of an axle: every gradient, compliant and all-rigid.
+///
+/// # Errors
+/// No such axle, or one that cannot be put on the rig.
+pub fn gradients(design: &Design, position: AxlePosition) -> Result<Vec<Gradient>, KcError> {
+    let compliant = slopes(&KcAxle::from_design(design, position)?);
+    let rigid = slopes(&KcAxle::rigid(design, position)?);
+    let names: [(&str, Unit); 8] = [
+        ("compliance_steer_deg_per_kn", Unit::DegPerKn),
+        ("compliance_camber_deg_per_kn", Unit::DegPerKn),
+        ("lateral_stiffness_n_per_mm", Unit::NPerMm),
+        ("brake_steer_deg_per_kn", Unit::DegPerKn),
+        ("recession_mm_per_kn", Unit::MmPerKn),
+        ("aligning_steer_deg_per_100nm", Unit::DegPer100Nm),
+        ("wheel_rate_n_per_mm", Unit::NPerMm),
+        ("roll_stiffness_nm_per_deg", Unit::NmPerDeg),
+    ];
+    Ok(names
+        .iter()
+        .enumerate()
+        .map(|(k, (name, unit))| {
+            // The all-rigid mechanism does not comply: 0 for the compliance gradients,
+            // infinite lateral stiffness; its own wheel rate and roll stiffness.
+            let kinematic = match k {
+                0 | 1 | 3 | 4 | 5 => Some(0.0),
+                2 => None,
+                _ => rigid[k].map(|v| unit.from_si(v)),
+            };
+            Gradient {
+                name,
+                unit: *unit,
+                compliant: compliant[k].map(|v| unit.from_si(v)),
+                kinematic,
+            }
+        })
+        .collect())
+}

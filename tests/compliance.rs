@@ -1,0 +1,405 @@
+//! The K&C rig against what can be derived by hand: the all-rigid axle is the kinematic
+//! sweep, a stiff subframe is no subframe, mirror symmetry, the bar adds the ride module's roll
+//! rate, the load's work is the stored energy, bad data is an error that names it.
+
+mod common;
+
+use common::{axle, presets, sweep};
+use hardpoint::compliance::{KcAxle, KcTest, gradients};
+use hardpoint::kinematics::{
+    AxlePosition, BushingForm, BushingSpec, Design, Motion, PointId, SubframeSpec, SweepRange,
+    TravelReference,
+};
+
+/// A production-like rubber bushing (N/m, N·m/rad): radial 6000 N/mm, axial 900 N/mm,
+/// conical 30 N·m/deg, torsional 3 N·m/deg.
+fn rubber(scale: f64) -> BushingSpec {
+    let per_deg = 180.0 / std::f64::consts::PI;
+    BushingSpec {
+        form: BushingForm::Axisymmetric {
+            radial: 6.0e6 * scale,
+            axial: 9.0e5 * scale,
+            conical: 30.0 * per_deg * scale,
+            torsional: 3.0 * per_deg,
+            axis: None,
+        },
+        curves: Default::default(),
+    }
+}
+
+/// The saloon with rubber bushings at the four arm inner points of the front axle.
+fn bushed_saloon(scale: f64) -> Design {
+    let (_, mut design) = presets().into_iter().next().expect("saloon");
+    let front = design.front.as_mut().expect("front");
+    use PointId::*;
+    front.compliance.bushings = [LcaFront, LcaRear, UcaFront, UcaRear]
+        .map(|p| (p, rubber(scale)))
+        .to_vec();
+    design
+}
+
+fn range(half: f64, steps: f64) -> SweepRange {
+    SweepRange {
+        from: -half,
+        to: half,
+        step: half / steps,
+    }
+}
+
+#[test]
+fn the_all_rigid_axle_on_the_rig_is_the_kinematic_sweep() {
+    for (name, design) in presets() {
+        for position in [AxlePosition::Front, AxlePosition::Rear] {
+            if design.axle(position).is_none() {
+                continue;
+            }
+            let rig = KcAxle::rigid(&design, position).expect("on the rig");
+            let kc = rig.run(KcTest::Vertical, &range(0.06, 6.0)).expect("runs");
+            let kinematic = sweep(
+                &axle(&design, position),
+                Motion::Bump,
+                -60.0,
+                60.0,
+                10.0,
+                TravelReference::ContactPatch,
+            );
+            assert!(kc.failures.is_empty(), "{name}: {:?}", kc.failures);
+            assert_eq!(kc.steps.len(), kinematic.steps.len(), "{name}");
+            for (a, b) in kc.steps.iter().zip(&kinematic.steps) {
+                assert!((a.load - b.input).abs() < 1e-12);
+                let (l, m) = (&a.left, &b.metrics.left);
+                assert!(
+                    (l.toe - m.toe).abs() < 1e-10,
+                    "{name} {position:?} toe at {}",
+                    a.load
+                );
+                assert!((l.camber - m.camber).abs() < 1e-10, "{name} camber");
+                let dz = l.wheel_center_delta.z
+                    - (m.wheel_center.z
+                        - kinematic
+                            .design_step()
+                            .expect("design")
+                            .metrics
+                            .left
+                            .wheel_center
+                            .z);
+                assert!(dz.abs() < 1e-10, "{name} wheel centre {dz}");
+                assert!(
+                    (l.contact_patch - m.contact_patch).length() < 1e-10,
+                    "{name} patch"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn very_stiff_bushings_except_the_arms_own_hinge_are_the_kinematic_axle() {
+    // Every rate ×1e9 of production rubber but the torsional one about the arm's own pivot
+    // axis (which would lock the hinge): the toe and camber curves are the kinematic ones.
+    let stiff = bushed_saloon(1e9);
+    let rigid = KcAxle::rigid(&stiff, AxlePosition::Front).expect("rigid");
+    let compliant = KcAxle::from_design(&stiff, AxlePosition::Front).expect("compliant");
+    let r = rigid.run(KcTest::Roll, &range(0.08, 4.0)).expect("runs");
+    let c = compliant
+        .run(KcTest::Roll, &range(0.08, 4.0))
+        .expect("runs");
+    assert!(
+        r.failures.is_empty() && c.failures.is_empty(),
+        "{:?} {:?}",
+        r.failures,
+        c.failures
+    );
+    assert_eq!(r.steps.len(), c.steps.len());
+    for (a, b) in r.steps.iter().zip(&c.steps) {
+        assert!(
+            (a.left.toe - b.left.toe).abs() < 1e-7,
+            "toe {} vs {}",
+            a.left.toe,
+            b.left.toe
+        );
+        assert!((a.left.camber - b.left.camber).abs() < 1e-7);
+    }
+}
+
+#[test]
+fn lateral_force_steers_a_bushed_axle_and_mirror_symmetry_holds() {
+    let design = bushed_saloon(1.0);
+    let rig = KcAxle::from_design(&design, AxlePosition::Front).expect("on the rig");
+    let kc = rig.run(KcTest::Lateral, &range(3000.0, 6.0)).expect("runs");
+    assert!(kc.failures.is_empty(), "{:?}", kc.failures);
+    let n = kc.steps.len();
+    for k in 0..n {
+        let (a, b) = (&kc.steps[k], &kc.steps[n - 1 - k]);
+        assert!((a.load + b.load).abs() < 1e-9);
+        // Fy in phase: the left wheel at +F is the mirror image of the right wheel at −F.
+        assert!(
+            (a.left.toe - b.right.toe).abs() < 1e-9,
+            "toe mirror at {}",
+            a.load
+        );
+        assert!((a.left.camber - b.right.camber).abs() < 1e-9);
+        assert!((a.left.wheel_center_delta.y + b.right.wheel_center_delta.y).abs() < 1e-12);
+    }
+    let max = kc.steps.last().expect("steps");
+    assert!(
+        max.left.toe.abs() > 1e-5,
+        "bushings comply: toe {}",
+        max.left.toe
+    );
+    // The compliance-steer gradient is the slope of the curve at zero load.
+    let g = gradients(&design, AxlePosition::Front).expect("gradients");
+    let steer = g
+        .iter()
+        .find(|g| g.name == "compliance_steer_deg_per_kn")
+        .expect("steer");
+    let zero = n / 2;
+    let slope = (kc.steps[zero + 1].left.toe - kc.steps[zero - 1].left.toe)
+        / (kc.steps[zero + 1].load - kc.steps[zero - 1].load);
+    let slope_deg_per_kn = slope.to_degrees() * 1e3;
+    let gradient = steer.compliant.expect("finite");
+    assert!(
+        (gradient - slope_deg_per_kn).abs() < 0.02 * slope_deg_per_kn.abs() + 1e-6,
+        "{gradient} vs the curve's {slope_deg_per_kn}"
+    );
+    assert_eq!(steer.kinematic, Some(0.0));
+}
+
+#[test]
+fn a_subframe_on_very_stiff_mounts_is_no_subframe() {
+    let base = bushed_saloon(1.0);
+    let mut with_subframe = base.clone();
+    let front = with_subframe.front.as_mut().expect("front");
+    let lca_front = front.hardpoints.get(PointId::LcaFront).expect("point");
+    let lca_rear = front.hardpoints.get(PointId::LcaRear).expect("point");
+    front.hardpoints.set(
+        PointId::SubframeFront,
+        lca_front + glam::DVec3::new(0.05, -0.1, 0.0),
+    );
+    front.hardpoints.set(
+        PointId::SubframeRear,
+        lca_rear + glam::DVec3::new(-0.05, -0.1, 0.0),
+    );
+    front.compliance.subframe = Some(SubframeSpec {
+        carries: vec![PointId::LcaFront, PointId::LcaRear],
+        mounts: vec![PointId::SubframeFront, PointId::SubframeRear],
+    });
+    for mount in [PointId::SubframeFront, PointId::SubframeRear] {
+        let mut spec = rubber(1e7);
+        if let BushingForm::Axisymmetric { torsional, .. } = &mut spec.form {
+            *torsional *= 1e7;
+        }
+        front.compliance.bushings.push((mount, spec));
+    }
+    front.compliance.bushings.sort_by_key(|(p, _)| *p);
+    let plain = KcAxle::from_design(&base, AxlePosition::Front).expect("plain");
+    let framed = KcAxle::from_design(&with_subframe, AxlePosition::Front).expect("subframe");
+    let a = plain
+        .run(KcTest::Lateral, &range(3000.0, 3.0))
+        .expect("runs");
+    let b = framed
+        .run(KcTest::Lateral, &range(3000.0, 3.0))
+        .expect("runs");
+    for (p, q) in a.steps.iter().zip(&b.steps) {
+        assert!(
+            (p.left.toe - q.left.toe).abs() < 1e-7,
+            "{} vs {}",
+            p.left.toe,
+            q.left.toe
+        );
+        assert!((p.left.camber - q.left.camber).abs() < 1e-7);
+    }
+    // And soft mounts change the answer.
+    let mut soft = with_subframe.clone();
+    for (p, spec) in &mut soft.front.as_mut().expect("front").compliance.bushings {
+        if matches!(p, PointId::SubframeFront | PointId::SubframeRear) {
+            *spec = rubber(0.5);
+        }
+    }
+    let c = KcAxle::from_design(&soft, AxlePosition::Front)
+        .expect("soft")
+        .run(KcTest::Lateral, &range(3000.0, 3.0))
+        .expect("runs");
+    let last = |s: &hardpoint::compliance::KcSweep| s.steps.last().expect("step").left.toe;
+    assert!((last(&c) - last(&a)).abs() > 1e-5, "soft mounts comply");
+}
+
+#[test]
+fn the_bar_adds_the_ride_modules_roll_rate_in_the_roll_test() {
+    let (_, design) = presets().into_iter().next().expect("saloon");
+    let mut no_bar = design.clone();
+    let front = no_bar.front.as_mut().expect("front");
+    if let Some(e) = &mut front.elastics {
+        e.arb = None;
+    }
+    let roll = |d: &Design| {
+        let rig = KcAxle::rigid(d, AxlePosition::Front).expect("rig");
+        let s = rig.run(KcTest::Roll, &range(0.001, 1.0)).expect("runs");
+        s.steps[1].roll_stiffness.expect("roll test")
+    };
+    let with = roll(&design);
+    let without = roll(&no_bar);
+    // The ride module: K_φ,arb = K_θ (MR t / ℓ)², t the static track at the contact patches.
+    let arb = design
+        .front
+        .as_ref()
+        .and_then(|a| a.elastics?.arb)
+        .expect("bar");
+    let k_theta = match arb.bar {
+        hardpoint::kinematics::BarSpec::Rate(r) => r,
+        hardpoint::kinematics::BarSpec::Round {
+            diameter,
+            inner_diameter,
+            active_length,
+            shear_modulus,
+        } => {
+            shear_modulus * std::f64::consts::PI * (diameter.powi(4) - inner_diameter.powi(4))
+                / 32.0
+                / active_length
+        }
+    };
+    let track = axle(&design, AxlePosition::Front).static_track();
+    let expected = k_theta * (arb.motion_ratio * track / arb.lever_arm).powi(2);
+    // The bar acts on the wheel centres, the rig moves the pads: the same travel to within
+    // the wheel centre's rate per pad travel (1 − O(camber × camber gain × R)).
+    assert!(
+        ((with - without) - expected).abs() < 2e-3 * expected,
+        "bar adds {} N·m/rad, the ride module says {expected}",
+        with - without
+    );
+}
+
+#[test]
+fn the_work_of_the_lateral_load_is_the_energy_stored() {
+    // No spring preload (static load 0): the bushings start unloaded, so the work of Fy along
+    // the contact patches' path equals the elastic energy stored (trapezoid rule, fine steps).
+    let design = bushed_saloon(1.0);
+    let rig = KcAxle::from_design(&design, AxlePosition::Front).expect("rig");
+    let s = rig
+        .run(
+            KcTest::Lateral,
+            &SweepRange {
+                from: 0.0,
+                to: 2000.0,
+                step: 20.0,
+            },
+        )
+        .expect("runs");
+    let mut work = 0.0;
+    for pair in s.steps.windows(2) {
+        for (a, b) in [
+            (&pair[0].left, &pair[1].left),
+            (&pair[0].right, &pair[1].right),
+        ] {
+            let f = 0.5 * (pair[0].load + pair[1].load);
+            work += f * (b.contact_patch.y - a.contact_patch.y);
+        }
+    }
+    let stored = rig
+        .elastic_energy_at(KcTest::Lateral, 2000.0)
+        .expect("solves")
+        - rig.elastic_energy_at(KcTest::Lateral, 0.0).expect("solves");
+    assert!(stored > 0.0);
+    assert!(
+        (work - stored).abs() < 1e-3 * stored,
+        "work {work} J, stored {stored} J"
+    );
+}
+
+#[test]
+fn bad_compliance_data_is_an_error_naming_it() {
+    let (_, design) = presets().into_iter().next().expect("saloon");
+    let text = hardpoint::io::write_design(&design);
+    let with = |extra: &str| format!("{text}\n{extra}\n");
+    let cases = [
+        (
+            "[front.bushings.lca_outer]\nradial_n_per_mm = 1\naxial_n_per_mm = 1\nconical_nm_per_deg = 1\ntorsional_nm_per_deg = 1",
+            "front.bushings.lca_outer",
+            "no joint of this axle",
+        ),
+        (
+            "[front.bushings.lca_front]\nradial_n_per_mm = 0\naxial_n_per_mm = 1\nconical_nm_per_deg = 1\ntorsional_nm_per_deg = 1",
+            "front.bushings.lca_front.radial_n_per_mm",
+            "outside",
+        ),
+        (
+            "[front.bushings.lca_front]\nradial_n_per_mm = 5\naxial_n_per_mm = 1",
+            "front.bushings.lca_front",
+            "expected",
+        ),
+        (
+            "[front.subframe]\ncarries = [\"lca_front\"]\nmounts = [\"subframe_front\"]",
+            "front.bushings.subframe_front",
+            "needs a bushing",
+        ),
+        (
+            "[front.subframe]\ncarries = [\"lca_outer\"]\nmounts = [\"subframe_front\"]",
+            "front.subframe.carries",
+            "not on the body",
+        ),
+        (
+            "[front.kc]\nrack_on = \"subframe\"",
+            "front.kc.rack_on",
+            "no [subframe]",
+        ),
+    ];
+    for (extra, key, says) in cases {
+        let err = hardpoint::io::parse_design(&with(extra))
+            .expect_err(extra)
+            .to_string();
+        assert!(
+            err.contains(key) && err.contains(says) && err.contains("line "),
+            "{extra}: {err}"
+        );
+    }
+}
+
+#[test]
+fn compliance_data_round_trips_through_the_design_file() {
+    let mut design = bushed_saloon(1.0);
+    let front = design.front.as_mut().expect("front");
+    front.compliance.static_load = 4200.0;
+    front.compliance.bushings.push((
+        PointId::TierodInner,
+        BushingSpec {
+            form: BushingForm::Orthotropic {
+                frame_x: glam::DVec3::X,
+                frame_y: glam::DVec3::new(0.0, 0.8, 0.6),
+                translational: [1.5e6, 5e6, 5e6],
+                rotational: [100.0, 1400.0, 1400.0],
+            },
+            curves: [
+                None,
+                Some(vec![
+                    (-0.006, -20000.0),
+                    (-0.002, -9000.0),
+                    (0.0, 0.0),
+                    (0.002, 9000.0),
+                    (0.006, 20000.0),
+                ]),
+                None,
+                None,
+                None,
+                None,
+            ],
+        },
+    ));
+    front.compliance.bushings.sort_by_key(|(p, _)| *p);
+    let text = hardpoint::io::write_design(&design);
+    let back = hardpoint::io::parse_design(&text).expect("reads back");
+    let (a, b) = (
+        &design.front.as_ref().expect("f").compliance,
+        &back.front.as_ref().expect("f").compliance,
+    );
+    assert_eq!(a.static_load, b.static_load);
+    assert_eq!(a.bushings.len(), b.bushings.len());
+    for ((pa, sa), (pb, sb)) in a.bushings.iter().zip(&b.bushings) {
+        assert_eq!(pa, pb);
+        assert_eq!(
+            sa.curves.iter().filter(|c| c.is_some()).count(),
+            sb.curves.iter().filter(|c| c.is_some()).count()
+        );
+    }
+    // The written design is read back to the same numbers to 1e-12 relative.
+    assert_eq!(hardpoint::io::write_design(&back), text);
+}
