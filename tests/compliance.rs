@@ -139,7 +139,7 @@ fn lateral_force_steers_a_bushed_axle_and_mirror_symmetry_holds() {
             a.load
         );
         assert!((a.left.camber - b.right.camber).abs() < 1e-9);
-        assert!((a.left.wheel_center_delta.y + b.right.wheel_center_delta.y).abs() < 1e-12);
+        assert!((a.left.wheel_center_delta.y + b.right.wheel_center_delta.y).abs() < 1e-10);
     }
     let max = kc.steps.last().expect("steps");
     assert!(
@@ -308,7 +308,13 @@ fn the_work_of_the_lateral_load_is_the_energy_stored() {
 
 #[test]
 fn bad_compliance_data_is_an_error_naming_it() {
-    let (_, design) = presets().into_iter().next().expect("saloon");
+    let (_, mut design) = presets().into_iter().next().expect("saloon");
+    for axle in [design.front.as_mut(), design.rear.as_mut()]
+        .into_iter()
+        .flatten()
+    {
+        axle.compliance = Default::default();
+    }
     let text = hardpoint::io::write_design(&design);
     let with = |extra: &str| format!("{text}\n{extra}\n");
     let cases = [

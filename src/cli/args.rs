@@ -41,6 +41,8 @@ pub enum Command {
     Ride(RideArgs),
     /// Handling response: understeer, yaw and roll gains, frequency response.
     Handling(HandlingArgs),
+    /// The K&C rig: one test as CSV, or the compliance gradients (text or JSON).
+    Kc(KcArgs),
 }
 
 /// A design file, or `default`.
@@ -214,6 +216,43 @@ pub struct HandlingArgs {
     #[arg(long, value_parser = finite)]
     pub speed_kph: Option<f64>,
     /// JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum KcTestChoice {
+    Vertical,
+    Roll,
+    Lateral,
+    Braking,
+    Traction,
+    Aligning,
+}
+
+#[derive(Debug, Args)]
+pub struct KcArgs {
+    #[command(flatten)]
+    pub design: DesignArg,
+    #[arg(long, value_enum, default_value = "front")]
+    pub axle: AxleChoice,
+    /// A test, written as CSV; without one, the gradient table.
+    #[arg(long, value_enum)]
+    pub test: Option<KcTestChoice>,
+    /// Start of the load range (mm of pad travel, N, or N·m). Default: −80 mm, −3000 N,
+    /// −300 N·m.
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub from: Option<f64>,
+    /// End of the load range. Default: 80 mm, 3000 N, 300 N·m.
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub to: Option<f64>,
+    /// Load step. Default: a 60th of the default range.
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub step: Option<f64>,
+    /// Write the CSV here (atomically) instead of to standard output.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// The gradients as JSON instead of text.
     #[arg(long)]
     pub json: bool,
 }

@@ -56,6 +56,8 @@ pub enum CliError {
     Ride { path: PathBuf, message: String },
     #[error("{}: {message}", path.display())]
     Handling { path: PathBuf, message: String },
+    #[error("{}: {message}", path.display())]
+    Kc { path: PathBuf, message: String },
     #[error("--out {} is also an input of this command; write to another file", out.display())]
     OutIsInput { out: PathBuf },
     #[error("cannot write to standard output: {0}")]
@@ -101,6 +103,7 @@ pub fn run(command: Command) -> Result<Outcome, CliError> {
         Command::Render(a) => render(a),
         Command::Ride(a) => ride(a),
         Command::Handling(a) => handling(a),
+        Command::Kc(a) => kc(a),
     }
 }
 
@@ -477,6 +480,92 @@ fn handling(a: args::HandlingArgs) -> Result<Outcome, CliError> {
     };
     emit(None, &[], text.as_bytes())?;
     Ok(Outcome::Done)
+}
+
+/// The K&C rig: a test as CSV (exit 1 when it stops short), or the gradient table.
+fn kc(a: args::KcArgs) -> Result<Outcome, CliError> {
+    use crate::compliance::{KcAxle, KcTest, gradients};
+    use args::KcTestChoice;
+    let (design, path) = load(&a.design.design)?;
+    let position = position(a.axle);
+    let failed = |message: String| CliError::Kc {
+        path: path.clone(),
+        message,
+    };
+    let Some(choice) = a.test else {
+        let table = gradients(&design, position).map_err(|e| failed(e.to_string()))?;
+        let text = if a.json {
+            io::kc_report::gradients_json(position.name(), &table)
+        } else {
+            io::kc_report::gradients_text(position.name(), &table)
+        };
+        emit(a.out.as_deref(), &[&path], text.as_bytes())?;
+        return Ok(Outcome::Done);
+    };
+    let test = match choice {
+        KcTestChoice::Vertical => KcTest::Vertical,
+        KcTestChoice::Roll => KcTest::Roll,
+        KcTestChoice::Lateral => KcTest::Lateral,
+        KcTestChoice::Braking => KcTest::Braking,
+        KcTestChoice::Traction => KcTest::Traction,
+        KcTestChoice::Aligning => KcTest::Aligning,
+    };
+    let unit = test.unit();
+    let default = test.default_range();
+    let edge = |v: Option<f64>, d: f64| v.map_or(d, |v| unit.to_si(v));
+    let range = SweepRange {
+        from: edge(a.from, default.from),
+        to: edge(a.to, default.to),
+        step: edge(a.step, default.step),
+    };
+    let limit = match test {
+        KcTest::Vertical | KcTest::Roll => 0.3,
+        _ => 1e5,
+    };
+    for (name, v) in [("from", range.from), ("to", range.to)] {
+        if v.abs() > limit {
+            return Err(CliError::Usage(format!(
+                "--{name} {} {}: the rig takes at most ±{} {}",
+                unit.from_si(v),
+                unit.symbol(),
+                unit.from_si(limit),
+                unit.symbol()
+            )));
+        }
+    }
+    if !(range.step > 0.0 && (range.to - range.from) / range.step <= 10_000.0) {
+        return Err(CliError::Usage(format!(
+            "--step {} {}: the step must be positive and give at most 10000 steps",
+            unit.from_si(range.step),
+            unit.symbol()
+        )));
+    }
+    let rig = KcAxle::from_design(&design, position).map_err(|e| failed(e.to_string()))?;
+    let sweep = rig
+        .run(test, &range)
+        .map_err(|e| CliError::Usage(format!("--from/--to/--step: {e}")))?;
+    emit(
+        a.out.as_deref(),
+        &[&path],
+        io::kc_report::kc_csv(&sweep).as_bytes(),
+    )?;
+    for f in &sweep.failures {
+        warn(&format!(
+            "{} axle, {} test: no equilibrium at {} {} (the last at {} {}): {}",
+            position.name(),
+            test.name(),
+            unit.from_si(f.requested),
+            unit.symbol(),
+            unit.from_si(f.last),
+            unit.symbol(),
+            f.error
+        ));
+    }
+    Ok(if sweep.failures.is_empty() {
+        Outcome::Done
+    } else {
+        Outcome::Partial
+    })
 }
 
 /// A metric for people: a number to `decimals`, or `—` and the reason.

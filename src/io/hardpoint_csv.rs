@@ -8,7 +8,7 @@
 
 use std::collections::BTreeMap;
 
-use crate::kinematics::{Hardpoints, PointId, Side, Topology};
+use crate::kinematics::{Hardpoints, Part, PointId, Side, Topology};
 use crate::units::point_mm_to_m;
 
 use super::number::format_mm;
@@ -147,7 +147,11 @@ pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<Hardpoint
             });
         }
         let name = fields[0];
-        let Some(point) = PointId::from_name(name).filter(|p| topology.knows_point(*p)) else {
+        // Subframe mounts are hardpoints of any axle with a subframe: the design says whether
+        // it has one.
+        let Some(point) = PointId::from_name(name)
+            .filter(|p| topology.knows_point(*p) || p.part() == Part::Subframe)
+        else {
             return Err(TableError::UnknownPoint {
                 line,
                 name: name.to_owned(),

@@ -7,6 +7,7 @@ pub mod files;
 pub mod handling_json;
 pub mod hardpoint_csv;
 pub mod json;
+pub mod kc_report;
 pub mod number;
 pub mod png_image;
 pub mod presets;

@@ -9,6 +9,10 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("saloon", include_str!("../../presets/saloon.toml")),
     ("hatchback", include_str!("../../presets/hatchback.toml")),
     (
+        "saloon_subframe",
+        include_str!("../../presets/saloon_subframe.toml"),
+    ),
+    (
         "formula_student",
         include_str!("../../presets/formula_student.toml"),
     ),

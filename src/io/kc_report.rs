@@ -1,0 +1,92 @@
+//! The `kc` command's output: a test as CSV (CONVENTIONS.md "Compliance and K&C": the load
+//! column first, then the left wheel's readings at the deflected state) and the gradient table
+//! as text or JSON.
+
+use std::fmt::Write as _;
+
+use serde_json::{Map, Value, json};
+
+use crate::compliance::{Gradient, KcSweep, KcTest};
+use crate::units::Unit;
+
+/// The CSV header of a test.
+pub fn kc_columns(test: KcTest) -> Vec<&'static str> {
+    let mut columns = vec![
+        test.load_column(),
+        "toe_deg",
+        "camber_deg",
+        "wheel_center_dx_mm",
+        "wheel_center_dy_mm",
+        "wheel_center_dz_mm",
+        "vertical_force_n",
+    ];
+    if test == KcTest::Roll {
+        columns.push("roll_stiffness_nm_per_deg");
+    }
+    columns
+}
+
+/// A number in its shortest round-trip form (`-0` as `0`).
+fn number(v: f64) -> String {
+    if v.is_finite() {
+        format!("{}", v + 0.0)
+    } else {
+        String::new()
+    }
+}
+
+/// The test as CSV, left wheel, in edge units.
+pub fn kc_csv(sweep: &KcSweep) -> String {
+    let mut out = kc_columns(sweep.test).join(",");
+    out.push('\n');
+    for step in &sweep.steps {
+        let w = &step.left;
+        let mm = |v: f64| number(Unit::Mm.from_si(v));
+        let mut fields = vec![
+            number(sweep.test.unit().from_si(step.load)),
+            number(Unit::Deg.from_si(w.toe)),
+            number(Unit::Deg.from_si(w.camber)),
+            mm(w.wheel_center_delta.x),
+            mm(w.wheel_center_delta.y),
+            mm(w.wheel_center_delta.z),
+            number(w.vertical_force),
+        ];
+        if let Some(k) = step.roll_stiffness {
+            fields.push(number(Unit::NmPerDeg.from_si(k)));
+        }
+        let _ = writeln!(out, "{}", fields.join(","));
+    }
+    out
+}
+
+/// The gradient table for people.
+pub fn gradients_text(axle: &str, gradients: &[Gradient]) -> String {
+    let mut out = format!(
+        "{axle} axle K&C gradients (left wheel, slope at zero added load)\n\n  {:<32} {:>12} {:>12}\n",
+        "", "compliant", "all-rigid"
+    );
+    let show = |v: Option<f64>| v.map_or("∞".to_owned(), |v| format!("{v:.4}"));
+    for g in gradients {
+        let _ = writeln!(
+            out,
+            "  {:<32} {:>12} {:>12}",
+            g.name,
+            show(g.compliant),
+            show(g.kinematic)
+        );
+    }
+    out
+}
+
+/// The gradient table as JSON: `{"axle": .., "gradients": {name: {"compliant": x,
+/// "kinematic": y_or_null}}}` (null = infinite).
+pub fn gradients_json(axle: &str, gradients: &[Gradient]) -> String {
+    let mut table = Map::new();
+    for g in gradients {
+        table.insert(
+            g.name.to_owned(),
+            json!({"compliant": g.compliant, "kinematic": g.kinematic}),
+        );
+    }
+    super::json::pretty(&json!({"axle": axle, "gradients": Value::Object(table)}))
+}
