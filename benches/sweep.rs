@@ -80,5 +80,32 @@ fn csv(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, sweeps, full_update, csv);
+/// The K&C rig: one test of 61 load steps on a double-wishbone axle with 8 arm bushings and a
+/// 4-mount subframe (saloon_subframe front), the whole suite (6 tests, both axles), and the
+/// gradient table.
+fn kc(c: &mut Criterion) {
+    use hardpoint::compliance::{KcAxle, KcTest, gradients};
+    let design = preset("saloon_subframe")
+        .expect("preset exists")
+        .expect("preset parses");
+    let front = KcAxle::from_design(&design, AxlePosition::Front).expect("rig");
+    c.bench_function("kc/lateral_61/saloon_subframe_front", |b| {
+        b.iter(|| front.run(KcTest::Lateral, &KcTest::Lateral.default_range()))
+    });
+    let rear = KcAxle::from_design(&design, AxlePosition::Rear).expect("rig");
+    c.bench_function("kc/suite_6_tests_both_axles/saloon_subframe", |b| {
+        b.iter(|| {
+            for axle in [&front, &rear] {
+                for test in KcTest::ALL {
+                    black_box(axle.run(test, &test.default_range()).expect("runs"));
+                }
+            }
+        })
+    });
+    c.bench_function("kc/gradients/saloon_subframe_front", |b| {
+        b.iter(|| gradients(black_box(&design), AxlePosition::Front))
+    });
+}
+
+criterion_group!(benches, sweeps, full_update, csv, kc);
 criterion_main!(benches);

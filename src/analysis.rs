@@ -449,6 +449,42 @@ pub fn handling_model(
     analysis: &Analysis,
     speed: f64,
 ) -> Result<crate::handling::HandlingModel, HandlingInputError> {
+    let compliance = [AxlePosition::Front, AxlePosition::Rear].map(|p| {
+        crate::compliance::handling_compliance(design, p)
+            .ok()
+            .flatten()
+    });
+    handling_model_with(design, analysis, speed, compliance)
+}
+
+/// The handling model with every axle's joints ideal: the kinematic figures only (the
+/// `[handling]` steer compliance, the ride module's roll rates).
+///
+/// # Errors
+/// As [`handling_model`].
+pub fn rigid_handling_model(
+    design: &Design,
+    analysis: &Analysis,
+    speed: f64,
+) -> Result<crate::handling::HandlingModel, HandlingInputError> {
+    handling_model_with(design, analysis, speed, [None, None])
+}
+
+/// The handling model with each axle's K&C figures where given. A compliant axle's effective
+/// cornering stiffness, from F = C₀(α − e F) + C_γ γ with γ = k F per tyre pair,
+///
+/// ```text
+/// C = C₀ / (1 + C₀ e − 2 C_γ k)
+/// ```
+/// (C₀ both tyres, C_γ per tyre, e the steer and k the camber per axle force); the design's
+/// `[handling]` steer compliance, when not zero, overrides the rig's e. Its roll stiffness
+/// replaces the ride module's springs and bar.
+fn handling_model_with(
+    design: &Design,
+    analysis: &Analysis,
+    speed: f64,
+    compliance: [Option<crate::compliance::AxleCompliance>; 2],
+) -> Result<crate::handling::HandlingModel, HandlingInputError> {
     use crate::handling::{AxleHandling, HandlingModel};
     let h = design
         .vehicle
@@ -476,6 +512,7 @@ pub fn handling_model(
         .and_then(|m| m.roll_inertia)
         .unwrap_or(0.0)
         + sprung * report.roll_arm.powi(2);
+    let compliance_of = compliance;
     let mut damping = 0.0;
     let mut axles = Vec::with_capacity(2);
     for (k, position) in [AxlePosition::Front, AxlePosition::Rear]
@@ -503,7 +540,17 @@ pub fn handling_model(
             (2.0 * h.rear_cornering_stiffness, h.rear_steer_compliance)
         };
         let loaded = c0 * (1.0 - h.load_sensitivity * (transfer / static_load).powi(2)).max(0.05);
-        let cornering_stiffness = loaded / (1.0 + loaded * compliance);
+        let cornering_stiffness = match compliance_of[k] {
+            Some(kc) => {
+                let steer = if compliance != 0.0 {
+                    compliance
+                } else {
+                    kc.steer
+                };
+                loaded / (1.0 + loaded * steer - 2.0 * h.camber_stiffness * kc.camber)
+            }
+            None => loaded / (1.0 + loaded * compliance),
+        };
         if let (Some(c), Some(mr)) = (elastics[k].damper_rate, geometry[k].damper_motion_ratio) {
             damping += c * mr * mr * t * t / 2.0;
         }
@@ -523,7 +570,11 @@ pub fn handling_model(
         yaw_inertia: h.yaw_inertia,
         roll_inertia,
         product_inertia: h.roll_yaw_product,
-        roll_stiffness: report.front.roll_rate() + report.rear.roll_rate(),
+        roll_stiffness: [&report.front, &report.rear]
+            .iter()
+            .zip(compliance_of)
+            .map(|(ride, kc)| kc.map_or(ride.roll_rate(), |kc| kc.roll_stiffness))
+            .sum(),
         roll_damping: damping,
         steering_ratio: h.steering_ratio,
         front: axles[0],

@@ -246,3 +246,49 @@ fn render_writes_a_png_of_the_requested_size() {
     ]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn kc_writes_a_test_as_csv_and_the_gradients_as_text_or_json() {
+    let out = hardpoint(&["kc", "presets/saloon_subframe.toml", "--test", "lateral"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some(
+            "fy_n,toe_deg,camber_deg,wheel_center_dx_mm,wheel_center_dy_mm,wheel_center_dz_mm,vertical_force_n"
+        )
+    );
+    assert_eq!(text.lines().count(), 62, "61 load steps and a header");
+    assert!(
+        text.lines().any(|l| l.starts_with("-3000,"))
+            && text.lines().any(|l| l.starts_with("3000,"))
+    );
+    let out = hardpoint(&[
+        "kc", "default", "--test", "roll", "--from", "-40", "--to", "40", "--step", "20",
+    ]);
+    let text = stdout(&out);
+    assert!(
+        text.starts_with("travel_mm,") && text.contains("roll_stiffness_nm_per_deg"),
+        "{text}"
+    );
+    assert_eq!(text.lines().count(), 6);
+    let out = hardpoint(&["kc", "default", "--axle", "rear", "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let json: serde_json::Value = serde_json::from_str(&stdout(&out)).expect("JSON");
+    assert_eq!(json["axle"], "rear");
+    let steer = &json["gradients"]["compliance_steer_deg_per_kn"];
+    assert!(
+        steer["compliant"].is_f64() && steer["kinematic"] == 0.0,
+        "{steer}"
+    );
+    assert!(json["gradients"]["lateral_stiffness_n_per_mm"]["kinematic"].is_null());
+    let out = hardpoint(&["kc", "default"]);
+    assert!(stdout(&out).contains("compliance_steer_deg_per_kn"));
+    // Bad options are errors naming them.
+    let out = hardpoint(&["kc", "default", "--test", "vertical", "--to", "900"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--to 900 mm"), "{}", stderr(&out));
+    let out = hardpoint(&["kc", "default", "--test", "sideways"]);
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -409,3 +409,54 @@ fn compliance_data_round_trips_through_the_design_file() {
     // The written design is read back to the same numbers to 1e-12 relative.
     assert_eq!(hardpoint::io::write_design(&back), text);
 }
+
+#[test]
+fn the_handling_model_takes_each_axles_compliance_from_the_rig() {
+    use hardpoint::analysis::{Analysis, AnalysisSettings, handling_model, rigid_handling_model};
+    use hardpoint::compliance::handling_compliance;
+    let design = bushed_saloon(1.0);
+    let analysis = Analysis::compute(&design, &AnalysisSettings::default());
+    let speed = 100.0 / 3.6;
+    let rigid = rigid_handling_model(&design, &analysis, speed).expect("rigid");
+    let compliant = handling_model(&design, &analysis, speed).expect("compliant");
+    let h = design.vehicle.handling.expect("handling data");
+    let mut roll = 0.0;
+    for (position, r, c) in [
+        (AxlePosition::Front, rigid.front, compliant.front),
+        (AxlePosition::Rear, rigid.rear, compliant.rear),
+    ] {
+        let kc = handling_compliance(&design, position)
+            .expect("rig")
+            .expect("compliant axle");
+        // F = C₀(α − e F) + 2 C_γ k F  ⇒  C = C₀ / (1 + C₀ e − 2 C_γ k).
+        let c0 = r.cornering_stiffness;
+        let expected = c0 / (1.0 + c0 * kc.steer - 2.0 * h.camber_stiffness * kc.camber);
+        assert!(
+            (c.cornering_stiffness - expected).abs() < 1e-9 * expected,
+            "{position:?}"
+        );
+        assert!(
+            (c.cornering_stiffness - c0).abs() > 1e-3 * c0,
+            "the bushings matter"
+        );
+        roll += kc.roll_stiffness;
+        // The steer figure is half the left wheel's compliance steer per wheel force.
+        let g = gradients(&design, position).expect("gradients");
+        let steer = g[0].compliant.expect("finite").to_radians() / 1e3;
+        assert!((kc.steer - 0.5 * steer).abs() < 1e-12 * steer.abs().max(1e-9));
+    }
+    assert!((compliant.roll_stiffness - roll).abs() < 1e-9 * roll);
+    // Without bushings both models are the same one.
+    let mut plain = design.clone();
+    for axle in [plain.front.as_mut(), plain.rear.as_mut()]
+        .into_iter()
+        .flatten()
+    {
+        axle.compliance.bushings.clear();
+    }
+    let analysis = Analysis::compute(&plain, &AnalysisSettings::default());
+    assert_eq!(
+        handling_model(&plain, &analysis, speed).expect("model"),
+        rigid_handling_model(&plain, &analysis, speed).expect("model")
+    );
+}

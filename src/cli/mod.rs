@@ -473,10 +473,20 @@ fn handling(a: args::HandlingArgs) -> Result<Outcome, CliError> {
     let report = model
         .report()
         .map_err(|e| failed(format!("at {:.1} km/h: {e}", mps_to_kph(speed))))?;
-    let text = if a.json {
-        crate::io::handling_json::handling_json(&design.name, &report)
+    let compliant = [AxlePosition::Front, AxlePosition::Rear]
+        .iter()
+        .any(|p| design.axle(*p).is_some_and(|a| !a.compliance.is_rigid()));
+    let rigid = if compliant {
+        let model = crate::analysis::rigid_handling_model(&design, &analysis, speed)
+            .map_err(|e| failed(e.to_string()))?;
+        Some(model.report().map_err(|e| failed(e.to_string()))?)
     } else {
-        crate::io::handling_json::handling_text(&design.name, &report)
+        None
+    };
+    let text = if a.json {
+        crate::io::handling_json::handling_json(&design.name, &report, rigid.as_ref())
+    } else {
+        crate::io::handling_json::handling_text(&design.name, &report, rigid.as_ref())
     };
     emit(None, &[], text.as_bytes())?;
     Ok(Outcome::Done)

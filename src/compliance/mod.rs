@@ -7,5 +7,8 @@ mod rig;
 pub(crate) mod system;
 
 pub use axle::{KcAxle, KcError};
-pub use rig::{Gradient, KcFailure, KcStep, KcSweep, KcTest, KcWheel, gradients};
+pub use rig::{
+    AxleCompliance, Gradient, KcFailure, KcStep, KcSweep, KcTest, KcWheel, gradients,
+    handling_compliance,
+};
 pub use system::{EquilibriumError, Stiffness};

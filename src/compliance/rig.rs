@@ -532,3 +532,42 @@ pub fn gradients(design: &Design, position: AxlePosition) -> Result<Vec<Gradient
         })
         .collect())
 }
+
+/// What the handling model takes from the rig for one compliant axle (CONVENTIONS.md
+/// "Compliance and K&C"): per newton of the axle's lateral force F (both tyres, in phase),
+/// the steer away from the force and the camber toward it, and the compliant roll stiffness.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxleCompliance {
+    /// Steer of the axle away from its lateral force (rad/N): δ = −e F. The left wheel's
+    /// steer is −toe, so e = ½ d toe_L / d F_y (F_y per wheel = F / 2).
+    pub steer: f64,
+    /// The left wheel's camber per axle force (rad/N, + top out): ½ d camber_L / d F_y; by
+    /// mirror symmetry each wheel leans toward the force by as much.
+    pub camber: f64,
+    /// The axle's roll stiffness on the rig, springs, bar and bushings (N·m/rad).
+    pub roll_stiffness: f64,
+}
+
+/// The rig's figures for the handling model, or `None` for an axle without bushings or
+/// subframe (the kinematic figures stand).
+///
+/// # Errors
+/// An axle that cannot be put on the rig.
+pub fn handling_compliance(
+    design: &Design,
+    position: AxlePosition,
+) -> Result<Option<AxleCompliance>, KcError> {
+    let axle = KcAxle::from_design(design, position)?;
+    if !axle.is_compliant() {
+        return Ok(None);
+    }
+    let s = slopes(&axle);
+    Ok(match (s[0], s[1], s[7]) {
+        (Some(toe), Some(camber), Some(roll)) if roll.is_finite() => Some(AxleCompliance {
+            steer: 0.5 * toe,
+            camber: 0.5 * camber,
+            roll_stiffness: roll,
+        }),
+        _ => None,
+    })
+}

@@ -10,7 +10,15 @@ use crate::units::{mps_to_kph, rad_to_deg};
 
 /// The report as JSON (serde_json: strings escaped, non-finite numbers as `null`). Gains are
 /// per radian of steering-wheel angle; the field names carry their units.
-pub(crate) fn handling_json(design: &str, report: &HandlingReport) -> String {
+///
+/// With `rigid` (the same car with every joint ideal, given when an axle has bushings) a
+/// `compliance_effect` object sets the 0.5 Hz indices side by side: yaw-rate gain f1,
+/// roll-angle gain f2, lateral-acceleration delay f3.
+pub(crate) fn handling_json(
+    design: &str,
+    report: &HandlingReport,
+    rigid: Option<&HandlingReport>,
+) -> String {
     let h = &report.at_half_hz;
     let per_g_deg = |v: f64| rad_to_deg(v * G);
     let response: Vec<Value> = report
@@ -47,11 +55,36 @@ pub(crate) fn handling_json(design: &str, report: &HandlingReport) -> String {
         },
         "frequency_response": response,
     });
+    let mut value = value;
+    if let (Some(rigid), Some(object)) = (rigid, value.as_object_mut()) {
+        object.insert(
+            "compliance_effect".into(),
+            json!({
+                "rigid": indices(rigid),
+                "compliant": indices(report),
+            }),
+        );
+    }
     super::json::pretty(&value)
 }
 
+/// The three 0.5 Hz indices of the subframe study: f1 yaw-rate gain (1/s), f2 roll-angle gain
+/// (deg/g), f3 lateral-acceleration delay (s).
+fn indices(report: &HandlingReport) -> Value {
+    let h = &report.at_half_hz;
+    json!({
+        "f1_yaw_rate_gain_per_s": h.yaw_rate_gain,
+        "f2_roll_angle_gain_deg_per_g": roll_per_g(h),
+        "f3_lateral_acceleration_delay_s": ResponsePoint::delay(h.lateral_acceleration_phase, h.frequency),
+    })
+}
+
 /// The report as text.
-pub(crate) fn handling_text(design: &str, report: &HandlingReport) -> String {
+pub(crate) fn handling_text(
+    design: &str,
+    report: &HandlingReport,
+    rigid: Option<&HandlingReport>,
+) -> String {
     let h = &report.at_half_hz;
     let mut out = format!(
         "{design}: handling at {:.0} km/h\n\n",
@@ -105,5 +138,18 @@ pub(crate) fn handling_text(design: &str, report: &HandlingReport) -> String {
         ResponsePoint::delay(h.lateral_acceleration_phase, h.frequency),
         ResponsePoint::delay(h.yaw_rate_phase, h.frequency)
     );
+    if let Some(rigid) = rigid {
+        let r = &rigid.at_half_hz;
+        let _ = writeln!(
+            out,
+            "  compliance at 0.5 Hz (all-rigid -> with bushings): f1 yaw-rate gain {:.4} -> {:.4} 1/s, f2 roll {:.3} -> {:.3} deg/g, f3 lateral-acceleration delay {:.4} -> {:.4} s",
+            r.yaw_rate_gain,
+            h.yaw_rate_gain,
+            roll_per_g(r),
+            roll_per_g(h),
+            ResponsePoint::delay(r.lateral_acceleration_phase, r.frequency),
+            ResponsePoint::delay(h.lateral_acceleration_phase, h.frequency)
+        );
+    }
     out
 }
