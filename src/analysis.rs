@@ -595,6 +595,8 @@ pub enum FiguresError {
     Handling(#[from] crate::handling::HandlingError),
     #[error("no ride preset is available")]
     NoRidePreset,
+    #[error(transparent)]
+    Kc(#[from] crate::compliance::KcError),
     /// Not computed: the window that shows them is closed.
     #[error("the {0} window is closed")]
     NotShown(&'static str),

@@ -566,3 +566,40 @@ fn moving_a_right_side_point_edits_the_left_mirrored_or_an_override() {
         Some(moved)
     );
 }
+
+#[test]
+fn the_kc_window_shows_the_rig_and_a_typed_bushing_rate_is_one_undo_step() {
+    use hardpoint::kinematics::{BushingForm, PointId};
+    let mut harness = harness();
+    harness.state_mut().view.ui.kc_window = true;
+    harness.run();
+    harness.get_by_label("compliance_steer_deg_per_kn");
+    let steer = |app: &HardpointApp| {
+        let figures = app.kc().expect("K&C figures");
+        figures.gradients[0].compliant.expect("finite")
+    };
+    let before = steer(harness.state());
+    let original = harness.state().design.clone();
+    let front = original.front.as_ref().expect("front");
+    let (point, mut spec) = front.compliance.bushings[0].clone();
+    assert_eq!(point, PointId::LcaFront);
+    if let BushingForm::Axisymmetric { radial, .. } = &mut spec.form {
+        *radial *= 0.25;
+    }
+    harness.state_mut().commands.push(Command::SetBushing {
+        axle: AxlePosition::Front,
+        point,
+        spec: Box::new(spec),
+    });
+    harness.run();
+    let after = steer(harness.state());
+    assert!(
+        (after - before).abs() > 1e-4,
+        "a softer bushing steers more: {before} -> {after}"
+    );
+    harness.snapshot("app_kc_window");
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    assert_eq!(harness.state().design, original, "one undo step");
+    assert!((steer(harness.state()) - before).abs() < 1e-12);
+}

@@ -4,10 +4,12 @@
 //! report (while their windows are open, or when asked for).
 
 use crate::analysis::{Analysis, AnalysisSettings, FiguresError};
+use crate::compliance::{KcAxle, KcError, KcTest, gradients};
 use crate::handling::HandlingReport;
+use crate::kinematics::AxlePosition;
 use crate::kinematics::Design;
 use crate::ride::{RidePreset, apply_preset, olley_checks, ride_report};
-use crate::ui::{RideFigures, UiState};
+use crate::ui::{KcFigures, RideFigures, UiState};
 use crate::units::kph_to_mps;
 
 /// The derived figures of one design, with what they were computed from.
@@ -22,6 +24,8 @@ pub struct Derived {
     ride: (Key, Result<RideFigures, FiguresError>),
     /// The handling report, the revision and the speed (km/h, as bits) it was computed at.
     handling: (Key, Result<HandlingReport, FiguresError>),
+    /// The K&C figures, the revision and the axle and test they are for.
+    kc: (Key, Result<KcFigures, FiguresError>),
 }
 
 /// What a ride or handling figure was computed from: the analysis revision and a setting.
@@ -41,6 +45,7 @@ impl Default for Derived {
             revision: 0,
             ride: (NEVER, Err(FiguresError::NotShown("Ride & roll"))),
             handling: (NEVER, Err(FiguresError::NotShown("Handling"))),
+            kc: (NEVER, Err(FiguresError::NotShown("K&C rig"))),
         }
     }
 }
@@ -65,6 +70,9 @@ impl Derived {
         }
         if ui.handling_window {
             self.handling(design, ui);
+        }
+        if ui.kc_window {
+            self.kc(design, ui);
         }
         !fresh
     }
@@ -98,6 +106,27 @@ impl Derived {
         &self.handling.1
     }
 
+    /// The K&C figures of the table's axle and the window's test, computed now if stale.
+    pub fn kc(&mut self, design: &Design, ui: &UiState) -> &Result<KcFigures, FiguresError> {
+        let position = ui.table_axle.position();
+        let test = ui.kc_test.test();
+        let which = KcTest::ALL.iter().position(|t| *t == test).unwrap_or(0) as u64;
+        let key = (
+            self.revision,
+            which * 2 + u64::from(position == AxlePosition::Rear),
+        );
+        if self.kc.0 != key {
+            self.kc = (key, kc_figures(design, position, test));
+        }
+        &self.kc.1
+    }
+
+    /// The K&C figures, if computed for the current design.
+    pub(crate) fn kc_cached(&self) -> Option<&Result<KcFigures, FiguresError>> {
+        let ((revision, _), figures) = &self.kc;
+        (*revision == self.revision).then_some(figures)
+    }
+
     /// The ride figures, if computed for the current design.
     pub(crate) fn ride_cached(&self) -> Option<&Result<RideFigures, FiguresError>> {
         let ((revision, _), figures) = &self.ride;
@@ -128,6 +157,26 @@ fn ride_figures(
         setup: apply_preset(&mass, elastics, geometry, preset),
         report,
         mass,
+    })
+}
+
+/// A rig test of one axle with bushings and all-rigid, and its gradients.
+fn kc_figures(
+    design: &Design,
+    position: AxlePosition,
+    test: KcTest,
+) -> Result<KcFigures, FiguresError> {
+    let range = test.default_range();
+    let run = |axle: KcAxle| {
+        axle.run(test, &range)
+            .map_err(|e| FiguresError::Kc(KcError::Geometry(e.to_string())))
+    };
+    Ok(KcFigures {
+        position,
+        test,
+        compliant: run(KcAxle::from_design(design, position)?)?,
+        rigid: run(KcAxle::rigid(design, position)?)?,
+        gradients: gradients(design, position)?,
     })
 }
 

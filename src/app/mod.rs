@@ -125,6 +125,10 @@ fn shown<'a>(
         baseline_handling: baseline
             .as_ref()
             .and_then(|(_, b)| b.handling_cached()?.as_ref().ok()),
+        kc: derived.kc_cached(),
+        baseline_kc: baseline
+            .as_ref()
+            .and_then(|(_, b)| b.kc_cached()?.as_ref().ok()),
         status,
         can_undo,
         can_redo,
@@ -221,6 +225,17 @@ impl HardpointApp {
         match derived.handling_cached() {
             Some(report) => report.as_ref().map_err(Clone::clone),
             None => Err(FiguresError::NotShown("Handling")),
+        }
+    }
+
+    /// The K&C window's figures (computed while it is open).
+    ///
+    /// # Errors
+    /// What keeps the rig from running, or that the window is closed.
+    pub fn kc(&self) -> Result<&crate::ui::KcFigures, FiguresError> {
+        match self.derived.kc_cached() {
+            Some(figures) => figures.as_ref().map_err(Clone::clone),
+            None => Err(FiguresError::NotShown("K&C rig")),
         }
     }
 
@@ -364,6 +379,17 @@ impl HardpointApp {
             Command::MovePoint { point, to } => {
                 let before = self.design.clone();
                 move_point(&mut self.design, point, to, self.view.ui.symmetric);
+                if self.design != before {
+                    self.note_edit(before);
+                }
+            }
+            Command::SetBushing { axle, point, spec } => {
+                let before = self.design.clone();
+                if let Some(a) = self.design.axle_mut(axle)
+                    && let Some(slot) = a.compliance.bushings.iter_mut().find(|(p, _)| *p == point)
+                {
+                    slot.1 = *spec;
+                }
                 if self.design != before {
                     self.note_edit(before);
                 }

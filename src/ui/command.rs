@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use glam::DVec3;
 
+use crate::kinematics::{AxlePosition, BushingSpec, PointId};
 use crate::render::PointRef;
 use crate::ride::AxleElastics;
 
@@ -17,6 +18,12 @@ pub enum Command {
     MovePoint {
         point: PointRef,
         to: DVec3,
+    },
+    /// Replace the bushing at `point` of an axle.
+    SetBushing {
+        axle: AxlePosition,
+        point: PointId,
+        spec: Box<BushingSpec>,
     },
     /// Put a ride preset's springs, bars and dampers into the design (front, rear).
     ApplyRideSetup(Box<[AxleElastics; 2]>),

@@ -94,6 +94,7 @@ pub(crate) fn menu_ui(
             ui.separator();
             ui.checkbox(&mut view.ui.ride_window, "Ride & roll");
             ui.checkbox(&mut view.ui.handling_window, "Handling");
+            ui.checkbox(&mut view.ui.kc_window, "K&C rig");
         });
         ui.separator();
         let before = view.ui.motion;

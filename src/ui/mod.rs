@@ -8,6 +8,7 @@ use eframe::egui;
 
 pub mod command;
 pub mod handling_ui;
+pub mod kc_ui;
 pub mod menu_ui;
 pub mod plots_ui;
 pub mod readout_ui;
@@ -17,6 +18,7 @@ pub mod table_ui;
 pub mod viewport_ui;
 
 pub use command::Command;
+pub use kc_ui::KcFigures;
 pub use ride_ui::RideFigures;
 pub use state::{AxleChoice, AxlesShown, DragState, MotionChoice, UiState, ViewState};
 pub(crate) use state::{BUMP_RANGE_MM, RACK_RANGE_MM, ROLL_RANGE_DEG};
@@ -36,6 +38,9 @@ pub struct Shown<'a> {
     /// The Handling window's report and the baseline's (computed while it is open).
     pub handling: Option<&'a Result<HandlingReport, FiguresError>>,
     pub baseline_handling: Option<&'a HandlingReport>,
+    /// The K&C window's figures and the baseline's (computed while it is open).
+    pub kc: Option<&'a Result<KcFigures, FiguresError>>,
+    pub baseline_kc: Option<&'a KcFigures>,
     /// The last file operation's outcome.
     pub status: &'a str,
     pub can_undo: bool,
@@ -102,6 +107,7 @@ pub(crate) fn main_ui(
     });
     ride_ui::ride_ui(ui.ctx(), view, shown, commands);
     handling_ui::handling_ui(ui.ctx(), view, shown);
+    kc_ui::kc_ui(ui.ctx(), view, shown, commands);
     discard_prompt_ui(ui.ctx(), shown, commands);
 }
 

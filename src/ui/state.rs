@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::analysis::AnalysisSettings;
+use crate::compliance::KcTest;
 use crate::kinematics::{AxlePosition, Motion, SweepRange};
 use crate::metric::MetricId;
 use crate::render::{Camera, Construction, PointRef, Projection, StandardView};
@@ -33,6 +34,40 @@ impl MotionChoice {
     /// The input in SI from the edge unit (mm or deg).
     pub(crate) fn to_si(self, value: f64) -> f64 {
         self.motion().input_unit().to_si(value)
+    }
+}
+
+/// The K&C test the window shows, persisted.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum KcTestChoice {
+    Vertical,
+    Roll,
+    #[default]
+    Lateral,
+    Braking,
+    Traction,
+    Aligning,
+}
+
+impl KcTestChoice {
+    pub const ALL: [KcTestChoice; 6] = [
+        KcTestChoice::Vertical,
+        KcTestChoice::Roll,
+        KcTestChoice::Lateral,
+        KcTestChoice::Braking,
+        KcTestChoice::Traction,
+        KcTestChoice::Aligning,
+    ];
+
+    pub fn test(self) -> KcTest {
+        match self {
+            KcTestChoice::Vertical => KcTest::Vertical,
+            KcTestChoice::Roll => KcTest::Roll,
+            KcTestChoice::Lateral => KcTest::Lateral,
+            KcTestChoice::Braking => KcTest::Braking,
+            KcTestChoice::Traction => KcTest::Traction,
+            KcTestChoice::Aligning => KcTest::Aligning,
+        }
     }
 }
 
@@ -96,6 +131,11 @@ pub struct UiState {
     /// The Handling window is open, and its speed (km/h).
     pub handling_window: bool,
     pub handling_speed_kph: f64,
+    /// The K&C window is open, and the test it shows.
+    pub kc_window: bool,
+    pub kc_test: KcTestChoice,
+    /// The K&C window's third plot (an index into its readings).
+    pub kc_reading: usize,
     /// The ride preset chosen (index into the shipped ones).
     pub ride_preset: usize,
     /// Sweep ranges: bump ± mm, roll ± deg, rack ± mm.
@@ -136,6 +176,9 @@ impl Default for UiState {
             ride_window: false,
             handling_window: false,
             handling_speed_kph: 100.0,
+            kc_window: false,
+            kc_test: KcTestChoice::Lateral,
+            kc_reading: 3,
             ride_preset: 0,
             bump_range_mm: 80.0,
             roll_range_deg: 3.0,

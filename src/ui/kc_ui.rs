@@ -1,0 +1,278 @@
+//! The K&C window: the chosen rig test of the table's axle, toe, camber and a chosen reading
+//! against load, the all-rigid curve dashed beside the compliant one and the baseline's
+//! dotted; the gradient table with the all-rigid value and the change from the baseline; the
+//! axle's bushing rates, editable (one undo step per edit). Everything follows the design
+//! live: the figures are recomputed once per design revision while the window is open.
+
+use eframe::egui;
+use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints};
+
+use super::state::KcTestChoice;
+use super::{Command, Shown, ViewState};
+use crate::compliance::{Gradient, KcStep, KcSweep, KcTest};
+use crate::kinematics::{AxlePosition, BushingForm, BushingSpec};
+use crate::units::Unit;
+
+/// What the window shows for one axle and test.
+#[derive(Clone, Debug)]
+pub struct KcFigures {
+    pub position: AxlePosition,
+    pub test: KcTest,
+    pub compliant: KcSweep,
+    pub rigid: KcSweep,
+    pub gradients: Vec<Gradient>,
+}
+
+/// A reading of a step, in edge units, with its label.
+type Reading = (&'static str, fn(&KcStep) -> f64);
+
+const READINGS: [Reading; 6] = [
+    ("toe_deg", |s| Unit::Deg.from_si(s.left.toe)),
+    ("camber_deg", |s| Unit::Deg.from_si(s.left.camber)),
+    ("wheel_center_dx_mm", |s| {
+        Unit::Mm.from_si(s.left.wheel_center_delta.x)
+    }),
+    ("wheel_center_dy_mm", |s| {
+        Unit::Mm.from_si(s.left.wheel_center_delta.y)
+    }),
+    ("wheel_center_dz_mm", |s| {
+        Unit::Mm.from_si(s.left.wheel_center_delta.z)
+    }),
+    ("vertical_force_n", |s| s.left.vertical_force),
+];
+
+fn series(sweep: &KcSweep, reading: fn(&KcStep) -> f64) -> Vec<[f64; 2]> {
+    let unit = sweep.test.unit();
+    sweep
+        .steps
+        .iter()
+        .map(|s| [unit.from_si(s.load), reading(s)])
+        .collect()
+}
+
+/// The window, when View ▸ K&C rig is on.
+pub fn kc_ui(
+    ctx: &egui::Context,
+    view: &mut ViewState,
+    shown: &Shown<'_>,
+    commands: &mut Vec<Command>,
+) {
+    let mut open = view.ui.kc_window;
+    egui::Window::new("K&C rig")
+        .open(&mut open)
+        .default_width(720.0)
+        .show(ctx, |ui| {
+            ui.horizontal(|ui| {
+                egui::ComboBox::from_label("test")
+                    .selected_text(view.ui.kc_test.test().name())
+                    .show_ui(ui, |ui| {
+                        for t in KcTestChoice::ALL {
+                            ui.selectable_value(&mut view.ui.kc_test, t, t.test().name());
+                        }
+                    });
+                ui.label(format!(
+                    "{} axle, left wheel (choose the axle above the table)",
+                    view.ui.table_axle.position().name()
+                ));
+            });
+            let figures = match shown.kc {
+                Some(Ok(f)) => f,
+                Some(Err(e)) => {
+                    ui.label(format!("— {e}"));
+                    return;
+                }
+                None => return,
+            };
+            let baseline = shown.baseline_kc.filter(|b| b.test == figures.test);
+            let width = (ui.available_width() / 3.0 - 8.0).max(150.0);
+            ui.horizontal(|ui| {
+                for (name, reading) in [
+                    READINGS[0],
+                    READINGS[1],
+                    READINGS[view.ui.kc_reading.min(5)],
+                ] {
+                    Plot::new(("kc", name))
+                        .width(width)
+                        .height(170.0)
+                        .x_axis_label(figures.test.load_column())
+                        .y_axis_label(name)
+                        .legend(Legend::default())
+                        .allow_scroll(false)
+                        .show(ui, |plot| {
+                            plot.line(
+                                Line::new(
+                                    "with bushings",
+                                    PlotPoints::from(series(&figures.compliant, reading)),
+                                )
+                                .width(2.0),
+                            );
+                            plot.line(
+                                Line::new(
+                                    "all-rigid",
+                                    PlotPoints::from(series(&figures.rigid, reading)),
+                                )
+                                .style(LineStyle::dashed_loose()),
+                            );
+                            if let Some(b) = baseline {
+                                plot.line(
+                                    Line::new(
+                                        "baseline",
+                                        PlotPoints::from(series(&b.compliant, reading)),
+                                    )
+                                    .style(LineStyle::dotted_dense()),
+                                );
+                            }
+                        });
+                }
+            });
+            ui.horizontal(|ui| {
+                ui.label("third plot:");
+                for (k, (name, _)) in READINGS.iter().enumerate().skip(2) {
+                    ui.selectable_value(&mut view.ui.kc_reading, k, *name);
+                }
+            });
+            for f in figures
+                .compliant
+                .failures
+                .iter()
+                .chain(&figures.rigid.failures)
+            {
+                ui.colored_label(
+                    egui::Color32::from_rgb(190, 30, 30),
+                    format!("stops short: {f}"),
+                );
+            }
+            ui.separator();
+            gradients_ui(
+                ui,
+                &figures.gradients,
+                shown.baseline_kc.map(|b| b.gradients.as_slice()),
+            );
+            ui.separator();
+            bushings_ui(ui, view, shown, commands);
+        });
+    view.ui.kc_window = open;
+}
+
+/// The gradient table: compliant, all-rigid, and the change from the baseline.
+fn gradients_ui(ui: &mut egui::Ui, gradients: &[Gradient], baseline: Option<&[Gradient]>) {
+    let show = |v: Option<f64>| v.map_or("∞".to_owned(), |v| format!("{v:.4}"));
+    egui::Grid::new("kc gradients")
+        .striped(true)
+        .num_columns(4)
+        .show(ui, |ui| {
+            for header in [
+                "gradient (slope at zero load)",
+                "with bushings",
+                "all-rigid",
+                "Δ baseline",
+            ] {
+                ui.strong(header);
+            }
+            ui.end_row();
+            for g in gradients {
+                ui.label(g.name);
+                ui.monospace(show(g.compliant));
+                ui.monospace(show(g.kinematic));
+                let then = baseline
+                    .and_then(|b| b.iter().find(|o| o.name == g.name))
+                    .and_then(|o| o.compliant);
+                match (g.compliant, then) {
+                    (Some(now), Some(then)) if (now - then).abs() > 1e-9 => {
+                        ui.monospace(format!("Δ {:+.4}", now - then));
+                    }
+                    _ => {
+                        ui.label("");
+                    }
+                }
+                ui.end_row();
+            }
+        });
+}
+
+/// The table axle's bushings, their rates editable (N/mm, N·m/deg).
+fn bushings_ui(
+    ui: &mut egui::Ui,
+    view: &ViewState,
+    shown: &Shown<'_>,
+    commands: &mut Vec<Command>,
+) {
+    let position = view.ui.table_axle.position();
+    let Some(axle) = shown.design.axle(position) else {
+        return;
+    };
+    if axle.compliance.bushings.is_empty() {
+        ui.label(
+            "This axle has no bushings: every joint is ideal (add [axle.bushings.POINT] tables).",
+        );
+        return;
+    }
+    egui::Grid::new("kc bushings")
+        .striped(true)
+        .num_columns(5)
+        .show(ui, |ui| {
+            for header in [
+                "bushing",
+                "radial / x N/mm",
+                "axial / y N/mm",
+                "conical / rz N·m/deg",
+                "torsional / rx N·m/deg",
+            ] {
+                ui.strong(header);
+            }
+            ui.end_row();
+            for (point, spec) in &axle.compliance.bushings {
+                let label = ui.label(point.name()).id;
+                let mut edited = spec.clone();
+                let mut changed = false;
+                let mut rate = |ui: &mut egui::Ui, value: &mut f64, unit: Unit| {
+                    let mut edge = unit.from_si(*value);
+                    let speed = edge.abs().max(1.0) * 0.005;
+                    let response = ui
+                        .add(
+                            egui::DragValue::new(&mut edge)
+                                .speed(speed)
+                                .range(1e-3..=1e7)
+                                .max_decimals(2),
+                        )
+                        .labelled_by(label);
+                    if response.changed() && edge.is_finite() && edge > 0.0 {
+                        *value = unit.to_si(edge);
+                        changed = true;
+                    }
+                };
+                match &mut edited.form {
+                    BushingForm::Axisymmetric {
+                        radial,
+                        axial,
+                        conical,
+                        torsional,
+                        ..
+                    } => {
+                        rate(ui, radial, Unit::NPerMm);
+                        rate(ui, axial, Unit::NPerMm);
+                        rate(ui, conical, Unit::NmPerDeg);
+                        rate(ui, torsional, Unit::NmPerDeg);
+                    }
+                    BushingForm::Orthotropic {
+                        translational,
+                        rotational,
+                        ..
+                    } => {
+                        rate(ui, &mut translational[0], Unit::NPerMm);
+                        rate(ui, &mut translational[1], Unit::NPerMm);
+                        rate(ui, &mut rotational[2], Unit::NmPerDeg);
+                        rate(ui, &mut rotational[0], Unit::NmPerDeg);
+                    }
+                }
+                if changed {
+                    commands.push(Command::SetBushing {
+                        axle: position,
+                        point: *point,
+                        spec: Box::new(edited as BushingSpec),
+                    });
+                }
+                ui.end_row();
+            }
+        });
+}
