@@ -245,7 +245,9 @@ fn second_variation(x: DVec3, g: DVec3) -> DMat3 {
 /// Accumulates gradients and Hessians in twist coordinates.
 struct Assembly {
     gradient: DVector<f64>,
-    hessian: DMatrix<f64>,
+    /// Hessian contributions as 3×3 blocks at (row, column): gathered, then added into the
+    /// dense matrix once (scaled by a multiplier for a constraint row).
+    blocks: Vec<(usize, usize, DMat3)>,
 }
 
 impl Assembly {
@@ -258,11 +260,26 @@ impl Assembly {
         }
     }
 
+    fn new(n: usize) -> Assembly {
+        Assembly {
+            gradient: DVector::zeros(n),
+            blocks: Vec::with_capacity(64),
+        }
+    }
+
     fn add_block(&mut self, a: Body, a_off: usize, b: Body, b_off: usize, m: DMat3) {
         if let (Body::Part(i), Body::Part(j)) = (a, b) {
-            for r in 0..3 {
-                for c in 0..3 {
-                    self.hessian[(6 * i + a_off + r, 6 * j + b_off + c)] += m.col(c)[r];
+            self.blocks.push((6 * i + a_off, 6 * j + b_off, m));
+        }
+    }
+
+    /// Adds `scale` times the gathered Hessian blocks into `into`.
+    fn scatter(&self, scale: f64, into: &mut DMatrix<f64>) {
+        for (row, col, m) in &self.blocks {
+            for c in 0..3 {
+                let column = m.col(c) * scale;
+                for r in 0..3 {
+                    into[(row + r, col + c)] += column[r];
                 }
             }
         }
@@ -353,10 +370,7 @@ impl System {
     pub(crate) fn linearise(&self) -> Linearised {
         let n = 6 * self.parts();
         let m = self.rows();
-        let mut asm = Assembly {
-            gradient: DVector::zeros(n),
-            hessian: DMatrix::zeros(n, n),
-        };
+        let mut asm = Assembly::new(n);
         let mut potential = 0.0;
         for b in &self.bushings {
             potential += self.add_bushing(&mut asm, b);
@@ -403,13 +417,20 @@ impl System {
             potential -= w.center_force.dot(center);
             asm.add_grad(knuckle, -w.moment, DVec3::ZERO);
         }
-        let mut lin = self.constraints(asm, m);
+        let mut hessian = DMatrix::zeros(n, n);
+        asm.scatter(1.0, &mut hessian);
+        let mut lin = self.constraints(asm.gradient, hessian, m);
         lin.potential = potential;
         lin
     }
 
     /// Constraint rows, their Jacobian and the multipliers' geometric stiffness.
-    fn constraints(&self, mut asm: Assembly, m: usize) -> Linearised {
+    fn constraints(
+        &self,
+        gradient: DVector<f64>,
+        mut hessian: DMatrix<f64>,
+        m: usize,
+    ) -> Linearised {
         let n = 6 * self.parts();
         let mut residual = DVector::zeros(m);
         let mut jacobian = DMatrix::zeros(m, n);
@@ -421,18 +442,17 @@ impl System {
                        scratch: Assembly,
                        residual: &mut DVector<f64>,
                        jacobian: &mut DMatrix<f64>,
-                       asm: &mut Assembly| {
+                       hessian: &mut DMatrix<f64>| {
             residual[row] = value;
             for c in 0..n {
                 jacobian[(row, c)] = scratch.gradient[c];
             }
             let lambda = self.multipliers.get(row).copied().unwrap_or(0.0);
-            asm.hessian += scratch.hessian * lambda;
+            if lambda != 0.0 {
+                scratch.scatter(lambda, hessian);
+            }
         };
-        let scratch = || Assembly {
-            gradient: DVector::zeros(n),
-            hessian: DMatrix::zeros(n, n),
-        };
+        let scratch = || Assembly::new(n);
         for joint in &self.joints {
             match joint {
                 Joint::Ball(a, b) => {
@@ -442,7 +462,7 @@ impl System {
                         let mut s = scratch();
                         s.point_grad(b.body, xb, e);
                         s.point_grad(a.body, xa, -e);
-                        add_row(row, (xb - xa)[k], s, &mut residual, &mut jacobian, &mut asm);
+                        add_row(row, (xb - xa)[k], s, &mut residual, &mut jacobian, &mut hessian);
                         row += 1;
                     }
                 }
@@ -458,7 +478,7 @@ impl System {
                     s.point_pair(b.body, xb, b.body, xb, h);
                     s.point_pair(a.body, xa, a.body, xa, h);
                     s.point_pair_sym(b.body, xb, a.body, xa, -h);
-                    add_row(row, l - length, s, &mut residual, &mut jacobian, &mut asm);
+                    add_row(row, l - length, s, &mut residual, &mut jacobian, &mut hessian);
                     row += 1;
                 }
                 Joint::Hinge {
@@ -477,7 +497,7 @@ impl System {
                         s.point_grad(arm, here(*front), e);
                         s.point_grad(*side, there(*front), -e);
                         let value = (here(*front) - there(*front))[k];
-                        add_row(row, value, s, &mut residual, &mut jacobian, &mut asm);
+                        add_row(row, value, s, &mut residual, &mut jacobian, &mut hessian);
                         row += 1;
                     }
                     // The rear point stays on the pivot axis: its offset from the side's rear
@@ -510,7 +530,7 @@ impl System {
                             s,
                             &mut residual,
                             &mut jacobian,
-                            &mut asm,
+                            &mut hessian,
                         );
                         row += 1;
                     }
@@ -543,7 +563,7 @@ impl System {
                             s,
                             &mut residual,
                             &mut jacobian,
-                            &mut asm,
+                            &mut hessian,
                         );
                         row += 1;
                     }
@@ -553,12 +573,12 @@ impl System {
         for w in &self.wheels {
             let mut s = scratch();
             let z = self.patch_functional(&mut s, w, DVec3::Z);
-            add_row(row, z - w.pad_z, s, &mut residual, &mut jacobian, &mut asm);
+            add_row(row, z - w.pad_z, s, &mut residual, &mut jacobian, &mut hessian);
             row += 1;
         }
         Linearised {
-            gradient: asm.gradient,
-            hessian: asm.hessian,
+            gradient,
+            hessian,
             residual,
             jacobian,
             potential: 0.0,
