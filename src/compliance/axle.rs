@@ -448,7 +448,7 @@ impl Builder<'_> {
         let at = |p: PointId| points.get(p).unwrap_or_default();
         let (front, rear, outer) = (at(front_id), at(rear_id), at(outer_id));
         let arm = self.part();
-        let axis = (rear - front).normalize();
+        let axis = default_axis(front_id, points);
         let spec = |p: PointId| self.compliance.bushing(p).cloned();
         match (spec(front_id), spec(rear_id)) {
             (None, None) => {
@@ -529,7 +529,7 @@ impl Builder<'_> {
             return;
         }
         let link = Body::Part(self.part());
-        let axis = (outer - inner).normalize();
+        let axis = default_axis(inner_id, points);
         for (p, spec, side_body, part_body) in [
             (inner, inner_spec, body, link),
             (outer, outer_spec, link, Body::Part(knuckle)),
@@ -551,5 +551,51 @@ impl Builder<'_> {
                 )),
             }
         }
+    }
+}
+
+/// Every bushing of an axle where it is drawn: both corners' points and each bushing's local
+/// x axis as the rig builds it (the arm's pivot axis, the link's own, the given axis or
+/// frame_x, mirrored on the right; vehicle X otherwise).
+pub fn bushing_marks(axle: &AxleDesign) -> Vec<(DVec3, DVec3)> {
+    let mut out = Vec::new();
+    for side in [Side::Left, Side::Right] {
+        let points = side_points(axle, side);
+        for (point, spec) in &axle.compliance.bushings {
+            let Some(at) = points.get(*point) else {
+                continue;
+            };
+            let given = match spec.form {
+                BushingForm::Axisymmetric { axis, .. } => axis,
+                BushingForm::Orthotropic { frame_x, .. } => Some(frame_x),
+            };
+            let axis = match given {
+                Some(a) => to_side(side, a),
+                None => default_axis(*point, &points),
+            };
+            out.push((at, axis));
+        }
+    }
+    out
+}
+
+/// The default bushing axis at `point` (CONVENTIONS.md): an arm's inner pivots along the arm's
+/// pivot axis (front → rear), a link's ends along the link (inner → outer), else vehicle X.
+fn default_axis(point: PointId, points: &Hardpoints) -> DVec3 {
+    use PointId::*;
+    let between = |a: PointId, b: PointId| match (points.get(a), points.get(b)) {
+        (Some(a), Some(b)) => (b - a).normalize_or(DVec3::X),
+        _ => DVec3::X,
+    };
+    match point {
+        LcaFront | LcaRear => between(LcaFront, LcaRear),
+        UcaFront | UcaRear => between(UcaFront, UcaRear),
+        TierodInner => between(TierodInner, TierodOuter),
+        _ => match point.part() {
+            crate::kinematics::Part::Link(n) => {
+                PointId::link(n).map_or(DVec3::X, |(inner, outer)| between(inner, outer))
+            }
+            _ => DVec3::X,
+        },
     }
 }

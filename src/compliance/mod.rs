@@ -6,7 +6,7 @@ pub(crate) mod jet;
 mod rig;
 pub(crate) mod system;
 
-pub use axle::{KcAxle, KcError};
+pub use axle::{KcAxle, KcError, bushing_marks};
 pub use rig::{
     AxleCompliance, Gradient, KcFailure, KcStep, KcSweep, KcTest, KcWheel, gradients,
     handling_compliance,

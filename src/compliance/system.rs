@@ -462,7 +462,14 @@ impl System {
                         let mut s = scratch();
                         s.point_grad(b.body, xb, e);
                         s.point_grad(a.body, xa, -e);
-                        add_row(row, (xb - xa)[k], s, &mut residual, &mut jacobian, &mut hessian);
+                        add_row(
+                            row,
+                            (xb - xa)[k],
+                            s,
+                            &mut residual,
+                            &mut jacobian,
+                            &mut hessian,
+                        );
                         row += 1;
                     }
                 }
@@ -478,7 +485,14 @@ impl System {
                     s.point_pair(b.body, xb, b.body, xb, h);
                     s.point_pair(a.body, xa, a.body, xa, h);
                     s.point_pair_sym(b.body, xb, a.body, xa, -h);
-                    add_row(row, l - length, s, &mut residual, &mut jacobian, &mut hessian);
+                    add_row(
+                        row,
+                        l - length,
+                        s,
+                        &mut residual,
+                        &mut jacobian,
+                        &mut hessian,
+                    );
                     row += 1;
                 }
                 Joint::Hinge {
@@ -573,7 +587,14 @@ impl System {
         for w in &self.wheels {
             let mut s = scratch();
             let z = self.patch_functional(&mut s, w, DVec3::Z);
-            add_row(row, z - w.pad_z, s, &mut residual, &mut jacobian, &mut hessian);
+            add_row(
+                row,
+                z - w.pad_z,
+                s,
+                &mut residual,
+                &mut jacobian,
+                &mut hessian,
+            );
             row += 1;
         }
         Linearised {

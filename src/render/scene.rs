@@ -51,9 +51,18 @@ pub struct Construction {
     pub roll_axis: bool,
 }
 
+/// A bushing to draw: where it is and its local x axis (vehicle frame, m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BushingMark {
+    pub at: glam::DVec3,
+    pub axis: glam::DVec3,
+}
+
 /// What to draw and how.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct SceneOptions {
+    /// Bushings, drawn as short sleeves along their axes (the K&C window shows them).
+    pub bushings: Vec<BushingMark>,
     pub construction: Construction,
     pub selected: Option<PointRef>,
     pub hovered: Option<PointRef>,
@@ -138,6 +147,9 @@ impl Palette {
     }
     fn rack() -> [f32; 4] {
         srgb(0.45, 0.45, 0.48)
+    }
+    fn bushing() -> [f32; 4] {
+        srgb(0.95, 0.62, 0.10)
     }
     fn selected() -> [f32; 4] {
         srgb(1.0, 0.85, 0.0)
@@ -238,6 +250,15 @@ impl Scene {
             max: Vec3::splat(f32::NEG_INFINITY),
             ..Scene::default()
         };
+        for b in &options.bushings {
+            let (at, axis) = (v3(b.at), v3(b.axis).normalize_or_zero());
+            scene.rod(
+                at - axis * 0.03,
+                at + axis * 0.03,
+                0.024,
+                Palette::bushing(),
+            );
+        }
         let mut roll_centres = Vec::new();
         for axle in axles {
             let posed = [

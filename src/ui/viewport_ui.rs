@@ -9,7 +9,7 @@ use glam::{DVec3, Vec2, Vec3};
 use super::{AxlesShown, Command, DragState, Shown, ViewState};
 use crate::kinematics::{AxlePosition, Design, Side};
 use crate::render::picking::{drag_along_axis, drag_in_view_plane, pick_nearest};
-use crate::render::{Camera, PointRef, PosedAxle, Scene, SceneOptions};
+use crate::render::{BushingMark, Camera, PointRef, PosedAxle, Scene, SceneOptions};
 use crate::units::Unit;
 
 /// Draws a scene into a texture the UI can show: the app's GPU resources.
@@ -40,6 +40,16 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
     Scene::build(
         &posed,
         &SceneOptions {
+            bushings: if view.ui.kc_window {
+                positions
+                    .iter()
+                    .filter_map(|p| shown.design.axle(*p))
+                    .flat_map(crate::compliance::bushing_marks)
+                    .map(|(at, axis)| BushingMark { at, axis })
+                    .collect()
+            } else {
+                Vec::new()
+            },
             construction: view.ui.construction(),
             selected: view.selected,
             hovered: view.hovered,
