@@ -125,8 +125,13 @@ pub(crate) type JetVec = [Jet; 3];
 pub(crate) type JetMat = [[Jet; 3]; 3];
 
 /// exp([w]×) to second order at w = 0, I + [w]× + ½[w]×², which is exact in its value, gradient
-/// and Hessian there (Rodrigues' series).
+/// and Hessian there (Rodrigues' series). A constant: built once.
 pub(crate) fn exp_rotation() -> JetMat {
+    static EXP: std::sync::OnceLock<JetMat> = std::sync::OnceLock::new();
+    *EXP.get_or_init(build_exp_rotation)
+}
+
+fn build_exp_rotation() -> JetMat {
     let w = [Jet::variable(0), Jet::variable(1), Jet::variable(2)];
     let zero = Jet::constant(0.0);
     let skew = [

@@ -8,7 +8,7 @@ use glam::DVec3;
 use nalgebra::DVector;
 
 use super::axle::{KcAxle, KcError, RigWheel};
-use super::system::{EquilibriumError, System};
+use super::system::{EquilibriumError, Factor, System};
 use crate::kinematics::{AxlePosition, Design, RangeError, Side, SweepRange};
 use crate::units::Unit;
 
@@ -190,11 +190,17 @@ impl KcAxle {
             let mut system = self.reference.clone();
             let mut at = 0.0;
             let mut walked = Vec::new();
+            let mut factor = None;
             for target in ordered {
-                match self.walk(&mut system, test, at, target) {
+                match self.walk(&mut system, test, at, target, &mut factor) {
                     Ok(()) => {
                         at = target;
-                        walked.push(self.step(&system, test, target));
+                        // The roll stiffness needs the tangent here: factored once, it also
+                        // serves the next step.
+                        if test == KcTest::Roll {
+                            factor = Factor::at(&system).ok();
+                        }
+                        walked.push(self.step(&system, test, target, factor.as_ref()));
                     }
                     Err((last, error)) => {
                         failures.push(KcFailure {
@@ -227,7 +233,7 @@ impl KcAxle {
     /// Where no equilibrium is found on the way.
     pub fn elastic_energy_at(&self, test: KcTest, value: f64) -> Result<f64, KcFailure> {
         let mut system = self.reference.clone();
-        self.walk(&mut system, test, 0.0, value)
+        self.walk(&mut system, test, 0.0, value, &mut None)
             .map_err(|(last, error)| KcFailure {
                 requested: value,
                 last,
@@ -251,6 +257,7 @@ impl KcAxle {
         test: KcTest,
         from: f64,
         to: f64,
+        factor: &mut Option<Factor>,
     ) -> Result<(), (f64, EquilibriumError)> {
         let mut at = from;
         let mut step = to - from;
@@ -261,14 +268,16 @@ impl KcAxle {
             } else {
                 at + step
             };
-            let mut trial = system.clone();
-            self.loaded(&mut trial, test, next);
-            match trial.solve(ITERATIONS) {
-                Ok(_) => {
-                    *system = trial;
-                    at = next;
-                }
+            // Only the poses and multipliers change: they are kept to go back on a failure.
+            let saved = (system.poses.clone(), system.multipliers.clone());
+            self.predict(system, test, next - at, factor.as_ref());
+            self.loaded(system, test, next);
+            match system.solve_reusing(ITERATIONS, factor) {
+                Ok(_) => at = next,
                 Err(error) => {
+                    (system.poses, system.multipliers) = saved;
+                    self.loaded(system, test, at);
+                    *factor = None;
                     halvings += 1;
                     if halvings > HALVINGS {
                         return Err((at, error));
@@ -280,14 +289,49 @@ impl KcAxle {
         Ok(())
     }
 
+    /// Moves a solved state along the (possibly old) tangent by a load increment `delta`: the
+    /// Euler predictor of the continuation, which starts Newton close to the next equilibrium.
+    fn predict(&self, system: &mut System, test: KcTest, delta: f64, factor: Option<&Factor>) {
+        let Some(factor) = factor else { return };
+        let n = 6 * system.poses.len();
+        let mut rhs = DVector::zeros(n + system.rows());
+        let forces = match test {
+            KcTest::Vertical | KcTest::Roll => {
+                for rig in &self.wheels {
+                    let sign = if test == KcTest::Roll && rig.side == Side::Right {
+                        -1.0
+                    } else {
+                        1.0
+                    };
+                    rhs[n + self.pad_row(rig)] = sign * delta;
+                }
+                Vec::new()
+            }
+            KcTest::Lateral => load_rates(system, &self.wheels, DVec3::Y, false),
+            KcTest::Braking => load_rates(system, &self.wheels, DVec3::X, false),
+            KcTest::Traction => load_rates(system, &self.wheels, DVec3::X, true),
+            KcTest::Aligning => self
+                .wheels
+                .iter()
+                .map(|w| (6 * system.wheels[w.wheel].knuckle + 2, 1.0))
+                .collect(),
+        };
+        for (slot, rate) in forces {
+            rhs[slot] += rate * delta;
+        }
+        if let Some(x) = factor.solve(&rhs) {
+            system.displace(&x, true);
+        }
+    }
+
     /// The rig's readings at a solved state.
-    fn step(&self, system: &System, test: KcTest, load: f64) -> KcStep {
+    fn step(&self, system: &System, test: KcTest, load: f64, factor: Option<&Factor>) -> KcStep {
         let read = |rig: &RigWheel| wheel_reading(system, rig, self.pad_row(rig));
         KcStep {
             load,
             left: read(&self.wheels[0]),
             right: read(&self.wheels[1]),
-            roll_stiffness: (test == KcTest::Roll).then(|| self.roll_stiffness(system)),
+            roll_stiffness: (test == KcTest::Roll).then(|| self.roll_stiffness(system, factor)),
         }
     }
 
@@ -298,12 +342,16 @@ impl KcAxle {
 
     /// −dM/dφ at a solved roll-test state from the tangent: the pads move d z_L = +1,
     /// d z_R = −1; dF_z = −dλ_pad; M = Σ y_cp F_z.
-    fn roll_stiffness(&self, system: &System) -> f64 {
+    fn roll_stiffness(&self, system: &System, factor: Option<&Factor>) -> f64 {
         let pads = self
             .wheels
             .map(|w| (w, if w.side == Side::Left { 1.0 } else { -1.0 }));
-        let Some((dxi, dlambda)) = tangent(system, &[], &pads.map(|(w, s)| (self.pad_row(&w), s)))
-        else {
+        let rows = pads.map(|(w, s)| (self.pad_row(&w), s));
+        let solved = match factor {
+            Some(f) => tangent_with(system, f, &[], &rows),
+            None => tangent(system, &[], &rows),
+        };
+        let Some((dxi, dlambda)) = solved else {
             return f64::NAN;
         };
         let mut dm = 0.0;
@@ -399,14 +447,18 @@ fn tangent(
     forces: &[(usize, f64)],
     pads: &[(usize, f64)],
 ) -> Option<(DVector<f64>, DVector<f64>)> {
-    let lin = system.linearise();
-    let n = lin.gradient.len();
-    let m = lin.residual.len();
-    let mut kkt = nalgebra::DMatrix::zeros(n + m, n + m);
-    kkt.view_mut((0, 0), (n, n)).copy_from(&lin.hessian);
-    kkt.view_mut((0, n), (n, m))
-        .copy_from(&lin.jacobian.transpose());
-    kkt.view_mut((n, 0), (m, n)).copy_from(&lin.jacobian);
+    tangent_with(system, &Factor::at(system).ok()?, forces, pads)
+}
+
+/// [`tangent`] with the state's tangent already factored.
+fn tangent_with(
+    system: &System,
+    factor: &Factor,
+    forces: &[(usize, f64)],
+    pads: &[(usize, f64)],
+) -> Option<(DVector<f64>, DVector<f64>)> {
+    let n = 6 * system.poses.len();
+    let m = system.rows();
     let mut rhs = DVector::zeros(n + m);
     for &(slot, value) in forces {
         rhs[slot] += value;
@@ -414,10 +466,8 @@ fn tangent(
     for &(row, value) in pads {
         rhs[n + row] += value;
     }
-    let x = kkt.lu().solve(&rhs)?;
-    x.iter()
-        .all(|v| v.is_finite())
-        .then(|| (x.rows(0, n).into_owned(), x.rows(n, m).into_owned()))
+    let x = factor.solve(&rhs)?;
+    Some((x.rows(0, n).into_owned(), x.rows(n, m).into_owned()))
 }
 
 /// The force-rate vector of a unit force `direction` at both wheels' contact patches (−∂∇φ/∂F
@@ -491,7 +541,7 @@ fn slopes(axle: &KcAxle) -> [Option<f64>; 8] {
     if let Some((_, dlambda)) = &vertical {
         out[6] = Some(-dlambda[axle.pad_row(left)]);
     }
-    out[7] = Some(axle.roll_stiffness(system));
+    out[7] = Some(axle.roll_stiffness(system, None));
     out
 }
 

@@ -248,6 +248,8 @@ struct Assembly {
     /// Hessian contributions as 3×3 blocks at (row, column): gathered, then added into the
     /// dense matrix once (scaled by a multiplier for a constraint row).
     blocks: Vec<(usize, usize, DMat3)>,
+    /// Whether the Hessian is wanted (a chord step needs the gradient alone).
+    hessian: bool,
 }
 
 impl Assembly {
@@ -260,14 +262,18 @@ impl Assembly {
         }
     }
 
-    fn new(n: usize) -> Assembly {
+    fn new(n: usize, hessian: bool) -> Assembly {
         Assembly {
             gradient: DVector::zeros(n),
-            blocks: Vec::with_capacity(64),
+            blocks: Vec::with_capacity(if hessian { 64 } else { 0 }),
+            hessian,
         }
     }
 
     fn add_block(&mut self, a: Body, a_off: usize, b: Body, b_off: usize, m: DMat3) {
+        if !self.hessian {
+            return;
+        }
         if let (Body::Part(i), Body::Part(j)) = (a, b) {
             self.blocks.push((6 * i + a_off, 6 * j + b_off, m));
         }
@@ -368,9 +374,15 @@ impl System {
 
     /// Everything Newton needs at the current state.
     pub(crate) fn linearise(&self) -> Linearised {
+        self.linearise_with(true)
+    }
+
+    /// The state linearised; without `hessian` the tangent is left zero (a chord step, which
+    /// reuses old factors, needs only the forces and the constraint rows).
+    fn linearise_with(&self, hessian: bool) -> Linearised {
         let n = 6 * self.parts();
         let m = self.rows();
-        let mut asm = Assembly::new(n);
+        let mut asm = Assembly::new(n, hessian);
         let mut potential = 0.0;
         for b in &self.bushings {
             potential += self.add_bushing(&mut asm, b);
@@ -410,16 +422,22 @@ impl System {
             // The loads' work: −F·cp − F_wc·wc − M·ω (a constant moment has no second variation
             // in these coordinates).
             let f = DVec3::new(w.patch_force.x, w.patch_force.y, 0.0);
-            potential += self.patch_functional(&mut asm, w, -f);
+            if f != DVec3::ZERO {
+                potential += self.patch_functional(&mut asm, w, -f);
+            }
             let knuckle = Body::Part(w.knuckle);
             let center = self.poses[w.knuckle].point(w.center);
             asm.point_grad(knuckle, center, -w.center_force);
             potential -= w.center_force.dot(center);
             asm.add_grad(knuckle, -w.moment, DVec3::ZERO);
         }
-        let mut hessian = DMatrix::zeros(n, n);
+        let mut hessian = if hessian {
+            DMatrix::zeros(n, n)
+        } else {
+            DMatrix::zeros(0, 0)
+        };
         asm.scatter(1.0, &mut hessian);
-        let mut lin = self.constraints(asm.gradient, hessian, m);
+        let mut lin = self.constraints(asm.gradient, hessian, m, asm.hessian);
         lin.potential = potential;
         lin
     }
@@ -430,6 +448,7 @@ impl System {
         gradient: DVector<f64>,
         mut hessian: DMatrix<f64>,
         m: usize,
+        want_hessian: bool,
     ) -> Linearised {
         let n = 6 * self.parts();
         let mut residual = DVector::zeros(m);
@@ -452,7 +471,7 @@ impl System {
                 scratch.scatter(lambda, hessian);
             }
         };
-        let scratch = || Assembly::new(n);
+        let scratch = || Assembly::new(n, want_hessian);
         for joint in &self.joints {
             match joint {
                 Joint::Ball(a, b) => {
@@ -639,19 +658,39 @@ impl System {
         let h_ww_t = sz.transpose() * hd * sz + second_variation(z, gd);
         let h_wu = sz * hd;
         let h_uu = hd;
-        // Rotation: θ(w) = log(exp(w) R_rel) in side coordinates, local Fᵀθ.
-        let cols = [r_rel.x_axis, r_rel.y_axis, r_rel.z_axis];
-        let theta = log_rotation(&mat_mul_const(&exp_rotation(), cols));
-        let mut rot_energy = Jet::constant(0.0);
-        for k in 0..3 {
-            let axis = f.col(k);
-            let local = theta[0].scale(axis.x) + theta[1].scale(axis.y) + theta[2].scale(axis.z);
-            let (s, ds, e) = b.rotational[k].eval(local.value);
-            rot_energy = rot_energy + local.chain(e, s, ds);
-        }
-        energy += rot_energy.value;
-        let g_w = g_w_t + DVec3::from_array(rot_energy.grad);
-        let h_ww = h_ww_t + DMat3::from_cols_array_2d(&rot_energy.hess);
+        // Rotation: θ(w) = log(exp(w) R_rel) in side coordinates, local Fᵀθ: its Hessian by
+        // jets; for the gradient alone (a chord step) the closed form ∂θ/∂w = J_l⁻¹(θ).
+        let (rot_value, rot_grad, rot_hess) = if asm.hessian {
+            let cols = [r_rel.x_axis, r_rel.y_axis, r_rel.z_axis];
+            let theta = log_rotation(&mat_mul_const(&exp_rotation(), cols));
+            let mut rot_energy = Jet::constant(0.0);
+            for k in 0..3 {
+                let axis = f.col(k);
+                let local =
+                    theta[0].scale(axis.x) + theta[1].scale(axis.y) + theta[2].scale(axis.z);
+                let (s, ds, e) = b.rotational[k].eval(local.value);
+                rot_energy = rot_energy + local.chain(e, s, ds);
+            }
+            (
+                rot_energy.value,
+                DVec3::from_array(rot_energy.grad),
+                DMat3::from_cols_array_2d(&rot_energy.hess),
+            )
+        } else {
+            let (theta, jacobian) = rotation_vector_and_jacobian(r_rel);
+            let local = f.transpose() * theta;
+            let mut value = 0.0;
+            let mut dedtheta = DVec3::ZERO;
+            for k in 0..3 {
+                let (s, _, e) = b.rotational[k].eval(local[k]);
+                value += e;
+                dedtheta += f.col(k) * s;
+            }
+            (value, jacobian.transpose() * dedtheta, DMat3::ZERO)
+        };
+        energy += rot_value;
+        let g_w = g_w_t + rot_grad;
+        let h_ww = h_ww_t + rot_hess;
         // Map (w, u) = R_iᵀ(ω_j − ω_i, v_j − v_i) + second-order terms to both parts' twists.
         let (gw, gu) = (ri * g_w, ri * g_u);
         let rot = |m: DMat3| ri * m * ri.transpose();
@@ -685,6 +724,32 @@ impl System {
     /// # Errors
     /// A singular system or no convergence in `max_iterations`.
     pub(crate) fn solve(&mut self, max_iterations: usize) -> Result<usize, EquilibriumError> {
+        self.iterate(max_iterations, &mut None, true)
+    }
+
+    /// [`System::solve`], reusing the factored tangent of an earlier state while it still
+    /// contracts the steps (the chord method: each step solves with the old factors, which is
+    /// cheap; when a step shrinks by less than a third, or none is held, the tangent at the
+    /// current state is factored again). The equilibrium found is the same: only the path to
+    /// it differs. `factor` carries the factors from call to call.
+    ///
+    /// # Errors
+    /// A singular system or no convergence in `max_iterations`.
+    pub(crate) fn solve_reusing(
+        &mut self,
+        max_iterations: usize,
+        factor: &mut Option<Factor>,
+    ) -> Result<usize, EquilibriumError> {
+        self.iterate(max_iterations, factor, false)
+    }
+
+    /// Newton (`newton`: fresh factors every step) or the chord method.
+    fn iterate(
+        &mut self,
+        max_iterations: usize,
+        factor: &mut Option<Factor>,
+        newton: bool,
+    ) -> Result<usize, EquilibriumError> {
         let n = 6 * self.parts();
         let m = self.rows();
         if self.multipliers.len() != m {
@@ -692,46 +757,113 @@ impl System {
         }
         let mut last = f64::INFINITY;
         let mut last_step = f64::INFINITY;
+        let mut refactor = factor.as_ref().is_none_or(|f| f.size != n + m);
         for iteration in 0..max_iterations {
-            let lin = self.linearise();
+            let lin = self.linearise_with(refactor);
             let lambda = DVector::from_vec(self.multipliers.clone());
-            let force = &lin.gradient + lin.jacobian.transpose() * lambda;
+            let force = &lin.gradient + lin.jacobian.tr_mul(&lambda);
             let force_norm = force.amax();
             let residual_norm = lin.residual.amax();
             last = force_norm;
             // Converged: the constraints hold, and the forces balance to 1e-7 N, or (with very
             // stiff elements, where a rounding of the positions is already a large force) the
-            // last Newton step moved nothing by more than 1e-11 m or rad.
+            // last step moved nothing by more than 1e-11 m or rad.
             if iteration > 0 && residual_norm < 1e-12 && (force_norm < 1e-7 || last_step < 1e-11) {
                 return Ok(iteration);
             }
-            let mut kkt = DMatrix::zeros(n + m, n + m);
-            kkt.view_mut((0, 0), (n, n)).copy_from(&lin.hessian);
-            kkt.view_mut((0, n), (n, m))
-                .copy_from(&lin.jacobian.transpose());
-            kkt.view_mut((n, 0), (m, n)).copy_from(&lin.jacobian);
+            if refactor {
+                *factor = Some(Factor::new(&lin, n, m)?);
+            }
+            // Fresh factors: Newton's step for (ξ, λ), with the multipliers themselves as
+            // unknowns (−∇φ, −Φ). Old factors: the chord step on the same equations, in the
+            // increment form −(∇φ + Gᵀλ, Φ).
+            let fresh = refactor;
             let mut rhs = DVector::zeros(n + m);
-            rhs.rows_mut(0, n).copy_from(&(-&lin.gradient));
+            if fresh {
+                rhs.rows_mut(0, n).copy_from(&(-&lin.gradient));
+            } else {
+                rhs.rows_mut(0, n).copy_from(&(-&force));
+            }
             rhs.rows_mut(n, m).copy_from(&(-&lin.residual));
-            let solution = kkt.lu().solve(&rhs).ok_or(EquilibriumError::Singular)?;
-            if !solution.iter().all(|x| x.is_finite()) {
-                return Err(EquilibriumError::Singular);
-            }
-            last_step = solution.rows(0, n).amax();
-            for (i, pose) in self.poses.iter_mut().enumerate() {
-                let twist = crate::kinematics::Twist {
-                    omega: DVec3::new(solution[6 * i], solution[6 * i + 1], solution[6 * i + 2]),
-                    velocity_at_origin: DVec3::new(
-                        solution[6 * i + 3],
-                        solution[6 * i + 4],
-                        solution[6 * i + 5],
-                    ),
-                };
-                *pose = pose.displaced(&twist);
-            }
-            self.multipliers = solution.rows(n, m).iter().copied().collect();
+            let solution = factor
+                .as_ref()
+                .and_then(|f| f.lu.solve(&rhs))
+                .filter(|x| x.iter().all(|v| v.is_finite()));
+            let Some(solution) = solution else {
+                if refactor {
+                    return Err(EquilibriumError::Singular);
+                }
+                // The old factors no longer serve: factor here and take the step again.
+                *factor = None;
+                refactor = true;
+                continue;
+            };
+            let step = solution.rows(0, n).amax();
+            // An old tangent must at least shrink the steps threefold, or it is renewed.
+            refactor = newton || (!fresh && step > last_step / 3.0);
+            last_step = step;
+            self.displace(&solution, !fresh);
         }
         Err(EquilibriumError::NoConvergence(max_iterations, last))
+    }
+}
+
+impl System {
+    /// Moves every part by its twist in `x` (6 per part, then the multipliers): the
+    /// multipliers are added to (`increment`) or replaced.
+    pub(crate) fn displace(&mut self, x: &DVector<f64>, increment: bool) {
+        let n = 6 * self.parts();
+        for (i, pose) in self.poses.iter_mut().enumerate() {
+            let twist = crate::kinematics::Twist {
+                omega: DVec3::new(x[6 * i], x[6 * i + 1], x[6 * i + 2]),
+                velocity_at_origin: DVec3::new(x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]),
+            };
+            *pose = pose.displaced(&twist);
+        }
+        for (lambda, d) in self
+            .multipliers
+            .iter_mut()
+            .zip(x.rows(n, x.len() - n).iter())
+        {
+            *lambda = if increment { *lambda + d } else { *d };
+        }
+    }
+}
+
+/// The factored tangent (KKT) matrix of a linearised state.
+pub(crate) struct Factor {
+    lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
+    size: usize,
+}
+
+impl Factor {
+    /// The tangent of `system`'s state, factored.
+    ///
+    /// # Errors
+    /// A singular tangent.
+    pub(crate) fn at(system: &System) -> Result<Factor, EquilibriumError> {
+        let lin = system.linearise();
+        Factor::new(&lin, lin.gradient.len(), lin.residual.len())
+    }
+
+    /// The tangent's solution for a right-hand side (forces, then constraint rows).
+    pub(crate) fn solve(&self, rhs: &DVector<f64>) -> Option<DVector<f64>> {
+        self.lu
+            .solve(rhs)
+            .filter(|x| x.iter().all(|v| v.is_finite()))
+    }
+
+    fn new(lin: &Linearised, n: usize, m: usize) -> Result<Factor, EquilibriumError> {
+        let mut kkt = DMatrix::zeros(n + m, n + m);
+        kkt.view_mut((0, 0), (n, n)).copy_from(&lin.hessian);
+        kkt.view_mut((0, n), (n, m))
+            .copy_from(&lin.jacobian.transpose());
+        kkt.view_mut((n, 0), (m, n)).copy_from(&lin.jacobian);
+        let lu = kkt.lu();
+        if !lu.is_invertible() {
+            return Err(EquilibriumError::Singular);
+        }
+        Ok(Factor { lu, size: n + m })
     }
 }
 
@@ -749,6 +881,34 @@ impl Assembly {
         self.add_block(b, 0, a, 0, ab_w.transpose());
         self.add_block(b, 0, a, 3, ab_v.transpose());
     }
+}
+
+/// The rotation vector θ of R and ∂θ/∂w of log(exp([w]×) R) at w = 0, the inverse of the left
+/// Jacobian of SO(3) (Barfoot, "State Estimation for Robotics", 2017, §7.1.5):
+///
+/// ```text
+/// J_l⁻¹(θ) = I − ½[θ]× + (1/φ² − (1 + cos φ)/(2 φ sin φ)) [θ]×²,   φ = |θ|
+/// ```
+/// (the coefficient's series 1/12 + φ²/720 below φ = 1e-3).
+fn rotation_vector_and_jacobian(r: DMat3) -> (DVec3, DMat3) {
+    let cos_phi = ((r.x_axis.x + r.y_axis.y + r.z_axis.z - 1.0) * 0.5).clamp(-1.0, 1.0);
+    let phi = cos_phi.acos();
+    let vee = DVec3::new(
+        r.y_axis.z - r.z_axis.y,
+        r.z_axis.x - r.x_axis.z,
+        r.x_axis.y - r.y_axis.x,
+    );
+    let (theta, c) = if phi < 1e-3 {
+        let phi2 = phi * phi;
+        (vee * (0.5 * (1.0 + phi2 / 6.0)), 1.0 / 12.0 + phi2 / 720.0)
+    } else {
+        (
+            vee * (phi / (2.0 * phi.sin())),
+            1.0 / (phi * phi) - (1.0 + cos_phi) / (2.0 * phi * phi.sin()),
+        )
+    };
+    let k = skew(theta);
+    (theta, DMat3::IDENTITY - k * 0.5 + k * k * c)
 }
 
 fn outer(a: DVec3, b: DVec3) -> DMat3 {
@@ -861,6 +1021,32 @@ mod tests {
             theta = 20.0 * f64::cos(theta) / 3e4;
         }
         assert!((angle - theta).abs() < 1e-12, "{angle} vs {theta}");
+    }
+
+    #[test]
+    fn the_closed_form_rotation_jacobian_is_the_jets_gradient() {
+        for (axis, angle) in [
+            (DVec3::new(0.2, -0.7, 0.4), 0.3),
+            (DVec3::new(1.0, 0.0, 0.1), 2e-4),
+            (DVec3::Z, 0.0),
+            (DVec3::new(-0.3, 0.2, 0.9), 1.2),
+        ] {
+            let r = DMat3::from_axis_angle(axis.normalize(), angle);
+            let (theta, jacobian) = rotation_vector_and_jacobian(r);
+            let jets = log_rotation(&mat_mul_const(
+                &exp_rotation(),
+                [r.x_axis, r.y_axis, r.z_axis],
+            ));
+            for k in 0..3 {
+                assert!((theta[k] - jets[k].value).abs() < 1e-14);
+                for i in 0..3 {
+                    assert!(
+                        (jacobian.row(k)[i] - jets[k].grad[i]).abs() < 1e-12,
+                        "{angle} {k} {i}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]
