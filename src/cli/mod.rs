@@ -523,6 +523,15 @@ fn kc(a: args::KcArgs) -> Result<Outcome, CliError> {
     let unit = test.unit();
     let default = test.default_range();
     let edge = |v: Option<f64>, d: f64| v.map_or(d, |v| unit.to_si(v));
+    // Values in messages as the user wrote them (`1e-300`, not three hundred zeros).
+    let shown = |v: f64| {
+        let v = unit.from_si(v);
+        if v == 0.0 || (1e-4..1e15).contains(&v.abs()) {
+            format!("{v}")
+        } else {
+            format!("{v:e}")
+        }
+    };
     let range = SweepRange {
         from: edge(a.from, default.from),
         to: edge(a.to, default.to),
@@ -536,7 +545,7 @@ fn kc(a: args::KcArgs) -> Result<Outcome, CliError> {
         if v.abs() > limit {
             return Err(CliError::Usage(format!(
                 "--{name} {} {}: the rig takes at most ±{} {}",
-                unit.from_si(v),
+                shown(v),
                 unit.symbol(),
                 unit.from_si(limit),
                 unit.symbol()
@@ -546,7 +555,7 @@ fn kc(a: args::KcArgs) -> Result<Outcome, CliError> {
     if !(range.step > 0.0 && (range.to - range.from) / range.step <= 10_000.0) {
         return Err(CliError::Usage(format!(
             "--step {} {}: the step must be positive and give at most 10000 steps",
-            unit.from_si(range.step),
+            shown(range.step),
             unit.symbol()
         )));
     }

@@ -43,7 +43,8 @@ pub fn kc_csv(sweep: &KcSweep) -> String {
         let w = &step.left;
         let mm = |v: f64| number(Unit::Mm.from_si(v));
         let mut fields = vec![
-            number(sweep.test.unit().from_si(step.load)),
+            // The load as the range gave it, to nine decimals (`-100`, not `-99.99999999999997`).
+            super::number::format_decimal(sweep.test.unit().from_si(step.load)),
             number(Unit::Deg.from_si(w.toe)),
             number(Unit::Deg.from_si(w.camber)),
             mm(w.wheel_center_delta.x),
@@ -65,7 +66,12 @@ pub fn gradients_text(axle: &str, gradients: &[Gradient]) -> String {
         "{axle} axle K&C gradients (left wheel, slope at zero added load)\n\n  {:<32} {:>12} {:>12}\n",
         "", "compliant", "all-rigid"
     );
-    let show = |v: Option<f64>| v.map_or("∞".to_owned(), |v| format!("{v:.4}"));
+    // Rounded first, so that a rounding of zero reads 0.0000, not -0.0000.
+    let show = |v: Option<f64>| {
+        v.map_or("∞".to_owned(), |v| {
+            format!("{:.4}", (v * 1e4).round() / 1e4 + 0.0)
+        })
+    };
     for g in gradients {
         let _ = writeln!(
             out,
