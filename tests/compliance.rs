@@ -460,3 +460,71 @@ fn the_handling_model_takes_each_axles_compliance_from_the_rig() {
         rigid_handling_model(&plain, &analysis, speed).expect("model")
     );
 }
+
+#[test]
+fn perturbed_designs_and_absurd_rates_give_results_or_failures_never_a_panic() {
+    // Every preset with bushings, hardpoints moved ±20 mm and every rate scaled by 1e-4 to 1e4:
+    // the rig is built or refuses with a message; a test holds or stops short with the load
+    // where it failed; nothing panics and every result is finite.
+    let mut rng = common::Rng(11);
+    let mut stopped = 0;
+    let mut runs = 0;
+    for (name, design) in presets() {
+        for position in [AxlePosition::Front, AxlePosition::Rear] {
+            if design
+                .axle(position)
+                .is_none_or(|a| a.compliance.is_rigid())
+            {
+                continue;
+            }
+            for _ in 0..6 {
+                let mut d = rng.perturbed(&design, position, 0.02);
+                let scale = 10f64.powf(4.0 * rng.symmetric());
+                let axle = d.axle_mut(position).expect("axle");
+                for (_, spec) in &mut axle.compliance.bushings {
+                    if let BushingForm::Axisymmetric {
+                        radial,
+                        axial,
+                        conical,
+                        torsional,
+                        ..
+                    } = &mut spec.form
+                    {
+                        *radial *= scale;
+                        *axial *= scale;
+                        *conical *= scale;
+                        *torsional *= scale;
+                    }
+                }
+                let Ok(rig) = KcAxle::from_design(&d, position) else {
+                    continue;
+                };
+                for test in [KcTest::Lateral, KcTest::Roll] {
+                    let range = test.default_range();
+                    let coarse = SweepRange {
+                        step: range.step * 6.0,
+                        ..range
+                    };
+                    let s = rig.run(test, &coarse).expect("range");
+                    runs += 1;
+                    stopped += usize::from(!s.failures.is_empty());
+                    for step in &s.steps {
+                        assert!(
+                            step.left.toe.is_finite() && step.left.camber.is_finite(),
+                            "{name}"
+                        );
+                        assert!(step.left.vertical_force.is_finite());
+                    }
+                    for pair in s.steps.windows(2) {
+                        assert!(pair[1].load > pair[0].load, "{name}: loads in order");
+                    }
+                }
+            }
+        }
+    }
+    assert!(runs > 40, "{runs} runs");
+    assert!(
+        stopped < runs,
+        "most runs hold: {stopped} of {runs} stopped"
+    );
+}

@@ -412,7 +412,7 @@ impl Design {
     }
 
     /// The axle at `position`, to edit.
-    pub(crate) fn axle_mut(&mut self, position: AxlePosition) -> Option<&mut AxleDesign> {
+    pub fn axle_mut(&mut self, position: AxlePosition) -> Option<&mut AxleDesign> {
         match position {
             AxlePosition::Front => self.front.as_mut(),
             AxlePosition::Rear => self.rear.as_mut(),
