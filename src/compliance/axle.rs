@@ -105,16 +105,7 @@ impl KcAxle {
         };
         let compliance = if compliant { &axle.compliance } else { &rigid };
         let mut b = Builder {
-            system: System {
-                poses: Vec::new(),
-                multipliers: Vec::new(),
-                bushings: Vec::new(),
-                springs: Vec::new(),
-                bar: None,
-                joints: Vec::new(),
-                wheels: Vec::new(),
-                point_loads: Vec::new(),
-            },
+            system: System::empty(0),
             axle,
             compliance,
             subframe: None,

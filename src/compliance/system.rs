@@ -316,6 +316,20 @@ impl Assembly {
 }
 
 impl System {
+    /// A system of `parts` parts at the design position, with nothing yet joining them.
+    pub(crate) fn empty(parts: usize) -> System {
+        System {
+            poses: vec![Pose::IDENTITY; parts],
+            multipliers: Vec::new(),
+            bushings: Vec::new(),
+            springs: Vec::new(),
+            bar: None,
+            joints: Vec::new(),
+            wheels: Vec::new(),
+            point_loads: Vec::new(),
+        }
+    }
+
     fn parts(&self) -> usize {
         self.poses.len()
     }
@@ -924,16 +938,7 @@ mod tests {
     }
 
     fn empty(parts: usize) -> System {
-        System {
-            poses: vec![Pose::IDENTITY; parts],
-            multipliers: Vec::new(),
-            bushings: Vec::new(),
-            springs: Vec::new(),
-            bar: None,
-            joints: Vec::new(),
-            wheels: Vec::new(),
-            point_loads: Vec::new(),
-        }
+        System::empty(parts)
     }
 
     fn bushing(
