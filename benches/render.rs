@@ -13,7 +13,11 @@ fn render(c: &mut Criterion) {
     let solved = hardpoint::analysis::pose_axles(&design, &both, Motion::Bump, 0.0).expect("poses");
     let posed: Vec<PosedAxle<'_>> = solved
         .iter()
-        .map(|(model, step)| PosedAxle { model, step: *step })
+        .map(|(model, step)| PosedAxle {
+            model,
+            step: *step,
+            deflected: None,
+        })
         .collect();
     let options = SceneOptions::default();
     c.bench_function("scene_build/full_car", |b| {

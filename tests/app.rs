@@ -603,3 +603,39 @@ fn the_kc_window_shows_the_rig_and_a_typed_bushing_rate_is_one_undo_step() {
     assert_eq!(harness.state().design, original, "one undo step");
     assert!((steer(harness.state()) - before).abs() < 1e-12);
 }
+
+#[test]
+fn the_view_shows_the_axle_deflected_on_the_rig_exaggerated() {
+    let mut harness = harness();
+    let wheel_center = |app: &HardpointApp| {
+        app.scene()
+            .pickable
+            .iter()
+            .find(|p| {
+                p.id.axle == AxlePosition::Front
+                    && p.id.side == Side::Left
+                    && p.id.point == PointId::WheelCenter
+            })
+            .expect("front left wheel centre")
+            .position
+    };
+    let at_rest = wheel_center(harness.state());
+    {
+        let ui = &mut harness.state_mut().view.ui;
+        ui.kc_window = true;
+        ui.kc_pose_shown = true;
+        ui.kc_load = 1.0;
+        ui.kc_exaggeration = 50.0;
+    }
+    harness.run();
+    let deflected = wheel_center(harness.state());
+    // 3000 N outward at the left contact patch, ×50: the wheel centre visibly moves outward.
+    assert!(deflected.y - at_rest.y > 0.01, "{at_rest} -> {deflected}");
+    harness.snapshot("app_kc_deflected");
+    harness.state_mut().view.ui.kc_pose_shown = false;
+    harness.run();
+    assert!(
+        (wheel_center(harness.state()) - at_rest).length() < 1e-6,
+        "back to the pose"
+    );
+}

@@ -528,3 +528,56 @@ fn perturbed_designs_and_absurd_rates_give_results_or_failures_never_a_panic() {
         "most runs hold: {stopped} of {runs} stopped"
     );
 }
+
+#[test]
+fn the_deflected_pose_is_the_kinematic_one_when_rigid_and_scales_with_the_exaggeration() {
+    let (_, design) = presets().into_iter().next().expect("saloon");
+    let rigid = KcAxle::rigid(&design, AxlePosition::Front).expect("rig");
+    let travel = 0.04;
+    let corners = rigid
+        .posed_at(KcTest::Vertical, travel, 1.0)
+        .expect("holds");
+    // The kinematic corner at the same contact-patch travel, posed.
+    let model = axle(&design, AxlePosition::Front);
+    let kin = sweep(
+        &model,
+        Motion::Bump,
+        0.0,
+        40.0,
+        40.0,
+        TravelReference::ContactPatch,
+    );
+    let step = kin.steps.last().expect("step");
+    let left = model.left().posed(&step.state.left);
+    for p in &left.points {
+        let rig = corners[0]
+            .points
+            .iter()
+            .find(|q| q.id == p.id)
+            .expect("same points");
+        assert!((rig.position - p.position).length() < 1e-9, "{}", p.id);
+    }
+    assert_eq!(corners[0].points.len(), left.points.len());
+    assert!((corners[0].contact_patch - left.contact_patch).length() < 1e-9);
+    assert!((corners[0].wheel_center - left.wheel_center).length() < 1e-9);
+    // Exaggerated: every point's displacement ×10.
+    let bushed = bushed_saloon(1.0);
+    let rig = KcAxle::from_design(&bushed, AxlePosition::Front).expect("rig");
+    let once = rig.posed_at(KcTest::Lateral, 2000.0, 1.0).expect("holds");
+    let ten = rig.posed_at(KcTest::Lateral, 2000.0, 10.0).expect("holds");
+    let design_points = bushed.front.as_ref().expect("front").hardpoints.clone();
+    let mut moved = 0;
+    for (a, b) in once[0].points.iter().zip(&ten[0].points) {
+        let d = design_points.get(a.id).expect("design point");
+        assert!(
+            ((b.position - d) - (a.position - d) * 10.0).length() < 1e-12,
+            "{}",
+            a.id
+        );
+        moved += usize::from((a.position - d).length() > 1e-5);
+    }
+    assert!(
+        moved > 3,
+        "the lateral load moves the bushed corner: {moved} points"
+    );
+}

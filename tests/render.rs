@@ -67,7 +67,11 @@ fn render(
     let solved = hardpoint::analysis::pose_axles(design, axles, motion, value).expect("poses");
     let posed: Vec<PosedAxle<'_>> = solved
         .iter()
-        .map(|(model, step)| PosedAxle { model, step: *step })
+        .map(|(model, step)| PosedAxle {
+            model,
+            step: *step,
+            deflected: None,
+        })
         .collect();
     let scene = Scene::build(&posed, &options);
     let camera = Camera::standard(view, scene.min, scene.max, WIDTH as f32 / HEIGHT as f32);

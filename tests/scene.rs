@@ -15,7 +15,11 @@ fn scene(design: &Design, travel: f64, options: &SceneOptions) -> Scene {
         hardpoint::analysis::pose_axles(design, &both, Motion::Bump, travel).expect("poses");
     let posed: Vec<PosedAxle<'_>> = solved
         .iter()
-        .map(|(model, step)| PosedAxle { model, step: *step })
+        .map(|(model, step)| PosedAxle {
+            model,
+            step: *step,
+            deflected: None,
+        })
         .collect();
     Scene::build(&posed, options)
 }

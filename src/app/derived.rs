@@ -6,8 +6,8 @@
 use crate::analysis::{Analysis, AnalysisSettings, FiguresError};
 use crate::compliance::{KcAxle, KcError, KcTest, gradients};
 use crate::handling::HandlingReport;
-use crate::kinematics::AxlePosition;
 use crate::kinematics::Design;
+use crate::kinematics::{AxlePosition, PosedCorner};
 use crate::ride::{RidePreset, apply_preset, olley_checks, ride_report};
 use crate::ui::{KcFigures, RideFigures, UiState};
 use crate::units::kph_to_mps;
@@ -26,6 +26,9 @@ pub struct Derived {
     handling: (Key, Result<HandlingReport, FiguresError>),
     /// The K&C figures, the revision and the axle and test they are for.
     kc: (Key, Result<KcFigures, FiguresError>),
+    /// The deflected corners the view shows, and what they were computed for (revision, axle,
+    /// test, load share, exaggeration).
+    kc_pose: Option<((u64, u64, u64, u64), (AxlePosition, [PosedCorner; 2]))>,
 }
 
 /// What a ride or handling figure was computed from: the analysis revision and a setting.
@@ -46,6 +49,7 @@ impl Default for Derived {
             ride: (NEVER, Err(FiguresError::NotShown("Ride & roll"))),
             handling: (NEVER, Err(FiguresError::NotShown("Handling"))),
             kc: (NEVER, Err(FiguresError::NotShown("K&C rig"))),
+            kc_pose: None,
         }
     }
 }
@@ -73,6 +77,9 @@ impl Derived {
         }
         if ui.kc_window {
             self.kc(design, ui);
+            if ui.kc_pose_shown {
+                self.kc_pose(design, ui);
+            }
         }
         !fresh
     }
@@ -119,6 +126,36 @@ impl Derived {
             self.kc = (key, kc_figures(design, position, test));
         }
         &self.kc.1
+    }
+
+    /// The table's axle deflected on the rig at the window's load and exaggeration.
+    fn kc_pose(&mut self, design: &Design, ui: &UiState) {
+        let position = ui.table_axle.position();
+        let test = ui.kc_test.test();
+        let which = KcTest::ALL.iter().position(|t| *t == test).unwrap_or(0) as u64;
+        let key = (
+            self.revision,
+            which * 2 + u64::from(position == AxlePosition::Rear),
+            ui.kc_load.to_bits(),
+            ui.kc_exaggeration.to_bits(),
+        );
+        if self.kc_pose.as_ref().is_some_and(|(k, _)| *k == key) {
+            return;
+        }
+        let load = ui.kc_load.clamp(-1.0, 1.0) * test.default_range().to;
+        let exaggeration = ui.kc_exaggeration.clamp(1.0, 100.0);
+        self.kc_pose = KcAxle::from_design(design, position)
+            .ok()
+            .and_then(|rig| rig.posed_at(test, load, exaggeration).ok())
+            .map(|corners| (key, (position, corners)));
+    }
+
+    /// The deflected corners, if computed for the current design.
+    pub(crate) fn kc_pose_cached(&self) -> Option<(AxlePosition, &[PosedCorner; 2])> {
+        self.kc_pose
+            .as_ref()
+            .filter(|((revision, ..), _)| *revision == self.revision)
+            .map(|(_, (position, corners))| (*position, corners))
     }
 
     /// The K&C figures, if computed for the current design.

@@ -105,6 +105,14 @@ impl Presets {
     }
 }
 
+/// The yes/no facts the UI is shown.
+struct Flags {
+    can_undo: bool,
+    can_redo: bool,
+    asking_to_discard: bool,
+    show_kc_pose: bool,
+}
+
 /// What the UI draws, from the app's parts (borrowed one by one, so the view state can be
 /// lent to the UI mutably beside it).
 fn shown<'a>(
@@ -112,10 +120,15 @@ fn shown<'a>(
     derived: &'a Derived,
     baseline: &'a Option<(Design, Derived)>,
     status: &'a str,
-    (can_undo, can_redo): (bool, bool),
-    asking_to_discard: bool,
+    flags: Flags,
     presets: &'a Presets,
 ) -> Shown<'a> {
+    let Flags {
+        can_undo,
+        can_redo,
+        asking_to_discard,
+        show_kc_pose,
+    } = flags;
     Shown {
         design,
         analysis: &derived.analysis,
@@ -126,6 +139,7 @@ fn shown<'a>(
             .as_ref()
             .and_then(|(_, b)| b.handling_cached()?.as_ref().ok()),
         kc: derived.kc_cached(),
+        kc_pose: derived.kc_pose_cached().filter(|_| show_kc_pose),
         baseline_kc: baseline
             .as_ref()
             .and_then(|(_, b)| b.kc_cached()?.as_ref().ok()),
@@ -507,6 +521,15 @@ impl HardpointApp {
         }
     }
 
+    fn flags(&self) -> Flags {
+        Flags {
+            can_undo: !self.undo.is_empty(),
+            can_redo: !self.redo.is_empty(),
+            asking_to_discard: self.pending_discard.is_some(),
+            show_kc_pose: self.view.ui.kc_window && self.view.ui.kc_pose_shown,
+        }
+    }
+
     /// What the UI draws this frame.
     fn shown(&self) -> Shown<'_> {
         shown(
@@ -514,8 +537,7 @@ impl HardpointApp {
             &self.derived,
             &self.baseline,
             &self.status,
-            self.can_undo(),
-            self.pending_discard.is_some(),
+            self.flags(),
             &self.presets,
         )
     }
@@ -646,13 +668,13 @@ impl eframe::App for HardpointApp {
         }
         crate::ui::shortcuts_ui(&ctx, &mut self.commands);
         // The view state is the UI's own; the rest it only reads.
+        let flags = self.flags();
         let shown = shown(
             &self.design,
             &self.derived,
             &self.baseline,
             &self.status,
-            (!self.undo.is_empty(), !self.redo.is_empty()),
-            self.pending_discard.is_some(),
+            flags,
             &self.presets,
         );
         let painter = self

@@ -364,7 +364,11 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
         })?;
     let posed: Vec<PosedAxle<'_>> = solved
         .iter()
-        .map(|(model, step)| PosedAxle { model, step: *step })
+        .map(|(model, step)| PosedAxle {
+            model,
+            step: *step,
+            deflected: None,
+        })
         .collect();
     let scene = Scene::build(
         &posed,

@@ -62,6 +62,12 @@ pub struct KcAxle {
     pub(crate) track: f64,
     /// Whether anything is compliant (bushings or a subframe).
     pub(crate) compliant: bool,
+    /// For drawing: the part each hardpoint of each side moves with (a bushed joint's point as
+    /// the part beyond the bushing sees it), and the corner's links.
+    pub(crate) owners: Vec<(Side, PointId, Body)>,
+    pub(crate) links: Vec<(PointId, PointId, crate::kinematics::LinkKind)>,
+    /// Both corners' design hardpoints (vehicle frame).
+    pub(crate) points: [Hardpoints; 2],
 }
 
 /// Builds the system while it is assembled.
@@ -71,6 +77,7 @@ struct Builder<'a> {
     compliance: &'a ComplianceSetup,
     subframe: Option<usize>,
     position: AxlePosition,
+    owners: Vec<(Side, PointId, Body)>,
 }
 
 impl KcAxle {
@@ -110,6 +117,7 @@ impl KcAxle {
             compliance,
             subframe: None,
             position,
+            owners: Vec::new(),
         };
         if let Some(sf) = &compliance.subframe {
             let part = b.part();
@@ -117,6 +125,7 @@ impl KcAxle {
             for side in [Side::Left, Side::Right] {
                 let points = side_points(axle, side);
                 for mount in &sf.mounts {
+                    b.owners.push((side, *mount, Body::Part(part)));
                     if let (Some(at), Some(spec)) = (points.get(*mount), compliance.bushing(*mount))
                     {
                         let bushing =
@@ -148,6 +157,8 @@ impl KcAxle {
                 rate,
             });
         }
+        let owners = b.owners;
+        let links = corner_links(model.left());
         let mut system = b.system;
         system.solve(30).map_err(|source| KcError::Reference {
             axle: position.name(),
@@ -160,7 +171,21 @@ impl KcAxle {
             track: wheels[0].design_patch.y - wheels[1].design_patch.y,
             wheels,
             compliant: compliant && !axle.compliance.is_rigid(),
+            owners,
+            links,
+            points: [
+                side_points(axle, Side::Left),
+                side_points(axle, Side::Right),
+            ],
         })
+    }
+
+    /// A side's design hardpoints (vehicle frame).
+    pub(crate) fn design_points(&self, side: Side) -> &Hardpoints {
+        match side {
+            Side::Left => &self.points[0],
+            Side::Right => &self.points[1],
+        }
     }
 
     /// Front or rear.
@@ -405,6 +430,32 @@ impl Builder<'_> {
                 });
             }
         }
+        let k = Body::Part(knuckle);
+        let mount = |on: LowerMount| match on {
+            LowerMount::Knuckle => k,
+            LowerMount::Lca => arms[0].map_or(k, Body::Part),
+            LowerMount::Uca => arms[1].map_or(k, Body::Part),
+        };
+        let (spring_lower, damper_lower) = match self.axle.topology {
+            Topology::MacPherson => (k, k),
+            _ => (
+                mount(self.axle.spring_lower_on),
+                mount(self.axle.damper_lower_on),
+            ),
+        };
+        for (id, owner) in [
+            (PointId::WheelCenter, k),
+            (PointId::StrutLower, k),
+            (PointId::StrutTop, self.side_of(PointId::StrutTop)),
+            (PointId::SpringUpper, self.side_of(PointId::SpringUpper)),
+            (PointId::SpringLower, spring_lower),
+            (PointId::DamperUpper, self.side_of(PointId::DamperUpper)),
+            (PointId::DamperLower, damper_lower),
+        ] {
+            if points.get(id).is_some() {
+                self.owners.push((side, id, owner));
+            }
+        }
         let center = at(PointId::WheelCenter);
         let spin = to_side(side, corner.spin_axis());
         let patch = to_side(side, corner.contact_patch(&Pose::IDENTITY));
@@ -444,6 +495,8 @@ impl Builder<'_> {
         match (spec(front_id), spec(rear_id)) {
             (None, None) => {
                 let body = self.side_of(front_id);
+                self.owners.push((side, front_id, body));
+                self.owners.push((side, rear_id, body));
                 if self.side_of(rear_id) != body {
                     return Err(KcError::SplitHinge {
                         axle: self.position.name(),
@@ -461,6 +514,12 @@ impl Builder<'_> {
             (front_spec, rear_spec) => {
                 for (id, p, spec) in [(front_id, front, front_spec), (rear_id, rear, rear_spec)] {
                     let body = self.side_of(id);
+                    let owner = if spec.is_some() {
+                        Body::Part(arm)
+                    } else {
+                        body
+                    };
+                    self.owners.push((side, id, owner));
                     match spec {
                         Some(spec) => {
                             let b = self.bushing(&spec, side, body, Body::Part(arm), p, axis);
@@ -477,6 +536,7 @@ impl Builder<'_> {
                 }
             }
         }
+        self.owners.push((side, outer_id, Body::Part(knuckle)));
         self.system.joints.push(Joint::Ball(
             Point {
                 body: Body::Part(arm),
@@ -508,7 +568,9 @@ impl Builder<'_> {
             self.compliance.bushing(inner_id).cloned(),
             self.compliance.bushing(outer_id).cloned(),
         );
+        self.owners.push((side, outer_id, Body::Part(knuckle)));
         if inner_spec.is_none() && outer_spec.is_none() {
+            self.owners.push((side, inner_id, body));
             self.system.joints.push(Joint::Rod(
                 Point { body, at: inner },
                 Point {
@@ -521,6 +583,8 @@ impl Builder<'_> {
         }
         let link = Body::Part(self.part());
         let axis = default_axis(inner_id, points);
+        let inner_owner = if inner_spec.is_some() { link } else { body };
+        self.owners.push((side, inner_id, inner_owner));
         for (p, spec, side_body, part_body) in [
             (inner, inner_spec, body, link),
             (outer, outer_spec, link, Body::Part(knuckle)),
@@ -589,4 +653,26 @@ fn default_axis(point: PointId, points: &Hardpoints) -> DVec3 {
             _ => DVec3::X,
         },
     }
+}
+
+/// A corner's links for drawing: its rods (the rack-driven one the steering link) and the
+/// MacPherson strut, by their end points.
+fn corner_links(corner: &CornerModel) -> Vec<(PointId, PointId, crate::kinematics::LinkKind)> {
+    use crate::kinematics::LinkKind;
+    let mut links: Vec<_> = corner
+        .rods()
+        .iter()
+        .map(|rod| {
+            let kind = if rod.rack_driven {
+                LinkKind::SteerLink
+            } else {
+                LinkKind::Link
+            };
+            (rod.ends[0], rod.ends[1], kind)
+        })
+        .collect();
+    if corner.strut_axis().is_some() {
+        links.push((PointId::StrutLower, PointId::StrutTop, LinkKind::Strut));
+    }
+    links
 }

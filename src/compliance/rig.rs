@@ -8,8 +8,9 @@ use glam::DVec3;
 use nalgebra::DVector;
 
 use super::axle::{KcAxle, KcError, RigWheel};
-use super::system::{EquilibriumError, Factor, System};
+use super::system::{Body, EquilibriumError, Factor, System};
 use crate::kinematics::{AxlePosition, Design, RangeError, Side, SweepRange};
+use crate::kinematics::{PointId, Pose, PosedCorner, PosedPoint};
 use crate::units::Unit;
 
 /// One of the rig's tests.
@@ -374,6 +375,83 @@ impl KcAxle {
         let ratio = (zr - zl) / self.track;
         let dphi = (dz[1] - dz[0]) / self.track / (1.0 + ratio * ratio);
         -dm / dphi
+    }
+}
+
+impl KcAxle {
+    /// The corners (left, right; vehicle frame) deflected under `test`'s load at `value` (SI),
+    /// each point's displacement from the design position multiplied by `exaggeration` (1 is
+    /// the true pose): what the view draws.
+    ///
+    /// # Errors
+    /// Where no equilibrium is found on the way to the load.
+    pub fn posed_at(
+        &self,
+        test: KcTest,
+        value: f64,
+        exaggeration: f64,
+    ) -> Result<[PosedCorner; 2], KcFailure> {
+        let mut system = self.reference.clone();
+        self.walk(&mut system, test, 0.0, value, &mut None)
+            .map_err(|(last, error)| KcFailure {
+                requested: value,
+                last,
+                error,
+            })?;
+        Ok(self
+            .wheels
+            .map(|rig| self.posed_corner(&system, &rig, exaggeration)))
+    }
+
+    fn posed_corner(&self, system: &System, rig: &RigWheel, k: f64) -> PosedCorner {
+        let pose_of = |body: Body| match body {
+            Body::Ground => Pose::IDENTITY,
+            Body::Part(i) => system.poses[i],
+        };
+        let mut points = Vec::new();
+        for (side, id, body) in &self.owners {
+            if *side != rig.side {
+                continue;
+            }
+            if let Some(design) = self.design_points(rig.side).get(*id) {
+                let now = pose_of(*body).point(design);
+                points.push(PosedPoint {
+                    id: *id,
+                    position: design + (now - design) * k,
+                });
+            }
+        }
+        let at = |id: PointId| points.iter().find(|p| p.id == id).map(|p| p.position);
+        let links = self
+            .links
+            .iter()
+            .filter_map(|(a, b, kind)| Some((at(*a)?, at(*b)?, *kind)))
+            .collect::<Vec<_>>();
+        let wheel = &system.wheels[rig.wheel];
+        let knuckle = pose_of(Body::Part(wheel.knuckle));
+        let spin =
+            (rig.design_spin + (knuckle.vector(wheel.spin) - rig.design_spin) * k).normalize();
+        let center = at(PointId::WheelCenter).unwrap_or(rig.design_center);
+        let down = (spin * spin.z - DVec3::Z).normalize_or_zero();
+        let knuckle_points = self
+            .links
+            .iter()
+            .filter_map(|(_, outer, _)| at(*outer))
+            .chain([center])
+            .collect();
+        let pair = |upper: PointId, lower: PointId| Some((at(upper)?, at(lower)?));
+        PosedCorner {
+            links,
+            knuckle_points,
+            wheel_center: center,
+            spin_axis: spin,
+            contact_patch: center + down * wheel.radius,
+            tyre_radius: wheel.radius,
+            spring: pair(PointId::SpringUpper, PointId::SpringLower),
+            damper: pair(PointId::DamperUpper, PointId::DamperLower)
+                .or_else(|| pair(PointId::StrutTop, PointId::StrutLower)),
+            points,
+        }
     }
 }
 

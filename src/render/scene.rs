@@ -85,6 +85,9 @@ pub struct Label {
 pub struct PosedAxle<'a> {
     pub model: &'a AxleModel,
     pub step: SweepStep,
+    /// Where the K&C rig has deflected the corners (left, right; vehicle frame), drawn instead
+    /// of the kinematic pose (and without its construction geometry).
+    pub deflected: Option<&'a [PosedCorner; 2]>,
 }
 
 /// Everything the renderer draws.
@@ -261,13 +264,16 @@ impl Scene {
         }
         let mut roll_centres = Vec::new();
         for axle in axles {
-            let posed = [
-                (Side::Left, axle.model.left().posed(&axle.step.state.left)),
-                (
-                    Side::Right,
-                    mirrored(axle.model.right().posed(&axle.step.state.right)),
-                ),
-            ];
+            let posed = match axle.deflected {
+                Some([left, right]) => [(Side::Left, left.clone()), (Side::Right, right.clone())],
+                None => [
+                    (Side::Left, axle.model.left().posed(&axle.step.state.left)),
+                    (
+                        Side::Right,
+                        mirrored(axle.model.right().posed(&axle.step.state.right)),
+                    ),
+                ],
+            };
             for (side, corner) in &posed {
                 scene.corner(axle.model.position(), *side, corner, options);
             }
@@ -283,7 +289,9 @@ impl Scene {
                     scene.rod(l, r, 0.016, Palette::rack());
                 }
             }
-            if let Some(rc) = scene.construction(axle, &posed, options) {
+            if axle.deflected.is_none()
+                && let Some(rc) = scene.construction(axle, &posed, options)
+            {
                 roll_centres.push(rc);
             }
         }

@@ -126,6 +126,25 @@ pub fn kc_ui(
                 }
             });
             ui.horizontal(|ui| {
+                ui.checkbox(&mut view.ui.kc_pose_shown, "show deflected in the view");
+                let unit = figures.test.unit();
+                let half = unit.from_si(figures.test.default_range().to);
+                let mut load = view.ui.kc_load.clamp(-1.0, 1.0) * half;
+                if ui
+                    .add(
+                        egui::Slider::new(&mut load, -half..=half)
+                            .suffix(format!(" {}", unit.symbol()))
+                            .text("at load"),
+                    )
+                    .changed()
+                {
+                    view.ui.kc_load = load / half;
+                }
+                for k in [1.0, 10.0, 50.0] {
+                    ui.selectable_value(&mut view.ui.kc_exaggeration, k, format!("×{k}"));
+                }
+            });
+            ui.horizontal(|ui| {
                 ui.label("third plot:");
                 for (k, (name, _)) in READINGS.iter().enumerate().skip(2) {
                     ui.selectable_value(&mut view.ui.kc_reading, k, *name);

@@ -26,7 +26,7 @@ pub use viewport_ui::ViewPainter;
 
 use crate::analysis::{Analysis, FiguresError};
 use crate::handling::HandlingReport;
-use crate::kinematics::Design;
+use crate::kinematics::{AxlePosition, Design, PosedCorner};
 
 /// What the UI draws this frame, read-only.
 pub struct Shown<'a> {
@@ -41,6 +41,8 @@ pub struct Shown<'a> {
     /// The K&C window's figures and the baseline's (computed while it is open).
     pub kc: Option<&'a Result<KcFigures, FiguresError>>,
     pub baseline_kc: Option<&'a KcFigures>,
+    /// The table's axle deflected on the rig, when the K&C window asks for it.
+    pub kc_pose: Option<(AxlePosition, &'a [PosedCorner; 2])>,
     /// The last file operation's outcome.
     pub status: &'a str,
     pub can_undo: bool,

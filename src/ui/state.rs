@@ -136,6 +136,11 @@ pub struct UiState {
     pub kc_test: KcTestChoice,
     /// The K&C window's third plot (an index into its readings).
     pub kc_reading: usize,
+    /// The view shows the table's axle deflected on the rig: at this share of the test's
+    /// range (−1 to 1), its displacements multiplied by `kc_exaggeration`.
+    pub kc_pose_shown: bool,
+    pub kc_load: f64,
+    pub kc_exaggeration: f64,
     /// The ride preset chosen (index into the shipped ones).
     pub ride_preset: usize,
     /// Sweep ranges: bump ± mm, roll ± deg, rack ± mm.
@@ -179,6 +184,9 @@ impl Default for UiState {
             kc_window: false,
             kc_test: KcTestChoice::Lateral,
             kc_reading: 3,
+            kc_pose_shown: false,
+            kc_load: 1.0,
+            kc_exaggeration: 10.0,
             ride_preset: 0,
             bump_range_mm: 80.0,
             roll_range_deg: 3.0,

@@ -34,6 +34,10 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
             a.pose.as_ref().ok().map(|step| PosedAxle {
                 model: &a.model,
                 step: *step,
+                deflected: shown
+                    .kc_pose
+                    .filter(|(position, _)| *position == a.model.position())
+                    .map(|(_, corners)| corners),
             })
         })
         .collect();
