@@ -28,8 +28,12 @@ pub struct Derived {
     kc: (Key, Result<KcFigures, FiguresError>),
     /// The deflected corners the view shows, and what they were computed for (revision, axle,
     /// test, load share, exaggeration).
-    kc_pose: Option<((u64, u64, u64, u64), (AxlePosition, [PosedCorner; 2]))>,
+    kc_pose: Option<(PoseKey, (AxlePosition, [PosedCorner; 2]))>,
 }
+
+/// What a deflected pose was computed for: the revision, the axle and test, the load share and
+/// the exaggeration (as bits).
+type PoseKey = (u64, u64, u64, u64);
 
 /// What a ride or handling figure was computed from: the analysis revision and a setting.
 type Key = (u64, u64);
