@@ -257,6 +257,7 @@ const FIELDS: &[Field] = &[
             SpringSpec::AtSpring(_) => None,
         },
     },
+    field!("spring", "free_length_mm", Unit::Mm, |d, p| elastics(d, p)?.spring_free_length?, *elastics_mut(d, p)?.spring_free_length.as_mut()?),
     Field {
         table: "arb",
         key: "torsional_rate_nm_per_deg",

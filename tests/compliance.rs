@@ -581,3 +581,89 @@ fn the_deflected_pose_is_the_kinematic_one_when_rigid_and_scales_with_the_exagge
         "the lateral load moves the bushed corner: {moved} points"
     );
 }
+
+#[test]
+fn a_spring_with_a_free_length_settles_the_axle_where_it_carries_the_static_load() {
+    let design = bushed_saloon(1.0);
+    let rigid_preload_rig = KcAxle::rigid(&design, AxlePosition::Front).expect("rig");
+    let at_design = rigid_preload_rig
+        .run(KcTest::Vertical, &range(0.001, 1.0))
+        .expect("runs");
+    let load = design.front.as_ref().expect("front").compliance.static_load;
+    let zero = &at_design.steps[1];
+    assert!(
+        (zero.left.vertical_force - load).abs() < 1e-6,
+        "preloaded: the static load at design"
+    );
+    // The same spring given the free length that its preload implies: the same static state.
+    let front = design.front.as_ref().expect("front");
+    let (upper, lower) = (
+        front.hardpoints.get(PointId::SpringUpper).expect("spring"),
+        front.hardpoints.get(PointId::SpringLower).expect("spring"),
+    );
+    let k = match front.elastics.and_then(|e| e.spring) {
+        Some(hardpoint::kinematics::SpringSpec::AtSpring(k)) => k,
+        _ => panic!("a spring rate"),
+    };
+    let model = axle(&design, AxlePosition::Front);
+    let mr = sweep(
+        &model,
+        Motion::Bump,
+        0.0,
+        0.0,
+        1.0,
+        TravelReference::ContactPatch,
+    )
+    .design_step()
+    .expect("design")
+    .metrics
+    .left
+    .spring_motion_ratio
+    .expect("motion ratio");
+    let free = (upper - lower).length() + load / mr / k;
+    let mut with_free = design.clone();
+    with_free
+        .front
+        .as_mut()
+        .expect("front")
+        .elastics
+        .as_mut()
+        .expect("elastics")
+        .spring_free_length = Some(free);
+    let rig = KcAxle::rigid(&with_free, AxlePosition::Front).expect("rig");
+    let s = rig.run(KcTest::Vertical, &range(0.001, 1.0)).expect("runs");
+    assert!(
+        (s.steps[1].left.wheel_center_delta.z).abs() < 1e-9,
+        "settles at the design position"
+    );
+    // A spring a fifth softer with the same free length: the car sinks until it carries the
+    // load, and the pad force there is the static load.
+    let mut soft = with_free.clone();
+    if let Some(e) = soft.front.as_mut().and_then(|a| a.elastics.as_mut()) {
+        e.spring = Some(hardpoint::kinematics::SpringSpec::AtSpring(0.8 * k));
+    }
+    let rig = KcAxle::rigid(&soft, AxlePosition::Front).expect("rig");
+    let s = rig.run(KcTest::Vertical, &range(0.001, 1.0)).expect("runs");
+    let rest = &s.steps[1];
+    assert!(
+        (rest.left.vertical_force - load).abs() < 1e-5,
+        "{}",
+        rest.left.vertical_force
+    );
+    assert!(
+        rest.left.wheel_center_delta.z > 0.01,
+        "the wheel sits higher in the body: {}",
+        rest.left.wheel_center_delta.z
+    );
+    // The design file keeps the free length.
+    let back = hardpoint::io::parse_design(&hardpoint::io::write_design(&soft)).expect("reads");
+    assert_eq!(
+        back.front
+            .expect("front")
+            .elastics
+            .expect("e")
+            .spring_free_length
+            .map(|f| (f * 1e9).round()),
+        Some((free * 1e9).round())
+    );
+}

@@ -165,6 +165,17 @@ impl KcAxle {
             source,
         })?;
         let wheels = [wheels[0], wheels[1]];
+        if axle
+            .elastics
+            .is_some_and(|e| e.spring_free_length.is_some())
+        {
+            settle(&mut system, &wheels, compliance.static_load).map_err(|source| {
+                KcError::Reference {
+                    axle: position.name(),
+                    source,
+                }
+            })?;
+        }
         Ok(KcAxle {
             position,
             reference: system,
@@ -403,10 +414,13 @@ impl Builder<'_> {
                 SpringSpec::AtSpring(k) => Some(k),
                 SpringSpec::AtWheel(k) => (mr_wc.abs() > 1e-6).then(|| k / (mr_wc * mr_wc)),
             };
-            let preload = if mr_cp.abs() > 1e-6 {
-                self.compliance.static_load / mr_cp
-            } else {
-                0.0
+            let (upper, lower) = (at(PointId::SpringUpper), at(PointId::SpringLower));
+            let preload = match (elastics.spring_free_length, rate) {
+                // A free length: the spring's own force at the design length; the rig then
+                // finds where it carries the static load.
+                (Some(free), Some(k)) => k * (free - (upper - lower).length()),
+                _ if mr_cp.abs() > 1e-6 => self.compliance.static_load / mr_cp,
+                _ => 0.0,
             };
             let lower_body = match (self.axle.topology, self.axle.spring_lower_on) {
                 (Topology::MacPherson, _) | (_, LowerMount::Knuckle) => Some(knuckle),
@@ -675,4 +689,43 @@ fn corner_links(corner: &CornerModel) -> Vec<(PointId, PointId, crate::kinematic
         links.push((PointId::StrutLower, PointId::StrutTop, LinkKind::Strut));
     }
     links
+}
+
+/// Moves both pads together until each carries `static_load`: the static position of springs
+/// with a free length. Newton on the pad height, its slope the wheel rate from the tangent
+/// (dF_z/dz = −dλ_pad for a unit pad rate).
+fn settle(
+    system: &mut System,
+    wheels: &[RigWheel; 2],
+    static_load: f64,
+) -> Result<(), super::EquilibriumError> {
+    let pad_rows: Vec<usize> = wheels
+        .iter()
+        .map(|w| system.rows() - system.wheels.len() + w.wheel)
+        .collect();
+    for _ in 0..30 {
+        let force = -0.5 * pad_rows.iter().map(|r| system.multipliers[*r]).sum::<f64>();
+        if (force - static_load).abs() < 1e-6 {
+            return Ok(());
+        }
+        let factor = super::system::Factor::at(system)?;
+        let n = 6 * system.poses.len();
+        let mut rhs = nalgebra::DVector::zeros(n + system.rows());
+        for row in &pad_rows {
+            rhs[n + row] = 1.0;
+        }
+        let x = factor
+            .solve(&rhs)
+            .ok_or(super::EquilibriumError::Singular)?;
+        let rate = -0.5 * pad_rows.iter().map(|r| x[n + r]).sum::<f64>();
+        if rate.abs() < 1e-9 {
+            return Err(super::EquilibriumError::Singular);
+        }
+        let dz = ((static_load - force) / rate).clamp(-0.05, 0.05);
+        for w in wheels {
+            system.wheels[w.wheel].pad_z += dz;
+        }
+        system.solve(30)?;
+    }
+    Err(super::EquilibriumError::NoConvergence(30, 0.0))
 }

@@ -333,6 +333,9 @@ pub struct ElasticSetup {
     /// Tyre vertical rate (N/m); `None` = rigid.
     pub tyre_rate: Option<f64>,
     pub spring: Option<SpringSpec>,
+    /// The spring's free length (m), if given: the K&C rig then finds the static position where
+    /// the springs carry the static load, instead of preloading them at the design position.
+    pub spring_free_length: Option<f64>,
     pub arb: Option<ArbSpec>,
     pub damper: Option<DamperSpec>,
 }

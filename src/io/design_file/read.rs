@@ -535,6 +535,15 @@ impl Reader<'_> {
                 .as_ref()
                 .map(|s| self.spring(s, prefix))
                 .transpose()?,
+            spring_free_length: match &file.spring {
+                Some(s) => self.optional(
+                    &s.get_ref().free_length_mm,
+                    &key("spring.free_length_mm"),
+                    1.0..5_000.0,
+                    Unit::Mm,
+                )?,
+                None => None,
+            },
             arb: file.arb.as_ref().map(|a| self.arb(a, prefix)).transpose()?,
             damper: file
                 .damper

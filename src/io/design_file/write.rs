@@ -293,6 +293,9 @@ fn write_elastics(out: &mut String, p: &str, e: &ElasticSetup) {
                 let _ = writeln!(out, "wheel_rate_n_per_mm = {}", per_mm(k));
             }
         }
+        if let Some(free) = e.spring_free_length {
+            let _ = writeln!(out, "free_length_mm = {}", format_mm(free));
+        }
     }
     if let Some(arb) = e.arb {
         let _ = writeln!(out, "\n[{p}.arb]");
