@@ -667,3 +667,74 @@ fn a_spring_with_a_free_length_settles_the_axle_where_it_carries_the_static_load
         Some((free * 1e9).round())
     );
 }
+
+#[test]
+fn a_top_mount_bushing_makes_the_piston_rod_a_part() {
+    let (_, hatchback) = presets()
+        .into_iter()
+        .find(|(n, _)| *n == "hatchback")
+        .expect("hatchback");
+    let with_mount = |spec: BushingSpec| {
+        let mut d = hatchback.clone();
+        let front = d.front.as_mut().expect("front");
+        front.compliance.bushings.push((PointId::StrutTop, spec));
+        front.compliance.bushings.sort_by_key(|(p, _)| *p);
+        d
+    };
+    // A top mount rigid in translation and free to tilt (the ideal spherical top mount; its
+    // torsion about the strut holds the rod's spin): the rig without it.
+    let per_deg = 180.0 / std::f64::consts::PI;
+    let stiff = with_mount(BushingSpec {
+        form: BushingForm::Axisymmetric {
+            radial: 6e12,
+            axial: 9e11,
+            conical: 1e-6 * per_deg,
+            torsional: 3.0 * per_deg,
+            axis: None,
+        },
+        curves: Default::default(),
+    });
+    let without = KcAxle::from_design(&hatchback, AxlePosition::Front).expect("rig");
+    let rigid_mount = KcAxle::from_design(&stiff, AxlePosition::Front).expect("rig");
+    let (a, b) = (
+        without
+            .run(KcTest::Lateral, &range(3000.0, 3.0))
+            .expect("runs"),
+        rigid_mount
+            .run(KcTest::Lateral, &range(3000.0, 3.0))
+            .expect("runs"),
+    );
+    assert!(a.failures.is_empty() && b.failures.is_empty());
+    for (p, q) in a.steps.iter().zip(&b.steps) {
+        assert!(
+            (p.left.camber - q.left.camber).abs() < 1e-7,
+            "{} {}",
+            p.left.camber,
+            q.left.camber
+        );
+        assert!((p.left.toe - q.left.toe).abs() < 1e-7);
+    }
+    // A soft one lets the strut top move: more camber under the lateral load.
+    let soft = KcAxle::from_design(&with_mount(rubber(0.3)), AxlePosition::Front).expect("rig");
+    let c = soft
+        .run(KcTest::Lateral, &range(3000.0, 3.0))
+        .expect("runs");
+    let swing = |s: &hardpoint::compliance::KcSweep| {
+        s.steps.last().expect("s").left.camber - s.steps.first().expect("s").left.camber
+    };
+    assert!(
+        swing(&c).abs() > swing(&a).abs() * 1.05,
+        "{} vs {}",
+        swing(&c),
+        swing(&a)
+    );
+    // And the design file takes it.
+    let back = hardpoint::io::parse_design(&hardpoint::io::write_design(&stiff)).expect("reads");
+    assert!(
+        back.front
+            .expect("front")
+            .compliance
+            .bushing(PointId::StrutTop)
+            .is_some()
+    );
+}

@@ -386,14 +386,37 @@ impl Builder<'_> {
                 arms[0] = Some(self.arm(side, &points, knuckle, [LcaFront, LcaRear, LcaOuter])?);
                 self.link(side, &points, knuckle, TierodInner, TierodOuter);
                 let (top, lower) = (at(StrutTop), at(StrutLower));
+                let axis = (top - lower).normalize();
+                // With a top-mount bushing the piston rod is a part: the bushing to the body
+                // (its torsion holds the rod's spin), a cylindrical joint to the strut tube.
+                let top_body = match self.compliance.bushing(StrutTop).cloned() {
+                    Some(spec) => {
+                        let rod = self.part();
+                        let b = self.bushing(
+                            &spec,
+                            side,
+                            self.side_of(StrutTop),
+                            Body::Part(rod),
+                            top,
+                            axis,
+                        );
+                        self.system.bushings.push(b);
+                        self.system
+                            .joints
+                            .push(Joint::Parallel { rod, knuckle, axis });
+                        self.owners.push((side, StrutTop, Body::Part(rod)));
+                        Body::Part(rod)
+                    }
+                    None => self.side_of(StrutTop),
+                };
                 self.system.joints.push(Joint::StrutAxis {
                     top: Point {
-                        body: self.side_of(StrutTop),
+                        body: top_body,
                         at: top,
                     },
                     knuckle,
                     lower,
-                    axis: (top - lower).normalize(),
+                    axis,
                 });
             }
             Topology::FiveLink => {

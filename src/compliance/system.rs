@@ -169,6 +169,15 @@ pub(crate) enum Joint {
         front: DVec3,
         rear: DVec3,
     },
+    /// Two parts' axes stay parallel: `rod`'s direction `along` (body-fixed) has no component
+    /// along the two normals of `axis` fixed in `knuckle` (2 rows). With a [`Joint::StrutAxis`]
+    /// through a point of the rod, the pair is a cylindrical joint (the MacPherson piston rod in
+    /// the strut tube).
+    Parallel {
+        rod: usize,
+        knuckle: usize,
+        axis: DVec3,
+    },
     /// MacPherson: the knuckle's strut axis (through `lower`, along the knuckle-fixed `axis`)
     /// passes through `top` (2 rows).
     StrutAxis {
@@ -185,7 +194,7 @@ impl Joint {
             Joint::Ball(..) => 3,
             Joint::Rod(..) => 1,
             Joint::Hinge { .. } => 5,
-            Joint::StrutAxis { .. } => 2,
+            Joint::StrutAxis { .. } | Joint::Parallel { .. } => 2,
         }
     }
 }
@@ -579,6 +588,28 @@ impl System {
                             &mut jacobian,
                             &mut hessian,
                         );
+                        row += 1;
+                    }
+                }
+                Joint::Parallel { rod, knuckle, axis } => {
+                    // f = u·w, u = R_rod a (the rod's axis), w = R_k nᵢ (a knuckle normal):
+                    // ∂f/∂ω_rod = u × w, ∂f/∂ω_k = w × u; second variations S(u, w), S(w, u);
+                    // cross term (ω_rod × u)·(ω_k × w) = ω_rodᵀ [u]×ᵀ[w]× ω_k.
+                    let (r, k) = (Body::Part(*rod), Body::Part(*knuckle));
+                    let u = self.poses[*rod].vector(*axis);
+                    let n1 = axis.any_orthonormal_vector();
+                    let n2 = axis.cross(n1);
+                    for n0 in [n1, n2] {
+                        let w = self.poses[*knuckle].vector(n0);
+                        let mut s = scratch();
+                        s.add_grad(r, u.cross(w), DVec3::ZERO);
+                        s.add_grad(k, w.cross(u), DVec3::ZERO);
+                        s.add_block(r, 0, r, 0, second_variation(u, w));
+                        s.add_block(k, 0, k, 0, second_variation(w, u));
+                        let cross = skew(u).transpose() * skew(w);
+                        s.add_block(r, 0, k, 0, cross);
+                        s.add_block(k, 0, r, 0, cross.transpose());
+                        add_row(row, u.dot(w), s, &mut residual, &mut jacobian, &mut hessian);
                         row += 1;
                     }
                 }
@@ -1215,6 +1246,11 @@ mod tests {
             side: Body::Part(0),
             front: DVec3::new(0.2, 0.35, 0.1),
             rear: DVec3::new(-0.2, 0.36, 0.12),
+        });
+        s.joints.push(Joint::Parallel {
+            rod: 0,
+            knuckle: 2,
+            axis: DVec3::new(0.05, -0.1, 1.0).normalize(),
         });
         s.joints.push(Joint::StrutAxis {
             top: Point {

@@ -807,14 +807,8 @@ impl Reader<'_> {
                         ),
                     ));
                 };
-                if point == PointId::StrutTop {
-                    return Err(self.error(
-                        value.span(),
-                        &key,
-                        "a top-mount bushing (the piston rod as a part) is not supported yet"
-                            .into(),
-                    ));
-                }
+                // Every rate is positive (checked as read): a top mount's torsional rate, which
+                // alone holds the piston rod's spin, included.
                 out.bushings.push((point, self.bushing(value, &key)?));
             }
         }
