@@ -339,7 +339,7 @@ pub fn ride_inputs(
     ),
     RideInputError,
 > {
-    use crate::kinematics::{BarSpec, SpringSpec};
+    use crate::kinematics::SpringSpec;
     use crate::ride::{AntiRollBar, AxleElastics, AxleGeometry, MassData, SpringRate};
     let mass = design.vehicle.mass.ok_or(RideInputError::NoMass)?;
     let mass_data = MassData {
@@ -360,15 +360,7 @@ pub fn ride_inputs(
             SpringSpec::AtWheel(k) => SpringRate::AtWheel(k),
         };
         let arb = e.arb.map(|arb| AntiRollBar {
-            torsional_rate: match arb.bar {
-                BarSpec::Rate(rate) => rate,
-                BarSpec::Round {
-                    diameter,
-                    inner_diameter,
-                    active_length,
-                    shear_modulus,
-                } => AntiRollBar::bar_rate(diameter, inner_diameter, active_length, shear_modulus),
-            },
+            torsional_rate: arb.bar.torsional_rate(),
             lever_arm: arb.lever_arm,
             motion_ratio: arb.motion_ratio,
         });

@@ -330,8 +330,8 @@ impl MetricId {
             .filter(move |m| m.scope() == scope)
     }
 
-    /// The metrics a sweep of `motion` reports for its left wheel and axle, in CSV order: what
-    /// the plots offer (the roll rates only in roll, the steering ones only in a rack sweep).
+    /// What the plots offer, in CSV order: the per-wheel (left) and axle metrics and the
+    /// steering ones (not the roll rates, which need the roll input).
     pub(crate) fn plottable() -> impl Iterator<Item = MetricId> {
         MetricId::ALL
             .iter()

@@ -52,6 +52,22 @@ pub struct AntiRollBar {
     pub motion_ratio: f64,
 }
 
+impl crate::kinematics::BarSpec {
+    /// The bar's torsional rate (N·m/rad): given, or a round bar's (see
+    /// [`AntiRollBar::bar_rate`]).
+    pub(crate) fn torsional_rate(&self) -> f64 {
+        match *self {
+            crate::kinematics::BarSpec::Rate(rate) => rate,
+            crate::kinematics::BarSpec::Round {
+                diameter,
+                inner_diameter,
+                active_length,
+                shear_modulus,
+            } => AntiRollBar::bar_rate(diameter, inner_diameter, active_length, shear_modulus),
+        }
+    }
+}
+
 impl AntiRollBar {
     /// Torsional rate of a round bar, solid or tubular:
     ///

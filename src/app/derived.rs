@@ -4,7 +4,7 @@
 //! report (while their windows are open, or when asked for).
 
 use crate::analysis::{Analysis, AnalysisSettings, FiguresError};
-use crate::compliance::{KcAxle, KcError, KcTest, gradients};
+use crate::compliance::{KcAxle, KcError, KcTest, gradients_between};
 use crate::handling::HandlingReport;
 use crate::kinematics::Design;
 use crate::kinematics::{AxlePosition, PosedCorner};
@@ -119,13 +119,8 @@ impl Derived {
 
     /// The K&C figures of the table's axle and the window's test, computed now if stale.
     pub fn kc(&mut self, design: &Design, ui: &UiState) -> &Result<KcFigures, FiguresError> {
-        let position = ui.table_axle.position();
-        let test = ui.kc_test.test();
-        let which = KcTest::ALL.iter().position(|t| *t == test).unwrap_or(0) as u64;
-        let key = (
-            self.revision,
-            which * 2 + u64::from(position == AxlePosition::Rear),
-        );
+        let (position, test, which) = kc_choice(ui);
+        let key = (self.revision, which);
         if self.kc.0 != key {
             self.kc = (key, kc_figures(design, position, test));
         }
@@ -134,12 +129,10 @@ impl Derived {
 
     /// The table's axle deflected on the rig at the window's load and exaggeration.
     fn kc_pose(&mut self, design: &Design, ui: &UiState) {
-        let position = ui.table_axle.position();
-        let test = ui.kc_test.test();
-        let which = KcTest::ALL.iter().position(|t| *t == test).unwrap_or(0) as u64;
+        let (position, test, which) = kc_choice(ui);
         let key = (
             self.revision,
-            which * 2 + u64::from(position == AxlePosition::Rear),
+            which,
             ui.kc_load.to_bits(),
             ui.kc_exaggeration.to_bits(),
         );
@@ -201,6 +194,18 @@ fn ride_figures(
     })
 }
 
+/// The K&C window's axle and test, and a number for the pair (for the caches' keys).
+fn kc_choice(ui: &UiState) -> (AxlePosition, KcTest, u64) {
+    let position = ui.table_axle.position();
+    let test = ui.kc_test.test();
+    let index = KcTest::ALL.iter().position(|t| *t == test).unwrap_or(0) as u64;
+    (
+        position,
+        test,
+        index * 2 + u64::from(position == AxlePosition::Rear),
+    )
+}
+
 /// A rig test of one axle with bushings and all-rigid, and its gradients.
 fn kc_figures(
     design: &Design,
@@ -208,16 +213,20 @@ fn kc_figures(
     test: KcTest,
 ) -> Result<KcFigures, FiguresError> {
     let range = test.default_range();
-    let run = |axle: KcAxle| {
+    let run = |axle: &KcAxle| {
         axle.run(test, &range)
             .map_err(|e| FiguresError::Kc(KcError::Geometry(e.to_string())))
     };
+    let (compliant, rigid) = (
+        KcAxle::from_design(design, position)?,
+        KcAxle::rigid(design, position)?,
+    );
     Ok(KcFigures {
         position,
         test,
-        compliant: run(KcAxle::from_design(design, position)?)?,
-        rigid: run(KcAxle::rigid(design, position)?)?,
-        gradients: gradients(design, position)?,
+        compliant: run(&compliant)?,
+        rigid: run(&rigid)?,
+        gradients: gradients_between(&compliant, &rigid),
     })
 }
 

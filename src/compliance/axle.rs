@@ -13,9 +13,9 @@ use glam::{DMat3, DVec3};
 
 use super::system::{Bar, Body, Bushing, Joint, Point, Spring, Stiffness, System, Wheel};
 use crate::kinematics::{
-    AxleDesign, AxleModel, AxlePosition, BarSpec, BushingForm, BushingSpec, ComplianceSetup,
-    CornerModel, Design, Hardpoints, LowerMount, Motion, PointId, Pose, Side, SolveOptions,
-    SpringSpec, SweepRange, SweepSpec, Topology, TravelReference, design::mirror_y,
+    AxleDesign, AxleModel, AxlePosition, BushingForm, BushingSpec, ComplianceSetup, CornerModel,
+    Design, Hardpoints, LowerMount, Motion, PointId, Pose, Side, SolveOptions, SpringSpec,
+    SweepRange, SweepSpec, Topology, TravelReference, design::mirror_y,
 };
 
 /// Why an axle cannot be put on the rig.
@@ -232,21 +232,7 @@ fn to_side(side: Side, v: DVec3) -> DVec3 {
 /// K_φ,arb = K_θ (MR t / ℓ_arm)².
 fn bar_rate(axle: &AxleDesign) -> Option<f64> {
     let arb = axle.elastics?.arb?;
-    let torsional = match arb.bar {
-        BarSpec::Rate(rate) => rate,
-        BarSpec::Round {
-            diameter,
-            inner_diameter,
-            active_length,
-            shear_modulus,
-        } => crate::ride::AntiRollBar::bar_rate(
-            diameter,
-            inner_diameter,
-            active_length,
-            shear_modulus,
-        ),
-    };
-    Some(torsional * (arb.motion_ratio / arb.lever_arm).powi(2))
+    Some(arb.bar.torsional_rate() * (arb.motion_ratio / arb.lever_arm).powi(2))
 }
 
 /// Each corner's spring motion ratio at the design position, per wheel-centre travel and per

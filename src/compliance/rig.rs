@@ -233,14 +233,7 @@ impl KcAxle {
     /// # Errors
     /// Where no equilibrium is found on the way.
     pub fn elastic_energy_at(&self, test: KcTest, value: f64) -> Result<f64, KcFailure> {
-        let mut system = self.reference.clone();
-        self.walk(&mut system, test, 0.0, value, &mut None)
-            .map_err(|(last, error)| KcFailure {
-                requested: value,
-                last,
-                error,
-            })?;
-        let mut unloaded = system;
+        let mut unloaded = self.solved_at(test, value)?;
         for wheel in &mut unloaded.wheels {
             wheel.patch_force = DVec3::ZERO;
             wheel.center_force = DVec3::ZERO;
@@ -248,6 +241,19 @@ impl KcAxle {
         }
         unloaded.point_loads.clear();
         Ok(unloaded.linearise().potential)
+    }
+
+    /// The equilibrium under `test`'s load at `value` (SI), by continuation from the reference
+    /// state.
+    fn solved_at(&self, test: KcTest, value: f64) -> Result<System, KcFailure> {
+        let mut system = self.reference.clone();
+        self.walk(&mut system, test, 0.0, value, &mut None)
+            .map_err(|(last, error)| KcFailure {
+                requested: value,
+                last,
+                error,
+            })?;
+        Ok(system)
     }
 
     /// Moves the load from `from` to `to`, halving steps that fail; the last load that held
@@ -327,13 +333,20 @@ impl KcAxle {
 
     /// The rig's readings at a solved state.
     fn step(&self, system: &System, test: KcTest, load: f64, factor: Option<&Factor>) -> KcStep {
-        let read = |rig: &RigWheel| wheel_reading(system, rig, self.pad_row(rig));
+        let readings = self.readings(system);
         KcStep {
             load,
-            left: read(&self.wheels[0]),
-            right: read(&self.wheels[1]),
-            roll_stiffness: (test == KcTest::Roll).then(|| self.roll_stiffness(system, factor)),
+            left: readings[0],
+            right: readings[1],
+            roll_stiffness: (test == KcTest::Roll)
+                .then(|| self.roll_stiffness(system, factor, &readings)),
         }
+    }
+
+    /// Both wheels' readings (left, right) at a solved state.
+    fn readings(&self, system: &System) -> [KcWheel; 2] {
+        self.wheels
+            .map(|rig| wheel_reading(system, &rig, self.pad_row(&rig)))
     }
 
     /// The constraint row of a wheel's pad (after every joint's rows).
@@ -343,7 +356,12 @@ impl KcAxle {
 
     /// −dM/dφ at a solved roll-test state from the tangent: the pads move d z_L = +1,
     /// d z_R = −1; dF_z = −dλ_pad; M = Σ y_cp F_z.
-    fn roll_stiffness(&self, system: &System, factor: Option<&Factor>) -> f64 {
+    fn roll_stiffness(
+        &self,
+        system: &System,
+        factor: Option<&Factor>,
+        readings: &[KcWheel; 2],
+    ) -> f64 {
         let pads = self
             .wheels
             .map(|w| (w, if w.side == Side::Left { 1.0 } else { -1.0 }));
@@ -357,21 +375,13 @@ impl KcAxle {
         };
         let mut dm = 0.0;
         let mut dz = [0.0; 2];
-        for (k, (rig, rate)) in pads.iter().enumerate() {
-            let reading = wheel_reading(system, rig, self.pad_row(rig));
+        for (k, ((rig, rate), reading)) in pads.iter().zip(readings).enumerate() {
             let dfz = -dlambda[self.pad_row(rig)];
             let dy = patch_rate(system, rig, &dxi).y;
             dm += dy * reading.vertical_force + reading.contact_patch.y * dfz;
             dz[k] = *rate;
         }
-        let (zl, zr) = (
-            wheel_reading(system, &self.wheels[0], self.pad_row(&self.wheels[0]))
-                .contact_patch
-                .z,
-            wheel_reading(system, &self.wheels[1], self.pad_row(&self.wheels[1]))
-                .contact_patch
-                .z,
-        );
+        let (zl, zr) = (readings[0].contact_patch.z, readings[1].contact_patch.z);
         let ratio = (zr - zl) / self.track;
         let dphi = (dz[1] - dz[0]) / self.track / (1.0 + ratio * ratio);
         -dm / dphi
@@ -391,13 +401,7 @@ impl KcAxle {
         value: f64,
         exaggeration: f64,
     ) -> Result<[PosedCorner; 2], KcFailure> {
-        let mut system = self.reference.clone();
-        self.walk(&mut system, test, 0.0, value, &mut None)
-            .map_err(|(last, error)| KcFailure {
-                requested: value,
-                last,
-                error,
-            })?;
+        let system = self.solved_at(test, value)?;
         Ok(self
             .wheels
             .map(|rig| self.posed_corner(&system, &rig, exaggeration)))
@@ -582,24 +586,23 @@ fn load_rates(
 fn slopes(axle: &KcAxle) -> [Option<f64>; 8] {
     let system = &axle.reference;
     let left = &axle.wheels[0];
-    let lateral = tangent(
-        system,
-        &load_rates(system, &axle.wheels, DVec3::Y, false),
-        &[],
-    );
-    let braking = tangent(
-        system,
-        &load_rates(system, &axle.wheels, DVec3::X, false),
-        &[],
-    );
+    // One state, one tangent: factored once for every load rate.
+    let factor = Factor::at(system).ok();
+    let tangent = |forces: &[(usize, f64)], pads: &[(usize, f64)]| {
+        factor
+            .as_ref()
+            .and_then(|f| tangent_with(system, f, forces, pads))
+    };
+    let lateral = tangent(&load_rates(system, &axle.wheels, DVec3::Y, false), &[]);
+    let braking = tangent(&load_rates(system, &axle.wheels, DVec3::X, false), &[]);
     let moments: Vec<(usize, f64)> = axle
         .wheels
         .iter()
         .map(|w| (6 * system.wheels[w.wheel].knuckle + 2, 1.0))
         .collect();
-    let aligning = tangent(system, &moments, &[]);
+    let aligning = tangent(&moments, &[]);
     let pads: Vec<(usize, f64)> = axle.wheels.iter().map(|w| (axle.pad_row(w), 1.0)).collect();
-    let vertical = tangent(system, &[], &pads);
+    let vertical = tangent(&[], &pads);
     let mut out = [None; 8];
     if let Some((dxi, _)) = &lateral {
         let (toe, camber, _) = angle_rates(system, left, dxi);
@@ -619,7 +622,7 @@ fn slopes(axle: &KcAxle) -> [Option<f64>; 8] {
     if let Some((_, dlambda)) = &vertical {
         out[6] = Some(-dlambda[axle.pad_row(left)]);
     }
-    out[7] = Some(axle.roll_stiffness(system, None));
+    out[7] = Some(axle.roll_stiffness(system, factor.as_ref(), &axle.readings(system)));
     out
 }
 
@@ -628,8 +631,16 @@ fn slopes(axle: &KcAxle) -> [Option<f64>; 8] {
 /// # Errors
 /// No such axle, or one that cannot be put on the rig.
 pub fn gradients(design: &Design, position: AxlePosition) -> Result<Vec<Gradient>, KcError> {
-    let compliant = slopes(&KcAxle::from_design(design, position)?);
-    let rigid = slopes(&KcAxle::rigid(design, position)?);
+    Ok(gradients_between(
+        &KcAxle::from_design(design, position)?,
+        &KcAxle::rigid(design, position)?,
+    ))
+}
+
+/// The K&C summary from an axle on the rig and its all-rigid twin ([`KcAxle::rigid`]).
+pub fn gradients_between(compliant: &KcAxle, rigid: &KcAxle) -> Vec<Gradient> {
+    let compliant = slopes(compliant);
+    let rigid = slopes(rigid);
     let names: [(&str, Unit); 8] = [
         ("compliance_steer_deg_per_kn", Unit::DegPerKn),
         ("compliance_camber_deg_per_kn", Unit::DegPerKn),
@@ -640,7 +651,7 @@ pub fn gradients(design: &Design, position: AxlePosition) -> Result<Vec<Gradient
         ("wheel_rate_n_per_mm", Unit::NPerMm),
         ("roll_stiffness_nm_per_deg", Unit::NmPerDeg),
     ];
-    Ok(names
+    names
         .iter()
         .enumerate()
         .map(|(k, (name, unit))| {
@@ -658,7 +669,7 @@ pub fn gradients(design: &Design, position: AxlePosition) -> Result<Vec<Gradient
                 kinematic,
             }
         })
-        .collect())
+        .collect()
 }
 
 /// What the handling model takes from the rig for one compliant axle (CONVENTIONS.md
