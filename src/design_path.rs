@@ -1,12 +1,12 @@
 //! Paths into a design: `front.hardpoints.tierod_inner.z`, `rear.spring.rate_n_per_mm`,
-//! `vehicle.cg_height_mm`. A path is the design file's dotted key (README "Design files"),
-//! a hardpoint's coordinate being its point key plus `.x`, `.y` or `.z`. It is resolved once,
-//! against a design, to a typed accessor with its unit ([`DesignPath`]): what a study varies and
-//! what any future scripting addresses. Values go in and out in the path's edge unit (mm, deg,
-//! N/mm, ...), converted through [`Unit`].
+//! `vehicle.cg_height_mm`, `front.bushings.lca_rear.radial_n_per_mm`. A path is the design
+//! file's dotted key (README "Design files"), a hardpoint's coordinate being its point key plus
+//! `.x`, `.y` or `.z`. It is resolved once, against a design, to a typed accessor with its unit
+//! ([`DesignPath`]): what a study varies and what any future scripting addresses. Values go in
+//! and out in the path's edge unit (mm, deg, N/mm, ...), converted through [`Unit`].
 
 use crate::kinematics::{
-    AxleDesign, AxlePosition, BarSpec, Design, ElasticSetup, HandlingSetup, MassProperties,
+    AxleDesign, AxlePosition, BarSpec, BushingForm, Design, ElasticSetup, HandlingSetup, MassProperties,
     PitchSpec, PointId, SpringSpec,
 };
 use crate::units::Unit;
@@ -57,6 +57,68 @@ enum Target {
         point: PointId,
         axis: usize,
     },
+    /// One rate of the bushing at a hardpoint (`BUSHING_KEYS[key]`).
+    Bushing {
+        axle: AxlePosition,
+        point: PointId,
+        key: usize,
+    },
+}
+
+/// A bushing's rates as the file names them: the four of an axisymmetric bushing, then the six
+/// components of an orthotropic one (`translational_n_per_mm.x` ...).
+const BUSHING_KEYS: [&str; 10] = [
+    "radial_n_per_mm",
+    "axial_n_per_mm",
+    "conical_nm_per_deg",
+    "torsional_nm_per_deg",
+    "translational_n_per_mm.x",
+    "translational_n_per_mm.y",
+    "translational_n_per_mm.z",
+    "rotational_nm_per_deg.x",
+    "rotational_nm_per_deg.y",
+    "rotational_nm_per_deg.z",
+];
+
+/// The unit of `BUSHING_KEYS[key]`.
+fn bushing_unit(key: usize) -> Unit {
+    match key {
+        0 | 1 | 4..=6 => Unit::NPerMm,
+        _ => Unit::NmPerDeg,
+    }
+}
+
+/// The rate `BUSHING_KEYS[key]` of a bushing (SI), if its form has it.
+fn bushing_rate(form: &mut BushingForm, key: usize) -> Option<&mut f64> {
+    match (form, key) {
+        (
+            BushingForm::Axisymmetric {
+                radial,
+                axial,
+                conical,
+                torsional,
+                ..
+            },
+            0..=3,
+        ) => Some([radial, axial, conical, torsional].into_iter().nth(key)?),
+        (
+            BushingForm::Orthotropic {
+                translational,
+                rotational,
+                ..
+            },
+            4..=9,
+        ) => Some(translational.iter_mut().chain(rotational.iter_mut()).nth(key - 4)?),
+        _ => None,
+    }
+}
+
+/// The keys of `BUSHING_KEYS` a bushing has.
+fn bushing_keys(form: &BushingForm) -> impl Iterator<Item = usize> {
+    match form {
+        BushingForm::Axisymmetric { .. } => 0..4,
+        BushingForm::Orthotropic { .. } => 4..10,
+    }
 }
 
 /// A number in one of the design's tables: its table (`vehicle`, `handling`, or an axle's:
@@ -392,6 +454,28 @@ impl DesignPath {
                             axis,
                         }
                     }
+                    ["bushings", rest @ ..] => {
+                        let bushings = &axle_design.compliance.bushings;
+                        let given = || bushings.iter().map(|(p, _)| p.name().to_owned()).collect();
+                        let [name, rest @ ..] = rest else {
+                            return Err(fail(2, "a bushing's point and a rate follow", given()));
+                        };
+                        let (point, bushing) = PointId::from_name(name)
+                            .and_then(|p| Some((p, axle_design.compliance.bushing(p)?)))
+                            .ok_or_else(|| fail(2, "no bushing at such a point", given()))?;
+                        let key = rest.join(".");
+                        let key = bushing_keys(&bushing.form)
+                            .find(|k| BUSHING_KEYS[*k] == key)
+                            .ok_or_else(|| {
+                                let keys = bushing_keys(&bushing.form);
+                                fail(3, "no such rate", keys.map(|k| BUSHING_KEYS[k].into()).collect())
+                            })?;
+                        Target::Bushing {
+                            axle: position,
+                            point,
+                            key,
+                        }
+                    }
                     [table, rest @ ..] if AXLE_TABLES[1..].contains(table) => {
                         let index = field_index(table, rest, design, Some(position))
                             .map_err(|choices| fail(2, "no such number", choices))?;
@@ -430,6 +514,7 @@ impl DesignPath {
         match self.target {
             Target::Field { index, .. } => FIELDS[index].unit,
             Target::Point { .. } => Unit::Mm,
+            Target::Bushing { key, .. } => bushing_unit(key),
         }
     }
 
@@ -452,6 +537,10 @@ impl DesignPath {
                     &a.hardpoints
                 };
                 Some(points.get(point)?[axis])
+            }
+            Target::Bushing { axle, point, key } => {
+                let mut form = design.axle(axle)?.compliance.bushing(point)?.form;
+                bushing_rate(&mut form, key).map(|v| *v)
             }
         }?;
         Some(self.unit().from_si(si))
@@ -493,6 +582,11 @@ impl DesignPath {
                 points.set(point, p);
                 Some(())
             }),
+            Target::Bushing { axle, point, key } => design.axle_mut(axle).and_then(|a| {
+                let (_, bushing) = a.compliance.bushings.iter_mut().find(|(p, _)| *p == point)?;
+                *bushing_rate(&mut bushing.form, key)? = si;
+                Some(())
+            }),
         };
         done.ok_or_else(|| fail("the design no longer gives this value".into()))
     }
@@ -517,6 +611,11 @@ impl DesignPath {
                     for axis in AXES {
                         paths.push(format!("{p}.{table}.{point}.{axis}"));
                     }
+                }
+            }
+            for (point, bushing) in &axle.compliance.bushings {
+                for key in bushing_keys(&bushing.form) {
+                    paths.push(format!("{p}.bushings.{point}.{}", BUSHING_KEYS[key]));
                 }
             }
             for table in AXLE_TABLES {
@@ -597,6 +696,12 @@ fn axle_keys(design: &Design, position: AxlePosition) -> Vec<String> {
         .is_some_and(|a| !a.right_overrides.is_empty())
     {
         out.push("right_hardpoints".into());
+    }
+    if design
+        .axle(position)
+        .is_some_and(|a| !a.compliance.bushings.is_empty())
+    {
+        out.push("bushings".into());
     }
     for table in AXLE_TABLES {
         let keys: Vec<_> = field_keys(table, design, Some(position)).collect();
