@@ -6,8 +6,8 @@
 //! and out in the path's edge unit (mm, deg, N/mm, ...), converted through [`Unit`].
 
 use crate::kinematics::{
-    AxleDesign, AxlePosition, BarSpec, BushingForm, Design, ElasticSetup, HandlingSetup, MassProperties,
-    PitchSpec, PointId, SpringSpec,
+    AxleDesign, AxlePosition, BarSpec, BushingForm, Design, ElasticSetup, HandlingSetup,
+    MassProperties, PitchSpec, PointId, SpringSpec,
 };
 use crate::units::Unit;
 
@@ -108,7 +108,12 @@ fn bushing_rate(form: &mut BushingForm, key: usize) -> Option<&mut f64> {
                 ..
             },
             4..=9,
-        ) => Some(translational.iter_mut().chain(rotational.iter_mut()).nth(key - 4)?),
+        ) => Some(
+            translational
+                .iter_mut()
+                .chain(rotational.iter_mut())
+                .nth(key - 4)?,
+        ),
         _ => None,
     }
 }
@@ -468,7 +473,11 @@ impl DesignPath {
                             .find(|k| BUSHING_KEYS[*k] == key)
                             .ok_or_else(|| {
                                 let keys = bushing_keys(&bushing.form);
-                                fail(3, "no such rate", keys.map(|k| BUSHING_KEYS[k].into()).collect())
+                                fail(
+                                    3,
+                                    "no such rate",
+                                    keys.map(|k| BUSHING_KEYS[k].into()).collect(),
+                                )
                             })?;
                         Target::Bushing {
                             axle: position,
@@ -583,7 +592,11 @@ impl DesignPath {
                 Some(())
             }),
             Target::Bushing { axle, point, key } => design.axle_mut(axle).and_then(|a| {
-                let (_, bushing) = a.compliance.bushings.iter_mut().find(|(p, _)| *p == point)?;
+                let (_, bushing) = a
+                    .compliance
+                    .bushings
+                    .iter_mut()
+                    .find(|(p, _)| *p == point)?;
                 *bushing_rate(&mut bushing.form, key)? = si;
                 Some(())
             }),

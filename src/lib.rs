@@ -18,5 +18,6 @@ pub mod kinematics;
 pub mod metric;
 pub mod render;
 pub mod ride;
+pub mod study;
 pub mod ui;
 pub mod units;

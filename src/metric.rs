@@ -397,6 +397,14 @@ impl std::fmt::Display for MetricId {
     }
 }
 
+/// Whether a sweep of `motion` gives `metric`.
+pub(crate) fn exists_in(metric: MetricId, motion: Motion) -> bool {
+    match metric.scope() {
+        Scope::Wheel | Scope::Axle => true,
+        scope => motion_scope(motion) == Some(scope),
+    }
+}
+
 /// The metrics a sweep of `motion` has beyond the per-wheel and axle ones.
 pub(crate) fn motion_scope(motion: Motion) -> Option<Scope> {
     match motion {

@@ -206,6 +206,32 @@ impl Unit {
             Unit::Si(symbol) => symbol,
         }
     }
+
+    /// The unit as file keys end in it (CONVENTIONS.md: `rate_n_per_mm`, `mass_kg`): `mm`,
+    /// `n_per_mm`, `kg_m2`; empty for a ratio.
+    pub fn key_suffix(self) -> &'static str {
+        match self {
+            Unit::Mm => "mm",
+            Unit::Deg => "deg",
+            Unit::DegPerMm => "deg_per_mm",
+            Unit::DegPerDeg => "deg_per_deg",
+            Unit::Pct => "pct",
+            Unit::Kph => "kph",
+            Unit::NPerMm => "n_per_mm",
+            Unit::NmPerDeg => "nm_per_deg",
+            Unit::NPerDeg => "n_per_deg",
+            Unit::DegPerKn => "deg_per_kn",
+            Unit::Gpa => "gpa",
+            Unit::MmPerKn => "mm_per_kn",
+            Unit::DegPer100Nm => "deg_per_100nm",
+            Unit::Si("kg") => "kg",
+            Unit::Si("kg·m²") => "kg_m2",
+            Unit::Si("N·s/m") => "n_s_per_m",
+            Unit::Si("N") => "n",
+            Unit::Si("N·m") => "nm",
+            Unit::Si(_) => "",
+        }
+    }
 }
 
 #[cfg(test)]

@@ -43,6 +43,10 @@ pub enum Command {
     Handling(HandlingArgs),
     /// The K&C rig: one test as CSV, or the compliance gradients (text or JSON).
     Kc(KcArgs),
+    /// A study file: a design of experiments with its sensitivity, or NSGA-II's Pareto front.
+    Study(StudyArgs),
+    /// NSGA-II on a standard test problem, writing its final non-dominated front.
+    Optimise(BenchmarkArgs),
 }
 
 /// A design file, or `default`.
@@ -255,6 +259,98 @@ pub struct KcArgs {
     /// The gradients as JSON instead of text.
     #[arg(long)]
     pub json: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct StudyArgs {
+    /// The study file (.toml, README "Studies").
+    #[arg(value_name = "STUDY.toml")]
+    pub study: PathBuf,
+    #[command(subcommand)]
+    pub action: StudyAction,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum StudyAction {
+    /// Sample the variables, measure every objective and constraint, fit the sensitivity.
+    Doe(DoeArgs),
+    /// NSGA-II: the Pareto front of the objectives within the constraints.
+    Optimise(StudyOptimiseArgs),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DoeMethodChoice {
+    /// Latin hypercube (--samples points).
+    Lhs,
+    /// Every combination of three levels per variable.
+    FullFactorial,
+    /// The centre and each variable alone at its bounds.
+    OneAtATime,
+    /// Face-centred central composite: corners, face centres, centre.
+    CentralComposite,
+}
+
+#[derive(Debug, Args)]
+pub struct DoeArgs {
+    #[arg(long, value_enum, default_value = "lhs")]
+    pub method: DoeMethodChoice,
+    /// Points of a Latin hypercube.
+    #[arg(long, default_value_t = 50, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub samples: u32,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Write every sample as CSV here (atomically).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// The samples and the sensitivity as JSON instead of the text report.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct StudyOptimiseArgs {
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u32).range(4..=100_000))]
+    pub population: u32,
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(0..=1_000_000))]
+    pub generations: u32,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Write the Pareto front as CSV here (atomically); otherwise to standard output.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Write every evaluated individual of every generation as CSV here.
+    #[arg(long, value_name = "FILE.csv")]
+    pub history: Option<PathBuf>,
+    /// Write the design of this Pareto point (the `point` column) to --write.
+    #[arg(long, requires = "write")]
+    pub pick: Option<usize>,
+    #[arg(long, value_name = "NEW.toml", requires = "pick")]
+    pub write: Option<PathBuf>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum BenchmarkChoice {
+    Zdt1,
+    Zdt2,
+    Zdt3,
+    Dtlz2,
+    /// Binh & Korn's constrained problem.
+    Bnh,
+}
+
+#[derive(Debug, Args)]
+pub struct BenchmarkArgs {
+    #[arg(long, value_enum)]
+    pub benchmark: BenchmarkChoice,
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u32).range(4..=100_000))]
+    pub population: u32,
+    #[arg(long, default_value_t = 250, value_parser = clap::value_parser!(u32).range(0..=1_000_000))]
+    pub generations: u32,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Write the front (`f1,f2[,f3]`) here (atomically) instead of to standard output.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
 }
 
 /// A finite number (`inf` and `NaN` are refused).

@@ -5,6 +5,7 @@
 //! [`crate::io::files::write_atomically`]; a closed pipe ends the program quietly.
 
 pub mod args;
+mod study;
 
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -58,6 +59,8 @@ pub enum CliError {
     Handling { path: PathBuf, message: String },
     #[error("{}: {message}", path.display())]
     Kc { path: PathBuf, message: String },
+    #[error("{}: {message}", path.display())]
+    Study { path: PathBuf, message: String },
     #[error("--out {} is also an input of this command; write to another file", out.display())]
     OutIsInput { out: PathBuf },
     #[error("cannot write to standard output: {0}")]
@@ -104,6 +107,8 @@ pub fn run(command: Command) -> Result<Outcome, CliError> {
         Command::Ride(a) => ride(a),
         Command::Handling(a) => handling(a),
         Command::Kc(a) => kc(a),
+        Command::Study(a) => study::run(a),
+        Command::Optimise(a) => study::benchmark(a),
     }
 }
 

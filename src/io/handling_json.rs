@@ -19,6 +19,15 @@ pub(crate) fn handling_json(
     report: &HandlingReport,
     rigid: Option<&HandlingReport>,
 ) -> String {
+    super::json::pretty(&handling_value(design, report, rigid))
+}
+
+/// The JSON value [`handling_json`] writes: what a study's `handling.*` metrics index.
+pub(crate) fn handling_value(
+    design: &str,
+    report: &HandlingReport,
+    rigid: Option<&HandlingReport>,
+) -> Value {
     let h = &report.at_half_hz;
     let per_g_deg = |v: f64| rad_to_deg(v * G);
     let response: Vec<Value> = report
@@ -65,7 +74,7 @@ pub(crate) fn handling_json(
             }),
         );
     }
-    super::json::pretty(&value)
+    value
 }
 
 /// The three 0.5 Hz indices of the subframe study: f1 yaw-rate gain (1/s), f2 roll-angle gain

@@ -13,6 +13,8 @@ pub mod png_image;
 pub mod presets;
 pub mod ride_json;
 pub mod ride_preset;
+pub mod study_file;
+pub mod study_report;
 pub mod sweep_csv;
 
 pub use design_file::{DesignError, parse_design, write_design};

@@ -53,6 +53,17 @@ pub(crate) fn ride_json(
     checks: &[Check],
     setup: Option<&PresetSetup>,
 ) -> String {
+    super::json::pretty(&ride_value(design, preset, report, checks, setup))
+}
+
+/// The JSON value [`ride_json`] writes: what a study's `ride.*` metrics index.
+pub(crate) fn ride_value(
+    design: &str,
+    preset: &str,
+    report: &RideReport,
+    checks: &[Check],
+    setup: Option<&PresetSetup>,
+) -> Value {
     let checks: Vec<Value> = checks
         .iter()
         .map(|c| json!({"name": c.name, "pass": c.pass, "value": c.value, "limit": c.limit}))
@@ -76,7 +87,7 @@ pub(crate) fn ride_json(
             json!({"front": setup_json(setup, 0), "rear": setup_json(setup, 1)}),
         );
     }
-    super::json::pretty(&value)
+    value
 }
 
 /// The report as a text table for people.

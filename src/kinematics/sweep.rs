@@ -24,6 +24,23 @@ pub enum Motion {
 }
 
 impl Motion {
+    /// Every motion.
+    pub const ALL: [Motion; 3] = [Motion::Bump, Motion::Roll, Motion::Steer];
+
+    /// Its name in files and on the command line: `bump`, `roll`, `steer`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Motion::Bump => "bump",
+            Motion::Roll => "roll",
+            Motion::Steer => "steer",
+        }
+    }
+
+    /// The motion called `name`.
+    pub fn from_name(name: &str) -> Option<Motion> {
+        Motion::ALL.into_iter().find(|m| m.name() == name)
+    }
+
     /// The CSV name of the input column.
     pub(crate) fn input_column(self) -> &'static str {
         match self {

@@ -1,0 +1,759 @@
+//! Study files (TOML, README "Studies"): reading, with errors that name the file, line and key
+//! ([`DesignError`], the design files' error), and writing.
+//!
+//! Strict as design files are: unknown keys, a bound whose key does not carry the variable's
+//! unit (`min_mm` for a coordinate, `min_n_per_mm` for a spring rate), an empty range, a
+//! metric that does not exist or that the study's design does not give are errors.
+
+use std::fmt::Write as _;
+use std::ops::Range;
+use std::path::Path;
+
+use toml_edit::{Document, Item, Table, Value};
+
+use super::design_file::DesignError;
+use crate::design_path::DesignPath;
+use crate::kinematics::{Design, Motion};
+use crate::study::{Constraint, Goal, Objective, Quantity, Reduce, Study, Variable};
+
+/// Where a study's design comes from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum DesignSource {
+    /// The built-in default design (`design = "default"`).
+    Default,
+    /// A design file, as written in the study (relative to the study file's folder).
+    File(String),
+}
+
+/// A study file's contents before its design is loaded.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StudyText {
+    pub design: DesignSource,
+    text: String,
+}
+
+/// The design a study names, then the study on it.
+///
+/// # Errors
+/// A syntax error, a missing or malformed `design` key.
+pub fn study_design(text: &str) -> Result<StudyText, DesignError> {
+    let doc = parse(text)?;
+    let reader = Reader { text };
+    let design = reader.string(doc.as_table(), "design", "")?;
+    Ok(StudyText {
+        design: if design == "default" {
+            DesignSource::Default
+        } else {
+            DesignSource::File(design)
+        },
+        text: text.to_owned(),
+    })
+}
+
+impl StudyText {
+    /// The study on `design` (the one [`StudyText::design`] names): every variable resolved
+    /// against it, every objective and constraint measured on it once, so a name it does not
+    /// give is an error at its line.
+    ///
+    /// # Errors
+    /// [`DesignError`] naming the line and key.
+    pub fn study(&self, design: Design) -> Result<Study, DesignError> {
+        let doc = parse(&self.text)?;
+        let reader = Reader { text: &self.text };
+        let root = doc.as_table();
+        reader.only(root, "", &["design", "variable", "objective", "constraint"])?;
+        let tables = |key: &str| reader.tables(root, key);
+        let mut variables = Vec::new();
+        for (i, (table, span)) in tables("variable")?.into_iter().enumerate() {
+            variables.push(reader.variable(table, &format!("variable[{i}]"), span, &design)?);
+        }
+        if variables.is_empty() {
+            return Err(reader.at(
+                0..0,
+                None,
+                "a study varies at least one number: add a [[variable]]",
+            ));
+        }
+        let mut objectives = Vec::new();
+        let mut objective_spans = Vec::new();
+        for (i, (table, span)) in tables("objective")?.into_iter().enumerate() {
+            let key = format!("objective[{i}]");
+            objectives.push(reader.objective(table, &key, span.clone())?);
+            objective_spans.push((key, span));
+        }
+        if objectives.is_empty() {
+            return Err(reader.at(0..0, None, "a study needs at least one [[objective]]"));
+        }
+        let mut constraints = Vec::new();
+        let mut constraint_spans = Vec::new();
+        for (i, (table, span)) in tables("constraint")?.into_iter().enumerate() {
+            let key = format!("constraint[{i}]");
+            constraints.push(reader.constraint(table, &key, span.clone())?);
+            constraint_spans.push((key, span));
+        }
+        let study = Study {
+            design,
+            variables,
+            objectives,
+            constraints,
+        };
+        // Every quantity on the design itself: a name it does not give fails here, at its line.
+        let quantities = study.quantities();
+        let mut measured = crate::study::Measured::new(&study.design, &quantities);
+        for (q, (key, span)) in quantities
+            .iter()
+            .zip(objective_spans.iter().chain(&constraint_spans))
+        {
+            if let Err(e) = measured.value(q) {
+                return Err(reader.at(
+                    span.clone(),
+                    Some(&format!("{key}.metric")),
+                    &format!("the study's own design does not give it: {e}"),
+                ));
+            }
+        }
+        Ok(study)
+    }
+}
+
+/// A study read from a file, its design loaded from where it says (relative to the file).
+///
+/// # Errors
+/// The study file's or the design file's error, naming its file.
+pub fn read_study(path: &Path) -> Result<Study, DesignError> {
+    let text = super::files::read_text(path).map_err(|e| DesignError {
+        file: Some(path.to_owned()),
+        line: 0,
+        key: None,
+        message: e.to_string(),
+        expected: None,
+    })?;
+    let head = study_design(&text).map_err(|e| e.in_file(path))?;
+    let design = match &head.design {
+        DesignSource::Default => super::presets::default_design()?,
+        DesignSource::File(name) => {
+            let file = path.parent().unwrap_or(Path::new(".")).join(name);
+            let design_text = super::files::read_text(&file).map_err(|e| DesignError {
+                file: Some(path.to_owned()),
+                line: line_of(&text, 0),
+                key: Some("design".into()),
+                message: e.to_string(),
+                expected: None,
+            })?;
+            super::parse_design(&design_text).map_err(|e| e.in_file(&file))?
+        }
+    };
+    head.study(design).map_err(|e| e.in_file(path))
+}
+
+fn parse(text: &str) -> Result<Document<&str>, DesignError> {
+    Document::parse(text).map_err(|e| DesignError {
+        file: None,
+        line: e.span().map_or(1, |s| line_of(text, s.start)),
+        key: None,
+        message: e.message().trim().to_owned(),
+        expected: None,
+    })
+}
+
+/// The 1-based line of a byte offset.
+fn line_of(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())]
+        .iter()
+        .filter(|b| **b == b'\n')
+        .count()
+        + 1
+}
+
+struct Reader<'a> {
+    text: &'a str,
+}
+
+impl Reader<'_> {
+    fn at(&self, span: Range<usize>, key: Option<&str>, message: &str) -> DesignError {
+        DesignError {
+            file: None,
+            line: line_of(self.text, span.start),
+            key: key.map(str::to_owned),
+            message: message.to_owned(),
+            expected: None,
+        }
+    }
+
+    /// Errors on any key of `table` not in `allowed`.
+    fn only(&self, table: &Table, prefix: &str, allowed: &[&str]) -> Result<(), DesignError> {
+        for (key, item) in table.iter() {
+            if !allowed.contains(&key) {
+                let span = item
+                    .span()
+                    .or_else(|| table.key(key).and_then(|k| k.span()));
+                return Err(DesignError {
+                    expected: Some(format!("one of {}", allowed.join(", "))),
+                    ..self.at(
+                        span.unwrap_or(0..0),
+                        Some(&join(prefix, key)),
+                        "unknown key",
+                    )
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The `[[key]]` tables of `root`, with their spans.
+    fn tables<'t>(
+        &self,
+        root: &'t Table,
+        key: &str,
+    ) -> Result<Vec<(&'t Table, Range<usize>)>, DesignError> {
+        match root.get(key) {
+            None => Ok(Vec::new()),
+            Some(Item::ArrayOfTables(array)) => Ok(array
+                .iter()
+                .map(|t| (t, t.span().unwrap_or(0..0)))
+                .collect()),
+            Some(item) => Err(DesignError {
+                expected: Some(format!("[[{key}]] tables")),
+                ..self.at(
+                    item.span().unwrap_or(0..0),
+                    Some(key),
+                    "not a list of tables",
+                )
+            }),
+        }
+    }
+
+    fn value<'t>(&self, table: &'t Table, key: &str) -> Option<(&'t Value, Range<usize>)> {
+        let item = table.get(key)?;
+        let value = item.as_value()?;
+        Some((value, value.span().unwrap_or(0..0)))
+    }
+
+    fn string(&self, table: &Table, key: &str, prefix: &str) -> Result<String, DesignError> {
+        let Some(item) = table.get(key) else {
+            return Err(DesignError {
+                expected: Some("a string".into()),
+                ..self.at(
+                    table.span().unwrap_or(0..0),
+                    Some(&join(prefix, key)),
+                    "missing",
+                )
+            });
+        };
+        item.as_str().map(str::to_owned).ok_or_else(|| DesignError {
+            expected: Some("a string".into()),
+            ..self.at(
+                item.span().unwrap_or(0..0),
+                Some(&join(prefix, key)),
+                "not a string",
+            )
+        })
+    }
+
+    fn optional_string(
+        &self,
+        table: &Table,
+        key: &str,
+        prefix: &str,
+    ) -> Result<Option<String>, DesignError> {
+        if table.contains_key(key) {
+            self.string(table, key, prefix).map(Some)
+        } else {
+            Ok(None)
+        }
+    }
+
+    /// A finite number (an integer is one too).
+    fn number(&self, table: &Table, key: &str, prefix: &str) -> Result<Option<f64>, DesignError> {
+        let Some((value, span)) = self.value(table, key) else {
+            return match table.get(key) {
+                Some(item) => Err(self.at(
+                    item.span().unwrap_or(0..0),
+                    Some(&join(prefix, key)),
+                    "not a number",
+                )),
+                None => Ok(None),
+            };
+        };
+        let v = value
+            .as_float()
+            .or_else(|| value.as_integer().map(|i| i as f64))
+            .ok_or_else(|| self.at(span.clone(), Some(&join(prefix, key)), "not a number"))?;
+        if !v.is_finite() {
+            return Err(self.at(
+                span,
+                Some(&join(prefix, key)),
+                &format!("must be finite (got {v})"),
+            ));
+        }
+        Ok(Some(v))
+    }
+
+    /// `[a, b]` of finite numbers.
+    fn pair(
+        &self,
+        table: &Table,
+        key: &str,
+        prefix: &str,
+    ) -> Result<Option<(f64, f64)>, DesignError> {
+        let Some(item) = table.get(key) else {
+            return Ok(None);
+        };
+        let span = item.span().unwrap_or(0..0);
+        let bad = || DesignError {
+            expected: Some("[low, high] of finite numbers".into()),
+            ..self.at(
+                span.clone(),
+                Some(&join(prefix, key)),
+                "not a pair of numbers",
+            )
+        };
+        let array = item.as_array().ok_or_else(bad)?;
+        let numbers: Vec<f64> = array
+            .iter()
+            .filter_map(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
+            .filter(|v| v.is_finite())
+            .collect();
+        match numbers.as_slice() {
+            [a, b] if array.len() == 2 => Ok(Some((*a, *b))),
+            _ => Err(bad()),
+        }
+    }
+
+    fn variable(
+        &self,
+        table: &Table,
+        prefix: &str,
+        span: Range<usize>,
+        design: &Design,
+    ) -> Result<Variable, DesignError> {
+        let target_text = self.string(table, "target", prefix)?;
+        let target_span = self.value(table, "target").map_or(span.clone(), |v| v.1);
+        let target = DesignPath::resolve(&target_text, design).map_err(|e| {
+            self.at(
+                target_span.clone(),
+                Some(&join(prefix, "target")),
+                &e.to_string(),
+            )
+        })?;
+        let suffix = target.unit().key_suffix();
+        let with_unit = |bound: &str| {
+            if suffix.is_empty() {
+                bound.to_owned()
+            } else {
+                format!("{bound}_{suffix}")
+            }
+        };
+        let (min_key, max_key) = (with_unit("min"), with_unit("max"));
+        let bound_keys: Vec<&str> = table
+            .iter()
+            .map(|(k, _)| k)
+            .filter(|k| k.starts_with("min") || k.starts_with("max"))
+            .collect();
+        for key in &bound_keys {
+            if *key != min_key && *key != max_key {
+                let at = table.get(key).and_then(Item::span).unwrap_or(span.clone());
+                return Err(DesignError {
+                    expected: Some(format!(
+                        "{min_key} and {max_key} ({target_text} is in {})",
+                        unit_name(target.unit())
+                    )),
+                    ..self.at(
+                        at,
+                        Some(&join(prefix, key)),
+                        "the bound's key does not carry the variable's unit",
+                    )
+                });
+            }
+        }
+        self.only(table, prefix, &["target", "scale", &min_key, &max_key])?;
+        let value = target.get(design).unwrap_or(0.0);
+        let min = self.number(table, &min_key, prefix)?;
+        let max = self.number(table, &max_key, prefix)?;
+        let scale = self.pair(table, "scale", prefix)?;
+        let (lo, hi) = match (min, max, scale) {
+            (Some(lo), Some(hi), None) => (lo, hi),
+            (None, None, Some((a, b))) => {
+                if value == 0.0 {
+                    return Err(self.at(span, Some(&join(prefix, "scale")), &format!("{target_text} is 0 in the design, so a scale gives no range: give {min_key} and {max_key}")));
+                }
+                let (x, y) = (value * a, value * b);
+                (x.min(y), x.max(y))
+            }
+            (None, None, None) => {
+                return Err(DesignError {
+                    expected: Some(format!("{min_key} and {max_key}, or scale = [low, high]")),
+                    ..self.at(span, Some(prefix), "no bounds")
+                });
+            }
+            _ => {
+                return Err(DesignError {
+                    expected: Some(format!("{min_key} and {max_key}, or scale = [low, high]")),
+                    ..self.at(
+                        span,
+                        Some(prefix),
+                        "give both bounds, or a scale, not a mix",
+                    )
+                });
+            }
+        };
+        if lo >= hi {
+            return Err(self.at(
+                span,
+                Some(prefix),
+                &format!("the range must run from a lower to a higher value (got {lo} to {hi})"),
+            ));
+        }
+        if target.unit() == crate::units::Unit::Mm
+            && lo.abs().max(hi.abs()) > crate::units::MAX_COORDINATE_MM
+        {
+            return Err(self.at(
+                span,
+                Some(prefix),
+                &format!("bounds beyond ±{} mm", crate::units::MAX_COORDINATE_MM),
+            ));
+        }
+        Ok(Variable {
+            target,
+            min: lo,
+            max: hi,
+            scale,
+        })
+    }
+
+    /// The metric, motion, range and reduction of an objective or constraint.
+    fn quantity(
+        &self,
+        table: &Table,
+        prefix: &str,
+        span: Range<usize>,
+    ) -> Result<Quantity, DesignError> {
+        let metric = self.string(table, "metric", prefix)?;
+        let motion = match self.optional_string(table, "motion", prefix)? {
+            Some(name) => Some(Motion::from_name(&name).ok_or_else(|| DesignError {
+                expected: Some("bump, roll or steer".into()),
+                ..self.at(
+                    self.value(table, "motion").map_or(span.clone(), |v| v.1),
+                    Some(&join(prefix, "motion")),
+                    &format!("`{name}` is not a motion"),
+                )
+            })?),
+            None => None,
+        };
+        let range_key = if motion == Some(Motion::Roll) {
+            "range_deg"
+        } else {
+            "range_mm"
+        };
+        let wrong_range = if range_key == "range_deg" {
+            "range_mm"
+        } else {
+            "range_deg"
+        };
+        if table.contains_key(wrong_range) {
+            return Err(DesignError {
+                expected: Some(format!(
+                    "{range_key} for a {} sweep",
+                    motion.unwrap_or(Motion::Bump).name()
+                )),
+                ..self.at(
+                    table
+                        .get(wrong_range)
+                        .and_then(Item::span)
+                        .unwrap_or(span.clone()),
+                    Some(&join(prefix, wrong_range)),
+                    "the range's key does not carry the motion's unit",
+                )
+            });
+        }
+        let range = self.pair(table, range_key, prefix)?;
+        let reduce = match self.optional_string(table, "reduce", prefix)? {
+            None => None,
+            Some(name) => Some(match name.as_str() {
+                "value_at" => {
+                    Reduce::ValueAt(self.number(table, "at", prefix)?.ok_or_else(|| {
+                        self.at(
+                            span.clone(),
+                            Some(&join(prefix, "at")),
+                            "value_at needs `at` (the input, in the range's unit)",
+                        )
+                    })?)
+                }
+                "rms" => Reduce::Rms,
+                "max_abs" => Reduce::MaxAbs,
+                "slope" => Reduce::Slope,
+                "span" => Reduce::Span,
+                "rms_error_to" => {
+                    Reduce::RmsErrorTo(self.curve(table, "target_curve", prefix, span.clone())?)
+                }
+                other => {
+                    return Err(DesignError {
+                        expected: Some(
+                            "value_at, rms, max_abs, slope, span or rms_error_to".into(),
+                        ),
+                        ..self.at(
+                            self.value(table, "reduce").map_or(span.clone(), |v| v.1),
+                            Some(&join(prefix, "reduce")),
+                            &format!("`{other}` is not a reduction"),
+                        )
+                    });
+                }
+            }),
+        };
+        let metric_span = self.value(table, "metric").map_or(span, |v| v.1);
+        Quantity::parse(&metric, motion, range, reduce)
+            .map_err(|e| self.at(metric_span, Some(&join(prefix, "metric")), &e))
+    }
+
+    /// `[[x, y], ...]` with x increasing.
+    fn curve(
+        &self,
+        table: &Table,
+        key: &str,
+        prefix: &str,
+        span: Range<usize>,
+    ) -> Result<Vec<(f64, f64)>, DesignError> {
+        let item = table.get(key);
+        let at = item.and_then(Item::span).unwrap_or(span);
+        let bad = || DesignError {
+            expected: Some("[[x, y], ...] with x increasing".into()),
+            ..self.at(
+                at.clone(),
+                Some(&join(prefix, key)),
+                "missing or malformed target curve",
+            )
+        };
+        let array = item.and_then(Item::as_array).ok_or_else(bad)?;
+        let mut out = Vec::new();
+        for pair in array.iter() {
+            let p = pair.as_array().ok_or_else(bad)?;
+            let n: Vec<f64> = p
+                .iter()
+                .filter_map(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
+                .collect();
+            match n.as_slice() {
+                [x, y] if p.len() == 2 && x.is_finite() && y.is_finite() => out.push((*x, *y)),
+                _ => return Err(bad()),
+            }
+        }
+        if out.is_empty() || out.windows(2).any(|w| w[1].0 <= w[0].0) {
+            return Err(bad());
+        }
+        Ok(out)
+    }
+
+    fn objective(
+        &self,
+        table: &Table,
+        prefix: &str,
+        span: Range<usize>,
+    ) -> Result<Objective, DesignError> {
+        self.only(
+            table,
+            prefix,
+            &[
+                "metric",
+                "motion",
+                "range_mm",
+                "range_deg",
+                "reduce",
+                "at",
+                "target_curve",
+                "goal",
+                "target",
+            ],
+        )?;
+        let quantity = self.quantity(table, prefix, span.clone())?;
+        let goal = match self.optional_string(table, "goal", prefix)?.as_deref() {
+            None | Some("minimise") => Goal::Minimise,
+            Some("maximise") => Goal::Maximise,
+            Some("target") => {
+                Goal::Target(self.number(table, "target", prefix)?.ok_or_else(|| {
+                    self.at(
+                        span.clone(),
+                        Some(&join(prefix, "target")),
+                        "goal = \"target\" needs `target`, the value to hit",
+                    )
+                })?)
+            }
+            Some(other) => {
+                return Err(DesignError {
+                    expected: Some("minimise, maximise or target".into()),
+                    ..self.at(
+                        self.value(table, "goal").map_or(span, |v| v.1),
+                        Some(&join(prefix, "goal")),
+                        &format!("`{other}` is not a goal"),
+                    )
+                });
+            }
+        };
+        if !matches!(goal, Goal::Target(_)) && table.contains_key("target") {
+            return Err(self.at(
+                span,
+                Some(&join(prefix, "target")),
+                "`target` is for goal = \"target\"",
+            ));
+        }
+        Ok(Objective { quantity, goal })
+    }
+
+    fn constraint(
+        &self,
+        table: &Table,
+        prefix: &str,
+        span: Range<usize>,
+    ) -> Result<Constraint, DesignError> {
+        self.only(
+            table,
+            prefix,
+            &[
+                "metric",
+                "motion",
+                "range_mm",
+                "range_deg",
+                "reduce",
+                "at",
+                "target_curve",
+                "min",
+                "max",
+            ],
+        )?;
+        let quantity = self.quantity(table, prefix, span.clone())?;
+        let min = self.number(table, "min", prefix)?;
+        let max = self.number(table, "max", prefix)?;
+        match (min, max) {
+            (None, None) => Err(self.at(
+                span,
+                Some(prefix),
+                "a constraint needs `min`, `max` or both",
+            )),
+            (Some(lo), Some(hi)) if lo > hi => {
+                Err(self.at(span, Some(prefix), &format!("min {lo} is above max {hi}")))
+            }
+            _ => Ok(Constraint { quantity, min, max }),
+        }
+    }
+}
+
+fn join(prefix: &str, key: &str) -> String {
+    if prefix.is_empty() {
+        key.to_owned()
+    } else {
+        format!("{prefix}.{key}")
+    }
+}
+
+fn unit_name(unit: crate::units::Unit) -> &'static str {
+    match unit.symbol() {
+        "" => "a ratio",
+        s => s,
+    }
+}
+
+/// A study as TOML (what [`study_design`] reads back), naming its design as `design`.
+pub fn write_study(study: &Study, design: &str) -> String {
+    let mut out = format!("design = {}\n", toml_edit::value(design));
+    for v in &study.variables {
+        let _ = writeln!(
+            out,
+            "\n[[variable]]\ntarget = {}",
+            toml_edit::value(v.target.as_str())
+        );
+        match v.scale {
+            Some((a, b)) => {
+                let _ = writeln!(out, "scale = [{}, {}]", number(a), number(b));
+            }
+            None => {
+                let suffix = v.target.unit().key_suffix();
+                let key = |b: &str| {
+                    if suffix.is_empty() {
+                        b.to_owned()
+                    } else {
+                        format!("{b}_{suffix}")
+                    }
+                };
+                let _ = writeln!(
+                    out,
+                    "{} = {}\n{} = {}",
+                    key("min"),
+                    number(v.min),
+                    key("max"),
+                    number(v.max)
+                );
+            }
+        }
+    }
+    let quantity = |out: &mut String, q: &Quantity| {
+        let _ = writeln!(out, "metric = {}", toml_edit::value(q.name()));
+        if let Quantity::Sweep {
+            motion,
+            range,
+            reduce,
+            ..
+        } = q
+        {
+            let key = if *motion == Motion::Roll {
+                "range_deg"
+            } else {
+                "range_mm"
+            };
+            let _ = writeln!(
+                out,
+                "motion = \"{}\"\n{key} = [{}, {}]",
+                motion.name(),
+                number(range.0),
+                number(range.1)
+            );
+            let name = match reduce {
+                Reduce::ValueAt(at) => {
+                    let _ = writeln!(out, "at = {}", number(*at));
+                    "value_at"
+                }
+                Reduce::Rms => "rms",
+                Reduce::MaxAbs => "max_abs",
+                Reduce::Slope => "slope",
+                Reduce::Span => "span",
+                Reduce::RmsErrorTo(curve) => {
+                    let points: Vec<String> = curve
+                        .iter()
+                        .map(|(x, y)| format!("[{}, {}]", number(*x), number(*y)))
+                        .collect();
+                    let _ = writeln!(out, "target_curve = [{}]", points.join(", "));
+                    "rms_error_to"
+                }
+            };
+            let _ = writeln!(out, "reduce = \"{name}\"");
+        }
+    };
+    for o in &study.objectives {
+        out.push_str("\n[[objective]]\n");
+        quantity(&mut out, &o.quantity);
+        let _ = match o.goal {
+            Goal::Minimise => writeln!(out, "goal = \"minimise\""),
+            Goal::Maximise => writeln!(out, "goal = \"maximise\""),
+            Goal::Target(t) => writeln!(out, "goal = \"target\"\ntarget = {}", number(t)),
+        };
+    }
+    for c in &study.constraints {
+        out.push_str("\n[[constraint]]\n");
+        quantity(&mut out, &c.quantity);
+        if let Some(lo) = c.min {
+            let _ = writeln!(out, "min = {}", number(lo));
+        }
+        if let Some(hi) = c.max {
+            let _ = writeln!(out, "max = {}", number(hi));
+        }
+    }
+    out
+}
+
+/// A number as TOML writes it back exactly (shortest round-trip form, always a float or an
+/// integer TOML accepts).
+fn number(v: f64) -> String {
+    let s = format!("{v}");
+    if s.contains(['.', 'e', 'E']) || s.contains("inf") || s.contains("NaN") {
+        s
+    } else {
+        format!("{s}.0")
+    }
+}

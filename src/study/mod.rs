@@ -1,0 +1,300 @@
+//! Studies: which numbers of a design to vary (variables, by [`DesignPath`]), what to measure
+//! ([`Quantity`]: a reduced sweep curve or a ride, handling or K&C figure), what to minimise,
+//! maximise or hit (objectives) and what must stay within limits (constraints). A study is
+//! screened by a design of experiments ([`doe`]) and optimised by NSGA-II ([`nsga2`]).
+//! README "Studies" documents the file; `io::study_file` reads and writes it.
+//!
+//! Evaluating a point never fails as a call: a design that cannot be built or swept is a
+//! [`Sample`] whose outcome names why, and the optimiser ranks it below every design that
+//! could be evaluated (constrained domination).
+
+pub mod benchmarks;
+pub mod doe;
+pub mod hypervolume;
+pub mod nsga2;
+pub mod quantity;
+pub mod rng;
+
+use crate::design_path::DesignPath;
+use crate::kinematics::Design;
+pub use quantity::{Measured, Quantity, Reduce};
+
+/// A number of the design the study varies, between bounds in its path's unit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub target: DesignPath,
+    pub min: f64,
+    pub max: f64,
+    /// How the file gave the bounds: as values, or as factors of the design's value.
+    pub scale: Option<(f64, f64)>,
+}
+
+/// Which way an objective is better.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Goal {
+    Minimise,
+    Maximise,
+    /// As close to this value as possible (|value − target| minimised).
+    Target(f64),
+}
+
+impl Goal {
+    /// The number the optimiser minimises for a measured value.
+    pub fn cost(self, value: f64) -> f64 {
+        match self {
+            Goal::Minimise => value,
+            Goal::Maximise => -value,
+            Goal::Target(t) => (value - t).abs(),
+        }
+    }
+}
+
+/// An objective: a quantity and its goal.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Objective {
+    pub quantity: Quantity,
+    pub goal: Goal,
+}
+
+/// A constraint: a quantity that must lie within `[min, max]` (either may be open).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Constraint {
+    pub quantity: Quantity,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+}
+
+impl Constraint {
+    /// How far `value` lies outside the limits, as a fraction of the limits' scale (their
+    /// span where both are given, else the limit's magnitude, at least 1e-9): 0 inside.
+    pub fn violation(&self, value: f64) -> f64 {
+        let scale = match (self.min, self.max) {
+            (Some(lo), Some(hi)) => hi - lo,
+            (Some(l), None) | (None, Some(l)) => l.abs(),
+            (None, None) => 1.0,
+        }
+        .max(1e-9);
+        let below = self.min.map_or(0.0, |lo| (lo - value).max(0.0));
+        let above = self.max.map_or(0.0, |hi| (value - hi).max(0.0));
+        (below + above) / scale
+    }
+}
+
+/// A study on a design.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Study {
+    pub design: Design,
+    pub variables: Vec<Variable>,
+    pub objectives: Vec<Objective>,
+    pub constraints: Vec<Constraint>,
+}
+
+/// The measured values of one point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values {
+    /// Each objective's measured value (not its cost).
+    pub objectives: Vec<f64>,
+    pub constraints: Vec<f64>,
+}
+
+/// One evaluated point: its variables (path units) and what it gave, or why it gave nothing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    pub x: Vec<f64>,
+    pub outcome: Result<Values, String>,
+}
+
+impl Study {
+    /// The design with the variables at `x` (path units).
+    ///
+    /// # Errors
+    /// A value the design cannot take (not finite).
+    pub fn design_at(&self, x: &[f64]) -> Result<Design, String> {
+        let mut design = self.design.clone();
+        for (v, &value) in self.variables.iter().zip(x) {
+            v.target
+                .set(&mut design, value)
+                .map_err(|e| e.to_string())?;
+        }
+        Ok(design)
+    }
+
+    /// Every quantity the study measures: objectives, then constraints.
+    pub fn quantities(&self) -> Vec<&Quantity> {
+        self.objectives
+            .iter()
+            .map(|o| &o.quantity)
+            .chain(self.constraints.iter().map(|c| &c.quantity))
+            .collect()
+    }
+
+    /// Measures the design at `x`.
+    pub fn evaluate(&self, x: &[f64]) -> Sample {
+        let outcome = self.design_at(x).and_then(|design| {
+            let quantities = self.quantities();
+            let mut measured = Measured::new(&design, &quantities);
+            let mut values = Vec::with_capacity(quantities.len());
+            for q in &quantities {
+                values.push(measured.value(q)?);
+            }
+            let constraints = values.split_off(self.objectives.len());
+            Ok(Values {
+                objectives: values,
+                constraints,
+            })
+        });
+        Sample {
+            x: x.to_vec(),
+            outcome,
+        }
+    }
+
+    /// The optimiser's view of a sample: costs to minimise and the total violation.
+    pub fn costs(&self, sample: &Sample) -> nsga2::Evaluation {
+        match &sample.outcome {
+            Ok(values) => nsga2::Evaluation {
+                objectives: self
+                    .objectives
+                    .iter()
+                    .zip(&values.objectives)
+                    .map(|(o, v)| o.goal.cost(*v))
+                    .collect(),
+                violation: self
+                    .constraints
+                    .iter()
+                    .zip(&values.constraints)
+                    .map(|(c, v)| c.violation(*v))
+                    .sum(),
+            },
+            Err(_) => nsga2::Evaluation {
+                objectives: vec![f64::NAN; self.objectives.len()],
+                violation: f64::INFINITY,
+            },
+        }
+    }
+
+    /// The variables' bounds, `(min, max)` in path units.
+    pub fn bounds(&self) -> Vec<(f64, f64)> {
+        self.variables.iter().map(|v| (v.min, v.max)).collect()
+    }
+}
+
+/// A study as an optimisation problem, keeping the samples' reasons for the caller.
+pub struct StudyProblem<'a> {
+    pub study: &'a Study,
+    bounds: Vec<(f64, f64)>,
+}
+
+impl<'a> StudyProblem<'a> {
+    pub fn new(study: &'a Study) -> StudyProblem<'a> {
+        StudyProblem {
+            study,
+            bounds: study.bounds(),
+        }
+    }
+}
+
+impl nsga2::Problem for StudyProblem<'_> {
+    fn bounds(&self) -> &[(f64, f64)] {
+        &self.bounds
+    }
+
+    fn objectives(&self) -> usize {
+        self.study.objectives.len()
+    }
+
+    fn evaluate(&self, x: &[f64]) -> nsga2::Evaluation {
+        self.study.costs(&self.study.evaluate(x))
+    }
+}
+
+/// A design of experiments that has run: its plan (coded units) and every sample.
+#[derive(Clone, Debug)]
+pub struct Experiment {
+    pub method: doe::Method,
+    pub coded: Vec<Vec<f64>>,
+    pub samples: Vec<Sample>,
+}
+
+/// What one measured quantity depends on: the fitted surface (coded units), each variable's
+/// main effect, its share and the ranking.
+#[derive(Clone, Debug)]
+pub struct Sensitivity {
+    pub column: String,
+    pub fit: Result<doe::Surface, String>,
+    pub effects: Vec<f64>,
+    pub shares: Vec<f64>,
+    /// Variable indices, largest effect first.
+    pub ranking: Vec<usize>,
+}
+
+impl Study {
+    /// Runs a plan, the samples evaluated in parallel (rayon), in plan order.
+    ///
+    /// # Errors
+    /// A plan that cannot be made ([`doe::plan`]).
+    pub fn experiment(
+        &self,
+        method: doe::Method,
+        samples: usize,
+        seed: u64,
+    ) -> Result<Experiment, String> {
+        use rayon::prelude::*;
+        let coded = doe::plan(method, self.variables.len(), samples, seed)?;
+        let bounds = self.bounds();
+        let samples = coded
+            .par_iter()
+            .map(|u| self.evaluate(&doe::to_natural(u, &bounds)))
+            .collect();
+        Ok(Experiment {
+            method,
+            coded,
+            samples,
+        })
+    }
+
+    /// The sensitivity of every objective, then every constraint, from the solved samples.
+    pub fn sensitivity(&self, experiment: &Experiment) -> Vec<Sensitivity> {
+        self.quantities()
+            .iter()
+            .enumerate()
+            .map(|(q, quantity)| {
+                let (points, y): (Vec<Vec<f64>>, Vec<f64>) = experiment
+                    .coded
+                    .iter()
+                    .zip(&experiment.samples)
+                    .filter_map(|(u, s)| {
+                        let v = s.outcome.as_ref().ok()?;
+                        let value = v.objectives.iter().chain(&v.constraints).nth(q)?;
+                        Some((u.clone(), *value))
+                    })
+                    .unzip();
+                let fit = doe::fit(&points, &y);
+                let effects = fit.as_ref().map_or_else(
+                    |_| vec![0.0; self.variables.len()],
+                    doe::Surface::main_effects,
+                );
+                let (shares, ranking) = doe::ranking(&effects);
+                Sensitivity {
+                    column: quantity.column(),
+                    fit,
+                    effects,
+                    shares,
+                    ranking,
+                }
+            })
+            .collect()
+    }
+}
+
+/// A variable's column in a study's CSV: its path, with its unit where the path's last key
+/// does not carry it (`front.hardpoints.tierod_inner.z_mm`).
+pub fn variable_column(v: &Variable) -> String {
+    let suffix = v.target.unit().key_suffix();
+    let path = v.target.as_str();
+    if suffix.is_empty() || path.ends_with(suffix) {
+        path.to_owned()
+    } else {
+        format!("{path}_{suffix}")
+    }
+}

@@ -1,0 +1,450 @@
+//! What a study measures on a design: a sweep column of either axle reduced to one number over
+//! a range, or a figure of the ride, handling or K&C reports (README "Studies").
+
+use serde_json::Value;
+
+use crate::analysis::{Analysis, AnalysisSettings};
+use crate::kinematics::{AxlePosition, Design, Motion, Side, Sweep, SweepRange};
+use crate::metric::MetricId;
+
+/// How a curve becomes one number. `x` is the sweep input in its edge unit (mm of travel or
+/// rack, deg of roll), `y` the metric in its unit, over the steps inside the range.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Reduce {
+    /// y at x = `at`, linearly interpolated between the two steps around it.
+    ValueAt(f64),
+    /// √(mean y²).
+    Rms,
+    /// max |y|.
+    MaxAbs,
+    /// The least-squares slope dy/dx.
+    Slope,
+    /// max y − min y.
+    Span,
+    /// √(mean (y − target(x))²), the target curve interpolated linearly (held flat beyond its
+    /// ends), as `(x, y)` pairs in increasing x.
+    RmsErrorTo(Vec<(f64, f64)>),
+}
+
+impl Reduce {
+    /// The number for a curve (at least one point, x increasing); `None` when `ValueAt` lies
+    /// outside it.
+    pub fn apply(&self, curve: &[(f64, f64)]) -> Option<f64> {
+        let n = curve.len() as f64;
+        let rms = |f: &dyn Fn(f64, f64) -> f64| {
+            (curve.iter().map(|&(x, y)| f(x, y).powi(2)).sum::<f64>() / n).sqrt()
+        };
+        match self {
+            Reduce::ValueAt(at) => interpolate(curve, *at, false),
+            Reduce::Rms => Some(rms(&|_, y| y)),
+            Reduce::MaxAbs => Some(curve.iter().map(|p| p.1.abs()).fold(0.0, f64::max)),
+            Reduce::Span => {
+                let (lo, hi) = curve
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |a, p| {
+                        (a.0.min(p.1), a.1.max(p.1))
+                    });
+                Some(hi - lo)
+            }
+            Reduce::Slope => {
+                let mx = curve.iter().map(|p| p.0).sum::<f64>() / n;
+                let my = curve.iter().map(|p| p.1).sum::<f64>() / n;
+                let sxy: f64 = curve.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+                let sxx: f64 = curve.iter().map(|p| (p.0 - mx).powi(2)).sum();
+                (sxx > 0.0).then(|| sxy / sxx)
+            }
+            Reduce::RmsErrorTo(target) => {
+                Some(rms(&|x, y| y - interpolate(target, x, true).unwrap_or(y)))
+            }
+        }
+    }
+}
+
+/// y at `x` on a polyline sorted by x; beyond its ends `None`, or its end value when `hold`.
+fn interpolate(curve: &[(f64, f64)], x: f64, hold: bool) -> Option<f64> {
+    let (first, last) = (curve.first()?, curve.last()?);
+    let tolerance = 1e-9 * (last.0 - first.0).abs().max(1.0);
+    if x < first.0 - tolerance {
+        return hold.then_some(first.1);
+    }
+    if x > last.0 + tolerance {
+        return hold.then_some(last.1);
+    }
+    let i = curve
+        .partition_point(|p| p.0 < x)
+        .clamp(1, curve.len().max(2) - 1);
+    let (Some(a), Some(b)) = (curve.get(i - 1), curve.get(i)) else {
+        return Some(first.1);
+    };
+    if b.0 == a.0 {
+        return Some(b.1);
+    }
+    Some(a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0))
+}
+
+/// A number a study measures.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Quantity {
+    /// A sweep column (`front.bump_steer_deg_per_mm`, `rear.right_camber_deg`) of one motion,
+    /// over `range` (edge units of the motion's input), reduced.
+    Sweep {
+        axle: AxlePosition,
+        metric: MetricId,
+        side: Side,
+        motion: Motion,
+        range: (f64, f64),
+        reduce: Reduce,
+    },
+    /// A number of the ride report (`ride.front.ride_frequency_hz`), the handling report
+    /// (`handling.at_0_5_hz.yaw_rate_gain_per_s`) or the K&C gradients
+    /// (`kc.front.compliance_steer_deg_per_kn`): the JSON key paths of those commands.
+    Report(String),
+}
+
+impl Quantity {
+    /// The name a user wrote (`front.bump_steer_deg_per_mm`).
+    pub fn name(&self) -> String {
+        match self {
+            Quantity::Sweep {
+                axle, metric, side, ..
+            } => {
+                let right = if *side == Side::Right { "right_" } else { "" };
+                format!("{}.{right}{}", axle.name(), metric.column())
+            }
+            Quantity::Report(path) => path.clone(),
+        }
+    }
+
+    /// The column a study's CSV gives it: the name, with the reduction where it has one
+    /// (`front.bump_steer_deg_per_mm.rms`; a slope is per unit of input,
+    /// `front.camber_deg.slope_per_mm`).
+    pub fn column(&self) -> String {
+        match self {
+            Quantity::Sweep { reduce, motion, .. } => {
+                let slope = format!("slope_per_{}", motion.input_unit().key_suffix());
+                let r = match reduce {
+                    Reduce::ValueAt(_) => "value_at",
+                    Reduce::Rms => "rms",
+                    Reduce::MaxAbs => "max_abs",
+                    Reduce::Slope => &slope,
+                    Reduce::Span => "span",
+                    Reduce::RmsErrorTo(_) => "rms_error",
+                };
+                format!("{}.{r}", self.name())
+            }
+            Quantity::Report(_) => self.name(),
+        }
+    }
+
+    /// Resolves a metric name: an axle's sweep column, or a `ride.`, `handling.` or `kc.` path.
+    ///
+    /// # Errors
+    /// A name that is neither, with what exists.
+    pub fn parse(
+        name: &str,
+        motion: Option<Motion>,
+        range: Option<(f64, f64)>,
+        reduce: Option<Reduce>,
+    ) -> Result<Quantity, String> {
+        if ["ride.", "handling.", "kc."]
+            .iter()
+            .any(|p| name.starts_with(p))
+        {
+            return Ok(Quantity::Report(name.to_owned()));
+        }
+        let (axle, column) = match name.split_once('.') {
+            Some(("front", c)) => (AxlePosition::Front, c),
+            Some(("rear", c)) => (AxlePosition::Rear, c),
+            _ => {
+                return Err(format!(
+                    "`{name}` is not a metric: write front.<column> or rear.<column> (a sweep CSV column), or a ride., handling. or kc. figure"
+                ));
+            }
+        };
+        let (side, column) = match column.strip_prefix("right_") {
+            Some(c) => (Side::Right, c),
+            None => (Side::Left, column),
+        };
+        let metric = MetricId::from_column(column).ok_or_else(|| {
+            let known: Vec<&str> = MetricId::ALL.iter().map(|m| m.column()).collect();
+            format!(
+                "`{column}` is not a sweep column; the columns are {}",
+                known.join(", ")
+            )
+        })?;
+        let motion = motion.unwrap_or(Motion::Bump);
+        if !crate::metric::exists_in(metric, motion) {
+            return Err(format!("a {} sweep has no `{column}`", motion.name()));
+        }
+        let range =
+            range.ok_or("a sweep metric needs a range (range_mm, or range_deg for roll)")?;
+        if !(range.0.is_finite() && range.1.is_finite() && range.0 <= range.1) {
+            return Err(format!(
+                "the range must run from a lower to a higher number (got {} to {})",
+                range.0, range.1
+            ));
+        }
+        Ok(Quantity::Sweep {
+            axle,
+            metric,
+            side,
+            motion,
+            range,
+            reduce: reduce.unwrap_or(Reduce::Rms),
+        })
+    }
+}
+
+/// A design being measured: the analysis and reports each computed once, when first needed.
+pub struct Measured<'a> {
+    design: &'a Design,
+    settings: AnalysisSettings,
+    analysis: Option<Analysis>,
+    ride: Option<Result<Value, String>>,
+    handling: Option<Result<Value, String>>,
+}
+
+/// The sweep steps (edge units) the study's analysis uses, as the app's defaults.
+const STEPS: [f64; 3] = [2.0, 0.1, 1.0];
+
+impl<'a> Measured<'a> {
+    /// Measures `design` for `quantities`: the analysis sweeps each motion over the union of
+    /// their ranges (and the design position), at the app's default steps.
+    pub fn new(design: &'a Design, quantities: &[&Quantity]) -> Measured<'a> {
+        let mut settings = AnalysisSettings::default();
+        for (motion, step) in [Motion::Bump, Motion::Roll, Motion::Steer]
+            .into_iter()
+            .zip(STEPS)
+        {
+            let unit = motion.input_unit();
+            let (mut lo, mut hi) = (0.0_f64, 0.0_f64);
+            for q in quantities {
+                if let Quantity::Sweep {
+                    motion: m, range, ..
+                } = q
+                    && *m == motion
+                {
+                    lo = lo.min(range.0);
+                    hi = hi.max(range.1);
+                }
+            }
+            let range = SweepRange {
+                from: unit.to_si(lo),
+                to: unit.to_si(hi),
+                step: unit.to_si(step),
+            };
+            match motion {
+                Motion::Bump => settings.bump = range,
+                Motion::Roll => settings.roll = range,
+                Motion::Steer => settings.steer = range,
+            }
+        }
+        Measured {
+            design,
+            settings,
+            analysis: None,
+            ride: None,
+            handling: None,
+        }
+    }
+
+    fn analysis(&mut self) -> &Analysis {
+        let (design, settings) = (self.design, &self.settings);
+        self.analysis
+            .get_or_insert_with(|| Analysis::compute(design, settings))
+    }
+
+    /// The value of `quantity`, or why the design does not give it.
+    ///
+    /// # Errors
+    /// The mechanism locks inside the range, the metric is undefined there (an instant centre
+    /// at infinity), or the report cannot be computed for this design.
+    pub fn value(&mut self, quantity: &Quantity) -> Result<f64, String> {
+        match quantity {
+            Quantity::Sweep {
+                axle,
+                metric,
+                side,
+                motion,
+                range,
+                reduce,
+            } => {
+                let name = quantity.name();
+                let analysis = self.analysis();
+                let solved = analysis.axle(*axle).ok_or_else(|| {
+                    analysis
+                        .problems()
+                        .first()
+                        .cloned()
+                        .unwrap_or_else(|| format!("the design has no {} axle", axle.name()))
+                })?;
+                let sweep = solved.sweep(*motion).ok_or_else(|| {
+                    format!("the {} axle has no {} sweep", axle.name(), motion.name())
+                })?;
+                let curve = curve(sweep, *metric, *side, solved.model.static_track(), *range)
+                    .map_err(|e| format!("{name}: {e}"))?;
+                reduce
+                    .apply(&curve)
+                    .ok_or_else(|| format!("{name}: the value is outside the swept range"))
+            }
+            Quantity::Report(path) => self.report_value(path),
+        }
+    }
+
+    /// A `ride.`, `handling.` or `kc.` figure.
+    fn report_value(&mut self, path: &str) -> Result<f64, String> {
+        let (root, rest) = path.split_once('.').unwrap_or((path, ""));
+        let value = match root {
+            "ride" => {
+                if self.ride.is_none() {
+                    self.ride = Some(ride_value(self.design, self.analysis()));
+                }
+                lookup(self.ride.as_ref(), rest)
+            }
+            "handling" => {
+                if self.handling.is_none() {
+                    self.handling = Some(handling_value(self.design, self.analysis()));
+                }
+                lookup(self.handling.as_ref(), rest)
+            }
+            _ => return kc_value(self.design, rest),
+        };
+        value.map_err(|e| format!("{path}: {e}"))
+    }
+}
+
+/// The number at a dotted path of a report.
+fn lookup(report: Option<&Result<Value, String>>, path: &str) -> Result<f64, String> {
+    let mut value = match report {
+        Some(Ok(v)) => v,
+        Some(Err(e)) => return Err(e.clone()),
+        None => return Err("not computed".into()),
+    };
+    for key in path.split('.') {
+        value = match value {
+            Value::Object(map) => map.get(key).ok_or_else(|| {
+                let keys: Vec<&str> = map
+                    .iter()
+                    .filter(|(_, v)| v.is_number() || v.is_object() || v.is_null())
+                    .map(|(k, _)| k.as_str())
+                    .collect();
+                format!("no `{key}` here; there are {}", keys.join(", "))
+            })?,
+            _ => return Err(format!("`{key}` is below a number")),
+        };
+    }
+    match value {
+        Value::Number(n) => n.as_f64().ok_or_else(|| "not a number".into()),
+        Value::Null => Err("undefined for this design (infinite or absent)".into()),
+        Value::Object(map) => Err(format!(
+            "a table, not a number; it has {}",
+            map.keys()
+                .map(String::as_str)
+                .collect::<Vec<_>>()
+                .join(", ")
+        )),
+        _ => Err("not a number".into()),
+    }
+}
+
+/// The ride report as the `ride --json` command writes it (against Olley comfort).
+fn ride_value(design: &Design, analysis: &Analysis) -> Result<Value, String> {
+    let preset = crate::io::ride_preset::ride_preset("olley_comfort")
+        .and_then(Result::ok)
+        .ok_or("the olley_comfort preset is missing")?;
+    let (mass, elastics, geometry) =
+        crate::analysis::ride_inputs(design, analysis).map_err(|e| e.to_string())?;
+    let report = crate::ride::ride_report(
+        &mass,
+        [&elastics[0], &elastics[1]],
+        [&geometry[0], &geometry[1]],
+    )
+    .map_err(|e| e.to_string())?;
+    let checks = crate::ride::olley_checks(&report, &mass, &preset);
+    Ok(crate::io::ride_json::ride_value(
+        &design.name,
+        &preset.name,
+        &report,
+        &checks,
+        None,
+    ))
+}
+
+/// The handling report as the `handling --json` command writes it, at the design's speed.
+fn handling_value(design: &Design, analysis: &Analysis) -> Result<Value, String> {
+    let speed = design
+        .vehicle
+        .handling
+        .map_or(crate::units::kph_to_mps(100.0), |h| h.speed);
+    let model =
+        crate::analysis::handling_model(design, analysis, speed).map_err(|e| e.to_string())?;
+    let report = model.report().map_err(|e| e.to_string())?;
+    Ok(crate::io::handling_json::handling_value(
+        &design.name,
+        &report,
+        None,
+    ))
+}
+
+/// A K&C gradient, `front.compliance_steer_deg_per_kn` (the compliant value).
+fn kc_value(design: &Design, path: &str) -> Result<f64, String> {
+    let (axle, name) = match path.split_once('.') {
+        Some(("front", n)) => (AxlePosition::Front, n),
+        Some(("rear", n)) => (AxlePosition::Rear, n),
+        _ => {
+            return Err(format!(
+                "kc.{path}: write kc.front.<gradient> or kc.rear.<gradient>"
+            ));
+        }
+    };
+    let table =
+        crate::compliance::gradients(design, axle).map_err(|e| format!("kc.{path}: {e}"))?;
+    let gradient = table.iter().find(|g| g.name == name).ok_or_else(|| {
+        let names: Vec<&str> = table.iter().map(|g| g.name).collect();
+        format!(
+            "kc.{path}: no such gradient; there are {}",
+            names.join(", ")
+        )
+    })?;
+    gradient
+        .compliant
+        .ok_or_else(|| format!("kc.{path}: infinite for this design"))
+}
+
+/// The curve (x in the motion's edge unit, y in the metric's) of the steps inside `range`.
+fn curve(
+    sweep: &Sweep,
+    metric: MetricId,
+    side: Side,
+    track: f64,
+    range: (f64, f64),
+) -> Result<Vec<(f64, f64)>, String> {
+    let unit = sweep.motion.input_unit();
+    let tolerance = 1e-9 * (range.1 - range.0).abs().max(1.0);
+    // The sweep was run over at least this range: a failure inside it is a lock.
+    if let Some(f) = sweep.failures.iter().find(|f| {
+        let at = unit.from_si(f.last_valid);
+        at > range.0 + tolerance && at < range.1 - tolerance
+    }) {
+        return Err(f.to_string());
+    }
+    let mut out = Vec::new();
+    for step in &sweep.steps {
+        let x = unit.from_si(step.input);
+        if x < range.0 - tolerance || x > range.1 + tolerance {
+            continue;
+        }
+        let y = metric.value(step, side, track).map_err(|u| {
+            format!(
+                "{} at {}",
+                u.reason(),
+                sweep.motion.describe_input(step.input)
+            )
+        })?;
+        out.push((x, y));
+    }
+    if out.is_empty() {
+        return Err("no solved step in the range".into());
+    }
+    Ok(out)
+}
