@@ -42,30 +42,27 @@ impl Benchmark {
         if self == Benchmark::Dtlz2 { 3 } else { 2 }
     }
 
-    /// `n` points of the true Pareto front (for DTLZ2, about `n` on the unit sphere's octant).
+    /// `n` points of the true Pareto front, as pymoo 0.6 samples it for its published
+    /// hypervolumes (ZDT1, ZDT2: f₁ evenly spaced; ZDT3: n/5 on each piece; DTLZ2: a grid of
+    /// about n on the unit sphere's octant; BNH: evenly along its two arcs' parameter).
     pub fn true_front(self, n: usize) -> Vec<Vec<f64>> {
         let t = |i: usize| i as f64 / (n - 1).max(1) as f64;
         match self {
             Benchmark::Zdt1 => (0..n).map(|i| vec![t(i), 1.0 - t(i).sqrt()]).collect(),
             Benchmark::Zdt2 => (0..n).map(|i| vec![t(i), 1.0 - t(i) * t(i)]).collect(),
             Benchmark::Zdt3 => {
-                // g = 1: the non-dominated part of f₂ = 1 − √f₁ − f₁ sin(10π f₁).
-                let curve: Vec<Vec<f64>> = (0..n)
-                    .map(|i| {
-                        let f = t(i);
-                        vec![f, 1.0 - f.sqrt() - f * (10.0 * PI * f).sin()]
+                // g = 1 on the five disconnected pieces of f₂ = 1 − √f₁ − f₁ sin(10π f₁) that
+                // are non-dominated (the x₁ intervals as pymoo 0.6 tabulates them), n/5 each.
+                let per = (n / ZDT3_PIECES.len()).max(2);
+                ZDT3_PIECES
+                    .iter()
+                    .flat_map(|&(a, b)| {
+                        (0..per).map(move |i| {
+                            let f = a + (b - a) * i as f64 / (per - 1) as f64;
+                            vec![f, 1.0 - f.sqrt() - f * (10.0 * PI * f).sin()]
+                        })
                     })
-                    .collect();
-                let mut lowest = f64::INFINITY;
-                let mut front: Vec<Vec<f64>> = Vec::new();
-                // Sorted by f₁, a point is non-dominated when its f₂ is below every earlier one.
-                for p in curve {
-                    if p[1] < lowest {
-                        lowest = p[1];
-                        front.push(p);
-                    }
-                }
-                front
+                    .collect()
             }
             Benchmark::Dtlz2 => {
                 let k = (n as f64).sqrt().ceil() as usize;
@@ -90,6 +87,15 @@ impl Benchmark {
         }
     }
 }
+
+/// The x₁ intervals of ZDT3's Pareto-optimal pieces.
+const ZDT3_PIECES: [(f64, f64); 5] = [
+    (0.0, 0.083_001_534_9),
+    (0.182_228_780, 0.257_762_363_4),
+    (0.409_313_674_8, 0.453_882_104_1),
+    (0.618_396_794_4, 0.652_511_703_8),
+    (0.823_331_798_3, 0.851_832_865_4),
+];
 
 /// BNH's objectives.
 fn bnh_objectives(x1: f64, x2: f64) -> [f64; 2] {
