@@ -292,3 +292,147 @@ fn kc_writes_a_test_as_csv_and_the_gradients_as_text_or_json() {
     let out = hardpoint(&["kc", "default", "--test", "sideways"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn study_doe_writes_every_sample_and_the_sensitivity() {
+    let csv = scratch("doe.csv");
+    let out = hardpoint(&[
+        "study",
+        "presets/studies/bump_steer_roll_centre.toml",
+        "doe",
+        "--method",
+        "one-at-a-time",
+        "--out",
+        csv.to_str().expect("utf-8"),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("front.bump_steer_deg_per_mm.rms") && text.contains("R²"),
+        "{text}"
+    );
+    let table = std::fs::read_to_string(&csv).expect("samples");
+    let mut lines = table.lines();
+    assert_eq!(
+        lines.next(),
+        Some(
+            "sample,front.hardpoints.tierod_inner.z_mm,front.hardpoints.tierod_outer.z_mm,\
+             front.hardpoints.lca_front.z_mm,front.hardpoints.lca_rear.z_mm,\
+             front.bump_steer_deg_per_mm.rms,front.roll_centre_z_mm.span,\
+             front.roll_centre_z_mm.value_at,feasible,failure"
+        )
+    );
+    // One at a time: the centre, then each variable at its bounds; the centre is the middle
+    // of every range.
+    assert_eq!(lines.clone().count(), 9);
+    let centre: Vec<&str> = lines.next().expect("row").split(',').collect();
+    assert_eq!(&centre[..5], &["0", "190", "180", "124", "146"]);
+    let json = hardpoint(&[
+        "study",
+        "presets/studies/spring_rates.toml",
+        "doe",
+        "--method",
+        "central-composite",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).expect("JSON");
+    assert_eq!(v["samples"].as_array().map(Vec::len), Some(9));
+    assert_eq!(v["sensitivity"].as_array().map(Vec::len), Some(5));
+}
+
+#[test]
+fn a_locking_sample_is_a_row_with_its_reason() {
+    let study = scratch("locks.toml");
+    std::fs::write(
+        &study,
+        "design = \"default\"\n[[variable]]\ntarget = \"front.hardpoints.tierod_inner.y\"\n\
+         min_mm = 375\nmax_mm = 725\n[[objective]]\nmetric = \"front.toe_deg\"\n\
+         motion = \"bump\"\nrange_mm = [-80, 80]\nreduce = \"max_abs\"\n",
+    )
+    .expect("write");
+    let csv = scratch("locks.csv");
+    let out = hardpoint(&[
+        "study",
+        study.to_str().expect("utf-8"),
+        "doe",
+        "--samples",
+        "8",
+        "--out",
+        csv.to_str().expect("utf-8"),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let table = std::fs::read_to_string(&csv).expect("samples");
+    let failed: Vec<&str> = table.lines().filter(|l| l.contains(",false,")).collect();
+    assert!(!failed.is_empty(), "{table}");
+    assert!(
+        failed
+            .iter()
+            .all(|l| l.contains("tie rod") || l.contains("locks")),
+        "{table}"
+    );
+}
+
+#[test]
+fn optimise_writes_a_front_and_the_picked_design() {
+    let front = scratch("front.csv");
+    let picked = scratch("picked.toml");
+    let history = scratch("history.csv");
+    let out = hardpoint(&[
+        "study",
+        "presets/studies/spring_rates.toml",
+        "optimise",
+        "--population",
+        "12",
+        "--generations",
+        "4",
+        "--out",
+        front.to_str().expect("utf-8"),
+        "--history",
+        history.to_str().expect("utf-8"),
+        "--pick",
+        "0",
+        "--write",
+        picked.to_str().expect("utf-8"),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let table = std::fs::read_to_string(&front).expect("front");
+    let row: Vec<f64> = table
+        .lines()
+        .nth(1)
+        .expect("a point")
+        .split(',')
+        .map(|v| v.parse().expect("number"))
+        .collect();
+    // The picked design holds point 0's spring rates.
+    let design = hardpoint::io::parse_design(&std::fs::read_to_string(&picked).expect("design"))
+        .expect("reads");
+    let rate = hardpoint::design_path::DesignPath::resolve("front.spring.rate_n_per_mm", &design)
+        .expect("path");
+    assert!((rate.get(&design).expect("value") - row[1]).abs() < 1e-9);
+    // History: the initial population and four generations of twelve.
+    assert_eq!(
+        std::fs::read_to_string(&history)
+            .expect("history")
+            .lines()
+            .count(),
+        1 + 5 * 12
+    );
+    let bench = hardpoint(&["optimise", "--benchmark", "zdt1", "--generations", "20"]);
+    assert!(bench.status.success(), "{}", stderr(&bench));
+    assert!(stdout(&bench).starts_with("f1,f2\n"));
+    let bad = hardpoint(&[
+        "study",
+        "presets/studies/spring_rates.toml",
+        "optimise",
+        "--pick",
+        "500",
+        "--write",
+        "/tmp/x.toml",
+        "--generations",
+        "1",
+        "--population",
+        "4",
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(stderr(&bad).contains("--pick 500"), "{}", stderr(&bad));
+}

@@ -64,10 +64,17 @@ fn dtlz2_ends_on_the_unit_sphere() {
         assert!(f.iter().all(|v| *v >= -1e-12));
         total += (radius - 1.0).abs();
     }
-    assert!(total / (found.len() as f64) < 0.02, "mean distance {}", total / found.len() as f64);
+    assert!(
+        total / (found.len() as f64) < 0.02,
+        "mean distance {}",
+        total / found.len() as f64
+    );
     // The whole octant is covered: each objective reaches near 1.
     for m in 0..3 {
-        assert!(found.iter().any(|f| f[m] > 0.9), "objective {m} never near 1");
+        assert!(
+            found.iter().any(|f| f[m] > 0.9),
+            "objective {m} never near 1"
+        );
     }
 }
 
@@ -83,7 +90,10 @@ fn the_constrained_bnh_front_is_found_and_feasible() {
     for i in &found {
         let (x, f) = (&i.x, &i.evaluation.objectives);
         assert!((x[0] - 5.0).powi(2) + x[1] * x[1] <= 25.0 + 1e-9, "{x:?}");
-        assert!((x[0] - 8.0).powi(2) + (x[1] + 3.0).powi(2) >= 7.7 - 1e-9, "{x:?}");
+        assert!(
+            (x[0] - 8.0).powi(2) + (x[1] + 3.0).powi(2) >= 7.7 - 1e-9,
+            "{x:?}"
+        );
         let distance = truth
             .iter()
             .map(|t| (((f[0] - t[0]) / 136.0).powi(2) + ((f[1] - t[1]) / 50.0).powi(2)).sqrt())
@@ -426,7 +436,10 @@ fn study_files_are_strict_and_name_the_line() {
     assert!(read(report("kc.front.wheel_rate_n_per_mm")).is_ok());
     assert!(read(report("ride.front.ride_frequency_hz")).is_ok());
     let e = read(report("handling.at_0_5_hz.nothing")).expect_err("no such figure");
-    assert!(e.to_string().contains("yaw_rate_gain_per_s") && e.line == 7, "{e}");
+    assert!(
+        e.to_string().contains("yaw_rate_gain_per_s") && e.line == 7,
+        "{e}"
+    );
     let e = read(report("kc.front.nothing")).expect_err("no such gradient");
     assert!(e.to_string().contains("compliance_steer_deg_per_kn"), "{e}");
     // Truncations of a good file never panic.

@@ -79,7 +79,10 @@ impl StudyText {
         for (i, (table, span)) in tables("objective")?.into_iter().enumerate() {
             let key = format!("objective[{i}]");
             objectives.push(reader.objective(table, &key, span.clone())?);
-            objective_spans.push((key, table.get("metric").and_then(Item::span).unwrap_or(span)));
+            objective_spans.push((
+                key,
+                table.get("metric").and_then(Item::span).unwrap_or(span),
+            ));
         }
         if objectives.is_empty() {
             return Err(reader.at(0..0, None, "a study needs at least one [[objective]]"));
@@ -89,7 +92,10 @@ impl StudyText {
         for (i, (table, span)) in tables("constraint")?.into_iter().enumerate() {
             let key = format!("constraint[{i}]");
             constraints.push(reader.constraint(table, &key, span.clone())?);
-            constraint_spans.push((key, table.get("metric").and_then(Item::span).unwrap_or(span)));
+            constraint_spans.push((
+                key,
+                table.get("metric").and_then(Item::span).unwrap_or(span),
+            ));
         }
         let study = Study {
             design,
