@@ -12,6 +12,7 @@ pub mod app;
 pub mod cli;
 pub mod compliance;
 pub mod design_path;
+pub mod gradients;
 pub mod handling;
 pub mod io;
 pub mod kinematics;

@@ -437,6 +437,67 @@ impl CornerModel {
 }
 
 impl CornerModel {
+    /// The state at `pose` for `input`, taken as solved: its twists from the constraint
+    /// Jacobian there (`J ξ_z = e_drive`, `J ξ_s = −∂Φ/∂s`), with no Newton iteration. `None`
+    /// where the Jacobian is singular.
+    pub(crate) fn state_at(
+        &self,
+        pose: Pose,
+        input: CornerInput,
+        reference: TravelReference,
+        reference_z0: f64,
+    ) -> Option<CornerState> {
+        let lin = self.linearise(&pose, input, reference, reference_z0);
+        let lu = lin.jacobian.lu();
+        let mut drive = Vector6::zeros();
+        drive[5] = 1.0;
+        let per_travel = lu.solve(&drive)?;
+        let per_rack = lu.solve(&(-lin.per_rack))?;
+        Some(CornerState {
+            input,
+            pose,
+            per_travel: Twist::from_array(&per_travel.into()),
+            per_rack: Twist::from_array(&per_rack.into()),
+            orientation: lu.determinant().signum(),
+            iterations: 0,
+            last_step: CornerInput::default(),
+            correction: Twist::default(),
+        })
+    }
+
+    /// How the solved pose of `state` moves per unit of a design parameter, by the implicit
+    /// function theorem on Φ(q, p) = 0 at fixed input:
+    ///
+    /// ```text
+    /// dq/dp = −J⁻¹ ∂Φ/∂p
+    /// ```
+    /// `J` is this model's constraint Jacobian at the pose; ∂Φ/∂p, the explicit change of the
+    /// residuals (link lengths, strut axis, travel reference) with the parameter, is the central
+    /// difference of the closed-form residuals of `plus` and `minus`, the models built with the
+    /// parameter moved by ±`h`, at the same pose (each with its own travel reference height).
+    /// Nothing is re-solved. `None` where the Jacobian is singular.
+    pub(crate) fn pose_rate(
+        &self,
+        state: &CornerState,
+        plus: (&CornerModel, f64),
+        minus: (&CornerModel, f64),
+        h: f64,
+        reference: TravelReference,
+        reference_z0: f64,
+    ) -> Option<Twist> {
+        let lin = self.linearise(&state.pose, state.input, reference, reference_z0);
+        let residual = |(model, z0): (&CornerModel, f64)| {
+            model
+                .linearise(&state.pose, state.input, reference, z0)
+                .residual
+        };
+        let explicit = (residual(plus) - residual(minus)) / (2.0 * h);
+        let rate = lin.jacobian.lu().solve(&(-explicit))?;
+        Some(Twist::from_array(&rate.into()))
+    }
+}
+
+impl CornerModel {
     /// The constraint nearest to locking at a solved pose (the kinematic row whose removal best
     /// restores the Jacobian's rank): what a fold found between two steps is blamed on.
     pub(crate) fn locking_constraint(

@@ -1,0 +1,302 @@
+//! Live gradients: "which way should I move this point?" For one hardpoint (the left corner's,
+//! mirrored to the right as an edit moves it), the derivative with respect to its x, y and z of
+//! every design-position metric and of the RMS of chosen curves over their sweeps.
+//!
+//! Each solved step's pose follows the point by the implicit function theorem on the
+//! constraints, dq/dp = −J⁻¹ ∂Φ/∂p ([`CornerModel::pose_rate`]), with J the constraint
+//! Jacobian the sweep already factors; the twists at the moved pose come from the Jacobian there
+//! ([`CornerModel::state_at`]). No step is re-solved. The metrics, closed-form functions of the
+//! model, the pose and the twists, are then differentiated along that tangent by a central
+//! difference of ±1 µm (truncation O(h²) ≈ 1e-12 relative, far below what the readout shows).
+//!
+//! [`CornerModel::pose_rate`]: crate::kinematics::CornerModel
+//! [`CornerModel::state_at`]: crate::kinematics::CornerModel
+
+use crate::analysis::{Analysis, AnalysisSettings};
+use crate::kinematics::{
+    AxleModel, AxlePosition, AxleState, AxleStepMetrics, CornerModel, CornerState, Design, Motion,
+    PointId, Side, SolveOptions, SweepStep,
+};
+use crate::metric::{MetricId, Scope};
+use crate::units::mm_to_m;
+
+/// The parameter step (m) of the central differences along the tangent.
+const H: f64 = 1e-6;
+
+/// A design-position metric's derivative along x, y and z of the point, in its edge unit per
+/// mm; `None` along an axis where the metric is undefined (an instant centre at infinity).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MetricGradient {
+    pub metric: MetricId,
+    /// The value at the design position (edge unit).
+    pub value: f64,
+    pub per_mm: [Option<f64>; 3],
+}
+
+/// A curve's RMS over its sweep and its derivative along x, y and z (edge unit per mm).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CurveGradient {
+    pub metric: MetricId,
+    pub motion: Motion,
+    pub rms: f64,
+    pub per_mm: [Option<f64>; 3],
+}
+
+/// Every gradient for one point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PointGradients {
+    pub axle: AxlePosition,
+    pub point: PointId,
+    /// The left wheel's and the axle's metrics, in CSV order.
+    pub metrics: Vec<MetricGradient>,
+    pub curves: Vec<CurveGradient>,
+}
+
+impl PointGradients {
+    /// The gradient of `metric` (its direction of increase, per mm, in the vehicle frame).
+    pub fn of(&self, metric: MetricId) -> Option<[f64; 3]> {
+        let g = self.metrics.iter().find(|g| g.metric == metric)?;
+        Some([g.per_mm[0]?, g.per_mm[1]?, g.per_mm[2]?])
+    }
+}
+
+/// Why there are no gradients.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GradientError {
+    #[error("the design has no {0} axle")]
+    NoAxle(&'static str),
+    #[error("{0} is not a point of the {1} axle")]
+    NoPoint(PointId, &'static str),
+    #[error("the {0} axle could not be solved at its design position")]
+    Unsolved(&'static str),
+    #[error("moving {0} by 1 µm gives an axle that cannot be built: {1}")]
+    Model(PointId, String),
+}
+
+/// The design with the (left) point moved by `delta` (m) along `axis`.
+fn moved(
+    design: &Design,
+    position: AxlePosition,
+    point: PointId,
+    axis: usize,
+    delta: f64,
+) -> Design {
+    let mut d = design.clone();
+    if let Some(axle) = d.axle_mut(position)
+        && let Some(mut p) = axle.hardpoints.get(point)
+    {
+        p[axis] += delta;
+        axle.hardpoints.set(point, p);
+    }
+    d
+}
+
+/// The models of one axis's ± designs.
+struct Moved {
+    plus: AxleModel,
+    minus: AxleModel,
+}
+
+/// The step with its metrics, from a model and its corners' states.
+fn step_of(
+    model: &AxleModel,
+    input: f64,
+    state: AxleState,
+    design: Option<&AxleStepMetrics>,
+    options: &SolveOptions,
+) -> SweepStep {
+    SweepStep {
+        input,
+        metrics: model.metrics(&state, design, options),
+        state,
+    }
+}
+
+/// The corner state of a moved model along the IFT tangent (`sign` ±1).
+fn corner_moved(
+    base: &CornerModel,
+    plus: &CornerModel,
+    minus: &CornerModel,
+    state: &CornerState,
+    sign: f64,
+    settings: &AnalysisSettings,
+) -> Option<CornerState> {
+    let reference = settings.reference;
+    let z = |m: &CornerModel| m.design_reference_height(reference);
+    let rate = base.pose_rate(
+        state,
+        (plus, z(plus)),
+        (minus, z(minus)),
+        H,
+        reference,
+        z(base),
+    )?;
+    let pose = state.pose.displaced(&rate.scaled(sign * H));
+    let model = if sign > 0.0 { plus } else { minus };
+    model.state_at(pose, state.input, reference, z(model))
+}
+
+/// The step of `base_step` on the ± models (index 0: +h, 1: −h), with `design` the ± design
+/// steps for track and wheelbase change.
+fn moved_steps(
+    base: &AxleModel,
+    m: &Moved,
+    step: &SweepStep,
+    design: Option<&[SweepStep; 2]>,
+    settings: &AnalysisSettings,
+    options: &SolveOptions,
+) -> Option<[SweepStep; 2]> {
+    let mut out = Vec::with_capacity(2);
+    for (i, (sign, model)) in [(1.0, &m.plus), (-1.0, &m.minus)].into_iter().enumerate() {
+        let corner = |b: &CornerModel, p: &CornerModel, q: &CornerModel, s: &CornerState| {
+            corner_moved(b, p, q, s, sign, settings)
+        };
+        let left = corner(base.left(), m.plus.left(), m.minus.left(), &step.state.left)?;
+        let right = corner(
+            base.right(),
+            m.plus.right(),
+            m.minus.right(),
+            &step.state.right,
+        )?;
+        let design_metrics = design.map(|d| &d[i].metrics);
+        out.push(step_of(
+            model,
+            step.input,
+            AxleState { left, right },
+            design_metrics,
+            options,
+        ));
+    }
+    let minus = out.pop()?;
+    let plus = out.pop()?;
+    Some([plus, minus])
+}
+
+/// The central difference of a value at the ± steps, per mm.
+fn per_mm(plus: Option<f64>, minus: Option<f64>) -> Option<f64> {
+    Some((plus? - minus?) / (2.0 * H) * mm_to_m(1.0))
+}
+
+/// The gradients of `point` on the `position` axle of `design`, whose analysis (with
+/// `settings`) is `analysis`; `curves` are the (metric, motion) curves whose RMS to
+/// differentiate.
+///
+/// # Errors
+/// [`GradientError`]: no such axle or point, an axle unsolved at its design position, or one
+/// that cannot be built with the point moved.
+pub fn point_gradients(
+    design: &Design,
+    analysis: &Analysis,
+    settings: &AnalysisSettings,
+    position: AxlePosition,
+    point: PointId,
+    curves: &[(MetricId, Motion)],
+) -> Result<PointGradients, GradientError> {
+    let name = position.name();
+    let axle = design.axle(position).ok_or(GradientError::NoAxle(name))?;
+    if axle.hardpoints.get(point).is_none() {
+        return Err(GradientError::NoPoint(point, name));
+    }
+    let solved = analysis
+        .axle(position)
+        .ok_or(GradientError::Unsolved(name))?;
+    let base = &solved.model;
+    let design_step = solved
+        .bump
+        .design_step()
+        .ok_or(GradientError::Unsolved(name))?;
+    let options = SolveOptions::default();
+    let mut models = Vec::with_capacity(3);
+    for axis in 0..3 {
+        let build = |delta: f64| {
+            let d = moved(design, position, point, axis, delta);
+            let a = d.axle(position).ok_or(GradientError::NoAxle(name))?;
+            AxleModel::from_design(&d, position, a)
+                .map(|m| {
+                    if base.is_symmetric() {
+                        m
+                    } else {
+                        m.solving_both_corners()
+                    }
+                })
+                .map_err(|e| GradientError::Model(point, e.to_string()))
+        };
+        models.push(Moved {
+            plus: build(H)?,
+            minus: build(-H)?,
+        });
+    }
+    let track = base.static_track();
+    let design_moved: Vec<Option<[SweepStep; 2]>> = models
+        .iter()
+        .map(|m| moved_steps(base, m, design_step, None, settings, &options))
+        .collect();
+    let value_at = |step: &SweepStep, model: &AxleModel, metric: MetricId| {
+        metric.value(step, Side::Left, model.static_track()).ok()
+    };
+    let metrics = MetricId::ALL
+        .iter()
+        .copied()
+        .filter(|m| matches!(m.scope(), Scope::Wheel | Scope::Axle))
+        .filter_map(|metric| {
+            let value = metric.value(design_step, Side::Left, track).ok()?;
+            let per_mm = std::array::from_fn(|axis| {
+                let [plus, minus] = design_moved[axis].as_ref()?;
+                let m = &models[axis];
+                per_mm(
+                    value_at(plus, &m.plus, metric),
+                    value_at(minus, &m.minus, metric),
+                )
+            });
+            Some(MetricGradient {
+                metric,
+                value,
+                per_mm,
+            })
+        })
+        .collect();
+    let curves = curves
+        .iter()
+        .filter_map(|&(metric, motion)| {
+            let sweep = solved.sweep(motion)?;
+            let values: Vec<f64> = sweep
+                .steps
+                .iter()
+                .filter_map(|s| metric.value(s, Side::Left, track).ok())
+                .collect();
+            if values.len() != sweep.steps.len() || values.is_empty() {
+                return None;
+            }
+            let n = values.len() as f64;
+            let rms = (values.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+            // d RMS = Σ y dy / (n RMS).
+            let per_mm = std::array::from_fn(|axis| {
+                let design_steps = design_moved[axis].as_ref()?;
+                let m = &models[axis];
+                let mut sum = 0.0;
+                for (s, y) in sweep.steps.iter().zip(&values) {
+                    let [plus, minus] =
+                        moved_steps(base, m, s, Some(design_steps), settings, &options)?;
+                    let dy = per_mm(
+                        value_at(&plus, &m.plus, metric),
+                        value_at(&minus, &m.minus, metric),
+                    )?;
+                    sum += y * dy;
+                }
+                Some(if rms > 0.0 { sum / (n * rms) } else { 0.0 })
+            });
+            Some(CurveGradient {
+                metric,
+                motion,
+                rms,
+                per_mm,
+            })
+        })
+        .collect();
+    Ok(PointGradients {
+        axle: position,
+        point,
+        metrics,
+        curves,
+    })
+}
