@@ -5,7 +5,11 @@
 
 use crate::analysis::{Analysis, AnalysisSettings, FiguresError};
 use crate::compliance::{KcAxle, KcError, KcTest, gradients_between};
+use crate::gradients::{GradientError, PointGradients, point_gradients};
 use crate::handling::HandlingReport;
+use crate::kinematics::Motion;
+use crate::metric::MetricId;
+use crate::render::PointRef;
 use crate::kinematics::Design;
 use crate::kinematics::{AxlePosition, PosedCorner};
 use crate::ride::{RidePreset, apply_preset, olley_checks, ride_report};
@@ -29,7 +33,12 @@ pub struct Derived {
     /// The deflected corners the view shows, and what they were computed for (revision, axle,
     /// test, load share, exaggeration).
     kc_pose: Option<(PoseKey, (AxlePosition, [PosedCorner; 2]))>,
+    /// The selected point's gradients, and what they were computed for.
+    gradients: Option<(GradientKey, Result<PointGradients, GradientError>)>,
 }
+
+/// What gradients were computed for: the revision, the point and the curves.
+type GradientKey = (u64, PointRef, Vec<(MetricId, Motion)>);
 
 /// What a deflected pose was computed for: the revision, the axle and test, the load share and
 /// the exaggeration (as bits).
@@ -54,6 +63,7 @@ impl Default for Derived {
             handling: (NEVER, Err(FiguresError::NotShown("Handling"))),
             kc: (NEVER, Err(FiguresError::NotShown("K&C rig"))),
             kc_pose: None,
+            gradients: None,
         }
     }
 }
@@ -145,6 +155,33 @@ impl Derived {
             .ok()
             .and_then(|rig| rig.posed_at(test, load, exaggeration).ok())
             .map(|corners| (key, (position, corners)));
+    }
+
+    /// The gradients of `point` (its left twin for a right-side point) for every
+    /// design-position metric and the RMS of the plotted curves, computed now if stale.
+    pub fn gradients(&mut self, design: &Design, ui: &UiState, point: PointRef) {
+        let motion = ui.motion.motion();
+        let curves: Vec<(MetricId, Motion)> = ui
+            .plots
+            .iter()
+            .filter(|m| crate::metric::exists_in(**m, motion))
+            .map(|m| (*m, motion))
+            .collect();
+        let key = (self.revision, point, curves);
+        if self.gradients.as_ref().is_some_and(|(k, _)| *k == key) {
+            return;
+        }
+        let settings = ui.analysis_settings();
+        let result = point_gradients(design, &self.analysis, &settings, point.axle, point.point, &key.2);
+        self.gradients = Some((key, result));
+    }
+
+    /// The gradients, if computed for the current design.
+    pub(crate) fn gradients_cached(&self) -> Option<&Result<PointGradients, GradientError>> {
+        self.gradients
+            .as_ref()
+            .filter(|((revision, ..), _)| *revision == self.revision)
+            .map(|(_, g)| g)
     }
 
     /// The deflected corners, if computed for the current design.

@@ -139,6 +139,7 @@ fn shown<'a>(
             .as_ref()
             .and_then(|(_, b)| b.handling_cached()?.as_ref().ok()),
         kc: derived.kc_cached(),
+        gradients: derived.gradients_cached(),
         kc_pose: derived.kc_pose_cached().filter(|_| show_kc_pose),
         baseline_kc: baseline
             .as_ref()
@@ -207,6 +208,11 @@ impl HardpointApp {
         if self.derived.update(&self.design, ui, &self.presets.rides) {
             let problems = self.derived.analysis.problems();
             self.status = problems.first().cloned().unwrap_or_default();
+        }
+        if ui.gradient_window
+            && let Some(point) = self.view.selected
+        {
+            self.derived.gradients(&self.design, ui, point);
         }
         if let Some((design, baseline)) = &mut self.baseline {
             baseline.update(design, ui, &self.presets.rides);

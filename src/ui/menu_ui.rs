@@ -95,6 +95,8 @@ pub(crate) fn menu_ui(
             ui.checkbox(&mut view.ui.ride_window, "Ride & roll");
             ui.checkbox(&mut view.ui.handling_window, "Handling");
             ui.checkbox(&mut view.ui.kc_window, "K&C rig");
+            ui.checkbox(&mut view.ui.gradient_window, "Gradients");
+            ui.checkbox(&mut view.ui.study_window, "Study");
         });
         ui.separator();
         let before = view.ui.motion;

@@ -7,6 +7,7 @@
 use eframe::egui;
 
 pub mod command;
+pub mod gradients_ui;
 pub mod handling_ui;
 pub mod kc_ui;
 pub mod menu_ui;
@@ -41,6 +42,8 @@ pub struct Shown<'a> {
     /// The K&C window's figures and the baseline's (computed while it is open).
     pub kc: Option<&'a Result<KcFigures, FiguresError>>,
     pub baseline_kc: Option<&'a KcFigures>,
+    /// The selected point's gradients (computed while the Gradients window is open).
+    pub gradients: Option<&'a Result<crate::gradients::PointGradients, crate::gradients::GradientError>>,
     /// The table's axle deflected on the rig, when the K&C window asks for it.
     pub kc_pose: Option<(AxlePosition, &'a [PosedCorner; 2])>,
     /// The last file operation's outcome.
@@ -110,6 +113,7 @@ pub(crate) fn main_ui(
     ride_ui::ride_ui(ui.ctx(), view, shown, commands);
     handling_ui::handling_ui(ui.ctx(), view, shown);
     kc_ui::kc_ui(ui.ctx(), view, shown, commands);
+    gradients_ui::gradients_ui(ui.ctx(), view, shown);
     discard_prompt_ui(ui.ctx(), shown, commands);
 }
 

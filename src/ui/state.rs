@@ -141,6 +141,11 @@ pub struct UiState {
     pub kc_pose_shown: bool,
     pub kc_load: f64,
     pub kc_exaggeration: f64,
+    /// The Gradients window is open, and the metric (CSV column) its arrow shows.
+    pub gradient_window: bool,
+    pub gradient_metric: String,
+    /// The Study window is open.
+    pub study_window: bool,
     /// The ride preset chosen (index into the shipped ones).
     pub ride_preset: usize,
     /// Sweep ranges: bump ± mm, roll ± deg, rack ± mm.
@@ -187,6 +192,9 @@ impl Default for UiState {
             kc_pose_shown: false,
             kc_load: 1.0,
             kc_exaggeration: 10.0,
+            gradient_window: false,
+            gradient_metric: MetricId::BumpSteer.column().to_owned(),
+            study_window: false,
             ride_preset: 0,
             bump_range_mm: 80.0,
             roll_range_deg: 3.0,

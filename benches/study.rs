@@ -1,0 +1,81 @@
+//! Studies: NSGA-II on ZDT1 (100 individuals × 250 generations, the optimiser alone); the
+//! spring-rate study (100 × 100, each evaluation the hatchback's handling model with its K&C
+//! rig); the live gradients of every design-position metric for one point, and with the RMS of
+//! a bump-steer curve. Few samples: each run of the study is seconds long.
+
+use std::hint::black_box;
+use std::ops::ControlFlow;
+use std::path::Path;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use hardpoint::analysis::{Analysis, AnalysisSettings};
+use hardpoint::gradients::point_gradients;
+use hardpoint::io::presets::preset;
+use hardpoint::io::study_file::read_study;
+use hardpoint::kinematics::{AxlePosition, Motion, PointId};
+use hardpoint::metric::MetricId;
+use hardpoint::study::StudyProblem;
+use hardpoint::study::benchmarks::Benchmark;
+use hardpoint::study::nsga2::{Options, optimise};
+
+fn nsga2(c: &mut Criterion) {
+    let mut group = c.benchmark_group("nsga2");
+    group.sample_size(10);
+    let options = |population, generations| Options {
+        population,
+        generations,
+        ..Options::default()
+    };
+    group.bench_function("zdt1_100x250", |b| {
+        b.iter(|| {
+            optimise(&Benchmark::Zdt1.problem(), &options(100, 250), |_| {
+                ControlFlow::Continue(())
+            })
+        })
+    });
+    let study = read_study(Path::new("presets/studies/spring_rates.toml")).expect("study");
+    group.bench_function("spring_rate_study_100x100/hatchback", |b| {
+        b.iter(|| {
+            optimise(&StudyProblem::new(&study), &options(100, 100), |_| {
+                ControlFlow::Continue(())
+            })
+        })
+    });
+    group.finish();
+}
+
+fn gradients(c: &mut Criterion) {
+    let design = preset("saloon").expect("preset").expect("parses");
+    let settings = AnalysisSettings::default();
+    let analysis = Analysis::compute(&design, &settings);
+    c.bench_function("gradients/every_metric/saloon_tierod_inner", |b| {
+        b.iter(|| {
+            point_gradients(
+                black_box(&design),
+                &analysis,
+                &settings,
+                AxlePosition::Front,
+                PointId::TierodInner,
+                &[],
+            )
+        })
+    });
+    c.bench_function(
+        "gradients/every_metric_and_bump_steer_rms_81/saloon_tierod_inner",
+        |b| {
+            b.iter(|| {
+                point_gradients(
+                    black_box(&design),
+                    &analysis,
+                    &settings,
+                    AxlePosition::Front,
+                    PointId::TierodInner,
+                    &[(MetricId::BumpSteer, Motion::Bump)],
+                )
+            })
+        },
+    );
+}
+
+criterion_group!(benches, nsga2, gradients);
+criterion_main!(benches);

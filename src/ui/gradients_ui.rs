@@ -1,0 +1,162 @@
+//! The Gradients window: for the selected hardpoint, how every design-position metric and
+//! each plotted curve's RMS change per +1 mm of its x, y and z (from the constraint Jacobian,
+//! `crate::gradients`), and which metric the view's arrow shows (it points the way that
+//! increases the metric). A right-side point with symmetric editing moves its left twin
+//! mirrored, so its y column is the left twin's, negated.
+
+use eframe::egui;
+use glam::DVec3;
+
+use super::{Shown, ViewState};
+use crate::gradients::PointGradients;
+use crate::kinematics::Side;
+use crate::metric::MetricId;
+use crate::render::PointRef;
+
+/// The arrow's metric, if it is a known column.
+pub(crate) fn arrow_metric(view: &ViewState) -> Option<MetricId> {
+    MetricId::ALL
+        .iter()
+        .copied()
+        .find(|m| m.column() == view.ui.gradient_metric)
+}
+
+/// The direction (vehicle frame, the point's own side) in which `metric` increases, and its
+/// rate per mm, for the selected point.
+pub(crate) fn arrow(view: &ViewState, shown: &Shown<'_>) -> Option<(PointRef, DVec3, f64)> {
+    if !view.ui.gradient_window {
+        return None;
+    }
+    let point = view.selected?;
+    let g = shown.gradients?.as_ref().ok()?;
+    if g.point != point.point || g.axle != point.axle {
+        return None;
+    }
+    let [x, y, z] = g.of(arrow_metric(view)?)?;
+    let y = if point.side == Side::Right { -y } else { y };
+    let v = DVec3::new(x, y, z);
+    let rate = v.length();
+    (rate > 0.0).then(|| (point, v / rate, rate))
+}
+
+/// A rate per mm as the table shows it: four significant figures, signed.
+fn rate(v: Option<f64>, flip: bool) -> String {
+    match v {
+        Some(v) => {
+            let v = if flip { -v } else { v };
+            format!("{:+.4e}", v + 0.0)
+        }
+        None => "—".into(),
+    }
+}
+
+/// The window, when View ▸ Gradients is on.
+pub fn gradients_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Shown<'_>) {
+    let mut open = view.ui.gradient_window;
+    egui::Window::new("Gradients")
+        .open(&mut open)
+        .default_width(560.0)
+        .default_height(520.0)
+        .show(ctx, |ui| {
+            let Some(selected) = view.selected else {
+                ui.label("Select a hardpoint in the view to see which way to move it.");
+                return;
+            };
+            let g = match shown.gradients {
+                Some(Ok(g)) if g.point == selected.point && g.axle == selected.axle => g,
+                Some(Err(e)) => {
+                    ui.colored_label(egui::Color32::from_rgb(190, 30, 30), e.to_string());
+                    return;
+                }
+                _ => {
+                    ui.label("computing…");
+                    return;
+                }
+            };
+            let flip_y = selected.side == Side::Right;
+            ui.label(format!(
+                "{} {} {}: change per +1 mm of the point (left-wheel metrics; the right mirrors them){}",
+                selected.axle.name(),
+                selected.side.name(),
+                selected.point.name(),
+                if flip_y { "; y for this right-side point" } else { "" }
+            ));
+            summary_ui(ui, view, g, flip_y);
+            ui.separator();
+            egui::ScrollArea::vertical().max_height(300.0).show(ui, |ui| {
+                egui::Grid::new("metric gradients").striped(true).show(ui, |ui| {
+                    ui.strong("arrow");
+                    ui.strong("metric");
+                    ui.strong("value");
+                    ui.strong("+1 mm x");
+                    ui.strong("+1 mm y");
+                    ui.strong("+1 mm z");
+                    ui.end_row();
+                    for m in &g.metrics {
+                        let column = m.metric.column();
+                        let chosen = view.ui.gradient_metric == column;
+                        if ui.radio(chosen, "").on_hover_text("show this metric's arrow").clicked() {
+                            view.ui.gradient_metric = column.to_owned();
+                        }
+                        ui.label(format!("{} ({})", m.metric.label(), m.metric.unit().symbol()));
+                        ui.monospace(format!("{:.4}", m.value + 0.0));
+                        ui.monospace(rate(m.per_mm[0], false));
+                        ui.monospace(rate(m.per_mm[1], flip_y));
+                        ui.monospace(rate(m.per_mm[2], false));
+                        ui.end_row();
+                    }
+                });
+                if !g.curves.is_empty() {
+                    ui.separator();
+                    ui.strong("Plotted curves: RMS over the sweep");
+                    egui::Grid::new("curve gradients").striped(true).show(ui, |ui| {
+                        for c in &g.curves {
+                            ui.label(format!("{} ({})", c.metric.label(), c.motion.name()));
+                            ui.monospace(format!("RMS {:.4}", c.rms));
+                            ui.monospace(rate(c.per_mm[0], false));
+                            ui.monospace(rate(c.per_mm[1], flip_y));
+                            ui.monospace(rate(c.per_mm[2], false));
+                            ui.end_row();
+                        }
+                    });
+                }
+            });
+        });
+    view.ui.gradient_window = open;
+}
+
+/// "+1 mm in z: bump steer −0.0021 deg/mm, roll centre +3.4 mm, …": the largest changes per
+/// axis among the readout's metrics, largest first.
+fn summary_ui(ui: &mut egui::Ui, view: &ViewState, g: &PointGradients, flip_y: bool) {
+    for (axis, name) in ["x", "y", "z"].iter().enumerate() {
+        let mut effects: Vec<(MetricId, f64)> = g
+            .metrics
+            .iter()
+            .filter_map(|m| {
+                let v = m.per_mm[axis]?;
+                let v = if flip_y && axis == 1 { -v } else { v };
+                Some((m.metric, v))
+            })
+            .filter(|(m, _)| crate::metric::Group::ALL.iter().any(|gr| gr.members().contains(m)))
+            .collect();
+        // Ranked by the change relative to a typical magnitude of the metric's unit (10 mm,
+        // 1 deg, 0.01 deg/mm, 10 %, 0.1 for a ratio), so unlike units compare.
+        let typical = |m: MetricId| match m.unit() {
+            crate::units::Unit::Mm | crate::units::Unit::Pct => 10.0,
+            crate::units::Unit::Deg => 1.0,
+            crate::units::Unit::DegPerMm => 0.01,
+            _ => 0.1,
+        };
+        effects.sort_by(|a, b| (b.1 / typical(b.0)).abs().total_cmp(&(a.1 / typical(a.0)).abs()));
+        let text: Vec<String> = effects
+            .iter()
+            .filter(|(_, v)| v.abs() > 1e-9)
+            .take(4)
+            .map(|(m, v)| format!("{} {:+.4} {}", m.label(), v, m.unit().symbol()))
+            .collect();
+        ui.monospace(format!("+1 mm in {name}: {}", text.join(", ")));
+    }
+    if let Some(m) = arrow_metric(view) {
+        ui.label(format!("The arrow in the view points the way {} increases.", m.label()));
+    }
+}
