@@ -8,6 +8,7 @@ use egui_kittest::kittest::Queryable;
 use hardpoint::app::{Command, HardpointApp};
 use hardpoint::kinematics::PointId;
 use hardpoint::kinematics::{AxlePosition, Side};
+use hardpoint::metric::MetricId;
 use hardpoint::render::PointRef;
 
 fn harness() -> Harness<'static, HardpointApp> {
@@ -638,4 +639,166 @@ fn the_view_shows_the_axle_deflected_on_the_rig_exaggerated() {
         (wheel_center(harness.state()) - at_rest).length() < 1e-6,
         "back to the pose"
     );
+}
+
+#[test]
+fn the_gradients_window_predicts_what_a_small_move_does() {
+    let mut harness = harness();
+    let point = PointRef {
+        axle: AxlePosition::Front,
+        side: Side::Left,
+        point: PointId::TierodInner,
+    };
+    harness.state_mut().view.selected = Some(point);
+    harness.state_mut().view.ui.gradient_window = true;
+    harness.run();
+    harness.get_by_label_contains("+1 mm in z:");
+    let bump_steer = |app: &HardpointApp| {
+        let a = app.analysis().axle(AxlePosition::Front).expect("front");
+        let step = a.bump.design_step().expect("design");
+        MetricId::BumpSteer
+            .value(step, Side::Left, a.model.static_track())
+            .expect("defined")
+    };
+    let before = bump_steer(harness.state());
+    let design = harness.state().design.clone();
+    let analysis = hardpoint::analysis::Analysis::compute(
+        &design,
+        &harness.state().view.ui.analysis_settings(),
+    );
+    let g = hardpoint::gradients::point_gradients(
+        &design,
+        &analysis,
+        &harness.state().view.ui.analysis_settings(),
+        AxlePosition::Front,
+        PointId::TierodInner,
+        &[],
+    )
+    .expect("gradients");
+    let dz = g.of(MetricId::BumpSteer).expect("defined")[2];
+    harness.snapshot("app_gradients_window");
+    // +0.1 mm in z: bump steer changes by 0.1 × the gradient, to first order.
+    let mut to = design
+        .front
+        .as_ref()
+        .unwrap()
+        .hardpoints
+        .get(PointId::TierodInner)
+        .unwrap();
+    to.z += 0.0001;
+    harness
+        .state_mut()
+        .commands
+        .push(Command::MovePoint { point, to });
+    harness.run();
+    let change = bump_steer(harness.state()) - before;
+    assert!(
+        (change - 0.1 * dz).abs() < 1e-3 * (0.1 * dz).abs(),
+        "{change} vs {}",
+        0.1 * dz
+    );
+}
+
+/// Runs frames until the study run ends (at most 60 s).
+fn until_the_study_ends(harness: &mut Harness<'_, HardpointApp>) {
+    let start = std::time::Instant::now();
+    harness.run_steps(3);
+    while harness.state().study.status.running {
+        assert!(start.elapsed().as_secs() < 60, "the study did not end");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        harness.run_steps(3);
+    }
+}
+
+#[test]
+fn the_study_window_runs_in_the_background_and_applies_a_point_as_one_undo_step() {
+    use hardpoint::ui::study_ui::{
+        DoeChoice, GoalChoice, ObjectiveDraft, QuantityDraft, ReduceChoice, StudyRun, VariableDraft,
+    };
+    let mut harness = harness();
+    {
+        let view = &mut harness.state_mut().view;
+        view.ui.study_window = true;
+        view.study.variables.push(VariableDraft {
+            path: "front.hardpoints.tierod_inner.z".into(),
+            min: 185.0,
+            max: 195.0,
+        });
+        view.study.objectives.push(ObjectiveDraft {
+            quantity: QuantityDraft {
+                metric: "front.bump_steer_deg_per_mm".into(),
+                motion: hardpoint::ui::MotionChoice::Bump,
+                from: -50.0,
+                to: 50.0,
+                reduce: ReduceChoice::Rms,
+                at: 0.0,
+            },
+            goal: GoalChoice::Minimise,
+            target: 0.0,
+        });
+        view.study.objectives.push(ObjectiveDraft {
+            quantity: QuantityDraft {
+                metric: "front.roll_centre_z_mm".into(),
+                motion: hardpoint::ui::MotionChoice::Bump,
+                from: 0.0,
+                to: 0.0,
+                reduce: ReduceChoice::ValueAt,
+                at: 0.0,
+            },
+            goal: GoalChoice::Maximise,
+            target: 0.0,
+        });
+        view.study.doe = DoeChoice::OneAtATime;
+    }
+    harness
+        .state_mut()
+        .commands
+        .push(Command::StudyRun(StudyRun::Doe));
+    until_the_study_ends(&mut harness);
+    let status = &harness.state().study.status;
+    assert_eq!(status.points.len(), 3, "{}", status.message);
+    assert_eq!(status.sensitivity.len(), 2);
+    // NSGA-II: a front fills in; a long run is cancelled and keeps its front.
+    harness.state_mut().view.study.population = 8;
+    harness.state_mut().view.study.generations = 100_000;
+    harness
+        .state_mut()
+        .commands
+        .push(Command::StudyRun(StudyRun::Optimise));
+    harness.run_steps(3);
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    harness.state_mut().commands.push(Command::StudyCancel);
+    until_the_study_ends(&mut harness);
+    let status = &harness.state().study.status;
+    assert!(
+        status.message.starts_with("cancelled"),
+        "{}",
+        status.message
+    );
+    assert!(!status.points.is_empty());
+    // Preview a point, then apply it: the design takes its tie-rod height; undo restores.
+    let original = harness.state().design.clone();
+    let x = status.points[0].x[0];
+    harness
+        .state_mut()
+        .commands
+        .push(Command::StudyPreview(Some(0)));
+    harness.run_steps(3);
+    harness.snapshot("app_study_window");
+    harness.state_mut().commands.push(Command::StudyApply(0));
+    harness.run_steps(3);
+    let z = harness
+        .state()
+        .design
+        .front
+        .as_ref()
+        .unwrap()
+        .hardpoints
+        .get(PointId::TierodInner)
+        .unwrap()
+        .z;
+    assert!((z * 1000.0 - x).abs() < 1e-9);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(3);
+    assert_eq!(harness.state().design, original, "one undo step");
 }

@@ -7,11 +7,11 @@ use crate::analysis::{Analysis, AnalysisSettings, FiguresError};
 use crate::compliance::{KcAxle, KcError, KcTest, gradients_between};
 use crate::gradients::{GradientError, PointGradients, point_gradients};
 use crate::handling::HandlingReport;
+use crate::kinematics::Design;
 use crate::kinematics::Motion;
+use crate::kinematics::{AxlePosition, PosedCorner};
 use crate::metric::MetricId;
 use crate::render::PointRef;
-use crate::kinematics::Design;
-use crate::kinematics::{AxlePosition, PosedCorner};
 use crate::ride::{RidePreset, apply_preset, olley_checks, ride_report};
 use crate::ui::{KcFigures, RideFigures, UiState};
 use crate::units::kph_to_mps;
@@ -172,7 +172,14 @@ impl Derived {
             return;
         }
         let settings = ui.analysis_settings();
-        let result = point_gradients(design, &self.analysis, &settings, point.axle, point.point, &key.2);
+        let result = point_gradients(
+            design,
+            &self.analysis,
+            &settings,
+            point.axle,
+            point.point,
+            &key.2,
+        );
         self.gradients = Some((key, result));
     }
 

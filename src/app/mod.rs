@@ -17,6 +17,7 @@ use crate::ride::{AxleElastics, RidePreset};
 use crate::ui::{RideFigures, Shown, UiState, ViewState};
 
 mod derived;
+mod study_run;
 mod view_gpu;
 
 pub use crate::ui::Command;
@@ -39,6 +40,8 @@ pub enum Dialog {
     SaveDesign,
     ExportCsv,
     ExportPng,
+    OpenStudy,
+    SaveStudy,
 }
 
 /// Picks a path for a dialog: rfd in the app, a closure in tests (dialogs are never opened
@@ -77,6 +80,10 @@ pub struct HardpointApp {
     presets: Presets,
     /// The title last sent to the window (sent again only when it changes).
     shown_title: Option<String>,
+    /// The Study window's run and results.
+    pub study: study_run::StudyRunner,
+    /// A study result point's design and analysis, overlaid on the plots (baseline style).
+    study_preview: Option<(Design, Derived)>,
 }
 
 const UI_STATE_KEY: &str = "hardpoint-ui";
@@ -118,7 +125,8 @@ struct Flags {
 fn shown<'a>(
     design: &'a Design,
     derived: &'a Derived,
-    baseline: &'a Option<(Design, Derived)>,
+    baseline: Option<&'a (Design, Derived)>,
+    study: &'a crate::ui::study_ui::StudyStatus,
     status: &'a str,
     flags: Flags,
     presets: &'a Presets,
@@ -132,18 +140,15 @@ fn shown<'a>(
     Shown {
         design,
         analysis: &derived.analysis,
-        baseline: baseline.as_ref().map(|(_, b)| &b.analysis),
+        baseline: baseline.map(|(_, b)| &b.analysis),
         ride: derived.ride_cached(),
         handling: derived.handling_cached(),
-        baseline_handling: baseline
-            .as_ref()
-            .and_then(|(_, b)| b.handling_cached()?.as_ref().ok()),
+        baseline_handling: baseline.and_then(|(_, b)| b.handling_cached()?.as_ref().ok()),
         kc: derived.kc_cached(),
         gradients: derived.gradients_cached(),
+        study: Some(study),
         kc_pose: derived.kc_pose_cached().filter(|_| show_kc_pose),
-        baseline_kc: baseline
-            .as_ref()
-            .and_then(|(_, b)| b.kc_cached()?.as_ref().ok()),
+        baseline_kc: baseline.and_then(|(_, b)| b.kc_cached()?.as_ref().ok()),
         status,
         can_undo,
         can_redo,
@@ -190,6 +195,8 @@ impl HardpointApp {
             gpu: None,
             presets: Presets::new(),
             shown_title: None,
+            study: study_run::StudyRunner::default(),
+            study_preview: None,
         };
         app.refresh();
         app
@@ -513,10 +520,86 @@ impl HardpointApp {
                 self.status = "baseline set: plots show it dashed, the readout the change".into();
             }
             Command::ClearBaseline => self.baseline = None,
+            Command::StudyRun(run) => {
+                self.study_preview = None;
+                self.study.start(&self.view.study, &self.design, run, ctx);
+            }
+            Command::StudyCancel => self.study.cancel(),
+            Command::StudyPreview(point) => self.preview_study_point(point),
+            Command::StudyApply(point) => match self.study.design_of(point, &self.design) {
+                Ok(design) => {
+                    let before = std::mem::replace(&mut self.design, design);
+                    self.close_edit();
+                    self.note_edit(before);
+                    self.close_edit();
+                    self.study_preview = None;
+                    self.status = format!("applied study point {point} (Undo restores the design)");
+                }
+                Err(e) => self.status = e,
+            },
+            Command::StudyOpenDialog => {
+                if let Some(path) = (self.picker)(Dialog::OpenStudy) {
+                    self.open_study(&path);
+                }
+            }
+            Command::StudySaveDialog => {
+                if let Some(path) = (self.picker)(Dialog::SaveStudy) {
+                    self.save_study(&path);
+                }
+            }
             Command::Quit => {
                 self.quitting = true;
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             }
+        }
+    }
+
+    /// Overlays (or stops overlaying) a study result point's curves.
+    fn preview_study_point(&mut self, point: Option<usize>) {
+        self.study.status.preview = point;
+        self.study_preview = point.and_then(|i| {
+            let design = self.study.design_of(i, &self.design).ok()?;
+            let mut derived = Derived::default();
+            derived.update(&design, &self.view.ui, &self.presets.rides);
+            Some((design, derived))
+        });
+    }
+
+    /// Reads a study file into the Study window (it runs on the design open now).
+    pub fn open_study(&mut self, path: &Path) {
+        let loaded = io::study_file::read_study(path)
+            .map_err(|e| e.to_string())
+            .and_then(|study| study_run::draft_of(&study, &self.view.study));
+        match loaded {
+            Ok(draft) => {
+                self.view.study = draft;
+                self.view.ui.study_window = true;
+                self.status = format!(
+                    "opened study {} (it runs on the design open now)",
+                    path.display()
+                );
+            }
+            Err(e) => self.status = e,
+        }
+    }
+
+    /// Writes the Study window's study, naming the design file (or the built-in default).
+    pub fn save_study(&mut self, path: &Path) {
+        let study = match study_run::study_of(&self.view.study, &self.design) {
+            Ok(s) => s,
+            Err(e) => {
+                self.status = e;
+                return;
+            }
+        };
+        let design = self
+            .path
+            .as_ref()
+            .map_or_else(|| "default".to_owned(), |p| p.display().to_string());
+        let text = io::study_file::write_study(&study, &design);
+        match io::files::write_atomically(path, text.as_bytes()) {
+            Ok(()) => self.status = format!("saved study {}", path.display()),
+            Err(e) => self.status = e.to_string(),
         }
     }
 
@@ -541,7 +624,8 @@ impl HardpointApp {
         shown(
             &self.design,
             &self.derived,
-            &self.baseline,
+            self.study_preview.as_ref().or(self.baseline.as_ref()),
+            &self.study.status,
             &self.status,
             self.flags(),
             &self.presets,
@@ -646,6 +730,11 @@ fn rfd_picker(dialog: Dialog) -> Option<PathBuf> {
             .save_file(),
         Dialog::ExportCsv => base.add_filter("CSV", &["csv"]).save_file(),
         Dialog::ExportPng => base.add_filter("PNG", &["png"]).save_file(),
+        Dialog::OpenStudy => base.add_filter("study", &["toml"]).pick_file(),
+        Dialog::SaveStudy => base
+            .add_filter("study", &["toml"])
+            .set_file_name("study.toml")
+            .save_file(),
     }
 }
 
@@ -675,10 +764,12 @@ impl eframe::App for HardpointApp {
         crate::ui::shortcuts_ui(&ctx, &mut self.commands);
         // The view state is the UI's own; the rest it only reads.
         let flags = self.flags();
+        self.study.poll();
         let shown = shown(
             &self.design,
             &self.derived,
-            &self.baseline,
+            self.study_preview.as_ref().or(self.baseline.as_ref()),
+            &self.study.status,
             &self.status,
             flags,
             &self.presets,

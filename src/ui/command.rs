@@ -39,6 +39,15 @@ pub enum Command {
     ExportViewDialog,
     Undo,
     Redo,
+    /// Run the Study window's study (a DOE or NSGA-II) in the background; cancel it.
+    StudyRun(super::study_ui::StudyRun),
+    StudyCancel,
+    /// Overlay a result point's curves on the plots (`None`: stop).
+    StudyPreview(Option<usize>),
+    /// Put a result point's variables into the design (one undo step).
+    StudyApply(usize),
+    StudyOpenDialog,
+    StudySaveDialog,
     SetBaseline,
     ClearBaseline,
     Quit,

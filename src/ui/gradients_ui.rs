@@ -42,6 +42,7 @@ pub(crate) fn arrow(view: &ViewState, shown: &Shown<'_>) -> Option<(PointRef, DV
 /// A rate per mm as the table shows it: four significant figures, signed.
 fn rate(v: Option<f64>, flip: bool) -> String {
     match v {
+        Some(v) if v == 0.0 => "0".into(),
         Some(v) => {
             let v = if flip { -v } else { v };
             format!("{:+.4e}", v + 0.0)
@@ -129,34 +130,42 @@ pub fn gradients_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Shown<'_>
 /// axis among the readout's metrics, largest first.
 fn summary_ui(ui: &mut egui::Ui, view: &ViewState, g: &PointGradients, flip_y: bool) {
     for (axis, name) in ["x", "y", "z"].iter().enumerate() {
-        let mut effects: Vec<(MetricId, f64)> = g
-            .metrics
-            .iter()
-            .filter_map(|m| {
-                let v = m.per_mm[axis]?;
-                let v = if flip_y && axis == 1 { -v } else { v };
-                Some((m.metric, v))
-            })
-            .filter(|(m, _)| crate::metric::Group::ALL.iter().any(|gr| gr.members().contains(m)))
-            .collect();
-        // Ranked by the change relative to a typical magnitude of the metric's unit (10 mm,
-        // 1 deg, 0.01 deg/mm, 10 %, 0.1 for a ratio), so unlike units compare.
+        // Ranked by the change relative to the metric's size: its value, or at least a
+        // typical magnitude of its unit (10 mm, 1 deg, 0.01 deg/mm, 10 %, 0.1 for a ratio), so
+        // unlike units compare and a far instant centre's large shifts do not crowd out the rest.
         let typical = |m: MetricId| match m.unit() {
             crate::units::Unit::Mm | crate::units::Unit::Pct => 10.0,
             crate::units::Unit::Deg => 1.0,
             crate::units::Unit::DegPerMm => 0.01,
             _ => 0.1,
         };
-        effects.sort_by(|a, b| (b.1 / typical(b.0)).abs().total_cmp(&(a.1 / typical(a.0)).abs()));
+        let mut effects: Vec<(MetricId, f64, f64)> = g
+            .metrics
+            .iter()
+            .filter_map(|m| {
+                let v = m.per_mm[axis]?;
+                let v = if flip_y && axis == 1 { -v } else { v };
+                Some((m.metric, v, v / m.value.abs().max(typical(m.metric))))
+            })
+            .filter(|(m, ..)| {
+                crate::metric::Group::ALL
+                    .iter()
+                    .any(|gr| gr.members().contains(m))
+            })
+            .collect();
+        effects.sort_by(|a, b| b.2.abs().total_cmp(&a.2.abs()));
         let text: Vec<String> = effects
             .iter()
-            .filter(|(_, v)| v.abs() > 1e-9)
+            .filter(|(_, v, _)| v.abs() > 1e-12)
             .take(4)
-            .map(|(m, v)| format!("{} {:+.4} {}", m.label(), v, m.unit().symbol()))
+            .map(|(m, v, _)| format!("{} {:+.4e} {}", m.label(), v, m.unit().symbol()))
             .collect();
         ui.monospace(format!("+1 mm in {name}: {}", text.join(", ")));
     }
     if let Some(m) = arrow_metric(view) {
-        ui.label(format!("The arrow in the view points the way {} increases.", m.label()));
+        ui.label(format!(
+            "The arrow in the view points the way {} increases.",
+            m.label()
+        ));
     }
 }

@@ -15,6 +15,7 @@ pub mod plots_ui;
 pub mod readout_ui;
 pub mod ride_ui;
 pub mod state;
+pub mod study_ui;
 pub mod table_ui;
 pub mod viewport_ui;
 
@@ -43,7 +44,10 @@ pub struct Shown<'a> {
     pub kc: Option<&'a Result<KcFigures, FiguresError>>,
     pub baseline_kc: Option<&'a KcFigures>,
     /// The selected point's gradients (computed while the Gradients window is open).
-    pub gradients: Option<&'a Result<crate::gradients::PointGradients, crate::gradients::GradientError>>,
+    pub gradients:
+        Option<&'a Result<crate::gradients::PointGradients, crate::gradients::GradientError>>,
+    /// The Study window's run: progress and results.
+    pub study: Option<&'a study_ui::StudyStatus>,
     /// The table's axle deflected on the rig, when the K&C window asks for it.
     pub kc_pose: Option<(AxlePosition, &'a [PosedCorner; 2])>,
     /// The last file operation's outcome.
@@ -114,6 +118,7 @@ pub(crate) fn main_ui(
     handling_ui::handling_ui(ui.ctx(), view, shown);
     kc_ui::kc_ui(ui.ctx(), view, shown, commands);
     gradients_ui::gradients_ui(ui.ctx(), view, shown);
+    study_ui::study_ui(ui.ctx(), view, shown, commands);
     discard_prompt_ui(ui.ctx(), shown, commands);
 }
 

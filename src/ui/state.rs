@@ -242,7 +242,7 @@ impl UiState {
     /// The analysis settings the UI state asks for: the sweep ranges of "Ranges…" (±, with 40
     /// steps a side for bump and rack, 30 for roll: the defaults' 2 mm, 1 mm and 0.1°) and
     /// the pose.
-    pub(crate) fn analysis_settings(&self) -> AnalysisSettings {
+    pub fn analysis_settings(&self) -> AnalysisSettings {
         // A persisted state is read leniently: a range outside what the menu offers is clamped.
         let symmetric = |half: f64, (lo, hi): (f64, f64), steps: f64, unit: Unit| {
             let half = unit.to_si(if half.is_finite() {
@@ -292,6 +292,8 @@ pub struct ViewState {
     pub selected: Option<PointRef>,
     pub hovered: Option<PointRef>,
     pub drag: Option<DragState>,
+    /// The study the Study window edits.
+    pub study: super::study_ui::StudyDraft,
 }
 
 impl ViewState {
@@ -303,6 +305,7 @@ impl ViewState {
             selected: None,
             hovered: None,
             drag: None,
+            study: super::study_ui::StudyDraft::default(),
         }
     }
 

@@ -242,21 +242,31 @@ pub(crate) fn viewport_ui(
     }
     // The Gradients window's arrow: the way the chosen metric increases, 60 mm long.
     if let Some((id, direction, rate)) = super::gradients_ui::arrow(view, shown)
-        && let Some(start) = scene.pickable.iter().find(|p| p.id == id).map(|p| p.position)
+        && let Some(start) = scene
+            .pickable
+            .iter()
+            .find(|p| p.id == id)
+            .map(|p| p.position)
     {
         let tip = start + (direction * 0.06).as_vec3();
-        if let (Some((a, _)), Some((b, _))) =
-            (view.camera.project(start, size), view.camera.project(tip, size))
-        {
+        if let (Some((a, _)), Some((b, _))) = (
+            view.camera.project(start, size),
+            view.camera.project(tip, size),
+        ) {
             let origin = rect.min + egui::vec2(a.x, a.y);
             let end = rect.min + egui::vec2(b.x, b.y);
             let colour = egui::Color32::from_rgb(200, 90, 0);
-            ui.painter().arrow(origin, end - origin, egui::Stroke::new(3.0, colour));
+            ui.painter()
+                .arrow(origin, end - origin, egui::Stroke::new(3.0, colour));
             if let Some(metric) = super::gradients_ui::arrow_metric(view) {
                 ui.painter().text(
                     end + egui::vec2(6.0, 0.0),
                     egui::Align2::LEFT_CENTER,
-                    format!("+{}: {rate:.3e} {} per mm", metric.label(), metric.unit().symbol()),
+                    format!(
+                        "+{}: {rate:.3e} {} per mm",
+                        metric.label(),
+                        metric.unit().symbol()
+                    ),
                     egui::FontId::proportional(12.0),
                     colour,
                 );
