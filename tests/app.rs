@@ -758,7 +758,14 @@ fn the_study_window_runs_in_the_background_and_applies_a_point_as_one_undo_step(
     let status = &harness.state().study.status;
     assert_eq!(status.points.len(), 3, "{}", status.message);
     assert_eq!(status.sensitivity.len(), 2);
-    // NSGA-II: a front fills in; a long run is cancelled and keeps its front.
+    // The DOE's tornado chart and scatter, a point previewed (deterministic: the plan is).
+    harness
+        .state_mut()
+        .commands
+        .push(Command::StudyPreview(Some(1)));
+    harness.run_steps(3);
+    harness.snapshot("app_study_window");
+    // A long NSGA-II run is cancelled and keeps its front.
     harness.state_mut().view.study.population = 8;
     harness.state_mut().view.study.generations = 100_000;
     harness
@@ -776,15 +783,9 @@ fn the_study_window_runs_in_the_background_and_applies_a_point_as_one_undo_step(
         status.message
     );
     assert!(!status.points.is_empty());
-    // Preview a point, then apply it: the design takes its tie-rod height; undo restores.
+    // Apply a front point: the design takes its tie-rod height; undo restores.
     let original = harness.state().design.clone();
     let x = status.points[0].x[0];
-    harness
-        .state_mut()
-        .commands
-        .push(Command::StudyPreview(Some(0)));
-    harness.run_steps(3);
-    harness.snapshot("app_study_window");
     harness.state_mut().commands.push(Command::StudyApply(0));
     harness.run_steps(3);
     let z = harness

@@ -25,13 +25,15 @@ fn moved(
     d
 }
 
-/// A metric at the design position of a re-solved design.
-fn resolved(design: &Design, position: AxlePosition, metric: MetricId) -> Option<f64> {
+/// Every design-position metric of a re-solved design's axle (left wheel).
+fn resolved(design: &Design, position: AxlePosition) -> Vec<(MetricId, Option<f64>)> {
     let analysis = Analysis::compute(design, &AnalysisSettings::default());
-    let a = analysis.axle(position)?;
-    metric
-        .value(a.bump.design_step()?, Side::Left, a.model.static_track())
-        .ok()
+    let a = analysis.axle(position).expect("solves");
+    let step = a.bump.design_step().expect("design step");
+    MetricId::ALL
+        .iter()
+        .map(|m| (*m, m.value(step, Side::Left, a.model.static_track()).ok()))
+        .collect()
 }
 
 /// The RMS of a curve of a re-solved design.
@@ -93,19 +95,18 @@ fn every_metric_gradient_matches_re_solved_finite_differences() {
                     "{name} {point}: {} metrics",
                     g.metrics.len()
                 );
-                for m in &g.metrics {
-                    for axis in 0..3 {
-                        let plus = resolved(
-                            &moved(&design, position, point, axis, delta),
-                            position,
-                            m.metric,
-                        );
-                        let minus = resolved(
-                            &moved(&design, position, point, axis, -delta),
-                            position,
-                            m.metric,
-                        );
-                        let (Some(plus), Some(minus), Some(got)) = (plus, minus, m.per_mm[axis])
+                for axis in 0..3 {
+                    let plus = resolved(&moved(&design, position, point, axis, delta), position);
+                    let minus = resolved(&moved(&design, position, point, axis, -delta), position);
+                    let at = |table: &[(MetricId, Option<f64>)], metric| {
+                        table
+                            .iter()
+                            .find(|(m, _)| *m == metric)
+                            .and_then(|(_, v)| *v)
+                    };
+                    for m in &g.metrics {
+                        let (Some(plus), Some(minus), Some(got)) =
+                            (at(&plus, m.metric), at(&minus, m.metric), m.per_mm[axis])
                         else {
                             continue;
                         };

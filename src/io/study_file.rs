@@ -557,17 +557,7 @@ impl Reader<'_> {
         self.only(
             table,
             prefix,
-            &[
-                "metric",
-                "motion",
-                "range_mm",
-                "range_deg",
-                "reduce",
-                "at",
-                "target_curve",
-                "goal",
-                "target",
-            ],
+            &[&QUANTITY_KEYS[..], &["goal", "target"]].concat(),
         )?;
         let quantity = self.quantity(table, prefix, span.clone())?;
         let goal = match self.optional_string(table, "goal", prefix)?.as_deref() {
@@ -612,17 +602,7 @@ impl Reader<'_> {
         self.only(
             table,
             prefix,
-            &[
-                "metric",
-                "motion",
-                "range_mm",
-                "range_deg",
-                "reduce",
-                "at",
-                "target_curve",
-                "min",
-                "max",
-            ],
+            &[&QUANTITY_KEYS[..], &["min", "max"]].concat(),
         )?;
         let quantity = self.quantity(table, prefix, span.clone())?;
         let min = self.number(table, "min", prefix)?;
@@ -640,6 +620,17 @@ impl Reader<'_> {
         }
     }
 }
+
+/// The keys of a measured quantity, in objectives and constraints alike.
+const QUANTITY_KEYS: [&str; 7] = [
+    "metric",
+    "motion",
+    "range_mm",
+    "range_deg",
+    "reduce",
+    "at",
+    "target_curve",
+];
 
 fn join(prefix: &str, key: &str) -> String {
     if prefix.is_empty() {

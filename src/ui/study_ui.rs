@@ -728,8 +728,22 @@ fn tornado_ui(ui: &mut egui::Ui, view: &mut ViewState, status: &StudyStatus) {
             return;
         }
     };
+    use crate::study::doe::Terms;
+    let (terms, coefficients) = match fit.terms {
+        Terms::Linear => ("linear", 1 + fit.linear.len()),
+        Terms::Quadratic => ("quadratic", 1 + 2 * fit.linear.len()),
+        Terms::Full => (
+            "full quadratic",
+            1 + 2 * fit.linear.len() + fit.interactions.len(),
+        ),
+    };
+    let exact = if fit.points == coefficients {
+        " (as many points as coefficients: R² says nothing)"
+    } else {
+        ""
+    };
     ui.label(format!(
-        "response surface over {} points, R² = {:.4}",
+        "{terms} response surface over {} points, R² = {:.4}{exact}",
         fit.points, fit.r_squared
     ));
     let count = s.ranking.len();
@@ -744,24 +758,36 @@ fn tornado_ui(ui: &mut egui::Ui, view: &mut ViewState, status: &StudyStatus) {
                 .width(0.7)
         })
         .collect();
+    // The variables name the bars on the y axis (bar k at y = count − rank).
     let names: Vec<String> = s
         .ranking
         .iter()
         .map(|&i| status.variables.get(i).cloned().unwrap_or_default())
         .collect();
     Plot::new("tornado")
-        .height(40.0 + 28.0 * count as f32)
-        .show_axes([true, false])
+        .height(50.0 + 26.0 * count as f32)
         .x_axis_label(format!("main effect on {}", s.column))
+        .y_axis_min_width(250.0)
+        .y_grid_spacer(move |_| {
+            (1..=count)
+                .map(|k| egui_plot::GridMark {
+                    value: k as f64,
+                    step_size: 1.0,
+                })
+                .collect()
+        })
+        .y_axis_formatter(move |mark, _| {
+            let k = mark.value.round();
+            if (mark.value - k).abs() > 1e-6 || k < 1.0 {
+                return String::new();
+            }
+            names.get(count - k as usize).cloned().unwrap_or_default()
+        })
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
         .show(ui, |plot| {
             plot.bar_chart(BarChart::new("main effect", bars).horizontal());
-            for (rank, name) in names.iter().enumerate() {
-                plot.text(egui_plot::Text::new(
-                    name,
-                    PlotPoint::new(0.0, (count - rank) as f64 + 0.45),
-                    egui::RichText::new(name.clone()).size(11.0),
-                ));
-            }
         });
 }
 
