@@ -18,6 +18,11 @@ use hardpoint::study::StudyProblem;
 use hardpoint::study::benchmarks::Benchmark;
 use hardpoint::study::nsga2::{Options, optimise};
 
+/// Whether this run measures (`cargo bench` passes `--bench`) rather than tests.
+fn benchmarking() -> bool {
+    std::env::args().any(|a| a == "--bench")
+}
+
 fn nsga2(c: &mut Criterion) {
     let mut group = c.benchmark_group("nsga2");
     group.sample_size(10);
@@ -34,11 +39,16 @@ fn nsga2(c: &mut Criterion) {
         })
     });
     let study = read_study(Path::new("presets/studies/spring_rates.toml")).expect("study");
+    // `cargo test --all-targets` runs each benchmark once, unoptimised, as a smoke test: there
+    // the study runs 10 × 3 (the full 100 × 100 takes minutes without optimisation).
+    let (population, generations) = if benchmarking() { (100, 100) } else { (10, 3) };
     group.bench_function("spring_rate_study_100x100/hatchback", |b| {
         b.iter(|| {
-            optimise(&StudyProblem::new(&study), &options(100, 100), |_| {
-                ControlFlow::Continue(())
-            })
+            optimise(
+                &StudyProblem::new(&study),
+                &options(population, generations),
+                |_| ControlFlow::Continue(()),
+            )
         })
     });
     group.finish();

@@ -98,6 +98,7 @@ pub fn gradients_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Shown<'_>
                         let chosen = view.ui.gradient_metric == column;
                         if ui.radio(chosen, "").on_hover_text("show this metric's arrow").clicked() {
                             view.ui.gradient_metric = column.to_owned();
+                            view.ui.gradient_arrow_scale = 0.0;
                         }
                         ui.label(format!("{} ({})", m.metric.label(), m.metric.unit().symbol()));
                         ui.monospace(format!("{:.4}", m.value + 0.0));

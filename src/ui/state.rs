@@ -144,6 +144,9 @@ pub struct UiState {
     /// The Gradients window is open, and the metric (CSV column) its arrow shows.
     pub gradient_window: bool,
     pub gradient_metric: String,
+    /// The arrow's length (m) per unit of the metric's rate per mm; 0 = fit it to 60 mm the
+    /// next time it is drawn.
+    pub gradient_arrow_scale: f64,
     /// The Study window is open.
     pub study_window: bool,
     /// The ride preset chosen (index into the shipped ones).
@@ -194,6 +197,7 @@ impl Default for UiState {
             kc_exaggeration: 10.0,
             gradient_window: false,
             gradient_metric: MetricId::BumpSteer.column().to_owned(),
+            gradient_arrow_scale: 0.0,
             study_window: false,
             ride_preset: 0,
             bump_range_mm: 80.0,

@@ -240,7 +240,8 @@ pub(crate) fn viewport_ui(
             }
         }
     }
-    // The Gradients window's arrow: the way the chosen metric increases, 60 mm long.
+    // The Gradients window's arrow: the way the chosen metric increases, its length to scale
+    // (fitted to 60 mm when the metric was chosen; kept between 5 and 300 mm).
     if let Some((id, direction, rate)) = super::gradients_ui::arrow(view, shown)
         && let Some(start) = scene
             .pickable
@@ -248,7 +249,11 @@ pub(crate) fn viewport_ui(
             .find(|p| p.id == id)
             .map(|p| p.position)
     {
-        let tip = start + (direction * 0.06).as_vec3();
+        if view.ui.gradient_arrow_scale <= 0.0 || !view.ui.gradient_arrow_scale.is_finite() {
+            view.ui.gradient_arrow_scale = 0.06 / rate;
+        }
+        let length = (rate * view.ui.gradient_arrow_scale).clamp(0.005, 0.3);
+        let tip = start + (direction * length).as_vec3();
         if let (Some((a, _)), Some((b, _))) = (
             view.camera.project(start, size),
             view.camera.project(tip, size),
