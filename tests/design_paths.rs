@@ -139,3 +139,28 @@ fn unknown_paths_are_errors_that_list_what_exists() {
     assert!(path.set(&mut edited, f64::NAN).is_err());
     assert_eq!(edited, design, "a refused value changes nothing");
 }
+
+#[test]
+fn every_paths_key_carries_its_unit() {
+    use hardpoint::units::Unit;
+    for (name, design) in presets() {
+        for path in DesignPath::all(&design) {
+            let unit = DesignPath::resolve(&path, &design).expect(&path).unit();
+            if path.contains("hardpoints.") {
+                assert_eq!(unit, Unit::Mm, "{name}: {path}");
+                continue;
+            }
+            // An orthotropic bushing's component (`translational_n_per_mm.x`) is its array's key.
+            let key = ["x", "y", "z"]
+                .iter()
+                .find_map(|a| path.strip_suffix(&format!(".{a}")))
+                .unwrap_or(&path);
+            let suffix = unit.key_suffix();
+            assert!(
+                key.ends_with(&format!("_{suffix}")) || (suffix.is_empty() && !key.ends_with("_mm")),
+                "{name}: {path} is in {} (suffix `{suffix}`)",
+                unit.symbol()
+            );
+        }
+    }
+}

@@ -42,7 +42,7 @@ pub(crate) fn arrow(view: &ViewState, shown: &Shown<'_>) -> Option<(PointRef, DV
 /// A rate per mm as the table shows it: four significant figures, signed.
 fn rate(v: Option<f64>, flip: bool) -> String {
     match v {
-        Some(v) if v == 0.0 => "0".into(),
+        Some(0.0) => "0".into(),
         Some(v) => {
             let v = if flip { -v } else { v };
             format!("{:+.4e}", v + 0.0)
@@ -56,6 +56,7 @@ pub fn gradients_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Shown<'_>
     let mut open = view.ui.gradient_window;
     egui::Window::new("Gradients")
         .open(&mut open)
+        .default_pos(egui::pos2(880.0, 60.0))
         .default_width(560.0)
         .default_height(520.0)
         .show(ctx, |ui| {
@@ -164,8 +165,17 @@ fn summary_ui(ui: &mut egui::Ui, view: &ViewState, g: &PointGradients, flip_y: b
         ui.monospace(format!("+1 mm in {name}: {}", text.join(", ")));
     }
     if let Some(m) = arrow_metric(view) {
+        let moves = g.of(m).is_some_and(|d| d.iter().any(|v| *v != 0.0));
+        if !moves {
+            ui.label(format!(
+                "{} does not change with this point at the design position: no arrow.",
+                m.label()
+            ));
+            return;
+        }
         ui.label(format!(
-            "The arrow in the view points the way {} increases.",
+            "The arrow in the view points the way {} increases, its length to scale (fitted to \
+             150 mm when the metric is chosen: it grows and shrinks as the point moves).",
             m.label()
         ));
     }

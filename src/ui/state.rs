@@ -144,7 +144,7 @@ pub struct UiState {
     /// The Gradients window is open, and the metric (CSV column) its arrow shows.
     pub gradient_window: bool,
     pub gradient_metric: String,
-    /// The arrow's length (m) per unit of the metric's rate per mm; 0 = fit it to 60 mm the
+    /// The arrow's length (m) per unit of the metric's rate per mm; 0 = fit it to 150 mm the
     /// next time it is drawn.
     pub gradient_arrow_scale: f64,
     /// The Study window is open.

@@ -244,6 +244,7 @@ pub fn study_ui(
     let mut open = view.ui.study_window;
     egui::Window::new("Study")
         .open(&mut open)
+        .default_pos(egui::pos2(660.0, 40.0))
         .default_width(760.0)
         .default_height(640.0)
         .show(ctx, |ui| {
@@ -614,7 +615,22 @@ fn results_ui(
         }
     });
     draft.scatter = (a, b);
-    let coords = |p: &StudyPoint| [p.objectives[a], if n > 1 { p.objectives[b] } else { 0.0 }];
+    // One objective: against the first variable.
+    let coords = |p: &StudyPoint| {
+        if n > 1 {
+            [p.objectives[a], p.objectives[b]]
+        } else {
+            [p.x.first().copied().unwrap_or(0.0), p.objectives[0]]
+        }
+    };
+    let (x_label, y_label) = if n > 1 {
+        (status.objectives[a].clone(), status.objectives[b].clone())
+    } else {
+        (
+            status.variables.first().cloned().unwrap_or_default(),
+            status.objectives[0].clone(),
+        )
+    };
     let feasible: Vec<[f64; 2]> = status
         .points
         .iter()
@@ -634,8 +650,8 @@ fn results_ui(
     let response = Plot::new("study scatter")
         .height(260.0)
         .legend(Legend::default())
-        .x_axis_label(status.objectives[a].clone())
-        .y_axis_label(status.objectives[b].clone())
+        .x_axis_label(x_label)
+        .y_axis_label(y_label)
         .show(ui, |plot| {
             plot.points(Points::new("meets the constraints", feasible).radius(3.0));
             if !infeasible.is_empty() {

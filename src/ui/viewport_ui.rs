@@ -241,7 +241,7 @@ pub(crate) fn viewport_ui(
         }
     }
     // The Gradients window's arrow: the way the chosen metric increases, its length to scale
-    // (fitted to 60 mm when the metric was chosen; kept between 5 and 300 mm).
+    // (fitted to 150 mm when the metric was chosen; kept between 10 and 600 mm).
     if let Some((id, direction, rate)) = super::gradients_ui::arrow(view, shown)
         && let Some(start) = scene
             .pickable
@@ -250,9 +250,9 @@ pub(crate) fn viewport_ui(
             .map(|p| p.position)
     {
         if view.ui.gradient_arrow_scale <= 0.0 || !view.ui.gradient_arrow_scale.is_finite() {
-            view.ui.gradient_arrow_scale = 0.06 / rate;
+            view.ui.gradient_arrow_scale = 0.15 / rate;
         }
-        let length = (rate * view.ui.gradient_arrow_scale).clamp(0.005, 0.3);
+        let length = (rate * view.ui.gradient_arrow_scale).clamp(0.01, 0.6);
         let tip = start + (direction * length).as_vec3();
         if let (Some((a, _)), Some((b, _))) = (
             view.camera.project(start, size),
