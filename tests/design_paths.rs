@@ -157,7 +157,8 @@ fn every_paths_key_carries_its_unit() {
                 .unwrap_or(&path);
             let suffix = unit.key_suffix();
             assert!(
-                key.ends_with(&format!("_{suffix}")) || (suffix.is_empty() && !key.ends_with("_mm")),
+                key.ends_with(&format!("_{suffix}"))
+                    || (suffix.is_empty() && !key.ends_with("_mm")),
                 "{name}: {path} is in {} (suffix `{suffix}`)",
                 unit.symbol()
             );

@@ -22,30 +22,45 @@ pub(crate) fn handling_json(
     super::json::pretty(&handling_value(design, report, rigid))
 }
 
-/// The JSON value [`handling_json`] writes: what a study's `handling.*` metrics index.
-pub(crate) fn handling_value(
-    design: &str,
-    report: &HandlingReport,
-    rigid: Option<&HandlingReport>,
-) -> Value {
+/// The JSON value [`handling_json`] writes.
+fn handling_value(design: &str, report: &HandlingReport, rigid: Option<&HandlingReport>) -> Value {
+    let mut value = handling_figures(design, report);
+    if let Some(object) = value.as_object_mut() {
+        let response: Vec<Value> = report
+            .response
+            .iter()
+            .map(|p| {
+                json!({
+                    "frequency_hz": p.frequency,
+                    "yaw_rate_gain_per_s": p.yaw_rate_gain,
+                    "yaw_rate_phase_deg": p.yaw_rate_phase,
+                    "lateral_acceleration_gain_m_per_s2_per_rad": p.lateral_acceleration_gain,
+                    "lateral_acceleration_phase_deg": p.lateral_acceleration_phase,
+                    "roll_angle_gain_deg_per_deg": p.roll_angle_gain,
+                    "roll_angle_phase_deg": p.roll_angle_phase,
+                })
+            })
+            .collect();
+        object.insert("frequency_response".into(), Value::Array(response));
+        if let Some(rigid) = rigid {
+            object.insert(
+                "compliance_effect".into(),
+                json!({
+                    "rigid": indices(rigid),
+                    "compliant": indices(report),
+                }),
+            );
+        }
+    }
+    value
+}
+
+/// The report's single figures (everything but the frequency-response table): what a study's
+/// `handling.*` metrics index.
+pub(crate) fn handling_figures(design: &str, report: &HandlingReport) -> Value {
     let h = &report.at_half_hz;
     let per_g_deg = |v: f64| rad_to_deg(v * G);
-    let response: Vec<Value> = report
-        .response
-        .iter()
-        .map(|p| {
-            json!({
-                "frequency_hz": p.frequency,
-                "yaw_rate_gain_per_s": p.yaw_rate_gain,
-                "yaw_rate_phase_deg": p.yaw_rate_phase,
-                "lateral_acceleration_gain_m_per_s2_per_rad": p.lateral_acceleration_gain,
-                "lateral_acceleration_phase_deg": p.lateral_acceleration_phase,
-                "roll_angle_gain_deg_per_deg": p.roll_angle_gain,
-                "roll_angle_phase_deg": p.roll_angle_phase,
-            })
-        })
-        .collect();
-    let value = json!({
+    json!({
         "design": design,
         "speed_kph": mps_to_kph(report.speed),
         "understeer_gradient_deg_per_g": per_g_deg(report.understeer_gradient),
@@ -62,19 +77,7 @@ pub(crate) fn handling_value(
             "lateral_acceleration_delay_s": ResponsePoint::delay(h.lateral_acceleration_phase, h.frequency),
             "yaw_rate_delay_s": ResponsePoint::delay(h.yaw_rate_phase, h.frequency),
         },
-        "frequency_response": response,
-    });
-    let mut value = value;
-    if let (Some(rigid), Some(object)) = (rigid, value.as_object_mut()) {
-        object.insert(
-            "compliance_effect".into(),
-            json!({
-                "rigid": indices(rigid),
-                "compliant": indices(report),
-            }),
-        );
-    }
-    value
+    })
 }
 
 /// The three 0.5 Hz indices of the subframe study: f1 yaw-rate gain (1/s), f2 roll-angle gain

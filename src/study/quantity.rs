@@ -379,10 +379,9 @@ fn handling_value(design: &Design, analysis: &Analysis) -> Result<Value, String>
     let model =
         crate::analysis::handling_model(design, analysis, speed).map_err(|e| e.to_string())?;
     let report = model.report().map_err(|e| e.to_string())?;
-    Ok(crate::io::handling_json::handling_value(
+    Ok(crate::io::handling_json::handling_figures(
         &design.name,
         &report,
-        None,
     ))
 }
 
