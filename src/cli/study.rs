@@ -23,7 +23,10 @@ use crate::study::{Sample, Study, StudyProblem};
 
 /// Runs a study file's action.
 pub(super) fn run(a: StudyArgs) -> Result<Outcome, CliError> {
-    let study = study_file::read_study(&a.study).map_err(|e| CliError::Design(Box::new(e)))?;
+    let study = study_file::read_study(&a.study).map_err(|e| match e {
+        study_file::StudyReadError::File(e) => CliError::File(e),
+        study_file::StudyReadError::Malformed(e) => CliError::Design(e),
+    })?;
     match a.action {
         StudyAction::Doe(d) => doe(&study, &a.study, d),
         StudyAction::Optimise(o) => optimise(&study, &a.study, o),

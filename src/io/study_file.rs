@@ -122,34 +122,39 @@ impl StudyText {
     }
 }
 
+/// Why a study file could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyReadError {
+    /// The study file (or its design file) cannot be read at all.
+    #[error(transparent)]
+    File(#[from] super::files::FileError),
+    /// A malformed study or design file: file, line and key.
+    #[error("{0}")]
+    Malformed(Box<DesignError>),
+}
+
+impl From<DesignError> for StudyReadError {
+    fn from(e: DesignError) -> Self {
+        StudyReadError::Malformed(Box::new(e))
+    }
+}
+
 /// A study read from a file, its design loaded from where it says (relative to the file).
 ///
 /// # Errors
 /// The study file's or the design file's error, naming its file.
-pub fn read_study(path: &Path) -> Result<Study, DesignError> {
-    let text = super::files::read_text(path).map_err(|e| DesignError {
-        file: Some(path.to_owned()),
-        line: 0,
-        key: None,
-        message: e.to_string(),
-        expected: None,
-    })?;
+pub fn read_study(path: &Path) -> Result<Study, StudyReadError> {
+    let text = super::files::read_text(path)?;
     let head = study_design(&text).map_err(|e| e.in_file(path))?;
     let design = match &head.design {
         DesignSource::Default => super::presets::default_design()?,
         DesignSource::File(name) => {
             let file = path.parent().unwrap_or(Path::new(".")).join(name);
-            let design_text = super::files::read_text(&file).map_err(|e| DesignError {
-                file: Some(path.to_owned()),
-                line: line_of(&text, 0),
-                key: Some("design".into()),
-                message: e.to_string(),
-                expected: None,
-            })?;
+            let design_text = super::files::read_text(&file)?;
             super::parse_design(&design_text).map_err(|e| e.in_file(&file))?
         }
     };
-    head.study(design).map_err(|e| e.in_file(path))
+    Ok(head.study(design).map_err(|e| e.in_file(path))?)
 }
 
 fn parse(text: &str) -> Result<Document<&str>, DesignError> {

@@ -242,6 +242,10 @@ fn row(u: &[f64], terms: Terms) -> Vec<f64> {
 pub fn fit(points: &[Vec<f64>], y: &[f64]) -> Result<Surface, String> {
     let k = points.first().map_or(0, Vec::len);
     for terms in [Terms::Full, Terms::Quadratic, Terms::Linear] {
+        // One variable has no interactions: its full model is the quadratic one.
+        if terms == Terms::Full && k < 2 {
+            continue;
+        }
         let p = term_count(terms, k);
         if points.len() < p {
             continue;
