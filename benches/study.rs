@@ -58,21 +58,15 @@ fn gradients(c: &mut Criterion) {
     let design = preset("saloon").expect("preset").expect("parses");
     let settings = AnalysisSettings::default();
     let analysis = Analysis::compute(&design, &settings);
-    c.bench_function("gradients/every_metric/saloon_tierod_inner", |b| {
-        b.iter(|| {
-            point_gradients(
-                black_box(&design),
-                &analysis,
-                &settings,
-                AxlePosition::Front,
-                PointId::TierodInner,
-                &[],
-            )
-        })
-    });
-    c.bench_function(
-        "gradients/every_metric_and_bump_steer_rms_81/saloon_tierod_inner",
-        |b| {
+    let bump_steer = [(MetricId::BumpSteer, Motion::Bump)];
+    for (name, curves) in [
+        ("gradients/every_metric/saloon_tierod_inner", &[][..]),
+        (
+            "gradients/every_metric_and_bump_steer_rms_81/saloon_tierod_inner",
+            &bump_steer[..],
+        ),
+    ] {
+        c.bench_function(name, |b| {
             b.iter(|| {
                 point_gradients(
                     black_box(&design),
@@ -80,11 +74,11 @@ fn gradients(c: &mut Criterion) {
                     &settings,
                     AxlePosition::Front,
                     PointId::TierodInner,
-                    &[(MetricId::BumpSteer, Motion::Bump)],
+                    curves,
                 )
             })
-        },
-    );
+        });
+    }
 }
 
 criterion_group!(benches, nsga2, gradients);

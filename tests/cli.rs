@@ -436,3 +436,40 @@ fn optimise_writes_a_front_and_the_picked_design() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(stderr(&bad).contains("--pick 500"), "{}", stderr(&bad));
 }
+
+#[test]
+fn ctrl_c_stops_an_optimisation_and_keeps_its_front() {
+    let front = scratch("interrupted.csv");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args([
+            "study",
+            "presets/studies/spring_rates.toml",
+            "optimise",
+            "--population",
+            "8",
+            "--generations",
+            "1000000",
+            "--out",
+            front.to_str().expect("utf-8"),
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("runs");
+    // Long enough to read the study and install the handler on a slow machine.
+    std::thread::sleep(std::time::Duration::from_millis(3000));
+    let sent = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill");
+    assert!(sent.success());
+    let out = child.wait_with_output().expect("ends");
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("the front so far is written"),
+        "{}",
+        stderr(&out)
+    );
+    let table = std::fs::read_to_string(&front).expect("front written");
+    assert!(table.lines().count() >= 2, "{table}");
+}
