@@ -112,15 +112,15 @@ fn step_of(
     }
 }
 
-/// The corner state of a moved model along the IFT tangent (`sign` ±1).
-fn corner_moved(
+/// A corner's states on the ± models along the IFT tangent: the pose rate dq/dp once, then
+/// the pose moved by ±h·dq/dp and its twists from each model's Jacobian there.
+fn corners_moved(
     base: &CornerModel,
     plus: &CornerModel,
     minus: &CornerModel,
     state: &CornerState,
-    sign: f64,
     settings: &AnalysisSettings,
-) -> Option<CornerState> {
+) -> Option<[CornerState; 2]> {
     let reference = settings.reference;
     let z = |m: &CornerModel| m.design_reference_height(reference);
     let rate = base.pose_rate(
@@ -131,12 +131,14 @@ fn corner_moved(
         reference,
         z(base),
     )?;
-    let pose = state.pose.displaced(&rate.scaled(sign * H));
-    let model = if sign > 0.0 { plus } else { minus };
-    model.state_at(pose, state.input, reference, z(model))
+    let at = |model: &CornerModel, sign: f64| {
+        let pose = state.pose.displaced(&rate.scaled(sign * H));
+        model.state_at(pose, state.input, reference, z(model))
+    };
+    Some([at(plus, 1.0)?, at(minus, -1.0)?])
 }
 
-/// The step of `base_step` on the ± models (index 0: +h, 1: −h), with `design` the ± design
+/// The step of `step` on the ± models (index 0: +h, 1: −h), with `design` the ± design
 /// steps for track and wheelbase change.
 fn moved_steps(
     base: &AxleModel,
@@ -146,30 +148,34 @@ fn moved_steps(
     settings: &AnalysisSettings,
     options: &SolveOptions,
 ) -> Option<[SweepStep; 2]> {
-    let mut out = Vec::with_capacity(2);
-    for (i, (sign, model)) in [(1.0, &m.plus), (-1.0, &m.minus)].into_iter().enumerate() {
-        let corner = |b: &CornerModel, p: &CornerModel, q: &CornerModel, s: &CornerState| {
-            corner_moved(b, p, q, s, sign, settings)
-        };
-        let left = corner(base.left(), m.plus.left(), m.minus.left(), &step.state.left)?;
-        let right = corner(
-            base.right(),
-            m.plus.right(),
-            m.minus.right(),
-            &step.state.right,
-        )?;
+    let [left_plus, left_minus] = corners_moved(
+        base.left(),
+        m.plus.left(),
+        m.minus.left(),
+        &step.state.left,
+        settings,
+    )?;
+    let [right_plus, right_minus] = corners_moved(
+        base.right(),
+        m.plus.right(),
+        m.minus.right(),
+        &step.state.right,
+        settings,
+    )?;
+    let on = |model: &AxleModel, left, right, i: usize| {
         let design_metrics = design.map(|d| &d[i].metrics);
-        out.push(step_of(
+        step_of(
             model,
             step.input,
             AxleState { left, right },
             design_metrics,
             options,
-        ));
-    }
-    let minus = out.pop()?;
-    let plus = out.pop()?;
-    Some([plus, minus])
+        )
+    };
+    Some([
+        on(&m.plus, left_plus, right_plus, 0),
+        on(&m.minus, left_minus, right_minus, 1),
+    ])
 }
 
 /// The central difference of a value at the ± steps, per mm.
