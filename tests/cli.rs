@@ -440,7 +440,7 @@ fn optimise_writes_a_front_and_the_picked_design() {
 #[test]
 fn ctrl_c_stops_an_optimisation_and_keeps_its_front() {
     let front = scratch("interrupted.csv");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+    let child = Command::new(env!("CARGO_BIN_EXE_hardpoint"))
         .args([
             "study",
             "presets/studies/spring_rates.toml",
