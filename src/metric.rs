@@ -330,13 +330,12 @@ impl MetricId {
             .filter(move |m| m.scope() == scope)
     }
 
-    /// What the plots offer, in CSV order: the per-wheel (left) and axle metrics and the
-    /// steering ones (not the roll rates, which need the roll input).
-    pub(crate) fn plottable() -> impl Iterator<Item = MetricId> {
+    /// The metrics a plot of `motion` can show: per wheel and axle, and the motion's own.
+    pub(crate) fn plottable_in(motion: Motion) -> impl Iterator<Item = MetricId> {
         MetricId::ALL
             .iter()
             .copied()
-            .filter(|m| matches!(m.scope(), Scope::Wheel | Scope::Axle | Scope::Steer))
+            .filter(move |m| exists_in(*m, motion))
     }
 
     /// The value at `step` for the wheel on `side` (axle metrics ignore it), in the edge unit,

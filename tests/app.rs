@@ -181,9 +181,9 @@ fn dragging_a_point_with_z_held_moves_it_along_z_only_and_is_one_undo_step() {
         after.z > before.z + 0.005,
         "dragging up raised the point: {before} -> {after}"
     );
-    // Snapped to the 0.5 mm grid.
+    // Rounded to 0.1 mm (Ctrl would snap to the step, Shift gear down to a tenth).
     let mm = after.z * 1000.0;
-    assert!((mm * 2.0 - (mm * 2.0).round()).abs() < 1e-6, "{mm} mm");
+    assert!((mm * 10.0 - (mm * 10.0).round()).abs() < 1e-6, "{mm} mm");
     assert_eq!(app.view.selected, Some(id));
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     harness.run();
@@ -802,4 +802,108 @@ fn the_study_window_runs_in_the_background_and_applies_a_point_as_one_undo_step(
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     harness.run_steps(3);
     assert_eq!(harness.state().design, original, "one undo step");
+}
+
+/// Where a point is on screen, from the viewport's rect and the app's camera.
+fn on_screen(harness: &Harness<'_, HardpointApp>, id: PointRef) -> egui::Pos2 {
+    let app = harness.state();
+    let p = app
+        .scene()
+        .pickable
+        .iter()
+        .find(|p| p.id == id)
+        .expect("pickable")
+        .position;
+    let rect = harness.get_by_label("3D view").rect();
+    let size = glam::Vec2::new(rect.width(), rect.height());
+    let (pixel, _) = app.view.camera.project(p, size).expect("visible");
+    rect.min + egui::vec2(pixel.x, pixel.y)
+}
+
+#[test]
+fn a_fast_drag_pressed_and_moved_in_one_frame_moves_the_point_not_the_camera() {
+    let mut harness = harness();
+    let id = PointRef {
+        axle: AxlePosition::Front,
+        side: Side::Left,
+        point: PointId::UcaOuter,
+    };
+    let start = on_screen(&harness, id);
+    let camera = harness.state().view.camera;
+    let before = uca_outer_z(harness.state());
+    // Press and move 30 px in one frame: the drag is recognised where the pointer has got
+    // to, 30 px from the point; the pick must use where the button went down.
+    harness.drag_at(start);
+    harness.hover_at(start + egui::vec2(0.0, -30.0));
+    harness.run();
+    harness.hover_at(start + egui::vec2(0.0, -40.0));
+    harness.run();
+    harness.drop_at(start + egui::vec2(0.0, -40.0));
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.view.camera, camera, "the camera did not orbit");
+    assert_eq!(app.view.selected, Some(id));
+    assert!(
+        uca_outer_z(app) > before + 0.005,
+        "the point rose: {before} -> {}",
+        uca_outer_z(app)
+    );
+}
+
+#[test]
+fn the_view_keys_fly_the_camera_to_standard_views_which_persist() {
+    let mut harness = harness();
+    harness.key_press(egui::Key::Num1);
+    harness.run_steps(40);
+    let camera = harness.state().view.camera;
+    assert!(
+        matches!(
+            camera.projection,
+            hardpoint::render::Projection::Orthographic { .. }
+        ),
+        "the front view is orthographic: {camera:?}"
+    );
+    assert!(
+        camera.yaw.abs() < 1e-5 && camera.pitch.abs() < 1e-5,
+        "{camera:?}"
+    );
+    let persisted = harness.state().view.to_persist();
+    assert_eq!(persisted.standard_view, "front");
+    assert!(persisted.camera_ortho_height.is_some());
+    // The persisted camera comes back orthographic.
+    assert_eq!(persisted.camera(), camera);
+    harness.key_press(egui::Key::Num7);
+    harness.run_steps(40);
+    let top = harness.state().view.camera;
+    assert!(top.pitch > 1.5, "from above: {top:?}");
+    harness.key_press(egui::Key::Num5);
+    harness.run_steps(40);
+    assert!(matches!(
+        harness.state().view.camera.projection,
+        hardpoint::render::Projection::Perspective { .. }
+    ));
+}
+
+#[test]
+fn new_or_open_asks_whether_to_keep_the_baseline() {
+    let mut harness = harness();
+    harness.state_mut().commands.push(Command::SetBaseline);
+    harness.run();
+    assert!(harness.state().baseline.is_some());
+    assert!(harness.state().baseline_name.contains("unsaved design"));
+    harness.state_mut().commands.push(Command::NewFromPreset(1));
+    harness.run_steps(3);
+    assert!(
+        harness.state().baseline.is_none(),
+        "set aside, not compared silently"
+    );
+    harness.get_by_label("Keep the baseline").click();
+    harness.run_steps(2);
+    assert!(harness.state().baseline.is_some(), "kept on request");
+    harness.state_mut().commands.push(Command::NewFromPreset(2));
+    harness.run_steps(3);
+    harness.get_by_label("Clear it").click();
+    harness.run_steps(2);
+    assert!(harness.state().baseline.is_none());
+    assert!(harness.state().baseline_question.is_none());
 }

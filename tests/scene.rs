@@ -187,4 +187,349 @@ fn labels_name_every_point_when_on() {
             .labels
             .is_empty()
     );
+    // Off, only the hovered and the selected points are named.
+    let pick = |point| PointRef {
+        axle: AxlePosition::Front,
+        side: Side::Left,
+        point,
+    };
+    let only = scene(
+        &design,
+        0.0,
+        &SceneOptions {
+            selected: Some(pick(PointId::UcaOuter)),
+            hovered: Some(pick(PointId::LcaFront)),
+            ..SceneOptions::default()
+        },
+    );
+    let mut names: Vec<&str> = only.labels.iter().map(|l| l.text.as_str()).collect();
+    names.sort_unstable();
+    assert_eq!(names, ["lca_front", "uca_outer"]);
+}
+
+// ---- Construction drawings, ground, labels and framing on every preset ----
+
+use hardpoint::kinematics::SweepStep;
+use hardpoint::metric::MetricId;
+use hardpoint::render::labels::{bitmap_measure, place};
+use hardpoint::render::scene::{LabelKind, Mark, MarkKind};
+use hardpoint::render::{Camera, StandardView};
+
+fn presets() -> Vec<(&'static str, Design)> {
+    hardpoint::io::presets::PRESETS
+        .iter()
+        .map(|(name, text)| (*name, hardpoint::io::parse_design(text).expect("preset")))
+        .collect()
+}
+
+/// The poses checked: the design position, bump and rebound, roll either way.
+fn poses() -> Vec<(Motion, f64)> {
+    vec![
+        (Motion::Bump, 0.0),
+        (Motion::Bump, 0.05),
+        (Motion::Bump, -0.04),
+        (Motion::Roll, 2f64.to_radians()),
+        (Motion::Roll, -1.5f64.to_radians()),
+    ]
+}
+
+fn posed_scene(
+    design: &Design,
+    motion: Motion,
+    input: f64,
+    options: &SceneOptions,
+) -> (Scene, Vec<(AxlePosition, SweepStep)>) {
+    let positions: Vec<AxlePosition> = [AxlePosition::Front, AxlePosition::Rear]
+        .into_iter()
+        .filter(|p| design.axle(*p).is_some())
+        .collect();
+    let solved = hardpoint::analysis::pose_axles(design, &positions, motion, input).expect("poses");
+    let posed: Vec<PosedAxle<'_>> = solved
+        .iter()
+        .map(|(model, step)| PosedAxle {
+            model,
+            step: *step,
+            deflected: None,
+        })
+        .collect();
+    let steps = solved
+        .iter()
+        .map(|(model, step)| (model.position(), *step))
+        .collect();
+    (Scene::build(&posed, options), steps)
+}
+
+fn all_construction(design: &Design) -> SceneOptions {
+    SceneOptions {
+        construction: Construction {
+            steer_axis: true,
+            front_view: true,
+            side_view: true,
+            roll_axis: true,
+        },
+        cg: design.vehicle.cg(),
+        ..SceneOptions::default()
+    }
+}
+
+fn marks(scene: &Scene, kind: MarkKind, axle: AxlePosition) -> Vec<Mark> {
+    scene
+        .marks
+        .iter()
+        .filter(|m| m.kind == kind && m.axle == axle)
+        .copied()
+        .collect()
+}
+
+/// Distance (m) of `p` from the line through `a` and `b`, in the front view (y, z).
+fn off_front_view_line(a: glam::Vec3, b: glam::Vec3, p: glam::Vec3) -> f32 {
+    let (a, b, p) = (
+        glam::Vec2::new(a.y, a.z),
+        glam::Vec2::new(b.y, b.z),
+        glam::Vec2::new(p.y, p.z),
+    );
+    let d = (b - a).normalize();
+    ((p - a) - d * (p - a).dot(d)).length()
+}
+
+#[test]
+fn the_drawn_patch_to_centre_lines_pass_through_the_drawn_roll_centre_on_every_preset() {
+    let mut checked = 0;
+    for (name, design) in presets() {
+        for (motion, input) in poses() {
+            let (scene, _) = posed_scene(&design, motion, input, &all_construction(&design));
+            for axle in [AxlePosition::Front, AxlePosition::Rear] {
+                let Some(rc) = marks(&scene, MarkKind::RollCentre, axle)
+                    .first()
+                    .map(|m| m.from)
+                else {
+                    continue;
+                };
+                let lines = marks(&scene, MarkKind::PatchToCentre, axle);
+                assert_eq!(lines.len(), 2, "{name} {axle:?}: one line per wheel");
+                for line in lines {
+                    let off = off_front_view_line(line.from, line.to, rc);
+                    assert!(
+                        off < 2e-4,
+                        "{name} {axle:?} {motion:?} {input}: the roll centre is {off} m off the line"
+                    );
+                    // The line ends at the farther of the IC and the RC: the RC lies on it.
+                    let along = (rc - line.from).length() / (line.to - line.from).length();
+                    assert!(
+                        along <= 1.0 + 1e-3,
+                        "{name}: the RC is drawn beyond the line's end"
+                    );
+                    checked += 1;
+                }
+                // The front-view IC is on its wheel's line too.
+                for ic in marks(&scene, MarkKind::FrontViewCentre, axle) {
+                    let line = marks(&scene, MarkKind::PatchToCentre, axle)
+                        .into_iter()
+                        .find(|l| l.side == ic.side)
+                        .expect("line");
+                    assert!(off_front_view_line(line.from, line.to, ic.from) < 2e-4);
+                }
+            }
+        }
+    }
+    assert!(checked >= 40, "{checked} lines checked");
+}
+
+#[test]
+fn the_drawn_side_view_line_gives_the_reported_anti_percentage_on_every_preset() {
+    let mut checked = 0;
+    for (name, design) in presets() {
+        for (motion, input) in poses() {
+            let (scene, steps) = posed_scene(&design, motion, input, &all_construction(&design));
+            for (axle, step) in &steps {
+                let v = &design.vehicle;
+                let share = match axle {
+                    AxlePosition::Front => v.front_brake_fraction,
+                    AxlePosition::Rear => 1.0 - v.front_brake_fraction,
+                };
+                let toward_other = match axle {
+                    AxlePosition::Front => -1.0,
+                    AxlePosition::Rear => 1.0,
+                };
+                for line in marks(&scene, MarkKind::AntiBrakeLine, *axle) {
+                    let side = line.side.expect("per wheel");
+                    let reported = MetricId::AntiBrake
+                        .value(step, side, 0.0)
+                        .expect("anti defined where its line is drawn");
+                    let (run, rise) = (
+                        f64::from(line.to.x - line.from.x),
+                        f64::from(line.to.z - line.from.z),
+                    );
+                    // CONVENTIONS.md: 100 × share × tan θ × L / h.
+                    let drawn =
+                        100.0 * share * toward_other * rise / run * v.wheelbase / v.cg_height;
+                    assert!(
+                        (drawn - reported).abs() < 0.02 + 1e-3 * reported.abs(),
+                        "{name} {axle:?} {side:?} {motion:?}: drawn {drawn} %, reported {reported} %"
+                    );
+                    checked += 1;
+                }
+                // The 100 % line: tan θ = h / (share × L).
+                for line in marks(&scene, MarkKind::FullAntiLine, *axle) {
+                    let slope = f64::from((line.to.z - line.from.z) / (line.to.x - line.from.x));
+                    let full = 100.0 * share * toward_other * slope * v.wheelbase / v.cg_height;
+                    assert!(
+                        (full - 100.0).abs() < 0.05,
+                        "{name}: the 100 % line is {full} %"
+                    );
+                }
+            }
+        }
+    }
+    assert!(checked >= 40, "{checked} lines checked");
+}
+
+#[test]
+fn the_contact_patches_lie_on_the_drawn_ground_in_every_pose() {
+    for (name, design) in presets() {
+        for (motion, input) in poses() {
+            let (scene, _) = posed_scene(&design, motion, input, &all_construction(&design));
+            for axle in [AxlePosition::Front, AxlePosition::Rear] {
+                for ground in marks(&scene, MarkKind::Ground, axle) {
+                    for patch in [ground.from, ground.to] {
+                        let off = (patch.z - scene.ground_z(patch.x, patch.y)).abs();
+                        assert!(
+                            off < 1e-3,
+                            "{name} {axle:?} {motion:?} {input}: a patch is {off} m off the ground"
+                        );
+                    }
+                }
+            }
+            if motion == Motion::Bump && input > 0.0 {
+                // In bump the ground rises with the patches (as a rig's pads do).
+                assert!(scene.ground[0] > 0.04, "{name}: ground {:?}", scene.ground);
+            }
+        }
+    }
+}
+
+#[test]
+fn labels_never_overlap_and_never_name_hidden_or_off_screen_points() {
+    let size = glam::Vec2::new(1100.0, 640.0);
+    for (name, design) in presets() {
+        let options = SceneOptions {
+            labels: true,
+            ..all_construction(&design)
+        };
+        let (scene, _) = posed_scene(&design, Motion::Bump, 0.0, &options);
+        for view in StandardView::ALL {
+            let camera = Camera::standard(view, scene.min, scene.max, size.x / size.y);
+            let placed = place(
+                &scene.labels,
+                &camera,
+                size,
+                &scene.wheels,
+                &[],
+                &bitmap_measure,
+            );
+            assert!(!placed.is_empty(), "{name} {view:?}: some labels");
+            for (i, a) in placed.iter().enumerate() {
+                for b in &placed[i + 1..] {
+                    assert!(
+                        !a.overlaps(b),
+                        "{name} {view:?}: {} over {}",
+                        a.label.text,
+                        b.label.text
+                    );
+                }
+                let inside =
+                    |p: glam::Vec2| p.x >= 0.0 && p.y >= 0.0 && p.x <= size.x && p.y <= size.y;
+                assert!(
+                    inside(a.at) && inside(a.at + a.size),
+                    "{name}: {} leaves the frame",
+                    a.label.text
+                );
+                if let LabelKind::Point(_) = a.label.kind {
+                    assert!(a.toward.is_none(), "a point label is never pinned");
+                }
+            }
+        }
+        // Seen from the side, the far wheel's points behind the near tyre go unlabelled.
+        let camera = Camera::standard(StandardView::Side, scene.min, scene.max, size.x / size.y);
+        let placed = place(
+            &scene.labels,
+            &camera,
+            size,
+            &scene.wheels,
+            &[],
+            &bitmap_measure,
+        );
+        let labelled_right = placed.iter().any(|p| {
+            matches!(p.label.kind, LabelKind::Point(id) if id.side == Side::Right && id.point == PointId::LcaOuter)
+        });
+        assert!(
+            !labelled_right,
+            "{name}: a point behind the near tyre is labelled"
+        );
+    }
+}
+
+#[test]
+fn a_far_off_centre_is_pinned_to_the_frame_edge_pointing_at_it() {
+    // The labels of centres outside the frame are pinned inside it with the way to them.
+    let design = default_design();
+    let (scene, _) = posed_scene(&design, Motion::Bump, 0.0, &all_construction(&design));
+    let size = glam::Vec2::new(800.0, 500.0);
+    let mut camera = Camera::standard(StandardView::Front, scene.min, scene.max, 1.6);
+    // Zoomed onto the left wheel, the roll centre and the far ICs are off screen.
+    camera.target = glam::Vec3::new(0.0, 0.75, 0.3);
+    if let hardpoint::render::Projection::Orthographic { height } = &mut camera.projection {
+        *height = 0.3;
+    }
+    let placed = place(
+        &scene.labels,
+        &camera,
+        size,
+        &scene.wheels,
+        &[],
+        &bitmap_measure,
+    );
+    let pinned: Vec<_> = placed.iter().filter(|p| p.toward.is_some()).collect();
+    assert!(!pinned.is_empty(), "some centre is pinned");
+    for p in pinned {
+        let (target, _) = camera.project(p.label.position, size).expect("in front");
+        let way = p.toward.expect("pinned");
+        assert!(
+            (target - p.anchor).normalize().dot(way) > 0.9,
+            "{} points away",
+            p.label.text
+        );
+    }
+}
+
+#[test]
+fn the_car_fills_most_of_the_frame_in_every_standard_view_whatever_its_centres() {
+    let size = glam::Vec2::new(1100.0, 640.0);
+    for (name, design) in presets() {
+        let (scene, _) = posed_scene(&design, Motion::Bump, 0.0, &all_construction(&design));
+        for view in StandardView::ALL {
+            let camera = Camera::standard(view, scene.min, scene.max, size.x / size.y);
+            let (mut lo, mut hi) = (glam::Vec2::splat(f32::MAX), glam::Vec2::splat(f32::MIN));
+            for p in &scene.pickable {
+                let (px, _) = camera.project(p.position, size).expect("in front");
+                lo = lo.min(px);
+                hi = hi.max(px);
+            }
+            for w in &scene.wheels {
+                for s in [-1.0f32, 1.0] {
+                    let (px, _) = camera
+                        .project(w.centre + glam::Vec3::Z * w.radius * s, size)
+                        .expect("in front");
+                    lo = lo.min(px);
+                    hi = hi.max(px);
+                }
+            }
+            let fill = ((hi.x - lo.x) / size.x).max((hi.y - lo.y) / size.y);
+            assert!(
+                fill >= 0.6,
+                "{name} {view:?}: the car fills {:.0} %",
+                fill * 100.0
+            );
+        }
+    }
 }

@@ -59,6 +59,10 @@ pub struct HardpointApp {
     pub derived: Derived,
     /// The baseline: its design, analysis, and handling report (computed while shown).
     pub baseline: Option<(Design, Derived)>,
+    /// What the baseline is called (the file or the edit it was set from).
+    pub baseline_name: String,
+    /// A baseline set aside by New or Open, while the user is asked whether to keep it.
+    pub baseline_question: Option<(Design, Derived)>,
     /// The UI's own state: persisted settings, camera, selection, drag.
     pub view: ViewState,
     pub status: String,
@@ -118,6 +122,7 @@ struct Flags {
     can_redo: bool,
     asking_to_discard: bool,
     show_kc_pose: bool,
+    asking_to_keep_baseline: bool,
 }
 
 /// What the UI draws, from the app's parts (borrowed one by one, so the view state can be
@@ -130,12 +135,14 @@ fn shown<'a>(
     status: &'a str,
     flags: Flags,
     presets: &'a Presets,
+    baseline_name: &'a str,
 ) -> Shown<'a> {
     let Flags {
         can_undo,
         can_redo,
         asking_to_discard,
         show_kc_pose,
+        asking_to_keep_baseline: flags_question,
     } = flags;
     Shown {
         design,
@@ -153,6 +160,8 @@ fn shown<'a>(
         can_undo,
         can_redo,
         asking_to_discard,
+        baseline_name: (baseline.is_some() || flags_question).then_some(baseline_name),
+        asking_to_keep_baseline: flags_question,
         design_presets: &presets.designs,
         ride_presets: &presets.ride_names,
     }
@@ -182,6 +191,8 @@ impl HardpointApp {
             path: None,
             derived: Derived::default(),
             baseline: None,
+            baseline_name: String::new(),
+            baseline_question: None,
             view: ViewState::new(ui),
             status: String::new(),
             commands: Vec::new(),
@@ -345,6 +356,11 @@ impl HardpointApp {
     /// belongs to another file (whose path Save would then overwrite).
     fn replace_design(&mut self, design: Design) {
         self.design = design;
+        // A baseline belongs to the design it was set on: set aside, the user is asked
+        // whether to compare the new design with it.
+        if let Some(baseline) = self.baseline.take() {
+            self.baseline_question = Some(baseline);
+        }
         self.undo.clear();
         self.redo.clear();
         self.saved = self.design.clone();
@@ -517,9 +533,23 @@ impl HardpointApp {
             Command::Redo => self.redo(),
             Command::SetBaseline => {
                 self.baseline = Some((self.design.clone(), self.derived.clone()));
-                self.status = "baseline set: plots show it dashed, the readout the change".into();
+                let file = self.path.as_ref().and_then(|p| p.file_name()).map_or_else(
+                    || "the unsaved design".to_owned(),
+                    |f| f.to_string_lossy().into_owned(),
+                );
+                self.baseline_name = format!("{file}, {} edits in", self.undo.len());
+                self.status = format!(
+                    "baseline set ({}): plots show it dashed, the readout the change",
+                    self.baseline_name
+                );
             }
             Command::ClearBaseline => self.baseline = None,
+            Command::KeepBaseline(keep) => {
+                let question = self.baseline_question.take();
+                if keep {
+                    self.baseline = question;
+                }
+            }
             Command::StudyRun(run) => {
                 self.study_preview = None;
                 self.study.start(&self.view.study, &self.design, run, ctx);
@@ -616,6 +646,7 @@ impl HardpointApp {
             can_redo: !self.redo.is_empty(),
             asking_to_discard: self.pending_discard.is_some(),
             show_kc_pose: self.view.ui.kc_window && self.view.ui.kc_pose_shown,
+            asking_to_keep_baseline: self.baseline_question.is_some(),
         }
     }
 
@@ -629,6 +660,7 @@ impl HardpointApp {
             &self.status,
             self.flags(),
             &self.presets,
+            &self.baseline_name,
         )
     }
 
@@ -639,7 +671,7 @@ impl HardpointApp {
         let camera = &self.view.camera;
         let mut target = crate::render::Offscreen::new(width, height)?;
         let mut image = target.render(&scene, camera)?;
-        crate::render::labels::stamp_labels(&mut image, &scene.labels, camera);
+        crate::render::labels::stamp_labels(&mut image, &scene.labels, &scene.wheels, camera);
         Ok(io::png_image::encode_png(
             image.width,
             image.height,
@@ -773,6 +805,7 @@ impl eframe::App for HardpointApp {
             &self.status,
             flags,
             &self.presets,
+            &self.baseline_name,
         );
         let painter = self
             .gpu

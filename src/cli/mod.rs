@@ -381,6 +381,7 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
             construction,
             hide_wheels: a.wheels == args::WheelsChoice::Hidden,
             labels: a.labels,
+            cg: design.vehicle.cg(),
             ..SceneOptions::default()
         },
     );
@@ -389,7 +390,7 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
     let mut target = Offscreen::with_samples(a.width, a.height, a.samples)?;
     let device_at = started.elapsed();
     let mut image = target.render(&scene, &camera)?;
-    crate::render::labels::stamp_labels(&mut image, &scene.labels, &camera);
+    crate::render::labels::stamp_labels(&mut image, &scene.labels, &scene.wheels, &camera);
     let rendered_at = started.elapsed();
     let png = crate::io::png_image::encode_png(image.width, image.height, &image.pixels)?;
     emit(Some(&a.out), &[&path], &png)?;

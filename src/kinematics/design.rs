@@ -268,6 +268,15 @@ pub struct Vehicle {
     pub handling: Option<HandlingSetup>,
 }
 
+impl Vehicle {
+    /// The sprung CG (m, vehicle frame: on the centreline at its station and static height),
+    /// where the design gives its station.
+    pub fn cg(&self) -> Option<glam::DVec3> {
+        self.mass
+            .map(|m| glam::DVec3::new(m.cg_x, 0.0, self.cg_height))
+    }
+}
+
 /// What the handling model needs beyond geometry, mass and rates (SI).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HandlingSetup {

@@ -39,6 +39,27 @@ pub enum Part {
 }
 
 impl Part {
+    /// Where the part comes in a table of hardpoints: lower arm, upper arm, steering, knuckle,
+    /// strut, links 1 to 5, spring, damper, then the optional parts.
+    pub fn table_order(self) -> u8 {
+        match self {
+            Part::LowerArm => 0,
+            Part::UpperArm => 1,
+            Part::Steering => 2,
+            Part::Knuckle => 3,
+            Part::Strut => 4,
+            Part::Link(n) => 5 + n.min(9),
+            Part::Spring => 20,
+            Part::Damper => 21,
+            Part::AntiRollBar => 22,
+            Part::DriveShaft => 23,
+            Part::Pushrod => 24,
+            Part::Rocker => 25,
+            Part::HeaveSpring => 26,
+            Part::Subframe => 27,
+        }
+    }
+
     /// The part as people name it: `lower arm`, `link 3`.
     pub fn label(self) -> String {
         match self {

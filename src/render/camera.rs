@@ -22,6 +22,26 @@ pub enum StandardView {
 }
 
 impl StandardView {
+    /// Every standard view, in the order the View menu lists them.
+    pub const ALL: [StandardView; 5] = [
+        StandardView::Front,
+        StandardView::Rear,
+        StandardView::Side,
+        StandardView::Top,
+        StandardView::Iso,
+    ];
+
+    /// The name the command line and the persisted settings use.
+    pub fn name(self) -> &'static str {
+        match self {
+            StandardView::Front => "front",
+            StandardView::Rear => "rear",
+            StandardView::Side => "side",
+            StandardView::Top => "top",
+            StandardView::Iso => "iso",
+        }
+    }
+
     /// By name, as the command line spells it.
     pub fn from_name(name: &str) -> Option<StandardView> {
         Some(match name {
@@ -204,6 +224,80 @@ impl Camera {
         self.target += (-self.right() * delta.x + self.up() * delta.y) * metres_per_pixel;
     }
 
+    /// Height of the scene visible at the target (m): what a switch between perspective and
+    /// orthographic keeps, so the picture does not jump.
+    pub fn visible_height(&self) -> f32 {
+        match self.projection {
+            Projection::Perspective { fov_y } => 2.0 * self.distance * (fov_y * 0.5).tan(),
+            Projection::Orthographic { height } => height,
+        }
+    }
+
+    /// The camera a share `t` (0..=1, eased) of the way from `self` to `to`: target, distance,
+    /// angles (the short way round) and visible height blend; the projection switches to the
+    /// goal's half way, at the same visible height.
+    pub fn toward(&self, to: &Camera, t: f32) -> Camera {
+        let t = t.clamp(0.0, 1.0);
+        let e = t * t * (3.0 - 2.0 * t);
+        let lerp = |a: f32, b: f32| a + (b - a) * e;
+        let tau = std::f32::consts::TAU;
+        let dyaw =
+            (to.yaw - self.yaw + std::f32::consts::PI).rem_euclid(tau) - std::f32::consts::PI;
+        let height = lerp(self.visible_height(), to.visible_height());
+        let mut camera = Camera {
+            target: self.target.lerp(to.target, e),
+            distance: lerp(self.distance, to.distance),
+            yaw: self.yaw + dyaw * e,
+            pitch: lerp(self.pitch, to.pitch),
+            projection: if t < 0.5 {
+                self.projection
+            } else {
+                to.projection
+            },
+        };
+        match &mut camera.projection {
+            Projection::Perspective { fov_y } => {
+                camera.distance = height / (2.0 * (*fov_y * 0.5).tan());
+            }
+            Projection::Orthographic { height: h } => *h = height,
+        }
+        if t >= 1.0 {
+            return *to;
+        }
+        camera
+    }
+
+    /// Metres per pixel at the target for a viewport `height_px` tall.
+    pub fn metres_per_pixel(&self, height_px: f32) -> f32 {
+        self.visible_height() / height_px.max(1.0)
+    }
+
+    /// A scale bar about `about_px` long: its length (m, a 1-2-5 step) and pixels; only in an
+    /// orthographic view, where one length holds across the whole frame.
+    pub fn scale_bar(&self, height_px: f32, about_px: f32) -> Option<(f32, f32)> {
+        let Projection::Orthographic { .. } = self.projection else {
+            return None;
+        };
+        let per_px = self.metres_per_pixel(height_px);
+        let metres = nice_step(per_px * about_px);
+        Some((metres, metres / per_px))
+    }
+
+    /// Zooms by `factor` (> 1 = closer) keeping the scene under `pixel` where it is: the
+    /// target moves toward the point of the target's view plane under the pixel.
+    pub(crate) fn zoom_at(&mut self, factor: f32, pixel: Vec2, size: Vec2) {
+        let factor = factor.clamp(0.01, 100.0);
+        let ray = self.ray(pixel, size);
+        let normal = self.backward();
+        let denom = ray.direction.dot(normal);
+        if denom.abs() > 1e-6 {
+            let t = (self.target - ray.origin).dot(normal) / denom;
+            let under = ray.origin + ray.direction * t;
+            self.target = under + (self.target - under) / factor;
+        }
+        self.zoom(factor);
+    }
+
     /// Zooms by a factor (> 1 = closer).
     pub(crate) fn zoom(&mut self, factor: f32) {
         let factor = factor.clamp(0.01, 100.0);
@@ -212,6 +306,23 @@ impl Camera {
             Projection::Orthographic { height } => *height /= factor,
         }
     }
+}
+
+/// The 1-2-5 step (1, 2 or 5 × 10ⁿ) nearest below `value` (> 0).
+pub fn nice_step(value: f32) -> f32 {
+    if value <= 0.0 || !value.is_finite() {
+        return 1.0;
+    }
+    let decade = 10f32.powf(value.log10().floor());
+    let m = value / decade;
+    decade
+        * if m >= 5.0 {
+            5.0
+        } else if m >= 2.0 {
+            2.0
+        } else {
+            1.0
+        }
 }
 
 /// The eight corners of an axis-aligned box.
@@ -336,6 +447,59 @@ mod tests {
                 assert!((0.0..=1.0).contains(&depth));
             }
         }
+    }
+
+    #[test]
+    fn zooming_at_the_cursor_keeps_the_point_under_it_in_both_projections() {
+        let size = Vec2::new(900.0, 600.0);
+        for view in [StandardView::Iso, StandardView::Front, StandardView::Top] {
+            let mut camera = Camera::standard(view, Vec3::splat(-1.0), Vec3::splat(1.0), 1.5);
+            let cursor = Vec2::new(700.0, 150.0);
+            let ray = camera.ray(cursor, size);
+            let n = camera.backward();
+            let t = (camera.target - ray.origin).dot(n) / ray.direction.dot(n);
+            let under = ray.origin + ray.direction * t;
+            camera.zoom_at(1.7, cursor, size);
+            let (after, _) = camera.project(under, size).expect("visible");
+            assert!(near(after, cursor, 0.05), "{view:?}: {after} vs {cursor}");
+        }
+    }
+
+    #[test]
+    fn the_way_between_views_keeps_the_visible_height_and_ends_at_the_goal() {
+        let iso = Camera::standard(StandardView::Iso, Vec3::splat(-1.0), Vec3::splat(1.0), 1.5);
+        let front = Camera::standard(
+            StandardView::Front,
+            Vec3::splat(-1.0),
+            Vec3::splat(1.0),
+            1.5,
+        );
+        let before = iso.toward(&front, 0.49);
+        let after = iso.toward(&front, 0.51);
+        assert!(matches!(before.projection, Projection::Perspective { .. }));
+        assert!(matches!(after.projection, Projection::Orthographic { .. }));
+        let ratio = before.visible_height() / after.visible_height();
+        assert!((ratio - 1.0).abs() < 0.02, "no jump at the switch: {ratio}");
+        assert_eq!(iso.toward(&front, 1.0), front);
+        assert_eq!(iso.toward(&front, 0.0).target, iso.target);
+    }
+
+    #[test]
+    fn scale_bars_are_1_2_5_steps_in_orthographic_views_only() {
+        assert!((nice_step(0.37) - 0.2).abs() < 1e-6);
+        assert!((nice_step(0.12) - 0.1).abs() < 1e-6);
+        assert!((nice_step(740.0) - 500.0).abs() < 1e-3);
+        let front = Camera::standard(
+            StandardView::Front,
+            Vec3::splat(-1.0),
+            Vec3::splat(1.0),
+            1.5,
+        );
+        let (metres, pixels) = front.scale_bar(600.0, 120.0).expect("orthographic");
+        assert!(pixels <= 120.0 && pixels > 120.0 / 2.5 - 1e-3, "{pixels}");
+        assert!((metres / pixels - front.metres_per_pixel(600.0)).abs() < 1e-7);
+        let iso = Camera::standard(StandardView::Iso, Vec3::splat(-1.0), Vec3::splat(1.0), 1.5);
+        assert!(iso.scale_bar(600.0, 120.0).is_none());
     }
 
     #[test]

@@ -71,13 +71,122 @@ pub struct SceneOptions {
     pub hide_wheels: bool,
     /// Points of a constraint that cannot be met, drawn red and larger.
     pub flagged: [Option<PointRef>; 2],
+    /// The sprung CG (vehicle frame, m), where the design gives it: marked in the side view
+    /// with its 100 % anti lines drawn to it.
+    pub cg: Option<DVec3>,
 }
 
-/// A text label at a world position (drawn by the UI layer, which has fonts).
+/// A text label at a world position (drawn by the UI layer, which has fonts, and stamped
+/// into `render`'s images; [`super::labels::place`] decides which are shown and where).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Label {
     pub text: String,
     pub position: Vec3,
+    pub kind: LabelKind,
+}
+
+/// What a label names: a hardpoint (never shown hidden or off screen), or a value of the
+/// construction (an instant centre, the roll centre, an anti line: off screen it is pinned to
+/// the frame's edge with an arrow toward it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LabelKind {
+    Point(PointRef),
+    Value,
+}
+
+/// What a construction mark is (the view draws it; tests check its geometry).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MarkKind {
+    /// The ground the roll centre is measured from: through the axle's two contact patches.
+    Ground,
+    /// Front view: contact patch → front-view instant centre, on to the roll centre.
+    PatchToCentre,
+    /// Front view: an arm's outer joint (or the strut's top, perpendicular to the strut) → the
+    /// instant centre.
+    ArmToCentre,
+    /// The front-view instant centre (a point: `from == to`).
+    FrontViewCentre,
+    /// The kinematic roll centre (a point).
+    RollCentre,
+    /// Side view: the reaction point (contact patch or wheel centre) → the side-view instant
+    /// centre, braking.
+    AntiBrakeLine,
+    /// The same for drive (driven axles only).
+    AntiDriveLine,
+    /// Side view: from the braking reaction point, the line that would give 100 % anti.
+    FullAntiLine,
+    /// The side-view instant centre (a point).
+    SideViewCentre,
+    /// The sprung CG (a point).
+    CentreOfGravity,
+}
+
+/// A construction line (or point) of one axle, in the vehicle frame (m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mark {
+    pub kind: MarkKind,
+    pub axle: AxlePosition,
+    /// The corner, for per-wheel marks; `None` for the axle's.
+    pub side: Option<Side>,
+    pub from: Vec3,
+    pub to: Vec3,
+}
+
+/// A tyre as drawn, for hiding what is behind it: a solid cylinder.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Wheel {
+    pub centre: Vec3,
+    /// Unit spin axis.
+    pub axis: Vec3,
+    pub radius: f32,
+    pub half_width: f32,
+}
+
+impl Wheel {
+    /// Whether the segment from `a` to `b` passes through the tyre (short of `b` by 1 mm, so
+    /// a point on the tyre's surface is not hidden by it).
+    pub fn blocks(&self, a: Vec3, b: Vec3) -> bool {
+        let length = (b - a).length();
+        if length < 1e-6 {
+            return false;
+        }
+        let d = (b - a) / length;
+        let end = length - 1e-3;
+        let o = a - self.centre;
+        // Along the axis: |(o + t d)·k| ≤ half width.
+        let (oa, da) = (o.dot(self.axis), d.dot(self.axis));
+        let (mut lo, mut hi) = (0.0f32, end);
+        if da.abs() < 1e-9 {
+            if oa.abs() > self.half_width {
+                return false;
+            }
+        } else {
+            let (t0, t1) = ((-self.half_width - oa) / da, (self.half_width - oa) / da);
+            lo = lo.max(t0.min(t1));
+            hi = hi.min(t0.max(t1));
+        }
+        // Across it: |o⊥ + t d⊥|² ≤ r².
+        let (op, dp) = (o - self.axis * oa, d - self.axis * da);
+        let (qa, qb, qc) = (
+            dp.dot(dp),
+            2.0 * op.dot(dp),
+            op.dot(op) - self.radius * self.radius,
+        );
+        if qa < 1e-12 {
+            if qc > 0.0 {
+                return false;
+            }
+        } else {
+            let disc = qb * qb - 4.0 * qa * qc;
+            if disc < 0.0 {
+                return false;
+            }
+            let root = disc.sqrt();
+            lo = lo.max((-qb - root) / (2.0 * qa));
+            hi = hi.min((-qb + root) / (2.0 * qa));
+        }
+        lo < hi
+    }
 }
 
 /// One solved axle to draw.
@@ -98,7 +207,14 @@ pub struct Scene {
     pub lines: Vec<LineVertex>,
     pub pickable: Vec<Pickable>,
     pub labels: Vec<Label>,
-    /// Bounding box of the car (not the grid), for fitting the camera.
+    /// The construction geometry as drawn (also in `cylinders` and `lines`).
+    pub marks: Vec<Mark>,
+    /// The tyres as drawn (none when they are hidden).
+    pub wheels: Vec<Wheel>,
+    /// The ground: z = `ground[0]` + `ground[1]` y + `ground[2]` x, fitted through the drawn
+    /// contact patches (in bump and roll the ground moves with them, as a rig's pads do).
+    pub ground: [f32; 3],
+    /// Bounding box of the car (not the grid, not far-off centres), for fitting the camera.
     pub min: Vec3,
     pub max: Vec3,
 }
@@ -174,6 +290,18 @@ impl Palette {
     }
     fn centre() -> [f32; 4] {
         srgb(0.05, 0.05, 0.05)
+    }
+    fn ground() -> [f32; 4] {
+        srgb(0.30, 0.30, 0.32)
+    }
+    fn arm_line() -> [f32; 4] {
+        srgb(0.95, 0.55, 0.78)
+    }
+    fn drive_line() -> [f32; 4] {
+        srgb(0.20, 0.45, 0.95)
+    }
+    fn full_anti() -> [f32; 4] {
+        srgb(0.55, 0.55, 0.58)
     }
     fn grid() -> [f32; 4] {
         srgb(0.86, 0.87, 0.89)
@@ -262,9 +390,9 @@ impl Scene {
                 Palette::bushing(),
             );
         }
-        let mut roll_centres = Vec::new();
-        for axle in axles {
-            let posed = match axle.deflected {
+        let posed_axles: Vec<[(Side, PosedCorner); 2]> = axles
+            .iter()
+            .map(|axle| match axle.deflected {
                 Some([left, right]) => [(Side::Left, left.clone()), (Side::Right, right.clone())],
                 None => [
                     (Side::Left, axle.model.left().posed(&axle.step.state.left)),
@@ -273,8 +401,17 @@ impl Scene {
                         mirrored(axle.model.right().posed(&axle.step.state.right)),
                     ),
                 ],
-            };
-            for (side, corner) in &posed {
+            })
+            .collect();
+        let patches: Vec<Vec3> = posed_axles
+            .iter()
+            .flatten()
+            .map(|(_, c)| v3(c.contact_patch))
+            .collect();
+        scene.ground = ground_through(&patches);
+        let mut roll_centres = Vec::new();
+        for (axle, posed) in axles.iter().zip(&posed_axles) {
+            for (side, corner) in posed {
                 scene.corner(axle.model.position(), *side, corner, options);
             }
             if axle.model.position() == AxlePosition::Front {
@@ -290,7 +427,7 @@ impl Scene {
                 }
             }
             if axle.deflected.is_none()
-                && let Some(rc) = scene.construction(axle, &posed, options)
+                && let Some(rc) = scene.construction(axle, posed, options)
             {
                 roll_centres.push(rc);
             }
@@ -305,12 +442,52 @@ impl Scene {
                 Palette::centre(),
             );
         }
+        if options.construction.side_view
+            && let Some(cg) = options.cg
+        {
+            let cg = v3(cg);
+            scene.sphere(cg, JOINT_RADIUS * 1.2, Palette::centre());
+            scene.mark(MarkKind::CentreOfGravity, AxlePosition::Front, None, cg, cg);
+            scene.value_label("CG".to_owned(), cg);
+        }
         if !scene.min.is_finite() {
             scene.min = Vec3::splat(-1.0);
             scene.max = Vec3::splat(1.0);
         }
         scene.grid_and_axes();
         scene
+    }
+
+    fn mark(
+        &mut self,
+        kind: MarkKind,
+        axle: AxlePosition,
+        side: Option<Side>,
+        from: Vec3,
+        to: Vec3,
+    ) {
+        self.marks.push(Mark {
+            kind,
+            axle,
+            side,
+            from,
+            to,
+        });
+    }
+
+    fn value_label(&mut self, text: String, position: Vec3) {
+        if position.is_finite() {
+            self.labels.push(Label {
+                text,
+                position,
+                kind: LabelKind::Value,
+            });
+        }
+    }
+
+    /// The ground's height at (x, y).
+    pub fn ground_z(&self, x: f32, y: f32) -> f32 {
+        self.ground[0] + self.ground[1] * y + self.ground[2] * x
     }
 
     fn corner(
@@ -343,6 +520,12 @@ impl Scene {
         let radius = corner.tyre_radius as f32;
         let half = spin * (TYRE_WIDTH * 0.5);
         if !options.hide_wheels {
+            self.wheels.push(Wheel {
+                centre: wc,
+                axis: spin,
+                radius,
+                half_width: TYRE_WIDTH * 0.5,
+            });
             self.rod(wc - half, wc + half, radius, Palette::tyre());
             self.rod(
                 wc - half * 1.04,
@@ -385,38 +568,75 @@ impl Scene {
                 position,
                 on_body: point.id.on_body(),
             });
-            if options.labels {
+            if options.labels || options.selected == Some(id) || options.hovered == Some(id) {
                 self.labels.push(Label {
                     text: point.id.name().to_owned(),
                     position,
+                    kind: LabelKind::Point(id),
                 });
             }
         }
     }
 
     /// Draws the construction geometry of one axle; returns its roll centre (3-D) if defined.
+    ///
+    /// Front view (CONVENTIONS.md, "instant centres", "kinematic roll centre"): each contact
+    /// patch, its FVIC and the roll centre lie on one line, drawn from the patch through both;
+    /// the arms' outer joints (the MacPherson's strut top, the line there perpendicular to the
+    /// strut) are joined to the FVIC. Side view: the reaction point (contact patch, or wheel
+    /// centre for inboard brakes and half-shaft drive) to the SVIC, whose slope gives the anti
+    /// percentage, and the line of 100 %: tan θ = h / (share × L). Far-off centres do not
+    /// enlarge the car's box; the view pins their labels to its edge.
     fn construction(
         &mut self,
         axle: &PosedAxle<'_>,
         posed: &[(Side, PosedCorner); 2],
         options: &SceneOptions,
     ) -> Option<Vec3> {
+        let position = axle.model.position();
         let m = &axle.step.metrics;
         let sides = [
-            (&m.left, &posed[0].1, 1.0f32),
-            (&m.right, &posed[1].1, -1.0f32),
+            (&m.left, &posed[0].1, Side::Left, 1.0f32),
+            (&m.right, &posed[1].1, Side::Right, -1.0f32),
         ];
-        let ground_z = 0.5 * (posed[0].1.contact_patch.z + posed[1].1.contact_patch.z) as f32;
-        let cp_x = 0.5 * (posed[0].1.contact_patch.x + posed[1].1.contact_patch.x) as f32;
+        let (cp_l, cp_r) = (v3(posed[0].1.contact_patch), v3(posed[1].1.contact_patch));
+        // The ground the roll centre height is measured from: through both contact patches.
+        let across = (cp_r - cp_l).normalize_or_zero();
+        self.rod(
+            cp_l - across * 0.25,
+            cp_r + across * 0.25,
+            CONSTRUCTION_RADIUS,
+            Palette::ground(),
+        );
+        self.mark(MarkKind::Ground, position, None, cp_l, cp_r);
+        // The roll centre from its Y and its height above that ground line (perpendicular to
+        // it: in roll the line tilts): (P − cp_l)·n = h with n the line's upward unit normal.
+        let cp_x = 0.5 * (cp_l.x + cp_r.x);
+        let along = glam::Vec2::new(cp_r.y - cp_l.y, cp_r.z - cp_l.z).normalize_or_zero();
+        let up = {
+            let n = glam::Vec2::new(-along.y, along.x);
+            if n.y < 0.0 { -n } else { n }
+        };
+        let at = |y: f32, h: f32| {
+            let z = cp_l.z + (h - (y - cp_l.y) * up.x) / up.y.max(1e-6);
+            Vec3::new(cp_x, y, z)
+        };
         let roll_centre = match (m.axle.roll_centre_y, m.axle.roll_centre_z) {
-            (Ok(y), Ok(z)) => Some(Vec3::new(cp_x, y as f32, ground_z + z as f32)),
-            (Err(_), Ok(z)) => Some(Vec3::new(cp_x, 0.0, ground_z + z as f32)),
+            (Ok(y), Ok(h)) => Some(at(y as f32, h as f32)),
+            (Err(_), Ok(h)) => Some(at(0.0, h as f32)),
             _ => None,
         };
         let c = options.construction;
-        for (metrics, corner, mirror) in sides {
+        for (metrics, corner, side, mirror) in sides {
             let cp = v3(corner.contact_patch);
             let flip = |y: f64| y as f32 * mirror;
+            let point = |id: PointId| {
+                corner
+                    .points
+                    .iter()
+                    .find(|p| p.id == id)
+                    .map(|p| v3(p.position))
+            };
             if c.steer_axis
                 && let Ok(axis) = metrics.steer_axis
             {
@@ -441,39 +661,139 @@ impl Scene {
                 );
             }
             if c.front_view {
-                if let Ok((y, z)) = metrics.fvic {
-                    let ic = Vec3::new(cp.x, flip(y), z as f32);
-                    self.include(ic);
-                    self.rod(cp, ic, CONSTRUCTION_RADIUS, Palette::front_view());
-                    self.sphere(ic, JOINT_RADIUS * 0.7, Palette::front_view());
+                let ic = metrics
+                    .fvic
+                    .ok()
+                    .map(|(y, z)| Vec3::new(cp.x, flip(y), z as f32));
+                // From the patch through the FVIC and the roll centre, to the farther one.
+                let far = [ic, roll_centre.map(|rc| Vec3::new(cp.x, rc.y, rc.z))]
+                    .into_iter()
+                    .flatten()
+                    .max_by(|a, b| (*a - cp).length().total_cmp(&(*b - cp).length()));
+                if let Some(far) = far {
+                    self.rod(cp, far, CONSTRUCTION_RADIUS, Palette::front_view());
+                    self.mark(MarkKind::PatchToCentre, position, Some(side), cp, far);
                 }
-                if let Some(rc) = roll_centre {
-                    self.rod(
-                        cp,
-                        Vec3::new(cp.x, rc.y, rc.z),
-                        CONSTRUCTION_RADIUS,
-                        Palette::centre(),
-                    );
+                if let Some(ic) = ic {
+                    self.sphere(ic, JOINT_RADIUS * 0.7, Palette::front_view());
+                    self.mark(MarkKind::FrontViewCentre, position, Some(side), ic, ic);
+                    for joint in [PointId::LcaOuter, PointId::UcaOuter, PointId::StrutTop] {
+                        if let Some(at) = point(joint) {
+                            self.rod(at, ic, CONSTRUCTION_RADIUS * 0.8, Palette::arm_line());
+                            self.mark(MarkKind::ArmToCentre, position, Some(side), at, ic);
+                        }
+                    }
+                    if side == Side::Left
+                        && let Ok(fvsa) = metrics.fvsa
+                    {
+                        self.value_label(
+                            format!("{} IC: swing arm {:.0} mm", position.name(), fvsa * 1e3),
+                            ic,
+                        );
+                    }
                 }
             }
-            if c.side_view
-                && let Ok((x, z)) = metrics.svic
-            {
-                let ic = Vec3::new(x as f32, cp.y, z as f32);
-                self.include(ic);
-                self.rod(cp, ic, CONSTRUCTION_RADIUS, Palette::side_view());
-                self.sphere(ic, JOINT_RADIUS * 0.7, Palette::side_view());
+            if c.side_view {
+                self.side_view(axle, corner, metrics, side, options.cg);
             }
         }
         if let Some(rc) = roll_centre
             && (c.front_view || c.roll_axis)
         {
             self.sphere(rc, JOINT_RADIUS * 0.9, Palette::centre());
+            self.mark(MarkKind::RollCentre, position, None, rc, rc);
+            if let Ok(z) = m.axle.roll_centre_z {
+                self.value_label(format!("{} RC {:.1} mm", position.name(), z * 1e3), rc);
+            }
         }
         roll_centre
     }
 
-    /// The ground grid (0.1 m, every fifth line darker) under the car, and the vehicle axes.
+    /// The side view of one corner: reaction point → SVIC for braking (and drive, where the
+    /// axle is driven), the 100 % line, the SVIC labelled with the anti percentages.
+    fn side_view(
+        &mut self,
+        axle: &PosedAxle<'_>,
+        corner: &PosedCorner,
+        metrics: &crate::kinematics::CornerMetrics,
+        side: Side,
+        cg: Option<DVec3>,
+    ) {
+        use crate::kinematics::{Brakes, Drive};
+        let position = axle.model.position();
+        let context = axle.model.context();
+        let Ok((x, z)) = metrics.svic else {
+            return;
+        };
+        let (cp, wc) = (v3(corner.contact_patch), v3(corner.wheel_center));
+        let ic = Vec3::new(x as f32, cp.y, z as f32);
+        self.sphere(ic, JOINT_RADIUS * 0.7, Palette::side_view());
+        self.mark(MarkKind::SideViewCentre, position, Some(side), ic, ic);
+        let (toward_other, brake_name, drive_name) = match position {
+            AxlePosition::Front => (-1.0f32, "anti-dive", "anti-lift (drive)"),
+            AxlePosition::Rear => (1.0f32, "anti-lift", "anti-squat"),
+        };
+        let brake_point = match context.brakes {
+            Brakes::Outboard => cp,
+            Brakes::Inboard => wc,
+        };
+        self.rod(brake_point, ic, CONSTRUCTION_RADIUS, Palette::side_view());
+        self.mark(
+            MarkKind::AntiBrakeLine,
+            position,
+            Some(side),
+            brake_point,
+            ic,
+        );
+        let mut text = String::new();
+        if let Ok(anti) = metrics.anti_brake {
+            text = format!("{} {brake_name} {:.0} %", position.name(), anti * 100.0);
+        }
+        let drive_point = match context.drive {
+            Drive::None => None,
+            Drive::HalfShaft => Some(wc),
+            Drive::SolidAxle => Some(cp),
+        };
+        if let Some(r) = drive_point {
+            if r != brake_point {
+                self.rod(r, ic, CONSTRUCTION_RADIUS, Palette::drive_line());
+            }
+            self.mark(MarkKind::AntiDriveLine, position, Some(side), r, ic);
+            if let Ok(anti) = metrics.anti_drive {
+                text.push_str(&format!(", {drive_name} {:.0} %", anti * 100.0));
+            }
+        }
+        // 100 %: tan θ = h / (share × L), drawn toward the other axle to the CG's station (or
+        // half the wheelbase).
+        let (h, l, share) = (
+            context.cg_height as f32,
+            context.wheelbase as f32,
+            context.brake_share as f32,
+        );
+        if share > 1e-6 && l > 0.0 && h > 0.0 {
+            let run = cg.map_or(0.5 * l, |g| (g.x as f32 - brake_point.x).abs().max(0.1));
+            let end = brake_point + Vec3::new(toward_other * run, 0.0, run * h / (share * l));
+            self.rod(
+                brake_point,
+                end,
+                CONSTRUCTION_RADIUS * 0.8,
+                Palette::full_anti(),
+            );
+            self.mark(
+                MarkKind::FullAntiLine,
+                position,
+                Some(side),
+                brake_point,
+                end,
+            );
+        }
+        if side == Side::Left && !text.is_empty() {
+            self.value_label(text, ic);
+        }
+    }
+
+    /// The ground grid (0.1 m, every fifth line darker) under the car on the fitted ground,
+    /// and the vehicle axes just above it (so they never fight the grid for depth).
     fn grid_and_axes(&mut self) {
         let margin = 0.3;
         let step = 0.1;
@@ -485,38 +805,63 @@ impl Scene {
             y0.floor() as i32,
             y1.ceil() as i32,
         );
-        let z = 0.0;
-        for i in x0..=x1 {
-            let color = if i % 5 == 0 {
+        let on_ground = |scene: &Scene, x: f32, y: f32| Vec3::new(x, y, scene.ground_z(x, y));
+        let shade = |i: i32| {
+            if i % 5 == 0 {
                 Palette::grid_major()
             } else {
                 Palette::grid()
-            };
+            }
+        };
+        let (ya, yb) = (y0 as f32 * step, y1 as f32 * step);
+        let (xa, xb) = (x0 as f32 * step, x1 as f32 * step);
+        for i in x0..=x1 {
             let x = i as f32 * step;
-            self.line(
-                Vec3::new(x, y0 as f32 * step, z),
-                Vec3::new(x, y1 as f32 * step, z),
-                color,
-            );
+            let (a, b) = (on_ground(self, x, ya), on_ground(self, x, yb));
+            self.line(a, b, shade(i));
         }
         for j in y0..=y1 {
-            let color = if j % 5 == 0 {
-                Palette::grid_major()
-            } else {
-                Palette::grid()
-            };
             let y = j as f32 * step;
-            self.line(
-                Vec3::new(x0 as f32 * step, y, z),
-                Vec3::new(x1 as f32 * step, y, z),
-                color,
-            );
+            let (a, b) = (on_ground(self, xa, y), on_ground(self, xb, y));
+            self.line(a, b, shade(j));
         }
         let axis = 0.3;
-        self.line(Vec3::ZERO, Vec3::X * axis, srgb(0.85, 0.1, 0.1));
-        self.line(Vec3::ZERO, Vec3::Y * axis, srgb(0.1, 0.65, 0.1));
-        self.line(Vec3::ZERO, Vec3::Z * axis, srgb(0.1, 0.2, 0.9));
+        let origin = on_ground(self, 0.0, 0.0) + Vec3::Z * 0.002;
+        self.line(origin, origin + Vec3::X * axis, srgb(0.85, 0.1, 0.1));
+        self.line(origin, origin + Vec3::Y * axis, srgb(0.1, 0.65, 0.1));
+        self.line(origin, origin + Vec3::Z * axis, srgb(0.1, 0.2, 0.9));
     }
+}
+
+/// The plane z = a + b y + c x through the contact patches by least squares: level at the
+/// patches' height for one axle in bump, tilted with the patches in roll; with the patches of
+/// one axle only, no slope in x. The design-position ground (z = 0) where there are none.
+fn ground_through(patches: &[Vec3]) -> [f32; 3] {
+    if patches.is_empty() {
+        return [0.0; 3];
+    }
+    let n = patches.len() as f64;
+    let mean = patches.iter().fold(DVec3::ZERO, |s, p| s + p.as_dvec3()) / n;
+    // Centred normal equations in (y, x): [Syy Syx; Sxy Sxx] (b, c) = (Syz, Sxz).
+    let (mut syy, mut sxy, mut sxx, mut syz, mut sxz) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for p in patches {
+        let d = p.as_dvec3() - mean;
+        syy += d.y * d.y;
+        sxy += d.x * d.y;
+        sxx += d.x * d.x;
+        syz += d.y * d.z;
+        sxz += d.x * d.z;
+    }
+    let det = syy * sxx - sxy * sxy;
+    let (b, c) = if det.abs() > 1e-9 * (syy * sxx).max(1e-12) && sxx > 1e-6 {
+        ((syz * sxx - sxz * sxy) / det, (syy * sxz - sxy * syz) / det)
+    } else if syy > 1e-9 {
+        (syz / syy, 0.0)
+    } else {
+        (0.0, 0.0)
+    };
+    let a = mean.z - b * mean.y - c * mean.x;
+    [a as f32, b as f32, c as f32]
 }
 
 /// Top of the steer-axis line: a little above the highest knuckle point.

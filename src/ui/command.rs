@@ -50,5 +50,7 @@ pub enum Command {
     StudySaveDialog,
     SetBaseline,
     ClearBaseline,
+    /// After New or Open: keep comparing with the baseline set aside (true) or clear it.
+    KeepBaseline(bool),
     Quit,
 }

@@ -3,7 +3,9 @@
 //! baseline's curves dashed, all from the current geometry.
 
 use eframe::egui;
-use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
+use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
+
+use super::plot_axes::{Stroke, auto_colour, axis_name, legend_row, with_axes};
 
 use super::{Shown, ViewState};
 use crate::handling::{HandlingReport, ResponsePoint, roll_per_g};
@@ -50,22 +52,46 @@ pub(crate) fn handling_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Sho
                 ),
             ];
             let width = (ui.available_width() / 3.0 - 8.0).max(150.0);
+            ui.horizontal(|ui| {
+                let mut items = vec![(auto_colour(0), Stroke::Solid, "current")];
+                if baseline.is_some() {
+                    items.push((auto_colour(1), Stroke::Dashed, "baseline"));
+                }
+                items.push((egui::Color32::GRAY, Stroke::Solid, "0.5 Hz"));
+                legend_row(ui, &items);
+            });
+            // Each plot titled above it (the y axis carries the unit only, so a rotated label
+            // never runs into the figures).
+            ui.horizontal(|ui| {
+                for (name, _, _, _) in plots {
+                    ui.add_sized(
+                        [width, 16.0],
+                        egui::Label::new(
+                            egui::RichText::new(axis_name(name, crate::units::Unit::Si("")))
+                                .strong(),
+                        ),
+                    );
+                }
+            });
             for (row, unit_of) in [(0usize, "gain"), (1, "phase")] {
                 ui.horizontal(|ui| {
                     for (name, unit, gain, phase) in plots {
                         let value = if row == 0 { gain } else { phase };
                         let label = if row == 0 {
-                            format!("{name} gain [{unit}]")
+                            format!("Gain ({unit})")
                         } else {
-                            format!("{name} phase [deg]")
+                            "Phase (deg)".to_owned()
                         };
-                        Plot::new(("handling", name, unit_of))
+                        with_axes(Plot::new(("handling", name, unit_of)), false)
                             .width(width)
                             .height(150.0)
-                            .x_axis_label("frequency [Hz]")
-                            .x_axis_formatter(|mark, _| format!("{:.2}", 10f64.powf(mark.value)))
+                            .x_axis_label("Frequency (Hz)")
+                            .x_axis_formatter(|mark, _| {
+                                let hz = 10f64.powf(mark.value);
+                                let decimals = (-hz.log10()).ceil().max(0.0) as usize;
+                                format!("{hz:.decimals$}")
+                            })
                             .y_axis_label(label)
-                            .legend(Legend::default())
                             .allow_scroll(false)
                             .show(ui, |plot| {
                                 let points = |r: &HandlingReport| -> Vec<[f64; 2]> {
@@ -73,11 +99,13 @@ pub(crate) fn handling_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Sho
                                 };
                                 plot.line(
                                     Line::new("current", PlotPoints::from(points(current)))
+                                        .color(auto_colour(0))
                                         .width(2.0),
                                 );
                                 if let Some(b) = baseline {
                                     plot.line(
                                         Line::new("baseline", PlotPoints::from(points(b)))
+                                            .color(auto_colour(1))
                                             .style(LineStyle::dashed_loose()),
                                     );
                                 }

@@ -5,7 +5,9 @@
 //! live: the figures are recomputed once per design revision while the window is open.
 
 use eframe::egui;
-use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints};
+use egui_plot::{Line, LineStyle, Plot, PlotPoints};
+
+use super::plot_axes::{Stroke, auto_colour, legend_row, with_axes};
 
 use super::state::KcTestChoice;
 use super::{Command, Shown, ViewState};
@@ -86,17 +88,26 @@ pub fn kc_ui(
             let baseline = shown.baseline_kc.filter(|b| b.test == figures.test);
             let width = (ui.available_width() / 3.0 - 8.0).max(150.0);
             ui.horizontal(|ui| {
+                let mut items = vec![
+                    (auto_colour(0), Stroke::Solid, "with bushings"),
+                    (auto_colour(1), Stroke::Dashed, "all-rigid"),
+                ];
+                if baseline.is_some() {
+                    items.push((auto_colour(2), Stroke::Dotted, "baseline"));
+                }
+                legend_row(ui, &items);
+            });
+            ui.horizontal(|ui| {
                 for (name, reading) in [
                     READINGS[0],
                     READINGS[1],
                     READINGS[view.ui.kc_reading.min(5)],
                 ] {
-                    Plot::new(("kc", name))
+                    with_axes(Plot::new(("kc", name)), true)
                         .width(width)
                         .height(170.0)
                         .x_axis_label(figures.test.load_column())
                         .y_axis_label(name)
-                        .legend(Legend::default())
                         .allow_scroll(false)
                         .show(ui, |plot| {
                             plot.line(
@@ -104,6 +115,7 @@ pub fn kc_ui(
                                     "with bushings",
                                     PlotPoints::from(series(&figures.compliant, reading)),
                                 )
+                                .color(auto_colour(0))
                                 .width(2.0),
                             );
                             plot.line(
@@ -111,6 +123,7 @@ pub fn kc_ui(
                                     "all-rigid",
                                     PlotPoints::from(series(&figures.rigid, reading)),
                                 )
+                                .color(auto_colour(1))
                                 .style(LineStyle::dashed_loose()),
                             );
                             if let Some(b) = baseline {
@@ -119,6 +132,7 @@ pub fn kc_ui(
                                         "baseline",
                                         PlotPoints::from(series(&b.compliant, reading)),
                                     )
+                                    .color(auto_colour(2))
                                     .style(LineStyle::dotted_dense()),
                                 );
                             }

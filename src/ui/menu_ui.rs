@@ -75,7 +75,10 @@ pub(crate) fn menu_ui(
             if ui
                 .add_enabled(
                     shown.baseline.is_some(),
-                    egui::Button::new("Clear baseline"),
+                    egui::Button::new(match shown.baseline_name {
+                        Some(name) => format!("Clear baseline ({name})"),
+                        None => "Clear baseline".to_owned(),
+                    }),
                 )
                 .clicked()
             {
@@ -85,6 +88,28 @@ pub(crate) fn menu_ui(
             ui.checkbox(&mut view.ui.symmetric, "Edit left and right together");
         });
         ui.menu_button("View", |ui| {
+            for (standard, key) in crate::render::StandardView::ALL
+                .into_iter()
+                .zip(["1", "Ctrl+1", "3", "7", "5"])
+            {
+                let name = standard.name();
+                let title = format!("{}{} view", name[..1].to_uppercase(), &name[1..]);
+                if ui
+                    .add(egui::Button::new(title).shortcut_text(key))
+                    .clicked()
+                {
+                    view.view_request = Some(super::ViewRequest::Standard(standard));
+                    ui.close();
+                }
+            }
+            if ui
+                .add(egui::Button::new("Fit to the car").shortcut_text("Home"))
+                .clicked()
+            {
+                view.view_request = Some(super::ViewRequest::Reset);
+                ui.close();
+            }
+            ui.separator();
             ui.checkbox(&mut view.ui.steer_axis, "Steer axis");
             ui.checkbox(&mut view.ui.front_view, "Front-view ICs and roll centre");
             ui.checkbox(&mut view.ui.side_view, "Side-view IC and anti line");
@@ -100,13 +125,16 @@ pub(crate) fn menu_ui(
         });
         ui.separator();
         let before = view.ui.motion;
-        egui::ComboBox::from_label("motion")
+        let motion_label = ui.label("Motion");
+        egui::ComboBox::from_id_salt("motion")
             .selected_text(motion_name(view.ui.motion))
             .show_ui(ui, |ui| {
                 for m in [MotionChoice::Bump, MotionChoice::Roll, MotionChoice::Steer] {
                     ui.selectable_value(&mut view.ui.motion, m, motion_name(m));
                 }
-            });
+            })
+            .response
+            .labelled_by(motion_label.id);
         if view.ui.motion != before {
             view.ui.pose_value = 0.0;
         }
@@ -116,11 +144,9 @@ pub(crate) fn menu_ui(
             MotionChoice::Steer => (view.ui.rack_range_mm, " mm"),
         };
         let range = -half..=half;
-        ui.add(
-            egui::Slider::new(&mut view.ui.pose_value, range)
-                .suffix(unit)
-                .text("pose"),
-        );
+        let pose = ui.label("Pose");
+        ui.add(egui::Slider::new(&mut view.ui.pose_value, range).suffix(unit))
+            .labelled_by(pose.id);
         if ui
             .button("0")
             .on_hover_text("back to the design position")
@@ -155,7 +181,8 @@ pub(crate) fn menu_ui(
             });
         });
         ui.separator();
-        egui::ComboBox::from_label("shown")
+        let show_label = ui.label("Show");
+        egui::ComboBox::from_id_salt("shown")
             .selected_text(match view.ui.shown {
                 AxlesShown::Front => "front axle",
                 AxlesShown::Rear => "rear axle",
@@ -165,15 +192,21 @@ pub(crate) fn menu_ui(
                 ui.selectable_value(&mut view.ui.shown, AxlesShown::Front, "front axle");
                 ui.selectable_value(&mut view.ui.shown, AxlesShown::Rear, "rear axle");
                 ui.selectable_value(&mut view.ui.shown, AxlesShown::Both, "both axles");
-            });
-        ui.label("snap");
+            })
+            .response
+            .labelled_by(show_label.id);
+        let snap = ui.label("Ctrl-drag snaps to");
         ui.add(
             egui::DragValue::new(&mut view.ui.snap_mm)
                 .range(0.0..=10.0)
                 .speed(0.1)
                 .suffix(" mm"),
         )
-        .on_hover_text("dragged coordinates snap to this step; 0 = off");
+        .labelled_by(snap.id)
+        .on_hover_text(
+            "with Ctrl held, dragged coordinates snap to this step; without, they round to \
+             0.1 mm (0.01 mm with Shift, which moves the point a tenth of the pointer)",
+        );
     });
 }
 

@@ -11,6 +11,7 @@ pub mod gradients_ui;
 pub mod handling_ui;
 pub mod kc_ui;
 pub mod menu_ui;
+pub mod plot_axes;
 pub mod plots_ui;
 pub mod readout_ui;
 pub mod ride_ui;
@@ -22,7 +23,9 @@ pub mod viewport_ui;
 pub use command::Command;
 pub use kc_ui::KcFigures;
 pub use ride_ui::RideFigures;
-pub use state::{AxleChoice, AxlesShown, DragState, MotionChoice, UiState, ViewState};
+pub use state::{
+    AxleChoice, AxlesShown, CameraFlight, DragState, MotionChoice, UiState, ViewRequest, ViewState,
+};
 pub(crate) use state::{BUMP_RANGE_MM, RACK_RANGE_MM, ROLL_RANGE_DEG};
 pub use viewport_ui::ViewPainter;
 
@@ -56,6 +59,10 @@ pub struct Shown<'a> {
     pub can_redo: bool,
     /// A command waits for "discard unsaved changes?".
     pub asking_to_discard: bool,
+    /// What the baseline is called, when there is one (or one is set aside).
+    pub baseline_name: Option<&'a str>,
+    /// New or Open set the baseline aside: ask whether to keep comparing with it.
+    pub asking_to_keep_baseline: bool,
     /// The shipped designs and ride presets, by name.
     pub design_presets: &'a [&'a str],
     pub ride_presets: &'a [&'a str],
@@ -120,6 +127,7 @@ pub(crate) fn main_ui(
     gradients_ui::gradients_ui(ui.ctx(), view, shown);
     study_ui::study_ui(ui.ctx(), view, shown, commands);
     discard_prompt_ui(ui.ctx(), shown, commands);
+    keep_baseline_prompt_ui(ui.ctx(), shown, commands);
 }
 
 /// The status line: the first problem of the analysis (where a sweep locks and which link), or
@@ -136,10 +144,36 @@ fn status_ui(ui: &mut egui::Ui, shown: &Shown<'_>) {
             )
             .on_hover_text(problems.join("\n"));
             if problems.len() > 1 {
-                ui.label(format!("(+{} more)", problems.len() - 1));
+                ui.label(format!("(+{} more: hover for all)", problems.len() - 1))
+                    .on_hover_text(problems.join("\n"));
             }
         }
     });
+}
+
+/// "Keep the baseline?" after New or Open replaced the design it was set on.
+fn keep_baseline_prompt_ui(ctx: &egui::Context, shown: &Shown<'_>, commands: &mut Vec<Command>) {
+    if !shown.asking_to_keep_baseline || shown.asking_to_discard {
+        return;
+    }
+    egui::Window::new("Baseline")
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
+        .show(ctx, |ui| {
+            ui.label(format!(
+                "The baseline ({}) was set on the previous design. Compare the new design with it?",
+                shown.baseline_name.unwrap_or("earlier design")
+            ));
+            ui.horizontal(|ui| {
+                if ui.button("Keep the baseline").clicked() {
+                    commands.push(Command::KeepBaseline(true));
+                }
+                if ui.button("Clear it").clicked() {
+                    commands.push(Command::KeepBaseline(false));
+                }
+            });
+        });
 }
 
 /// "Discard unsaved changes?" before New, Open or Quit.

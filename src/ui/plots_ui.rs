@@ -1,14 +1,17 @@
 //! The curves: each chosen metric against the motion's input for the chosen axle (left wheel),
 //! with the baseline dashed, a vertical marker at the current pose, and a red marker where a
-//! sweep stops short.
+//! sweep stops short. Each motion keeps its own choice of plots; axes carry 1-2-5 ticks and
+//! human names with units; one legend above the plots, never over a curve; hovering reads out
+//! every curve at the cursor.
 
 use eframe::egui;
 
-use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
+use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
 
+use super::plot_axes::{Stroke, auto_colour, axis_name, legend_row, with_axes};
 use super::{MotionChoice, Shown, ViewState};
 use crate::kinematics::{Motion, Side, Sweep};
-use crate::metric::MetricId;
+use crate::metric::{MetricId, exists_in};
 
 /// The input of a step in the motion's edge unit.
 fn input(motion: Motion, value: f64) -> f64 {
@@ -16,18 +19,49 @@ fn input(motion: Motion, value: f64) -> f64 {
 }
 
 /// The (input, value) points of a metric (left wheel); undefined values break the line.
-fn series(sweep: &Sweep, metric: MetricId) -> Vec<[f64; 2]> {
+/// `track` (m) is the axle's static track, for the roll rates.
+fn series(sweep: &Sweep, metric: MetricId, track: f64) -> Vec<[f64; 2]> {
     sweep
         .steps
         .iter()
         .map(|s| {
-            let y = metric.value(s, Side::Left, 0.0).unwrap_or(f64::NAN);
+            let y = metric.value(s, Side::Left, track).unwrap_or(f64::NAN);
             [input(sweep.motion, s.input), y]
         })
         .collect()
 }
 
-/// The plot area: a picker, then the chosen plots in a grid.
+/// The value of a series at `x` by linear interpolation (NaN outside it or across a gap).
+pub(crate) fn value_at(points: &[[f64; 2]], x: f64) -> f64 {
+    points
+        .windows(2)
+        .find(|w| (w[0][0] - x) * (w[1][0] - x) <= 0.0 && w[0][0] != w[1][0])
+        .map_or(f64::NAN, |w| {
+            let t = (x - w[0][0]) / (w[1][0] - w[0][0]);
+            w[0][1] + t * (w[1][1] - w[0][1])
+        })
+}
+
+/// The motion's input as people read it.
+fn input_name(motion: Motion) -> String {
+    let label = match motion {
+        Motion::Bump => "wheel travel",
+        Motion::Roll => "body roll",
+        Motion::Steer => "rack travel",
+    };
+    axis_name(label, motion.input_unit())
+}
+
+/// The plots chosen for a motion.
+pub(crate) fn plots_of(view: &mut ViewState) -> &mut Vec<MetricId> {
+    match view.ui.motion {
+        MotionChoice::Bump => &mut view.ui.plots,
+        MotionChoice::Roll => &mut view.ui.roll_plots,
+        MotionChoice::Steer => &mut view.ui.steer_plots,
+    }
+}
+
+/// The plot area: a picker and the legend, then the chosen plots in a grid.
 pub(crate) fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_>) {
     let position = view.ui.table_axle.position();
     let motion = view.ui.motion.motion();
@@ -36,13 +70,15 @@ pub(crate) fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_
             egui::ScrollArea::vertical()
                 .max_height(400.0)
                 .show(ui, |ui| {
-                    for metric in MetricId::plottable() {
-                        let mut on = view.ui.plots.contains(&metric);
-                        if ui.checkbox(&mut on, metric.column()).changed() {
+                    let chosen = plots_of(view);
+                    for metric in MetricId::plottable_in(motion) {
+                        let mut on = chosen.contains(&metric);
+                        let name = axis_name(metric.label(), metric.unit());
+                        if ui.checkbox(&mut on, name).changed() {
                             if on {
-                                view.ui.plots.push(metric);
+                                chosen.push(metric);
                             } else {
-                                view.ui.plots.retain(|p| *p != metric);
+                                chosen.retain(|p| *p != metric);
                             }
                         }
                     }
@@ -51,8 +87,16 @@ pub(crate) fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_
         ui.label(format!(
             "{} axle, left wheel, against {}",
             position.name(),
-            motion.input_column()
+            input_name(motion).to_lowercase()
         ));
+        ui.separator();
+        let mut items = vec![(auto_colour(0), Stroke::Solid, "current")];
+        if shown.baseline.is_some() {
+            items.push((auto_colour(1), Stroke::Dashed, "baseline"));
+        }
+        items.push((egui::Color32::GRAY, Stroke::Solid, "pose"));
+        items.push((egui::Color32::RED, Stroke::Solid, "locks"));
+        legend_row(ui, &items);
     });
     let Some(solved) = shown.analysis.axle(position) else {
         ui.label("— no curves: the axle cannot be solved (see the status line)");
@@ -65,10 +109,11 @@ pub(crate) fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_
         ));
         return;
     };
+    let track = solved.model.static_track();
     let baseline = shown
         .baseline
         .and_then(|b| b.axle(position))
-        .and_then(|a| a.sweep(motion));
+        .and_then(|a| a.sweep(motion).map(|s| (s, a.model.static_track())));
     let marker = if view.ui.motion == MotionChoice::Steer
         && position == crate::kinematics::AxlePosition::Rear
     {
@@ -77,48 +122,94 @@ pub(crate) fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_
         view.ui.pose_value
     };
     let columns = 3usize;
-    let width = ((ui.available_width() - 12.0 * columns as f32) / columns as f32).max(120.0);
-    let height = 200.0;
-    let plots = view.ui.plots.clone();
-    egui::ScrollArea::vertical().show(ui, |ui| {
-        for row in plots.chunks(columns) {
-            ui.horizontal(|ui| {
-                for &metric in row {
-                    let name = metric.column();
-                    let unit = metric.unit().symbol();
-                    Plot::new(("plot", name))
-                        .width(width)
-                        .height(height)
-                        .x_axis_label(motion.input_column())
-                        .y_axis_label(if unit.is_empty() {
-                            name.to_owned()
-                        } else {
-                            format!("{name} [{unit}]")
-                        })
-                        .legend(Legend::default())
-                        .allow_scroll(false)
-                        .show(ui, |plot| {
-                            plot.line(
-                                Line::new("current", PlotPoints::from(series(current, metric)))
-                                    .width(2.0),
-                            );
-                            if let Some(b) = baseline {
+    let width = ((ui.available_width() - 12.0 * columns as f32) / columns as f32).max(160.0);
+    // Two rows in view whatever the panel's height; the rest scroll.
+    let rows = view_rows(plots_of(view).len(), columns);
+    let height =
+        ((ui.available_height() - 30.0 - 10.0 * rows as f32) / rows as f32).clamp(110.0, 260.0);
+    let plots: Vec<MetricId> = plots_of(view)
+        .iter()
+        .copied()
+        .filter(|m| exists_in(*m, motion))
+        .collect();
+    let x_name = input_name(motion);
+    let x_unit = motion.input_unit().symbol();
+    egui::ScrollArea::vertical()
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            for row in plots.chunks(columns) {
+                ui.horizontal(|ui| {
+                    for &metric in row {
+                        let now = series(current, metric, track);
+                        let before = baseline.map(|(b, t)| series(b, metric, t));
+                        let unit = metric.unit().symbol();
+                        let hover = |x: f64| {
+                            let mut text =
+                                format!("{x:.1} {x_unit}\ncurrent {:.4} {unit}", value_at(&now, x));
+                            if let Some(b) = &before {
+                                text.push_str(&format!("\nbaseline {:.4} {unit}", value_at(b, x)));
+                            }
+                            text
+                        };
+                        with_axes(Plot::new(("plot", metric.column())), true)
+                            .width(width)
+                            .height(height)
+                            .x_axis_label(x_name.as_str())
+                            .y_axis_label(axis_name(metric.label(), metric.unit()))
+                            .label_formatter(move |position| {
+                                let x = match position {
+                                    egui_plot::HoverPosition::NearDataPoint {
+                                        position, ..
+                                    }
+                                    | egui_plot::HoverPosition::Elsewhere { position } => {
+                                        position.x
+                                    }
+                                };
+                                Some(hover(x))
+                            })
+                            .allow_scroll(false)
+                            .show(ui, |plot| {
                                 plot.line(
-                                    Line::new("baseline", PlotPoints::from(series(b, metric)))
-                                        .style(LineStyle::dashed_loose())
-                                        .width(1.5),
+                                    Line::new("current", PlotPoints::from(now.clone()))
+                                        .color(auto_colour(0))
+                                        .width(2.0),
                                 );
-                            }
-                            plot.vline(VLine::new("pose", marker).color(egui::Color32::GRAY));
-                            for f in &current.failures {
-                                plot.vline(
-                                    VLine::new("locks", input(motion, f.failed_at))
-                                        .color(egui::Color32::RED),
-                                );
-                            }
-                        });
-                }
-            });
-        }
-    });
+                                if let Some(b) = &before {
+                                    plot.line(
+                                        Line::new("baseline", PlotPoints::from(b.clone()))
+                                            .color(auto_colour(1))
+                                            .style(LineStyle::dashed_loose())
+                                            .width(1.5),
+                                    );
+                                }
+                                plot.vline(VLine::new("pose", marker).color(egui::Color32::GRAY));
+                                for f in &current.failures {
+                                    plot.vline(
+                                        VLine::new("locks", input(motion, f.failed_at))
+                                            .color(egui::Color32::RED),
+                                    );
+                                }
+                            });
+                    }
+                });
+            }
+        });
+}
+
+/// How many rows of plots share the visible height: two, or fewer when there are fewer.
+fn view_rows(plots: usize, columns: usize) -> usize {
+    plots.div_ceil(columns).clamp(1, 2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hover_values_interpolate_and_break_at_gaps() {
+        let points = [[0.0, 1.0], [10.0, 3.0], [20.0, f64::NAN]];
+        assert!((value_at(&points, 5.0) - 2.0).abs() < 1e-12);
+        assert!(value_at(&points, 15.0).is_nan());
+        assert!(value_at(&points, 30.0).is_nan());
+    }
 }

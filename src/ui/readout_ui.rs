@@ -30,25 +30,31 @@ pub(crate) fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>)
                 .default_open(true)
                 .show(ui, |ui| {
                     egui::Grid::new(group.title())
-                        .num_columns(3)
+                        .num_columns(4)
                         .striped(true)
                         .show(ui, |ui| {
                             for &id in group.members() {
-                                ui.label(id.column());
+                                ui.label(id.label()).on_hover_text(id.column());
                                 let now = value(id, current);
+                                let unit = id.unit().symbol();
                                 match now {
                                     Ok(v) => {
-                                        ui.monospace(format_value(v, id.unit().symbol()));
+                                        ui.monospace(format!("{:>11}", format_number(v, unit)));
                                     }
                                     Err(reason) => {
                                         let symbol =
                                             if reason.at_infinity() { "∞" } else { "—" };
-                                        ui.monospace(symbol).on_hover_text(reason.reason());
+                                        ui.monospace(format!("{symbol:>11}"))
+                                            .on_hover_text(reason.reason());
                                     }
                                 }
+                                ui.label(unit);
                                 match (baseline.map(|b| value(id, b)), now) {
                                     (Some(Ok(b)), Ok(c)) if (c - b).abs() > 1e-9 => {
-                                        ui.monospace(format!("Δ {:+.4}", c - b));
+                                        ui.monospace(format!(
+                                            "Δ {:>+10}",
+                                            format_number(c - b, unit)
+                                        ));
                                     }
                                     _ => {
                                         ui.label("");
@@ -62,13 +68,13 @@ pub(crate) fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>)
     });
 }
 
-/// A value with its unit and sensible decimals.
-pub(crate) fn format_value(v: f64, unit: &str) -> String {
+/// A value with the decimals its unit deserves (deg/mm 5, deg and ratios 3, else 1).
+pub(crate) fn format_number(v: f64, unit: &str) -> String {
     let decimals = match unit {
         "deg/mm" => 5,
-        "deg" => 3,
+        "deg" | "deg/deg" => 3,
         "" => 3,
         _ => 1,
     };
-    format!("{v:.decimals$} {unit}")
+    format!("{v:.decimals$}")
 }

@@ -130,19 +130,66 @@ fn modes_ui(ui: &mut egui::Ui, report: &RideReport, mass: &MassData) {
             painter.circle_filled(to_screen(node, body), 4.0, color);
         }
     };
+    let (bounce_colour, pitch_colour) = (
+        egui::Color32::from_rgb(40, 110, 220),
+        egui::Color32::from_rgb(210, 50, 50),
+    );
     line(None, egui::Color32::from_gray(150));
-    line(Some(&report.bounce), egui::Color32::from_rgb(40, 110, 220));
-    line(Some(&report.pitch), egui::Color32::from_rgb(210, 50, 50));
+    line(Some(&report.bounce), bounce_colour);
+    line(Some(&report.pitch), pitch_colour);
+    let text = |at: egui::Pos2, align: egui::Align2, words: String, colour: egui::Color32| {
+        painter.text(at, align, words, egui::FontId::proportional(11.0), colour);
+    };
+    let grey = egui::Color32::from_gray(120);
     painter.circle_filled(
         to_screen(mass.cg_x, body),
         3.0,
         egui::Color32::from_gray(60),
     );
-    painter.text(
+    text(
+        to_screen(mass.cg_x, body) + egui::vec2(0.0, 6.0),
+        egui::Align2::CENTER_TOP,
+        "CG".to_owned(),
+        grey,
+    );
+    for (x, name) in [(0.0, "front axle"), (-mass.wheelbase, "rear axle")] {
+        text(
+            to_screen(x, 0.0) + egui::vec2(0.0, 3.0),
+            egui::Align2::CENTER_TOP,
+            name.to_owned(),
+            grey,
+        );
+    }
+    // Which mode is which, its frequency and where its motion centre is (x from the front
+    // axle, + forward).
+    let describe = |name: &str, m: &Mode| match m.node_x {
+        Some(x) => format!("{name} {:.2} Hz, centre at x = {:.2} m", m.frequency, x),
+        None => format!("{name} {:.2} Hz, no centre (pure heave)", m.frequency),
+    };
+    text(
         rect.left_top(),
         egui::Align2::LEFT_TOP,
-        "bounce (blue) and pitch (red) mode shapes; dots: motion centres",
-        egui::FontId::proportional(11.0),
-        egui::Color32::GRAY,
+        describe("bounce", &report.bounce),
+        bounce_colour,
+    );
+    text(
+        rect.left_top() + egui::vec2(0.0, 14.0),
+        egui::Align2::LEFT_TOP,
+        describe("pitch", &report.pitch),
+        pitch_colour,
+    );
+    // A 1 m scale bar along the car (the shapes' heights are normalised).
+    let per_metre = rect.width() / (x_front - x_rear) as f32;
+    let (x1, y) = (rect.right() - 10.0, rect.top() + 10.0);
+    let stroke = egui::Stroke::new(2.0, egui::Color32::from_gray(90));
+    painter.line_segment([egui::pos2(x1 - per_metre, y), egui::pos2(x1, y)], stroke);
+    for x in [x1 - per_metre, x1] {
+        painter.line_segment([egui::pos2(x, y - 4.0), egui::pos2(x, y + 4.0)], stroke);
+    }
+    text(
+        egui::pos2(x1 - 0.5 * per_metre, y + 6.0),
+        egui::Align2::CENTER_TOP,
+        "1 m (heights normalised)".to_owned(),
+        grey,
     );
 }

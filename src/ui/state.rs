@@ -109,6 +109,11 @@ pub struct UiState {
     /// Metrics plotted (persisted by CSV column name; names this version lacks are dropped).
     #[serde(serialize_with = "columns_out", deserialize_with = "columns_in")]
     pub plots: Vec<MetricId>,
+    /// The same for the roll and the steer sweeps.
+    #[serde(serialize_with = "columns_out", deserialize_with = "columns_in")]
+    pub roll_plots: Vec<MetricId>,
+    #[serde(serialize_with = "columns_out", deserialize_with = "columns_in")]
+    pub steer_plots: Vec<MetricId>,
     pub motion: MotionChoice,
     /// Pose input in mm (bump, steer) or deg (roll).
     pub pose_value: f64,
@@ -121,7 +126,7 @@ pub struct UiState {
     pub roll_axis: bool,
     pub labels: bool,
     pub hide_wheels: bool,
-    /// Snap dragged coordinates to this many mm (0 = off).
+    /// The step (mm) a Ctrl-drag snaps dragged coordinates to (0 = off).
     pub snap_mm: f64,
     /// Edit left and right together (the right corner mirrors the left).
     pub symmetric: bool,
@@ -157,6 +162,10 @@ pub struct UiState {
     pub rack_range_mm: f64,
     /// Camera: target (m), distance (m), yaw, pitch (rad).
     pub camera: Option<([f32; 3], f32, f32, f32)>,
+    /// The camera's orthographic height (m), if it is orthographic.
+    pub camera_ortho_height: Option<f32>,
+    /// The standard view last chosen (its name; empty = none since the camera was moved).
+    pub standard_view: String,
 }
 
 impl Default for UiState {
@@ -173,6 +182,22 @@ impl Default for UiState {
                 MetricId::SpringMotionRatio,
                 MetricId::HalfTrackChange,
             ],
+            roll_plots: vec![
+                MetricId::RollCamber,
+                MetricId::RollSteer,
+                MetricId::RollCentreZ,
+                MetricId::RollCentreY,
+                MetricId::Camber,
+                MetricId::HalfTrackChange,
+            ],
+            steer_plots: vec![
+                MetricId::SteerLeft,
+                MetricId::SteerRight,
+                MetricId::AckermannError,
+                MetricId::TurningRadius,
+                MetricId::Ackermann,
+                MetricId::ScrubRadius,
+            ],
             motion: MotionChoice::Bump,
             pose_value: 0.0,
             table_axle: AxleChoice::Front,
@@ -183,7 +208,7 @@ impl Default for UiState {
             roll_axis: false,
             labels: false,
             hide_wheels: false,
-            snap_mm: 0.5,
+            snap_mm: 1.0,
             symmetric: true,
             recent: Vec::new(),
             ride_window: false,
@@ -204,6 +229,8 @@ impl Default for UiState {
             roll_range_deg: 3.0,
             rack_range_mm: 40.0,
             camera: None,
+            camera_ortho_height: None,
+            standard_view: String::new(),
         }
     }
 }
@@ -224,11 +251,39 @@ impl UiState {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DragState {
     pub point: PointRef,
-    /// World position where the drag started.
+    /// World position where the drag started (or where fine mode was last switched).
     pub start_world: glam::Vec3,
-    /// The design coordinate (m) of the point when the drag started.
+    /// The design coordinate (m) of the point then.
     pub start_design: glam::DVec3,
+    /// The axis of the gizmo handle the drag started on, if any (else the view plane, or the
+    /// axis of a held X, Y or Z key).
+    pub axis: Option<glam::Vec3>,
+    /// Fine mode (Shift): the point moves a tenth of the pointer's motion.
+    pub fine: bool,
+    /// The coordinate last asked for.
+    pub last: glam::DVec3,
 }
+
+/// The camera on its way to a standard view.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CameraFlight {
+    pub from: Camera,
+    pub to: Camera,
+    /// Seconds since it set off.
+    pub elapsed: f32,
+}
+
+/// What the View menu or a key asks of the camera.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViewRequest {
+    /// Fly to a standard view, fitted to the car.
+    Standard(StandardView),
+    /// Fit the current standard view (or the iso view) to the car again.
+    Reset,
+}
+
+/// How long the camera takes to reach a standard view (s).
+pub const FLIGHT_SECONDS: f32 = 0.35;
 
 fn columns_out<S: Serializer>(plots: &[MetricId], s: S) -> Result<S::Ok, S::Error> {
     s.collect_seq(plots.iter().map(|m| m.column()))
@@ -277,7 +332,12 @@ impl UiState {
                 distance,
                 yaw,
                 pitch,
-                projection: Projection::Perspective { fov_y: 0.6 },
+                projection: match self.camera_ortho_height {
+                    Some(height) if height.is_finite() && height > 0.0 => {
+                        Projection::Orthographic { height }
+                    }
+                    _ => Projection::Perspective { fov_y: 0.6 },
+                },
             },
             None => Camera::standard(
                 StandardView::Iso,
@@ -296,6 +356,10 @@ pub struct ViewState {
     pub selected: Option<PointRef>,
     pub hovered: Option<PointRef>,
     pub drag: Option<DragState>,
+    /// A standard view asked for (menu or key), taken up by the viewport, which knows the
+    /// scene's box and the frame's shape.
+    pub view_request: Option<ViewRequest>,
+    pub flight: Option<CameraFlight>,
     /// The study the Study window edits.
     pub study: super::study_ui::StudyDraft,
 }
@@ -309,15 +373,21 @@ impl ViewState {
             selected: None,
             hovered: None,
             drag: None,
+            view_request: None,
+            flight: None,
             study: super::study_ui::StudyDraft::default(),
         }
     }
 
     /// The state to persist (with the camera as it is now).
-    pub(crate) fn to_persist(&self) -> UiState {
-        let c = &self.camera;
+    pub fn to_persist(&self) -> UiState {
+        let c = self.flight.map_or(self.camera, |f| f.to);
         UiState {
             camera: Some((c.target.to_array(), c.distance, c.yaw, c.pitch)),
+            camera_ortho_height: match c.projection {
+                Projection::Orthographic { height } => Some(height),
+                Projection::Perspective { .. } => None,
+            },
             ..self.ui.clone()
         }
     }

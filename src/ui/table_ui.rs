@@ -1,4 +1,6 @@
-//! The hardpoint table: name, body or knuckle, x, y, z in mm, editable, for one axle.
+//! The hardpoint table: the points grouped by part (lower arm, upper arm, steering, knuckle,
+//! strut or links, spring, damper, …), each with body or knuckle and x, y, z (mm, in the header
+//! only; two decimals throughout), editable, for one axle.
 
 use eframe::egui;
 
@@ -50,12 +52,24 @@ pub(crate) fn table_ui(
             .striped(true)
             .num_columns(5)
             .show(ui, |ui| {
-                for header in ["point", "on", "x_mm", "y_mm", "z_mm"] {
+                for header in ["point", "on", "x (mm)", "y (mm)", "z (mm)"] {
                     ui.strong(header);
                 }
                 ui.end_row();
-                // The left corner's points, shown at the side's coordinates.
-                for (id, _) in axle.hardpoints.iter() {
+                // The left corner's points, shown at the side's coordinates, part by part.
+                let mut ids: Vec<_> = axle.hardpoints.iter().map(|(id, _)| id).collect();
+                ids.sort_by_key(|id| id.part().table_order());
+                let mut part = None;
+                for id in ids {
+                    if part != Some(id.part()) {
+                        part = Some(id.part());
+                        ui.label(
+                            egui::RichText::new(id.part().label())
+                                .italics()
+                                .color(ui.visuals().weak_text_color()),
+                        );
+                        ui.end_row();
+                    }
                     let mut point = points.get(id).unwrap_or_default();
                     let id = PointRef {
                         axle: position,
@@ -78,7 +92,7 @@ pub(crate) fn table_ui(
                             .add(
                                 egui::DragValue::new(&mut mm)
                                     .speed(0.5)
-                                    .max_decimals(3)
+                                    .fixed_decimals(2)
                                     // The same bound as design files: ±100 m.
                                     .range(-MAX_COORDINATE_MM..=MAX_COORDINATE_MM),
                             )

@@ -1,0 +1,207 @@
+//! What every plot in the app shares: 1-2-5 ticks, every major tick labelled with as many
+//! decimals as its step needs, axis names as people read them with their units, explicit line
+//! colours, and one legend row outside the plots (so no legend ever covers a curve).
+
+use eframe::egui;
+use egui_plot::{GridInput, GridMark, Plot};
+
+use crate::units::Unit;
+
+/// A name as people read it, with its unit: "Camber (deg)".
+pub(crate) fn axis_name(label: &str, unit: Unit) -> String {
+    let mut name: String = label
+        .chars()
+        .take(1)
+        .flat_map(char::to_uppercase)
+        .chain(label.chars().skip(1))
+        .collect();
+    let symbol = unit.symbol();
+    if !symbol.is_empty() {
+        name.push_str(&format!(" ({symbol})"));
+    }
+    name
+}
+
+/// The 1-2-5 step at or above `value` (> 0).
+fn nice_up(value: f64) -> f64 {
+    let decade = 10f64.powf(value.log10().floor());
+    let m = value / decade;
+    decade
+        * if m <= 1.0 + 1e-9 {
+            1.0
+        } else if m <= 2.0 + 1e-9 {
+            2.0
+        } else if m <= 5.0 + 1e-9 {
+            5.0
+        } else {
+            10.0
+        }
+}
+
+/// Grid marks on 1-2-5 steps at least `min_px` apart, every one labelled (egui_plot labels a
+/// mark once its step spans its axis's label spacing), with unlabelled minor lines between.
+/// `base_step_size` is six points' worth of value (egui_plot's minimum line spacing).
+pub(crate) fn nice_marks(input: &GridInput, min_px: f64) -> Vec<GridMark> {
+    let per_px = input.base_step_size / 6.0;
+    let (lo, hi) = input.bounds;
+    if !(per_px > 0.0 && per_px.is_finite() && lo.is_finite() && hi.is_finite()) {
+        return Vec::new();
+    }
+    let step = nice_up(per_px * min_px);
+    let mantissa = (step / 10f64.powf(step.log10().floor())).round();
+    let minor = step / if mantissa == 2.0 { 2.0 } else { 5.0 };
+    let mut marks = Vec::new();
+    let mut k = (lo / minor).ceil();
+    while k * minor <= hi && marks.len() < 400 {
+        let value = k * minor;
+        let major = ((value / step).round() * step - value).abs() < minor * 1e-6;
+        marks.push(GridMark {
+            value: if major {
+                (value / step).round() * step
+            } else {
+                value
+            },
+            step_size: if major { step } else { minor },
+        });
+        k += 1.0;
+    }
+    marks
+}
+
+/// A tick's label with as many decimals as its step needs (0.05 → two), so that neighbouring
+/// ticks never read the same.
+pub(crate) fn tick_label(mark: GridMark) -> String {
+    let decimals = (-mark.step_size.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize;
+    let value = if mark.value.abs() < mark.step_size * 1e-6 {
+        0.0
+    } else {
+        mark.value
+    };
+    format!("{value:.decimals$}")
+}
+
+/// A plot with the shared axes: 1-2-5 ticks on both (or on y only, for a log-frequency x
+/// that keeps its own marks), labelled.
+pub(crate) fn with_axes(plot: Plot<'_>, linear_x: bool) -> Plot<'_> {
+    let plot = plot
+        .y_grid_spacer(|input| nice_marks(&input, 30.0))
+        .y_axis_formatter(|mark, _| tick_label(mark));
+    if linear_x {
+        plot.x_grid_spacer(|input| nice_marks(&input, 80.0))
+            .x_axis_formatter(|mark, _| tick_label(mark))
+    } else {
+        plot
+    }
+}
+
+/// How a line is drawn, for the legend.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Stroke {
+    Solid,
+    Dashed,
+    Dotted,
+}
+
+/// One legend row: a swatch and a name per line.
+pub(crate) fn legend_row(ui: &mut egui::Ui, items: &[(egui::Color32, Stroke, &str)]) {
+    for &(colour, kind, text) in items {
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(26.0, 12.0), egui::Sense::hover());
+        let y = rect.center().y;
+        let stroke = egui::Stroke::new(2.0, colour);
+        let (dash, gap) = match kind {
+            Stroke::Solid => (26.0, 0.0),
+            Stroke::Dashed => (5.0, 4.0),
+            Stroke::Dotted => (1.5, 3.0),
+        };
+        let mut x = rect.left();
+        while x < rect.right() {
+            let end = (x + dash).min(rect.right());
+            ui.painter()
+                .line_segment([egui::pos2(x, y), egui::pos2(end, y)], stroke);
+            x = end + gap;
+        }
+        ui.label(text);
+    }
+}
+
+/// egui_plot's automatic colour for the `index`th item (golden-ratio hues), set explicitly so
+/// the legend row matches the lines.
+pub(crate) fn auto_colour(index: usize) -> egui::Color32 {
+    let golden_ratio = std::f32::consts::GOLDEN_RATIO - 1.0;
+    let h = index as f32 * golden_ratio;
+    egui::epaint::Hsva::new(h, 0.85, 0.5, 1.0).into()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn marks(lo: f64, hi: f64, pixels: f64, min_px: f64) -> Vec<GridMark> {
+        let base_step_size = (hi - lo) / pixels * 6.0;
+        nice_marks(
+            &GridInput {
+                bounds: (lo, hi),
+                base_step_size,
+            },
+            min_px,
+        )
+    }
+
+    #[test]
+    fn ticks_are_1_2_5_steps_labelled_with_distinct_text() {
+        for (lo, hi, px) in [
+            (-80.0, 80.0, 400.0),
+            (12.35, 12.47, 150.0),
+            (-3.1, 0.4, 150.0),
+            (0.0, 2.0e4, 300.0),
+        ] {
+            let all = marks(lo, hi, px, 30.0);
+            let step = all.iter().map(|m| m.step_size).fold(0.0, f64::max);
+            let mantissa = step / 10f64.powf(step.log10().floor());
+            assert!(
+                [1.0, 2.0, 5.0].iter().any(|m| (mantissa - m).abs() < 1e-9),
+                "{step}"
+            );
+            assert!(step / (hi - lo) * px >= 30.0 - 1e-9, "at least 30 px apart");
+            let labels: Vec<String> = all
+                .iter()
+                .filter(|m| m.step_size == step)
+                .map(|m| tick_label(*m))
+                .collect();
+            assert!(labels.len() >= 2, "{lo}..{hi}: {labels:?}");
+            let mut unique = labels.clone();
+            unique.dedup();
+            assert_eq!(unique, labels, "neighbouring ticks read differently");
+        }
+        assert_eq!(
+            tick_label(GridMark {
+                value: 12.45,
+                step_size: 0.05
+            }),
+            "12.45"
+        );
+        assert_eq!(
+            tick_label(GridMark {
+                value: -1e-17,
+                step_size: 0.5
+            }),
+            "0.0"
+        );
+        assert_eq!(
+            tick_label(GridMark {
+                value: 50.0,
+                step_size: 50.0
+            }),
+            "50"
+        );
+    }
+
+    #[test]
+    fn names_read_as_people_write_them() {
+        assert_eq!(axis_name("camber", Unit::Deg), "Camber (deg)");
+        assert_eq!(
+            axis_name("spring motion ratio", Unit::Si("")),
+            "Spring motion ratio"
+        );
+    }
+}
