@@ -35,6 +35,7 @@ fn main() -> ExitCode {
             );
             ExitCode::from(2)
         }
+        (Some(Command::BenchDrag(args)), _) => run_drag_bench(&args),
         (Some(command), _) => {
             if matches!(command, Command::Render(_)) {
                 quiet_headless_vulkan();
@@ -73,18 +74,55 @@ fn quiet_headless_vulkan() {
 }
 
 fn run_app(file: Option<PathBuf>) -> ExitCode {
+    open_window([1440.0, 900.0], true, move |cc| HardpointApp::new(cc, file))
+}
+
+/// `bench-drag`: the window, a scripted drag, the frame times on standard output.
+fn run_drag_bench(args: &hardpoint::cli::args::BenchDragArgs) -> ExitCode {
+    let fail = |message: String| {
+        let _ = writeln!(std::io::stderr(), "error: {message}");
+        ExitCode::from(2)
+    };
+    let design = match cli::load(&args.design.design) {
+        Ok((design, _)) => design,
+        Err(error) => return fail(error.to_string()),
+    };
+    let Some(point) = hardpoint::kinematics::PointId::from_name(&args.point) else {
+        return fail(format!("`{}` is not a hardpoint name", args.point));
+    };
+    let has_point = design
+        .front
+        .as_ref()
+        .is_some_and(|axle| axle.hardpoints.get(point).is_some());
+    if !has_point {
+        return fail(format!("the design's front axle has no `{}`", args.point));
+    }
+    let (width, height) = args.size;
+    let frames = args.frames as usize;
+    open_window([width as f32, height as f32], false, move |cc| {
+        HardpointApp::for_drag_bench(cc, design, point, frames)
+    })
+}
+
+/// Opens the window on the app `app` builds; `persist`: whether its size and place are kept.
+fn open_window(
+    size: [f32; 2],
+    persist: bool,
+    app: impl FnOnce(&eframe::CreationContext<'_>) -> HardpointApp + 'static,
+) -> ExitCode {
     let options = eframe::NativeOptions {
         viewport: eframe::egui::ViewportBuilder::default()
             .with_title("Hardpoint")
-            .with_inner_size([1440.0, 900.0])
+            .with_inner_size(size)
             .with_drag_and_drop(true),
         renderer: eframe::Renderer::Wgpu,
+        persist_window: persist,
         ..eframe::NativeOptions::default()
     };
     let result = eframe::run_native(
         "Hardpoint",
         options,
-        Box::new(move |cc| Ok(Box::new(HardpointApp::new(cc, file)))),
+        Box::new(move |cc| Ok(Box::new(app(cc)))),
     );
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -150,8 +150,8 @@ fn construction_geometry_is_added_only_when_asked() {
             },
         );
         assert!(
-            with.cylinders.len() > plain.cylinders.len(),
-            "{construction:?} adds lines"
+            with.overlay.len() > plain.overlay.len(),
+            "{construction:?} adds lines over the parts"
         );
     }
     let hidden = scene(

@@ -17,6 +17,7 @@ use crate::ride::{AxleElastics, RidePreset};
 use crate::ui::{RideFigures, Shown, UiState, ViewState};
 
 mod derived;
+pub mod drag_bench;
 mod study_run;
 mod view_gpu;
 
@@ -88,6 +89,52 @@ pub struct HardpointApp {
     pub study: study_run::StudyRunner,
     /// A study result point's design and analysis, overlaid on the plots (baseline style).
     study_preview: Option<(Design, Derived)>,
+    /// `bench-drag`: the scripted drag in progress.
+    pub bench: Option<drag_bench::DragBench>,
+    /// The last frames' times, for View ▸ Frame time.
+    clock: FrameClock,
+    /// Whether the UI state is saved on exit (not by `bench-drag`).
+    persist: bool,
+}
+
+/// Frame times over the last 120 frames: from one frame's start to the next, and the analysis.
+#[derive(Default)]
+struct FrameClock {
+    last: Option<std::time::Instant>,
+    frame_ms: std::collections::VecDeque<f64>,
+    solve_ms: std::collections::VecDeque<f64>,
+}
+
+impl FrameClock {
+    const KEPT: usize = 120;
+
+    fn push(queue: &mut std::collections::VecDeque<f64>, ms: f64) {
+        if queue.len() == Self::KEPT {
+            queue.pop_front();
+        }
+        queue.push_back(ms);
+    }
+
+    fn frame_started(&mut self) {
+        let now = std::time::Instant::now();
+        if let Some(last) = self.last {
+            Self::push(
+                &mut self.frame_ms,
+                now.duration_since(last).as_secs_f64() * 1e3,
+            );
+        }
+        self.last = Some(now);
+    }
+
+    fn stats(&self) -> Option<crate::ui::FrameStats> {
+        let frames: Vec<f64> = self.frame_ms.iter().copied().collect();
+        let solve: Vec<f64> = self.solve_ms.iter().copied().collect();
+        (!frames.is_empty()).then(|| crate::ui::FrameStats {
+            p50_ms: drag_bench::quantile(&frames, 0.5),
+            max_ms: drag_bench::quantile(&frames, 1.0),
+            solve_p50_ms: drag_bench::quantile(&solve, 0.5),
+        })
+    }
 }
 
 const UI_STATE_KEY: &str = "hardpoint-ui";
@@ -123,6 +170,14 @@ struct Flags {
     asking_to_discard: bool,
     show_kc_pose: bool,
     asking_to_keep_baseline: bool,
+    /// View ▸ Frame time's figures, while it is on.
+    frame_stats: Option<crate::ui::FrameStats>,
+}
+
+/// The words the UI is shown: the status line and the baseline's name.
+struct Words<'a> {
+    status: &'a str,
+    baseline_name: &'a str,
 }
 
 /// What the UI draws, from the app's parts (borrowed one by one, so the view state can be
@@ -132,10 +187,9 @@ fn shown<'a>(
     derived: &'a Derived,
     baseline: Option<&'a (Design, Derived)>,
     study: &'a crate::ui::study_ui::StudyStatus,
-    status: &'a str,
+    words: Words<'a>,
     flags: Flags,
     presets: &'a Presets,
-    baseline_name: &'a str,
 ) -> Shown<'a> {
     let Flags {
         can_undo,
@@ -143,7 +197,12 @@ fn shown<'a>(
         asking_to_discard,
         show_kc_pose,
         asking_to_keep_baseline: flags_question,
+        frame_stats,
     } = flags;
+    let Words {
+        status,
+        baseline_name,
+    } = words;
     Shown {
         design,
         analysis: &derived.analysis,
@@ -162,6 +221,7 @@ fn shown<'a>(
         asking_to_discard,
         baseline_name: (baseline.is_some() || flags_question).then_some(baseline_name),
         asking_to_keep_baseline: flags_question,
+        frame_stats,
         design_presets: &presets.designs,
         ride_presets: &presets.ride_names,
     }
@@ -182,6 +242,22 @@ impl HardpointApp {
         app
     }
 
+    /// `bench-drag`: the window on `design` with the default settings (not the persisted
+    /// ones, so runs compare), dragging `point` for `frames` frames.
+    pub fn for_drag_bench(
+        cc: &eframe::CreationContext<'_>,
+        design: Design,
+        point: crate::kinematics::PointId,
+        frames: usize,
+    ) -> HardpointApp {
+        let mut app = HardpointApp::with_ui_state(UiState::default());
+        app.gpu = cc.wgpu_render_state.as_ref().map(ViewGpu::new);
+        app.replace_design(design);
+        app.bench = Some(drag_bench::DragBench::new(point, frames));
+        app.persist = false;
+        app
+    }
+
     /// The app on the built-in default design, without GPU or storage (tests, benchmarks).
     pub(crate) fn with_ui_state(ui: UiState) -> HardpointApp {
         let design = default_design();
@@ -193,6 +269,9 @@ impl HardpointApp {
             baseline: None,
             baseline_name: String::new(),
             baseline_question: None,
+            bench: None,
+            clock: FrameClock::default(),
+            persist: true,
             view: ViewState::new(ui),
             status: String::new(),
             commands: Vec::new(),
@@ -647,6 +726,12 @@ impl HardpointApp {
             asking_to_discard: self.pending_discard.is_some(),
             show_kc_pose: self.view.ui.kc_window && self.view.ui.kc_pose_shown,
             asking_to_keep_baseline: self.baseline_question.is_some(),
+            frame_stats: self
+                .view
+                .ui
+                .frame_time
+                .then(|| self.clock.stats())
+                .flatten(),
         }
     }
 
@@ -657,10 +742,12 @@ impl HardpointApp {
             &self.derived,
             self.study_preview.as_ref().or(self.baseline.as_ref()),
             &self.study.status,
-            &self.status,
+            Words {
+                status: &self.status,
+                baseline_name: &self.baseline_name,
+            },
             self.flags(),
             &self.presets,
-            &self.baseline_name,
         )
     }
 
@@ -771,8 +858,25 @@ fn rfd_picker(dialog: Dialog) -> Option<PathBuf> {
 }
 
 impl eframe::App for HardpointApp {
+    fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        let Some(point) = self.bench.as_ref().map(drag_bench::DragBench::point) else {
+            return;
+        };
+        let at = self.view.view_rect.and_then(|rect| {
+            let scene = self.scene();
+            let p = scene.pickable.iter().find(|p| p.id == point)?;
+            let size = glam::Vec2::new(rect.width(), rect.height());
+            let (pixel, _) = self.view.camera.project(p.position, size)?;
+            Some(rect.min + egui::vec2(pixel.x, pixel.y))
+        });
+        if let Some(bench) = &mut self.bench {
+            bench.inject(raw_input, at);
+        }
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        self.clock.frame_started();
         // Files dropped on the window open like File > Open.
         let dropped: Vec<PathBuf> = ctx.input(|i| {
             i.raw
@@ -802,10 +906,12 @@ impl eframe::App for HardpointApp {
             &self.derived,
             self.study_preview.as_ref().or(self.baseline.as_ref()),
             &self.study.status,
-            &self.status,
+            Words {
+                status: &self.status,
+                baseline_name: &self.baseline_name,
+            },
             flags,
             &self.presets,
-            &self.baseline_name,
         );
         let painter = self
             .gpu
@@ -817,7 +923,28 @@ impl eframe::App for HardpointApp {
         if !pointer_down && ctx.memory(|m| m.focused().is_none()) {
             self.close_edit();
         }
+        let solve_started = std::time::Instant::now();
         self.refresh();
+        let solve_ms = solve_started.elapsed().as_secs_f64() * 1e3;
+        FrameClock::push(&mut self.clock.solve_ms, solve_ms);
+        if self.view.ui.frame_time {
+            ctx.request_repaint();
+        }
+        if let Some(bench) = &mut self.bench {
+            bench.record_solve(solve_ms);
+            ctx.request_repaint();
+            let point = bench.point();
+            let moved = crate::ui::viewport_ui::design_point(&self.design, point)
+                .zip(crate::ui::viewport_ui::design_point(&self.saved, point))
+                .map_or(0.0, |(now, then)| (now - then).length() * 1e3);
+            if let Some(figures) = bench.finished(moved) {
+                use std::io::Write as _;
+                let _ = std::io::stdout().write_all(figures.to_text().as_bytes());
+                self.bench = None;
+                self.quitting = true;
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            }
+        }
         let title = self.title();
         if self.shown_title.as_deref() != Some(title.as_str()) {
             ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
@@ -826,6 +953,9 @@ impl eframe::App for HardpointApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        if !self.persist {
+            return;
+        }
         eframe::set_value(storage, UI_STATE_KEY, &self.view.to_persist());
     }
 }

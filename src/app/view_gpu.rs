@@ -18,6 +18,9 @@ pub struct ViewGpu {
     egui_renderer: std::sync::Arc<egui::mutex::RwLock<egui_wgpu::Renderer>>,
     renderer: SceneRenderer,
     target: Option<(RenderTarget, egui::TextureId)>,
+    /// What the texture holds: a frame that would draw the same again is not drawn (egui
+    /// repaints for a hover or a tooltip leave the 3D view as it is).
+    drawn: Option<(Scene, crate::render::Camera)>,
 }
 
 impl ViewGpu {
@@ -29,6 +32,7 @@ impl ViewGpu {
             egui_renderer: state.renderer.clone(),
             renderer: SceneRenderer::new(&state.device, VIEW_FORMAT, 1),
             target: None,
+            drawn: None,
         }
     }
 }
@@ -71,10 +75,20 @@ impl ViewPainter for ViewGpu {
         let Some((target, id)) = &self.target else {
             return egui::TextureId::default();
         };
+        if !stale
+            && self
+                .drawn
+                .as_ref()
+                .is_some_and(|(s, c)| s == scene && c == camera)
+        {
+            return *id;
+        }
         let encoder = self
             .renderer
             .draw_into(&self.device, &self.queue, target, scene, camera);
         self.queue.submit([encoder.finish()]);
-        *id
+        let id = *id;
+        self.drawn = Some((scene.clone(), *camera));
+        id
     }
 }

@@ -47,6 +47,39 @@ pub enum Command {
     Study(StudyArgs),
     /// NSGA-II on a standard test problem, writing its final non-dominated front.
     Optimise(BenchmarkArgs),
+    /// Open the window, drag a point along a fixed path through egui's pointer events, and
+    /// print the frame times (`name value` per line).
+    BenchDrag(BenchDragArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct BenchDragArgs {
+    #[command(flatten)]
+    pub design: DesignArg,
+    /// The front-left point to drag (a hardpoint name).
+    #[arg(long, default_value = "uca_outer")]
+    pub point: String,
+    /// Frames to time while dragging (10 to 100000).
+    #[arg(long, default_value_t = 120, value_parser = clap::value_parser!(u32).range(10..=100_000))]
+    pub frames: u32,
+    /// Window size, WIDTHxHEIGHT in points.
+    #[arg(long, default_value = "1440x900", value_parser = window_size)]
+    pub size: (u32, u32),
+}
+
+/// `1440x900` → (1440, 900), each 200 to 8192.
+fn window_size(text: &str) -> Result<(u32, u32), String> {
+    let (w, h) = text
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("`{text}` is not WIDTHxHEIGHT (e.g. 1440x900)"))?;
+    let side = |t: &str| {
+        t.trim()
+            .parse::<u32>()
+            .ok()
+            .filter(|v| (200..=8192).contains(v))
+            .ok_or_else(|| format!("`{t}` is not a size from 200 to 8192"))
+    };
+    Ok((side(w)?, side(h)?))
 }
 
 /// A design file, or `default`.

@@ -31,6 +31,9 @@ pub(crate) const MIN_SPEED_KPH: f64 = 1.0;
 pub enum CliError {
     #[error("{0}")]
     Usage(String),
+    /// `bench-drag` asked of the library, which opens no window.
+    #[error("bench-drag opens the window: run it from the hardpoint binary")]
+    NeedsWindow,
     #[error(transparent)]
     File(#[from] FileError),
     /// A design file that cannot be read; the error names the file.
@@ -109,6 +112,8 @@ pub fn run(command: Command) -> Result<Outcome, CliError> {
         Command::Kc(a) => kc(a),
         Command::Study(a) => study::run(a),
         Command::Optimise(a) => study::benchmark(a),
+        // The window is the binary's to open (main.rs); a library caller has none.
+        Command::BenchDrag(_) => Err(CliError::NeedsWindow),
     }
 }
 
@@ -126,7 +131,7 @@ fn position(axle: AxleChoice) -> AxlePosition {
 
 /// Loads the design named on the command line (`default`: the built-in one) and the path
 /// its messages name.
-fn load(arg: &Path) -> Result<(Design, PathBuf), CliError> {
+pub fn load(arg: &Path) -> Result<(Design, PathBuf), CliError> {
     let (_, design, path) = load_with_text(arg)?;
     Ok((design, path))
 }

@@ -1,6 +1,7 @@
 //! The wgpu side: pipelines, buffers, and drawing a [`Scene`] into a render pass; and an
 //! offscreen target that renders headless (Mesa's lavapipe or llvmpipe work) and reads the
-//! image back. Three draw calls a frame: spheres, cylinders (both instanced), lines.
+//! image back. Four draw calls a frame: lines, spheres, cylinders (both instanced), and the construction
+//! lines over them.
 
 use std::borrow::Cow;
 
@@ -112,6 +113,8 @@ pub struct SceneRenderer {
     encode_srgb: bool,
     mesh_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
+    /// Lines over everything (the construction geometry).
+    overlay_pipeline: wgpu::RenderPipeline,
     globals: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     sphere: GpuMesh,
@@ -121,6 +124,7 @@ pub struct SceneRenderer {
     sphere_count: u32,
     cylinder_count: u32,
     line_vertex_count: u32,
+    overlay_vertex_count: u32,
 }
 
 /// The mesh shader source: the shared prelude, then `mesh.wgsl`.
@@ -200,10 +204,19 @@ impl SceneRenderer {
             mask: !0,
             alpha_to_coverage_enabled: false,
         };
+        // Construction lines are drawn over the parts: no depth test, no depth written.
+        let overlay_depth = Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(false),
+            depth_compare: Some(wgpu::CompareFunction::Always),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        });
         let pipeline = |label,
                         module: &wgpu::ShaderModule,
                         buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
-                        topology| {
+                        topology,
+                        depth: &Option<wgpu::DepthStencilState>| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&pipeline_layout),
@@ -250,21 +263,32 @@ impl SceneRenderer {
                 }),
             ],
             wgpu::PrimitiveTopology::TriangleList,
+            &depth,
         );
+        let line_layout = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<LineVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &line_attributes,
+        })];
         let line_pipeline = pipeline(
             "hardpoint lines",
             &line_shader,
-            &[Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<LineVertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &line_attributes,
-            })],
+            &line_layout,
             wgpu::PrimitiveTopology::LineList,
+            &depth,
+        );
+        let overlay_pipeline = pipeline(
+            "hardpoint construction",
+            &line_shader,
+            &line_layout,
+            wgpu::PrimitiveTopology::LineList,
+            &overlay_depth,
         );
         SceneRenderer {
             encode_srgb: !format.is_srgb(),
             mesh_pipeline,
             line_pipeline,
+            overlay_pipeline,
             globals,
             bind_group,
             sphere: GpuMesh::new(device, &unit_sphere(8, 14), "sphere"),
@@ -274,6 +298,7 @@ impl SceneRenderer {
             sphere_count: 0,
             cylinder_count: 0,
             line_vertex_count: 0,
+            overlay_vertex_count: 0,
         }
     }
 
@@ -302,11 +327,15 @@ impl SceneRenderer {
         instances.extend_from_slice(&scene.cylinders);
         self.instances
             .write(device, queue, bytemuck::cast_slice(&instances));
+        let mut lines = Vec::with_capacity(scene.lines.len() + scene.overlay.len());
+        lines.extend_from_slice(&scene.lines);
+        lines.extend_from_slice(&scene.overlay);
         self.lines
-            .write(device, queue, bytemuck::cast_slice(&scene.lines));
+            .write(device, queue, bytemuck::cast_slice(&lines));
         self.sphere_count = scene.spheres.len() as u32;
         self.cylinder_count = scene.cylinders.len() as u32;
         self.line_vertex_count = scene.lines.len() as u32;
+        self.overlay_vertex_count = scene.overlay.len() as u32;
     }
 
     /// Uploads the scene and camera, draws them into `target` and submits the work.
@@ -356,6 +385,12 @@ impl SceneRenderer {
             pass.set_vertex_buffer(0, mesh.vertices.slice(..));
             pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..mesh.index_count, 0, range);
+        }
+        if self.overlay_vertex_count > 0 {
+            let start = self.line_vertex_count;
+            pass.set_pipeline(&self.overlay_pipeline);
+            pass.set_vertex_buffer(0, self.lines.buffer.slice(..));
+            pass.draw(start..start + self.overlay_vertex_count, 0..1);
         }
     }
 }

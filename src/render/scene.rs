@@ -205,6 +205,8 @@ pub struct Scene {
     pub spheres: Vec<Instance>,
     pub cylinders: Vec<Instance>,
     pub lines: Vec<LineVertex>,
+    /// Lines drawn over everything else (the construction, never hidden by a tyre).
+    pub overlay: Vec<LineVertex>,
     pub pickable: Vec<Pickable>,
     pub labels: Vec<Label>,
     /// The construction geometry as drawn (also in `cylinders` and `lines`).
@@ -313,7 +315,6 @@ impl Palette {
 
 const JOINT_RADIUS: f32 = 0.014;
 const LINK_RADIUS: f32 = 0.008;
-const CONSTRUCTION_RADIUS: f32 = 0.0025;
 const TYRE_WIDTH: f32 = 0.2;
 
 fn v3(p: DVec3) -> Vec3 {
@@ -365,6 +366,25 @@ impl Scene {
             position: b.to_array(),
             color,
         });
+    }
+
+    /// A construction line, over the parts.
+    fn overlay_line(&mut self, a: Vec3, b: Vec3, color: [f32; 4]) {
+        if a.is_finite() && b.is_finite() {
+            for position in [a, b] {
+                self.overlay.push(LineVertex {
+                    position: position.to_array(),
+                    color,
+                });
+            }
+        }
+    }
+
+    /// A centre of the construction: a cross over the parts, 30 mm across.
+    fn overlay_cross(&mut self, at: Vec3, color: [f32; 4]) {
+        for d in [Vec3::X, Vec3::Y, Vec3::Z] {
+            self.overlay_line(at - d * 0.015, at + d * 0.015, color);
+        }
     }
 
     fn include(&mut self, p: Vec3) {
@@ -435,12 +455,7 @@ impl Scene {
         if options.construction.roll_axis && roll_centres.len() == 2 {
             let (a, b) = (roll_centres[0], roll_centres[1]);
             let extend = (b - a) * 0.15;
-            scene.rod(
-                a - extend,
-                b + extend,
-                CONSTRUCTION_RADIUS * 1.5,
-                Palette::centre(),
-            );
+            scene.overlay_line(a - extend, b + extend, Palette::centre());
         }
         if options.construction.side_view
             && let Some(cg) = options.cg
@@ -602,10 +617,9 @@ impl Scene {
         let (cp_l, cp_r) = (v3(posed[0].1.contact_patch), v3(posed[1].1.contact_patch));
         // The ground the roll centre height is measured from: through both contact patches.
         let across = (cp_r - cp_l).normalize_or_zero();
-        self.rod(
+        self.overlay_line(
             cp_l - across * 0.25,
             cp_r + across * 0.25,
-            CONSTRUCTION_RADIUS,
             Palette::ground(),
         );
         self.mark(MarkKind::Ground, position, None, cp_l, cp_r);
@@ -648,10 +662,9 @@ impl Scene {
                 );
                 let to_ground = (cp.z - point.z) / dir.z;
                 let to_top = (wc_top(corner) - point.z) / dir.z;
-                self.rod(
+                self.overlay_line(
                     point + dir * to_ground,
                     point + dir * to_top,
-                    CONSTRUCTION_RADIUS,
                     Palette::steer_axis(),
                 );
                 self.sphere(
@@ -671,15 +684,16 @@ impl Scene {
                     .flatten()
                     .max_by(|a, b| (*a - cp).length().total_cmp(&(*b - cp).length()));
                 if let Some(far) = far {
-                    self.rod(cp, far, CONSTRUCTION_RADIUS, Palette::front_view());
+                    self.overlay_line(cp, far, Palette::front_view());
                     self.mark(MarkKind::PatchToCentre, position, Some(side), cp, far);
                 }
                 if let Some(ic) = ic {
                     self.sphere(ic, JOINT_RADIUS * 0.7, Palette::front_view());
+                    self.overlay_cross(ic, Palette::front_view());
                     self.mark(MarkKind::FrontViewCentre, position, Some(side), ic, ic);
                     for joint in [PointId::LcaOuter, PointId::UcaOuter, PointId::StrutTop] {
                         if let Some(at) = point(joint) {
-                            self.rod(at, ic, CONSTRUCTION_RADIUS * 0.8, Palette::arm_line());
+                            self.overlay_line(at, ic, Palette::arm_line());
                             self.mark(MarkKind::ArmToCentre, position, Some(side), at, ic);
                         }
                     }
@@ -701,6 +715,7 @@ impl Scene {
             && (c.front_view || c.roll_axis)
         {
             self.sphere(rc, JOINT_RADIUS * 0.9, Palette::centre());
+            self.overlay_cross(rc, Palette::centre());
             self.mark(MarkKind::RollCentre, position, None, rc, rc);
             if let Ok(z) = m.axle.roll_centre_z {
                 self.value_label(format!("{} RC {:.1} mm", position.name(), z * 1e3), rc);
@@ -728,6 +743,7 @@ impl Scene {
         let (cp, wc) = (v3(corner.contact_patch), v3(corner.wheel_center));
         let ic = Vec3::new(x as f32, cp.y, z as f32);
         self.sphere(ic, JOINT_RADIUS * 0.7, Palette::side_view());
+        self.overlay_cross(ic, Palette::side_view());
         self.mark(MarkKind::SideViewCentre, position, Some(side), ic, ic);
         let (toward_other, brake_name, drive_name) = match position {
             AxlePosition::Front => (-1.0f32, "anti-dive", "anti-lift (drive)"),
@@ -737,7 +753,7 @@ impl Scene {
             Brakes::Outboard => cp,
             Brakes::Inboard => wc,
         };
-        self.rod(brake_point, ic, CONSTRUCTION_RADIUS, Palette::side_view());
+        self.overlay_line(brake_point, ic, Palette::side_view());
         self.mark(
             MarkKind::AntiBrakeLine,
             position,
@@ -756,7 +772,7 @@ impl Scene {
         };
         if let Some(r) = drive_point {
             if r != brake_point {
-                self.rod(r, ic, CONSTRUCTION_RADIUS, Palette::drive_line());
+                self.overlay_line(r, ic, Palette::drive_line());
             }
             self.mark(MarkKind::AntiDriveLine, position, Some(side), r, ic);
             if let Ok(anti) = metrics.anti_drive {
@@ -773,12 +789,7 @@ impl Scene {
         if share > 1e-6 && l > 0.0 && h > 0.0 {
             let run = cg.map_or(0.5 * l, |g| (g.x as f32 - brake_point.x).abs().max(0.1));
             let end = brake_point + Vec3::new(toward_other * run, 0.0, run * h / (share * l));
-            self.rod(
-                brake_point,
-                end,
-                CONSTRUCTION_RADIUS * 0.8,
-                Palette::full_anti(),
-            );
+            self.overlay_line(brake_point, end, Palette::full_anti());
             self.mark(
                 MarkKind::FullAntiLine,
                 position,

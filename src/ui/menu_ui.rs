@@ -116,6 +116,7 @@ pub(crate) fn menu_ui(
             ui.checkbox(&mut view.ui.roll_axis, "Roll axis");
             ui.checkbox(&mut view.ui.labels, "Labels");
             ui.checkbox(&mut view.ui.hide_wheels, "Hide wheels");
+            ui.checkbox(&mut view.ui.frame_time, "Frame time");
             ui.separator();
             ui.checkbox(&mut view.ui.ride_window, "Ride & roll");
             ui.checkbox(&mut view.ui.handling_window, "Handling");

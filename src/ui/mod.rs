@@ -63,6 +63,8 @@ pub struct Shown<'a> {
     pub baseline_name: Option<&'a str>,
     /// New or Open set the baseline aside: ask whether to keep comparing with it.
     pub asking_to_keep_baseline: bool,
+    /// View ▸ Frame time: the last frames' times.
+    pub frame_stats: Option<FrameStats>,
     /// The shipped designs and ride presets, by name.
     pub design_presets: &'a [&'a str],
     pub ride_presets: &'a [&'a str],
@@ -149,6 +151,15 @@ fn status_ui(ui: &mut egui::Ui, shown: &Shown<'_>) {
             }
         }
     });
+}
+
+/// Frame times over the last frames (ms): the median and the worst frame, and the median
+/// analysis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameStats {
+    pub p50_ms: f64,
+    pub max_ms: f64,
+    pub solve_p50_ms: f64,
 }
 
 /// "Keep the baseline?" after New or Open replaced the design it was set on.

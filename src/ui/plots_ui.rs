@@ -151,45 +151,59 @@ pub(crate) fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_
                             }
                             text
                         };
-                        with_axes(Plot::new(("plot", metric.column())), true)
-                            .width(width)
-                            .height(height)
-                            .x_axis_label(x_name.as_str())
-                            .y_axis_label(axis_name(metric.label(), metric.unit()))
-                            .label_formatter(move |position| {
-                                let x = match position {
-                                    egui_plot::HoverPosition::NearDataPoint {
-                                        position, ..
-                                    }
-                                    | egui_plot::HoverPosition::Elsewhere { position } => {
-                                        position.x
-                                    }
-                                };
-                                Some(hover(x))
-                            })
-                            .allow_scroll(false)
-                            .show(ui, |plot| {
-                                plot.line(
-                                    Line::new("current", PlotPoints::from(now.clone()))
-                                        .color(auto_colour(0))
-                                        .width(2.0),
-                                );
-                                if let Some(b) = &before {
+                        // Titled above, the unit on the axis: a long name never runs into the
+                        // next plot or off the axis.
+                        ui.vertical(|ui| {
+                            ui.add_sized(
+                                [width, 14.0],
+                                egui::Label::new(
+                                    egui::RichText::new(axis_name(metric.label(), metric.unit()))
+                                        .strong(),
+                                ),
+                            );
+                            with_axes(Plot::new(("plot", metric.column())), true)
+                                .width(width)
+                                .height(height)
+                                .x_axis_label(x_name.as_str())
+                                .y_axis_label(if unit.is_empty() { "ratio" } else { unit })
+                                .label_formatter(move |position| {
+                                    let x = match position {
+                                        egui_plot::HoverPosition::NearDataPoint {
+                                            position,
+                                            ..
+                                        }
+                                        | egui_plot::HoverPosition::Elsewhere { position } => {
+                                            position.x
+                                        }
+                                    };
+                                    Some(hover(x))
+                                })
+                                .allow_scroll(false)
+                                .show(ui, |plot| {
                                     plot.line(
-                                        Line::new("baseline", PlotPoints::from(b.clone()))
-                                            .color(auto_colour(1))
-                                            .style(LineStyle::dashed_loose())
-                                            .width(1.5),
+                                        Line::new("current", PlotPoints::from(now.clone()))
+                                            .color(auto_colour(0))
+                                            .width(2.0),
                                     );
-                                }
-                                plot.vline(VLine::new("pose", marker).color(egui::Color32::GRAY));
-                                for f in &current.failures {
+                                    if let Some(b) = &before {
+                                        plot.line(
+                                            Line::new("baseline", PlotPoints::from(b.clone()))
+                                                .color(auto_colour(1))
+                                                .style(LineStyle::dashed_loose())
+                                                .width(1.5),
+                                        );
+                                    }
                                     plot.vline(
-                                        VLine::new("locks", input(motion, f.failed_at))
-                                            .color(egui::Color32::RED),
+                                        VLine::new("pose", marker).color(egui::Color32::GRAY),
                                     );
-                                }
-                            });
+                                    for f in &current.failures {
+                                        plot.vline(
+                                            VLine::new("locks", input(motion, f.failed_at))
+                                                .color(egui::Color32::RED),
+                                        );
+                                    }
+                                });
+                        });
                     }
                 });
             }

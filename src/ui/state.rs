@@ -166,6 +166,8 @@ pub struct UiState {
     pub camera_ortho_height: Option<f32>,
     /// The standard view last chosen (its name; empty = none since the camera was moved).
     pub standard_view: String,
+    /// View ▸ Frame time: the frame-time read-out in the view.
+    pub frame_time: bool,
 }
 
 impl Default for UiState {
@@ -231,6 +233,7 @@ impl Default for UiState {
             camera: None,
             camera_ortho_height: None,
             standard_view: String::new(),
+            frame_time: false,
         }
     }
 }
@@ -360,6 +363,8 @@ pub struct ViewState {
     /// scene's box and the frame's shape.
     pub view_request: Option<ViewRequest>,
     pub flight: Option<CameraFlight>,
+    /// Where the 3D view was laid out last frame (for scripted input: `bench-drag`).
+    pub view_rect: Option<eframe::egui::Rect>,
     /// The study the Study window edits.
     pub study: super::study_ui::StudyDraft,
 }
@@ -375,6 +380,7 @@ impl ViewState {
             drag: None,
             view_request: None,
             flight: None,
+            view_rect: None,
             study: super::study_ui::StudyDraft::default(),
         }
     }

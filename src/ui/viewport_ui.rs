@@ -203,6 +203,7 @@ pub(crate) fn viewport_ui(
     let to_local = |p: egui::Pos2| Vec2::new(p.x - rect.min.x, p.y - rect.min.y);
     let scene = scene_of(view, shown);
     let points: Vec<Vec3> = scene.pickable.iter().map(|p| p.position).collect();
+    view.view_rect = Some(rect);
 
     // The camera: a standard view asked for, and the flight to it.
     if let Some(request) = view.view_request.take().or_else(|| view_keys(ui.ctx())) {
@@ -404,6 +405,21 @@ pub(crate) fn viewport_ui(
             format!("{} view{projection}", name.name()),
             egui::FontId::proportional(12.0),
             egui::Color32::from_gray(90),
+        );
+    }
+    if let Some(stats) = shown.frame_stats {
+        painter.text(
+            rect.right_top() + egui::vec2(-8.0, 24.0),
+            egui::Align2::RIGHT_TOP,
+            format!(
+                "frame {:.1} ms median ({:.0} fps), worst {:.1} ms; analysis {:.2} ms",
+                stats.p50_ms,
+                1000.0 / stats.p50_ms.max(1e-9),
+                stats.max_ms,
+                stats.solve_p50_ms
+            ),
+            egui::FontId::monospace(11.0),
+            egui::Color32::from_rgb(20, 100, 20),
         );
     }
     painter.text(
