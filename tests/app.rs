@@ -129,21 +129,8 @@ fn dragging_a_point_with_z_held_moves_it_along_z_only_and_is_one_undo_step() {
         side: Side::Left,
         point: PointId::UcaOuter,
     };
-    // Where the point is on screen: the viewport's rect and the app's camera.
-    let (start, rect) = {
-        let app = harness.state();
-        let scene = app.scene();
-        let p = scene
-            .pickable
-            .iter()
-            .find(|p| p.id == id)
-            .expect("pickable")
-            .position;
-        let rect = harness.get_by_label("3D view").rect();
-        let size = glam::Vec2::new(rect.width(), rect.height());
-        let (pixel, _) = app.view.camera.project(p, size).expect("visible");
-        (rect.min + egui::vec2(pixel.x, pixel.y), rect)
-    };
+    let start = on_screen(&harness, id);
+    let rect = harness.get_by_label("3D view").rect();
     assert!(rect.contains(start));
     harness.hover_at(start);
     harness.run();

@@ -473,3 +473,21 @@ fn ctrl_c_stops_an_optimisation_and_keeps_its_front() {
     let table = std::fs::read_to_string(&front).expect("front written");
     assert!(table.lines().count() >= 2, "{table}");
 }
+
+#[test]
+fn bench_drag_refuses_bad_options_before_opening_a_window() {
+    let unknown = hardpoint(&["bench-drag", "default", "--point", "no_such_point"]);
+    assert_eq!(unknown.status.code(), Some(2));
+    assert!(stderr(&unknown).contains("no_such_point"), "{}", stderr(&unknown));
+    // A point the front axle does not have (the default front is a double wishbone).
+    let absent = hardpoint(&["bench-drag", "default", "--point", "strut_top"]);
+    assert_eq!(absent.status.code(), Some(2));
+    assert!(stderr(&absent).contains("strut_top"), "{}", stderr(&absent));
+    for size in ["100x100", "1440", "wide"] {
+        let bad = hardpoint(&["bench-drag", "default", "--size", size]);
+        assert_eq!(bad.status.code(), Some(2), "{size}");
+        assert!(stderr(&bad).contains(size), "{size}: {}", stderr(&bad));
+    }
+    let frames = hardpoint(&["bench-drag", "default", "--frames", "3"]);
+    assert_eq!(frames.status.code(), Some(2));
+}

@@ -10,18 +10,7 @@ fn default_design() -> Design {
 }
 
 fn scene(design: &Design, travel: f64, options: &SceneOptions) -> Scene {
-    let both = [AxlePosition::Front, AxlePosition::Rear];
-    let solved =
-        hardpoint::analysis::pose_axles(design, &both, Motion::Bump, travel).expect("poses");
-    let posed: Vec<PosedAxle<'_>> = solved
-        .iter()
-        .map(|(model, step)| PosedAxle {
-            model,
-            step: *step,
-            deflected: None,
-        })
-        .collect();
-    Scene::build(&posed, options)
+    posed_scene(design, Motion::Bump, travel, options).0
 }
 
 fn find(scene: &Scene, axle: AxlePosition, side: Side, point: PointId) -> Pickable {
