@@ -478,7 +478,11 @@ fn ctrl_c_stops_an_optimisation_and_keeps_its_front() {
 fn bench_drag_refuses_bad_options_before_opening_a_window() {
     let unknown = hardpoint(&["bench-drag", "default", "--point", "no_such_point"]);
     assert_eq!(unknown.status.code(), Some(2));
-    assert!(stderr(&unknown).contains("no_such_point"), "{}", stderr(&unknown));
+    assert!(
+        stderr(&unknown).contains("no_such_point"),
+        "{}",
+        stderr(&unknown)
+    );
     // A point the front axle does not have (the default front is a double wishbone).
     let absent = hardpoint(&["bench-drag", "default", "--point", "strut_top"]);
     assert_eq!(absent.status.code(), Some(2));

@@ -255,6 +255,7 @@ fn all_construction(design: &Design) -> SceneOptions {
             front_view: true,
             side_view: true,
             roll_axis: true,
+            ackermann: true,
         },
         cg: design.vehicle.cg(),
         ..SceneOptions::default()
@@ -518,6 +519,61 @@ fn the_car_fills_most_of_the_frame_in_every_standard_view_whatever_its_centres()
                 fill >= 0.6,
                 "{name} {view:?}: the car fills {:.0} %",
                 fill * 100.0
+            );
+        }
+    }
+}
+
+#[test]
+fn the_ackermann_construction_draws_each_wheel_axis_at_its_toe_to_the_rear_axle_line() {
+    for (name, design) in presets() {
+        for rack in [0.03, -0.02] {
+            let options = SceneOptions {
+                construction: Construction {
+                    ackermann: true,
+                    ..Construction::default()
+                },
+                ..SceneOptions::default()
+            };
+            let (scene, steps) = posed_scene(&design, Motion::Steer, rack, &options);
+            let (_, step) = steps
+                .iter()
+                .find(|(p, _)| *p == AxlePosition::Front)
+                .expect("front");
+            let lines = marks(&scene, MarkKind::WheelAxisLine, AxlePosition::Front);
+            assert_eq!(lines.len(), 2, "{name}: one axis line a wheel");
+            for line in lines {
+                let side = line.side.expect("per wheel");
+                // In the wheel's own (left) frame, pointing outboard.
+                let mut d = glam::Vec2::new(line.to.x - line.from.x, line.to.y - line.from.y);
+                if side == Side::Right {
+                    d.y = -d.y;
+                }
+                if d.y < 0.0 {
+                    d = -d;
+                }
+                let drawn_toe = f64::from(d.x.atan2(d.y));
+                let toe = match side {
+                    Side::Left => step.metrics.left.toe,
+                    Side::Right => step.metrics.right.toe,
+                };
+                assert!(
+                    (drawn_toe - toe).abs() < 1e-5,
+                    "{name} {side:?} rack {rack}: drawn {drawn_toe}, toe {toe}"
+                );
+                let rear = -design.vehicle.wheelbase as f32;
+                assert!(
+                    (line.to.x - rear).abs() < 1e-3,
+                    "{name}: the axis ends on the rear axle's line, at x = {}",
+                    line.to.x
+                );
+            }
+            assert!(
+                scene
+                    .labels
+                    .iter()
+                    .any(|l| l.text.starts_with("steer deg: inner")),
+                "{name}: the angles are labelled"
             );
         }
     }

@@ -182,6 +182,8 @@ pub enum ShowChoice {
     FrontView,
     SideView,
     RollAxis,
+    /// With `--rack`: each front wheel's axis to the rear axle's line, the steer angles.
+    Ackermann,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

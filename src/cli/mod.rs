@@ -365,6 +365,7 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
             ShowChoice::FrontView => construction.front_view = true,
             ShowChoice::SideView => construction.side_view = true,
             ShowChoice::RollAxis => construction.roll_axis = true,
+            ShowChoice::Ackermann => construction.ackermann = true,
         }
     }
     let solved = crate::analysis::pose_axles(&design, &axles, motion, to_si(motion, value))

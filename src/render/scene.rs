@@ -49,6 +49,8 @@ pub struct Construction {
     pub side_view: bool,
     /// The roll axis through the front and rear roll centres.
     pub roll_axis: bool,
+    /// Steered (the rack off centre): the top-view Ackermann construction of the front axle.
+    pub ackermann: bool,
 }
 
 /// A bushing to draw: where it is and its local x axis (vehicle frame, m).
@@ -119,6 +121,9 @@ pub enum MarkKind {
     SideViewCentre,
     /// The sprung CG (a point).
     CentreOfGravity,
+    /// Top view: a steered front wheel's axis, from its wheel centre to where it meets the
+    /// rear axle's line (Ackermann: both meet there, at the turn centre).
+    WheelAxisLine,
 }
 
 /// A construction line (or point) of one axle, in the vehicle frame (m).
@@ -451,6 +456,12 @@ impl Scene {
             {
                 roll_centres.push(rc);
             }
+            if axle.deflected.is_none()
+                && options.construction.ackermann
+                && axle.model.position() == AxlePosition::Front
+            {
+                scene.ackermann(axle, posed);
+            }
         }
         if options.construction.roll_axis && roll_centres.len() == 2 {
             let (a, b) = (roll_centres[0], roll_centres[1]);
@@ -722,6 +733,53 @@ impl Scene {
             }
         }
         roll_centre
+    }
+
+    /// The top-view Ackermann construction of a steered front axle: each wheel's axis from its
+    /// centre to the rear axle's line (X = −wheelbase), and the steer angles labelled (inner,
+    /// outer, and the ideal outer, `cot δo − cot δi = t / l`, CONVENTIONS.md).
+    fn ackermann(&mut self, axle: &PosedAxle<'_>, posed: &[(Side, PosedCorner); 2]) {
+        let m = &axle.step.metrics.axle;
+        if (m.steer_left.abs() + m.steer_right.abs()) < 1e-4 {
+            return;
+        }
+        let rear_x = -(axle.model.context().wheelbase as f32);
+        for (side, corner) in posed {
+            let (wc, spin) = (v3(corner.wheel_center), v3(corner.spin_axis));
+            let d = glam::Vec2::new(spin.x, spin.y);
+            if d.x.abs() < 1e-6 {
+                continue;
+            }
+            // wc + t d reaches X = rear_x; t beyond 50 m (nearly straight ahead) is cut there.
+            let t = ((rear_x - wc.x) / d.x).clamp(-50.0, 50.0);
+            let meet = Vec3::new(wc.x + t * d.x, wc.y + t * d.y, wc.z);
+            self.overlay_line(wc, meet, Palette::steer_axis());
+            self.mark(
+                MarkKind::WheelAxisLine,
+                AxlePosition::Front,
+                Some(*side),
+                wc,
+                meet,
+            );
+        }
+        let turning_left = m.steer_left + m.steer_right > 0.0;
+        let (inner, outer) = if turning_left {
+            (m.steer_left, m.steer_right)
+        } else {
+            (-m.steer_right, -m.steer_left)
+        };
+        let ideal = m
+            .ackermann_ideal_outer
+            .map_or(String::new(), |o| format!(" (ideal {:.2})", o.to_degrees()));
+        let centre = 0.5 * (v3(posed[0].1.wheel_center) + v3(posed[1].1.wheel_center));
+        self.value_label(
+            format!(
+                "steer deg: inner {:.2}, outer {:.2}{ideal}",
+                inner.to_degrees(),
+                outer.to_degrees()
+            ),
+            centre,
+        );
     }
 
     /// The side view of one corner: reaction point → SVIC for braking (and drive, where the

@@ -114,6 +114,7 @@ pub(crate) fn menu_ui(
             ui.checkbox(&mut view.ui.front_view, "Front-view ICs and roll centre");
             ui.checkbox(&mut view.ui.side_view, "Side-view IC and anti line");
             ui.checkbox(&mut view.ui.roll_axis, "Roll axis");
+            ui.checkbox(&mut view.ui.ackermann, "Ackermann (steer, top view)");
             ui.checkbox(&mut view.ui.labels, "Labels");
             ui.checkbox(&mut view.ui.hide_wheels, "Hide wheels");
             ui.checkbox(&mut view.ui.frame_time, "Frame time");

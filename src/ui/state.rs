@@ -124,6 +124,8 @@ pub struct UiState {
     pub front_view: bool,
     pub side_view: bool,
     pub roll_axis: bool,
+    /// The top-view Ackermann construction (in steer).
+    pub ackermann: bool,
     pub labels: bool,
     pub hide_wheels: bool,
     /// The step (mm) a Ctrl-drag snaps dragged coordinates to (0 = off).
@@ -208,6 +210,7 @@ impl Default for UiState {
             front_view: false,
             side_view: false,
             roll_axis: false,
+            ackermann: true,
             labels: false,
             hide_wheels: false,
             snap_mm: 1.0,
@@ -246,6 +249,7 @@ impl UiState {
             front_view: self.front_view,
             side_view: self.side_view,
             roll_axis: self.roll_axis,
+            ackermann: self.ackermann && self.motion == MotionChoice::Steer,
         }
     }
 }
