@@ -200,7 +200,7 @@ fn labels_name_every_point_when_on() {
 
 use hardpoint::kinematics::SweepStep;
 use hardpoint::metric::MetricId;
-use hardpoint::render::labels::{bitmap_measure, place};
+use hardpoint::render::labels::{font_measure, place};
 use hardpoint::render::scene::{LabelKind, Mark, MarkKind};
 use hardpoint::render::{Camera, StandardView};
 
@@ -415,7 +415,7 @@ fn labels_never_overlap_and_never_name_hidden_or_off_screen_points() {
                 size,
                 &scene.wheels,
                 &[],
-                &bitmap_measure,
+                &font_measure,
             );
             assert!(!placed.is_empty(), "{name} {view:?}: some labels");
             for (i, a) in placed.iter().enumerate() {
@@ -447,7 +447,7 @@ fn labels_never_overlap_and_never_name_hidden_or_off_screen_points() {
             size,
             &scene.wheels,
             &[],
-            &bitmap_measure,
+            &font_measure,
         );
         let labelled_right = placed.iter().any(|p| {
             matches!(p.label.kind, LabelKind::Point(id) if id.side == Side::Right && id.point == PointId::LcaOuter)
@@ -477,7 +477,7 @@ fn a_far_off_centre_is_pinned_to_the_frame_edge_pointing_at_it() {
         size,
         &scene.wheels,
         &[],
-        &bitmap_measure,
+        &font_measure,
     );
     let pinned: Vec<_> = placed.iter().filter(|p| p.toward.is_some()).collect();
     assert!(!pinned.is_empty(), "some centre is pinned");

@@ -1,9 +1,12 @@
 //! Where labels go ([`place`]: never over each other, never for a point that is off screen
 //! or hidden behind a tyre; a value whose point is off screen pinned to the frame's edge with
-//! the way to it), and stamping them into an offscreen image with a built-in 5×7 bitmap font
-//! (the HD44780 character-LCD glyphs), so headless PNGs carry labels without a font library.
-//! The interactive view draws the same placement with egui's fonts.
+//! the way to it), and stamping them into an offscreen image in the app's own monospace face
+//! (Hack, rasterised with ab_glyph), so `render`'s PNGs read like the window. The interactive
+//! view draws the same placement with egui.
 
+use std::sync::OnceLock;
+
+use ab_glyph::{Font, FontRef, PxScale, ScaleFont};
 use glam::{Vec2, Vec3};
 
 use super::camera::{Camera, Projection};
@@ -34,11 +37,6 @@ impl Placed<'_> {
 
 /// How big a text is: (width, height) in pixels.
 pub type Measure<'m> = &'m dyn Fn(&str) -> Vec2;
-
-/// The bitmap font's measure (with its one-pixel halo).
-pub fn bitmap_measure(text: &str) -> Vec2 {
-    Vec2::new((text.chars().count() as f32 * ADVANCE as f32) + 2.0, 9.0)
-}
 
 /// Inset of a pinned value from the frame's edge (px).
 const EDGE: f32 = 12.0;
@@ -124,94 +122,82 @@ fn hidden(camera: &Camera, point: Vec3, wheels: &[Wheel]) -> bool {
     wheels.iter().any(|w| w.blocks(eye, point))
 }
 
-/// Glyph rows, top to bottom, five bits each (bit 4 = leftmost column).
-fn glyph(c: char) -> [u8; 7] {
-    match c.to_ascii_uppercase() {
-        'A' => [0x0E, 0x11, 0x11, 0x11, 0x1F, 0x11, 0x11],
-        'B' => [0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E],
-        'C' => [0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E],
-        'D' => [0x1C, 0x12, 0x11, 0x11, 0x11, 0x12, 0x1C],
-        'E' => [0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x1F],
-        'F' => [0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10],
-        'G' => [0x0E, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0F],
-        'H' => [0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11],
-        'I' => [0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E],
-        'J' => [0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C],
-        'K' => [0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11],
-        'L' => [0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1F],
-        'M' => [0x11, 0x1B, 0x15, 0x15, 0x11, 0x11, 0x11],
-        'N' => [0x11, 0x11, 0x19, 0x15, 0x13, 0x11, 0x11],
-        'O' => [0x0E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E],
-        'P' => [0x1E, 0x11, 0x11, 0x1E, 0x10, 0x10, 0x10],
-        'Q' => [0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D],
-        'R' => [0x1E, 0x11, 0x11, 0x1E, 0x14, 0x12, 0x11],
-        'S' => [0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E],
-        'T' => [0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04],
-        'U' => [0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E],
-        'V' => [0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04],
-        'W' => [0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A],
-        'X' => [0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11],
-        'Y' => [0x11, 0x11, 0x11, 0x0A, 0x04, 0x04, 0x04],
-        'Z' => [0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F],
-        '0' => [0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E],
-        '1' => [0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E],
-        '2' => [0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F],
-        '3' => [0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E],
-        '4' => [0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02],
-        '5' => [0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E],
-        '6' => [0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E],
-        '7' => [0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08],
-        '8' => [0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E],
-        '9' => [0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C],
-        '_' => [0, 0, 0, 0, 0, 0, 0x1F],
-        '-' => [0, 0, 0, 0x1F, 0, 0, 0],
-        '.' => [0, 0, 0, 0, 0, 0x0C, 0x0C],
-        '%' => [0x18, 0x19, 0x02, 0x04, 0x08, 0x13, 0x03],
-        ':' => [0, 0x0C, 0x0C, 0, 0x0C, 0x0C, 0],
-        ',' => [0, 0, 0, 0, 0x0C, 0x04, 0x08],
-        '(' => [0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02],
-        ')' => [0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08],
-        '<' => [0x02, 0x04, 0x08, 0x10, 0x08, 0x04, 0x02],
-        '>' => [0x08, 0x04, 0x02, 0x01, 0x02, 0x04, 0x08],
-        '^' => [0x04, 0x0A, 0x11, 0, 0, 0, 0],
-        _ => [0; 7],
-    }
+/// The label font: Hack, the monospace face egui draws the app's labels with, so the view and
+/// `render`'s images read alike.
+fn font() -> Option<&'static FontRef<'static>> {
+    static FONT: OnceLock<Option<FontRef<'static>>> = OnceLock::new();
+    FONT.get_or_init(|| FontRef::try_from_slice(epaint_default_fonts::HACK_REGULAR).ok())
+        .as_ref()
 }
 
-/// Pixels per font dot.
-const SCALE: i32 = 1;
-/// Advance per character (5 columns and a gap), in dots.
-const ADVANCE: i32 = 6;
+/// Label text size (px).
+const TEXT_PX: f32 = 13.0;
 
-/// Stamps `text` with its top-left corner at `at` (pixels), dark on a white halo.
+/// A text's box in `render`'s images (with its one-pixel halo on each side).
+pub fn font_measure(text: &str) -> Vec2 {
+    let Some(font) = font() else {
+        return Vec2::ZERO;
+    };
+    let scaled = font.as_scaled(PxScale::from(TEXT_PX));
+    let width: f32 = text
+        .chars()
+        .map(|c| scaled.h_advance(font.glyph_id(c)))
+        .sum();
+    Vec2::new(
+        width.ceil() + 2.0,
+        (scaled.ascent() - scaled.descent()).ceil() + 2.0,
+    )
+}
+
+/// Stamps `text` with its box's top-left corner at `at` (pixels): dark anti-aliased glyphs
+/// on the box filled 85 % white, as the app draws its labels, so text reads over anything.
 pub(crate) fn stamp_text(image: &mut RgbaImage, at: Vec2, text: &str) {
-    let (w, h) = (image.width as i32, image.height as i32);
-    let mut put = |x: i32, y: i32, value: u8| {
-        if (0..w).contains(&x) && (0..h).contains(&y) {
-            let i = ((y * w + x) * 4) as usize;
-            image.pixels[i..i + 3].copy_from_slice(&[value, value, value]);
+    let Some(font) = font() else {
+        return;
+    };
+    let size = font_measure(text);
+    let (w, h) = (size.x as usize, size.y as usize);
+    let scaled = font.as_scaled(PxScale::from(TEXT_PX));
+    // The glyphs' coverage over the text box (0..1).
+    let mut alpha = vec![0.0f32; w * h];
+    let mut x = 1.0;
+    for c in text.chars() {
+        let id = font.glyph_id(c);
+        let glyph = id.with_scale_and_position(TEXT_PX, ab_glyph::point(x, 1.0 + scaled.ascent()));
+        x += scaled.h_advance(id);
+        if let Some(outlined) = font.outline_glyph(glyph) {
+            let bounds = outlined.px_bounds();
+            outlined.draw(|gx, gy, coverage| {
+                let px = bounds.min.x as i64 + i64::from(gx);
+                let py = bounds.min.y as i64 + i64::from(gy);
+                if (0..w as i64).contains(&px) && (0..h as i64).contains(&py) {
+                    let a = &mut alpha[py as usize * w + px as usize];
+                    *a = a.max(coverage.clamp(0.0, 1.0));
+                }
+            });
+        }
+    }
+    let coverage = |x: i64, y: i64| -> f32 {
+        if (0..w as i64).contains(&x) && (0..h as i64).contains(&y) {
+            alpha[y as usize * w + x as usize]
+        } else {
+            0.0
         }
     };
-    let origin = (at.x.round() as i32, at.y.round() as i32);
-    for pass in [255u8, 20] {
-        for (k, c) in text.chars().enumerate() {
-            let rows = glyph(c);
-            for (row, bits) in rows.iter().enumerate() {
-                for col in 0..5 {
-                    if bits & (0x10 >> col) == 0 {
-                        continue;
-                    }
-                    let x = origin.0 + (k as i32 * ADVANCE + col) * SCALE;
-                    let y = origin.1 + row as i32 * SCALE;
-                    if pass == 255 {
-                        // The halo: the dot's neighbours in white, so text reads over anything.
-                        for (dx, dy) in [(-1, 0), (1, 0), (0, -1), (0, 1)] {
-                            put(x + dx, y + dy, pass);
-                        }
-                    } else {
-                        put(x, y, pass);
-                    }
-                }
+    let (iw, ih) = (i64::from(image.width), i64::from(image.height));
+    let origin = (at.x.round() as i64, at.y.round() as i64);
+    for y in 0..h as i64 {
+        for x in 0..w as i64 {
+            let (px, py) = (origin.0 + x, origin.1 + y);
+            if !((0..iw).contains(&px) && (0..ih).contains(&py)) {
+                continue;
+            }
+            let (halo, ink) = (0.85, coverage(x, y));
+            let i = ((py * iw + px) * 4) as usize;
+            for channel in &mut image.pixels[i..i + 3] {
+                let under = f32::from(*channel);
+                let lit = under + (255.0 - under) * halo;
+                *channel = (lit + (20.0 - lit) * ink).round().clamp(0.0, 255.0) as u8;
             }
         }
     }
@@ -226,7 +212,7 @@ pub(crate) fn stamp_labels(
     camera: &Camera,
 ) {
     let size = Vec2::new(image.width as f32, image.height as f32);
-    for placed in place(labels, camera, size, wheels, &[], &bitmap_measure) {
+    for placed in place(labels, camera, size, wheels, &[], &font_measure) {
         let text = match placed.toward {
             Some(w) if w.x.abs() >= w.y.abs() && w.x > 0.0 => format!("{} >", placed.label.text),
             Some(w) if w.x.abs() >= w.y.abs() => format!("< {}", placed.label.text),
@@ -234,7 +220,7 @@ pub(crate) fn stamp_labels(
             Some(_) => format!("{} ^", placed.label.text),
             None => placed.label.text.clone(),
         };
-        stamp_text(image, placed.at + Vec2::ONE, &text);
+        stamp_text(image, placed.at, &text);
     }
 }
 
@@ -242,31 +228,55 @@ pub(crate) fn stamp_labels(
 mod tests {
     use super::*;
 
+    fn grey(width: u32, height: u32) -> RgbaImage {
+        RgbaImage {
+            width,
+            height,
+            pixels: vec![128; (width * height * 4) as usize],
+        }
+    }
+
     #[test]
-    fn stamps_dark_glyph_dots_inside_the_image_only() {
-        let mut image = RgbaImage {
-            width: 40,
-            height: 12,
-            pixels: vec![128; 40 * 12 * 4],
-        };
-        stamp_text(&mut image, Vec2::new(2.0, 2.0), "L1");
-        let dark = image.pixels.chunks(4).filter(|p| p[0] == 20).count();
-        assert_eq!(dark, 11 + 10, "L has 11 dots, 1 has 10");
-        // Clipped at the edge: at (35, 8) in a 40×12 image the first W shows its five columns
-        // and its top four rows, nothing of the rest; far outside nothing is drawn.
-        let visible_w: u32 = glyph('W')[..4].iter().map(|row| row.count_ones()).sum();
-        stamp_text(&mut image, Vec2::new(35.0, 8.0), "WWW");
-        let dark_after = image.pixels.chunks(4).filter(|p| p[0] == 20).count();
-        assert_eq!(
-            dark_after,
-            dark + visible_w as usize,
-            "only the visible part is drawn"
-        );
-        stamp_text(&mut image, Vec2::new(-100.0, -100.0), "X");
-        let dark_outside = image.pixels.chunks(4).filter(|p| p[0] == 20).count();
-        assert_eq!(
-            dark_outside, dark_after,
-            "nothing drawn from outside the image"
-        );
+    fn stamps_dark_glyphs_on_a_halo_inside_their_box_and_the_image_only() {
+        let mut image = grey(120, 30);
+        let at = Vec2::new(4.0, 4.0);
+        stamp_text(&mut image, at, "RC 65 mm");
+        let size = font_measure("RC 65 mm");
+        assert!(size.x > 40.0 && size.y >= TEXT_PX, "{size}");
+        let (mut dark, mut light) = (0, 0);
+        for y in 0..30u32 {
+            for x in 0..120u32 {
+                let v = image.pixels[((y * 120 + x) * 4) as usize];
+                let inside = (x as f32) >= at.x - 0.5
+                    && (x as f32) < at.x + size.x + 0.5
+                    && (y as f32) >= at.y - 0.5
+                    && (y as f32) < at.y + size.y + 0.5;
+                if v != 128 {
+                    assert!(inside, "({x}, {y}) changed outside the text's box");
+                }
+                if v < 60 {
+                    dark += 1;
+                }
+                if v > 200 {
+                    light += 1;
+                }
+            }
+        }
+        assert!(dark > 40, "glyph ink: {dark} pixels");
+        assert!(light > dark, "on a light box: {light} light pixels");
+        // Clipped at the edges, nothing drawn from outside.
+        let mut edge = grey(20, 10);
+        stamp_text(&mut edge, Vec2::new(12.0, 4.0), "WWW");
+        stamp_text(&mut edge, Vec2::new(-500.0, -500.0), "X");
+        assert!(edge.pixels.chunks(4).any(|p| p[0] != 128));
+    }
+
+    #[test]
+    fn wider_text_measures_wider_and_every_label_character_has_a_glyph() {
+        assert!(font_measure("lca_outer").x > font_measure("lca").x);
+        let font = font().expect("the bundled face parses");
+        for c in "abcdefghijklmnopqrstuvwxyz0123456789_-.:%(),<>^ ".chars() {
+            assert_ne!(font.glyph_id(c).0, 0, "{c:?} has a glyph");
+        }
     }
 }
