@@ -189,6 +189,8 @@ pub enum ShowChoice {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum WheelsChoice {
     Solid,
+    /// See-through: each tyre's and rim's circles.
+    Outline,
     Hidden,
 }
 

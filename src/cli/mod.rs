@@ -386,6 +386,7 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
         &SceneOptions {
             construction,
             hide_wheels: a.wheels == args::WheelsChoice::Hidden,
+            outline_wheels: a.wheels == args::WheelsChoice::Outline,
             labels: a.labels,
             cg: design.vehicle.cg(),
             ..SceneOptions::default()

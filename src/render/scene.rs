@@ -71,6 +71,8 @@ pub struct SceneOptions {
     pub labels: bool,
     /// Leave out the wheels (to see the links in a side view).
     pub hide_wheels: bool,
+    /// Draw the tyres as outlines (see-through; they hide nothing).
+    pub outline_wheels: bool,
     /// Points of a constraint that cannot be met, drawn red and larger.
     pub flagged: [Option<PointRef>; 2],
     /// The sprung CG (vehicle frame, m), where the design gives it: marked in the side view
@@ -262,6 +264,12 @@ impl Palette {
     fn damper() -> [f32; 4] {
         srgb(0.18, 0.18, 0.20)
     }
+    fn rod() -> [f32; 4] {
+        srgb(0.80, 0.82, 0.85)
+    }
+    fn frame() -> [f32; 4] {
+        srgb(0.62, 0.63, 0.66)
+    }
     fn knuckle() -> [f32; 4] {
         srgb(0.72, 0.42, 0.18)
     }
@@ -319,7 +327,8 @@ impl Palette {
 }
 
 const JOINT_RADIUS: f32 = 0.014;
-const LINK_RADIUS: f32 = 0.008;
+/// Arm legs and links: tubes of 22 mm.
+const LINK_RADIUS: f32 = 0.011;
 const TYRE_WIDTH: f32 = 0.2;
 
 fn v3(p: DVec3) -> Vec3 {
@@ -371,6 +380,73 @@ impl Scene {
             position: b.to_array(),
             color,
         });
+    }
+
+    /// A coil spring from seat to seat: a helix of 6 turns, 35 mm in radius, of 8 mm wire,
+    /// with the closed end coils flat on the seats.
+    fn coil(&mut self, lower: Vec3, upper: Vec3) {
+        let axis = upper - lower;
+        let length = axis.length();
+        if length < 1e-4 || !length.is_finite() {
+            return;
+        }
+        let along = axis / length;
+        let (u, w) = (
+            along.any_orthonormal_vector(),
+            along.cross(along.any_orthonormal_vector()),
+        );
+        let (turns, per_turn, radius) = (6usize, 14usize, 0.035f32);
+        let at = |k: usize| {
+            let t = k as f32 / per_turn as f32;
+            let angle = t * std::f32::consts::TAU;
+            lower
+                + along * (length * t / turns as f32)
+                + (u * angle.cos() + w * angle.sin()) * radius
+        };
+        for k in 0..turns * per_turn {
+            self.rod(at(k), at(k + 1), 0.004, Palette::spring());
+        }
+    }
+
+    /// A damper: its body (the lower 55 %, 22 mm in radius) and its piston rod (8 mm).
+    fn damper(&mut self, lower: Vec3, upper: Vec3) {
+        let split = lower + (upper - lower) * 0.55;
+        self.rod(lower, split, 0.022, Palette::damper());
+        self.rod(split, upper, 0.008, Palette::rod());
+    }
+
+    /// A simple pick-up frame between the body-side points of both corners: each arm's pivot
+    /// axis, the uprights between the lower and upper arms' pivots, and cross members joining
+    /// the left and right pivots.
+    fn frame(&mut self, posed: &[(Side, PosedCorner); 2]) {
+        let point = |c: &PosedCorner, id: PointId| {
+            c.points.iter().find(|p| p.id == id).map(|p| v3(p.position))
+        };
+        let pairs = [
+            (PointId::LcaFront, PointId::LcaRear),
+            (PointId::UcaFront, PointId::UcaRear),
+            (PointId::LcaFront, PointId::UcaFront),
+            (PointId::LcaRear, PointId::UcaRear),
+            (PointId::LcaFront, PointId::StrutTop),
+        ];
+        for (_, corner) in posed {
+            for (a, b) in pairs {
+                if let (Some(a), Some(b)) = (point(corner, a), point(corner, b)) {
+                    self.rod(a, b, 0.005, Palette::frame());
+                }
+            }
+        }
+        for id in [
+            PointId::LcaFront,
+            PointId::LcaRear,
+            PointId::UcaFront,
+            PointId::UcaRear,
+            PointId::StrutTop,
+        ] {
+            if let (Some(l), Some(r)) = (point(&posed[0].1, id), point(&posed[1].1, id)) {
+                self.rod(l, r, 0.005, Palette::frame());
+            }
+        }
     }
 
     /// A construction line, over the parts.
@@ -439,6 +515,7 @@ impl Scene {
             for (side, corner) in posed {
                 scene.corner(axle.model.position(), *side, corner, options);
             }
+            scene.frame(posed);
             if axle.model.position() == AxlePosition::Front {
                 // The steering rack joins the two tie-rod inner points.
                 let inner = |c: &PosedCorner| {
@@ -536,16 +613,38 @@ impl Scene {
             self.rod(wc, v3(*p), 0.011, Palette::knuckle());
         }
         if let Some((upper, lower)) = corner.spring {
-            self.rod(v3(lower), v3(upper), 0.030, Palette::spring());
+            self.coil(v3(lower), v3(upper));
         }
         if let Some((upper, lower)) = corner.damper {
-            self.rod(v3(lower), v3(upper), 0.012, Palette::damper());
+            self.damper(v3(lower), v3(upper));
         }
         // The wheel: a tyre of the loaded radius, and a rim proud of both faces.
         let spin = v3(corner.spin_axis).normalize_or_zero();
         let radius = corner.tyre_radius as f32;
         let half = spin * (TYRE_WIDTH * 0.5);
-        if !options.hide_wheels {
+        if !options.hide_wheels && options.outline_wheels {
+            // See-through: each face's tyre and rim circles, and the tread's edges.
+            let (u, w) = (
+                spin.any_orthonormal_vector(),
+                spin.cross(spin.any_orthonormal_vector()),
+            );
+            let at = |face: Vec3, r: f32, k: usize| {
+                let t = k as f32 / 36.0 * std::f32::consts::TAU;
+                wc + face + (u * t.cos() + w * t.sin()) * r
+            };
+            for face in [-half, half] {
+                for r in [radius, radius * 0.62] {
+                    for k in 0..36 {
+                        let (a, b) = (at(face, r, k), at(face, r, k + 1));
+                        self.line(a, b, Palette::tyre());
+                    }
+                }
+            }
+            for k in (0..36).step_by(6) {
+                let (a, b) = (at(-half, radius, k), at(half, radius, k));
+                self.line(a, b, Palette::tyre());
+            }
+        } else if !options.hide_wheels {
             self.wheels.push(Wheel {
                 centre: wc,
                 axis: spin,

@@ -128,6 +128,8 @@ pub struct UiState {
     pub ackermann: bool,
     pub labels: bool,
     pub hide_wheels: bool,
+    /// Tyres drawn as outlines (see-through).
+    pub outline_wheels: bool,
     /// The step (mm) a Ctrl-drag snaps dragged coordinates to (0 = off).
     pub snap_mm: f64,
     /// Edit left and right together (the right corner mirrors the left).
@@ -213,6 +215,7 @@ impl Default for UiState {
             ackermann: true,
             labels: false,
             hide_wheels: false,
+            outline_wheels: false,
             snap_mm: 1.0,
             symmetric: true,
             recent: Vec::new(),

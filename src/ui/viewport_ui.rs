@@ -66,6 +66,7 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
             hovered: view.hovered,
             labels: view.ui.labels,
             hide_wheels: view.ui.hide_wheels,
+            outline_wheels: view.ui.outline_wheels,
             flagged: flagged_points(shown),
             cg: shown.design.vehicle.cg(),
         },
