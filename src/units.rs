@@ -234,6 +234,22 @@ impl Unit {
     }
 }
 
+/// The 1-2-5 step (1, 2 or 5 × 10ⁿ) at or above `value` (> 0): plot ticks and scale bars.
+pub fn step_125_at_least(value: f64) -> f64 {
+    let decade = 10f64.powf(value.log10().floor());
+    let m = value / decade;
+    decade
+        * if m <= 1.0 + 1e-9 {
+            1.0
+        } else if m <= 2.0 + 1e-9 {
+            2.0
+        } else if m <= 5.0 + 1e-9 {
+            5.0
+        } else {
+            10.0
+        }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -894,3 +894,27 @@ fn new_or_open_asks_whether_to_keep_the_baseline() {
     assert!(harness.state().baseline.is_none());
     assert!(harness.state().baseline_question.is_none());
 }
+
+#[test]
+fn a_plot_exports_as_svg_with_its_curve_and_the_baseline() {
+    let dir = std::env::temp_dir().join(format!("hardpoint-plot-svg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("camber.svg");
+    let mut harness = harness();
+    let target = file.clone();
+    harness.state_mut().picker = Box::new(move |_| Some(target.clone()));
+    harness.state_mut().commands.push(Command::SetBaseline);
+    harness.run();
+    type_into_table(&mut harness, "uca_outer", 2, "470");
+    harness
+        .state_mut()
+        .commands
+        .push(Command::ExportPlotDialog(MetricId::Camber));
+    harness.run();
+    let svg = std::fs::read_to_string(&file).expect("written");
+    assert!(svg.starts_with("<svg"), "{}", &svg[..svg.len().min(80)]);
+    assert!(svg.contains("Camber (deg)") && svg.contains("Wheel travel (mm)"));
+    assert_eq!(svg.matches("<polyline").count(), 2, "current and baseline");
+    assert!(svg.contains("stroke-dasharray"), "the baseline dashed");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -41,6 +41,7 @@ pub enum Dialog {
     SaveDesign,
     ExportCsv,
     ExportPng,
+    ExportSvg,
     OpenStudy,
     SaveStudy,
 }
@@ -600,6 +601,14 @@ impl HardpointApp {
                     }
                 }
             }
+            Command::ExportPlotDialog(metric) => {
+                if let Some(path) = (self.picker)(Dialog::ExportSvg) {
+                    match self.plot_svg(metric) {
+                        Some(svg) => self.write_export(&path, svg.as_bytes()),
+                        None => self.status = format!("no {} curve to export", metric.label()),
+                    }
+                }
+            }
             Command::ExportViewDialog => {
                 if let Some(path) = (self.picker)(Dialog::ExportPng) {
                     match self.render_png(1600, 1000) {
@@ -751,6 +760,55 @@ impl HardpointApp {
         )
     }
 
+    /// One plot as the plot area shows it (the chosen axle and motion, left wheel, with the
+    /// baseline dashed), as SVG.
+    pub(crate) fn plot_svg(&self, metric: crate::metric::MetricId) -> Option<String> {
+        use crate::io::plot_svg::{SvgPlot, SvgSeries, plot_svg};
+        use crate::ui::plots_ui::{input_name, series};
+        let position = self.view.ui.table_axle.position();
+        let motion = self.view.ui.motion.motion();
+        let curve = |analysis: &crate::analysis::Analysis| {
+            let axle = analysis.axle(position)?;
+            Some(series(
+                axle.sweep(motion)?,
+                metric,
+                axle.model.static_track(),
+            ))
+        };
+        let current = curve(&self.derived.analysis)?;
+        let baseline = self
+            .study_preview
+            .as_ref()
+            .or(self.baseline.as_ref())
+            .and_then(|(_, b)| curve(&b.analysis));
+        let mut lines = vec![SvgSeries {
+            name: "current",
+            points: &current,
+            colour: "#c0392b",
+            dashed: false,
+        }];
+        if let Some(b) = &baseline {
+            lines.push(SvgSeries {
+                name: "baseline",
+                points: b,
+                colour: "#2e6fd8",
+                dashed: true,
+            });
+        }
+        let title = format!(
+            "{} axle: {}",
+            position.name(),
+            crate::ui::plot_axes::axis_name(metric.label(), metric.unit())
+        );
+        Some(plot_svg(&SvgPlot {
+            title: &title,
+            x_name: &input_name(motion),
+            y_name: metric.unit().symbol(),
+            series: &lines,
+            markers: &[(self.view.ui.pose_value, "gray")],
+        }))
+    }
+
     /// Renders the current view offscreen as PNG bytes (File ▸ Export view), through the same
     /// renderer as the `render` command.
     pub(crate) fn render_png(&self, width: u32, height: u32) -> Result<Vec<u8>, ExportError> {
@@ -849,6 +907,7 @@ fn rfd_picker(dialog: Dialog) -> Option<PathBuf> {
             .save_file(),
         Dialog::ExportCsv => base.add_filter("CSV", &["csv"]).save_file(),
         Dialog::ExportPng => base.add_filter("PNG", &["png"]).save_file(),
+        Dialog::ExportSvg => base.add_filter("SVG", &["svg"]).save_file(),
         Dialog::OpenStudy => base.add_filter("study", &["toml"]).pick_file(),
         Dialog::SaveStudy => base
             .add_filter("study", &["toml"])

@@ -9,6 +9,7 @@ pub mod hardpoint_csv;
 pub mod json;
 pub mod kc_report;
 pub mod number;
+pub mod plot_svg;
 pub mod png_image;
 pub mod presets;
 pub mod ride_json;

@@ -37,6 +37,8 @@ pub enum Command {
     ExportHardpointsDialog,
     ExportCurvesDialog,
     ExportViewDialog,
+    /// One plot (this metric, the chosen axle and motion, with the baseline) as SVG.
+    ExportPlotDialog(crate::metric::MetricId),
     Undo,
     Redo,
     /// Run the Study window's study (a DOE or NSGA-II) in the background; cancel it.

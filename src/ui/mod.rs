@@ -111,7 +111,7 @@ pub(crate) fn main_ui(
     egui::Panel::bottom("plots")
         .resizable(true)
         .default_size(300.0)
-        .show(ui, |ui| plots_ui::plots_ui(ui, view, shown));
+        .show(ui, |ui| plots_ui::plots_ui(ui, view, shown, commands));
     egui::Panel::left("table")
         .resizable(true)
         .default_size(330.0)

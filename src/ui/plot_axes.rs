@@ -5,7 +5,7 @@
 use eframe::egui;
 use egui_plot::{GridInput, GridMark, Plot};
 
-use crate::units::Unit;
+use crate::units::{Unit, step_125_at_least as nice_up};
 
 /// A name as people read it, with its unit: "Camber (deg)".
 pub(crate) fn axis_name(label: &str, unit: Unit) -> String {
@@ -20,22 +20,6 @@ pub(crate) fn axis_name(label: &str, unit: Unit) -> String {
         name.push_str(&format!(" ({symbol})"));
     }
     name
-}
-
-/// The 1-2-5 step at or above `value` (> 0).
-fn nice_up(value: f64) -> f64 {
-    let decade = 10f64.powf(value.log10().floor());
-    let m = value / decade;
-    decade
-        * if m <= 1.0 + 1e-9 {
-            1.0
-        } else if m <= 2.0 + 1e-9 {
-            2.0
-        } else if m <= 5.0 + 1e-9 {
-            5.0
-        } else {
-            10.0
-        }
 }
 
 /// Grid marks on 1-2-5 steps at least `min_px` apart, every one labelled (egui_plot labels a

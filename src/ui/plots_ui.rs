@@ -9,7 +9,7 @@ use eframe::egui;
 use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
 
 use super::plot_axes::{Stroke, auto_colour, axis_name, legend_row, with_axes};
-use super::{MotionChoice, Shown, ViewState};
+use super::{Command, MotionChoice, Shown, ViewState};
 use crate::kinematics::{Motion, Side, Sweep};
 use crate::metric::{MetricId, exists_in};
 
@@ -20,7 +20,7 @@ fn input(motion: Motion, value: f64) -> f64 {
 
 /// The (input, value) points of a metric (left wheel); undefined values break the line.
 /// `track` (m) is the axle's static track, for the roll rates.
-fn series(sweep: &Sweep, metric: MetricId, track: f64) -> Vec<[f64; 2]> {
+pub(crate) fn series(sweep: &Sweep, metric: MetricId, track: f64) -> Vec<[f64; 2]> {
     sweep
         .steps
         .iter()
@@ -43,7 +43,7 @@ pub(crate) fn value_at(points: &[[f64; 2]], x: f64) -> f64 {
 }
 
 /// The motion's input as people read it.
-fn input_name(motion: Motion) -> String {
+pub(crate) fn input_name(motion: Motion) -> String {
     let label = match motion {
         Motion::Bump => "wheel travel",
         Motion::Roll => "body roll",
@@ -62,7 +62,12 @@ pub(crate) fn plots_of(view: &mut ViewState) -> &mut Vec<MetricId> {
 }
 
 /// The plot area: a picker and the legend, then the chosen plots in a grid.
-pub(crate) fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_>) {
+pub(crate) fn plots_ui(
+    ui: &mut egui::Ui,
+    view: &mut ViewState,
+    shown: &Shown<'_>,
+    commands: &mut Vec<Command>,
+) {
     let position = view.ui.table_axle.position();
     let motion = view.ui.motion.motion();
     ui.horizontal(|ui| {
@@ -85,7 +90,7 @@ pub(crate) fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_
                 });
         });
         ui.label(format!(
-            "{} axle, left wheel, against {}",
+            "{} axle, left wheel, against {} (right-click a plot to export it)",
             position.name(),
             input_name(motion).to_lowercase()
         ));
@@ -201,6 +206,13 @@ pub(crate) fn plots_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_
                                             VLine::new("locks", input(motion, f.failed_at))
                                                 .color(egui::Color32::RED),
                                         );
+                                    }
+                                })
+                                .response
+                                .context_menu(|ui| {
+                                    if ui.button("Export plot as SVG…").clicked() {
+                                        commands.push(Command::ExportPlotDialog(metric));
+                                        ui.close();
                                     }
                                 });
                         });
