@@ -398,6 +398,24 @@ fn the_contact_patches_lie_on_the_drawn_ground_in_every_pose() {
     }
 }
 
+/// The labels of `scene` placed in a standard view fitted to it.
+fn placed_in(
+    scene: &Scene,
+    view: StandardView,
+    size: glam::Vec2,
+) -> (Camera, Vec<hardpoint::render::labels::Placed<'_>>) {
+    let camera = Camera::standard(view, scene.min, scene.max, size.x / size.y);
+    let placed = place(
+        &scene.labels,
+        &camera,
+        size,
+        &scene.wheels,
+        &[],
+        &font_measure,
+    );
+    (camera, placed)
+}
+
 #[test]
 fn labels_never_overlap_and_never_name_hidden_or_off_screen_points() {
     let size = glam::Vec2::new(1100.0, 640.0);
@@ -408,15 +426,7 @@ fn labels_never_overlap_and_never_name_hidden_or_off_screen_points() {
         };
         let (scene, _) = posed_scene(&design, Motion::Bump, 0.0, &options);
         for view in StandardView::ALL {
-            let camera = Camera::standard(view, scene.min, scene.max, size.x / size.y);
-            let placed = place(
-                &scene.labels,
-                &camera,
-                size,
-                &scene.wheels,
-                &[],
-                &font_measure,
-            );
+            let (_, placed) = placed_in(&scene, view, size);
             assert!(!placed.is_empty(), "{name} {view:?}: some labels");
             for (i, a) in placed.iter().enumerate() {
                 for b in &placed[i + 1..] {
@@ -440,15 +450,7 @@ fn labels_never_overlap_and_never_name_hidden_or_off_screen_points() {
             }
         }
         // Seen from the side, the far wheel's points behind the near tyre go unlabelled.
-        let camera = Camera::standard(StandardView::Side, scene.min, scene.max, size.x / size.y);
-        let placed = place(
-            &scene.labels,
-            &camera,
-            size,
-            &scene.wheels,
-            &[],
-            &font_measure,
-        );
+        let (_, placed) = placed_in(&scene, StandardView::Side, size);
         let labelled_right = placed.iter().any(|p| {
             matches!(p.label.kind, LabelKind::Point(id) if id.side == Side::Right && id.point == PointId::LcaOuter)
         });
