@@ -11,14 +11,7 @@ fn render(c: &mut Criterion) {
     let design = hardpoint::io::presets::default_design().expect("default design");
     let both = [AxlePosition::Front, AxlePosition::Rear];
     let solved = hardpoint::analysis::pose_axles(&design, &both, Motion::Bump, 0.0).expect("poses");
-    let posed: Vec<PosedAxle<'_>> = solved
-        .iter()
-        .map(|(model, step)| PosedAxle {
-            model,
-            step: *step,
-            deflected: None,
-        })
-        .collect();
+    let posed = PosedAxle::kinematic(&solved);
     let options = SceneOptions::default();
     c.bench_function("scene_build/full_car", |b| {
         b.iter(|| Scene::build(black_box(&posed), &options))

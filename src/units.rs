@@ -250,6 +250,18 @@ pub fn step_125_at_least(value: f64) -> f64 {
         }
 }
 
+/// A tick's text on an axis ticked every `step`: as many decimals as the step needs (0.05 →
+/// two), so neighbouring ticks never read the same, and no "-0".
+pub fn tick_text(value: f64, step: f64) -> String {
+    let decimals = (-step.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize;
+    let value = if value.abs() < step * 1e-6 {
+        0.0
+    } else {
+        value
+    };
+    format!("{value:.decimals$}")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

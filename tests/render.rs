@@ -65,14 +65,7 @@ fn render(
     options: SceneOptions,
 ) -> Vec<u8> {
     let solved = hardpoint::analysis::pose_axles(design, axles, motion, value).expect("poses");
-    let posed: Vec<PosedAxle<'_>> = solved
-        .iter()
-        .map(|(model, step)| PosedAxle {
-            model,
-            step: *step,
-            deflected: None,
-        })
-        .collect();
+    let posed = PosedAxle::kinematic(&solved);
     let scene = Scene::build(&posed, &options);
     let camera = Camera::standard(view, scene.min, scene.max, WIDTH as f32 / HEIGHT as f32);
     let mut target =

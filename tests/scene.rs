@@ -233,14 +233,7 @@ fn posed_scene(
         .filter(|p| design.axle(*p).is_some())
         .collect();
     let solved = hardpoint::analysis::pose_axles(design, &positions, motion, input).expect("poses");
-    let posed: Vec<PosedAxle<'_>> = solved
-        .iter()
-        .map(|(model, step)| PosedAxle {
-            model,
-            step: *step,
-            deflected: None,
-        })
-        .collect();
+    let posed = PosedAxle::kinematic(&solved);
     let steps = solved
         .iter()
         .map(|(model, step)| (model.position(), *step))

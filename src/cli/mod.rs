@@ -373,14 +373,7 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
             path: path.clone(),
             source,
         })?;
-    let posed: Vec<PosedAxle<'_>> = solved
-        .iter()
-        .map(|(model, step)| PosedAxle {
-            model,
-            step: *step,
-            deflected: None,
-        })
-        .collect();
+    let posed = PosedAxle::kinematic(&solved);
     let scene = Scene::build(
         &posed,
         &SceneOptions {

@@ -5,7 +5,7 @@
 
 use std::fmt::Write as _;
 
-use crate::units::step_125_at_least;
+use crate::units::{step_125_at_least, tick_text};
 
 /// A curve: its name in the legend, its (x, y) points (NaN breaks it), its colour and dash.
 pub struct SvgSeries<'a> {
@@ -37,17 +37,6 @@ fn ticks(lo: f64, hi: f64, count: f64) -> (Vec<f64>, f64) {
     let first = (lo / step).ceil() as i64;
     let last = (hi / step).floor() as i64;
     ((first..=last).map(|k| k as f64 * step).collect(), step)
-}
-
-/// A tick's text: as many decimals as the step needs.
-fn tick_text(value: f64, step: f64) -> String {
-    let decimals = (-step.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize;
-    let value = if value.abs() < step * 1e-6 {
-        0.0
-    } else {
-        value
-    };
-    format!("{value:.decimals$}")
 }
 
 /// Escapes text for SVG.

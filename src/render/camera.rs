@@ -44,14 +44,7 @@ impl StandardView {
 
     /// By name, as the command line spells it.
     pub fn from_name(name: &str) -> Option<StandardView> {
-        Some(match name {
-            "front" => StandardView::Front,
-            "rear" => StandardView::Rear,
-            "side" => StandardView::Side,
-            "top" => StandardView::Top,
-            "iso" => StandardView::Iso,
-            _ => return None,
-        })
+        StandardView::ALL.into_iter().find(|v| v.name() == name)
     }
 }
 

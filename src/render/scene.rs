@@ -206,6 +206,20 @@ pub struct PosedAxle<'a> {
     pub deflected: Option<&'a [PosedCorner; 2]>,
 }
 
+impl<'a> PosedAxle<'a> {
+    /// Solved axles at their kinematic poses (what `analysis::pose_axles` returns).
+    pub fn kinematic(solved: &'a [(AxleModel, SweepStep)]) -> Vec<PosedAxle<'a>> {
+        solved
+            .iter()
+            .map(|(model, step)| PosedAxle {
+                model,
+                step: *step,
+                deflected: None,
+            })
+            .collect()
+    }
+}
+
 /// Everything the renderer draws.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Scene {

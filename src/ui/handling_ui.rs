@@ -5,7 +5,7 @@
 use eframe::egui;
 use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
 
-use super::plot_axes::{Stroke, auto_colour, axis_name, legend_row, with_axes};
+use super::plot_axes::{Stroke, auto_colour, capitalised, legend_row, with_axes};
 
 use super::{Shown, ViewState};
 use crate::handling::{HandlingReport, ResponsePoint, roll_per_g};
@@ -66,10 +66,7 @@ pub(crate) fn handling_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Sho
                 for (name, _, _, _) in plots {
                     ui.add_sized(
                         [width, 16.0],
-                        egui::Label::new(
-                            egui::RichText::new(axis_name(name, crate::units::Unit::Si("")))
-                                .strong(),
-                        ),
+                        egui::Label::new(egui::RichText::new(capitalised(name)).strong()),
                     );
                 }
             });

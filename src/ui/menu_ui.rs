@@ -92,8 +92,7 @@ pub(crate) fn menu_ui(
                 .into_iter()
                 .zip(["1", "Ctrl+1", "3", "7", "5"])
             {
-                let name = standard.name();
-                let title = format!("{}{} view", name[..1].to_uppercase(), &name[1..]);
+                let title = format!("{} view", super::plot_axes::capitalised(standard.name()));
                 if ui
                     .add(egui::Button::new(title).shortcut_text(key))
                     .clicked()

@@ -5,21 +5,26 @@
 use eframe::egui;
 use egui_plot::{GridInput, GridMark, Plot};
 
-use crate::units::{Unit, step_125_at_least as nice_up};
+use crate::units::{Unit, step_125_at_least as nice_up, tick_text};
 
 /// A name as people read it, with its unit: "Camber (deg)".
 pub(crate) fn axis_name(label: &str, unit: Unit) -> String {
-    let mut name: String = label
-        .chars()
-        .take(1)
-        .flat_map(char::to_uppercase)
-        .chain(label.chars().skip(1))
-        .collect();
+    let mut name = capitalised(label);
     let symbol = unit.symbol();
     if !symbol.is_empty() {
         name.push_str(&format!(" ({symbol})"));
     }
     name
+}
+
+/// `label` with its first letter upper case: "camber gain" → "Camber gain".
+pub(crate) fn capitalised(label: &str) -> String {
+    label
+        .chars()
+        .take(1)
+        .flat_map(char::to_uppercase)
+        .chain(label.chars().skip(1))
+        .collect()
 }
 
 /// Grid marks on 1-2-5 steps at least `min_px` apart, every one labelled (egui_plot labels a
@@ -55,13 +60,7 @@ pub(crate) fn nice_marks(input: &GridInput, min_px: f64) -> Vec<GridMark> {
 /// A tick's label with as many decimals as its step needs (0.05 → two), so that neighbouring
 /// ticks never read the same.
 pub(crate) fn tick_label(mark: GridMark) -> String {
-    let decimals = (-mark.step_size.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize;
-    let value = if mark.value.abs() < mark.step_size * 1e-6 {
-        0.0
-    } else {
-        mark.value
-    };
-    format!("{value:.decimals$}")
+    tick_text(mark.value, mark.step_size)
 }
 
 /// A plot with the shared axes: 1-2-5 ticks on both (or on y only, for a log-frequency x
