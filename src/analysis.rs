@@ -340,7 +340,8 @@ pub fn ride_inputs(
     RideInputError,
 > {
     use crate::kinematics::SpringSpec;
-    use crate::ride::{AntiRollBar, AxleElastics, AxleGeometry, MassData, SpringRate};
+    use crate::kinematics::{Undefined, actuation::bar_linkage};
+    use crate::ride::{AntiRollBar, AxleElastics, AxleGeometry, HeaveSpring, MassData, SpringRate};
     let mass = design.vehicle.mass.ok_or(RideInputError::NoMass)?;
     let mass_data = MassData {
         mass: mass.mass,
@@ -359,18 +360,6 @@ pub fn ride_inputs(
             SpringSpec::AtSpring(k) => SpringRate::AtSpring(k),
             SpringSpec::AtWheel(k) => SpringRate::AtWheel(k),
         };
-        let arb = e.arb.map(|arb| AntiRollBar {
-            torsional_rate: arb.bar.torsional_rate(),
-            lever_arm: arb.lever_arm,
-            motion_ratio: arb.motion_ratio,
-        });
-        elastics.push(AxleElastics {
-            unsprung_mass: e.unsprung_mass,
-            tyre_rate: e.tyre_rate,
-            spring,
-            arb,
-            damper_rate: e.damper.map(|d| d.rate),
-        });
         let solved = analysis
             .axle(position)
             .ok_or_else(|| RideInputError::Geometry {
@@ -385,6 +374,43 @@ pub fn ride_inputs(
                 message: "no design-position step".into(),
             })?;
         let m = &step.metrics;
+        let geometry_error = |what: &str, u: Undefined| RideInputError::Geometry {
+            axle: name,
+            message: format!("{what}: {u}"),
+        };
+        // The bar's lever and motion ratio: as given, or from its points' kinematics.
+        let arb = e
+            .arb
+            .map(|arb| -> Result<AntiRollBar, RideInputError> {
+                let linkage = bar_linkage(&arb, solved.model.left(), &m.left)
+                    .map_err(|u| geometry_error("anti-roll bar", u))?;
+                Ok(AntiRollBar {
+                    torsional_rate: arb.bar.torsional_rate(),
+                    lever_arm: linkage.lever_arm,
+                    motion_ratio: linkage.motion_ratio,
+                })
+            })
+            .transpose()?;
+        let heave = e
+            .heave_rate
+            .map(|rate| -> Result<HeaveSpring, RideInputError> {
+                Ok(HeaveSpring {
+                    rate,
+                    motion_ratio: m
+                        .axle
+                        .heave_motion_ratio
+                        .map_err(|u| geometry_error("heave spring", u))?,
+                })
+            })
+            .transpose()?;
+        elastics.push(AxleElastics {
+            unsprung_mass: e.unsprung_mass,
+            tyre_rate: e.tyre_rate,
+            spring,
+            arb,
+            heave,
+            damper_rate: e.damper.map(|d| d.rate),
+        });
         let spring_mr = match (m.left.spring_motion_ratio, spring) {
             (Ok(mr), _) => mr,
             (Err(_), SpringRate::AtWheel(_)) => 1.0,

@@ -369,8 +369,8 @@ const FIELDS: &[Field] = &[
         get: |d, p| Some(round_bar(d, p)?[3]),
         set: |d, p, v| set_round_bar(d, p, 3, v),
     },
-    field!("arb", "lever_arm_mm", Unit::Mm, |d, p| elastics(d, p)?.arb?.lever_arm, elastics_mut(d, p)?.arb.as_mut()?.lever_arm),
-    field!("arb", "motion_ratio", RATIO, |d, p| elastics(d, p)?.arb?.motion_ratio, elastics_mut(d, p)?.arb.as_mut()?.motion_ratio),
+    field!("arb", "lever_arm_mm", Unit::Mm, |d, p| elastics(d, p)?.arb?.linkage?.lever_arm, elastics_mut(d, p)?.arb.as_mut()?.linkage.as_mut()?.lever_arm),
+    field!("arb", "motion_ratio", RATIO, |d, p| elastics(d, p)?.arb?.linkage?.motion_ratio, elastics_mut(d, p)?.arb.as_mut()?.linkage.as_mut()?.motion_ratio),
     field!("damper", "rate_n_s_per_m", N_S_PER_M, |d, p| elastics(d, p)?.damper?.rate, elastics_mut(d, p)?.damper.as_mut()?.rate),
     Field {
         table: "damper",

@@ -30,15 +30,18 @@ pub enum Group {
     SteerAxis,
     RollAndPitch,
     RatesAndRatios,
+    /// Rocker, pushrod, bar, heave spring and drive shaft: shown where the design has them.
+    Actuation,
 }
 
 impl Group {
     /// Every group, in readout order.
-    pub const ALL: [Group; 4] = [
+    pub const ALL: [Group; 5] = [
         Group::WheelAlignment,
         Group::SteerAxis,
         Group::RollAndPitch,
         Group::RatesAndRatios,
+        Group::Actuation,
     ];
 
     /// The heading.
@@ -48,6 +51,7 @@ impl Group {
             Group::SteerAxis => "Steer axis",
             Group::RollAndPitch => "Roll and pitch geometry",
             Group::RatesAndRatios => "Rates and ratios",
+            Group::Actuation => "Actuation and drive shaft",
         }
     }
 
@@ -77,6 +81,16 @@ impl Group {
                 AntiDrive,
             ],
             Group::RatesAndRatios => &[CamberGain, BumpSteer, SpringMotionRatio, DamperMotionRatio],
+            Group::Actuation => &[
+                RockerAngle,
+                PushrodForceRatio,
+                ArbMotionRatio,
+                ArbTwist,
+                HeaveMotionRatio,
+                CvInnerAngle,
+                CvOuterAngle,
+                ShaftPlunge,
+            ],
         }
     }
 }
@@ -222,6 +236,24 @@ metrics! {
     DamperMotionRatio => wheel("damper_motion_ratio", "damper motion ratio", RATIO, |m| {
         m.damper_motion_ratio
     }),
+    RockerAngle => wheel("rocker_angle_deg", "rocker angle", Unit::Deg, |m| {
+        m.actuation.rocker.map(|r| r.angle)
+    }),
+    PushrodForceRatio => wheel("pushrod_force_ratio", "pushrod force ratio", RATIO, |m| {
+        m.actuation.pushrod_force_ratio
+    }),
+    ArbMotionRatio => wheel("arb_motion_ratio", "bar motion ratio", RATIO, |m| {
+        m.actuation.bar_motion_ratio
+    }),
+    CvInnerAngle => wheel("cv_inner_angle_deg", "inner CV angle", Unit::Deg, |m| {
+        m.actuation.shaft.map(|s| s.inner)
+    }),
+    CvOuterAngle => wheel("cv_outer_angle_deg", "outer CV angle", Unit::Deg, |m| {
+        m.actuation.shaft.map(|s| s.outer)
+    }),
+    ShaftPlunge => wheel("shaft_plunge_mm", "shaft plunge", Unit::Mm, |m| {
+        m.actuation.shaft.map(|s| s.plunge)
+    }),
     WheelCenterX => wheel("wheel_center_x_mm", "wheel centre x", Unit::Mm, |m| {
         Ok(m.wheel_center.x)
     }),
@@ -250,6 +282,14 @@ metrics! {
         Unit::Mm,
         Scope::Axle,
         |a| a.roll_centre_geometric_z,
+    ),
+    ArbTwist => axle("arb_twist_deg", "bar twist", Unit::Deg, Scope::Axle, |a| a.bar_twist),
+    HeaveMotionRatio => axle(
+        "heave_motion_ratio",
+        "heave spring motion ratio",
+        RATIO,
+        Scope::Axle,
+        |a| a.heave_motion_ratio,
     ),
     RollCamber => roll("roll_camber_deg_per_deg", "roll camber", |m| m.camber_gain),
     RollSteer => roll("roll_steer_deg_per_deg", "roll steer", |m| m.bump_steer),

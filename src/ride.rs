@@ -28,8 +28,27 @@ pub struct AxleElastics {
     pub spring: SpringRate,
     /// The anti-roll bar, if any.
     pub arb: Option<AntiRollBar>,
+    /// The heave (third) spring between the rockers, if any.
+    pub heave: Option<HeaveSpring>,
     /// Damper rate at the damper (N·s/m), if any.
     pub damper_rate: Option<f64>,
+}
+
+/// A heave (third) spring: its rate (N/m) and its shortening per wheel travel when both wheels
+/// move together (from the kinematics). In roll its length does not change (to first order, by
+/// symmetry), so it adds to the ride rate only.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeaveSpring {
+    pub rate: f64,
+    pub motion_ratio: f64,
+}
+
+impl HeaveSpring {
+    /// Its rate at each wheel in heave (N/m): both wheels moving z shorten it MR·z, storing
+    /// ½ k (MR z)² = 2 · ½ K_w z², so K_w = k MR² / 2.
+    pub(crate) fn wheel_rate(&self) -> f64 {
+        self.rate * self.motion_ratio.powi(2) / 2.0
+    }
 }
 
 /// How the spring is given.
@@ -110,6 +129,9 @@ pub(crate) const AXLE_FIGURES: &[AxleFigure] = &[
     ("spring motion ratio", |r| Some(r.spring_motion_ratio)),
     ("wheel rate (N/mm)", |r| {
         Some(n_per_m_to_n_per_mm(r.wheel_rate))
+    }),
+    ("heave spring at wheel (N/mm)", |r| {
+        Some(n_per_m_to_n_per_mm(r.heave_wheel_rate))
     }),
     ("ride rate (N/mm)", |r| {
         Some(n_per_m_to_n_per_mm(r.ride_rate))
@@ -210,9 +232,12 @@ pub(crate) fn in_series(k1: f64, k2: Option<f64>) -> f64 {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AxleRide {
     pub spring_motion_ratio: f64,
-    /// Wheel rate K_w = k_spring · MR² (N/m).
+    /// Wheel rate K_w = k_spring · MR² (N/m): the corner springs only.
     pub wheel_rate: f64,
-    /// Ride rate: wheel rate in series with the tyre (N/m).
+    /// The heave spring's rate at each wheel in heave (N/m; 0 without one).
+    pub heave_wheel_rate: f64,
+    /// Ride rate: the wheel rate in heave (springs and heave spring) in series with the tyre
+    /// (N/m).
     pub ride_rate: f64,
     /// Sprung mass on one corner (kg).
     pub corner_sprung_mass: f64,
@@ -340,7 +365,14 @@ pub fn ride_report(
                 positive("spring.wheel_rate_n_per_mm", k, n_per_m_to_n_per_mm)?
             }
         };
-        let ride_rate = in_series(wheel_rate, e.tyre_rate);
+        let heave_wheel_rate = match &e.heave {
+            Some(h) => {
+                positive("heave.rate_n_per_mm", h.rate, n_per_m_to_n_per_mm)?;
+                h.wheel_rate()
+            }
+            None => 0.0,
+        };
+        let ride_rate = in_series(wheel_rate + heave_wheel_rate, e.tyre_rate);
         let corner = axle_mass[k] / 2.0;
         let critical = 2.0 * (ride_rate * corner).sqrt();
         let optimal = (corner * wheel_rate / 2.0).sqrt()
@@ -363,6 +395,7 @@ pub fn ride_report(
         partial.push(AxleRide {
             spring_motion_ratio: g.spring_motion_ratio,
             wheel_rate,
+            heave_wheel_rate,
             ride_rate,
             corner_sprung_mass: corner,
             ride_frequency: (ride_rate / corner).sqrt() / (2.0 * PI),
@@ -475,6 +508,7 @@ mod tests {
             tyre_rate: None,
             spring: SpringRate::AtWheel(k_wheel),
             arb: None,
+            heave: None,
             damper_rate: Some(3000.0),
         }
     }
@@ -828,6 +862,14 @@ pub enum PresetError {
         "a front load-transfer share of {share:.3} needs a front share of roll stiffness of {front_fraction:.3}, outside 0 to 1: the roll centres alone transfer more than that"
     )]
     ShareOutOfReach { share: f64, front_fraction: f64 },
+    #[error(
+        "{axle} heave spring alone gives {heave_n_per_mm:.1} N/mm at each wheel, more than the {wheel_n_per_mm:.1} N/mm the ride frequency needs: soften it"
+    )]
+    HeaveTooStiff {
+        axle: &'static str,
+        heave_n_per_mm: f64,
+        wheel_n_per_mm: f64,
+    },
 }
 
 /// The springs, bars and dampers that meet `preset` on this geometry and mass.
@@ -876,6 +918,16 @@ pub fn apply_preset(
             Some(kt) => ride_rate * kt / (kt - ride_rate),
             None => ride_rate,
         };
+        // The heave spring keeps its rate; the corner springs give the rest of the wheel rate.
+        let heave = rides[k].heave_wheel_rate;
+        if heave >= wheel_rate {
+            return Err(PresetError::HeaveTooStiff {
+                axle: names[k],
+                heave_n_per_mm: n_per_m_to_n_per_mm(heave),
+                wheel_n_per_mm: n_per_m_to_n_per_mm(wheel_rate),
+            });
+        }
+        let wheel_rate = wheel_rate - heave;
         out[k].spring = SpringRate::AtSpring(wheel_rate / geometry[k].spring_motion_ratio.powi(2));
         out[k].damper_rate = geometry[k]
             .damper_motion_ratio

@@ -844,7 +844,7 @@ fn move_point(design: &mut Design, id: PointRef, to: glam::DVec3, symmetric: boo
 /// Puts a preset's set-up into the design (springs as the preset gives them, bars as
 /// torsional rates, dampers as one rate), on the axles that have elastic data.
 fn apply_ride_setup(design: &mut Design, elastics: &[AxleElastics; 2]) {
-    use crate::kinematics::{ArbSpec, BarSpec, DamperSpec, ElasticSetup, SpringSpec};
+    use crate::kinematics::{ArbSpec, BarLinkage, BarSpec, DamperSpec, ElasticSetup, PointId, SpringSpec};
     use crate::ride::SpringRate;
     for (axle, e) in [design.front.as_mut(), design.rear.as_mut()]
         .into_iter()
@@ -854,6 +854,8 @@ fn apply_ride_setup(design: &mut Design, elastics: &[AxleElastics; 2]) {
         let Some(current) = axle.elastics else {
             continue;
         };
+        // A bar with points keeps them: the kinematics give its lever and motion ratio.
+        let bar_points = axle.hardpoints.get(PointId::ArbPivot).is_some();
         axle.elastics = Some(ElasticSetup {
             spring: Some(match e.spring {
                 SpringRate::AtSpring(k) => SpringSpec::AtSpring(k),
@@ -861,8 +863,10 @@ fn apply_ride_setup(design: &mut Design, elastics: &[AxleElastics; 2]) {
             }),
             arb: e.arb.map(|bar| ArbSpec {
                 bar: BarSpec::Rate(bar.torsional_rate),
-                lever_arm: bar.lever_arm,
-                motion_ratio: bar.motion_ratio,
+                linkage: (!bar_points).then_some(BarLinkage {
+                    lever_arm: bar.lever_arm,
+                    motion_ratio: bar.motion_ratio,
+                }),
             }),
             damper: e.damper_rate.map(|rate| DamperSpec {
                 rate,

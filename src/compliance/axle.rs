@@ -15,7 +15,8 @@ use super::system::{Bar, Body, Bushing, Joint, Point, Spring, Stiffness, System,
 use crate::kinematics::{
     AxleDesign, AxleModel, AxlePosition, BushingForm, BushingSpec, ComplianceSetup, CornerModel,
     Design, Hardpoints, LowerMount, Motion, PointId, Pose, Side, SolveOptions, SpringSpec,
-    SweepRange, SweepSpec, Topology, TravelReference, design::mirror_y,
+    SweepRange, SweepSpec, SweepStep, Topology, TravelReference, actuation::bar_linkage,
+    design::mirror_y,
 };
 
 /// Why an axle cannot be put on the rig.
@@ -32,6 +33,13 @@ pub enum KcError {
         axle: &'static str,
         point: PointId,
         other: PointId,
+    },
+    #[error(
+        "{axle} axle: the K&C rig does not model {what} yet (the kinematic sweeps, ride and handling do)"
+    )]
+    Unsupported {
+        axle: &'static str,
+        what: &'static str,
     },
     #[error("{axle} axle: the reference state has no equilibrium: {source}")]
     Reference {
@@ -135,6 +143,16 @@ impl KcAxle {
                 }
             }
         }
+        let on_lever_or_link = |m| matches!(m, LowerMount::Rocker | LowerMount::Link(_));
+        if axle.hardpoints.get(PointId::PushrodOuter).is_some()
+            || on_lever_or_link(axle.spring_lower_on)
+            || on_lever_or_link(axle.damper_lower_on)
+        {
+            return Err(KcError::Unsupported {
+                axle: position.name(),
+                what: "a pushrod and rocker, or a spring or damper on a link",
+            });
+        }
         let ratios = motion_ratios(&model);
         let mut wheels = Vec::new();
         for (side, corner, ratio) in [
@@ -143,7 +161,7 @@ impl KcAxle {
         ] {
             wheels.push(b.corner(side, corner, ratio)?);
         }
-        if let Some(rate) = bar_rate(axle) {
+        if let Some(rate) = bar_rate(axle, &model) {
             let [l, r] = [&wheels[0], &wheels[1]];
             b.system.bar = Some(Bar {
                 left: Point {
@@ -235,32 +253,41 @@ fn to_side(side: Side, v: DVec3) -> DVec3 {
 /// The bar as a vertical coupling of the wheel centres: F = k (Δz_L − Δz_R) with
 /// k = K_θ (MR / ℓ_arm)², so a roll φ (Δz_L − Δz_R = t φ, moment F t) gives the ride module's
 /// K_φ,arb = K_θ (MR t / ℓ_arm)².
-fn bar_rate(axle: &AxleDesign) -> Option<f64> {
+fn bar_rate(axle: &AxleDesign, model: &AxleModel) -> Option<f64> {
     let arb = axle.elastics?.arb?;
-    Some(arb.bar.torsional_rate() * (arb.motion_ratio / arb.lever_arm).powi(2))
+    let linkage = match arb.linkage {
+        Some(given) => given,
+        None => {
+            let step = design_step(model, TravelReference::WheelCentre)?;
+            bar_linkage(&arb, model.left(), &step.metrics.left).ok()?
+        }
+    };
+    Some(arb.bar.torsional_rate() * (linkage.motion_ratio / linkage.lever_arm).powi(2))
+}
+
+/// The axle's design-position step of a zero-length bump sweep at `reference`.
+fn design_step(model: &AxleModel, reference: TravelReference) -> Option<SweepStep> {
+    let spec = SweepSpec {
+        motion: Motion::Bump,
+        range: SweepRange {
+            from: 0.0,
+            to: 0.0,
+            step: 1e-3,
+        },
+        reference,
+    };
+    model
+        .sweep(&spec, &SolveOptions::default())
+        .ok()
+        .and_then(|s| s.design_step().copied())
 }
 
 /// Each corner's spring motion ratio at the design position, per wheel-centre travel and per
 /// contact-patch travel (None without spring points).
 fn motion_ratios(model: &AxleModel) -> [Option<(f64, f64)>; 2] {
-    let at = |reference| {
-        let spec = SweepSpec {
-            motion: Motion::Bump,
-            range: SweepRange {
-                from: 0.0,
-                to: 0.0,
-                step: 1e-3,
-            },
-            reference,
-        };
-        model
-            .sweep(&spec, &SolveOptions::default())
-            .ok()
-            .and_then(|s| s.design_step().copied())
-    };
     let (Some(wc), Some(cp)) = (
-        at(TravelReference::WheelCentre),
-        at(TravelReference::ContactPatch),
+        design_step(model, TravelReference::WheelCentre),
+        design_step(model, TravelReference::ContactPatch),
     ) else {
         return [None; 2];
     };
@@ -440,6 +467,8 @@ impl Builder<'_> {
                 (Topology::MacPherson, _) | (_, LowerMount::Knuckle) => Some(knuckle),
                 (_, LowerMount::Lca) => arms[0],
                 (_, LowerMount::Uca) => arms[1],
+                // Refused before the build (`KcError::Unsupported`).
+                (_, LowerMount::Link(_) | LowerMount::Rocker) => None,
             };
             if let (Some(rate), Some(lower_body)) = (rate, lower_body) {
                 let (upper, lower) = (at(PointId::SpringUpper), at(PointId::SpringLower));
@@ -463,6 +492,7 @@ impl Builder<'_> {
             LowerMount::Knuckle => k,
             LowerMount::Lca => arms[0].map_or(k, Body::Part),
             LowerMount::Uca => arms[1].map_or(k, Body::Part),
+            LowerMount::Link(_) | LowerMount::Rocker => k,
         };
         let (spring_lower, damper_lower) = match self.axle.topology {
             Topology::MacPherson => (k, k),

@@ -454,6 +454,12 @@ impl KcAxle {
             spring: pair(PointId::SpringUpper, PointId::SpringLower),
             damper: pair(PointId::DamperUpper, PointId::DamperLower)
                 .or_else(|| pair(PointId::StrutTop, PointId::StrutLower)),
+            pushrod: None,
+            rocker: None,
+            drop_link: None,
+            bar: None,
+            shaft: pair(PointId::CvInner, PointId::CvOuter),
+            heave_end: None,
             points,
         }
     }

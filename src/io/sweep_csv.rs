@@ -13,9 +13,21 @@ use crate::metric::{MetricId, Scope, motion_scope};
 #[cfg(test)]
 use super::number::format_decimal;
 
-/// The metrics of one scope, in CSV order.
-fn scope(scope: Scope) -> Vec<MetricId> {
-    MetricId::in_scope(scope).collect()
+/// The metrics of one scope the sweep's design has, in CSV order: a column of an optional
+/// mechanism the design lacks (rocker, bar points, drive shaft, heave spring) is left out, which
+/// its first row tells (absence is the design's, not the pose's).
+fn scope(scope: Scope, steps: &[SweepStep]) -> Vec<MetricId> {
+    let absent = |m: MetricId| {
+        let Some(step) = steps.first() else {
+            return false;
+        };
+        let value = match m.scope() {
+            Scope::Wheel => m.wheel_value(&step.metrics.left).unwrap_or(Ok(0.0)),
+            _ => m.value(step, Side::Left, 1.0),
+        };
+        matches!(value, Err(u) if u.absent_mechanism())
+    };
+    MetricId::in_scope(scope).filter(|m| !absent(*m)).collect()
 }
 
 /// The input in its edge unit.
@@ -24,13 +36,13 @@ fn input_value(motion: Motion, input: f64) -> f64 {
 }
 
 /// The header: every column name, in order.
-pub(crate) fn sweep_columns(motion: Motion) -> Vec<String> {
-    let wheel = scope(Scope::Wheel);
+pub(crate) fn sweep_columns(motion: Motion, steps: &[SweepStep]) -> Vec<String> {
+    let wheel = scope(Scope::Wheel, steps);
     let mut names = vec![motion.input_column().to_owned()];
     names.extend(wheel.iter().map(|m| m.column().to_owned()));
     names.extend(wheel.iter().map(|m| format!("right_{}", m.column())));
-    names.extend(MetricId::in_scope(Scope::Axle).map(|m| m.column().to_owned()));
-    for m in motion_metrics(motion) {
+    names.extend(scope(Scope::Axle, steps).iter().map(|m| m.column().to_owned()));
+    for m in motion_metrics(motion, steps) {
         names.push(m.column().to_owned());
         if m.scope() == Scope::Roll {
             names.push(format!("right_{}", m.column()));
@@ -41,8 +53,10 @@ pub(crate) fn sweep_columns(motion: Motion) -> Vec<String> {
 }
 
 /// The motion's own metrics (roll rates, steering), in CSV order.
-fn motion_metrics(motion: Motion) -> Vec<MetricId> {
-    motion_scope(motion).map(scope).unwrap_or_default()
+fn motion_metrics(motion: Motion, steps: &[SweepStep]) -> Vec<MetricId> {
+    motion_scope(motion)
+        .map(|s| scope(s, steps))
+        .unwrap_or_default()
 }
 
 /// Writes the sweep as CSV. `track` is the axle's static track (m), for the roll columns.
@@ -81,19 +95,19 @@ fn write_rows(
     track: f64,
     mut flush: impl FnMut(&str) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
-    let mut header = sweep_columns(sweep.motion).join(",");
+    let mut header = sweep_columns(sweep.motion, &sweep.steps).join(",");
     header.push('\n');
     flush(&header)?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get().min(8));
     for wave in sweep.steps.chunks(BLOCK_ROWS * threads) {
         if threads == 1 || wave.len() <= BLOCK_ROWS {
-            flush(&format_rows(wave, sweep.motion, track))?;
+            flush(&format_rows(wave, &sweep.steps, sweep.motion, track))?;
             continue;
         }
         let blocks: Vec<std::thread::Result<String>> = std::thread::scope(|scope| {
             let handles: Vec<_> = wave
                 .chunks(BLOCK_ROWS)
-                .map(|block| scope.spawn(move || format_rows(block, sweep.motion, track)))
+                .map(|block| scope.spawn(move || format_rows(block, &sweep.steps, sweep.motion, track)))
                 .collect();
             handles.into_iter().map(|h| h.join()).collect()
         });
@@ -110,10 +124,10 @@ fn write_rows(
 const BLOCK_ROWS: usize = 2048;
 
 /// The rows of `steps`, formatted into one buffer (no allocation per number or row).
-fn format_rows(steps: &[SweepStep], motion: Motion, track: f64) -> String {
-    let wheel_metrics = scope(Scope::Wheel);
-    let axle_metrics = scope(Scope::Axle);
-    let motion_metrics = motion_metrics(motion);
+fn format_rows(steps: &[SweepStep], all: &[SweepStep], motion: Motion, track: f64) -> String {
+    let wheel_metrics = scope(Scope::Wheel, all);
+    let axle_metrics = scope(Scope::Axle, all);
+    let motion_metrics = motion_metrics(motion, all);
     let mut out = String::with_capacity(steps.len() * 1280);
     let mut undefined = String::new();
     let mut number = zmij::Buffer::new();

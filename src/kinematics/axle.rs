@@ -4,7 +4,8 @@
 use glam::{DVec3, Vec3Swizzles};
 
 use super::corner::{CornerModel, ModelError};
-use super::design::{AxleDesign, AxlePosition, Design};
+use super::design::{AxleDesign, AxlePosition, Design, mirror_y};
+use super::points::PointId;
 use super::metrics::{CornerContext, CornerMetrics, Metric, Undefined};
 use super::solver::{CornerState, SolveOptions};
 
@@ -75,8 +76,20 @@ impl AxleModel {
         };
         let left = CornerModel::from_hardpoints(axle, &axle.hardpoints).map_err(err(Side::Left))?;
         let right_in_left_frame = axle.right_hardpoints().mirrored();
-        let right =
+        let mut right =
             CornerModel::from_hardpoints(axle, &right_in_left_frame).map_err(err(Side::Right))?;
+        // The heave spring's right end: `heave_right` where given (vehicle frame), else the
+        // mirror of `heave_left`; in the right corner's (left) frame.
+        right.heave_end = axle
+            .hardpoints
+            .get(PointId::HeaveRight)
+            .map(mirror_y)
+            .or(left.heave_end);
+        if left.heave_end.is_some() && left.rocker.is_none() {
+            return Err(err(Side::Left)(ModelError::NoRocker {
+                what: "the heave spring",
+            }));
+        }
         let v = &design.vehicle;
         let (brake_share, drive_share) = match position {
             AxlePosition::Front => (v.front_brake_fraction, v.front_drive_fraction),
@@ -158,6 +171,11 @@ pub struct AxleMetrics {
     pub ackermann_fraction: Metric,
     /// Turning radius of the outer front contact patch (m): wheelbase / sin δo.
     pub turning_radius: Metric,
+    /// The anti-roll bar's twist (rad): share × (θ_L − θ_R), each lever's angle in its own
+    /// corner's (left) frame, so heave twists nothing (CONVENTIONS.md).
+    pub bar_twist: Metric,
+    /// The heave spring's shortening per wheel travel with both wheels moving together.
+    pub heave_motion_ratio: Metric,
 }
 
 impl AxleMetrics {
@@ -221,8 +239,28 @@ impl AxleMetrics {
             ackermann_error: ackermann.map(|a| a.outer - a.ideal_outer),
             ackermann_fraction: ackermann.map(|a| (a.inner - a.outer) / (a.inner - a.ideal_outer)),
             turning_radius: ackermann.map(|a| wheelbase / a.outer.sin()),
+            bar_twist: match (left.actuation.bar, right.actuation.bar) {
+                (Ok(l), Ok(r)) => Ok(left.actuation.bar_twist_share * (l.angle - r.angle)),
+                (Err(e), _) | (_, Err(e)) => Err(e),
+            },
+            heave_motion_ratio: heave_motion_ratio(left, right),
         }
     }
+}
+
+/// The heave spring's shortening per wheel travel, both wheels moving together: with its ends
+/// h_L (left rocker) and h_R (right rocker, mirrored back to the vehicle frame) and their
+/// velocities per wheel travel,
+///
+/// ```text
+/// MR_heave = −d|h_L − h_R|/dz = −(h_L − h_R)·(v_L − v_R) / |h_L − h_R|
+/// ```
+fn heave_motion_ratio(left: &CornerMetrics, right: &CornerMetrics) -> Metric {
+    let (h_left, v_left) = left.actuation.heave_end?;
+    let (h_right, v_right) = right.actuation.heave_end?;
+    let (h_right, v_right) = (mirror_y(h_right), mirror_y(v_right));
+    let between = h_left - h_right;
+    Ok(-between.dot(v_left - v_right) / between.length())
 }
 
 /// A 3-D point as the homogeneous front-view point (y, z, 1).

@@ -4,7 +4,8 @@
 
 use glam::DVec3;
 
-use super::design::{AxleDesign, Hardpoints, LowerMount, Topology, WheelSetup};
+use super::actuation::{Carrier, DriveShaft, Lever};
+use super::design::{AxleDesign, BarKind, Hardpoints, LowerMount, Topology, WheelSetup};
 use super::points::PointId;
 use super::solver::Constraint;
 use crate::units::m_to_mm;
@@ -68,19 +69,12 @@ pub struct Arm {
     pub outer: DVec3,
 }
 
-/// What the lower end of a spring or damper is fixed to.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Mount {
-    Knuckle,
-    Arm(Arm),
-}
-
 /// A spring or damper between a body point and a moving point.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Strut {
     pub upper: DVec3,
     pub lower: DVec3,
-    pub mount: Mount,
+    pub mount: Carrier,
 }
 
 /// How the steer axis is found (CONVENTIONS.md, "steer axis").
@@ -121,6 +115,16 @@ pub struct CornerModel {
     pub(super) geometric_rc: GeometricRcDef,
     pub(super) spring: Option<Strut>,
     pub(super) damper: Option<Strut>,
+    /// The rocker and its pushrod (or pullrod), if the design gives their points.
+    pub(super) rocker: Option<Lever>,
+    /// This side's anti-roll-bar lever and its drop link, if the design gives their points.
+    pub(super) bar: Option<Lever>,
+    /// The share of this lever's angle in the bar's twist (CONVENTIONS.md): 1 for a U-bar
+    /// (twist = θ_L − θ_R), ½ for a T-bar (its single lever turns by half the difference).
+    pub(super) bar_twist_share: f64,
+    pub(super) shaft: Option<DriveShaft>,
+    /// This corner's end of the heave spring, on its rocker (design position); set by the axle.
+    pub(super) heave_end: Option<DVec3>,
 }
 
 /// Why a corner could not be built from its hardpoints.
@@ -141,6 +145,28 @@ pub enum ModelError {
         what: &'static str,
         mount: &'static str,
     },
+    #[error("`{present}` is given but `{missing}` is not: {part} needs {}", needs.iter().map(|p| format!("`{p}`")).collect::<Vec<_>>().join(", "))]
+    Incomplete {
+        part: &'static str,
+        present: PointId,
+        missing: PointId,
+        needs: &'static [PointId],
+    },
+    #[error("{what} is mounted on the rocker, but the design has no rocker (pushrod_outer, pushrod_inner, rocker_pivot, rocker_axis)")]
+    NoRocker { what: &'static str },
+    #[error("the pushrod cannot be mounted on the rocker it drives: pushrod_on = lca, uca or knuckle")]
+    PushrodOnRocker,
+    #[error("{what}: its axis ({}–{}) has no length, or `{}` lies on it", ends[0], ends[1], ends[2])]
+    DegenerateLever {
+        what: &'static str,
+        ends: [PointId; 3],
+    },
+    #[error("`{point}` is {distance_mm:.1} mm off the axis of link {link}: a point on a two-ball-joint link must lie on its axis (within 1 mm)")]
+    OffLinkAxis {
+        point: PointId,
+        link: u8,
+        distance_mm: f64,
+    },
     #[error("five-link needs `steer_link` = 1 to 5 (got {0:?})")]
     SteerLink(Option<u8>),
     #[error(
@@ -157,11 +183,18 @@ impl ModelError {
         match self {
             ModelError::MissingPoint(p) => vec![*p],
             ModelError::ZeroLengthLink { ends, .. } => ends.to_vec(),
-            ModelError::HalfStrut { present, missing } => vec![*present, *missing],
+            ModelError::HalfStrut { present, missing }
+            | ModelError::Incomplete {
+                present, missing, ..
+            } => vec![*present, *missing],
+            ModelError::DegenerateLever { ends, .. } => ends.to_vec(),
+            ModelError::OffLinkAxis { point, .. } => vec![*point],
             ModelError::DegenerateArm => vec![PointId::LcaFront, PointId::LcaRear],
-            ModelError::NoSuchArm { .. } | ModelError::SteerLink(_) | ModelError::TyreRadius(_) => {
-                Vec::new()
-            }
+            ModelError::NoSuchArm { .. }
+            | ModelError::SteerLink(_)
+            | ModelError::TyreRadius(_)
+            | ModelError::NoRocker { .. }
+            | ModelError::PushrodOnRocker => Vec::new(),
         }
     }
 }
@@ -201,6 +234,10 @@ impl CornerModel {
         {
             return Err(ModelError::DegenerateArm);
         }
+        let wheel_center = point(points, PointId::WheelCenter)?;
+        let rocker = rocker(axle, points, &linkage)?;
+        let has_rocker = rocker.is_some();
+        let mounted = |what, on, at| linkage.carrier(what, on, at, has_rocker, points);
         let spring = strut_between(
             points,
             PointId::SpringUpper,
@@ -211,7 +248,7 @@ impl CornerModel {
             Ok(Strut {
                 upper,
                 lower,
-                mount: linkage.mount("spring", axle.spring_lower_on)?,
+                mount: mounted("the spring", axle.spring_lower_on, PointId::SpringLower)?,
             })
         })
         .transpose()?;
@@ -220,7 +257,7 @@ impl CornerModel {
             Some(axis) => Some(Strut {
                 upper: axis.top,
                 lower: axis.lower,
-                mount: Mount::Knuckle,
+                mount: Carrier::Knuckle,
             }),
             None => strut_between(
                 points,
@@ -232,21 +269,30 @@ impl CornerModel {
                 Ok(Strut {
                     upper,
                     lower,
-                    mount: linkage.mount("damper", axle.damper_lower_on)?,
+                    mount: mounted("the damper", axle.damper_lower_on, PointId::DamperLower)?,
                 })
             })
             .transpose()?,
         };
+        let bar = bar_lever(axle, points, mounted)?;
         Ok(CornerModel {
             rods: linkage.rods,
             strut_axis: linkage.strut_axis,
-            wheel_center: point(points, PointId::WheelCenter)?,
+            wheel_center,
             spin_axis: design_spin_axis(&wheel),
             tyre_radius: wheel.tyre_loaded_radius,
             steer_axis: linkage.steer_axis,
             geometric_rc: linkage.geometric_rc,
             spring,
             damper,
+            rocker,
+            bar,
+            bar_twist_share: match axle.actuation.bar_kind {
+                BarKind::U => 1.0,
+                BarKind::T => 0.5,
+            },
+            shaft: drive_shaft(points, wheel_center)?,
+            heave_end: points.get(PointId::HeaveLeft),
         })
     }
 
@@ -293,20 +339,175 @@ impl CornerModel {
 }
 
 impl Linkage {
-    /// What the lower end of a spring or damper (`what`) is fixed to.
-    fn mount(&self, what: &'static str, on: LowerMount) -> Result<Mount, ModelError> {
+    /// What a point that moves with the wheel (`what`, at hardpoint `at`) is fixed to.
+    fn carrier(
+        &self,
+        what: &'static str,
+        on: LowerMount,
+        at: PointId,
+        has_rocker: bool,
+        points: &Hardpoints,
+    ) -> Result<Carrier, ModelError> {
         match on {
-            LowerMount::Knuckle => Ok(Mount::Knuckle),
-            LowerMount::Lca => self.lower_arm.map(Mount::Arm).ok_or(ModelError::NoSuchArm {
+            LowerMount::Knuckle => Ok(Carrier::Knuckle),
+            LowerMount::Lca => self.lower_arm.map(Carrier::Arm).ok_or(ModelError::NoSuchArm {
                 what,
                 mount: "lower arm (lca)",
             }),
-            LowerMount::Uca => self.upper_arm.map(Mount::Arm).ok_or(ModelError::NoSuchArm {
+            LowerMount::Uca => self.upper_arm.map(Carrier::Arm).ok_or(ModelError::NoSuchArm {
                 what,
                 mount: "upper arm (uca)",
             }),
+            LowerMount::Rocker if has_rocker => Ok(Carrier::Rocker),
+            LowerMount::Rocker => Err(ModelError::NoRocker { what }),
+            LowerMount::Link(n) => {
+                let rod = PointId::link(n)
+                    .and_then(|(_, outer)| self.rods.iter().find(|r| r.ends[1] == outer))
+                    .ok_or(ModelError::NoSuchArm {
+                        what,
+                        mount: "link (link1 to link5 of a five-link)",
+                    })?;
+                let p = point(points, at)?;
+                let axis = rod.knuckle - rod.body;
+                let fraction = (p - rod.body).dot(axis) / axis.length_squared();
+                let distance = (rod.body + axis * fraction - p).length();
+                if distance > 1e-3 {
+                    return Err(ModelError::OffLinkAxis {
+                        point: at,
+                        link: n,
+                        distance_mm: m_to_mm(distance),
+                    });
+                }
+                Ok(Carrier::Link {
+                    inner: rod.body,
+                    outer: rod.knuckle,
+                    fraction,
+                })
+            }
         }
     }
+}
+
+/// The points of a mechanism, all given or none: `Some(points)` or `None`, or which is missing.
+fn all_or_none<const N: usize>(
+    points: &Hardpoints,
+    part: &'static str,
+    needs: &'static [PointId; N],
+) -> Result<Option<[DVec3; N]>, ModelError> {
+    let given = needs.map(|id| points.get(id));
+    if given.iter().all(Option::is_none) {
+        return Ok(None);
+    }
+    if let Some(missing) = needs.iter().zip(&given).find(|(_, p)| p.is_none()) {
+        let present = needs.iter().zip(&given).find(|(_, p)| p.is_some());
+        return Err(ModelError::Incomplete {
+            part,
+            present: *present.map_or(&needs[0], |(id, _)| id),
+            missing: *missing.0,
+            needs,
+        });
+    }
+    Ok(Some(given.map(|p| p.unwrap_or_default())))
+}
+
+/// The rocker turned by the pushrod (or pullrod) from `pushrod_outer` on `pushrod_on` to
+/// `pushrod_inner`, about the axis `rocker_pivot` → `rocker_axis`.
+fn rocker(
+    axle: &AxleDesign,
+    points: &Hardpoints,
+    linkage: &Linkage,
+) -> Result<Option<Lever>, ModelError> {
+    use PointId::*;
+    const NEEDS: &[PointId; 4] = &[PushrodOuter, PushrodInner, RockerPivot, RockerAxis];
+    let Some([outer, inner, pivot, axis]) = all_or_none(points, "the rocker", NEEDS)? else {
+        return Ok(None);
+    };
+    if axle.actuation.pushrod_on == LowerMount::Rocker {
+        return Err(ModelError::PushrodOnRocker);
+    }
+    let on = linkage.carrier("the pushrod", axle.actuation.pushrod_on, PushrodOuter, false, points)?;
+    if (outer - inner).length() < MIN_LINK_LENGTH {
+        return Err(ModelError::ZeroLengthLink {
+            name: "pushrod",
+            ends: [PushrodOuter, PushrodInner],
+            length_mm: m_to_mm((outer - inner).length()),
+        });
+    }
+    Lever::new(pivot, (axis - pivot, Some(axis)), inner, outer, on)
+        .map(Some)
+        .ok_or(ModelError::DegenerateLever {
+            what: "the rocker",
+            ends: [RockerPivot, RockerAxis, PushrodInner],
+        })
+}
+
+/// This side's anti-roll-bar lever: the drop link from `arb_link_lower` (on `arb_link_on`) to
+/// the lever's end `arb_link_upper`, the bar turning about `arb_pivot` → `arb_axis` (default:
+/// parallel to Y, a U-bar).
+fn bar_lever(
+    axle: &AxleDesign,
+    points: &Hardpoints,
+    mounted: impl Fn(&'static str, LowerMount, PointId) -> Result<Carrier, ModelError>,
+) -> Result<Option<Lever>, ModelError> {
+    use PointId::*;
+    const NEEDS: &[PointId; 3] = &[ArbLinkLower, ArbLinkUpper, ArbPivot];
+    let Some([lower, upper, pivot]) = all_or_none(points, "the anti-roll bar", NEEDS)? else {
+        if let Some(axis) = points.get(ArbAxis).map(|_| ArbAxis) {
+            return Err(ModelError::Incomplete {
+                part: "the anti-roll bar",
+                present: axis,
+                missing: ArbPivot,
+                needs: NEEDS,
+            });
+        }
+        return Ok(None);
+    };
+    let on = mounted("the anti-roll bar's drop link", axle.actuation.arb_link_on, ArbLinkLower)?;
+    if (upper - lower).length() < MIN_LINK_LENGTH {
+        return Err(ModelError::ZeroLengthLink {
+            name: "drop link",
+            ends: [ArbLinkLower, ArbLinkUpper],
+            length_mm: m_to_mm((upper - lower).length()),
+        });
+    }
+    let axis_point = points.get(ArbAxis);
+    let axis = axis_point.map_or(DVec3::Y, |a| a - pivot);
+    Lever::new(pivot, (axis, axis_point), upper, lower, on)
+        .map(Some)
+        .ok_or(ModelError::DegenerateLever {
+            what: "the anti-roll bar",
+            ends: [ArbPivot, ArbAxis, ArbLinkUpper],
+        })
+}
+
+/// The half shaft from `cv_inner` (body) to `cv_outer` (knuckle; default the wheel centre).
+fn drive_shaft(points: &Hardpoints, wheel_center: DVec3) -> Result<Option<DriveShaft>, ModelError> {
+    use PointId::*;
+    let Some(inner) = points.get(CvInner) else {
+        return match points.get(CvOuter) {
+            Some(_) => Err(ModelError::Incomplete {
+                part: "the drive shaft",
+                present: CvOuter,
+                missing: CvInner,
+                needs: &[CvInner],
+            }),
+            None => Ok(None),
+        };
+    };
+    let outer = points.get(CvOuter).unwrap_or(wheel_center);
+    let length = (outer - inner).length();
+    if length < MIN_LINK_LENGTH {
+        return Err(ModelError::ZeroLengthLink {
+            name: "drive shaft",
+            ends: [CvInner, CvOuter],
+            length_mm: m_to_mm(length),
+        });
+    }
+    Ok(Some(DriveShaft {
+        inner,
+        outer,
+        length,
+    }))
 }
 
 /// Double wishbone: the two A-arms (two rods each) and the tie rod; the steer axis through the

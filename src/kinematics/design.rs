@@ -95,9 +95,73 @@ impl Topology {
         }
     }
 
-    /// Whether `point` is a point of this topology.
+    /// Whether `point` is a point of this topology or of an optional mechanism any topology
+    /// may have ([`ACTUATION_POINTS`]).
     pub(crate) fn knows_point(self, point: PointId) -> bool {
-        self.points().contains(&point)
+        self.points().contains(&point) || ACTUATION_POINTS.contains(&point)
+    }
+}
+
+/// Points of the optional mechanisms every topology accepts (CONVENTIONS.md "optional
+/// points"): the anti-roll bar's drop link and pivot, the half shaft's CV joints, the pushrod
+/// and rocker, the heave spring's ends.
+pub const ACTUATION_POINTS: &[PointId] = {
+    use PointId::*;
+    &[
+        ArbAxis,
+        ArbLinkLower,
+        ArbLinkUpper,
+        ArbPivot,
+        CvInner,
+        CvOuter,
+        HeaveLeft,
+        HeaveRight,
+        PushrodInner,
+        PushrodOuter,
+        RockerAxis,
+        RockerPivot,
+    ]
+};
+
+/// How the anti-roll bar's two sides are joined (CONVENTIONS.md).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BarKind {
+    /// A U-bar: a torsion tube along its axis with a lever each side; twist = θ_L − θ_R.
+    #[default]
+    U,
+    /// A T-bar: one lever at the centre, free in heave, turned by half the difference of the
+    /// two drop links' lever angles.
+    T,
+}
+
+impl BarKind {
+    /// `u` or `t`, as design files write it.
+    pub fn file_name(self) -> &'static str {
+        match self {
+            BarKind::U => "u",
+            BarKind::T => "t",
+        }
+    }
+}
+
+/// What drives the optional mechanisms: the part the pushrod and the bar's drop link sit on,
+/// and the bar's kind. Used only where the design gives the mechanism's points.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ActuationSetup {
+    /// `pushrod_on`: lca, uca or knuckle.
+    pub pushrod_on: LowerMount,
+    /// `arb_link_on`: lca, uca, knuckle (strut), linkN or rocker.
+    pub arb_link_on: LowerMount,
+    pub bar_kind: BarKind,
+}
+
+impl Default for ActuationSetup {
+    fn default() -> Self {
+        ActuationSetup {
+            pushrod_on: LowerMount::Lca,
+            arb_link_on: LowerMount::Lca,
+            bar_kind: BarKind::U,
+        }
     }
 }
 
@@ -121,7 +185,7 @@ pub enum Drive {
     SolidAxle,
 }
 
-/// The body a spring's or damper's lower end is fixed to.
+/// The part a spring's or damper's lower end, a pushrod or a drop link is fixed to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LowerMount {
     /// The lower control arm (rotating about `lca_front`–`lca_rear`).
@@ -130,6 +194,41 @@ pub enum LowerMount {
     Uca,
     /// The knuckle (for a MacPherson strut, the strut tube is knuckle-fixed).
     Knuckle,
+    /// Link N (1 to 5) of a five-link: the point must lie on the link's axis.
+    Link(u8),
+    /// The rocker the pushrod turns.
+    Rocker,
+}
+
+impl LowerMount {
+    /// The name in design files: `lca`, `uca`, `knuckle`, `link3`, `rocker`.
+    pub fn file_name(self) -> String {
+        match self {
+            LowerMount::Lca => "lca".into(),
+            LowerMount::Uca => "uca".into(),
+            LowerMount::Knuckle => "knuckle".into(),
+            LowerMount::Link(n) => format!("link{n}"),
+            LowerMount::Rocker => "rocker".into(),
+        }
+    }
+
+    /// The mount a design file names (`strut` is the knuckle-fixed strut tube).
+    pub fn from_file_name(name: &str) -> Option<LowerMount> {
+        Some(match name {
+            "lca" => LowerMount::Lca,
+            "uca" => LowerMount::Uca,
+            "knuckle" | "strut" => LowerMount::Knuckle,
+            "rocker" => LowerMount::Rocker,
+            _ => LowerMount::Link(match name {
+                "link1" => 1,
+                "link2" => 2,
+                "link3" => 3,
+                "link4" => 4,
+                "link5" => 5,
+                _ => return None,
+            }),
+        })
+    }
 }
 
 /// Wheel set-up at the design position.
@@ -153,6 +252,8 @@ pub struct AxleDesign {
     pub steer_link: Option<u8>,
     pub spring_lower_on: LowerMount,
     pub damper_lower_on: LowerMount,
+    /// What the pushrod and the bar's drop links sit on, and the bar's kind.
+    pub actuation: ActuationSetup,
     /// Left corner (Y > 0).
     pub hardpoints: Hardpoints,
     /// Right-corner points that differ from the mirrored left ones, in the vehicle frame (Y < 0).
@@ -346,6 +447,9 @@ pub struct ElasticSetup {
     /// the springs carry the static load, instead of preloading them at the design position.
     pub spring_free_length: Option<f64>,
     pub arb: Option<ArbSpec>,
+    /// The heave (third) spring's rate (N/m), between the rockers' `heave_left` and
+    /// `heave_right`.
+    pub heave_rate: Option<f64>,
     pub damper: Option<DamperSpec>,
 }
 
@@ -356,10 +460,18 @@ pub enum SpringSpec {
     AtWheel(f64),
 }
 
-/// An anti-roll bar.
+/// An anti-roll bar's rate, and how it is linked to the wheels.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ArbSpec {
     pub bar: BarSpec,
+    /// The lever and motion ratio as numbers; `None` where the design gives the bar's points
+    /// (`arb_link_lower`, `arb_link_upper`, `arb_pivot`) and the kinematics give both.
+    pub linkage: Option<BarLinkage>,
+}
+
+/// A bar's linkage given as numbers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BarLinkage {
     /// Lever arm (m).
     pub lever_arm: f64,
     /// Droplink travel per wheel travel.

@@ -7,7 +7,8 @@
 
 use glam::DVec3;
 
-use super::corner::{CornerModel, GeometricRcDef, Mount, SteerAxisDef, Strut};
+use super::actuation::{LeverState, Moving, ShaftAngles};
+use super::corner::{CornerModel, GeometricRcDef, SteerAxisDef, Strut};
 use super::design::{AxlePosition, Brakes, Drive};
 use super::solver::{CornerState, SolveOptions};
 
@@ -40,6 +41,16 @@ pub enum Undefined {
     LinesParallel,
     /// Ackermann: the wheels point straight ahead.
     StraightAhead,
+    NoRocker,
+    NoBarLinks,
+    NoDriveShaft,
+    NoHeaveSpring,
+    /// A pushrod or drop link cannot reach its lever at this pose (the mechanism locks).
+    RodCannotReach,
+    /// A lever at a dead point: its rod lies along the lever end's path.
+    LeverAtDeadPoint,
+    /// The pushrod's force ratio: wheel travel does not move the rod's outer end along it.
+    RodDoesNotMove,
 }
 
 impl Undefined {
@@ -61,14 +72,36 @@ impl Undefined {
             Undefined::LinesCoincide => "left and right lines coincide",
             Undefined::LinesParallel => "left and right lines are parallel: at infinity",
             Undefined::StraightAhead => "wheels straight ahead",
+            Undefined::NoRocker => "no pushrod and rocker in the design",
+            Undefined::NoBarLinks => "no anti-roll bar points in the design",
+            Undefined::NoDriveShaft => "no drive shaft points in the design",
+            Undefined::NoHeaveSpring => "no heave spring points in the design",
+            Undefined::RodCannotReach => "a pushrod or drop link cannot reach its lever: locked",
+            Undefined::LeverAtDeadPoint => "a rocker or bar lever at a dead point",
+            Undefined::RodDoesNotMove => "travel does not move the pushrod: force ratio infinite",
         }
+    }
+
+    /// Whether the value is missing only because the design lacks an optional mechanism
+    /// (rocker, bar points, drive shaft, heave spring): a table leaves such columns out.
+    pub fn absent_mechanism(self) -> bool {
+        matches!(
+            self,
+            Undefined::NoRocker
+                | Undefined::NoBarLinks
+                | Undefined::NoDriveShaft
+                | Undefined::NoHeaveSpring
+        )
     }
 
     /// Whether the value is undefined because it lies at infinity (a length or a centre).
     pub fn at_infinity(self) -> bool {
         matches!(
             self,
-            Undefined::NoTurnInView | Undefined::BeyondTenKilometres | Undefined::LinesParallel
+            Undefined::NoTurnInView
+                | Undefined::BeyondTenKilometres
+                | Undefined::LinesParallel
+                | Undefined::RodDoesNotMove
         )
     }
 }
@@ -142,6 +175,55 @@ pub struct CornerMetrics {
     /// The classical front-view instant centre (arm planes), homogeneous (y, z, w): w = 0 at
     /// infinity.
     pub geometric_fvic: Result<[f64; 3], Undefined>,
+    pub actuation: ActuationMetrics,
+}
+
+/// What the optional mechanisms read at a pose (left frame; rates per metre of travel).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ActuationMetrics {
+    /// The rocker's angle from the design position and its rate (rad, rad/m).
+    pub rocker: Result<LeverState, Undefined>,
+    /// Pushrod force per vertical wheel force (CONVENTIONS.md: + = compression), 1/m_p with
+    /// m_p the rod's shortening per wheel travel (virtual work: F_w δz = F_rod m_p δz).
+    pub pushrod_force_ratio: Metric,
+    /// This side's bar lever: angle and rate (rad, rad/m).
+    pub bar: Result<LeverState, Undefined>,
+    /// The bar lever's end travel along its arc per wheel travel: radius × rate.
+    pub bar_motion_ratio: Metric,
+    /// The lever angle's share in the bar's twist (1 U-bar, ½ T-bar).
+    pub bar_twist_share: f64,
+    pub shaft: Result<ShaftAngles, Undefined>,
+    /// This corner's heave-spring end on its rocker: where, and its velocity.
+    pub heave_end: Result<Moving, Undefined>,
+}
+
+impl ActuationMetrics {
+    /// Reads the mechanisms of `model` at `state`; `spin` is the wheel's unit spin axis there.
+    fn at(model: &CornerModel, state: &CornerState, spin: DVec3) -> ActuationMetrics {
+        let rocker = model.rocker_state(state);
+        let pushrod_force_ratio = model.pushrod_travel(state).and_then(|m_p| {
+            if m_p.abs() < 1e-9 {
+                Err(Undefined::RodDoesNotMove)
+            } else {
+                Ok(1.0 / m_p)
+            }
+        });
+        let bar = model.bar_state(state);
+        let bar_radius = model.bar.as_ref().map_or(0.0, |b| b.radius());
+        ActuationMetrics {
+            rocker: rocker.map(|(_, s)| s),
+            pushrod_force_ratio,
+            bar: bar.map(|(_, s)| s),
+            bar_motion_ratio: bar.map(|(_, s)| s.rate * bar_radius),
+            bar_twist_share: model.bar_twist_share,
+            shaft: model
+                .shaft
+                .as_ref()
+                .map(|shaft| shaft.angles(state, spin))
+                .ok_or(Undefined::NoDriveShaft),
+            heave_end: model.heave_end_at(state),
+        }
+    }
 }
 
 const NO_SPRING: Undefined = Undefined::NoSpring;
@@ -245,14 +327,15 @@ impl CornerMetrics {
             spring_motion_ratio: model
                 .spring
                 .as_ref()
-                .map(|s| motion_ratio(s, state))
-                .ok_or(NO_SPRING),
+                .ok_or(NO_SPRING)
+                .and_then(|s| motion_ratio(model, s, state)),
             damper_motion_ratio: model
                 .damper
                 .as_ref()
-                .map(|s| motion_ratio(s, state))
-                .ok_or(NO_DAMPER),
+                .ok_or(NO_DAMPER)
+                .and_then(|s| motion_ratio(model, s, state)),
             geometric_fvic: geometric_fvic(model, state, contact_patch.x),
+            actuation: ActuationMetrics::at(model, state, spin),
         }
     }
 }
@@ -316,50 +399,16 @@ fn view_pole(omega_normal: f64, p: f64, q: f64, far: f64) -> Result<(f64, f64), 
     Ok(offset)
 }
 
-/// Position and velocity (per metre of travel) of a strut's lower end.
-///
-/// On an arm the point turns with the arm about its pivot axis â (through the inner points);
-/// the arm's angular rate follows from its outer ball joint o, which the knuckle carries:
-///
-/// ```text
-/// ω_arm = â (â · (r × v_o)) / |r|²,   r = component of (o − front) normal to â
-/// ```
-pub(crate) fn lower_end(strut: &Strut, state: &CornerState) -> (DVec3, DVec3) {
-    match strut.mount {
-        Mount::Knuckle => {
-            let p = state.pose.point(strut.lower);
-            (p, state.per_travel.velocity_of(p))
-        }
-        Mount::Arm(arm) => {
-            let axis = (arm.rear - arm.front).normalize();
-            let normal_part = |v: DVec3| v - axis * axis.dot(v);
-            let outer_now = state.pose.point(arm.outer);
-            let r0 = normal_part(arm.outer - arm.front);
-            let r = normal_part(outer_now - arm.front);
-            // The arm's rotation maps the frame (â, r̂0, â × r̂0) onto (â, r̂, â × r̂).
-            let frame = |r: DVec3| {
-                let r = r.normalize();
-                glam::DMat3::from_cols(axis, r, axis.cross(r))
-            };
-            let rotation = frame(r) * frame(r0).transpose();
-            let p = arm.front + rotation * (strut.lower - arm.front);
-            let v_outer = state.per_travel.velocity_of(outer_now);
-            let arm_rate = axis * (axis.dot(r.cross(v_outer)) / r.length_squared());
-            (p, arm_rate.cross(p - arm.front))
-        }
-    }
-}
-
 /// Motion ratio: the rate of shortening of the spring (or damper) per unit wheel travel,
 /// from the twist (CONVENTIONS.md):
 ///
 /// ```text
 /// MR = −dl/dz = (u − x)·ẋ / |u − x|,   u = upper (body), x = lower end, ẋ its velocity
 /// ```
-fn motion_ratio(strut: &Strut, state: &CornerState) -> f64 {
-    let (lower, velocity) = lower_end(strut, state);
+fn motion_ratio(model: &CornerModel, strut: &Strut, state: &CornerState) -> Metric {
+    let (lower, velocity) = model.carried(&strut.mount, strut.lower, state)?;
     let along = strut.upper - lower;
-    along.dot(velocity) / along.length()
+    Ok(along.dot(velocity) / along.length())
 }
 
 /// The classical front-view instant centre: where the arm planes (double wishbone) or the

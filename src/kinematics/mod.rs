@@ -20,6 +20,7 @@
 //! unit rack, from which [`metrics`] computes every rate exactly. [`sweep`] walks an axle
 //! through a motion.
 
+pub mod actuation;
 pub mod axle;
 pub mod corner;
 pub mod design;
@@ -33,7 +34,7 @@ pub mod sweep;
 pub use axle::{AxleError, AxleMetrics, AxleModel, AxleState, AxleStepMetrics, Side};
 pub use corner::{CornerModel, ModelError};
 pub use design::{
-    ArbSpec, AxleDesign, AxlePosition, BarSpec, Brakes, BushingForm, BushingSpec, ComplianceSetup,
+    ACTUATION_POINTS, ActuationSetup, ArbSpec, AxleDesign, BarKind, BarLinkage, AxlePosition, BarSpec, Brakes, BushingForm, BushingSpec, ComplianceSetup,
     DamperSpec, Design, Drive, ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties,
     PitchSpec, SpringSpec, SubframeSpec, Topology, Vehicle, WheelSetup,
 };

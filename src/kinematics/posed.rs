@@ -3,8 +3,8 @@
 
 use glam::DVec3;
 
+use super::actuation::{Carrier, LeverState};
 use super::corner::CornerModel;
-use super::metrics::lower_end;
 use super::points::PointId;
 use super::solver::CornerState;
 
@@ -41,6 +41,24 @@ pub struct PosedCorner {
     /// (upper, lower) ends.
     pub spring: Option<(DVec3, DVec3)>,
     pub damper: Option<(DVec3, DVec3)>,
+    /// The pushrod (outer, inner) and the rocker: its pivot axis (two points) and the points
+    /// it carries (pushrod end, spring, damper, drop link, heave spring ends).
+    pub pushrod: Option<(DVec3, DVec3)>,
+    pub rocker: Option<PosedLever>,
+    /// The drop link (lower, upper) and this side's bar lever.
+    pub drop_link: Option<(DVec3, DVec3)>,
+    pub bar: Option<PosedLever>,
+    /// The half shaft (inner CV, outer CV).
+    pub shaft: Option<(DVec3, DVec3)>,
+    /// This corner's heave-spring end.
+    pub heave_end: Option<DVec3>,
+}
+
+/// A lever as drawn: its axis (the pivot and a second point along it), the points it carries.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PosedLever {
+    pub axis: (DVec3, DVec3),
+    pub carried: Vec<DVec3>,
 }
 
 impl CornerModel {
@@ -85,10 +103,9 @@ impl CornerModel {
         let wheel_center = pose.point(self.wheel_center);
         push(&mut points, PointId::WheelCenter, wheel_center);
         knuckle_points.push(wheel_center);
-        let ends = |strut: &super::corner::Strut| {
-            let (lower, _) = lower_end(strut, state);
-            (strut.upper, lower)
-        };
+        // A lever that cannot be assembled here is drawn where it was at the design position.
+        let at = |carrier: &Carrier, p: DVec3| self.carried(carrier, p, state).map_or(p, |m| m.0);
+        let ends = |strut: &super::corner::Strut| (strut.upper, at(&strut.mount, strut.lower));
         let spring = self.spring.as_ref().map(ends);
         if let Some((upper, lower)) = spring {
             push(&mut points, PointId::SpringUpper, upper);
@@ -100,7 +117,73 @@ impl CornerModel {
             push(&mut points, PointId::DamperUpper, upper);
             push(&mut points, PointId::DamperLower, lower);
         }
+        let rocker_at = self
+            .rocker_state(state)
+            .map_or(LeverState { angle: 0.0, rate: 0.0 }, |(_, s)| s);
+        let pushrod = self.rocker.as_ref().map(|r| {
+            let outer = at(&r.driver_on, r.driver);
+            let inner = r.carry(r.tip, &rocker_at).0;
+            push(&mut points, PointId::PushrodOuter, outer);
+            push(&mut points, PointId::PushrodInner, inner);
+            push(&mut points, PointId::RockerPivot, r.pivot);
+            if let Some(a) = r.axis_point {
+                push(&mut points, PointId::RockerAxis, a);
+            }
+            (outer, inner)
+        });
+        let drop_link = self.bar.as_ref().map(|b| {
+            let lower = at(&b.driver_on, b.driver);
+            let bar_at = self
+                .bar_state(state)
+                .map_or(LeverState { angle: 0.0, rate: 0.0 }, |(_, s)| s);
+            let upper = b.carry(b.tip, &bar_at).0;
+            push(&mut points, PointId::ArbLinkLower, lower);
+            push(&mut points, PointId::ArbLinkUpper, upper);
+            push(&mut points, PointId::ArbPivot, b.pivot);
+            if let Some(a) = b.axis_point {
+                push(&mut points, PointId::ArbAxis, a);
+            }
+            (lower, upper)
+        });
+        let bar = self.bar.as_ref().zip(drop_link).map(|(b, (_, upper))| PosedLever {
+            axis: (b.pivot, b.pivot + b.axis * 0.05),
+            carried: vec![upper],
+        });
+        let heave_end = self.heave_end.map(|h| at(&Carrier::Rocker, h));
+        if let Some(h) = heave_end {
+            push(&mut points, PointId::HeaveLeft, h);
+        }
+        let rocker = self.rocker.as_ref().zip(pushrod).map(|(r, (_, inner))| {
+            let mut carried = vec![inner];
+            for strut in [&self.spring, &self.damper].into_iter().flatten() {
+                if strut.mount == Carrier::Rocker {
+                    carried.push(at(&Carrier::Rocker, strut.lower));
+                }
+            }
+            if let (Some(b), Some((lower, _))) = (&self.bar, drop_link)
+                && b.driver_on == Carrier::Rocker
+            {
+                carried.push(lower);
+            }
+            carried.extend(heave_end);
+            PosedLever {
+                axis: (r.pivot, r.pivot + r.axis * 0.03),
+                carried,
+            }
+        });
+        let shaft = self.shaft.as_ref().map(|s| {
+            let outer = pose.point(s.outer);
+            push(&mut points, PointId::CvInner, s.inner);
+            push(&mut points, PointId::CvOuter, outer);
+            (s.inner, outer)
+        });
         PosedCorner {
+            pushrod,
+            rocker,
+            drop_link,
+            bar,
+            shaft,
+            heave_end,
             points,
             links,
             knuckle_points,

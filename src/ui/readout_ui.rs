@@ -26,6 +26,16 @@ pub(crate) fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>)
     let value = |id: MetricId, step: &crate::kinematics::SweepStep| id.value(step, Side::Left, 0.0);
     egui::ScrollArea::vertical().show(ui, |ui| {
         for group in Group::ALL {
+            // Metrics of mechanisms the design lacks are left out, and so is a group of none.
+            let members: Vec<MetricId> = group
+                .members()
+                .iter()
+                .copied()
+                .filter(|id| !matches!(value(*id, current), Err(u) if u.absent_mechanism()))
+                .collect();
+            if members.is_empty() {
+                continue;
+            }
             egui::CollapsingHeader::new(group.title())
                 .default_open(true)
                 .show(ui, |ui| {
@@ -33,7 +43,7 @@ pub(crate) fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>)
                         .num_columns(4)
                         .striped(true)
                         .show(ui, |ui| {
-                            for &id in group.members() {
+                            for &id in &members {
                                 ui.label(id.label()).on_hover_text(id.column());
                                 let now = value(id, current);
                                 let unit = id.unit().symbol();

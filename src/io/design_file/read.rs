@@ -9,12 +9,12 @@ use toml::Spanned;
 
 use super::schema::{
     ArbFile, AxleFile, BrakesName, BushingFile, CurveValue, DamperFile, DesignFile, DriveName,
-    HandlingFile, MountName, PointTable, RackName, SpringFile, SubframeFile, TopologyName,
+    HandlingFile, PointTable, RackName, SpringFile, SubframeFile, TopologyName,
     VectorValue, VehicleFile, WheelFile,
 };
 use super::{DesignError, FORMAT_VERSION, STEEL_SHEAR_MODULUS_GPA};
 use crate::kinematics::{
-    ArbSpec, AxleDesign, AxleModel, AxlePosition, BarSpec, Brakes, BushingForm, BushingSpec,
+    ActuationSetup, ArbSpec, AxleDesign, AxleModel, AxlePosition, BarKind, BarLinkage, BarSpec, Brakes, BushingForm, BushingSpec,
     ComplianceSetup, DamperSpec, Design, Drive, ElasticSetup, HandlingSetup, Hardpoints,
     LowerMount, MassProperties, Part, PitchSpec, PointId, SolveOptions, SpringSpec, SubframeSpec,
     Topology, TravelReference, Vehicle, WheelSetup,
@@ -363,18 +363,34 @@ impl Reader<'_> {
             )?,
             None => Hardpoints::default(),
         };
-        let mount = |name: Option<MountName>| match name {
-            Some(MountName::Lca) => LowerMount::Lca,
-            Some(MountName::Uca) => LowerMount::Uca,
-            Some(MountName::Knuckle) => LowerMount::Knuckle,
-            None => AxleDesign::default_lower_mount(topology),
+        let default_mount = AxleDesign::default_lower_mount(topology);
+        let mount = |name: &Option<Spanned<String>>, key: &str, default| {
+            self.mount(name, &format!("{prefix}.{key}"), default)
+        };
+        let actuation = ActuationSetup {
+            pushrod_on: mount(&file.pushrod_on, "pushrod_on", LowerMount::Lca)?,
+            arb_link_on: mount(&file.arb_link_on, "arb_link_on", default_mount)?,
+            bar_kind: match &file.arb_type {
+                None => BarKind::U,
+                Some(t) => match t.get_ref().as_str() {
+                    "u" => BarKind::U,
+                    "t" => BarKind::T,
+                    other => {
+                        return Err(self.error(
+                            t.span(),
+                            &format!("{prefix}.arb_type"),
+                            format!("must be \"u\" (U-bar) or \"t\" (T-bar), got `{other}`"),
+                        ));
+                    }
+                },
+            },
         };
         let compliance = self.compliance(file, prefix, topology, &hardpoints, subframe)?;
         Ok(AxleDesign {
             compliance,
             steer_link: self.steer_link(file, prefix, topology)?,
             wheel: self.wheel(&file.wheel, prefix)?,
-            elastics: self.elastics(file, prefix)?,
+            elastics: self.elastics(file, prefix, hardpoints.get(PointId::ArbPivot).is_some())?,
             topology,
             brakes: match file.brakes {
                 BrakesName::Outboard => Brakes::Outboard,
@@ -385,8 +401,9 @@ impl Reader<'_> {
                 DriveName::HalfShaft => Drive::HalfShaft,
                 DriveName::SolidAxle => Drive::SolidAxle,
             },
-            spring_lower_on: mount(file.spring_lower_on),
-            damper_lower_on: mount(file.damper_lower_on),
+            spring_lower_on: mount(&file.spring_lower_on, "spring_lower_on", default_mount)?,
+            damper_lower_on: mount(&file.damper_lower_on, "damper_lower_on", default_mount)?,
+            actuation,
             hardpoints,
             right_overrides,
         })
@@ -448,6 +465,29 @@ impl Reader<'_> {
     }
 
     /// `steer_link`: required on a five-link, refused elsewhere.
+    /// A part a spring, damper, pushrod or drop link sits on: `lca`, `uca`, `knuckle`
+    /// (`strut`), `link1`…`link5` or `rocker`; `default` when the key is absent.
+    fn mount(
+        &self,
+        name: &Option<Spanned<String>>,
+        key: &str,
+        default: LowerMount,
+    ) -> Result<LowerMount, DesignError> {
+        let Some(name) = name else {
+            return Ok(default);
+        };
+        LowerMount::from_file_name(name.get_ref()).ok_or_else(|| {
+            self.error(
+                name.span(),
+                key,
+                format!(
+                    "must be lca, uca, knuckle, strut, link1 to link5 or rocker (got `{}`)",
+                    name.get_ref()
+                ),
+            )
+        })
+    }
+
     fn steer_link(
         &self,
         file: &AxleFile,
@@ -511,7 +551,12 @@ impl Reader<'_> {
 
     /// The unsprung mass, tyre rate and the spring, bar and damper tables; `unsprung_mass_kg`
     /// is required with any of them.
-    fn elastics(&self, file: &AxleFile, prefix: &str) -> Result<Option<ElasticSetup>, DesignError> {
+    fn elastics(
+        &self,
+        file: &AxleFile,
+        prefix: &str,
+        bar_points: bool,
+    ) -> Result<Option<ElasticSetup>, DesignError> {
         let key = |k: &str| format!("{prefix}.{k}");
         let Some(unsprung) = &file.unsprung_mass_kg else {
             let first = file
@@ -519,6 +564,7 @@ impl Reader<'_> {
                 .as_ref()
                 .map(Spanned::span)
                 .or_else(|| file.arb.as_ref().map(Spanned::span))
+                .or_else(|| file.heave.as_ref().map(Spanned::span))
                 .or_else(|| file.damper.as_ref().map(Spanned::span));
             return match first {
                 Some(span) => Err(self.error(
@@ -544,7 +590,23 @@ impl Reader<'_> {
                 )?,
                 None => None,
             },
-            arb: file.arb.as_ref().map(|a| self.arb(a, prefix)).transpose()?,
+            arb: file
+                .arb
+                .as_ref()
+                .map(|a| self.arb(a, prefix, bar_points))
+                .transpose()?,
+            heave_rate: file
+                .heave
+                .as_ref()
+                .map(|h| {
+                    self.number(
+                        &h.get_ref().rate_n_per_mm,
+                        &key("heave.rate_n_per_mm"),
+                        POSITIVE,
+                        Unit::NPerMm,
+                    )
+                })
+                .transpose()?,
             damper: file
                 .damper
                 .as_ref()
@@ -595,7 +657,12 @@ impl Reader<'_> {
     }
 
     /// `[axle.arb]`: a torsional rate or a round bar, its lever arm and motion ratio.
-    fn arb(&self, arb_span: &Spanned<ArbFile>, prefix: &str) -> Result<ArbSpec, DesignError> {
+    fn arb(
+        &self,
+        arb_span: &Spanned<ArbFile>,
+        prefix: &str,
+        bar_points: bool,
+    ) -> Result<ArbSpec, DesignError> {
         let key = |k: &str| format!("{prefix}.arb.{k}");
         let arb = arb_span.get_ref();
         let bar = match (&arb.torsional_rate_nm_per_deg, &arb.diameter_mm) {
@@ -649,16 +716,38 @@ impl Reader<'_> {
                 ));
             }
         };
-        Ok(ArbSpec {
-            bar,
-            lever_arm: self.number(&arb.lever_arm_mm, &key("lever_arm_mm"), POSITIVE, Unit::Mm)?,
-            motion_ratio: self.number(
-                &arb.motion_ratio,
-                &key("motion_ratio"),
-                POSITIVE,
-                Unit::Si(""),
-            )?,
-        })
+        let linkage = match (&arb.lever_arm_mm, &arb.motion_ratio, bar_points) {
+            (Some(lever), Some(ratio), false) => Some(BarLinkage {
+                lever_arm: self.number(lever, &key("lever_arm_mm"), POSITIVE, Unit::Mm)?,
+                motion_ratio: self.number(ratio, &key("motion_ratio"), POSITIVE, Unit::Si(""))?,
+            }),
+            (None, None, true) => None,
+            (Some(given), _, true) | (_, Some(given), true) => {
+                let which = if arb.lever_arm_mm.is_some() {
+                    "lever_arm_mm"
+                } else {
+                    "motion_ratio"
+                };
+                return Err(self.error(
+                    given.span(),
+                    &key(which),
+                    "the bar's points (arb_pivot, arb_link_upper, arb_link_lower) give its lever and motion ratio: remove this key".into(),
+                ));
+            }
+            (lever, _, false) => {
+                let which = if lever.is_none() {
+                    "lever_arm_mm"
+                } else {
+                    "motion_ratio"
+                };
+                return Err(self.error(
+                    arb_span.span(),
+                    &key(which),
+                    "required: give lever_arm_mm and motion_ratio, or the bar's points (arb_pivot, arb_link_upper, arb_link_lower)".into(),
+                ));
+            }
+        };
+        Ok(ArbSpec { bar, linkage })
     }
 
     /// `[axle.damper]`: a rate, optionally split into bump and rebound.

@@ -62,8 +62,15 @@ pub(super) struct ArbFile {
     pub(super) inner_diameter_mm: Option<Spanned<f64>>,
     pub(super) active_length_mm: Option<Spanned<f64>>,
     pub(super) shear_modulus_gpa: Option<Spanned<f64>>,
-    pub(super) lever_arm_mm: Spanned<f64>,
-    pub(super) motion_ratio: Spanned<f64>,
+    pub(super) lever_arm_mm: Option<Spanned<f64>>,
+    pub(super) motion_ratio: Option<Spanned<f64>>,
+}
+
+/// `[axle.heave]`: the heave (third) spring between the rockers.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct HeaveFile {
+    pub(super) rate_n_per_mm: Spanned<f64>,
 }
 
 #[derive(Deserialize)]
@@ -99,14 +106,6 @@ pub(super) enum DriveName {
     SolidAxle,
 }
 
-#[derive(Deserialize, Clone, Copy)]
-#[serde(rename_all = "snake_case")]
-pub(super) enum MountName {
-    Lca,
-    Uca,
-    Knuckle,
-}
-
 pub(super) type PointTable = Spanned<BTreeMap<String, Spanned<Vec<f64>>>>;
 
 #[derive(Deserialize)]
@@ -118,8 +117,11 @@ pub(super) struct AxleFile {
     #[serde(default)]
     pub(super) drive: DriveName,
     pub(super) steer_link: Option<Spanned<String>>,
-    pub(super) spring_lower_on: Option<MountName>,
-    pub(super) damper_lower_on: Option<MountName>,
+    pub(super) spring_lower_on: Option<Spanned<String>>,
+    pub(super) damper_lower_on: Option<Spanned<String>>,
+    pub(super) pushrod_on: Option<Spanned<String>>,
+    pub(super) arb_link_on: Option<Spanned<String>>,
+    pub(super) arb_type: Option<Spanned<String>>,
     pub(super) hardpoints: PointTable,
     pub(super) right_hardpoints: Option<PointTable>,
     pub(super) wheel: WheelFile,
@@ -127,6 +129,7 @@ pub(super) struct AxleFile {
     pub(super) tyre_rate_n_per_mm: Option<Spanned<f64>>,
     pub(super) spring: Option<Spanned<SpringFile>>,
     pub(super) arb: Option<Spanned<ArbFile>>,
+    pub(super) heave: Option<Spanned<HeaveFile>>,
     pub(super) damper: Option<Spanned<DamperFile>>,
     pub(super) kc: Option<Spanned<KcFile>>,
     pub(super) bushings: Option<Spanned<BTreeMap<String, Spanned<BushingFile>>>>,

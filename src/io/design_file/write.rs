@@ -129,14 +129,18 @@ fn write_axle(out: &mut String, p: &str, axle: &AxleDesign) {
     if let Some(n) = axle.steer_link {
         let _ = writeln!(out, "steer_link = \"link{n}\"");
     }
-    let mount = |m: LowerMount| match m {
-        LowerMount::Lca => "lca",
-        LowerMount::Uca => "uca",
-        LowerMount::Knuckle => "knuckle",
-    };
+    let mount = LowerMount::file_name;
     let _ = writeln!(out, "spring_lower_on = \"{}\"", mount(axle.spring_lower_on));
     if axle.topology != Topology::MacPherson {
         let _ = writeln!(out, "damper_lower_on = \"{}\"", mount(axle.damper_lower_on));
+    }
+    let given = |id| axle.hardpoints.get(id).is_some();
+    if given(PointId::PushrodOuter) {
+        let _ = writeln!(out, "pushrod_on = \"{}\"", mount(axle.actuation.pushrod_on));
+    }
+    if given(PointId::ArbPivot) {
+        let _ = writeln!(out, "arb_link_on = \"{}\"", mount(axle.actuation.arb_link_on));
+        let _ = writeln!(out, "arb_type = \"{}\"", axle.actuation.bar_kind.file_name());
     }
     if let Some(e) = &axle.elastics {
         let _ = writeln!(
@@ -325,8 +329,14 @@ fn write_elastics(out: &mut String, p: &str, e: &ElasticSetup) {
                 );
             }
         }
-        let _ = writeln!(out, "lever_arm_mm = {}", format_mm(arb.lever_arm));
-        let _ = writeln!(out, "motion_ratio = {}", format_decimal(arb.motion_ratio));
+        if let Some(linkage) = arb.linkage {
+            let _ = writeln!(out, "lever_arm_mm = {}", format_mm(linkage.lever_arm));
+            let _ = writeln!(out, "motion_ratio = {}", format_decimal(linkage.motion_ratio));
+        }
+    }
+    if let Some(rate) = e.heave_rate {
+        let _ = writeln!(out, "\n[{p}.heave]");
+        let _ = writeln!(out, "rate_n_per_mm = {}", format_decimal(n_per_m_to_n_per_mm(rate)));
     }
     if let Some(d) = e.damper {
         let _ = writeln!(out, "\n[{p}.damper]");
