@@ -371,6 +371,7 @@ const FIELDS: &[Field] = &[
     },
     field!("arb", "lever_arm_mm", Unit::Mm, |d, p| elastics(d, p)?.arb?.linkage?.lever_arm, elastics_mut(d, p)?.arb.as_mut()?.linkage.as_mut()?.lever_arm),
     field!("arb", "motion_ratio", RATIO, |d, p| elastics(d, p)?.arb?.linkage?.motion_ratio, elastics_mut(d, p)?.arb.as_mut()?.linkage.as_mut()?.motion_ratio),
+    field!("heave", "rate_n_per_mm", Unit::NPerMm, |d, p| elastics(d, p)?.heave_rate?, *elastics_mut(d, p)?.heave_rate.as_mut()?),
     field!("damper", "rate_n_s_per_m", N_S_PER_M, |d, p| elastics(d, p)?.damper?.rate, elastics_mut(d, p)?.damper.as_mut()?.rate),
     Field {
         table: "damper",

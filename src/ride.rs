@@ -121,6 +121,15 @@ impl AntiRollBar {
     }
 }
 
+/// The rows of [`AXLE_FIGURES`] that either axle of `report` has (no heave-spring row for a car
+/// without one).
+pub(crate) fn axle_figures(report: &RideReport) -> impl Iterator<Item = AxleFigure> + '_ {
+    AXLE_FIGURES
+        .iter()
+        .copied()
+        .filter(|(_, value)| value(&report.front).is_some() || value(&report.rear).is_some())
+}
+
 /// One figure of an axle for tables: its label (with unit) and how to read it.
 pub type AxleFigure = (&'static str, fn(&AxleRide) -> Option<f64>);
 
@@ -131,7 +140,7 @@ pub(crate) const AXLE_FIGURES: &[AxleFigure] = &[
         Some(n_per_m_to_n_per_mm(r.wheel_rate))
     }),
     ("heave spring at wheel (N/mm)", |r| {
-        Some(n_per_m_to_n_per_mm(r.heave_wheel_rate))
+        (r.heave_wheel_rate > 0.0).then(|| n_per_m_to_n_per_mm(r.heave_wheel_rate))
     }),
     ("ride rate (N/mm)", |r| {
         Some(n_per_m_to_n_per_mm(r.ride_rate))

@@ -151,6 +151,7 @@ fn swing_arm(
         steer_link: Some(5),
         spring_lower_on: LowerMount::Knuckle,
         damper_lower_on: LowerMount::Knuckle,
+        actuation: Default::default(),
         hardpoints,
         ..design.front.clone().expect("template")
     };
@@ -257,6 +258,7 @@ fn a_five_link_laid_out_as_a_double_wishbone_gives_the_double_wishbones_numbers(
         steer_link: Some(5),
         spring_lower_on: LowerMount::Knuckle,
         damper_lower_on: LowerMount::Knuckle,
+        actuation: Default::default(),
         hardpoints,
         elastics: None,
         compliance: Default::default(),

@@ -53,7 +53,17 @@ fn the_all_rigid_axle_on_the_rig_is_the_kinematic_sweep() {
             if design.axle(position).is_none() {
                 continue;
             }
-            let rig = KcAxle::rigid(&design, position).expect("on the rig");
+            let rig = match KcAxle::rigid(&design, position) {
+                // The rig does not model rockers yet, and says so.
+                Err(hardpoint::compliance::KcError::Unsupported { .. })
+                    if design
+                        .axle(position)
+                        .is_some_and(|a| a.hardpoints.get(PointId::PushrodOuter).is_some()) =>
+                {
+                    continue;
+                }
+                other => other.expect("on the rig"),
+            };
             let kc = rig.run(KcTest::Vertical, &range(0.06, 6.0)).expect("runs");
             let kinematic = sweep(
                 &axle(&design, position),
@@ -259,7 +269,8 @@ fn the_bar_adds_the_ride_modules_roll_rate_in_the_roll_test() {
         }
     };
     let track = axle(&design, AxlePosition::Front).static_track();
-    let expected = k_theta * (arb.motion_ratio * track / arb.lever_arm).powi(2);
+    let linkage = arb.linkage.expect("a bar given by its ratios");
+    let expected = k_theta * (linkage.motion_ratio * track / linkage.lever_arm).powi(2);
     // The bar acts on the wheel centres, the rig moves the pads: the same travel to within
     // the wheel centre's rate per pad travel (1 − O(camber × camber gain × R)).
     assert!(

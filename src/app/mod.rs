@@ -844,7 +844,9 @@ fn move_point(design: &mut Design, id: PointRef, to: glam::DVec3, symmetric: boo
 /// Puts a preset's set-up into the design (springs as the preset gives them, bars as
 /// torsional rates, dampers as one rate), on the axles that have elastic data.
 fn apply_ride_setup(design: &mut Design, elastics: &[AxleElastics; 2]) {
-    use crate::kinematics::{ArbSpec, BarLinkage, BarSpec, DamperSpec, ElasticSetup, PointId, SpringSpec};
+    use crate::kinematics::{
+        ArbSpec, BarLinkage, BarSpec, DamperSpec, ElasticSetup, PointId, SpringSpec,
+    };
     use crate::ride::SpringRate;
     for (axle, e) in [design.front.as_mut(), design.rear.as_mut()]
         .into_iter()

@@ -11,6 +11,7 @@ fn axle_json(ride: &AxleRide) -> Value {
     json!({
         "spring_motion_ratio": ride.spring_motion_ratio,
         "wheel_rate_n_per_mm": n_per_m_to_n_per_mm(ride.wheel_rate),
+        "heave_wheel_rate_n_per_mm": n_per_m_to_n_per_mm(ride.heave_wheel_rate),
         "ride_rate_n_per_mm": n_per_m_to_n_per_mm(ride.ride_rate),
         "ride_frequency_hz": ride.ride_frequency,
         "corner_sprung_mass_kg": ride.corner_sprung_mass,
@@ -123,8 +124,7 @@ pub(crate) fn ride_text(
         report.front_load_transfer_share
     );
     let _ = writeln!(out, "  {:<34} {:>12} {:>12}", "", "front", "rear");
-    let rows = crate::ride::AXLE_FIGURES;
-    for (label, value) in rows.iter().copied() {
+    for (label, value) in crate::ride::axle_figures(report) {
         let show = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.3}"));
         let _ = writeln!(
             out,

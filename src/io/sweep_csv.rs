@@ -41,7 +41,11 @@ pub(crate) fn sweep_columns(motion: Motion, steps: &[SweepStep]) -> Vec<String> 
     let mut names = vec![motion.input_column().to_owned()];
     names.extend(wheel.iter().map(|m| m.column().to_owned()));
     names.extend(wheel.iter().map(|m| format!("right_{}", m.column())));
-    names.extend(scope(Scope::Axle, steps).iter().map(|m| m.column().to_owned()));
+    names.extend(
+        scope(Scope::Axle, steps)
+            .iter()
+            .map(|m| m.column().to_owned()),
+    );
     for m in motion_metrics(motion, steps) {
         names.push(m.column().to_owned());
         if m.scope() == Scope::Roll {
@@ -107,7 +111,9 @@ fn write_rows(
         let blocks: Vec<std::thread::Result<String>> = std::thread::scope(|scope| {
             let handles: Vec<_> = wave
                 .chunks(BLOCK_ROWS)
-                .map(|block| scope.spawn(move || format_rows(block, &sweep.steps, sweep.motion, track)))
+                .map(|block| {
+                    scope.spawn(move || format_rows(block, &sweep.steps, sweep.motion, track))
+                })
                 .collect();
             handles.into_iter().map(|h| h.join()).collect()
         });

@@ -172,7 +172,8 @@ impl Lever {
 
     /// A point fixed to the lever (design position `point`) at `state`.
     pub fn carry(&self, point: DVec3, state: &LeverState) -> Moving {
-        let now = self.pivot + DMat3::from_axis_angle(self.axis, state.angle) * (point - self.pivot);
+        let now =
+            self.pivot + DMat3::from_axis_angle(self.axis, state.angle) * (point - self.pivot);
         (now, (self.axis * state.rate).cross(now - self.pivot))
     }
 }
@@ -284,7 +285,8 @@ pub fn bar_linkage(
     let lever = corner.bar.as_ref().ok_or(Undefined::NoBarLinks)?;
     Ok(BarLinkage {
         lever_arm: lever.radius(),
-        motion_ratio: at_design.actuation.bar_motion_ratio? * corner.bar_twist_share,
+        // Its sign only says which way the lever turns; the rate goes with its square.
+        motion_ratio: at_design.actuation.bar_motion_ratio?.abs() * corner.bar_twist_share,
     })
 }
 
@@ -310,7 +312,11 @@ impl CornerModel {
     pub fn rocker_state(&self, state: &CornerState) -> Result<(&Lever, LeverState), Undefined> {
         let rocker = self.rocker.as_ref().ok_or(Undefined::NoRocker)?;
         let driven = carried_by_linkage(&rocker.driver_on, rocker.driver, state);
-        Ok((rocker, rocker.solve(driven)?))
+        let at = rocker.solve(driven).map_err(|u| match u {
+            Undefined::RodCannotReach => Undefined::PushrodCannotReach,
+            other => other,
+        })?;
+        Ok((rocker, at))
     }
 
     /// The pushrod's shortening per metre of wheel travel: its outer end's velocity along the
@@ -394,8 +400,26 @@ mod tests {
     #[test]
     fn a_lever_on_its_axis_or_about_no_axis_is_refused() {
         let tip = DVec3::new(0.2, 0.0, 0.0);
-        assert!(Lever::new(DVec3::ZERO, (DVec3::X, None), tip, DVec3::Z, Carrier::Knuckle).is_none());
-        assert!(Lever::new(DVec3::ZERO, (DVec3::ZERO, None), DVec3::Y, DVec3::Z, Carrier::Knuckle).is_none());
+        assert!(
+            Lever::new(
+                DVec3::ZERO,
+                (DVec3::X, None),
+                tip,
+                DVec3::Z,
+                Carrier::Knuckle
+            )
+            .is_none()
+        );
+        assert!(
+            Lever::new(
+                DVec3::ZERO,
+                (DVec3::ZERO, None),
+                DVec3::Y,
+                DVec3::Z,
+                Carrier::Knuckle
+            )
+            .is_none()
+        );
     }
 
     #[test]

@@ -5,8 +5,8 @@ use glam::{DVec3, Vec3Swizzles};
 
 use super::corner::{CornerModel, ModelError};
 use super::design::{AxleDesign, AxlePosition, Design, mirror_y};
-use super::points::PointId;
 use super::metrics::{CornerContext, CornerMetrics, Metric, Undefined};
+use super::points::PointId;
 use super::solver::{CornerState, SolveOptions};
 
 /// Which wheel.
@@ -87,7 +87,7 @@ impl AxleModel {
             .or(left.heave_end);
         if left.heave_end.is_some() && left.rocker.is_none() {
             return Err(err(Side::Left)(ModelError::NoRocker {
-                what: "the heave spring",
+                what: super::corner::Mounted::HeaveSpring,
             }));
         }
         let v = &design.vehicle;

@@ -127,6 +127,40 @@ pub struct CornerModel {
     pub(super) heave_end: Option<DVec3>,
 }
 
+/// What sits on a part a design file names (`spring_lower_on`, `pushrod_on`, …).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mounted {
+    Spring,
+    Damper,
+    Pushrod,
+    DropLink,
+    HeaveSpring,
+}
+
+impl Mounted {
+    /// As messages name it: `the spring`.
+    pub fn label(self) -> &'static str {
+        match self {
+            Mounted::Spring => "the spring",
+            Mounted::Damper => "the damper",
+            Mounted::Pushrod => "the pushrod",
+            Mounted::DropLink => "the anti-roll bar's drop link",
+            Mounted::HeaveSpring => "the heave spring",
+        }
+    }
+
+    /// The design-file key that names its part, if one does.
+    pub fn key(self) -> Option<&'static str> {
+        match self {
+            Mounted::Spring => Some("spring_lower_on"),
+            Mounted::Damper => Some("damper_lower_on"),
+            Mounted::Pushrod => Some("pushrod_on"),
+            Mounted::DropLink => Some("arb_link_on"),
+            Mounted::HeaveSpring => None,
+        }
+    }
+}
+
 /// Why a corner could not be built from its hardpoints.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModelError {
@@ -140,11 +174,8 @@ pub enum ModelError {
     },
     #[error("`{present}` is given but `{missing}` is not: give both ends or neither")]
     HalfStrut { present: PointId, missing: PointId },
-    #[error("{what} cannot be mounted on the {mount}: this topology has no such arm")]
-    NoSuchArm {
-        what: &'static str,
-        mount: &'static str,
-    },
+    #[error("{} cannot be mounted on the {mount}: this topology has no such arm", what.label())]
+    NoSuchArm { what: Mounted, mount: &'static str },
     #[error("`{present}` is given but `{missing}` is not: {part} needs {}", needs.iter().map(|p| format!("`{p}`")).collect::<Vec<_>>().join(", "))]
     Incomplete {
         part: &'static str,
@@ -152,16 +183,20 @@ pub enum ModelError {
         missing: PointId,
         needs: &'static [PointId],
     },
-    #[error("{what} is mounted on the rocker, but the design has no rocker (pushrod_outer, pushrod_inner, rocker_pivot, rocker_axis)")]
-    NoRocker { what: &'static str },
-    #[error("the pushrod cannot be mounted on the rocker it drives: pushrod_on = lca, uca or knuckle")]
+    #[error("{} is mounted on the rocker, but the design has no rocker (pushrod_outer, pushrod_inner, rocker_pivot, rocker_axis)", what.label())]
+    NoRocker { what: Mounted },
+    #[error(
+        "the pushrod cannot be mounted on the rocker it drives: pushrod_on = lca, uca or knuckle"
+    )]
     PushrodOnRocker,
     #[error("{what}: its axis ({}–{}) has no length, or `{}` lies on it", ends[0], ends[1], ends[2])]
     DegenerateLever {
         what: &'static str,
         ends: [PointId; 3],
     },
-    #[error("`{point}` is {distance_mm:.1} mm off the axis of link {link}: a point on a two-ball-joint link must lie on its axis (within 1 mm)")]
+    #[error(
+        "`{point}` is {distance_mm:.1} mm off the axis of link {link}: a point on a two-ball-joint link must lie on its axis (within 1 mm)"
+    )]
     OffLinkAxis {
         point: PointId,
         link: u8,
@@ -178,6 +213,15 @@ pub enum ModelError {
 }
 
 impl ModelError {
+    /// The design-file key (in the axle's table) that chose the part, where one did.
+    pub fn mount_key(&self) -> Option<&'static str> {
+        match self {
+            ModelError::NoSuchArm { what, .. } | ModelError::NoRocker { what } => what.key(),
+            ModelError::PushrodOnRocker => Some("pushrod_on"),
+            _ => None,
+        }
+    }
+
     /// The hardpoints the error is about (to show their lines, or highlight them).
     pub fn points(&self) -> Vec<PointId> {
         match self {
@@ -248,7 +292,7 @@ impl CornerModel {
             Ok(Strut {
                 upper,
                 lower,
-                mount: mounted("the spring", axle.spring_lower_on, PointId::SpringLower)?,
+                mount: mounted(Mounted::Spring, axle.spring_lower_on, PointId::SpringLower)?,
             })
         })
         .transpose()?;
@@ -269,7 +313,7 @@ impl CornerModel {
                 Ok(Strut {
                     upper,
                     lower,
-                    mount: mounted("the damper", axle.damper_lower_on, PointId::DamperLower)?,
+                    mount: mounted(Mounted::Damper, axle.damper_lower_on, PointId::DamperLower)?,
                 })
             })
             .transpose()?,
@@ -342,7 +386,7 @@ impl Linkage {
     /// What a point that moves with the wheel (`what`, at hardpoint `at`) is fixed to.
     fn carrier(
         &self,
-        what: &'static str,
+        what: Mounted,
         on: LowerMount,
         at: PointId,
         has_rocker: bool,
@@ -350,14 +394,20 @@ impl Linkage {
     ) -> Result<Carrier, ModelError> {
         match on {
             LowerMount::Knuckle => Ok(Carrier::Knuckle),
-            LowerMount::Lca => self.lower_arm.map(Carrier::Arm).ok_or(ModelError::NoSuchArm {
-                what,
-                mount: "lower arm (lca)",
-            }),
-            LowerMount::Uca => self.upper_arm.map(Carrier::Arm).ok_or(ModelError::NoSuchArm {
-                what,
-                mount: "upper arm (uca)",
-            }),
+            LowerMount::Lca => self
+                .lower_arm
+                .map(Carrier::Arm)
+                .ok_or(ModelError::NoSuchArm {
+                    what,
+                    mount: "lower arm (lca)",
+                }),
+            LowerMount::Uca => self
+                .upper_arm
+                .map(Carrier::Arm)
+                .ok_or(ModelError::NoSuchArm {
+                    what,
+                    mount: "upper arm (uca)",
+                }),
             LowerMount::Rocker if has_rocker => Ok(Carrier::Rocker),
             LowerMount::Rocker => Err(ModelError::NoRocker { what }),
             LowerMount::Link(n) => {
@@ -425,7 +475,13 @@ fn rocker(
     if axle.actuation.pushrod_on == LowerMount::Rocker {
         return Err(ModelError::PushrodOnRocker);
     }
-    let on = linkage.carrier("the pushrod", axle.actuation.pushrod_on, PushrodOuter, false, points)?;
+    let on = linkage.carrier(
+        Mounted::Pushrod,
+        axle.actuation.pushrod_on,
+        PushrodOuter,
+        false,
+        points,
+    )?;
     if (outer - inner).length() < MIN_LINK_LENGTH {
         return Err(ModelError::ZeroLengthLink {
             name: "pushrod",
@@ -447,7 +503,7 @@ fn rocker(
 fn bar_lever(
     axle: &AxleDesign,
     points: &Hardpoints,
-    mounted: impl Fn(&'static str, LowerMount, PointId) -> Result<Carrier, ModelError>,
+    mounted: impl Fn(Mounted, LowerMount, PointId) -> Result<Carrier, ModelError>,
 ) -> Result<Option<Lever>, ModelError> {
     use PointId::*;
     const NEEDS: &[PointId; 3] = &[ArbLinkLower, ArbLinkUpper, ArbPivot];
@@ -462,7 +518,7 @@ fn bar_lever(
         }
         return Ok(None);
     };
-    let on = mounted("the anti-roll bar's drop link", axle.actuation.arb_link_on, ArbLinkLower)?;
+    let on = mounted(Mounted::DropLink, axle.actuation.arb_link_on, ArbLinkLower)?;
     if (upper - lower).length() < MIN_LINK_LENGTH {
         return Err(ModelError::ZeroLengthLink {
             name: "drop link",

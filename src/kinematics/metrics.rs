@@ -45,8 +45,10 @@ pub enum Undefined {
     NoBarLinks,
     NoDriveShaft,
     NoHeaveSpring,
-    /// A pushrod or drop link cannot reach its lever at this pose (the mechanism locks).
+    /// A drop link cannot reach its bar lever at this pose (the mechanism locks).
     RodCannotReach,
+    /// The pushrod cannot reach its rocker at this pose.
+    PushrodCannotReach,
     /// A lever at a dead point: its rod lies along the lever end's path.
     LeverAtDeadPoint,
     /// The pushrod's force ratio: wheel travel does not move the rod's outer end along it.
@@ -76,7 +78,8 @@ impl Undefined {
             Undefined::NoBarLinks => "no anti-roll bar points in the design",
             Undefined::NoDriveShaft => "no drive shaft points in the design",
             Undefined::NoHeaveSpring => "no heave spring points in the design",
-            Undefined::RodCannotReach => "a pushrod or drop link cannot reach its lever: locked",
+            Undefined::RodCannotReach => "the drop link cannot reach the bar's lever: locked",
+            Undefined::PushrodCannotReach => "the pushrod cannot reach the rocker: locked",
             Undefined::LeverAtDeadPoint => "a rocker or bar lever at a dead point",
             Undefined::RodDoesNotMove => "travel does not move the pushrod: force ratio infinite",
         }

@@ -117,9 +117,13 @@ impl CornerModel {
             push(&mut points, PointId::DamperUpper, upper);
             push(&mut points, PointId::DamperLower, lower);
         }
-        let rocker_at = self
-            .rocker_state(state)
-            .map_or(LeverState { angle: 0.0, rate: 0.0 }, |(_, s)| s);
+        let rocker_at = self.rocker_state(state).map_or(
+            LeverState {
+                angle: 0.0,
+                rate: 0.0,
+            },
+            |(_, s)| s,
+        );
         let pushrod = self.rocker.as_ref().map(|r| {
             let outer = at(&r.driver_on, r.driver);
             let inner = r.carry(r.tip, &rocker_at).0;
@@ -133,9 +137,13 @@ impl CornerModel {
         });
         let drop_link = self.bar.as_ref().map(|b| {
             let lower = at(&b.driver_on, b.driver);
-            let bar_at = self
-                .bar_state(state)
-                .map_or(LeverState { angle: 0.0, rate: 0.0 }, |(_, s)| s);
+            let bar_at = self.bar_state(state).map_or(
+                LeverState {
+                    angle: 0.0,
+                    rate: 0.0,
+                },
+                |(_, s)| s,
+            );
             let upper = b.carry(b.tip, &bar_at).0;
             push(&mut points, PointId::ArbLinkLower, lower);
             push(&mut points, PointId::ArbLinkUpper, upper);
@@ -145,10 +153,14 @@ impl CornerModel {
             }
             (lower, upper)
         });
-        let bar = self.bar.as_ref().zip(drop_link).map(|(b, (_, upper))| PosedLever {
-            axis: (b.pivot, b.pivot + b.axis * 0.05),
-            carried: vec![upper],
-        });
+        let bar = self
+            .bar
+            .as_ref()
+            .zip(drop_link)
+            .map(|(b, (_, upper))| PosedLever {
+                axis: (b.pivot, b.pivot + b.axis * 0.05),
+                carried: vec![upper],
+            });
         let heave_end = self.heave_end.map(|h| at(&Carrier::Rocker, h));
         if let Some(h) = heave_end {
             push(&mut points, PointId::HeaveLeft, h);

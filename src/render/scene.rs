@@ -293,6 +293,18 @@ impl Palette {
     fn rim() -> [f32; 4] {
         srgb(0.78, 0.80, 0.84)
     }
+    fn pushrod() -> [f32; 4] {
+        srgb(0.55, 0.30, 0.70)
+    }
+    fn rocker() -> [f32; 4] {
+        srgb(0.10, 0.55, 0.58)
+    }
+    fn bar() -> [f32; 4] {
+        srgb(0.85, 0.70, 0.10)
+    }
+    fn shaft() -> [f32; 4] {
+        srgb(0.40, 0.40, 0.44)
+    }
     fn rack() -> [f32; 4] {
         srgb(0.45, 0.45, 0.48)
     }
@@ -419,6 +431,53 @@ impl Scene {
         };
         for k in 0..turns * per_turn {
             self.rod(at(k), at(k + 1), 0.004, Palette::spring());
+        }
+    }
+
+    /// The pushrod and rocker (a plate from the pivot to each point it carries, on a short
+    /// pin along its axis), the drop link and this side's half of the bar (its lever, and its
+    /// tube along the axis to the centreline, or to the axis point of a T-bar), this side's half
+    /// of the heave spring (to the centreline) and the half shaft.
+    fn actuation(&mut self, corner: &PosedCorner) {
+        if let Some((outer, inner)) = corner.pushrod {
+            self.rod(v3(outer), v3(inner), 0.008, Palette::pushrod());
+        }
+        for (lever, colour) in [
+            (&corner.rocker, Palette::rocker()),
+            (&corner.bar, Palette::bar()),
+        ] {
+            let Some(lever) = lever else { continue };
+            let (pivot, along) = (v3(lever.axis.0), v3(lever.axis.1));
+            let axis = (along - pivot).normalize_or_zero();
+            self.rod(pivot - axis * 0.02, pivot + axis * 0.02, 0.012, colour);
+            for p in &lever.carried {
+                // Each arm from the axis, square to it, so a lever off its pivot's plane reads.
+                let p = v3(*p);
+                let foot = pivot + axis * axis.dot(p - pivot);
+                self.rod(foot, p, 0.007, colour);
+            }
+            for pair in lever.carried.windows(2) {
+                self.rod(v3(pair[0]), v3(pair[1]), 0.005, colour);
+            }
+        }
+        if let (Some((lower, upper)), Some(bar)) = (corner.drop_link, &corner.bar) {
+            self.rod(v3(lower), v3(upper), 0.005, Palette::bar());
+            let (pivot, along) = (v3(bar.axis.0), v3(bar.axis.1));
+            let axis = (along - pivot).normalize_or_zero();
+            // A U-bar's tube runs along its axis to the centreline; a T-bar's axis lies on it.
+            if axis.y.abs() > 1e-3 && pivot.y.abs() > 1e-3 {
+                let centre = pivot - axis * (pivot.y / axis.y);
+                self.rod(pivot, centre, 0.008, Palette::bar());
+            } else {
+                self.rod(pivot, along, 0.008, Palette::bar());
+            }
+        }
+        if let Some(end) = corner.heave_end {
+            let end = v3(end);
+            self.coil(end, Vec3::new(end.x, 0.0, end.z));
+        }
+        if let Some((inner, outer)) = corner.shaft {
+            self.rod(v3(inner), v3(outer), 0.012, Palette::shaft());
         }
     }
 
@@ -632,6 +691,7 @@ impl Scene {
         if let Some((upper, lower)) = corner.damper {
             self.damper(v3(lower), v3(upper));
         }
+        self.actuation(corner);
         // The wheel: a tyre of the loaded radius, and a rim proud of both faces.
         let spin = v3(corner.spin_axis).normalize_or_zero();
         let radius = corner.tyre_radius as f32;
@@ -1074,5 +1134,15 @@ fn mirrored(mut corner: PosedCorner) -> PosedCorner {
     corner.contact_patch = m(corner.contact_patch);
     corner.spring = corner.spring.map(|(a, b)| (m(a), m(b)));
     corner.damper = corner.damper.map(|(a, b)| (m(a), m(b)));
+    corner.pushrod = corner.pushrod.map(|(a, b)| (m(a), m(b)));
+    corner.drop_link = corner.drop_link.map(|(a, b)| (m(a), m(b)));
+    corner.shaft = corner.shaft.map(|(a, b)| (m(a), m(b)));
+    corner.heave_end = corner.heave_end.map(m);
+    for lever in [&mut corner.rocker, &mut corner.bar].into_iter().flatten() {
+        lever.axis = (m(lever.axis.0), m(lever.axis.1));
+        for p in &mut lever.carried {
+            *p = m(*p);
+        }
+    }
     corner
 }

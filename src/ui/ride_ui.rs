@@ -67,8 +67,7 @@ pub(crate) fn ride_ui(
             ui.strong("front");
             ui.strong("rear");
             ui.end_row();
-            let rows = crate::ride::AXLE_FIGURES;
-            for (label, value) in rows.iter().copied() {
+            for (label, value) in crate::ride::axle_figures(report) {
                 ui.label(label);
                 for axle in [&report.front, &report.rear] {
                     ui.monospace(value(axle).map_or("—".to_owned(), |v| format!("{v:.3}")));

@@ -32,6 +32,7 @@ pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
             steer_link: None,
             spring_lower_on: LowerMount::Lca,
             damper_lower_on: LowerMount::Lca,
+            actuation: Default::default(),
             hardpoints,
             right_overrides: Hardpoints::default(),
             wheel: WheelSetup {

@@ -9,15 +9,15 @@ use toml::Spanned;
 
 use super::schema::{
     ArbFile, AxleFile, BrakesName, BushingFile, CurveValue, DamperFile, DesignFile, DriveName,
-    HandlingFile, PointTable, RackName, SpringFile, SubframeFile, TopologyName,
-    VectorValue, VehicleFile, WheelFile,
+    HandlingFile, PointTable, RackName, SpringFile, SubframeFile, TopologyName, VectorValue,
+    VehicleFile, WheelFile,
 };
 use super::{DesignError, FORMAT_VERSION, STEEL_SHEAR_MODULUS_GPA};
 use crate::kinematics::{
-    ActuationSetup, ArbSpec, AxleDesign, AxleModel, AxlePosition, BarKind, BarLinkage, BarSpec, Brakes, BushingForm, BushingSpec,
-    ComplianceSetup, DamperSpec, Design, Drive, ElasticSetup, HandlingSetup, Hardpoints,
-    LowerMount, MassProperties, Part, PitchSpec, PointId, SolveOptions, SpringSpec, SubframeSpec,
-    Topology, TravelReference, Vehicle, WheelSetup,
+    ActuationSetup, ArbSpec, AxleDesign, AxleModel, AxlePosition, BarKind, BarLinkage, BarSpec,
+    Brakes, BushingForm, BushingSpec, ComplianceSetup, DamperSpec, Design, Drive, ElasticSetup,
+    HandlingSetup, Hardpoints, LowerMount, MassProperties, Part, PitchSpec, PointId, SolveOptions,
+    SpringSpec, SubframeSpec, Topology, TravelReference, Vehicle, WheelSetup,
 };
 use crate::units::{MAX_COORDINATE_MM, Unit, point_mm_to_m};
 
@@ -1131,8 +1131,24 @@ impl Reader<'_> {
                 expected: None,
             }
         };
-        let model = AxleModel::from_design(design, position, axle)
-            .map_err(|e| geometry(e.side.name(), e.source.to_string(), &e.source.points()))?;
+        let model = AxleModel::from_design(design, position, axle).map_err(|e| {
+            let mut error = geometry(e.side.name(), e.source.to_string(), &e.source.points());
+            // A part named by a key (`pushrod_on = "uca"`): that key and its line.
+            let named = e.source.mount_key().and_then(|key| {
+                let value = match key {
+                    "spring_lower_on" => &file.spring_lower_on,
+                    "damper_lower_on" => &file.damper_lower_on,
+                    "pushrod_on" => &file.pushrod_on,
+                    _ => &file.arb_link_on,
+                };
+                Some((key, value.as_ref()?.span()))
+            });
+            if let Some((key, span)) = named {
+                error.key = Some(format!("{}.{key}", position.name()));
+                error.line = line_of(self.text, span);
+            }
+            error
+        })?;
         for (side, corner) in [("left", model.left()), ("right", model.right())] {
             corner
                 .solve_design(TravelReference::WheelCentre, &SolveOptions::default())

@@ -139,8 +139,16 @@ fn write_axle(out: &mut String, p: &str, axle: &AxleDesign) {
         let _ = writeln!(out, "pushrod_on = \"{}\"", mount(axle.actuation.pushrod_on));
     }
     if given(PointId::ArbPivot) {
-        let _ = writeln!(out, "arb_link_on = \"{}\"", mount(axle.actuation.arb_link_on));
-        let _ = writeln!(out, "arb_type = \"{}\"", axle.actuation.bar_kind.file_name());
+        let _ = writeln!(
+            out,
+            "arb_link_on = \"{}\"",
+            mount(axle.actuation.arb_link_on)
+        );
+        let _ = writeln!(
+            out,
+            "arb_type = \"{}\"",
+            axle.actuation.bar_kind.file_name()
+        );
     }
     if let Some(e) = &axle.elastics {
         let _ = writeln!(
@@ -331,12 +339,20 @@ fn write_elastics(out: &mut String, p: &str, e: &ElasticSetup) {
         }
         if let Some(linkage) = arb.linkage {
             let _ = writeln!(out, "lever_arm_mm = {}", format_mm(linkage.lever_arm));
-            let _ = writeln!(out, "motion_ratio = {}", format_decimal(linkage.motion_ratio));
+            let _ = writeln!(
+                out,
+                "motion_ratio = {}",
+                format_decimal(linkage.motion_ratio)
+            );
         }
     }
     if let Some(rate) = e.heave_rate {
         let _ = writeln!(out, "\n[{p}.heave]");
-        let _ = writeln!(out, "rate_n_per_mm = {}", format_decimal(n_per_m_to_n_per_mm(rate)));
+        let _ = writeln!(
+            out,
+            "rate_n_per_mm = {}",
+            format_decimal(n_per_m_to_n_per_mm(rate))
+        );
     }
     if let Some(d) = e.damper {
         let _ = writeln!(out, "\n[{p}.damper]");
