@@ -19,6 +19,11 @@ fn encode_srgb(linear: vec3<f32>) -> vec3<f32> {
     return select(high, low, linear <= vec3<f32>(0.0031308));
 }
 
+fn output_alpha(linear: vec3<f32>, alpha: f32) -> vec4<f32> {
+    let colour = output(linear);
+    return vec4<f32>(colour.rgb, alpha);
+}
+
 fn output(linear: vec3<f32>) -> vec4<f32> {
     if globals.light.w > 0.5 {
         return vec4<f32>(encode_srgb(linear), 1.0);

@@ -43,5 +43,5 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     let half_vector = normalize(globals.light.xyz + to_eye);
     let specular = pow(max(dot(n, half_vector), 0.0), 48.0) * 0.25;
     let shade = 0.28 + 0.42 * key + 0.38 * head;
-    return output(in.color.rgb * shade + vec3<f32>(specular));
+    return output_alpha(in.color.rgb * shade + vec3<f32>(specular), in.color.a);
 }

@@ -573,3 +573,80 @@ fn the_ackermann_construction_draws_each_wheel_axis_at_its_toe_to_the_rear_axle_
         }
     }
 }
+
+#[test]
+fn a_five_link_draws_its_instant_screw_axis_where_points_move_along_it() {
+    // The drawn axis is the knuckle's instant screw axis for wheel travel: every point on it
+    // moves parallel to it (v × ω = 0); its trace lies in the front-view plane of the patch.
+    let (_, hatchback) = presets()
+        .into_iter()
+        .find(|(name, _)| name.contains("hatch"))
+        .expect("hatchback");
+    for (motion, input) in poses() {
+        let (s, steps) = posed_scene(&hatchback, motion, input, &all_construction(&hatchback));
+        let (_, step) = steps
+            .iter()
+            .find(|(p, _)| *p == AxlePosition::Rear)
+            .expect("rear");
+        let axes = marks(&s, MarkKind::ScrewAxis, AxlePosition::Rear);
+        assert_eq!(axes.len(), 2, "both corners at {motion:?} {input}");
+        for mark in &axes {
+            let state = match mark.side {
+                Some(Side::Left) => &step.state.left,
+                _ => &step.state.right,
+            };
+            let twist = state.per_travel;
+            let mirror = if mark.side == Some(Side::Left) {
+                1.0
+            } else {
+                -1.0
+            };
+            for t in [0.0, 0.5, 1.0] {
+                let p = mark.from + (mark.to - mark.from) * t;
+                let p = glam::DVec3::new(p.x as f64, p.y as f64 * mirror, p.z as f64);
+                let v = twist.velocity_of(p);
+                let across = v.cross(twist.omega).length() / twist.omega.length_squared();
+                assert!(across < 1e-4, "{across} m off the screw axis");
+            }
+        }
+        let traces = marks(&s, MarkKind::ScrewAxisTrace, AxlePosition::Rear);
+        for trace in &traces {
+            let corner = match trace.side {
+                Some(Side::Left) => &step.metrics.left,
+                _ => &step.metrics.right,
+            };
+            let x = corner.contact_patch.x as f32;
+            assert!((trace.from.x - x).abs() < 1e-3, "{} vs {x}", trace.from.x);
+        }
+        // The arms' construction belongs to the arm topologies only.
+        assert!(marks(&s, MarkKind::ScrewAxis, AxlePosition::Front).is_empty());
+    }
+}
+
+#[test]
+fn translucent_tyres_are_drawn_see_through_and_hide_nothing() {
+    let design = default_design();
+    let solid = scene(&design, 0.0, &SceneOptions::default());
+    let glass = scene(
+        &design,
+        0.0,
+        &SceneOptions {
+            translucent_wheels: true,
+            ..SceneOptions::default()
+        },
+    );
+    // Four wheels, a tyre and a rim each, moved from the opaque cylinders to the blended ones.
+    assert_eq!(glass.translucent.len(), 8);
+    assert_eq!(solid.cylinders.len() - glass.cylinders.len(), 8);
+    assert!(
+        glass
+            .translucent
+            .iter()
+            .all(|i| i.color[3] > 0.0 && i.color[3] < 0.5)
+    );
+    assert!(solid.translucent.is_empty() && solid.wheels.len() == 4);
+    assert!(
+        glass.wheels.is_empty(),
+        "a see-through tyre hides no point or label"
+    );
+}

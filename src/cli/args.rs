@@ -191,6 +191,8 @@ pub enum WheelsChoice {
     Solid,
     /// See-through: each tyre's and rim's circles.
     Outline,
+    /// See-through: tyres and rims drawn translucent.
+    Translucent,
     Hidden,
 }
 

@@ -380,6 +380,7 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
             construction,
             hide_wheels: a.wheels == args::WheelsChoice::Hidden,
             outline_wheels: a.wheels == args::WheelsChoice::Outline,
+            translucent_wheels: a.wheels == args::WheelsChoice::Translucent,
             labels: a.labels,
             cg: design.vehicle.cg(),
             ..SceneOptions::default()

@@ -112,6 +112,8 @@ pub struct SceneRenderer {
     /// Whether the shaders must apply the sRGB encoding (the target format does not).
     encode_srgb: bool,
     mesh_pipeline: wgpu::RenderPipeline,
+    /// Translucent meshes: alpha-blended, depth tested but not written, drawn after the rest.
+    translucent_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
     /// Lines over everything (the construction geometry).
     overlay_pipeline: wgpu::RenderPipeline,
@@ -123,6 +125,7 @@ pub struct SceneRenderer {
     lines: GrowingBuffer,
     sphere_count: u32,
     cylinder_count: u32,
+    translucent_count: u32,
     line_vertex_count: u32,
     overlay_vertex_count: u32,
 }
@@ -212,11 +215,21 @@ impl SceneRenderer {
             stencil: wgpu::StencilState::default(),
             bias: wgpu::DepthBiasState::default(),
         });
+        let translucent_depth = Some(wgpu::DepthStencilState {
+            depth_write_enabled: Some(false),
+            ..depth.clone().expect("a depth state")
+        });
+        let blended = [Some(wgpu::ColorTargetState {
+            format,
+            blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+            write_mask: wgpu::ColorWrites::ALL,
+        })];
         let pipeline = |label,
                         module: &wgpu::ShaderModule,
                         buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
                         topology,
-                        depth: &Option<wgpu::DepthStencilState>| {
+                        depth: &Option<wgpu::DepthStencilState>,
+                        target: &[Option<wgpu::ColorTargetState>]| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&pipeline_layout),
@@ -241,29 +254,39 @@ impl SceneRenderer {
                     module,
                     entry_point: Some("fs_main"),
                     compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    targets: &target,
+                    targets: target,
                 }),
                 multiview_mask: None,
                 cache: None,
             })
         };
+        let mesh_layout = [
+            Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<Vertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &vertex_attributes,
+            }),
+            Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<Instance>() as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &instance_attributes,
+            }),
+        ];
         let mesh_pipeline = pipeline(
             "hardpoint meshes",
             &mesh_shader,
-            &[
-                Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<Vertex>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &vertex_attributes,
-                }),
-                Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<Instance>() as u64,
-                    step_mode: wgpu::VertexStepMode::Instance,
-                    attributes: &instance_attributes,
-                }),
-            ],
+            &mesh_layout,
             wgpu::PrimitiveTopology::TriangleList,
             &depth,
+            &target,
+        );
+        let translucent_pipeline = pipeline(
+            "hardpoint translucent meshes",
+            &mesh_shader,
+            &mesh_layout,
+            wgpu::PrimitiveTopology::TriangleList,
+            &translucent_depth,
+            &blended,
         );
         let line_layout = [Some(wgpu::VertexBufferLayout {
             array_stride: std::mem::size_of::<LineVertex>() as u64,
@@ -276,6 +299,7 @@ impl SceneRenderer {
             &line_layout,
             wgpu::PrimitiveTopology::LineList,
             &depth,
+            &target,
         );
         let overlay_pipeline = pipeline(
             "hardpoint construction",
@@ -283,10 +307,12 @@ impl SceneRenderer {
             &line_layout,
             wgpu::PrimitiveTopology::LineList,
             &overlay_depth,
+            &target,
         );
         SceneRenderer {
             encode_srgb: !format.is_srgb(),
             mesh_pipeline,
+            translucent_pipeline,
             line_pipeline,
             overlay_pipeline,
             globals,
@@ -297,6 +323,7 @@ impl SceneRenderer {
             lines: GrowingBuffer::new(device, "hardpoint lines"),
             sphere_count: 0,
             cylinder_count: 0,
+            translucent_count: 0,
             line_vertex_count: 0,
             overlay_vertex_count: 0,
         }
@@ -322,9 +349,12 @@ impl SceneRenderer {
                 .to_array(),
         };
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
-        let mut instances = Vec::with_capacity(scene.spheres.len() + scene.cylinders.len());
+        let mut instances = Vec::with_capacity(
+            scene.spheres.len() + scene.cylinders.len() + scene.translucent.len(),
+        );
         instances.extend_from_slice(&scene.spheres);
         instances.extend_from_slice(&scene.cylinders);
+        instances.extend_from_slice(&scene.translucent);
         self.instances
             .write(device, queue, bytemuck::cast_slice(&instances));
         let mut lines = Vec::with_capacity(scene.lines.len() + scene.overlay.len());
@@ -334,6 +364,7 @@ impl SceneRenderer {
             .write(device, queue, bytemuck::cast_slice(&lines));
         self.sphere_count = scene.spheres.len() as u32;
         self.cylinder_count = scene.cylinders.len() as u32;
+        self.translucent_count = scene.translucent.len() as u32;
         self.line_vertex_count = scene.lines.len() as u32;
         self.overlay_vertex_count = scene.overlay.len() as u32;
     }
@@ -385,6 +416,17 @@ impl SceneRenderer {
             pass.set_vertex_buffer(0, mesh.vertices.slice(..));
             pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..mesh.index_count, 0, range);
+        }
+        if self.translucent_count > 0 {
+            let start = self.sphere_count + self.cylinder_count;
+            pass.set_pipeline(&self.translucent_pipeline);
+            pass.set_vertex_buffer(0, self.cylinder.vertices.slice(..));
+            pass.set_index_buffer(self.cylinder.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(
+                0..self.cylinder.index_count,
+                0,
+                start..start + self.translucent_count,
+            );
         }
         if self.overlay_vertex_count > 0 {
             let start = self.line_vertex_count;

@@ -73,6 +73,8 @@ pub struct SceneOptions {
     pub hide_wheels: bool,
     /// Draw the tyres as outlines (see-through; they hide nothing).
     pub outline_wheels: bool,
+    /// Draw the tyres and rims translucent (they hide nothing).
+    pub translucent_wheels: bool,
     /// Points of a constraint that cannot be met, drawn red and larger.
     pub flagged: [Option<PointRef>; 2],
     /// The sprung CG (vehicle frame, m), where the design gives it: marked in the side view
@@ -126,6 +128,11 @@ pub enum MarkKind {
     /// Top view: a steered front wheel's axis, from its wheel centre to where it meets the
     /// rear axle's line (Ackermann: both meet there, at the turn centre).
     WheelAxisLine,
+    /// A multi-link knuckle's instant screw axis for wheel travel (no arms to extend): a
+    /// stretch of it past the wheel centre's nearest point, `from` → `to`.
+    ScrewAxis,
+    /// Where that axis pierces the front-view plane through the contact patch (a point).
+    ScrewAxisTrace,
 }
 
 /// A construction line (or point) of one axle, in the vehicle frame (m).
@@ -225,6 +232,8 @@ impl<'a> PosedAxle<'a> {
 pub struct Scene {
     pub spheres: Vec<Instance>,
     pub cylinders: Vec<Instance>,
+    /// Cylinders drawn see-through after the rest (translucent tyres): blended, no depth write.
+    pub translucent: Vec<Instance>,
     pub lines: Vec<LineVertex>,
     /// Lines drawn over everything else (the construction, never hidden by a tyre).
     pub overlay: Vec<LineVertex>,
@@ -651,6 +660,38 @@ impl Scene {
         });
     }
 
+    /// A multi-link knuckle's instant screw axis for wheel travel (`state`'s twist, in the
+    /// corner's left frame; `mirror` −1 for the right corner): r = (ω × v0)/|ω|² along ω
+    /// (`Twist::screw_axis`), drawn 0.6 m either side of the point nearest the wheel centre,
+    /// with its trace in the front-view plane through the contact patch.
+    fn screw_axis(
+        &mut self,
+        position: AxlePosition,
+        side: Side,
+        corner: &PosedCorner,
+        state: &crate::kinematics::CornerState,
+        mirror: f32,
+    ) {
+        let Some((point, direction)) = state.per_travel.screw_axis(1e-9) else {
+            return;
+        };
+        let flip = |v: glam::DVec3| Vec3::new(v.x as f32, v.y as f32 * mirror, v.z as f32);
+        let (point, direction) = (flip(point), flip(direction));
+        let wc = v3(corner.wheel_center);
+        let nearest = point + direction * direction.dot(wc - point);
+        let (from, to) = (nearest - direction * 0.6, nearest + direction * 0.6);
+        self.overlay_line(from, to, Palette::arm_line());
+        self.mark(MarkKind::ScrewAxis, position, Some(side), from, to);
+        let x_cp = corner.contact_patch.x as f32;
+        if direction.x.abs() > 1e-3 {
+            let trace = point + direction * ((x_cp - point.x) / direction.x);
+            if (trace - wc).length() < 20.0 {
+                self.overlay_cross(trace, Palette::arm_line());
+                self.mark(MarkKind::ScrewAxisTrace, position, Some(side), trace, trace);
+            }
+        }
+    }
+
     fn value_label(&mut self, text: String, position: Vec3) {
         if position.is_finite() {
             self.labels.push(Label {
@@ -717,6 +758,22 @@ impl Scene {
             for k in (0..36).step_by(6) {
                 let (a, b) = (at(-half, radius, k), at(half, radius, k));
                 self.line(a, b, Palette::tyre());
+            }
+        } else if !options.hide_wheels && options.translucent_wheels {
+            let glass = |mut c: [f32; 4], alpha: f32| {
+                c[3] = alpha;
+                c
+            };
+            for (length, r, color) in [
+                (1.0, radius, glass(Palette::tyre(), 0.28)),
+                (1.04, radius * 0.62, glass(Palette::rim(), 0.22)),
+            ] {
+                if let Some(m) = cylinder_between(wc - half * length, wc + half * length, r) {
+                    self.translucent.push(Instance {
+                        world_from_unit: m.to_cols_array_2d(),
+                        color,
+                    });
+                }
             }
         } else if !options.hide_wheels {
             self.wheels.push(Wheel {
@@ -880,6 +937,15 @@ impl Scene {
                             self.overlay_line(at, ic, Palette::arm_line());
                             self.mark(MarkKind::ArmToCentre, position, Some(side), at, ic);
                         }
+                    }
+                    if axle.model.left().strut_axis().is_none()
+                        && point(PointId::LcaOuter).is_none()
+                    {
+                        let state = match side {
+                            Side::Left => &axle.step.state.left,
+                            Side::Right => &axle.step.state.right,
+                        };
+                        self.screw_axis(position, side, corner, state, mirror);
                     }
                     if side == Side::Left
                         && let Ok(fvsa) = metrics.fvsa

@@ -117,6 +117,7 @@ pub(crate) fn menu_ui(
             ui.checkbox(&mut view.ui.labels, "Labels");
             ui.checkbox(&mut view.ui.hide_wheels, "Hide wheels");
             ui.checkbox(&mut view.ui.outline_wheels, "Tyres as outlines");
+            ui.checkbox(&mut view.ui.translucent_wheels, "Translucent tyres");
             ui.checkbox(&mut view.ui.frame_time, "Frame time");
             ui.separator();
             ui.checkbox(&mut view.ui.ride_window, "Ride & roll");

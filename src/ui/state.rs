@@ -130,6 +130,8 @@ pub struct UiState {
     pub hide_wheels: bool,
     /// Tyres drawn as outlines (see-through).
     pub outline_wheels: bool,
+    /// Tyres drawn translucent (see-through).
+    pub translucent_wheels: bool,
     /// The step (mm) a Ctrl-drag snaps dragged coordinates to (0 = off).
     pub snap_mm: f64,
     /// Edit left and right together (the right corner mirrors the left).
@@ -216,6 +218,7 @@ impl Default for UiState {
             labels: false,
             hide_wheels: false,
             outline_wheels: false,
+            translucent_wheels: false,
             snap_mm: 1.0,
             symmetric: true,
             recent: Vec::new(),

@@ -67,6 +67,7 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
             labels: view.ui.labels,
             hide_wheels: view.ui.hide_wheels,
             outline_wheels: view.ui.outline_wheels,
+            translucent_wheels: view.ui.translucent_wheels,
             flagged: flagged_points(shown),
             cg: shown.design.vehicle.cg(),
         },
