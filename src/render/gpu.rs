@@ -190,13 +190,14 @@ impl SceneRenderer {
             2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4
         ];
         let line_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4];
-        let depth = Some(wgpu::DepthStencilState {
+        let tested = wgpu::DepthStencilState {
             format: DEPTH_FORMAT,
             depth_write_enabled: Some(true),
             depth_compare: Some(wgpu::CompareFunction::Less),
             stencil: wgpu::StencilState::default(),
             bias: wgpu::DepthBiasState::default(),
-        });
+        };
+        let depth = Some(tested.clone());
         let target = [Some(wgpu::ColorTargetState {
             format,
             blend: Some(wgpu::BlendState::REPLACE),
@@ -217,7 +218,7 @@ impl SceneRenderer {
         });
         let translucent_depth = Some(wgpu::DepthStencilState {
             depth_write_enabled: Some(false),
-            ..depth.clone().expect("a depth state")
+            ..tested
         });
         let blended = [Some(wgpu::ColorTargetState {
             format,
