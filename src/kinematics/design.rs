@@ -212,6 +212,17 @@ impl LowerMount {
         }
     }
 
+    /// The part as people name it: `lower arm`, `link 3`, `rocker`.
+    pub fn label(self) -> String {
+        match self {
+            LowerMount::Lca => "lower arm".into(),
+            LowerMount::Uca => "upper arm".into(),
+            LowerMount::Knuckle => "knuckle".into(),
+            LowerMount::Link(n) => format!("link {n}"),
+            LowerMount::Rocker => "rocker".into(),
+        }
+    }
+
     /// The mount a design file names (`strut` is the knuckle-fixed strut tube).
     pub fn from_file_name(name: &str) -> Option<LowerMount> {
         Some(match name {
@@ -339,6 +350,33 @@ impl AxleDesign {
         match topology {
             Topology::DoubleWishbone => LowerMount::Lca,
             Topology::MacPherson | Topology::FiveLink => LowerMount::Knuckle,
+        }
+    }
+
+    /// What `point` moves with, as the hardpoint table says it: `body` (or `subframe`), `knuckle`,
+    /// `strut`, `lower arm`, `rocker`, `bar lever`, …
+    pub fn moves_with(&self, point: PointId) -> String {
+        use PointId::*;
+        let carried = |on: LowerMount| match (on, self.topology) {
+            (LowerMount::Knuckle, Topology::MacPherson) => "strut".to_owned(),
+            (on, _) => on.label(),
+        };
+        match point {
+            _ if point.on_body() => {
+                let on_subframe = self
+                    .compliance
+                    .subframe
+                    .as_ref()
+                    .is_some_and(|s| s.carries.contains(&point) || s.mounts.contains(&point));
+                if on_subframe { "subframe" } else { "body" }.to_owned()
+            }
+            SpringLower => carried(self.spring_lower_on),
+            DamperLower => carried(self.damper_lower_on),
+            PushrodOuter => carried(self.actuation.pushrod_on),
+            ArbLinkLower => carried(self.actuation.arb_link_on),
+            PushrodInner | HeaveLeft | HeaveRight => "rocker".to_owned(),
+            ArbLinkUpper => "bar lever".to_owned(),
+            _ => "knuckle".to_owned(),
         }
     }
 

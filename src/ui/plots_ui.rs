@@ -132,10 +132,16 @@ pub(crate) fn plots_ui(
     let rows = view_rows(plots_of(view).len(), columns);
     let height =
         ((ui.available_height() - 30.0 - 10.0 * rows as f32) / rows as f32).clamp(110.0, 260.0);
+    // A mechanism the design lacks (rocker, bar points, drive shaft, heave spring) has no plot.
+    let has = |m: MetricId| {
+        current.design_step().is_none_or(
+            |step| !matches!(m.value(step, Side::Left, track), Err(u) if u.absent_mechanism()),
+        )
+    };
     let plots: Vec<MetricId> = plots_of(view)
         .iter()
         .copied()
-        .filter(|m| exists_in(*m, motion))
+        .filter(|m| exists_in(*m, motion) && has(*m))
         .collect();
     let x_name = input_name(motion);
     let x_unit = motion.input_unit().symbol();

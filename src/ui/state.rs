@@ -189,6 +189,9 @@ impl Default for UiState {
                 MetricId::AntiBrake,
                 MetricId::SpringMotionRatio,
                 MetricId::HalfTrackChange,
+                // Shown where the design has a rocker.
+                MetricId::RockerAngle,
+                MetricId::PushrodForceRatio,
             ],
             roll_plots: vec![
                 MetricId::RollCamber,

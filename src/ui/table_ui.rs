@@ -80,11 +80,7 @@ pub(crate) fn table_ui(
                     if label.clicked() {
                         select = Some(id);
                     }
-                    ui.label(if id.point.on_body() {
-                        "body"
-                    } else {
-                        "knuckle"
-                    });
+                    ui.label(axle.moves_with(id.point));
                     let mut changed = false;
                     for k in 0..3 {
                         let mut mm = Unit::Mm.from_si(point[k]);
