@@ -35,6 +35,10 @@ pub enum Command {
     ExportHardpoints(ExportArgs),
     /// Replace an axle's hardpoints from a table and write the new design.
     ImportHardpoints(ImportArgs),
+    /// Bring a suspension in from another tool's file (Chrono JSON, Adams/Car hardpoints).
+    Import(ImportFormatArgs),
+    /// Write an axle in another tool's format (Chrono JSON, Adams/Car hardpoints).
+    Export(ExportFormatArgs),
     /// Draw the suspension to a PNG, offscreen.
     Render(RenderArgs),
     /// Ride and roll: frequencies, roll gradient, load transfer, damping, Olley checks.
@@ -148,8 +152,124 @@ pub struct ExportArgs {
     pub design: DesignArg,
     #[arg(long, value_enum)]
     pub axle: AxleChoice,
+    /// The axes to write the coordinates in (the table's first line says which).
+    #[arg(long, value_enum, default_value = "iso")]
+    pub convention: ConventionChoice,
     /// Write the table here (atomically) instead of to standard output.
     #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+}
+
+/// The axis convention of a table (`iso`, `lotus`, `adams`, `sae`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ConventionChoice {
+    /// ISO 8855: X forward, Y left, Z up (this program's own).
+    Iso,
+    /// Lotus / VVASE: X rearward, Y right, Z up.
+    Lotus,
+    /// Adams/Car: X rearward, Y right, Z up.
+    Adams,
+    /// SAE J670: X forward, Y right, Z down.
+    Sae,
+}
+
+impl ConventionChoice {
+    pub fn convention(self) -> crate::io::convention::Convention {
+        use crate::io::convention::Convention;
+        match self {
+            ConventionChoice::Iso => Convention::Iso,
+            ConventionChoice::Lotus => Convention::Lotus,
+            ConventionChoice::Adams => Convention::Adams,
+            ConventionChoice::Sae => Convention::Sae,
+        }
+    }
+}
+
+#[derive(Debug, Args)]
+pub struct ImportFormatArgs {
+    #[command(subcommand)]
+    pub format: ImportFormat,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum ImportFormat {
+    /// A Chrono::Vehicle suspension JSON (DoubleWishbone, MacPhersonStrut, MultiLink) as the
+    /// axle of a new design.
+    Chrono(ImportChronoArgs),
+    /// An Adams/Car subsystem's [HARDPOINT] block (or an hpl_ table) as the axle's hardpoints of
+    /// `--into`.
+    Adams(ImportAdamsArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct ImportChronoArgs {
+    /// The Chrono suspension file (.json).
+    #[arg(value_name = "FILE.json")]
+    pub file: PathBuf,
+    #[arg(long, value_enum)]
+    pub axle: AxleChoice,
+    /// The design to put it in (its vehicle, other axle, wheel, rates kept); default: the
+    /// built-in design's vehicle, with this axle only.
+    #[arg(long, value_name = "DESIGN")]
+    pub into: Option<PathBuf>,
+    /// Loaded tyre radius (mm): how high the wheel centre sits; default the design's.
+    #[arg(long, value_parser = finite)]
+    pub tyre_radius_mm: Option<f64>,
+    /// The new design file.
+    #[arg(long, value_name = "NEW.toml")]
+    pub out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct ImportAdamsArgs {
+    /// The Adams/Car file (.sub, or a hardpoint table).
+    #[arg(value_name = "FILE")]
+    pub file: PathBuf,
+    #[arg(long, value_enum)]
+    pub axle: AxleChoice,
+    /// The design whose axle takes the hardpoints (its topology reads them).
+    #[arg(long, value_name = "DESIGN")]
+    pub into: PathBuf,
+    /// The new design file.
+    #[arg(long, value_name = "NEW.toml")]
+    pub out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct ExportFormatArgs {
+    #[command(subcommand)]
+    pub format: ExportFormat,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum ExportFormat {
+    /// The axle as a Chrono::Vehicle suspension JSON.
+    Chrono(ExportChronoArgs),
+    /// The axle's hardpoints as an Adams/Car subsystem's [UNITS] and [HARDPOINT] blocks.
+    Adams(ExportAdamsArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct ExportChronoArgs {
+    #[command(flatten)]
+    pub design: DesignArg,
+    #[arg(long, value_enum)]
+    pub axle: AxleChoice,
+    /// A Chrono file of the same template (say the one imported): its other fields and its
+    /// frame are kept, so imported points come back exactly.
+    #[arg(long, value_name = "FILE.json")]
+    pub template: Option<PathBuf>,
+    #[arg(long, value_name = "FILE.json")]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct ExportAdamsArgs {
+    #[command(flatten)]
+    pub design: DesignArg,
+    #[arg(long, value_enum)]
+    pub axle: AxleChoice,
+    #[arg(long, value_name = "FILE.sub")]
     pub out: Option<PathBuf>,
 }
 
@@ -162,6 +282,9 @@ pub struct ImportArgs {
     /// The hardpoint table to read.
     #[arg(long, value_name = "FILE.csv")]
     pub csv: PathBuf,
+    /// The axes the table is in; default what its `# convention:` line says (ISO without one).
+    #[arg(long, value_enum)]
+    pub convention: Option<ConventionChoice>,
     /// The new design file (never one of the inputs).
     #[arg(long, value_name = "NEW.toml")]
     pub out: PathBuf,

@@ -5,6 +5,7 @@
 //! [`crate::io::files::write_atomically`]; a closed pipe ends the program quietly.
 
 pub mod args;
+mod exchange;
 mod study;
 
 use std::fmt::Write as _;
@@ -64,6 +65,10 @@ pub enum CliError {
     Kc { path: PathBuf, message: String },
     #[error("{}: {message}", path.display())]
     Study { path: PathBuf, message: String },
+    /// Another tool's file (Chrono, Adams) that cannot be read or written; the message names
+    /// the place (JSON pointer, line).
+    #[error("{}: {message}", path.display())]
+    Exchange { path: PathBuf, message: String },
     #[error("--out {} is also an input of this command; write to another file", out.display())]
     OutIsInput { out: PathBuf },
     #[error("cannot write to standard output: {0}")]
@@ -101,11 +106,17 @@ pub fn run(command: Command) -> Result<Outcome, CliError> {
                 path: path.clone(),
                 axle: position.name(),
             })?;
-            let table = io::write_hardpoint_table(&axle.hardpoints, &axle.right_overrides);
+            let table = io::write_hardpoint_table_in(
+                &axle.hardpoints,
+                &axle.right_overrides,
+                a.convention.convention(),
+            );
             emit(a.out.as_deref(), &[&path], table.as_bytes())?;
             Ok(Outcome::Done)
         }
         Command::ImportHardpoints(a) => import_hardpoints(a),
+        Command::Import(a) => exchange::import(a),
+        Command::Export(a) => exchange::export(a),
         Command::Render(a) => render(a),
         Command::Ride(a) => ride(a),
         Command::Handling(a) => handling(a),
@@ -122,7 +133,7 @@ pub fn warn(message: &str) {
     let _ = writeln!(std::io::stderr(), "warning: {message}");
 }
 
-fn position(axle: AxleChoice) -> AxlePosition {
+pub(crate) fn position(axle: AxleChoice) -> AxlePosition {
     match axle {
         AxleChoice::Front => AxlePosition::Front,
         AxleChoice::Rear => AxlePosition::Rear,
@@ -138,7 +149,7 @@ pub fn load(arg: &Path) -> Result<(Design, PathBuf), CliError> {
 
 /// [`load`], with the text the design was read from (the built-in preset's for `default`),
 /// read once.
-fn load_with_text(arg: &Path) -> Result<(String, Design, PathBuf), CliError> {
+pub(crate) fn load_with_text(arg: &Path) -> Result<(String, Design, PathBuf), CliError> {
     let (text, path) = if arg.as_os_str() == "default" {
         (
             io::presets::PRESETS[0].1.to_owned(),
@@ -154,7 +165,7 @@ fn load_with_text(arg: &Path) -> Result<(String, Design, PathBuf), CliError> {
 
 /// Writes `bytes` to `out` (atomically) or to standard output. `inputs` are the files this
 /// command read: `out` may not be one of them.
-fn emit(out: Option<&Path>, inputs: &[&Path], bytes: &[u8]) -> Result<(), CliError> {
+pub(crate) fn emit(out: Option<&Path>, inputs: &[&Path], bytes: &[u8]) -> Result<(), CliError> {
     emit_with(out, inputs, |w| w.write_all(bytes))
 }
 
@@ -187,7 +198,11 @@ fn emit_with(
     }
 }
 
-fn axle_model(design: &Design, path: &Path, position: AxlePosition) -> Result<AxleModel, CliError> {
+pub(crate) fn axle_model(
+    design: &Design,
+    path: &Path,
+    position: AxlePosition,
+) -> Result<AxleModel, CliError> {
     let axle = design.axle(position).ok_or(CliError::NoAxle {
         path: path.to_owned(),
         axle: position.name(),
@@ -308,11 +323,13 @@ fn import_hardpoints(a: args::ImportArgs) -> Result<Outcome, CliError> {
         path: path.clone(),
         axle: position.name(),
     })?;
-    let table =
-        io::parse_hardpoint_table(&text, axle.topology).map_err(|source| CliError::Table {
+    let asked = a.convention.map(args::ConventionChoice::convention);
+    let table = io::parse_hardpoint_table_in(&text, axle.topology, asked).map_err(|source| {
+        CliError::Table {
             path: a.csv.clone(),
             source,
-        })?;
+        }
+    })?;
     axle.hardpoints = table.left.clone();
     axle.right_overrides = table.right.clone();
     axle_model(&design, &a.csv, position)?;

@@ -5,11 +5,17 @@
 //! in a fifth column, `side`: header `name,x_mm,y_mm,z_mm,side`, `left` (the default, also for
 //! an empty field) or `right`; a right row gives the point where it really is (Y < 0). A table
 //! without overrides is written in the four-column form.
+//!
+//! A table says which axis convention its coordinates are in (`crate::io::convention`) on a
+//! comment line before the header, `# convention: iso (X forward, Y left, Z up; mm)`; a table
+//! without one is ISO 8855.
 
 use std::collections::BTreeMap;
 
 use crate::kinematics::{Hardpoints, Part, PointId, Side, Topology};
 use crate::units::point_mm_to_m;
+
+use super::convention::{Convention, agree};
 
 use super::number::format_mm;
 
@@ -66,6 +72,8 @@ pub enum TableError {
     Missing(Vec<PointId>),
     #[error("the table is empty: no header")]
     Empty,
+    #[error("line {line}: {message}")]
+    Convention { line: usize, message: String },
 }
 
 /// "a, b, c".
@@ -82,13 +90,26 @@ pub struct HardpointTable {
     pub right: Hardpoints,
 }
 
-/// Writes a hardpoint table: the left corner in name order, then the right-side overrides.
+/// Writes a hardpoint table in ISO 8855: the left corner in name order, then the right-side
+/// overrides.
 pub fn write_hardpoint_table(left: &Hardpoints, right_overrides: &Hardpoints) -> String {
+    write_hardpoint_table_in(left, right_overrides, Convention::Iso)
+}
+
+/// [`write_hardpoint_table`] with the coordinates in `convention`'s axes, which its first line
+/// states.
+pub fn write_hardpoint_table_in(
+    left: &Hardpoints,
+    right_overrides: &Hardpoints,
+    convention: Convention,
+) -> String {
     let with_side = !right_overrides.is_empty();
-    let mut out = String::from(if with_side { HEADER_WITH_SIDE } else { HEADER });
+    let mut out = format!("# {}\n", convention.stamp());
+    out.push_str(if with_side { HEADER_WITH_SIDE } else { HEADER });
     out.push('\n');
     for (side, points) in [(Side::Left, left), (Side::Right, right_overrides)] {
         for (name, p) in points.iter() {
+            let p = convention.from_iso(p);
             out.push_str(&format!(
                 "{name},{},{},{}",
                 format_mm(p.x),
@@ -112,7 +133,61 @@ pub fn write_hardpoint_table(left: &Hardpoints, right_overrides: &Hardpoints) ->
 /// # Errors
 /// [`TableError`] naming the line and the field.
 pub fn parse_hardpoint_table(text: &str, topology: Topology) -> Result<HardpointTable, TableError> {
+    parse_hardpoint_table_in(text, topology, None)
+}
+
+/// [`parse_hardpoint_table`] for a table in `asked`'s axes (`None`: whatever the table states,
+/// ISO 8855 if it states none); the points come back in ISO 8855.
+///
+/// # Errors
+/// As [`parse_hardpoint_table`], and [`TableError::Convention`] when the table states another
+/// convention than asked for, or an unknown one.
+pub fn parse_hardpoint_table_in(
+    text: &str,
+    topology: Topology,
+    asked: Option<Convention>,
+) -> Result<HardpointTable, TableError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut stated = None;
+    for (i, line) in text.lines().enumerate() {
+        let line = line.trim();
+        let Some(comment) = line.strip_prefix('#') else {
+            if line.is_empty() {
+                continue;
+            }
+            break;
+        };
+        match Convention::read_stamp(comment) {
+            Some(Ok(c)) => stated = Some((i + 1, c)),
+            Some(Err(word)) => {
+                return Err(TableError::Convention {
+                    line: i + 1,
+                    message: format!(
+                        "unknown convention `{word}`; expected iso, lotus, adams or sae"
+                    ),
+                });
+            }
+            None => {}
+        }
+    }
+    let convention =
+        agree(stated.map(|s| s.1), asked).map_err(|message| TableError::Convention {
+            line: stated.map_or(1, |s| s.0),
+            message,
+        })?;
+    let mut table = parse_iso_rows(text, topology)?;
+    if convention != Convention::Iso {
+        for points in [&mut table.left, &mut table.right] {
+            for p in points.values_mut() {
+                *p = convention.to_iso(*p);
+            }
+        }
+    }
+    Ok(table)
+}
+
+/// The rows of a table as written (coordinates taken as they stand).
+fn parse_iso_rows(text: &str, topology: Topology) -> Result<HardpointTable, TableError> {
     let mut rows = text
         .lines()
         .enumerate()

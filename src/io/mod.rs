@@ -1,6 +1,9 @@
 //! Files: design TOML, hardpoint-table CSV, sweep CSV, the built-in presets. The only module
 //! that knows serde; everything it hands the core is checked (finite, in range, complete).
 
+pub mod adams;
+pub mod chrono;
+pub mod convention;
 pub mod design_edit;
 pub mod design_file;
 pub mod files;
@@ -19,5 +22,8 @@ pub mod study_report;
 pub mod sweep_csv;
 
 pub use design_file::{DesignError, parse_design, write_design};
-pub use hardpoint_csv::{HardpointTable, TableError, parse_hardpoint_table, write_hardpoint_table};
+pub use hardpoint_csv::{
+    HardpointTable, TableError, parse_hardpoint_table, parse_hardpoint_table_in,
+    write_hardpoint_table, write_hardpoint_table_in,
+};
 pub use sweep_csv::write_sweep_csv;

@@ -369,7 +369,7 @@ impl Reader<'_> {
         };
         let actuation = ActuationSetup {
             pushrod_on: mount(&file.pushrod_on, "pushrod_on", LowerMount::Lca)?,
-            arb_link_on: mount(&file.arb_link_on, "arb_link_on", default_mount)?,
+            arb_link_on: mount(&file.arb_link_on, "arb_link_on", LowerMount::Lca)?,
             bar_kind: match &file.arb_type {
                 None => BarKind::U,
                 Some(t) => match t.get_ref().as_str() {
