@@ -279,3 +279,130 @@ fn hardpoint_tables_convert_to_each_convention_and_say_so() {
     let err = parse_hardpoint_table_in(unknown, front.topology, None).unwrap_err();
     assert!(err.to_string().contains("line 1") && err.to_string().contains("vvase"));
 }
+
+mod workbook {
+    use super::*;
+    use calamine::{Data, Reader, Xlsx, open_workbook_from_rs};
+    use hardpoint::analysis::{Analysis, AnalysisSettings};
+    use hardpoint::io::workbook::{hardpoint_sheet, read_hardpoint_sheet, write_workbook};
+    use std::io::Cursor;
+
+    fn saloon() -> Design {
+        hardpoint::io::presets::default_design().unwrap()
+    }
+
+    fn book(design: &Design, convention: Convention) -> Vec<u8> {
+        let analysis = Analysis::compute(design, &AnalysisSettings::default());
+        write_workbook(design, &analysis, convention).expect("writes")
+    }
+
+    #[test]
+    fn the_workbook_has_every_sheet_and_the_sweeps_match_the_csv() {
+        let design = saloon();
+        let bytes = book(&design, Convention::Iso);
+        let mut xlsx: Xlsx<_> = open_workbook_from_rs(Cursor::new(bytes)).expect("opens");
+        let names = xlsx.sheet_names();
+        for sheet in [
+            "about",
+            "front hardpoints",
+            "rear hardpoints",
+            "front bump",
+            "front roll",
+            "front steer",
+            "rear bump",
+            "rear roll",
+            "summary",
+            "ride",
+            "handling",
+            "front K&C",
+            "rear K&C",
+        ] {
+            assert!(names.iter().any(|n| n == sheet), "{sheet} in {names:?}");
+        }
+        // The front bump sheet is the sweep CSV cell for cell.
+        let analysis = Analysis::compute(&design, &AnalysisSettings::default());
+        let solved = analysis.axle(AxlePosition::Front).unwrap();
+        let csv = hardpoint::io::write_sweep_csv(&solved.bump, solved.model.static_track());
+        let range = xlsx.worksheet_range("front bump").unwrap();
+        for (row, line) in range.rows().zip(csv.lines()) {
+            for (cell, field) in row.iter().zip(line.split(',')) {
+                match cell {
+                    Data::Float(v) => assert_eq!(*v, field.parse::<f64>().unwrap(), "{field}"),
+                    Data::String(s) => assert_eq!(s, field),
+                    Data::Empty => assert!(field.is_empty(), "{field}"),
+                    other => panic!("{other:?}"),
+                }
+            }
+        }
+        assert_eq!(range.rows().count(), csv.lines().count());
+        // The ride sheet has the ride report's figures.
+        let ride = xlsx.worksheet_range("ride").unwrap();
+        let keys: Vec<String> = ride.rows().map(|r| r[0].to_string()).collect();
+        assert!(
+            keys.iter().any(|k| k == "front.ride_frequency_hz"),
+            "{keys:?}"
+        );
+    }
+
+    #[test]
+    fn hardpoint_sheets_read_back_exactly_in_every_convention() {
+        let design = saloon();
+        for convention in Convention::ALL {
+            let bytes = book(&design, convention);
+            for position in [AxlePosition::Front, AxlePosition::Rear] {
+                let axle = design.axle(position).unwrap();
+                let sheet = hardpoint_sheet(position);
+                let back =
+                    read_hardpoint_sheet(&bytes, Some(&sheet), axle.topology, None).expect("reads");
+                assert_eq!(back.left, axle.hardpoints, "{convention} {sheet}");
+                let err = read_hardpoint_sheet(
+                    &bytes,
+                    Some(&sheet),
+                    axle.topology,
+                    Some(if convention == Convention::Iso {
+                        Convention::Sae
+                    } else {
+                        Convention::Iso
+                    }),
+                )
+                .unwrap_err();
+                assert_eq!(err.place, format!("{sheet}!A1"), "{err}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_damaged_workbook_names_the_sheet_and_cell() {
+        let design = saloon();
+        let front = design.front.as_ref().unwrap();
+        let bytes = book(&design, Convention::Iso);
+        for cut in [0, 100, bytes.len() / 2] {
+            let err = read_hardpoint_sheet(&bytes[..cut], None, front.topology, None).unwrap_err();
+            assert!(err.message.contains("not an .xlsx"), "{err}");
+        }
+        let err = read_hardpoint_sheet(&bytes, Some("nope"), front.topology, None).unwrap_err();
+        assert!(err.message.contains("front hardpoints"), "{err}");
+        // A sheet an engineer edited: a text in a coordinate.
+        let mut edited = rust_xlsxwriter::Workbook::new();
+        let sheet = edited.add_worksheet().set_name("front hardpoints").unwrap();
+        sheet.write_string(0, 0, "name").unwrap();
+        for (c, h) in ["x_mm", "y_mm", "z_mm"].iter().enumerate() {
+            sheet.write_string(0, 1 + c as u16, *h).unwrap();
+        }
+        for (r, (id, p)) in front.hardpoints.iter().enumerate() {
+            let r = r as u32 + 1;
+            sheet.write_string(r, 0, id.name()).unwrap();
+            for k in 0..3 {
+                sheet.write_number(r, 1 + k as u16, p[k] * 1e3).unwrap();
+            }
+        }
+        sheet.write_string(4, 2, "about 640").unwrap();
+        let bytes = edited.save_to_buffer().unwrap();
+        let err = read_hardpoint_sheet(&bytes, None, front.topology, None).unwrap_err();
+        assert_eq!(err.place, "front hardpoints!C5", "{err}");
+        assert!(
+            err.message.contains("y_mm") && err.message.contains("about 640"),
+            "{err}"
+        );
+    }
+}

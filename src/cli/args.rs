@@ -247,6 +247,19 @@ pub enum ExportFormat {
     Chrono(ExportChronoArgs),
     /// The axle's hardpoints as an Adams/Car subsystem's [UNITS] and [HARDPOINT] blocks.
     Adams(ExportAdamsArgs),
+    /// A workbook: hardpoint sheets, every sweep, the summary, ride, handling and K&C.
+    Xlsx(ExportXlsxArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct ExportXlsxArgs {
+    #[command(flatten)]
+    pub design: DesignArg,
+    /// The axes of the hardpoint sheets (each says which in A1).
+    #[arg(long, value_enum, default_value = "iso")]
+    pub convention: ConventionChoice,
+    #[arg(long, value_name = "BOOK.xlsx")]
+    pub out: PathBuf,
 }
 
 #[derive(Debug, Args)]
@@ -280,8 +293,19 @@ pub struct ImportArgs {
     #[arg(long, value_enum)]
     pub axle: AxleChoice,
     /// The hardpoint table to read.
-    #[arg(long, value_name = "FILE.csv")]
-    pub csv: PathBuf,
+    #[arg(
+        long,
+        value_name = "FILE.csv",
+        required_unless_present = "xlsx",
+        conflicts_with = "xlsx"
+    )]
+    pub csv: Option<PathBuf>,
+    /// Or a workbook's hardpoint sheet (as `export xlsx` writes it).
+    #[arg(long, value_name = "BOOK.xlsx")]
+    pub xlsx: Option<PathBuf>,
+    /// The workbook's sheet (default: the first named `… hardpoints`).
+    #[arg(long, value_name = "NAME", requires = "xlsx")]
+    pub sheet: Option<String>,
     /// The axes the table is in; default what its `# convention:` line says (ISO without one).
     #[arg(long, value_enum)]
     pub convention: Option<ConventionChoice>,

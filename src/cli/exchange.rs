@@ -176,5 +176,16 @@ pub(super) fn export(a: ExportFormatArgs) -> Result<Outcome, CliError> {
             emit(a.out.as_deref(), &[&path], text.as_bytes())?;
             Ok(Outcome::Done)
         }
+        ExportFormat::Xlsx(a) => {
+            let (design, path) = load(&a.design.design)?;
+            let analysis = crate::analysis::Analysis::compute(
+                &design,
+                &crate::analysis::AnalysisSettings::default(),
+            );
+            let bytes = io::workbook::write_workbook(&design, &analysis, a.convention.convention())
+                .map_err(|e| exchange(&path, e))?;
+            emit(Some(&a.out), &[&path], &bytes)?;
+            Ok(Outcome::Done)
+        }
     }
 }

@@ -314,7 +314,7 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
 fn import_hardpoints(a: args::ImportArgs) -> Result<Outcome, CliError> {
     let (source_text, mut design, path) = load_with_text(&a.design.design)?;
     let position = position(a.axle);
-    let text = files::read_text(&a.csv)?;
+    let source = a.csv.clone().or(a.xlsx.clone()).unwrap_or_default();
     let axle = match position {
         AxlePosition::Front => design.front.as_mut(),
         AxlePosition::Rear => design.rear.as_mut(),
@@ -324,15 +324,29 @@ fn import_hardpoints(a: args::ImportArgs) -> Result<Outcome, CliError> {
         axle: position.name(),
     })?;
     let asked = a.convention.map(args::ConventionChoice::convention);
-    let table = io::parse_hardpoint_table_in(&text, axle.topology, asked).map_err(|source| {
-        CliError::Table {
-            path: a.csv.clone(),
-            source,
+    let table = match (&a.csv, &a.xlsx) {
+        (Some(csv), _) => {
+            let text = files::read_text(csv)?;
+            io::parse_hardpoint_table_in(&text, axle.topology, asked).map_err(|source| {
+                CliError::Table {
+                    path: csv.clone(),
+                    source,
+                }
+            })?
         }
-    })?;
+        (None, Some(book)) => {
+            let bytes = files::read_bytes(book)?;
+            io::workbook::read_hardpoint_sheet(&bytes, a.sheet.as_deref(), axle.topology, asked)
+                .map_err(|e| CliError::Exchange {
+                    path: book.clone(),
+                    message: e.to_string(),
+                })?
+        }
+        (None, None) => return Err(CliError::Usage("give --csv or --xlsx".into())),
+    };
     axle.hardpoints = table.left.clone();
     axle.right_overrides = table.right.clone();
-    axle_model(&design, &a.csv, position)?;
+    axle_model(&design, &source, position)?;
     let edited = io::design_edit::replace_hardpoints(&source_text, position, &table)
         .map_err(|e| CliError::Usage(format!("{}: {e}", path.display())))?;
     // The edited text must read back as exactly the design with the new points.
@@ -343,7 +357,7 @@ fn import_hardpoints(a: args::ImportArgs) -> Result<Outcome, CliError> {
     } else {
         io::write_design(&design)
     };
-    emit(Some(&a.out), &[&path, &a.csv], text.as_bytes())?;
+    emit(Some(&a.out), &[&path, &source], text.as_bytes())?;
     Ok(Outcome::Done)
 }
 

@@ -45,6 +45,18 @@ pub enum FileError {
 /// # Errors
 /// [`FileError::Read`], [`FileError::TooLarge`], [`FileError::NotUtf8`] (naming the line).
 pub fn read_text(path: &Path) -> Result<String, FileError> {
+    let bytes = read_bytes(path)?;
+    text_from_bytes(bytes).map_err(|line| FileError::NotUtf8 {
+        path: path.to_owned(),
+        line,
+    })
+}
+
+/// Reads a file's bytes (a workbook): at most [`MAX_INPUT_BYTES`].
+///
+/// # Errors
+/// [`FileError::Read`], [`FileError::TooLarge`].
+pub fn read_bytes(path: &Path) -> Result<Vec<u8>, FileError> {
     let read_err = |source| FileError::Read {
         path: path.to_owned(),
         source,
@@ -59,10 +71,7 @@ pub fn read_text(path: &Path) -> Result<String, FileError> {
             path: path.to_owned(),
         });
     }
-    text_from_bytes(bytes).map_err(|line| FileError::NotUtf8 {
-        path: path.to_owned(),
-        line,
-    })
+    Ok(bytes)
 }
 
 /// UTF-8 text from bytes, a leading BOM dropped; the 1-based line of the first invalid byte

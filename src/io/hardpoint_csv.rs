@@ -76,6 +76,35 @@ pub enum TableError {
     Convention { line: usize, message: String },
 }
 
+impl TableError {
+    /// The line (1-based) the error is on, if it is about one.
+    pub fn line(&self) -> Option<usize> {
+        match self {
+            TableError::Header { line, .. }
+            | TableError::FieldCount { line, .. }
+            | TableError::Number { line, .. }
+            | TableError::OutOfRange { line, .. }
+            | TableError::Side { line, .. }
+            | TableError::UnknownPoint { line, .. }
+            | TableError::Duplicate { line, .. }
+            | TableError::Convention { line, .. } => Some(*line),
+            TableError::Missing(_) | TableError::Empty => None,
+        }
+    }
+
+    /// The column (`x_mm`, `side`, `name`) the error is about, if one.
+    pub fn column(&self) -> Option<&'static str> {
+        match self {
+            TableError::Number { column, .. } | TableError::OutOfRange { column, .. } => {
+                Some(column)
+            }
+            TableError::Side { .. } => Some("side"),
+            TableError::UnknownPoint { .. } | TableError::Duplicate { .. } => Some("name"),
+            _ => None,
+        }
+    }
+}
+
 /// "a, b, c".
 fn names(points: &[PointId]) -> String {
     let names: Vec<&str> = points.iter().map(|p| p.name()).collect();

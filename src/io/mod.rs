@@ -15,11 +15,13 @@ pub mod number;
 pub mod plot_svg;
 pub mod png_image;
 pub mod presets;
+pub mod report_values;
 pub mod ride_json;
 pub mod ride_preset;
 pub mod study_file;
 pub mod study_report;
 pub mod sweep_csv;
+pub mod workbook;
 
 pub use design_file::{DesignError, parse_design, write_design};
 pub use hardpoint_csv::{

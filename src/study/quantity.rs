@@ -4,6 +4,7 @@
 use serde_json::Value;
 
 use crate::analysis::{Analysis, AnalysisSettings};
+use crate::io::report_values;
 use crate::kinematics::{AxlePosition, Design, Motion, Side, Sweep, SweepRange};
 use crate::metric::MetricId;
 
@@ -297,13 +298,14 @@ impl<'a> Measured<'a> {
         let value = match root {
             "ride" => {
                 if self.ride.is_none() {
-                    self.ride = Some(ride_value(self.design, self.analysis()));
+                    self.ride = Some(report_values::ride_value(self.design, self.analysis()));
                 }
                 lookup(self.ride.as_ref(), rest)
             }
             "handling" => {
                 if self.handling.is_none() {
-                    self.handling = Some(handling_value(self.design, self.analysis()));
+                    self.handling =
+                        Some(report_values::handling_value(self.design, self.analysis()));
                 }
                 lookup(self.handling.as_ref(), rest)
             }
@@ -345,44 +347,6 @@ fn lookup(report: Option<&Result<Value, String>>, path: &str) -> Result<f64, Str
         )),
         _ => Err("not a number".into()),
     }
-}
-
-/// The ride report as the `ride --json` command writes it (against Olley comfort).
-fn ride_value(design: &Design, analysis: &Analysis) -> Result<Value, String> {
-    let preset = crate::io::ride_preset::ride_preset("olley_comfort")
-        .and_then(Result::ok)
-        .ok_or("the olley_comfort preset is missing")?;
-    let (mass, elastics, geometry) =
-        crate::analysis::ride_inputs(design, analysis).map_err(|e| e.to_string())?;
-    let report = crate::ride::ride_report(
-        &mass,
-        [&elastics[0], &elastics[1]],
-        [&geometry[0], &geometry[1]],
-    )
-    .map_err(|e| e.to_string())?;
-    let checks = crate::ride::olley_checks(&report, &mass, &preset);
-    Ok(crate::io::ride_json::ride_value(
-        &design.name,
-        &preset.name,
-        &report,
-        &checks,
-        None,
-    ))
-}
-
-/// The handling report as the `handling --json` command writes it, at the design's speed.
-fn handling_value(design: &Design, analysis: &Analysis) -> Result<Value, String> {
-    let speed = design
-        .vehicle
-        .handling
-        .map_or(crate::units::kph_to_mps(100.0), |h| h.speed);
-    let model =
-        crate::analysis::handling_model(design, analysis, speed).map_err(|e| e.to_string())?;
-    let report = model.report().map_err(|e| e.to_string())?;
-    Ok(crate::io::handling_json::handling_figures(
-        &design.name,
-        &report,
-    ))
 }
 
 /// A K&C gradient, `front.compliance_steer_deg_per_kn` (the compliant value).
