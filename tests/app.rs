@@ -918,3 +918,78 @@ fn a_plot_exports_as_svg_with_its_curve_and_the_baseline() {
     assert!(svg.contains("stroke-dasharray"), "the baseline dashed");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn file_import_brings_a_chrono_axle_in_as_one_undo_step_and_export_writes_it_back() {
+    use hardpoint::kinematics::Topology;
+    use hardpoint::ui::Foreign;
+    let source = std::path::PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/chrono/MacPhersonStrut.json"
+    ));
+    let dir = std::env::temp_dir().join(format!("hardpoint-import-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut harness = harness();
+    let picked = source.clone();
+    harness.state_mut().picker = Box::new(move |_| Some(picked.clone()));
+    let before = harness.state().design.clone();
+    harness
+        .state_mut()
+        .commands
+        .push(Command::ImportDialog(Foreign::ChronoJson));
+    harness.run();
+    let front = harness.state().design.front.clone().expect("front");
+    assert_eq!(
+        front.topology,
+        Topology::MacPherson,
+        "{}",
+        harness.state().status
+    );
+    assert!(
+        harness.state().status.starts_with("imported"),
+        "{}",
+        harness.state().status
+    );
+    // Written out again, the Chrono file has the same points (written without a template, the
+    // wheel centre at the file's origin).
+    let out = dir.join("front.json");
+    let target = out.clone();
+    harness.state_mut().picker = Box::new(move |_| Some(target.clone()));
+    harness
+        .state_mut()
+        .commands
+        .push(Command::ExportDialog(Foreign::ChronoJson));
+    harness.run();
+    let written = std::fs::read_to_string(&out).expect("exported");
+    let back = hardpoint::io::chrono::parse_chrono(&written).expect("reads");
+    let original =
+        hardpoint::io::chrono::parse_chrono(&std::fs::read_to_string(&source).unwrap()).unwrap();
+    let shift = original.points.get(PointId::WheelCenter).unwrap()
+        - back.points.get(PointId::WheelCenter).unwrap();
+    for (id, p) in original.points.iter() {
+        assert!(
+            (back.points.get(id).unwrap() + shift - p).length() < 1e-9,
+            "{id}"
+        );
+    }
+    // One undo brings the double wishbone back.
+    harness.state_mut().commands.push(Command::Undo);
+    harness.run();
+    assert_eq!(harness.state().design, before);
+    // A damaged file changes nothing and says where.
+    let damaged = dir.join("bad.json");
+    std::fs::write(&damaged, "{ \"Template\": \"DoubleWishbone\" }").unwrap();
+    harness.state_mut().picker = Box::new(move |_| Some(damaged.clone()));
+    harness
+        .state_mut()
+        .commands
+        .push(Command::ImportDialog(Foreign::ChronoJson));
+    harness.run();
+    assert_eq!(harness.state().design, before);
+    assert!(
+        harness.state().status.contains("/Spindle/COM"),
+        "{}",
+        harness.state().status
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -18,6 +18,7 @@ use crate::ui::{RideFigures, Shown, UiState, ViewState};
 
 mod derived;
 pub mod drag_bench;
+mod exchange;
 mod study_run;
 mod view_gpu;
 
@@ -44,6 +45,9 @@ pub enum Dialog {
     ExportSvg,
     OpenStudy,
     SaveStudy,
+    /// Another tool's file to read, or to write.
+    OpenForeign(crate::ui::Foreign),
+    SaveForeign(crate::ui::Foreign),
 }
 
 /// Picks a path for a dialog: rfd in the app, a closure in tests (dialogs are never opened
@@ -68,6 +72,9 @@ pub struct HardpointApp {
     /// The UI's own state: persisted settings, camera, selection, drag.
     pub view: ViewState,
     pub status: String,
+    /// Whether `status` is the analysis's problem (cleared once solved), not a message of a
+    /// command the user ran (kept until the next one).
+    status_is_problem: bool,
     /// Commands the UI (or a test) asked for, run after the UI pass.
     pub commands: Vec<Command>,
     undo: Vec<Design>,
@@ -275,6 +282,7 @@ impl HardpointApp {
             persist: true,
             view: ViewState::new(ui),
             status: String::new(),
+            status_is_problem: false,
             commands: Vec::new(),
             undo: Vec::new(),
             redo: Vec::new(),
@@ -305,7 +313,17 @@ impl HardpointApp {
         let ui = &self.view.ui;
         if self.derived.update(&self.design, ui, &self.presets.rides) {
             let problems = self.derived.analysis.problems();
-            self.status = problems.first().cloned().unwrap_or_default();
+            match problems.first() {
+                Some(problem) => {
+                    self.status = problem.clone();
+                    self.status_is_problem = true;
+                }
+                None if self.status_is_problem => {
+                    self.status.clear();
+                    self.status_is_problem = false;
+                }
+                None => {}
+            }
         }
         if ui.gradient_window
             && let Some(point) = self.view.selected
@@ -575,6 +593,16 @@ impl HardpointApp {
                         ),
                         None => self.status = format!("the design has no {} axle", position.name()),
                     }
+                }
+            }
+            Command::ImportDialog(kind) => {
+                if let Some(path) = (self.picker)(Dialog::OpenForeign(kind)) {
+                    self.import_foreign(kind, &path);
+                }
+            }
+            Command::ExportDialog(kind) => {
+                if let Some(path) = (self.picker)(Dialog::SaveForeign(kind)) {
+                    self.export_foreign(kind, &path);
                 }
             }
             Command::ExportCurvesDialog => {
@@ -915,6 +943,12 @@ fn rfd_picker(dialog: Dialog) -> Option<PathBuf> {
         Dialog::ExportPng => base.add_filter("PNG", &["png"]).save_file(),
         Dialog::ExportSvg => base.add_filter("SVG", &["svg"]).save_file(),
         Dialog::OpenStudy => base.add_filter("study", &["toml"]).pick_file(),
+        Dialog::OpenForeign(kind) => base
+            .add_filter(kind.label(), exchange::extensions(kind))
+            .pick_file(),
+        Dialog::SaveForeign(kind) => base
+            .add_filter(kind.label(), exchange::extensions(kind))
+            .save_file(),
         Dialog::SaveStudy => base
             .add_filter("study", &["toml"])
             .set_file_name("study.toml")

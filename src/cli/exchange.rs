@@ -27,37 +27,17 @@ pub(super) fn import(a: ImportFormatArgs) -> Result<Outcome, CliError> {
                 Some(path) => (load(path)?.0, Some(path.as_path())),
                 None => (fresh_design(&suspension.name, position)?, None),
             };
-            let wheelbase = design.vehicle.wheelbase;
-            let axle = match design.axle_mut(position) {
-                Some(axle) => axle,
-                None => {
-                    let template = fresh_design(&suspension.name, position)?;
-                    let axle = template.axle(position).cloned();
-                    match position {
-                        AxlePosition::Front => design.front = axle,
-                        AxlePosition::Rear => design.rear = axle,
-                    }
-                    design
-                        .axle_mut(position)
-                        .ok_or_else(|| exchange(&a.file, "no axle to import into"))?
-                }
-            };
             let radius = match a.tyre_radius_mm {
-                Some(r) if r > 0.0 => mm_to_m(r),
+                Some(r) if r > 0.0 => Some(mm_to_m(r)),
                 Some(r) => {
                     return Err(CliError::Usage(format!(
                         "--tyre-radius-mm must be positive (got {r})"
                     )));
                 }
-                None => axle.wheel.tyre_loaded_radius,
+                None => None,
             };
-            axle.wheel.tyre_loaded_radius = radius;
-            let station = match position {
-                AxlePosition::Front => 0.0,
-                AxlePosition::Rear => -wheelbase,
-            };
-            let origin = io::chrono::import_origin(&suspension, station, radius);
-            io::chrono::apply_to_axle(&suspension, origin, axle);
+            io::chrono::import_into(&mut design, position, &suspension, radius)
+                .map_err(|e| exchange(&a.file, e))?;
             for note in &suspension.notes {
                 eprintln!("note: {}: {note}", a.file.display());
             }

@@ -38,8 +38,8 @@ use glam::DVec3;
 use serde_json::{Map, Value, json};
 
 use crate::kinematics::{
-    ActuationSetup, AxleDesign, ComplianceSetup, DamperSpec, Hardpoints, LowerMount, PointId,
-    SpringSpec, Topology,
+    ActuationSetup, AxleDesign, AxlePosition, ComplianceSetup, DamperSpec, Design, Hardpoints,
+    LowerMount, PointId, SpringSpec, Topology,
 };
 use crate::units::{deg_to_rad, rad_to_deg};
 
@@ -419,6 +419,48 @@ pub fn apply_to_axle(suspension: &ChronoSuspension, origin: DVec3, axle: &mut Ax
             });
         }
     }
+}
+
+/// Puts a Chrono suspension into `design` at `position` (the axle there is replaced as
+/// [`apply_to_axle`] says; a design without that axle gets the built-in design's, then
+/// replaced): the spindle at the axle's station (X = 0 front, −wheelbase rear) and the tyre's
+/// loaded radius (`tyre_radius`, default the axle's) above the ground.
+///
+/// # Errors
+/// A tyre radius that is not positive.
+pub fn import_into(
+    design: &mut Design,
+    position: AxlePosition,
+    suspension: &ChronoSuspension,
+    tyre_radius: Option<f64>,
+) -> Result<(), String> {
+    let station = match position {
+        AxlePosition::Front => 0.0,
+        AxlePosition::Rear => -design.vehicle.wheelbase,
+    };
+    if design.axle(position).is_none() {
+        let template = super::presets::default_design()
+            .map_err(|e| e.to_string())?
+            .axle(position)
+            .cloned();
+        match position {
+            AxlePosition::Front => design.front = template,
+            AxlePosition::Rear => design.rear = template,
+        }
+    }
+    let axle = design
+        .axle_mut(position)
+        .ok_or_else(|| format!("no {} axle to import into", position.name()))?;
+    let radius = tyre_radius.unwrap_or(axle.wheel.tyre_loaded_radius);
+    if !(radius > 0.0 && radius.is_finite()) {
+        return Err(format!(
+            "the tyre radius must be positive (got {} mm)",
+            radius * 1e3
+        ));
+    }
+    axle.wheel.tyre_loaded_radius = radius;
+    apply_to_axle(suspension, import_origin(suspension, station, radius), axle);
+    Ok(())
 }
 
 /// Rounds metres to nine decimals (nanometres), so a value that came in as `-0.048` goes out

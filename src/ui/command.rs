@@ -9,6 +9,31 @@ use crate::kinematics::{AxlePosition, BushingSpec, PointId};
 use crate::render::PointRef;
 use crate::ride::AxleElastics;
 
+/// Another tool's file, for File ▸ Import and Export.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Foreign {
+    /// A Chrono::Vehicle suspension JSON: the whole axle.
+    ChronoJson,
+    /// An Adams/Car subsystem's [HARDPOINT] block: the axle's hardpoints.
+    AdamsHardpoints,
+    /// A hardpoint table (CSV, its convention stamped).
+    HardpointCsv,
+    /// A workbook: export the whole design; import a hardpoint sheet.
+    Workbook,
+}
+
+impl Foreign {
+    /// As the menu names it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Foreign::ChronoJson => "Chrono suspension (JSON)",
+            Foreign::AdamsHardpoints => "Adams/Car hardpoints (.sub)",
+            Foreign::HardpointCsv => "Hardpoint table (CSV)",
+            Foreign::Workbook => "Workbook (xlsx)",
+        }
+    }
+}
+
 /// A request from the UI.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
@@ -35,6 +60,10 @@ pub enum Command {
     Save,
     SaveAsDialog,
     ExportHardpointsDialog,
+    /// Bring the table's axle in from another tool's file (one undo step).
+    ImportDialog(Foreign),
+    /// Write the table's axle (a workbook: the design) in another tool's format.
+    ExportDialog(Foreign),
     ExportCurvesDialog,
     ExportViewDialog,
     /// One plot (this metric, the chosen axle and motion, with the baseline) as SVG.

@@ -40,6 +40,30 @@ pub(crate) fn menu_ui(
                 commands.push(Command::SaveAsDialog);
             }
             ui.separator();
+            use super::command::Foreign;
+            ui.menu_button("Import into this axle", |ui| {
+                for kind in [
+                    Foreign::ChronoJson,
+                    Foreign::AdamsHardpoints,
+                    Foreign::HardpointCsv,
+                    Foreign::Workbook,
+                ] {
+                    if ui.button(format!("{}…", kind.label())).clicked() {
+                        commands.push(Command::ImportDialog(kind));
+                    }
+                }
+            });
+            ui.menu_button("Export", |ui| {
+                for kind in [
+                    Foreign::ChronoJson,
+                    Foreign::AdamsHardpoints,
+                    Foreign::Workbook,
+                ] {
+                    if ui.button(format!("{}…", kind.label())).clicked() {
+                        commands.push(Command::ExportDialog(kind));
+                    }
+                }
+            });
             if ui.button("Export hardpoint table (CSV)…").clicked() {
                 commands.push(Command::ExportHardpointsDialog);
             }
