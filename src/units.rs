@@ -262,6 +262,26 @@ pub fn tick_text(value: f64, step: f64) -> String {
     format!("{value:.decimals$}")
 }
 
+/// A name as people read it, with its unit: "Camber (deg)".
+pub fn axis_name(label: &str, unit: Unit) -> String {
+    let mut name = capitalised(label);
+    let symbol = unit.symbol();
+    if !symbol.is_empty() {
+        name.push_str(&format!(" ({symbol})"));
+    }
+    name
+}
+
+/// `label` with its first letter upper case: "camber gain" → "Camber gain".
+pub fn capitalised(label: &str) -> String {
+    label
+        .chars()
+        .take(1)
+        .flat_map(char::to_uppercase)
+        .chain(label.chars().skip(1))
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

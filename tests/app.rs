@@ -993,3 +993,40 @@ fn file_import_brings_a_chrono_axle_in_as_one_undo_step_and_export_writes_it_bac
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn file_export_report_writes_the_design_report_with_the_baseline() {
+    let dir = std::env::temp_dir().join(format!("hardpoint-app-report-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("report.html");
+    let mut harness = harness();
+    let target = file.clone();
+    harness.state_mut().picker = Box::new(move |_| Some(target.clone()));
+    harness.state_mut().commands.push(Command::SetBaseline);
+    harness.run();
+    type_into_table(&mut harness, "uca_outer", 2, "470");
+    harness
+        .state_mut()
+        .commands
+        .push(Command::ExportReportDialog);
+    harness.run();
+    let html = std::fs::read_to_string(&file).expect("written");
+    for id in [
+        "design",
+        "views",
+        "hardpoints",
+        "curves",
+        "metrics",
+        "ride",
+        "handling",
+        "kc",
+    ] {
+        assert!(html.contains(&format!("<section id=\"{id}\">")), "{id}");
+    }
+    assert!(html.contains("<th>Δx</th>"), "the baseline beside it");
+    assert!(
+        html.contains("data:image/png;base64,"),
+        "the views embedded"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

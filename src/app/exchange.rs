@@ -100,6 +100,25 @@ impl HardpointApp {
         }
     }
 
+    /// The design report of the current design (its text as Save would write it, hashed),
+    /// with the baseline beside it when one is set.
+    pub(super) fn report_html(&self) -> String {
+        use crate::io::report::{Baseline, ReportInput, write_report};
+        let text = io::write_design(&self.design);
+        write_report(&ReportInput {
+            design: &self.design,
+            file: self.path.as_ref().map(|p| p.display().to_string()),
+            text: &text,
+            analysis: &self.derived.analysis,
+            baseline: self.baseline.as_ref().map(|(design, derived)| Baseline {
+                name: &self.baseline_name,
+                design,
+                analysis: &derived.analysis,
+            }),
+            views: crate::cli::report::report_views(&self.design),
+        })
+    }
+
     /// Writes the table's axle (the design, for a workbook) to `path` as `kind`.
     pub(super) fn export_foreign(&mut self, kind: Foreign, path: &Path) {
         let position = self.view.ui.table_axle.position();

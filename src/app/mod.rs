@@ -43,6 +43,7 @@ pub enum Dialog {
     ExportCsv,
     ExportPng,
     ExportSvg,
+    ExportHtml,
     OpenStudy,
     SaveStudy,
     /// Another tool's file to read, or to write.
@@ -595,6 +596,12 @@ impl HardpointApp {
                     }
                 }
             }
+            Command::ExportReportDialog => {
+                if let Some(path) = (self.picker)(Dialog::ExportHtml) {
+                    let html = self.report_html();
+                    self.write_export(&path, html.as_bytes());
+                }
+            }
             Command::ImportDialog(kind) => {
                 if let Some(path) = (self.picker)(Dialog::OpenForeign(kind)) {
                     self.import_foreign(kind, &path);
@@ -942,6 +949,10 @@ fn rfd_picker(dialog: Dialog) -> Option<PathBuf> {
         Dialog::ExportCsv => base.add_filter("CSV", &["csv"]).save_file(),
         Dialog::ExportPng => base.add_filter("PNG", &["png"]).save_file(),
         Dialog::ExportSvg => base.add_filter("SVG", &["svg"]).save_file(),
+        Dialog::ExportHtml => base
+            .add_filter("HTML", &["html"])
+            .set_file_name("report.html")
+            .save_file(),
         Dialog::OpenStudy => base.add_filter("study", &["toml"]).pick_file(),
         Dialog::OpenForeign(kind) => base
             .add_filter(kind.label(), exchange::extensions(kind))

@@ -37,8 +37,11 @@ pub enum Command {
     ImportHardpoints(ImportArgs),
     /// Bring a suspension in from another tool's file (Chrono JSON, Adams/Car hardpoints).
     Import(ImportFormatArgs),
-    /// Write an axle in another tool's format (Chrono JSON, Adams/Car hardpoints).
+    /// Write an axle in another tool's format (Chrono JSON, Adams/Car hardpoints, a workbook).
     Export(ExportFormatArgs),
+    /// One self-contained HTML design report: views, hardpoints, curves, metrics, ride,
+    /// handling, K&C, beside a baseline when one is given.
+    Report(ReportArgs),
     /// Draw the suspension to a PNG, offscreen.
     Render(RenderArgs),
     /// Ride and roll: frequencies, roll gradient, load transfer, damping, Olley checks.
@@ -183,6 +186,17 @@ impl ConventionChoice {
             ConventionChoice::Sae => Convention::Sae,
         }
     }
+}
+
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    #[command(flatten)]
+    pub design: DesignArg,
+    /// A design to compare with (dashed in the plots, Δ in the tables).
+    #[arg(long, value_name = "OTHER.toml")]
+    pub baseline: Option<PathBuf>,
+    #[arg(long, value_name = "report.html")]
+    pub out: PathBuf,
 }
 
 #[derive(Debug, Args)]

@@ -6,6 +6,7 @@
 
 pub mod args;
 mod exchange;
+pub(crate) mod report;
 mod study;
 
 use std::fmt::Write as _;
@@ -117,6 +118,7 @@ pub fn run(command: Command) -> Result<Outcome, CliError> {
         Command::ImportHardpoints(a) => import_hardpoints(a),
         Command::Import(a) => exchange::import(a),
         Command::Export(a) => exchange::export(a),
+        Command::Report(a) => report::report(&a.design.design, a.baseline.as_deref(), &a.out),
         Command::Render(a) => render(a),
         Command::Ride(a) => ride(a),
         Command::Handling(a) => handling(a),

@@ -15,6 +15,8 @@ pub mod number;
 pub mod plot_svg;
 pub mod png_image;
 pub mod presets;
+pub mod report;
+mod report_plot;
 pub mod report_values;
 pub mod ride_json;
 pub mod ride_preset;

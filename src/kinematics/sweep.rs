@@ -42,6 +42,15 @@ impl Motion {
     }
 
     /// The CSV name of the input column.
+    /// The input as plots name it: `wheel travel`, `body roll`, `rack travel`.
+    pub fn input_label(self) -> &'static str {
+        match self {
+            Motion::Bump => "wheel travel",
+            Motion::Roll => "body roll",
+            Motion::Steer => "rack travel",
+        }
+    }
+
     pub(crate) fn input_column(self) -> &'static str {
         match self {
             Motion::Bump => "travel_mm",

@@ -66,6 +66,8 @@ pub enum Command {
     ExportDialog(Foreign),
     ExportCurvesDialog,
     ExportViewDialog,
+    /// The design report (HTML), with the baseline beside it when one is set.
+    ExportReportDialog,
     /// One plot (this metric, the chosen axle and motion, with the baseline) as SVG.
     ExportPlotDialog(crate::metric::MetricId),
     Undo,

@@ -73,6 +73,9 @@ pub(crate) fn menu_ui(
             if ui.button("Export view (PNG)…").clicked() {
                 commands.push(Command::ExportViewDialog);
             }
+            if ui.button("Export report (HTML)…").clicked() {
+                commands.push(Command::ExportReportDialog);
+            }
             ui.separator();
             if ui.button("Quit").clicked() {
                 commands.push(Command::Quit);

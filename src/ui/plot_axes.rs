@@ -5,27 +5,9 @@
 use eframe::egui;
 use egui_plot::{GridInput, GridMark, Plot};
 
-use crate::units::{Unit, step_125_at_least as nice_up, tick_text};
+use crate::units::{step_125_at_least as nice_up, tick_text};
 
-/// A name as people read it, with its unit: "Camber (deg)".
-pub(crate) fn axis_name(label: &str, unit: Unit) -> String {
-    let mut name = capitalised(label);
-    let symbol = unit.symbol();
-    if !symbol.is_empty() {
-        name.push_str(&format!(" ({symbol})"));
-    }
-    name
-}
-
-/// `label` with its first letter upper case: "camber gain" → "Camber gain".
-pub(crate) fn capitalised(label: &str) -> String {
-    label
-        .chars()
-        .take(1)
-        .flat_map(char::to_uppercase)
-        .chain(label.chars().skip(1))
-        .collect()
-}
+pub(crate) use crate::units::{axis_name, capitalised};
 
 /// Grid marks on 1-2-5 steps at least `min_px` apart, every one labelled (egui_plot labels a
 /// mark once its step spans its axis's label spacing), with unlabelled minor lines between.
@@ -181,6 +163,7 @@ mod tests {
 
     #[test]
     fn names_read_as_people_write_them() {
+        use crate::units::Unit;
         assert_eq!(axis_name("camber", Unit::Deg), "Camber (deg)");
         assert_eq!(
             axis_name("spring motion ratio", Unit::Si("")),

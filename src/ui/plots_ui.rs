@@ -44,12 +44,7 @@ pub(crate) fn value_at(points: &[[f64; 2]], x: f64) -> f64 {
 
 /// The motion's input as people read it.
 pub(crate) fn input_name(motion: Motion) -> String {
-    let label = match motion {
-        Motion::Bump => "wheel travel",
-        Motion::Roll => "body roll",
-        Motion::Steer => "rack travel",
-    };
-    axis_name(label, motion.input_unit())
+    axis_name(motion.input_label(), motion.input_unit())
 }
 
 /// The plots chosen for a motion.
