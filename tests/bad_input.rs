@@ -239,7 +239,8 @@ fn hardpoint_table_errors_name_the_line_and_field() {
     let cases: [(String, &str); 9] = [
         (
             good.replace("name,x_mm,y_mm,z_mm", "name,x,y,z"),
-            "line 1: expected the header",
+            // Line 1 is the convention stamp.
+            "line 2: expected the header",
         ),
         (
             good.replacen("lca_front,", "lca_frnt,", 1),

@@ -160,7 +160,8 @@ fn export_then_import_hardpoints_reproduces_the_design() {
     assert!(out.status.success(), "{}", stderr(&out));
     let table = std::fs::read_to_string(&csv).expect("csv");
     assert!(
-        table.starts_with("name,x_mm,y_mm,z_mm\n") && table.contains("link5_inner,-2800,340,215\n"),
+        table.starts_with("# convention: iso (X forward, Y left, Z up; mm)\nname,x_mm,y_mm,z_mm\n")
+            && table.contains("link5_inner,-2800,340,215\n"),
         "{table}"
     );
     let out = hardpoint(&[
@@ -494,4 +495,84 @@ fn bench_drag_refuses_bad_options_before_opening_a_window() {
     }
     let frames = hardpoint(&["bench-drag", "default", "--frames", "3"]);
     assert_eq!(frames.status.code(), Some(2));
+}
+
+#[test]
+fn a_travel_by_rack_grid_pairs_each_rack_with_a_bump_sweep() {
+    // Identities: the rack-0 rows are the bump sweep; each rack's travel-0 row is the steer
+    // sweep at that rack.
+    let grid = hardpoint(&[
+        "sweep",
+        "default",
+        "--motion",
+        "bump+steer",
+        "--from",
+        "-20",
+        "--to",
+        "20",
+        "--step",
+        "10",
+        "--rack-from",
+        "-20",
+        "--rack-to",
+        "20",
+        "--rack-step",
+        "20",
+    ]);
+    assert!(grid.status.success(), "{}", stderr(&grid));
+    let grid = stdout(&grid);
+    let bump = stdout(&hardpoint(&[
+        "sweep", "default", "--from", "-20", "--to", "20", "--step", "10",
+    ]));
+    let steer = stdout(&hardpoint(&[
+        "sweep", "default", "--motion", "steer", "--from", "-20", "--to", "20", "--step", "20",
+    ]));
+    let mut lines = grid.lines();
+    let header = lines.next().unwrap();
+    assert_eq!(header, format!("rack_mm,{}", bump.lines().next().unwrap()));
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 3 * 5);
+    let field = |row: &str, k: usize| row.split(',').nth(k).unwrap().parse::<f64>().unwrap();
+    let toe = header.split(',').position(|c| c == "toe_deg").unwrap();
+    for (row, plain) in rows
+        .iter()
+        .filter(|r| r.starts_with("0,"))
+        .zip(bump.lines().skip(1))
+    {
+        assert_eq!(&row[2..], plain, "rack 0 is the bump sweep");
+    }
+    let steer_toe = |rack: f64| {
+        let header: Vec<&str> = steer.lines().next().unwrap().split(',').collect();
+        let k = header.iter().position(|c| *c == "toe_deg").unwrap();
+        steer
+            .lines()
+            .skip(1)
+            .find(|l| field(l, 0) == rack)
+            .map(|l| field(l, k))
+            .unwrap()
+    };
+    for rack in [-20.0, 20.0] {
+        let row = rows
+            .iter()
+            .find(|r| field(r, 0) == rack && field(r, 1) == 0.0)
+            .unwrap();
+        assert!(
+            (field(row, toe) - steer_toe(rack)).abs() < 1e-9,
+            "rack {rack}"
+        );
+    }
+    let bad = hardpoint(&[
+        "sweep",
+        "default",
+        "--motion",
+        "bump+steer",
+        "--rack-step",
+        "0",
+    ]);
+    assert!(!bad.status.success());
+    assert!(
+        stderr(&bad).contains("--rack-step 0 mm"),
+        "{}",
+        stderr(&bad)
+    );
 }

@@ -64,7 +64,9 @@ fn every_preset_exports_and_reimports_its_hardpoint_tables_exactly() {
                 continue;
             };
             let csv = write_hardpoint_table(&axle_design.hardpoints, &axle_design.right_overrides);
-            assert!(csv.starts_with("name,x_mm,y_mm,z_mm\n"));
+            assert!(csv.starts_with(
+                "# convention: iso (X forward, Y left, Z up; mm)\nname,x_mm,y_mm,z_mm\n"
+            ));
             let back = parse_hardpoint_table(&csv, axle_design.topology).expect("reimport");
             assert_eq!(
                 back.left,
@@ -87,7 +89,10 @@ fn right_side_overrides_survive_export_and_import() {
         mirrored.get(PointId::TierodInner).expect("point") + glam::DVec3::new(0.0, 0.0, 0.004);
     axle_design.right_overrides.set(PointId::TierodInner, moved);
     let csv = write_hardpoint_table(&axle_design.hardpoints, &axle_design.right_overrides);
-    assert!(csv.starts_with("name,x_mm,y_mm,z_mm,side\n"), "{csv}");
+    assert!(
+        csv.lines().nth(1) == Some("name,x_mm,y_mm,z_mm,side"),
+        "{csv}"
+    );
     assert!(csv.contains(",right\n"), "{csv}");
     let back = parse_hardpoint_table(&csv, axle_design.topology).expect("reimport");
     assert_eq!(back.left, axle_design.hardpoints);

@@ -115,6 +115,9 @@ pub enum MotionChoice {
     Bump,
     Roll,
     Steer,
+    /// Travel × rack: a bump sweep at each rack position (`--rack-from/--rack-to/--rack-step`).
+    #[value(name = "bump+steer")]
+    BumpSteer,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -144,6 +147,13 @@ pub struct SweepArgs {
     pub step: Option<f64>,
     #[arg(long, value_enum, default_value = "wheel-centre")]
     pub travel_reference: ReferenceChoice,
+    /// `bump+steer`: the rack positions (mm). Default −40 to 40 in 10 mm steps.
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub rack_from: Option<f64>,
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub rack_to: Option<f64>,
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub rack_step: Option<f64>,
     /// Write the CSV here (atomically) instead of to standard output.
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,

@@ -245,7 +245,7 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
     let (design, path) = load(&a.design.design)?;
     let position = position(a.axle);
     let motion = match a.motion {
-        MotionChoice::Bump => Motion::Bump,
+        MotionChoice::Bump | MotionChoice::BumpSteer => Motion::Bump,
         MotionChoice::Roll => Motion::Roll,
         MotionChoice::Steer => Motion::Steer,
     };
@@ -258,36 +258,49 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
         Motion::Roll => (-3.0, 3.0, 0.1),
         Motion::Steer => (-40.0, 40.0, 1.0),
     };
-    let from = a.from.unwrap_or(default_from);
-    let to = a.to.unwrap_or(default_to);
-    let step = a.step.unwrap_or(default_step);
-    let unit = if motion == Motion::Roll { "deg" } else { "mm" };
-    check_input(motion, "from", from)?;
-    check_input(motion, "to", to)?;
-    if from > to {
-        return Err(CliError::Usage(format!(
-            "--from {from} {unit} is above --to {to} {unit}: the range runs from the lower value to the higher"
-        )));
-    }
-    if step < 1e-6 {
-        return Err(CliError::Usage(format!(
-            "--step {step} {unit}: the step must be at least 1e-6 {unit}"
-        )));
-    }
-    if (to - from) / step > 100_000.0 {
-        return Err(CliError::Usage(format!(
-            "--step {step} {unit} gives {:.0} steps from {from} to {to}; at most 100000 are allowed",
-            (to - from) / step
-        )));
-    }
+    let range = input_range(
+        motion,
+        ["from", "to", "step"],
+        (a.from, a.to, a.step),
+        (default_from, default_to, default_step),
+    )?;
     let model = axle_model(&design, &path, position)?;
+    let track = model.static_track();
+    if a.motion == MotionChoice::BumpSteer {
+        let racks = input_range(
+            Motion::Steer,
+            ["rack-from", "rack-to", "rack-step"],
+            (a.rack_from, a.rack_to, a.rack_step),
+            (-40.0, 40.0, 10.0),
+        )?;
+        let rows = model
+            .sweep_grid(&range, &racks, reference, &SolveOptions::default())
+            .map_err(|source| CliError::Sweep {
+                path: path.clone(),
+                source,
+            })?;
+        let csv = io::sweep_csv::write_grid_csv(&rows, track);
+        emit(a.out.as_deref(), &[&path], csv.as_bytes())?;
+        let mut partial = false;
+        for (rack, sweep) in &rows {
+            for failure in &sweep.failures {
+                partial = true;
+                warn(&format!(
+                    "{} axle at rack {} mm: {failure}",
+                    position.name(),
+                    io::number::format_mm(*rack)
+                ));
+            }
+        }
+        return Ok(if partial {
+            Outcome::Partial
+        } else {
+            Outcome::Done
+        });
+    }
     let spec = SweepSpec {
         motion,
-        range: SweepRange {
-            from: to_si(motion, from),
-            to: to_si(motion, to),
-            step: to_si(motion, step),
-        },
+        range,
         reference,
     };
     let sweep = model
@@ -296,7 +309,6 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
             path: path.clone(),
             source,
         })?;
-    let track = model.static_track();
     emit_with(a.out.as_deref(), &[&path], |w| {
         io::sweep_csv::write_sweep_csv_to(w, &sweep, track)
     })?;
@@ -307,6 +319,45 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
         Outcome::Done
     } else {
         Outcome::Partial
+    })
+}
+
+/// A sweep range from the options named `names` (from, to, step; in the motion's edge unit,
+/// `defaults` where not given), checked: inside the input limits, rising, a step of at least
+/// 1e-6 and at most 100 000 steps.
+fn input_range(
+    motion: Motion,
+    names: [&str; 3],
+    (from, to, step): (Option<f64>, Option<f64>, Option<f64>),
+    defaults: (f64, f64, f64),
+) -> Result<SweepRange, CliError> {
+    let [from_name, to_name, step_name] = names;
+    let from = from.unwrap_or(defaults.0);
+    let to = to.unwrap_or(defaults.1);
+    let step = step.unwrap_or(defaults.2);
+    let unit = if motion == Motion::Roll { "deg" } else { "mm" };
+    check_input(motion, from_name, from)?;
+    check_input(motion, to_name, to)?;
+    if from > to {
+        return Err(CliError::Usage(format!(
+            "--{from_name} {from} {unit} is above --{to_name} {to} {unit}: the range runs from the lower value to the higher"
+        )));
+    }
+    if step < 1e-6 {
+        return Err(CliError::Usage(format!(
+            "--{step_name} {step} {unit}: the step must be at least 1e-6 {unit}"
+        )));
+    }
+    if (to - from) / step > 100_000.0 {
+        return Err(CliError::Usage(format!(
+            "--{step_name} {step} {unit} gives {:.0} steps from {from} to {to}; at most 100000 are allowed",
+            (to - from) / step
+        )));
+    }
+    Ok(SweepRange {
+        from: to_si(motion, from),
+        to: to_si(motion, to),
+        step: to_si(motion, step),
     })
 }
 

@@ -77,6 +77,36 @@ pub fn write_sweep_csv(sweep: &Sweep, track: f64) -> String {
     out
 }
 
+/// A travel × rack grid (`AxleModel::sweep_grid`) as one CSV: a first column `rack_mm`, then
+/// each rack position's bump sweep as [`write_sweep_csv`] writes it (one header, the first
+/// non-empty sweep's columns).
+pub fn write_grid_csv(rows: &[(f64, Sweep)], track: f64) -> String {
+    let mut out = String::new();
+    let mut header = false;
+    for (rack, sweep) in rows {
+        if sweep.steps.is_empty() {
+            continue;
+        }
+        let csv = write_sweep_csv(sweep, track);
+        let mut lines = csv.lines();
+        let first = lines.next().unwrap_or_default();
+        if !header {
+            out.push_str("rack_mm,");
+            out.push_str(first);
+            out.push('\n');
+            header = true;
+        }
+        let rack = super::number::format_mm(*rack);
+        for line in lines {
+            out.push_str(&rack);
+            out.push(',');
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    out
+}
+
 /// [`write_sweep_csv`] streamed to `out` block by block, so a long sweep never holds its
 /// whole text in memory.
 ///
