@@ -95,6 +95,38 @@ impl Group {
     }
 }
 
+/// The curves shown by default for each motion (the app's plots, the design report): where a
+/// design lacks a mechanism its curves are left out.
+pub const DEFAULT_PLOTS_BUMP: &[MetricId] = &[
+    MetricId::Camber,
+    MetricId::Toe,
+    MetricId::RollCentreZ,
+    MetricId::Caster,
+    MetricId::Kpi,
+    MetricId::ScrubRadius,
+    MetricId::AntiBrake,
+    MetricId::SpringMotionRatio,
+    MetricId::HalfTrackChange,
+    MetricId::RockerAngle,
+    MetricId::PushrodForceRatio,
+];
+pub const DEFAULT_PLOTS_ROLL: &[MetricId] = &[
+    MetricId::RollCamber,
+    MetricId::RollSteer,
+    MetricId::RollCentreZ,
+    MetricId::RollCentreY,
+    MetricId::Camber,
+    MetricId::HalfTrackChange,
+];
+pub const DEFAULT_PLOTS_STEER: &[MetricId] = &[
+    MetricId::SteerLeft,
+    MetricId::SteerRight,
+    MetricId::AckermannError,
+    MetricId::TurningRadius,
+    MetricId::Ackermann,
+    MetricId::ScrubRadius,
+];
+
 /// How a metric's SI value is computed.
 #[derive(Clone, Copy)]
 enum Compute {

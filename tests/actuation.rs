@@ -246,19 +246,7 @@ fn the_bars_roll_rate_is_their_rate_times_the_square_of_the_twist_per_roll() {
             .arb
             .unwrap();
         // K_θ = G π (D⁴ − d⁴) / 32 ℓ, by hand.
-        let torsional = match bar.bar {
-            hardpoint::kinematics::BarSpec::Rate(k) => k,
-            hardpoint::kinematics::BarSpec::Round {
-                diameter,
-                inner_diameter,
-                active_length,
-                shear_modulus,
-            } => {
-                shear_modulus * std::f64::consts::PI * (diameter.powi(4) - inner_diameter.powi(4))
-                    / 32.0
-                    / active_length
-            }
-        };
+        let torsional = common::torsional_rate(&bar.bar);
         assert_near(
             rate,
             torsional * per_roll * per_roll,

@@ -895,17 +895,31 @@ fn new_or_open_asks_whether_to_keep_the_baseline() {
     assert!(harness.state().baseline_question.is_none());
 }
 
-#[test]
-fn a_plot_exports_as_svg_with_its_curve_and_the_baseline() {
-    let dir = std::env::temp_dir().join(format!("hardpoint-plot-svg-{}", std::process::id()));
+/// The app with a baseline set and `uca_outer` moved since, its dialogs picking `file` in a
+/// scratch folder of its own (removed by the caller).
+fn edited_against_a_baseline_picking(
+    test: &str,
+    file: &str,
+) -> (
+    Harness<'static, HardpointApp>,
+    std::path::PathBuf,
+    std::path::PathBuf,
+) {
+    let dir = std::env::temp_dir().join(format!("hardpoint-{test}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
-    let file = dir.join("camber.svg");
+    let file = dir.join(file);
     let mut harness = harness();
     let target = file.clone();
     harness.state_mut().picker = Box::new(move |_| Some(target.clone()));
     harness.state_mut().commands.push(Command::SetBaseline);
     harness.run();
     type_into_table(&mut harness, "uca_outer", 2, "470");
+    (harness, dir, file)
+}
+
+#[test]
+fn a_plot_exports_as_svg_with_its_curve_and_the_baseline() {
+    let (mut harness, dir, file) = edited_against_a_baseline_picking("plot-svg", "camber.svg");
     harness
         .state_mut()
         .commands
@@ -996,15 +1010,7 @@ fn file_import_brings_a_chrono_axle_in_as_one_undo_step_and_export_writes_it_bac
 
 #[test]
 fn file_export_report_writes_the_design_report_with_the_baseline() {
-    let dir = std::env::temp_dir().join(format!("hardpoint-app-report-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let file = dir.join("report.html");
-    let mut harness = harness();
-    let target = file.clone();
-    harness.state_mut().picker = Box::new(move |_| Some(target.clone()));
-    harness.state_mut().commands.push(Command::SetBaseline);
-    harness.run();
-    type_into_table(&mut harness, "uca_outer", 2, "470");
+    let (mut harness, dir, file) = edited_against_a_baseline_picking("report", "report.html");
     harness
         .state_mut()
         .commands

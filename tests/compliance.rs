@@ -255,19 +255,7 @@ fn the_bar_adds_the_ride_modules_roll_rate_in_the_roll_test() {
         .as_ref()
         .and_then(|a| a.elastics?.arb)
         .expect("bar");
-    let k_theta = match arb.bar {
-        hardpoint::kinematics::BarSpec::Rate(r) => r,
-        hardpoint::kinematics::BarSpec::Round {
-            diameter,
-            inner_diameter,
-            active_length,
-            shear_modulus,
-        } => {
-            shear_modulus * std::f64::consts::PI * (diameter.powi(4) - inner_diameter.powi(4))
-                / 32.0
-                / active_length
-        }
-    };
+    let k_theta = common::torsional_rate(&arb.bar);
     let track = axle(&design, AxlePosition::Front).static_track();
     let linkage = arb.linkage.expect("a bar given by its ratios");
     let expected = k_theta * (linkage.motion_ratio * track / linkage.lever_arm).powi(2);

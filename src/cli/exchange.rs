@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use super::args::{ExportFormat, ExportFormatArgs, ImportFormat, ImportFormatArgs};
-use super::{CliError, Outcome, axle_model, emit, load, position};
+use super::{CliError, Outcome, axle_model, axle_of, emit, load, position};
 use crate::io::{self, files};
 use crate::kinematics::{AxlePosition, Design, Hardpoints};
 use crate::units::mm_to_m;
@@ -117,10 +117,7 @@ pub(super) fn export(a: ExportFormatArgs) -> Result<Outcome, CliError> {
         ExportFormat::Chrono(a) => {
             let (design, path) = load(&a.design.design)?;
             let position = position(a.axle);
-            let axle = design.axle(position).ok_or(CliError::NoAxle {
-                path: path.clone(),
-                axle: position.name(),
-            })?;
+            let axle = axle_of(&design, &path, position)?;
             let template = a.template.as_deref().map(files::read_text).transpose()?;
             let name = format!("{} {}", design.name, position.name());
             let text = io::chrono::write_chrono(axle, &name, template.as_deref())
@@ -133,10 +130,7 @@ pub(super) fn export(a: ExportFormatArgs) -> Result<Outcome, CliError> {
         ExportFormat::Adams(a) => {
             let (design, path) = load(&a.design.design)?;
             let position = position(a.axle);
-            let axle = design.axle(position).ok_or(CliError::NoAxle {
-                path: path.clone(),
-                axle: position.name(),
-            })?;
+            let axle = axle_of(&design, &path, position)?;
             if !axle.right_overrides.is_empty() {
                 let names: Vec<&str> = axle
                     .right_overrides

@@ -102,11 +102,7 @@ pub fn run(command: Command) -> Result<Outcome, CliError> {
         }
         Command::ExportHardpoints(a) => {
             let (design, path) = load(&a.design.design)?;
-            let position = position(a.axle);
-            let axle = design.axle(position).ok_or(CliError::NoAxle {
-                path: path.clone(),
-                axle: position.name(),
-            })?;
+            let axle = axle_of(&design, &path, position(a.axle))?;
             let table = io::write_hardpoint_table_in(
                 &axle.hardpoints,
                 &axle.right_overrides,
@@ -200,15 +196,24 @@ fn emit_with(
     }
 }
 
+/// The design's axle at `position`, or the error naming the file and the axle.
+pub(crate) fn axle_of<'a>(
+    design: &'a Design,
+    path: &Path,
+    position: AxlePosition,
+) -> Result<&'a crate::kinematics::AxleDesign, CliError> {
+    design.axle(position).ok_or(CliError::NoAxle {
+        path: path.to_owned(),
+        axle: position.name(),
+    })
+}
+
 pub(crate) fn axle_model(
     design: &Design,
     path: &Path,
     position: AxlePosition,
 ) -> Result<AxleModel, CliError> {
-    let axle = design.axle(position).ok_or(CliError::NoAxle {
-        path: path.to_owned(),
-        axle: position.name(),
-    })?;
+    let axle = axle_of(design, path, position)?;
     AxleModel::from_design(design, position, axle).map_err(|source| CliError::Axle {
         path: path.to_owned(),
         source,

@@ -15,7 +15,7 @@ use base64::Engine as _;
 use super::report_plot::{Curve, line_plot_svg};
 use crate::analysis::Analysis;
 use crate::kinematics::{AxlePosition, Design, Motion, Side, Sweep};
-use crate::metric::{MetricId, Scope};
+use crate::metric::{DEFAULT_PLOTS_BUMP, DEFAULT_PLOTS_ROLL, DEFAULT_PLOTS_STEER, MetricId, Scope};
 use crate::units::{Unit, axis_name, capitalised, m_to_mm, rad_to_deg};
 
 /// A rendered view: its title and the PNG, or why there is none.
@@ -42,34 +42,6 @@ pub struct ReportInput<'a> {
     pub baseline: Option<Baseline<'a>>,
     pub views: Vec<ReportView>,
 }
-
-/// The curves the report plots per motion.
-const BUMP: &[MetricId] = &[
-    MetricId::Camber,
-    MetricId::Toe,
-    MetricId::RollCentreZ,
-    MetricId::Caster,
-    MetricId::Kpi,
-    MetricId::ScrubRadius,
-    MetricId::HalfTrackChange,
-    MetricId::AntiBrake,
-    MetricId::AntiDrive,
-    MetricId::SpringMotionRatio,
-    MetricId::RockerAngle,
-    MetricId::PushrodForceRatio,
-];
-const ROLL: &[MetricId] = &[
-    MetricId::RollCamber,
-    MetricId::RollSteer,
-    MetricId::RollCentreZ,
-    MetricId::RollCentreY,
-];
-const STEER: &[MetricId] = &[
-    MetricId::SteerLeft,
-    MetricId::SteerRight,
-    MetricId::AckermannError,
-    MetricId::TurningRadius,
-];
 
 /// FNV-1a, 64 bits (Fowler, Noll, Vo): a stable fingerprint of the design text, so two reports
 /// can be told to be of the same file.
@@ -257,9 +229,9 @@ fn section_curves(h: &mut String, input: &ReportInput<'_>) {
             .as_ref()
             .and_then(|b| b.analysis.axle(position));
         for (motion, metrics) in [
-            (Motion::Bump, BUMP),
-            (Motion::Roll, ROLL),
-            (Motion::Steer, STEER),
+            (Motion::Bump, DEFAULT_PLOTS_BUMP),
+            (Motion::Roll, DEFAULT_PLOTS_ROLL),
+            (Motion::Steer, DEFAULT_PLOTS_STEER),
         ] {
             let Some(sweep) = solved.sweep(motion) else {
                 continue;

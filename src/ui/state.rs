@@ -179,36 +179,9 @@ pub struct UiState {
 impl Default for UiState {
     fn default() -> Self {
         UiState {
-            plots: vec![
-                MetricId::Camber,
-                MetricId::Toe,
-                MetricId::RollCentreZ,
-                MetricId::Caster,
-                MetricId::Kpi,
-                MetricId::ScrubRadius,
-                MetricId::AntiBrake,
-                MetricId::SpringMotionRatio,
-                MetricId::HalfTrackChange,
-                // Shown where the design has a rocker.
-                MetricId::RockerAngle,
-                MetricId::PushrodForceRatio,
-            ],
-            roll_plots: vec![
-                MetricId::RollCamber,
-                MetricId::RollSteer,
-                MetricId::RollCentreZ,
-                MetricId::RollCentreY,
-                MetricId::Camber,
-                MetricId::HalfTrackChange,
-            ],
-            steer_plots: vec![
-                MetricId::SteerLeft,
-                MetricId::SteerRight,
-                MetricId::AckermannError,
-                MetricId::TurningRadius,
-                MetricId::Ackermann,
-                MetricId::ScrubRadius,
-            ],
+            plots: crate::metric::DEFAULT_PLOTS_BUMP.to_vec(),
+            roll_plots: crate::metric::DEFAULT_PLOTS_ROLL.to_vec(),
+            steer_plots: crate::metric::DEFAULT_PLOTS_STEER.to_vec(),
             motion: MotionChoice::Bump,
             pose_value: 0.0,
             table_axle: AxleChoice::Front,

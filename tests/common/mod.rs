@@ -188,3 +188,20 @@ impl Rng {
         perturbed
     }
 }
+
+/// A bar's torsional rate by hand (N·m/rad): given, or a round bar's K = G π (D⁴ − d⁴) / 32 ℓ.
+pub fn torsional_rate(bar: &hardpoint::kinematics::BarSpec) -> f64 {
+    match *bar {
+        hardpoint::kinematics::BarSpec::Rate(k) => k,
+        hardpoint::kinematics::BarSpec::Round {
+            diameter,
+            inner_diameter,
+            active_length,
+            shear_modulus,
+        } => {
+            shear_modulus * std::f64::consts::PI * (diameter.powi(4) - inner_diameter.powi(4))
+                / 32.0
+                / active_length
+        }
+    }
+}
