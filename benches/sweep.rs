@@ -31,6 +31,12 @@ fn sweeps(c: &mut Criterion) {
         ("bump_161/double_wishbone", "saloon", AxlePosition::Front),
         ("bump_161/macpherson", "hatchback", AxlePosition::Front),
         ("bump_161/five_link", "hatchback", AxlePosition::Rear),
+        // Pushrod, rocker, U-bar and heave spring on top of the double wishbone.
+        (
+            "bump_161/double_wishbone_pushrod",
+            "formula_student",
+            AxlePosition::Front,
+        ),
     ] {
         let axle = model(name, position);
         c.bench_function(label, |b| {
@@ -63,6 +69,37 @@ fn full_update(c: &mut Criterion) {
             b.iter(|| Analysis::compute(black_box(&design), &settings))
         });
     }
+}
+
+/// What the engineer takes away: the workbook and the design report (its views, which need a
+/// GPU, left out) of the default design, from its analysis.
+fn exports(c: &mut Criterion) {
+    use hardpoint::analysis::{Analysis, AnalysisSettings};
+    use hardpoint::io::convention::Convention;
+    use hardpoint::io::report::{ReportInput, write_report};
+    let design = preset("saloon")
+        .expect("preset exists")
+        .expect("preset parses");
+    let analysis = Analysis::compute(&design, &AnalysisSettings::default());
+    let text = hardpoint::io::write_design(&design);
+    c.bench_function("export/workbook/saloon", |b| {
+        b.iter(|| {
+            hardpoint::io::workbook::write_workbook(black_box(&design), &analysis, Convention::Iso)
+                .expect("writes")
+        })
+    });
+    c.bench_function("export/report_without_views/saloon", |b| {
+        b.iter(|| {
+            write_report(&ReportInput {
+                design: black_box(&design),
+                file: None,
+                text: &text,
+                analysis: &analysis,
+                baseline: None,
+                views: Vec::new(),
+            })
+        })
+    });
 }
 
 /// Writing the sweep CSV: 1601 rows of every column (bump, 0.1 mm steps), per table.
@@ -107,5 +144,5 @@ fn kc(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, sweeps, full_update, csv, kc);
+criterion_group!(benches, sweeps, full_update, csv, kc, exports);
 criterion_main!(benches);
