@@ -382,6 +382,19 @@ impl MetricId {
     }
 
     /// Whether the right wheel's value is a true (negative) vehicle-frame Y.
+    /// The vehicle-frame axis (0 x, 1 y, 2 z) of a metric that is a point's coordinate, which
+    /// another axis convention flips; `None` for angles, lengths, heights above the ground and
+    /// ratios (they read the same in every convention).
+    pub fn coordinate_axis(self) -> Option<usize> {
+        use MetricId::*;
+        match self {
+            WheelCenterX | ContactPatchX | SvicX => Some(0),
+            WheelCenterY | ContactPatchY | FvicY | RollCentreY => Some(1),
+            WheelCenterZ | ContactPatchZ | FvicZ | SvicZ => Some(2),
+            _ => None,
+        }
+    }
+
     pub(crate) fn is_lateral_coordinate(self) -> bool {
         self.info().lateral
     }

@@ -406,3 +406,63 @@ mod workbook {
         );
     }
 }
+
+#[test]
+fn sweep_tables_give_point_coordinates_in_the_convention_and_leave_angles() {
+    use hardpoint::io::sweep_csv::write_sweep_csv_in;
+    let design = hardpoint::io::presets::default_design().unwrap();
+    let model = axle(&design, AxlePosition::Front);
+    let bump = sweep(
+        &model,
+        Motion::Bump,
+        -20.0,
+        20.0,
+        10.0,
+        TravelReference::WheelCentre,
+    );
+    let table = |c: Convention| {
+        let text = write_sweep_csv_in(&bump, model.static_track(), c);
+        let mut lines = text.lines();
+        if c != Convention::Iso {
+            assert_eq!(lines.next(), Some(format!("# {}", c.stamp()).as_str()));
+        }
+        let header: Vec<String> = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .map(str::to_owned)
+            .collect();
+        let rows: Vec<Vec<String>> = lines
+            .map(|l| l.split(',').map(str::to_owned).collect())
+            .collect();
+        (header, rows)
+    };
+    let (header, iso) = table(Convention::Iso);
+    for c in [Convention::Lotus, Convention::Adams, Convention::Sae] {
+        let (h, rows) = table(c);
+        assert_eq!(h, header);
+        for (a, b) in iso.iter().zip(&rows) {
+            for (k, column) in header.iter().enumerate() {
+                let (x, y) = (a[k].parse::<f64>(), b[k].parse::<f64>());
+                let sign = match (c, column.trim_start_matches("right_")) {
+                    (_, "wheel_center_x_mm" | "contact_patch_x_mm" | "svic_x_mm") => {
+                        c.from_iso(DVec3::ONE).x
+                    }
+                    (
+                        _,
+                        "wheel_center_y_mm" | "contact_patch_y_mm" | "fvic_y_mm"
+                        | "roll_centre_y_mm",
+                    ) => c.from_iso(DVec3::ONE).y,
+                    (_, "wheel_center_z_mm" | "contact_patch_z_mm" | "fvic_z_mm" | "svic_z_mm") => {
+                        c.from_iso(DVec3::ONE).z
+                    }
+                    _ => 1.0,
+                };
+                match (x, y) {
+                    (Ok(x), Ok(y)) => assert_eq!(y, sign * x, "{c} {column}"),
+                    _ => assert_eq!(a[k], b[k], "{c} {column}"),
+                }
+            }
+        }
+    }
+}

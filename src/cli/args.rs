@@ -147,6 +147,9 @@ pub struct SweepArgs {
     pub step: Option<f64>,
     #[arg(long, value_enum, default_value = "wheel-centre")]
     pub travel_reference: ReferenceChoice,
+    /// The axes of the points' coordinate columns (a first line says which when not iso).
+    #[arg(long, value_enum, default_value = "iso")]
+    pub convention: ConventionChoice,
     /// `bump+steer`: the rack positions (mm). Default −40 to 40 in 10 mm steps.
     #[arg(long, value_parser = finite, allow_negative_numbers = true)]
     pub rack_from: Option<f64>,

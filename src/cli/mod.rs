@@ -284,7 +284,7 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
                 path: path.clone(),
                 source,
             })?;
-        let csv = io::sweep_csv::write_grid_csv(&rows, track);
+        let csv = io::sweep_csv::write_grid_csv(&rows, track, a.convention.convention());
         emit(a.out.as_deref(), &[&path], csv.as_bytes())?;
         let mut partial = false;
         for (rack, sweep) in &rows {
@@ -315,7 +315,7 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
             source,
         })?;
     emit_with(a.out.as_deref(), &[&path], |w| {
-        io::sweep_csv::write_sweep_csv_to(w, &sweep, track)
+        io::sweep_csv::write_sweep_csv_to(w, &sweep, track, a.convention.convention())
     })?;
     for failure in &sweep.failures {
         warn(&format!("{} axle: {failure}", position.name()));

@@ -7,6 +7,7 @@
 //! top outward, toe + in, ...), so a symmetric design gives equal columns; coordinates
 //! (`*_x_mm`, `*_y_mm`, `*_z_mm`) are true vehicle-frame positions, so right-wheel Y is negative.
 
+use super::convention::Convention;
 use crate::kinematics::{Metric, Motion, Side, Sweep, SweepStep, Undefined};
 use crate::metric::{MetricId, Scope, motion_scope};
 
@@ -68,9 +69,17 @@ fn motion_metrics(motion: Motion, steps: &[SweepStep]) -> Vec<MetricId> {
 /// what was computed; `1e-7` style for very small or large magnitudes), the input column to nine
 /// decimals (`-10`, not `-10.000000000000002`).
 pub fn write_sweep_csv(sweep: &Sweep, track: f64) -> String {
+    write_sweep_csv_in(sweep, track, Convention::Iso)
+}
+
+/// [`write_sweep_csv`] with the points' coordinates (`*_x_mm`, `*_y_mm`, `*_z_mm`:
+/// [`MetricId::coordinate_axis`]) in `convention`'s axes; other than ISO 8855, a first line
+/// `# convention: …` says so. Angles, lengths, heights and ratios read the same in every
+/// convention.
+pub fn write_sweep_csv_in(sweep: &Sweep, track: f64, convention: Convention) -> String {
     let mut out = String::new();
     // Appending to a String cannot fail.
-    let _ = write_rows(sweep, track, |chunk| {
+    let _ = write_rows(sweep, track, convention, |chunk| {
         out.push_str(chunk);
         Ok(())
     });
@@ -80,15 +89,18 @@ pub fn write_sweep_csv(sweep: &Sweep, track: f64) -> String {
 /// A travel × rack grid (`AxleModel::sweep_grid`) as one CSV: a first column `rack_mm`, then
 /// each rack position's bump sweep as [`write_sweep_csv`] writes it (one header, the first
 /// non-empty sweep's columns).
-pub fn write_grid_csv(rows: &[(f64, Sweep)], track: f64) -> String {
+pub fn write_grid_csv(rows: &[(f64, Sweep)], track: f64, convention: Convention) -> String {
     let mut out = String::new();
+    if convention != Convention::Iso {
+        out.push_str(&format!("# {}\n", convention.stamp()));
+    }
     let mut header = false;
     for (rack, sweep) in rows {
         if sweep.steps.is_empty() {
             continue;
         }
-        let csv = write_sweep_csv(sweep, track);
-        let mut lines = csv.lines();
+        let csv = write_sweep_csv_in(sweep, track, convention);
+        let mut lines = csv.lines().filter(|l| !l.starts_with('#'));
         let first = lines.next().unwrap_or_default();
         if !header {
             out.push_str("rack_mm,");
@@ -116,8 +128,11 @@ pub(crate) fn write_sweep_csv_to(
     out: &mut dyn std::io::Write,
     sweep: &Sweep,
     track: f64,
+    convention: Convention,
 ) -> std::io::Result<()> {
-    write_rows(sweep, track, |chunk| out.write_all(chunk.as_bytes()))
+    write_rows(sweep, track, convention, |chunk| {
+        out.write_all(chunk.as_bytes())
+    })
 }
 
 /// Formats the table and hands it to `flush` in order, in blocks of [`BLOCK_ROWS`] rows. A long
@@ -127,22 +142,34 @@ pub(crate) fn write_sweep_csv_to(
 fn write_rows(
     sweep: &Sweep,
     track: f64,
+    convention: Convention,
     mut flush: impl FnMut(&str) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
+    if convention != Convention::Iso {
+        flush(&format!("# {}\n", convention.stamp()))?;
+    }
     let mut header = sweep_columns(sweep.motion, &sweep.steps).join(",");
     header.push('\n');
     flush(&header)?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get().min(8));
     for wave in sweep.steps.chunks(BLOCK_ROWS * threads) {
         if threads == 1 || wave.len() <= BLOCK_ROWS {
-            flush(&format_rows(wave, &sweep.steps, sweep.motion, track))?;
+            flush(&format_rows(
+                wave,
+                &sweep.steps,
+                sweep.motion,
+                track,
+                convention,
+            ))?;
             continue;
         }
         let blocks: Vec<std::thread::Result<String>> = std::thread::scope(|scope| {
             let handles: Vec<_> = wave
                 .chunks(BLOCK_ROWS)
                 .map(|block| {
-                    scope.spawn(move || format_rows(block, &sweep.steps, sweep.motion, track))
+                    scope.spawn(move || {
+                        format_rows(block, &sweep.steps, sweep.motion, track, convention)
+                    })
                 })
                 .collect();
             handles.into_iter().map(|h| h.join()).collect()
@@ -160,7 +187,18 @@ fn write_rows(
 const BLOCK_ROWS: usize = 2048;
 
 /// The rows of `steps`, formatted into one buffer (no allocation per number or row).
-fn format_rows(steps: &[SweepStep], all: &[SweepStep], motion: Motion, track: f64) -> String {
+fn format_rows(
+    steps: &[SweepStep],
+    all: &[SweepStep],
+    motion: Motion,
+    track: f64,
+    convention: Convention,
+) -> String {
+    // A coordinate's sign in the convention's axes (ISO 8855: all +1).
+    let flip = |m: MetricId| {
+        m.coordinate_axis()
+            .map_or(1.0, |axis| convention.from_iso(glam::DVec3::ONE)[axis])
+    };
     let wheel_metrics = scope(Scope::Wheel, all);
     let axle_metrics = scope(Scope::Axle, all);
     let motion_metrics = motion_metrics(motion, all);
@@ -193,22 +231,23 @@ fn format_rows(steps: &[SweepStep], all: &[SweepStep], motion: Motion, track: f6
         for m in &wheel_metrics {
             let start = out.len();
             let value = m.wheel_value(&step.metrics.left).unwrap_or(Ok(f64::NAN));
-            push(&mut out, "", m.column(), value);
+            push(&mut out, "", m.column(), value.map(|v| v * flip(*m)));
             fields.push(start..out.len());
         }
         let mirrored = step.metrics.right == step.metrics.left;
         for (m, field) in wheel_metrics.iter().zip(&fields) {
             let value = m.wheel_value(&step.metrics.right).unwrap_or(Ok(f64::NAN));
             if m.is_lateral_coordinate() {
-                push(&mut out, "right_", m.column(), value.map(|v| -v));
+                push(&mut out, "right_", m.column(), value.map(|v| -v * flip(*m)));
             } else if mirrored && value.is_ok() {
                 out.extend_from_within(field.clone());
             } else {
-                push(&mut out, "right_", m.column(), value);
+                push(&mut out, "right_", m.column(), value.map(|v| v * flip(*m)));
             }
         }
         for m in axle_metrics.iter().chain(&motion_metrics) {
-            push(&mut out, "", m.column(), m.value(step, Side::Left, track));
+            let value = m.value(step, Side::Left, track).map(|v| v * flip(*m));
+            push(&mut out, "", m.column(), value);
             if m.scope() == Scope::Roll {
                 push(
                     &mut out,
