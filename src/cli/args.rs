@@ -223,7 +223,7 @@ pub enum ImportFormat {
     /// A Chrono::Vehicle suspension JSON (DoubleWishbone, MacPhersonStrut, MultiLink) as the
     /// axle of a new design.
     Chrono(ImportChronoArgs),
-    /// An Adams/Car subsystem's [HARDPOINT] block (or an hpl_ table) as the axle's hardpoints of
+    /// An Adams/Car subsystem's `[HARDPOINT]` block (or an hpl_ table) as the axle's hardpoints of
     /// `--into`.
     Adams(ImportAdamsArgs),
 }
@@ -272,7 +272,7 @@ pub struct ExportFormatArgs {
 pub enum ExportFormat {
     /// The axle as a Chrono::Vehicle suspension JSON.
     Chrono(ExportChronoArgs),
-    /// The axle's hardpoints as an Adams/Car subsystem's [UNITS] and [HARDPOINT] blocks.
+    /// The axle's hardpoints as an Adams/Car subsystem's `[UNITS]` and `[HARDPOINT]` blocks.
     Adams(ExportAdamsArgs),
     /// A workbook: hardpoint sheets, every sweep, the summary, ride, handling and K&C.
     Xlsx(ExportXlsxArgs),

@@ -14,7 +14,7 @@ use crate::ride::AxleElastics;
 pub enum Foreign {
     /// A Chrono::Vehicle suspension JSON: the whole axle.
     ChronoJson,
-    /// An Adams/Car subsystem's [HARDPOINT] block: the axle's hardpoints.
+    /// An Adams/Car subsystem's `[HARDPOINT]` block: the axle's hardpoints.
     AdamsHardpoints,
     /// A hardpoint table (CSV, its convention stamped).
     HardpointCsv,
