@@ -1036,3 +1036,36 @@ fn file_export_report_writes_the_design_report_with_the_baseline() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn set_toe_by_the_tie_rod_is_one_undo_step() {
+    use hardpoint::ui::SetUpTarget;
+    let mut harness = harness();
+    let before = harness.state().design.clone();
+    harness.state_mut().commands.push(Command::SetUp {
+        axle: AxlePosition::Front,
+        target: SetUpTarget::Toe(0.3f64.to_radians()),
+    });
+    harness.run();
+    let toe = harness
+        .state()
+        .design
+        .front
+        .as_ref()
+        .unwrap()
+        .wheel
+        .static_toe;
+    assert!(
+        (toe.to_degrees() - 0.3).abs() < 1e-9,
+        "{}",
+        harness.state().status
+    );
+    assert!(
+        harness.state().status.contains("tie rod"),
+        "{}",
+        harness.state().status
+    );
+    harness.state_mut().commands.push(Command::Undo);
+    harness.run();
+    assert_eq!(harness.state().design, before);
+}

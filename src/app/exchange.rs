@@ -119,6 +119,58 @@ impl HardpointApp {
         })
     }
 
+    /// Solves the turnbuckle (toe) or the shim stack (camber) and makes the adjusted axle the
+    /// design, one undo step; the status says the adjustment or why there is none.
+    pub(super) fn set_up(
+        &mut self,
+        position: crate::kinematics::AxlePosition,
+        target: crate::ui::SetUpTarget,
+    ) {
+        use crate::kinematics::setup::{solve_camber, solve_toe};
+        use crate::ui::SetUpTarget;
+        let solved = match target {
+            SetUpTarget::Toe(toe) => {
+                solve_toe(&self.design, position, toe).map(|(change, axle)| {
+                    (
+                        format!(
+                            "tie rod {:+.3} mm: static toe {:.3} deg",
+                            change * 1e3,
+                            toe.to_degrees()
+                        ),
+                        axle,
+                    )
+                })
+            }
+            SetUpTarget::Camber(camber) => {
+                solve_camber(&self.design, position, camber, glam::DVec3::Y).map(|(stack, axle)| {
+                    (
+                        format!(
+                            "camber shims {:+.3} mm: static camber {:.3} deg",
+                            stack * 1e3,
+                            camber.to_degrees()
+                        ),
+                        axle,
+                    )
+                })
+            }
+        };
+        match solved {
+            Ok((what, axle)) => {
+                let mut design = self.design.clone();
+                match position {
+                    crate::kinematics::AxlePosition::Front => design.front = Some(axle),
+                    crate::kinematics::AxlePosition::Rear => design.rear = Some(axle),
+                }
+                let before = std::mem::replace(&mut self.design, design);
+                self.close_edit();
+                self.note_edit(before);
+                self.close_edit();
+                self.status = format!("{} axle set up: {what}", position.name());
+            }
+            Err(e) => self.status = format!("not set up: {e}"),
+        }
+    }
+
     /// Writes the table's axle (the design, for a workbook) to `path` as `kind`.
     pub(super) fn export_foreign(&mut self, kind: Foreign, path: &Path) {
         let position = self.view.ui.table_axle.position();

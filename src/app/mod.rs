@@ -602,6 +602,7 @@ impl HardpointApp {
                     self.write_export(&path, html.as_bytes());
                 }
             }
+            Command::SetUp { axle, target } => self.set_up(axle, target),
             Command::ImportDialog(kind) => {
                 if let Some(path) = (self.picker)(Dialog::OpenForeign(kind)) {
                     self.import_foreign(kind, &path);

@@ -42,6 +42,9 @@ pub enum Command {
     /// One self-contained HTML design report: views, hardpoints, curves, metrics, ride,
     /// handling, K&C, beside a baseline when one is given.
     Report(ReportArgs),
+    /// Set the car up as a mechanic would: the tie-rod turnbuckle for a static toe, or the
+    /// camber shims for a static camber; writes the adjusted design and prints the adjustment.
+    Setup(SetupArgs),
     /// Draw the suspension to a PNG, offscreen.
     Render(RenderArgs),
     /// Ride and roll: frequencies, roll gradient, load transfer, damping, Olley checks.
@@ -198,6 +201,42 @@ impl ConventionChoice {
             ConventionChoice::Adams => Convention::Adams,
             ConventionChoice::Sae => Convention::Sae,
         }
+    }
+}
+
+#[derive(Debug, Args)]
+pub struct SetupArgs {
+    #[command(flatten)]
+    pub design: DesignArg,
+    #[arg(long, value_enum)]
+    pub axle: AxleChoice,
+    /// The static toe to reach (deg, + = toe-in) by the tie-rod length.
+    #[arg(long, value_parser = finite, allow_negative_numbers = true, required_unless_present = "camber_deg", conflicts_with = "camber_deg")]
+    pub toe_deg: Option<f64>,
+    /// The static camber to reach (deg, + = top outward) by shims under the upper ball joint.
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub camber_deg: Option<f64>,
+    /// The shims' normal, `x,y,z` (vehicle frame, left corner); default `0,1,0` (outboard).
+    #[arg(long, value_parser = vector, allow_negative_numbers = true, default_value = "0,1,0")]
+    pub shim_normal: [f64; 3],
+    /// The new design file.
+    #[arg(long, value_name = "NEW.toml")]
+    pub out: PathBuf,
+}
+
+/// `x,y,z` → three finite numbers.
+fn vector(s: &str) -> Result<[f64; 3], String> {
+    let parts: Vec<f64> = s
+        .split(',')
+        .map(|p| {
+            p.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("`{p}` is not a number"))
+        })
+        .collect::<Result<_, _>>()?;
+    match parts.as_slice() {
+        [x, y, z] if parts.iter().all(|v| v.is_finite()) => Ok([*x, *y, *z]),
+        _ => Err(format!("expected three finite numbers x,y,z, got `{s}`")),
     }
 }
 

@@ -115,6 +115,7 @@ pub fn run(command: Command) -> Result<Outcome, CliError> {
         Command::Import(a) => exchange::import(a),
         Command::Export(a) => exchange::export(a),
         Command::Report(a) => report::report(&a.design.design, a.baseline.as_deref(), &a.out),
+        Command::Setup(a) => setup(a),
         Command::Render(a) => render(a),
         Command::Ride(a) => ride(a),
         Command::Handling(a) => handling(a),
@@ -325,6 +326,53 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
     } else {
         Outcome::Partial
     })
+}
+
+/// `setup`: solves the turnbuckle (toe) or the shim stack (camber) and writes the adjusted
+/// design; prints the adjustment.
+fn setup(a: args::SetupArgs) -> Result<Outcome, CliError> {
+    use crate::kinematics::setup::{solve_camber, solve_toe};
+    let (mut design, path) = load(&a.design.design)?;
+    let position = position(a.axle);
+    let failed = |e: crate::kinematics::setup::SetupError| CliError::Exchange {
+        path: path.clone(),
+        message: e.to_string(),
+    };
+    let (line, axle) = match (a.toe_deg, a.camber_deg) {
+        (Some(toe), _) => {
+            let (change, axle) = solve_toe(&design, position, deg_to_rad(toe)).map_err(failed)?;
+            (
+                format!(
+                    "{} axle: tie rod {:+.4} mm for static toe {toe} deg",
+                    position.name(),
+                    io::number::format_mm(change).parse::<f64>().unwrap_or(0.0)
+                ),
+                axle,
+            )
+        }
+        (None, Some(camber)) => {
+            let normal = glam::DVec3::from_array(a.shim_normal);
+            let (stack, axle) =
+                solve_camber(&design, position, deg_to_rad(camber), normal).map_err(failed)?;
+            (
+                format!(
+                    "{} axle: camber shims {:+.4} mm along ({}) for static camber {camber} deg",
+                    position.name(),
+                    io::number::format_mm(stack).parse::<f64>().unwrap_or(0.0),
+                    a.shim_normal.map(|v| v.to_string()).join(", ")
+                ),
+                axle,
+            )
+        }
+        (None, None) => return Err(CliError::Usage("give --toe-deg or --camber-deg".into())),
+    };
+    match position {
+        AxlePosition::Front => design.front = Some(axle),
+        AxlePosition::Rear => design.rear = Some(axle),
+    }
+    emit(Some(&a.out), &[&path], io::write_design(&design).as_bytes())?;
+    let _ = writeln!(std::io::stdout(), "{line}");
+    Ok(Outcome::Done)
 }
 
 /// A sweep range from the options named `names` (from, to, step; in the motion's edge unit,

@@ -28,6 +28,7 @@ pub mod metrics;
 pub mod points;
 pub mod pose;
 pub mod posed;
+pub mod setup;
 pub mod solver;
 pub mod sweep;
 

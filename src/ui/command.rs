@@ -34,6 +34,13 @@ impl Foreign {
     }
 }
 
+/// What a set-up solve aims at (rad).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SetUpTarget {
+    Toe(f64),
+    Camber(f64),
+}
+
 /// A request from the UI.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
@@ -60,6 +67,12 @@ pub enum Command {
     Save,
     SaveAsDialog,
     ExportHardpointsDialog,
+    /// Set an axle up as a mechanic would (one undo step): the tie-rod turnbuckle for a static
+    /// toe, or camber shims (outboard, along Y) for a static camber (rad).
+    SetUp {
+        axle: AxlePosition,
+        target: SetUpTarget,
+    },
     /// Bring the table's axle in from another tool's file (one undo step).
     ImportDialog(Foreign),
     /// Write the table's axle (a workbook: the design) in another tool's format.

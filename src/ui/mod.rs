@@ -20,7 +20,7 @@ pub mod study_ui;
 pub mod table_ui;
 pub mod viewport_ui;
 
-pub use command::{Command, Foreign};
+pub use command::{Command, Foreign, SetUpTarget};
 pub use kc_ui::KcFigures;
 pub use ride_ui::RideFigures;
 pub use state::{

@@ -353,6 +353,8 @@ pub struct ViewState {
     pub view_rect: Option<eframe::egui::Rect>,
     /// The study the Study window edits.
     pub study: super::study_ui::StudyDraft,
+    /// The set-up targets typed under the table (deg): static toe, static camber.
+    pub setup_targets: (f64, f64),
 }
 
 impl ViewState {
@@ -368,6 +370,7 @@ impl ViewState {
             flight: None,
             view_rect: None,
             study: super::study_ui::StudyDraft::default(),
+            setup_targets: (0.0, -1.0),
         }
     }
 

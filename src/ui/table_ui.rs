@@ -22,6 +22,9 @@ pub(crate) fn table_ui(
         ui.selectable_value(&mut view.ui.table_axle, AxleChoice::Rear, "Rear");
     });
     let position = view.ui.table_axle.position();
+    egui::CollapsingHeader::new("Set-up: toe by the tie rod, camber by shims")
+        .default_open(false)
+        .show(ui, |ui| setup_ui(ui, view, position, commands));
     let side = match view.selected {
         Some(p) if p.axle == position && !view.ui.symmetric => p.side,
         _ => Side::Left,
@@ -114,4 +117,48 @@ pub(crate) fn table_ui(
     if let Some(id) = select {
         view.selected = Some(id);
     }
+}
+
+/// "Set toe to …" and "Set camber to …": the turnbuckle and shim solves, one undo step each.
+fn setup_ui(
+    ui: &mut egui::Ui,
+    view: &mut ViewState,
+    position: crate::kinematics::AxlePosition,
+    commands: &mut Vec<Command>,
+) {
+    use super::command::SetUpTarget;
+    ui.label("The whole axle, at its ride height; one undo step:");
+    let (toe, camber) = &mut view.setup_targets;
+    ui.horizontal(|ui| {
+        let label = ui.label("static toe (deg)");
+        ui.add(
+            egui::DragValue::new(toe)
+                .speed(0.01)
+                .fixed_decimals(3)
+                .range(-10.0..=10.0),
+        )
+        .labelled_by(label.id);
+        if ui.button("Set toe by the tie rod").clicked() {
+            commands.push(Command::SetUp {
+                axle: position,
+                target: SetUpTarget::Toe(toe.to_radians()),
+            });
+        }
+    });
+    ui.horizontal(|ui| {
+        let label = ui.label("static camber (deg)");
+        ui.add(
+            egui::DragValue::new(camber)
+                .speed(0.01)
+                .fixed_decimals(3)
+                .range(-10.0..=10.0),
+        )
+        .labelled_by(label.id);
+        if ui.button("Set camber by shims").clicked() {
+            commands.push(Command::SetUp {
+                axle: position,
+                target: SetUpTarget::Camber(camber.to_radians()),
+            });
+        }
+    });
 }
