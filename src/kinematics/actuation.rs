@@ -65,6 +65,14 @@ pub struct LeverState {
     pub rate: f64,
 }
 
+impl LeverState {
+    /// The design position, not moving (where a lever that cannot be assembled is drawn).
+    pub const DESIGN: LeverState = LeverState {
+        angle: 0.0,
+        rate: 0.0,
+    };
+}
+
 /// The closure of a lever, split as the closed form needs it: the tip's offset from the axis
 /// (`radial`, ⊥ axis) and along it (`along`), and `tangent` = axis × radial.
 struct LeverFrame {
@@ -290,56 +298,72 @@ pub fn bar_linkage(
     })
 }
 
-impl CornerModel {
-    /// A point fixed to `carrier` (design position `point`) at `state`: where it is and its
-    /// velocity per metre of travel. Undefined only on a rocker that cannot be assembled.
-    pub(crate) fn carried(
-        &self,
-        carrier: &Carrier,
-        point: DVec3,
-        state: &CornerState,
-    ) -> Result<Moving, Undefined> {
-        match carrier {
-            Carrier::Rocker => {
-                let (rocker, at) = self.rocker_state(state)?;
-                Ok(rocker.carry(point, &at))
-            }
-            linkage => Ok(carried_by_linkage(linkage, point, state)),
-        }
-    }
+/// The corner's levers solved once at a state: every point a lever carries is read from here,
+/// so a step solves each closure once however many points ride on it.
+pub(crate) struct Levers<'a> {
+    model: &'a CornerModel,
+    state: &'a CornerState,
+    /// The rocker's angle and rate, or why there is none.
+    pub rocker: Result<LeverState, Undefined>,
+    /// This side's bar lever's angle and rate, or why there is none.
+    pub bar: Result<LeverState, Undefined>,
+}
 
-    /// The rocker and its angle at `state`.
-    pub fn rocker_state(&self, state: &CornerState) -> Result<(&Lever, LeverState), Undefined> {
-        let rocker = self.rocker.as_ref().ok_or(Undefined::NoRocker)?;
-        let driven = carried_by_linkage(&rocker.driver_on, rocker.driver, state);
-        let at = rocker.solve(driven).map_err(|u| match u {
-            Undefined::RodCannotReach => Undefined::PushrodCannotReach,
-            other => other,
-        })?;
-        Ok((rocker, at))
+impl Levers<'_> {
+    /// A point fixed to `carrier` (design position `point`): where it is and its velocity per
+    /// metre of travel. Undefined only on a rocker that cannot be assembled.
+    pub(crate) fn carried(&self, carrier: &Carrier, point: DVec3) -> Result<Moving, Undefined> {
+        match (carrier, &self.model.rocker) {
+            (Carrier::Rocker, Some(rocker)) => Ok(rocker.carry(point, &self.rocker?)),
+            (Carrier::Rocker, None) => Err(Undefined::NoRocker),
+            (linkage, _) => Ok(carried_by_linkage(linkage, point, self.state)),
+        }
     }
 
     /// The pushrod's shortening per metre of wheel travel: its outer end's velocity along the
     /// rod toward its inner end (the rocker end's velocity along the rod is the same, the rod
     /// being rigid).
-    pub(crate) fn pushrod_travel(&self, state: &CornerState) -> Result<f64, Undefined> {
-        let (rocker, at) = self.rocker_state(state)?;
-        let (outer, velocity) = carried_by_linkage(&rocker.driver_on, rocker.driver, state);
-        let (inner, _) = rocker.carry(rocker.tip, &at);
+    pub(crate) fn pushrod_travel(&self) -> Result<f64, Undefined> {
+        let rocker = self.model.rocker.as_ref().ok_or(Undefined::NoRocker)?;
+        let (outer, velocity) = carried_by_linkage(&rocker.driver_on, rocker.driver, self.state);
+        let (inner, _) = rocker.carry(rocker.tip, &self.rocker?);
         Ok((inner - outer).normalize().dot(velocity))
     }
 
-    /// This side's anti-roll-bar lever and its angle at `state`.
-    pub fn bar_state(&self, state: &CornerState) -> Result<(&Lever, LeverState), Undefined> {
-        let bar = self.bar.as_ref().ok_or(Undefined::NoBarLinks)?;
-        let driven = self.carried(&bar.driver_on, bar.driver, state)?;
-        Ok((bar, bar.solve(driven)?))
+    /// This corner's heave-spring end (on its rocker).
+    pub(crate) fn heave_end(&self) -> Result<Moving, Undefined> {
+        let end = self.model.heave_end.ok_or(Undefined::NoHeaveSpring)?;
+        self.carried(&Carrier::Rocker, end)
     }
+}
 
-    /// This corner's heave-spring end (on its rocker) at `state`.
-    pub(crate) fn heave_end_at(&self, state: &CornerState) -> Result<Moving, Undefined> {
-        let end = self.heave_end.ok_or(Undefined::NoHeaveSpring)?;
-        self.carried(&Carrier::Rocker, end, state)
+impl CornerModel {
+    /// The rocker and this side's bar lever solved at `state` (the bar after the rocker, which
+    /// may carry its drop link).
+    pub(crate) fn levers<'a>(&'a self, state: &'a CornerState) -> Levers<'a> {
+        let rocker = self
+            .rocker
+            .as_ref()
+            .ok_or(Undefined::NoRocker)
+            .and_then(|rocker| {
+                let driven = carried_by_linkage(&rocker.driver_on, rocker.driver, state);
+                rocker.solve(driven).map_err(|u| match u {
+                    Undefined::RodCannotReach => Undefined::PushrodCannotReach,
+                    other => other,
+                })
+            });
+        let mut levers = Levers {
+            model: self,
+            state,
+            rocker,
+            bar: Err(Undefined::NoBarLinks),
+        };
+        if let Some(bar) = &self.bar {
+            levers.bar = levers
+                .carried(&bar.driver_on, bar.driver)
+                .and_then(|driven| bar.solve(driven));
+        }
+        levers
     }
 
     /// The rocker, if the design has one.

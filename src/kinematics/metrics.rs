@@ -7,7 +7,7 @@
 
 use glam::DVec3;
 
-use super::actuation::{LeverState, Moving, ShaftAngles};
+use super::actuation::{LeverState, Levers, Moving, ShaftAngles};
 use super::corner::{CornerModel, GeometricRcDef, SteerAxisDef, Strut};
 use super::design::{AxlePosition, Brakes, Drive};
 use super::solver::{CornerState, SolveOptions};
@@ -201,30 +201,34 @@ pub struct ActuationMetrics {
 }
 
 impl ActuationMetrics {
-    /// Reads the mechanisms of `model` at `state`; `spin` is the wheel's unit spin axis there.
-    fn at(model: &CornerModel, state: &CornerState, spin: DVec3) -> ActuationMetrics {
-        let rocker = model.rocker_state(state);
-        let pushrod_force_ratio = model.pushrod_travel(state).and_then(|m_p| {
+    /// Reads the mechanisms of `model` at `state` (its `levers` solved there); `spin` is the
+    /// wheel's unit spin axis there.
+    fn at(
+        model: &CornerModel,
+        state: &CornerState,
+        levers: &Levers<'_>,
+        spin: DVec3,
+    ) -> ActuationMetrics {
+        let pushrod_force_ratio = levers.pushrod_travel().and_then(|m_p| {
             if m_p.abs() < 1e-9 {
                 Err(Undefined::RodDoesNotMove)
             } else {
                 Ok(1.0 / m_p)
             }
         });
-        let bar = model.bar_state(state);
         let bar_radius = model.bar.as_ref().map_or(0.0, |b| b.radius());
         ActuationMetrics {
-            rocker: rocker.map(|(_, s)| s),
+            rocker: levers.rocker,
             pushrod_force_ratio,
-            bar: bar.map(|(_, s)| s),
-            bar_motion_ratio: bar.map(|(_, s)| s.rate * bar_radius),
+            bar: levers.bar,
+            bar_motion_ratio: levers.bar.map(|s| s.rate * bar_radius),
             bar_twist_share: model.bar_twist_share,
             shaft: model
                 .shaft
                 .as_ref()
                 .map(|shaft| shaft.angles(state, spin))
                 .ok_or(Undefined::NoDriveShaft),
-            heave_end: model.heave_end_at(state),
+            heave_end: levers.heave_end(),
         }
     }
 }
@@ -247,6 +251,7 @@ impl CornerMetrics {
         let wheel_center = pose.point(model.wheel_center);
         let contact_patch = model.contact_patch(pose);
         let spin = pose.vector(model.spin_axis);
+        let levers = model.levers(state);
         let spin_rate = twist.omega.cross(spin);
 
         let steer_axis = steer_axis(model, state, options);
@@ -331,14 +336,14 @@ impl CornerMetrics {
                 .spring
                 .as_ref()
                 .ok_or(NO_SPRING)
-                .and_then(|s| motion_ratio(model, s, state)),
+                .and_then(|s| motion_ratio(&levers, s)),
             damper_motion_ratio: model
                 .damper
                 .as_ref()
                 .ok_or(NO_DAMPER)
-                .and_then(|s| motion_ratio(model, s, state)),
+                .and_then(|s| motion_ratio(&levers, s)),
             geometric_fvic: geometric_fvic(model, state, contact_patch.x),
-            actuation: ActuationMetrics::at(model, state, spin),
+            actuation: ActuationMetrics::at(model, state, &levers, spin),
         }
     }
 }
@@ -408,8 +413,8 @@ fn view_pole(omega_normal: f64, p: f64, q: f64, far: f64) -> Result<(f64, f64), 
 /// ```text
 /// MR = −dl/dz = (u − x)·ẋ / |u − x|,   u = upper (body), x = lower end, ẋ its velocity
 /// ```
-fn motion_ratio(model: &CornerModel, strut: &Strut, state: &CornerState) -> Metric {
-    let (lower, velocity) = model.carried(&strut.mount, strut.lower, state)?;
+fn motion_ratio(levers: &Levers<'_>, strut: &Strut) -> Metric {
+    let (lower, velocity) = levers.carried(&strut.mount, strut.lower)?;
     let along = strut.upper - lower;
     Ok(along.dot(velocity) / along.length())
 }

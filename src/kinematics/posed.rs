@@ -104,7 +104,8 @@ impl CornerModel {
         push(&mut points, PointId::WheelCenter, wheel_center);
         knuckle_points.push(wheel_center);
         // A lever that cannot be assembled here is drawn where it was at the design position.
-        let at = |carrier: &Carrier, p: DVec3| self.carried(carrier, p, state).map_or(p, |m| m.0);
+        let levers = self.levers(state);
+        let at = |carrier: &Carrier, p: DVec3| levers.carried(carrier, p).map_or(p, |m| m.0);
         let ends = |strut: &super::corner::Strut| (strut.upper, at(&strut.mount, strut.lower));
         let spring = self.spring.as_ref().map(ends);
         if let Some((upper, lower)) = spring {
@@ -117,13 +118,7 @@ impl CornerModel {
             push(&mut points, PointId::DamperUpper, upper);
             push(&mut points, PointId::DamperLower, lower);
         }
-        let rocker_at = self.rocker_state(state).map_or(
-            LeverState {
-                angle: 0.0,
-                rate: 0.0,
-            },
-            |(_, s)| s,
-        );
+        let rocker_at = levers.rocker.unwrap_or(LeverState::DESIGN);
         let pushrod = self.rocker.as_ref().map(|r| {
             let outer = at(&r.driver_on, r.driver);
             let inner = r.carry(r.tip, &rocker_at).0;
@@ -137,13 +132,7 @@ impl CornerModel {
         });
         let drop_link = self.bar.as_ref().map(|b| {
             let lower = at(&b.driver_on, b.driver);
-            let bar_at = self.bar_state(state).map_or(
-                LeverState {
-                    angle: 0.0,
-                    rate: 0.0,
-                },
-                |(_, s)| s,
-            );
+            let bar_at = levers.bar.unwrap_or(LeverState::DESIGN);
             let upper = b.carry(b.tip, &bar_at).0;
             push(&mut points, PointId::ArbLinkLower, lower);
             push(&mut points, PointId::ArbLinkUpper, upper);
