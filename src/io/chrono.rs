@@ -237,11 +237,20 @@ fn number(root: &Value, keys: &[&str]) -> Result<Option<f64>, ChronoError> {
 /// [`ChronoError`]: a syntax error's line and column, or the JSON pointer of a missing or
 /// malformed value, an unsupported template.
 pub fn parse_chrono(text: &str) -> Result<ChronoSuspension, ChronoError> {
-    let root: Value = serde_json::from_str(text).map_err(|e| ChronoError::Syntax {
+    suspension_of(&parse_json(text)?)
+}
+
+/// A Chrono file's JSON, or where its syntax breaks.
+fn parse_json(text: &str) -> Result<Value, ChronoError> {
+    serde_json::from_str(text).map_err(|e| ChronoError::Syntax {
         line: e.line(),
         column: e.column(),
         message: e.to_string(),
-    })?;
+    })
+}
+
+/// The suspension a Chrono file's JSON describes (see [`parse_chrono`]).
+fn suspension_of(root: &Value) -> Result<ChronoSuspension, ChronoError> {
     if !root.is_object() {
         return Err(at("", "expected an object with a \"Template\""));
     }
@@ -263,10 +272,10 @@ pub fn parse_chrono(text: &str) -> Result<ChronoSuspension, ChronoError> {
         )
     })?;
     let mut points = Hardpoints::default();
-    points.set(PointId::WheelCenter, vector(&root, &["Spindle", "COM"])?);
+    points.set(PointId::WheelCenter, vector(root, &["Spindle", "COM"])?);
     for group in template_locations(topology) {
         for (key, id) in group.keys {
-            points.set(*id, vector(&root, &[group.body, key])?);
+            points.set(*id, vector(root, &[group.body, key])?);
         }
     }
     if topology == Topology::FiveLink
@@ -284,15 +293,15 @@ pub fn parse_chrono(text: &str) -> Result<ChronoSuspension, ChronoError> {
         if root.get(body).is_none() || (topology == Topology::MacPherson && body == "Shock") {
             continue;
         }
-        points.set(upper, vector(&root, &[body, "Location Chassis"])?);
-        points.set(lower_id, vector(&root, &[body, lower])?);
+        points.set(upper, vector(root, &[body, "Location Chassis"])?);
+        points.set(lower_id, vector(root, &[body, lower])?);
     }
     if topology == Topology::FiveLink && points.get(PointId::SpringLower).is_some() {
         spring_lower_on = multilink_spring_mount(&points, &mut notes);
     }
-    let spring_rate = match number(&root, &["Spring", "Spring Coefficient"])? {
+    let spring_rate = match number(root, &["Spring", "Spring Coefficient"])? {
         Some(k) => Some(k),
-        None => curve_slope(&root, &["Spring", "Spring Curve Data"], &mut notes)?,
+        None => curve_slope(root, &["Spring", "Spring Curve Data"], &mut notes)?,
     };
     Ok(ChronoSuspension {
         name: root
@@ -302,11 +311,11 @@ pub fn parse_chrono(text: &str) -> Result<ChronoSuspension, ChronoError> {
             .to_owned(),
         topology,
         points,
-        static_camber: deg_to_rad(number(&root, &["Camber Angle (deg)"])?.unwrap_or(0.0)),
-        static_toe: deg_to_rad(number(&root, &["Toe Angle (deg)"])?.unwrap_or(0.0)),
+        static_camber: deg_to_rad(number(root, &["Camber Angle (deg)"])?.unwrap_or(0.0)),
+        static_toe: deg_to_rad(number(root, &["Toe Angle (deg)"])?.unwrap_or(0.0)),
         spring_rate,
-        spring_free_length: number(&root, &["Spring", "Free Length"])?,
-        damper_rate: number(&root, &["Shock", "Damping Coefficient"])?,
+        spring_free_length: number(root, &["Spring", "Free Length"])?,
+        damper_rate: number(root, &["Shock", "Damping Coefficient"])?,
         spring_lower_on,
         notes,
     })
@@ -492,9 +501,13 @@ pub fn write_chrono(
     let topology = axle.topology;
     let points = &axle.hardpoints;
     let wc = points.get(PointId::WheelCenter).unwrap_or_default();
+    // The template's JSON, parsed once: its fields kept, its spindle the frame, its spring
+    // curve kept while the design has the curve's slope.
+    let mut template_curve_rate = None;
     let (mut root, origin) = match template {
         Some(text) => {
-            let t = parse_chrono(text)?;
+            let root = parse_json(text)?;
+            let t = suspension_of(&root)?;
             if t.topology != topology {
                 return Err(at(
                     "/Template",
@@ -506,7 +519,9 @@ pub fn write_chrono(
                 ));
             }
             let spindle = t.points.get(PointId::WheelCenter).unwrap_or_default();
-            let root: Value = serde_json::from_str(text).map_err(|e| at("", e.to_string()))?;
+            if root.pointer("/Spring/Spring Curve Data").is_some() {
+                template_curve_rate = t.spring_rate;
+            }
             (root, wc - spindle)
         }
         None => (estimated_bodies(axle, name), DVec3::new(wc.x, 0.0, wc.z)),
@@ -563,16 +578,10 @@ pub fn write_chrono(
             .or_insert_with(|| Value::Object(Map::new()));
         // A template's curve stays while the design keeps its slope at zero (the rate it was
         // imported as); a changed rate replaces it with a linear coefficient.
-        let mut kept_curve = false;
-        if let (Some(SpringSpec::AtSpring(k)), Some(text)) = (e.spring, template) {
-            let mut notes = Vec::new();
-            let root: Value = serde_json::from_str(text).unwrap_or(Value::Null);
-            if let Ok(Some(slope)) =
-                curve_slope(&root, &["Spring", "Spring Curve Data"], &mut notes)
-            {
-                kept_curve = (slope - k).abs() <= 1e-9 * slope.abs();
-            }
-        }
+        let kept_curve = match (e.spring, template_curve_rate) {
+            (Some(SpringSpec::AtSpring(k)), Some(slope)) => (slope - k).abs() <= 1e-9 * slope.abs(),
+            _ => false,
+        };
         if let (Some(spring), Some(SpringSpec::AtSpring(k)), false) =
             (spring.as_object_mut(), e.spring, kept_curve)
         {
