@@ -428,6 +428,13 @@ impl MetricId {
     ///
     /// Roll rates: d(camber)/d(roll) = camber gain × dz/dφ, with the wheel's travel
     /// z_L = −(t/2) tan φ, z_R = +(t/2) tan φ, so dz/dφ = ∓(t/2) sec² φ (t = static track).
+    /// Whether `step`'s design lacks the optional mechanism this metric reads (rocker, bar
+    /// points, drive shaft, heave spring): tables, plots, the readout and the report leave such
+    /// a metric out. Absence is the design's, so any step (and any track) tells.
+    pub fn lacks_mechanism(self, step: &SweepStep) -> bool {
+        matches!(self.value(step, Side::Left, 1.0), Err(u) if u.absent_mechanism())
+    }
+
     pub fn value(self, step: &SweepStep, side: Side, track: f64) -> Metric {
         let wheel = match side {
             Side::Left => &step.metrics.left,

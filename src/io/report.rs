@@ -320,6 +320,10 @@ fn section_metrics(h: &mut String, input: &ReportInput<'_>) {
         let step = a.bump.design_step()?;
         Some(m.value(step, Side::Left, a.model.static_track()))
     };
+    let lacking = |p: &AxlePosition, m: MetricId| {
+        let step = input.analysis.axle(*p).and_then(|a| a.bump.design_step());
+        step.is_some_and(|s| m.lacks_mechanism(s))
+    };
     for metric in MetricId::ALL
         .iter()
         .copied()
@@ -329,10 +333,7 @@ fn section_metrics(h: &mut String, input: &ReportInput<'_>) {
             .iter()
             .map(|p| value(input.analysis, *p, metric))
             .collect();
-        if values
-            .iter()
-            .all(|v| matches!(v, Some(Err(u)) if u.absent_mechanism()))
-        {
+        if axles.iter().all(|p| lacking(p, metric)) {
             continue;
         }
         let _ = write!(

@@ -18,17 +18,9 @@ use super::number::format_decimal;
 /// mechanism the design lacks (rocker, bar points, drive shaft, heave spring) is left out, which
 /// its first row tells (absence is the design's, not the pose's).
 fn scope(scope: Scope, steps: &[SweepStep]) -> Vec<MetricId> {
-    let absent = |m: MetricId| {
-        let Some(step) = steps.first() else {
-            return false;
-        };
-        let value = match m.scope() {
-            Scope::Wheel => m.wheel_value(&step.metrics.left).unwrap_or(Ok(0.0)),
-            _ => m.value(step, Side::Left, 1.0),
-        };
-        matches!(value, Err(u) if u.absent_mechanism())
-    };
-    MetricId::in_scope(scope).filter(|m| !absent(*m)).collect()
+    MetricId::in_scope(scope)
+        .filter(|m| steps.first().is_none_or(|step| !m.lacks_mechanism(step)))
+        .collect()
 }
 
 /// The input in its edge unit.

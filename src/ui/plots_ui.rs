@@ -129,9 +129,9 @@ pub(crate) fn plots_ui(
         ((ui.available_height() - 30.0 - 10.0 * rows as f32) / rows as f32).clamp(110.0, 260.0);
     // A mechanism the design lacks (rocker, bar points, drive shaft, heave spring) has no plot.
     let has = |m: MetricId| {
-        current.design_step().is_none_or(
-            |step| !matches!(m.value(step, Side::Left, track), Err(u) if u.absent_mechanism()),
-        )
+        current
+            .design_step()
+            .is_none_or(|step| !m.lacks_mechanism(step))
     };
     let plots: Vec<MetricId> = plots_of(view)
         .iter()

@@ -31,7 +31,7 @@ pub(crate) fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>)
                 .members()
                 .iter()
                 .copied()
-                .filter(|id| !matches!(value(*id, current), Err(u) if u.absent_mechanism()))
+                .filter(|id| !id.lacks_mechanism(current))
                 .collect();
             if members.is_empty() {
                 continue;
