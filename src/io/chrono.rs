@@ -95,6 +95,23 @@ struct Locations {
     keys: &'static [(&'static str, PointId)],
 }
 
+/// The lower arm's locations, as the DoubleWishbone's `Lower Control Arm` and the
+/// MacPhersonStrut's `Control Arm` both give them.
+const LOWER_ARM: &[(&str, PointId)] = &[
+    ("Location Chassis Front", PointId::LcaFront),
+    ("Location Chassis Back", PointId::LcaRear),
+    ("Location Upright", PointId::LcaOuter),
+];
+
+/// The tie rod of the DoubleWishbone and MacPhersonStrut templates.
+const TIE_ROD: Locations = Locations {
+    body: "Tierod",
+    keys: &[
+        ("Location Chassis", PointId::TierodInner),
+        ("Location Upright", PointId::TierodOuter),
+    ],
+};
+
 fn template_locations(topology: Topology) -> &'static [Locations] {
     use PointId::*;
     match topology {
@@ -109,36 +126,16 @@ fn template_locations(topology: Topology) -> &'static [Locations] {
             },
             Locations {
                 body: "Lower Control Arm",
-                keys: &[
-                    ("Location Chassis Front", LcaFront),
-                    ("Location Chassis Back", LcaRear),
-                    ("Location Upright", LcaOuter),
-                ],
+                keys: LOWER_ARM,
             },
-            Locations {
-                body: "Tierod",
-                keys: &[
-                    ("Location Chassis", TierodInner),
-                    ("Location Upright", TierodOuter),
-                ],
-            },
+            TIE_ROD,
         ],
         Topology::MacPherson => &[
             Locations {
                 body: "Control Arm",
-                keys: &[
-                    ("Location Chassis Front", LcaFront),
-                    ("Location Chassis Back", LcaRear),
-                    ("Location Upright", LcaOuter),
-                ],
+                keys: LOWER_ARM,
             },
-            Locations {
-                body: "Tierod",
-                keys: &[
-                    ("Location Chassis", TierodInner),
-                    ("Location Upright", TierodOuter),
-                ],
-            },
+            TIE_ROD,
             Locations {
                 body: "Shock",
                 keys: &[
