@@ -160,6 +160,14 @@ pub struct SweepArgs {
     pub rack_to: Option<f64>,
     #[arg(long, value_parser = finite, allow_negative_numbers = true)]
     pub rack_step: Option<f64>,
+    /// A test schedule instead of a range: a CSV of rows paired by index, columns any of
+    /// travel_mm, heave_mm, roll_deg, rack_mm, pitch_deg (README "Test schedules").
+    #[arg(
+        long,
+        value_name = "FILE.csv",
+        conflicts_with_all = ["motion", "from", "to", "step", "rack_from", "rack_to", "rack_step"]
+    )]
+    pub schedule: Option<PathBuf>,
     /// Write the CSV here (atomically) instead of to standard output.
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,

@@ -22,7 +22,7 @@ use crate::kinematics::{
     SweepRange, SweepSpec, TravelReference,
 };
 use crate::metric::MetricId;
-use crate::units::{deg_to_rad, kph_to_mps, mm_to_m, mps_to_kph};
+use crate::units::{MAX_INPUT_MM, MAX_ROLL_DEG, deg_to_rad, kph_to_mps, mm_to_m, mps_to_kph};
 
 /// The slowest speed the handling model is run at (km/h): below it the yaw and lateral gains
 /// grow as 1/u and the linear tyre model has no meaning.
@@ -47,6 +47,11 @@ pub enum CliError {
     Axle { path: PathBuf, source: AxleError },
     #[error("{}: {source}", path.display())]
     Sweep { path: PathBuf, source: SweepError },
+    #[error("{}: {source}", path.display())]
+    Schedule {
+        path: PathBuf,
+        source: io::schedule_csv::ScheduleError,
+    },
     #[error("{}: the design has no {axle} axle", path.display())]
     NoAxle { path: PathBuf, axle: &'static str },
     #[error("{}: {source}", path.display())]
@@ -221,11 +226,6 @@ pub(crate) fn axle_model(
     })
 }
 
-/// The largest travel or rack input accepted (mm): any suspension locks long before 10 m.
-const MAX_INPUT_MM: f64 = 10_000.0;
-/// The largest roll accepted (deg): the opposite travel (t/2) tan φ is unbounded at 90°.
-const MAX_ROLL_DEG: f64 = 80.0;
-
 /// Checks a sweep range or pose in the user's units, before anything is solved.
 fn check_input(motion: Motion, key: &str, value: f64) -> Result<(), CliError> {
     let (limit, unit) = match motion {
@@ -247,9 +247,57 @@ fn to_si(motion: Motion, value: f64) -> f64 {
     }
 }
 
+/// `sweep --schedule`: the rows of a test schedule, in order.
+fn schedule(
+    a: &args::SweepArgs,
+    design: &Design,
+    path: &Path,
+    position: AxlePosition,
+    file: &Path,
+) -> Result<Outcome, CliError> {
+    let reference = match a.travel_reference {
+        ReferenceChoice::WheelCentre => TravelReference::WheelCentre,
+        ReferenceChoice::ContactPatch => TravelReference::ContactPatch,
+    };
+    let text = files::read_text(file)?;
+    let (rows, lines) = io::schedule_csv::parse_schedule(&text, position, design.vehicle.wheelbase)
+        .map_err(|source| CliError::Schedule {
+            path: file.to_path_buf(),
+            source,
+        })?;
+    let model = axle_model(design, path, position)?;
+    let schedule = model
+        .sweep_schedule(&rows, reference, &SolveOptions::default())
+        .map_err(|source| CliError::Sweep {
+            path: path.to_path_buf(),
+            source,
+        })?;
+    let csv = io::schedule_csv::write_schedule_csv(
+        &schedule,
+        model.static_track(),
+        a.convention.convention(),
+    );
+    emit(a.out.as_deref(), &[path, file], csv.as_bytes())?;
+    Ok(match &schedule.failure {
+        Some(failure) => {
+            let line = lines.get(failure.row - 1).copied().unwrap_or_default();
+            warn(&format!(
+                "{} axle, {} line {line}: {failure}",
+                position.name(),
+                file.display()
+            ));
+            Outcome::Partial
+        }
+        None => Outcome::Done,
+    })
+}
+
 fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
     let (design, path) = load(&a.design.design)?;
     let position = position(a.axle);
+    if let Some(file) = &a.schedule {
+        return schedule(&a, &design, &path, position, file);
+    }
     let motion = match a.motion {
         MotionChoice::Bump | MotionChoice::BumpSteer => Motion::Bump,
         MotionChoice::Roll => Motion::Roll,

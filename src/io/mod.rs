@@ -20,6 +20,7 @@ mod report_plot;
 pub mod report_values;
 pub mod ride_json;
 pub mod ride_preset;
+pub mod schedule_csv;
 pub mod study_file;
 pub mod study_report;
 pub mod sweep_csv;

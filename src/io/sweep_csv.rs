@@ -8,8 +8,9 @@
 //! (`*_x_mm`, `*_y_mm`, `*_z_mm`) are true vehicle-frame positions, so right-wheel Y is negative.
 
 use super::convention::Convention;
-use crate::kinematics::{Metric, Motion, Side, Sweep, SweepStep, Undefined};
+use crate::kinematics::{AxleInputs, Metric, Motion, Schedule, Side, Sweep, SweepStep, Undefined};
 use crate::metric::{MetricId, Scope, motion_scope};
+use crate::units::{m_to_mm, rad_to_deg};
 
 #[cfg(test)]
 use super::number::format_decimal;
@@ -149,7 +150,7 @@ fn write_rows(
             flush(&format_rows(
                 wave,
                 &sweep.steps,
-                sweep.motion,
+                Lead::Input(sweep.motion),
                 track,
                 convention,
             ))?;
@@ -160,7 +161,13 @@ fn write_rows(
                 .chunks(BLOCK_ROWS)
                 .map(|block| {
                     scope.spawn(move || {
-                        format_rows(block, &sweep.steps, sweep.motion, track, convention)
+                        format_rows(
+                            block,
+                            &sweep.steps,
+                            Lead::Input(sweep.motion),
+                            track,
+                            convention,
+                        )
                     })
                 })
                 .collect();
@@ -175,6 +182,50 @@ fn write_rows(
     Ok(())
 }
 
+/// What a row's first fields are: a sweep's input, or a schedule row's number and inputs.
+#[derive(Clone, Copy)]
+enum Lead<'a> {
+    Input(Motion),
+    Schedule(&'a [AxleInputs]),
+}
+
+/// A solved schedule as CSV (see [`super::schedule_csv::write_schedule_csv`]).
+pub(crate) fn write_schedule_rows(
+    schedule: &Schedule,
+    track: f64,
+    convention: Convention,
+) -> String {
+    let mut out = String::new();
+    if convention != Convention::Iso {
+        out.push_str(&format!("# {}\n", convention.stamp()));
+    }
+    let wheel = scope(Scope::Wheel, &schedule.steps);
+    let mut names = vec![
+        "row".to_owned(),
+        "travel_mm".to_owned(),
+        "roll_deg".to_owned(),
+        "rack_mm".to_owned(),
+    ];
+    names.extend(wheel.iter().map(|m| m.column().to_owned()));
+    names.extend(wheel.iter().map(|m| format!("right_{}", m.column())));
+    names.extend(
+        scope(Scope::Axle, &schedule.steps)
+            .iter()
+            .map(|m| m.column().to_owned()),
+    );
+    names.push("undefined".into());
+    out.push_str(&names.join(","));
+    out.push('\n');
+    out.push_str(&format_rows(
+        &schedule.steps,
+        &schedule.steps,
+        Lead::Schedule(&schedule.inputs),
+        track,
+        convention,
+    ));
+    out
+}
+
 /// Rows per block handed to one thread (about 2.3 MB of text).
 const BLOCK_ROWS: usize = 2048;
 
@@ -182,7 +233,7 @@ const BLOCK_ROWS: usize = 2048;
 fn format_rows(
     steps: &[SweepStep],
     all: &[SweepStep],
-    motion: Motion,
+    lead: Lead,
     track: f64,
     convention: Convention,
 ) -> String {
@@ -193,14 +244,29 @@ fn format_rows(
     };
     let wheel_metrics = scope(Scope::Wheel, all);
     let axle_metrics = scope(Scope::Axle, all);
-    let motion_metrics = motion_metrics(motion, all);
+    let motion_metrics = match lead {
+        Lead::Input(motion) => motion_metrics(motion, all),
+        Lead::Schedule(_) => Vec::new(),
+    };
     let mut out = String::with_capacity(steps.len() * 1280);
     let mut undefined = String::new();
     let mut number = zmij::Buffer::new();
     let mut fields = Vec::with_capacity(wheel_metrics.len());
     for step in steps {
         undefined.clear();
-        push_decimal(&mut out, input_value(motion, step.input));
+        match lead {
+            Lead::Input(motion) => push_decimal(&mut out, input_value(motion, step.input)),
+            Lead::Schedule(inputs) => {
+                // The row's index is its input (`AxleModel::sweep_schedule`).
+                let index = step.input as usize;
+                let row = inputs.get(index).copied().unwrap_or_default();
+                push_decimal(&mut out, (index + 1) as f64);
+                for value in [m_to_mm(row.travel), rad_to_deg(row.roll), m_to_mm(row.rack)] {
+                    out.push(',');
+                    push_decimal(&mut out, value);
+                }
+            }
+        }
         let mut push = |out: &mut String, prefix: &str, name: &str, value: Metric| {
             out.push(',');
             match value {

@@ -46,6 +46,6 @@ pub use pose::{Pose, Twist};
 pub use posed::{LinkKind, PosedCorner, PosedPoint};
 pub use solver::{Constraint, CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
 pub use sweep::{
-    Motion, PoseError, RangeError, Sweep, SweepError, SweepFailure, SweepRange, SweepSpec,
-    SweepStep,
+    AxleInputs, Motion, PoseError, RangeError, Schedule, ScheduleFailure, Sweep, SweepError,
+    SweepFailure, SweepRange, SweepSpec, SweepStep,
 };

@@ -135,6 +135,75 @@ fn mirrored_pair(travel_left: f64, travel_right: f64, rack: f64) -> (CornerInput
     )
 }
 
+/// The axle's three inputs at once (SI): parallel travel (m, + = bump), body roll (rad, + =
+/// leans right) and rack travel (m, + = toward +Y), as CONVENTIONS.md "Motions" defines each.
+/// The corners' travels are `travel ∓ (t/2) tan roll` (left, right), as [`Motion::Roll`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AxleInputs {
+    pub travel: f64,
+    pub roll: f64,
+    pub rack: f64,
+}
+
+impl AxleInputs {
+    /// Each corner's input, in its own left frame.
+    fn corner_inputs(self, track: f64) -> (CornerInput, CornerInput) {
+        let z = 0.5 * track * self.roll.tan();
+        mirrored_pair(self.travel - z, self.travel + z, self.rack)
+    }
+
+    /// The inputs a fraction `u` of the way from `self` to `to`.
+    fn lerp(self, to: AxleInputs, u: f64) -> AxleInputs {
+        AxleInputs {
+            travel: self.travel + u * (to.travel - self.travel),
+            roll: self.roll + u * (to.roll - self.roll),
+            rack: self.rack + u * (to.rack - self.rack),
+        }
+    }
+
+    /// The inputs in their edge units, for messages: `travel 10.000 mm, roll 1.5000 deg, …`.
+    pub fn describe(self) -> String {
+        format!(
+            "travel {:.3} mm, roll {:.4} deg, rack {:.3} mm",
+            m_to_mm(self.travel),
+            rad_to_deg(self.roll),
+            m_to_mm(self.rack)
+        )
+    }
+}
+
+/// The way continuation is driven: one motion's input on top of a base, or the straight line
+/// between two sets of axle inputs, parameter u from 0 to 1 (a schedule's segment).
+#[derive(Clone, Copy, Debug)]
+enum Path {
+    Motion { motion: Motion, base: CornerInput },
+    Segment { from: AxleInputs, to: AxleInputs },
+}
+
+impl Path {
+    /// Each corner's input at path parameter `at`.
+    fn corner_inputs(self, at: f64, track: f64) -> (CornerInput, CornerInput) {
+        match self {
+            Path::Motion { motion, base } => motion.corner_inputs(at, track, base),
+            Path::Segment { from, to } => from.lerp(to, at).corner_inputs(track),
+        }
+    }
+
+    /// d(corner input)/d(path parameter) at `at`: on a segment the chain rule through
+    /// z = travel ∓ (t/2) tan φ, so dz/du = Δtravel ∓ (t/2) Δφ / cos²φ.
+    fn corner_input_rates(self, at: f64, track: f64) -> (CornerInput, CornerInput) {
+        match self {
+            Path::Motion { motion, .. } => motion.corner_input_rates(at, track),
+            Path::Segment { from, to } => {
+                let roll = from.lerp(to, at).roll;
+                let dz = 0.5 * track * (to.roll - from.roll) / roll.cos().powi(2);
+                let travel = to.travel - from.travel;
+                mirrored_pair(travel - dz, travel + dz, to.rack - from.rack)
+            }
+        }
+    }
+}
+
 /// Inputs from `from` to `to` in steps of `step` (SI: m, or rad for roll).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SweepRange {
@@ -252,6 +321,36 @@ impl Sweep {
     }
 }
 
+/// A schedule's result: its rows solved in order, each reached from the one before along the
+/// straight line between their inputs (the first from the design position), as a rig runs a
+/// test schedule. `steps[i].input` is the row's index `i`; the rows after a lock are not run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Schedule {
+    /// The inputs of each solved row.
+    pub inputs: Vec<AxleInputs>,
+    pub steps: Vec<SweepStep>,
+    pub failure: Option<ScheduleFailure>,
+}
+
+/// Where a schedule stopped: on the way to `row` (1-based), a `fraction` of the way from the
+/// row before (or the design position), with the inputs there.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "schedule row {row}: {side} corner: {error}; the mechanism locks at {} on the way to {}",
+    locked_at.describe(),
+    requested.describe()
+)]
+pub struct ScheduleFailure {
+    pub row: usize,
+    #[source]
+    pub error: SolveError,
+    pub side: Side,
+    /// The furthest inputs solved.
+    pub locked_at: AxleInputs,
+    /// The row's inputs.
+    pub requested: AxleInputs,
+}
+
 /// Settings of one sweep.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SweepSpec {
@@ -265,6 +364,9 @@ pub struct SweepSpec {
 pub enum SweepError {
     #[error(transparent)]
     Range(#[from] RangeError),
+    /// A schedule row (1-based) with an input that is not finite.
+    #[error("schedule row {row}: every input must be finite")]
+    NotFinite { row: usize },
     #[error("design position of the {side} corner: {error}")]
     Design {
         side: &'static str,
@@ -375,8 +477,8 @@ impl<'a> Walker<'a> {
     /// ξ = ξ_z dz/du + ξ_s ds/du          (per corner, u = the sweep input)
     /// h = min(max_translation / |v_ξ(wc)|, max_rotation / |ω_ξ|)
     /// ```
-    fn step_limit(&self, motion: Motion, state: &AxleState, at: f64) -> f64 {
-        let (rate_left, rate_right) = motion.corner_input_rates(at, self.track);
+    fn step_limit(&self, path: Path, state: &AxleState, at: f64) -> f64 {
+        let (rate_left, rate_right) = path.corner_input_rates(at, self.track);
         let limit = |model: &CornerModel, corner: &CornerState, rate: CornerInput| {
             let twist = corner
                 .per_travel
@@ -400,12 +502,11 @@ impl<'a> Walker<'a> {
     /// the correction stayed below [`SolveOptions::max_correction_ratio`] of the prediction.
     fn step(
         &self,
-        motion: Motion,
-        base: CornerInput,
+        path: Path,
         from: &AxleState,
         target: f64,
     ) -> Result<AxleState, (Side, Rejection)> {
-        let inputs = motion.corner_inputs(target, self.track, base);
+        let inputs = path.corner_inputs(target, self.track);
         let next = self
             .solve(from, inputs)
             .map_err(|(side, e)| (side, Rejection::Solver(e)))?;
@@ -441,8 +542,7 @@ impl<'a> Walker<'a> {
     /// not depend on how far apart the requested inputs are.
     fn advance(
         &self,
-        motion: Motion,
-        base: CornerInput,
+        path: Path,
         from: &AxleState,
         at: f64,
         target: f64,
@@ -459,14 +559,14 @@ impl<'a> Walker<'a> {
             }
             let length = remaining
                 .abs()
-                .min(self.step_limit(motion, &state, at))
+                .min(self.step_limit(path, &state, at))
                 .min(cap);
             let next = if length >= remaining.abs() {
                 target
             } else {
                 at + length.copysign(remaining)
             };
-            match self.step(motion, base, &state, next) {
+            match self.step(path, &state, next) {
                 Ok(solved) => {
                     state = solved;
                     at = next;
@@ -543,7 +643,7 @@ impl<'a> Walker<'a> {
         let mut state = *start;
         let mut at = 0.0;
         for &value in values {
-            match self.advance(motion, base, &state, at, value) {
+            match self.advance(Path::Motion { motion, base }, &state, at, value) {
                 Ok(next) => {
                     state = next;
                     at = value;
@@ -626,6 +726,63 @@ impl AxleModel {
             .into_iter()
             .find(|s| s.input == value)
             .ok_or(PoseError::Sweep(SweepError::Range(RangeError::Step(value))))
+    }
+
+    /// Runs a test schedule: the rows in order, paired by index (travel with rack, roll with
+    /// rack, any mix), each reached by adaptive continuation along the straight line from the
+    /// row before, the first from the design position. The path between rows is walked with
+    /// the same step control and branch checks as a sweep, so a coarse schedule cannot jump
+    /// branch; where the mechanism locks the schedule stops and says where.
+    ///
+    /// # Errors
+    /// [`SweepError::NotFinite`] for a row with a non-finite input; [`SweepError::Design`]
+    /// when the design position is singular.
+    pub fn sweep_schedule(
+        &self,
+        rows: &[AxleInputs],
+        reference: TravelReference,
+        options: &SolveOptions,
+    ) -> Result<Schedule, SweepError> {
+        if let Some(row) = rows
+            .iter()
+            .position(|r| !(r.travel.is_finite() && r.roll.is_finite() && r.rack.is_finite()))
+        {
+            return Err(SweepError::NotFinite { row: row + 1 });
+        }
+        let (walker, mut state) = Walker::new(self, reference, options)?;
+        let mut schedule = Schedule {
+            inputs: Vec::with_capacity(rows.len()),
+            steps: Vec::with_capacity(rows.len()),
+            failure: None,
+        };
+        let mut at = AxleInputs::default();
+        for (index, &row) in rows.iter().enumerate() {
+            let path = Path::Segment { from: at, to: row };
+            match walker.advance(path, &state, 0.0, 1.0) {
+                Ok(next) => {
+                    state = next;
+                    at = row;
+                    let metrics = self.metrics(&state, Some(&walker.design_metrics), options);
+                    schedule.inputs.push(row);
+                    schedule.steps.push(SweepStep {
+                        input: index as f64,
+                        state,
+                        metrics,
+                    });
+                }
+                Err(stuck) => {
+                    schedule.failure = Some(ScheduleFailure {
+                        row: index + 1,
+                        error: stuck.error,
+                        side: stuck.side,
+                        locked_at: at.lerp(row, stuck.last_valid),
+                        requested: row,
+                    });
+                    break;
+                }
+            }
+        }
+        Ok(schedule)
     }
 
     /// A combined grid: for each rack value, a parallel-travel sweep at that rack.
