@@ -359,6 +359,7 @@ pub fn ride_inputs(
         let spring = match e.spring.ok_or(RideInputError::NoSpring(name))? {
             SpringSpec::AtSpring(k) => SpringRate::AtSpring(k),
             SpringSpec::AtWheel(k) => SpringRate::AtWheel(k),
+            SpringSpec::TorsionBar(k) => SpringRate::TorsionBar(k),
         };
         let solved = analysis
             .axle(position)
@@ -412,6 +413,14 @@ pub fn ride_inputs(
             damper_rate: e.damper.map(|d| d.rate),
         });
         let spring_mr = match (m.left.spring_motion_ratio, spring) {
+            // The bar twists with the rocker: its ratio is the rocker's rate (rad/m).
+            (_, SpringRate::TorsionBar(_)) => m
+                .left
+                .actuation
+                .rocker
+                .map_err(|u| geometry_error("torsion bar", u))?
+                .rate
+                .abs(),
             (Ok(mr), _) => mr,
             (Err(_), SpringRate::AtWheel(_)) => 1.0,
             (Err(_), SpringRate::AtSpring(_)) => return Err(RideInputError::NoMotionRatio(name)),

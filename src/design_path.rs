@@ -202,6 +202,29 @@ const N_S_PER_M: Unit = Unit::Si("N·s/m");
 
 /// A field whose value sits at one place of the design (read through `$get`, written
 /// through `$set`, both place expressions that may use `?`).
+/// The spring's rate in the form `$variant` of [`SpringSpec`]: absent when the design gives
+/// it in another form.
+macro_rules! spring_field {
+    ($key:literal, $unit:expr, $variant:ident) => {
+        Field {
+            table: "spring",
+            key: $key,
+            unit: $unit,
+            get: |d, p| match elastics(d, p)?.spring? {
+                SpringSpec::$variant(k) => Some(k),
+                _ => None,
+            },
+            set: |d, p, v| match elastics_mut(d, p)?.spring.as_mut()? {
+                SpringSpec::$variant(k) => {
+                    *k = v;
+                    Some(())
+                }
+                _ => None,
+            },
+        }
+    };
+}
+
 macro_rules! field {
     ($table:literal, $key:literal, $unit:expr, |$d:ident, $p:pat_param| $get:expr, $set:expr) => {
         Field {
@@ -292,38 +315,9 @@ const FIELDS: &[Field] = &[
             Some(())
         },
     },
-    Field {
-        table: "spring",
-        key: "rate_n_per_mm",
-        unit: Unit::NPerMm,
-        get: |d, p| match elastics(d, p)?.spring? {
-            SpringSpec::AtSpring(k) => Some(k),
-            SpringSpec::AtWheel(_) => None,
-        },
-        set: |d, p, v| match elastics_mut(d, p)?.spring.as_mut()? {
-            SpringSpec::AtSpring(k) => {
-                *k = v;
-                Some(())
-            }
-            SpringSpec::AtWheel(_) => None,
-        },
-    },
-    Field {
-        table: "spring",
-        key: "wheel_rate_n_per_mm",
-        unit: Unit::NPerMm,
-        get: |d, p| match elastics(d, p)?.spring? {
-            SpringSpec::AtWheel(k) => Some(k),
-            SpringSpec::AtSpring(_) => None,
-        },
-        set: |d, p, v| match elastics_mut(d, p)?.spring.as_mut()? {
-            SpringSpec::AtWheel(k) => {
-                *k = v;
-                Some(())
-            }
-            SpringSpec::AtSpring(_) => None,
-        },
-    },
+    spring_field!("rate_n_per_mm", Unit::NPerMm, AtSpring),
+    spring_field!("wheel_rate_n_per_mm", Unit::NPerMm, AtWheel),
+    spring_field!("torsion_bar_nm_per_deg", Unit::NmPerDeg, TorsionBar),
     field!("spring", "free_length_mm", Unit::Mm, |d, p| elastics(d, p)?.spring_free_length?, *elastics_mut(d, p)?.spring_free_length.as_mut()?),
     Field {
         table: "arb",

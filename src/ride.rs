@@ -58,6 +58,9 @@ pub enum SpringRate {
     AtSpring(f64),
     /// At the wheel (N/m).
     AtWheel(f64),
+    /// A torsion bar on the rocker axis (N·m/rad); the axle's `spring_motion_ratio` is then the
+    /// rocker's angle per wheel travel (rad/m), and the wheel rate K_θ (dθ/dz)².
+    TorsionBar(f64),
 }
 
 /// An anti-roll bar: its torsional rate, and how it is linked to the wheels.
@@ -180,6 +183,8 @@ pub struct MassData {
 /// What the geometry contributes at the design position, per axle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AxleGeometry {
+    /// The spring's travel per wheel travel; for a torsion bar its twist per wheel travel
+    /// (rad/m, the rocker's rate).
     pub spring_motion_ratio: f64,
     pub damper_motion_ratio: Option<f64>,
     /// Kinematic roll-centre height (m).
@@ -372,6 +377,12 @@ pub fn ride_report(
             }
             SpringRate::AtWheel(k) => {
                 positive("spring.wheel_rate_n_per_mm", k, n_per_m_to_n_per_mm)?
+            }
+            // Virtual work: the bar stores ½ K_θ θ², θ = (dθ/dz) z, so K_w = K_θ (dθ/dz)².
+            SpringRate::TorsionBar(k) => {
+                positive("spring.torsion_bar_nm_per_deg", k, |v| {
+                    crate::units::Unit::NmPerDeg.from_si(v)
+                })? * g.spring_motion_ratio.powi(2)
             }
         };
         let heave_wheel_rate = match &e.heave {
@@ -937,7 +948,12 @@ pub fn apply_preset(
             });
         }
         let wheel_rate = wheel_rate - heave;
-        out[k].spring = SpringRate::AtSpring(wheel_rate / geometry[k].spring_motion_ratio.powi(2));
+        // The same kind of spring as the design's, sized for the rest of the wheel rate.
+        let at_spring = wheel_rate / geometry[k].spring_motion_ratio.powi(2);
+        out[k].spring = match out[k].spring {
+            SpringRate::TorsionBar(_) => SpringRate::TorsionBar(at_spring),
+            SpringRate::AtSpring(_) | SpringRate::AtWheel(_) => SpringRate::AtSpring(at_spring),
+        };
         out[k].damper_rate = geometry[k]
             .damper_motion_ratio
             .filter(|mr| mr.abs() > 1e-3)
@@ -963,7 +979,7 @@ pub fn apply_preset(
         });
     }
     let springs: [f64; 2] = std::array::from_fn(|k| match out[k].spring {
-        SpringRate::AtSpring(k_spring) => {
+        SpringRate::AtSpring(k_spring) | SpringRate::TorsionBar(k_spring) => {
             k_spring * geometry[k].spring_motion_ratio.powi(2) * geometry[k].track.powi(2) / 2.0
         }
         SpringRate::AtWheel(k_wheel) => k_wheel * geometry[k].track.powi(2) / 2.0,

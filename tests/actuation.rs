@@ -463,3 +463,139 @@ fn the_formula_student_design_reads_back_and_keeps_its_mounts() {
     let text = hardpoint::io::write_design(&design);
     assert_eq!(parse_design(&text).expect("reads back"), design);
 }
+
+/// The Formula Student design with a torsion bar of `rate` N·m/deg on the front rocker axis
+/// instead of the coil-over's spring (the damper keeps its points).
+fn fs_torsion_bar_text(rate: f64) -> String {
+    fs_text()
+        .replacen("spring_lower = [30, 130, 545]\n", "", 1)
+        .replacen("spring_upper = [30, 40, 420]\n", "", 1)
+        .replacen(
+            "[front.spring]\nrate_n_per_mm = 35",
+            &format!("[front.spring]\ntorsion_bar_nm_per_deg = {rate}"),
+            1,
+        )
+}
+
+#[test]
+fn a_torsion_bar_on_the_rocker_axis_gives_the_wheel_its_rate_times_the_twist_squared() {
+    // Virtual work: the bar twists with the rocker, θ(z), so the wheel rate is K_θ (dθ/dz)².
+    // dθ/dz here is a central difference of the rocker's angle (positions, not the rate the
+    // ride model reads).
+    let rate_nm_per_deg = 1.5;
+    let design = parse_design(&fs_torsion_bar_text(rate_nm_per_deg)).expect("parses");
+    let analysis = Analysis::compute(&design, &AnalysisSettings::default());
+    let (mass, elastics, geometry) = ride_inputs(&design, &analysis).expect("ride inputs");
+    let ride = ride_report(
+        &mass,
+        [&elastics[0], &elastics[1]],
+        [&geometry[0], &geometry[1]],
+    )
+    .expect("ride");
+    let model = axle(&design, AxlePosition::Front);
+    let bump = sweep(&model, Motion::Bump, -0.1, 0.1, 0.1, WC);
+    let angle = |s: &SweepStep| s.metrics.left.actuation.rocker.unwrap().angle;
+    let n = bump.steps.len();
+    let per_travel = (angle(&bump.steps[n - 1]) - angle(&bump.steps[0]))
+        / (bump.steps[n - 1].input - bump.steps[0].input);
+    let k_theta = rate_nm_per_deg.to_degrees(); // N·m/rad
+    assert_near(
+        ride.front.wheel_rate,
+        k_theta * per_travel * per_travel,
+        1e-5 * ride.front.wheel_rate,
+        "torsion-bar wheel rate",
+    );
+    // The same roll rate as a coil of that wheel rate: K_w t²/2 (springs only).
+    let track = model.static_track();
+    assert_near(
+        ride.front.roll_rate_springs,
+        ride.front.wheel_rate * track * track / 2.0,
+        1e-9 * ride.front.roll_rate_springs,
+        "torsion-bar roll rate",
+    );
+    // It is drawn along the rocker axis, and the file says it back.
+    let posed = model.left().posed(&bump.steps[1].state.left);
+    let (from, to) = posed.torsion_bar.expect("drawn");
+    let rocker = design.front.as_ref().unwrap();
+    assert_eq!(from, rocker.hardpoints.get(PointId::RockerPivot).unwrap());
+    assert_eq!(to, rocker.hardpoints.get(PointId::RockerAxis).unwrap());
+    let again = parse_design(&hardpoint::io::write_design(&design)).expect("reads back");
+    assert_eq!(again, design);
+}
+
+#[test]
+fn a_torsion_bar_without_a_rocker_or_beside_coil_points_is_an_error_at_its_key() {
+    let line_of =
+        |needle: &str, text: &str| text.lines().position(|l| l.starts_with(needle)).unwrap() + 1;
+    // Beside the coil's points.
+    let text = fs_text().replacen(
+        "[front.spring]\nrate_n_per_mm = 35",
+        "[front.spring]\ntorsion_bar_nm_per_deg = 1.5",
+        1,
+    );
+    let err = parse_design(&text).unwrap_err();
+    assert_eq!(
+        err.key.as_deref(),
+        Some("front.spring.torsion_bar_nm_per_deg")
+    );
+    assert_eq!(err.line, line_of("torsion_bar_nm_per_deg", &text));
+    assert!(err.to_string().contains("spring_lower"), "{err}");
+    // No rocker: the saloon's wishbones carry their coil.
+    let saloon =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/presets/saloon.toml"))
+            .unwrap();
+    let start = saloon.find("[front.spring]").expect("spring table");
+    let end = start + saloon[start..].find("\n\n").expect("table end");
+    let text = format!(
+        "{}[front.spring]\ntorsion_bar_nm_per_deg = 2{}",
+        &saloon[..start],
+        &saloon[end..]
+    );
+    let err = parse_design(&text).unwrap_err();
+    assert_eq!(
+        err.key.as_deref(),
+        Some("front.spring.torsion_bar_nm_per_deg")
+    );
+    assert!(err.to_string().contains("no rocker"), "{err}");
+}
+
+#[test]
+fn the_olley_preset_sizes_a_torsion_bar_as_a_torsion_bar() {
+    use hardpoint::io::ride_preset::{RIDE_PRESETS, parse_ride_preset};
+    use hardpoint::ride::{SpringRate, apply_preset};
+    let design = parse_design(&fs_torsion_bar_text(1.5)).expect("parses");
+    let analysis = Analysis::compute(&design, &AnalysisSettings::default());
+    let (mass, elastics, geometry) = ride_inputs(&design, &analysis).expect("ride inputs");
+    let (_, text) = RIDE_PRESETS
+        .iter()
+        .find(|(name, _)| name.contains("formula"))
+        .expect("preset");
+    let preset = parse_ride_preset(text).expect("preset");
+    let setup = apply_preset(
+        &mass,
+        [&elastics[0], &elastics[1]],
+        [&geometry[0], &geometry[1]],
+        &preset,
+    )
+    .expect("sized");
+    assert!(
+        matches!(setup.elastics[0].spring, SpringRate::TorsionBar(_)),
+        "front: {:?}",
+        setup.elastics[0].spring
+    );
+    assert!(matches!(setup.elastics[1].spring, SpringRate::AtSpring(_)));
+    // The bar it chose gives the frequency it was chosen for.
+    let report = ride_report(
+        &mass,
+        [&setup.elastics[0], &setup.elastics[1]],
+        [&geometry[0], &geometry[1]],
+    )
+    .expect("report");
+    let (lo, hi) = preset.front_frequency;
+    assert_near(
+        report.front.ride_frequency,
+        0.5 * (lo + hi),
+        1e-9,
+        "front frequency",
+    );
+}

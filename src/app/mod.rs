@@ -898,6 +898,7 @@ fn apply_ride_setup(design: &mut Design, elastics: &[AxleElastics; 2]) {
             spring: Some(match e.spring {
                 SpringRate::AtSpring(k) => SpringSpec::AtSpring(k),
                 SpringRate::AtWheel(k) => SpringSpec::AtWheel(k),
+                SpringRate::TorsionBar(k) => SpringSpec::TorsionBar(k),
             }),
             arb: e.arb.map(|bar| ArbSpec {
                 bar: BarSpec::Rate(bar.torsional_rate),

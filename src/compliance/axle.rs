@@ -454,6 +454,9 @@ impl Builder<'_> {
             let rate = match spec {
                 SpringSpec::AtSpring(k) => Some(k),
                 SpringSpec::AtWheel(k) => (mr_wc.abs() > 1e-6).then(|| k / (mr_wc * mr_wc)),
+                // A torsion bar needs a rocker, which the rig refuses before the build
+                // (`KcError::Unsupported`), and it has no spring points to be here.
+                SpringSpec::TorsionBar(_) => None,
             };
             let (upper, lower) = (at(PointId::SpringUpper), at(PointId::SpringLower));
             let preload = match (elastics.spring_free_length, rate) {

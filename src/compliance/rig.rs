@@ -460,6 +460,7 @@ impl KcAxle {
             bar: None,
             shaft: pair(PointId::CvInner, PointId::CvOuter),
             heave_end: None,
+            torsion_bar: None,
             points,
         }
     }

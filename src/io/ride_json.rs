@@ -31,13 +31,15 @@ fn axle_json(ride: &AxleRide) -> Value {
 
 fn setup_json(setup: &PresetSetup, k: usize) -> Value {
     let e = &setup.elastics[k];
-    let spring = match e.spring {
-        SpringRate::AtSpring(k) => Some(n_per_m_to_n_per_mm(k)),
-        SpringRate::AtWheel(_) => None,
+    let (spring, torsion_bar) = match e.spring {
+        SpringRate::AtSpring(k) => (Some(n_per_m_to_n_per_mm(k)), None),
+        SpringRate::AtWheel(_) => (None, None),
+        SpringRate::TorsionBar(k) => (None, Some(per_rad_to_per_deg(k))),
     };
     let bar = setup.bars[k];
     json!({
         "spring_rate_n_per_mm": spring,
+        "torsion_bar_nm_per_deg": torsion_bar,
         "arb_roll_rate_nm_per_rad": bar.map(|b| b.roll_rate),
         "arb_torsional_rate_nm_per_deg": bar.map(|b| per_rad_to_per_deg(b.torsional_rate)),
         "arb_solid_diameter_mm": bar.map(|b| m_to_mm(b.solid_diameter)),
@@ -143,6 +145,9 @@ pub(crate) fn ride_text(
                 }
                 SpringRate::AtWheel(k) => {
                     format!("{:.1} N/mm at the wheel", n_per_m_to_n_per_mm(k))
+                }
+                SpringRate::TorsionBar(k) => {
+                    format!("torsion bar {:.2} N·m/deg", per_rad_to_per_deg(k))
                 }
             };
             let bar = setup.bars[k].map_or("no bar".to_owned(), |b| {

@@ -5,7 +5,9 @@
 use glam::DVec3;
 
 use super::actuation::{Carrier, DriveShaft, Lever};
-use super::design::{AxleDesign, BarKind, Hardpoints, LowerMount, Topology, WheelSetup};
+use super::design::{
+    AxleDesign, BarKind, Hardpoints, LowerMount, SpringSpec, Topology, WheelSetup,
+};
 use super::points::PointId;
 use super::solver::Constraint;
 use crate::units::m_to_mm;
@@ -125,6 +127,8 @@ pub struct CornerModel {
     pub(super) shaft: Option<DriveShaft>,
     /// This corner's end of the heave spring, on its rocker (design position); set by the axle.
     pub(super) heave_end: Option<DVec3>,
+    /// Whether the spring is a torsion bar on the rocker axis (drawn along it).
+    pub(super) torsion_bar: bool,
 }
 
 /// What sits on a part a design file names (`spring_lower_on`, `pushrod_on`, …).
@@ -337,6 +341,9 @@ impl CornerModel {
             },
             shaft: drive_shaft(points, wheel_center)?,
             heave_end: points.get(PointId::HeaveLeft),
+            torsion_bar: axle
+                .elastics
+                .is_some_and(|e| matches!(e.spring, Some(SpringSpec::TorsionBar(_)))),
         })
     }
 

@@ -491,11 +491,15 @@ pub struct ElasticSetup {
     pub damper: Option<DamperSpec>,
 }
 
-/// A spring rate, at the spring or at the wheel (N/m).
+/// A spring rate: a coil's at the spring or at the wheel (N/m), or a torsion bar's on the
+/// rocker axis (N·m/rad), twisted by the rocker's angle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum SpringSpec {
     AtSpring(f64),
     AtWheel(f64),
+    /// A torsion bar along the rocker's pivot axis, its body end fixed: its twist is the
+    /// rocker angle, so its wheel rate is K_θ (dθ/dz)² (virtual work).
+    TorsionBar(f64),
 }
 
 /// An anti-roll bar's rate, and how it is linked to the wheels.

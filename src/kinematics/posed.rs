@@ -52,6 +52,9 @@ pub struct PosedCorner {
     pub shaft: Option<(DVec3, DVec3)>,
     /// This corner's heave-spring end.
     pub heave_end: Option<DVec3>,
+    /// A torsion bar along the rocker axis: from the rocker's pivot to `rocker_axis` (or 60 mm
+    /// along the axis where that point is not given).
+    pub torsion_bar: Option<(DVec3, DVec3)>,
 }
 
 /// A lever as drawn: its axis (the pivot and a second point along it), the points it carries.
@@ -178,7 +181,13 @@ impl CornerModel {
             push(&mut points, PointId::CvOuter, outer);
             (s.inner, outer)
         });
+        let torsion_bar = self
+            .rocker
+            .as_ref()
+            .filter(|_| self.torsion_bar)
+            .map(|r| (r.pivot, r.axis_point.unwrap_or(r.pivot + r.axis * 0.06)));
         PosedCorner {
+            torsion_bar,
             pushrod,
             rocker,
             drop_link,

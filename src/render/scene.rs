@@ -481,6 +481,18 @@ impl Scene {
                 self.rod(pivot, along, 0.008, Palette::bar());
             }
         }
+        if let Some((pivot, end)) = corner.torsion_bar {
+            // The bar, and the splined block that holds its far end to the body.
+            let (pivot, end) = (v3(pivot), v3(end));
+            let axis = (end - pivot).normalize_or_zero();
+            self.rod(pivot, end, 0.009, Palette::spring());
+            self.rod(
+                end - axis * 0.012,
+                end + axis * 0.012,
+                0.018,
+                Palette::frame(),
+            );
+        }
         if let Some(end) = corner.heave_end {
             let end = v3(end);
             self.coil(end, Vec3::new(end.x, 0.0, end.z));
@@ -1204,6 +1216,7 @@ fn mirrored(mut corner: PosedCorner) -> PosedCorner {
     corner.drop_link = corner.drop_link.map(|(a, b)| (m(a), m(b)));
     corner.shaft = corner.shaft.map(|(a, b)| (m(a), m(b)));
     corner.heave_end = corner.heave_end.map(m);
+    corner.torsion_bar = corner.torsion_bar.map(|(a, b)| (m(a), m(b)));
     for lever in [&mut corner.rocker, &mut corner.bar].into_iter().flatten() {
         lever.axis = (m(lever.axis.0), m(lever.axis.1));
         for p in &mut lever.carried {

@@ -390,7 +390,7 @@ impl Reader<'_> {
             compliance,
             steer_link: self.steer_link(file, prefix, topology)?,
             wheel: self.wheel(&file.wheel, prefix)?,
-            elastics: self.elastics(file, prefix, hardpoints.get(PointId::ArbPivot).is_some())?,
+            elastics: self.elastics(file, prefix, &hardpoints)?,
             topology,
             brakes: match file.brakes {
                 BrakesName::Outboard => Brakes::Outboard,
@@ -555,8 +555,9 @@ impl Reader<'_> {
         &self,
         file: &AxleFile,
         prefix: &str,
-        bar_points: bool,
+        hardpoints: &Hardpoints,
     ) -> Result<Option<ElasticSetup>, DesignError> {
+        let bar_points = hardpoints.get(PointId::ArbPivot).is_some();
         let key = |k: &str| format!("{prefix}.{k}");
         let Some(unsprung) = &file.unsprung_mass_kg else {
             let first = file
@@ -579,7 +580,7 @@ impl Reader<'_> {
             spring: file
                 .spring
                 .as_ref()
-                .map(|s| self.spring(s, prefix))
+                .map(|s| self.spring(s, prefix, hardpoints))
                 .transpose()?,
             spring_free_length: match &file.spring {
                 Some(s) => self.optional(
@@ -632,16 +633,52 @@ impl Reader<'_> {
         &self,
         spring: &Spanned<SpringFile>,
         prefix: &str,
+        hardpoints: &Hardpoints,
     ) -> Result<SpringSpec, DesignError> {
         let s = spring.get_ref();
-        match (&s.rate_n_per_mm, &s.wheel_rate_n_per_mm) {
-            (Some(r), None) => Ok(SpringSpec::AtSpring(self.number(
+        match (
+            &s.rate_n_per_mm,
+            &s.wheel_rate_n_per_mm,
+            &s.torsion_bar_nm_per_deg,
+        ) {
+            (None, None, Some(r)) => {
+                let key = format!("{prefix}.spring.torsion_bar_nm_per_deg");
+                if hardpoints.get(PointId::RockerPivot).is_none() {
+                    return Err(self.error(
+                        r.span(),
+                        &key,
+                        "a torsion bar lies on the rocker's axis: the design has no rocker \
+                         (pushrod_outer, pushrod_inner, rocker_pivot, rocker_axis)"
+                            .into(),
+                    ));
+                }
+                if let Some(point) = [PointId::SpringLower, PointId::SpringUpper]
+                    .into_iter()
+                    .find(|p| hardpoints.get(*p).is_some())
+                {
+                    return Err(self.error(
+                        r.span(),
+                        &key,
+                        format!(
+                            "a torsion bar is the spring: leave `{point}` out (a damper keeps \
+                             its own points)"
+                        ),
+                    ));
+                }
+                Ok(SpringSpec::TorsionBar(self.number(
+                    r,
+                    &key,
+                    POSITIVE,
+                    Unit::NmPerDeg,
+                )?))
+            }
+            (Some(r), None, None) => Ok(SpringSpec::AtSpring(self.number(
                 r,
                 &format!("{prefix}.spring.rate_n_per_mm"),
                 POSITIVE,
                 Unit::NPerMm,
             )?)),
-            (None, Some(r)) => Ok(SpringSpec::AtWheel(self.number(
+            (None, Some(r), None) => Ok(SpringSpec::AtWheel(self.number(
                 r,
                 &format!("{prefix}.spring.wheel_rate_n_per_mm"),
                 POSITIVE,
@@ -650,8 +687,8 @@ impl Reader<'_> {
             _ => Err(self.expected(
                 spring.span(),
                 &format!("{prefix}.spring"),
-                "give one of rate_n_per_mm or wheel_rate_n_per_mm".into(),
-                "rate_n_per_mm = k or wheel_rate_n_per_mm = k",
+                "give one of rate_n_per_mm, wheel_rate_n_per_mm or torsion_bar_nm_per_deg".into(),
+                "rate_n_per_mm = k, wheel_rate_n_per_mm = k or torsion_bar_nm_per_deg = k",
             )),
         }
     }

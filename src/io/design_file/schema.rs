@@ -51,6 +51,7 @@ pub(super) struct HandlingFile {
 pub(super) struct SpringFile {
     pub(super) rate_n_per_mm: Option<Spanned<f64>>,
     pub(super) wheel_rate_n_per_mm: Option<Spanned<f64>>,
+    pub(super) torsion_bar_nm_per_deg: Option<Spanned<f64>>,
     pub(super) free_length_mm: Option<Spanned<f64>>,
 }
 

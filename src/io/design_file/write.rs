@@ -304,6 +304,13 @@ fn write_elastics(out: &mut String, p: &str, e: &ElasticSetup) {
             SpringSpec::AtWheel(k) => {
                 let _ = writeln!(out, "wheel_rate_n_per_mm = {}", per_mm(k));
             }
+            SpringSpec::TorsionBar(k) => {
+                let _ = writeln!(
+                    out,
+                    "torsion_bar_nm_per_deg = {}",
+                    format_decimal(Unit::NmPerDeg.from_si(k))
+                );
+            }
         }
         if let Some(free) = e.spring_free_length {
             let _ = writeln!(out, "free_length_mm = {}", format_mm(free));
