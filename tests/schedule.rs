@@ -298,7 +298,8 @@ fn a_schedule_writes_its_inputs_beside_the_metrics() {
 #[test]
 fn a_damaged_schedule_names_the_line_and_column() {
     let parse = |text: &str| parse_schedule(text, AxlePosition::Front, 2.7).map(|_| ());
-    let cases: [(&str, fn(&ScheduleError) -> bool); 8] = [
+    type Expect = fn(&ScheduleError) -> bool;
+    let cases: [(&str, Expect); 8] = [
         ("", |e| matches!(e, ScheduleError::Empty)),
         ("travel_mm\n", |e| matches!(e, ScheduleError::NoRows)),
         (

@@ -58,6 +58,8 @@ pub(crate) struct RigWheel {
     pub design_patch: DVec3,
     /// The spin axis at the design position (vehicle frame, outboard).
     pub design_spin: DVec3,
+    /// The tyre's section width (m), for drawing.
+    pub tyre_width: f64,
 }
 
 /// An axle ready for the rig: the system in its reference state.
@@ -536,6 +538,11 @@ impl Builder<'_> {
             design_center: center,
             design_patch: patch,
             design_spin: spin,
+            tyre_width: self
+                .axle
+                .wheel
+                .tyre
+                .map_or(crate::kinematics::DEFAULT_TYRE_WIDTH, |t| t.width()),
         })
     }
 

@@ -451,6 +451,7 @@ impl KcAxle {
             spin_axis: spin,
             contact_patch: center + down * wheel.radius,
             tyre_radius: wheel.radius,
+            tyre_width: rig.tyre_width,
             spring: pair(PointId::SpringUpper, PointId::SpringLower),
             damper: pair(PointId::DamperUpper, PointId::DamperLower)
                 .or_else(|| pair(PointId::StrutTop, PointId::StrutLower)),

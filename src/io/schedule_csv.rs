@@ -9,12 +9,13 @@
 //! ```
 //!
 //! Columns, any of them in any order, each at most once: `travel_mm` (parallel wheel travel,
-//! + = bump), `heave_mm` (the same for the whole car: both axles' wheels by it), `roll_deg`
-//! (+ = body leans right), `rack_mm` (+ = rack toward +Y), `pitch_deg` (body rotation about
-//! +Y, ISO 8855: + = nose down). Pitch turns about the wheelbase's midpoint, so an axle at X
-//! gets the parallel travel `(X + L/2) tan θ` (front X = 0: +L/2 tan θ, bump; rear X = −L:
-//! rebound), added to heave. `travel_mm` and `heave_mm` are the same input for one axle: a file
-//! gives one of them. A missing column is 0 on every row.
+//! bump positive), `heave_mm` (the same for the whole car: both axles' wheels by it),
+//! `roll_deg` (positive when the body leans right), `rack_mm` (positive toward +Y),
+//! `pitch_deg` (body rotation about +Y, ISO 8855: positive nose down). Pitch turns about the
+//! wheelbase's midpoint, so an axle at X gets the parallel travel `(X + L/2) tan θ` (the front,
+//! X = 0, bump by `(L/2) tan θ`; the rear, X = −L, rebound), added to heave. `travel_mm` and
+//! `heave_mm` are the same input for one axle: a file gives one of them. A missing column is
+//! 0 on every row.
 
 use crate::kinematics::{AxleInputs, AxlePosition, Schedule};
 use crate::units::{MAX_INPUT_MM, MAX_ROLL_DEG, deg_to_rad, mm_to_m};

@@ -113,6 +113,8 @@ pub struct CornerModel {
     /// Unit spin axis at the design position, pointing outboard (+Y for a left corner).
     pub(super) spin_axis: DVec3,
     pub(super) tyre_radius: f64,
+    /// Section width (m), for drawing.
+    pub(super) tyre_width: f64,
     pub(super) steer_axis: SteerAxisDef,
     pub(super) geometric_rc: GeometricRcDef,
     pub(super) spring: Option<Strut>,
@@ -164,6 +166,9 @@ impl Mounted {
         }
     }
 }
+
+/// The width a tyre is drawn with where the design gives no size (m).
+pub const DEFAULT_TYRE_WIDTH: f64 = 0.2;
 
 /// Why a corner could not be built from its hardpoints.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -329,6 +334,7 @@ impl CornerModel {
             wheel_center,
             spin_axis: design_spin_axis(&wheel),
             tyre_radius: wheel.tyre_loaded_radius,
+            tyre_width: wheel.tyre.map_or(DEFAULT_TYRE_WIDTH, |t| t.width()),
             steer_axis: linkage.steer_axis,
             geometric_rc: linkage.geometric_rc,
             spring,

@@ -251,6 +251,51 @@ pub struct WheelSetup {
     pub static_toe: f64,
     /// Loaded tyre radius (m): wheel centre to contact patch in the wheel plane.
     pub tyre_loaded_radius: f64,
+    /// The tyre's size, where the design gives it (its unloaded radius and width).
+    pub tyre: Option<TyreSize>,
+}
+
+/// A tyre's size as its sidewall gives it (SI: m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TyreSize {
+    /// ISO metric (ETRTO) `205/55 R16`: section width, aspect ratio (sidewall height over
+    /// width, a fraction), rim diameter.
+    Metric { width: f64, aspect: f64, rim: f64 },
+    /// Flotation `20.5x7.0-13` (racing, Formula Student): overall diameter, section width, rim
+    /// diameter.
+    Flotation { diameter: f64, width: f64, rim: f64 },
+}
+
+impl TyreSize {
+    /// The unloaded radius (m): metric `rim/2 + width · aspect` (ETRTO), flotation
+    /// `diameter/2`.
+    pub fn unloaded_radius(&self) -> f64 {
+        match *self {
+            TyreSize::Metric { width, aspect, rim } => 0.5 * rim + width * aspect,
+            TyreSize::Flotation { diameter, .. } => 0.5 * diameter,
+        }
+    }
+
+    /// The section width (m).
+    pub fn width(&self) -> f64 {
+        match *self {
+            TyreSize::Metric { width, .. } | TyreSize::Flotation { width, .. } => width,
+        }
+    }
+
+    /// The rim diameter (m).
+    pub fn rim(&self) -> f64 {
+        match *self {
+            TyreSize::Metric { rim, .. } | TyreSize::Flotation { rim, .. } => rim,
+        }
+    }
+
+    /// The loaded radius under a static vertical load `load` (N) on a tyre of vertical rate
+    /// `rate` (N/m): the unloaded radius less the deflection `load / rate` (a linear tyre,
+    /// as the ride model's).
+    pub fn loaded_radius(&self, load: f64, rate: f64) -> f64 {
+        self.unloaded_radius() - load / rate
+    }
 }
 
 /// One axle: topology, load paths and the left-corner hardpoints.

@@ -33,12 +33,12 @@ pub mod solver;
 pub mod sweep;
 
 pub use axle::{AxleError, AxleMetrics, AxleModel, AxleState, AxleStepMetrics, Side};
-pub use corner::{CornerModel, ModelError};
+pub use corner::{CornerModel, DEFAULT_TYRE_WIDTH, ModelError};
 pub use design::{
     ACTUATION_POINTS, ActuationSetup, ArbSpec, AxleDesign, AxlePosition, BarKind, BarLinkage,
     BarSpec, Brakes, BushingForm, BushingSpec, ComplianceSetup, DamperSpec, Design, Drive,
     ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, SpringSpec,
-    SubframeSpec, Topology, Vehicle, WheelSetup,
+    SubframeSpec, Topology, TyreSize, Vehicle, WheelSetup,
 };
 pub use metrics::{CornerMetrics, Metric, Undefined};
 pub use points::{Mounting, Part, PointId};

@@ -38,6 +38,8 @@ pub struct PosedCorner {
     pub spin_axis: DVec3,
     pub contact_patch: DVec3,
     pub tyre_radius: f64,
+    /// The tyre's section width (m): its size's, or 200 mm where the design gives none.
+    pub tyre_width: f64,
     /// (upper, lower) ends.
     pub spring: Option<(DVec3, DVec3)>,
     pub damper: Option<(DVec3, DVec3)>,
@@ -201,6 +203,7 @@ impl CornerModel {
             spin_axis: pose.vector(self.spin_axis),
             contact_patch: self.contact_patch(pose),
             tyre_radius: self.tyre_radius,
+            tyre_width: self.tyre_width,
             spring,
             damper,
         }

@@ -364,7 +364,6 @@ impl Palette {
 const JOINT_RADIUS: f32 = 0.014;
 /// Arm legs and links: tubes of 22 mm.
 const LINK_RADIUS: f32 = 0.011;
-const TYRE_WIDTH: f32 = 0.2;
 
 fn v3(p: DVec3) -> Vec3 {
     p.as_vec3()
@@ -748,7 +747,8 @@ impl Scene {
         // The wheel: a tyre of the loaded radius, and a rim proud of both faces.
         let spin = v3(corner.spin_axis).normalize_or_zero();
         let radius = corner.tyre_radius as f32;
-        let half = spin * (TYRE_WIDTH * 0.5);
+        let tyre_width = corner.tyre_width as f32;
+        let half = spin * (tyre_width * 0.5);
         if !options.hide_wheels && options.outline_wheels {
             // See-through: each face's tyre and rim circles, and the tread's edges.
             let (u, w) = (
@@ -792,7 +792,7 @@ impl Scene {
                 centre: wc,
                 axis: spin,
                 radius,
-                half_width: TYRE_WIDTH * 0.5,
+                half_width: tyre_width * 0.5,
             });
             self.rod(wc - half, wc + half, radius, Palette::tyre());
             self.rod(

@@ -39,6 +39,7 @@ pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
                 static_camber: 0.0,
                 static_toe: 0.0,
                 tyre_loaded_radius: 0.3,
+                tyre: None,
             },
             elastics: None,
             compliance: Default::default(),

@@ -17,9 +17,9 @@ use crate::kinematics::{
     ActuationSetup, ArbSpec, AxleDesign, AxleModel, AxlePosition, BarKind, BarLinkage, BarSpec,
     Brakes, BushingForm, BushingSpec, ComplianceSetup, DamperSpec, Design, Drive, ElasticSetup,
     HandlingSetup, Hardpoints, LowerMount, MassProperties, Part, PitchSpec, PointId, SolveOptions,
-    SpringSpec, SubframeSpec, Topology, TravelReference, Vehicle, WheelSetup,
+    SpringSpec, SubframeSpec, Topology, TravelReference, TyreSize, Vehicle, WheelSetup,
 };
-use crate::units::{MAX_COORDINATE_MM, Unit, point_mm_to_m};
+use crate::units::{MAX_COORDINATE_MM, Unit, m_to_mm, point_mm_to_m};
 
 /// Any positive quantity (a mass, a rate, an inertia).
 const POSITIVE: Range<f64> = 1e-9..1e12;
@@ -52,12 +52,12 @@ pub fn parse_design(text: &str) -> Result<Design, DesignError> {
     let front = file
         .front
         .as_ref()
-        .map(|a| reader.axle(AxlePosition::Front, a))
+        .map(|a| reader.axle(AxlePosition::Front, a, &vehicle))
         .transpose()?;
     let rear = file
         .rear
         .as_ref()
-        .map(|a| reader.axle(AxlePosition::Rear, a))
+        .map(|a| reader.axle(AxlePosition::Rear, a, &vehicle))
         .transpose()?;
     if front.is_none() && rear.is_none() {
         return Err(DesignError {
@@ -321,7 +321,12 @@ impl Reader<'_> {
     }
 
     /// `[front]` or `[rear]` with its sub-tables.
-    fn axle(&self, position: AxlePosition, file: &AxleFile) -> Result<AxleDesign, DesignError> {
+    fn axle(
+        &self,
+        position: AxlePosition,
+        file: &AxleFile,
+        vehicle: &Vehicle,
+    ) -> Result<AxleDesign, DesignError> {
         let prefix = position.name();
         let topology = match file.topology {
             TopologyName::DoubleWishbone => Topology::DoubleWishbone,
@@ -386,11 +391,13 @@ impl Reader<'_> {
             },
         };
         let compliance = self.compliance(file, prefix, topology, &hardpoints, subframe)?;
+        let elastics = self.elastics(file, prefix, &hardpoints)?;
+        let tyre_load = static_tyre_load(vehicle, position, elastics.as_ref(), &compliance);
         Ok(AxleDesign {
             compliance,
             steer_link: self.steer_link(file, prefix, topology)?,
-            wheel: self.wheel(&file.wheel, prefix)?,
-            elastics: self.elastics(file, prefix, &hardpoints)?,
+            wheel: self.wheel(&file.wheel, prefix, tyre_load)?,
+            elastics,
             topology,
             brakes: match file.brakes {
                 BrakesName::Outboard => Brakes::Outboard,
@@ -525,28 +532,124 @@ impl Reader<'_> {
         }
     }
 
-    /// `[axle.wheel]`: static camber and toe, loaded radius.
-    fn wheel(&self, w: &WheelFile, prefix: &str) -> Result<WheelSetup, DesignError> {
+    /// `[axle.wheel]`: static camber and toe, the tyre's size and its loaded radius: as given,
+    /// or from the size less the static deflection `load / rate`, with `tyre_load` the static
+    /// vertical tyre force and the tyre's rate ([`static_tyre_load`]) where the design has them.
+    fn wheel(
+        &self,
+        wheel: &Spanned<WheelFile>,
+        prefix: &str,
+        tyre_load: Option<(f64, f64)>,
+    ) -> Result<WheelSetup, DesignError> {
+        let w = wheel.get_ref();
+        let key = |k: &str| format!("{prefix}.wheel.{k}");
+        let tyre = self.tyre_size(w, prefix)?;
+        let tyre_loaded_radius = match (&w.tyre_loaded_radius_mm, tyre) {
+            (Some(r), _) => {
+                self.number(r, &key("tyre_loaded_radius_mm"), 50.0..2_000.0, Unit::Mm)?
+            }
+            (None, Some(size)) => {
+                let missing = || {
+                    self.expected(
+                        wheel.span(),
+                        &key("tyre_loaded_radius_mm"),
+                        "the loaded radius follows from the tyre's size only with the tyre's \
+                         rate and its static load"
+                            .into(),
+                        "tyre_loaded_radius_mm, or tyre_rate_n_per_mm and unsprung_mass_kg in \
+                         the axle with vehicle.mass_kg (or kc.static_load_n)",
+                    )
+                };
+                let (load, rate) = tyre_load.ok_or_else(missing)?;
+                let radius = size.loaded_radius(load, rate);
+                if radius.is_nan() || radius <= 0.5 * size.rim() {
+                    return Err(self.error(
+                        wheel.span(),
+                        &key("tyre_loaded_radius_mm"),
+                        format!(
+                            "the tyre deflects {:.1} mm under {load:.0} N: more than its sidewall",
+                            m_to_mm(load / rate)
+                        ),
+                    ));
+                }
+                radius
+            }
+            (None, None) => {
+                return Err(self.expected(
+                    wheel.span(),
+                    &key("tyre_loaded_radius_mm"),
+                    "missing: the wheel needs its loaded radius or the tyre's size".into(),
+                    "tyre_loaded_radius_mm = R, or tyre = \"205/55 R16\"",
+                ));
+            }
+        };
         Ok(WheelSetup {
             static_camber: self.number(
                 &w.static_camber_deg,
-                &format!("{prefix}.wheel.static_camber_deg"),
+                &key("static_camber_deg"),
                 -30.0..30.0,
                 Unit::Deg,
             )?,
             static_toe: self.number(
                 &w.static_toe_deg,
-                &format!("{prefix}.wheel.static_toe_deg"),
+                &key("static_toe_deg"),
                 -30.0..30.0,
                 Unit::Deg,
             )?,
-            tyre_loaded_radius: self.number(
-                &w.tyre_loaded_radius_mm,
-                &format!("{prefix}.wheel.tyre_loaded_radius_mm"),
-                50.0..2_000.0,
-                Unit::Mm,
-            )?,
+            tyre_loaded_radius,
+            tyre,
         })
+    }
+
+    /// The tyre's size: `tyre = "205/55 R16"`, or its three numbers.
+    fn tyre_size(&self, w: &WheelFile, prefix: &str) -> Result<Option<TyreSize>, DesignError> {
+        let key = |k: &str| format!("{prefix}.wheel.{k}");
+        let parts = [
+            &w.tyre_section_width_mm,
+            &w.tyre_aspect_ratio_pct,
+            &w.rim_diameter_in,
+        ];
+        match (&w.tyre, parts) {
+            (Some(text), [None, None, None]) => {
+                crate::io::tyre_size::parse_tyre_size(text.get_ref())
+                    .map(Some)
+                    .map_err(|message| self.error(text.span(), &key("tyre"), message))
+            }
+            (None, [Some(width), Some(aspect), Some(rim)]) => {
+                let size = TyreSize::Metric {
+                    width: self.number(
+                        width,
+                        &key("tyre_section_width_mm"),
+                        50.0..1_000.0,
+                        Unit::Mm,
+                    )?,
+                    aspect: self.number(
+                        aspect,
+                        &key("tyre_aspect_ratio_pct"),
+                        5.0..150.0,
+                        Unit::Pct,
+                    )?,
+                    rim: self.number(rim, &key("rim_diameter_in"), 5.0..40.0, Unit::Si("in"))?
+                        * 0.0254,
+                };
+                Ok(Some(size))
+            }
+            (None, [None, None, None]) => Ok(None),
+            (tyre, parts) => {
+                let span = tyre
+                    .as_ref()
+                    .map(Spanned::span)
+                    .or_else(|| parts.iter().find_map(|p| p.as_ref().map(Spanned::span)))
+                    .unwrap_or_default();
+                Err(self.expected(
+                    span,
+                    &key("tyre"),
+                    "give the tyre's size one way".into(),
+                    "tyre = \"205/55 R16\", or all of tyre_section_width_mm, \
+                     tyre_aspect_ratio_pct and rim_diameter_in",
+                ))
+            }
+        }
     }
 
     /// The unsprung mass, tyre rate and the spring, bar and damper tables; `unsprung_mass_kg`
@@ -1200,6 +1303,33 @@ impl Reader<'_> {
         }
         Ok(())
     }
+}
+
+/// One wheel's static vertical tyre force (N) and its tyre's rate (N/m), where the design gives
+/// them: the K&C rig's `static_load_n`, or the sprung mass's share at this axle (statics:
+/// front `m g b / L`, rear `m g a / L`, a = −cg_x, b = L − a) halved, plus the unsprung mass's
+/// weight.
+fn static_tyre_load(
+    vehicle: &Vehicle,
+    position: AxlePosition,
+    elastics: Option<&ElasticSetup>,
+    compliance: &ComplianceSetup,
+) -> Option<(f64, f64)> {
+    use crate::ride::G;
+    let e = elastics?;
+    let rate = e.tyre_rate?;
+    if compliance.static_load > 0.0 {
+        return Some((compliance.static_load, rate));
+    }
+    let mass = vehicle.mass?;
+    let (l, a) = (vehicle.wheelbase, -mass.cg_x);
+    let share = match position {
+        AxlePosition::Front => (l - a) / l,
+        AxlePosition::Rear => a / l,
+    };
+    (0.0..=1.0)
+        .contains(&share)
+        .then_some((0.5 * mass.mass * G * share + e.unsprung_mass * G, rate))
 }
 
 /// Whether a bushing may replace the joint at `point` on this topology: a body-side joint

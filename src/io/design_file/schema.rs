@@ -125,7 +125,7 @@ pub(super) struct AxleFile {
     pub(super) arb_type: Option<Spanned<String>>,
     pub(super) hardpoints: PointTable,
     pub(super) right_hardpoints: Option<PointTable>,
-    pub(super) wheel: WheelFile,
+    pub(super) wheel: Spanned<WheelFile>,
     pub(super) unsprung_mass_kg: Option<Spanned<f64>>,
     pub(super) tyre_rate_n_per_mm: Option<Spanned<f64>>,
     pub(super) spring: Option<Spanned<SpringFile>>,
@@ -192,5 +192,9 @@ pub(super) struct SubframeFile {
 pub(super) struct WheelFile {
     pub(super) static_camber_deg: Spanned<f64>,
     pub(super) static_toe_deg: Spanned<f64>,
-    pub(super) tyre_loaded_radius_mm: Spanned<f64>,
+    pub(super) tyre_loaded_radius_mm: Option<Spanned<f64>>,
+    pub(super) tyre: Option<Spanned<String>>,
+    pub(super) tyre_section_width_mm: Option<Spanned<f64>>,
+    pub(super) tyre_aspect_ratio_pct: Option<Spanned<f64>>,
+    pub(super) rim_diameter_in: Option<Spanned<f64>>,
 }

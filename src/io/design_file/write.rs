@@ -200,6 +200,13 @@ fn write_axle(out: &mut String, p: &str, axle: &AxleDesign) {
         "tyre_loaded_radius_mm = {}",
         format_mm(w.tyre_loaded_radius)
     );
+    if let Some(size) = &w.tyre {
+        let _ = writeln!(
+            out,
+            "tyre = \"{}\"",
+            crate::io::tyre_size::format_tyre_size(size)
+        );
+    }
     write_compliance(out, p, &axle.compliance);
 }
 
