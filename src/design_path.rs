@@ -303,6 +303,36 @@ const FIELDS: &[Field] = &[
     field!("handling", "rear_steer_compliance_deg_per_kn", Unit::DegPerKn, |d, _| handling(d)?.rear_steer_compliance, handling_mut(d)?.rear_steer_compliance),
     field!("wheel", "static_camber_deg", Unit::Deg, |d, p| d.axle(p)?.wheel.static_camber, axle_mut(d, p)?.wheel.static_camber),
     field!("wheel", "static_toe_deg", Unit::Deg, |d, p| d.axle(p)?.wheel.static_toe, axle_mut(d, p)?.wheel.static_toe),
+    field!("setup", "tie_rod_change_mm", Unit::Mm, |d, p| d.axle(p)?.setup.tie_rod, axle_mut(d, p)?.setup.tie_rod),
+    // Shims need an upper arm, the pushrod's length a rocker: absent otherwise.
+    Field {
+        table: "setup",
+        key: "camber_shim_mm",
+        unit: Unit::Mm,
+        get: |d, p| {
+            let axle = d.axle(p)?;
+            (axle.topology == crate::kinematics::Topology::DoubleWishbone).then_some(axle.setup.camber_shim)
+        },
+        set: |d, p, v| {
+            let axle = axle_mut(d, p)?;
+            (axle.topology == crate::kinematics::Topology::DoubleWishbone).then(|| axle.setup.camber_shim = v)
+        },
+    },
+    Field {
+        table: "setup",
+        key: "pushrod_change_mm",
+        unit: Unit::Mm,
+        get: |d, p| {
+            let axle = d.axle(p)?;
+            axle.hardpoints.get(PointId::RockerPivot).map(|_| axle.setup.pushrod)
+        },
+        set: |d, p, v| {
+            let axle = axle_mut(d, p)?;
+            axle.hardpoints
+                .get(PointId::RockerPivot)
+                .map(|_| axle.setup.pushrod = v)
+        },
+    },
     field!("wheel", "tyre_loaded_radius_mm", Unit::Mm, |d, p| d.axle(p)?.wheel.tyre_loaded_radius, axle_mut(d, p)?.wheel.tyre_loaded_radius),
     field!("", "unsprung_mass_kg", KG, |d, p| elastics(d, p)?.unsprung_mass, elastics_mut(d, p)?.unsprung_mass),
     Field {

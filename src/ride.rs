@@ -15,7 +15,7 @@ use std::f64::consts::PI;
 use crate::units::{m_to_mm, n_per_m_to_n_per_mm, per_rad_to_per_deg, rad_to_deg};
 
 /// Standard gravity (m/s²).
-pub const G: f64 = 9.80665;
+pub use crate::units::G;
 
 /// One axle's elastic and mass data (SI, per wheel where it says so).
 #[derive(Clone, Copy, Debug, PartialEq)]

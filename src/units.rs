@@ -11,6 +11,9 @@ use glam::DVec3;
 /// fields), not a 1e9 mm point no view or writer can handle.
 pub const MAX_COORDINATE_MM: f64 = 100_000.0;
 
+/// Standard gravity (m/s², ISO 80000-3).
+pub const G: f64 = 9.80665;
+
 /// The largest travel or rack input accepted (mm): any suspension locks long before 10 m.
 pub const MAX_INPUT_MM: f64 = 10_000.0;
 /// The largest roll (or pitch) accepted (deg): the opposite travel (t/2) tan φ is unbounded

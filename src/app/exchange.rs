@@ -51,6 +51,8 @@ impl HardpointApp {
                                     .iter()
                                     .map(|(line, name)| format!("line {line}: `{name}` left out")),
                             );
+                            // Adams's points are the axle as set up (as its export writes).
+                            axle.setup = crate::kinematics::SetupAdjustments::default();
                             (table.left, Hardpoints::default())
                         }
                         Foreign::HardpointCsv => {
@@ -126,7 +128,7 @@ impl HardpointApp {
         position: crate::kinematics::AxlePosition,
         target: crate::ui::SetUpTarget,
     ) {
-        use crate::kinematics::setup::{solve_camber, solve_toe};
+        use crate::kinematics::setup::{solve_camber, solve_ride_height, solve_toe};
         use crate::ui::SetUpTarget;
         let solved = match target {
             SetUpTarget::Toe(toe) => {
@@ -141,6 +143,28 @@ impl HardpointApp {
                     )
                 })
             }
+            SetUpTarget::RideHeight(height) => solve_ride_height(&self.design, position, height)
+                .map(|(change, axle)| {
+                    (
+                        format!(
+                            "pushrod {:+.3} mm: ride height {:+.1} mm",
+                            change * 1e3,
+                            height * 1e3
+                        ),
+                        axle,
+                    )
+                }),
+            SetUpTarget::Clear => self
+                .design
+                .axle(position)
+                .cloned()
+                .map(|mut axle| {
+                    axle.setup = crate::kinematics::SetupAdjustments::default();
+                    ("adjustments cleared".to_owned(), axle)
+                })
+                .ok_or(crate::kinematics::setup::SetupError::NoAxle(
+                    position.name(),
+                )),
             SetUpTarget::Camber(camber) => {
                 solve_camber(&self.design, position, camber, glam::DVec3::Y).map(|(stack, axle)| {
                     (
@@ -174,14 +198,24 @@ impl HardpointApp {
     /// Writes the table's axle (the design, for a workbook) to `path` as `kind`.
     pub(super) fn export_foreign(&mut self, kind: Foreign, path: &Path) {
         let position = self.view.ui.table_axle.position();
-        let Some(axle) = self.design.axle(position) else {
+        let Some(as_drawn) = self.design.axle(position) else {
             self.status = format!("the design has no {} axle", position.name());
             return;
+        };
+        // Other tools get the axle as set up (they have no set-up adjustments of their own);
+        // the hardpoint table keeps the points as drawn, beside the design's adjustments.
+        let axle = match crate::kinematics::setup::baked(as_drawn) {
+            Ok(axle) => axle,
+            Err(e) => {
+                self.status = format!("not exported: set-up: {e}");
+                self.status_is_problem = true;
+                return;
+            }
         };
         let bytes: Result<Vec<u8>, String> = match kind {
             Foreign::ChronoJson => {
                 let name = format!("{} {}", self.design.name, position.name());
-                io::chrono::write_chrono(axle, &name, None)
+                io::chrono::write_chrono(&axle, &name, None)
                     .map(String::into_bytes)
                     .map_err(|e| e.to_string())
             }
@@ -193,9 +227,11 @@ impl HardpointApp {
                 &format!("{} {} axle", self.design.name, position.name()),
             )
             .into_bytes()),
-            Foreign::HardpointCsv => {
-                Ok(io::write_hardpoint_table(&axle.hardpoints, &axle.right_overrides).into_bytes())
-            }
+            Foreign::HardpointCsv => Ok(io::write_hardpoint_table(
+                &as_drawn.hardpoints,
+                &as_drawn.right_overrides,
+            )
+            .into_bytes()),
             Foreign::Workbook => io::workbook::write_workbook(
                 &self.design,
                 &self.derived.analysis,

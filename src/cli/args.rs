@@ -219,11 +219,15 @@ pub struct SetupArgs {
     #[arg(long, value_enum)]
     pub axle: AxleChoice,
     /// The static toe to reach (deg, + = toe-in) by the tie-rod length.
-    #[arg(long, value_parser = finite, allow_negative_numbers = true, required_unless_present = "camber_deg", conflicts_with = "camber_deg")]
+    #[arg(long, value_parser = finite, allow_negative_numbers = true, required_unless_present_any = ["camber_deg", "ride_height_mm"], conflicts_with_all = ["camber_deg", "ride_height_mm"])]
     pub toe_deg: Option<f64>,
     /// The static camber to reach (deg, + = top outward) by shims under the upper ball joint.
-    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    #[arg(long, value_parser = finite, allow_negative_numbers = true, conflicts_with = "ride_height_mm")]
     pub camber_deg: Option<f64>,
+    /// The ride height to reach (mm, the body above its design position at static load; 0 =
+    /// sit at the design position) by the pushrod's length.
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub ride_height_mm: Option<f64>,
     /// The shims' normal, `x,y,z` (vehicle frame, left corner); default `0,1,0` (outboard).
     #[arg(long, value_parser = vector, allow_negative_numbers = true, default_value = "0,1,0")]
     pub shim_normal: [f64; 3],

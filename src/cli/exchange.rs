@@ -66,6 +66,8 @@ pub(super) fn import(a: ImportFormatArgs) -> Result<Outcome, CliError> {
             }
             axle.hardpoints = table.left;
             axle.right_overrides = Hardpoints::default();
+            // Adams's points are the axle as set up (as `export adams` writes them).
+            axle.setup = crate::kinematics::SetupAdjustments::default();
             emit_design(&design, &a.file, position, &a.out, &[&a.file, &path])
         }
     }
@@ -112,15 +114,23 @@ fn fresh_design(name: &str, position: AxlePosition) -> Result<Design, CliError> 
     Ok(design)
 }
 
+/// The axle as set up, for another tool (which has no set-up adjustments of its own).
+fn set_up<'a>(
+    axle: &'a crate::kinematics::AxleDesign,
+    path: &Path,
+) -> Result<std::borrow::Cow<'a, crate::kinematics::AxleDesign>, CliError> {
+    crate::kinematics::setup::baked(axle).map_err(|e| exchange(path, format!("set-up: {e}")))
+}
+
 pub(super) fn export(a: ExportFormatArgs) -> Result<Outcome, CliError> {
     match a.format {
         ExportFormat::Chrono(a) => {
             let (design, path) = load(&a.design.design)?;
             let position = position(a.axle);
-            let axle = axle_of(&design, &path, position)?;
+            let axle = set_up(axle_of(&design, &path, position)?, &path)?;
             let template = a.template.as_deref().map(files::read_text).transpose()?;
             let name = format!("{} {}", design.name, position.name());
-            let text = io::chrono::write_chrono(axle, &name, template.as_deref())
+            let text = io::chrono::write_chrono(&axle, &name, template.as_deref())
                 .map_err(|e| exchange(a.template.as_deref().unwrap_or(&path), e))?;
             let mut inputs = vec![path.as_path()];
             inputs.extend(a.template.as_deref());
@@ -130,7 +140,7 @@ pub(super) fn export(a: ExportFormatArgs) -> Result<Outcome, CliError> {
         ExportFormat::Adams(a) => {
             let (design, path) = load(&a.design.design)?;
             let position = position(a.axle);
-            let axle = axle_of(&design, &path, position)?;
+            let axle = set_up(axle_of(&design, &path, position)?, &path)?;
             if !axle.right_overrides.is_empty() {
                 let names: Vec<&str> = axle
                     .right_overrides

@@ -379,15 +379,32 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
 /// `setup`: solves the turnbuckle (toe) or the shim stack (camber) and writes the adjusted
 /// design; prints the adjustment.
 fn setup(a: args::SetupArgs) -> Result<Outcome, CliError> {
-    use crate::kinematics::setup::{solve_camber, solve_toe};
+    use crate::kinematics::setup::{solve_camber, solve_ride_height, solve_toe};
     let (mut design, path) = load(&a.design.design)?;
     let position = position(a.axle);
     let failed = |e: crate::kinematics::setup::SetupError| CliError::Exchange {
         path: path.clone(),
         message: e.to_string(),
     };
-    let (line, axle) = match (a.toe_deg, a.camber_deg) {
-        (Some(toe), _) => {
+    let (line, axle) = match (a.toe_deg, a.camber_deg, a.ride_height_mm) {
+        (_, _, Some(height)) => {
+            if height.abs() > 500.0 {
+                return Err(CliError::Usage(format!(
+                    "--ride-height-mm: {height} mm is beyond ±500 mm"
+                )));
+            }
+            let (change, axle) =
+                solve_ride_height(&design, position, mm_to_m(height)).map_err(failed)?;
+            (
+                format!(
+                    "{} axle: pushrod {:+.4} mm for a ride height of {height} mm",
+                    position.name(),
+                    io::number::format_mm(change).parse::<f64>().unwrap_or(0.0)
+                ),
+                axle,
+            )
+        }
+        (Some(toe), _, _) => {
             let (change, axle) = solve_toe(&design, position, deg_to_rad(toe)).map_err(failed)?;
             (
                 format!(
@@ -398,7 +415,7 @@ fn setup(a: args::SetupArgs) -> Result<Outcome, CliError> {
                 axle,
             )
         }
-        (None, Some(camber)) => {
+        (None, Some(camber), _) => {
             let normal = glam::DVec3::from_array(a.shim_normal);
             let (stack, axle) =
                 solve_camber(&design, position, deg_to_rad(camber), normal).map_err(failed)?;
@@ -412,7 +429,11 @@ fn setup(a: args::SetupArgs) -> Result<Outcome, CliError> {
                 axle,
             )
         }
-        (None, None) => return Err(CliError::Usage("give --toe-deg or --camber-deg".into())),
+        (None, None, None) => {
+            return Err(CliError::Usage(
+                "give --toe-deg, --camber-deg or --ride-height-mm".into(),
+            ));
+        }
     };
     match position {
         AxlePosition::Front => design.front = Some(axle),

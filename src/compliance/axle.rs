@@ -114,6 +114,9 @@ impl KcAxle {
         let axle = design
             .axle(position)
             .ok_or(KcError::NoAxle(position.name()))?;
+        // The axle as set up: the rig holds the geometry the mechanic left.
+        let axle = &*crate::kinematics::setup::baked(axle)
+            .map_err(|e| KcError::Geometry(format!("set-up: {e}")))?;
         let model = AxleModel::from_design(design, position, axle)
             .map_err(|e| KcError::Geometry(e.to_string()))?;
         let rigid = ComplianceSetup {

@@ -39,7 +39,7 @@ use serde_json::{Map, Value, json};
 
 use crate::kinematics::{
     ActuationSetup, AxleDesign, AxlePosition, ComplianceSetup, DamperSpec, Design, Hardpoints,
-    LowerMount, PointId, SpringSpec, Topology,
+    LowerMount, PointId, SetupAdjustments, SpringSpec, Topology,
 };
 use crate::units::{deg_to_rad, rad_to_deg};
 
@@ -400,6 +400,8 @@ pub fn apply_to_axle(suspension: &ChronoSuspension, origin: DVec3, axle: &mut Ax
         ..ComplianceSetup::default()
     };
     axle.actuation = ActuationSetup::default();
+    // Another tool's points are the axle as set up: nothing to adjust on top of them.
+    axle.setup = SetupAdjustments::default();
     axle.topology = suspension.topology;
     axle.hardpoints = suspension
         .points

@@ -74,6 +74,9 @@ impl AxleModel {
                 source,
             }
         };
+        // The set-up adjustments built in: the model solves the axle as set up.
+        let axle = &*super::setup::baked(axle)
+            .map_err(|e| err(Side::Left)(ModelError::SetUp(e.to_string())))?;
         let left = CornerModel::from_hardpoints(axle, &axle.hardpoints).map_err(err(Side::Left))?;
         let right_in_left_frame = axle.right_hardpoints().mirrored();
         let mut right =

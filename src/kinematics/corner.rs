@@ -219,6 +219,9 @@ pub enum ModelError {
     DegenerateArm,
     #[error("tyre_loaded_radius_mm must be positive (got {0} mm)")]
     TyreRadius(f64),
+    /// The set-up adjustments cannot be built in (`kinematics::setup::baked`).
+    #[error("set-up: {0}")]
+    SetUp(String),
 }
 
 impl ModelError {
@@ -246,6 +249,7 @@ impl ModelError {
             ModelError::NoSuchArm { .. }
             | ModelError::SteerLink(_)
             | ModelError::TyreRadius(_)
+            | ModelError::SetUp(_)
             | ModelError::NoRocker { .. }
             | ModelError::PushrodOnRocker => Vec::new(),
         }

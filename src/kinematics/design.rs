@@ -255,6 +255,58 @@ pub struct WheelSetup {
     pub tyre: Option<TyreSize>,
 }
 
+/// Set-up adjustments as a mechanic makes them, stored with the design (SI: m) and built into
+/// the geometry the kinematics solve (`kinematics::setup::baked`): the hardpoints stay as
+/// drawn, at zero adjustment.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SetupAdjustments {
+    /// The tie rod (a five-link's toe link) longer by this much: the turnbuckle.
+    pub tie_rod: f64,
+    /// A shim stack between the upright and the upper ball joint (`uca_outer`).
+    pub camber_shim: f64,
+    /// The shims' direction (vehicle frame at the design position, left corner); `None` =
+    /// outboard, +Y.
+    pub shim_normal: Option<DVec3>,
+    /// The pushrod (or pullrod) longer by this much.
+    pub pushrod: f64,
+}
+
+impl SetupAdjustments {
+    /// Whether nothing is adjusted.
+    pub fn is_none(&self) -> bool {
+        self.tie_rod == 0.0 && self.camber_shim == 0.0 && self.pushrod == 0.0
+    }
+
+    /// The shims' unit direction, outboard by default; `None` for a normal of no length.
+    pub fn shim_direction(&self) -> Option<DVec3> {
+        self.shim_normal.unwrap_or(DVec3::Y).try_normalize()
+    }
+}
+
+/// One wheel's static vertical tyre force (N), where the design gives what it follows from: the
+/// K&C rig's `static_load`, else the sprung mass's share at this axle (statics: front
+/// `m g b / L`, rear `m g a / L`, a = −cg_x, b = L − a) halved, plus the unsprung weight.
+pub fn static_tyre_load(
+    vehicle: &Vehicle,
+    position: AxlePosition,
+    elastics: Option<&ElasticSetup>,
+    compliance: &ComplianceSetup,
+) -> Option<f64> {
+    if compliance.static_load > 0.0 {
+        return Some(compliance.static_load);
+    }
+    let unsprung = elastics?.unsprung_mass;
+    let mass = vehicle.mass?;
+    let (l, a) = (vehicle.wheelbase, -mass.cg_x);
+    let share = match position {
+        AxlePosition::Front => (l - a) / l,
+        AxlePosition::Rear => a / l,
+    };
+    (0.0..=1.0)
+        .contains(&share)
+        .then_some((0.5 * mass.mass * share + unsprung) * crate::units::G)
+}
+
 /// A tyre's size as its sidewall gives it (SI: m).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum TyreSize {
@@ -317,6 +369,8 @@ pub struct AxleDesign {
     pub wheel: WheelSetup,
     /// Springs, bar, dampers and unsprung mass, if the design gives them.
     pub elastics: Option<ElasticSetup>,
+    /// The set-up adjustments built into this axle on top of its hardpoints.
+    pub setup: SetupAdjustments,
     /// Bushings, subframe and the K&C rig's static load (CONVENTIONS.md "Compliance and K&C").
     pub compliance: ComplianceSetup,
 }

@@ -37,8 +37,9 @@ pub use corner::{CornerModel, DEFAULT_TYRE_WIDTH, ModelError};
 pub use design::{
     ACTUATION_POINTS, ActuationSetup, ArbSpec, AxleDesign, AxlePosition, BarKind, BarLinkage,
     BarSpec, Brakes, BushingForm, BushingSpec, ComplianceSetup, DamperSpec, Design, Drive,
-    ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, SpringSpec,
-    SubframeSpec, Topology, TyreSize, Vehicle, WheelSetup,
+    ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec,
+    SetupAdjustments, SpringSpec, SubframeSpec, Topology, TyreSize, Vehicle, WheelSetup,
+    static_tyre_load,
 };
 pub use metrics::{CornerMetrics, Metric, Undefined};
 pub use points::{Mounting, Part, PointId};

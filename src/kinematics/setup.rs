@@ -1,32 +1,37 @@
-//! Set-up adjustments as a mechanic makes them on the car: a tie-rod turnbuckle (the tie rod
-//! longer by Δ) and camber shims (a stack s between the upright and the upper ball joint, along
-//! a given unit normal n, in the upright's frame). Each changes the corner's closure, so the
-//! knuckle is re-solved at the same wheel-centre height (Newton on the constraint equations
-//! from the unadjusted pose); the adjusted axle is that solved pose made the design: every
-//! point where it now is (arms, rocker and bar follow), the upper ball joint at P(u + s n), and
-//! the static camber and toe those of the turned wheel. A symmetric axle is adjusted alike on
+//! Set-up adjustments as a mechanic makes them on the car, stored with the design
+//! ([`SetupAdjustments`]): a tie-rod turnbuckle (the tie rod longer by Δ), camber shims (a
+//! stack s between the upright and the upper ball joint, along a unit normal n in the upright's
+//! frame) and the pushrod's length. Each changes the corner's closure, so the knuckle is
+//! re-solved at the same wheel-centre height (Newton on the constraint equations from the
+//! as-drawn pose) and the rocker re-closed on the longer rod; the set-up axle ([`baked`]) is
+//! that solved pose made the design: every point where it now is (arms, rocker and bar follow),
+//! the upper ball joint at P(u + s n), and the static camber and toe those of the turned wheel.
+//! The kinematics, the K&C rig and the exports to other tools use it; the design keeps its
+//! hardpoints as drawn and the adjustments beside them. A symmetric axle is adjusted alike on
 //! both sides.
 //!
 //! "Solve for" finds the adjustment that gives a target static toe (turnbuckle) or camber
-//! (shims) by the secant method on the re-solved corner, to 1e-12 rad.
+//! (shims) by the secant method on the re-solved corner, to 1e-12 rad, and the pushrod length
+//! at which the corner springs carry the static load at a target ride height.
+
+use std::borrow::Cow;
 
 use glam::DVec3;
 
 use super::axle::AxleModel;
 use super::corner::CornerModel;
-use super::design::{AxleDesign, AxlePosition, Design};
+use super::design::{
+    AxleDesign, AxlePosition, Design, SetupAdjustments, SpringSpec, static_tyre_load,
+};
 use super::points::PointId;
 use super::solver::{SolveOptions, TravelReference};
+use super::sweep::Motion;
 
-/// One adjustment (SI: m).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Adjustment {
-    /// The tie rod (or a five-link's toe link) longer by this much.
-    TieRod(f64),
-    /// A shim stack between the upright and the upper ball joint (`uca_outer`), along the unit
-    /// `normal` (vehicle frame at the design position, left corner).
-    CamberShim { stack: f64, normal: DVec3 },
-}
+/// How close a toe or camber solve gets to its target (rad).
+const ANGLE_TOLERANCE: f64 = 1e-12;
+/// How close the ride-height solve gets the spring's length to the one that carries the load
+/// (m): a nanometre, above the pose solve's own noise.
+const LENGTH_TOLERANCE: f64 = 1e-9;
 
 /// Why an adjustment cannot be made.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -37,69 +42,74 @@ pub enum SetupError {
     Model(String),
     #[error("camber shims sit under the upper ball joint: a {0} has no upper arm")]
     NoUpperArm(&'static str),
+    #[error("the pushrod's length is adjusted on a rocker: the design has none")]
+    NoPushrod,
     #[error("the shim normal has no length")]
     ZeroNormal,
     #[error("the {axle} axle overrides right-side points: adjust a symmetric axle")]
     Asymmetric { axle: &'static str },
     #[error("the adjusted corner cannot be assembled at the design height: {0}")]
     Unreachable(String),
-    #[error("no {what} within ±{limit_mm} mm reaches {target_deg:.6}°")]
+    #[error("no {what} within ±{limit_mm} mm reaches {target}")]
     NoSolution {
         what: &'static str,
-        target_deg: f64,
+        target: String,
         limit_mm: f64,
     },
+    #[error("the ride-height solve needs {0}")]
+    RideHeightData(&'static str),
 }
 
-/// The axle at `position` with `adjustment` built in (see the module docs).
+/// The axle with its set-up adjustments built into the geometry (and cleared): borrowed as it
+/// is when nothing is adjusted.
 ///
 /// # Errors
-/// [`SetupError`]: no such axle, an axle with right-side overrides, shims on an axle without
-/// an upper arm, a corner that no longer assembles.
-pub fn adjusted(
-    design: &Design,
-    position: AxlePosition,
-    adjustment: Adjustment,
-) -> Result<AxleDesign, SetupError> {
-    let axle = design
-        .axle(position)
-        .ok_or(SetupError::NoAxle(position.name()))?;
-    if !axle.right_overrides.is_empty() {
-        return Err(SetupError::Asymmetric {
-            axle: position.name(),
-        });
+/// [`SetupError`]: an axle with right-side overrides, shims without an upper arm or along a
+/// normal of no length, a pushrod change without a rocker, a corner that no longer assembles.
+pub fn baked(axle: &AxleDesign) -> Result<Cow<'_, AxleDesign>, SetupError> {
+    if axle.setup.is_none() {
+        return Ok(Cow::Borrowed(axle));
     }
-    let mut model = CornerModel::from_hardpoints(axle, &axle.hardpoints)
+    if !axle.right_overrides.is_empty() {
+        return Err(SetupError::Asymmetric { axle: "adjusted" });
+    }
+    let setup = axle.setup;
+    let mut as_drawn = axle.clone();
+    as_drawn.setup = SetupAdjustments::default();
+    let mut model = CornerModel::from_hardpoints(&as_drawn, &as_drawn.hardpoints)
         .map_err(|e| SetupError::Model(e.to_string()))?;
+    for rod in model.rods.iter_mut().filter(|r| r.rack_driven) {
+        rod.length += setup.tie_rod;
+    }
     let mut upper_joint = None;
-    match adjustment {
-        Adjustment::TieRod(change) => {
-            for rod in model.rods.iter_mut().filter(|r| r.rack_driven) {
-                rod.length += change;
-            }
+    if setup.camber_shim != 0.0 {
+        let normal = setup.shim_direction().ok_or(SetupError::ZeroNormal)?;
+        for rod in model
+            .rods
+            .iter_mut()
+            .filter(|r| r.ends[1] == PointId::UcaOuter)
+        {
+            rod.knuckle += normal * setup.camber_shim;
+            upper_joint = Some(rod.knuckle);
         }
-        Adjustment::CamberShim { stack, normal } => {
-            let normal = normal.try_normalize().ok_or(SetupError::ZeroNormal)?;
-            let mut found = false;
-            for rod in model
-                .rods
-                .iter_mut()
-                .filter(|r| r.ends[1] == PointId::UcaOuter)
-            {
-                rod.knuckle += normal * stack;
-                upper_joint = Some(rod.knuckle);
-                found = true;
-            }
-            if !found {
-                return Err(SetupError::NoUpperArm(axle.topology.file_name()));
-            }
+        if upper_joint.is_none() {
+            return Err(SetupError::NoUpperArm(axle.topology.file_name()));
         }
+    }
+    if setup.pushrod != 0.0 {
+        let rocker = model.rocker.as_mut().ok_or(SetupError::NoPushrod)?;
+        rocker.rod_length += setup.pushrod;
     }
     let state = model
         .solve_design(TravelReference::WheelCentre, &SolveOptions::default())
         .map_err(|e| SetupError::Unreachable(e.to_string()))?;
     let posed = model.posed(&state);
-    let mut out = axle.clone();
+    if setup.pushrod != 0.0 && model.levers(&state).rocker.is_err() {
+        return Err(SetupError::Unreachable(
+            "the pushrod no longer reaches its rocker".into(),
+        ));
+    }
+    let mut out = as_drawn;
     for p in &posed.points {
         out.hardpoints.set(p.id, p.position);
     }
@@ -110,70 +120,198 @@ pub fn adjusted(
     let spin = posed.spin_axis;
     out.wheel.static_camber = (-spin.z).clamp(-1.0, 1.0).asin();
     out.wheel.static_toe = spin.x.atan2(spin.y);
-    // The adjusted axle must itself assemble (it is the solved pose, so it does).
-    AxleModel::from_design(design, position, &out).map_err(|e| SetupError::Model(e.to_string()))?;
-    Ok(out)
+    Ok(Cow::Owned(out))
 }
 
-/// The turnbuckle change (m) that gives the static toe `target` (rad), and the adjusted axle.
+/// `design`'s axle at `position` with `change` made to its adjustments, checked to build.
+fn with_setup(
+    design: &Design,
+    position: AxlePosition,
+    change: impl Fn(&mut SetupAdjustments),
+) -> Result<AxleDesign, SetupError> {
+    let mut axle = design
+        .axle(position)
+        .ok_or(SetupError::NoAxle(position.name()))?
+        .clone();
+    if !axle.right_overrides.is_empty() {
+        return Err(SetupError::Asymmetric {
+            axle: position.name(),
+        });
+    }
+    change(&mut axle.setup);
+    baked(&axle)?;
+    Ok(axle)
+}
+
+/// The turnbuckle setting (m, the tie rod's change from as drawn) that gives the static toe
+/// `target` (rad), and the axle with it set; its other adjustments stay.
 ///
 /// # Errors
-/// As [`adjusted`], or [`SetupError::NoSolution`] when no change within ±50 mm reaches it.
+/// As [`baked`], or [`SetupError::NoSolution`] when no setting within ±50 mm reaches it.
 pub fn solve_toe(
     design: &Design,
     position: AxlePosition,
     target: f64,
 ) -> Result<(f64, AxleDesign), SetupError> {
+    let start = design.axle(position).map_or(0.0, |a| a.setup.tie_rod);
     secant(
+        start,
+        ANGLE_TOLERANCE,
         |x| {
-            let axle = adjusted(design, position, Adjustment::TieRod(x))?;
-            Ok((axle.wheel.static_toe - target, axle))
+            let axle = with_setup(design, position, |s| s.tie_rod = x)?;
+            let toe = baked(&axle)?.wheel.static_toe;
+            Ok((toe - target, axle))
         },
-        ("tie-rod length change", target),
+        (
+            "tie-rod length change",
+            format!("{:.6}° of toe", target.to_degrees()),
+        ),
     )
 }
 
 /// The shim stack (m, along `normal`) that gives the static camber `target` (rad), and the
-/// adjusted axle.
+/// axle with it set.
 ///
 /// # Errors
-/// As [`adjusted`], or [`SetupError::NoSolution`].
+/// As [`baked`], or [`SetupError::NoSolution`].
 pub fn solve_camber(
     design: &Design,
     position: AxlePosition,
     target: f64,
     normal: DVec3,
 ) -> Result<(f64, AxleDesign), SetupError> {
+    if normal.try_normalize().is_none() {
+        return Err(SetupError::ZeroNormal);
+    }
+    let start = design.axle(position).map_or(0.0, |a| a.setup.camber_shim);
     secant(
+        start,
+        ANGLE_TOLERANCE,
         |x| {
-            let axle = adjusted(
-                design,
-                position,
-                Adjustment::CamberShim { stack: x, normal },
-            )?;
-            Ok((axle.wheel.static_camber - target, axle))
+            let axle = with_setup(design, position, |s| {
+                s.camber_shim = x;
+                s.shim_normal = Some(normal);
+            })?;
+            let camber = baked(&axle)?.wheel.static_camber;
+            Ok((camber - target, axle))
         },
-        ("shim stack", target),
+        (
+            "shim stack",
+            format!("{:.6}° of camber", target.to_degrees()),
+        ),
     )
 }
 
-/// The root of `f` near 0 by the secant method (steps limited to ±50 mm), with what `f` built
-/// there.
+/// The pushrod length change (m) at which the corner springs carry the static load with the
+/// body `height` (m, + = up) above its design position, and the axle with it set.
+///
+/// Statics by virtual work: the sprung load at the wheel W = F − m_u g (F the static tyre force,
+/// [`static_tyre_load`]) is carried by the spring's force P = W / MR (MR = the spring's
+/// shortening per wheel travel at that pose), so its length there must be L₀ − P / k (k its
+/// rate, L₀ its free length). The wheels sit at travel −height; the pushrod's length moves the
+/// rocker, so the spring's length, at that pose: the secant method finds where the two agree.
+/// The heave spring and the bar carry no preload.
+///
+/// # Errors
+/// [`SetupError::RideHeightData`] without a spring of known rate and free length on a rocker
+/// or the static load; [`SetupError::NoSolution`] when no change within ±50 mm gets there; as
+/// [`baked`].
+pub fn solve_ride_height(
+    design: &Design,
+    position: AxlePosition,
+    height: f64,
+) -> Result<(f64, AxleDesign), SetupError> {
+    let axle = design
+        .axle(position)
+        .ok_or(SetupError::NoAxle(position.name()))?;
+    let elastics = axle.elastics.ok_or(SetupError::RideHeightData(
+        "the axle's springs (unsprung_mass_kg, [spring])",
+    ))?;
+    let free = elastics
+        .spring_free_length
+        .ok_or(SetupError::RideHeightData(
+            "the spring's free length ([spring] free_length_mm)",
+        ))?;
+    let load = static_tyre_load(&design.vehicle, position, Some(&elastics), &axle.compliance)
+        .ok_or(SetupError::RideHeightData(
+            "the static load (vehicle.mass_kg and cg_x_mm, or kc.static_load_n)",
+        ))?;
+    let sprung = load - elastics.unsprung_mass * crate::units::G;
+    let spring = elastics
+        .spring
+        .ok_or(SetupError::RideHeightData("a spring ([spring])"))?;
+    if matches!(spring, SpringSpec::TorsionBar(_)) {
+        return Err(SetupError::RideHeightData(
+            "a coil spring: a torsion bar's preload angle is not modelled",
+        ));
+    }
+    if axle.hardpoints.get(PointId::RockerPivot).is_none() {
+        return Err(SetupError::NoPushrod);
+    }
+    let options = SolveOptions::default();
+    let residual = |axle: &AxleDesign| -> Result<f64, SetupError> {
+        let model = AxleModel::from_design(design, position, axle)
+            .map_err(|e| SetupError::Model(e.to_string()))?;
+        let step = model
+            .solve_at(
+                Motion::Bump,
+                -height,
+                TravelReference::WheelCentre,
+                &options,
+            )
+            .map_err(|e| SetupError::Unreachable(e.to_string()))?;
+        let mr = step
+            .metrics
+            .left
+            .spring_motion_ratio
+            .map_err(|u| SetupError::Unreachable(format!("spring motion ratio: {u}")))?;
+        let (upper, lower) = model
+            .left()
+            .posed(&step.state.left)
+            .spring
+            .ok_or(SetupError::RideHeightData("the spring's points"))?;
+        let rate = match spring {
+            SpringSpec::AtSpring(k) => k,
+            SpringSpec::AtWheel(k) => k / (mr * mr),
+            SpringSpec::TorsionBar(_) => unreachable!("refused above"),
+        };
+        let needed = free - sprung / mr / rate;
+        Ok((upper - lower).length() - needed)
+    };
+    let start = axle.setup.pushrod;
+    secant(
+        start,
+        LENGTH_TOLERANCE,
+        |x| {
+            let axle = with_setup(design, position, |s| s.pushrod = x)?;
+            Ok((residual(&axle)?, axle))
+        },
+        (
+            "pushrod length change",
+            format!("a ride height of {:+.3} mm", height * 1e3),
+        ),
+    )
+}
+
+/// The root of `f` near `start` by the secant method (every value within ±50 mm), to
+/// |f| < `tolerance`, with what `f` built there.
 fn secant(
+    start: f64,
+    tolerance: f64,
     f: impl Fn(f64) -> Result<(f64, AxleDesign), SetupError>,
-    (what, target): (&'static str, f64),
+    (what, target): (&'static str, String),
 ) -> Result<(f64, AxleDesign), SetupError> {
     const LIMIT: f64 = 0.05;
     let fail = || SetupError::NoSolution {
         what,
-        target_deg: target.to_degrees(),
+        target: target.clone(),
         limit_mm: LIMIT * 1e3,
     };
-    let (mut x0, mut x1) = (0.0, 1e-4);
+    let (mut x0, mut x1) = (start, start + 1e-4);
     let (mut f0, _) = f(x0)?;
     for _ in 0..40 {
         let (f1, axle) = f(x1)?;
-        if f1.abs() < 1e-12 {
+        if f1.abs() < tolerance {
             return Ok((x1, axle));
         }
         let slope = (f1 - f0) / (x1 - x0);

@@ -34,11 +34,15 @@ impl Foreign {
     }
 }
 
-/// What a set-up solve aims at (rad).
+/// What a set-up solve aims at (SI: rad, m), or clearing the adjustments.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum SetUpTarget {
     Toe(f64),
     Camber(f64),
+    /// The body's height above its design position at static load, by the pushrod's length.
+    RideHeight(f64),
+    /// Every adjustment back to zero: the axle as drawn.
+    Clear,
 }
 
 /// A request from the UI.
@@ -68,7 +72,8 @@ pub enum Command {
     SaveAsDialog,
     ExportHardpointsDialog,
     /// Set an axle up as a mechanic would (one undo step): the tie-rod turnbuckle for a static
-    /// toe, or camber shims (outboard, along Y) for a static camber (rad).
+    /// toe, camber shims (outboard, along Y) for a static camber (rad), the pushrod's length
+    /// for a ride height (m), or clear the adjustments.
     SetUp {
         axle: AxlePosition,
         target: SetUpTarget,

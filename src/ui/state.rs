@@ -354,7 +354,8 @@ pub struct ViewState {
     /// The study the Study window edits.
     pub study: super::study_ui::StudyDraft,
     /// The set-up targets typed under the table (deg): static toe, static camber.
-    pub setup_targets: (f64, f64),
+    /// The set-up section's targets: toe, camber (deg), ride height (mm).
+    pub setup_targets: (f64, f64, f64),
 }
 
 impl ViewState {
@@ -370,7 +371,7 @@ impl ViewState {
             flight: None,
             view_rect: None,
             study: super::study_ui::StudyDraft::default(),
-            setup_targets: (0.0, -1.0),
+            setup_targets: (0.0, -1.0, 0.0),
         }
     }
 

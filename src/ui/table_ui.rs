@@ -24,7 +24,10 @@ pub(crate) fn table_ui(
     let position = view.ui.table_axle.position();
     egui::CollapsingHeader::new("Set-up: toe by the tie rod, camber by shims")
         .default_open(false)
-        .show(ui, |ui| setup_ui(ui, view, position, commands));
+        .show(ui, |ui| {
+            let adjusted = shown.design.axle(position).map(|a| a.setup);
+            setup_ui(ui, view, position, adjusted, commands);
+        });
     let side = match view.selected {
         Some(p) if p.axle == position && !view.ui.symmetric => p.side,
         _ => Side::Left,
@@ -119,16 +122,34 @@ pub(crate) fn table_ui(
     }
 }
 
-/// "Set toe to …" and "Set camber to …": the turnbuckle and shim solves, one undo step each.
+/// The axle's adjustments, and "Set toe to …", "Set camber to …", "Set ride height to …":
+/// the turnbuckle, shim and pushrod solves, one undo step each.
 fn setup_ui(
     ui: &mut egui::Ui,
     view: &mut ViewState,
     position: crate::kinematics::AxlePosition,
+    adjusted: Option<crate::kinematics::SetupAdjustments>,
     commands: &mut Vec<Command>,
 ) {
     use super::command::SetUpTarget;
+    if let Some(s) = adjusted {
+        ui.horizontal(|ui| {
+            ui.label(format!(
+                "Now: tie rod {:+.3} mm, camber shims {:+.3} mm, pushrod {:+.3} mm",
+                s.tie_rod * 1e3,
+                s.camber_shim * 1e3,
+                s.pushrod * 1e3
+            ));
+            if !s.is_none() && ui.button("Clear").clicked() {
+                commands.push(Command::SetUp {
+                    axle: position,
+                    target: SetUpTarget::Clear,
+                });
+            }
+        });
+    }
     ui.label("The whole axle, at its ride height; one undo step:");
-    let (toe, camber) = &mut view.setup_targets;
+    let (toe, camber, height) = &mut view.setup_targets;
     ui.horizontal(|ui| {
         let label = ui.label("static toe (deg)");
         ui.add(
@@ -158,6 +179,22 @@ fn setup_ui(
             commands.push(Command::SetUp {
                 axle: position,
                 target: SetUpTarget::Camber(camber.to_radians()),
+            });
+        }
+    });
+    ui.horizontal(|ui| {
+        let label = ui.label("ride height (mm, + = up)");
+        ui.add(
+            egui::DragValue::new(height)
+                .speed(0.1)
+                .fixed_decimals(1)
+                .range(-100.0..=100.0),
+        )
+        .labelled_by(label.id);
+        if ui.button("Set ride height by the pushrod").clicked() {
+            commands.push(Command::SetUp {
+                axle: position,
+                target: SetUpTarget::RideHeight(*height * 1e-3),
             });
         }
     });

@@ -42,6 +42,7 @@ pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
                 tyre: None,
             },
             elastics: None,
+            setup: Default::default(),
             compliance: Default::default(),
         }),
         rear: None,

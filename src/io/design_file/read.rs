@@ -9,15 +9,17 @@ use toml::Spanned;
 
 use super::schema::{
     ArbFile, AxleFile, BrakesName, BushingFile, CurveValue, DamperFile, DesignFile, DriveName,
-    HandlingFile, PointTable, RackName, SpringFile, SubframeFile, TopologyName, VectorValue,
-    VehicleFile, WheelFile,
+    HandlingFile, PointTable, RackName, SetupFile, SpringFile, SubframeFile, TopologyName,
+    VectorValue, VehicleFile, WheelFile,
 };
 use super::{DesignError, FORMAT_VERSION, STEEL_SHEAR_MODULUS_GPA};
+use crate::kinematics::ModelError;
 use crate::kinematics::{
     ActuationSetup, ArbSpec, AxleDesign, AxleModel, AxlePosition, BarKind, BarLinkage, BarSpec,
     Brakes, BushingForm, BushingSpec, ComplianceSetup, DamperSpec, Design, Drive, ElasticSetup,
-    HandlingSetup, Hardpoints, LowerMount, MassProperties, Part, PitchSpec, PointId, SolveOptions,
-    SpringSpec, SubframeSpec, Topology, TravelReference, TyreSize, Vehicle, WheelSetup,
+    HandlingSetup, Hardpoints, LowerMount, MassProperties, Part, PitchSpec, PointId,
+    SetupAdjustments, SolveOptions, SpringSpec, SubframeSpec, Topology, TravelReference, TyreSize,
+    Vehicle, WheelSetup, static_tyre_load,
 };
 use crate::units::{MAX_COORDINATE_MM, Unit, m_to_mm, point_mm_to_m};
 
@@ -392,12 +394,19 @@ impl Reader<'_> {
         };
         let compliance = self.compliance(file, prefix, topology, &hardpoints, subframe)?;
         let elastics = self.elastics(file, prefix, &hardpoints)?;
-        let tyre_load = static_tyre_load(vehicle, position, elastics.as_ref(), &compliance);
+        let tyre_load = static_tyre_load(vehicle, position, elastics.as_ref(), &compliance)
+            .zip(elastics.and_then(|e| e.tyre_rate));
         Ok(AxleDesign {
             compliance,
             steer_link: self.steer_link(file, prefix, topology)?,
             wheel: self.wheel(&file.wheel, prefix, tyre_load)?,
             elastics,
+            setup: file
+                .setup
+                .as_ref()
+                .map(|s| self.setup(s, prefix, topology, &hardpoints))
+                .transpose()?
+                .unwrap_or_default(),
             topology,
             brakes: match file.brakes {
                 BrakesName::Outboard => Brakes::Outboard,
@@ -599,6 +608,78 @@ impl Reader<'_> {
             tyre_loaded_radius,
             tyre,
         })
+    }
+
+    /// `[axle.setup]`: each adjustment within ±50 mm, on a part the axle has.
+    fn setup(
+        &self,
+        table: &Spanned<SetupFile>,
+        prefix: &str,
+        topology: Topology,
+        hardpoints: &Hardpoints,
+    ) -> Result<SetupAdjustments, DesignError> {
+        let s = table.get_ref();
+        let key = |k: &str| format!("{prefix}.setup.{k}");
+        let limit = -50.0..50.0;
+        let out = SetupAdjustments {
+            tie_rod: self
+                .optional(
+                    &s.tie_rod_change_mm,
+                    &key("tie_rod_change_mm"),
+                    limit.clone(),
+                    Unit::Mm,
+                )?
+                .unwrap_or(0.0),
+            camber_shim: self
+                .optional(
+                    &s.camber_shim_mm,
+                    &key("camber_shim_mm"),
+                    limit.clone(),
+                    Unit::Mm,
+                )?
+                .unwrap_or(0.0),
+            // As written (checked to have a direction), so the file reads back the same.
+            shim_normal: s
+                .shim_normal
+                .as_ref()
+                .map(|v| {
+                    self.direction(v, &key("shim_normal"))
+                        .map(|_| DVec3::from_slice(v.get_ref()))
+                })
+                .transpose()?,
+            pushrod: self
+                .optional(
+                    &s.pushrod_change_mm,
+                    &key("pushrod_change_mm"),
+                    limit,
+                    Unit::Mm,
+                )?
+                .unwrap_or(0.0),
+        };
+        if let Some(shim) = &s.camber_shim_mm
+            && topology != Topology::DoubleWishbone
+        {
+            return Err(self.error(
+                shim.span(),
+                &key("camber_shim_mm"),
+                format!(
+                    "camber shims sit under the upper ball joint: a {} has no upper arm",
+                    topology.file_name()
+                ),
+            ));
+        }
+        if let Some(pushrod) = &s.pushrod_change_mm
+            && hardpoints.get(PointId::RockerPivot).is_none()
+        {
+            return Err(self.error(
+                pushrod.span(),
+                &key("pushrod_change_mm"),
+                "the design has no pushrod and rocker (pushrod_outer, pushrod_inner, \
+                 rocker_pivot, rocker_axis)"
+                    .into(),
+            ));
+        }
+        Ok(out)
     }
 
     /// The tyre's size: `tyre = "205/55 R16"`, or its three numbers.
@@ -1287,6 +1368,12 @@ impl Reader<'_> {
                 error.key = Some(format!("{}.{key}", position.name()));
                 error.line = line_of(self.text, span);
             }
+            // Adjustments that cannot be built in: the set-up table and its line.
+            if let (ModelError::SetUp(message), Some(table)) = (&e.source, &file.setup) {
+                error.key = Some(format!("{}.setup", position.name()));
+                error.line = line_of(self.text, table.span());
+                error.message = format!("{} axle: {message}", position.name());
+            }
             error
         })?;
         for (side, corner) in [("left", model.left()), ("right", model.right())] {
@@ -1303,33 +1390,6 @@ impl Reader<'_> {
         }
         Ok(())
     }
-}
-
-/// One wheel's static vertical tyre force (N) and its tyre's rate (N/m), where the design gives
-/// them: the K&C rig's `static_load_n`, or the sprung mass's share at this axle (statics:
-/// front `m g b / L`, rear `m g a / L`, a = −cg_x, b = L − a) halved, plus the unsprung mass's
-/// weight.
-fn static_tyre_load(
-    vehicle: &Vehicle,
-    position: AxlePosition,
-    elastics: Option<&ElasticSetup>,
-    compliance: &ComplianceSetup,
-) -> Option<(f64, f64)> {
-    use crate::ride::G;
-    let e = elastics?;
-    let rate = e.tyre_rate?;
-    if compliance.static_load > 0.0 {
-        return Some((compliance.static_load, rate));
-    }
-    let mass = vehicle.mass?;
-    let (l, a) = (vehicle.wheelbase, -mass.cg_x);
-    let share = match position {
-        AxlePosition::Front => (l - a) / l,
-        AxlePosition::Rear => a / l,
-    };
-    (0.0..=1.0)
-        .contains(&share)
-        .then_some((0.5 * mass.mass * G * share + e.unsprung_mass * G, rate))
 }
 
 /// Whether a bushing may replace the joint at `point` on this topology: a body-side joint

@@ -74,6 +74,16 @@ pub(super) struct HeaveFile {
     pub(super) rate_n_per_mm: Spanned<f64>,
 }
 
+/// `[axle.setup]`: the set-up adjustments.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct SetupFile {
+    pub(super) tie_rod_change_mm: Option<Spanned<f64>>,
+    pub(super) camber_shim_mm: Option<Spanned<f64>>,
+    pub(super) shim_normal: Option<VectorValue>,
+    pub(super) pushrod_change_mm: Option<Spanned<f64>>,
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct DamperFile {
@@ -131,6 +141,7 @@ pub(super) struct AxleFile {
     pub(super) spring: Option<Spanned<SpringFile>>,
     pub(super) arb: Option<Spanned<ArbFile>>,
     pub(super) heave: Option<Spanned<HeaveFile>>,
+    pub(super) setup: Option<Spanned<SetupFile>>,
     pub(super) damper: Option<Spanned<DamperFile>>,
     pub(super) kc: Option<Spanned<KcFile>>,
     pub(super) bushings: Option<Spanned<BTreeMap<String, Spanned<BushingFile>>>>,

@@ -8,7 +8,7 @@ use glam::DVec3;
 use crate::kinematics::{
     AxleDesign, AxlePosition, BarSpec, Brakes, BushingForm, ComplianceSetup, Design, Drive,
     ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, PointId,
-    SpringSpec, Topology,
+    SetupAdjustments, SpringSpec, Topology,
 };
 use crate::units::{
     Unit, mps_to_kph, n_per_m_to_n_per_mm, pa_to_gpa, per_rad_to_per_deg, rad_per_n_to_deg_per_kn,
@@ -207,7 +207,38 @@ fn write_axle(out: &mut String, p: &str, axle: &AxleDesign) {
             crate::io::tyre_size::format_tyre_size(size)
         );
     }
+    write_setup(out, p, &axle.setup);
     write_compliance(out, p, &axle.compliance);
+}
+
+/// A vector as the file writes it: `[x, y, z]`, nine decimals.
+fn vector_text(v: DVec3) -> String {
+    format!(
+        "[{}, {}, {}]",
+        format_decimal(v.x),
+        format_decimal(v.y),
+        format_decimal(v.z)
+    )
+}
+
+/// The `[p.setup]` table, when anything is adjusted.
+fn write_setup(out: &mut String, p: &str, s: &SetupAdjustments) {
+    if s.is_none() && s.shim_normal.is_none() {
+        return;
+    }
+    let _ = writeln!(out, "\n[{p}.setup]");
+    for (key, value) in [
+        ("tie_rod_change_mm", s.tie_rod),
+        ("camber_shim_mm", s.camber_shim),
+        ("pushrod_change_mm", s.pushrod),
+    ] {
+        if value != 0.0 {
+            let _ = writeln!(out, "{key} = {}", format_mm(value));
+        }
+    }
+    if let Some(n) = s.shim_normal {
+        let _ = writeln!(out, "shim_normal = {}", vector_text(n));
+    }
 }
 
 /// The `[p.kc]`, `[p.subframe]` and `[p.bushings.POINT]` tables, when the axle has them.
@@ -231,14 +262,7 @@ fn write_compliance(out: &mut String, p: &str, c: &ComplianceSetup) {
         let _ = writeln!(out, "carries = [{}]", list(&sf.carries));
         let _ = writeln!(out, "mounts = [{}]", list(&sf.mounts));
     }
-    let vector = |v: DVec3| {
-        format!(
-            "[{}, {}, {}]",
-            format_decimal(v.x),
-            format_decimal(v.y),
-            format_decimal(v.z)
-        )
-    };
+
     for (point, b) in &c.bushings {
         let _ = writeln!(out, "\n[{p}.bushings.{point}]");
         let per_mm = |k: f64| format_decimal(n_per_m_to_n_per_mm(k));
@@ -256,7 +280,7 @@ fn write_compliance(out: &mut String, p: &str, c: &ComplianceSetup) {
                 let _ = writeln!(out, "conical_nm_per_deg = {}", per_deg(conical));
                 let _ = writeln!(out, "torsional_nm_per_deg = {}", per_deg(torsional));
                 if let Some(axis) = axis {
-                    let _ = writeln!(out, "axis = {}", vector(axis));
+                    let _ = writeln!(out, "axis = {}", vector_text(axis));
                 }
             }
             BushingForm::Orthotropic {
@@ -265,8 +289,8 @@ fn write_compliance(out: &mut String, p: &str, c: &ComplianceSetup) {
                 translational,
                 rotational,
             } => {
-                let _ = writeln!(out, "frame_x = {}", vector(frame_x));
-                let _ = writeln!(out, "frame_y = {}", vector(frame_y));
+                let _ = writeln!(out, "frame_x = {}", vector_text(frame_x));
+                let _ = writeln!(out, "frame_y = {}", vector_text(frame_y));
                 let t = translational.map(per_mm).join(", ");
                 let r = rotational.map(per_deg).join(", ");
                 let _ = writeln!(out, "translational_n_per_mm = [{t}]");
