@@ -144,5 +144,47 @@ fn kc(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, sweeps, full_update, csv, kc, exports);
+/// A 61-row test schedule (travel with rack, paired by index), and building an axle model with
+/// and without set-up adjustments built in (what every edit of the design costs).
+fn schedules_and_setup(c: &mut Criterion) {
+    use hardpoint::kinematics::AxleInputs;
+    let options = SolveOptions::default();
+    let axle = model("saloon", AxlePosition::Front);
+    let rows: Vec<AxleInputs> = (-30..=30)
+        .map(|k| AxleInputs {
+            travel: f64::from(k) * 1e-3,
+            roll: 0.0,
+            rack: -0.5 * f64::from(k) * 1e-3,
+        })
+        .collect();
+    c.bench_function("schedule_61/double_wishbone_travel_with_rack", |b| {
+        b.iter(|| {
+            axle.sweep_schedule(black_box(&rows), TravelReference::WheelCentre, &options)
+                .expect("runs")
+        })
+    });
+    let design = preset("formula_student")
+        .expect("preset exists")
+        .expect("preset parses");
+    let as_drawn = design.front.clone().expect("front");
+    let mut set_up = as_drawn.clone();
+    set_up.setup.tie_rod = 0.0005;
+    set_up.setup.camber_shim = 0.002;
+    set_up.setup.pushrod = 0.0015;
+    for (label, axle) in [("as_drawn", &as_drawn), ("set_up", &set_up)] {
+        c.bench_function(&format!("model_build/formula_student_front_{label}"), |b| {
+            b.iter(|| AxleModel::from_design(&design, AxlePosition::Front, black_box(axle)))
+        });
+    }
+}
+
+criterion_group!(
+    benches,
+    sweeps,
+    full_update,
+    csv,
+    kc,
+    exports,
+    schedules_and_setup
+);
 criterion_main!(benches);

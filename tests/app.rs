@@ -1047,11 +1047,10 @@ fn set_toe_by_the_tie_rod_is_one_undo_step() {
         target: SetUpTarget::Toe(0.3f64.to_radians()),
     });
     harness.run();
-    let toe = harness
-        .state()
-        .design
-        .front
-        .as_ref()
+    // A design field: the turnbuckle is stored, the axle as set up has the toe.
+    let front = harness.state().design.front.clone().unwrap();
+    assert!(front.setup.tie_rod > 0.0);
+    let toe = hardpoint::kinematics::setup::baked(&front)
         .unwrap()
         .wheel
         .static_toe;
