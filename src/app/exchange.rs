@@ -191,7 +191,10 @@ impl HardpointApp {
                 self.close_edit();
                 self.status = format!("{} axle set up: {what}", position.name());
             }
-            Err(e) => self.status = format!("not set up: {e}"),
+            Err(e) => {
+                self.status = format!("not set up: {e}");
+                self.status_is_problem = true;
+            }
         }
     }
 

@@ -227,6 +227,14 @@ pub fn solve_ride_height(
     let elastics = axle.elastics.ok_or(SetupError::RideHeightData(
         "the axle's springs (unsprung_mass_kg, [spring])",
     ))?;
+    let spring = elastics
+        .spring
+        .ok_or(SetupError::RideHeightData("a spring ([spring])"))?;
+    if matches!(spring, SpringSpec::TorsionBar(_)) {
+        return Err(SetupError::RideHeightData(
+            "a coil spring: a torsion bar's preload angle is not modelled",
+        ));
+    }
     let free = elastics
         .spring_free_length
         .ok_or(SetupError::RideHeightData(
@@ -237,14 +245,6 @@ pub fn solve_ride_height(
             "the static load (vehicle.mass_kg and cg_x_mm, or kc.static_load_n)",
         ))?;
     let sprung = load - elastics.unsprung_mass * crate::units::G;
-    let spring = elastics
-        .spring
-        .ok_or(SetupError::RideHeightData("a spring ([spring])"))?;
-    if matches!(spring, SpringSpec::TorsionBar(_)) {
-        return Err(SetupError::RideHeightData(
-            "a coil spring: a torsion bar's preload angle is not modelled",
-        ));
-    }
     if axle.hardpoints.get(PointId::RockerPivot).is_none() {
         return Err(SetupError::NoPushrod);
     }

@@ -22,7 +22,7 @@ pub(crate) fn table_ui(
         ui.selectable_value(&mut view.ui.table_axle, AxleChoice::Rear, "Rear");
     });
     let position = view.ui.table_axle.position();
-    egui::CollapsingHeader::new("Set-up: toe by the tie rod, camber by shims")
+    egui::CollapsingHeader::new("Set-up: turnbuckle, camber shims, pushrod")
         .default_open(false)
         .show(ui, |ui| {
             let adjusted = shown.design.axle(position).map(|a| a.setup);
@@ -44,6 +44,9 @@ pub(crate) fn table_ui(
             Side::Right => "right (overrides)",
         }
     ));
+    if !axle.setup.is_none() {
+        ui.label("Points as drawn; the view and the curves show the axle as set up.");
+    }
     let right;
     let points = match side {
         Side::Left => &axle.hardpoints,
@@ -133,9 +136,9 @@ fn setup_ui(
 ) {
     use super::command::SetUpTarget;
     if let Some(s) = adjusted {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(format!(
-                "Now: tie rod {:+.3} mm, camber shims {:+.3} mm, pushrod {:+.3} mm",
+                "Now: tie rod {:+.3} mm, shims {:+.3} mm, pushrod {:+.3} mm",
                 s.tie_rod * 1e3,
                 s.camber_shim * 1e3,
                 s.pushrod * 1e3
