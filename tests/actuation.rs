@@ -32,6 +32,31 @@ fn fs_text() -> String {
     .expect("preset text")
 }
 
+/// The ride model's inputs from a design's analysis, and its report.
+struct Ride {
+    mass: hardpoint::ride::MassData,
+    elastics: Vec<hardpoint::ride::AxleElastics>,
+    geometry: Vec<hardpoint::ride::AxleGeometry>,
+    report: hardpoint::ride::RideReport,
+}
+
+fn ride_of(design: &Design) -> Ride {
+    let analysis = Analysis::compute(design, &AnalysisSettings::default());
+    let (mass, elastics, geometry) = ride_inputs(design, &analysis).expect("ride inputs");
+    let report = ride_report(
+        &mass,
+        [&elastics[0], &elastics[1]],
+        [&geometry[0], &geometry[1]],
+    )
+    .expect("ride");
+    Ride {
+        mass,
+        elastics: elastics.to_vec(),
+        geometry: geometry.to_vec(),
+        report,
+    }
+}
+
 /// Central differences of `f` over a sweep's interior steps, beside the rate at each.
 fn central_differences(
     sweep: &Sweep,
@@ -220,14 +245,7 @@ fn the_bars_roll_rate_is_their_rate_times_the_square_of_the_twist_per_roll() {
     // K_φ,bar = K_θ (dtwist/dφ)²: the ride model's bar roll rate against a finite difference
     // of the kinematic twist in a roll sweep, for the front U-bar and the rear T-bar.
     let design = formula_student();
-    let analysis = Analysis::compute(&design, &AnalysisSettings::default());
-    let (mass, elastics, geometry) = ride_inputs(&design, &analysis).expect("ride inputs");
-    let ride = ride_report(
-        &mass,
-        [&elastics[0], &elastics[1]],
-        [&geometry[0], &geometry[1]],
-    )
-    .expect("ride");
+    let ride = ride_of(&design).report;
     for (position, rate) in [
         (AxlePosition::Front, ride.front.roll_rate_arb),
         (AxlePosition::Rear, ride.rear.roll_rate_arb),
@@ -279,14 +297,7 @@ fn the_bars_roll_rate_is_their_rate_times_the_square_of_the_twist_per_roll() {
         .as_mut()
         .unwrap()
         .heave_rate = None;
-    let analysis = Analysis::compute(&without, &AnalysisSettings::default());
-    let (mass, elastics, geometry) = ride_inputs(&without, &analysis).expect("ride inputs");
-    let plain = ride_report(
-        &mass,
-        [&elastics[0], &elastics[1]],
-        [&geometry[0], &geometry[1]],
-    )
-    .expect("ride");
+    let plain = ride_of(&without).report;
     assert_eq!(plain.front.roll_rate_springs, ride.front.roll_rate_springs);
     assert_eq!(plain.front.roll_rate_arb, ride.front.roll_rate_arb);
     assert_eq!(plain.front.heave_wheel_rate, 0.0);
@@ -484,14 +495,7 @@ fn a_torsion_bar_on_the_rocker_axis_gives_the_wheel_its_rate_times_the_twist_squ
     // ride model reads).
     let rate_nm_per_deg = 1.5;
     let design = parse_design(&fs_torsion_bar_text(rate_nm_per_deg)).expect("parses");
-    let analysis = Analysis::compute(&design, &AnalysisSettings::default());
-    let (mass, elastics, geometry) = ride_inputs(&design, &analysis).expect("ride inputs");
-    let ride = ride_report(
-        &mass,
-        [&elastics[0], &elastics[1]],
-        [&geometry[0], &geometry[1]],
-    )
-    .expect("ride");
+    let ride = ride_of(&design).report;
     let model = axle(&design, AxlePosition::Front);
     let bump = sweep(&model, Motion::Bump, -0.1, 0.1, 0.1, WC);
     let angle = |s: &SweepStep| s.metrics.left.actuation.rocker.unwrap().angle;
@@ -564,8 +568,12 @@ fn the_olley_preset_sizes_a_torsion_bar_as_a_torsion_bar() {
     use hardpoint::io::ride_preset::{RIDE_PRESETS, parse_ride_preset};
     use hardpoint::ride::{SpringRate, apply_preset};
     let design = parse_design(&fs_torsion_bar_text(1.5)).expect("parses");
-    let analysis = Analysis::compute(&design, &AnalysisSettings::default());
-    let (mass, elastics, geometry) = ride_inputs(&design, &analysis).expect("ride inputs");
+    let Ride {
+        mass,
+        elastics,
+        geometry,
+        ..
+    } = ride_of(&design);
     let (_, text) = RIDE_PRESETS
         .iter()
         .find(|(name, _)| name.contains("formula"))

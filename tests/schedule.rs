@@ -347,4 +347,12 @@ fn a_damaged_schedule_names_the_line_and_column() {
         let error = parse(text).expect_err(text);
         assert!(expected(&error), "{text:?}: {error}");
     }
+    // Windows line ends read as any; a schedule longer than a sweep may be is refused.
+    assert!(parse("travel_mm,rack_mm\r\n1,2\r\n").is_ok());
+    let long = format!("travel_mm\n{}", "1\n".repeat(100_001));
+    let error = parse(&long).expect_err("too long");
+    assert!(
+        matches!(error, ScheduleError::TooMany { line: 100_002 }),
+        "{error}"
+    );
 }

@@ -401,3 +401,63 @@ fn adjustments_the_axle_cannot_take_are_refused_by_name() {
     assert_eq!(err.key.as_deref(), Some("front.setup"), "{err}");
     assert_eq!(err.line, line_of("[front.setup]", &text));
 }
+
+#[test]
+fn any_adjustment_on_a_perturbed_design_is_built_or_refused_and_keeps_the_links() {
+    // 150 random set-ups of ±20 mm on perturbed (±5 mm) saloon and Formula Student fronts:
+    // each is built in or refused with a reason, never a panic, and what is built keeps every
+    // arm's and rod's length (the tie rod's and pushrod's changed by exactly the adjustment).
+    let mut rng = common::Rng(0x5e7u64);
+    let fs = presets()
+        .into_iter()
+        .find(|(n, _)| n.contains("formula"))
+        .unwrap()
+        .1;
+    let (mut built, mut refused) = (0, 0);
+    for k in 0..150 {
+        let base = if k % 2 == 0 { saloon() } else { fs.clone() };
+        let design = rng.perturbed(&base, AxlePosition::Front, 0.005);
+        let before = design.front.as_ref().unwrap();
+        let (tie_rod, shim, pushrod) = (
+            0.02 * rng.symmetric(),
+            0.02 * rng.symmetric(),
+            0.02 * rng.symmetric(),
+        );
+        let result = adjusted(&design, AxlePosition::Front, |s| {
+            s.tie_rod = tie_rod;
+            s.camber_shim = shim;
+            s.pushrod = if k % 2 == 0 { 0.0 } else { pushrod };
+        });
+        let after = match result {
+            Ok(after) => after,
+            Err(e) => {
+                assert!(!e.to_string().is_empty());
+                refused += 1;
+                continue;
+            }
+        };
+        built += 1;
+        use PointId::*;
+        for (a, b, change) in [
+            (LcaFront, LcaOuter, 0.0),
+            (UcaRear, UcaOuter, 0.0),
+            (TierodInner, TierodOuter, tie_rod),
+        ] {
+            assert_near(
+                length(&after, a, b),
+                length(before, a, b) + change,
+                1e-9,
+                &format!("{a}-{b}"),
+            );
+        }
+        if k % 2 == 1 {
+            assert_near(
+                length(&after, PushrodOuter, PushrodInner),
+                length(before, PushrodOuter, PushrodInner) + pushrod,
+                1e-9,
+                "pushrod",
+            );
+        }
+    }
+    assert!(built > 100, "built {built}, refused {refused}");
+}

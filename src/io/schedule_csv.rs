@@ -24,6 +24,9 @@ use crate::units::{MAX_INPUT_MM, MAX_ROLL_DEG, deg_to_rad, mm_to_m};
 pub const SCHEDULE_COLUMNS: [&str; 5] =
     ["travel_mm", "heave_mm", "roll_deg", "rack_mm", "pitch_deg"];
 
+/// The most rows a schedule may have (as a sweep's steps).
+pub const MAX_ROWS: usize = 100_000;
+
 /// A schedule that cannot be read. Lines are 1-based.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ScheduleError {
@@ -31,6 +34,8 @@ pub enum ScheduleError {
     Empty,
     #[error("the schedule has a header and no rows")]
     NoRows,
+    #[error("line {line}: the schedule has more than {MAX_ROWS} rows")]
+    TooMany { line: usize },
     #[error("line {line}: unknown column `{name}` (expected some of {})", SCHEDULE_COLUMNS.join(", "))]
     UnknownColumn { line: usize, name: String },
     #[error("line {line}: column `{name}` appears twice")]
@@ -102,6 +107,9 @@ pub fn parse_schedule(
     let mut rows = Vec::new();
     let mut row_lines = Vec::new();
     for (line, row) in lines {
+        if rows.len() == MAX_ROWS {
+            return Err(ScheduleError::TooMany { line });
+        }
         let fields: Vec<&str> = row.split(',').map(str::trim).collect();
         if fields.len() != columns.len() {
             return Err(ScheduleError::FieldCount {
