@@ -48,22 +48,18 @@ fn range(half: f64, steps: f64) -> SweepRange {
 
 #[test]
 fn the_all_rigid_axle_on_the_rig_is_the_kinematic_sweep() {
-    for (name, design) in presets() {
+    for (name, mut design) in presets() {
         for position in [AxlePosition::Front, AxlePosition::Rear] {
-            if design.axle(position).is_none() {
+            let Some(a) = design.axle_mut(position) else {
                 continue;
-            }
-            let rig = match KcAxle::rigid(&design, position) {
-                // The rig does not model rockers yet, and says so.
-                Err(hardpoint::compliance::KcError::Unsupported { .. })
-                    if design
-                        .axle(position)
-                        .is_some_and(|a| a.hardpoints.get(PointId::PushrodOuter).is_some()) =>
-                {
-                    continue;
-                }
-                other => other.expect("on the rig"),
             };
+            // Springs of a known free length settle the axle off its design position; here
+            // the rig is to start at it, as the sweep does.
+            if let Some(e) = a.elastics.as_mut() {
+                e.spring_free_length = None;
+            }
+            // Rockers, pushrods, bars and heave springs included (the Formula Student car).
+            let rig = KcAxle::rigid(&design, position).expect("on the rig");
             let kc = rig.run(KcTest::Vertical, &range(0.06, 6.0)).expect("runs");
             let kinematic = sweep(
                 &axle(&design, position),
@@ -736,4 +732,169 @@ fn a_top_mount_bushing_makes_the_piston_rod_a_part() {
             .bushing(PointId::StrutTop)
             .is_some()
     );
+}
+
+/// The Formula Student car without springs' free lengths (no preload: the rig's stiffness is
+/// then the springs' alone, with no geometric term from a preload).
+fn formula_student_unloaded() -> Design {
+    let (_, mut design) = presets()
+        .into_iter()
+        .find(|(n, _)| n.contains("formula"))
+        .expect("preset");
+    for position in [AxlePosition::Front, AxlePosition::Rear] {
+        if let Some(e) = design.axle_mut(position).and_then(|a| a.elastics.as_mut()) {
+            e.spring_free_length = None;
+        }
+    }
+    design
+}
+
+#[test]
+fn a_pushrod_car_on_the_rig_has_the_wheel_rate_of_its_spring_and_heave_spring() {
+    // Statics by virtual work, per contact-patch travel z with both pads together: the coil's
+    // rate k through its motion ratio m = −dL/dz, and the heave spring's k_h shared by the two
+    // wheels, k_h m_h² / 2 with m_h = −dL_h/dz; the bar is not twisted. Both ratios here are
+    // central differences of lengths in a kinematic sweep, not the program's rates.
+    let design = formula_student_unloaded();
+    for position in [AxlePosition::Front, AxlePosition::Rear] {
+        let rig = KcAxle::rigid(&design, position).expect("rig with rockers");
+        let kc = rig.run(KcTest::Vertical, &range(1e-4, 1.0)).expect("runs");
+        let force = |k: usize| kc.steps[k].left.vertical_force;
+        let rate = (force(2) - force(0)) / 2e-4;
+        let model = axle(&design, position);
+        let bump = sweep(
+            &model,
+            Motion::Bump,
+            -0.1,
+            0.1,
+            0.1,
+            TravelReference::ContactPatch,
+        );
+        let posed = |k: usize| model.left().posed(&bump.steps[k].state.left);
+        let spring = |k: usize| {
+            let (upper, lower) = posed(k).spring.expect("spring");
+            (upper - lower).length()
+        };
+        let m = (spring(0) - spring(2)) / 2e-4;
+        let a = design.axle(position).expect("axle");
+        let e = a.elastics.expect("elastics");
+        let k = match e.spring {
+            Some(hardpoint::kinematics::SpringSpec::AtSpring(k)) => k,
+            other => panic!("{other:?}"),
+        };
+        let mut expected = k * m * m;
+        if let Some(k_h) = e.heave_rate {
+            // Both heave ends move alike in heave: the spring between them shortens by
+            // twice one end's motion along it.
+            let heave = |k: usize| {
+                let left = posed(k).heave_end.expect("heave end");
+                let right = glam::DVec3::new(left.x, -left.y, left.z);
+                (left - right).length()
+            };
+            let m_h = (heave(0) - heave(2)) / 2e-4;
+            expected += k_h * m_h * m_h / 2.0;
+        }
+        assert!(
+            (rate - expected).abs() < 1e-6 * expected,
+            "{position:?}: the rig's {rate} N/m, by hand {expected} N/m"
+        );
+    }
+}
+
+#[test]
+fn the_heave_spring_adds_nothing_to_the_rigs_roll_stiffness() {
+    let design = formula_student_unloaded();
+    let roll = |d: &Design| {
+        let rig = KcAxle::rigid(d, AxlePosition::Front).expect("rig");
+        let s = rig.run(KcTest::Roll, &range(1e-4, 1.0)).expect("runs");
+        s.steps[1].roll_stiffness.expect("roll test")
+    };
+    let with = roll(&design);
+    let mut stiffer = design.clone();
+    if let Some(e) = stiffer.front.as_mut().and_then(|a| a.elastics.as_mut()) {
+        e.heave_rate = e.heave_rate.map(|k| 10.0 * k);
+    }
+    let ten_times = roll(&stiffer);
+    assert!(
+        (with - ten_times).abs() < 1e-6 * with,
+        "roll stiffness {with} vs {ten_times} with a heave spring ten times stiffer"
+    );
+    // And the rig's roll stiffness is the ride model's springs and bar. The ride model's
+    // rates are per wheel-centre travel, the rig moves the pads: per contact-patch travel they
+    // scale by (dz_wc/dz_cp)², here 1 − 0.8 % (the patch rises against the wheel centre by
+    // R sin γ dγ/dz as the camber changes), read off a contact-patch sweep.
+    let analysis = hardpoint::analysis::Analysis::compute(
+        &design,
+        &hardpoint::analysis::AnalysisSettings::default(),
+    );
+    let (mass, elastics, geometry) =
+        hardpoint::analysis::ride_inputs(&design, &analysis).expect("ride inputs");
+    let ride = hardpoint::ride::ride_report(
+        &mass,
+        [&elastics[0], &elastics[1]],
+        [&geometry[0], &geometry[1]],
+    )
+    .expect("ride");
+    let model = axle(&design, AxlePosition::Front);
+    let bump = sweep(
+        &model,
+        Motion::Bump,
+        -0.1,
+        0.1,
+        0.1,
+        TravelReference::ContactPatch,
+    );
+    let wc = |k: usize| bump.steps[k].metrics.left.wheel_center.z;
+    let per_patch = (wc(2) - wc(0)) / 2e-4;
+    let expected =
+        (ride.front.roll_rate_springs + ride.front.roll_rate_arb) * per_patch * per_patch;
+    assert!(
+        (with - expected).abs() < 1e-3 * expected,
+        "rig {with} N·m/rad, ride model {expected}"
+    );
+}
+
+#[test]
+fn the_rig_settles_a_pushrod_car_where_the_ride_height_solve_puts_it() {
+    // Two independent statics: the set-up's pushrod solve (virtual work through the kinematic
+    // motion ratio) and the rig's equilibrium of the whole mechanism, springs of known free
+    // length carrying the sprung weight from the car's mass. After the solve for a ride
+    // height H the rig's rest position is the wheel at travel −H.
+    let (_, design) = presets()
+        .into_iter()
+        .find(|(n, _)| n.contains("formula"))
+        .expect("preset");
+    for height_mm in [0.0, 6.0] {
+        let (_, solved) = hardpoint::kinematics::setup::solve_ride_height(
+            &design,
+            AxlePosition::Front,
+            height_mm * 1e-3,
+        )
+        .expect("solves");
+        let mut set_up = design.clone();
+        set_up.front = Some(solved);
+        let rig = KcAxle::rigid(&set_up, AxlePosition::Front).expect("rig");
+        let s = rig.run(KcTest::Vertical, &range(1e-3, 1.0)).expect("runs");
+        // The ground (the pad) sits H below the patch's design height: the body H above it.
+        let design_patch = sweep(
+            &axle(&set_up, AxlePosition::Front),
+            Motion::Bump,
+            0.0,
+            0.0,
+            1.0,
+            TravelReference::ContactPatch,
+        )
+        .design_step()
+        .expect("design")
+        .metrics
+        .left
+        .contact_patch
+        .z;
+        let rest = s.steps[1].left.contact_patch.z - design_patch;
+        assert!(
+            (rest + height_mm * 1e-3).abs() < 1e-7,
+            "ride height {height_mm} mm: the rig rests with the ground {} mm off",
+            rest * 1e3
+        );
+    }
 }

@@ -235,8 +235,10 @@ fn the_pushrod_turns_only_the_rocker_and_what_it_carries() {
 fn the_pushrod_solve_makes_the_spring_carry_the_static_load_at_the_ride_height() {
     // By hand: 230 kg sprung, CG 800 mm behind the front axle of a 1550 mm wheelbase: the
     // front carries 750/1550 of it, half a side: W = 230 × 750 / 1550 / 2 × g. The spring then
-    // pushes P = W / MR with MR its shortening per wheel travel (a central difference of its
-    // length, not the program's rate), so its length must be L₀ − P / k.
+    // pushes P = W / MR with MR its shortening per contact-patch travel (the load acts there;
+    // a central difference of its length, not the program's rate), so its length must be
+    // L₀ − P / k, with the patches at travel −H (and the heave spring's share off its free
+    // length, below).
     let design = presets()
         .into_iter()
         .find(|(n, _)| n.contains("formula"))
@@ -259,7 +261,14 @@ fn the_pushrod_solve_makes_the_spring_carry_the_static_load_at_the_ride_height()
         set_up.front = Some(with_field);
         let model = axle(&set_up, AxlePosition::Front);
         let at = -height_mm;
-        let bump = sweep(&model, Motion::Bump, at - 0.01, at + 0.01, 0.01, WC);
+        let bump = sweep(
+            &model,
+            Motion::Bump,
+            at - 0.01,
+            at + 0.01,
+            0.01,
+            TravelReference::ContactPatch,
+        );
         let spring_length = |k: usize| {
             let (upper, lower) = model
                 .left()
@@ -269,7 +278,26 @@ fn the_pushrod_solve_makes_the_spring_carry_the_static_load_at_the_ride_height()
             (upper - lower).length()
         };
         let mr = (spring_length(0) - spring_length(2)) / 2e-5;
-        let needed = free - sprung / mr / 35_000.0;
+        // The heave spring, free at its design length, shares its force off it between the
+        // two wheels: W = P m + F_h m_h / 2 (virtual work over both wheels in heave).
+        let heave_length = |state: &hardpoint::kinematics::AxleState| {
+            let l = model.left().posed(&state.left).heave_end.unwrap();
+            let r = model.right().posed(&state.right).heave_end.unwrap();
+            (l - DVec3::new(r.x, -r.y, r.z)).length()
+        };
+        let design_step = sweep(
+            &model,
+            Motion::Bump,
+            0.0,
+            0.0,
+            1.0,
+            TravelReference::ContactPatch,
+        );
+        let free_heave = heave_length(&design_step.design_step().unwrap().state);
+        let m_h = (heave_length(&bump.steps[0].state) - heave_length(&bump.steps[2].state)) / 2e-5;
+        let k_h = 4_000.0; // [front.heave] rate_n_per_mm = 4
+        let heave_force = k_h * (free_heave - heave_length(&bump.steps[1].state));
+        let needed = free - (sprung - heave_force * m_h / 2.0) / mr / 35_000.0;
         assert_near(
             spring_length(1),
             needed,

@@ -88,6 +88,10 @@ struct Builder<'a> {
     subframe: Option<usize>,
     position: AxlePosition,
     owners: Vec<(Side, PointId, Body)>,
+    /// The static tyre force each spring's preload carries (N).
+    static_load: f64,
+    /// Each corner's rocker part, where the axle has rockers.
+    rockers: Vec<usize>,
 }
 
 impl KcAxle {
@@ -124,6 +128,24 @@ impl KcAxle {
             ..ComplianceSetup::default()
         };
         let compliance = if compliant { &axle.compliance } else { &rigid };
+        // The load the springs carry: the rig's own `static_load_n`, or (to settle springs of
+        // known free length) the sprung weight on the wheel from the car's mass: the static
+        // tyre force less the unsprung weight, which the rig's rigid parts do not feel, so the
+        // rig settles where `setup::solve_ride_height` puts the car.
+        let free_length = axle
+            .elastics
+            .is_some_and(|e| e.spring_free_length.is_some());
+        let static_load = match (axle.compliance.static_load, axle.elastics) {
+            (given, _) if given > 0.0 || !free_length => given,
+            (_, Some(e)) => crate::kinematics::static_tyre_load(
+                &design.vehicle,
+                position,
+                Some(&e),
+                &axle.compliance,
+            )
+            .map_or(0.0, |load| load - e.unsprung_mass * crate::units::G),
+            (_, None) => 0.0,
+        };
         let mut b = Builder {
             system: System::empty(0),
             axle,
@@ -131,6 +153,8 @@ impl KcAxle {
             subframe: None,
             position,
             owners: Vec::new(),
+            static_load,
+            rockers: Vec::new(),
         };
         if let Some(sf) = &compliance.subframe {
             let part = b.part();
@@ -148,14 +172,20 @@ impl KcAxle {
                 }
             }
         }
-        let on_lever_or_link = |m| matches!(m, LowerMount::Rocker | LowerMount::Link(_));
-        if axle.hardpoints.get(PointId::PushrodOuter).is_some()
-            || on_lever_or_link(axle.spring_lower_on)
-            || on_lever_or_link(axle.damper_lower_on)
+        let on_link = |m| matches!(m, LowerMount::Link(_));
+        if on_link(axle.spring_lower_on) || on_link(axle.damper_lower_on) {
+            return Err(KcError::Unsupported {
+                axle: position.name(),
+                what: "a spring or damper on a link",
+            });
+        }
+        if axle
+            .elastics
+            .is_some_and(|e| matches!(e.spring, Some(SpringSpec::TorsionBar(_))))
         {
             return Err(KcError::Unsupported {
                 axle: position.name(),
-                what: "a pushrod and rocker, or a spring or damper on a link",
+                what: "a torsion bar",
             });
         }
         let ratios = motion_ratios(&model);
@@ -165,6 +195,12 @@ impl KcAxle {
             (Side::Right, model.right(), ratios[1]),
         ] {
             wheels.push(b.corner(side, corner, ratio)?);
+        }
+        if let (Some(rate), &[left, right]) = (
+            axle.elastics.and_then(|e| e.heave_rate),
+            b.rockers.as_slice(),
+        ) {
+            b.heave_spring(rate, left, right);
         }
         if let Some(rate) = bar_rate(axle, &model) {
             let [l, r] = [&wheels[0], &wheels[1]];
@@ -197,11 +233,9 @@ impl KcAxle {
             .elastics
             .is_some_and(|e| e.spring_free_length.is_some())
         {
-            settle(&mut system, &wheels, compliance.static_load).map_err(|source| {
-                KcError::Reference {
-                    axle: position.name(),
-                    source,
-                }
+            settle(&mut system, &wheels, static_load).map_err(|source| KcError::Reference {
+                axle: position.name(),
+                source,
             })?;
         }
         Ok(KcAxle {
@@ -450,6 +484,10 @@ impl Builder<'_> {
                 }
             }
         }
+        let rocker = match points.get(PointId::RockerPivot) {
+            Some(_) => Some(self.rocker(side, &points, knuckle, arms)?),
+            None => None,
+        };
         if let (Some(_), Some(elastics), Some((mr_wc, mr_cp))) =
             (corner.spring(), self.axle.elastics, ratio)
             && let Some(spec) = elastics.spring
@@ -459,8 +497,7 @@ impl Builder<'_> {
             let rate = match spec {
                 SpringSpec::AtSpring(k) => Some(k),
                 SpringSpec::AtWheel(k) => (mr_wc.abs() > 1e-6).then(|| k / (mr_wc * mr_wc)),
-                // A torsion bar needs a rocker, which the rig refuses before the build
-                // (`KcError::Unsupported`), and it has no spring points to be here.
+                // Refused before the build (`KcError::Unsupported`); it has no spring points.
                 SpringSpec::TorsionBar(_) => None,
             };
             let (upper, lower) = (at(PointId::SpringUpper), at(PointId::SpringLower));
@@ -468,15 +505,16 @@ impl Builder<'_> {
                 // A free length: the spring's own force at the design length; the rig then
                 // finds where it carries the static load.
                 (Some(free), Some(k)) => k * (free - (upper - lower).length()),
-                _ if mr_cp.abs() > 1e-6 => self.compliance.static_load / mr_cp,
+                _ if mr_cp.abs() > 1e-6 => self.static_load / mr_cp,
                 _ => 0.0,
             };
             let lower_body = match (self.axle.topology, self.axle.spring_lower_on) {
                 (Topology::MacPherson, _) | (_, LowerMount::Knuckle) => Some(knuckle),
                 (_, LowerMount::Lca) => arms[0],
                 (_, LowerMount::Uca) => arms[1],
+                (_, LowerMount::Rocker) => rocker,
                 // Refused before the build (`KcError::Unsupported`).
-                (_, LowerMount::Link(_) | LowerMount::Rocker) => None,
+                (_, LowerMount::Link(_)) => None,
             };
             if let (Some(rate), Some(lower_body)) = (rate, lower_body) {
                 let (upper, lower) = (at(PointId::SpringUpper), at(PointId::SpringLower));
@@ -500,7 +538,8 @@ impl Builder<'_> {
             LowerMount::Knuckle => k,
             LowerMount::Lca => arms[0].map_or(k, Body::Part),
             LowerMount::Uca => arms[1].map_or(k, Body::Part),
-            LowerMount::Link(_) | LowerMount::Rocker => k,
+            LowerMount::Rocker => rocker.map_or(k, Body::Part),
+            LowerMount::Link(_) => k,
         };
         let (spring_lower, damper_lower) = match self.axle.topology {
             Topology::MacPherson => (k, k),
@@ -619,6 +658,105 @@ impl Builder<'_> {
             },
         ));
         Ok(arm)
+    }
+
+    /// The rocker as a part: an ideal hinge to the body about `rocker_pivot`–`rocker_axis`, the
+    /// pushrod a rigid distance from its outer end (on the arm or knuckle `pushrod_on` names)
+    /// to `pushrod_inner` on the rocker. What the rocker carries (spring, damper, drop link,
+    /// heave spring) rides on the part.
+    fn rocker(
+        &mut self,
+        side: Side,
+        points: &Hardpoints,
+        knuckle: usize,
+        arms: [Option<usize>; 2],
+    ) -> Result<usize, KcError> {
+        use PointId::*;
+        let at = |p: PointId| points.get(p).unwrap_or_default();
+        let rocker = self.part();
+        let body = self.side_of(RockerPivot);
+        if self.side_of(RockerAxis) != body {
+            return Err(KcError::SplitHinge {
+                axle: self.position.name(),
+                point: RockerPivot,
+                other: RockerAxis,
+            });
+        }
+        self.system.joints.push(Joint::Hinge {
+            part: rocker,
+            side: body,
+            front: at(RockerPivot),
+            rear: at(RockerAxis),
+        });
+        let driver = match self.axle.actuation.pushrod_on {
+            LowerMount::Lca => arms[0],
+            LowerMount::Uca => arms[1],
+            LowerMount::Knuckle => Some(knuckle),
+            LowerMount::Link(_) | LowerMount::Rocker => None,
+        }
+        .ok_or(KcError::Unsupported {
+            axle: self.position.name(),
+            what: "a pushrod on a part the rig does not build",
+        })?;
+        let (outer, inner) = (at(PushrodOuter), at(PushrodInner));
+        self.system.joints.push(Joint::Rod(
+            Point {
+                body: Body::Part(driver),
+                at: outer,
+            },
+            Point {
+                body: Body::Part(rocker),
+                at: inner,
+            },
+            (inner - outer).length(),
+        ));
+        for (id, owner) in [
+            (RockerPivot, body),
+            (RockerAxis, body),
+            (PushrodOuter, Body::Part(driver)),
+            (PushrodInner, Body::Part(rocker)),
+            (HeaveLeft, Body::Part(rocker)),
+        ] {
+            if points.get(id).is_some() {
+                self.owners.push((side, id, owner));
+            }
+        }
+        if self.axle.actuation.arb_link_on == LowerMount::Rocker
+            && points.get(ArbLinkLower).is_some()
+        {
+            self.owners.push((side, ArbLinkLower, Body::Part(rocker)));
+        }
+        self.rockers.push(rocker);
+        Ok(rocker)
+    }
+
+    /// The heave spring between the two rockers' `heave_left` / `heave_right` (vehicle frame,
+    /// default the mirror of `heave_left`): no preload, its design length its free length.
+    fn heave_spring(&mut self, rate: f64, left: usize, right: usize) {
+        let points = &self.axle.hardpoints;
+        let (Some(l), Some(r)) = (
+            points.get(PointId::HeaveLeft),
+            points.get(PointId::HeaveRight).or_else(|| {
+                points
+                    .get(PointId::HeaveLeft)
+                    .map(|p| to_side(Side::Right, p))
+            }),
+        ) else {
+            return;
+        };
+        self.system.springs.push(Spring {
+            upper: Point {
+                body: Body::Part(left),
+                at: l,
+            },
+            lower: Point {
+                body: Body::Part(right),
+                at: r,
+            },
+            rate,
+            preload: 0.0,
+            length: (l - r).length(),
+        });
     }
 
     /// A two-ended link (tie rod, five-link rod): a rigid distance when both ends are ideal,

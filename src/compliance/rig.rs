@@ -444,6 +444,12 @@ impl KcAxle {
             .chain([center])
             .collect();
         let pair = |upper: PointId, lower: PointId| Some((at(upper)?, at(lower)?));
+        let owner = |id: PointId| {
+            self.owners
+                .iter()
+                .find(|(side, point, _)| *side == rig.side && *point == id)
+                .map(|(_, _, body)| *body)
+        };
         PosedCorner {
             links,
             knuckle_points,
@@ -455,8 +461,23 @@ impl KcAxle {
             spring: pair(PointId::SpringUpper, PointId::SpringLower),
             damper: pair(PointId::DamperUpper, PointId::DamperLower)
                 .or_else(|| pair(PointId::StrutTop, PointId::StrutLower)),
-            pushrod: None,
-            rocker: None,
+            pushrod: pair(PointId::PushrodOuter, PointId::PushrodInner),
+            // The rocker: its pivot axis and what it carries, where they now are.
+            rocker: pair(PointId::RockerPivot, PointId::RockerAxis).map(|axis| {
+                crate::kinematics::PosedLever {
+                    axis,
+                    carried: [
+                        PointId::PushrodInner,
+                        PointId::SpringLower,
+                        PointId::DamperLower,
+                        PointId::HeaveLeft,
+                    ]
+                    .into_iter()
+                    .filter(|id| owner(*id) == owner(PointId::PushrodInner))
+                    .filter_map(at)
+                    .collect(),
+                }
+            }),
             drop_link: None,
             bar: None,
             shaft: pair(PointId::CvInner, PointId::CvOuter),

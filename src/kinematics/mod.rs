@@ -44,7 +44,7 @@ pub use design::{
 pub use metrics::{CornerMetrics, Metric, Undefined};
 pub use points::{Mounting, Part, PointId};
 pub use pose::{Pose, Twist};
-pub use posed::{LinkKind, PosedCorner, PosedPoint};
+pub use posed::{LinkKind, PosedCorner, PosedLever, PosedPoint};
 pub use solver::{Constraint, CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
 pub use sweep::{
     AxleInputs, Motion, PoseError, RangeError, Schedule, ScheduleFailure, Sweep, SweepError,

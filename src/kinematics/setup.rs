@@ -206,11 +206,15 @@ pub fn solve_camber(
 /// body `height` (m, + = up) above its design position, and the axle with it set.
 ///
 /// Statics by virtual work: the sprung load at the wheel W = F − m_u g (F the static tyre force,
-/// [`static_tyre_load`]) is carried by the spring's force P = W / MR (MR = the spring's
-/// shortening per wheel travel at that pose), so its length there must be L₀ − P / k (k its
-/// rate, L₀ its free length). The wheels sit at travel −height; the pushrod's length moves the
-/// rocker, so the spring's length, at that pose: the secant method finds where the two agree.
-/// The heave spring and the bar carry no preload.
+/// [`static_tyre_load`]) acts at the contact patch and is carried by the spring's force
+/// P = W / MR (MR = the spring's shortening per contact-patch travel at that pose, so
+/// W δz_cp = P δ(−L)), so its length there must be L₀ − P / k (k its rate, L₀ its free
+/// length). Ride height is the body's height over the ground, so the contact patches sit at
+/// travel −height; the pushrod's length moves the rocker, so the spring's length, at that
+/// pose: the secant method finds where the two agree. A heave spring is free at its length at
+/// the design position (no preload there, as on the K&C rig); off it, its force F_h is shared
+/// by the two wheels, W = P MR + F_h MR_h / 2 (MR_h its shortening per wheel travel in heave).
+/// The bar is not twisted in heave.
 ///
 /// # Errors
 /// [`SetupError::RideHeightData`] without a spring of known rate and free length on a rocker
@@ -252,14 +256,39 @@ pub fn solve_ride_height(
     let residual = |axle: &AxleDesign| -> Result<f64, SetupError> {
         let model = AxleModel::from_design(design, position, axle)
             .map_err(|e| SetupError::Model(e.to_string()))?;
-        let step = model
-            .solve_at(
-                Motion::Bump,
-                -height,
-                TravelReference::WheelCentre,
-                &options,
-            )
-            .map_err(|e| SetupError::Unreachable(e.to_string()))?;
+        let at = |travel: f64| {
+            model
+                .solve_at(
+                    Motion::Bump,
+                    travel,
+                    TravelReference::ContactPatch,
+                    &options,
+                )
+                .map_err(|e| SetupError::Unreachable(e.to_string()))
+        };
+        let step = at(-height)?;
+        // The heave spring's length between the two rockers (the right corner is solved in
+        // its own left frame: its end mirrored back), and its force off its free length.
+        let heave_length = |step: &super::sweep::SweepStep| {
+            let left = model.left().posed(&step.state.left).heave_end?;
+            let right = model.right().posed(&step.state.right).heave_end?;
+            Some((left - DVec3::new(right.x, -right.y, right.z)).length())
+        };
+        let heave_share = match elastics.heave_rate {
+            Some(k_h) if height != 0.0 => {
+                let free = heave_length(&at(0.0)?);
+                let (Some(free), Some(now)) = (free, heave_length(&step)) else {
+                    return Err(SetupError::RideHeightData("the heave spring's ends"));
+                };
+                let ratio = step
+                    .metrics
+                    .axle
+                    .heave_motion_ratio
+                    .map_err(|u| SetupError::Unreachable(format!("heave motion ratio: {u}")))?;
+                k_h * (free - now) * ratio / 2.0
+            }
+            _ => 0.0,
+        };
         let mr = step
             .metrics
             .left
@@ -275,7 +304,7 @@ pub fn solve_ride_height(
             SpringSpec::AtWheel(k) => k / (mr * mr),
             SpringSpec::TorsionBar(_) => unreachable!("refused above"),
         };
-        let needed = free - sprung / mr / rate;
+        let needed = free - (sprung - heave_share) / mr / rate;
         Ok((upper - lower).length() - needed)
     };
     let start = axle.setup.pushrod;
