@@ -7,7 +7,7 @@
 use eframe::egui;
 use egui_plot::{Line, LineStyle, Plot, PlotPoints};
 
-use super::plot_axes::{Stroke, auto_colour, legend_row, with_axes};
+use super::plot_axes::{Stroke, auto_colour, legend_row, with_axes, with_min_y_span};
 
 use super::state::KcTestChoice;
 use super::{Command, Shown, ViewState};
@@ -103,7 +103,9 @@ pub fn kc_ui(
                     READINGS[1],
                     READINGS[view.ui.kc_reading.min(5)],
                 ] {
-                    with_axes(Plot::new(("kc", name)), true)
+                    // Readings in deg, mm or N: a span under a thousandth is rounding.
+                    let compliant = series(&figures.compliant, reading);
+                    with_min_y_span(with_axes(Plot::new(("kc", name)), true), &compliant, 1e-3)
                         .width(width)
                         .height(170.0)
                         .x_axis_label(figures.test.load_column())
@@ -111,12 +113,9 @@ pub fn kc_ui(
                         .allow_scroll(false)
                         .show(ui, |plot| {
                             plot.line(
-                                Line::new(
-                                    "with bushings",
-                                    PlotPoints::from(series(&figures.compliant, reading)),
-                                )
-                                .color(auto_colour(0))
-                                .width(2.0),
+                                Line::new("with bushings", PlotPoints::from(compliant.clone()))
+                                    .color(auto_colour(0))
+                                    .width(2.0),
                             );
                             plot.line(
                                 Line::new(

@@ -45,6 +45,25 @@ pub(crate) fn tick_label(mark: GridMark) -> String {
     tick_text(mark.value, mark.step_size)
 }
 
+/// `plot` showing at least `min_span` of y around the middle of `points`: a reading that is
+/// constant but for solver rounding (1e-11 deg of toe on an all-rigid axle) draws flat, not as
+/// noise blown up to the plot's height.
+pub(crate) fn with_min_y_span<'a>(plot: Plot<'a>, points: &[[f64; 2]], min_span: f64) -> Plot<'a> {
+    let (lo, hi) = points
+        .iter()
+        .map(|p| p[1])
+        .filter(|y| y.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+            (lo.min(y), hi.max(y))
+        });
+    if lo > hi || hi - lo >= min_span {
+        return plot;
+    }
+    let mid = 0.5 * (lo + hi);
+    plot.include_y(mid - 0.5 * min_span)
+        .include_y(mid + 0.5 * min_span)
+}
+
 /// A plot with the shared axes: 1-2-5 ticks on both (or on y only, for a log-frequency x
 /// that keeps its own marks), labelled.
 pub(crate) fn with_axes(plot: Plot<'_>, linear_x: bool) -> Plot<'_> {
