@@ -898,3 +898,21 @@ fn the_rig_settles_a_pushrod_car_where_the_ride_height_solve_puts_it() {
         );
     }
 }
+
+#[test]
+fn a_torsion_bar_is_refused_on_the_rig_by_name() {
+    let mut design = formula_student_unloaded();
+    let front = design.front.as_mut().expect("front");
+    front.hardpoints.remove(PointId::SpringLower);
+    front.hardpoints.remove(PointId::SpringUpper);
+    if let Some(e) = front.elastics.as_mut() {
+        e.spring = Some(hardpoint::kinematics::SpringSpec::TorsionBar(80.0));
+    }
+    let err = KcAxle::rigid(&design, AxlePosition::Front).expect_err("refused");
+    assert!(
+        matches!(err, hardpoint::compliance::KcError::Unsupported { what, .. } if what.contains("torsion bar")),
+        "{err}"
+    );
+    // The rear, a pullrod with its coil-over, builds.
+    KcAxle::rigid(&design, AxlePosition::Rear).expect("pullrod rear on the rig");
+}
