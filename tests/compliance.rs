@@ -601,20 +601,11 @@ fn a_spring_with_a_free_length_settles_the_axle_where_it_carries_the_static_load
         _ => panic!("a spring rate"),
     };
     let model = axle(&design, AxlePosition::Front);
-    let mr = sweep(
-        &model,
-        Motion::Bump,
-        0.0,
-        0.0,
-        1.0,
-        TravelReference::ContactPatch,
-    )
-    .design_step()
-    .expect("design")
-    .metrics
-    .left
-    .spring_motion_ratio
-    .expect("motion ratio");
+    let mr = common::design_step(&model, TravelReference::ContactPatch)
+        .metrics
+        .left
+        .spring_motion_ratio
+        .expect("motion ratio");
     let free = (upper - lower).length() + load / mr / k;
     let mut with_free = design.clone();
     with_free
@@ -876,16 +867,10 @@ fn the_rig_settles_a_pushrod_car_where_the_ride_height_solve_puts_it() {
         let rig = KcAxle::rigid(&set_up, AxlePosition::Front).expect("rig");
         let s = rig.run(KcTest::Vertical, &range(1e-3, 1.0)).expect("runs");
         // The ground (the pad) sits H below the patch's design height: the body H above it.
-        let design_patch = sweep(
+        let design_patch = common::design_step(
             &axle(&set_up, AxlePosition::Front),
-            Motion::Bump,
-            0.0,
-            0.0,
-            1.0,
             TravelReference::ContactPatch,
         )
-        .design_step()
-        .expect("design")
         .metrics
         .left
         .contact_patch

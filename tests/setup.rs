@@ -285,15 +285,8 @@ fn the_pushrod_solve_makes_the_spring_carry_the_static_load_at_the_ride_height()
             let r = model.right().posed(&state.right).heave_end.unwrap();
             (l - DVec3::new(r.x, -r.y, r.z)).length()
         };
-        let design_step = sweep(
-            &model,
-            Motion::Bump,
-            0.0,
-            0.0,
-            1.0,
-            TravelReference::ContactPatch,
-        );
-        let free_heave = heave_length(&design_step.design_step().unwrap().state);
+        let free_heave =
+            heave_length(&common::design_step(&model, TravelReference::ContactPatch).state);
         let m_h = (heave_length(&bump.steps[0].state) - heave_length(&bump.steps[2].state)) / 2e-5;
         let k_h = 4_000.0; // [front.heave] rate_n_per_mm = 4
         let heave_force = k_h * (free_heave - heave_length(&bump.steps[1].state));

@@ -88,6 +88,16 @@ pub fn sweep(
     try_sweep(model, motion, from, to, step, reference).expect("sweep starts")
 }
 
+/// The design-position step (a sweep of no travel) with travel measured at `reference`.
+pub fn design_step(
+    model: &AxleModel,
+    reference: TravelReference,
+) -> hardpoint::kinematics::SweepStep {
+    *sweep(model, Motion::Bump, 0.0, 0.0, 1.0, reference)
+        .design_step()
+        .expect("the design position")
+}
+
 /// [`sweep`], or why it could not start (a design position that is singular).
 pub fn try_sweep(
     model: &AxleModel,
