@@ -142,6 +142,17 @@ fn kc(c: &mut Criterion) {
     c.bench_function("kc/gradients/saloon_subframe_front", |b| {
         b.iter(|| gradients(black_box(&design), AxlePosition::Front))
     });
+    // Rockers on hinges, pushrods, the heave spring; springs settled by their free lengths.
+    let fs = preset("formula_student")
+        .expect("preset exists")
+        .expect("preset parses");
+    c.bench_function("kc/build_and_vertical_61/formula_student_front", |b| {
+        b.iter(|| {
+            let rig = KcAxle::from_design(black_box(&fs), AxlePosition::Front).expect("rig");
+            rig.run(KcTest::Vertical, &KcTest::Vertical.default_range())
+                .expect("runs")
+        })
+    });
 }
 
 /// A 61-row test schedule (travel with rack, paired by index), and building an axle model with
