@@ -76,20 +76,6 @@ impl Motion {
         }
     }
 
-    /// d(corner input)/d(sweep input) of each corner at sweep input `value` (see
-    /// [`Motion::corner_inputs`]): roll's travel z = (t/2) tan φ has dz/dφ = (t/2)/cos²φ.
-    fn corner_input_rates(self, value: f64, track: f64) -> (CornerInput, CornerInput) {
-        let (travel_left, travel_right, rack) = match self {
-            Motion::Bump => (1.0, 1.0, 0.0),
-            Motion::Roll => {
-                let dz = 0.5 * track / value.cos().powi(2);
-                (-dz, dz, 0.0)
-            }
-            Motion::Steer => (0.0, 0.0, 1.0),
-        };
-        mirrored_pair(travel_left, travel_right, rack)
-    }
-
     /// A lock position in its edge unit, to the precision continuation locates it
     /// ([`SolveOptions::lock_tolerance`], 1e-7 m or rad).
     pub(crate) fn describe_lock(self, value: f64) -> String {
@@ -100,23 +86,20 @@ impl Motion {
         }
     }
 
-    /// Each corner's input (in its own left frame) at sweep input `value`, on top of `base`.
-    /// The right corner is solved mirrored, so rack travel toward +Y is −Y in its frame.
-    fn corner_inputs(
-        self,
-        value: f64,
-        track: f64,
-        base: CornerInput,
-    ) -> (CornerInput, CornerInput) {
-        let (travel_left, travel_right, rack) = match self {
-            Motion::Bump => (base.travel + value, base.travel + value, base.rack),
-            Motion::Roll => {
-                let z = 0.5 * track * value.tan();
-                (base.travel - z, base.travel + z, base.rack)
-            }
-            Motion::Steer => (base.travel, base.travel, base.rack + value),
+    /// The axle's inputs at sweep input `value` on top of `base` (parallel travel and rack):
+    /// the corners' inputs are then [`AxleInputs`]'s, z = travel ∓ (t/2) tan φ.
+    fn axle_inputs(self, value: f64, base: CornerInput) -> AxleInputs {
+        let (travel, roll, rack) = match self {
+            Motion::Bump => (base.travel + value, 0.0, base.rack),
+            Motion::Roll => (base.travel, value, base.rack),
+            Motion::Steer => (base.travel, 0.0, base.rack + value),
         };
-        mirrored_pair(travel_left, travel_right, rack)
+        AxleInputs { travel, roll, rack }
+    }
+
+    /// The direction its input moves the axle's inputs in (per unit of sweep input).
+    fn direction(self) -> AxleInputs {
+        self.axle_inputs(1.0, CornerInput::default())
     }
 }
 
@@ -152,6 +135,22 @@ impl AxleInputs {
         mirrored_pair(self.travel - z, self.travel + z, self.rack)
     }
 
+    /// d(corner input)/du of each corner where the inputs move along `direction` per unit of
+    /// u: the chain rule through z = travel ∓ (t/2) tan φ, dz/du = d_travel ∓ (t/2) d_φ / cos²φ.
+    fn corner_rates(self, direction: AxleInputs, track: f64) -> (CornerInput, CornerInput) {
+        let dz = 0.5 * track * direction.roll / self.roll.cos().powi(2);
+        mirrored_pair(direction.travel - dz, direction.travel + dz, direction.rack)
+    }
+
+    /// `to − self`, per input.
+    fn towards(self, to: AxleInputs) -> AxleInputs {
+        AxleInputs {
+            travel: to.travel - self.travel,
+            roll: to.roll - self.roll,
+            rack: to.rack - self.rack,
+        }
+    }
+
     /// The inputs a fraction `u` of the way from `self` to `to`.
     fn lerp(self, to: AxleInputs, u: f64) -> AxleInputs {
         AxleInputs {
@@ -181,26 +180,23 @@ enum Path {
 }
 
 impl Path {
-    /// Each corner's input at path parameter `at`.
-    fn corner_inputs(self, at: f64, track: f64) -> (CornerInput, CornerInput) {
+    /// The axle's inputs at path parameter `at`, and the direction they move in there.
+    fn at(self, at: f64) -> (AxleInputs, AxleInputs) {
         match self {
-            Path::Motion { motion, base } => motion.corner_inputs(at, track, base),
-            Path::Segment { from, to } => from.lerp(to, at).corner_inputs(track),
+            Path::Motion { motion, base } => (motion.axle_inputs(at, base), motion.direction()),
+            Path::Segment { from, to } => (from.lerp(to, at), from.towards(to)),
         }
     }
 
-    /// d(corner input)/d(path parameter) at `at`: on a segment the chain rule through
-    /// z = travel ∓ (t/2) tan φ, so dz/du = Δtravel ∓ (t/2) Δφ / cos²φ.
+    /// Each corner's input at path parameter `at`.
+    fn corner_inputs(self, at: f64, track: f64) -> (CornerInput, CornerInput) {
+        self.at(at).0.corner_inputs(track)
+    }
+
+    /// d(corner input)/d(path parameter) at `at`.
     fn corner_input_rates(self, at: f64, track: f64) -> (CornerInput, CornerInput) {
-        match self {
-            Path::Motion { motion, .. } => motion.corner_input_rates(at, track),
-            Path::Segment { from, to } => {
-                let roll = from.lerp(to, at).roll;
-                let dz = 0.5 * track * (to.roll - from.roll) / roll.cos().powi(2);
-                let travel = to.travel - from.travel;
-                mirrored_pair(travel - dz, travel + dz, to.rack - from.rack)
-            }
-        }
+        let (inputs, direction) = self.at(at);
+        inputs.corner_rates(direction, track)
     }
 }
 
