@@ -17,7 +17,9 @@
 //! `heave_mm` are the same input for one axle: a file gives one of them. A missing column is
 //! 0 on every row.
 
-use crate::kinematics::{AxleInputs, AxlePosition, Schedule};
+/// The solved schedule as CSV is the sweep CSV's, led by the rows' inputs.
+pub use super::sweep_csv::write_schedule_csv;
+use crate::kinematics::{AxleInputs, AxlePosition};
 use crate::units::{MAX_INPUT_MM, MAX_ROLL_DEG, deg_to_rad, mm_to_m};
 
 /// The columns a schedule may have.
@@ -156,16 +158,4 @@ pub fn parse_schedule(
         return Err(ScheduleError::NoRows);
     }
     Ok((rows, row_lines))
-}
-
-/// A solved schedule as CSV: the axle's inputs first (`row` 1-based, `travel_mm`, `roll_deg`,
-/// `rack_mm`: pitch and heave resolved into this axle's travel), then the wheel and axle
-/// columns of [`super::sweep_csv::write_sweep_csv`] (no motion-specific columns: a schedule
-/// mixes motions), then `undefined`.
-pub fn write_schedule_csv(
-    schedule: &Schedule,
-    track: f64,
-    convention: super::convention::Convention,
-) -> String {
-    super::sweep_csv::write_schedule_rows(schedule, track, convention)
 }

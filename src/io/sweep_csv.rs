@@ -31,8 +31,13 @@ fn input_value(motion: Motion, input: f64) -> f64 {
 
 /// The header: every column name, in order.
 pub(crate) fn sweep_columns(motion: Motion, steps: &[SweepStep]) -> Vec<String> {
+    columns(Lead::Input(motion), steps)
+}
+
+/// The header of a table whose rows start with `lead`'s fields.
+fn columns(lead: Lead, steps: &[SweepStep]) -> Vec<String> {
     let wheel = scope(Scope::Wheel, steps);
-    let mut names = vec![motion.input_column().to_owned()];
+    let mut names: Vec<String> = lead.columns().iter().map(|c| (*c).to_owned()).collect();
     names.extend(wheel.iter().map(|m| m.column().to_owned()));
     names.extend(wheel.iter().map(|m| format!("right_{}", m.column())));
     names.extend(
@@ -40,7 +45,7 @@ pub(crate) fn sweep_columns(motion: Motion, steps: &[SweepStep]) -> Vec<String> 
             .iter()
             .map(|m| m.column().to_owned()),
     );
-    for m in motion_metrics(motion, steps) {
+    for m in lead.motion_metrics(steps) {
         names.push(m.column().to_owned());
         if m.scope() == Scope::Roll {
             names.push(format!("right_{}", m.column()));
@@ -189,37 +194,40 @@ enum Lead<'a> {
     Schedule(&'a [AxleInputs]),
 }
 
-/// A solved schedule as CSV (see [`super::schedule_csv::write_schedule_csv`]).
-pub(crate) fn write_schedule_rows(
-    schedule: &Schedule,
-    track: f64,
-    convention: Convention,
-) -> String {
+impl Lead<'_> {
+    /// The names of the first fields.
+    fn columns(self) -> Vec<&'static str> {
+        match self {
+            Lead::Input(motion) => vec![motion.input_column()],
+            Lead::Schedule(_) => vec!["row", "travel_mm", "roll_deg", "rack_mm"],
+        }
+    }
+
+    /// The motion's own metrics; none for a schedule, which mixes motions.
+    fn motion_metrics(self, steps: &[SweepStep]) -> Vec<MetricId> {
+        match self {
+            Lead::Input(motion) => motion_metrics(motion, steps),
+            Lead::Schedule(_) => Vec::new(),
+        }
+    }
+}
+
+/// A solved schedule as CSV: the axle's inputs first (`row` 1-based, `travel_mm`,
+/// `roll_deg`, `rack_mm`: pitch and heave resolved into this axle's travel), then the wheel
+/// and axle columns of [`write_sweep_csv`] (no motion-specific columns: a schedule mixes
+/// motions), then `undefined`. Other than ISO 8855, a first line `# convention: …` says so.
+pub fn write_schedule_csv(schedule: &Schedule, track: f64, convention: Convention) -> String {
     let mut out = String::new();
     if convention != Convention::Iso {
         out.push_str(&format!("# {}\n", convention.stamp()));
     }
-    let wheel = scope(Scope::Wheel, &schedule.steps);
-    let mut names = vec![
-        "row".to_owned(),
-        "travel_mm".to_owned(),
-        "roll_deg".to_owned(),
-        "rack_mm".to_owned(),
-    ];
-    names.extend(wheel.iter().map(|m| m.column().to_owned()));
-    names.extend(wheel.iter().map(|m| format!("right_{}", m.column())));
-    names.extend(
-        scope(Scope::Axle, &schedule.steps)
-            .iter()
-            .map(|m| m.column().to_owned()),
-    );
-    names.push("undefined".into());
-    out.push_str(&names.join(","));
+    let lead = Lead::Schedule(&schedule.inputs);
+    out.push_str(&columns(lead, &schedule.steps).join(","));
     out.push('\n');
     out.push_str(&format_rows(
         &schedule.steps,
         &schedule.steps,
-        Lead::Schedule(&schedule.inputs),
+        lead,
         track,
         convention,
     ));
@@ -244,10 +252,7 @@ fn format_rows(
     };
     let wheel_metrics = scope(Scope::Wheel, all);
     let axle_metrics = scope(Scope::Axle, all);
-    let motion_metrics = match lead {
-        Lead::Input(motion) => motion_metrics(motion, all),
-        Lead::Schedule(_) => Vec::new(),
-    };
+    let motion_metrics = lead.motion_metrics(all);
     let mut out = String::with_capacity(steps.len() * 1280);
     let mut undefined = String::new();
     let mut number = zmij::Buffer::new();
