@@ -137,13 +137,13 @@ impl KcAxle {
             .is_some_and(|e| e.spring_free_length.is_some());
         let static_load = match (axle.compliance.static_load, axle.elastics) {
             (given, _) if given > 0.0 || !free_length => given,
-            (_, Some(e)) => crate::kinematics::static_tyre_load(
+            (_, Some(e)) => crate::kinematics::sprung_wheel_load(
                 &design.vehicle,
                 position,
-                Some(&e),
+                &e,
                 &axle.compliance,
             )
-            .map_or(0.0, |load| load - e.unsprung_mass * crate::units::G),
+            .unwrap_or(0.0),
             (_, None) => 0.0,
         };
         let mut b = Builder {

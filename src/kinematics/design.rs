@@ -307,6 +307,18 @@ pub fn static_tyre_load(
         .then_some((0.5 * mass.mass * share + unsprung) * crate::units::G)
 }
 
+/// The sprung weight on one wheel (N): its static tyre force ([`static_tyre_load`]) less its
+/// unsprung weight, what the corner spring carries at rest.
+pub fn sprung_wheel_load(
+    vehicle: &Vehicle,
+    position: AxlePosition,
+    elastics: &ElasticSetup,
+    compliance: &ComplianceSetup,
+) -> Option<f64> {
+    static_tyre_load(vehicle, position, Some(elastics), compliance)
+        .map(|load| load - elastics.unsprung_mass * crate::units::G)
+}
+
 /// A tyre's size as its sidewall gives it (SI: m).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum TyreSize {

@@ -39,7 +39,7 @@ pub use design::{
     BarSpec, Brakes, BushingForm, BushingSpec, ComplianceSetup, DamperSpec, Design, Drive,
     ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec,
     SetupAdjustments, SpringSpec, SubframeSpec, Topology, TyreSize, Vehicle, WheelSetup,
-    static_tyre_load,
+    sprung_wheel_load, static_tyre_load,
 };
 pub use metrics::{CornerMetrics, Metric, Undefined};
 pub use points::{Mounting, Part, PointId};

@@ -21,7 +21,7 @@ use glam::DVec3;
 use super::axle::AxleModel;
 use super::corner::CornerModel;
 use super::design::{
-    AxleDesign, AxlePosition, Design, SetupAdjustments, SpringSpec, static_tyre_load,
+    AxleDesign, AxlePosition, Design, SetupAdjustments, SpringSpec, sprung_wheel_load,
 };
 use super::points::PointId;
 use super::solver::{SolveOptions, TravelReference};
@@ -123,7 +123,8 @@ pub fn baked(axle: &AxleDesign) -> Result<Cow<'_, AxleDesign>, SetupError> {
     Ok(Cow::Owned(out))
 }
 
-/// `design`'s axle at `position` with `change` made to its adjustments, checked to build.
+/// `design`'s axle at `position` with `change` made to its adjustments (each solve builds it
+/// in once, with [`baked`]).
 fn with_setup(
     design: &Design,
     position: AxlePosition,
@@ -139,7 +140,6 @@ fn with_setup(
         });
     }
     change(&mut axle.setup);
-    baked(&axle)?;
     Ok(axle)
 }
 
@@ -205,8 +205,8 @@ pub fn solve_camber(
 /// The pushrod length change (m) at which the corner springs carry the static load with the
 /// body `height` (m, + = up) above its design position, and the axle with it set.
 ///
-/// Statics by virtual work: the sprung load at the wheel W = F − m_u g (F the static tyre force,
-/// [`static_tyre_load`]) acts at the contact patch and is carried by the spring's force
+/// Statics by virtual work: the sprung load at the wheel W = F − m_u g (F the static tyre force:
+/// [`sprung_wheel_load`]) acts at the contact patch and is carried by the spring's force
 /// P = W / MR (MR = the spring's shortening per contact-patch travel at that pose, so
 /// W δz_cp = P δ(−L)), so its length there must be L₀ − P / k (k its rate, L₀ its free
 /// length). Ride height is the body's height over the ground, so the contact patches sit at
@@ -244,17 +244,18 @@ pub fn solve_ride_height(
         .ok_or(SetupError::RideHeightData(
             "the spring's free length ([spring] free_length_mm)",
         ))?;
-    let load = static_tyre_load(&design.vehicle, position, Some(&elastics), &axle.compliance)
-        .ok_or(SetupError::RideHeightData(
+    let sprung = sprung_wheel_load(&design.vehicle, position, &elastics, &axle.compliance).ok_or(
+        SetupError::RideHeightData(
             "the static load (vehicle.mass_kg and cg_x_mm, or kc.static_load_n)",
-        ))?;
-    let sprung = load - elastics.unsprung_mass * crate::units::G;
+        ),
+    )?;
     if axle.hardpoints.get(PointId::RockerPivot).is_none() {
         return Err(SetupError::NoPushrod);
     }
     let options = SolveOptions::default();
     let residual = |axle: &AxleDesign| -> Result<f64, SetupError> {
-        let model = AxleModel::from_design(design, position, axle)
+        let set_up = baked(axle)?;
+        let model = AxleModel::from_design(design, position, &set_up)
             .map_err(|e| SetupError::Model(e.to_string()))?;
         let at = |travel: f64| {
             model
