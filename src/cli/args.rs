@@ -131,6 +131,16 @@ pub enum ReferenceChoice {
     ContactPatch,
 }
 
+impl ReferenceChoice {
+    pub fn reference(self) -> crate::kinematics::TravelReference {
+        use crate::kinematics::TravelReference;
+        match self {
+            ReferenceChoice::WheelCentre => TravelReference::WheelCentre,
+            ReferenceChoice::ContactPatch => TravelReference::ContactPatch,
+        }
+    }
+}
+
 #[derive(Debug, Args)]
 pub struct SweepArgs {
     #[command(flatten)]

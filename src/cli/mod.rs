@@ -13,7 +13,7 @@ use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
-use args::{AxleChoice, AxlesChoice, Command, MotionChoice, ReferenceChoice, ShowChoice};
+use args::{AxleChoice, AxlesChoice, Command, MotionChoice, ShowChoice};
 
 use crate::io::files::{self, FileError};
 use crate::io::{self, DesignError, TableError};
@@ -255,10 +255,7 @@ fn schedule(
     position: AxlePosition,
     file: &Path,
 ) -> Result<Outcome, CliError> {
-    let reference = match a.travel_reference {
-        ReferenceChoice::WheelCentre => TravelReference::WheelCentre,
-        ReferenceChoice::ContactPatch => TravelReference::ContactPatch,
-    };
+    let reference = a.travel_reference.reference();
     let text = files::read_text(file)?;
     let (rows, lines) = io::schedule_csv::parse_schedule(&text, position, design.vehicle.wheelbase)
         .map_err(|source| CliError::Schedule {
@@ -303,10 +300,7 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
         MotionChoice::Roll => Motion::Roll,
         MotionChoice::Steer => Motion::Steer,
     };
-    let reference = match a.travel_reference {
-        ReferenceChoice::WheelCentre => TravelReference::WheelCentre,
-        ReferenceChoice::ContactPatch => TravelReference::ContactPatch,
-    };
+    let reference = a.travel_reference.reference();
     let (default_from, default_to, default_step) = match motion {
         Motion::Bump => (-80.0, 80.0, 1.0),
         Motion::Roll => (-3.0, 3.0, 0.1),
