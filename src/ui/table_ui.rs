@@ -153,52 +153,48 @@ fn setup_ui(
     }
     ui.label("The whole axle, at its ride height; one undo step:");
     let (toe, camber, height) = &mut view.setup_targets;
-    ui.horizontal(|ui| {
-        let label = ui.label("static toe (deg)");
-        ui.add(
-            egui::DragValue::new(toe)
-                .speed(0.01)
-                .fixed_decimals(3)
-                .range(-10.0..=10.0),
-        )
-        .labelled_by(label.id);
-        if ui.button("Set toe by the tie rod").clicked() {
-            commands.push(Command::SetUp {
-                axle: position,
-                target: SetUpTarget::Toe(toe.to_radians()),
-            });
-        }
-    });
-    ui.horizontal(|ui| {
-        let label = ui.label("static camber (deg)");
-        ui.add(
-            egui::DragValue::new(camber)
-                .speed(0.01)
-                .fixed_decimals(3)
-                .range(-10.0..=10.0),
-        )
-        .labelled_by(label.id);
-        if ui.button("Set camber by shims").clicked() {
-            commands.push(Command::SetUp {
-                axle: position,
-                target: SetUpTarget::Camber(camber.to_radians()),
-            });
-        }
-    });
-    ui.horizontal(|ui| {
-        let label = ui.label("ride height (mm, + = up)");
-        ui.add(
-            egui::DragValue::new(height)
-                .speed(0.1)
-                .fixed_decimals(1)
-                .range(-100.0..=100.0),
-        )
-        .labelled_by(label.id);
-        if ui.button("Set ride height by the pushrod").clicked() {
-            commands.push(Command::SetUp {
-                axle: position,
-                target: SetUpTarget::RideHeight(*height * 1e-3),
-            });
-        }
-    });
+    let rows = [
+        (
+            "static toe (deg)",
+            toe,
+            (0.01, 3, 10.0),
+            "Set toe by the tie rod",
+            SetUpTarget::Toe as fn(f64) -> SetUpTarget,
+            1f64.to_radians(),
+        ),
+        (
+            "static camber (deg)",
+            camber,
+            (0.01, 3, 10.0),
+            "Set camber by shims",
+            SetUpTarget::Camber,
+            1f64.to_radians(),
+        ),
+        (
+            "ride height (mm, + = up)",
+            height,
+            (0.1, 1, 100.0),
+            "Set ride height by the pushrod",
+            SetUpTarget::RideHeight,
+            1e-3,
+        ),
+    ];
+    for (name, value, (speed, decimals, limit), button, target, to_si) in rows {
+        ui.horizontal(|ui| {
+            let label = ui.label(name);
+            ui.add(
+                egui::DragValue::new(value)
+                    .speed(speed)
+                    .fixed_decimals(decimals)
+                    .range(-limit..=limit),
+            )
+            .labelled_by(label.id);
+            if ui.button(button).clicked() {
+                commands.push(Command::SetUp {
+                    axle: position,
+                    target: target(*value * to_si),
+                });
+            }
+        });
+    }
 }
