@@ -24,6 +24,7 @@ fn main() -> ExitCode {
             return ExitCode::from(u8::try_from(error.exit_code()).unwrap_or(2));
         }
     };
+    let force = parsed.force;
     match (parsed.command, parsed.window_design) {
         (None, None) => run_app(None),
         (None, Some(file)) if file.extension().is_some_and(|e| e == "toml") => run_app(Some(file)),
@@ -40,6 +41,7 @@ fn main() -> ExitCode {
             if matches!(command, Command::Render(_)) {
                 quiet_headless_vulkan();
             }
+            cli::prepare(force);
             run_command(command)
         }
     }

@@ -79,6 +79,8 @@ impl Group {
                 Svsa,
                 AntiBrake,
                 AntiDrive,
+                RollCamber,
+                RollSteer,
             ],
             Group::RatesAndRatios => &[CamberGain, BumpSteer, SpringMotionRatio, DamperMotionRatio],
             Group::Actuation => &[
@@ -111,11 +113,11 @@ pub const DEFAULT_PLOTS_BUMP: &[MetricId] = &[
     MetricId::PushrodForceRatio,
 ];
 pub const DEFAULT_PLOTS_ROLL: &[MetricId] = &[
+    MetricId::CamberToRoad,
     MetricId::RollCamber,
     MetricId::RollSteer,
     MetricId::RollCentreZ,
     MetricId::RollCentreY,
-    MetricId::Camber,
     MetricId::HalfTrackChange,
 ];
 pub const DEFAULT_PLOTS_STEER: &[MetricId] = &[
@@ -132,8 +134,11 @@ pub const DEFAULT_PLOTS_STEER: &[MetricId] = &[
 enum Compute {
     Wheel(fn(&CornerMetrics) -> Metric),
     Axle(fn(&AxleMetrics) -> Metric),
-    /// A per-travel rate of the wheel, turned into a rate per roll angle.
-    RollRate(fn(&CornerMetrics) -> f64),
+    /// A per-travel rate of the wheel, turned into a rate per roll angle; `to_road` adds the
+    /// body's own roll (∓1 for the left and right wheel): a camber rate against the road.
+    RollRate(fn(&CornerMetrics) -> f64, bool),
+    /// An angle of the wheel against the road in roll: the angle to the body ∓ φ (left, right).
+    ToRoad(fn(&CornerMetrics) -> f64),
 }
 
 /// What the registry says about one metric.
@@ -195,6 +200,7 @@ const fn roll(
     column: &'static str,
     label: &'static str,
     rate: fn(&CornerMetrics) -> f64,
+    to_road: bool,
 ) -> MetricInfo {
     MetricInfo {
         column,
@@ -202,7 +208,7 @@ const fn roll(
         unit: Unit::DegPerDeg,
         scope: Scope::Roll,
         lateral: false,
-        compute: Compute::RollRate(rate),
+        compute: Compute::RollRate(rate, to_road),
     }
 }
 
@@ -226,7 +232,7 @@ macro_rules! metrics {
 }
 
 metrics! {
-    Camber => wheel("camber_deg", "camber", Unit::Deg, |m| Ok(m.camber)),
+    Camber => wheel("camber_deg", "camber to body", Unit::Deg, |m| Ok(m.camber)),
     Toe => wheel("toe_deg", "toe", Unit::Deg, |m| Ok(m.toe)),
     CamberGain => wheel("camber_gain_deg_per_mm", "camber gain", Unit::DegPerMm, |m| {
         Ok(m.camber_gain)
@@ -323,8 +329,21 @@ metrics! {
         Scope::Axle,
         |a| a.heave_motion_ratio,
     ),
-    RollCamber => roll("roll_camber_deg_per_deg", "roll camber", |m| m.camber_gain),
-    RollSteer => roll("roll_steer_deg_per_deg", "roll steer", |m| m.bump_steer),
+    CamberToRoad => MetricInfo {
+        column: "camber_to_road_deg",
+        label: "camber to road",
+        unit: Unit::Deg,
+        scope: Scope::Roll,
+        lateral: false,
+        compute: Compute::ToRoad(|m| m.camber),
+    },
+    RollCamber => roll(
+        "roll_camber_deg_per_deg",
+        "roll camber to road",
+        |m| m.camber_gain,
+        true,
+    ),
+    RollSteer => roll("roll_steer_deg_per_deg", "roll steer", |m| m.bump_steer, false),
     SteerLeft => axle("steer_left_deg", "left steer angle", Unit::Deg, Scope::Steer, |a| {
         Ok(a.steer_left)
     }),
@@ -377,7 +396,7 @@ impl MetricId {
         self.info().unit
     }
 
-    pub(crate) fn scope(self) -> Scope {
+    pub fn scope(self) -> Scope {
         self.info().scope
     }
 
@@ -428,6 +447,8 @@ impl MetricId {
     ///
     /// Roll rates: d(camber)/d(roll) = camber gain × dz/dφ, with the wheel's travel
     /// z_L = −(t/2) tan φ, z_R = +(t/2) tan φ, so dz/dφ = ∓(t/2) sec² φ (t = static track).
+    /// Against the road (CONVENTIONS.md "camber to the road"): the body rolls by φ over the
+    /// road, so camber_to_road = camber ∓ φ and roll camber = d(camber)/dφ ∓ 1 (left, right).
     /// Whether `step`'s design lacks the optional mechanism this metric reads (rocker, bar
     /// points, drive shaft, heave spring): tables, plots, the readout and the report leave such
     /// a metric out. Absence is the design's, so any step (and any track) tells.
@@ -461,14 +482,13 @@ impl MetricId {
         match self.info().compute {
             Compute::Wheel(f) => f(wheel),
             Compute::Axle(f) => f(axle),
-            Compute::RollRate(rate) => {
-                let sign = match side {
-                    Side::Left => -1.0,
-                    Side::Right => 1.0,
-                };
+            Compute::RollRate(rate, to_road) => {
+                let sign = side_sign(side);
                 let dz_dphi = sign * 0.5 * track / input.cos().powi(2);
-                Ok(rate(wheel) * dz_dphi)
+                let body = if to_road { sign } else { 0.0 };
+                Ok(rate(wheel) * dz_dphi + body)
             }
+            Compute::ToRoad(angle) => Ok(angle(wheel) + side_sign(side) * input),
         }
     }
 
@@ -477,8 +497,17 @@ impl MetricId {
     pub(crate) fn wheel_value(self, wheel: &CornerMetrics) -> Option<Metric> {
         match self.info().compute {
             Compute::Wheel(f) => Some(f(wheel).map(|v| self.unit().from_si(v))),
-            Compute::Axle(_) | Compute::RollRate(_) => None,
+            Compute::Axle(_) | Compute::RollRate(..) | Compute::ToRoad(_) => None,
         }
+    }
+}
+
+/// −1 for the left wheel, +1 for the right: how a roll φ (+ = body leans right) moves each
+/// wheel (z = ∓(t/2) tan φ) and tips it against the road (camber to the road = camber ∓ φ).
+fn side_sign(side: Side) -> f64 {
+    match side {
+        Side::Left => -1.0,
+        Side::Right => 1.0,
     }
 }
 
@@ -539,12 +568,12 @@ mod tests {
     }
 
     #[test]
-    fn readout_groups_hold_distinct_per_wheel_or_axle_metrics() {
+    fn readout_groups_hold_distinct_metrics_of_a_wheel_the_axle_or_roll() {
         let mut seen = Vec::new();
         for group in Group::ALL {
             for &id in group.members() {
                 assert!(!seen.contains(&id), "{id} twice");
-                assert!(matches!(id.scope(), Scope::Wheel | Scope::Axle), "{id}");
+                assert!(id.scope() != Scope::Steer, "{id}");
                 seen.push(id);
             }
         }

@@ -262,6 +262,7 @@ fn a_five_link_laid_out_as_a_double_wishbone_gives_the_double_wishbones_numbers(
         hardpoints,
         elastics: None,
         compliance: Default::default(),
+        chrono_origin: None,
         ..dw.clone()
     });
     let (a, b) = (

@@ -901,3 +901,97 @@ fn a_torsion_bar_is_refused_on_the_rig_by_name() {
     // The rear, a pullrod with its coil-over, builds.
     KcAxle::rigid(&design, AxlePosition::Rear).expect("pullrod rear on the rig");
 }
+
+/// The pad's vertical force per newton of the braking (or traction) load on the left wheel, by
+/// central difference of two rig equilibria at ±`f` N.
+fn vertical_force_rate(rig: &KcAxle, test: KcTest, f: f64) -> f64 {
+    let s = rig
+        .run(
+            test,
+            &SweepRange {
+                from: -f,
+                to: f,
+                step: f,
+            },
+        )
+        .expect("runs");
+    assert!(s.failures.is_empty(), "{:?}", s.failures);
+    let (lo, hi) = (&s.steps[0], &s.steps[2]);
+    (hi.left.vertical_force - lo.left.vertical_force) / (hi.load - lo.load)
+}
+
+#[test]
+fn braking_on_the_rig_reacts_through_the_side_view_instant_centre() {
+    // With the pad held and every joint rigid, the knuckle has one freedom (travel) that the
+    // pad fixes, so the spring's force stays put and virtual work over that freedom gives
+    // ΔF_z v_z + F_x v_x = 0, v the velocity of the knuckle's point at the reaction point: at
+    // the contact patch for a braking force (the wheel locked to the knuckle carries the
+    // brake torque), at the wheel centre for traction through half shafts. From the SVIC
+    // (CONVENTIONS.md): −v_x/v_z = (z_svic − z_rp)/(x_svic − x_rp) = −tan θ, the anti-dive
+    // angle from that reaction point. Both axles of every preset, the saloon's front on
+    // 1e9-stiff rubber too.
+    let mut cases: Vec<(String, Design, AxlePosition, bool)> = Vec::new();
+    for (name, design) in presets() {
+        for position in [AxlePosition::Front, AxlePosition::Rear] {
+            if design.axle(position).is_some() {
+                cases.push((name.to_string(), design.clone(), position, true));
+            }
+        }
+    }
+    cases.push((
+        "stiff saloon".into(),
+        bushed_saloon(1e9),
+        AxlePosition::Front,
+        false,
+    ));
+    for (name, mut design, position, rigid) in cases {
+        if let Some(e) = design.axle_mut(position).and_then(|a| a.elastics.as_mut()) {
+            e.spring_free_length = None;
+        }
+        let rig = if rigid {
+            KcAxle::rigid(&design, position)
+        } else {
+            KcAxle::from_design(&design, position)
+        }
+        .expect("on the rig");
+        let model = axle(&design, position);
+        let kinematic = sweep(
+            &model,
+            Motion::Bump,
+            -1.0,
+            1.0,
+            1.0,
+            TravelReference::ContactPatch,
+        );
+        let at = kinematic
+            .design_step()
+            .expect("design")
+            .metrics
+            .left
+            .clone();
+        let (x_ic, z_ic) = at.svic.expect("an SVIC");
+        let cp = at.contact_patch;
+        let wc = at.wheel_center;
+        let braking = vertical_force_rate(&rig, KcTest::Braking, 50.0);
+        let expected = (z_ic - cp.z) / (x_ic - cp.x);
+        assert!(
+            (braking - expected).abs() < 2e-4 * (1.0 + expected.abs()),
+            "{name} {position:?}: braking dFz/dFx {braking}, the SVIC's −tan θ {expected}"
+        );
+        // Traction at the wheel centre: v_wc = v_cp − ω × (cp − wc), with ω_y / v_z =
+        // 1 / (x_svic − x_cp) from the SVIC and ω_z / v_z = −d(toe)/dz (toe + in, left wheel).
+        let (omega_y, omega_z) = (1.0 / (x_ic - cp.x), -at.bump_steer);
+        let r = cp - wc;
+        let vx_per_vz = -expected - omega_y * r.z + omega_z * r.y;
+        let traction = vertical_force_rate(&rig, KcTest::Traction, 50.0);
+        assert!(
+            (traction + vx_per_vz).abs() < 2e-4 * (1.0 + vx_per_vz.abs()),
+            "{name} {position:?}: traction dFz/dFx {traction}, geometry {}",
+            -vx_per_vz
+        );
+        assert!(
+            (braking - traction).abs() > 0.01,
+            "{name} {position:?}: braking and traction alike ({braking})"
+        );
+    }
+}

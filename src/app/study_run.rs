@@ -115,7 +115,13 @@ pub fn study_of(draft: &StudyDraft, design: &Design) -> Result<Study, String> {
         variables,
         objectives,
         constraints,
+        check: crate::study::DesignCheck(crate::io::check_design),
     };
+    for v in &study.variables {
+        for bound in [v.min, v.max] {
+            study_bound_ok(&study, v, bound)?;
+        }
+    }
     // Every quantity on the design itself, so a misnamed metric stops here, not in every sample.
     let quantities = study.quantities();
     let mut measured = crate::study::Measured::new(&study.design, &quantities);
@@ -125,6 +131,17 @@ pub fn study_of(draft: &StudyDraft, design: &Design) -> Result<Study, String> {
             .map_err(|e| format!("on the design itself: {e}"))?;
     }
     Ok(study)
+}
+
+/// Whether the study's design with `v` at `bound` (the others as designed) passes the design's
+/// own checks.
+fn study_bound_ok(study: &Study, v: &Variable, bound: f64) -> Result<(), String> {
+    let mut design = study.design.clone();
+    v.target
+        .set(&mut design, bound)
+        .map_err(|e| e.to_string())?;
+    (study.check.0)(&design)
+        .map_err(|e| format!("{} = {bound}: not a valid design: {e}", v.target.as_str()))
 }
 
 /// The draft of a study (what the window edits): its variables' bounds as values.

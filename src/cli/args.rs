@@ -22,6 +22,9 @@ pub struct Cli {
     /// A design file to open in the window.
     #[arg(value_name = "FILE.toml")]
     pub window_design: Option<PathBuf>,
+    /// Let outputs replace read-only (0444) files, which are refused otherwise.
+    #[arg(long, global = true)]
+    pub force: bool,
 }
 
 /// The subcommands.
@@ -391,7 +394,7 @@ pub struct ImportArgs {
     /// Or a workbook's hardpoint sheet (as `export xlsx` writes it).
     #[arg(long, value_name = "BOOK.xlsx")]
     pub xlsx: Option<PathBuf>,
-    /// The workbook's sheet (default: the first named `… hardpoints`).
+    /// The workbook's sheet (default: the axle's own, `front hardpoints` or `rear hardpoints`).
     #[arg(long, value_name = "NAME", requires = "xlsx")]
     pub sheet: Option<String>,
     /// The axes the table is in; default what its `# convention:` line says (ISO without one).

@@ -7,6 +7,7 @@
 pub mod args;
 mod exchange;
 pub(crate) mod report;
+mod signals;
 mod study;
 
 use std::fmt::Write as _;
@@ -77,6 +78,20 @@ pub enum CliError {
     Exchange { path: PathBuf, message: String },
     #[error("--out {} is also an input of this command; write to another file", out.display())]
     OutIsInput { out: PathBuf },
+    /// An output (named by its option) that is an input of the command, found before it runs.
+    #[error("{flag} {} is also an input of this command ({what}); write to another file", path.display())]
+    OutputIsInput {
+        flag: &'static str,
+        path: PathBuf,
+        what: &'static str,
+    },
+    /// Two outputs of one command on the same file: the second would overwrite the first.
+    #[error("{first} and {second} both name {}; give each output its own file", path.display())]
+    OutputsCollide {
+        first: &'static str,
+        second: &'static str,
+        path: PathBuf,
+    },
     #[error("cannot write to standard output: {0}")]
     Stdout(std::io::Error),
     /// Standard output was closed (`| head`): not an error to report.
@@ -97,6 +112,16 @@ pub enum Outcome {
 /// # Errors
 /// [`CliError`] for bad values, unreadable or malformed files, unbuildable axles and failed
 /// writes.
+/// What the binary sets up before it runs a command: SIGINT, SIGTERM and SIGHUP remove any
+/// temporary file still being written (module `signals`), and `--force` lets outputs replace
+/// read-only files.
+pub fn prepare(force: bool) {
+    signals::install();
+    if force {
+        files::allow_replacing_read_only();
+    }
+}
+
 pub fn run(command: Command) -> Result<Outcome, CliError> {
     match command {
         Command::Sweep(a) => sweep(a),
@@ -200,6 +225,37 @@ fn emit_with(
             Ok(files::write_atomically_with(path, write)?)
         }
     }
+}
+
+/// Refuses, before any work is done, an output that would overwrite one of the command's
+/// inputs (each named with what it is: `"the study file"`) or another of its outputs (each
+/// named by its option: `"--out"`). Outputs that do not exist yet are compared by their
+/// folder (resolved) and name.
+pub(crate) fn check_outputs(
+    outputs: &[(&'static str, Option<&Path>)],
+    inputs: &[(&'static str, &Path)],
+) -> Result<(), CliError> {
+    let given: Vec<(&'static str, &Path)> = outputs
+        .iter()
+        .filter_map(|(flag, path)| path.map(|p| (*flag, p)))
+        .collect();
+    for (k, (flag, path)) in given.iter().enumerate() {
+        if let Some((what, _)) = inputs.iter().find(|(_, i)| files::same_target(path, i)) {
+            return Err(CliError::OutputIsInput {
+                flag,
+                path: path.to_path_buf(),
+                what,
+            });
+        }
+        if let Some((first, _)) = given[..k].iter().find(|(_, p)| files::same_target(path, p)) {
+            return Err(CliError::OutputsCollide {
+                first,
+                second: flag,
+                path: path.to_path_buf(),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The design's axle at `position`, or the error naming the file and the axle.
@@ -505,11 +561,17 @@ fn import_hardpoints(a: args::ImportArgs) -> Result<Outcome, CliError> {
         }
         (None, Some(book)) => {
             let bytes = files::read_bytes(book)?;
-            io::workbook::read_hardpoint_sheet(&bytes, a.sheet.as_deref(), axle.topology, asked)
-                .map_err(|e| CliError::Exchange {
+            // The axle's own sheet unless one is named: never the front's for the rear.
+            let sheet = a
+                .sheet
+                .clone()
+                .unwrap_or_else(|| io::workbook::hardpoint_sheet(position));
+            io::workbook::read_hardpoint_sheet(&bytes, Some(&sheet), axle.topology, asked).map_err(
+                |e| CliError::Exchange {
                     path: book.clone(),
                     message: e.to_string(),
-                })?
+                },
+            )?
         }
         (None, None) => return Err(CliError::Usage("give --csv or --xlsx".into())),
     };

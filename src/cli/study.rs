@@ -23,10 +23,25 @@ use crate::study::{Sample, Study, StudyProblem};
 
 /// Runs a study file's action.
 pub(super) fn run(a: StudyArgs) -> Result<Outcome, CliError> {
-    let study = study_file::read_study(&a.study).map_err(|e| match e {
-        study_file::StudyReadError::File(e) => CliError::File(e),
-        study_file::StudyReadError::Malformed(e) => CliError::Design(e),
-    })?;
+    let (study, design_file) =
+        study_file::read_study_and_design_file(&a.study).map_err(|e| match e {
+            study_file::StudyReadError::File(e) => CliError::File(e),
+            study_file::StudyReadError::Malformed(e) => CliError::Design(e),
+        })?;
+    // Every output checked before the run: none may be the study, its design or another output.
+    let mut inputs = vec![("the study file", a.study.as_path())];
+    if let Some(file) = &design_file {
+        inputs.push(("the study's design file", file.as_path()));
+    }
+    let outputs = match &a.action {
+        StudyAction::Doe(d) => vec![("--out", d.out.as_deref())],
+        StudyAction::Optimise(o) => vec![
+            ("--out", o.out.as_deref()),
+            ("--history", o.history.as_deref()),
+            ("--write", o.write.as_deref()),
+        ],
+    };
+    super::check_outputs(&outputs, &inputs)?;
     match a.action {
         StudyAction::Doe(d) => doe(&study, &a.study, d),
         StudyAction::Optimise(o) => optimise(&study, &a.study, o),
@@ -59,13 +74,10 @@ fn doe(study: &Study, path: &Path, a: DoeArgs) -> Result<Outcome, CliError> {
 
 /// Set by Ctrl-C: the optimiser stops after the generation it is in and keeps its front.
 fn interrupted() -> Arc<AtomicBool> {
-    let flag = Arc::new(AtomicBool::new(false));
-    let set = Arc::clone(&flag);
-    // Only the first handler of a process can be installed; later runs share it.
-    if ctrlc::set_handler(move || set.store(true, Ordering::SeqCst)).is_err() {
+    super::signals::stop_gracefully().unwrap_or_else(|| {
         warn("Ctrl-C will end the run without keeping its front");
-    }
-    flag
+        Arc::new(AtomicBool::new(false))
+    })
 }
 
 /// A progress bar on standard error (hidden when it is not a terminal).

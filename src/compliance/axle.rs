@@ -13,10 +13,10 @@ use glam::{DMat3, DVec3};
 
 use super::system::{Bar, Body, Bushing, Joint, Point, Spring, Stiffness, System, Wheel};
 use crate::kinematics::{
-    AxleDesign, AxleModel, AxlePosition, BushingForm, BushingSpec, ComplianceSetup, CornerModel,
-    Design, Hardpoints, LowerMount, Motion, PointId, Pose, Side, SolveOptions, SpringSpec,
-    SweepRange, SweepSpec, SweepStep, Topology, TravelReference, actuation::bar_linkage,
-    design::mirror_y,
+    AxleDesign, AxleModel, AxlePosition, Brakes, BushingForm, BushingSpec, ComplianceSetup,
+    CornerModel, Design, Hardpoints, LowerMount, Motion, PointId, Pose, Side, SolveOptions,
+    SpringSpec, SweepRange, SweepSpec, SweepStep, Topology, TravelReference,
+    actuation::bar_linkage, design::mirror_y,
 };
 
 /// Why an axle cannot be put on the rig.
@@ -573,6 +573,7 @@ impl Builder<'_> {
             patch_force: DVec3::ZERO,
             center_force: DVec3::ZERO,
             moment: DVec3::ZERO,
+            inboard_brakes: self.axle.brakes == Brakes::Inboard,
         });
         Ok(RigWheel {
             wheel: self.system.wheels.len() - 1,
@@ -922,5 +923,10 @@ fn settle(
         }
         system.solve(30)?;
     }
-    Err(super::EquilibriumError::NoConvergence(30, 0.0))
+    let force = -0.5 * pad_rows.iter().map(|r| system.multipliers[*r]).sum::<f64>();
+    Err(super::EquilibriumError::NotSettled {
+        steps: 30,
+        load: static_load,
+        off: force - static_load,
+    })
 }

@@ -581,8 +581,9 @@ fn tangent_with(
     Some((x.rows(0, n).into_owned(), x.rows(n, m).into_owned()))
 }
 
-/// The force-rate vector of a unit force `direction` at both wheels' contact patches (−∂∇φ/∂F
-/// = ∇(direction·cp)), or at their wheel centres.
+/// The force-rate vector of a unit force `direction` at both wheels' contact patches (−∂∇φ/∂F:
+/// the knuckle's generalised force per newton, brake torque included, [`System::patch_load`]),
+/// or at their wheel centres.
 fn load_rates(
     system: &System,
     wheels: &[RigWheel; 2],
@@ -593,17 +594,16 @@ fn load_rates(
     for rig in wheels {
         let wheel = &system.wheels[rig.wheel];
         let k = wheel.knuckle;
-        let (_, center, offset) = system.patch(wheel);
-        // ∂(c·cp)/∂ω = center × c + Σ c_k ∇offset_k (patch), center × c (centre); ∂/∂v = c.
-        let mut omega = center.cross(direction);
-        if !at_center {
-            for (i, jet) in offset.iter().enumerate() {
-                omega += DVec3::from_array(jet.grad) * direction[i];
-            }
-        }
+        let (omega, v) = if at_center {
+            let center = system.poses[k].point(wheel.center);
+            (center.cross(direction), direction)
+        } else {
+            let (omega, v, _) = system.patch_load(wheel, direction);
+            (omega, v)
+        };
         for i in 0..3 {
             out.push((6 * k + i, omega[i]));
-            out.push((6 * k + 3 + i, direction[i]));
+            out.push((6 * k + 3 + i, v[i]));
         }
     }
     out

@@ -152,6 +152,9 @@ pub(crate) struct Wheel {
     pub center_force: DVec3,
     /// Moment applied to the wheel (N·m, vehicle axes).
     pub moment: DVec3,
+    /// Brakes on the body (`brakes = "inboard"`): the spin-axis part of the contact-patch
+    /// force's moment (the brake torque) is reacted in the body, not by the knuckle.
+    pub inboard_brakes: bool,
 }
 
 /// One constraint between parts.
@@ -219,8 +222,25 @@ pub(crate) struct System {
 pub enum EquilibriumError {
     #[error("the equilibrium equations are singular: a part is free to move (a zero stiffness?)")]
     Singular,
-    #[error("Newton did not converge in {0} iterations (force residual {1:.3e} N)")]
+    #[error("Newton did not converge in {0} iterations (force residual {residual} N)", residual = Residual(*.1))]
     NoConvergence(usize, f64),
+    /// Springs of a free length that did not come to carry the static load.
+    #[error("the springs did not settle on the static load of {load:.1} N per wheel in {steps} steps (still {residual} N off)", residual = Residual(*.off))]
+    NotSettled { steps: usize, load: f64, off: f64 },
+}
+
+/// A residual in a message: `3.2e-5`, `120`, never `0.000e0`.
+struct Residual(f64);
+
+impl std::fmt::Display for Residual {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        if v == 0.0 || !v.is_finite() || (1e-2..1e5).contains(&v.abs()) {
+            write!(f, "{}", (v * 1e3).round() / 1e3)
+        } else {
+            write!(f, "{v:.2e}")
+        }
+    }
 }
 
 /// The linearised system at the current state.
@@ -379,7 +399,7 @@ impl System {
     }
 
     /// A linear functional c·cp of a wheel's contact patch added to the assembly as a potential
-    /// (gradient, Hessian), returning its value.
+    /// (gradient, Hessian), returning its value: the pad's row (c = e_z).
     fn patch_functional(&self, asm: &mut Assembly, wheel: &Wheel, c: DVec3) -> f64 {
         let (patch, center, offset) = self.patch(wheel);
         let knuckle = Body::Part(wheel.knuckle);
@@ -393,6 +413,53 @@ impl System {
         asm.add_grad(knuckle, grad, DVec3::ZERO);
         asm.add_block(knuckle, 0, knuckle, 0, hess);
         c.dot(patch)
+    }
+
+    /// The generalised force of a force `f` at `wheel`'s contact patch (CONVENTIONS.md
+    /// "Loads"): the wheel is locked to its knuckle, so f acts on the knuckle at the point now
+    /// at the patch, with the moment m = (cp − wc) × f about the wheel centre, its spin-axis
+    /// part (the brake torque) included unless the brakes are inboard (then that part reacts
+    /// in the body). Virtual work f·(δwc + δω × (cp − wc)), less (s·m)(s·δω) for inboard
+    /// brakes. Returns the twist-coordinate force (the ω part about the vehicle origin, the v
+    /// part) and the moment m the knuckle takes about the wheel centre.
+    pub(crate) fn patch_load(&self, wheel: &Wheel, f: DVec3) -> (DVec3, DVec3, DVec3) {
+        let (patch, center, _) = self.patch(wheel);
+        let spin = self.poses[wheel.knuckle].vector(wheel.spin);
+        let mut moment = (patch - center).cross(f);
+        if wheel.inboard_brakes {
+            moment -= spin * spin.dot(moment);
+        }
+        (center.cross(f) + moment, f, moment)
+    }
+
+    /// A contact-patch force `f` added to the assembly: its generalised force (negated, as a
+    /// gradient of the potential) and its tangent, which is not symmetric: the load is not
+    /// conservative (its point of action slides over the knuckle as the wheel turns), so it
+    /// has no potential. The force at the wheel centre is a fixed knuckle point (the second
+    /// variation of [`Assembly::point_grad`]); the moment m(ω) = r(ω) × f turns with the
+    /// patch's offset r = R·unit(s_z s − e_z): δm = −[f]× J_r δω, and for inboard brakes
+    /// m − s(s·m) adds −(s·m)[s]× + s(s × m)ᵀ − s sᵀ[f]× J_r (δs = δω × s).
+    fn add_patch_load(&self, asm: &mut Assembly, wheel: &Wheel, f: DVec3) {
+        let (patch, center, offset) = self.patch(wheel);
+        let knuckle = Body::Part(wheel.knuckle);
+        let (_, _, moment) = self.patch_load(wheel, f);
+        asm.point_grad(knuckle, center, -f);
+        asm.add_grad(knuckle, -moment, DVec3::ZERO);
+        let rates = DMat3::from_cols(
+            DVec3::from_array(offset[0].grad),
+            DVec3::from_array(offset[1].grad),
+            DVec3::from_array(offset[2].grad),
+        )
+        .transpose();
+        let mut dm = -(skew(f) * rates);
+        if wheel.inboard_brakes {
+            let spin = self.poses[wheel.knuckle].vector(wheel.spin);
+            let full = (patch - center).cross(f);
+            dm = dm - outer(spin, spin) * dm + skew(spin) * spin.dot(full)
+                - outer(spin, spin.cross(full));
+        }
+        // The gradient is −m: its rate is −δm.
+        asm.add_block(knuckle, 0, knuckle, 0, -dm);
     }
 
     /// Everything Newton needs at the current state.
@@ -442,11 +509,12 @@ impl System {
             potential -= force.dot(x);
         }
         for w in &self.wheels {
-            // The loads' work: −F·cp − F_wc·wc − M·ω (a constant moment has no second variation
+            // The loads: F at the contact patch as a force on the knuckle (no potential: it is
+            // not conservative), −F_wc·wc and −M·ω (a constant moment has no second variation
             // in these coordinates).
             let f = DVec3::new(w.patch_force.x, w.patch_force.y, 0.0);
             if f != DVec3::ZERO {
-                potential += self.patch_functional(&mut asm, w, -f);
+                self.add_patch_load(&mut asm, w, f);
             }
             let knuckle = Body::Part(w.knuckle);
             let center = self.poses[w.knuckle].point(w.center);
@@ -1267,11 +1335,15 @@ mod tests {
             spin: DVec3::new(0.01, 0.99, -0.02).normalize(),
             radius: 0.3,
             pad_z: 0.001,
-            patch_force: DVec3::new(-800.0, 1500.0, 0.0),
+            // A force at the contact patch has no potential (it is not conservative: see
+            // `a_braking_force_at_the_patch_turns_the_knuckle_by_its_brake_torque`), so the
+            // Lagrangian leaves it out.
+            patch_force: DVec3::ZERO,
             center_force: DVec3::new(300.0, 0.0, 0.0),
             // A constant moment has no potential (its work depends on the path): its share of
             // the gradient is −M, with no second variation; checked on its own below.
             moment: DVec3::ZERO,
+            inboard_brakes: false,
         });
         // Off the design position, every part turned and moved a little.
         for (i, pose) in s.poses.iter_mut().enumerate() {
@@ -1330,5 +1402,51 @@ mod tests {
             assert!((moved.gradient[12 + k] - expected).abs() < 1e-9);
         }
         assert_eq!(moved.hessian, lin.hessian);
+    }
+
+    /// A knuckle on one bushing at its wheel centre, the pad under its patch: a braking force
+    /// F at the patch, R below the centre, is a force F at the centre and the brake torque
+    /// R·F about the spin axis (CONVENTIONS.md "Loads"): the knuckle turns by R·F/k_ry and
+    /// the centre moves by F/k_x. Inboard brakes react that torque in the body: no turn.
+    #[test]
+    fn a_braking_force_at_the_patch_turns_the_knuckle_by_its_brake_torque() {
+        let center = DVec3::new(0.0, 0.8, 0.3);
+        let (k_x, k_ry, radius, force) = (1e6, 2e5, 0.3, -1000.0);
+        for inboard in [false, true] {
+            let mut s = empty(1);
+            s.bushings.push(bushing(
+                Body::Ground,
+                Body::Part(0),
+                center,
+                DMat3::IDENTITY,
+                [k_x, 2e6, 3e6],
+                [1e5, k_ry, 3e5],
+            ));
+            s.wheels.push(Wheel {
+                knuckle: 0,
+                center,
+                spin: DVec3::Y,
+                radius,
+                pad_z: 0.0,
+                patch_force: DVec3::new(force, 0.0, 0.0),
+                center_force: DVec3::ZERO,
+                moment: DVec3::ZERO,
+                inboard_brakes: inboard,
+            });
+            let iterations = s.solve(25).expect("equilibrium");
+            assert!(iterations < 8, "{iterations} iterations");
+            let pose = s.poses[0];
+            let turn = pose.rotation.to_euler(glam::EulerRot::YXZ).0;
+            let moved = pose.point(center) - center;
+            let expected = if inboard { 0.0 } else { radius * -force / k_ry };
+            assert!(
+                (turn - expected).abs() < 1e-3 * (radius * force / k_ry).abs(),
+                "{turn}"
+            );
+            assert!(
+                (moved.x - force / k_x).abs() < 1e-3 * (force / k_x).abs(),
+                "{moved}"
+            );
+        }
     }
 }

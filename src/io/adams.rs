@@ -14,15 +14,107 @@ use glam::DVec3;
 
 use super::convention::Convention;
 use super::number::format_mm;
-use crate::kinematics::{Hardpoints, PointId, Topology};
+use crate::kinematics::{Hardpoints, Part, PointId, Topology};
 use crate::units::MAX_COORDINATE_MM;
 
-/// An Adams table that cannot be read, with its line (1-based).
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("line {line}: {message}")]
+/// An Adams table that cannot be read, with its line and, where one is at fault, its column
+/// (the 1-based field of the row).
+#[derive(Debug, Clone, PartialEq)]
 pub struct AdamsError {
     pub line: usize,
+    pub column: Option<usize>,
     pub message: String,
+}
+
+impl std::fmt::Display for AdamsError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "line {}", self.line)?;
+        if let Some(column) = self.column {
+            write!(f, ", column {column}")?;
+        }
+        write!(f, ": {}", self.message)
+    }
+}
+
+impl std::error::Error for AdamsError {}
+
+fn error(line: usize, column: Option<usize>, message: String) -> AdamsError {
+    AdamsError {
+        line,
+        column,
+        message,
+    }
+}
+
+/// Where a row's fields are: from the table's `{hardpoint_name symmetry x_value y_value
+/// z_value}` header (in any order), or without one `name [symmetry] x y z`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Layout {
+    name: usize,
+    symmetry: Option<usize>,
+    xyz: [usize; 3],
+    fields: usize,
+}
+
+impl Layout {
+    /// The header's columns, each named once; an unknown or missing column is an error.
+    fn from_header(inner: &str, line: usize) -> Result<Layout, AdamsError> {
+        let mut name = None;
+        let mut symmetry = None;
+        let mut xyz = [None; 3];
+        let columns: Vec<&str> = inner.split_whitespace().collect();
+        for (k, column) in columns.iter().enumerate() {
+            let slot = match column.to_ascii_lowercase().as_str() {
+                "hardpoint_name" | "name" => &mut name,
+                "symmetry" => &mut symmetry,
+                "x_value" | "x" => &mut xyz[0],
+                "y_value" | "y" => &mut xyz[1],
+                "z_value" | "z" => &mut xyz[2],
+                _ => {
+                    return Err(error(
+                        line,
+                        Some(k + 1),
+                        format!(
+                            "unknown column `{column}` (expected hardpoint_name, symmetry, x_value, y_value, z_value)"
+                        ),
+                    ));
+                }
+            };
+            if slot.replace(k).is_some() {
+                return Err(error(line, Some(k + 1), format!("column `{column}` twice")));
+            }
+        }
+        let missing = |what: &str| error(line, None, format!("the header has no `{what}` column"));
+        Ok(Layout {
+            name: name.ok_or_else(|| missing("hardpoint_name"))?,
+            symmetry,
+            xyz: [
+                xyz[0].ok_or_else(|| missing("x_value"))?,
+                xyz[1].ok_or_else(|| missing("y_value"))?,
+                xyz[2].ok_or_else(|| missing("z_value"))?,
+            ],
+            fields: columns.len(),
+        })
+    }
+
+    /// Without a header: four fields (`name x y z`) or five (`name symmetry x y z`).
+    fn bare(fields: usize) -> Option<Layout> {
+        match fields {
+            4 => Some(Layout {
+                name: 0,
+                symmetry: None,
+                xyz: [1, 2, 3],
+                fields,
+            }),
+            5 => Some(Layout {
+                name: 0,
+                symmetry: Some(1),
+                xyz: [2, 3, 4],
+                fields,
+            }),
+            _ => None,
+        }
+    }
 }
 
 /// Hardpoints read from an Adams file (ISO 8855, m), and what was left out.
@@ -67,20 +159,53 @@ fn unquote(token: &str) -> &str {
 
 /// Reads the hardpoints of an Adams subsystem or hardpoint table for `topology`.
 ///
+/// Rows are read by the table's header (`{hardpoint_name symmetry x_value y_value z_value}`,
+/// columns in any order), or without one as `name [symmetry] x y z`; a row with another number
+/// of fields, a symmetry other than `left/right`, `left`, `right` or `single`, a `[UNITS]` line
+/// that is not `KEY = 'value'`, or a convention stamp other than Adams's is an error.
+///
 /// # Errors
-/// [`AdamsError`] with the line: no hardpoint rows, a row without three numbers, a coordinate
-/// beyond ±100 m, an unknown length unit, a point twice, a required point missing.
+/// [`AdamsError`] with the line (and column): no hardpoint rows, a field that is not a number,
+/// a coordinate beyond ±100 m, an unknown length unit, a point twice, a required point missing.
 pub fn parse_adams(text: &str, topology: Topology) -> Result<AdamsTable, AdamsError> {
     let mut section = String::new();
     let mut per_metre = 1e3;
     let mut table = AdamsTable::default();
     let mut first_seen = std::collections::BTreeMap::new();
     let mut rows = 0;
+    let mut layout: Option<Layout> = None;
     let bare_table = !text.contains('[');
-    for (i, raw) in text.lines().enumerate() {
-        let line = i + 1;
+    // Lines as a person counts them: `\n`, `\r\n` or a lone `\r` (an old Mac file).
+    let mut line = 0;
+    let mut after_cr = false;
+    for raw in text.split_inclusive(['\n', '\r']) {
+        // A CRLF pair ends one line, not two.
+        let ends_cr = raw.ends_with('\r');
+        if !(after_cr && raw == "\n") {
+            line += 1;
+        }
+        after_cr = ends_cr;
         let trimmed = raw.trim();
-        if trimmed.is_empty() || trimmed.starts_with('$') || trimmed.starts_with('!') {
+        if trimmed.is_empty() || trimmed.starts_with('!') {
+            continue;
+        }
+        if let Some(comment) = trimmed.strip_prefix('$') {
+            match Convention::read_stamp(comment) {
+                Some(Ok(Convention::Adams)) | None => {}
+                Some(Ok(other)) => {
+                    return Err(error(
+                        line,
+                        None,
+                        format!(
+                            "the file says it is in the {other} convention, but Adams/Car files are in Adams axes ({})",
+                            Convention::Adams.axes()
+                        ),
+                    ));
+                }
+                Some(Err(word)) => {
+                    return Err(error(line, None, format!("unknown convention `{word}`")));
+                }
+            }
             continue;
         }
         if let Some(name) = trimmed.strip_prefix('[').and_then(|s| s.strip_suffix(']')) {
@@ -88,83 +213,148 @@ pub fn parse_adams(text: &str, topology: Topology) -> Result<AdamsTable, AdamsEr
             continue;
         }
         if section == "UNITS" {
-            if let Some((key, value)) = trimmed.split_once('=')
-                && key.trim().eq_ignore_ascii_case("LENGTH")
-            {
-                let value = unquote(value);
-                per_metre = length_unit(value).ok_or_else(|| AdamsError {
+            let Some((key, value)) = trimmed.split_once('=') else {
+                return Err(error(
                     line,
-                    message: format!("LENGTH = '{value}': expected mm, cm or meter"),
+                    None,
+                    format!("`{trimmed}`: a [UNITS] line is KEY = 'value'"),
+                ));
+            };
+            let value = unquote(value);
+            if value.is_empty() || key.trim().is_empty() {
+                return Err(error(
+                    line,
+                    None,
+                    format!("`{trimmed}`: a [UNITS] line is KEY = 'value'"),
+                ));
+            }
+            if key.trim().eq_ignore_ascii_case("LENGTH") {
+                per_metre = length_unit(value).ok_or_else(|| {
+                    error(
+                        line,
+                        None,
+                        format!("LENGTH = '{value}': expected mm, cm or meter"),
+                    )
                 })?;
             }
             continue;
         }
         let in_table = bare_table || section == "HARDPOINT" || section == "HARDPOINTS";
-        if !in_table || trimmed.starts_with('{') || trimmed.starts_with('(') {
+        if !in_table {
+            continue;
+        }
+        if let Some(inner) = trimmed
+            .strip_prefix('{')
+            .and_then(|s| s.strip_suffix('}'))
+            .or_else(|| trimmed.strip_prefix('(').and_then(|s| s.strip_suffix(')')))
+        {
+            layout = Some(Layout::from_header(inner, line)?);
             continue;
         }
         let tokens: Vec<&str> = trimmed
             .split(|c: char| c.is_whitespace() || c == ',')
             .filter(|t| !t.is_empty())
             .collect();
-        if tokens.len() < 4 {
-            return Err(AdamsError {
-                line,
-                message: format!(
-                    "expected a hardpoint row (name [symmetry] x y z), found `{trimmed}`"
-                ),
-            });
-        }
-        let name = unquote(tokens[0]);
-        let (name, right) = match (name.strip_prefix("hpl_"), name.strip_prefix("hpr_")) {
+        let row = match layout {
+            Some(l) if tokens.len() == l.fields => l,
+            Some(l) => {
+                return Err(error(
+                    line,
+                    Some(tokens.len().min(l.fields) + 1),
+                    format!(
+                        "{} fields where the header names {}: `{trimmed}`",
+                        tokens.len(),
+                        l.fields
+                    ),
+                ));
+            }
+            None => Layout::bare(tokens.len()).ok_or_else(|| {
+                error(
+                    line,
+                    None,
+                    format!(
+                        "expected a hardpoint row (name [symmetry] x y z), found {} fields: `{trimmed}`",
+                        tokens.len()
+                    ),
+                )
+            })?,
+        };
+        let name = unquote(tokens[row.name]);
+        let (name, prefixed_right) = match (name.strip_prefix("hpl_"), name.strip_prefix("hpr_")) {
             (Some(n), _) => (n, false),
             (_, Some(n)) => (n, true),
             _ => (name, false),
         };
-        let symmetry = (tokens.len() > 4).then(|| unquote(tokens[1]).to_ascii_lowercase());
-        let right = right || symmetry.as_deref() == Some("right");
+        let right = match row
+            .symmetry
+            .map(|k| (k, unquote(tokens[k]).to_ascii_lowercase()))
+        {
+            None => prefixed_right,
+            Some((_, s)) if s == "left/right" || s == "left" || s == "single" => prefixed_right,
+            Some((_, s)) if s == "right" => true,
+            Some((k, s)) => {
+                return Err(error(
+                    line,
+                    Some(k + 1),
+                    format!(
+                        "`{name}`: symmetry `{s}` (expected left/right, left, right or single)"
+                    ),
+                ));
+            }
+        };
         let mut xyz = [0.0; 3];
-        for (k, token) in tokens[tokens.len() - 3..].iter().enumerate() {
+        for (axis, &k) in row.xyz.iter().enumerate() {
+            let token = tokens[k];
             let value = unquote(token)
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| AdamsError {
-                    line,
-                    message: format!("`{name}`: `{token}` is not a number"),
+                .ok_or_else(|| {
+                    error(
+                        line,
+                        Some(k + 1),
+                        format!("`{name}`: `{token}` is not a number"),
+                    )
                 })?;
             if (value / per_metre * 1e3).abs() > MAX_COORDINATE_MM {
-                return Err(AdamsError {
+                return Err(error(
                     line,
-                    message: format!("`{name}`: {value} is beyond ±100 m"),
-                });
+                    Some(k + 1),
+                    format!("`{name}`: {value} is beyond ±100 m"),
+                ));
             }
-            xyz[k] = value / per_metre;
+            xyz[axis] = value / per_metre;
         }
         rows += 1;
         if right {
             // The right side of a symmetric pair is the mirror of the left: nothing to add.
             continue;
         }
-        let Some(id) = point_named(name).filter(|id| topology.knows_point(*id)) else {
+        // The topology's points, and a subframe's mounts (`subframe_front`, …), which any
+        // topology may carry.
+        let known = |id: &PointId| topology.knows_point(*id) || id.part() == Part::Subframe;
+        let Some(id) = point_named(name).filter(known) else {
             table.unknown.push((line, name.to_owned()));
             continue;
         };
         if let Some(first) = first_seen.insert(id, line) {
-            return Err(AdamsError {
+            return Err(error(
                 line,
-                message: format!("`{id}` appears twice (first on line {first})"),
-            });
+                Some(row.name + 1),
+                format!("`{id}` appears twice (first on line {first})"),
+            ));
         }
         table
             .left
             .set(id, Convention::Adams.to_iso(DVec3::from_array(xyz)));
     }
+    let last = line.max(1);
     if rows == 0 {
-        return Err(AdamsError {
-            line: text.lines().count().max(1),
-            message: "no hardpoint rows: expected a [HARDPOINT] block or an hpl_ table".into(),
-        });
+        return Err(error(
+            last,
+            None,
+            "no hardpoint rows: expected a [HARDPOINT] block or an hpl_ table".into(),
+        ));
     }
     let missing: Vec<&str> = topology
         .required_points()
@@ -173,14 +363,15 @@ pub fn parse_adams(text: &str, topology: Topology) -> Result<AdamsTable, AdamsEr
         .map(|p| p.name())
         .collect();
     if !missing.is_empty() {
-        return Err(AdamsError {
-            line: text.lines().count().max(1),
-            message: format!(
+        return Err(error(
+            last,
+            None,
+            format!(
                 "no row for {} (a {} needs it)",
                 missing.join(", "),
                 topology.file_name()
             ),
-        });
+        ));
     }
     Ok(table)
 }
@@ -265,5 +456,70 @@ mod tests {
             parse_adams(nan, Topology::DoubleWishbone).unwrap_err().line,
             2
         );
+    }
+
+    /// A table whose numbers are in another order than x y z, and every way a row can be
+    /// wrong, by line and column.
+    #[test]
+    fn rows_are_read_by_their_header_and_bad_rows_are_named() {
+        let mut points = Hardpoints::default();
+        for (k, id) in Topology::DoubleWishbone
+            .required_points()
+            .iter()
+            .enumerate()
+        {
+            points.set(
+                *id,
+                DVec3::new(0.1 + k as f64 * 0.01, 0.3, 0.2 + k as f64 * 0.003),
+            );
+        }
+        let text = write_adams(&points, "t");
+        // The same table with its columns reordered z, x, symmetry, y (and CR-only lines).
+        let mut reordered = String::new();
+        for l in text.lines() {
+            if l.starts_with('{') {
+                reordered.push_str("{z_value x_value hardpoint_name symmetry y_value}\r");
+            } else if l.starts_with('\'') {
+                let f: Vec<&str> = l.split_whitespace().collect();
+                reordered.push_str(&format!("{} {} {} {} {}\r", f[4], f[2], f[0], f[1], f[3]));
+            } else {
+                reordered.push_str(l);
+                reordered.push('\r');
+            }
+        }
+        let back = parse_adams(&reordered, Topology::DoubleWishbone).expect("reads");
+        for (id, p) in points.iter() {
+            assert!((back.left.get(id).unwrap() - p).length() < 1e-12, "{id}");
+        }
+        let row = |r: &str| format!("[HARDPOINT]\n{r}\n");
+        let six = parse_adams(
+            &row("'lca_front' 'left/right' 9 1 2 3"),
+            Topology::DoubleWishbone,
+        )
+        .unwrap_err();
+        assert_eq!(six.line, 2, "{six}");
+        assert!(six.message.contains("6 fields"), "{six}");
+        let header = "[HARDPOINT]\n{hardpoint_name symmetry x_value y_value z_value}\n";
+        let short = parse_adams(
+            &format!("{header}'lca_front' 'left/right' 1 2\n"),
+            Topology::DoubleWishbone,
+        )
+        .unwrap_err();
+        assert_eq!((short.line, short.column), (3, Some(5)), "{short}");
+        let symmetry =
+            parse_adams(&row("'lca_front' 'both' 1 2 3"), Topology::DoubleWishbone).unwrap_err();
+        assert_eq!((symmetry.line, symmetry.column), (2, Some(2)), "{symmetry}");
+        let unknown = parse_adams(
+            "[HARDPOINT]\n{hardpoint_name colour x_value y_value z_value}\n",
+            Topology::DoubleWishbone,
+        )
+        .unwrap_err();
+        assert_eq!((unknown.line, unknown.column), (2, Some(2)), "{unknown}");
+        let units = parse_adams("[UNITS]\n LENGTH 'mm'\n", Topology::DoubleWishbone).unwrap_err();
+        assert_eq!(units.line, 2, "{units}");
+        let stamp = format!("$ {}\n{text}", Convention::Lotus.stamp());
+        let err = parse_adams(&stamp, Topology::DoubleWishbone).unwrap_err();
+        assert_eq!(err.line, 1, "{err}");
+        assert!(err.message.contains("lotus"), "{err}");
     }
 }

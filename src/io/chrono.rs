@@ -38,8 +38,9 @@ use glam::DVec3;
 use serde_json::{Map, Value, json};
 
 use crate::kinematics::{
-    ActuationSetup, AxleDesign, AxlePosition, ComplianceSetup, DamperSpec, Design, Hardpoints,
-    LowerMount, PointId, SetupAdjustments, SpringSpec, Topology,
+    ActuationSetup, AxleDesign, AxleModel, AxlePosition, BarLinkage, ComplianceSetup, DamperSpec,
+    Design, Hardpoints, LowerMount, Motion, PointId, SetupAdjustments, SolveOptions, SpringSpec,
+    SweepRange, SweepSpec, Topology, TravelReference,
 };
 use crate::units::{deg_to_rad, rad_to_deg};
 
@@ -392,7 +393,8 @@ pub fn import_origin(
 
 /// The suspension's points in our frame (`origin` from [`import_origin`]) and its set-up, into
 /// `axle` (its topology, hardpoints, wheel angles, spring, damper replaced; overrides, the
-/// optional mechanisms and the bushings cleared: Chrono's templates join their bodies with
+/// optional mechanisms (rockers with their heave spring and torsion bar, bar points, half
+/// shafts) and the bushings cleared: Chrono's templates join their bodies with
 /// ideal joints, which is what the file describes).
 pub fn apply_to_axle(suspension: &ChronoSuspension, origin: DVec3, axle: &mut AxleDesign) {
     axle.compliance = ComplianceSetup {
@@ -409,12 +411,20 @@ pub fn apply_to_axle(suspension: &ChronoSuspension, origin: DVec3, axle: &mut Ax
         .map(|(id, p)| (id, p + origin))
         .collect();
     axle.right_overrides = Hardpoints::default();
+    // Remembered so an export without a template gives the file's numbers back.
+    axle.chrono_origin = Some(origin);
     axle.steer_link = (suspension.topology == Topology::FiveLink).then_some(5);
     axle.spring_lower_on = suspension.spring_lower_on;
     axle.damper_lower_on = suspension.spring_lower_on;
     axle.wheel.static_camber = suspension.static_camber;
     axle.wheel.static_toe = suspension.static_toe;
     if let Some(e) = axle.elastics.as_mut() {
+        // The rockers went with the old linkage: their heave spring goes too, and a torsion
+        // bar on the rocker axis becomes the file's coil (or nothing).
+        e.heave_rate = None;
+        if matches!(e.spring, Some(SpringSpec::TorsionBar(_))) {
+            e.spring = None;
+        }
         if let Some(k) = suspension.spring_rate {
             e.spring = Some(SpringSpec::AtSpring(k));
         }
@@ -456,6 +466,7 @@ pub fn import_into(
             AxlePosition::Rear => design.rear = template,
         }
     }
+    let snapshot = design.clone();
     let axle = design
         .axle_mut(position)
         .ok_or_else(|| format!("no {} axle to import into", position.name()))?;
@@ -467,8 +478,40 @@ pub fn import_into(
         ));
     }
     axle.wheel.tyre_loaded_radius = radius;
+    let bar = frozen_bar_linkage(&snapshot, position);
+    let axle = design
+        .axle_mut(position)
+        .ok_or_else(|| format!("no {} axle to import into", position.name()))?;
     apply_to_axle(suspension, import_origin(suspension, station, radius), axle);
+    if let (Some(linkage), Some(arb)) = (bar, axle.elastics.as_mut().and_then(|e| e.arb.as_mut())) {
+        arb.linkage = Some(linkage);
+    }
     Ok(())
+}
+
+/// A bar given by its points (`arb_link_lower`, `arb_pivot`, …) loses them with the rest of the
+/// old linkage on import (Chrono's templates have no bar); its lever and motion ratio as those
+/// points gave them at the design position are kept as numbers, so the bar keeps its rate.
+/// `None` where the bar is given by numbers already, or there is none.
+fn frozen_bar_linkage(design: &Design, position: AxlePosition) -> Option<BarLinkage> {
+    let axle = design.axle(position)?;
+    let arb = axle.elastics?.arb?;
+    if arb.linkage.is_some() {
+        return None;
+    }
+    let model = AxleModel::from_design(design, position, axle).ok()?;
+    let spec = SweepSpec {
+        motion: Motion::Bump,
+        range: SweepRange {
+            from: 0.0,
+            to: 0.0,
+            step: 1e-3,
+        },
+        reference: TravelReference::WheelCentre,
+    };
+    let sweep = model.sweep(&spec, &SolveOptions::default()).ok()?;
+    let step = sweep.design_step()?;
+    crate::kinematics::actuation::bar_linkage(&arb, model.left(), &step.metrics.left).ok()
 }
 
 /// Rounds metres to nine decimals (nanometres), so a value that came in as `-0.048` goes out
@@ -500,6 +543,23 @@ pub fn write_chrono(
     let topology = axle.topology;
     let points = &axle.hardpoints;
     let wc = points.get(PointId::WheelCenter).unwrap_or_default();
+    // Chrono's MultiLink joins links 1 and 2 at one upright point (its upper arm): an axle
+    // whose two outer points differ cannot be written as one without moving a link.
+    if topology == Topology::FiveLink
+        && let (Some(a), Some(b)) = (
+            points.get(PointId::Link1Outer),
+            points.get(PointId::Link2Outer),
+        )
+        && (a - b).length() > 1e-9
+    {
+        return Err(at(
+            "/Upper Arm/Location Upright",
+            format!(
+                "Chrono's MultiLink joins link1 and link2 at one upright point, but this axle's link1_outer and link2_outer are {:.1} mm apart: it cannot be written as a MultiLink without changing its geometry",
+                (a - b).length() * 1e3
+            ),
+        ));
+    }
     // The template's JSON, parsed once: its fields kept, its spindle the frame, its spring
     // curve kept while the design has the curve's slope.
     let mut template_curve_rate = None;
@@ -523,7 +583,12 @@ pub fn write_chrono(
             }
             (root, wc - spindle)
         }
-        None => (estimated_bodies(axle, name), DVec3::new(wc.x, 0.0, wc.z)),
+        // Without a template: the origin the import remembered, else the wheel centre's X
+        // and Z on the centreline.
+        None => (
+            estimated_bodies(axle, name),
+            axle.chrono_origin.unwrap_or(DVec3::new(wc.x, 0.0, wc.z)),
+        ),
     };
     let local = |id: PointId| points.get(id).map(|p| p - origin);
     let Some(object) = root.as_object_mut() else {
@@ -622,7 +687,7 @@ fn estimated_bodies(axle: &AxleDesign, name: &str) -> Value {
         .hardpoints
         .get(PointId::WheelCenter)
         .unwrap_or_default();
-    let origin = DVec3::new(wc.x, 0.0, wc.z);
+    let origin = axle.chrono_origin.unwrap_or(DVec3::new(wc.x, 0.0, wc.z));
     let mut root = json!({
         "Name": name,
         "Type": "Suspension",

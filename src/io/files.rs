@@ -12,11 +12,52 @@
 //! link is written through (its target replaced, the link kept). A target that exists and is not
 //! a regular file (`/dev/null`, a FIFO, `/dev/stdout`) is written directly: renaming over a device
 //! node would replace it with a plain file.
+//!
+//! A target that exists and is read-only (mode 0444) is refused unless
+//! [`allow_replacing_read_only`] was called (the CLI's `--force`), as `cp -i` users expect.
+//! Every temporary file still being written is listed, so [`remove_live_temporaries`] (called
+//! on SIGINT, SIGTERM or SIGHUP) leaves none behind; a temporary of this naming beside the same
+//! target that a process no longer running left (a `kill -9`, a power cut) is removed by the next
+//! write to that target.
 
 use std::fs::{self, File, OpenOptions};
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+
+/// The temporary files being written now: what a signal handler removes.
+static LIVE_TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Whether a read-only target may be replaced (the CLI's `--force`).
+static REPLACE_READ_ONLY: AtomicBool = AtomicBool::new(false);
+
+/// Lets writes replace read-only targets from now on (the CLI's `--force`).
+pub fn allow_replacing_read_only() {
+    REPLACE_READ_ONLY.store(true, Ordering::SeqCst);
+}
+
+/// Removes every temporary file a write of this process is still making: for a signal handler,
+/// just before the process exits. The targets are left as they were.
+pub fn remove_live_temporaries() {
+    let mut live = LIVE_TEMPORARIES
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    for temp in live.drain(..) {
+        let _ = fs::remove_file(temp);
+    }
+}
+
+fn track_temporary(temp: &Path, live: bool) {
+    let mut list = LIVE_TEMPORARIES
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    if live {
+        list.push(temp.to_owned());
+    } else {
+        list.retain(|p| p != temp);
+    }
+}
 
 /// The largest input file read (16 MiB): far above any design or table, far below memory.
 pub const MAX_INPUT_BYTES: u64 = 16 * 1024 * 1024;
@@ -74,17 +115,38 @@ pub fn read_bytes(path: &Path) -> Result<Vec<u8>, FileError> {
     Ok(bytes)
 }
 
-/// UTF-8 text from bytes, a leading BOM dropped; the 1-based line of the first invalid byte
+/// A lone `\r` (the line end of classic Mac OS files and some exports) made `\n`, so every
+/// reader counts the lines a person sees; `\r\n` stays as it is.
+fn lone_carriage_returns_as_newlines(text: String) -> String {
+    if !text.contains('\r') {
+        return text;
+    }
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c == '\r' && chars.peek() != Some(&'\n') {
+            out.push('\n');
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// UTF-8 text from bytes, a leading BOM dropped, lone carriage returns read as line ends; the 1-based line of the first invalid byte
 /// otherwise.
 ///
 /// # Errors
 /// The line number of the first byte that is not UTF-8.
 pub(crate) fn text_from_bytes(bytes: Vec<u8>) -> Result<String, usize> {
     match String::from_utf8(bytes) {
-        Ok(text) => Ok(match text.strip_prefix('\u{feff}') {
-            Some(rest) => rest.to_owned(),
-            None => text,
-        }),
+        Ok(text) => {
+            let text = match text.strip_prefix('\u{feff}') {
+                Some(rest) => rest.to_owned(),
+                None => text,
+            };
+            Ok(lone_carriage_returns_as_newlines(text))
+        }
         Err(e) => {
             let valid = e.utf8_error().valid_up_to();
             Err(e.as_bytes()[..valid]
@@ -113,6 +175,23 @@ pub(crate) fn same_file(a: &Path, b: &Path) -> bool {
             }
         }
         _ => false,
+    }
+}
+
+/// Whether two paths name the same file, existing or to be written: [`same_file`], or the same
+/// resolved folder and file name (`out.csv` and `./out.csv`, `a/../out.csv`).
+pub(crate) fn same_target(a: &Path, b: &Path) -> bool {
+    if same_file(a, b) {
+        return true;
+    }
+    let resolved = |p: &Path| {
+        let parent = p.parent().filter(|d| !d.as_os_str().is_empty());
+        let dir = fs::canonicalize(parent.unwrap_or(Path::new("."))).ok()?;
+        Some(dir.join(p.file_name()?))
+    };
+    match (resolved(a), resolved(b)) {
+        (Some(x), Some(y)) => x == y,
+        _ => a == b,
     }
 }
 
@@ -165,6 +244,12 @@ pub(crate) fn write_atomically_with(
                 .and_then(|()| out.flush())
                 .map_err(write_err)
         }
+        Ok(m) if m.permissions().readonly() && !REPLACE_READ_ONLY.load(Ordering::SeqCst) => {
+            Err(write_err(std::io::Error::new(
+                std::io::ErrorKind::PermissionDenied,
+                "it is read-only (give --force to replace it)",
+            )))
+        }
         Ok(m) => replace_regular(&target, write, Some(m.permissions())).map_err(write_err),
         Err(_) => replace_regular(&target, write, None).map_err(write_err),
     }
@@ -199,6 +284,7 @@ fn temporary_beside(target: &Path) -> std::io::Result<(PathBuf, File)> {
     let name = target
         .file_name()
         .map_or_else(|| "output".into(), |n| n.to_string_lossy().into_owned());
+    remove_stale_temporaries(dir.unwrap_or(Path::new(".")), &name);
     loop {
         let n = COUNTER.fetch_add(1, Ordering::Relaxed);
         let temp_name = format!(".{name}.{}.{n}.hardpoint-tmp", std::process::id());
@@ -207,9 +293,45 @@ fn temporary_beside(target: &Path) -> std::io::Result<(PathBuf, File)> {
             None => PathBuf::from(temp_name),
         };
         match OpenOptions::new().write(true).create_new(true).open(&temp) {
-            Ok(file) => return Ok((temp, file)),
+            Ok(file) => {
+                track_temporary(&temp, true);
+                return Ok((temp, file));
+            }
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
             Err(e) => return Err(e),
+        }
+    }
+}
+
+/// Removes `.NAME.PID.N.hardpoint-tmp` files in `dir` for this target `name` whose process
+/// `PID` is no longer running (Linux: no `/proc/PID`): what a killed write left. Nothing else is
+/// touched: not another name's, not a running process's, not a name that does not parse.
+fn remove_stale_temporaries(dir: &Path, name: &str) {
+    let proc_fs = Path::new("/proc/self");
+    if !proc_fs.exists() {
+        return;
+    }
+    let Ok(entries) = fs::read_dir(dir) else {
+        return;
+    };
+    let prefix = format!(".{name}.");
+    for entry in entries.flatten() {
+        let file_name = entry.file_name();
+        let Some(rest) = file_name
+            .to_str()
+            .and_then(|n| n.strip_prefix(&prefix))
+            .and_then(|n| n.strip_suffix(".hardpoint-tmp"))
+        else {
+            continue;
+        };
+        let Some((pid, counter)) = rest.split_once('.') else {
+            continue;
+        };
+        let (Ok(pid), Ok(_)) = (pid.parse::<u32>(), counter.parse::<u64>()) else {
+            continue;
+        };
+        if pid != std::process::id() && !Path::new("/proc").join(pid.to_string()).exists() {
+            let _ = fs::remove_file(entry.path());
         }
     }
 }
@@ -233,10 +355,11 @@ fn replace_regular(
         drop(file);
         fs::rename(&temp, target)
     })();
-    if let Err(e) = result {
+    if result.is_err() {
         let _ = fs::remove_file(&temp);
-        return Err(e);
     }
+    track_temporary(&temp, false);
+    result?;
     // The rename is durable once the directory entry is on disk (not all systems allow this).
     if let Some(dir) = target.parent().filter(|p| !p.as_os_str().is_empty())
         && let Ok(d) = File::open(dir)
@@ -283,6 +406,41 @@ mod tests {
         assert_eq!(mode, 0o640, "permissions kept");
         assert_eq!(fs::read_to_string(&users).expect("reads"), "mine");
         assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+        let _ = fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_read_only_target_is_refused_and_kept() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = scratch("read-only");
+        let target = dir.join("locked.toml");
+        fs::write(&target, "old").expect("writes");
+        fs::set_permissions(&target, fs::Permissions::from_mode(0o444)).expect("chmod");
+        let error = write_atomically(&target, b"new").expect_err("refused");
+        assert!(error.to_string().contains("read-only"), "{error}");
+        assert!(error.to_string().contains("--force"), "{error}");
+        assert_eq!(fs::read_to_string(&target).expect("reads"), "old");
+        assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+        let _ = fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_dead_processs_temporary_for_the_same_target_is_swept_and_nothing_else() {
+        let dir = scratch("stale");
+        let target = dir.join("out.csv");
+        // PIDs above Linux's largest (2^22) never run.
+        let dead = dir.join(".out.csv.4999999.3.hardpoint-tmp");
+        let running = dir.join(format!(".out.csv.{}.99.hardpoint-tmp", std::process::id()));
+        let other = dir.join(".other.csv.4999999.3.hardpoint-tmp");
+        let odd = dir.join(".out.csv.x.3.hardpoint-tmp");
+        for p in [&dead, &running, &other, &odd] {
+            fs::write(p, "partial").expect("writes");
+        }
+        write_atomically(&target, b"new").expect("writes");
+        assert!(!dead.exists(), "a dead writer's temporary is swept");
+        for kept in [&running, &other, &odd] {
+            assert!(kept.exists(), "{} kept", kept.display());
+        }
         let _ = fs::remove_dir_all(&dir);
     }
 
@@ -345,6 +503,11 @@ mod tests {
             .to_string();
         assert!(err.contains("larger than 16 MiB"), "{err}");
         assert!(same_file(&path, &dir.join(".").join("bom.toml")));
+        let mac = dir.join("mac.csv");
+        fs::write(&mac, "name,x_mm\rlca_front,1\r\nwheel_center,2\r").expect("writes");
+        let text = read_text(&mac).expect("reads");
+        assert_eq!(text, "name,x_mm\nlca_front,1\r\nwheel_center,2\n");
+        assert_eq!(text.lines().count(), 3);
         assert!(!same_file(&path, &bad));
         let _ = fs::remove_dir_all(&dir);
     }

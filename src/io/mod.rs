@@ -27,7 +27,7 @@ pub mod sweep_csv;
 pub mod tyre_size;
 pub mod workbook;
 
-pub use design_file::{DesignError, parse_design, write_design};
+pub use design_file::{DesignError, check_design, parse_design, write_design};
 pub use hardpoint_csv::{
     HardpointTable, TableError, parse_hardpoint_table, parse_hardpoint_table_in,
     write_hardpoint_table, write_hardpoint_table_in,

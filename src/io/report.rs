@@ -461,8 +461,8 @@ fn section_handling(h: &mut String, input: &ReportInput<'_>) {
                         Some(r.at_half_hz.yaw_rate_gain),
                     ),
                     (
-                        "roll angle gain at 0.5 Hz (deg/deg)",
-                        Some(r.at_half_hz.roll_angle_gain),
+                        "roll-angle gain at 0.5 Hz (deg/g)",
+                        Some(crate::handling::roll_per_g(&r.at_half_hz)),
                     ),
                 ]
             };
@@ -487,7 +487,7 @@ fn section_handling(h: &mut String, input: &ReportInput<'_>) {
                 ("Lateral acceleration gain", "(m/s²)/rad", |p| {
                     p.lateral_acceleration_gain
                 }),
-                ("Roll angle gain", "rad/rad", |p| p.roll_angle_gain),
+                ("Roll angle gain", "deg/deg", |p| p.roll_angle_gain),
             ];
             for (title, unit, gain) in gains {
                 let points = |r: &crate::handling::HandlingReport| {

@@ -7,7 +7,7 @@
 
 use std::fmt::Write as _;
 use std::ops::Range;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use toml_edit::{Document, Item, Table, Value};
 
@@ -29,6 +29,8 @@ pub enum DesignSource {
 #[derive(Clone, Debug, PartialEq)]
 pub struct StudyText {
     pub design: DesignSource,
+    /// The line of the `design` key (for an error about the file it names).
+    design_line: usize,
     text: String,
 }
 
@@ -40,7 +42,13 @@ pub fn study_design(text: &str) -> Result<StudyText, DesignError> {
     let doc = parse(text)?;
     let reader = Reader { text };
     let design = reader.string(doc.as_table(), "design", "")?;
+    let design_line = doc
+        .as_table()
+        .get("design")
+        .and_then(|item| item.span())
+        .map_or(1, |span| line_of(text, span.start));
     Ok(StudyText {
+        design_line,
         design: if design == "default" {
             DesignSource::Default
         } else {
@@ -102,6 +110,7 @@ impl StudyText {
             variables,
             objectives,
             constraints,
+            check: crate::study::DesignCheck(super::check_design),
         };
         // Every quantity on the design itself: a name it does not give fails here, at its line.
         let quantities = study.quantities();
@@ -144,17 +153,34 @@ impl From<DesignError> for StudyReadError {
 /// # Errors
 /// The study file's or the design file's error, naming its file.
 pub fn read_study(path: &Path) -> Result<Study, StudyReadError> {
+    read_study_and_design_file(path).map(|(study, _)| study)
+}
+
+/// [`read_study`], and the design file the study names (`None` for the built-in default): the
+/// input no output of the study may overwrite. A design file that cannot be read is an error
+/// at the study file's `design` line, naming both files.
+///
+/// # Errors
+/// As [`read_study`].
+pub fn read_study_and_design_file(path: &Path) -> Result<(Study, Option<PathBuf>), StudyReadError> {
     let text = super::files::read_text(path)?;
     let head = study_design(&text).map_err(|e| e.in_file(path))?;
-    let design = match &head.design {
-        DesignSource::Default => super::presets::default_design()?,
+    let (design, file) = match &head.design {
+        DesignSource::Default => (super::presets::default_design()?, None),
         DesignSource::File(name) => {
             let file = path.parent().unwrap_or(Path::new(".")).join(name);
-            let design_text = super::files::read_text(&file)?;
-            super::parse_design(&design_text).map_err(|e| e.in_file(&file))?
+            let design_text = super::files::read_text(&file).map_err(|e| DesignError {
+                file: Some(path.to_owned()),
+                line: head.design_line,
+                key: Some("design".into()),
+                message: format!("the study's design file: {e}"),
+                expected: Some("a design file, relative to the study's folder".into()),
+            })?;
+            let design = super::parse_design(&design_text).map_err(|e| e.in_file(&file))?;
+            (design, Some(file))
         }
     };
-    Ok(head.study(design).map_err(|e| e.in_file(path))?)
+    Ok((head.study(design).map_err(|e| e.in_file(path))?, file))
 }
 
 fn parse(text: &str) -> Result<Document<&str>, DesignError> {
@@ -388,6 +414,13 @@ impl Reader<'_> {
                 if value == 0.0 {
                     return Err(self.at(span, Some(&join(prefix, "scale")), &format!("{target_text} is 0 in the design, so a scale gives no range: give {min_key} and {max_key}")));
                 }
+                if a >= b {
+                    return Err(self.at(
+                        span,
+                        Some(&join(prefix, "scale")),
+                        &format!("{target_text}: scale = [{a}, {b}] must run from the lower factor to the higher"),
+                    ));
+                }
                 let (x, y) = (value * a, value * b);
                 (x.min(y), x.max(y))
             }
@@ -423,6 +456,27 @@ impl Reader<'_> {
                 Some(prefix),
                 &format!("bounds beyond ±{} mm", crate::units::MAX_COORDINATE_MM),
             ));
+        }
+        // Each bound (the others as designed) must be a design the file reader accepts: a
+        // scale that makes a rate negative is refused here, not sampled.
+        for (bound, key) in [(lo, &min_key), (hi, &max_key)] {
+            let mut at = design.clone();
+            let checked = target
+                .set(&mut at, bound)
+                .map_err(|e| e.to_string())
+                .and_then(|()| super::check_design(&at));
+            if let Err(why) = checked {
+                let which = if scale.is_some() {
+                    "scale"
+                } else {
+                    key.as_str()
+                };
+                return Err(self.at(
+                    span,
+                    Some(&join(prefix, which)),
+                    &format!("{target_text} = {bound} is not a valid design: {why}"),
+                ));
+            }
         }
         Ok(Variable {
             target,

@@ -12,7 +12,7 @@
 
 use std::io::Cursor;
 
-use calamine::{Data, Reader, Xlsx, open_workbook_from_rs};
+use calamine::{Data, DataRef, Reader, Xlsx, open_workbook_from_rs};
 use rust_xlsxwriter::{Format, Workbook, Worksheet, XlsxError};
 use serde_json::Value;
 
@@ -390,73 +390,39 @@ pub fn read_hardpoint_sheet(
                 place: format!("sheet `{s}`"),
                 message: format!("no such sheet; the workbook has {}", names.join(", ")),
             })?,
-        None => names
-            .iter()
-            .find(|n| n.ends_with("hardpoints"))
-            .cloned()
-            .ok_or_else(|| WorkbookError {
-                place: "workbook".into(),
-                message: format!(
-                    "no hardpoint sheet; name one with --sheet (the workbook has {})",
-                    names.join(", ")
-                ),
-            })?,
+        None => {
+            // Without a name, the workbook's one hardpoint sheet: with two (front and rear)
+            // the choice is the caller's, never the first found.
+            let found: Vec<&String> = names.iter().filter(|n| n.ends_with("hardpoints")).collect();
+            match found.as_slice() {
+                [one] => (*one).clone(),
+                [] => {
+                    return Err(WorkbookError {
+                        place: "workbook".into(),
+                        message: format!(
+                            "no hardpoint sheet; name one with --sheet (the workbook has {})",
+                            names.join(", ")
+                        ),
+                    });
+                }
+                several => {
+                    return Err(WorkbookError {
+                        place: "workbook".into(),
+                        message: format!(
+                            "{} hardpoint sheets ({}); name one",
+                            several.len(),
+                            several
+                                .iter()
+                                .map(|s| s.as_str())
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ),
+                    });
+                }
+            }
+        }
     };
-    let range = book.worksheet_range(&name).map_err(|e| WorkbookError {
-        place: name.clone(),
-        message: e.to_string(),
-    })?;
-    // The sheet as the table text, row r on line r + 1 (from A1), so a table error's line is
-    // the sheet's row.
-    let (row0, col0) = range.start().unwrap_or((0, 0));
-    let mut text = String::new();
-    for _ in 0..row0 {
-        text.push('\n');
-    }
-    let mut header_columns = 0;
-    for (r, row) in range.rows().enumerate() {
-        let cells: Vec<String> = row
-            .iter()
-            .map(|cell| match cell {
-                Data::Float(v) => v.to_string(),
-                Data::Int(v) => v.to_string(),
-                Data::String(s) => s.trim().to_owned(),
-                Data::Bool(b) => b.to_string(),
-                Data::Empty => String::new(),
-                other => other.to_string(),
-            })
-            .collect();
-        let first = cells.first().map(String::as_str).unwrap_or("");
-        if first.starts_with("convention:") {
-            text.push_str(&format!("# {first}\n"));
-            continue;
-        }
-        if first == "name" {
-            header_columns = cells.iter().take_while(|c| !c.is_empty()).count().min(5);
-        }
-        let keep = if header_columns == 0 {
-            cells.len()
-        } else {
-            header_columns
-        };
-        let kept: Vec<&str> = cells.iter().take(keep).map(String::as_str).collect();
-        if let Some(c) = kept.iter().position(|c| c.contains(',')) {
-            return Err(WorkbookError {
-                place: format!(
-                    "{name}!{}{}",
-                    column_letter(col0 as usize + c),
-                    row0 as usize + r + 1
-                ),
-                message: "a cell holds a comma".into(),
-            });
-        }
-        if kept.iter().all(|c| c.is_empty()) {
-            text.push('\n');
-        } else {
-            text.push_str(&kept.join(","));
-            text.push('\n');
-        }
-    }
+    let (text, col0) = sheet_as_table_text(&mut book, &name)?;
     let header = ["name", "x_mm", "y_mm", "z_mm", "side"];
     parse_hardpoint_table_in(&text, topology, asked).map_err(|e: TableError| {
         let cell = match (e.line(), e.column()) {
@@ -478,6 +444,100 @@ pub fn read_hardpoint_sheet(
             message,
         }
     })
+}
+
+/// The largest hardpoint sheet read: rows and columns (a table has a few dozen rows and five
+/// columns). A cell beyond is an error naming it, never a dense range allocated to reach it.
+const MAX_SHEET_ROWS: u32 = 10_000;
+const MAX_SHEET_COLUMNS: u32 = 64;
+
+/// A sheet's cells as the hardpoint table's text, streamed cell by cell (only the cells the
+/// sheet holds: a stray value at XFD1048576 is an error naming that cell, not a 550 GB range):
+/// row r on line r + 1 (from A1), so a table error's line is the sheet's row; columns from the
+/// first used one (returned). A `convention:` cell becomes the table's `# convention:` line;
+/// after the `name` header only its columns are kept; a comma in a kept cell is an error.
+fn sheet_as_table_text(
+    book: &mut Xlsx<Cursor<&[u8]>>,
+    name: &str,
+) -> Result<(String, u32), WorkbookError> {
+    let sheet_error = |e: calamine::XlsxError| WorkbookError {
+        place: name.to_owned(),
+        message: e.to_string(),
+    };
+    let mut rows: std::collections::BTreeMap<u32, std::collections::BTreeMap<u32, String>> =
+        std::collections::BTreeMap::new();
+    {
+        let mut cells = book.worksheet_cells_reader(name).map_err(sheet_error)?;
+        while let Some(cell) = cells.next_cell().map_err(sheet_error)? {
+            let (r, c) = cell.get_position();
+            if r >= MAX_SHEET_ROWS || c >= MAX_SHEET_COLUMNS {
+                return Err(WorkbookError {
+                    place: format!("{name}!{}{}", column_letter(c as usize), r as u64 + 1),
+                    message: format!(
+                        "a value outside a hardpoint sheet's A1:{}{MAX_SHEET_ROWS}; clear it",
+                        column_letter(MAX_SHEET_COLUMNS as usize - 1)
+                    ),
+                });
+            }
+            let text = match cell.get_value() {
+                DataRef::Float(v) => v.to_string(),
+                DataRef::Int(v) => v.to_string(),
+                DataRef::String(s) => s.trim().to_owned(),
+                DataRef::SharedString(s) => s.trim().to_owned(),
+                DataRef::Bool(b) => b.to_string(),
+                DataRef::Empty => continue,
+                other => Data::from(other.clone()).to_string(),
+            };
+            if !text.is_empty() {
+                rows.entry(r).or_default().insert(c, text);
+            }
+        }
+    }
+    let col0 = rows
+        .values()
+        .filter_map(|cells| cells.keys().next().copied())
+        .min()
+        .unwrap_or(0);
+    let mut text = String::new();
+    let mut header_columns: Option<u32> = None;
+    let mut line = 0;
+    for (&r, cells) in &rows {
+        while line < r {
+            text.push('\n');
+            line += 1;
+        }
+        line += 1;
+        let first = cells.get(&col0).map_or("", String::as_str);
+        if first.starts_with("convention:") {
+            text.push_str(&format!("# {first}\n"));
+            continue;
+        }
+        if first == "name" {
+            let mut n = 0;
+            while n < 5 && cells.contains_key(&(col0 + n)) {
+                n += 1;
+            }
+            header_columns = Some(n);
+        }
+        let last = cells.keys().next_back().copied().unwrap_or(col0);
+        let end = header_columns.map_or(last + 1, |n| col0 + n);
+        let kept: Vec<&str> = (col0..end)
+            .map(|c| cells.get(&c).map_or("", String::as_str))
+            .collect();
+        if let Some(c) = kept.iter().position(|c| c.contains(',')) {
+            return Err(WorkbookError {
+                place: format!("{name}!{}{}", column_letter((col0 as usize) + c), r + 1),
+                message: "a cell holds a comma".into(),
+            });
+        }
+        if kept.iter().all(|c| c.is_empty()) {
+            text.push('\n');
+        } else {
+            text.push_str(&kept.join(","));
+            text.push('\n');
+        }
+    }
+    Ok((text, col0))
 }
 
 #[cfg(test)]

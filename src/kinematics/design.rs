@@ -385,6 +385,10 @@ pub struct AxleDesign {
     pub setup: SetupAdjustments,
     /// Bushings, subframe and the K&C rig's static load (CONVENTIONS.md "Compliance and K&C").
     pub compliance: ComplianceSetup,
+    /// Where a Chrono subsystem's origin lies in the vehicle frame (m), remembered by an
+    /// import (`[axle.chrono] origin_mm`) so an export without a template writes the file's
+    /// own numbers back; `None` for an axle that did not come from Chrono.
+    pub chrono_origin: Option<DVec3>,
 }
 
 /// What makes an axle compliant, and the rig's reference load. Empty by default: every joint
@@ -401,6 +405,12 @@ pub struct ComplianceSetup {
 }
 
 impl ComplianceSetup {
+    /// Whether the axle complies on the K&C rig: bushings or a subframe (whose mounts have
+    /// them). The handling model then takes its steer, camber and roll stiffness from the rig.
+    pub fn is_compliant(&self) -> bool {
+        !self.bushings.is_empty() || self.subframe.is_some()
+    }
+
     /// The bushing at `point`, if any.
     pub fn bushing(&self, point: PointId) -> Option<&BushingSpec> {
         self.bushings

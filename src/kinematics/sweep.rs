@@ -219,12 +219,19 @@ pub enum RangeError {
     Order { from: f64, to: f64 },
     #[error("sweep range has {0} steps; at most 100000 are allowed")]
     TooMany(f64),
+    /// A travel × rack grid of more rows than a sweep may have.
+    #[error("the travel × rack grid has {travels} × {racks} = {} rows; at most {} are allowed (coarsen --step or --rack-step)", travels * racks, SweepRange::MAX_ROWS)]
+    GridTooLarge { travels: usize, racks: usize },
 }
 
 impl SweepRange {
     /// The smallest step accepted, in SI (1e-9 m = 1e-6 mm, or 1e-9 rad): below it the CSV's
     /// nine-decimal input column could not tell the rows apart.
     pub const MIN_STEP: f64 = 1e-9;
+
+    /// The most rows one sweep, grid or schedule gives (the CSV of a grid this size is about
+    /// 100 MB).
+    pub const MAX_ROWS: usize = 100_001;
 
     /// The input values: `from + k·step` up to `to`, with `to` itself appended when the step
     /// does not divide the range, and the design position (0) inserted where the range holds
@@ -251,16 +258,19 @@ impl SweepRange {
         let mut values: Vec<f64> = (0..=whole)
             .map(|k| self.from + k as f64 * self.step)
             .collect();
-        if self.to - values[whole] > 1e-9 * self.step {
+        // Rounding is judged against the finer of the step and the range: a step far larger
+        // than the range (1e11 mm over ±80 mm) must neither drop the end nor snap it to zero.
+        let rounding = 1e-9 * self.step.min(self.to - self.from);
+        if self.to - values[whole] > rounding {
             values.push(self.to);
         }
         if self.from <= 0.0 && self.to >= 0.0 {
             let at = values.partition_point(|v| *v < 0.0);
             // A grid value within rounding of zero is the design position itself.
             match values.get_mut(at) {
-                Some(v) if v.abs() <= 1e-9 * self.step => *v = 0.0,
+                Some(v) if v.abs() <= rounding => *v = 0.0,
                 _ => match at.checked_sub(1).and_then(|i| values.get_mut(i)) {
-                    Some(v) if v.abs() <= 1e-9 * self.step => *v = 0.0,
+                    Some(v) if v.abs() <= rounding => *v = 0.0,
                     _ => values.insert(at, 0.0),
                 },
             }
@@ -795,6 +805,13 @@ impl AxleModel {
     ) -> Result<Vec<(f64, Sweep)>, SweepError> {
         let travels = travel.values()?;
         let racks = rack.values()?;
+        if travels.len().saturating_mul(racks.len()) > SweepRange::MAX_ROWS {
+            return Err(RangeError::GridTooLarge {
+                travels: travels.len(),
+                racks: racks.len(),
+            }
+            .into());
+        }
         let (walker, design) = Walker::new(self, reference, options)?;
         let steer = walker.walk(Motion::Steer, CornerInput::default(), &design, &racks);
         let mut rows = Vec::with_capacity(racks.len());

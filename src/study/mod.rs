@@ -87,6 +87,27 @@ pub struct Study {
     pub variables: Vec<Variable>,
     pub objectives: Vec<Objective>,
     pub constraints: Vec<Constraint>,
+    /// The design's own value checks, applied to every sample before it is evaluated (a
+    /// negative bushing rate is refused, not measured): the design file reader's
+    /// (`io::check_design`), handed in so the study needs no file code.
+    pub check: DesignCheck,
+}
+
+/// A design's value checks: the key and why, where it fails. Two studies compare equal
+/// whatever their checks (a function's address says nothing of what it checks).
+#[derive(Clone, Copy)]
+pub struct DesignCheck(pub fn(&Design) -> Result<(), String>);
+
+impl PartialEq for DesignCheck {
+    fn eq(&self, _: &DesignCheck) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for DesignCheck {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("DesignCheck")
+    }
 }
 
 /// The measured values of one point.
@@ -116,6 +137,7 @@ impl Study {
                 .set(&mut design, value)
                 .map_err(|e| e.to_string())?;
         }
+        (self.check.0)(&design).map_err(|e| format!("not a valid design: {e}"))?;
         Ok(design)
     }
 

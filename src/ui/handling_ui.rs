@@ -33,6 +33,23 @@ pub(crate) fn handling_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Sho
                 None => return,
             };
             let baseline = shown.baseline_handling;
+            // Which roll stiffness and steer the model took: the Ride window's springs and
+            // bars, or the K&C rig's (bushings and subframe included) where an axle complies.
+            let compliant: Vec<&str> = [
+                (shown.design.front.as_ref(), "front"),
+                (shown.design.rear.as_ref(), "rear"),
+            ]
+            .into_iter()
+            .filter_map(|(a, name)| a.filter(|a| a.compliance.is_compliant()).map(|_| name))
+            .collect();
+            ui.label(if compliant.is_empty() {
+                "roll stiffness and steer: springs and bars (as the Ride window), no bushings".to_owned()
+            } else {
+                format!(
+                    "roll stiffness, compliance steer and camber of the {} axle from the K&C rig (bushings included); the Ride window's roll gradient is springs and bars only",
+                    compliant.join(" and ")
+                )
+            });
             figures_ui(ui, current, baseline);
             let log_f = |p: &ResponsePoint| p.frequency.log10();
             type Pick = fn(&ResponsePoint) -> f64;
@@ -40,8 +57,8 @@ pub(crate) fn handling_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Sho
                 ("yaw rate", "1/s", |p| p.yaw_rate_gain, |p| p.yaw_rate_phase),
                 (
                     "lateral acceleration",
-                    "g/rad",
-                    |p| p.lateral_acceleration_gain / G,
+                    "(m/s²)/rad",
+                    |p| p.lateral_acceleration_gain,
                     |p| p.lateral_acceleration_phase,
                 ),
                 (

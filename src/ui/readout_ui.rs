@@ -4,26 +4,25 @@
 use eframe::egui;
 
 use super::{Shown, ViewState};
-use crate::kinematics::Side;
-use crate::metric::{Group, MetricId};
+use crate::kinematics::{Side, SweepStep};
+use crate::metric::{Group, MetricId, Scope};
 
 /// The readout panel.
 pub(crate) fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>) {
     let position = view.ui.table_axle.position();
     ui.heading(format!("{} axle at design position", position.name()));
-    let Some(current) = shown
-        .analysis
-        .axle(position)
-        .and_then(|a| a.bump.design_step())
-    else {
+    let solved = shown.analysis.axle(position);
+    let Some(current) = solved.and_then(|a| a.bump.design_step()) else {
         ui.label("— no solution (see the status line)");
         return;
     };
-    let baseline = shown
-        .baseline
-        .and_then(|b| b.axle(position))
-        .and_then(|a| a.bump.design_step());
-    let value = |id: MetricId, step: &crate::kinematics::SweepStep| id.value(step, Side::Left, 0.0);
+    let baseline_axle = shown.baseline.and_then(|b| b.axle(position));
+    let baseline = baseline_axle.and_then(|a| a.bump.design_step());
+    // Roll rates (against the road) read the roll sweep's design step, with the axle's track.
+    let track = solved.map_or(0.0, |a| a.model.static_track());
+    let roll = solved.and_then(|a| a.roll.design_step());
+    let baseline_roll = baseline_axle.and_then(|a| a.roll.design_step());
+    let baseline_track = baseline_axle.map_or(0.0, |a| a.model.static_track());
     egui::ScrollArea::vertical().show(ui, |ui| {
         for group in Group::ALL {
             // Metrics of mechanisms the design lacks are left out, and so is a group of none.
@@ -44,8 +43,18 @@ pub(crate) fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>)
                         .striped(true)
                         .show(ui, |ui| {
                             for &id in &members {
+                                let rolled = id.scope() == Scope::Roll;
+                                let (step, t) = if rolled {
+                                    let Some(step) = roll else { continue };
+                                    (step, track)
+                                } else {
+                                    (current, track)
+                                };
+                                let value = |id: MetricId, s: &SweepStep, t: f64| {
+                                    id.value(s, Side::Left, t)
+                                };
                                 ui.label(id.label()).on_hover_text(id.column());
-                                let now = value(id, current);
+                                let now = value(id, step, t);
                                 let unit = id.unit().symbol();
                                 match now {
                                     Ok(v) => {
@@ -59,7 +68,12 @@ pub(crate) fn readout_ui(ui: &mut egui::Ui, view: &ViewState, shown: &Shown<'_>)
                                     }
                                 }
                                 ui.label(unit);
-                                match (baseline.map(|b| value(id, b)), now) {
+                                let before = if rolled {
+                                    baseline_roll.map(|b| value(id, b, baseline_track))
+                                } else {
+                                    baseline.map(|b| value(id, b, baseline_track))
+                                };
+                                match (before, now) {
                                     (Some(Ok(b)), Ok(c)) if (c - b).abs() > 1e-9 => {
                                         ui.monospace(format!(
                                             "Δ {:>+10}",

@@ -55,7 +55,7 @@ pub(crate) fn ride_ui(
         }
         ui.separator();
         ui.label(format!(
-            "bounce {:.2} Hz, pitch {:.2} Hz; roll gradient {:.2} deg/g; front share of lateral load transfer {:.3}",
+            "bounce {:.2} Hz, pitch {:.2} Hz; roll gradient {:.2} deg/g (springs and bars, no bushings); front share of lateral load transfer {:.3}",
             report.bounce.frequency,
             report.pitch.frequency,
             crate::units::rad_to_deg(report.roll_gradient),

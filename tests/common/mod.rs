@@ -44,6 +44,7 @@ pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
             elastics: None,
             setup: Default::default(),
             compliance: Default::default(),
+            chrono_origin: None,
         }),
         rear: None,
     }

@@ -65,3 +65,28 @@ impl std::fmt::Display for DesignError {
 }
 
 impl std::error::Error for DesignError {}
+
+/// Whether a design made in memory (a study's sample, an edit) passes every check a design file
+/// passes: written and read back, so one set of value checks (each key's legal range, what
+/// the axle needs to build) serves files, studies and edits alike. The error names the key
+/// (`front.compliance.bushings.lca_front.radial_n_per_mm: must be positive`), not a line of
+/// the text made here.
+///
+/// # Errors
+/// What the design file reader says of it.
+pub fn check_design(design: &crate::kinematics::Design) -> Result<(), String> {
+    parse_design(&write_design(design))
+        .map(|_| ())
+        .map_err(|e| {
+            let mut out = String::new();
+            if let Some(key) = &e.key {
+                out.push_str(key);
+                out.push_str(": ");
+            }
+            out.push_str(&e.message);
+            if let Some(expected) = &e.expected {
+                out.push_str(&format!(" (expected {expected})"));
+            }
+            out
+        })
+}

@@ -150,7 +150,12 @@ impl Reader<'_> {
             return Err(self.error(
                 value.span(),
                 key,
-                format!("{v} is outside {} to {}", range.start, range.end),
+                format!(
+                    "{} is outside the allowed range: at least {}, below {}",
+                    bound_text(v),
+                    bound_text(range.start),
+                    bound_text(range.end)
+                ),
             ));
         }
         Ok(unit.to_si(v))
@@ -396,7 +401,18 @@ impl Reader<'_> {
         let elastics = self.elastics(file, prefix, &hardpoints)?;
         let tyre_load = static_tyre_load(vehicle, position, elastics.as_ref(), &compliance)
             .zip(elastics.and_then(|e| e.tyre_rate));
+        let chrono_origin = file
+            .chrono
+            .as_ref()
+            .map(|c| {
+                self.coordinates(
+                    &c.get_ref().origin_mm,
+                    &format!("{prefix}.chrono.origin_mm"),
+                )
+            })
+            .transpose()?;
         Ok(AxleDesign {
+            chrono_origin,
             compliance,
             steer_link: self.steer_link(file, prefix, topology)?,
             wheel: self.wheel(&file.wheel, prefix, tyre_load)?,
@@ -456,28 +472,33 @@ impl Reader<'_> {
                     ),
                 ));
             };
-            let &[x, y, z] = value.get_ref().as_slice() else {
-                return Err(self.expected(
-                    value.span(),
-                    &key,
-                    format!("found {} coordinates", value.get_ref().len()),
-                    "three coordinates [x, y, z] in mm",
-                ));
-            };
-            let xyz = [x, y, z];
-            if let Some(bad) = xyz.iter().find(|c| !c.is_finite()) {
-                return Err(self.error(value.span(), &key, format!("must be finite (got {bad})")));
-            }
-            if let Some(far) = xyz.iter().find(|c| c.abs() > MAX_COORDINATE_MM) {
-                return Err(self.error(
-                    value.span(),
-                    &key,
-                    format!("{far} mm is beyond ±{MAX_COORDINATE_MM} mm"),
-                ));
-            }
-            out.set(id, point_mm_to_m(xyz));
+            out.set(id, self.coordinates(value, &key)?);
         }
         Ok(out)
+    }
+
+    /// A point `[x, y, z]` in mm: three finite coordinates within ±[`MAX_COORDINATE_MM`].
+    fn coordinates(&self, value: &Spanned<Vec<f64>>, key: &str) -> Result<DVec3, DesignError> {
+        let &[x, y, z] = value.get_ref().as_slice() else {
+            return Err(self.expected(
+                value.span(),
+                key,
+                format!("found {} coordinates", value.get_ref().len()),
+                "three coordinates [x, y, z] in mm",
+            ));
+        };
+        let xyz = [x, y, z];
+        if let Some(bad) = xyz.iter().find(|c| !c.is_finite()) {
+            return Err(self.error(value.span(), key, format!("must be finite (got {bad})")));
+        }
+        if let Some(far) = xyz.iter().find(|c| c.abs() > MAX_COORDINATE_MM) {
+            return Err(self.error(
+                value.span(),
+                key,
+                format!("{far} mm is beyond ±{MAX_COORDINATE_MM} mm"),
+            ));
+        }
+        Ok(point_mm_to_m(xyz))
     }
 
     /// `steer_link`: required on a five-link, refused elsewhere.
@@ -901,27 +922,44 @@ impl Reader<'_> {
                         "required with diameter_mm".into(),
                     )
                 })?;
+                // A bar a person can build: 1 to 300 mm across, 10 mm to 5 m long, a bore
+                // smaller than the bar; outside that the rate (∝ d⁴) means nothing.
+                let diameter = self.number(d, &key("diameter_mm"), 1.0..300.0, Unit::Mm)?;
+                let inner_diameter = self
+                    .optional(
+                        &arb.inner_diameter_mm,
+                        &key("inner_diameter_mm"),
+                        0.0..300.0,
+                        Unit::Mm,
+                    )?
+                    .unwrap_or(0.0);
+                if inner_diameter >= diameter
+                    && let Some(inner) = &arb.inner_diameter_mm
+                {
+                    return Err(self.error(
+                        inner.span(),
+                        &key("inner_diameter_mm"),
+                        format!(
+                            "{} mm is not smaller than the bar's diameter_mm ({} mm)",
+                            Unit::Mm.from_si(inner_diameter),
+                            Unit::Mm.from_si(diameter)
+                        ),
+                    ));
+                }
                 BarSpec::Round {
-                    diameter: self.number(d, &key("diameter_mm"), POSITIVE, Unit::Mm)?,
-                    inner_diameter: self
-                        .optional(
-                            &arb.inner_diameter_mm,
-                            &key("inner_diameter_mm"),
-                            0.0..1e6,
-                            Unit::Mm,
-                        )?
-                        .unwrap_or(0.0),
+                    diameter,
+                    inner_diameter,
                     active_length: self.number(
                         length,
                         &key("active_length_mm"),
-                        POSITIVE,
+                        10.0..5000.0,
                         Unit::Mm,
                     )?,
                     shear_modulus: self
                         .optional(
                             &arb.shear_modulus_gpa,
                             &key("shear_modulus_gpa"),
-                            POSITIVE,
+                            1.0..500.0,
                             Unit::Gpa,
                         )?
                         .unwrap_or(Unit::Gpa.to_si(STEEL_SHEAR_MODULUS_GPA)),
@@ -1392,10 +1430,32 @@ impl Reader<'_> {
     }
 }
 
-/// Whether a bushing may replace the joint at `point` on this topology: a body-side joint
-/// (not a spring or damper end) or a five-link's outer link end.
+/// A range's bound or a value in a message: plain where it is short (`0.5`, `300`), in
+/// e-notation where the digits would hide its size (`1e12`, not `1000000000000`; `1e-9`).
+fn bound_text(v: f64) -> String {
+    let magnitude = v.abs();
+    if magnitude != 0.0 && !(1e-3..1e6).contains(&magnitude) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Whether a bushing may replace the joint at `point` on this topology: a body-side joint or a
+/// five-link's outer link end that the K&C rig models: an arm's, link's, tie rod's or strut's. Springs and dampers are not joints; the rocker sits on an ideal hinge and the bar,
+/// pushrod, heave spring and half shaft are not parts of the rig, so a bushing there would be
+/// read and then ignored: it is refused by key instead.
 fn bushing_point(point: PointId, topology: Topology) -> bool {
-    let joint = !matches!(point.part(), Part::Spring | Part::Damper);
+    let joint = !matches!(
+        point.part(),
+        Part::Spring
+            | Part::Damper
+            | Part::Rocker
+            | Part::AntiRollBar
+            | Part::Pushrod
+            | Part::HeaveSpring
+            | Part::DriveShaft
+    );
     let outer_link = matches!(point.part(), Part::Link(_)) && !point.on_body();
     topology.knows_point(point) && joint && (point.on_body() || outer_link)
 }

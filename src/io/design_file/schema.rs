@@ -146,6 +146,14 @@ pub(super) struct AxleFile {
     pub(super) kc: Option<Spanned<KcFile>>,
     pub(super) bushings: Option<Spanned<BTreeMap<String, Spanned<BushingFile>>>>,
     pub(super) subframe: Option<Spanned<SubframeFile>>,
+    pub(super) chrono: Option<Spanned<ChronoFile>>,
+}
+
+/// `[axle.chrono]`: what an import from Chrono remembers for the export.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct ChronoFile {
+    pub(super) origin_mm: VectorValue,
 }
 
 /// `[axle.kc]`: the K&C rig's reference.

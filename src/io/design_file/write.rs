@@ -209,6 +209,15 @@ fn write_axle(out: &mut String, p: &str, axle: &AxleDesign) {
     }
     write_setup(out, p, &axle.setup);
     write_compliance(out, p, &axle.compliance);
+    if let Some(origin) = axle.chrono_origin {
+        let _ = writeln!(
+            out,
+            "\n[{p}.chrono]\norigin_mm = [{}, {}, {}]",
+            format_mm(origin.x),
+            format_mm(origin.y),
+            format_mm(origin.z)
+        );
+    }
 }
 
 /// A vector as the file writes it: `[x, y, z]`, nine decimals.
