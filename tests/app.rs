@@ -927,7 +927,7 @@ fn a_plot_exports_as_svg_with_its_curve_and_the_baseline() {
     harness.run();
     let svg = std::fs::read_to_string(&file).expect("written");
     assert!(svg.starts_with("<svg"), "{}", &svg[..svg.len().min(80)]);
-    assert!(svg.contains("Camber (deg)") && svg.contains("Wheel travel (mm)"));
+    assert!(svg.contains("Camber to body (deg)") && svg.contains("Wheel travel (mm)"));
     assert_eq!(svg.matches("<polyline").count(), 2, "current and baseline");
     assert!(svg.contains("stroke-dasharray"), "the baseline dashed");
     let _ = std::fs::remove_dir_all(&dir);

@@ -131,7 +131,7 @@ fn the_report_parses_and_has_every_section_its_images_and_its_plots() {
     // Plots: each an SVG with a title, named axes and the baseline's curve.
     let svgs = all.iter().filter(|(tag, _, _)| tag == "svg").count();
     assert!(svgs >= 20, "{svgs} plots");
-    assert!(html.contains("Camber (deg)") && html.contains("Wheel travel (mm)"));
+    assert!(html.contains("Camber to body (deg)") && html.contains("Wheel travel (mm)"));
     assert!(html.contains("Body roll (deg)") && html.contains("Rack travel (mm)"));
     assert!(html.contains("Frequency (Hz)"), "the Bode plots");
     // The baseline: its colour (dashes are short segments in plotters' SVG) and its legend.

@@ -508,3 +508,84 @@ fn a_chrono_file_imported_then_exported_without_its_template_gives_its_points_ba
         }
     }
 }
+
+/// Camber to the road in roll (CONVENTIONS.md): camber ∓ φ, and roll camber its rate: the
+/// body-relative rate (camber gain × dz/dφ, dz/dφ = ∓(t/2) at the design position) ∓ 1, on
+/// every preset axle; the saloon front recovers about a quarter of the roll.
+#[test]
+fn roll_camber_is_quoted_against_the_road() {
+    use hardpoint::kinematics::Side;
+    use hardpoint::metric::MetricId;
+    for (name, design) in common::presets() {
+        for position in [AxlePosition::Front, AxlePosition::Rear] {
+            if design.axle(position).is_none() {
+                continue;
+            }
+            let model = common::axle(&design, position);
+            let track = model.static_track();
+            let roll = common::sweep(
+                &model,
+                Motion::Roll,
+                -3.0,
+                3.0,
+                1.0,
+                TravelReference::WheelCentre,
+            );
+            for step in &roll.steps {
+                let phi = step.input.to_degrees();
+                for (side, sign) in [(Side::Left, -1.0), (Side::Right, 1.0)] {
+                    let camber = MetricId::Camber.value(step, side, track).unwrap();
+                    let to_road = MetricId::CamberToRoad.value(step, side, track).unwrap();
+                    assert!((to_road - (camber + sign * phi)).abs() < 1e-12, "{name}");
+                }
+            }
+            let at = roll.design_step().unwrap();
+            let bump = common::design_step(&model, TravelReference::WheelCentre);
+            let gain_deg_per_m = bump.metrics.left.camber_gain.to_degrees();
+            // d(camber)/dφ in deg/deg = gain (deg per m) × (−t/2) (m per rad) × π/180 (rad/deg).
+            let body = gain_deg_per_m * (-track / 2.0) * std::f64::consts::PI / 180.0;
+            let roll_camber = MetricId::RollCamber.value(at, Side::Left, track).unwrap();
+            assert!(
+                (roll_camber - (body - 1.0)).abs() < 1e-9,
+                "{name} {position:?}: {roll_camber} vs {}",
+                body - 1.0
+            );
+            let right = MetricId::RollCamber.value(at, Side::Right, track).unwrap();
+            assert!((right + roll_camber).abs() < 1e-9, "{name}: mirror {right}");
+            if name == "saloon" && position == AxlePosition::Front {
+                assert!((-0.85..-0.65).contains(&roll_camber), "{roll_camber}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_rigs_roll_test_reads_camber_against_the_road_its_pads_make() {
+    let out = hardpoint(&[
+        "kc",
+        "presets/saloon_subframe.toml",
+        "--test",
+        "roll",
+        "--step",
+        "20",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let csv = String::from_utf8_lossy(&out.stdout).into_owned();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(
+        &header[..4],
+        ["travel_mm", "toe_deg", "camber_deg", "camber_to_road_deg"]
+    );
+    let design = hardpoint::io::parse_design(
+        &std::fs::read_to_string("presets/saloon_subframe.toml").unwrap(),
+    )
+    .unwrap();
+    let track = common::axle(&design, AxlePosition::Front).static_track() * 1e3;
+    for line in lines {
+        let f: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
+        // The left pad up by the travel, the right down: φ = atan(−2 travel / t).
+        let phi = (-2.0 * f[0] / track).atan().to_degrees();
+        assert!((f[3] - (f[2] - phi)).abs() < 1e-6, "{line}: φ {phi}");
+    }
+}

@@ -586,7 +586,8 @@ pub struct DoeArgs {
 
 #[derive(Debug, Args)]
 pub struct StudyOptimiseArgs {
-    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u32).range(4..=100_000))]
+    /// Individuals per generation, 4 to 5000 (NSGA-II's sort is quadratic in it).
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u32).range(4..=5000))]
     pub population: u32,
     #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(0..=1_000_000))]
     pub generations: u32,
@@ -619,7 +620,8 @@ pub enum BenchmarkChoice {
 pub struct BenchmarkArgs {
     #[arg(long, value_enum)]
     pub benchmark: BenchmarkChoice,
-    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u32).range(4..=100_000))]
+    /// Individuals per generation, 4 to 5000 (NSGA-II's sort is quadratic in it).
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u32).range(4..=5000))]
     pub population: u32,
     #[arg(long, default_value_t = 250, value_parser = clap::value_parser!(u32).range(0..=1_000_000))]
     pub generations: u32,

@@ -109,6 +109,17 @@ pub struct KcStep {
     /// Roll test: the tangent roll stiffness −dM/dφ (N·m/rad), M = Σ y_cp F_z,
     /// φ = atan((z_R − z_L)/t).
     pub roll_stiffness: Option<f64>,
+    /// The body's roll over the road the pads make, φ = atan((z_R − z_L)/t) of the contact
+    /// patches (rad; 0 where the pads are level, as in every test but roll).
+    pub road_roll: f64,
+}
+
+impl KcStep {
+    /// The left wheel's camber to the road (rad, + top out; CONVENTIONS.md "camber to the
+    /// road"): its camber to the body less the body's roll over the road.
+    pub fn camber_to_road(&self) -> f64 {
+        self.left.camber - self.road_roll
+    }
 }
 
 /// Where a test stopped: the last load that held and the one that did not.
@@ -334,8 +345,10 @@ impl KcAxle {
     /// The rig's readings at a solved state.
     fn step(&self, system: &System, test: KcTest, load: f64, factor: Option<&Factor>) -> KcStep {
         let readings = self.readings(system);
+        let rise = readings[1].contact_patch.z - readings[0].contact_patch.z;
         KcStep {
             load,
+            road_roll: (rise / self.track).atan(),
             left: readings[0],
             right: readings[1],
             roll_stiffness: (test == KcTest::Roll)

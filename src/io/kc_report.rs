@@ -1,6 +1,6 @@
 //! The `kc` command's output: a test as CSV (CONVENTIONS.md "Compliance and K&C": the load
-//! column first, then the left wheel's readings at the deflected state) and the gradient table
-//! as text or JSON.
+//! column first, then the left wheel's readings at the deflected state; the roll test adds the
+//! camber to the road after the camber) and the gradient table as text or JSON.
 
 use std::fmt::Write as _;
 
@@ -11,15 +11,16 @@ use crate::units::Unit;
 
 /// The CSV header of a test.
 pub fn kc_columns(test: KcTest) -> Vec<&'static str> {
-    let mut columns = vec![
-        test.load_column(),
-        "toe_deg",
-        "camber_deg",
+    let mut columns = vec![test.load_column(), "toe_deg", "camber_deg"];
+    if test == KcTest::Roll {
+        columns.push("camber_to_road_deg");
+    }
+    columns.extend([
         "wheel_center_dx_mm",
         "wheel_center_dy_mm",
         "wheel_center_dz_mm",
         "vertical_force_n",
-    ];
+    ]);
     if test == KcTest::Roll {
         columns.push("roll_stiffness_nm_per_deg");
     }
@@ -47,11 +48,16 @@ pub fn kc_csv(sweep: &KcSweep) -> String {
             super::number::format_decimal(sweep.test.unit().from_si(step.load)),
             number(Unit::Deg.from_si(w.toe)),
             number(Unit::Deg.from_si(w.camber)),
+        ];
+        if sweep.test == KcTest::Roll {
+            fields.push(number(Unit::Deg.from_si(step.camber_to_road())));
+        }
+        fields.extend([
             mm(w.wheel_center_delta.x),
             mm(w.wheel_center_delta.y),
             mm(w.wheel_center_delta.z),
             number(w.vertical_force),
-        ];
+        ]);
         if let Some(k) = step.roll_stiffness {
             fields.push(number(Unit::NmPerDeg.from_si(k)));
         }

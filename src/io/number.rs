@@ -30,6 +30,17 @@ pub(crate) fn format_mm(metres: f64) -> String {
     format_decimal(m_to_mm(metres))
 }
 
+/// A bound or a value in a message: plain where it is short (`0.5`, `300`), in e-notation where
+/// the digits would hide its size (`1e12`, not `1000000000000`; `1e-9`).
+pub(crate) fn readable(v: f64) -> String {
+    let magnitude = v.abs();
+    if magnitude != 0.0 && magnitude.is_finite() && !(1e-3..1e6).contains(&magnitude) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -41,5 +52,14 @@ mod tests {
         assert_eq!(format_decimal(-1e-12), "0");
         assert_eq!(format_decimal(1500.0), "1500");
         assert_eq!(format_decimal(-2.25), "-2.25");
+    }
+
+    #[test]
+    fn bounds_in_messages_show_their_size() {
+        assert_eq!(readable(1e12), "1e12");
+        assert_eq!(readable(1e-9), "1e-9");
+        assert_eq!(readable(300.0), "300");
+        assert_eq!(readable(0.5), "0.5");
+        assert_eq!(readable(0.0), "0");
     }
 }

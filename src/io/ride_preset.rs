@@ -60,7 +60,12 @@ pub fn parse_ride_preset(text: &str) -> Result<RidePreset, RidePresetError> {
         } else {
             Err(RidePresetError::Value {
                 key,
-                message: format!("{v} is outside {lo} to {hi}"),
+                message: format!(
+                    "{} is outside the allowed range: above {}, at most {}",
+                    super::number::readable(v),
+                    super::number::readable(lo),
+                    super::number::readable(hi)
+                ),
             })
         }
     };

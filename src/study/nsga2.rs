@@ -49,6 +49,12 @@ pub trait Problem: Sync {
     fn evaluate(&self, x: &[f64]) -> Evaluation;
 }
 
+/// The largest population run. The fast non-dominated sort (Deb 2002) is O(M N²) in time and
+/// keeps each individual's dominated set, O(N²) in memory: at 10 000 a generation took 6.5 s
+/// and 423 MB, so the command line, the Study window and [`run`] stop at 5000 (a generation
+/// then about a quarter of that; studies use 40 to 500).
+pub const MAX_POPULATION: usize = 5000;
+
 /// The optimiser's settings. `Default` is Deb et al.'s: crossover probability 0.9, η_c = 20,
 /// mutation probability 1/n per variable, η_m = 20.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -119,7 +125,7 @@ pub fn optimise<P: Problem + ?Sized>(
 ) -> Generation {
     let bounds = problem.bounds();
     let n = bounds.len();
-    let size = options.population.max(4).div_ceil(2) * 2;
+    let size = options.population.clamp(4, MAX_POPULATION).div_ceil(2) * 2;
     let mutation_probability = options
         .mutation_probability
         .unwrap_or(1.0 / n.max(1) as f64);

@@ -28,9 +28,12 @@ pub struct KcFigures {
 /// A reading of a step, in edge units, with its label.
 type Reading = (&'static str, fn(&KcStep) -> f64);
 
-const READINGS: [Reading; 6] = [
+const READINGS: [Reading; 7] = [
     ("toe_deg", |s| Unit::Deg.from_si(s.left.toe)),
     ("camber_deg", |s| Unit::Deg.from_si(s.left.camber)),
+    ("camber_to_road_deg", |s| {
+        Unit::Deg.from_si(s.camber_to_road())
+    }),
     ("wheel_center_dx_mm", |s| {
         Unit::Mm.from_si(s.left.wheel_center_delta.x)
     }),
@@ -98,11 +101,15 @@ pub fn kc_ui(
                 legend_row(ui, &items);
             });
             ui.horizontal(|ui| {
-                for (name, reading) in [
-                    READINGS[0],
-                    READINGS[1],
-                    READINGS[view.ui.kc_reading.min(5)],
-                ] {
+                // In roll the camber is read against the road, as K&C rigs quote it (the
+                // camber to the body stays a choice for the third plot).
+                let camber = if figures.test == KcTest::Roll {
+                    READINGS[2]
+                } else {
+                    READINGS[1]
+                };
+                let third = view.ui.kc_reading.clamp(1, READINGS.len() - 1);
+                for (name, reading) in [READINGS[0], camber, READINGS[third]] {
                     // Readings in deg, mm or N: a span under a thousandth is rounding.
                     let compliant = series(&figures.compliant, reading);
                     with_min_y_span(with_axes(Plot::new(("kc", name)), true), &compliant, 1e-3)
@@ -159,7 +166,7 @@ pub fn kc_ui(
             });
             ui.horizontal(|ui| {
                 ui.label("third plot:");
-                for (k, (name, _)) in READINGS.iter().enumerate().skip(2) {
+                for (k, (name, _)) in READINGS.iter().enumerate().skip(1) {
                     ui.selectable_value(&mut view.ui.kc_reading, k, *name);
                 }
             });

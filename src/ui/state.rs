@@ -203,7 +203,7 @@ impl Default for UiState {
             handling_speed_kph: 100.0,
             kc_window: false,
             kc_test: KcTestChoice::Lateral,
-            kc_reading: 3,
+            kc_reading: 4,
             kc_pose_shown: false,
             kc_load: 1.0,
             kc_exaggeration: 10.0,

@@ -554,7 +554,7 @@ fn run_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_>, commands: 
     ui.horizontal(|ui| {
         ui.add(
             egui::DragValue::new(&mut draft.population)
-                .range(4..=10_000)
+                .range(4..=crate::study::nsga2::MAX_POPULATION as u32)
                 .prefix("population "),
         );
         ui.add(

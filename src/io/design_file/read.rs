@@ -152,9 +152,9 @@ impl Reader<'_> {
                 key,
                 format!(
                     "{} is outside the allowed range: at least {}, below {}",
-                    bound_text(v),
-                    bound_text(range.start),
-                    bound_text(range.end)
+                    super::super::number::readable(v),
+                    super::super::number::readable(range.start),
+                    super::super::number::readable(range.end)
                 ),
             ));
         }
@@ -1427,17 +1427,6 @@ impl Reader<'_> {
                 })?;
         }
         Ok(())
-    }
-}
-
-/// A range's bound or a value in a message: plain where it is short (`0.5`, `300`), in
-/// e-notation where the digits would hide its size (`1e12`, not `1000000000000`; `1e-9`).
-fn bound_text(v: f64) -> String {
-    let magnitude = v.abs();
-    if magnitude != 0.0 && !(1e-3..1e6).contains(&magnitude) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
     }
 }
 
