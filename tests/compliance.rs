@@ -963,12 +963,7 @@ fn braking_on_the_rig_reacts_through_the_side_view_instant_centre() {
             1.0,
             TravelReference::ContactPatch,
         );
-        let at = kinematic
-            .design_step()
-            .expect("design")
-            .metrics
-            .left
-            .clone();
+        let at = kinematic.design_step().expect("design").metrics.left;
         let (x_ic, z_ic) = at.svic.expect("an SVIC");
         let cp = at.contact_patch;
         let wc = at.wheel_center;

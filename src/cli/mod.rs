@@ -648,7 +648,8 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
             ..SceneOptions::default()
         },
     );
-    let camera = Camera::standard(view, scene.min, scene.max, a.width as f32 / a.height as f32);
+    let mut camera = Camera::standard(view, scene.min, scene.max, a.width as f32 / a.height as f32);
+    camera.road_roll = scene.road_roll();
     let solved_at = started.elapsed();
     let mut target = Offscreen::with_samples(a.width, a.height, a.samples)?;
     let device_at = started.elapsed();

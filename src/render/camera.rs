@@ -68,6 +68,13 @@ pub struct Camera {
     /// Elevation of the eye (rad): π/2 = straight above.
     pub pitch: f32,
     pub projection: Projection,
+    /// The road's roll in the vehicle frame (rad, about +X): where the body rolls over the road
+    /// (a roll pose, the K&C rig's roll test), the view turns the world by −`road_roll` about
+    /// the target so the road lies level on screen and the body leans, as a person sees a car
+    /// in a turn. Every world-space direction of the camera (eye, right, up, rays) turns with
+    /// it, so picking and dragging stay in the vehicle frame. 0 where the road is the body's
+    /// ground plane.
+    pub road_roll: f32,
 }
 
 /// Limit of the elevation short of straight up or down, where the up vector switches.
@@ -90,6 +97,7 @@ impl Camera {
             yaw,
             pitch,
             projection,
+            road_roll: 0.0,
         };
         camera.fit(min, max, aspect);
         camera
@@ -129,11 +137,18 @@ impl Camera {
     /// Unit vector from the target to the eye.
     pub(crate) fn backward(&self) -> Vec3 {
         let pitch = self.pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT);
-        Vec3::new(
-            pitch.cos() * self.yaw.cos(),
-            pitch.cos() * self.yaw.sin(),
-            pitch.sin(),
-        )
+        self.road_frame()
+            * Vec3::new(
+                pitch.cos() * self.yaw.cos(),
+                pitch.cos() * self.yaw.sin(),
+                pitch.sin(),
+            )
+    }
+
+    /// The road's frame in the vehicle frame: a turn of `road_roll` about +X. The camera's
+    /// angles are measured in it.
+    fn road_frame(&self) -> glam::Quat {
+        glam::Quat::from_rotation_x(self.road_roll)
     }
 
     /// The eye position.
@@ -149,8 +164,9 @@ impl Camera {
 
     /// Screen-right in world space.
     pub fn right(&self) -> Vec3 {
-        // Horizontal and perpendicular to the yaw direction, so it never degenerates.
-        Vec3::new(-self.yaw.sin(), self.yaw.cos(), 0.0)
+        // Horizontal (in the road's frame) and perpendicular to the yaw direction, so it
+        // never degenerates.
+        self.road_frame() * Vec3::new(-self.yaw.sin(), self.yaw.cos(), 0.0)
     }
 
     /// `view_from_world`: the right-handed look-at matrix.
@@ -247,6 +263,7 @@ impl Camera {
             } else {
                 to.projection
             },
+            road_roll: lerp(self.road_roll, to.road_roll),
         };
         match &mut camera.projection {
             Projection::Perspective { fov_y } => {
@@ -353,6 +370,7 @@ mod tests {
             yaw: 0.0,
             pitch: 0.0,
             projection: Projection::Orthographic { height: 2.0 },
+            road_roll: 0.0,
         };
         let size = Vec2::new(800.0, 400.0);
         // Height 2 m over 400 px: 200 px per metre; the centre is (400, 200).
@@ -526,5 +544,38 @@ mod tests {
                 && (camera.eye() - camera.target).length() > 0.0
         );
         assert!((camera.eye() - camera.target).length() - camera.distance < 1e-4);
+    }
+
+    /// A rolled road (a roll pose) lies level on screen, and every pixel's ray still passes
+    /// through the vehicle-frame point drawn there, so picking and dragging are unchanged.
+    #[test]
+    fn a_rolled_road_is_drawn_level_and_rays_meet_their_points() {
+        let size = Vec2::new(800.0, 600.0);
+        let alpha = 0.06_f32;
+        for (yaw, pitch, projection) in [
+            (0.0, 0.0, Projection::Orthographic { height: 2.0 }),
+            (0.8, 0.4, Projection::Perspective { fov_y: 0.6 }),
+        ] {
+            let camera = Camera {
+                target: Vec3::new(0.1, 0.0, 0.3),
+                distance: 5.0,
+                yaw,
+                pitch,
+                projection,
+                road_roll: alpha,
+            };
+            let road = |y: f32| Vec3::new(0.0, y, 0.3 + alpha.tan() * y);
+            if yaw == 0.0 {
+                let (a, _) = camera.project(road(-0.7), size).expect("in view");
+                let (b, _) = camera.project(road(0.7), size).expect("in view");
+                assert!((a.y - b.y).abs() < 1e-3, "the road level: {a} {b}");
+            }
+            for p in [Vec3::new(0.2, 0.6, 0.1), Vec3::new(-0.4, -0.5, 0.5)] {
+                let (pixel, _) = camera.project(p, size).expect("in view");
+                let ray = camera.ray(pixel, size);
+                let off = (p - ray.origin).cross(ray.direction).length();
+                assert!(off < 1e-4, "{p}: {off}");
+            }
+        }
     }
 }

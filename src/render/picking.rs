@@ -90,6 +90,7 @@ mod tests {
             yaw: 0.0,
             pitch: 0.0,
             projection: Projection::Orthographic { height: 2.0 },
+            road_roll: 0.0,
         }
     }
 

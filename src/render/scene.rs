@@ -713,6 +713,15 @@ impl Scene {
         }
     }
 
+    /// The road's roll in the vehicle frame (rad, about +X): the slope of the fitted ground
+    /// across the car (0 unless the axle is rolled), what [`Camera::road_roll`] turns the view
+    /// by.
+    ///
+    /// [`Camera::road_roll`]: crate::render::camera::Camera::road_roll
+    pub fn road_roll(&self) -> f32 {
+        self.ground[1].atan()
+    }
+
     /// The ground's height at (x, y).
     pub fn ground_z(&self, x: f32, y: f32) -> f32 {
         self.ground[0] + self.ground[1] * y + self.ground[2] * x

@@ -327,6 +327,7 @@ impl UiState {
                     }
                     _ => Projection::Perspective { fov_y: 0.6 },
                 },
+                road_roll: 0.0,
             },
             None => Camera::standard(
                 StandardView::Iso,

@@ -218,6 +218,8 @@ pub(crate) fn viewport_ui(
         view.flight = (t < 1.0).then_some(flight);
         ui.ctx().request_repaint();
     }
+    // In roll the road is level on screen and the body leans.
+    view.camera.road_roll = scene.road_roll();
 
     // Hover and picking: a drag picks where the button went down, not where the drag is
     // recognised (a quick drag moves the point, never the camera).
@@ -645,6 +647,7 @@ mod tests {
             yaw: 0.0,
             pitch: 0.0,
             projection: Projection::Orthographic { height: 1.0 },
+            road_roll: 0.0,
         }
     }
 
