@@ -378,7 +378,16 @@ pub fn read_hardpoint_sheet(
     let mut book: Xlsx<_> =
         open_workbook_from_rs(Cursor::new(bytes)).map_err(|e| WorkbookError {
             place: "workbook".into(),
-            message: format!("not an .xlsx workbook: {e}"),
+            message: match e {
+                // The zip container itself: truncated, or not a workbook at all.
+                calamine::XlsxError::Zip(_) | calamine::XlsxError::Io(_) => {
+                    format!("not an .xlsx workbook (truncated, or another kind of file): {e}")
+                }
+                // A part read on opening: the shared strings, styles or the sheet list.
+                _ => format!(
+                    "not an .xlsx workbook: a part read on opening (shared strings, styles or the sheet list) is damaged: {e}"
+                ),
+            },
         })?;
     let names = book.sheet_names();
     let name = match sheet {
