@@ -133,6 +133,8 @@ fn the_report_parses_and_has_every_section_its_images_and_its_plots() {
     assert!(svgs >= 20, "{svgs} plots");
     assert!(html.contains("Camber to body (deg)") && html.contains("Wheel travel (mm)"));
     assert!(html.contains("Body roll (deg)") && html.contains("Rack travel (mm)"));
+    // In roll, camber against the road, plotted and in the metrics table.
+    assert!(html.contains("Camber to road (deg)") && html.contains("<td>roll camber to road</td>"));
     assert!(html.contains("Frequency (Hz)"), "the Bode plots");
     // The baseline: its colour (dashes are short segments in plotters' SVG) and its legend.
     assert!(

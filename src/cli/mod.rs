@@ -649,7 +649,10 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
         },
     );
     let mut camera = Camera::standard(view, scene.min, scene.max, a.width as f32 / a.height as f32);
-    camera.road_roll = scene.road_roll();
+    // In a roll pose the road is drawn level and the body leans, as in the app.
+    if motion == Motion::Roll {
+        camera.road_roll = scene.road_roll();
+    }
     let solved_at = started.elapsed();
     let mut target = Offscreen::with_samples(a.width, a.height, a.samples)?;
     let device_at = started.elapsed();

@@ -315,20 +315,24 @@ fn section_metrics(h: &mut String, input: &ReportInput<'_>) {
         }
     }
     h.push_str("</tr>\n");
+    // Roll rates (roll camber to the road, roll steer) from the roll sweep's design step.
     let value = |analysis: &Analysis, p: AxlePosition, m: MetricId| {
         let a = analysis.axle(p)?;
-        let step = a.bump.design_step()?;
+        let step = if m.scope() == Scope::Roll {
+            a.roll.design_step()?
+        } else {
+            a.bump.design_step()?
+        };
         Some(m.value(step, Side::Left, a.model.static_track()))
     };
     let lacking = |p: &AxlePosition, m: MetricId| {
         let step = input.analysis.axle(*p).and_then(|a| a.bump.design_step());
         step.is_some_and(|s| m.lacks_mechanism(s))
     };
-    for metric in MetricId::ALL
-        .iter()
-        .copied()
-        .filter(|m| matches!(m.scope(), Scope::Wheel | Scope::Axle))
-    {
+    for metric in MetricId::ALL.iter().copied().filter(|m| {
+        matches!(m.scope(), Scope::Wheel | Scope::Axle)
+            || matches!(m, MetricId::RollCamber | MetricId::RollSteer)
+    }) {
         let values: Vec<_> = axles
             .iter()
             .map(|p| value(input.analysis, *p, metric))

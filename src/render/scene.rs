@@ -714,12 +714,14 @@ impl Scene {
     }
 
     /// The road's roll in the vehicle frame (rad, about +X): the slope of the fitted ground
-    /// across the car (0 unless the axle is rolled), what [`Camera::road_roll`] turns the view
-    /// by.
+    /// across the car (0 unless the axle is rolled, or where it is rounding), what
+    /// [`Camera::road_roll`] turns the view by.
     ///
     /// [`Camera::road_roll`]: crate::render::camera::Camera::road_roll
     pub fn road_roll(&self) -> f32 {
-        self.ground[1].atan()
+        // Below 1e-5 rad (0.0006°) a slope is the rounding of two equal pad heights: none.
+        let roll = self.ground[1].atan();
+        if roll.abs() < 1e-5 { 0.0 } else { roll }
     }
 
     /// The ground's height at (x, y).

@@ -218,8 +218,16 @@ pub(crate) fn viewport_ui(
         view.flight = (t < 1.0).then_some(flight);
         ui.ctx().request_repaint();
     }
-    // In roll the road is level on screen and the body leans.
-    view.camera.road_roll = scene.road_roll();
+    // In a roll pose (or the rig's roll test drawn deflected) the road is level on screen and
+    // the body leans; other poses keep the body's ground (an exaggerated lateral deflection's
+    // tilt of the drawn patches is not a road).
+    let kc_roll = shown.kc_pose.is_some() && view.ui.kc_test == super::state::KcTestChoice::Roll;
+    let rolled = if shown.kc_pose.is_some() {
+        kc_roll
+    } else {
+        view.ui.motion.motion() == crate::kinematics::Motion::Roll
+    };
+    view.camera.road_roll = if rolled { scene.road_roll() } else { 0.0 };
 
     // Hover and picking: a drag picks where the button went down, not where the drag is
     // recognised (a quick drag moves the point, never the camera).
