@@ -236,6 +236,41 @@ fn analyse(
     })
 }
 
+/// The ride report of a design (its springs, bars and dampers through the kinematics; no
+/// preset's checks): what `ride.*` figures read.
+///
+/// # Errors
+/// Why the ride model cannot be built (no mass, no springs…).
+pub fn ride_report(
+    design: &Design,
+    analysis: &Analysis,
+) -> Result<crate::ride::RideReport, String> {
+    let (mass, elastics, geometry) = ride_inputs(design, analysis).map_err(|e| e.to_string())?;
+    crate::ride::ride_report(
+        &mass,
+        [&elastics[0], &elastics[1]],
+        [&geometry[0], &geometry[1]],
+    )
+    .map_err(|e| e.to_string())
+}
+
+/// The handling report at the design's speed (100 km/h when it gives none): what
+/// `handling.*` figures read.
+///
+/// # Errors
+/// Why the handling model cannot be built.
+pub fn handling_report(
+    design: &Design,
+    analysis: &Analysis,
+) -> Result<crate::handling::HandlingReport, String> {
+    let speed = design
+        .vehicle
+        .handling
+        .map_or(crate::units::kph_to_mps(100.0), |h| h.speed);
+    let model = handling_model(design, analysis, speed).map_err(|e| e.to_string())?;
+    model.report().map_err(|e| e.to_string())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -25,7 +25,7 @@
 use nalgebra::{Complex, Matrix4, Vector4};
 
 use crate::ride::G;
-use crate::units::rad_to_deg;
+use crate::units::{Unit, mps_to_kph, rad_to_deg};
 
 /// One axle's tyre and roll-steer data.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -367,6 +367,26 @@ impl HandlingModel {
 /// Roll angle per lateral acceleration at a response point, in deg/g.
 pub(crate) fn roll_per_g(p: &ResponsePoint) -> f64 {
     rad_to_deg(p.roll_angle_gain / p.lateral_acceleration_gain * G)
+}
+
+figure_table! {
+    /// The handling report's figures (`handling.understeer_gradient_deg_per_g`, the 0.5 Hz
+    /// indices under `at_0_5_hz.`), in the `handling` command's order.
+    HandlingFigure of HandlingReport {
+        Speed => ("speed_kph", Unit::Kph, "speed", |r| Some(mps_to_kph(r.speed))),
+        UndersteerGradient => ("understeer_gradient_deg_per_g", Unit::Si("deg/g"), "understeer gradient", |r| Some(rad_to_deg(r.understeer_gradient * G))),
+        CharacteristicSpeed => ("characteristic_speed_kph", Unit::Kph, "characteristic speed", |r| r.characteristic_speed.map(mps_to_kph)),
+        CriticalSpeed => ("critical_speed_kph", Unit::Kph, "critical speed", |r| r.critical_speed.map(mps_to_kph)),
+        YawRateGainSteady => ("yaw_rate_gain_steady_per_s", Unit::Si("1/s"), "steady yaw-rate gain", |r| Some(r.yaw_rate_gain)),
+        SideslipGainSteady => ("sideslip_gain_steady", Unit::Si(""), "steady sideslip gain", |r| Some(r.sideslip_gain)),
+        RollGradient => ("roll_gradient_deg_per_g", Unit::Si("deg/g"), "roll gradient", |r| Some(rad_to_deg(r.roll_gradient * G))),
+        YawRateResonance => ("yaw_rate_resonance_hz", Unit::Si("Hz"), "yaw-rate resonance", |r| r.yaw_rate_resonance),
+        YawRatePeakRatio => ("yaw_rate_peak_ratio", Unit::Si(""), "yaw-rate peak ratio", |r| r.yaw_rate_peak_ratio),
+        YawRateGainHalfHz => ("at_0_5_hz.yaw_rate_gain_per_s", Unit::Si("1/s"), "0.5 Hz yaw-rate gain", |r| Some(r.at_half_hz.yaw_rate_gain)),
+        RollAngleGainHalfHz => ("at_0_5_hz.roll_angle_gain_deg_per_g", Unit::Si("deg/g"), "0.5 Hz roll-angle gain", |r| Some(roll_per_g(&r.at_half_hz))),
+        LateralAccelerationDelayHalfHz => ("at_0_5_hz.lateral_acceleration_delay_s", Unit::Si("s"), "0.5 Hz lateral-acceleration delay", |r| Some(ResponsePoint::delay(r.at_half_hz.lateral_acceleration_phase, r.at_half_hz.frequency))),
+        YawRateDelayHalfHz => ("at_0_5_hz.yaw_rate_delay_s", Unit::Si("s"), "0.5 Hz yaw-rate delay", |r| Some(ResponsePoint::delay(r.at_half_hz.yaw_rate_phase, r.at_half_hz.frequency))),
+    }
 }
 
 #[cfg(test)]

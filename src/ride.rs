@@ -12,7 +12,7 @@
 
 use std::f64::consts::PI;
 
-use crate::units::{m_to_mm, n_per_m_to_n_per_mm, per_rad_to_per_deg, rad_to_deg};
+use crate::units::{Unit, m_to_mm, n_per_m_to_n_per_mm, per_rad_to_per_deg, rad_to_deg};
 
 /// Standard gravity (m/s²).
 pub use crate::units::G;
@@ -515,6 +515,42 @@ fn bounce_and_pitch(
         (modes[0], modes[1])
     } else {
         (modes[1], modes[0])
+    }
+}
+
+figure_table! {
+    /// The car's ride and roll figures (`ride.bounce_frequency_hz`): the `ride` command's
+    /// top-level numbers, in its order.
+    RideFigure of RideReport {
+        BounceFrequency => ("bounce_frequency_hz", Unit::Si("Hz"), "bounce frequency", |r| Some(r.bounce.frequency)),
+        PitchFrequency => ("pitch_frequency_hz", Unit::Si("Hz"), "pitch frequency", |r| Some(r.pitch.frequency)),
+        BounceCentre => ("bounce_centre_x_mm", Unit::Mm, "bounce centre x", |r| r.bounce.node_x.map(m_to_mm)),
+        PitchCentre => ("pitch_centre_x_mm", Unit::Mm, "pitch centre x", |r| r.pitch.node_x.map(m_to_mm)),
+        RollGradient => ("roll_gradient_deg_per_g", Unit::Si("deg/g"), "roll gradient (springs and bars)", |r| Some(rad_to_deg(r.roll_gradient))),
+        FrontLoadTransferShare => ("front_lateral_load_transfer_share", Unit::Si(""), "front share of lateral load transfer", |r| Some(r.front_load_transfer_share)),
+    }
+}
+
+figure_table! {
+    /// An axle's ride figures (`ride.front.ride_frequency_hz`), in the `ride` command's order.
+    AxleRideFigure of AxleRide {
+        SpringMotionRatio => ("spring_motion_ratio", Unit::Si(""), "spring motion ratio", |a| Some(a.spring_motion_ratio)),
+        WheelRate => ("wheel_rate_n_per_mm", Unit::NPerMm, "wheel rate", |a| Some(n_per_m_to_n_per_mm(a.wheel_rate))),
+        HeaveWheelRate => ("heave_wheel_rate_n_per_mm", Unit::NPerMm, "heave spring wheel rate", |a| Some(n_per_m_to_n_per_mm(a.heave_wheel_rate))),
+        RideRate => ("ride_rate_n_per_mm", Unit::NPerMm, "ride rate", |a| Some(n_per_m_to_n_per_mm(a.ride_rate))),
+        RideFrequency => ("ride_frequency_hz", Unit::Si("Hz"), "ride frequency", |a| Some(a.ride_frequency)),
+        CornerSprungMass => ("corner_sprung_mass_kg", Unit::Si("kg"), "sprung mass per corner", |a| Some(a.corner_sprung_mass)),
+        RollCentreHeight => ("roll_centre_height_mm", Unit::Mm, "roll centre height", |a| Some(m_to_mm(a.roll_centre_height))),
+        RollRateSprings => ("roll_rate_springs_nm_per_rad", Unit::Si("N·m/rad"), "roll rate, springs", |a| Some(a.roll_rate_springs)),
+        RollRateArb => ("roll_rate_arb_nm_per_rad", Unit::Si("N·m/rad"), "roll rate, bar", |a| Some(a.roll_rate_arb)),
+        CriticalDamping => ("critical_damping_wheel_n_s_per_m", Unit::Si("N·s/m"), "critical damping at the wheel", |a| Some(a.critical_damping)),
+        OptimalDampingWheel => ("optimal_damping_wheel_n_s_per_m", Unit::Si("N·s/m"), "optimal damping at the wheel", |a| Some(a.optimal_damping_wheel)),
+        OptimalDampingDamper => ("optimal_damping_damper_n_s_per_m", Unit::Si("N·s/m"), "optimal damping at the damper", |a| a.optimal_damping_damper),
+        DampingRatio => ("damping_ratio", Unit::Si(""), "damping ratio", |a| a.damping_ratio),
+        LoadTransfer => ("lateral_load_transfer_n_per_g", Unit::Si("N/g"), "lateral load transfer", |a| Some(a.load_transfer())),
+        LoadTransferElastic => ("lateral_load_transfer_elastic_n_per_g", Unit::Si("N/g"), "lateral load transfer, elastic", |a| Some(a.load_transfer_elastic)),
+        LoadTransferGeometric => ("lateral_load_transfer_geometric_n_per_g", Unit::Si("N/g"), "lateral load transfer, geometric", |a| Some(a.load_transfer_geometric)),
+        LoadTransferUnsprung => ("lateral_load_transfer_unsprung_n_per_g", Unit::Si("N/g"), "lateral load transfer, unsprung", |a| Some(a.load_transfer_unsprung)),
     }
 }
 

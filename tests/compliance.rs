@@ -157,7 +157,7 @@ fn lateral_force_steers_a_bushed_axle_and_mirror_symmetry_holds() {
     let g = gradients(&design, AxlePosition::Front).expect("gradients");
     let steer = g
         .iter()
-        .find(|g| g.name == "compliance_steer_deg_per_kn")
+        .find(|g| g.name() == "compliance_steer_deg_per_kn")
         .expect("steer");
     let zero = n / 2;
     let slope = (kc.steps[zero + 1].left.toe - kc.steps[zero - 1].left.toe)

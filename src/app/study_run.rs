@@ -148,8 +148,8 @@ fn study_bound_ok(study: &Study, v: &Variable, bound: f64) -> Result<(), String>
 pub fn draft_of(study: &Study, base: &StudyDraft) -> Result<StudyDraft, String> {
     let quantity = |q: &Quantity| -> Result<QuantityDraft, String> {
         Ok(match q {
-            Quantity::Report(path) => QuantityDraft {
-                metric: path.clone(),
+            Quantity::Figure(figure) => QuantityDraft {
+                metric: figure.path(),
                 motion: MotionChoice::Bump,
                 from: 0.0,
                 to: 0.0,

@@ -8,7 +8,7 @@ pub(crate) mod system;
 
 pub use axle::{KcAxle, KcError, bushing_marks};
 pub use rig::{
-    AxleCompliance, Gradient, KcFailure, KcStep, KcSweep, KcTest, KcWheel, gradients,
-    gradients_between, handling_compliance,
+    AxleCompliance, Gradient, KcFailure, KcFigure, KcSlopes, KcStep, KcSweep, KcTest, KcWheel,
+    gradients, gradients_between, handling_compliance,
 };
 pub use system::{EquilibriumError, Stiffness};

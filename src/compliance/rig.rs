@@ -140,13 +140,74 @@ pub struct KcSweep {
 }
 
 /// A gradient of the K&C summary: compliant, and the all-rigid value beside it (`None` where
-/// it is infinite).
+/// it is infinite), both in the figure's edge unit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Gradient {
-    pub name: &'static str,
-    pub unit: Unit,
+    pub figure: KcFigure,
     pub compliant: Option<f64>,
     pub kinematic: Option<f64>,
+}
+
+impl Gradient {
+    /// The figure's key (`compliance_steer_deg_per_kn`).
+    pub fn name(&self) -> &'static str {
+        self.figure.key()
+    }
+
+    /// The figure's edge unit.
+    pub fn unit(&self) -> Unit {
+        self.figure.unit()
+    }
+}
+
+/// The slopes of an axle on the rig at its reference state (CONVENTIONS.md "Compliance and
+/// K&C", left wheel, SI; `None` where infinite or not found): what the K&C summary reports.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct KcSlopes {
+    /// d toe / d F_y (rad/N, toe + in).
+    pub compliance_steer: Option<f64>,
+    /// d camber / d F_y (rad/N).
+    pub compliance_camber: Option<f64>,
+    /// d F_y / d y_cp (N/m).
+    pub lateral_stiffness: Option<f64>,
+    /// d toe / d F_x at the contact patch (rad/N).
+    pub brake_steer: Option<f64>,
+    /// d x_wc / d F_x (m/N).
+    pub recession: Option<f64>,
+    /// d toe / d M_z (rad/(N·m)).
+    pub aligning_steer: Option<f64>,
+    /// d F_z / d z of the pads in parallel (N/m).
+    pub wheel_rate: Option<f64>,
+    /// −dM/dφ (N·m/rad).
+    pub roll_stiffness: Option<f64>,
+}
+
+figure_table! {
+    /// The K&C summary's figures (`kc.front.compliance_steer_deg_per_kn`), each read from an
+    /// axle's [`KcSlopes`] in its edge unit.
+    KcFigure of KcSlopes {
+        ComplianceSteer => ("compliance_steer_deg_per_kn", Unit::DegPerKn, "compliance steer", |s| s.compliance_steer.map(|v| Unit::DegPerKn.from_si(v))),
+        ComplianceCamber => ("compliance_camber_deg_per_kn", Unit::DegPerKn, "compliance camber", |s| s.compliance_camber.map(|v| Unit::DegPerKn.from_si(v))),
+        LateralStiffness => ("lateral_stiffness_n_per_mm", Unit::NPerMm, "lateral stiffness", |s| s.lateral_stiffness.map(|v| Unit::NPerMm.from_si(v))),
+        BrakeSteer => ("brake_steer_deg_per_kn", Unit::DegPerKn, "brake steer", |s| s.brake_steer.map(|v| Unit::DegPerKn.from_si(v))),
+        Recession => ("recession_mm_per_kn", Unit::MmPerKn, "recession", |s| s.recession.map(|v| Unit::MmPerKn.from_si(v))),
+        AligningSteer => ("aligning_steer_deg_per_100nm", Unit::DegPer100Nm, "aligning-torque steer", |s| s.aligning_steer.map(|v| Unit::DegPer100Nm.from_si(v))),
+        WheelRate => ("wheel_rate_n_per_mm", Unit::NPerMm, "wheel rate on the rig", |s| s.wheel_rate.map(|v| Unit::NPerMm.from_si(v))),
+        RollStiffness => ("roll_stiffness_nm_per_deg", Unit::NmPerDeg, "roll stiffness on the rig", |s| s.roll_stiffness.map(|v| Unit::NmPerDeg.from_si(v))),
+    }
+}
+
+impl KcFigure {
+    /// What the all-rigid mechanism gives for a figure it does not compute itself: it does not
+    /// comply, so 0 for the compliance gradients and an infinite (`None`) lateral stiffness;
+    /// `Err(())` for the wheel rate and roll stiffness, which the rigid rig gives.
+    fn rigid_value(self) -> Result<Option<f64>, ()> {
+        match self {
+            KcFigure::LateralStiffness => Ok(None),
+            KcFigure::WheelRate | KcFigure::RollStiffness => Err(()),
+            _ => Ok(Some(0.0)),
+        }
+    }
 }
 
 /// Newton iterations one load step may take.
@@ -622,10 +683,8 @@ fn load_rates(
     out
 }
 
-/// The gradients of `axle` (its reference state): compliance steer and camber, lateral
-/// stiffness, brake steer, recession, aligning steer, wheel rate and roll stiffness, left wheel,
-/// SI; `None` where infinite.
-fn slopes(axle: &KcAxle) -> [Option<f64>; 8] {
+/// The gradients of `axle` (its reference state), from its tangent.
+fn slopes(axle: &KcAxle) -> KcSlopes {
     let system = &axle.reference;
     let left = &axle.wheels[0];
     // One state, one tangent: factored once for every load rate.
@@ -645,26 +704,26 @@ fn slopes(axle: &KcAxle) -> [Option<f64>; 8] {
     let aligning = tangent(&moments, &[]);
     let pads: Vec<(usize, f64)> = axle.wheels.iter().map(|w| (axle.pad_row(w), 1.0)).collect();
     let vertical = tangent(&[], &pads);
-    let mut out = [None; 8];
+    let mut out = KcSlopes::default();
     if let Some((dxi, _)) = &lateral {
         let (toe, camber, _) = angle_rates(system, left, dxi);
-        out[0] = Some(toe);
-        out[1] = Some(camber);
+        out.compliance_steer = Some(toe);
+        out.compliance_camber = Some(camber);
         let dy = patch_rate(system, left, dxi).y;
-        out[2] = (dy.abs() > 1e-15).then(|| 1.0 / dy);
+        out.lateral_stiffness = (dy.abs() > 1e-15).then(|| 1.0 / dy);
     }
     if let Some((dxi, _)) = &braking {
         let (toe, _, center) = angle_rates(system, left, dxi);
-        out[3] = Some(toe);
-        out[4] = Some(center.x);
+        out.brake_steer = Some(toe);
+        out.recession = Some(center.x);
     }
     if let Some((dxi, _)) = &aligning {
-        out[5] = Some(angle_rates(system, left, dxi).0);
+        out.aligning_steer = Some(angle_rates(system, left, dxi).0);
     }
     if let Some((_, dlambda)) = &vertical {
-        out[6] = Some(-dlambda[axle.pad_row(left)]);
+        out.wheel_rate = Some(-dlambda[axle.pad_row(left)]);
     }
-    out[7] = Some(axle.roll_stiffness(system, factor.as_ref(), &axle.readings(system)));
+    out.roll_stiffness = Some(axle.roll_stiffness(system, factor.as_ref(), &axle.readings(system)));
     out
 }
 
@@ -679,37 +738,19 @@ pub fn gradients(design: &Design, position: AxlePosition) -> Result<Vec<Gradient
     ))
 }
 
-/// The K&C summary from an axle on the rig and its all-rigid twin ([`KcAxle::rigid`]).
+/// The K&C summary from an axle on the rig and its all-rigid twin ([`KcAxle::rigid`]), one
+/// [`Gradient`] per [`KcFigure`] in its order.
 pub fn gradients_between(compliant: &KcAxle, rigid: &KcAxle) -> Vec<Gradient> {
     let compliant = slopes(compliant);
     let rigid = slopes(rigid);
-    let names: [(&str, Unit); 8] = [
-        ("compliance_steer_deg_per_kn", Unit::DegPerKn),
-        ("compliance_camber_deg_per_kn", Unit::DegPerKn),
-        ("lateral_stiffness_n_per_mm", Unit::NPerMm),
-        ("brake_steer_deg_per_kn", Unit::DegPerKn),
-        ("recession_mm_per_kn", Unit::MmPerKn),
-        ("aligning_steer_deg_per_100nm", Unit::DegPer100Nm),
-        ("wheel_rate_n_per_mm", Unit::NPerMm),
-        ("roll_stiffness_nm_per_deg", Unit::NmPerDeg),
-    ];
-    names
+    KcFigure::ALL
         .iter()
-        .enumerate()
-        .map(|(k, (name, unit))| {
-            // The all-rigid mechanism does not comply: 0 for the compliance gradients,
-            // infinite lateral stiffness; its own wheel rate and roll stiffness.
-            let kinematic = match k {
-                0 | 1 | 3 | 4 | 5 => Some(0.0),
-                2 => None,
-                _ => rigid[k].map(|v| unit.from_si(v)),
-            };
-            Gradient {
-                name,
-                unit: *unit,
-                compliant: compliant[k].map(|v| unit.from_si(v)),
-                kinematic,
-            }
+        .map(|&figure| Gradient {
+            figure,
+            compliant: figure.value(&compliant),
+            kinematic: figure
+                .rigid_value()
+                .unwrap_or_else(|()| figure.value(&rigid)),
         })
         .collect()
 }
@@ -743,12 +784,14 @@ pub fn handling_compliance(
         return Ok(None);
     }
     let s = slopes(&axle);
-    Ok(match (s[0], s[1], s[7]) {
-        (Some(toe), Some(camber), Some(roll)) if roll.is_finite() => Some(AxleCompliance {
-            steer: 0.5 * toe,
-            camber: 0.5 * camber,
-            roll_stiffness: roll,
-        }),
-        _ => None,
-    })
+    Ok(
+        match (s.compliance_steer, s.compliance_camber, s.roll_stiffness) {
+            (Some(toe), Some(camber), Some(roll)) if roll.is_finite() => Some(AxleCompliance {
+                steer: 0.5 * toe,
+                camber: 0.5 * camber,
+                roll_stiffness: roll,
+            }),
+            _ => None,
+        },
+    )
 }

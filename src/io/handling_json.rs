@@ -2,9 +2,9 @@
 
 use std::fmt::Write as _;
 
-use serde_json::{Value, json};
+use serde_json::{Map, Value, json};
 
-use crate::handling::{HandlingReport, ResponsePoint, roll_per_g};
+use crate::handling::{HandlingFigure, HandlingReport, ResponsePoint, roll_per_g};
 use crate::ride::G;
 use crate::units::{mps_to_kph, rad_to_deg};
 
@@ -58,26 +58,27 @@ fn handling_value(design: &str, report: &HandlingReport, rigid: Option<&Handling
 /// The report's single figures (everything but the frequency-response table): what a study's
 /// `handling.*` metrics index.
 pub(crate) fn handling_figures(design: &str, report: &HandlingReport) -> Value {
-    let h = &report.at_half_hz;
-    let per_g_deg = |v: f64| rad_to_deg(v * G);
-    json!({
-        "design": design,
-        "speed_kph": mps_to_kph(report.speed),
-        "understeer_gradient_deg_per_g": per_g_deg(report.understeer_gradient),
-        "characteristic_speed_kph": report.characteristic_speed.map(mps_to_kph),
-        "critical_speed_kph": report.critical_speed.map(mps_to_kph),
-        "yaw_rate_gain_steady_per_s": report.yaw_rate_gain,
-        "sideslip_gain_steady": report.sideslip_gain,
-        "roll_gradient_deg_per_g": per_g_deg(report.roll_gradient),
-        "yaw_rate_resonance_hz": report.yaw_rate_resonance,
-        "yaw_rate_peak_ratio": report.yaw_rate_peak_ratio,
-        "at_0_5_hz": {
-            "yaw_rate_gain_per_s": h.yaw_rate_gain,
-            "roll_angle_gain_deg_per_g": roll_per_g(h),
-            "lateral_acceleration_delay_s": ResponsePoint::delay(h.lateral_acceleration_phase, h.frequency),
-            "yaw_rate_delay_s": ResponsePoint::delay(h.yaw_rate_phase, h.frequency),
-        },
-    })
+    // The registry's figures in its order; a dotted key (`at_0_5_hz.yaw_rate_gain_per_s`)
+    // goes into the object its first segment names.
+    let mut map = Map::new();
+    map.insert("design".into(), json!(design));
+    for f in HandlingFigure::ALL {
+        let value = json!(f.value(report));
+        match f.key().split_once('.') {
+            Some((section, key)) => {
+                let entry = map
+                    .entry(section.to_owned())
+                    .or_insert_with(|| Value::Object(Map::new()));
+                if let Some(inner) = entry.as_object_mut() {
+                    inner.insert(key.to_owned(), value);
+                }
+            }
+            None => {
+                map.insert(f.key().to_owned(), value);
+            }
+        }
+    }
+    Value::Object(map)
 }
 
 /// The three 0.5 Hz indices of the subframe study: f1 yaw-rate gain (1/s), f2 roll-angle gain

@@ -82,7 +82,7 @@ pub fn gradients_text(axle: &str, gradients: &[Gradient]) -> String {
         let _ = writeln!(
             out,
             "  {:<32} {:>12} {:>12}",
-            g.name,
+            g.name(),
             show(g.compliant),
             show(g.kinematic)
         );
@@ -96,7 +96,7 @@ pub fn gradients_json(axle: &str, gradients: &[Gradient]) -> String {
     let mut table = Map::new();
     for g in gradients {
         table.insert(
-            g.name.to_owned(),
+            g.name().to_owned(),
             json!({"compliant": g.compliant, "kinematic": g.kinematic}),
         );
     }

@@ -552,7 +552,7 @@ fn section_kc(h: &mut String, input: &ReportInput<'_>) {
                     let _ = writeln!(
                         h,
                         "<tr><td>{}</td><td>{}</td><td>{}</td></tr>",
-                        g.name,
+                        g.name(),
                         cell(g.compliant),
                         cell(g.kinematic)
                     );

@@ -17,14 +17,8 @@ pub(crate) fn ride_report(
     let preset = crate::io::ride_preset::ride_preset("olley_comfort")
         .and_then(Result::ok)
         .ok_or("the olley_comfort preset is missing")?;
-    let (mass, elastics, geometry) =
-        crate::analysis::ride_inputs(design, analysis).map_err(|e| e.to_string())?;
-    let report = crate::ride::ride_report(
-        &mass,
-        [&elastics[0], &elastics[1]],
-        [&geometry[0], &geometry[1]],
-    )
-    .map_err(|e| e.to_string())?;
+    let report = crate::analysis::ride_report(design, analysis)?;
+    let (mass, _, _) = crate::analysis::ride_inputs(design, analysis).map_err(|e| e.to_string())?;
     let checks = crate::ride::olley_checks(&report, &mass, &preset);
     Ok((report, checks, preset.name))
 }
@@ -46,13 +40,7 @@ pub(crate) fn handling_report(
     design: &Design,
     analysis: &Analysis,
 ) -> Result<HandlingReport, String> {
-    let speed = design
-        .vehicle
-        .handling
-        .map_or(crate::units::kph_to_mps(100.0), |h| h.speed);
-    let model =
-        crate::analysis::handling_model(design, analysis, speed).map_err(|e| e.to_string())?;
-    model.report().map_err(|e| e.to_string())
+    crate::analysis::handling_report(design, analysis)
 }
 
 /// The handling report's figures as the `handling --json` command writes them.

@@ -2,31 +2,20 @@
 
 use std::fmt::Write as _;
 
-use serde_json::{Value, json};
+use serde_json::{Map, Value, json};
 
-use crate::ride::{AxleRide, Check, PresetSetup, RideReport, SpringRate};
+use crate::ride::{
+    AxleRide, AxleRideFigure, Check, PresetSetup, RideFigure, RideReport, SpringRate,
+};
 use crate::units::{m_to_mm, n_per_m_to_n_per_mm, per_rad_to_per_deg, rad_to_deg};
 
+/// An axle's figures, from the registry in its order.
 fn axle_json(ride: &AxleRide) -> Value {
-    json!({
-        "spring_motion_ratio": ride.spring_motion_ratio,
-        "wheel_rate_n_per_mm": n_per_m_to_n_per_mm(ride.wheel_rate),
-        "heave_wheel_rate_n_per_mm": n_per_m_to_n_per_mm(ride.heave_wheel_rate),
-        "ride_rate_n_per_mm": n_per_m_to_n_per_mm(ride.ride_rate),
-        "ride_frequency_hz": ride.ride_frequency,
-        "corner_sprung_mass_kg": ride.corner_sprung_mass,
-        "roll_centre_height_mm": m_to_mm(ride.roll_centre_height),
-        "roll_rate_springs_nm_per_rad": ride.roll_rate_springs,
-        "roll_rate_arb_nm_per_rad": ride.roll_rate_arb,
-        "critical_damping_wheel_n_s_per_m": ride.critical_damping,
-        "optimal_damping_wheel_n_s_per_m": ride.optimal_damping_wheel,
-        "optimal_damping_damper_n_s_per_m": ride.optimal_damping_damper,
-        "damping_ratio": ride.damping_ratio,
-        "lateral_load_transfer_n_per_g": ride.load_transfer(),
-        "lateral_load_transfer_elastic_n_per_g": ride.load_transfer_elastic,
-        "lateral_load_transfer_geometric_n_per_g": ride.load_transfer_geometric,
-        "lateral_load_transfer_unsprung_n_per_g": ride.load_transfer_unsprung,
-    })
+    let map: Map<String, Value> = AxleRideFigure::ALL
+        .iter()
+        .map(|f| (f.key().to_owned(), json!(f.value(ride))))
+        .collect();
+    Value::Object(map)
 }
 
 fn setup_json(setup: &PresetSetup, k: usize) -> Value {
@@ -71,19 +60,17 @@ pub(crate) fn ride_value(
         .iter()
         .map(|c| json!({"name": c.name, "pass": c.pass, "value": c.value, "limit": c.limit}))
         .collect();
-    let mut value = json!({
-        "design": design,
-        "preset": preset,
-        "bounce_frequency_hz": report.bounce.frequency,
-        "pitch_frequency_hz": report.pitch.frequency,
-        "bounce_centre_x_mm": report.bounce.node_x.map(m_to_mm),
-        "pitch_centre_x_mm": report.pitch.node_x.map(m_to_mm),
-        "roll_gradient_deg_per_g": rad_to_deg(report.roll_gradient),
-        "front_lateral_load_transfer_share": report.front_load_transfer_share,
-        "olley_checks": checks,
-        "front": axle_json(&report.front),
-        "rear": axle_json(&report.rear),
-    });
+    // The design and preset, the car's figures (the registry's order), the checks, the axles.
+    let mut map = Map::new();
+    map.insert("design".into(), json!(design));
+    map.insert("preset".into(), json!(preset));
+    for f in RideFigure::ALL {
+        map.insert(f.key().into(), json!(f.value(report)));
+    }
+    map.insert("olley_checks".into(), Value::Array(checks));
+    map.insert("front".into(), axle_json(&report.front));
+    map.insert("rear".into(), axle_json(&report.rear));
+    let mut value = Value::Object(map);
     if let (Some(setup), Some(map)) = (setup, value.as_object_mut()) {
         map.insert(
             "setup".into(),

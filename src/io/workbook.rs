@@ -167,7 +167,7 @@ pub fn write_workbook(
                 }
                 for (r, g) in table.iter().enumerate() {
                     let r = r as u32 + 1;
-                    sheet.write_string(r, 0, g.name).map_err(xlsx_error)?;
+                    sheet.write_string(r, 0, g.name()).map_err(xlsx_error)?;
                     for (c, v) in [(1, g.compliant), (2, g.kinematic)] {
                         match v {
                             Some(v) => sheet.write_number(r, c, v).map_err(xlsx_error)?,

@@ -1,12 +1,13 @@
 //! What a study measures on a design: a sweep column of either axle reduced to one number over
 //! a range, or a figure of the ride, handling or K&C reports (README "Studies").
 
-use serde_json::Value;
-
 use crate::analysis::{Analysis, AnalysisSettings};
-use crate::io::report_values;
+use crate::compliance::Gradient;
+use crate::figure::{Figure, Reports, Source};
+use crate::handling::HandlingReport;
 use crate::kinematics::{AxlePosition, Design, Motion, Side, Sweep, SweepRange};
 use crate::metric::MetricId;
+use crate::ride::RideReport;
 
 /// How a curve becomes one number. `x` is the sweep input in its edge unit (mm of travel or
 /// rack, deg of roll), `y` the metric in its unit, over the steps inside the range.
@@ -96,10 +97,11 @@ pub enum Quantity {
         range: (f64, f64),
         reduce: Reduce,
     },
-    /// A number of the ride report (`ride.front.ride_frequency_hz`), the handling report
+    /// A figure of the ride report (`ride.front.ride_frequency_hz`), the handling report
     /// (`handling.at_0_5_hz.yaw_rate_gain_per_s`) or the K&C gradients
-    /// (`kc.front.compliance_steer_deg_per_kn`): the JSON key paths of those commands.
-    Report(String),
+    /// (`kc.front.compliance_steer_deg_per_kn`): the registry's paths, which the JSON of those
+    /// commands follows.
+    Figure(Figure),
 }
 
 impl Quantity {
@@ -112,7 +114,7 @@ impl Quantity {
                 let right = if *side == Side::Right { "right_" } else { "" };
                 format!("{}.{right}{}", axle.name(), metric.column())
             }
-            Quantity::Report(path) => path.clone(),
+            Quantity::Figure(figure) => figure.path(),
         }
     }
 
@@ -133,7 +135,7 @@ impl Quantity {
                 };
                 format!("{}.{r}", self.name())
             }
-            Quantity::Report(_) => self.name(),
+            Quantity::Figure(_) => self.name(),
         }
     }
 
@@ -151,7 +153,9 @@ impl Quantity {
             .iter()
             .any(|p| name.starts_with(p))
         {
-            return Ok(Quantity::Report(name.to_owned()));
+            return Figure::parse(name)
+                .map(Quantity::Figure)
+                .map_err(|e| format!("{name}: {e}"));
         }
         let (axle, column) = match name.split_once('.') {
             Some(("front", c)) => (AxlePosition::Front, c),
@@ -201,8 +205,11 @@ pub struct Measured<'a> {
     design: &'a Design,
     settings: AnalysisSettings,
     analysis: Option<Analysis>,
-    ride: Option<Result<Value, String>>,
-    handling: Option<Result<Value, String>>,
+    ride: Option<Result<RideReport, String>>,
+    handling: Option<Result<HandlingReport, String>>,
+    /// Each axle's K&C summary (front, rear): one rig per axle and sample, however many
+    /// `kc.*` figures the study reads.
+    kc: [Option<Result<Vec<Gradient>, String>>; 2],
 }
 
 /// The sweep steps (edge units) the study's analysis uses, as the app's defaults.
@@ -246,6 +253,7 @@ impl<'a> Measured<'a> {
             analysis: None,
             ride: None,
             handling: None,
+            kc: [None, None],
         }
     }
 
@@ -288,90 +296,42 @@ impl<'a> Measured<'a> {
                     .apply(&curve)
                     .ok_or_else(|| format!("{name}: the value is outside the swept range"))
             }
-            Quantity::Report(path) => self.report_value(path),
+            Quantity::Figure(figure) => self.figure_value(*figure),
         }
     }
 
-    /// A `ride.`, `handling.` or `kc.` figure.
-    fn report_value(&mut self, path: &str) -> Result<f64, String> {
-        let (root, rest) = path.split_once('.').unwrap_or((path, ""));
-        let value = match root {
-            "ride" => {
-                if self.ride.is_none() {
-                    self.ride = Some(report_values::ride_value(self.design, self.analysis()));
-                }
-                lookup(self.ride.as_ref(), rest)
+    /// A `ride.`, `handling.` or `kc.` figure, its report computed on first use.
+    fn figure_value(&mut self, figure: Figure) -> Result<f64, String> {
+        let not_asked: Result<Vec<Gradient>, String> = Err("not computed".into());
+        match figure.source() {
+            Source::Ride if self.ride.is_none() => {
+                self.ride = Some(crate::analysis::ride_report(self.design, self.analysis()));
             }
-            "handling" => {
-                if self.handling.is_none() {
-                    self.handling =
-                        Some(report_values::handling_value(self.design, self.analysis()));
-                }
-                lookup(self.handling.as_ref(), rest)
+            Source::Handling if self.handling.is_none() => {
+                self.handling = Some(crate::analysis::handling_report(
+                    self.design,
+                    self.analysis(),
+                ));
             }
-            _ => return kc_value(self.design, rest),
-        };
-        value.map_err(|e| format!("{path}: {e}"))
-    }
-}
-
-/// The number at a dotted path of a report.
-fn lookup(report: Option<&Result<Value, String>>, path: &str) -> Result<f64, String> {
-    let mut value = match report {
-        Some(Ok(v)) => v,
-        Some(Err(e)) => return Err(e.clone()),
-        None => return Err("not computed".into()),
-    };
-    for key in path.split('.') {
-        value = match value {
-            Value::Object(map) => map.get(key).ok_or_else(|| {
-                let keys: Vec<&str> = map
-                    .iter()
-                    .filter(|(_, v)| v.is_number() || v.is_object() || v.is_null())
-                    .map(|(k, _)| k.as_str())
-                    .collect();
-                format!("no `{key}` here; there are {}", keys.join(", "))
-            })?,
-            _ => return Err(format!("`{key}` is below a number")),
-        };
-    }
-    match value {
-        Value::Number(n) => n.as_f64().ok_or_else(|| "not a number".into()),
-        Value::Null => Err("undefined for this design (infinite or absent)".into()),
-        Value::Object(map) => Err(format!(
-            "a table, not a number; it has {}",
-            map.keys()
-                .map(String::as_str)
-                .collect::<Vec<_>>()
-                .join(", ")
-        )),
-        _ => Err("not a number".into()),
-    }
-}
-
-/// A K&C gradient, `front.compliance_steer_deg_per_kn` (the compliant value).
-fn kc_value(design: &Design, path: &str) -> Result<f64, String> {
-    let (axle, name) = match path.split_once('.') {
-        Some(("front", n)) => (AxlePosition::Front, n),
-        Some(("rear", n)) => (AxlePosition::Rear, n),
-        _ => {
-            return Err(format!(
-                "kc.{path}: write kc.front.<gradient> or kc.rear.<gradient>"
-            ));
+            Source::Kc(axle) if self.kc[axle as usize].is_none() => {
+                self.kc[axle as usize] = Some(
+                    crate::compliance::gradients(self.design, axle).map_err(|e| e.to_string()),
+                );
+            }
+            _ => {}
         }
-    };
-    let table =
-        crate::compliance::gradients(design, axle).map_err(|e| format!("kc.{path}: {e}"))?;
-    let gradient = table.iter().find(|g| g.name == name).ok_or_else(|| {
-        let names: Vec<&str> = table.iter().map(|g| g.name).collect();
-        format!(
-            "kc.{path}: no such gradient; there are {}",
-            names.join(", ")
-        )
-    })?;
-    gradient
-        .compliant
-        .ok_or_else(|| format!("kc.{path}: infinite for this design"))
+        let missing: Result<RideReport, String> = Err("not computed".into());
+        let missing_handling: Result<HandlingReport, String> = Err("not computed".into());
+        let reports = Reports {
+            ride: self.ride.as_ref().unwrap_or(&missing),
+            handling: self.handling.as_ref().unwrap_or(&missing_handling),
+            kc: [
+                self.kc[0].as_ref().unwrap_or(&not_asked),
+                self.kc[1].as_ref().unwrap_or(&not_asked),
+            ],
+        };
+        figure.value(&reports).map_err(|e| format!("{figure}: {e}"))
+    }
 }
 
 /// The curve (x in the motion's edge unit, y in the metric's) of the steps inside `range`.

@@ -210,11 +210,11 @@ fn gradients_ui(ui: &mut egui::Ui, gradients: &[Gradient], baseline: Option<&[Gr
             }
             ui.end_row();
             for g in gradients {
-                ui.label(g.name);
+                ui.label(g.name());
                 ui.monospace(show(g.compliant));
                 ui.monospace(show(g.kinematic));
                 let then = baseline
-                    .and_then(|b| b.iter().find(|o| o.name == g.name))
+                    .and_then(|b| b.iter().find(|o| o.figure == g.figure))
                     .and_then(|o| o.compliant);
                 match (g.compliant, then) {
                     (Some(now), Some(then)) if (now - then).abs() > 1e-9 => {
