@@ -79,3 +79,4 @@ pub mod ride;
 pub mod study;
 pub mod ui;
 pub mod units;
+pub mod views;

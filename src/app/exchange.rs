@@ -117,7 +117,7 @@ impl HardpointApp {
                 design,
                 analysis: &derived.analysis,
             }),
-            views: crate::cli::report::report_views(&self.design),
+            views: crate::views::report_views(&self.design),
         })
     }
 
