@@ -4,7 +4,7 @@
 //! [`io`] reads and writes design files, hardpoint tables and sweep CSVs; [`units`] holds the
 //! only unit conversions; [`cli`] runs the command-line subcommands.
 
-// No unwrap or expect in shipped code (HOUSE-STYLE.md); tests may.
+// No unwrap or expect in shipped code (the house style: errors are values); tests may.
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 /// A table of figures (the registry's building block, `figure.rs`): an enum `$name` with one

@@ -1,5 +1,5 @@
 //! The one registry of metrics: every number a sweep reports, with its identity
-//! ([`MetricId`]), its CSV column (CONVENTIONS.md names), its edge unit, a label for people,
+//! ([`MetricId`]), its CSV column (docs/definitions.md names), its edge unit, a label for people,
 //! the readout group it belongs to and how it is computed from a solved step. The CSV writer,
 //! the plots, the readout (and the studies and reports that follow) all index it; none of them
 //! looks a metric up by name, except where a name comes in from outside (persisted UI state).
@@ -447,7 +447,7 @@ impl MetricId {
     ///
     /// Roll rates: d(camber)/d(roll) = camber gain × dz/dφ, with the wheel's travel
     /// z_L = −(t/2) tan φ, z_R = +(t/2) tan φ, so dz/dφ = ∓(t/2) sec² φ (t = static track).
-    /// Against the road (CONVENTIONS.md "camber to the road"): the body rolls by φ over the
+    /// Against the road (docs/definitions.md "Metrics"): the body rolls by φ over the
     /// road, so camber_to_road = camber ∓ φ and roll camber = d(camber)/dφ ∓ 1 (left, right).
     /// Whether `step`'s design lacks the optional mechanism this metric reads (rocker, bar
     /// points, drive shaft, heave spring): tables, plots, the readout and the report leave such

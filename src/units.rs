@@ -2,7 +2,7 @@
 //! used at its edges (files, CSV, command line, UI).
 //!
 //! Inside: metres, radians, newtons, kilograms, seconds. Outside: millimetres, degrees, N/mm.
-//! Every edge field carries its unit in its name (`camber_deg`, `x_mm`), see CONVENTIONS.md.
+//! Every edge field carries its unit in its name (`camber_deg`, `x_mm`), see docs/definitions.md.
 
 use glam::DVec3;
 
@@ -216,7 +216,7 @@ impl Unit {
         }
     }
 
-    /// The unit as file keys end in it (CONVENTIONS.md: `rate_n_per_mm`, `mass_kg`): `mm`,
+    /// The unit as file keys end in it (docs/definitions.md: `rate_n_per_mm`, `mass_kg`): `mm`,
     /// `n_per_mm`, `kg_m2`; empty for a ratio.
     pub fn key_suffix(self) -> &'static str {
         match self {

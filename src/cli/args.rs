@@ -128,7 +128,7 @@ pub enum MotionChoice {
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum ReferenceChoice {
-    /// Travel of the wheel centre (the default, CONVENTIONS.md).
+    /// Travel of the wheel centre (the default, docs/definitions.md).
     WheelCentre,
     /// Travel of the contact patch (the Lotus convention).
     ContactPatch,

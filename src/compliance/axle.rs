@@ -1,4 +1,4 @@
-//! An axle on the K&C rig (CONVENTIONS.md "Compliance and K&C"): both corners, the subframe,
+//! An axle on the K&C rig (docs/definitions.md "Compliance and K&C"): both corners, the subframe,
 //! the springs and the bar built from a design as one `System`, its reference state, and the
 //! parts of it the rig reads (wheels, knuckles).
 //!
@@ -844,7 +844,7 @@ pub fn bushing_marks(axle: &AxleDesign) -> Vec<(DVec3, DVec3)> {
     out
 }
 
-/// The default bushing axis at `point` (CONVENTIONS.md): an arm's inner pivots along the arm's
+/// The default bushing axis at `point` (docs/definitions.md): an arm's inner pivots along the arm's
 /// pivot axis (front → rear), a link's ends along the link (inner → outer), else vehicle X.
 fn default_axis(point: PointId, points: &Hardpoints) -> DVec3 {
     use PointId::*;

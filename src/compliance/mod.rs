@@ -1,5 +1,5 @@
 //! Compliance: the quasi-static equilibrium of an axle whose joints may be bushings, on a
-//! K&C rig (CONVENTIONS.md "Compliance and K&C"). Pure: no GUI, no files.
+//! K&C rig (docs/definitions.md "Compliance and K&C"). Pure: no GUI, no files.
 
 mod axle;
 pub(crate) mod jet;

@@ -1,4 +1,4 @@
-//! The K&C rig's tests and gradients (CONVENTIONS.md "Compliance and K&C"): each test walks the
+//! The K&C rig's tests and gradients (docs/definitions.md "Compliance and K&C"): each test walks the
 //! load from the reference state by continuation (the previous equilibrium starts the next,
 //! a step that fails is halved), the left wheel reported; the gradients are slopes at zero
 //! added load from the tangent stiffness (implicit function theorem on the equilibrium
@@ -71,7 +71,7 @@ impl KcTest {
         }
     }
 
-    /// CONVENTIONS.md's range in SI, in 60 intervals (61 load steps).
+    /// docs/definitions.md's range in SI, in 60 intervals (61 load steps).
     pub fn default_range(self) -> SweepRange {
         let half = match self {
             KcTest::Vertical | KcTest::Roll => 0.08,
@@ -115,7 +115,7 @@ pub struct KcStep {
 }
 
 impl KcStep {
-    /// The left wheel's camber to the road (rad, + top out; CONVENTIONS.md "camber to the
+    /// The left wheel's camber to the road (rad, + top out; docs/definitions.md "camber to the
     /// road"): its camber to the body less the body's roll over the road.
     pub fn camber_to_road(&self) -> f64 {
         self.left.camber - self.road_roll
@@ -160,7 +160,7 @@ impl Gradient {
     }
 }
 
-/// The slopes of an axle on the rig at its reference state (CONVENTIONS.md "Compliance and
+/// The slopes of an axle on the rig at its reference state (docs/definitions.md "Compliance and
 /// K&C", left wheel, SI; `None` where infinite or not found): what the K&C summary reports.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct KcSlopes {
@@ -755,7 +755,7 @@ pub fn gradients_between(compliant: &KcAxle, rigid: &KcAxle) -> Vec<Gradient> {
         .collect()
 }
 
-/// What the handling model takes from the rig for one compliant axle (CONVENTIONS.md
+/// What the handling model takes from the rig for one compliant axle (docs/definitions.md
 /// "Compliance and K&C"): per newton of the axle's lateral force F (both tyres, in phase),
 /// the steer away from the force and the camber toward it, and the compliant roll stiffness.
 #[derive(Clone, Copy, Debug, PartialEq)]

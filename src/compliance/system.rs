@@ -99,7 +99,7 @@ fn curve_eval(points: &[(f64, f64)], d: f64) -> (f64, f64, f64) {
     (s, ds, if d < 0.0 { -area } else { area })
 }
 
-/// A bushing between a body-side part and the part a hardpoint joins (CONVENTIONS.md
+/// A bushing between a body-side part and the part a hardpoint joins (docs/definitions.md
 /// "Compliance and K&C"): local frame fixed in the body-side part, deflection d (translation of
 /// the part's point relative to the body-side point) and θ (rotation vector of R_side⁻¹ R_part),
 /// both in the local frame; force on the part −s(d), torque −s(θ), per local axis.
@@ -128,7 +128,7 @@ pub(crate) struct Spring {
 }
 
 /// The anti-roll bar as equal and opposite vertical forces at the wheel centres,
-/// F = k (Δz_left − Δz_right) (CONVENTIONS.md, until the bar's points exist).
+/// F = k (Δz_left − Δz_right) (docs/definitions.md, until the bar's points exist).
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Bar {
     pub left: Point,
@@ -415,7 +415,7 @@ impl System {
         c.dot(patch)
     }
 
-    /// The generalised force of a force `f` at `wheel`'s contact patch (CONVENTIONS.md
+    /// The generalised force of a force `f` at `wheel`'s contact patch (docs/definitions.md
     /// "Loads"): the wheel is locked to its knuckle, so f acts on the knuckle at the point now
     /// at the patch, with the moment m = (cp − wc) × f about the wheel centre, its spin-axis
     /// part (the brake torque) included unless the brakes are inboard (then that part reacts
@@ -1406,7 +1406,7 @@ mod tests {
 
     /// A knuckle on one bushing at its wheel centre, the pad under its patch: a braking force
     /// F at the patch, R below the centre, is a force F at the centre and the brake torque
-    /// R·F about the spin axis (CONVENTIONS.md "Loads"): the knuckle turns by R·F/k_ry and
+    /// R·F about the spin axis (docs/definitions.md "Compliance and K&C"): the knuckle turns by R·F/k_ry and
     /// the centre moves by F/k_x. Inboard brakes react that torque in the body: no turn.
     #[test]
     fn a_braking_force_at_the_patch_turns_the_knuckle_by_its_brake_torque() {

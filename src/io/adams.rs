@@ -6,7 +6,7 @@
 //! read). A `left/right` row gives the left point (so Y < 0 there), mirrored for the right.
 //!
 //! **Names.** Hardpoint's names are Adams/Car's template names (`lca_front`, `uca_outer`,
-//! `tierod_inner`, `wheel_center`, …; CONVENTIONS.md); besides, `top_mount` is `strut_top`,
+//! `tierod_inner`, `wheel_center`, …; docs/definitions.md); besides, `top_mount` is `strut_top`,
 //! `lower_strut_mount` `strut_lower`, `lower_spring_seat` and `upper_spring_seat` the spring's
 //! ends. Names the topology lacks are reported and left out, never guessed.
 

@@ -1,4 +1,4 @@
-//! The axis conventions other tools print their tables in (CONVENTIONS.md "Other conventions"),
+//! The axis conventions other tools print their tables in (docs/definitions.md "Frame and units"),
 //! as named presets for every import and export. Inside the program everything stays ISO 8855.
 //!
 //! | name | X | Y | Z | as used by |

@@ -1,4 +1,4 @@
-//! Hardpoint tables as CSV (CONVENTIONS.md): header `name,x_mm,y_mm,z_mm`, one row per point,
+//! Hardpoint tables as CSV (docs/definitions.md): header `name,x_mm,y_mm,z_mm`, one row per point,
 //! left corner, ISO 8855. Lines starting with `#` are comments; blank lines are skipped.
 //!
 //! Right-side overrides (points of the right corner that are not the mirror of the left) travel

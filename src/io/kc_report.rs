@@ -1,4 +1,4 @@
-//! The `kc` command's output: a test as CSV (CONVENTIONS.md "Compliance and K&C": the load
+//! The `kc` command's output: a test as CSV (docs/definitions.md "Compliance and K&C": the load
 //! column first, then the left wheel's readings at the deflected state; the roll test adds the
 //! camber to the road after the camber) and the gradient table as text or JSON.
 

@@ -123,7 +123,7 @@ fn section_design(h: &mut String, input: &ReportInput<'_>) {
             escape(&b.design.name)
         );
     }
-    h.push_str("</table>\n<p class=\"note\">Vehicle frame ISO 8855 (X forward, Y left, Z up), mm and degrees, left wheel unless named; definitions in CONVENTIONS.md.</p>\n</section>\n");
+    h.push_str("</table>\n<p class=\"note\">Vehicle frame ISO 8855 (X forward, Y left, Z up), mm and degrees, left wheel unless named; definitions in docs/definitions.md.</p>\n</section>\n");
 }
 
 fn section_views(h: &mut String, views: &[ReportView]) {

@@ -1,5 +1,5 @@
 //! Sweep results as CSV: the first column is the input (`travel_mm`, `roll_deg`, `rack_mm`), then
-//! the left wheel's metrics under the CONVENTIONS.md names, the right wheel's under the same names
+//! the left wheel's metrics under the docs/definitions.md names, the right wheel's under the same names
 //! prefixed `right_`, the axle's, and a last column `undefined` that gives, for every empty
 //! field of the row, `column: reason`.
 //!

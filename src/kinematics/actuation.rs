@@ -1,4 +1,4 @@
-//! What the solved knuckle drives (CONVENTIONS.md "optional points"): points carried by an arm,
+//! What the solved knuckle drives (docs/definitions.md "Hardpoint names"): points carried by an arm,
 //! a link or a rocker; levers turned by a rod (the rocker by its pushrod or pullrod, the
 //! anti-roll bar's levers by their drop links); the half shaft's CV joints.
 //!
@@ -253,7 +253,7 @@ pub struct DriveShaft {
     pub length: f64,
 }
 
-/// The half shaft's joint angles and plunge at a pose (CONVENTIONS.md): the inner angle between
+/// The half shaft's joint angles and plunge at a pose (docs/definitions.md): the inner angle between
 /// the shaft and the differential's output axis (vehicle Y, outboard), the outer between the
 /// shaft and the wheel's spin axis, plunge = length − design length (+ = longer).
 #[derive(Clone, Copy, Debug, PartialEq)]

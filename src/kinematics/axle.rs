@@ -175,7 +175,7 @@ pub struct AxleMetrics {
     /// Turning radius of the outer front contact patch (m): wheelbase / sin δo.
     pub turning_radius: Metric,
     /// The anti-roll bar's twist (rad): share × (θ_L − θ_R), each lever's angle in its own
-    /// corner's (left) frame, so heave twists nothing (CONVENTIONS.md).
+    /// corner's (left) frame, so heave twists nothing (docs/definitions.md).
     pub bar_twist: Metric,
     /// The heave spring's shortening per wheel travel with both wheels moving together.
     pub heave_motion_ratio: Metric,
@@ -184,7 +184,7 @@ pub struct AxleMetrics {
 impl AxleMetrics {
     /// Computes the axle metrics from both corners' metrics (left frame each).
     ///
-    /// Roll centre (CONVENTIONS.md, the Lotus construction): in the front view, each contact
+    /// Roll centre (docs/definitions.md, the Lotus construction): in the front view, each contact
     /// patch's force line is perpendicular to that patch's velocity relative to the body; the
     /// roll centre is where the left and right lines meet. Lines are homogeneous
     /// `(a, b, c)`: a y + b z + c = 0, so two lines meet at `l1 × l2`, parallel ones at infinity.
@@ -322,7 +322,7 @@ struct Ackermann {
     ideal_outer: f64,
 }
 
-/// Ackermann geometry (CONVENTIONS.md): the inner wheel is the one on the side the car turns
+/// Ackermann geometry (docs/definitions.md): the inner wheel is the one on the side the car turns
 /// to; the ideal outer angle satisfies `cot δo − cot δi = t / l` (t = track at the steer-axis
 /// ground intercepts, l = wheelbase). Magnitudes throughout.
 fn ackermann(

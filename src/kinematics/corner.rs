@@ -79,7 +79,7 @@ pub struct Strut {
     pub mount: Carrier,
 }
 
-/// How the steer axis is found (CONVENTIONS.md, "steer axis").
+/// How the steer axis is found (docs/definitions.md, "steer axis").
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum SteerAxisDef {
     /// Double wishbone: through two knuckle points (`lca_outer`, `uca_outer`), design positions.
@@ -123,7 +123,7 @@ pub struct CornerModel {
     pub(super) rocker: Option<Lever>,
     /// This side's anti-roll-bar lever and its drop link, if the design gives their points.
     pub(super) bar: Option<Lever>,
-    /// The share of this lever's angle in the bar's twist (CONVENTIONS.md): 1 for a U-bar
+    /// The share of this lever's angle in the bar's twist (docs/definitions.md): 1 for a U-bar
     /// (twist = θ_L − θ_R), ½ for a T-bar (its single lever turns by half the difference).
     pub(super) bar_twist_share: f64,
     pub(super) shaft: Option<DriveShaft>,
@@ -677,7 +677,7 @@ fn five_link(points: &Hardpoints, steer_link: Option<u8>) -> Result<Linkage, Mod
 }
 
 /// The unit spin axis at design position, pointing outboard, from static camber γ and toe δ
-/// (left corner), as CONVENTIONS.md defines them: camber = asin(−s_z) (the wheel plane to the
+/// (left corner), as docs/definitions.md defines them: camber = asin(−s_z) (the wheel plane to the
 /// vertical, + top outward), toe = atan2(s_x, s_y) (top view, + toe-in), so both read back
 /// exactly.
 ///

@@ -102,7 +102,7 @@ impl Topology {
     }
 }
 
-/// Points of the optional mechanisms every topology accepts (CONVENTIONS.md "optional
+/// Points of the optional mechanisms every topology accepts (docs/definitions.md "optional
 /// points"): the anti-roll bar's drop link and pivot, the half shaft's CV joints, the pushrod
 /// and rocker, the heave spring's ends.
 pub const ACTUATION_POINTS: &[PointId] = {
@@ -123,7 +123,7 @@ pub const ACTUATION_POINTS: &[PointId] = {
     ]
 };
 
-/// How the anti-roll bar's two sides are joined (CONVENTIONS.md).
+/// How the anti-roll bar's two sides are joined (docs/definitions.md).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum BarKind {
     /// A U-bar: a torsion tube along its axis with a lever each side; twist = θ_L − θ_R.
@@ -383,7 +383,7 @@ pub struct AxleDesign {
     pub elastics: Option<ElasticSetup>,
     /// The set-up adjustments built into this axle on top of its hardpoints.
     pub setup: SetupAdjustments,
-    /// Bushings, subframe and the K&C rig's static load (CONVENTIONS.md "Compliance and K&C").
+    /// Bushings, subframe and the K&C rig's static load (docs/definitions.md "Compliance and K&C").
     pub compliance: ComplianceSetup,
     /// Where a Chrono subsystem's origin lies in the vehicle frame (m), remembered by an
     /// import (`[axle.chrono] origin_mm`) so an export without a template writes the file's

@@ -1,4 +1,4 @@
-//! Per-corner metrics (CONVENTIONS.md "Metric definitions") from a solved pose and its twists.
+//! Per-corner metrics (docs/definitions.md "Metrics") from a solved pose and its twists.
 //!
 //! All values are in the LEFT-corner frame (ISO 8855, Y outboard); a right corner is solved
 //! mirrored into that frame, so its signed metrics (camber + top out, toe + in, scrub + intercept
@@ -186,7 +186,7 @@ pub struct CornerMetrics {
 pub struct ActuationMetrics {
     /// The rocker's angle from the design position and its rate (rad, rad/m).
     pub rocker: Result<LeverState, Undefined>,
-    /// Pushrod force per vertical wheel force (CONVENTIONS.md: + = compression), 1/m_p with
+    /// Pushrod force per vertical wheel force (docs/definitions.md: + = compression), 1/m_p with
     /// m_p the rod's shortening per wheel travel (virtual work: F_w δz = F_rod m_p δz).
     pub pushrod_force_ratio: Metric,
     /// This side's bar lever: angle and rate (rad, rad/m).
@@ -348,7 +348,7 @@ impl CornerMetrics {
     }
 }
 
-/// The steer axis (CONVENTIONS.md): through the ball joints (double wishbone), from the lower
+/// The steer axis (docs/definitions.md): through the ball joints (double wishbone), from the lower
 /// ball joint to the top mount (MacPherson), or the instant screw axis of rack motion at fixed
 /// travel (multi-link). Oriented upward.
 fn steer_axis(
@@ -386,7 +386,7 @@ fn axis_at_height(axis: &SteerAxis, z: f64) -> DVec3 {
     axis.point + axis.direction * ((z - axis.point.z) / axis.direction.z)
 }
 
-/// The velocity pole of a view (CONVENTIONS.md "instant centres") as an offset from the
+/// The velocity pole of a view (docs/definitions.md "Metrics") as an offset from the
 /// contact patch in the view's two in-plane axes: the point cp + r of the view plane whose
 /// velocity v_cp + ω × r has no in-plane component. With ω_n the rotation rate about the view's
 /// normal that is `r = (p, q) / ω_n`:
@@ -408,7 +408,7 @@ fn view_pole(omega_normal: f64, p: f64, q: f64, far: f64) -> Result<(f64, f64), 
 }
 
 /// Motion ratio: the rate of shortening of the spring (or damper) per unit wheel travel,
-/// from the twist (CONVENTIONS.md):
+/// from the twist (docs/definitions.md):
 ///
 /// ```text
 /// MR = −dl/dz = (u − x)·ẋ / |u − x|,   u = upper (body), x = lower end, ẋ its velocity

@@ -8,7 +8,7 @@
 //! corner; the right corner is the mirror image (Y → −Y) unless the design overrides a point,
 //! and is solved mirrored back into the left frame, so each wheel's signed metrics read alike.
 //! Travel is + in bump, roll is + when the body leans right, rack travel is + toward +Y, a steer
-//! angle is + when the front of the wheel turns left. `shared/CONVENTIONS.md` defines every
+//! angle is + when the front of the wheel turns left. `shared/docs/definitions.md` defines every
 //! metric and sign; [`metrics`] and [`axle`] implement them.
 //!
 //! # How a corner is solved

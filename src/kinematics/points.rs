@@ -1,5 +1,5 @@
 //! The one table of hardpoints: every point's identity ([`PointId`]), its name in files, CSVs,
-//! the UI and messages (CONVENTIONS.md "Hardpoint names"), the part it belongs to and whether
+//! the UI and messages (docs/definitions.md "Hardpoint names"), the part it belongs to and whether
 //! it is fixed to the body. Nothing else spells a point's name.
 //!
 //! Points are declared in the alphabetical order of their names, so iterating [`PointId::ALL`]
@@ -319,7 +319,7 @@ mod tests {
 
     #[test]
     fn mounting_follows_the_naming_rule_of_conventions() {
-        // CONVENTIONS.md: *_inner, *_front, *_rear, *_upper, strut_top on the body; the rest
+        // docs/definitions.md: *_inner, *_front, *_rear, *_upper, strut_top on the body; the rest
         // move. The actuation points the rule does not cover are listed by hand there.
         let rocker_or_bar_exceptions = [
             PointId::SubframeFront,

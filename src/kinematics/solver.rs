@@ -68,7 +68,7 @@ impl Default for SolveOptions {
 /// Where wheel travel is measured.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum TravelReference {
-    /// The wheel-centre Z (the default, as CONVENTIONS.md says).
+    /// The wheel-centre Z (the default, as docs/definitions.md says).
     #[default]
     WheelCentre,
     /// The contact-patch Z (the Lotus convention).
@@ -208,7 +208,7 @@ impl CornerModel {
     /// ```text
     /// cp = wc + R · unit(s_z s − e_z)
     /// ```
-    /// s = unit spin axis (CONVENTIONS.md "contact patch").
+    /// s = unit spin axis (docs/definitions.md "Metrics").
     pub fn contact_patch(&self, pose: &Pose) -> DVec3 {
         let wc = pose.point(self.wheel_center);
         let s = pose.vector(self.spin_axis);

@@ -17,7 +17,7 @@ pub enum Motion {
     /// Parallel travel: both wheels by the input (m), + = bump.
     Bump,
     /// Opposite travel: body roll φ (rad) about +X, + = body leans right:
-    /// z_L = −(t/2) tan φ, z_R = +(t/2) tan φ, t = static track (CONVENTIONS.md "Motions").
+    /// z_L = −(t/2) tan φ, z_R = +(t/2) tan φ, t = static track (docs/definitions.md "Motions").
     Roll,
     /// Rack travel (m) along the vehicle's +Y, wheels at design height.
     Steer,
@@ -119,7 +119,7 @@ fn mirrored_pair(travel_left: f64, travel_right: f64, rack: f64) -> (CornerInput
 }
 
 /// The axle's three inputs at once (SI): parallel travel (m, + = bump), body roll (rad, + =
-/// leans right) and rack travel (m, + = toward +Y), as CONVENTIONS.md "Motions" defines each.
+/// leans right) and rack travel (m, + = toward +Y), as docs/definitions.md "Motions" defines each.
 /// The corners' travels are `travel ∓ (t/2) tan roll` (left, right), as [`Motion::Roll`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct AxleInputs {

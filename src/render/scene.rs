@@ -859,7 +859,7 @@ impl Scene {
 
     /// Draws the construction geometry of one axle; returns its roll centre (3-D) if defined.
     ///
-    /// Front view (CONVENTIONS.md, "instant centres", "kinematic roll centre"): each contact
+    /// Front view (docs/definitions.md, "instant centres", "kinematic roll centre"): each contact
     /// patch, its FVIC and the roll centre lie on one line, drawn from the patch through both;
     /// the arms' outer joints (the MacPherson's strut top, the line there perpendicular to the
     /// strut) are joined to the FVIC. Side view: the reaction point (contact patch, or wheel
@@ -999,7 +999,7 @@ impl Scene {
 
     /// The top-view Ackermann construction of a steered front axle: each wheel's axis from its
     /// centre to the rear axle's line (X = −wheelbase), and the steer angles labelled (inner,
-    /// outer, and the ideal outer, `cot δo − cot δi = t / l`, CONVENTIONS.md).
+    /// outer, and the ideal outer, `cot δo − cot δi = t / l`, docs/definitions.md).
     fn ackermann(&mut self, axle: &PosedAxle<'_>, posed: &[(Side, PosedCorner); 2]) {
         let m = &axle.step.metrics.axle;
         if (m.steer_left.abs() + m.steer_right.abs()) < 1e-4 {
