@@ -541,7 +541,7 @@ pub fn rigid_handling_model(
 /// (C₀ both tyres, C_γ per tyre, e the steer and k the camber per axle force); the design's
 /// `[handling]` steer compliance, when not zero, overrides the rig's e. Its roll stiffness
 /// replaces the ride module's springs and bar.
-fn handling_model_with(
+pub fn handling_model_with(
     design: &Design,
     analysis: &Analysis,
     speed: f64,

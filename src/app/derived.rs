@@ -35,6 +35,17 @@ pub struct Derived {
     kc_pose: Option<(PoseKey, (AxlePosition, [PosedCorner; 2]))>,
     /// The selected point's gradients, and what they were computed for.
     gradients: Option<(GradientKey, Result<PointGradients, GradientError>)>,
+    /// Each axle's rigs (front, rear) for the revision they were built at: built once when
+    /// first asked for, then shared by the K&C window, its deflected pose and the handling
+    /// report.
+    rigs: [Option<(u64, Rigs)>; 2],
+}
+
+/// An axle on the K&C rig with its bushings and all-rigid.
+#[derive(Clone, Debug)]
+struct Rigs {
+    compliant: Result<KcAxle, KcError>,
+    rigid: Result<KcAxle, KcError>,
 }
 
 /// What gradients were computed for: the revision, the point and the curves.
@@ -64,6 +75,7 @@ impl Default for Derived {
             kc: (NEVER, Err(FiguresError::NotShown("K&C rig"))),
             kc_pose: None,
             gradients: None,
+            rigs: [None, None],
         }
     }
 }
@@ -98,6 +110,25 @@ impl Derived {
         !fresh
     }
 
+    /// The rigs of `position` for this revision, built now if stale.
+    fn rigs(&mut self, design: &Design, position: AxlePosition) -> &Rigs {
+        let revision = self.revision;
+        let slot = &mut self.rigs[position as usize];
+        if slot.as_ref().is_some_and(|(r, _)| *r != revision) {
+            *slot = None;
+        }
+        let (_, rigs) = slot.get_or_insert_with(|| {
+            (
+                revision,
+                Rigs {
+                    compliant: KcAxle::from_design(design, position),
+                    rigid: KcAxle::rigid(design, position),
+                },
+            )
+        });
+        rigs
+    }
+
     /// The ride figures for the UI's choice among `presets`, computed now if stale.
     pub fn ride(
         &mut self,
@@ -122,7 +153,18 @@ impl Derived {
         let speed = ui.handling_speed_kph;
         let key = (self.revision, speed.to_bits());
         if self.handling.0 != key {
-            self.handling = (key, handling_report(design, &self.analysis, speed));
+            // The rig's compliance from the shared rigs (one build per revision).
+            let compliance = [AxlePosition::Front, AxlePosition::Rear].map(|p| {
+                self.rigs(design, p)
+                    .compliant
+                    .as_ref()
+                    .ok()
+                    .and_then(crate::compliance::axle_compliance)
+            });
+            self.handling = (
+                key,
+                handling_report(design, &self.analysis, speed, compliance),
+            );
         }
         &self.handling.1
     }
@@ -132,7 +174,8 @@ impl Derived {
         let (position, test, which) = kc_choice(ui);
         let key = (self.revision, which);
         if self.kc.0 != key {
-            self.kc = (key, kc_figures(design, position, test));
+            let figures = kc_figures(self.rigs(design, position), position, test);
+            self.kc = (key, figures);
         }
         &self.kc.1
     }
@@ -151,7 +194,10 @@ impl Derived {
         }
         let load = ui.kc_load.clamp(-1.0, 1.0) * test.default_range().to;
         let exaggeration = ui.kc_exaggeration.clamp(1.0, 100.0);
-        self.kc_pose = KcAxle::from_design(design, position)
+        self.kc_pose = self
+            .rigs(design, position)
+            .compliant
+            .as_ref()
             .ok()
             .and_then(|rig| rig.posed_at(test, load, exaggeration).ok())
             .map(|corners| (key, (position, corners)));
@@ -252,7 +298,7 @@ fn kc_choice(ui: &UiState) -> (AxlePosition, KcTest, u64) {
 
 /// A rig test of one axle with bushings and all-rigid, and its gradients.
 fn kc_figures(
-    design: &Design,
+    rigs: &Rigs,
     position: AxlePosition,
     test: KcTest,
 ) -> Result<KcFigures, FiguresError> {
@@ -261,16 +307,20 @@ fn kc_figures(
         axle.run(test, &range)
             .map_err(|e| FiguresError::Kc(KcError::Geometry(e.to_string())))
     };
-    let (compliant, rigid) = (
-        KcAxle::from_design(design, position)?,
-        KcAxle::rigid(design, position)?,
-    );
+    let compliant = rigs
+        .compliant
+        .as_ref()
+        .map_err(|e| FiguresError::Kc(e.clone()))?;
+    let rigid = rigs
+        .rigid
+        .as_ref()
+        .map_err(|e| FiguresError::Kc(e.clone()))?;
     Ok(KcFigures {
         position,
         test,
-        compliant: run(&compliant)?,
-        rigid: run(&rigid)?,
-        gradients: gradients_between(&compliant, &rigid),
+        compliant: run(compliant)?,
+        rigid: run(rigid)?,
+        gradients: gradients_between(compliant, rigid),
     })
 }
 
@@ -279,8 +329,9 @@ fn handling_report(
     design: &Design,
     analysis: &Analysis,
     speed_kph: f64,
+    compliance: [Option<crate::compliance::AxleCompliance>; 2],
 ) -> Result<HandlingReport, FiguresError> {
     let speed = kph_to_mps(speed_kph.clamp(1.0, 500.0));
-    let model = crate::analysis::handling_model(design, analysis, speed)?;
+    let model = crate::analysis::handling_model_with(design, analysis, speed, compliance)?;
     Ok(model.report()?)
 }

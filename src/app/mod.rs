@@ -519,9 +519,18 @@ impl HardpointApp {
         }
         match command {
             Command::MovePoint { point, to } => {
-                let before = self.design.clone();
+                // A drag sends one move per pointer event: the whole design is copied only for
+                // the undo step its first move opens; a change is told from the axle's points.
+                let points = |d: &Design| {
+                    d.axle(point.axle)
+                        .map(|a| (a.hardpoints.clone(), a.right_overrides.clone()))
+                };
+                let moved_from = points(&self.design);
+                let before = (!self.edit_open).then(|| self.design.clone());
                 move_point(&mut self.design, point, to, self.view.ui.symmetric);
-                if self.design != before {
+                if points(&self.design) != moved_from
+                    && let Some(before) = before
+                {
                     self.note_edit(before);
                 }
             }

@@ -9,6 +9,6 @@ pub(crate) mod system;
 pub use axle::{KcAxle, KcError, bushing_marks};
 pub use rig::{
     AxleCompliance, Gradient, KcFailure, KcFigure, KcSlopes, KcStep, KcSweep, KcTest, KcWheel,
-    gradients, gradients_between, handling_compliance,
+    axle_compliance, gradients, gradients_between, handling_compliance,
 };
 pub use system::{EquilibriumError, Stiffness};

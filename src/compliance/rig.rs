@@ -779,19 +779,22 @@ pub fn handling_compliance(
     design: &Design,
     position: AxlePosition,
 ) -> Result<Option<AxleCompliance>, KcError> {
-    let axle = KcAxle::from_design(design, position)?;
+    Ok(axle_compliance(&KcAxle::from_design(design, position)?))
+}
+
+/// [`handling_compliance`] of an axle already on the rig (a cache's), `None` for one without
+/// bushings or subframe.
+pub fn axle_compliance(axle: &KcAxle) -> Option<AxleCompliance> {
     if !axle.is_compliant() {
-        return Ok(None);
+        return None;
     }
-    let s = slopes(&axle);
-    Ok(
-        match (s.compliance_steer, s.compliance_camber, s.roll_stiffness) {
-            (Some(toe), Some(camber), Some(roll)) if roll.is_finite() => Some(AxleCompliance {
-                steer: 0.5 * toe,
-                camber: 0.5 * camber,
-                roll_stiffness: roll,
-            }),
-            _ => None,
-        },
-    )
+    let s = slopes(axle);
+    match (s.compliance_steer, s.compliance_camber, s.roll_stiffness) {
+        (Some(toe), Some(camber), Some(roll)) if roll.is_finite() => Some(AxleCompliance {
+            steer: 0.5 * toe,
+            camber: 0.5 * camber,
+            roll_stiffness: roll,
+        }),
+        _ => None,
+    }
 }
