@@ -7,7 +7,7 @@
 //! the report and the studies index it; a path is parsed only where it comes from outside (a
 //! study file).
 
-use crate::compliance::{Gradient, KcFigure};
+use crate::compliance::{KcFigure, KcGradient};
 use crate::handling::{HandlingFigure, HandlingReport};
 use crate::kinematics::AxlePosition;
 use crate::ride::{AxleRideFigure, RideFigure, RideReport};
@@ -32,7 +32,7 @@ pub struct Reports<'a> {
     pub ride: &'a Result<RideReport, String>,
     pub handling: &'a Result<HandlingReport, String>,
     /// Each axle's K&C summary (front, rear).
-    pub kc: [&'a Result<Vec<Gradient>, String>; 2],
+    pub kc: [&'a Result<Vec<KcGradient>, String>; 2],
 }
 
 impl Figure {

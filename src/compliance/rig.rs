@@ -7,7 +7,7 @@
 use glam::DVec3;
 use nalgebra::DVector;
 
-use super::axle::{KcAxle, KcError, RigWheel};
+use super::rig_axle::{KcAxle, KcError, RigWheel};
 use super::system::{Body, EquilibriumError, Factor, System};
 use crate::kinematics::{AxlePosition, Design, RangeError, Side, SweepRange};
 use crate::kinematics::{PointId, Pose, PosedCorner, PosedPoint};
@@ -142,13 +142,13 @@ pub struct KcSweep {
 /// A gradient of the K&C summary: compliant, and the all-rigid value beside it (`None` where
 /// it is infinite), both in the figure's edge unit.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Gradient {
+pub struct KcGradient {
     pub figure: KcFigure,
     pub compliant: Option<f64>,
     pub kinematic: Option<f64>,
 }
 
-impl Gradient {
+impl KcGradient {
     /// The figure's key (`compliance_steer_deg_per_kn`).
     pub fn name(&self) -> &'static str {
         self.figure.key()
@@ -731,7 +731,7 @@ fn slopes(axle: &KcAxle) -> KcSlopes {
 ///
 /// # Errors
 /// No such axle, or one that cannot be put on the rig.
-pub fn gradients(design: &Design, position: AxlePosition) -> Result<Vec<Gradient>, KcError> {
+pub fn gradients(design: &Design, position: AxlePosition) -> Result<Vec<KcGradient>, KcError> {
     Ok(gradients_between(
         &KcAxle::from_design(design, position)?,
         &KcAxle::rigid(design, position)?,
@@ -739,13 +739,13 @@ pub fn gradients(design: &Design, position: AxlePosition) -> Result<Vec<Gradient
 }
 
 /// The K&C summary from an axle on the rig and its all-rigid twin ([`KcAxle::rigid`]), one
-/// [`Gradient`] per [`KcFigure`] in its order.
-pub fn gradients_between(compliant: &KcAxle, rigid: &KcAxle) -> Vec<Gradient> {
+/// [`KcGradient`] per [`KcFigure`] in its order.
+pub fn gradients_between(compliant: &KcAxle, rigid: &KcAxle) -> Vec<KcGradient> {
     let compliant = slopes(compliant);
     let rigid = slopes(rigid);
     KcFigure::ALL
         .iter()
-        .map(|&figure| Gradient {
+        .map(|&figure| KcGradient {
             figure,
             compliant: figure.value(&compliant),
             kinematic: figure

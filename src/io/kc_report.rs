@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 
 use serde_json::{Map, Value, json};
 
-use crate::compliance::{Gradient, KcSweep, KcTest};
+use crate::compliance::{KcGradient, KcSweep, KcTest};
 use crate::units::Unit;
 
 /// The CSV header of a test.
@@ -67,7 +67,7 @@ pub fn kc_csv(sweep: &KcSweep) -> String {
 }
 
 /// The gradient table for people.
-pub fn gradients_text(axle: &str, gradients: &[Gradient]) -> String {
+pub fn gradients_text(axle: &str, gradients: &[KcGradient]) -> String {
     let mut out = format!(
         "{axle} axle K&C gradients (left wheel, slope at zero added load)\n\n  {:<32} {:>12} {:>12}\n",
         "", "compliant", "all-rigid"
@@ -92,7 +92,7 @@ pub fn gradients_text(axle: &str, gradients: &[Gradient]) -> String {
 
 /// The gradient table as JSON: `{"axle": .., "gradients": {name: {"compliant": x,
 /// "kinematic": y_or_null}}}` (null = infinite).
-pub fn gradients_json(axle: &str, gradients: &[Gradient]) -> String {
+pub fn gradients_json(axle: &str, gradients: &[KcGradient]) -> String {
     let mut table = Map::new();
     for g in gradients {
         table.insert(

@@ -10,8 +10,8 @@
 use glam::{DMat3, DVec3};
 
 use super::corner::{Arm, CornerModel};
+use super::corner_metrics::{CornerMetrics, Undefined};
 use super::design::{ArbSpec, BarLinkage};
-use super::metrics::{CornerMetrics, Undefined};
 use super::solver::CornerState;
 
 /// What a point that moves with the wheel is fixed to.

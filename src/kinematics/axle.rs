@@ -4,8 +4,8 @@
 use glam::{DVec3, Vec3Swizzles};
 
 use super::corner::{CornerModel, ModelError};
+use super::corner_metrics::{CornerContext, CornerMetrics, Metric, Undefined};
 use super::design::{AxleDesign, AxlePosition, Design, mirror_y};
-use super::metrics::{CornerContext, CornerMetrics, Metric, Undefined};
 use super::points::PointId;
 use super::solver::{CornerState, SolveOptions};
 
@@ -149,7 +149,7 @@ impl AxleModel {
 
     /// Static track at the contact patches (m).
     pub fn static_track(&self) -> f64 {
-        let pose = super::pose::Pose::IDENTITY;
+        let pose = super::rigid_motion::Pose::IDENTITY;
         self.left.contact_patch(&pose).y + self.right.contact_patch(&pose).y
     }
 }
@@ -373,7 +373,7 @@ impl AxleModel {
         options: &SolveOptions,
     ) -> AxleStepMetrics {
         let design_patch =
-            |corner: &CornerModel| corner.contact_patch(&super::pose::Pose::IDENTITY);
+            |corner: &CornerModel| corner.contact_patch(&super::rigid_motion::Pose::IDENTITY);
         let left = CornerMetrics::from_state(
             &self.left,
             &state.left,

@@ -23,17 +23,18 @@
 pub mod actuation;
 pub mod axle;
 pub mod corner;
+pub mod corner_metrics;
 pub mod design;
-pub mod metrics;
 pub mod points;
-pub mod pose;
-pub mod posed;
+pub mod posed_corner;
+pub mod rigid_motion;
 pub mod setup;
 pub mod solver;
 pub mod sweep;
 
 pub use axle::{AxleError, AxleMetrics, AxleModel, AxleState, AxleStepMetrics, Side};
 pub use corner::{CornerModel, DEFAULT_TYRE_WIDTH, ModelError};
+pub use corner_metrics::{CornerMetrics, Metric, Undefined};
 pub use design::{
     ACTUATION_POINTS, ActuationSetup, ArbSpec, AxleDesign, AxlePosition, BarKind, BarLinkage,
     BarSpec, Brakes, BushingForm, BushingSpec, ComplianceSetup, DamperSpec, Design, Drive,
@@ -41,10 +42,9 @@ pub use design::{
     SetupAdjustments, SpringSpec, SubframeSpec, Topology, TyreSize, Vehicle, WheelSetup,
     sprung_wheel_load, static_tyre_load,
 };
-pub use metrics::{CornerMetrics, Metric, Undefined};
 pub use points::{Mounting, Part, PointId};
-pub use pose::{Pose, Twist};
-pub use posed::{LinkKind, PosedCorner, PosedLever, PosedPoint};
+pub use posed_corner::{LinkKind, PosedCorner, PosedLever, PosedPoint};
+pub use rigid_motion::{Pose, Twist};
 pub use solver::{Constraint, CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
 pub use sweep::{
     AxleInputs, Motion, PoseError, RangeError, Schedule, ScheduleFailure, Sweep, SweepError,

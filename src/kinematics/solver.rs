@@ -12,7 +12,7 @@ use nalgebra::{Matrix6, Vector6};
 
 use super::corner::CornerModel;
 use super::points::PointId;
-use super::pose::{Pose, Twist};
+use super::rigid_motion::{Pose, Twist};
 
 /// Solver tolerances. `Default` suits millimetre-scale suspension geometry.
 #[derive(Clone, Copy, Debug, PartialEq)]

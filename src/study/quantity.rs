@@ -2,7 +2,7 @@
 //! a range, or a figure of the ride, handling or K&C reports (README "Studies").
 
 use crate::analysis::{Analysis, AnalysisSettings};
-use crate::compliance::Gradient;
+use crate::compliance::KcGradient;
 use crate::figure::{Figure, Reports, Source};
 use crate::handling::HandlingReport;
 use crate::kinematics::{AxlePosition, Design, Motion, Side, Sweep, SweepRange};
@@ -209,7 +209,7 @@ pub struct Measured<'a> {
     handling: Option<Result<HandlingReport, String>>,
     /// Each axle's K&C summary (front, rear): one rig per axle and sample, however many
     /// `kc.*` figures the study reads.
-    kc: [Option<Result<Vec<Gradient>, String>>; 2],
+    kc: [Option<Result<Vec<KcGradient>, String>>; 2],
 }
 
 /// The sweep steps (edge units) the study's analysis uses, as the app's defaults.
@@ -302,7 +302,7 @@ impl<'a> Measured<'a> {
 
     /// A `ride.`, `handling.` or `kc.` figure, its report computed on first use.
     fn figure_value(&mut self, figure: Figure) -> Result<f64, String> {
-        let not_asked: Result<Vec<Gradient>, String> = Err("not computed".into());
+        let not_asked: Result<Vec<KcGradient>, String> = Err("not computed".into());
         match figure.source() {
             Source::Ride if self.ride.is_none() => {
                 self.ride = Some(crate::analysis::ride_report(self.design, self.analysis()));

@@ -11,7 +11,7 @@ use super::plot_axes::{Stroke, auto_colour, legend_row, with_axes, with_min_y_sp
 
 use super::state::KcTestChoice;
 use super::{Command, Shown, ViewState};
-use crate::compliance::{Gradient, KcStep, KcSweep, KcTest};
+use crate::compliance::{KcGradient, KcStep, KcSweep, KcTest};
 use crate::kinematics::{AxlePosition, BushingForm, BushingSpec};
 use crate::units::Unit;
 
@@ -22,7 +22,7 @@ pub struct KcFigures {
     pub test: KcTest,
     pub compliant: KcSweep,
     pub rigid: KcSweep,
-    pub gradients: Vec<Gradient>,
+    pub gradients: Vec<KcGradient>,
 }
 
 /// A reading of a step, in edge units, with its label.
@@ -194,7 +194,7 @@ pub fn kc_ui(
 }
 
 /// The gradient table: compliant, all-rigid, and the change from the baseline.
-fn gradients_ui(ui: &mut egui::Ui, gradients: &[Gradient], baseline: Option<&[Gradient]>) {
+fn gradients_ui(ui: &mut egui::Ui, gradients: &[KcGradient], baseline: Option<&[KcGradient]>) {
     let show = |v: Option<f64>| v.map_or("∞".to_owned(), |v| format!("{v:.4}"));
     egui::Grid::new("kc gradients")
         .striped(true)
