@@ -9,6 +9,7 @@ use super::HardpointApp;
 use crate::io::{self, files};
 use crate::kinematics::{AxleModel, Hardpoints};
 use crate::ui::Foreign;
+use crate::units::{m_to_mm, rad_to_deg};
 
 /// The file extensions of a kind, for the dialogs' filters.
 pub(super) fn extensions(kind: Foreign) -> &'static [&'static str] {
@@ -136,8 +137,8 @@ impl HardpointApp {
                     (
                         format!(
                             "tie rod {:+.3} mm: static toe {:.3} deg",
-                            change * 1e3,
-                            toe.to_degrees()
+                            m_to_mm(change),
+                            rad_to_deg(toe)
                         ),
                         axle,
                     )
@@ -148,8 +149,8 @@ impl HardpointApp {
                     (
                         format!(
                             "pushrod {:+.3} mm: ride height {:+.1} mm",
-                            change * 1e3,
-                            height * 1e3
+                            m_to_mm(change),
+                            m_to_mm(height)
                         ),
                         axle,
                     )
@@ -170,8 +171,8 @@ impl HardpointApp {
                     (
                         format!(
                             "camber shims {:+.3} mm: static camber {:.3} deg",
-                            stack * 1e3,
-                            camber.to_degrees()
+                            m_to_mm(stack),
+                            rad_to_deg(camber)
                         ),
                         axle,
                     )

@@ -42,7 +42,7 @@ use crate::kinematics::{
     Design, Hardpoints, LowerMount, Motion, PointId, SetupAdjustments, SolveOptions, SpringSpec,
     SweepRange, SweepSpec, Topology, TravelReference,
 };
-use crate::units::{deg_to_rad, rad_to_deg};
+use crate::units::{deg_to_rad, m_to_mm, rad_to_deg};
 
 /// A Chrono file that cannot be read: the JSON pointer of the value (`/Lower Control
 /// Arm/Location Upright`), or the line and column of a syntax error.
@@ -338,7 +338,7 @@ fn multilink_spring_mount(points: &Hardpoints, notes: &mut Vec<String>) -> Lower
     } else {
         notes.push(format!(
             "the spring and shock sit on the trailing link {:.0} mm off its axis; Hardpoint's links are ball-jointed rods whose spin is free, so they are mounted on the knuckle at the same points",
-            off * 1e3
+            m_to_mm(off)
         ));
         LowerMount::Knuckle
     }
@@ -474,7 +474,7 @@ pub fn import_into(
     if !(radius > 0.0 && radius.is_finite()) {
         return Err(format!(
             "the tyre radius must be positive (got {} mm)",
-            radius * 1e3
+            m_to_mm(radius)
         ));
     }
     axle.wheel.tyre_loaded_radius = radius;
@@ -556,7 +556,7 @@ pub fn write_chrono(
             "/Upper Arm/Location Upright",
             format!(
                 "Chrono's MultiLink joins link1 and link2 at one upright point, but this axle's link1_outer and link2_outer are {:.1} mm apart: it cannot be written as a MultiLink without changing its geometry",
-                (a - b).length() * 1e3
+                m_to_mm((a - b).length())
             ),
         ));
     }

@@ -9,6 +9,7 @@
 //! The unloaded radius: metric `rim/2 + width · aspect`, flotation `diameter/2`.
 
 use crate::kinematics::TyreSize;
+use crate::units::{m_to_mm, mm_to_m};
 
 const INCH: f64 = 0.0254;
 
@@ -42,7 +43,7 @@ pub fn parse_tyre_size(text: &str) -> Result<TyreSize, String> {
             .find(|c: char| !(c.is_ascii_digit() || c == '.'))
             .unwrap_or(rest.len());
         TyreSize::Metric {
-            width: number(width)? / 1e3,
+            width: mm_to_m(number(width)?),
             aspect: number(aspect)? / 100.0,
             rim: number(&rest[..rim_end])? * INCH,
         }
@@ -73,7 +74,7 @@ pub fn format_tyre_size(size: &TyreSize) -> String {
     match *size {
         TyreSize::Metric { width, aspect, rim } => format!(
             "{}/{} R{}",
-            format_decimal(width * 1e3),
+            format_decimal(m_to_mm(width)),
             format_decimal(aspect * 100.0),
             format_decimal(rim / INCH)
         ),

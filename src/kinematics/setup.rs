@@ -26,6 +26,7 @@ use super::design::{
 use super::points::PointId;
 use super::solver::{SolveOptions, TravelReference};
 use super::sweep::Motion;
+use crate::units::{m_to_mm, rad_to_deg};
 
 /// How close a toe or camber solve gets to its target (rad).
 const ANGLE_TOLERANCE: f64 = 1e-12;
@@ -164,7 +165,7 @@ pub fn solve_toe(
         },
         (
             "tie-rod length change",
-            format!("{:.6}° of toe", target.to_degrees()),
+            format!("{:.6}° of toe", rad_to_deg(target)),
         ),
     )
 }
@@ -197,7 +198,7 @@ pub fn solve_camber(
         },
         (
             "shim stack",
-            format!("{:.6}° of camber", target.to_degrees()),
+            format!("{:.6}° of camber", rad_to_deg(target)),
         ),
     )
 }
@@ -318,7 +319,7 @@ pub fn solve_ride_height(
         },
         (
             "pushrod length change",
-            format!("a ride height of {:+.3} mm", height * 1e3),
+            format!("a ride height of {:+.3} mm", m_to_mm(height)),
         ),
     )
 }
@@ -335,7 +336,7 @@ fn secant(
     let fail = || SetupError::NoSolution {
         what,
         target: target.clone(),
-        limit_mm: LIMIT * 1e3,
+        limit_mm: m_to_mm(LIMIT),
     };
     let (mut x0, mut x1) = (start, start + 1e-4);
     let (mut f0, _) = f(x0)?;

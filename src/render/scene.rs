@@ -5,6 +5,7 @@
 use glam::{DVec3, Mat4, Quat, Vec3};
 
 use crate::kinematics::{AxleModel, AxlePosition, LinkKind, PointId, PosedCorner, Side, SweepStep};
+use crate::units::{m_to_mm, rad_to_deg};
 
 /// Per-instance data of a mesh: its transform from the unit mesh and a linear-RGB colour.
 #[repr(C)]
@@ -974,7 +975,7 @@ impl Scene {
                         && let Ok(fvsa) = metrics.fvsa
                     {
                         self.value_label(
-                            format!("{} IC: swing arm {:.0} mm", position.name(), fvsa * 1e3),
+                            format!("{} IC: swing arm {:.0} mm", position.name(), m_to_mm(fvsa)),
                             ic,
                         );
                     }
@@ -991,7 +992,7 @@ impl Scene {
             self.overlay_cross(rc, Palette::centre());
             self.mark(MarkKind::RollCentre, position, None, rc, rc);
             if let Ok(z) = m.axle.roll_centre_z {
-                self.value_label(format!("{} RC {:.1} mm", position.name(), z * 1e3), rc);
+                self.value_label(format!("{} RC {:.1} mm", position.name(), m_to_mm(z)), rc);
             }
         }
         roll_centre
@@ -1032,13 +1033,13 @@ impl Scene {
         };
         let ideal = m
             .ackermann_ideal_outer
-            .map_or(String::new(), |o| format!(" (ideal {:.2})", o.to_degrees()));
+            .map_or(String::new(), |o| format!(" (ideal {:.2})", rad_to_deg(o)));
         let centre = 0.5 * (v3(posed[0].1.wheel_center) + v3(posed[1].1.wheel_center));
         self.value_label(
             format!(
                 "steer deg: inner {:.2}, outer {:.2}{ideal}",
-                inner.to_degrees(),
-                outer.to_degrees()
+                rad_to_deg(inner),
+                rad_to_deg(outer)
             ),
             centre,
         );

@@ -8,6 +8,7 @@ use super::{AxleChoice, Command, Shown, ViewState};
 use crate::kinematics::Side;
 use crate::render::PointRef;
 use crate::units::{MAX_COORDINATE_MM, Unit};
+use crate::units::{deg_to_rad, m_to_mm};
 
 /// The table of the chosen axle. Left-corner coordinates by default; with symmetric editing
 /// off, a Right tab edits right-side overrides (vehicle frame, Y < 0).
@@ -139,9 +140,9 @@ fn setup_ui(
         ui.horizontal_wrapped(|ui| {
             ui.label(format!(
                 "Now: tie rod {:+.3} mm, shims {:+.3} mm, pushrod {:+.3} mm",
-                s.tie_rod * 1e3,
-                s.camber_shim * 1e3,
-                s.pushrod * 1e3
+                m_to_mm(s.tie_rod),
+                m_to_mm(s.camber_shim),
+                m_to_mm(s.pushrod)
             ));
             if !s.is_none() && ui.button("Clear").clicked() {
                 commands.push(Command::SetUp {
@@ -160,7 +161,7 @@ fn setup_ui(
             (0.01, 3, 10.0),
             "Set toe by the tie rod",
             SetUpTarget::Toe as fn(f64) -> SetUpTarget,
-            1f64.to_radians(),
+            deg_to_rad(1.0),
         ),
         (
             "static camber (deg)",
@@ -168,7 +169,7 @@ fn setup_ui(
             (0.01, 3, 10.0),
             "Set camber by shims",
             SetUpTarget::Camber,
-            1f64.to_radians(),
+            deg_to_rad(1.0),
         ),
         (
             "ride height (mm, + = up)",

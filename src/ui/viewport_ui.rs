@@ -18,6 +18,7 @@ use crate::render::{
     BushingMark, Camera, PointRef, PosedAxle, Projection, Scene, SceneOptions, StandardView,
 };
 use crate::units::Unit;
+use crate::units::m_to_mm;
 
 /// Draws a scene into a texture the UI can show: the app's GPU resources.
 pub trait ViewPainter {
@@ -586,7 +587,7 @@ fn draw_scale_bar(painter: &egui::Painter, rect: egui::Rect, metres: f32, pixels
     painter.text(
         egui::pos2(0.5 * (x0 + x1), y - 6.0),
         egui::Align2::CENTER_BOTTOM,
-        format!("{} mm", (metres * 1000.0).round()),
+        format!("{} mm", m_to_mm(f64::from(metres)).round()),
         egui::FontId::proportional(11.0),
         egui::Color32::from_gray(40),
     );
