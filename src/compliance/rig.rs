@@ -114,6 +114,40 @@ pub struct KcStep {
     pub road_roll: f64,
 }
 
+figure_table! {
+    /// What the rig reads at each step of a test (left wheel, edge units): the `kc --test` CSV's
+    /// columns after the load, and the K&C window's plots. `None` where a test has no such
+    /// reading (the camber to the road and the roll stiffness belong to the roll test).
+    KcReading of KcStep {
+        Toe => ("toe_deg", Unit::Deg, "toe", |s| Some(Unit::Deg.from_si(s.left.toe))),
+        Camber => ("camber_deg", Unit::Deg, "camber to body", |s| Some(Unit::Deg.from_si(s.left.camber))),
+        CamberToRoad => ("camber_to_road_deg", Unit::Deg, "camber to road", |s| Some(Unit::Deg.from_si(s.camber_to_road()))),
+        WheelCenterDx => ("wheel_center_dx_mm", Unit::Mm, "wheel centre dx", |s| Some(Unit::Mm.from_si(s.left.wheel_center_delta.x))),
+        WheelCenterDy => ("wheel_center_dy_mm", Unit::Mm, "wheel centre dy", |s| Some(Unit::Mm.from_si(s.left.wheel_center_delta.y))),
+        WheelCenterDz => ("wheel_center_dz_mm", Unit::Mm, "wheel centre dz", |s| Some(Unit::Mm.from_si(s.left.wheel_center_delta.z))),
+        VerticalForce => ("vertical_force_n", Unit::Si("N"), "pad force", |s| Some(s.left.vertical_force)),
+        RollStiffness => ("roll_stiffness_nm_per_deg", Unit::NmPerDeg, "roll stiffness", |s| s.roll_stiffness.map(|k| Unit::NmPerDeg.from_si(k))),
+    }
+}
+
+impl KcReading {
+    /// Whether `test` gives this reading.
+    pub fn in_test(self, test: KcTest) -> bool {
+        match self {
+            KcReading::CamberToRoad | KcReading::RollStiffness => test == KcTest::Roll,
+            _ => true,
+        }
+    }
+
+    /// The readings of `test`, in CSV order.
+    pub fn of(test: KcTest) -> impl Iterator<Item = KcReading> {
+        KcReading::ALL
+            .iter()
+            .copied()
+            .filter(move |r| r.in_test(test))
+    }
+}
+
 impl KcStep {
     /// The left wheel's camber to the road (rad, + top out; docs/definitions.md "camber to the
     /// road"): its camber to the body less the body's roll over the road.

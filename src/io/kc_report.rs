@@ -6,25 +6,13 @@ use std::fmt::Write as _;
 
 use serde_json::{Map, Value, json};
 
-use crate::compliance::{KcGradient, KcSweep, KcTest};
-use crate::units::Unit;
+use crate::compliance::{KcGradient, KcReading, KcSweep, KcTest};
 
-/// The CSV header of a test.
+/// The CSV header of a test: the load, then the test's readings ([`KcReading`]).
 pub fn kc_columns(test: KcTest) -> Vec<&'static str> {
-    let mut columns = vec![test.load_column(), "toe_deg", "camber_deg"];
-    if test == KcTest::Roll {
-        columns.push("camber_to_road_deg");
-    }
-    columns.extend([
-        "wheel_center_dx_mm",
-        "wheel_center_dy_mm",
-        "wheel_center_dz_mm",
-        "vertical_force_n",
-    ]);
-    if test == KcTest::Roll {
-        columns.push("roll_stiffness_nm_per_deg");
-    }
-    columns
+    std::iter::once(test.load_column())
+        .chain(KcReading::of(test).map(KcReading::key))
+        .collect()
 }
 
 /// A number in its shortest round-trip form (`-0` as `0`).
@@ -41,26 +29,12 @@ pub fn kc_csv(sweep: &KcSweep) -> String {
     let mut out = kc_columns(sweep.test).join(",");
     out.push('\n');
     for step in &sweep.steps {
-        let w = &step.left;
-        let mm = |v: f64| number(Unit::Mm.from_si(v));
-        let mut fields = vec![
-            // The load as the range gave it, to nine decimals (`-100`, not `-99.99999999999997`).
-            super::number::format_decimal(sweep.test.unit().from_si(step.load)),
-            number(Unit::Deg.from_si(w.toe)),
-            number(Unit::Deg.from_si(w.camber)),
-        ];
-        if sweep.test == KcTest::Roll {
-            fields.push(number(Unit::Deg.from_si(step.camber_to_road())));
-        }
-        fields.extend([
-            mm(w.wheel_center_delta.x),
-            mm(w.wheel_center_delta.y),
-            mm(w.wheel_center_delta.z),
-            number(w.vertical_force),
-        ]);
-        if let Some(k) = step.roll_stiffness {
-            fields.push(number(Unit::NmPerDeg.from_si(k)));
-        }
+        // The load as the range gave it, to nine decimals (`-100`, not `-99.99999999999997`).
+        let mut fields = vec![super::number::format_decimal(
+            sweep.test.unit().from_si(step.load),
+        )];
+        fields
+            .extend(KcReading::of(sweep.test).map(|r| r.value(step).map_or(String::new(), number)));
         let _ = writeln!(out, "{}", fields.join(","));
     }
     out

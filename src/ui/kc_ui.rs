@@ -11,7 +11,7 @@ use super::plot_axes::{Stroke, auto_colour, legend_row, with_axes, with_min_y_sp
 
 use super::state::KcTestChoice;
 use super::{Command, Shown, ViewState};
-use crate::compliance::{KcGradient, KcStep, KcSweep, KcTest};
+use crate::compliance::{KcGradient, KcReading, KcSweep, KcTest};
 use crate::kinematics::{AxlePosition, BushingForm, BushingSpec};
 use crate::units::Unit;
 
@@ -25,33 +25,13 @@ pub struct KcFigures {
     pub gradients: Vec<KcGradient>,
 }
 
-/// A reading of a step, in edge units, with its label.
-type Reading = (&'static str, fn(&KcStep) -> f64);
-
-const READINGS: [Reading; 7] = [
-    ("toe_deg", |s| Unit::Deg.from_si(s.left.toe)),
-    ("camber_deg", |s| Unit::Deg.from_si(s.left.camber)),
-    ("camber_to_road_deg", |s| {
-        Unit::Deg.from_si(s.camber_to_road())
-    }),
-    ("wheel_center_dx_mm", |s| {
-        Unit::Mm.from_si(s.left.wheel_center_delta.x)
-    }),
-    ("wheel_center_dy_mm", |s| {
-        Unit::Mm.from_si(s.left.wheel_center_delta.y)
-    }),
-    ("wheel_center_dz_mm", |s| {
-        Unit::Mm.from_si(s.left.wheel_center_delta.z)
-    }),
-    ("vertical_force_n", |s| s.left.vertical_force),
-];
-
-fn series(sweep: &KcSweep, reading: fn(&KcStep) -> f64) -> Vec<[f64; 2]> {
+/// A reading against the load, in edge units (a step without the reading is left out).
+fn series(sweep: &KcSweep, reading: KcReading) -> Vec<[f64; 2]> {
     let unit = sweep.test.unit();
     sweep
         .steps
         .iter()
-        .map(|s| [unit.from_si(s.load), reading(s)])
+        .filter_map(|s| Some([unit.from_si(s.load), reading.value(s)?]))
         .collect()
 }
 
@@ -104,12 +84,19 @@ pub fn kc_ui(
                 // In roll the camber is read against the road, as K&C rigs quote it (the
                 // camber to the body stays a choice for the third plot).
                 let camber = if figures.test == KcTest::Roll {
-                    READINGS[2]
+                    KcReading::CamberToRoad
                 } else {
-                    READINGS[1]
+                    KcReading::Camber
                 };
-                let third = view.ui.kc_reading.clamp(1, READINGS.len() - 1);
-                for (name, reading) in [READINGS[0], camber, READINGS[third]] {
+                // The third plot: the reading chosen (an index into the registry), or the
+                // wheel centre's dy where this test lacks it.
+                let third = KcReading::ALL
+                    .get(view.ui.kc_reading)
+                    .copied()
+                    .filter(|r| r.in_test(figures.test) && *r != KcReading::Toe)
+                    .unwrap_or(KcReading::WheelCenterDy);
+                for reading in [KcReading::Toe, camber, third] {
+                    let name = reading.key();
                     // Readings in deg, mm or N: a span under a thousandth is rounding.
                     let compliant = series(&figures.compliant, reading);
                     with_min_y_span(with_axes(Plot::new(("kc", name)), true), &compliant, 1e-3)
@@ -166,8 +153,10 @@ pub fn kc_ui(
             });
             ui.horizontal(|ui| {
                 ui.label("third plot:");
-                for (k, (name, _)) in READINGS.iter().enumerate().skip(1) {
-                    ui.selectable_value(&mut view.ui.kc_reading, k, *name);
+                for (k, reading) in KcReading::ALL.iter().enumerate().skip(1) {
+                    if reading.in_test(figures.test) {
+                        ui.selectable_value(&mut view.ui.kc_reading, k, reading.key());
+                    }
                 }
             });
             for f in figures
