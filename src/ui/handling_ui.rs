@@ -8,9 +8,7 @@ use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
 use super::plot_axes::{Stroke, auto_colour, capitalised, legend_row, with_axes};
 
 use super::{Shown, ViewState};
-use crate::handling::{HandlingReport, ResponsePoint, roll_per_g};
-use crate::ride::G;
-use crate::units::rad_to_deg;
+use crate::handling::{HandlingFigure, HandlingReport, ResponsePoint};
 
 /// The window, when View ▸ Handling is on.
 pub(crate) fn handling_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Shown<'_>) {
@@ -134,41 +132,29 @@ pub(crate) fn handling_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Sho
     view.ui.handling_window = open;
 }
 
-/// A figure of the report; `None` where it does not exist (no resonance peak).
-type Figure = fn(&HandlingReport) -> Option<f64>;
+/// The figures the window lists (of the registry's, by the unit each is read in).
+const SHOWN: [HandlingFigure; 8] = [
+    HandlingFigure::UndersteerGradient,
+    HandlingFigure::YawRateGainSteady,
+    HandlingFigure::RollGradient,
+    HandlingFigure::YawRateResonance,
+    HandlingFigure::YawRateGainHalfHz,
+    HandlingFigure::RollAngleGainHalfHz,
+    HandlingFigure::LateralAccelerationDelayHalfHz,
+    HandlingFigure::YawRateDelayHalfHz,
+];
 
 /// Steady-state and 0.5 Hz figures, with the change from the baseline.
 fn figures_ui(ui: &mut egui::Ui, r: &HandlingReport, baseline: Option<&HandlingReport>) {
-    let rows: [(&str, Figure); 8] = [
-        ("understeer gradient (deg/g)", |r| {
-            Some(rad_to_deg(r.understeer_gradient * G))
-        }),
-        ("steady yaw-rate gain (1/s)", |r| Some(r.yaw_rate_gain)),
-        ("roll gradient (deg/g)", |r| {
-            Some(rad_to_deg(r.roll_gradient * G))
-        }),
-        ("yaw-rate resonance (Hz)", |r| r.yaw_rate_resonance),
-        ("0.5 Hz yaw-rate gain (1/s)", |r| {
-            Some(r.at_half_hz.yaw_rate_gain)
-        }),
-        ("0.5 Hz roll-angle gain (deg/g)", |r| {
-            Some(roll_per_g(&r.at_half_hz))
-        }),
-        ("0.5 Hz lateral-acceleration delay (s)", |r| {
-            Some(ResponsePoint::delay(
-                r.at_half_hz.lateral_acceleration_phase,
-                0.5,
-            ))
-        }),
-        ("0.5 Hz yaw-rate delay (s)", |r| {
-            Some(ResponsePoint::delay(r.at_half_hz.yaw_rate_phase, 0.5))
-        }),
-    ];
+    let rows = SHOWN.map(|f| {
+        let label = format!("{} ({})", f.label(), f.unit().symbol());
+        (label, move |r: &HandlingReport| f.value(r))
+    });
     egui::Grid::new("handling figures")
         .striped(true)
         .num_columns(3)
         .show(ui, |ui| {
-            for (label, value) in rows {
+            for (label, value) in &rows {
                 ui.label(label);
                 let now = value(r);
                 ui.monospace(now.map_or("— (no peak)".to_owned(), |v| format!("{v:.4}")));
