@@ -189,6 +189,22 @@ fn schedules_and_setup(c: &mut Criterion) {
     }
 }
 
+/// One PAC2002 combined-slip evaluation of a real property file (Chrono's HMMWV tyre).
+fn tyre(c: &mut Criterion) {
+    let text = std::fs::read_to_string("tests/data/tyre/HMMWV_Pac02Tire.tir").expect("data");
+    let tyre = hardpoint::io::tir::parse_tir(&text).expect("reads");
+    let state = hardpoint::tyre::SlipState {
+        fz: 25000.0,
+        slip_angle: 0.07,
+        slip_ratio: 0.05,
+        inclination: 0.02,
+        side: hardpoint::kinematics::Side::Right,
+    };
+    c.bench_function("tyre/pac2002_combined", |b| {
+        b.iter(|| tyre.forces(black_box(&state)))
+    });
+}
+
 criterion_group!(
     benches,
     sweeps,
@@ -196,6 +212,7 @@ criterion_group!(
     csv,
     kc,
     exports,
-    schedules_and_setup
+    schedules_and_setup,
+    tyre
 );
 criterion_main!(benches);

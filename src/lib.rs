@@ -77,6 +77,7 @@ pub mod metric;
 pub mod render;
 pub mod ride;
 pub mod study;
+pub mod tyre;
 pub mod ui;
 pub mod units;
 pub mod views;

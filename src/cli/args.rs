@@ -56,6 +56,8 @@ pub enum Command {
     Handling(HandlingArgs),
     /// The K&C rig: one test as CSV, or the compliance gradients (text or JSON).
     Kc(KcArgs),
+    /// Steady-state curves of a PAC2002 tyre (`.tir`): forces and aligning moment against slip.
+    Tyre(TyreArgs),
     /// A study file: a design of experiments with its sensitivity, or NSGA-II's Pareto front.
     Study(StudyArgs),
     /// NSGA-II on a standard test problem, writing its final non-dominated front.
@@ -499,6 +501,53 @@ pub struct HandlingArgs {
     /// JSON instead of text.
     #[arg(long)]
     pub json: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TyreSweepChoice {
+    SlipAngle,
+    SlipRatio,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TyreSideChoice {
+    Left,
+    Right,
+}
+
+#[derive(Debug, Args)]
+pub struct TyreArgs {
+    /// A PAC2002 tyre property file.
+    #[arg(value_name = "FILE.tir")]
+    pub file: PathBuf,
+    /// The vertical load (N), above 0 and at most 1e6.
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub fz_n: f64,
+    /// The inclination γ (deg, TYDEX: + the wheel's top toward −y of its W axes), within ±30.
+    #[arg(long, default_value_t = 0.0, value_parser = finite, allow_negative_numbers = true)]
+    pub camber_deg: f64,
+    /// The slip angle held while the slip ratio is swept (deg, within ±89).
+    #[arg(long, default_value_t = 0.0, value_parser = finite, allow_negative_numbers = true)]
+    pub slip_angle_deg: f64,
+    /// The slip ratio held while the slip angle is swept (within ±10).
+    #[arg(long, default_value_t = 0.0, value_parser = finite, allow_negative_numbers = true)]
+    pub slip_ratio: f64,
+    /// What is swept.
+    #[arg(long, value_enum)]
+    pub sweep: TyreSweepChoice,
+    /// Start, end and step of the sweep (deg of slip angle, or slip ratio).
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub from: f64,
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub to: f64,
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub step: f64,
+    /// The side the tyre is mounted on; default the file's TYRESIDE.
+    #[arg(long, value_enum)]
+    pub side: Option<TyreSideChoice>,
+    /// Write the CSV here (atomically) instead of to standard output.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -150,6 +150,7 @@ pub fn run(command: Command) -> Result<Outcome, CliError> {
         Command::Ride(a) => ride(a),
         Command::Handling(a) => handling(a),
         Command::Kc(a) => kc(a),
+        Command::Tyre(a) => tyre_curves(a),
         Command::Study(a) => study::run(a),
         Command::Optimise(a) => study::benchmark(a),
         // The window is the binary's to open (main.rs); a library caller has none.
@@ -256,6 +257,92 @@ pub(crate) fn check_outputs(
         }
     }
     Ok(())
+}
+
+/// `tyre FILE.tir`: steady-state forces of a PAC2002 tyre over a sweep of slip angle or ratio
+/// (W axes; the header `slip_angle_deg,slip_ratio,camber_deg,fz_n,fx_n,fy_n,mz_nm`).
+fn tyre_curves(a: args::TyreArgs) -> Result<Outcome, CliError> {
+    use crate::tyre::SlipState;
+    let text = files::read_text(&a.file)?;
+    let tyre = io::tir::parse_tir(&text).map_err(|e| CliError::Exchange {
+        path: a.file.clone(),
+        message: e.to_string(),
+    })?;
+    let check = |ok: bool, what: &str| {
+        if ok {
+            Ok(())
+        } else {
+            Err(CliError::Usage(what.to_owned()))
+        }
+    };
+    check(
+        a.fz_n > 0.0 && a.fz_n <= 1e6,
+        "--fz-n must be above 0 N and at most 1e6 N",
+    )?;
+    check(
+        a.camber_deg.abs() <= 30.0,
+        "--camber-deg must be within ±30",
+    )?;
+    check(
+        a.slip_angle_deg.abs() <= 89.0,
+        "--slip-angle-deg must be within ±89",
+    )?;
+    check(
+        a.slip_ratio.abs() <= 10.0,
+        "--slip-ratio must be within ±10",
+    )?;
+    let limit = match a.sweep {
+        args::TyreSweepChoice::SlipAngle => 89.0,
+        args::TyreSweepChoice::SlipRatio => 10.0,
+    };
+    check(
+        a.from <= a.to && a.from.abs() <= limit && a.to.abs() <= limit,
+        &format!("--from and --to must run from a lower to a higher value within ±{limit}"),
+    )?;
+    check(a.step > 0.0, "--step must be positive")?;
+    let steps = ((a.to - a.from) / a.step).floor();
+    check(
+        steps <= 100_000.0,
+        "the sweep has more than 100 000 steps; give a larger --step",
+    )?;
+    let side = match a.side {
+        Some(args::TyreSideChoice::Left) => crate::kinematics::Side::Left,
+        Some(args::TyreSideChoice::Right) => crate::kinematics::Side::Right,
+        None => tyre.side,
+    };
+    let mut csv = String::from("slip_angle_deg,slip_ratio,camber_deg,fz_n,fx_n,fy_n,mz_nm\n");
+    let number = |v: f64| format!("{}", v + 0.0);
+    for k in 0..=(steps as usize) {
+        let x = (a.from + k as f64 * a.step).min(a.to);
+        let (alpha_deg, kappa) = match a.sweep {
+            args::TyreSweepChoice::SlipAngle => (x, a.slip_ratio),
+            args::TyreSweepChoice::SlipRatio => (a.slip_angle_deg, x),
+        };
+        let f = tyre.forces(&SlipState {
+            fz: a.fz_n,
+            slip_angle: crate::units::deg_to_rad(alpha_deg),
+            slip_ratio: kappa,
+            inclination: crate::units::deg_to_rad(a.camber_deg),
+            side,
+        });
+        let _ = writeln!(
+            csv,
+            "{},{},{},{},{},{},{}",
+            io::number::format_decimal(alpha_deg),
+            io::number::format_decimal(kappa),
+            io::number::format_decimal(a.camber_deg),
+            io::number::format_decimal(a.fz_n),
+            number(f.fx),
+            number(f.fy),
+            number(f.mz)
+        );
+    }
+    check_outputs(
+        &[("--out", a.out.as_deref())],
+        &[("the tyre file", a.file.as_path())],
+    )?;
+    emit(a.out.as_deref(), &[&a.file], csv.as_bytes())?;
+    Ok(Outcome::Done)
 }
 
 /// The design's axle at `position`, or the error naming the file and the axle.

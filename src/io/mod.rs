@@ -24,6 +24,7 @@ pub mod schedule_csv;
 pub mod study_file;
 pub mod study_report;
 pub mod sweep_csv;
+pub mod tir;
 pub mod tyre_size;
 pub mod workbook;
 
