@@ -124,48 +124,44 @@ impl AntiRollBar {
     }
 }
 
-/// The rows of [`AXLE_FIGURES`] that either axle of `report` has (no heave-spring row for a car
-/// without one).
-pub(crate) fn axle_figures(report: &RideReport) -> impl Iterator<Item = AxleFigure> + '_ {
-    AXLE_FIGURES
-        .iter()
-        .copied()
-        .filter(|(_, value)| value(&report.front).is_some() || value(&report.rear).is_some())
-}
-
-/// One figure of an axle for tables: its label (with unit) and how to read it.
-pub type AxleFigure = (&'static str, fn(&AxleRide) -> Option<f64>);
-
-/// The figures the text report and the app's table show, in order.
-pub(crate) const AXLE_FIGURES: &[AxleFigure] = &[
-    ("spring motion ratio", |r| Some(r.spring_motion_ratio)),
-    ("wheel rate (N/mm)", |r| {
-        Some(n_per_m_to_n_per_mm(r.wheel_rate))
-    }),
-    ("heave spring at wheel (N/mm)", |r| {
-        (r.heave_wheel_rate > 0.0).then(|| n_per_m_to_n_per_mm(r.heave_wheel_rate))
-    }),
-    ("ride rate (N/mm)", |r| {
-        Some(n_per_m_to_n_per_mm(r.ride_rate))
-    }),
-    ("ride frequency (Hz)", |r| Some(r.ride_frequency)),
-    ("roll centre height (mm)", |r| {
-        Some(m_to_mm(r.roll_centre_height))
-    }),
-    ("roll rate, springs (N·m/deg)", |r| {
-        Some(per_rad_to_per_deg(r.roll_rate_springs))
-    }),
-    ("roll rate, bar (N·m/deg)", |r| {
-        Some(per_rad_to_per_deg(r.roll_rate_arb))
-    }),
-    ("optimal damping at wheel (N·s/m)", |r| {
-        Some(r.optimal_damping_wheel)
-    }),
-    ("optimal damping at damper (N·s/m)", |r| {
-        r.optimal_damping_damper
-    }),
-    ("damping ratio", |r| r.damping_ratio),
+/// The axle figures the text report, the app's table and the design report show, in order
+/// (the registry's, in the units the JSON gives them).
+const AXLE_TABLE: [AxleRideFigure; 11] = [
+    AxleRideFigure::SpringMotionRatio,
+    AxleRideFigure::WheelRate,
+    AxleRideFigure::HeaveWheelRate,
+    AxleRideFigure::RideRate,
+    AxleRideFigure::RideFrequency,
+    AxleRideFigure::RollCentreHeight,
+    AxleRideFigure::RollRateSprings,
+    AxleRideFigure::RollRateArb,
+    AxleRideFigure::OptimalDampingWheel,
+    AxleRideFigure::OptimalDampingDamper,
+    AxleRideFigure::DampingRatio,
 ];
+
+/// The rows of the axle table that either axle of `report` has (no heave-spring row for a car
+/// without one): each figure with its label and unit (`wheel rate (N/mm)`).
+pub(crate) fn axle_figures(
+    report: &RideReport,
+) -> impl Iterator<Item = (String, AxleRideFigure)> + '_ {
+    AXLE_TABLE
+        .into_iter()
+        .filter(|f| {
+            *f != AxleRideFigure::HeaveWheelRate
+                || report.front.heave_wheel_rate > 0.0
+                || report.rear.heave_wheel_rate > 0.0
+        })
+        .map(|f| {
+            let unit = f.unit().symbol();
+            let label = if unit.is_empty() {
+                f.label().to_owned()
+            } else {
+                format!("{} ({unit})", f.label())
+            };
+            (label, f)
+        })
+}
 
 /// Whole-car mass data.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -536,16 +532,16 @@ figure_table! {
     AxleRideFigure of AxleRide {
         SpringMotionRatio => ("spring_motion_ratio", Unit::Si(""), "spring motion ratio", |a| Some(a.spring_motion_ratio)),
         WheelRate => ("wheel_rate_n_per_mm", Unit::NPerMm, "wheel rate", |a| Some(n_per_m_to_n_per_mm(a.wheel_rate))),
-        HeaveWheelRate => ("heave_wheel_rate_n_per_mm", Unit::NPerMm, "heave spring wheel rate", |a| Some(n_per_m_to_n_per_mm(a.heave_wheel_rate))),
+        HeaveWheelRate => ("heave_wheel_rate_n_per_mm", Unit::NPerMm, "heave spring at wheel", |a| Some(n_per_m_to_n_per_mm(a.heave_wheel_rate))),
         RideRate => ("ride_rate_n_per_mm", Unit::NPerMm, "ride rate", |a| Some(n_per_m_to_n_per_mm(a.ride_rate))),
         RideFrequency => ("ride_frequency_hz", Unit::Si("Hz"), "ride frequency", |a| Some(a.ride_frequency)),
         CornerSprungMass => ("corner_sprung_mass_kg", Unit::Si("kg"), "sprung mass per corner", |a| Some(a.corner_sprung_mass)),
         RollCentreHeight => ("roll_centre_height_mm", Unit::Mm, "roll centre height", |a| Some(m_to_mm(a.roll_centre_height))),
-        RollRateSprings => ("roll_rate_springs_nm_per_rad", Unit::Si("N·m/rad"), "roll rate, springs", |a| Some(a.roll_rate_springs)),
-        RollRateArb => ("roll_rate_arb_nm_per_rad", Unit::Si("N·m/rad"), "roll rate, bar", |a| Some(a.roll_rate_arb)),
+        RollRateSprings => ("roll_rate_springs_nm_per_deg", Unit::NmPerDeg, "roll rate, springs", |a| Some(per_rad_to_per_deg(a.roll_rate_springs))),
+        RollRateArb => ("roll_rate_arb_nm_per_deg", Unit::NmPerDeg, "roll rate, bar", |a| Some(per_rad_to_per_deg(a.roll_rate_arb))),
         CriticalDamping => ("critical_damping_wheel_n_s_per_m", Unit::Si("N·s/m"), "critical damping at the wheel", |a| Some(a.critical_damping)),
-        OptimalDampingWheel => ("optimal_damping_wheel_n_s_per_m", Unit::Si("N·s/m"), "optimal damping at the wheel", |a| Some(a.optimal_damping_wheel)),
-        OptimalDampingDamper => ("optimal_damping_damper_n_s_per_m", Unit::Si("N·s/m"), "optimal damping at the damper", |a| a.optimal_damping_damper),
+        OptimalDampingWheel => ("optimal_damping_wheel_n_s_per_m", Unit::Si("N·s/m"), "optimal damping at wheel", |a| Some(a.optimal_damping_wheel)),
+        OptimalDampingDamper => ("optimal_damping_damper_n_s_per_m", Unit::Si("N·s/m"), "optimal damping at damper", |a| a.optimal_damping_damper),
         DampingRatio => ("damping_ratio", Unit::Si(""), "damping ratio", |a| a.damping_ratio),
         LoadTransfer => ("lateral_load_transfer_n_per_g", Unit::Si("N/g"), "lateral load transfer", |a| Some(a.load_transfer())),
         LoadTransferElastic => ("lateral_load_transfer_elastic_n_per_g", Unit::Si("N/g"), "lateral load transfer, elastic", |a| Some(a.load_transfer_elastic)),

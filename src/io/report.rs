@@ -396,21 +396,21 @@ fn section_ride(h: &mut String, input: &ReportInput<'_>) {
                 h.push_str("<th>baseline front</th><th>baseline rear</th>");
             }
             h.push_str("</tr>\n");
-            for (label, value) in crate::ride::axle_figures(&report) {
+            for (label, figure) in crate::ride::axle_figures(&report) {
                 let cell = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.3}"));
                 let _ = write!(
                     h,
                     "<tr><td>{}</td><td>{}</td><td>{}</td>",
-                    escape(label),
-                    cell(value(&report.front)),
-                    cell(value(&report.rear))
+                    escape(&label),
+                    cell(figure.value(&report.front)),
+                    cell(figure.value(&report.rear))
                 );
                 if let Some((b, _, _)) = &base {
                     let _ = write!(
                         h,
                         "<td>{}</td><td>{}</td>",
-                        cell(value(&b.front)),
-                        cell(value(&b.rear))
+                        cell(figure.value(&b.front)),
+                        cell(figure.value(&b.rear))
                     );
                 }
                 h.push_str("</tr>\n");

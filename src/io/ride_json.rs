@@ -29,7 +29,7 @@ fn setup_json(setup: &PresetSetup, k: usize) -> Value {
     json!({
         "spring_rate_n_per_mm": spring,
         "torsion_bar_nm_per_deg": torsion_bar,
-        "arb_roll_rate_nm_per_rad": bar.map(|b| b.roll_rate),
+        "arb_roll_rate_nm_per_deg": bar.map(|b| per_rad_to_per_deg(b.roll_rate)),
         "arb_torsional_rate_nm_per_deg": bar.map(|b| per_rad_to_per_deg(b.torsional_rate)),
         "arb_solid_diameter_mm": bar.map(|b| m_to_mm(b.solid_diameter)),
         "arb_tube_diameter_mm": bar.map(|b| m_to_mm(b.tube_diameter)),
@@ -113,13 +113,13 @@ pub(crate) fn ride_text(
         report.front_load_transfer_share
     );
     let _ = writeln!(out, "  {:<34} {:>12} {:>12}", "", "front", "rear");
-    for (label, value) in crate::ride::axle_figures(report) {
+    for (label, figure) in crate::ride::axle_figures(report) {
         let show = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.3}"));
         let _ = writeln!(
             out,
             "  {label:<34} {:>12} {:>12}",
-            show(value(&report.front)),
-            show(value(&report.rear))
+            show(figure.value(&report.front)),
+            show(figure.value(&report.rear))
         );
     }
     if let Some(setup) = setup {

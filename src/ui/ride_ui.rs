@@ -67,10 +67,10 @@ pub(crate) fn ride_ui(
             ui.strong("front");
             ui.strong("rear");
             ui.end_row();
-            for (label, value) in crate::ride::axle_figures(report) {
+            for (label, figure) in crate::ride::axle_figures(report) {
                 ui.label(label);
                 for axle in [&report.front, &report.rear] {
-                    ui.monospace(value(axle).map_or("—".to_owned(), |v| format!("{v:.3}")));
+                    ui.monospace(figure.value(axle).map_or("—".to_owned(), |v| format!("{v:.3}")));
                 }
                 ui.end_row();
             }
