@@ -14,9 +14,8 @@ use glam::{DMat3, DVec3};
 use super::system::{Bar, Body, Bushing, Joint, Point, Spring, Stiffness, System, Wheel};
 use crate::kinematics::{
     AxleDesign, AxleModel, AxlePosition, Brakes, BushingForm, BushingSpec, ComplianceSetup,
-    CornerModel, Design, Hardpoints, LowerMount, Motion, PointId, Pose, Side, SolveOptions,
-    SpringSpec, SweepRange, SweepSpec, SweepStep, Topology, TravelReference,
-    actuation::bar_linkage, design::mirror_y,
+    CornerModel, Design, Hardpoints, LowerMount, PointId, Pose, Side, SpringSpec, Topology,
+    TravelReference, design::mirror_y,
 };
 
 /// Why an axle cannot be put on the rig.
@@ -294,39 +293,16 @@ fn to_side(side: Side, v: DVec3) -> DVec3 {
 /// K_φ,arb = K_θ (MR t / ℓ_arm)².
 fn bar_rate(axle: &AxleDesign, model: &AxleModel) -> Option<f64> {
     let arb = axle.elastics?.arb?;
-    let linkage = match arb.linkage {
-        Some(given) => given,
-        None => {
-            let step = design_step(model, TravelReference::WheelCentre)?;
-            bar_linkage(&arb, model.left(), &step.metrics.left).ok()?
-        }
-    };
+    let linkage = model.bar_linkage(&arb)?;
     Some(arb.bar.torsional_rate() * (linkage.motion_ratio / linkage.lever_arm).powi(2))
-}
-
-/// The axle's design-position step of a zero-length bump sweep at `reference`.
-fn design_step(model: &AxleModel, reference: TravelReference) -> Option<SweepStep> {
-    let spec = SweepSpec {
-        motion: Motion::Bump,
-        range: SweepRange {
-            from: 0.0,
-            to: 0.0,
-            step: 1e-3,
-        },
-        reference,
-    };
-    model
-        .sweep(&spec, &SolveOptions::default())
-        .ok()
-        .and_then(|s| s.design_step().copied())
 }
 
 /// Each corner's spring motion ratio at the design position, per wheel-centre travel and per
 /// contact-patch travel (None without spring points).
 fn motion_ratios(model: &AxleModel) -> [Option<(f64, f64)>; 2] {
     let (Some(wc), Some(cp)) = (
-        design_step(model, TravelReference::WheelCentre),
-        design_step(model, TravelReference::ContactPatch),
+        model.design_step(TravelReference::WheelCentre),
+        model.design_step(TravelReference::ContactPatch),
     ) else {
         return [None; 2];
     };

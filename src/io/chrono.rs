@@ -39,8 +39,7 @@ use serde_json::{Map, Value, json};
 
 use crate::kinematics::{
     ActuationSetup, AxleDesign, AxleModel, AxlePosition, BarLinkage, ComplianceSetup, DamperSpec,
-    Design, Hardpoints, LowerMount, Motion, PointId, SetupAdjustments, SolveOptions, SpringSpec,
-    SweepRange, SweepSpec, Topology, TravelReference,
+    Design, Hardpoints, LowerMount, PointId, SetupAdjustments, SpringSpec, Topology,
 };
 use crate::units::{deg_to_rad, m_to_mm, rad_to_deg};
 
@@ -499,19 +498,9 @@ fn frozen_bar_linkage(design: &Design, position: AxlePosition) -> Option<BarLink
     if arb.linkage.is_some() {
         return None;
     }
-    let model = AxleModel::from_design(design, position, axle).ok()?;
-    let spec = SweepSpec {
-        motion: Motion::Bump,
-        range: SweepRange {
-            from: 0.0,
-            to: 0.0,
-            step: 1e-3,
-        },
-        reference: TravelReference::WheelCentre,
-    };
-    let sweep = model.sweep(&spec, &SolveOptions::default()).ok()?;
-    let step = sweep.design_step()?;
-    crate::kinematics::actuation::bar_linkage(&arb, model.left(), &step.metrics.left).ok()
+    AxleModel::from_design(design, position, axle)
+        .ok()?
+        .bar_linkage(&arb)
 }
 
 /// Rounds metres to nine decimals (nanometres), so a value that came in as `-0.048` goes out

@@ -8,6 +8,7 @@
 
 use super::axle::{AxleModel, AxleState, AxleStepMetrics, Side};
 use super::corner::CornerModel;
+use super::design::{ArbSpec, BarLinkage};
 use super::solver::{CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
 use crate::units::{m_to_mm, rad_to_deg};
 
@@ -684,6 +685,35 @@ impl<'a> Walker<'a> {
 }
 
 impl AxleModel {
+    /// The design-position step (a bump sweep of no travel) with travel measured at
+    /// `reference`; `None` where the design position does not solve.
+    pub fn design_step(&self, reference: TravelReference) -> Option<SweepStep> {
+        let spec = SweepSpec {
+            motion: Motion::Bump,
+            range: SweepRange {
+                from: 0.0,
+                to: 0.0,
+                step: 1e-3,
+            },
+            reference,
+        };
+        self.sweep(&spec, &SolveOptions::default())
+            .ok()
+            .and_then(|s| s.design_step().copied())
+    }
+
+    /// The bar's lever and motion ratio as given, or as its points give them at the design
+    /// position ([`crate::kinematics::actuation::bar_linkage`]); `None` where neither.
+    pub fn bar_linkage(&self, arb: &ArbSpec) -> Option<BarLinkage> {
+        match arb.linkage {
+            Some(given) => Some(given),
+            None => {
+                let step = self.design_step(TravelReference::WheelCentre)?;
+                super::actuation::bar_linkage(arb, self.left(), &step.metrics.left).ok()
+            }
+        }
+    }
+
     /// Sweeps the axle through `spec`.
     ///
     /// # Errors
