@@ -589,3 +589,68 @@ fn the_rigs_roll_test_reads_camber_against_the_road_its_pads_make() {
         assert!((f[3] - (f[2] - phi)).abs() < 1e-6, "{line}: φ {phi}");
     }
 }
+
+#[test]
+fn absurd_inputs_are_bounded_at_the_edge_with_a_message() {
+    let source = std::fs::read_to_string("presets/formula_student.toml").expect("reads");
+    // A bar a metre thick gave a negative wheel rate; a bore wider than the bar, nonsense.
+    for (from, to, key) in [
+        (
+            "diameter_mm = 12\ninner_diameter_mm = 8",
+            "diameter_mm = 1000000\ninner_diameter_mm = 8",
+            "front.arb.diameter_mm",
+        ),
+        (
+            "diameter_mm = 12\ninner_diameter_mm = 8",
+            "diameter_mm = 12\ninner_diameter_mm = 14",
+            "front.arb.inner_diameter_mm",
+        ),
+        (
+            "active_length_mm = 350",
+            "active_length_mm = 0.001",
+            "front.arb.active_length_mm",
+        ),
+    ] {
+        assert!(source.contains(from), "{from}");
+        let e = hardpoint::io::parse_design(&source.replacen(from, to, 1)).expect_err(to);
+        assert_eq!(e.key.as_deref(), Some(key), "{e}");
+    }
+    // A range bound reads as its size, not a string of zeros.
+    let text = std::fs::read_to_string("presets/saloon.toml").expect("reads");
+    let e = hardpoint::io::parse_design(&text.replacen(
+        "\nrate_n_per_mm = 42",
+        "\nrate_n_per_mm = 1e13",
+        1,
+    ))
+    .expect_err("beyond 1e12");
+    assert!(e.to_string().contains("below 1e12"), "{e}");
+    // NSGA-II's population is bounded where its sort stops scaling.
+    let out = hardpoint(&["optimise", "--benchmark", "zdt1", "--population", "10000"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("5000"), "{}", stderr(&out));
+}
+
+#[test]
+fn one_unit_per_figure_and_the_windows_say_which_roll_stiffness() {
+    let dir = folder("report-units");
+    let report = dir.join("report.html");
+    let out = hardpoint(&[
+        "report",
+        "presets/saloon_subframe.toml",
+        "--out",
+        text(&report),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let html = std::fs::read_to_string(&report).expect("written");
+    // The 0.5 Hz roll index is per g everywhere (the app, `handling --json`, the report).
+    assert!(
+        html.contains("roll-angle gain at 0.5 Hz (deg/g)"),
+        "the table"
+    );
+    assert!(
+        !html.contains("rad/rad") && !html.contains("(deg/deg)</td>"),
+        "no other unit for it"
+    );
+    let json = hardpoint(&["handling", "presets/saloon_subframe.toml", "--json"]);
+    assert!(String::from_utf8_lossy(&json.stdout).contains("roll_angle_gain_deg_per_g"));
+}

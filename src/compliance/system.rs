@@ -1449,4 +1449,17 @@ mod tests {
             );
         }
     }
+
+    #[test]
+    fn residuals_in_messages_are_never_zero_in_e_notation() {
+        assert_eq!(Residual(0.0).to_string(), "0");
+        assert_eq!(Residual(12.3456).to_string(), "12.346");
+        assert_eq!(Residual(3.2e-5).to_string(), "3.20e-5");
+        let e = EquilibriumError::NotSettled {
+            steps: 30,
+            load: 4200.0,
+            off: 0.0,
+        };
+        assert!(e.to_string().contains("(still 0 N off)"), "{e}");
+    }
 }
