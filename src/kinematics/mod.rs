@@ -9,7 +9,7 @@
 //! and is solved mirrored back into the left frame, so each wheel's signed metrics read alike.
 //! Travel is + in bump, roll is + when the body leans right, rack travel is + toward +Y, a steer
 //! angle is + when the front of the wheel turns left. `shared/docs/definitions.md` defines every
-//! metric and sign; [`metrics`] and [`axle`] implement them.
+//! metric and sign; [`corner_metrics`] and [`axle`] implement them.
 //!
 //! # How a corner is solved
 //!
@@ -17,7 +17,7 @@
 //! constraints ([`corner`]: ball-jointed rods, the MacPherson strut axis) and driven by one
 //! (wheel travel). [`solver`] runs Newton's method with the analytic Jacobian, warm-started by
 //! a first-order predictor; the same Jacobian gives the knuckle's twist per unit travel and per
-//! unit rack, from which [`metrics`] computes every rate exactly. [`sweep`] walks an axle
+//! unit rack, from which [`corner_metrics`] computes every rate exactly. [`sweep`] walks an axle
 //! through a motion.
 
 pub mod actuation;

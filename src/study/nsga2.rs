@@ -51,7 +51,7 @@ pub trait Problem: Sync {
 
 /// The largest population run. The fast non-dominated sort (Deb 2002) is O(M N²) in time and
 /// keeps each individual's dominated set, O(N²) in memory: at 10 000 a generation took 6.5 s
-/// and 423 MB, so the command line, the Study window and [`run`] stop at 5000 (a generation
+/// and 423 MB, so the command line, the Study window and [`optimise`] stop at 5000 (a generation
 /// then about a quarter of that; studies use 40 to 500).
 pub const MAX_POPULATION: usize = 5000;
 
