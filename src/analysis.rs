@@ -245,13 +245,25 @@ pub fn ride_report(
     design: &Design,
     analysis: &Analysis,
 ) -> Result<crate::ride::RideReport, String> {
+    ride_report_and_mass(design, analysis).map(|(report, _)| report)
+}
+
+/// [`ride_report`] and the mass data it was computed from (what a preset's checks take).
+///
+/// # Errors
+/// As [`ride_report`].
+pub fn ride_report_and_mass(
+    design: &Design,
+    analysis: &Analysis,
+) -> Result<(crate::ride::RideReport, crate::ride::MassData), String> {
     let (mass, elastics, geometry) = ride_inputs(design, analysis).map_err(|e| e.to_string())?;
-    crate::ride::ride_report(
+    let report = crate::ride::ride_report(
         &mass,
         [&elastics[0], &elastics[1]],
         [&geometry[0], &geometry[1]],
     )
-    .map_err(|e| e.to_string())
+    .map_err(|e| e.to_string())?;
+    Ok((report, mass))
 }
 
 /// The handling report at the design's speed (100 km/h when it gives none): what

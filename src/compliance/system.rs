@@ -416,7 +416,7 @@ impl System {
     }
 
     /// The generalised force of a force `f` at `wheel`'s contact patch (docs/definitions.md
-    /// "Loads"): the wheel is locked to its knuckle, so f acts on the knuckle at the point now
+    /// "Compliance and K&C", Loads): the wheel is locked to its knuckle, so f acts on the knuckle at the point now
     /// at the patch, with the moment m = (cp − wc) × f about the wheel centre, its spin-axis
     /// part (the brake torque) included unless the brakes are inboard (then that part reacts
     /// in the body). Virtual work f·(δwc + δω × (cp − wc)), less (s·m)(s·δω) for inboard
@@ -424,12 +424,21 @@ impl System {
     /// part) and the moment m the knuckle takes about the wheel centre.
     pub(crate) fn patch_load(&self, wheel: &Wheel, f: DVec3) -> (DVec3, DVec3, DVec3) {
         let (patch, center, _) = self.patch(wheel);
-        let spin = self.poses[wheel.knuckle].vector(wheel.spin);
-        let mut moment = (patch - center).cross(f);
-        if wheel.inboard_brakes {
-            moment -= spin * spin.dot(moment);
-        }
+        let moment = self.patch_moment(wheel, patch - center, f).1;
         (center.cross(f) + moment, f, moment)
+    }
+
+    /// The moment of `f` at offset `r` = cp − wc about the wheel centre, whole and as the
+    /// knuckle takes it (less its spin-axis part for inboard brakes), and the spin axis.
+    fn patch_moment(&self, wheel: &Wheel, r: DVec3, f: DVec3) -> (DVec3, DVec3, DVec3) {
+        let spin = self.poses[wheel.knuckle].vector(wheel.spin);
+        let full = r.cross(f);
+        let taken = if wheel.inboard_brakes {
+            full - spin * spin.dot(full)
+        } else {
+            full
+        };
+        (full, taken, spin)
     }
 
     /// A contact-patch force `f` added to the assembly: its generalised force (negated, as a
@@ -442,7 +451,7 @@ impl System {
     fn add_patch_load(&self, asm: &mut Assembly, wheel: &Wheel, f: DVec3) {
         let (patch, center, offset) = self.patch(wheel);
         let knuckle = Body::Part(wheel.knuckle);
-        let (_, _, moment) = self.patch_load(wheel, f);
+        let (full, moment, spin) = self.patch_moment(wheel, patch - center, f);
         asm.point_grad(knuckle, center, -f);
         asm.add_grad(knuckle, -moment, DVec3::ZERO);
         let rates = DMat3::from_cols(
@@ -453,8 +462,6 @@ impl System {
         .transpose();
         let mut dm = -(skew(f) * rates);
         if wheel.inboard_brakes {
-            let spin = self.poses[wheel.knuckle].vector(wheel.spin);
-            let full = (patch - center).cross(f);
             dm = dm - outer(spin, spin) * dm + skew(spin) * spin.dot(full)
                 - outer(spin, spin.cross(full));
         }

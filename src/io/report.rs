@@ -445,8 +445,8 @@ fn section_handling(h: &mut String, input: &ReportInput<'_>) {
     let base = input
         .baseline
         .as_ref()
-        .and_then(|b| super::report_values::handling_report(b.design, b.analysis).ok());
-    match super::report_values::handling_report(input.design, input.analysis) {
+        .and_then(|b| crate::analysis::handling_report(b.design, b.analysis).ok());
+    match crate::analysis::handling_report(input.design, input.analysis) {
         Err(why) => {
             let _ = writeln!(h, "<p class=\"note\">Not computed: {}</p>", escape(&why));
         }

@@ -1,11 +1,11 @@
-//! The ride and handling reports of a design as the `ride` and `handling` commands compute them
-//! (ride against Olley comfort, handling at the design's speed), and as their JSON values: what
-//! the studies index (`ride.*`, `handling.*`), the workbook and the design report print.
+//! The ride report of a design with its Olley-comfort checks, and the ride and handling reports
+//! as the `ride` and `handling` commands' JSON values: what the workbook and the design report
+//! print. (The typed reports themselves are `analysis::ride_report` and
+//! `analysis::handling_report`, which studies read.)
 
 use serde_json::Value;
 
 use crate::analysis::Analysis;
-use crate::handling::HandlingReport;
 use crate::kinematics::Design;
 use crate::ride::{Check, RideReport};
 
@@ -17,8 +17,7 @@ pub(crate) fn ride_report(
     let preset = crate::io::ride_preset::ride_preset("olley_comfort")
         .and_then(Result::ok)
         .ok_or("the olley_comfort preset is missing")?;
-    let report = crate::analysis::ride_report(design, analysis)?;
-    let (mass, _, _) = crate::analysis::ride_inputs(design, analysis).map_err(|e| e.to_string())?;
+    let (report, mass) = crate::analysis::ride_report_and_mass(design, analysis)?;
     let checks = crate::ride::olley_checks(&report, &mass, &preset);
     Ok((report, checks, preset.name))
 }
@@ -35,17 +34,9 @@ pub(crate) fn ride_value(design: &Design, analysis: &Analysis) -> Result<Value, 
     ))
 }
 
-/// The handling report at the design's speed (100 km/h when it gives none).
-pub(crate) fn handling_report(
-    design: &Design,
-    analysis: &Analysis,
-) -> Result<HandlingReport, String> {
-    crate::analysis::handling_report(design, analysis)
-}
-
 /// The handling report's figures as the `handling --json` command writes them.
 pub(crate) fn handling_value(design: &Design, analysis: &Analysis) -> Result<Value, String> {
-    let report = handling_report(design, analysis)?;
+    let report = crate::analysis::handling_report(design, analysis)?;
     Ok(crate::io::handling_json::handling_figures(
         &design.name,
         &report,
