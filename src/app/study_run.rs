@@ -136,11 +136,9 @@ pub fn study_of(draft: &StudyDraft, design: &Design) -> Result<Study, String> {
 /// Whether the study's design with `v` at `bound` (the others as designed) passes the design's
 /// own checks.
 fn study_bound_ok(study: &Study, v: &Variable, bound: f64) -> Result<(), String> {
-    let mut design = study.design.clone();
-    v.target
-        .set(&mut design, bound)
-        .map_err(|e| e.to_string())?;
-    (study.check.0)(&design)
+    study
+        .check
+        .at(&study.design, &v.target, bound)
         .map_err(|e| format!("{} = {bound}: not a valid design: {e}", v.target.as_str()))
 }
 

@@ -263,6 +263,10 @@ pub(crate) fn check_outputs(
 /// (W axes; the header `slip_angle_deg,slip_ratio,camber_deg,fz_n,fx_n,fy_n,mz_nm`).
 fn tyre_curves(a: args::TyreArgs) -> Result<Outcome, CliError> {
     use crate::tyre::SlipState;
+    check_outputs(
+        &[("--out", a.out.as_deref())],
+        &[("the tyre file", a.file.as_path())],
+    )?;
     let text = files::read_text(&a.file)?;
     let tyre = io::tir::parse_tir(&text).map_err(|e| CliError::Exchange {
         path: a.file.clone(),
@@ -337,10 +341,6 @@ fn tyre_curves(a: args::TyreArgs) -> Result<Outcome, CliError> {
             number(f.mz)
         );
     }
-    check_outputs(
-        &[("--out", a.out.as_deref())],
-        &[("the tyre file", a.file.as_path())],
-    )?;
     emit(a.out.as_deref(), &[&a.file], csv.as_bytes())?;
     Ok(Outcome::Done)
 }

@@ -460,11 +460,7 @@ impl Reader<'_> {
         // Each bound (the others as designed) must be a design the file reader accepts: a
         // scale that makes a rate negative is refused here, not sampled.
         for (bound, key) in [(lo, &min_key), (hi, &max_key)] {
-            let mut at = design.clone();
-            let checked = target
-                .set(&mut at, bound)
-                .map_err(|e| e.to_string())
-                .and_then(|()| super::check_design(&at));
+            let checked = crate::study::DesignCheck(super::check_design).at(design, &target, bound);
             if let Err(why) = checked {
                 let which = if scale.is_some() {
                     "scale"

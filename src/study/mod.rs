@@ -104,6 +104,19 @@ impl PartialEq for DesignCheck {
     }
 }
 
+impl DesignCheck {
+    /// Whether `design` with `target` at `value` (every other key as designed) passes these
+    /// checks: how a variable's bound is held to the design's own legal range.
+    ///
+    /// # Errors
+    /// The path cannot take the value, or the checks' reason.
+    pub fn at(self, design: &Design, target: &DesignPath, value: f64) -> Result<(), String> {
+        let mut at = design.clone();
+        target.set(&mut at, value).map_err(|e| e.to_string())?;
+        (self.0)(&at)
+    }
+}
+
 impl std::fmt::Debug for DesignCheck {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str("DesignCheck")
