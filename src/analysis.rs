@@ -387,7 +387,7 @@ pub fn ride_inputs(
     RideInputError,
 > {
     use crate::kinematics::SpringSpec;
-    use crate::kinematics::{Undefined, actuation::bar_linkage};
+    use crate::kinematics::{Undefined, corner_metrics::bar_linkage};
     use crate::ride::{AntiRollBar, AxleElastics, AxleGeometry, HeaveSpring, MassData, SpringRate};
     let mass = design.vehicle.mass.ok_or(RideInputError::NoMass)?;
     let mass_data = MassData {

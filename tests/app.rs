@@ -9,7 +9,7 @@ use hardpoint::app::{Command, HardpointApp};
 use hardpoint::kinematics::PointId;
 use hardpoint::kinematics::{AxlePosition, Side};
 use hardpoint::metric::MetricId;
-use hardpoint::render::PointRef;
+use hardpoint::render::{PointRef, StandardView};
 
 fn harness() -> Harness<'static, HardpointApp> {
     let mut harness = Harness::builder()
@@ -855,7 +855,7 @@ fn the_view_keys_fly_the_camera_to_standard_views_which_persist() {
         "{camera:?}"
     );
     let persisted = harness.state().view.to_persist();
-    assert_eq!(persisted.standard_view, "front");
+    assert_eq!(persisted.standard_view, Some(StandardView::Front));
     assert!(persisted.camera_ortho_height.is_some());
     // The persisted camera comes back orthographic.
     assert_eq!(persisted.camera(), camera);

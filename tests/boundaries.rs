@@ -171,14 +171,15 @@ fn code_edges() -> BTreeMap<String, BTreeSet<String>> {
     graph
 }
 
-/// ARCHITECTURE.md's table: `| \`module\` | a, b, c |` rows under "## Module dependencies".
-fn documented_edges() -> BTreeMap<String, BTreeSet<String>> {
+/// A table of ARCHITECTURE.md: `| \`module\` | a, b, c |` rows under the heading `heading`
+/// (to the next heading of any level).
+fn documented_edges(heading: &str) -> BTreeMap<String, BTreeSet<String>> {
     let text = std::fs::read_to_string("ARCHITECTURE.md").expect("ARCHITECTURE.md");
     let section = text
-        .split("## Module dependencies")
+        .split(heading)
         .nth(1)
-        .expect("a Module dependencies section");
-    let section = section.split("\n## ").next().unwrap_or(section);
+        .unwrap_or_else(|| panic!("a section {heading:?}"));
+    let section = section.split("\n#").next().unwrap_or(section);
     let mut graph = BTreeMap::new();
     for line in section.lines() {
         let cells: Vec<&str> = line.split('|').map(str::trim).collect();
@@ -196,12 +197,53 @@ fn documented_edges() -> BTreeMap<String, BTreeSet<String>> {
     graph
 }
 
-#[test]
-fn every_module_uses_exactly_what_architecture_md_says_and_nothing_cycles() {
-    let code = code_edges();
-    let documented = documented_edges();
+/// Inside `src/PARENT/`: each file's module → the sibling modules its code names
+/// (`super::sibling` one level up, or `crate::PARENT::sibling`); `mod.rs` declares them all and
+/// is left out.
+fn code_edges_within(parent: &str) -> BTreeMap<String, BTreeSet<String>> {
+    let mut files = Vec::new();
+    rust_files(&Path::new("src").join(parent), &mut files);
+    let word = |s: &str| -> String {
+        s.chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect()
+    };
+    let mut graph: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for file in files {
+        let module = module_path(&file);
+        if module.len() != 2 {
+            continue;
+        }
+        let code = code_of(&std::fs::read_to_string(&file).expect("reads"));
+        let mut uses = BTreeSet::new();
+        for (at, _) in code.match_indices("super::") {
+            let before = code[..at].chars().next_back();
+            if before.is_some_and(|c| c.is_ascii_alphanumeric() || c == '_' || c == ':') {
+                continue;
+            }
+            let rest = &code[at + "super::".len()..];
+            if !rest.starts_with("super::") {
+                uses.insert(word(rest));
+            }
+        }
+        let absolute = format!("crate::{parent}::");
+        for (at, _) in code.match_indices(&absolute) {
+            uses.insert(word(&code[at + absolute.len()..]));
+        }
+        uses.remove(&module[1]);
+        uses.remove("");
+        graph.entry(module[1].clone()).or_default().extend(uses);
+    }
+    graph
+}
+
+/// The code's graph against the document's, both ways, and the document's has no cycle.
+fn check(
+    code: &BTreeMap<String, BTreeSet<String>>,
+    documented: &BTreeMap<String, BTreeSet<String>>,
+) {
     let mut problems = Vec::new();
-    for (module, uses) in &code {
+    for (module, uses) in code {
         let Some(allowed) = documented.get(module) else {
             problems.push(format!("`{module}` is not in the table"));
             continue;
@@ -242,8 +284,21 @@ fn every_module_uses_exactly_what_architecture_md_says_and_nothing_cycles() {
     }
     let mut done = BTreeSet::new();
     for m in documented.keys() {
-        visit(m, &documented, &mut Vec::new(), &mut done).unwrap_or_else(|e| panic!("{e}"));
+        visit(m, documented, &mut Vec::new(), &mut done).unwrap_or_else(|e| panic!("{e}"));
     }
+}
+
+#[test]
+fn every_module_uses_exactly_what_architecture_md_says_and_nothing_cycles() {
+    check(&code_edges(), &documented_edges("## Module dependencies"));
+}
+
+#[test]
+fn inside_kinematics_every_file_uses_exactly_what_architecture_md_says_and_nothing_cycles() {
+    check(
+        &code_edges_within("kinematics"),
+        &documented_edges("### Inside `kinematics`"),
+    );
 }
 
 #[test]

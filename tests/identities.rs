@@ -208,10 +208,7 @@ fn rates_from_the_twist_equal_central_finite_differences() {
                     }
                 }
                 if let (Some(spring), Ok(mr)) = (corner.spring(), m.spring_motion_ratio)
-                    && matches!(
-                        spring.mount,
-                        hardpoint::kinematics::actuation::Carrier::Knuckle
-                    )
+                    && matches!(spring.mount, hardpoint::kinematics::links::Carrier::Knuckle)
                 {
                     let length =
                         |s: &CornerState| -(spring.upper - s.pose.point(spring.lower)).length();
@@ -228,7 +225,7 @@ fn rates_from_the_twist_equal_central_finite_differences() {
 
 #[test]
 fn arm_mounted_motion_ratio_equals_finite_difference_of_spring_length() {
-    use hardpoint::kinematics::actuation::Carrier as Mount;
+    use hardpoint::kinematics::links::Carrier as Mount;
     let (_, design) = presets()
         .into_iter()
         .find(|(n, _)| *n == "saloon")

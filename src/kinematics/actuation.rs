@@ -9,32 +9,9 @@
 
 use glam::{DMat3, DVec3};
 
-use super::corner::{Arm, CornerModel};
-use super::corner_metrics::{CornerMetrics, Undefined};
-use super::design::{ArbSpec, BarLinkage};
-use super::solver::CornerState;
-
-/// What a point that moves with the wheel is fixed to.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Carrier {
-    /// The knuckle (for a MacPherson strut, the strut tube is knuckle-fixed).
-    Knuckle,
-    /// A control arm turning about its inner pivots' axis.
-    Arm(Arm),
-    /// A two-ball-joint link: the point lies on its axis, `fraction` of the way from the body
-    /// end to the knuckle end (a link's spin about its own axis is free, so only points on the
-    /// axis are defined).
-    Link {
-        inner: DVec3,
-        outer: DVec3,
-        fraction: f64,
-    },
-    /// The rocker (bell crank) the pushrod turns.
-    Rocker,
-}
-
-/// A point where it is now, and its velocity per metre of wheel travel.
-pub type Moving = (DVec3, DVec3);
+use super::corner_state::CornerState;
+use super::links::{Carrier, Moving};
+use super::undefined::Undefined;
 
 /// A body-side axis that a lever turns about, and the rod that turns it: the rod joins
 /// `driver` (on `driver_on`, moving with the wheel) to `tip` (on the lever); its length is held.
@@ -197,52 +174,6 @@ fn wrap(theta: f64) -> f64 {
     }
 }
 
-/// Position and velocity of a point fixed to a carrier other than the rocker.
-///
-/// On an arm the point turns with the arm about its pivot axis â (through the inner points);
-/// the arm's angular rate follows from its outer ball joint o, which the knuckle carries:
-///
-/// ```text
-/// ω_arm = â (â · (r × v_o)) / |r|²,   r = component of (o − front) normal to â
-/// ```
-/// On a link, a point on its axis at fraction f moves as inner + f (o − inner), velocity f v_o.
-pub(crate) fn carried_by_linkage(carrier: &Carrier, point: DVec3, state: &CornerState) -> Moving {
-    match *carrier {
-        Carrier::Knuckle | Carrier::Rocker => {
-            let p = state.pose.point(point);
-            (p, state.per_travel.velocity_of(p))
-        }
-        Carrier::Arm(arm) => {
-            let axis = (arm.rear - arm.front).normalize();
-            let normal_part = |v: DVec3| v - axis * axis.dot(v);
-            let outer_now = state.pose.point(arm.outer);
-            let r0 = normal_part(arm.outer - arm.front);
-            let r = normal_part(outer_now - arm.front);
-            // The arm's rotation maps the frame (â, r̂0, â × r̂0) onto (â, r̂, â × r̂).
-            let frame = |r: DVec3| {
-                let r = r.normalize();
-                DMat3::from_cols(axis, r, axis.cross(r))
-            };
-            let rotation = frame(r) * frame(r0).transpose();
-            let p = arm.front + rotation * (point - arm.front);
-            let v_outer = state.per_travel.velocity_of(outer_now);
-            let arm_rate = axis * (axis.dot(r.cross(v_outer)) / r.length_squared());
-            (p, arm_rate.cross(p - arm.front))
-        }
-        Carrier::Link {
-            inner,
-            outer,
-            fraction,
-        } => {
-            let outer_now = state.pose.point(outer);
-            (
-                inner + (outer_now - inner) * fraction,
-                state.per_travel.velocity_of(outer_now) * fraction,
-            )
-        }
-    }
-}
-
 /// The half shaft: inner CV joint on the body, outer on the knuckle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DriveShaft {
@@ -274,111 +205,6 @@ impl DriveShaft {
             outer: unit.angle_between(spin),
             plunge: length - self.length,
         }
-    }
-}
-
-/// The bar's lever and motion ratio as the ride model and the rig take them: as given, or from
-/// the kinematics at the design position, `at_design` (the corner's metrics there): the lever's
-/// radius and its end's travel per wheel travel, times the twist share (a T-bar's single lever
-/// turns by half the difference of its two drop links' lever angles, so it acts as a U-bar of
-/// half the motion ratio: K_φ = K_θ (share · MR · t / ℓ)²).
-pub fn bar_linkage(
-    spec: &ArbSpec,
-    corner: &CornerModel,
-    at_design: &CornerMetrics,
-) -> Result<BarLinkage, Undefined> {
-    if let Some(given) = spec.linkage {
-        return Ok(given);
-    }
-    let lever = corner.bar.as_ref().ok_or(Undefined::NoBarLinks)?;
-    Ok(BarLinkage {
-        lever_arm: lever.radius(),
-        // Its sign only says which way the lever turns; the rate goes with its square.
-        motion_ratio: at_design.actuation.bar_motion_ratio?.abs() * corner.bar_twist_share,
-    })
-}
-
-/// The corner's levers solved once at a state: every point a lever carries is read from here,
-/// so a step solves each closure once however many points ride on it.
-pub(crate) struct Levers<'a> {
-    model: &'a CornerModel,
-    state: &'a CornerState,
-    /// The rocker's angle and rate, or why there is none.
-    pub rocker: Result<LeverState, Undefined>,
-    /// This side's bar lever's angle and rate, or why there is none.
-    pub bar: Result<LeverState, Undefined>,
-}
-
-impl Levers<'_> {
-    /// A point fixed to `carrier` (design position `point`): where it is and its velocity per
-    /// metre of travel. Undefined only on a rocker that cannot be assembled.
-    pub(crate) fn carried(&self, carrier: &Carrier, point: DVec3) -> Result<Moving, Undefined> {
-        match (carrier, &self.model.rocker) {
-            (Carrier::Rocker, Some(rocker)) => Ok(rocker.carry(point, &self.rocker?)),
-            (Carrier::Rocker, None) => Err(Undefined::NoRocker),
-            (linkage, _) => Ok(carried_by_linkage(linkage, point, self.state)),
-        }
-    }
-
-    /// The pushrod's shortening per metre of wheel travel: its outer end's velocity along the
-    /// rod toward its inner end (the rocker end's velocity along the rod is the same, the rod
-    /// being rigid).
-    pub(crate) fn pushrod_travel(&self) -> Result<f64, Undefined> {
-        let rocker = self.model.rocker.as_ref().ok_or(Undefined::NoRocker)?;
-        let (outer, velocity) = carried_by_linkage(&rocker.driver_on, rocker.driver, self.state);
-        let (inner, _) = rocker.carry(rocker.tip, &self.rocker?);
-        Ok((inner - outer).normalize().dot(velocity))
-    }
-
-    /// This corner's heave-spring end (on its rocker).
-    pub(crate) fn heave_end(&self) -> Result<Moving, Undefined> {
-        let end = self.model.heave_end.ok_or(Undefined::NoHeaveSpring)?;
-        self.carried(&Carrier::Rocker, end)
-    }
-}
-
-impl CornerModel {
-    /// The rocker and this side's bar lever solved at `state` (the bar after the rocker, which
-    /// may carry its drop link).
-    pub(crate) fn levers<'a>(&'a self, state: &'a CornerState) -> Levers<'a> {
-        let rocker = self
-            .rocker
-            .as_ref()
-            .ok_or(Undefined::NoRocker)
-            .and_then(|rocker| {
-                let driven = carried_by_linkage(&rocker.driver_on, rocker.driver, state);
-                rocker.solve(driven).map_err(|u| match u {
-                    Undefined::RodCannotReach => Undefined::PushrodCannotReach,
-                    other => other,
-                })
-            });
-        let mut levers = Levers {
-            model: self,
-            state,
-            rocker,
-            bar: Err(Undefined::NoBarLinks),
-        };
-        if let Some(bar) = &self.bar {
-            levers.bar = levers
-                .carried(&bar.driver_on, bar.driver)
-                .and_then(|driven| bar.solve(driven));
-        }
-        levers
-    }
-
-    /// The rocker, if the design has one.
-    pub fn rocker(&self) -> Option<&Lever> {
-        self.rocker.as_ref()
-    }
-
-    /// This side's bar lever, if the design gives the bar's points.
-    pub fn bar(&self) -> Option<&Lever> {
-        self.bar.as_ref()
-    }
-
-    /// The half shaft, if the design gives its points.
-    pub fn shaft(&self) -> Option<&DriveShaft> {
-        self.shaft.as_ref()
     }
 }
 

@@ -4,10 +4,12 @@
 use glam::{DVec3, Vec3Swizzles};
 
 use super::corner::{CornerModel, ModelError};
-use super::corner_metrics::{CornerContext, CornerMetrics, Metric, Undefined};
+use super::corner_metrics::{CornerContext, CornerMetrics};
+use super::corner_state::CornerState;
 use super::design::{AxleDesign, AxlePosition, Design, mirror_y};
 use super::points::PointId;
-use super::solver::{CornerState, SolveOptions};
+use super::solver::SolveOptions;
+use super::undefined::{Metric, Undefined};
 
 /// Which wheel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -58,11 +60,12 @@ pub struct AxleError {
 }
 
 impl AxleModel {
-    /// Builds the axle at `position` of `design`.
+    /// Builds the axle at `position` of `design` from `axle` as it stands, its set-up
+    /// adjustments not applied: [`AxleModel::from_design`] (in `setup`) bakes them in first.
     ///
     /// # Errors
     /// [`AxleError`] when either corner cannot be built.
-    pub fn from_design(
+    pub(crate) fn from_set_up_design(
         design: &Design,
         position: AxlePosition,
         axle: &AxleDesign,
@@ -74,9 +77,6 @@ impl AxleModel {
                 source,
             }
         };
-        // The set-up adjustments built in: the model solves the axle as set up.
-        let axle = &*super::setup::baked(axle)
-            .map_err(|e| err(Side::Left)(ModelError::SetUp(e.to_string())))?;
         let left = CornerModel::from_hardpoints(axle, &axle.hardpoints).map_err(err(Side::Left))?;
         let right_in_left_frame = axle.right_hardpoints().mirrored();
         let mut right =

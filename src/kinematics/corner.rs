@@ -4,80 +4,17 @@
 
 use glam::DVec3;
 
-use super::actuation::{Carrier, DriveShaft, Lever};
+use super::actuation::{DriveShaft, Lever};
+use super::constraint::Constraint;
 use super::design::{
     AxleDesign, BarKind, Hardpoints, LowerMount, SpringSpec, Topology, WheelSetup,
 };
+use super::links::{Arm, Carrier, Rod, Strut, StrutAxis};
 use super::points::PointId;
-use super::solver::Constraint;
 use crate::units::m_to_mm;
 
 /// Shortest link accepted (m): shorter ones are almost always two points typed the same.
 const MIN_LINK_LENGTH: f64 = 1e-3;
-
-/// A ball-jointed rod from a body point to a knuckle point: one distance constraint.
-///
-/// ```text
-/// Φ = |x_k − x_b| − L,   x_k = R a + p,   x_b = b + s e_y (s = rack travel, rack-driven rods)
-/// ```
-/// An A-arm is two rods that share the outer ball joint.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Rod {
-    /// The rod as people name it: `lower arm front leg`, `tie rod`, `link3`.
-    pub name: &'static str,
-    /// Body-side point, knuckle-side point.
-    pub ends: [PointId; 2],
-    /// Body-side point (m) at zero rack travel.
-    pub body: DVec3,
-    /// Knuckle-side point (m) at the design position.
-    pub knuckle: DVec3,
-    /// Design length (m).
-    pub length: f64,
-    /// Whether the body end rides on the steering rack (moves along +Y with rack travel).
-    pub rack_driven: bool,
-}
-
-impl Rod {
-    /// The rod as a failure names it.
-    pub fn constraint(&self) -> Constraint {
-        Constraint::Rod {
-            name: self.name,
-            ends: self.ends,
-        }
-    }
-}
-
-/// MacPherson strut: the knuckle-fixed strut axis passes through the body-side top mount.
-/// Two constraints:
-///
-/// ```text
-/// Φ_i = (t − (R l + p)) · (R n_i) = 0,   i = 1, 2
-/// ```
-/// t = `top`, l = `lower` (design), n_1, n_2 = `normals`: unit vectors normal to the design strut
-/// axis. The cylindrical joint lets the strut slide and spin; the top mount is spherical.
-#[derive(Clone, Debug, PartialEq)]
-pub struct StrutAxis {
-    pub top: DVec3,
-    pub lower: DVec3,
-    pub normals: [DVec3; 2],
-}
-
-/// A control arm pivoting on the body about the axis through its two inner points.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Arm {
-    pub front: DVec3,
-    pub rear: DVec3,
-    /// Outer ball joint at the design position (it also belongs to the knuckle).
-    pub outer: DVec3,
-}
-
-/// A spring or damper between a body point and a moving point.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Strut {
-    pub upper: DVec3,
-    pub lower: DVec3,
-    pub mount: Carrier,
-}
 
 /// How the steer axis is found (docs/definitions.md, "steer axis").
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -22,19 +22,26 @@
 
 pub mod actuation;
 pub mod axle;
+pub mod constraint;
 pub mod corner;
+pub mod corner_levers;
 pub mod corner_metrics;
+pub mod corner_state;
 pub mod design;
+pub mod links;
 pub mod points;
 pub mod posed_corner;
 pub mod rigid_motion;
 pub mod setup;
 pub mod solver;
 pub mod sweep;
+pub mod undefined;
 
 pub use axle::{AxleError, AxleMetrics, AxleModel, AxleState, AxleStepMetrics, Side};
+pub use constraint::Constraint;
 pub use corner::{CornerModel, DEFAULT_TYRE_WIDTH, ModelError};
-pub use corner_metrics::{CornerMetrics, Metric, Undefined};
+pub use corner_metrics::CornerMetrics;
+pub use corner_state::{CornerInput, CornerState, TravelReference};
 pub use design::{
     ACTUATION_POINTS, ActuationSetup, ArbSpec, AxleDesign, AxlePosition, BarKind, BarLinkage,
     BarSpec, Brakes, BushingForm, BushingSpec, ComplianceSetup, DamperSpec, Design, Drive,
@@ -45,8 +52,9 @@ pub use design::{
 pub use points::{Mounting, Part, PointId};
 pub use posed_corner::{LinkKind, PosedCorner, PosedLever, PosedPoint};
 pub use rigid_motion::{Pose, Twist};
-pub use solver::{Constraint, CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
+pub use solver::{SolveError, SolveOptions};
 pub use sweep::{
     AxleInputs, Motion, PoseError, RangeError, Schedule, ScheduleFailure, Sweep, SweepError,
     SweepFailure, SweepRange, SweepSpec, SweepStep,
 };
+pub use undefined::{Metric, Undefined};

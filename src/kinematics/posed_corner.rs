@@ -3,10 +3,11 @@
 
 use glam::DVec3;
 
-use super::actuation::{Carrier, LeverState};
+use super::actuation::LeverState;
 use super::corner::CornerModel;
+use super::corner_state::CornerState;
+use super::links::{Carrier, Strut};
 use super::points::PointId;
-use super::solver::CornerState;
 
 /// What a link is, for drawing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -111,7 +112,7 @@ impl CornerModel {
         // A lever that cannot be assembled here is drawn where it was at the design position.
         let levers = self.levers(state);
         let at = |carrier: &Carrier, p: DVec3| levers.carried(carrier, p).map_or(p, |m| m.0);
-        let ends = |strut: &super::corner::Strut| (strut.upper, at(&strut.mount, strut.lower));
+        let ends = |strut: &Strut| (strut.upper, at(&strut.mount, strut.lower));
         let spring = self.spring.as_ref().map(ends);
         if let Some((upper, lower)) = spring {
             push(&mut points, PointId::SpringUpper, upper);

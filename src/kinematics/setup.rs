@@ -18,13 +18,14 @@ use std::borrow::Cow;
 
 use glam::DVec3;
 
-use super::axle::AxleModel;
-use super::corner::CornerModel;
+use super::axle::{AxleError, AxleModel, Side};
+use super::corner::{CornerModel, ModelError};
+use super::corner_state::TravelReference;
 use super::design::{
     AxleDesign, AxlePosition, Design, SetupAdjustments, SpringSpec, sprung_wheel_load,
 };
 use super::points::PointId;
-use super::solver::{SolveOptions, TravelReference};
+use super::solver::SolveOptions;
 use super::sweep::Motion;
 use crate::units::{m_to_mm, rad_to_deg};
 
@@ -59,6 +60,27 @@ pub enum SetupError {
     },
     #[error("the ride-height solve needs {0}")]
     RideHeightData(&'static str),
+}
+
+impl AxleModel {
+    /// Builds the axle at `position` of `design`, its set-up adjustments built in: the model
+    /// solves the axle as set up.
+    ///
+    /// # Errors
+    /// [`AxleError`] when the adjustments cannot be applied (named as the left corner's set-up
+    /// error) or either corner cannot be built.
+    pub fn from_design(
+        design: &Design,
+        position: AxlePosition,
+        axle: &AxleDesign,
+    ) -> Result<AxleModel, AxleError> {
+        let axle = &*baked(axle).map_err(|e| AxleError {
+            axle: position.name(),
+            side: Side::Left,
+            source: ModelError::SetUp(e.to_string()),
+        })?;
+        AxleModel::from_set_up_design(design, position, axle)
+    }
 }
 
 /// The axle with its set-up adjustments built into the geometry (and cleared): borrowed as it

@@ -10,8 +10,9 @@
 use glam::DVec3;
 use nalgebra::{Matrix6, Vector6};
 
+use super::constraint::Constraint;
 use super::corner::CornerModel;
-use super::points::PointId;
+use super::corner_state::{CornerInput, CornerState, TravelReference};
 use super::rigid_motion::{Pose, Twist};
 
 /// Solver tolerances. `Default` suits millimetre-scale suspension geometry.
@@ -61,92 +62,6 @@ impl Default for SolveOptions {
             max_correction_ratio: 0.5,
             lock_tolerance: 1e-7,
             min_rotation_rate: 1e-4,
-        }
-    }
-}
-
-/// Where wheel travel is measured.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum TravelReference {
-    /// The wheel-centre Z (the default, as docs/definitions.md says).
-    #[default]
-    WheelCentre,
-    /// The contact-patch Z (the Lotus convention).
-    ContactPatch,
-}
-
-/// The inputs a corner is driven by.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct CornerInput {
-    /// Wheel travel (m) from the design position, + = bump, at the travel reference.
-    pub travel: f64,
-    /// Rack travel (m) along the corner frame's +Y.
-    pub rack: f64,
-}
-
-/// A solved corner: its pose and its twists per unit input, at one input.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CornerState {
-    pub input: CornerInput,
-    pub pose: Pose,
-    /// Knuckle twist per metre of wheel travel (rack held).
-    pub per_travel: Twist,
-    /// Knuckle twist per metre of rack travel (wheel travel held).
-    pub per_rack: Twist,
-    /// Newton iterations the step took.
-    pub iterations: usize,
-    /// The sign of det J at this pose (±1). It flips where the mechanism passes a dead point
-    /// (a fold of the solution curve): continuation that sees it flip has jumped to another
-    /// assembly branch and reports the lock instead.
-    pub orientation: f64,
-    /// The input change of the step that reached this state.
-    pub last_step: CornerInput,
-    /// What Newton added to the first-order prediction on that step (the sum of its updates):
-    /// ½ ξ' Δ² to leading order, the second-order term the next prediction reuses.
-    pub correction: Twist,
-}
-
-/// A constraint of a corner as a failure names it: which rod (by its name and the hardpoints
-/// it joins, body side first), the strut axis, or the travel drive. A view highlights
-/// [`Constraint::points`]; people read its `Display` (`tie rod (tierod_inner–tierod_outer)`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Constraint {
-    /// A ball-jointed rod: `name` as people call it (`lower arm front leg`, `link3`).
-    Rod {
-        name: &'static str,
-        /// Body end, knuckle end.
-        ends: [PointId; 2],
-    },
-    /// The MacPherson strut axis through the top mount.
-    StrutAxis,
-    /// The drive that moves the wheel to the requested travel.
-    TravelDrive,
-}
-
-impl Constraint {
-    /// The hardpoints the constraint joins, body side first; none for the travel drive.
-    pub fn points(&self) -> &[PointId] {
-        match self {
-            Constraint::Rod { ends, .. } => ends,
-            Constraint::StrutAxis => &[PointId::StrutTop, PointId::StrutLower],
-            Constraint::TravelDrive => &[],
-        }
-    }
-}
-
-impl std::fmt::Display for Constraint {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Constraint::Rod {
-                name,
-                ends: [inner, outer],
-            } => write!(f, "{name} ({inner}–{outer})"),
-            Constraint::StrutAxis => {
-                f.write_str("strut axis through the top mount (strut_lower–strut_top)")
-            }
-            Constraint::TravelDrive => {
-                f.write_str("travel drive (wheel moved to the requested travel)")
-            }
         }
     }
 }

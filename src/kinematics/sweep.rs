@@ -8,8 +8,9 @@
 
 use super::axle::{AxleModel, AxleState, AxleStepMetrics, Side};
 use super::corner::CornerModel;
+use super::corner_state::{CornerInput, CornerState, TravelReference};
 use super::design::{ArbSpec, BarLinkage};
-use super::solver::{CornerInput, CornerState, SolveError, SolveOptions, TravelReference};
+use super::solver::{SolveError, SolveOptions};
 use crate::units::{m_to_mm, rad_to_deg};
 
 /// What moves.
@@ -709,7 +710,7 @@ impl AxleModel {
             Some(given) => Some(given),
             None => {
                 let step = self.design_step(TravelReference::WheelCentre)?;
-                super::actuation::bar_linkage(arb, self.left(), &step.metrics.left).ok()
+                super::corner_metrics::bar_linkage(arb, self.left(), &step.metrics.left).ok()
             }
         }
     }

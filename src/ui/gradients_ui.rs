@@ -13,12 +13,9 @@ use crate::kinematics::Side;
 use crate::metric::MetricId;
 use crate::render::PointRef;
 
-/// The arrow's metric, if it is a known column.
-pub(crate) fn arrow_metric(view: &ViewState) -> Option<MetricId> {
-    MetricId::ALL
-        .iter()
-        .copied()
-        .find(|m| m.column() == view.ui.gradient_metric)
+/// The arrow's metric.
+pub(crate) fn arrow_metric(view: &ViewState) -> MetricId {
+    view.ui.gradient_metric
 }
 
 /// The direction (vehicle frame, the point's own side) in which `metric` increases, and its
@@ -32,7 +29,7 @@ pub(crate) fn arrow(view: &ViewState, shown: &Shown<'_>) -> Option<(PointRef, DV
     if g.point != point.point || g.axle != point.axle {
         return None;
     }
-    let [x, y, z] = g.of(arrow_metric(view)?)?;
+    let [x, y, z] = g.of(arrow_metric(view))?;
     let y = if point.side == Side::Right { -y } else { y };
     let v = DVec3::new(x, y, z);
     let rate = v.length();
@@ -95,10 +92,9 @@ pub fn gradients_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Shown<'_>
                     ui.strong("+1 mm z");
                     ui.end_row();
                     for m in &g.metrics {
-                        let column = m.metric.column();
-                        let chosen = view.ui.gradient_metric == column;
+                        let chosen = view.ui.gradient_metric == m.metric;
                         if ui.radio(chosen, "").on_hover_text("show this metric's arrow").clicked() {
-                            view.ui.gradient_metric = column.to_owned();
+                            view.ui.gradient_metric = m.metric;
                             view.ui.gradient_arrow_scale = 0.0;
                         }
                         ui.label(format!("{} ({})", m.metric.label(), m.metric.unit().symbol()));
@@ -164,19 +160,18 @@ fn summary_ui(ui: &mut egui::Ui, view: &ViewState, g: &PointGradients, flip_y: b
             .collect();
         ui.monospace(format!("+1 mm in {name}: {}", text.join(", ")));
     }
-    if let Some(m) = arrow_metric(view) {
-        let moves = g.of(m).is_some_and(|d| d.iter().any(|v| *v != 0.0));
-        if !moves {
-            ui.label(format!(
-                "{} does not change with this point at the design position: no arrow.",
-                m.label()
-            ));
-            return;
-        }
+    let m = arrow_metric(view);
+    let moves = g.of(m).is_some_and(|d| d.iter().any(|v| *v != 0.0));
+    if !moves {
         ui.label(format!(
-            "The arrow in the view points the way {} increases, its length to scale (fitted to \
-             150 mm when the metric is chosen: it grows and shrinks as the point moves).",
+            "{} does not change with this point at the design position: no arrow.",
             m.label()
         ));
+        return;
     }
+    ui.label(format!(
+        "The arrow in the view points the way {} increases, its length to scale (fitted to \
+         150 mm when the metric is chosen: it grows and shrinks as the point moves).",
+        m.label()
+    ));
 }

@@ -154,7 +154,8 @@ pub struct UiState {
     pub kc_exaggeration: f64,
     /// The Gradients window is open, and the metric (CSV column) its arrow shows.
     pub gradient_window: bool,
-    pub gradient_metric: String,
+    #[serde(serialize_with = "column_out", deserialize_with = "column_in")]
+    pub gradient_metric: MetricId,
     /// The arrow's length (m) per unit of the metric's rate per mm; 0 = fit it to 150 mm the
     /// next time it is drawn.
     pub gradient_arrow_scale: f64,
@@ -170,8 +171,9 @@ pub struct UiState {
     pub camera: Option<([f32; 3], f32, f32, f32)>,
     /// The camera's orthographic height (m), if it is orthographic.
     pub camera_ortho_height: Option<f32>,
-    /// The standard view last chosen (its name; empty = none since the camera was moved).
-    pub standard_view: String,
+    /// The standard view last chosen (persisted by its name); `None` once the camera moved.
+    #[serde(serialize_with = "view_out", deserialize_with = "view_in")]
+    pub standard_view: Option<StandardView>,
     /// View ▸ Frame time: the frame-time read-out in the view.
     pub frame_time: bool,
 }
@@ -208,7 +210,7 @@ impl Default for UiState {
             kc_load: 1.0,
             kc_exaggeration: 10.0,
             gradient_window: false,
-            gradient_metric: MetricId::BumpSteer.column().to_owned(),
+            gradient_metric: MetricId::BumpSteer,
             gradient_arrow_scale: 0.0,
             study_window: false,
             ride_preset: 0,
@@ -217,7 +219,7 @@ impl Default for UiState {
             rack_range_mm: 40.0,
             camera: None,
             camera_ortho_height: None,
-            standard_view: String::new(),
+            standard_view: None,
             frame_time: false,
         }
     }
@@ -284,6 +286,26 @@ fn columns_in<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<MetricId>, D::Error
         .iter()
         .filter_map(|n| MetricId::from_column(n))
         .collect())
+}
+
+fn column_out<S: Serializer>(metric: &MetricId, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(metric.column())
+}
+
+/// A column this version lacks falls back to the default (bump steer).
+fn column_in<'de, D: Deserializer<'de>>(d: D) -> Result<MetricId, D::Error> {
+    let name = String::deserialize(d)?;
+    Ok(MetricId::from_column(&name).unwrap_or(MetricId::BumpSteer))
+}
+
+fn view_out<S: Serializer>(view: &Option<StandardView>, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(view.map_or("", StandardView::name))
+}
+
+/// An empty or unknown name is no standard view.
+fn view_in<'de, D: Deserializer<'de>>(d: D) -> Result<Option<StandardView>, D::Error> {
+    let name = String::deserialize(d)?;
+    Ok(StandardView::from_name(&name))
 }
 
 impl UiState {

@@ -153,11 +153,9 @@ fn handle_under(camera: &Camera, size: Vec2, at: Vec3, pixel: Vec2) -> Option<Ve
 fn start_flight(view: &mut ViewState, request: ViewRequest, scene: &Scene, aspect: f32) {
     let standard = match request {
         ViewRequest::Standard(v) => v,
-        ViewRequest::Reset => {
-            StandardView::from_name(&view.ui.standard_view).unwrap_or(StandardView::Iso)
-        }
+        ViewRequest::Reset => view.ui.standard_view.unwrap_or(StandardView::Iso),
     };
-    view.ui.standard_view = standard.name().to_owned();
+    view.ui.standard_view = Some(standard);
     let to = Camera::standard(standard, scene.min, scene.max, aspect);
     view.flight = Some(CameraFlight {
         from: view.camera,
@@ -308,7 +306,7 @@ pub(crate) fn viewport_ui(
                 let d = response.drag_delta();
                 view.camera.orbit(Vec2::new(d.x, d.y));
                 view.flight = None;
-                view.ui.standard_view.clear();
+                view.ui.standard_view = None;
             }
             _ => {}
         }
@@ -407,7 +405,7 @@ pub(crate) fn viewport_ui(
             egui::Color32::from_gray(20),
         );
     }
-    if let Some(name) = StandardView::from_name(&view.ui.standard_view) {
+    if let Some(name) = view.ui.standard_view {
         let projection = match view.camera.projection {
             Projection::Orthographic { .. } => " (orthographic)",
             Projection::Perspective { .. } => "",
@@ -627,19 +625,18 @@ fn draw_gradient_arrow(
         let end = rect.min + egui::vec2(b.x, b.y);
         let colour = egui::Color32::from_rgb(200, 90, 0);
         painter.arrow(origin, end - origin, egui::Stroke::new(3.0, colour));
-        if let Some(metric) = super::gradients_ui::arrow_metric(view) {
-            painter.text(
-                end + egui::vec2(6.0, 0.0),
-                egui::Align2::LEFT_CENTER,
-                format!(
-                    "+{}: {rate:.3e} {} per mm",
-                    metric.label(),
-                    metric.unit().symbol()
-                ),
-                egui::FontId::proportional(12.0),
-                colour,
-            );
-        }
+        let metric = super::gradients_ui::arrow_metric(view);
+        painter.text(
+            end + egui::vec2(6.0, 0.0),
+            egui::Align2::LEFT_CENTER,
+            format!(
+                "+{}: {rate:.3e} {} per mm",
+                metric.label(),
+                metric.unit().symbol()
+            ),
+            egui::FontId::proportional(12.0),
+            colour,
+        );
     }
 }
 
