@@ -106,20 +106,20 @@ pub struct DesignArg {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum AxleChoice {
+pub enum AxleArg {
     Front,
     Rear,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum AxlesChoice {
+pub enum AxlesArg {
     Front,
     Rear,
     Both,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum MotionChoice {
+pub enum MotionArg {
     Bump,
     Roll,
     Steer,
@@ -129,19 +129,19 @@ pub enum MotionChoice {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ReferenceChoice {
+pub enum ReferenceArg {
     /// Travel of the wheel centre (the default, docs/definitions.md).
     WheelCentre,
     /// Travel of the contact patch (the Lotus convention).
     ContactPatch,
 }
 
-impl ReferenceChoice {
+impl ReferenceArg {
     pub fn reference(self) -> crate::kinematics::TravelReference {
         use crate::kinematics::TravelReference;
         match self {
-            ReferenceChoice::WheelCentre => TravelReference::WheelCentre,
-            ReferenceChoice::ContactPatch => TravelReference::ContactPatch,
+            ReferenceArg::WheelCentre => TravelReference::WheelCentre,
+            ReferenceArg::ContactPatch => TravelReference::ContactPatch,
         }
     }
 }
@@ -151,9 +151,9 @@ pub struct SweepArgs {
     #[command(flatten)]
     pub design: DesignArg,
     #[arg(long, value_enum, default_value = "front")]
-    pub axle: AxleChoice,
+    pub axle: AxleArg,
     #[arg(long, value_enum, default_value = "bump")]
-    pub motion: MotionChoice,
+    pub motion: MotionArg,
     /// Start of the range (mm, or deg for roll). Default: -80 mm, -3 deg, -40 mm.
     #[arg(long, value_parser = finite, allow_negative_numbers = true)]
     pub from: Option<f64>,
@@ -164,7 +164,7 @@ pub struct SweepArgs {
     #[arg(long, value_parser = finite, allow_negative_numbers = true)]
     pub step: Option<f64>,
     #[arg(long, value_enum, default_value = "wheel-centre")]
-    pub travel_reference: ReferenceChoice,
+    pub travel_reference: ReferenceArg,
     /// The axes of the points' coordinate columns (a first line says which when not iso).
     #[arg(long, value_enum, default_value = "iso")]
     pub convention: ConventionChoice,
@@ -193,7 +193,7 @@ pub struct ExportArgs {
     #[command(flatten)]
     pub design: DesignArg,
     #[arg(long, value_enum)]
-    pub axle: AxleChoice,
+    pub axle: AxleArg,
     /// The axes to write the coordinates in (the table's first line says which).
     #[arg(long, value_enum, default_value = "iso")]
     pub convention: ConventionChoice,
@@ -232,7 +232,7 @@ pub struct SetupArgs {
     #[command(flatten)]
     pub design: DesignArg,
     #[arg(long, value_enum)]
-    pub axle: AxleChoice,
+    pub axle: AxleArg,
     /// The static toe to reach (deg, + = toe-in) by the tie-rod length.
     #[arg(long, value_parser = finite, allow_negative_numbers = true, required_unless_present_any = ["camber_deg", "ride_height_mm"], conflicts_with_all = ["camber_deg", "ride_height_mm"])]
     pub toe_deg: Option<f64>,
@@ -300,7 +300,7 @@ pub struct ImportChronoArgs {
     #[arg(value_name = "FILE.json")]
     pub file: PathBuf,
     #[arg(long, value_enum)]
-    pub axle: AxleChoice,
+    pub axle: AxleArg,
     /// The design to put it in (its vehicle, other axle, wheel, rates kept); default: the
     /// built-in design's vehicle, with this axle only.
     #[arg(long, value_name = "DESIGN")]
@@ -319,7 +319,7 @@ pub struct ImportAdamsArgs {
     #[arg(value_name = "FILE")]
     pub file: PathBuf,
     #[arg(long, value_enum)]
-    pub axle: AxleChoice,
+    pub axle: AxleArg,
     /// The design whose axle takes the hardpoints (its topology reads them).
     #[arg(long, value_name = "DESIGN")]
     pub into: PathBuf,
@@ -360,7 +360,7 @@ pub struct ExportChronoArgs {
     #[command(flatten)]
     pub design: DesignArg,
     #[arg(long, value_enum)]
-    pub axle: AxleChoice,
+    pub axle: AxleArg,
     /// A Chrono file of the same template (say the one imported): its other fields and its
     /// frame are kept, so imported points come back exactly.
     #[arg(long, value_name = "FILE.json")]
@@ -374,7 +374,7 @@ pub struct ExportAdamsArgs {
     #[command(flatten)]
     pub design: DesignArg,
     #[arg(long, value_enum)]
-    pub axle: AxleChoice,
+    pub axle: AxleArg,
     #[arg(long, value_name = "FILE.sub")]
     pub out: Option<PathBuf>,
 }
@@ -384,7 +384,7 @@ pub struct ImportArgs {
     #[command(flatten)]
     pub design: DesignArg,
     #[arg(long, value_enum)]
-    pub axle: AxleChoice,
+    pub axle: AxleArg,
     /// The hardpoint table to read.
     #[arg(
         long,
@@ -461,7 +461,7 @@ pub struct RenderArgs {
     #[arg(long, value_parser = finite, allow_negative_numbers = true)]
     pub rack: Option<f64>,
     #[arg(long, value_enum, default_value = "both")]
-    pub axle: AxlesChoice,
+    pub axle: AxlesArg,
     /// Construction geometry to draw (comma-separated).
     #[arg(long, value_enum, value_delimiter = ',')]
     pub show: Vec<ShowChoice>,
@@ -565,7 +565,7 @@ pub struct KcArgs {
     #[command(flatten)]
     pub design: DesignArg,
     #[arg(long, value_enum, default_value = "front")]
-    pub axle: AxleChoice,
+    pub axle: AxleArg,
     /// A test, written as CSV; without one, the gradient table.
     #[arg(long, value_enum)]
     pub test: Option<KcTestChoice>,

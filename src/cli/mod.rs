@@ -14,7 +14,7 @@ use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
-use args::{AxleChoice, AxlesChoice, Command, MotionChoice, ShowChoice};
+use args::{AxleArg, AxlesArg, Command, MotionArg, ShowChoice};
 
 use crate::io::files::{self, FileError};
 use crate::io::{self, DesignError, TableError};
@@ -163,10 +163,10 @@ pub fn warn(message: &str) {
     let _ = writeln!(std::io::stderr(), "warning: {message}");
 }
 
-pub(crate) fn position(axle: AxleChoice) -> AxlePosition {
+pub(crate) fn position(axle: AxleArg) -> AxlePosition {
     match axle {
-        AxleChoice::Front => AxlePosition::Front,
-        AxleChoice::Rear => AxlePosition::Rear,
+        AxleArg::Front => AxlePosition::Front,
+        AxleArg::Rear => AxlePosition::Rear,
     }
 }
 
@@ -439,9 +439,9 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
         return schedule(&a, &design, &path, position, file);
     }
     let motion = match a.motion {
-        MotionChoice::Bump | MotionChoice::BumpSteer => Motion::Bump,
-        MotionChoice::Roll => Motion::Roll,
-        MotionChoice::Steer => Motion::Steer,
+        MotionArg::Bump | MotionArg::BumpSteer => Motion::Bump,
+        MotionArg::Roll => Motion::Roll,
+        MotionArg::Steer => Motion::Steer,
     };
     let reference = a.travel_reference.reference();
     let (default_from, default_to, default_step) = match motion {
@@ -457,7 +457,7 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
     )?;
     let model = axle_model(&design, &path, position)?;
     let track = model.static_track();
-    if a.motion == MotionChoice::BumpSteer {
+    if a.motion == MotionArg::BumpSteer {
         let racks = input_range(
             Motion::Steer,
             ["rack-from", "rack-to", "rack-step"],
@@ -700,12 +700,12 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
     };
     check_input(motion, key, value)?;
     let axles: Vec<AxlePosition> = match a.axle {
-        AxlesChoice::Both => [AxlePosition::Front, AxlePosition::Rear]
+        AxlesArg::Both => [AxlePosition::Front, AxlePosition::Rear]
             .into_iter()
             .filter(|p| design.axle(*p).is_some())
             .collect(),
-        AxlesChoice::Front => vec![AxlePosition::Front],
-        AxlesChoice::Rear => vec![AxlePosition::Rear],
+        AxlesArg::Front => vec![AxlePosition::Front],
+        AxlesArg::Rear => vec![AxlePosition::Rear],
     };
     let mut construction = Construction::default();
     for item in &a.show {
