@@ -91,7 +91,7 @@ pub struct ResponsePoint {
 
 impl ResponsePoint {
     /// Delay of a response from its phase: t = −phase / 360 / f.
-    pub(crate) fn delay(phase_deg: f64, frequency: f64) -> f64 {
+    pub fn delay(phase_deg: f64, frequency: f64) -> f64 {
         -phase_deg / 360.0 / frequency
     }
 }
@@ -365,7 +365,7 @@ impl HandlingModel {
 }
 
 /// Roll angle per lateral acceleration at a response point, in deg/g.
-pub(crate) fn roll_per_g(p: &ResponsePoint) -> f64 {
+pub fn roll_per_g(p: &ResponsePoint) -> f64 {
     rad_to_deg(p.roll_angle_gain / p.lateral_acceleration_gain * G)
 }
 

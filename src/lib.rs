@@ -80,4 +80,5 @@ pub mod study;
 pub mod tyre;
 pub mod ui;
 pub mod units;
+pub mod vehicle;
 pub mod views;

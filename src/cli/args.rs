@@ -58,6 +58,10 @@ pub enum Command {
     Kc(KcArgs),
     /// Steady-state curves of a PAC2002 tyre (`.tir`): forces and aligning moment against slip.
     Tyre(TyreArgs),
+    /// A full-vehicle manoeuvre on the design's own linkages and tyres: ramp steer (ISO 4138),
+    /// step steer (ISO 7401), sine or sine-sweep steering; figures as text or JSON, the time
+    /// history as CSV.
+    Simulate(SimulateArgs),
     /// A study file: a design of experiments with its sensitivity, or NSGA-II's Pareto front.
     Study(StudyArgs),
     /// NSGA-II on a standard test problem, writing its final non-dominated front.
@@ -548,6 +552,74 @@ pub struct TyreArgs {
     /// Write the CSV here (atomically) instead of to standard output.
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ManoeuvreArg {
+    RampSteer,
+    StepSteer,
+    Sine,
+    SineSweep,
+}
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub design: DesignArg,
+    /// The manoeuvre.
+    #[arg(long, value_enum)]
+    pub manoeuvre: ManoeuvreArg,
+    /// Speed held (km/h, 1 to 300); default the design's `[handling] speed_kph`.
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub speed_kph: Option<f64>,
+    /// The design's `[handling]` stiffnesses as linear tyres instead of tyre files.
+    #[arg(long)]
+    pub linear_tyres: bool,
+    /// One PAC2002 property file for all four tyres (overrides the design's `tyre_file`).
+    #[arg(long, value_name = "FILE.tir", conflicts_with = "linear_tyres")]
+    pub tyres: Option<PathBuf>,
+    /// Integration step (ms, 0.05 to 10).
+    #[arg(long, default_value_t = 1.0, value_parser = finite, allow_negative_numbers = true)]
+    pub dt_ms: f64,
+    /// When the steering starts (s); default 4 for the ramp, 1 otherwise.
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub start_s: Option<f64>,
+    /// Ramp steer: the steering-wheel rate (deg/s) and when the run ends (s).
+    #[arg(long, default_value_t = 10.0, value_parser = finite, allow_negative_numbers = true)]
+    pub steer_rate_deg_s: f64,
+    #[arg(long, default_value_t = 13.0, value_parser = finite, allow_negative_numbers = true)]
+    pub end_s: f64,
+    /// Step, sine and sweep: the steering-wheel amplitude (deg, within ±720).
+    #[arg(long, default_value_t = 20.0, value_parser = finite, allow_negative_numbers = true)]
+    pub steer_deg: f64,
+    /// Step steer: how long the step is held (s).
+    #[arg(long, default_value_t = 4.0, value_parser = finite, allow_negative_numbers = true)]
+    pub hold_s: f64,
+    /// Sine: the frequency (Hz) and the number of cycles (at least 3: the fit uses the last
+    /// N − 2).
+    #[arg(long, default_value_t = 0.5, value_parser = finite, allow_negative_numbers = true)]
+    pub frequency_hz: f64,
+    #[arg(long, default_value_t = 5.0, value_parser = finite, allow_negative_numbers = true)]
+    pub cycles: f64,
+    /// Sine sweep: from and to (Hz) over this many seconds.
+    #[arg(long, default_value_t = 0.1, value_parser = finite, allow_negative_numbers = true)]
+    pub freq_from_hz: f64,
+    #[arg(long, default_value_t = 1.5, value_parser = finite, allow_negative_numbers = true)]
+    pub freq_to_hz: f64,
+    #[arg(long, default_value_t = 30.0, value_parser = finite, allow_negative_numbers = true)]
+    pub sweep_s: f64,
+    /// Coast instead of holding the speed with the drive.
+    #[arg(long)]
+    pub coast: bool,
+    /// Write the time history (CSV) here, atomically.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// The CSV's row spacing (ms, a multiple of the step; default 10).
+    #[arg(long, default_value_t = 10.0, value_parser = finite, allow_negative_numbers = true)]
+    pub out_every_ms: f64,
+    /// The figures as JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

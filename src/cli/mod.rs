@@ -8,6 +8,7 @@ pub mod args;
 mod exchange;
 pub(crate) mod report;
 mod signals;
+mod simulate;
 mod study;
 
 use std::fmt::Write as _;
@@ -70,6 +71,13 @@ pub enum CliError {
     Handling { path: PathBuf, message: String },
     #[error("{}: {message}", path.display())]
     Kc { path: PathBuf, message: String },
+    #[error("{}: {source}", path.display())]
+    Simulation {
+        path: PathBuf,
+        source: crate::vehicle::ModelError,
+    },
+    #[error(transparent)]
+    TyreFile(#[from] crate::io::simulation::TyreFileError),
     #[error("{}: {message}", path.display())]
     Study { path: PathBuf, message: String },
     /// Another tool's file (Chrono, Adams) that cannot be read or written; the message names
@@ -151,6 +159,7 @@ pub fn run(command: Command) -> Result<Outcome, CliError> {
         Command::Handling(a) => handling(a),
         Command::Kc(a) => kc(a),
         Command::Tyre(a) => tyre_curves(a),
+        Command::Simulate(a) => simulate::simulate(a),
         Command::Study(a) => study::run(a),
         Command::Optimise(a) => study::benchmark(a),
         // The window is the binary's to open (main.rs); a library caller has none.

@@ -21,6 +21,7 @@ pub mod report_values;
 pub mod ride_json;
 pub mod ride_preset;
 pub mod schedule_csv;
+pub mod simulation;
 pub mod study_file;
 pub mod study_report;
 pub mod sweep_csv;

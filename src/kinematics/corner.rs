@@ -319,6 +319,11 @@ impl CornerModel {
         self.spring.as_ref()
     }
 
+    /// The damper, if the design gives its points.
+    pub fn damper(&self) -> Option<&Strut> {
+        self.damper.as_ref()
+    }
+
     /// The MacPherson strut axis, if the topology has one.
     pub fn strut_axis(&self) -> Option<&StrutAxis> {
         self.strut_axis.as_ref()

@@ -253,6 +253,9 @@ pub struct WheelSetup {
     pub tyre_loaded_radius: f64,
     /// The tyre's size, where the design gives it (its unloaded radius and width).
     pub tyre: Option<TyreSize>,
+    /// The wheel's spin inertia (kg·m²); `None`: the simulation's default from the wheel's
+    /// size (`vehicle::model::default_spin_inertia`).
+    pub spin_inertia: Option<f64>,
 }
 
 /// Set-up adjustments as a mechanic makes them, stored with the design (SI: m) and built into
@@ -389,6 +392,10 @@ pub struct AxleDesign {
     /// import (`[axle.chrono] origin_mm`) so an export without a template writes the file's
     /// own numbers back; `None` for an axle that did not come from Chrono.
     pub chrono_origin: Option<DVec3>,
+    /// The PAC2002 property file of this axle's tyres for the full-vehicle simulation, as the
+    /// design names it (`[axle.wheel] tyre_file`, a path relative to the design file); `None`:
+    /// linear tyres only.
+    pub tyre_file: Option<String>,
 }
 
 /// What makes an axle compliant, and the rig's reference load. Empty by default: every joint

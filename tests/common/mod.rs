@@ -40,11 +40,13 @@ pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
                 static_toe: 0.0,
                 tyre_loaded_radius: 0.3,
                 tyre: None,
+                spin_inertia: None,
             },
             elastics: None,
             setup: Default::default(),
             compliance: Default::default(),
             chrono_origin: None,
+            tyre_file: None,
         }),
         rear: None,
     }

@@ -411,8 +411,22 @@ impl Reader<'_> {
                 )
             })
             .transpose()?;
+        let key = |k: &str| format!("{prefix}.wheel.{k}");
+        let tyre_file = match &file.wheel.get_ref().tyre_file {
+            Some(name) if name.get_ref().trim().is_empty() => {
+                return Err(self.expected(
+                    name.span(),
+                    &key("tyre_file"),
+                    "is empty".to_owned(),
+                    "a property file's path relative to the design, e.g. \"tyres/front.tir\"",
+                ));
+            }
+            Some(name) => Some(name.get_ref().clone()),
+            None => None,
+        };
         Ok(AxleDesign {
             chrono_origin,
+            tyre_file,
             compliance,
             steer_link: self.steer_link(file, prefix, topology)?,
             wheel: self.wheel(&file.wheel, prefix, tyre_load)?,
@@ -628,6 +642,11 @@ impl Reader<'_> {
             )?,
             tyre_loaded_radius,
             tyre,
+            spin_inertia: w
+                .spin_inertia_kg_m2
+                .as_ref()
+                .map(|v| self.number(v, &key("spin_inertia_kg_m2"), 0.001..100.0, Unit::Si("kg·m²")))
+                .transpose()?,
         })
     }
 

@@ -216,4 +216,6 @@ pub(super) struct WheelFile {
     pub(super) tyre_section_width_mm: Option<Spanned<f64>>,
     pub(super) tyre_aspect_ratio_pct: Option<Spanned<f64>>,
     pub(super) rim_diameter_in: Option<Spanned<f64>>,
+    pub(super) tyre_file: Option<Spanned<String>>,
+    pub(super) spin_inertia_kg_m2: Option<Spanned<f64>>,
 }

@@ -207,6 +207,12 @@ fn write_axle(out: &mut String, p: &str, axle: &AxleDesign) {
             crate::io::tyre_size::format_tyre_size(size)
         );
     }
+    if let Some(file) = &axle.tyre_file {
+        let _ = writeln!(out, "tyre_file = {}", toml_string(file));
+    }
+    if let Some(inertia) = w.spin_inertia {
+        let _ = writeln!(out, "spin_inertia_kg_m2 = {}", format_decimal(inertia));
+    }
     write_setup(out, p, &axle.setup);
     write_compliance(out, p, &axle.compliance);
     if let Some(origin) = axle.chrono_origin {

@@ -1,0 +1,551 @@
+//! The equations of motion (docs/definitions.md "Full-vehicle simulation"), by Kane's method
+//! in the sprung body's axes.
+//!
+//! Generalised speeds: the sprung CG's velocity V and the body's angular velocity Ω (body
+//! axes), each corner's travel rate ṡ_i (along its own linkage's path, from the tables), each
+//! wheel's spin Ω_w,i (a scalar: no gyroscopic couples). Each unsprung mass m_u is a point at
+//! its wheel centre c_i(s_i, r) (body frame, ρ_i = c_i − g from the sprung CG), so
+//!
+//! ```text
+//! v_i = V + Ω × ρ_i + c_s ṡ_i + c_r ṙ
+//! a_i = V̇ + Ω̇ × ρ_i + c_s s̈_i + b_i,
+//! b_i = Ω × (V + Ω × ρ_i) + 2 Ω × (c_s ṡ + c_r ṙ) + c_ss ṡ² + 2 c_sr ṡ ṙ + c_rr ṙ² + c_r r̈
+//! ```
+//! and the partial velocities of m_u are 1 (V), −[ρ_i]× (Ω) and c_s (ṡ_i). Kane's equations
+//! give the symmetric mass matrix over (V̇, Ω̇, s̈):
+//!
+//! ```text
+//! [ m I          −Σ m_u[ρ]×           m_u c_s,i     ] [V̇]   [F − m_s Ω×V − Σ m_u b_i       ]
+//! [ Σ m_u[ρ]×    I_s − Σ m_u[ρ]×²     m_u ρ_i×c_s,i ] [Ω̇] = [M − Ω×I_sΩ − Σ m_u ρ_i × b_i  ]
+//! [ m_u c_sᵀ     m_u (ρ_i×c_s)ᵀ       m_u |c_s|²    ] [s̈]   [Q_i − m_u c_s · b_i           ]
+//! ```
+//! F, M: gravity and the tyre forces (each at its contact point, with its aligning moment);
+//! springs, dampers, bars and heave springs act between the body and the knuckles along their
+//! own lines, so they cancel from F and M and reach only the travel equations, as Q_i =
+//! (compression force) × ∂(length)/∂s_i. The tyre force reaches Q_i through the knuckle-fixed
+//! contact point's velocity per travel, c_s + ω_s × (P − c), ω_s the knuckle's angular rate
+//! per travel (a⁺ × ∂a⁺/∂s plus its turn about a⁺): so jacking, anti-dive and anti-squat come
+//! from the linkage. Drive torque acts between the wheel and the body (an open differential,
+//! inboard): on the spin and, through the knuckle's turn about a⁺ per travel, on the travel.
+
+use glam::{DMat3, DVec3};
+use nalgebra::{SMatrix, SVector};
+
+use super::corner_table::{self, QUANTITIES};
+use super::hermite::Sample;
+use super::model::{Corner, SpringLaw, TyreLaw, VehicleModel, radial_down};
+use crate::kinematics::Side;
+use crate::tyre::{SlipState, TyreForces};
+use crate::units::G;
+
+/// Where each freedom sits in the state vector.
+pub const POSITION: usize = 0;
+pub const ATTITUDE: usize = 3;
+pub const VELOCITY: usize = 6;
+pub const RATE: usize = 9;
+pub const TRAVEL: usize = 12;
+pub const TRAVEL_RATE: usize = 16;
+pub const SPIN: usize = 20;
+pub const SLIP_ANGLE: usize = 24;
+pub const SLIP_RATIO: usize = 28;
+pub const SPEED_ERROR: usize = 32;
+pub const STATES: usize = 33;
+
+/// The state: the sprung CG's world position, roll φ, pitch θ, yaw ψ (R = R_z(ψ) R_y(θ)
+/// R_x(φ)), V and Ω in body axes, the four travels and their rates, the four spins, the tyres'
+/// lagged slip angles and ratios, and the speed controller's integral.
+pub type State = [f64; STATES];
+
+/// The steering-wheel angle (rad) and its first two derivatives.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Steering {
+    pub angle: f64,
+    pub rate: f64,
+    pub acceleration: f64,
+}
+
+/// What holds the speed: a target forward speed (m/s), or none (coasting).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedControl {
+    pub target: Option<f64>,
+    /// Proportional (1/s) and integral (1/s²) gains on the speed error, as an acceleration.
+    pub proportional: f64,
+    pub integral: f64,
+}
+
+impl SpeedControl {
+    /// Holds `speed` (m/s) with gains 4 /s and 4 /s²: the speed loop's poles at 2 rad/s,
+    /// far below the tyres' and above a ramp steer's pace.
+    pub fn holding(speed: f64) -> SpeedControl {
+        SpeedControl {
+            target: Some(speed),
+            proportional: 4.0,
+            integral: 4.0,
+        }
+    }
+}
+
+/// Slips are divided by the forward speed, held at least this (m/s, VXLOW), and below it the
+/// horizontal forces fade in proportion to the speed: at rest a tyre gives only F_z.
+pub const LOW_SPEED: f64 = 1.0;
+
+/// One corner's reading at a state.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CornerReading {
+    pub travel: f64,
+    pub fz: f64,
+    pub fx: f64,
+    pub fy: f64,
+    pub mz: f64,
+    pub slip_angle: f64,
+    pub slip_ratio: f64,
+    /// Camber to the road (rad, + top outward) and toe to the body (rad, + in).
+    pub camber_to_road: f64,
+    pub toe: f64,
+    /// The contact point (world).
+    pub contact: DVec3,
+}
+
+/// What the state reads as: the figures a run records.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Reading {
+    /// The sprung CG's horizontal accelerations (m/s²), ISO intermediate axes, no gravity.
+    pub lateral_acceleration: f64,
+    pub longitudinal_acceleration: f64,
+    /// Forward speed u (m/s) and sideslip β (rad) at the sprung CG, intermediate axes.
+    pub speed: f64,
+    pub sideslip: f64,
+    /// ψ̇ (rad/s).
+    pub yaw_rate: f64,
+    /// The rack's travel (m) and the total drive torque (N·m).
+    pub rack: f64,
+    pub drive_torque: f64,
+    pub corners: [CornerReading; 4],
+}
+
+/// [ρ]×: the matrix of ρ × (·).
+fn cross_matrix(v: DVec3) -> DMat3 {
+    DMat3::from_cols(
+        DVec3::new(0.0, v.z, -v.y),
+        DVec3::new(-v.z, 0.0, v.x),
+        DVec3::new(v.y, -v.x, 0.0),
+    )
+}
+
+/// The body's rotation R = R_z(ψ) R_y(θ) R_x(φ) (body to world).
+pub fn rotation(x: &State) -> DMat3 {
+    DMat3::from_rotation_z(x[ATTITUDE + 2])
+        * DMat3::from_rotation_y(x[ATTITUDE + 1])
+        * DMat3::from_rotation_x(x[ATTITUDE])
+}
+
+fn vec3(x: &State, at: usize) -> DVec3 {
+    DVec3::new(x[at], x[at + 1], x[at + 2])
+}
+
+/// The vertical velocity of corner `corner`'s knuckle-fixed contact point per metre of travel
+/// at the design position, body at rest: how much of the static tyre force the travel
+/// freedom feels (by virtual work).
+pub fn design_contact_lift(corner: &Corner) -> f64 {
+    let at = corner.table.sample(0.0, 0.0);
+    let [c, cs, ..] = corner_table::vector(&at, corner_table::WHEEL_CENTRE);
+    let [a, a_s, ..] = corner_table::vector(&at, corner_table::SPIN_AXIS);
+    let a = a.normalize();
+    let omega_s = a.cross(a_s) + a * at[corner_table::TURN_PER_TRAVEL].value;
+    let down = radial_down(a);
+    let contact = down * (c.z / -down.z);
+    (cs + omega_s.cross(contact)).z
+}
+
+/// A corner's kinematics at its travel and the rack, in body axes.
+struct Kinematics {
+    samples: [Sample; QUANTITIES],
+    /// c, ∂c/∂s, ∂c/∂r, ∂²c/∂s², ∂²c/∂s∂r, ∂²c/∂r² (body frame).
+    centre: [DVec3; 6],
+    /// a⁺ (unit) and the knuckle's angular rates per travel and per rack.
+    spin: DVec3,
+    omega_s: DVec3,
+    omega_r: DVec3,
+}
+
+fn kinematics(corner: &Corner, s: f64, r: f64) -> Kinematics {
+    let samples = corner.table.sample(s, r);
+    let centre = corner_table::vector(&samples, corner_table::WHEEL_CENTRE);
+    let [a, a_s, a_r, ..] = corner_table::vector(&samples, corner_table::SPIN_AXIS);
+    let spin = a.normalize();
+    let omega_s = spin.cross(a_s) + spin * samples[corner_table::TURN_PER_TRAVEL].value;
+    let omega_r = spin.cross(a_r) + spin * samples[corner_table::TURN_PER_RACK].value;
+    Kinematics {
+        samples,
+        centre,
+        spin,
+        omega_s,
+        omega_r,
+    }
+}
+
+impl VehicleModel {
+    /// The rack (m) and its rates for a steering input (the rear axle's is 0).
+    fn rack(&self, steer: &Steering) -> [f64; 3] {
+        [
+            self.rack_per_steer * steer.angle,
+            self.rack_per_steer * steer.rate,
+            self.rack_per_steer * steer.acceleration,
+        ]
+    }
+
+    /// The state's time derivative and its reading.
+    pub fn derivative(&self, x: &State, steer: &Steering, control: &SpeedControl) -> (State, Reading) {
+        let mut dx = [0.0; STATES];
+        let rot = rotation(x);
+        let v = vec3(x, VELOCITY);
+        let w = vec3(x, RATE);
+        let gravity = rot.transpose() * DVec3::new(0.0, 0.0, -G);
+        let [front_rack, front_rack_rate, front_rack_acc] = self.rack(steer);
+        let heading = x[ATTITUDE + 2];
+        let (x_h, y_h) = (
+            DVec3::new(heading.cos(), heading.sin(), 0.0),
+            DVec3::new(-heading.sin(), heading.cos(), 0.0),
+        );
+        let velocity_world = rot * v;
+        let speed = velocity_world.dot(x_h);
+        let total_mass = self.sprung_mass + self.corners.iter().map(|c| c.unsprung_mass).sum::<f64>();
+        let speed_error = control.target.map_or(0.0, |u| u - speed);
+        let drive_torque = match control.target {
+            Some(_) => {
+                total_mass
+                    * self.corners[0].design_radial_length
+                    * (control.proportional * speed_error + control.integral * x[SPEED_ERROR])
+            }
+            None => 0.0,
+        };
+        dx[SPEED_ERROR] = speed_error;
+
+        let mut force = gravity * self.sprung_mass;
+        let mut moment = DVec3::ZERO;
+        let mut mass_matrix = SMatrix::<f64, 10, 10>::zeros();
+        let mut rhs = SVector::<f64, 10>::zeros();
+        let mut reading = Reading {
+            speed,
+            rack: front_rack,
+            drive_torque,
+            ..Reading::default()
+        };
+        let mut q = [0.0; 4];
+        let mut kin: Vec<Kinematics> = Vec::with_capacity(4);
+        let mut rho_all = [DVec3::ZERO; 4];
+        let mut bias = [DVec3::ZERO; 4];
+        for (i, corner) in self.corners.iter().enumerate() {
+            let (r, rd, rdd) = if i < 2 {
+                (front_rack, front_rack_rate, front_rack_acc)
+            } else {
+                (0.0, 0.0, 0.0)
+            };
+            let (s, sd) = (x[TRAVEL + i], x[TRAVEL_RATE + i]);
+            let k = kinematics(corner, s, r);
+            let [c, cs, cr, css, csr, crr] = k.centre;
+            let rho = c - self.cg;
+            let relative = cs * sd + cr * rd;
+            let omega_rel = k.omega_s * sd + k.omega_r * rd;
+            // The contact point: down the wheel plane's radial line to the road.
+            let spin_world = rot * k.spin;
+            let down_world = radial_down(spin_world);
+            let centre_world = vec3(x, POSITION) + rot * rho;
+            let radial = centre_world.z / -down_world.z;
+            let contact_b = rho + rot.transpose() * down_world * radial;
+            let arm = contact_b - rho;
+            let contact_velocity = rot * (v + w.cross(contact_b) + relative + omega_rel.cross(arm));
+            let x_w = spin_world.cross(DVec3::Z).normalize();
+            let y_w = DVec3::Z.cross(x_w);
+            let (vcx, vcy) = (contact_velocity.dot(x_w), contact_velocity.dot(y_w));
+            let deflection = corner.static_load / corner.vertical_stiffness
+                + (corner.design_radial_length - radial);
+            let deflection_rate = contact_velocity.z / down_world.z;
+            let fz = (corner.vertical_stiffness * deflection + corner.vertical_damping * deflection_rate)
+                .max(0.0);
+            let inclination = spin_world.z.clamp(-1.0, 1.0).asin();
+            let denominator = vcx.abs().max(LOW_SPEED);
+            let alpha = (vcy / denominator).atan();
+            let rolling_radius = match &corner.tyre {
+                TyreLaw::Linear(_) => corner.design_radial_length,
+                TyreLaw::Pac2002(p) => p.effective_rolling_radius(deflection.max(0.0)),
+            };
+            let kappa = (x[SPIN + i] * rolling_radius - vcx) / denominator;
+            let (used_alpha, used_kappa) = match &corner.tyre {
+                TyreLaw::Linear(_) => (alpha, kappa),
+                TyreLaw::Pac2002(p) => {
+                    let (sigma_a, sigma_k) = p.relaxation_lengths(fz.max(1.0), inclination);
+                    let lag = |state: f64, target: f64, sigma: f64| {
+                        if sigma > 1e-6 {
+                            (state, vcx.abs() / sigma * (target - state))
+                        } else {
+                            (target, 0.0)
+                        }
+                    };
+                    let (a_used, a_rate) = lag(x[SLIP_ANGLE + i], alpha, sigma_a);
+                    let (k_used, k_rate) = lag(x[SLIP_RATIO + i], kappa, sigma_k);
+                    dx[SLIP_ANGLE + i] = a_rate;
+                    dx[SLIP_RATIO + i] = k_rate;
+                    (a_used, k_used)
+                }
+            };
+            let slip = SlipState {
+                fz,
+                slip_angle: used_alpha,
+                slip_ratio: used_kappa,
+                inclination,
+                side: corner.side,
+            };
+            let TyreForces { fx, fy, mz } = match &corner.tyre {
+                TyreLaw::Linear(t) => t.forces(&slip),
+                TyreLaw::Pac2002(p) => p.forces(&slip),
+            };
+            // Below VXLOW the horizontal forces fade with the speed: none at rest (camber
+            // thrust needs rolling).
+            let fade = (vcx.abs() / LOW_SPEED).min(1.0);
+            let (fx, fy, mz) = (fx * fade, fy * fade, mz * fade);
+            let f_world = x_w * fx + y_w * fy + DVec3::Z * fz;
+            let f_b = rot.transpose() * f_world;
+            let m_b = rot.transpose() * DVec3::Z * mz;
+            force += f_b + gravity * corner.unsprung_mass;
+            moment += contact_b.cross(f_b) + m_b + rho.cross(gravity * corner.unsprung_mass);
+            // The wheel's spin: drive torque, the tyre's torque about a⁺.
+            let wheel_torque = corner.drive_share * drive_torque;
+            let tyre_torque = spin_world.dot((rot * arm).cross(f_world));
+            dx[SPIN + i] = (wheel_torque + tyre_torque) / corner.spin_inertia;
+            // The travel's generalised force.
+            let along_travel = cs + k.omega_s.cross(arm);
+            q[i] = f_b.dot(along_travel)
+                + m_b.dot(k.omega_s)
+                + corner.unsprung_mass * gravity.dot(cs)
+                + wheel_torque * k.samples[corner_table::TURN_PER_TRAVEL].value
+                + self.corner_elastic(i, &k, (s, sd), rd);
+            bias[i] = w.cross(v + w.cross(rho))
+                + 2.0 * w.cross(relative)
+                + css * sd * sd
+                + 2.0 * csr * sd * rd
+                + crr * rd * rd
+                + cr * rdd;
+            rho_all[i] = rho;
+            let camber = match corner.side {
+                Side::Left => -inclination,
+                Side::Right => inclination,
+            };
+            let h = k.spin.cross(DVec3::Z);
+            let steer = h.y.atan2(h.x);
+            reading.corners[i] = CornerReading {
+                travel: s,
+                fz,
+                fx,
+                fy,
+                mz,
+                slip_angle: used_alpha,
+                slip_ratio: used_kappa,
+                camber_to_road: camber,
+                toe: match corner.side {
+                    Side::Left => -steer,
+                    Side::Right => steer,
+                },
+                contact: centre_world + down_world * radial,
+            };
+            kin.push(k);
+        }
+        for (i, q_bar) in self.bar_and_heave(x, &kin).into_iter().enumerate() {
+            q[i] += q_bar;
+        }
+        // Assemble Kane's equations.
+        let total: f64 = total_mass;
+        let sprung_inertia = self.inertia;
+        for a in 0..3 {
+            mass_matrix[(a, a)] = total;
+        }
+        let mut rotational = sprung_inertia;
+        let mut coupling = DMat3::ZERO;
+        let mut rhs_v = force - self.sprung_mass * w.cross(v);
+        let mut rhs_w = moment - w.cross(sprung_inertia * w);
+        for i in 0..4 {
+            let m = self.corners[i].unsprung_mass;
+            let rho = rho_all[i];
+            let cs = kin[i].centre[1];
+            let rx = cross_matrix(rho);
+            coupling += rx * m;
+            rotational -= rx * rx * m;
+            rhs_v -= bias[i] * m;
+            rhs_w -= rho.cross(bias[i]) * m;
+            let rc = rho.cross(cs);
+            for a in 0..3 {
+                mass_matrix[(a, 6 + i)] = m * cs[a];
+                mass_matrix[(6 + i, a)] = m * cs[a];
+                mass_matrix[(3 + a, 6 + i)] = m * rc[a];
+                mass_matrix[(6 + i, 3 + a)] = m * rc[a];
+            }
+            mass_matrix[(6 + i, 6 + i)] = m * cs.length_squared();
+            rhs[6 + i] = q[i] - m * cs.dot(bias[i]);
+        }
+        for a in 0..3 {
+            for b in 0..3 {
+                mass_matrix[(a, 3 + b)] = -coupling.col(b)[a];
+                mass_matrix[(3 + a, b)] = coupling.col(b)[a];
+                mass_matrix[(3 + a, 3 + b)] = rotational.col(b)[a];
+            }
+            rhs[a] = rhs_v[a];
+            rhs[3 + a] = rhs_w[a];
+        }
+        let accel = mass_matrix
+            .lu()
+            .solve(&rhs)
+            .unwrap_or_else(|| SVector::<f64, 10>::from_element(f64::NAN));
+        let v_dot = DVec3::new(accel[0], accel[1], accel[2]);
+        for a in 0..3 {
+            dx[VELOCITY + a] = accel[a];
+            dx[RATE + a] = accel[3 + a];
+        }
+        for i in 0..4 {
+            dx[TRAVEL + i] = x[TRAVEL_RATE + i];
+            dx[TRAVEL_RATE + i] = accel[6 + i];
+        }
+        let p_world = velocity_world;
+        for a in 0..3 {
+            dx[POSITION + a] = p_world[a];
+        }
+        let (phi, theta) = (x[ATTITUDE], x[ATTITUDE + 1]);
+        let (p, qr, r) = (w.x, w.y, w.z);
+        dx[ATTITUDE] = p + (qr * phi.sin() + r * phi.cos()) * theta.tan();
+        dx[ATTITUDE + 1] = qr * phi.cos() - r * phi.sin();
+        dx[ATTITUDE + 2] = (qr * phi.sin() + r * phi.cos()) / theta.cos();
+        let acceleration = rot * (v_dot + w.cross(v));
+        reading.lateral_acceleration = acceleration.dot(y_h);
+        reading.longitudinal_acceleration = acceleration.dot(x_h);
+        reading.sideslip = velocity_world.dot(y_h).atan2(speed);
+        reading.yaw_rate = dx[ATTITUDE + 2];
+        (dx, reading)
+    }
+
+    /// The mechanical energy (J) at a state with the steering held at `steer` (rad): kinetic
+    /// (sprung body, unsprung points, spins), gravity, springs, bars, heave springs and the
+    /// tyres' vertical springs while in contact. Conserved by the equations when nothing
+    /// dissipates (no dampers, no tyre damping, at rest on the road: no slip forces, coasting).
+    pub fn energy(&self, x: &State, steer: f64) -> f64 {
+        let rot = rotation(x);
+        let v = vec3(x, VELOCITY);
+        let w = vec3(x, RATE);
+        let r = self.rack_per_steer * steer;
+        let mut energy = 0.5 * self.sprung_mass * v.length_squared()
+            + 0.5 * w.dot(self.inertia * w)
+            + self.sprung_mass * G * x[POSITION + 2];
+        let mut kin = Vec::with_capacity(4);
+        for (i, corner) in self.corners.iter().enumerate() {
+            let rack = if i < 2 { r } else { 0.0 };
+            let k = kinematics(corner, x[TRAVEL + i], rack);
+            let rho = k.centre[0] - self.cg;
+            let velocity = v + w.cross(rho) + k.centre[1] * x[TRAVEL_RATE + i];
+            let centre_world = vec3(x, POSITION) + rot * rho;
+            energy += 0.5 * corner.unsprung_mass * velocity.length_squared()
+                + 0.5 * corner.spin_inertia * x[SPIN + i].powi(2)
+                + corner.unsprung_mass * G * centre_world.z;
+            let down = radial_down(rot * k.spin);
+            let radial = centre_world.z / -down.z;
+            let deflection = corner.static_load / corner.vertical_stiffness
+                + (corner.design_radial_length - radial);
+            if deflection > 0.0 {
+                energy += 0.5 * corner.vertical_stiffness * deflection * deflection;
+            }
+            let s = &k.samples;
+            energy += match corner.spring {
+                SpringLaw::None => 0.0,
+                SpringLaw::Coil { rate, free_length } => {
+                    0.5 * rate * (free_length - s[corner_table::SPRING_LENGTH].value).powi(2)
+                }
+                SpringLaw::Torsion { rate, free_angle } => {
+                    0.5 * rate * (s[corner_table::ROCKER_ANGLE].value - free_angle).powi(2)
+                }
+                SpringLaw::AtWheel { rate, free_travel } => {
+                    0.5 * rate * (x[TRAVEL + i] - free_travel).powi(2)
+                }
+            };
+            kin.push(k);
+        }
+        for axle in 0..2 {
+            let (l, r) = (2 * axle, 2 * axle + 1);
+            if let Some(bar) = self.bars[axle] {
+                let angle = |i: usize| match bar.given_angle_per_travel {
+                    Some(per) => per * x[TRAVEL + i],
+                    None => kin[i].samples[corner_table::BAR_ANGLE].value,
+                };
+                energy += 0.5 * bar.rate * (bar.share * (angle(l) - angle(r))).powi(2);
+            }
+            if let Some(heave) = self.heave[axle] {
+                let end = |i: usize| corner_table::vector(&kin[i].samples, corner_table::HEAVE_END)[0];
+                energy += 0.5 * heave.rate * (heave.free_length - (end(l) - end(r)).length()).powi(2);
+            }
+        }
+        energy
+    }
+
+    /// Corner `i`'s spring and damper on its travel (N): compression force × ∂length/∂s.
+    fn corner_elastic(
+        &self,
+        i: usize,
+        k: &Kinematics,
+        (travel, travel_rate): (f64, f64),
+        rack_rate: f64,
+    ) -> f64 {
+        let corner = &self.corners[i];
+        let s = k.samples;
+        let spring = match corner.spring {
+            SpringLaw::None => 0.0,
+            SpringLaw::Coil { rate, free_length } => {
+                let l = s[corner_table::SPRING_LENGTH];
+                rate * (free_length - l.value) * l.ds
+            }
+            SpringLaw::Torsion { rate, free_angle } => {
+                let a = s[corner_table::ROCKER_ANGLE];
+                -rate * (a.value - free_angle) * a.ds
+            }
+            SpringLaw::AtWheel { rate, free_travel } => -rate * (travel - free_travel),
+        };
+        let damper = corner.damper.map_or(0.0, |d| {
+            let (length_rate, along) = if corner.table.has_damper {
+                let l = s[corner_table::DAMPER_LENGTH];
+                (l.ds * travel_rate + l.dr * rack_rate, l.ds)
+            } else {
+                (-travel_rate, -1.0)
+            };
+            let c = if length_rate < 0.0 { d.bump } else { d.rebound };
+            -c * length_rate * along
+        });
+        spring + damper
+    }
+
+    /// The bars' and heave springs' forces on each travel (N).
+    fn bar_and_heave(&self, x: &State, kin: &[Kinematics]) -> [f64; 4] {
+        let mut q = [0.0; 4];
+        for axle in 0..2 {
+            let (l, r) = (2 * axle, 2 * axle + 1);
+            if let Some(bar) = self.bars[axle] {
+                let angle = |i: usize| match bar.given_angle_per_travel {
+                    Some(per) => (per * x[TRAVEL + i], per),
+                    None => {
+                        let a = kin[i].samples[corner_table::BAR_ANGLE];
+                        (a.value, a.ds)
+                    }
+                };
+                let ((tl, tl_s), (tr, tr_s)) = (angle(l), angle(r));
+                let torque = bar.rate * bar.share * (tl - tr);
+                q[l] -= torque * bar.share * tl_s;
+                q[r] += torque * bar.share * tr_s;
+            }
+            if let Some(heave) = self.heave[axle] {
+                let end = |i: usize| corner_table::vector(&kin[i].samples, corner_table::HEAVE_END);
+                let ([el, el_s, ..], [er, er_s, ..]) = (end(l), end(r));
+                let line = el - er;
+                let length = line.length();
+                let unit = line / length;
+                let compression = heave.rate * (heave.free_length - length);
+                q[l] += compression * unit.dot(el_s);
+                q[r] -= compression * unit.dot(er_s);
+            }
+        }
+        q
+    }
+}
