@@ -1,8 +1,8 @@
 //! The figures of a run (docs/definitions.md "Full-vehicle simulation", "Metrics"): the ramp
 //! steer's gradients by least squares over 0.05–0.3 g, a sine's gains and delays by a
 //! least-squares fit at its frequency over the last N − 2 cycles, a sweep's H1 transfer
-//! functions (cross-spectrum over the input's auto-spectrum, Hann-windowed segments with half
-//! overlap, Welch), the step steer's ISO 7401 response times and overshoots.
+//! functions (cross-spectrum over the input's auto-spectrum over the whole record), the step
+//! steer's ISO 7401 response times and overshoots.
 
 use std::f64::consts::TAU;
 
@@ -144,64 +144,47 @@ pub fn sine_response(samples: &[Sample], manoeuvre: &Manoeuvre) -> Option<Respon
 }
 
 /// H1 estimate of the transfer function from `input` to `output` (uniformly sampled every
-/// `dt`) at each of `frequencies`: Σ X̄ Y / Σ |X|² over Hann-windowed segments of `segment`
-/// samples with half overlap (Welch), each DFT taken at the frequency itself. Returns
-/// (gain, phase in deg) per frequency.
-pub fn h1(input: &[f64], output: &[f64], dt: f64, segment: usize, frequencies: &[f64]) -> Vec<(f64, f64)> {
+/// `dt`) at each of `frequencies`: the cross-spectrum over the input's auto-spectrum,
+/// X̄(f) Y(f) / |X(f)|², with the whole record as one segment (rectangular window, each DFT
+/// taken at the frequency itself). For a record that starts at rest and runs on until the
+/// response has died away (the sweep's tail, [`super::run::SWEEP_TAIL`]) this is exact for a
+/// linear system: no window smooths a resonance, nothing leaks. Returns (gain, phase in deg)
+/// per frequency.
+pub fn h1(input: &[f64], output: &[f64], dt: f64, frequencies: &[f64]) -> Vec<(f64, f64)> {
     let n = input.len().min(output.len());
-    let segment = segment.min(n).max(2);
-    let hop = (segment / 2).max(1);
-    let window: Vec<f64> = (0..segment)
-        .map(|k| 0.5 - 0.5 * (TAU * k as f64 / (segment - 1) as f64).cos())
-        .collect();
     frequencies
         .iter()
         .map(|&f| {
             let w = TAU * f * dt;
-            let (mut sxy_re, mut sxy_im, mut sxx) = (0.0, 0.0, 0.0);
-            let mut begin = 0;
-            while begin + segment <= n {
-                let (mut xr, mut xi, mut yr, mut yi) = (0.0, 0.0, 0.0, 0.0);
-                let mean_x = input[begin..begin + segment].iter().sum::<f64>() / segment as f64;
-                let mean_y = output[begin..begin + segment].iter().sum::<f64>() / segment as f64;
-                for k in 0..segment {
-                    let (c, s) = ((w * k as f64).cos(), (w * k as f64).sin());
-                    let (xv, yv) = (
-                        (input[begin + k] - mean_x) * window[k],
-                        (output[begin + k] - mean_y) * window[k],
-                    );
-                    xr += xv * c;
-                    xi -= xv * s;
-                    yr += yv * c;
-                    yi -= yv * s;
-                }
-                // conj(X) · Y
-                sxy_re += xr * yr + xi * yi;
-                sxy_im += xr * yi - xi * yr;
-                sxx += xr * xr + xi * xi;
-                begin += hop;
+            let (mut xr, mut xi, mut yr, mut yi) = (0.0, 0.0, 0.0, 0.0);
+            for k in 0..n {
+                let (s, c) = (w * k as f64).sin_cos();
+                xr += input[k] * c;
+                xi -= input[k] * s;
+                yr += output[k] * c;
+                yi -= output[k] * s;
             }
-            let (re, im) = (sxy_re / sxx, sxy_im / sxx);
+            // conj(X) · Y / |X|²
+            let sxx = xr * xr + xi * xi;
+            let (re, im) = ((xr * yr + xi * yi) / sxx, (xr * yi - xi * yr) / sxx);
             ((re * re + im * im).sqrt(), rad_to_deg(im.atan2(re)))
         })
         .collect()
 }
 
-/// A sweep's frequency response: one point per frequency from `from` to `to` in `step` Hz,
-/// segments of 1 / `step` seconds (the resolution the grid asks for).
+/// A sweep's frequency response: one point per frequency from `from` to `to` in `step` Hz.
 pub fn sweep_response(samples: &[Sample], from: f64, to: f64, step: f64) -> Vec<ResponsePoint> {
     if samples.len() < 4 {
         return Vec::new();
     }
     let dt = samples[1].time - samples[0].time;
-    let segment = ((1.0 / step) / dt).round() as usize;
     let count = ((to - from) / step).floor() as usize + 1;
     let frequencies: Vec<f64> = (0..count).map(|k| from + step * k as f64).collect();
     let steer: Vec<f64> = samples.iter().map(|s| s.steer).collect();
     let of = |f: fn(&Sample) -> f64| -> Vec<f64> { samples.iter().map(f).collect() };
-    let yaw = h1(&steer, &of(|s| s.reading.yaw_rate), dt, segment, &frequencies);
-    let ay = h1(&steer, &of(|s| s.reading.lateral_acceleration), dt, segment, &frequencies);
-    let roll = h1(&steer, &of(|s| s.roll), dt, segment, &frequencies);
+    let yaw = h1(&steer, &of(|s| s.reading.yaw_rate), dt, &frequencies);
+    let ay = h1(&steer, &of(|s| s.reading.lateral_acceleration), dt, &frequencies);
+    let roll = h1(&steer, &of(|s| s.roll), dt, &frequencies);
     frequencies
         .iter()
         .enumerate()

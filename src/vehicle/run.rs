@@ -25,7 +25,8 @@ pub enum Manoeuvre {
         cycles: f64,
         steer: f64,
     },
-    /// A linear chirp from `from` to `to` (Hz) over `sweep` seconds, amplitude `steer`.
+    /// A linear chirp from `from` to `to` (Hz) over `sweep` seconds, amplitude `steer`, then
+    /// [`SWEEP_TAIL`] seconds straight.
     SineSweep {
         start: f64,
         from: f64,
@@ -34,6 +35,10 @@ pub enum Manoeuvre {
         steer: f64,
     },
 }
+
+/// How long a sweep's run goes on after the steering stops (s): the response dies away, so the
+/// record's transform is the whole response's.
+pub const SWEEP_TAIL: f64 = 3.0;
 
 /// The step steer's rise time (s): 0.1 s, within ISO 7401's 200–500 °/s for 20–50° steps.
 pub const STEP_RISE: f64 = 0.1;
@@ -51,7 +56,7 @@ impl Manoeuvre {
                 cycles,
                 ..
             } => start + cycles / frequency + 1.0,
-            Manoeuvre::SineSweep { start, sweep, .. } => start + sweep,
+            Manoeuvre::SineSweep { start, sweep, .. } => start + sweep + SWEEP_TAIL,
         }
     }
 
@@ -246,8 +251,8 @@ impl VehicleModel {
         x
     }
 
-    /// One RK4 step of `h` from `x` at `t`.
-    fn step(&self, manoeuvre: &Manoeuvre, control: &SpeedControl, t: f64, h: f64, x: &State) -> (State, Reading) {
+    /// One RK4 step of `h` from `x` at `t`: the state after it, and the reading at `x`.
+    pub fn step(&self, manoeuvre: &Manoeuvre, control: &SpeedControl, t: f64, h: f64, x: &State) -> (State, Reading) {
         let f = |t: f64, x: &State| self.derivative(x, &manoeuvre.steering(t), control);
         let add = |x: &State, k: &State, a: f64| {
             let mut y = *x;
