@@ -48,7 +48,8 @@ fn simulation(c: &mut Criterion) {
         };
         group.bench_function(name, |b| {
             b.iter(|| {
-                let model = VehicleModel::from_design(black_box(&design), &model_options).expect("model");
+                let model =
+                    VehicleModel::from_design(black_box(&design), &model_options).expect("model");
                 let start = model.initial_state(70.0 / 3.6);
                 model.run_from(start, &manoeuvre, &options, None)
             })

@@ -7,13 +7,13 @@ use hardpoint::io::parse_design;
 use hardpoint::kinematics::{
     AxleModel, AxlePosition, CornerInput, Design, Side, SolveOptions, TravelReference,
 };
+use hardpoint::tyre::LinearTyre;
 use hardpoint::units::G;
 use hardpoint::vehicle::corner_table::{self, CornerTable};
 use hardpoint::vehicle::dynamics::{RATE, VELOCITY};
 use hardpoint::vehicle::hermite::Axis;
-use hardpoint::vehicle::response::{self, h1};
-use hardpoint::tyre::LinearTyre;
 use hardpoint::vehicle::model::TyreLaw;
+use hardpoint::vehicle::response::{self, h1};
 use hardpoint::vehicle::{Manoeuvre, ModelOptions, RunOptions, VehicleModel};
 
 fn preset(name: &str) -> Design {
@@ -22,11 +22,32 @@ fn preset(name: &str) -> Design {
 }
 
 /// The design as the linear model sees it without load sensitivity (the linear tyres have
-/// none) and with rigid tyres (the linear model's roll is the body's on its springs).
+/// none) and with rigid tyres (the linear model's roll is the body's on its springs), every
+/// joint ideal (the rigid linear model).
 fn linear_limit(name: &str) -> Design {
+    let mut design = bushed_linear_limit(name);
+    for axle in [design.front.as_mut(), design.rear.as_mut()]
+        .into_iter()
+        .flatten()
+    {
+        axle.compliance = Default::default();
+    }
+    design
+}
+
+/// [`linear_limit`] with the design's bushings kept.
+fn bushed_linear_limit(name: &str) -> Design {
     let mut design = preset(name);
-    design.vehicle.handling.as_mut().expect("handling").load_sensitivity = 0.0;
-    for axle in [design.front.as_mut(), design.rear.as_mut()].into_iter().flatten() {
+    design
+        .vehicle
+        .handling
+        .as_mut()
+        .expect("handling")
+        .load_sensitivity = 0.0;
+    for axle in [design.front.as_mut(), design.rear.as_mut()]
+        .into_iter()
+        .flatten()
+    {
         let elastics = axle.elastics.as_mut().expect("elastics");
         elastics.tyre_rate = None;
         elastics.unsprung_mass = 5.0;
@@ -103,7 +124,12 @@ fn in_its_linear_limit_the_simulation_is_the_linear_handling_model() {
         let f = response::ramp_figures(&run.samples, model.steering_ratio, model.wheelbase);
         let understeer = f.understeer_gradient.expect("ramp understeer");
         assert!(
-            close(understeer, linear.understeer_gradient, 0.02, 0.035 * deg_per_g),
+            close(
+                understeer,
+                linear.understeer_gradient,
+                0.02,
+                0.035 * deg_per_g
+            ),
             "{name}: understeer {understeer} vs {}",
             linear.understeer_gradient
         );
@@ -170,8 +196,17 @@ fn the_car_at_rest_stays_at_its_static_attitude() {
     let run = model.run(&Manoeuvre::Straight { duration: 2.0 }, &options, None);
     assert!(run.stopped.is_none());
     let worst = run.samples.iter().fold([0.0f64; 3], |w, s| {
-        let travel = s.reading.corners.iter().map(|c| c.travel.abs()).fold(0.0, f64::max);
-        [w[0].max(s.heave.abs()), w[1].max(s.roll.abs().max(s.pitch.abs())), w[2].max(travel)]
+        let travel = s
+            .reading
+            .corners
+            .iter()
+            .map(|c| c.travel.abs())
+            .fold(0.0, f64::max);
+        [
+            w[0].max(s.heave.abs()),
+            w[1].max(s.roll.abs().max(s.pitch.abs())),
+            w[2].max(travel),
+        ]
     });
     assert!(worst[0] < 1e-6, "heave {worst:?}");
     assert!(worst[1] < 2e-4f64.to_radians(), "attitude {worst:?}");
@@ -187,7 +222,10 @@ fn the_car_at_rest_stays_at_its_static_attitude() {
 #[test]
 fn an_undamped_free_vibration_keeps_its_energy() {
     let mut design = preset("saloon");
-    for axle in [design.front.as_mut(), design.rear.as_mut()].into_iter().flatten() {
+    for axle in [design.front.as_mut(), design.rear.as_mut()]
+        .into_iter()
+        .flatten()
+    {
         axle.elastics.as_mut().expect("elastics").damper = None;
     }
     let mut model = linear_model(&design, 0.0);
@@ -223,10 +261,15 @@ fn an_undamped_free_vibration_keeps_its_energy() {
     };
     for k in 0..1500 {
         let straight = Manoeuvre::Straight { duration: 1.5 };
-        state = model.step(&straight, &control, k as f64 * 1e-3, 1e-3, &state).0;
+        state = model
+            .step(&straight, &control, k as f64 * 1e-3, 1e-3, &state)
+            .0;
         worst = worst.max((model.energy(&state, 0.0) - e0).abs());
     }
-    assert!(worst < 1e-3 * excitation, "drift {worst} J of {excitation} J");
+    assert!(
+        worst < 1e-3 * excitation,
+        "drift {worst} J of {excitation} J"
+    );
     // And it did vibrate: the body's heave moved by millimetres.
     let span = run
         .samples
@@ -257,7 +300,10 @@ fn right_and_left_steer_mirror() {
         settle: 1.0,
         ..RunOptions::at_speed(SPEED)
     };
-    let (a, b) = (model.run(&left, &short, None), model.run(&right, &short, None));
+    let (a, b) = (
+        model.run(&left, &short, None),
+        model.run(&right, &short, None),
+    );
     let scale = a
         .samples
         .iter()
@@ -266,9 +312,17 @@ fn right_and_left_steer_mirror() {
     assert!(scale > 2.0, "{scale}");
     for (l, r) in a.samples.iter().zip(&b.samples) {
         let same = |x: f64, y: f64, what: &str| {
-            assert!((x - y).abs() <= 1e-6 * scale.max(1.0), "{what} at {}: {x} vs {y}", l.time);
+            assert!(
+                (x - y).abs() <= 1e-6 * scale.max(1.0),
+                "{what} at {}: {x} vs {y}",
+                l.time
+            );
         };
-        same(l.reading.lateral_acceleration, -r.reading.lateral_acceleration, "a_y");
+        same(
+            l.reading.lateral_acceleration,
+            -r.reading.lateral_acceleration,
+            "a_y",
+        );
         same(l.reading.yaw_rate, -r.reading.yaw_rate, "yaw rate");
         same(l.roll, -r.roll, "roll");
         same(l.reading.sideslip, -r.reading.sideslip, "sideslip");
@@ -310,7 +364,10 @@ fn halving_the_step_changes_the_figures_by_under_1e_4() {
     };
     let (a, b) = (figures(&coarse), figures(&fine));
     for (x, y) in [
-        (a.understeer_gradient.unwrap(), b.understeer_gradient.unwrap()),
+        (
+            a.understeer_gradient.unwrap(),
+            b.understeer_gradient.unwrap(),
+        ),
         (a.roll_gradient.unwrap(), b.roll_gradient.unwrap()),
         (a.max_lateral_acceleration, b.max_lateral_acceleration),
     ] {
@@ -341,21 +398,33 @@ fn the_tables_reproduce_the_linkage_between_their_nodes() {
         };
         for side in [Side::Left, Side::Right] {
             let table = CornerTable::build(&model, side, s, r).expect("table");
-            let corner = if side == Side::Left { model.left() } else { model.right() };
+            let corner = if side == Side::Left {
+                model.left()
+            } else {
+                model.right()
+            };
             let options = SolveOptions::default();
             let reference = TravelReference::WheelCentre;
             let z0 = corner.design_reference_height(reference);
             let mut state = corner.solve_design(reference, &options).expect("design");
-            for (travel, rack) in [(0.0123, 0.0031), (-0.0371, -0.0097), (0.0447, 0.0109), (-0.0021, -0.0058)] {
+            for (travel, rack) in [
+                (0.0123, 0.0031),
+                (-0.0371, -0.0097),
+                (0.0447, 0.0109),
+                (-0.0021, -0.0058),
+            ] {
                 // Walk there in small steps, as the table was built.
                 let start = state.input;
                 for k in 1..=20 {
                     let f = k as f64 / 20.0;
                     let input = CornerInput {
                         travel: start.travel + (travel - start.travel) * f,
-                        rack: start.rack + ((if side == Side::Left { rack } else { -rack }) - start.rack) * f,
+                        rack: start.rack
+                            + ((if side == Side::Left { rack } else { -rack }) - start.rack) * f,
                     };
-                    state = corner.solve_from(&state, input, reference, z0, &options).expect("solves");
+                    state = corner
+                        .solve_from(&state, input, reference, z0, &options)
+                        .expect("solves");
                 }
                 let mirror = |v: glam::DVec3| glam::DVec3::new(v.x, -v.y, v.z);
                 let centre = state.pose.point(corner.wheel_center());
@@ -367,9 +436,16 @@ fn the_tables_reproduce_the_linkage_between_their_nodes() {
                 let at = table.sample(travel, rack);
                 let c = corner_table::vector(&at, corner_table::WHEEL_CENTRE)[0];
                 let a = corner_table::vector(&at, corner_table::SPIN_AXIS)[0].normalize();
-                assert!((c - centre).length() < 1e-6, "{name} {side:?} centre off by {} m", (c - centre).length());
+                assert!(
+                    (c - centre).length() < 1e-6,
+                    "{name} {side:?} centre off by {} m",
+                    (c - centre).length()
+                );
                 let angle = a.angle_between(spin.normalize());
-                assert!(angle < 1e-4f64.to_radians(), "{name} {side:?} spin axis off by {angle} rad");
+                assert!(
+                    angle < 1e-4f64.to_radians(),
+                    "{name} {side:?} spin axis off by {angle} rad"
+                );
             }
         }
     }
@@ -394,7 +470,12 @@ fn the_h1_estimator_recovers_a_second_order_system() {
     let (mut x, mut v) = (0.0, 0.0);
     let mut input = Vec::with_capacity(n);
     let mut output = Vec::with_capacity(n);
-    let f = |t: f64, x: f64, v: f64| (v, wn * wn * (sweep.steering(t).angle - x) - 2.0 * zeta * wn * v);
+    let f = |t: f64, x: f64, v: f64| {
+        (
+            v,
+            wn * wn * (sweep.steering(t).angle - x) - 2.0 * zeta * wn * v,
+        )
+    };
     for k in 0..n {
         let t = k as f64 * dt;
         input.push(sweep.steering(t).angle);
@@ -413,8 +494,14 @@ fn the_h1_estimator_recovers_a_second_order_system() {
         let (re, im) = (wn * wn - w * w, 2.0 * zeta * wn * w);
         let exact_gain = wn * wn / (re * re + im * im).sqrt();
         let exact_phase = -im.atan2(re).to_degrees();
-        assert!(((gain - exact_gain) / exact_gain).abs() < 1e-3, "{f} Hz: gain {gain} vs {exact_gain}");
-        assert!((phase - exact_phase).abs() < 0.1, "{f} Hz: phase {phase} vs {exact_phase}");
+        assert!(
+            ((gain - exact_gain) / exact_gain).abs() < 1e-3,
+            "{f} Hz: gain {gain} vs {exact_gain}"
+        );
+        assert!(
+            (phase - exact_phase).abs() < 0.1,
+            "{f} Hz: phase {phase} vs {exact_phase}"
+        );
     }
 }
 
@@ -438,9 +525,62 @@ fn the_sweeps_half_hertz_point_is_the_linear_models() {
     let run = model.run(&sweep, &options(), None);
     let report = hardpoint::vehicle::SimulationReport::of(&model, &sweep, SPEED, &run);
     let sim = report.at_half_hz.expect("0.5 Hz point");
-    assert!(close(sim.yaw_rate_gain, linear.yaw_rate_gain, 0.015, 0.0), "{sim:?} vs {linear:?}");
-    assert!(close(sim.roll_angle_gain, linear.roll_angle_gain, 0.03, 0.0), "{sim:?} vs {linear:?}");
+    assert!(
+        close(sim.yaw_rate_gain, linear.yaw_rate_gain, 0.015, 0.0),
+        "{sim:?} vs {linear:?}"
+    );
+    assert!(
+        close(sim.roll_angle_gain, linear.roll_angle_gain, 0.03, 0.0),
+        "{sim:?} vs {linear:?}"
+    );
     let (_, phase) = sprung_cg_gain(&linear, handling.roll_arm);
     let delay = |phase: f64| -phase / 360.0 / 0.5;
-    assert!((delay(sim.lateral_acceleration_phase) - delay(phase)).abs() < 2e-3, "{sim:?} vs {linear:?}");
+    assert!(
+        (delay(sim.lateral_acceleration_phase) - delay(phase)).abs() < 2e-3,
+        "{sim:?} vs {linear:?}"
+    );
+}
+
+/// Bushings comply the wheels as the K&C rig says: on the saloon (bushed arms and tie rods)
+/// in its linear limit, the compliance halves the ramp's understeer gradient, and that change
+/// is the compliant linear model's (C = C₀ / (1 + C₀ e − 2 C_γ k)) within 8 %. (Measured: 6 %;
+/// the linear model lumps each axle's compliance and takes the rig's roll stiffness, the
+/// simulation complies each wheel by its own forces on the car's springs.)
+#[test]
+fn bushings_comply_the_wheels_as_the_kc_rig_says() {
+    let design = bushed_linear_limit("saloon");
+    let analysis = Analysis::compute(&design, &AnalysisSettings::default());
+    let compliant = hardpoint::analysis::handling_model(&design, &analysis, SPEED)
+        .expect("model")
+        .report()
+        .expect("report");
+    let rigid = rigid_handling_model(&design, &analysis, SPEED)
+        .expect("model")
+        .report()
+        .expect("report");
+    let ramp = Manoeuvre::RampSteer {
+        start: 0.5,
+        rate: 4f64.to_radians(),
+        end: 5.5,
+    };
+    let model = linear_model(&design, ramp.max_steer());
+    assert!(model.corners.iter().all(|c| c.compliance.is_some()));
+    let run = model.run(&ramp, &options(), None);
+    let f = response::ramp_figures(&run.samples, model.steering_ratio, model.wheelbase);
+    let sim = f.understeer_gradient.expect("understeer");
+    let mut unbushed = model.clone();
+    for c in &mut unbushed.corners {
+        c.compliance = None;
+    }
+    let run = unbushed.run(&ramp, &options(), None);
+    let sim_rigid = response::ramp_figures(&run.samples, model.steering_ratio, model.wheelbase)
+        .understeer_gradient
+        .expect("understeer");
+    assert!(close(sim_rigid, rigid.understeer_gradient, 0.02, 0.0));
+    let (effect, expected) = (
+        sim - sim_rigid,
+        compliant.understeer_gradient - rigid.understeer_gradient,
+    );
+    assert!(expected < -0.4 * rigid.understeer_gradient, "{expected}");
+    assert!(close(effect, expected, 0.08, 0.0), "{effect} vs {expected}");
 }

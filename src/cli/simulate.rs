@@ -25,8 +25,14 @@ fn manoeuvre(a: &SimulateArgs) -> Result<Manoeuvre, CliError> {
         ManoeuvreArg::RampSteer => 4.0,
         _ => 1.0,
     });
-    usage((0.0..=600.0).contains(&start), "--start-s must be from 0 to 600 s")?;
-    usage(a.steer_deg.abs() <= 720.0, "--steer-deg must be within ±720")?;
+    usage(
+        (0.0..=600.0).contains(&start),
+        "--start-s must be from 0 to 600 s",
+    )?;
+    usage(
+        a.steer_deg.abs() <= 720.0,
+        "--steer-deg must be within ±720",
+    )?;
     let steer = deg_to_rad(a.steer_deg);
     Ok(match a.manoeuvre {
         ManoeuvreArg::RampSteer => {
@@ -147,12 +153,11 @@ pub(super) fn simulate(a: SimulateArgs) -> Result<Outcome, CliError> {
             None => {}
         }
     }
-    let model = VehicleModel::from_design(&design, &options).map_err(|source| {
-        CliError::Simulation {
+    let model =
+        VehicleModel::from_design(&design, &options).map_err(|source| CliError::Simulation {
             path: path.clone(),
             source,
-        }
-    })?;
+        })?;
     let run_options = RunOptions {
         step,
         ..RunOptions::at_speed(speed)
@@ -164,7 +169,11 @@ pub(super) fn simulate(a: SimulateArgs) -> Result<Outcome, CliError> {
         emit(Some(out), &[&path], csv.as_bytes())?;
     }
     let text = if a.json {
-        crate::io::json::pretty(&simulation::report_value(&design.name, name(a.manoeuvre), &report))
+        crate::io::json::pretty(&simulation::report_value(
+            &design.name,
+            name(a.manoeuvre),
+            &report,
+        ))
     } else {
         simulation::report_text(&design.name, name(a.manoeuvre), &report)
     };

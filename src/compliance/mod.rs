@@ -8,7 +8,7 @@ pub(crate) mod system;
 
 pub use rig::{
     AxleCompliance, KcFailure, KcFigure, KcGradient, KcReading, KcSlopes, KcStep, KcSweep, KcTest,
-    KcWheel, axle_compliance, gradients, gradients_between, handling_compliance,
+    KcWheel, axle_compliance, gradients, gradients_between, handling_compliance, kc_slopes,
 };
 pub use rig_axle::{KcAxle, KcError, bushing_marks};
 pub use system::{EquilibriumError, Stiffness};

@@ -717,8 +717,9 @@ fn load_rates(
     out
 }
 
-/// The gradients of `axle` (its reference state), from its tangent.
-fn slopes(axle: &KcAxle) -> KcSlopes {
+/// The gradients of `axle` at its reference state (the static load), from its tangent: the K&C
+/// summary's figures, what the full-vehicle simulation's compliance offsets read.
+pub fn kc_slopes(axle: &KcAxle) -> KcSlopes {
     let system = &axle.reference;
     let left = &axle.wheels[0];
     // One state, one tangent: factored once for every load rate.
@@ -775,8 +776,8 @@ pub fn gradients(design: &Design, position: AxlePosition) -> Result<Vec<KcGradie
 /// The K&C summary from an axle on the rig and its all-rigid twin ([`KcAxle::rigid`]), one
 /// [`KcGradient`] per [`KcFigure`] in its order.
 pub fn gradients_between(compliant: &KcAxle, rigid: &KcAxle) -> Vec<KcGradient> {
-    let compliant = slopes(compliant);
-    let rigid = slopes(rigid);
+    let compliant = kc_slopes(compliant);
+    let rigid = kc_slopes(rigid);
     KcFigure::ALL
         .iter()
         .map(|&figure| KcGradient {
@@ -822,7 +823,7 @@ pub fn axle_compliance(axle: &KcAxle) -> Option<AxleCompliance> {
     if !axle.is_compliant() {
         return None;
     }
-    let s = slopes(axle);
+    let s = kc_slopes(axle);
     match (s.compliance_steer, s.compliance_camber, s.roll_stiffness) {
         (Some(toe), Some(camber), Some(roll)) if roll.is_finite() => Some(AxleCompliance {
             steer: 0.5 * toe,

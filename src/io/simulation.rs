@@ -208,10 +208,16 @@ pub fn read_tyre(path: &Path) -> Result<Arc<Pac2002>, TyreFileError> {
 ///
 /// # Errors
 /// [`TyreFileError`] for the first that cannot be read.
-pub fn design_tyres(design: &Design, design_path: &Path) -> Result<[Option<Arc<Pac2002>>; 2], TyreFileError> {
+pub fn design_tyres(
+    design: &Design,
+    design_path: &Path,
+) -> Result<[Option<Arc<Pac2002>>; 2], TyreFileError> {
     let folder = design_path.parent().unwrap_or(Path::new("."));
     let mut out = [None, None];
-    for (k, position) in [AxlePosition::Front, AxlePosition::Rear].into_iter().enumerate() {
+    for (k, position) in [AxlePosition::Front, AxlePosition::Rear]
+        .into_iter()
+        .enumerate()
+    {
         if let Some(name) = design.axle(position).and_then(|a| a.tyre_file.as_ref()) {
             out[k] = Some(read_tyre(&folder.join(name))?);
         }

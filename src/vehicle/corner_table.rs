@@ -49,7 +49,9 @@ pub struct CornerTable {
 
 /// Why a table could not be built: the linkage does not reach a node.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("the {side} corner cannot reach travel {travel_mm:.1} mm with the rack at {rack_mm:.1} mm: {source}")]
+#[error(
+    "the {side} corner cannot reach travel {travel_mm:.1} mm with the rack at {rack_mm:.1} mm: {source}"
+)]
 pub struct TableError {
     pub side: &'static str,
     pub travel_mm: f64,
@@ -64,7 +66,11 @@ fn mirror(v: DVec3) -> DVec3 {
 
 /// The exact values and s-derivatives (and r-derivatives of the wheel centre and spin axis) at
 /// one solved state of `corner`, in the vehicle frame.
-fn node_values(corner: &CornerModel, state: &CornerState, side: Side) -> [(f64, f64, f64); QUANTITIES] {
+fn node_values(
+    corner: &CornerModel,
+    state: &CornerState,
+    side: Side,
+) -> [(f64, f64, f64); QUANTITIES] {
     let flip = |v: DVec3| if side == Side::Left { v } else { mirror(v) };
     // The rack input of a right corner is −r.
     let rack_sign = if side == Side::Left { 1.0 } else { -1.0 };
@@ -141,7 +147,12 @@ impl CornerTable {
     ///
     /// # Errors
     /// [`TableError`] at the first node the linkage cannot reach.
-    pub fn build(axle: &AxleModel, side: Side, s: Axis, r: Axis) -> Result<CornerTable, TableError> {
+    pub fn build(
+        axle: &AxleModel,
+        side: Side,
+        s: Axis,
+        r: Axis,
+    ) -> Result<CornerTable, TableError> {
         let corner = match side {
             Side::Left => axle.left(),
             Side::Right => axle.right(),
@@ -158,7 +169,9 @@ impl CornerTable {
                 source,
             }
         };
-        let design = corner.solve_design(reference, &options).map_err(fail(0.0, 0.0))?;
+        let design = corner
+            .solve_design(reference, &options)
+            .map_err(fail(0.0, 0.0))?;
         // Walks from `from` to `to` in sub-steps of at most 2 mm of either input.
         let walk = |from: &CornerState, to: CornerInput| -> Result<CornerState, TableError> {
             let span = (to.travel - from.input.travel)
@@ -190,9 +203,13 @@ impl CornerTable {
                 rack: 0.0,
             };
             // From the nearer neighbour already solved (toward the design position).
-            let from = if s.at(i) >= 0.0 { i.checked_sub(1) } else { Some(i + 1) }
-                .and_then(|n| along_s.get(n).copied().flatten())
-                .unwrap_or(design);
+            let from = if s.at(i) >= 0.0 {
+                i.checked_sub(1)
+            } else {
+                Some(i + 1)
+            }
+            .and_then(|n| along_s.get(n).copied().flatten())
+            .unwrap_or(design);
             along_s[i] = Some(walk(&from, target)?);
         }
         for i in 0..s.count {
@@ -265,11 +282,36 @@ impl CornerTable {
         self.table.sample(s, r, &mut out);
         out
     }
+
+    /// What the equations of motion read at (s, r): the wheel centre to second order, the spin
+    /// axis, the turn rates and the mechanisms this corner has to first order; the rest zero.
+    pub fn sample_for_motion(&self, s: f64, r: f64) -> [Sample; QUANTITIES] {
+        let mut out = [Sample::default(); QUANTITIES];
+        let mut wanted: u32 = (1 << WHEEL_CENTRE) * 0b111 | (1 << SPIN_AXIS) * 0b111;
+        wanted |= (1 << TURN_PER_TRAVEL) | (1 << TURN_PER_RACK);
+        for (has, k) in [
+            (self.has_spring, SPRING_LENGTH),
+            (self.has_damper, DAMPER_LENGTH),
+            (self.has_bar, BAR_ANGLE),
+            (self.has_rocker, ROCKER_ANGLE),
+        ] {
+            if has {
+                wanted |= 1 << k;
+            }
+        }
+        if self.has_heave {
+            wanted |= (1 << HEAVE_END) * 0b111;
+        }
+        self.table
+            .sample_some(s, r, &mut out, wanted, (1 << WHEEL_CENTRE) * 0b111);
+        out
+    }
 }
 
 /// A vector quantity's three samples at `k`: value, ∂/∂s, ∂/∂r, ∂²/∂s², ∂²/∂s∂r, ∂²/∂r².
 pub fn vector(samples: &[Sample], k: usize) -> [DVec3; 6] {
-    let pick = |f: fn(&Sample) -> f64| DVec3::new(f(&samples[k]), f(&samples[k + 1]), f(&samples[k + 2]));
+    let pick =
+        |f: fn(&Sample) -> f64| DVec3::new(f(&samples[k]), f(&samples[k + 1]), f(&samples[k + 2]));
     [
         pick(|s| s.value),
         pick(|s| s.ds),

@@ -31,11 +31,11 @@
 use glam::{DMat3, DVec3};
 use nalgebra::{SMatrix, SVector};
 
+use super::contact::{WheelMotion, contact};
 use super::corner_table::{self, QUANTITIES};
 use super::hermite::Sample;
-use super::model::{Corner, SpringLaw, TyreLaw, VehicleModel, radial_down};
+use super::model::{Corner, SpringLaw, VehicleModel, radial_down};
 use crate::kinematics::Side;
-use crate::tyre::{SlipState, TyreForces};
 use crate::units::G;
 
 /// Where each freedom sits in the state vector.
@@ -85,9 +85,7 @@ impl SpeedControl {
     }
 }
 
-/// Slips are divided by the forward speed, held at least this (m/s, VXLOW), and below it the
-/// horizontal forces fade in proportion to the speed: at rest a tyre gives only F_z.
-pub const LOW_SPEED: f64 = 1.0;
+pub use super::contact::LOW_SPEED;
 
 /// One corner's reading at a state.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -169,7 +167,7 @@ struct Kinematics {
 }
 
 fn kinematics(corner: &Corner, s: f64, r: f64) -> Kinematics {
-    let samples = corner.table.sample(s, r);
+    let samples = corner.table.sample_for_motion(s, r);
     let centre = corner_table::vector(&samples, corner_table::WHEEL_CENTRE);
     let [a, a_s, a_r, ..] = corner_table::vector(&samples, corner_table::SPIN_AXIS);
     let spin = a.normalize();
@@ -184,6 +182,35 @@ fn kinematics(corner: &Corner, s: f64, r: f64) -> Kinematics {
     }
 }
 
+/// Solves Kane's system M a = f by its structure: the travel block D is diagonal, so the
+/// body's six accelerations solve the Schur complement (A − B D⁻¹ Bᵀ) x = f₁ − B D⁻¹ f₂ (6×6,
+/// symmetric positive definite: Cholesky), then each travel's s̈ = (f₂ − Bᵀ x) / D. NaN where the
+/// system is singular (a corner with no travel motion).
+fn solve_kane(m: &SMatrix<f64, 10, 10>, f: &SVector<f64, 10>) -> SVector<f64, 10> {
+    let mut schur = m.fixed_view::<6, 6>(0, 0).into_owned();
+    let mut reduced = f.fixed_rows::<6>(0).into_owned();
+    let mut d = [0.0; 4];
+    for i in 0..4 {
+        d[i] = m[(6 + i, 6 + i)];
+        if d[i] <= 0.0 {
+            return SVector::from_element(f64::NAN);
+        }
+        let b = m.fixed_view::<6, 1>(0, 6 + i).into_owned();
+        schur -= b * b.transpose() / d[i];
+        reduced -= b * (f[6 + i] / d[i]);
+    }
+    let Some(body) = schur.cholesky().map(|c| c.solve(&reduced)) else {
+        return SVector::from_element(f64::NAN);
+    };
+    let mut out = SVector::<f64, 10>::zeros();
+    out.fixed_rows_mut::<6>(0).copy_from(&body);
+    for i in 0..4 {
+        let b = m.fixed_view::<6, 1>(0, 6 + i);
+        out[6 + i] = (f[6 + i] - b.dot(&body)) / d[i];
+    }
+    out
+}
+
 impl VehicleModel {
     /// The rack (m) and its rates for a steering input (the rear axle's is 0).
     fn rack(&self, steer: &Steering) -> [f64; 3] {
@@ -195,7 +222,12 @@ impl VehicleModel {
     }
 
     /// The state's time derivative and its reading.
-    pub fn derivative(&self, x: &State, steer: &Steering, control: &SpeedControl) -> (State, Reading) {
+    pub fn derivative(
+        &self,
+        x: &State,
+        steer: &Steering,
+        control: &SpeedControl,
+    ) -> (State, Reading) {
         let mut dx = [0.0; STATES];
         let rot = rotation(x);
         let v = vec3(x, VELOCITY);
@@ -209,7 +241,8 @@ impl VehicleModel {
         );
         let velocity_world = rot * v;
         let speed = velocity_world.dot(x_h);
-        let total_mass = self.sprung_mass + self.corners.iter().map(|c| c.unsprung_mass).sum::<f64>();
+        let total_mass =
+            self.sprung_mass + self.corners.iter().map(|c| c.unsprung_mass).sum::<f64>();
         let speed_error = control.target.map_or(0.0, |u| u - speed);
         let drive_torque = match control.target {
             Some(_) => {
@@ -232,94 +265,53 @@ impl VehicleModel {
             ..Reading::default()
         };
         let mut q = [0.0; 4];
-        let mut kin: Vec<Kinematics> = Vec::with_capacity(4);
+        let kin: [Kinematics; 4] = std::array::from_fn(|i| {
+            let rack = if i < 2 { front_rack } else { 0.0 };
+            kinematics(&self.corners[i], x[TRAVEL + i], rack)
+        });
         let mut rho_all = [DVec3::ZERO; 4];
         let mut bias = [DVec3::ZERO; 4];
         for (i, corner) in self.corners.iter().enumerate() {
-            let (r, rd, rdd) = if i < 2 {
-                (front_rack, front_rack_rate, front_rack_acc)
+            let (rd, rdd) = if i < 2 {
+                (front_rack_rate, front_rack_acc)
             } else {
-                (0.0, 0.0, 0.0)
+                (0.0, 0.0)
             };
             let (s, sd) = (x[TRAVEL + i], x[TRAVEL_RATE + i]);
-            let k = kinematics(corner, s, r);
+            let k = &kin[i];
             let [c, cs, cr, css, csr, crr] = k.centre;
             let rho = c - self.cg;
             let relative = cs * sd + cr * rd;
-            let omega_rel = k.omega_s * sd + k.omega_r * rd;
-            // The contact point: down the wheel plane's radial line to the road.
-            let spin_world = rot * k.spin;
-            let down_world = radial_down(spin_world);
-            let centre_world = vec3(x, POSITION) + rot * rho;
-            let radial = centre_world.z / -down_world.z;
-            let contact_b = rho + rot.transpose() * down_world * radial;
-            let arm = contact_b - rho;
-            let contact_velocity = rot * (v + w.cross(contact_b) + relative + omega_rel.cross(arm));
-            let x_w = spin_world.cross(DVec3::Z).normalize();
-            let y_w = DVec3::Z.cross(x_w);
-            let (vcx, vcy) = (contact_velocity.dot(x_w), contact_velocity.dot(y_w));
-            let deflection = corner.static_load / corner.vertical_stiffness
-                + (corner.design_radial_length - radial);
-            let deflection_rate = contact_velocity.z / down_world.z;
-            let fz = (corner.vertical_stiffness * deflection + corner.vertical_damping * deflection_rate)
-                .max(0.0);
-            let inclination = spin_world.z.clamp(-1.0, 1.0).asin();
-            let denominator = vcx.abs().max(LOW_SPEED);
-            let alpha = (vcy / denominator).atan();
-            let rolling_radius = match &corner.tyre {
-                TyreLaw::Linear(_) => corner.design_radial_length,
-                TyreLaw::Pac2002(p) => p.effective_rolling_radius(deflection.max(0.0)),
+            let motion = WheelMotion {
+                rotation: rot,
+                centre_world: vec3(x, POSITION) + rot * rho,
+                rho,
+                centre_velocity: v + w.cross(rho) + relative,
+                knuckle_rate: w + k.omega_s * sd + k.omega_r * rd,
+                spin: x[SPIN + i],
+                lagged: (x[SLIP_ANGLE + i], x[SLIP_RATIO + i]),
             };
-            let kappa = (x[SPIN + i] * rolling_radius - vcx) / denominator;
-            let (used_alpha, used_kappa) = match &corner.tyre {
-                TyreLaw::Linear(_) => (alpha, kappa),
-                TyreLaw::Pac2002(p) => {
-                    let (sigma_a, sigma_k) = p.relaxation_lengths(fz.max(1.0), inclination);
-                    let lag = |state: f64, target: f64, sigma: f64| {
-                        if sigma > 1e-6 {
-                            (state, vcx.abs() / sigma * (target - state))
-                        } else {
-                            (target, 0.0)
-                        }
-                    };
-                    let (a_used, a_rate) = lag(x[SLIP_ANGLE + i], alpha, sigma_a);
-                    let (k_used, k_rate) = lag(x[SLIP_RATIO + i], kappa, sigma_k);
-                    dx[SLIP_ANGLE + i] = a_rate;
-                    dx[SLIP_RATIO + i] = k_rate;
-                    (a_used, k_used)
-                }
-            };
-            let slip = SlipState {
-                fz,
-                slip_angle: used_alpha,
-                slip_ratio: used_kappa,
-                inclination,
-                side: corner.side,
-            };
-            let TyreForces { fx, fy, mz } = match &corner.tyre {
-                TyreLaw::Linear(t) => t.forces(&slip),
-                TyreLaw::Pac2002(p) => p.forces(&slip),
-            };
-            // Below VXLOW the horizontal forces fade with the speed: none at rest (camber
-            // thrust needs rolling).
-            let fade = (vcx.abs() / LOW_SPEED).min(1.0);
-            let (fx, fy, mz) = (fx * fade, fy * fade, mz * fade);
-            let f_world = x_w * fx + y_w * fy + DVec3::Z * fz;
-            let f_b = rot.transpose() * f_world;
-            let m_b = rot.transpose() * DVec3::Z * mz;
-            force += f_b + gravity * corner.unsprung_mass;
-            moment += contact_b.cross(f_b) + m_b + rho.cross(gravity * corner.unsprung_mass);
+            let mut tyre = contact(corner, k.spin, &motion);
+            let mut spin_axis = k.spin;
+            if let Some(offsets) = &corner.compliance {
+                (tyre, spin_axis) = offsets.complied(corner, k.spin, &motion, &tyre);
+            }
+            dx[SLIP_ANGLE + i] = tyre.lag_rates.0;
+            dx[SLIP_RATIO + i] = tyre.lag_rates.1;
+            force += tyre.force + gravity * corner.unsprung_mass;
+            moment += tyre.point.cross(tyre.force)
+                + tyre.moment
+                + rho.cross(gravity * corner.unsprung_mass);
             // The wheel's spin: drive torque, the tyre's torque about a⁺.
             let wheel_torque = corner.drive_share * drive_torque;
-            let tyre_torque = spin_world.dot((rot * arm).cross(f_world));
-            dx[SPIN + i] = (wheel_torque + tyre_torque) / corner.spin_inertia;
+            dx[SPIN + i] = (wheel_torque + tyre.spin_torque) / corner.spin_inertia;
             // The travel's generalised force.
-            let along_travel = cs + k.omega_s.cross(arm);
-            q[i] = f_b.dot(along_travel)
-                + m_b.dot(k.omega_s)
+            let along_travel = cs + k.omega_s.cross(tyre.arm);
+            q[i] = tyre.force.dot(along_travel)
+                + tyre.moment.dot(k.omega_s)
                 + corner.unsprung_mass * gravity.dot(cs)
                 + wheel_torque * k.samples[corner_table::TURN_PER_TRAVEL].value
-                + self.corner_elastic(i, &k, (s, sd), rd);
+                + self.corner_elastic(i, k, (s, sd), rd);
             bias[i] = w.cross(v + w.cross(rho))
                 + 2.0 * w.cross(relative)
                 + css * sd * sd
@@ -328,27 +320,26 @@ impl VehicleModel {
                 + cr * rdd;
             rho_all[i] = rho;
             let camber = match corner.side {
-                Side::Left => -inclination,
-                Side::Right => inclination,
+                Side::Left => -tyre.inclination,
+                Side::Right => tyre.inclination,
             };
-            let h = k.spin.cross(DVec3::Z);
+            let h = spin_axis.cross(DVec3::Z);
             let steer = h.y.atan2(h.x);
             reading.corners[i] = CornerReading {
                 travel: s,
-                fz,
-                fx,
-                fy,
-                mz,
-                slip_angle: used_alpha,
-                slip_ratio: used_kappa,
+                fz: tyre.fz,
+                fx: tyre.fx,
+                fy: tyre.fy,
+                mz: tyre.mz,
+                slip_angle: tyre.slip_angle,
+                slip_ratio: tyre.slip_ratio,
                 camber_to_road: camber,
                 toe: match corner.side {
                     Side::Left => -steer,
                     Side::Right => steer,
                 },
-                contact: centre_world + down_world * radial,
+                contact: tyre.point_world,
             };
-            kin.push(k);
         }
         for (i, q_bar) in self.bar_and_heave(x, &kin).into_iter().enumerate() {
             q[i] += q_bar;
@@ -391,10 +382,7 @@ impl VehicleModel {
             rhs[a] = rhs_v[a];
             rhs[3 + a] = rhs_w[a];
         }
-        let accel = mass_matrix
-            .lu()
-            .solve(&rhs)
-            .unwrap_or_else(|| SVector::<f64, 10>::from_element(f64::NAN));
+        let accel = solve_kane(&mass_matrix, &rhs);
         let v_dot = DVec3::new(accel[0], accel[1], accel[2]);
         for a in 0..3 {
             dx[VELOCITY + a] = accel[a];
@@ -475,8 +463,10 @@ impl VehicleModel {
                 energy += 0.5 * bar.rate * (bar.share * (angle(l) - angle(r))).powi(2);
             }
             if let Some(heave) = self.heave[axle] {
-                let end = |i: usize| corner_table::vector(&kin[i].samples, corner_table::HEAVE_END)[0];
-                energy += 0.5 * heave.rate * (heave.free_length - (end(l) - end(r)).length()).powi(2);
+                let end =
+                    |i: usize| corner_table::vector(&kin[i].samples, corner_table::HEAVE_END)[0];
+                energy +=
+                    0.5 * heave.rate * (heave.free_length - (end(l) - end(r)).length()).powi(2);
             }
         }
         energy

@@ -76,7 +76,12 @@ fn basis(t: f64) -> [[f64; 4]; 3] {
             3.0 * t2 - 4.0 * t + 1.0,
             3.0 * t2 - 2.0 * t,
         ],
-        [12.0 * t - 6.0, -12.0 * t + 6.0, 6.0 * t - 4.0, 6.0 * t - 2.0],
+        [
+            12.0 * t - 6.0,
+            -12.0 * t + 6.0,
+            6.0 * t - 4.0,
+            6.0 * t - 2.0,
+        ],
     ]
 }
 
@@ -94,7 +99,10 @@ impl Table {
     /// A table from its nodes, in the order of [`Table::index`]. Both axes need two nodes at
     /// least (a table that does not vary with r repeats its values over two rack nodes).
     pub fn new(s: Axis, r: Axis, quantities: usize, nodes: Vec<Node>) -> Table {
-        assert!(s.count >= 2 && r.count >= 2, "a table needs two nodes an axis");
+        assert!(
+            s.count >= 2 && r.count >= 2,
+            "a table needs two nodes an axis"
+        );
         assert_eq!(nodes.len(), s.count * r.count * quantities);
         Table {
             s,
@@ -109,40 +117,71 @@ impl Table {
         (i * r_count + j) * quantities + k
     }
 
-    /// Every quantity at (s, r) (clamped to the grid), written into `out`.
+    /// Every quantity at (s, r) (clamped to the grid), written into `out`: all six outputs.
     pub fn sample(&self, s: f64, r: f64, out: &mut [Sample]) {
+        self.sample_some(s, r, out, u32::MAX, u32::MAX);
+    }
+
+    /// The quantities whose bit is set in `wanted` at (s, r), into `out` (the others left as
+    /// they are); those also in `second` with their second derivatives, the rest with value,
+    /// ∂/∂s and ∂/∂r only. The basis weights are formed once for all quantities.
+    pub fn sample_some(&self, s: f64, r: f64, out: &mut [Sample], wanted: u32, second: u32) {
         let (i, t) = self.s.cell(s);
         let (j, u) = self.r.cell(r);
         let (hs, hr) = (self.s.step, self.r.step);
         let bs = basis(t);
         let br = basis(u);
-        for (k, o) in out.iter_mut().enumerate().take(self.quantities) {
-            let mut acc = [0.0; 6];
+        // weights[order][corner][field]: order 0 value, 1 ∂s, 2 ∂r, 3 ∂ss, 4 ∂sr, 5 ∂rr; corner
+        // (a, b) as 2a + b; field value, ds, dr, dsdr, each scaled to its output's units.
+        let orders = [(0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2)];
+        let scale = [
+            1.0,
+            1.0 / hs,
+            1.0 / hr,
+            1.0 / (hs * hs),
+            1.0 / (hs * hr),
+            1.0 / (hr * hr),
+        ];
+        let mut weights = [[[0.0; 4]; 4]; 6];
+        for (o, &(dt, du)) in orders.iter().enumerate() {
             for a in 0..2 {
                 for b in 0..2 {
-                    let n = self.nodes[Table::index(self.r.count, self.quantities, i + a, j + b, k)];
-                    // Per (derivative order in t, in u): value and slope terms of this corner.
-                    let term = |dt: usize, du: usize| {
-                        bs[dt][a] * br[du][b] * n.value
-                            + bs[dt][2 + a] * br[du][b] * hs * n.ds
-                            + bs[dt][a] * br[du][2 + b] * hr * n.dr
-                            + bs[dt][2 + a] * br[du][2 + b] * hs * hr * n.dsdr
-                    };
-                    acc[0] += term(0, 0);
-                    acc[1] += term(1, 0);
-                    acc[2] += term(0, 1);
-                    acc[3] += term(2, 0);
-                    acc[4] += term(1, 1);
-                    acc[5] += term(0, 2);
+                    weights[o][2 * a + b] = [
+                        bs[dt][a] * br[du][b] * scale[o],
+                        bs[dt][2 + a] * br[du][b] * hs * scale[o],
+                        bs[dt][a] * br[du][2 + b] * hr * scale[o],
+                        bs[dt][2 + a] * br[du][2 + b] * hs * hr * scale[o],
+                    ];
+                }
+            }
+        }
+        let q = self.quantities;
+        let base = [
+            Table::index(self.r.count, q, i, j, 0),
+            Table::index(self.r.count, q, i, j + 1, 0),
+            Table::index(self.r.count, q, i + 1, j, 0),
+            Table::index(self.r.count, q, i + 1, j + 1, 0),
+        ];
+        for (k, o) in out.iter_mut().enumerate().take(q) {
+            if wanted & (1 << k) == 0 {
+                continue;
+            }
+            let count = if second & (1 << k) != 0 { 6 } else { 3 };
+            let mut acc = [0.0; 6];
+            for (c, b) in base.iter().enumerate() {
+                let n = &self.nodes[b + k];
+                for (order, w) in acc.iter_mut().zip(&weights).take(count) {
+                    let w = &w[c];
+                    *order += w[0] * n.value + w[1] * n.ds + w[2] * n.dr + w[3] * n.dsdr;
                 }
             }
             *o = Sample {
                 value: acc[0],
-                ds: acc[1] / hs,
-                dr: acc[2] / hr,
-                dss: acc[3] / (hs * hs),
-                dsr: acc[4] / (hs * hr),
-                drr: acc[5] / (hr * hr),
+                ds: acc[1],
+                dr: acc[2],
+                dss: acc[3],
+                dsr: acc[4],
+                drr: acc[5],
             };
         }
     }

@@ -4,6 +4,7 @@
 //! heave springs through the kinematics, steering through the rack, speed held by a drive
 //! torque; the manoeuvres of ISO 4138 and ISO 7401 and their figures. Pure: no files, no GUI.
 
+pub mod contact;
 pub mod corner_table;
 pub mod dynamics;
 pub mod hermite;

@@ -81,6 +81,9 @@ pub struct Corner {
     pub design_radial_length: f64,
     /// This wheel's share of the total drive torque.
     pub drive_share: f64,
+    /// The toe and camber its axle's bushings comply it by, per force (the K&C rig's
+    /// gradients at static load); `None` for an axle without bushings or subframe.
+    pub compliance: Option<super::contact::ComplianceOffsets>,
 }
 
 /// The whole vehicle.
@@ -118,7 +121,10 @@ pub struct ModelOptions {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModelError {
     #[error("the simulation needs {key} ({what})")]
-    Missing { key: &'static str, what: &'static str },
+    Missing {
+        key: &'static str,
+        what: &'static str,
+    },
     #[error("the {axle} axle: {source}")]
     Axle {
         axle: &'static str,
@@ -134,6 +140,11 @@ pub enum ModelError {
         axle: &'static str,
         what: &'static str,
         why: &'static str,
+    },
+    #[error("the {axle} axle on the K&C rig: {source}")]
+    Compliance {
+        axle: &'static str,
+        source: crate::compliance::KcError,
     },
     #[error("the front wheels do not steer with the rack (steer per rack {rate:.3e} rad/m)")]
     NoSteering { rate: f64 },
@@ -188,7 +199,10 @@ impl VehicleModel {
     ///
     /// # Errors
     /// [`ModelError`] naming the key a design lacks, or the linkage that cannot be tabulated.
-    pub fn from_design(design: &Design, options: &ModelOptions) -> Result<VehicleModel, ModelError> {
+    pub fn from_design(
+        design: &Design,
+        options: &ModelOptions,
+    ) -> Result<VehicleModel, ModelError> {
         let vehicle = &design.vehicle;
         let mass = vehicle.mass.ok_or(ModelError::Missing {
             key: "[vehicle] mass_kg, cg_x_mm",
@@ -251,7 +265,11 @@ impl VehicleModel {
         let shares = [(l - a) / l, a / l];
         let front_axle = axle_of(design, AxlePosition::Front)?;
         let rear_axle = axle_of(design, AxlePosition::Rear)?;
-        let drive_fraction = drive_split(front_axle.drive, rear_axle.drive, vehicle.front_drive_fraction);
+        let drive_fraction = drive_split(
+            front_axle.drive,
+            rear_axle.drive,
+            vehicle.front_drive_fraction,
+        );
         let mut corners = Vec::with_capacity(4);
         let mut bars = [None, None];
         let mut heave = [None, None];
@@ -264,6 +282,7 @@ impl VehicleModel {
         {
             let elastics = elastics_of(axle, position)?;
             let static_load = (0.5 * mass.mass * shares[k] + elastics.unsprung_mass) * G;
+            let offsets = compliance_offsets(design, axle, position)?;
             let tyre = tyre_law(options, k, &handling, position, static_load)?;
             let (vertical_stiffness, vertical_damping) = match &tyre {
                 TyreLaw::Pac2002(p) => (p.vertical_stiffness, p.vertical_damping),
@@ -286,7 +305,8 @@ impl VehicleModel {
             for (table, side) in pair.into_iter().zip([Side::Left, Side::Right]) {
                 let design_point = table.sample(0.0, 0.0);
                 let centre = corner_table::vector(&design_point, corner_table::WHEEL_CENTRE)[0];
-                let spin = corner_table::vector(&design_point, corner_table::SPIN_AXIS)[0].normalize();
+                let spin =
+                    corner_table::vector(&design_point, corner_table::SPIN_AXIS)[0].normalize();
                 corners.push(Corner {
                     axle: position,
                     side,
@@ -302,7 +322,13 @@ impl VehicleModel {
                     vertical_damping,
                     static_load,
                     design_radial_length: radial_length(centre, spin),
-                    drive_share: 0.5 * if k == 0 { drive_fraction } else { 1.0 - drive_fraction },
+                    drive_share: 0.5
+                        * if k == 0 {
+                            drive_fraction
+                        } else {
+                            1.0 - drive_fraction
+                        },
+                    compliance: offsets,
                     table,
                 });
             }
@@ -321,8 +347,9 @@ impl VehicleModel {
                 };
             }
             if let Some(rate) = elastics.heave_rate {
-                let ends = [&corners[2 * k], &corners[2 * k + 1]]
-                    .map(|c| corner_table::vector(&c.table.sample(0.0, 0.0), corner_table::HEAVE_END)[0]);
+                let ends = [&corners[2 * k], &corners[2 * k + 1]].map(|c| {
+                    corner_table::vector(&c.table.sample(0.0, 0.0), corner_table::HEAVE_END)[0]
+                });
                 heave[k] = Some(HeaveLaw {
                     rate,
                     free_length: (ends[0] - ends[1]).length(),
@@ -334,7 +361,8 @@ impl VehicleModel {
         let unsprung_yaw: f64 = corners
             .iter()
             .map(|c| {
-                let centre = corner_table::vector(&c.table.sample(0.0, 0.0), corner_table::WHEEL_CENTRE)[0];
+                let centre =
+                    corner_table::vector(&c.table.sample(0.0, 0.0), corner_table::WHEEL_CENTRE)[0];
                 c.unsprung_mass * ((centre.x - cg.x).powi(2) + centre.y.powi(2))
             })
             .sum();
@@ -364,7 +392,10 @@ impl VehicleModel {
             steering_ratio: handling.steering_ratio,
             rack_per_steer,
         };
-        for (k, position) in [AxlePosition::Front, AxlePosition::Rear].into_iter().enumerate() {
+        for (k, position) in [AxlePosition::Front, AxlePosition::Rear]
+            .into_iter()
+            .enumerate()
+        {
             let axle = axle_of(design, position)?;
             let elastics = elastics_of(axle, position)?;
             for i in [2 * k, 2 * k + 1] {
@@ -433,6 +464,32 @@ impl VehicleModel {
             }
         })
     }
+}
+
+/// The axle's compliance offsets from the K&C rig at its static load (the compliant axle's
+/// gradients; the all-rigid axle's are 0), `None` for an axle whose joints are all ideal. The
+/// brake steer (F_x at the patch) stands for either sign of F_x.
+fn compliance_offsets(
+    design: &Design,
+    axle: &AxleDesign,
+    position: AxlePosition,
+) -> Result<Option<super::contact::ComplianceOffsets>, ModelError> {
+    if axle.compliance.is_rigid() {
+        return Ok(None);
+    }
+    let rig = crate::compliance::KcAxle::from_design(design, position).map_err(|source| {
+        ModelError::Compliance {
+            axle: position.name(),
+            source,
+        }
+    })?;
+    let slopes = crate::compliance::kc_slopes(&rig);
+    Ok(Some(super::contact::ComplianceOffsets {
+        steer_per_lateral: slopes.compliance_steer.unwrap_or(0.0),
+        steer_per_longitudinal: slopes.brake_steer.unwrap_or(0.0),
+        steer_per_aligning: slopes.aligning_steer.unwrap_or(0.0),
+        camber_per_lateral: slopes.compliance_camber.unwrap_or(0.0),
+    }))
 }
 
 /// The share of the drive on the front axle: `front_drive_fraction` where both are driven,

@@ -29,7 +29,12 @@ pub const SWEEP_RESOLUTION: f64 = 0.1;
 
 impl SimulationReport {
     /// The figures of `run`, a run of `manoeuvre` by `model` at `speed`.
-    pub fn of(model: &VehicleModel, manoeuvre: &Manoeuvre, speed: f64, run: &Run) -> SimulationReport {
+    pub fn of(
+        model: &VehicleModel,
+        manoeuvre: &Manoeuvre,
+        speed: f64,
+        run: &Run,
+    ) -> SimulationReport {
         let samples = &run.samples;
         let mut report = SimulationReport {
             manoeuvre: *manoeuvre,
@@ -51,8 +56,14 @@ impl SimulationReport {
                 ));
             }
             Manoeuvre::Sine { .. } => report.response = response::sine_response(samples, manoeuvre),
-            Manoeuvre::SineSweep { start, from, to, .. } => {
-                let swept: Vec<_> = samples.iter().filter(|s| s.time >= start).copied().collect();
+            Manoeuvre::SineSweep {
+                start, from, to, ..
+            } => {
+                let swept: Vec<_> = samples
+                    .iter()
+                    .filter(|s| s.time >= start)
+                    .copied()
+                    .collect();
                 let lo = (from / SWEEP_RESOLUTION).ceil().max(1.0) * SWEEP_RESOLUTION;
                 report.frequency_response =
                     response::sweep_response(&swept, lo, to, SWEEP_RESOLUTION);
@@ -65,9 +76,8 @@ impl SimulationReport {
             Manoeuvre::StepSteer { .. } => {
                 report.step_yaw_rate =
                     response::step_figures(samples, manoeuvre, |s| s.reading.yaw_rate);
-                report.step_lateral_acceleration = response::step_figures(samples, manoeuvre, |s| {
-                    s.reading.lateral_acceleration
-                });
+                report.step_lateral_acceleration =
+                    response::step_figures(samples, manoeuvre, |s| s.reading.lateral_acceleration);
             }
         }
         report

@@ -53,17 +53,18 @@ pub fn ramp_figures(samples: &[Sample], steering_ratio: f64, wheelbase: f64) -> 
         .filter(window)
         .map(|s| {
             let kinematic = wheelbase * s.reading.yaw_rate / s.reading.speed;
-            (s.reading.lateral_acceleration, s.steer / steering_ratio - kinematic)
+            (
+                s.reading.lateral_acceleration,
+                s.steer / steering_ratio - kinematic,
+            )
         })
         .collect();
-    let peak = samples
-        .iter()
-        .max_by(|a, b| {
-            a.reading
-                .lateral_acceleration
-                .abs()
-                .total_cmp(&b.reading.lateral_acceleration.abs())
-        });
+    let peak = samples.iter().max_by(|a, b| {
+        a.reading
+            .lateral_acceleration
+            .abs()
+            .total_cmp(&b.reading.lateral_acceleration.abs())
+    });
     RampFigures {
         understeer_gradient: slope(&understeer),
         roll_gradient: slope(&roll),
@@ -183,7 +184,12 @@ pub fn sweep_response(samples: &[Sample], from: f64, to: f64, step: f64) -> Vec<
     let steer: Vec<f64> = samples.iter().map(|s| s.steer).collect();
     let of = |f: fn(&Sample) -> f64| -> Vec<f64> { samples.iter().map(f).collect() };
     let yaw = h1(&steer, &of(|s| s.reading.yaw_rate), dt, &frequencies);
-    let ay = h1(&steer, &of(|s| s.reading.lateral_acceleration), dt, &frequencies);
+    let ay = h1(
+        &steer,
+        &of(|s| s.reading.lateral_acceleration),
+        dt,
+        &frequencies,
+    );
     let roll = h1(&steer, &of(|s| s.roll), dt, &frequencies);
     frequencies
         .iter()
@@ -214,12 +220,20 @@ pub struct StepFigures {
 }
 
 /// The step figures of `value` in a step-steer run.
-pub fn step_figures(samples: &[Sample], manoeuvre: &Manoeuvre, value: fn(&Sample) -> f64) -> Option<StepFigures> {
+pub fn step_figures(
+    samples: &[Sample],
+    manoeuvre: &Manoeuvre,
+    value: fn(&Sample) -> f64,
+) -> Option<StepFigures> {
     let Manoeuvre::StepSteer { start, .. } = *manoeuvre else {
         return None;
     };
     let end = samples.last()?.time;
-    let tail: Vec<f64> = samples.iter().filter(|s| s.time >= end - 1.0).map(value).collect();
+    let tail: Vec<f64> = samples
+        .iter()
+        .filter(|s| s.time >= end - 1.0)
+        .map(value)
+        .collect();
     if tail.is_empty() {
         return None;
     }

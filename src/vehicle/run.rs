@@ -203,14 +203,18 @@ pub enum StopReason {
     RollOver { roll_deg: f64 },
     #[error("the {corner} wheel has been off the ground for {seconds:.1} s")]
     WheelLift { corner: &'static str, seconds: f64 },
-    #[error("the {corner} wheel's travel {travel_mm:.1} mm is past its linkage's range ({from_mm:.0} to {to_mm:.0} mm)")]
+    #[error(
+        "the {corner} wheel's travel {travel_mm:.1} mm is past its linkage's range ({from_mm:.0} to {to_mm:.0} mm)"
+    )]
     TravelOutOfRange {
         corner: &'static str,
         travel_mm: f64,
         from_mm: f64,
         to_mm: f64,
     },
-    #[error("the rack is at its stop: {rack_mm:.1} mm (the linkage was tabulated to ±{limit_mm:.1} mm)")]
+    #[error(
+        "the rack is at its stop: {rack_mm:.1} mm (the linkage was tabulated to ±{limit_mm:.1} mm)"
+    )]
     RackAtStop { rack_mm: f64, limit_mm: f64 },
     #[error("cancelled")]
     Cancelled,
@@ -252,7 +256,14 @@ impl VehicleModel {
     }
 
     /// One RK4 step of `h` from `x` at `t`: the state after it, and the reading at `x`.
-    pub fn step(&self, manoeuvre: &Manoeuvre, control: &SpeedControl, t: f64, h: f64, x: &State) -> (State, Reading) {
+    pub fn step(
+        &self,
+        manoeuvre: &Manoeuvre,
+        control: &SpeedControl,
+        t: f64,
+        h: f64,
+        x: &State,
+    ) -> (State, Reading) {
         let f = |t: f64, x: &State| self.derivative(x, &manoeuvre.steering(t), control);
         let add = |x: &State, k: &State, a: f64| {
             let mut y = *x;
@@ -281,7 +292,15 @@ impl VehicleModel {
         let mut x = self.initial_state(options.speed);
         let steps = (options.settle / options.step).round() as usize;
         for k in 0..steps {
-            x = self.step(&straight, &control, k as f64 * options.step, options.step, &x).0;
+            x = self
+                .step(
+                    &straight,
+                    &control,
+                    k as f64 * options.step,
+                    options.step,
+                    &x,
+                )
+                .0;
         }
         // Start the run at the origin, heading as settled.
         x[POSITION] = self.cg.x;
@@ -348,7 +367,12 @@ impl VehicleModel {
     }
 
     /// Settles, then runs `manoeuvre`.
-    pub fn run(&self, manoeuvre: &Manoeuvre, options: &RunOptions, cancel: Option<&AtomicBool>) -> Run {
+    pub fn run(
+        &self,
+        manoeuvre: &Manoeuvre,
+        options: &RunOptions,
+        cancel: Option<&AtomicBool>,
+    ) -> Run {
         let start = self.settled_state(options);
         self.run_from(start, manoeuvre, options, cancel)
     }
@@ -399,7 +423,11 @@ impl VehicleModel {
                     to_mm: crate::units::m_to_mm(s.end()),
                 });
             }
-            lifted[i] = if reading.corners[i].fz > 0.0 { 0.0 } else { lifted[i] + h };
+            lifted[i] = if reading.corners[i].fz > 0.0 {
+                0.0
+            } else {
+                lifted[i] + h
+            };
             if lifted[i] > LIFT_LIMIT {
                 return Some(StopReason::WheelLift {
                     corner: CORNERS[i],

@@ -645,7 +645,14 @@ impl Reader<'_> {
             spin_inertia: w
                 .spin_inertia_kg_m2
                 .as_ref()
-                .map(|v| self.number(v, &key("spin_inertia_kg_m2"), 0.001..100.0, Unit::Si("kg·m²")))
+                .map(|v| {
+                    self.number(
+                        v,
+                        &key("spin_inertia_kg_m2"),
+                        0.001..100.0,
+                        Unit::Si("kg·m²"),
+                    )
+                })
                 .transpose()?,
         })
     }
