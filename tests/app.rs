@@ -1068,3 +1068,82 @@ fn set_toe_by_the_tie_rod_is_one_undo_step() {
     harness.run();
     assert_eq!(harness.state().design, before);
 }
+
+/// Runs frames until the Manoeuvre window's run ends (at most 60 s).
+fn until_the_manoeuvre_ends(harness: &mut Harness<'_, HardpointApp>) {
+    let start = std::time::Instant::now();
+    harness.run_steps(2);
+    while harness.state().manoeuvre.status.progress.is_some() {
+        assert!(start.elapsed().as_secs() < 60, "the manoeuvre did not end");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        harness.run_steps(2);
+    }
+    harness.run_steps(2);
+}
+
+#[test]
+fn the_manoeuvre_window_runs_in_the_background_compares_with_the_baseline_and_plays_back() {
+    use hardpoint::ui::state::{ManoeuvreChoice, ManoeuvreSettings};
+    let mut harness = harness();
+    {
+        let ui = &mut harness.state_mut().view.ui;
+        ui.manoeuvre_window = true;
+        ui.manoeuvre = ManoeuvreSettings {
+            choice: ManoeuvreChoice::RampSteer,
+            speed_kph: 70.0,
+            linear_tyres: true,
+            start_s: 0.3,
+            steer_rate_deg_s: 20.0,
+            end_s: 2.5,
+            ..ManoeuvreSettings::default()
+        };
+    }
+    harness.run();
+    harness.state_mut().commands.push(Command::SetBaseline);
+    harness.run();
+    harness.get_by_label("Run").click();
+    until_the_manoeuvre_ends(&mut harness);
+    let figure = |h: &Harness<'_, HardpointApp>| {
+        let status = &h.state().manoeuvre.status;
+        let result = status
+            .current
+            .as_ref()
+            .expect("ran")
+            .as_ref()
+            .expect("result");
+        result
+            .report
+            .ramp
+            .expect("ramp")
+            .roll_gradient
+            .expect("roll")
+    };
+    let before = figure(&harness);
+    assert!(harness.state().manoeuvre.status.baseline.is_some());
+    harness.get_by_label("roll gradient (deg/g)");
+    // The tie rod's inner end raised (bump steer): the window says the old run is stale, and
+    // with "Live" ticked it runs again on the new geometry.
+    type_into_table(&mut harness, "tierod_inner", 2, "170");
+    harness.run_steps(2);
+    assert!(harness.state().manoeuvre.status.stale);
+    harness.state_mut().view.ui.manoeuvre_live = true;
+    harness.run_steps(2);
+    until_the_manoeuvre_ends(&mut harness);
+    assert!(!harness.state().manoeuvre.status.stale);
+    let after = figure(&harness);
+    assert!((after - before).abs() > 1e-9, "{before} -> {after}");
+    harness
+        .get_all_by_label_contains("Δ")
+        .next()
+        .expect("deltas shown");
+    // Played back at 2 s the car rolls: the view's road turns by the run's roll.
+    {
+        let view = &mut harness.state_mut().view;
+        view.playback_shown = true;
+        view.playback_time = 2.0;
+    }
+    harness.run_steps(3);
+    let road_roll = harness.state().view.camera.road_roll;
+    assert!(road_roll.abs() > 0.005, "{road_roll}");
+    harness.snapshot("app_manoeuvre_window");
+}

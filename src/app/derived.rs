@@ -237,6 +237,11 @@ impl Derived {
             .map(|(_, g)| g)
     }
 
+    /// The design revision everything here was computed for.
+    pub(crate) fn revision(&self) -> u64 {
+        self.revision
+    }
+
     /// The deflected corners, if computed for the current design.
     pub(crate) fn kc_pose_cached(&self) -> Option<(AxlePosition, &[PosedCorner; 2])> {
         self.kc_pose

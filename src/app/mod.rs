@@ -19,6 +19,7 @@ use crate::ui::{RideFigures, Shown, UiState, ViewState};
 mod derived;
 pub mod drag_bench;
 mod exchange;
+mod manoeuvre_run;
 mod study_run;
 mod view_gpu;
 
@@ -96,6 +97,8 @@ pub struct HardpointApp {
     shown_title: Option<String>,
     /// The Study window's run and results.
     pub study: study_run::StudyRunner,
+    /// The Manoeuvre window's run and results.
+    pub manoeuvre: manoeuvre_run::ManoeuvreRunner,
     /// A study result point's design and analysis, overlaid on the plots (baseline style).
     study_preview: Option<(Design, Derived)>,
     /// `bench-drag`: the scripted drag in progress.
@@ -183,6 +186,12 @@ struct Flags {
     frame_stats: Option<crate::ui::FrameStats>,
 }
 
+/// The background runs' statuses the UI is shown.
+struct Runs<'a> {
+    study: &'a crate::ui::study_ui::StudyStatus,
+    manoeuvre: &'a crate::ui::manoeuvre_ui::ManoeuvreStatus,
+}
+
 /// The words the UI is shown: the status line and the baseline's name.
 struct Words<'a> {
     status: &'a str,
@@ -195,7 +204,7 @@ fn shown<'a>(
     design: &'a Design,
     derived: &'a Derived,
     baseline: Option<&'a (Design, Derived)>,
-    study: &'a crate::ui::study_ui::StudyStatus,
+    runs: Runs<'a>,
     words: Words<'a>,
     flags: Flags,
     presets: &'a Presets,
@@ -221,7 +230,8 @@ fn shown<'a>(
         baseline_handling: baseline.and_then(|(_, b)| b.handling_cached()?.as_ref().ok()),
         kc: derived.kc_cached(),
         gradients: derived.gradients_cached(),
-        study: Some(study),
+        study: Some(runs.study),
+        manoeuvre: Some(runs.manoeuvre),
         kc_pose: derived.kc_pose_cached().filter(|_| show_kc_pose),
         baseline_kc: baseline.and_then(|(_, b)| b.kc_cached()?.as_ref().ok()),
         status,
@@ -296,6 +306,7 @@ impl HardpointApp {
             presets: Presets::new(),
             shown_title: None,
             study: study_run::StudyRunner::default(),
+            manoeuvre: manoeuvre_run::ManoeuvreRunner::default(),
             study_preview: None,
         };
         app.refresh();
@@ -688,6 +699,15 @@ impl HardpointApp {
                 self.study.start(&self.view.study, &self.design, run, ctx);
             }
             Command::StudyCancel => self.study.cancel(),
+            Command::ManoeuvreRun => self.manoeuvre.start(
+                &self.design,
+                self.path.as_deref(),
+                self.baseline.as_ref().map(|(d, _)| d),
+                self.view.ui.manoeuvre,
+                self.derived.revision(),
+                ctx,
+            ),
+            Command::ManoeuvreCancel => self.manoeuvre.cancel(),
             Command::StudyPreview(point) => self.preview_study_point(point),
             Command::StudyApply(point) => match self.study.design_of(point, &self.design) {
                 Ok(design) => {
@@ -795,7 +815,10 @@ impl HardpointApp {
             &self.design,
             &self.derived,
             self.study_preview.as_ref().or(self.baseline.as_ref()),
-            &self.study.status,
+            Runs {
+                study: &self.study.status,
+                manoeuvre: &self.manoeuvre.status,
+            },
             Words {
                 status: &self.status,
                 baseline_name: &self.baseline_name,
@@ -1022,11 +1045,26 @@ impl eframe::App for HardpointApp {
         // The view state is the UI's own; the rest it only reads.
         let flags = self.flags();
         self.study.poll();
+        self.manoeuvre.poll(self.derived.revision());
+        if self.view.ui.manoeuvre_window
+            && self.view.ui.manoeuvre_live
+            && self
+                .manoeuvre
+                .wants_live_run(self.derived.revision(), &self.view.ui.manoeuvre)
+        {
+            self.commands.push(Command::ManoeuvreRun);
+        }
+        if self.manoeuvre.status.progress.is_some() {
+            ctx.request_repaint_after(std::time::Duration::from_millis(50));
+        }
         let shown = shown(
             &self.design,
             &self.derived,
             self.study_preview.as_ref().or(self.baseline.as_ref()),
-            &self.study.status,
+            Runs {
+                study: &self.study.status,
+                manoeuvre: &self.manoeuvre.status,
+            },
             Words {
                 status: &self.status,
                 baseline_name: &self.baseline_name,

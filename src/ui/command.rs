@@ -99,6 +99,10 @@ pub enum Command {
     StudyApply(usize),
     StudyOpenDialog,
     StudySaveDialog,
+    /// Run the Manoeuvre window's manoeuvre in the background (and the baseline's beside it);
+    /// cancel it.
+    ManoeuvreRun,
+    ManoeuvreCancel,
     SetBaseline,
     ClearBaseline,
     /// After New or Open: keep comparing with the baseline set aside (true) or clear it.

@@ -152,6 +152,7 @@ pub(crate) fn menu_ui(
             ui.checkbox(&mut view.ui.kc_window, "K&C rig");
             ui.checkbox(&mut view.ui.gradient_window, "Gradients");
             ui.checkbox(&mut view.ui.study_window, "Study");
+            ui.checkbox(&mut view.ui.manoeuvre_window, "Manoeuvre");
         });
         ui.separator();
         let before = view.ui.motion;

@@ -10,6 +10,7 @@ pub mod command;
 pub mod gradients_ui;
 pub mod handling_ui;
 pub mod kc_ui;
+pub mod manoeuvre_ui;
 pub mod menu_ui;
 pub mod plot_axes;
 pub mod plots_ui;
@@ -51,6 +52,8 @@ pub struct Shown<'a> {
         Option<&'a Result<crate::gradients::PointGradients, crate::gradients::GradientError>>,
     /// The Study window's run: progress and results.
     pub study: Option<&'a study_ui::StudyStatus>,
+    /// The Manoeuvre window's run: progress and results.
+    pub manoeuvre: Option<&'a manoeuvre_ui::ManoeuvreStatus>,
     /// The table's axle deflected on the rig, when the K&C window asks for it.
     pub kc_pose: Option<(AxlePosition, &'a [PosedCorner; 2])>,
     /// The last file operation's outcome.
@@ -128,6 +131,7 @@ pub(crate) fn main_ui(
     kc_ui::kc_ui(ui.ctx(), view, shown, commands);
     gradients_ui::gradients_ui(ui.ctx(), view, shown);
     study_ui::study_ui(ui.ctx(), view, shown, commands);
+    manoeuvre_ui::manoeuvre_ui(ui.ctx(), view, shown, commands);
     discard_prompt_ui(ui.ctx(), shown, commands);
     keep_baseline_prompt_ui(ui.ctx(), shown, commands);
 }

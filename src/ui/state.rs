@@ -88,6 +88,124 @@ impl AxleChoice {
     }
 }
 
+/// The manoeuvre the Manoeuvre window runs, persisted.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ManoeuvreChoice {
+    #[default]
+    RampSteer,
+    StepSteer,
+    Sine,
+    SineSweep,
+}
+
+impl ManoeuvreChoice {
+    pub const ALL: [ManoeuvreChoice; 4] = [
+        ManoeuvreChoice::RampSteer,
+        ManoeuvreChoice::StepSteer,
+        ManoeuvreChoice::Sine,
+        ManoeuvreChoice::SineSweep,
+    ];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            ManoeuvreChoice::RampSteer => "ramp steer (ISO 4138)",
+            ManoeuvreChoice::StepSteer => "step steer (ISO 7401)",
+            ManoeuvreChoice::Sine => "sine",
+            ManoeuvreChoice::SineSweep => "sine sweep",
+        }
+    }
+}
+
+/// The Manoeuvre window's settings (edge units: km/h, s, deg, Hz), persisted leniently.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ManoeuvreSettings {
+    pub choice: ManoeuvreChoice,
+    pub speed_kph: f64,
+    pub linear_tyres: bool,
+    pub start_s: f64,
+    pub steer_rate_deg_s: f64,
+    pub end_s: f64,
+    pub steer_deg: f64,
+    pub hold_s: f64,
+    pub frequency_hz: f64,
+    pub cycles: f64,
+    pub freq_from_hz: f64,
+    pub freq_to_hz: f64,
+    pub sweep_s: f64,
+}
+
+impl Default for ManoeuvreSettings {
+    /// The CLI's defaults at 70 km/h (the ramp ISO 4138's: from 4 s at 10°/s to 13 s).
+    fn default() -> Self {
+        ManoeuvreSettings {
+            choice: ManoeuvreChoice::RampSteer,
+            speed_kph: 70.0,
+            linear_tyres: true,
+            start_s: 1.0,
+            steer_rate_deg_s: 10.0,
+            end_s: 13.0,
+            steer_deg: 20.0,
+            hold_s: 4.0,
+            frequency_hz: 0.5,
+            cycles: 5.0,
+            freq_from_hz: 0.1,
+            freq_to_hz: 1.5,
+            sweep_s: 30.0,
+        }
+    }
+}
+
+impl ManoeuvreSettings {
+    /// The manoeuvre, each setting clamped to what `simulate` accepts.
+    pub fn manoeuvre(&self) -> crate::vehicle::Manoeuvre {
+        use crate::units::deg_to_rad;
+        use crate::vehicle::Manoeuvre;
+        let finite =
+            |v: f64, lo: f64, hi: f64, or: f64| if v.is_finite() { v.clamp(lo, hi) } else { or };
+        let start = finite(self.start_s, 0.0, 60.0, 1.0);
+        let steer = deg_to_rad(finite(self.steer_deg, -720.0, 720.0, 20.0));
+        match self.choice {
+            ManoeuvreChoice::RampSteer => Manoeuvre::RampSteer {
+                start,
+                rate: deg_to_rad(finite(self.steer_rate_deg_s, -1000.0, 1000.0, 10.0)),
+                end: finite(self.end_s, start + 0.5, 120.0, 13.0),
+            },
+            ManoeuvreChoice::StepSteer => Manoeuvre::StepSteer {
+                start,
+                steer,
+                hold: finite(self.hold_s, 1.0, 60.0, 4.0),
+            },
+            ManoeuvreChoice::Sine => Manoeuvre::Sine {
+                start,
+                frequency: finite(self.frequency_hz, 0.05, 5.0, 0.5),
+                cycles: finite(self.cycles, 3.0, 50.0, 5.0),
+                steer,
+            },
+            ManoeuvreChoice::SineSweep => {
+                let from = finite(self.freq_from_hz, 0.05, 4.0, 0.1);
+                Manoeuvre::SineSweep {
+                    start,
+                    from,
+                    to: finite(self.freq_to_hz, from + 0.1, 5.0, 1.5),
+                    sweep: finite(self.sweep_s, 10.0, 120.0, 30.0),
+                    steer,
+                }
+            }
+        }
+    }
+
+    /// The speed held (m/s), clamped to 1–300 km/h.
+    pub fn speed(&self) -> f64 {
+        let v = if self.speed_kph.is_finite() {
+            self.speed_kph.clamp(1.0, 300.0)
+        } else {
+            70.0
+        };
+        crate::units::kph_to_mps(v)
+    }
+}
+
 /// What the 3D view shows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum AxlesShown {
@@ -161,6 +279,12 @@ pub struct UiState {
     pub gradient_arrow_scale: f64,
     /// The Study window is open.
     pub study_window: bool,
+    /// The Manoeuvre window is open, its settings, whether a short manoeuvre re-runs as the
+    /// design changes ("Live"), and the plot it shows.
+    pub manoeuvre_window: bool,
+    pub manoeuvre: ManoeuvreSettings,
+    pub manoeuvre_live: bool,
+    pub manoeuvre_plot: usize,
     /// The ride preset chosen (index into the shipped ones).
     pub ride_preset: usize,
     /// Sweep ranges: bump ± mm, roll ± deg, rack ± mm.
@@ -213,6 +337,10 @@ impl Default for UiState {
             gradient_metric: MetricId::BumpSteer,
             gradient_arrow_scale: 0.0,
             study_window: false,
+            manoeuvre_window: false,
+            manoeuvre: ManoeuvreSettings::default(),
+            manoeuvre_live: false,
+            manoeuvre_plot: 0,
             ride_preset: 0,
             bump_range_mm: 80.0,
             roll_range_deg: 3.0,
@@ -379,6 +507,10 @@ pub struct ViewState {
     /// The set-up targets typed under the table (deg): static toe, static camber.
     /// The set-up section's targets: toe, camber (deg), ride height (mm).
     pub setup_targets: (f64, f64, f64),
+    /// The Manoeuvre window's time slider (s), and whether the 3D view plays the run back at
+    /// it (the car posed as the simulation moved it).
+    pub playback_time: f64,
+    pub playback_shown: bool,
 }
 
 impl ViewState {
@@ -393,6 +525,8 @@ impl ViewState {
             view_request: None,
             flight: None,
             view_rect: None,
+            playback_time: 0.0,
+            playback_shown: false,
             study: super::study_ui::StudyDraft::default(),
             setup_targets: (0.0, -1.0, 0.0),
         }

@@ -27,6 +27,34 @@ pub trait ViewPainter {
     -> egui::TextureId;
 }
 
+/// The axles as the Manoeuvre window's run moved them at its time slider, when it plays the run
+/// back in the view.
+fn playback_axles<'a>(
+    view: &ViewState,
+    shown: &Shown<'a>,
+    positions: &[AxlePosition],
+) -> Option<Vec<PosedAxle<'a>>> {
+    if !view.playback_shown {
+        return None;
+    }
+    let result = shown.manoeuvre?.current.as_ref()?.as_ref().ok()?;
+    let playback = &result.playback;
+    let at = playback.index_at(view.playback_time);
+    let posed: Vec<PosedAxle<'a>> = playback
+        .axles
+        .iter()
+        .filter(|(model, _)| positions.contains(&model.position()))
+        .filter_map(|(model, steps)| {
+            steps.get(at).map(|step| PosedAxle {
+                model,
+                step: *step,
+                deflected: None,
+            })
+        })
+        .collect();
+    (!posed.is_empty()).then_some(posed)
+}
+
 /// The axles shown, each posed: the current solution, or where an axle cannot be solved,
 /// nothing for it (the status line says why; the table keeps the edit).
 pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
@@ -35,20 +63,23 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
         AxlesShown::Rear => &[AxlePosition::Rear],
         AxlesShown::Both => &[AxlePosition::Front, AxlePosition::Rear],
     };
-    let posed: Vec<PosedAxle<'_>> = positions
-        .iter()
-        .filter_map(|p| shown.analysis.axle(*p))
-        .filter_map(|a| {
-            a.pose.as_ref().ok().map(|step| PosedAxle {
-                model: &a.model,
-                step: *step,
-                deflected: shown
-                    .kc_pose
-                    .filter(|(position, _)| *position == a.model.position())
-                    .map(|(_, corners)| corners),
+    let posed: Vec<PosedAxle<'_>> = match playback_axles(view, shown, positions) {
+        Some(played) => played,
+        None => positions
+            .iter()
+            .filter_map(|p| shown.analysis.axle(*p))
+            .filter_map(|a| {
+                a.pose.as_ref().ok().map(|step| PosedAxle {
+                    model: &a.model,
+                    step: *step,
+                    deflected: shown
+                        .kc_pose
+                        .filter(|(position, _)| *position == a.model.position())
+                        .map(|(_, corners)| corners),
+                })
             })
-        })
-        .collect();
+            .collect(),
+    };
     Scene::build(
         &posed,
         &SceneOptions {
@@ -221,7 +252,9 @@ pub(crate) fn viewport_ui(
     // the body leans; other poses keep the body's ground (an exaggerated lateral deflection's
     // tilt of the drawn patches is not a road).
     let kc_roll = shown.kc_pose.is_some() && view.ui.kc_test == super::state::KcTestChoice::Roll;
-    let rolled = if shown.kc_pose.is_some() {
+    let rolled = if view.playback_shown {
+        true
+    } else if shown.kc_pose.is_some() {
         kc_roll
     } else {
         view.ui.motion.motion() == crate::kinematics::Motion::Roll

@@ -213,7 +213,8 @@ impl CornerTable {
             along_s[i] = Some(walk(&from, target)?);
         }
         for i in 0..s.count {
-            let base = along_s[i].expect("every travel node solved");
+            // Every travel node was solved above (walked from its neighbour or the design).
+            let base = along_s[i].unwrap_or(design);
             let mut state = base;
             for j in 0..r.count {
                 let target = CornerInput {
@@ -287,7 +288,7 @@ impl CornerTable {
     /// axis, the turn rates and the mechanisms this corner has to first order; the rest zero.
     pub fn sample_for_motion(&self, s: f64, r: f64) -> [Sample; QUANTITIES] {
         let mut out = [Sample::default(); QUANTITIES];
-        let mut wanted: u32 = (1 << WHEEL_CENTRE) * 0b111 | (1 << SPIN_AXIS) * 0b111;
+        let mut wanted: u32 = ((1 << WHEEL_CENTRE) * 0b111) | ((1 << SPIN_AXIS) * 0b111);
         wanted |= (1 << TURN_PER_TRAVEL) | (1 << TURN_PER_RACK);
         for (has, k) in [
             (self.has_spring, SPRING_LENGTH),

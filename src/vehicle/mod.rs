@@ -9,6 +9,7 @@ pub mod corner_table;
 pub mod dynamics;
 pub mod hermite;
 pub mod model;
+pub mod playback;
 pub mod report;
 pub mod response;
 pub mod run;

@@ -239,24 +239,27 @@ impl VehicleModel {
             count: 2,
         };
         let tables = |axle: &AxleModel, rack: Axis| -> Result<[CornerTable; 2], ModelError> {
-            let mut last = None;
-            for reach in TRAVEL_RANGES {
+            let build = |reach: f64| {
                 let n = (reach / TRAVEL_STEP).round() as usize;
                 let s = Axis {
                     start: -(n as f64) * TRAVEL_STEP,
                     step: TRAVEL_STEP,
                     count: 2 * n + 1,
                 };
-                let built = CornerTable::build(axle, Side::Left, s, rack)
-                    .and_then(|l| Ok([l, CornerTable::build(axle, Side::Right, s, rack)?]));
-                match built {
-                    Ok(t) => return Ok(t),
-                    Err(e) => last = Some(e),
+                CornerTable::build(axle, Side::Left, s, rack)
+                    .and_then(|l| Ok([l, CornerTable::build(axle, Side::Right, s, rack)?]))
+            };
+            // The widest range the linkage reaches; the narrowest's error where none does.
+            let mut outcome = build(TRAVEL_RANGES[0]);
+            for reach in &TRAVEL_RANGES[1..] {
+                if outcome.is_ok() {
+                    break;
                 }
+                outcome = build(*reach);
             }
-            Err(ModelError::Table {
+            outcome.map_err(|source| ModelError::Table {
                 axle: axle.position().name(),
-                source: last.expect("a range was tried"),
+                source,
             })
         };
         let [fl, fr] = tables(&front, rack_axis)?;
@@ -270,93 +273,31 @@ impl VehicleModel {
             rear_axle.drive,
             vehicle.front_drive_fraction,
         );
-        let mut corners = Vec::with_capacity(4);
-        let mut bars = [None, None];
-        let mut heave = [None, None];
-        for (k, (position, axle, pair)) in [
-            (AxlePosition::Front, front_axle, [fl, fr]),
-            (AxlePosition::Rear, rear_axle, [rl, rr]),
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            let elastics = elastics_of(axle, position)?;
-            let static_load = (0.5 * mass.mass * shares[k] + elastics.unsprung_mass) * G;
-            let offsets = compliance_offsets(design, axle, position)?;
-            let tyre = tyre_law(options, k, &handling, position, static_load)?;
-            let (vertical_stiffness, vertical_damping) = match &tyre {
-                TyreLaw::Pac2002(p) => (p.vertical_stiffness, p.vertical_damping),
-                TyreLaw::Linear(_) => (elastics.tyre_rate.unwrap_or(RIGID_TYRE_RATE), 0.0),
-            };
-            let radius = axle.wheel.tyre_loaded_radius;
-            let spin_inertia = axle
-                .wheel
-                .spin_inertia
-                .unwrap_or_else(|| default_spin_inertia(elastics.unsprung_mass, radius));
-            bars[k] = elastics.arb.map(|arb| BarLaw {
-                rate: arb.bar.torsional_rate(),
-                share: if arb.linkage.is_some() {
-                    1.0
-                } else {
-                    0.0 // set from the table below
-                },
-                given_angle_per_travel: arb.linkage.map(|g| g.motion_ratio / g.lever_arm),
-            });
-            for (table, side) in pair.into_iter().zip([Side::Left, Side::Right]) {
-                let design_point = table.sample(0.0, 0.0);
-                let centre = corner_table::vector(&design_point, corner_table::WHEEL_CENTRE)[0];
-                let spin =
-                    corner_table::vector(&design_point, corner_table::SPIN_AXIS)[0].normalize();
-                corners.push(Corner {
-                    axle: position,
-                    side,
-                    unsprung_mass: elastics.unsprung_mass,
-                    spin_inertia,
-                    spring: SpringLaw::None,
-                    damper: elastics.damper.map(|d| DamperLaw {
-                        bump: d.bump.unwrap_or(d.rate),
-                        rebound: d.rebound.unwrap_or(d.rate),
-                    }),
-                    tyre: tyre.clone(),
-                    vertical_stiffness,
-                    vertical_damping,
-                    static_load,
-                    design_radial_length: radial_length(centre, spin),
-                    drive_share: 0.5
-                        * if k == 0 {
-                            drive_fraction
-                        } else {
-                            1.0 - drive_fraction
-                        },
-                    compliance: offsets,
-                    table,
-                });
+        let axle_of_k = |k: usize, position, axle, pair| {
+            AxleParts {
+                design,
+                options,
+                handling: &handling,
+                position,
+                axle,
+                sprung_share: 0.5 * mass.mass * shares[k],
+                drive_share: 0.5
+                    * if k == 0 {
+                        drive_fraction
+                    } else {
+                        1.0 - drive_fraction
+                    },
+                tables: pair,
             }
-            if let (Some(bar), Some(arb)) = (bars[k].as_mut(), elastics.arb)
-                && arb.linkage.is_none()
-            {
-                if !corners[2 * k].table.has_bar {
-                    return Err(ModelError::Missing {
-                        key: "arb_link_lower, arb_link_upper, arb_pivot (or the bar's lever_arm_mm and motion_ratio)",
-                        what: "the anti-roll bar's linkage",
-                    });
-                }
-                bar.share = match axle.actuation.bar_kind {
-                    crate::kinematics::BarKind::T => 0.5,
-                    crate::kinematics::BarKind::U => 1.0,
-                };
-            }
-            if let Some(rate) = elastics.heave_rate {
-                let ends = [&corners[2 * k], &corners[2 * k + 1]].map(|c| {
-                    corner_table::vector(&c.table.sample(0.0, 0.0), corner_table::HEAVE_END)[0]
-                });
-                heave[k] = Some(HeaveLaw {
-                    rate,
-                    free_length: (ends[0] - ends[1]).length(),
-                });
-            }
-        }
-        let corners: [Corner; 4] = corners.try_into().expect("four corners");
+            .build()
+        };
+        let ([fl, fr], front_bar, front_heave) =
+            axle_of_k(0, AxlePosition::Front, front_axle, [fl, fr])?;
+        let ([rl, rr], rear_bar, rear_heave) =
+            axle_of_k(1, AxlePosition::Rear, rear_axle, [rl, rr])?;
+        let corners = [fl, fr, rl, rr];
+        let bars = [front_bar, rear_bar];
+        let heave = [front_heave, rear_heave];
         let cg = DVec3::new(mass.cg_x, 0.0, vehicle.cg_height);
         let unsprung_yaw: f64 = corners
             .iter()
@@ -463,6 +404,98 @@ impl VehicleModel {
                 ));
             }
         })
+    }
+}
+
+/// An axle's two corners (left, right), its bar and its heave spring.
+type BuiltAxle = ([Corner; 2], Option<BarLaw>, Option<HeaveLaw>);
+
+/// What one axle's corners are built from.
+struct AxleParts<'a> {
+    design: &'a Design,
+    options: &'a ModelOptions,
+    handling: &'a crate::kinematics::HandlingSetup,
+    position: AxlePosition,
+    axle: &'a AxleDesign,
+    /// Each wheel's share of the sprung weight (kg) and of the drive torque.
+    sprung_share: f64,
+    drive_share: f64,
+    tables: [CornerTable; 2],
+}
+
+impl AxleParts<'_> {
+    /// The axle's two corners (springs still to be set), its bar and its heave spring.
+    fn build(self) -> Result<BuiltAxle, ModelError> {
+        let (axle, position) = (self.axle, self.position);
+        let elastics = elastics_of(axle, position)?;
+        let static_load = (self.sprung_share + elastics.unsprung_mass) * G;
+        let compliance = compliance_offsets(self.design, axle, position)?;
+        let k = usize::from(position == AxlePosition::Rear);
+        let tyre = tyre_law(self.options, k, self.handling, position, static_load)?;
+        let (vertical_stiffness, vertical_damping) = match &tyre {
+            TyreLaw::Pac2002(p) => (p.vertical_stiffness, p.vertical_damping),
+            TyreLaw::Linear(_) => (elastics.tyre_rate.unwrap_or(RIGID_TYRE_RATE), 0.0),
+        };
+        let spin_inertia = axle.wheel.spin_inertia.unwrap_or_else(|| {
+            default_spin_inertia(elastics.unsprung_mass, axle.wheel.tyre_loaded_radius)
+        });
+        let [left, right] = self.tables;
+        let has_bar = left.has_bar;
+        let corner = |table: CornerTable, side| {
+            let design_point = table.sample(0.0, 0.0);
+            let centre = corner_table::vector(&design_point, corner_table::WHEEL_CENTRE)[0];
+            let spin = corner_table::vector(&design_point, corner_table::SPIN_AXIS)[0].normalize();
+            Corner {
+                axle: position,
+                side,
+                unsprung_mass: elastics.unsprung_mass,
+                spin_inertia,
+                spring: SpringLaw::None,
+                damper: elastics.damper.map(|d| DamperLaw {
+                    bump: d.bump.unwrap_or(d.rate),
+                    rebound: d.rebound.unwrap_or(d.rate),
+                }),
+                tyre: tyre.clone(),
+                vertical_stiffness,
+                vertical_damping,
+                static_load,
+                design_radial_length: radial_length(centre, spin),
+                drive_share: self.drive_share,
+                compliance,
+                table,
+            }
+        };
+        let corners = [corner(left, Side::Left), corner(right, Side::Right)];
+        let bar = match elastics.arb {
+            None => None,
+            Some(arb) => Some(BarLaw {
+                rate: arb.bar.torsional_rate(),
+                share: match (arb.linkage, axle.actuation.bar_kind) {
+                    (Some(_), _) | (None, crate::kinematics::BarKind::U) => 1.0,
+                    (None, crate::kinematics::BarKind::T) => 0.5,
+                },
+                given_angle_per_travel: match arb.linkage {
+                    Some(given) => Some(given.motion_ratio / given.lever_arm),
+                    None if has_bar => None,
+                    None => {
+                        return Err(ModelError::Missing {
+                            key: "arb_link_lower, arb_link_upper, arb_pivot (or the bar's lever_arm_mm and motion_ratio)",
+                            what: "the anti-roll bar's linkage",
+                        });
+                    }
+                },
+            }),
+        };
+        let heave = elastics.heave_rate.map(|rate| {
+            let ends = corners.each_ref().map(|c| {
+                corner_table::vector(&c.table.sample(0.0, 0.0), corner_table::HEAVE_END)[0]
+            });
+            HeaveLaw {
+                rate,
+                free_length: (ends[0] - ends[1]).length(),
+            }
+        });
+        Ok((corners, bar, heave))
     }
 }
 

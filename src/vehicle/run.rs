@@ -2,7 +2,7 @@
 //! Runge–Kutta (RK4) integration from the settled state, the samples recorded, and the reasons
 //! a run stops early (docs/definitions.md "Full-vehicle simulation").
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use super::dynamics::{
     ATTITUDE, POSITION, Reading, SPIN, STATES, SpeedControl, State, Steering, TRAVEL, VELOCITY,
@@ -231,7 +231,7 @@ pub struct Run {
 pub const CORNERS: [&str; 4] = ["front left", "front right", "rear left", "rear right"];
 
 /// Roll beyond this is a roll-over (rad: 30°).
-const ROLL_OVER: f64 = 0.5236;
+const ROLL_OVER: f64 = std::f64::consts::FRAC_PI_6;
 /// A wheel off the ground this long stops the run (s).
 const LIFT_LIMIT: f64 = 0.5;
 
@@ -324,6 +324,18 @@ impl VehicleModel {
         options: &RunOptions,
         cancel: Option<&AtomicBool>,
     ) -> Run {
+        self.run_watched(start, manoeuvre, options, cancel, None)
+    }
+
+    /// [`VehicleModel::run_from`], writing the share done (per mille) into `progress` as it goes.
+    pub fn run_watched(
+        &self,
+        start: State,
+        manoeuvre: &Manoeuvre,
+        options: &RunOptions,
+        cancel: Option<&AtomicBool>,
+        progress: Option<&AtomicUsize>,
+    ) -> Run {
         let control = self.control(options);
         let h = options.step;
         let steps = (manoeuvre.duration() / h).round() as usize;
@@ -351,6 +363,9 @@ impl VehicleModel {
                     samples,
                     stopped: Some((t, reason)),
                 };
+            }
+            if let Some(p) = progress.filter(|_| k % 256 == 0) {
+                p.store(k * 1000 / steps.max(1), Ordering::Relaxed);
             }
             if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                 return Run {
