@@ -12,6 +12,7 @@ use crate::handling::{HandlingFigure, HandlingReport};
 use crate::kinematics::AxlePosition;
 use crate::ride::{AxleRideFigure, RideFigure, RideReport};
 use crate::units::Unit;
+use crate::vehicle::{SimulationFigure, SimulationReport};
 
 /// A figure of a design's reports.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -24,6 +25,9 @@ pub enum Figure {
     Handling(HandlingFigure),
     /// `kc.front.KEY`, `kc.rear.KEY`: an axle's K&C gradient (the compliant value).
     Kc(AxlePosition, KcFigure),
+    /// `simulation.KEY` (`simulation.at_0_5_hz.KEY`, …): a full-vehicle manoeuvre's, the one
+    /// the study's `[simulation]` table (or the app's Manoeuvre window) sets.
+    Simulation(SimulationFigure),
 }
 
 /// The reports a figure is read from, each computed once where it is first asked for (or why
@@ -33,6 +37,7 @@ pub struct Reports<'a> {
     pub handling: &'a Result<HandlingReport, String>,
     /// Each axle's K&C summary (front, rear).
     pub kc: [&'a Result<Vec<KcGradient>, String>; 2],
+    pub simulation: &'a Result<SimulationReport, String>,
 }
 
 impl Figure {
@@ -49,6 +54,14 @@ impl Figure {
         out
     }
 
+    /// Every simulation figure, in report order (what a study with a `[simulation]` reads).
+    pub fn simulation() -> Vec<Figure> {
+        SimulationFigure::ALL
+            .iter()
+            .map(|f| Figure::Simulation(*f))
+            .collect()
+    }
+
     /// The dotted path (`ride.front.ride_frequency_hz`).
     pub fn path(self) -> String {
         match self {
@@ -56,6 +69,7 @@ impl Figure {
             Figure::RideAxle(a, f) => format!("ride.{}.{}", a.name(), f.key()),
             Figure::Handling(f) => format!("handling.{}", f.key()),
             Figure::Kc(a, f) => format!("kc.{}.{}", a.name(), f.key()),
+            Figure::Simulation(f) => format!("simulation.{}", f.key()),
         }
     }
 
@@ -66,6 +80,7 @@ impl Figure {
             Figure::RideAxle(_, f) => f.unit(),
             Figure::Handling(f) => f.unit(),
             Figure::Kc(_, f) => f.unit(),
+            Figure::Simulation(f) => f.unit(),
         }
     }
 
@@ -76,6 +91,7 @@ impl Figure {
             Figure::RideAxle(a, f) => format!("{} {}", a.name(), f.label()),
             Figure::Handling(f) => f.label().to_owned(),
             Figure::Kc(a, f) => format!("{} {}", a.name(), f.label()),
+            Figure::Simulation(f) => f.label().to_owned(),
         }
     }
 
@@ -137,7 +153,17 @@ impl Figure {
                         )
                     })
             }
-            _ => Err(format!("`{path}` is not a ride., handling. or kc. figure")),
+            "simulation" => SimulationFigure::from_key(rest)
+                .map(Figure::Simulation)
+                .ok_or_else(|| {
+                    format!(
+                        "no `{rest}` here; there are {}",
+                        listing(&mut SimulationFigure::ALL.iter().map(|f| f.key()))
+                    )
+                }),
+            _ => Err(format!(
+                "`{path}` is not a ride., handling., kc. or simulation. figure"
+            )),
         }
     }
 
@@ -147,6 +173,7 @@ impl Figure {
             Figure::Ride(_) | Figure::RideAxle(..) => Source::Ride,
             Figure::Handling(_) => Source::Handling,
             Figure::Kc(a, _) => Source::Kc(a),
+            Figure::Simulation(_) => Source::Simulation,
         }
     }
 
@@ -176,6 +203,14 @@ impl Figure {
                     .and_then(|g| g.compliant)
                     .ok_or_else(|| "infinite for this design".to_owned())
             }
+            Figure::Simulation(f) => {
+                let report = reports.simulation.as_ref()?;
+                if let Some((time, reason)) = &report.stopped {
+                    return Err(format!("the run stopped at {time:.2} s: {reason}"));
+                }
+                f.value(report)
+                    .ok_or_else(|| "not a figure of this manoeuvre".to_owned())
+            }
         }
     }
 }
@@ -186,6 +221,7 @@ pub enum Source {
     Ride,
     Handling,
     Kc(AxlePosition),
+    Simulation,
 }
 
 impl std::fmt::Display for Figure {

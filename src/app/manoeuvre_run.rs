@@ -33,6 +33,49 @@ pub struct ManoeuvreRunner {
     ran: Option<(u64, ManoeuvreSettings)>,
 }
 
+/// The model options for `settings` on `design` (its tyre files read beside `path`).
+///
+/// # Errors
+/// An unsaved design asked for its tyre files, or a tyre file that cannot be read.
+fn model_options(
+    design: &Design,
+    path: Option<&Path>,
+    settings: &ManoeuvreSettings,
+) -> Result<ModelOptions, String> {
+    let mut options = ModelOptions {
+        linear_tyres: settings.linear_tyres,
+        max_steer: settings.manoeuvre().max_steer(),
+        ..ModelOptions::default()
+    };
+    if !settings.linear_tyres {
+        let path = path.ok_or(
+            "the design is not saved: save it beside its tyre files (tyre_file), or tick linear tyres",
+        )?;
+        options.axle_tyres =
+            crate::io::simulation::design_tyres(design, path).map_err(|e| e.to_string())?;
+    }
+    Ok(options)
+}
+
+/// The Manoeuvre window's manoeuvre as a study's `[simulation]`: what the Study window's
+/// `simulation.*` objectives read.
+///
+/// # Errors
+/// As the window's own run would fail to start.
+pub fn spec_of(
+    design: &Design,
+    path: Option<&Path>,
+    settings: &ManoeuvreSettings,
+) -> Result<crate::vehicle::SimulationSpec, String> {
+    Ok(crate::vehicle::SimulationSpec {
+        manoeuvre: settings.manoeuvre(),
+        speed: settings.speed(),
+        step: 1e-3,
+        options: model_options(design, path, settings)?,
+        tyres_file: None,
+    })
+}
+
 /// Runs `settings` on `design` (tyre files read beside `path`), or why it cannot.
 fn simulate(
     design: &Design,
@@ -42,19 +85,10 @@ fn simulate(
     progress: Option<&AtomicUsize>,
 ) -> Result<ManoeuvreResult, String> {
     let manoeuvre = settings.manoeuvre();
-    let mut options = ModelOptions {
-        linear_tyres: settings.linear_tyres,
-        max_steer: manoeuvre.max_steer(),
-        ..ModelOptions::default()
-    };
+    let options = model_options(design, path, settings)?;
     let tyres = if settings.linear_tyres {
         "linear tyres".to_owned()
     } else {
-        let path = path.ok_or(
-            "the design is not saved: save it beside its tyre files (tyre_file), or tick linear tyres",
-        )?;
-        options.axle_tyres =
-            crate::io::simulation::design_tyres(design, path).map_err(|e| e.to_string())?;
         "the design's PAC2002 tyres".to_owned()
     };
     let model = VehicleModel::from_design(design, &options).map_err(|e| e.to_string())?;

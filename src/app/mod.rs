@@ -696,7 +696,14 @@ impl HardpointApp {
             }
             Command::StudyRun(run) => {
                 self.study_preview = None;
-                self.study.start(&self.view.study, &self.design, run, ctx);
+                let simulation = manoeuvre_run::spec_of(
+                    &self.design,
+                    self.path.as_deref(),
+                    &self.view.ui.manoeuvre,
+                )
+                .ok();
+                self.study
+                    .start(&self.view.study, (&self.design, simulation), run, ctx);
             }
             Command::StudyCancel => self.study.cancel(),
             Command::ManoeuvreRun => self.manoeuvre.start(
@@ -768,7 +775,10 @@ impl HardpointApp {
 
     /// Writes the Study window's study, naming the design file (or the built-in default).
     pub fn save_study(&mut self, path: &Path) {
-        let study = match study_run::study_of(&self.view.study, &self.design) {
+        let simulation =
+            manoeuvre_run::spec_of(&self.design, self.path.as_deref(), &self.view.ui.manoeuvre)
+                .ok();
+        let study = match study_run::study_of(&self.view.study, &self.design, simulation) {
             Ok(s) => s,
             Err(e) => {
                 self.status = e;

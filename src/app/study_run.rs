@@ -49,7 +49,11 @@ pub struct StudyRunner {
 /// # Errors
 /// The first variable, objective or constraint that does not resolve, or a study with no
 /// variable or objective.
-pub fn study_of(draft: &StudyDraft, design: &Design) -> Result<Study, String> {
+pub fn study_of(
+    draft: &StudyDraft,
+    design: &Design,
+    simulation: Option<crate::vehicle::SimulationSpec>,
+) -> Result<Study, String> {
     let mut variables = Vec::new();
     for (i, v) in draft.variables.iter().enumerate() {
         let target =
@@ -66,6 +70,7 @@ pub fn study_of(draft: &StudyDraft, design: &Design) -> Result<Study, String> {
             min: v.min,
             max: v.max,
             scale: None,
+            values: None,
         });
     }
     let quantity = |q: &QuantityDraft, what: &str| {
@@ -116,6 +121,7 @@ pub fn study_of(draft: &StudyDraft, design: &Design) -> Result<Study, String> {
         objectives,
         constraints,
         check: crate::study::DesignCheck(crate::io::check_design),
+        simulation,
     };
     for v in &study.variables {
         for bound in [v.min, v.max] {
@@ -124,7 +130,8 @@ pub fn study_of(draft: &StudyDraft, design: &Design) -> Result<Study, String> {
     }
     // Every quantity on the design itself, so a misnamed metric stops here, not in every sample.
     let quantities = study.quantities();
-    let mut measured = crate::study::Measured::new(&study.design, &quantities);
+    let mut measured = crate::study::Measured::new(&study.design, &quantities)
+        .with_simulation(study.simulation.as_ref());
     for q in &quantities {
         measured
             .value(q)
@@ -375,14 +382,14 @@ impl StudyRunner {
     pub fn start(
         &mut self,
         draft: &StudyDraft,
-        design: &Design,
+        (design, simulation): (&Design, Option<crate::vehicle::SimulationSpec>),
         run: StudyRun,
         wake: &egui::Context,
     ) {
         if self.status.running {
             return;
         }
-        let study = match study_of(draft, design) {
+        let study = match study_of(draft, design, simulation) {
             Ok(s) => s,
             Err(e) => {
                 self.status.message = e;

@@ -686,6 +686,8 @@ pub enum DoeMethodChoice {
     OneAtATime,
     /// Face-centred central composite: corners, face centres, centre.
     CentralComposite,
+    /// A case study: each variable's `values = [...]`, one run each, the others as designed.
+    Cases,
 }
 
 #[derive(Debug, Args)]

@@ -54,6 +54,7 @@ fn doe(study: &Study, path: &Path, a: DoeArgs) -> Result<Outcome, CliError> {
         DoeMethodChoice::FullFactorial => Method::FullFactorial,
         DoeMethodChoice::OneAtATime => Method::OneAtATime,
         DoeMethodChoice::CentralComposite => Method::CentralComposite,
+        DoeMethodChoice::Cases => Method::Cases,
     };
     let experiment = study
         .experiment(method, a.samples as usize, a.seed)

@@ -32,6 +32,11 @@ pub struct StudyText {
     /// The line of the `design` key (for an error about the file it names).
     design_line: usize,
     text: String,
+    /// The study file's folder, where `[simulation] tyres` is found (the working folder for a
+    /// text read from nowhere).
+    folder: PathBuf,
+    /// The design file, beside which its axles' `tyre_file`s are found.
+    design_file: Option<PathBuf>,
 }
 
 /// The design a study names, then the study on it.
@@ -55,10 +60,24 @@ pub fn study_design(text: &str) -> Result<StudyText, DesignError> {
             DesignSource::File(design)
         },
         text: text.to_owned(),
+        folder: PathBuf::from("."),
+        design_file: None,
     })
 }
 
 impl StudyText {
+    /// The same study, its relative paths read from `folder`.
+    pub fn in_folder(mut self, folder: &Path) -> StudyText {
+        self.folder = folder.to_owned();
+        self
+    }
+
+    /// The same study, its design's tyre files read beside `file`.
+    pub fn with_design_file(mut self, file: Option<&Path>) -> StudyText {
+        self.design_file = file.map(Path::to_owned);
+        self
+    }
+
     /// The study on `design` (the one [`StudyText::design`] names): every variable resolved
     /// against it, every objective and constraint measured on it once, so a name it does not
     /// give is an error at its line.
@@ -69,7 +88,35 @@ impl StudyText {
         let doc = parse(&self.text)?;
         let reader = Reader { text: &self.text };
         let root = doc.as_table();
-        reader.only(root, "", &["design", "variable", "objective", "constraint"])?;
+        reader.only(
+            root,
+            "",
+            &[
+                "design",
+                "variable",
+                "objective",
+                "constraint",
+                "simulation",
+            ],
+        )?;
+        let simulation = match root.get("simulation") {
+            None => None,
+            Some(Item::Table(table)) => Some(reader.simulation(
+                table,
+                &self.folder,
+                (&design, self.design_file.as_deref()),
+            )?),
+            Some(item) => {
+                return Err(DesignError {
+                    expected: Some("a [simulation] table".into()),
+                    ..reader.at(
+                        item.span().unwrap_or(0..0),
+                        Some("simulation"),
+                        "not a table",
+                    )
+                });
+            }
+        };
         let tables = |key: &str| reader.tables(root, key);
         let mut variables = Vec::new();
         for (i, (table, span)) in tables("variable")?.into_iter().enumerate() {
@@ -111,10 +158,12 @@ impl StudyText {
             objectives,
             constraints,
             check: crate::study::DesignCheck(super::check_design),
+            simulation,
         };
         // Every quantity on the design itself: a name it does not give fails here, at its line.
         let quantities = study.quantities();
-        let mut measured = crate::study::Measured::new(&study.design, &quantities);
+        let mut measured = crate::study::Measured::new(&study.design, &quantities)
+            .with_simulation(study.simulation.as_ref());
         for (q, (key, span)) in quantities
             .iter()
             .zip(objective_spans.iter().chain(&constraint_spans))
@@ -164,7 +213,9 @@ pub fn read_study(path: &Path) -> Result<Study, StudyReadError> {
 /// As [`read_study`].
 pub fn read_study_and_design_file(path: &Path) -> Result<(Study, Option<PathBuf>), StudyReadError> {
     let text = super::files::read_text(path)?;
-    let head = study_design(&text).map_err(|e| e.in_file(path))?;
+    let head = study_design(&text)
+        .map_err(|e| e.in_file(path))?
+        .in_folder(path.parent().unwrap_or(Path::new(".")));
     let (design, file) = match &head.design {
         DesignSource::Default => (super::presets::default_design()?, None),
         DesignSource::File(name) => {
@@ -180,6 +231,7 @@ pub fn read_study_and_design_file(path: &Path) -> Result<(Study, Option<PathBuf>
             (design, Some(file))
         }
     };
+    let head = head.with_design_file(file.as_deref());
     Ok((head.study(design).map_err(|e| e.in_file(path))?, file))
 }
 
@@ -403,14 +455,35 @@ impl Reader<'_> {
                 });
             }
         }
-        self.only(table, prefix, &["target", "scale", &min_key, &max_key])?;
+        self.only(
+            table,
+            prefix,
+            &["target", "scale", "values", &min_key, &max_key],
+        )?;
         let value = target.get(design).unwrap_or(0.0);
         let min = self.number(table, &min_key, prefix)?;
         let max = self.number(table, &max_key, prefix)?;
         let scale = self.pair(table, "scale", prefix)?;
-        let (lo, hi) = match (min, max, scale) {
-            (Some(lo), Some(hi), None) => (lo, hi),
-            (None, None, Some((a, b))) => {
+        let values = self.values(table, prefix)?;
+        let (lo, hi) = match (min, max, scale, &values) {
+            (None, None, None, Some(list)) => (
+                list.iter().copied().fold(f64::INFINITY, f64::min),
+                list.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            ),
+            (_, _, _, Some(_)) => {
+                return Err(DesignError {
+                    expected: Some(format!(
+                        "values = [...], or {min_key} and {max_key}, or scale"
+                    )),
+                    ..self.at(
+                        span,
+                        Some(&join(prefix, "values")),
+                        "a list of values is instead of bounds, not beside them",
+                    )
+                });
+            }
+            (Some(lo), Some(hi), None, None) => (lo, hi),
+            (None, None, Some((a, b)), None) => {
                 if value == 0.0 {
                     return Err(self.at(span, Some(&join(prefix, "scale")), &format!("{target_text} is 0 in the design, so a scale gives no range: give {min_key} and {max_key}")));
                 }
@@ -424,9 +497,11 @@ impl Reader<'_> {
                 let (x, y) = (value * a, value * b);
                 (x.min(y), x.max(y))
             }
-            (None, None, None) => {
+            (None, None, None, None) => {
                 return Err(DesignError {
-                    expected: Some(format!("{min_key} and {max_key}, or scale = [low, high]")),
+                    expected: Some(format!(
+                        "{min_key} and {max_key}, or scale = [low, high], or values = [...]"
+                    )),
                     ..self.at(span, Some(prefix), "no bounds")
                 });
             }
@@ -458,8 +533,14 @@ impl Reader<'_> {
             ));
         }
         // Each bound (the others as designed) must be a design the file reader accepts: a
-        // scale that makes a rate negative is refused here, not sampled.
-        for (bound, key) in [(lo, &min_key), (hi, &max_key)] {
+        // scale that makes a rate negative is refused here, not sampled. A case study's every
+        // value is checked so.
+        let values_key = "values".to_owned();
+        let checked_values: Vec<(f64, &String)> = match &values {
+            Some(list) => list.iter().map(|v| (*v, &values_key)).collect(),
+            None => vec![(lo, &min_key), (hi, &max_key)],
+        };
+        for (bound, key) in checked_values {
             let checked = crate::study::DesignCheck(super::check_design).at(design, &target, bound);
             if let Err(why) = checked {
                 let which = if scale.is_some() {
@@ -479,6 +560,167 @@ impl Reader<'_> {
             min: lo,
             max: hi,
             scale,
+            values,
+        })
+    }
+
+    /// `values = [a, b, ...]`: at least two different finite numbers.
+    fn values(&self, table: &Table, prefix: &str) -> Result<Option<Vec<f64>>, DesignError> {
+        let Some(item) = table.get("values") else {
+            return Ok(None);
+        };
+        let span = item.span().unwrap_or(0..0);
+        let bad = |why: &str| DesignError {
+            expected: Some("values = [a, b, ...], two or more different finite numbers".into()),
+            ..self.at(span.clone(), Some(&join(prefix, "values")), why)
+        };
+        let array = item.as_array().ok_or_else(|| bad("not a list"))?;
+        let mut out = Vec::with_capacity(array.len());
+        for v in array.iter() {
+            let x = v
+                .as_float()
+                .or_else(|| v.as_integer().map(|i| i as f64))
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| bad("not a list of finite numbers"))?;
+            out.push(x);
+        }
+        let distinct = out.iter().any(|x| *x != out[0]);
+        if out.len() < 2 || !distinct {
+            return Err(bad("needs two or more different values"));
+        }
+        if out.len() > 1000 {
+            return Err(bad("more than 1000 values"));
+        }
+        Ok(Some(out))
+    }
+
+    /// `[simulation]`: the manoeuvre `simulation.*` figures are read from, as `simulate`'s
+    /// options name them (without the dashes), and its tyres: `linear_tyres = true`, or
+    /// `tyres = "FILE.tir"` (relative to the study file), or each axle's `tyre_file`.
+    fn simulation(
+        &self,
+        table: &Table,
+        folder: &Path,
+        (design, design_file): (&Design, Option<&Path>),
+    ) -> Result<crate::vehicle::SimulationSpec, DesignError> {
+        use crate::units::{deg_to_rad, kph_to_mps};
+        use crate::vehicle::Manoeuvre;
+        let prefix = "simulation";
+        self.only(
+            table,
+            prefix,
+            &[
+                "manoeuvre",
+                "speed_kph",
+                "dt_ms",
+                "linear_tyres",
+                "tyres",
+                "start_s",
+                "steer_rate_deg_s",
+                "end_s",
+                "steer_deg",
+                "hold_s",
+                "frequency_hz",
+                "cycles",
+                "freq_from_hz",
+                "freq_to_hz",
+                "sweep_s",
+            ],
+        )?;
+        let span = table.span().unwrap_or(0..0);
+        let number = |key: &str,
+                      default: f64,
+                      range: std::ops::RangeInclusive<f64>|
+         -> Result<f64, DesignError> {
+            let v = self.number(table, key, prefix)?.unwrap_or(default);
+            if range.contains(&v) {
+                Ok(v)
+            } else {
+                let at = table.get(key).and_then(Item::span).unwrap_or(span.clone());
+                Err(self.at(
+                    at,
+                    Some(&join(prefix, key)),
+                    &format!("{v} is outside {} to {}", range.start(), range.end()),
+                ))
+            }
+        };
+        let name = self.string(table, "manoeuvre", prefix)?;
+        let default_start = if name == "ramp-steer" { 4.0 } else { 1.0 };
+        let start = number("start_s", default_start, 0.0..=600.0)?;
+        let steer = deg_to_rad(number("steer_deg", 20.0, -720.0..=720.0)?);
+        let manoeuvre = match name.as_str() {
+            "ramp-steer" => Manoeuvre::RampSteer {
+                start,
+                rate: deg_to_rad(number("steer_rate_deg_s", 10.0, -1000.0..=1000.0)?),
+                end: number("end_s", 13.0, start + 0.1..=3600.0)?,
+            },
+            "step-steer" => Manoeuvre::StepSteer {
+                start,
+                steer,
+                hold: number("hold_s", 4.0, 1.0..=600.0)?,
+            },
+            "sine" => Manoeuvre::Sine {
+                start,
+                frequency: number("frequency_hz", 0.5, 0.01..=10.0)?,
+                cycles: number("cycles", 5.0, 3.0..=1000.0)?,
+                steer,
+            },
+            "sine-sweep" => {
+                let from = number("freq_from_hz", 0.1, 0.01..=9.0)?;
+                Manoeuvre::SineSweep {
+                    start,
+                    from,
+                    to: number("freq_to_hz", 1.5, from + 0.1..=10.0)?,
+                    sweep: number("sweep_s", 30.0, 10.0..=3600.0)?,
+                    steer,
+                }
+            }
+            other => {
+                return Err(DesignError {
+                    expected: Some("ramp-steer, step-steer, sine or sine-sweep".into()),
+                    ..self.at(
+                        self.value(table, "manoeuvre").map_or(span, |v| v.1),
+                        Some("simulation.manoeuvre"),
+                        &format!("`{other}` is not a manoeuvre"),
+                    )
+                });
+            }
+        };
+        let linear_tyres = match table.get("linear_tyres") {
+            None => false,
+            Some(item) => item.as_bool().ok_or_else(|| {
+                self.at(
+                    item.span().unwrap_or(0..0),
+                    Some("simulation.linear_tyres"),
+                    "not true or false",
+                )
+            })?,
+        };
+        let mut options = crate::vehicle::ModelOptions {
+            linear_tyres,
+            ..crate::vehicle::ModelOptions::default()
+        };
+        let tyres_file = self.optional_string(table, "tyres", prefix)?;
+        if let Some(file) = &tyres_file {
+            let at = self.value(table, "tyres").map_or(span.clone(), |v| v.1);
+            let tyre = super::simulation::read_tyre(&folder.join(file))
+                .map_err(|e| self.at(at, Some("simulation.tyres"), &e.to_string()))?;
+            options.tyres = Some(tyre);
+        } else if !linear_tyres && let Some(file) = design_file {
+            options.axle_tyres = super::simulation::design_tyres(design, file).map_err(|e| {
+                self.at(
+                    span.clone(),
+                    Some("simulation"),
+                    &format!("the design's tyre file: {e}"),
+                )
+            })?;
+        }
+        Ok(crate::vehicle::SimulationSpec {
+            tyres_file,
+            manoeuvre,
+            speed: kph_to_mps(number("speed_kph", 70.0, 1.0..=300.0)?),
+            step: number("dt_ms", 1.0, 0.05..=10.0)? / 1000.0,
+            options,
         })
     }
 
@@ -702,20 +944,102 @@ fn unit_name(unit: crate::units::Unit) -> &'static str {
     }
 }
 
+/// The `[simulation]` table of a study, every setting its manoeuvre reads.
+fn write_simulation(out: &mut String, spec: &crate::vehicle::SimulationSpec) {
+    use crate::units::{mps_to_kph, rad_to_deg};
+    use crate::vehicle::Manoeuvre;
+    let (name, settings): (&str, Vec<(&str, f64)>) = match spec.manoeuvre {
+        Manoeuvre::RampSteer { start, rate, end } => (
+            "ramp-steer",
+            vec![
+                ("start_s", start),
+                ("steer_rate_deg_s", rad_to_deg(rate)),
+                ("end_s", end),
+            ],
+        ),
+        Manoeuvre::StepSteer { start, steer, hold } => (
+            "step-steer",
+            vec![
+                ("start_s", start),
+                ("steer_deg", rad_to_deg(steer)),
+                ("hold_s", hold),
+            ],
+        ),
+        Manoeuvre::Sine {
+            start,
+            frequency,
+            cycles,
+            steer,
+        } => (
+            "sine",
+            vec![
+                ("start_s", start),
+                ("frequency_hz", frequency),
+                ("cycles", cycles),
+                ("steer_deg", rad_to_deg(steer)),
+            ],
+        ),
+        Manoeuvre::SineSweep {
+            start,
+            from,
+            to,
+            sweep,
+            steer,
+        } => (
+            "sine-sweep",
+            vec![
+                ("start_s", start),
+                ("freq_from_hz", from),
+                ("freq_to_hz", to),
+                ("sweep_s", sweep),
+                ("steer_deg", rad_to_deg(steer)),
+            ],
+        ),
+        // Straight running has no figures a study reads: written as the shortest ramp.
+        Manoeuvre::Straight { duration } => (
+            "ramp-steer",
+            vec![
+                ("start_s", 0.0),
+                ("steer_rate_deg_s", 0.0),
+                ("end_s", duration),
+            ],
+        ),
+    };
+    let _ = writeln!(out, "\n[simulation]\nmanoeuvre = \"{name}\"");
+    let _ = writeln!(out, "speed_kph = {}", number(mps_to_kph(spec.speed)));
+    let _ = writeln!(out, "dt_ms = {}", number(spec.step * 1000.0));
+    for (key, value) in settings {
+        let _ = writeln!(out, "{key} = {}", number(value));
+    }
+    if spec.options.linear_tyres {
+        let _ = writeln!(out, "linear_tyres = true");
+    }
+    if let Some(file) = &spec.tyres_file {
+        let _ = writeln!(out, "tyres = {}", toml_edit::value(file.as_str()));
+    }
+}
+
 /// A study as TOML (what [`study_design`] reads back), naming its design as `design`.
 pub fn write_study(study: &Study, design: &str) -> String {
     let mut out = format!("design = {}\n", toml_edit::value(design));
+    if let Some(spec) = &study.simulation {
+        write_simulation(&mut out, spec);
+    }
     for v in &study.variables {
         let _ = writeln!(
             out,
             "\n[[variable]]\ntarget = {}",
             toml_edit::value(v.target.as_str())
         );
-        match v.scale {
-            Some((a, b)) => {
+        match (v.scale, &v.values) {
+            (_, Some(values)) => {
+                let list: Vec<String> = values.iter().map(|x| number(*x)).collect();
+                let _ = writeln!(out, "values = [{}]", list.join(", "));
+            }
+            (Some((a, b)), None) => {
                 let _ = writeln!(out, "scale = [{}, {}]", number(a), number(b));
             }
-            None => {
+            (None, None) => {
                 let suffix = v.target.unit().key_suffix();
                 let key = |b: &str| {
                     if suffix.is_empty() {

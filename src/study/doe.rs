@@ -32,6 +32,9 @@ pub enum Method {
     /// Face-centred central composite: the 2^k corners, the 2k face centres and the centre
     /// (Box & Wilson 1951, α = 1 so every point is inside the bounds).
     CentralComposite,
+    /// A case study: each listed value of each variable with `values = [...]`, one run each,
+    /// the other variables as designed (the study builds the points, [`crate::study::Study::cases`]).
+    Cases,
 }
 
 impl Method {
@@ -42,6 +45,7 @@ impl Method {
             Method::FullFactorial => "full-factorial",
             Method::OneAtATime => "one-at-a-time",
             Method::CentralComposite => "central-composite",
+            Method::Cases => "cases",
         }
     }
 }
@@ -114,6 +118,9 @@ pub fn plan(
             }
             Ok(points)
         }
+        Method::Cases => {
+            Err("a case study's points are its variables' values: run it through the study".into())
+        }
         Method::CentralComposite => {
             if let Some(e) = too_many(2f64.powi(variables as i32) + 2.0 * variables as f64 + 1.0) {
                 return Err(e);
@@ -139,6 +146,16 @@ pub fn plan(
 }
 
 /// Coded units to values: u = −1 at `min`, +1 at `max`.
+/// The coded point (−1 to 1 across each variable's bounds) of a natural one: [`to_natural`]'s
+/// inverse.
+pub fn to_coded(natural: &[f64], bounds: &[(f64, f64)]) -> Vec<f64> {
+    natural
+        .iter()
+        .zip(bounds)
+        .map(|(x, (lo, hi))| (2.0 * x - (lo + hi)) / (hi - lo))
+        .collect()
+}
+
 pub fn to_natural(coded: &[f64], bounds: &[(f64, f64)]) -> Vec<f64> {
     coded
         .iter()

@@ -27,6 +27,9 @@ pub struct Variable {
     pub max: f64,
     /// How the file gave the bounds: as values, or as factors of the design's value.
     pub scale: Option<(f64, f64)>,
+    /// The values a case study runs, one run each with the other variables as designed
+    /// (`values = [...]`; the bounds are then their least and greatest).
+    pub values: Option<Vec<f64>>,
 }
 
 /// Which way an objective is better.
@@ -91,6 +94,8 @@ pub struct Study {
     /// negative bushing rate is refused, not measured): the design file reader's
     /// (`io::check_design`), handed in so the study needs no file code.
     pub check: DesignCheck,
+    /// The manoeuvre its `simulation.*` figures are read from (`[simulation]`).
+    pub simulation: Option<crate::vehicle::SimulationSpec>,
 }
 
 /// A design's value checks: the key and why, where it fails. Two studies compare equal
@@ -167,7 +172,8 @@ impl Study {
     pub fn evaluate(&self, x: &[f64]) -> Sample {
         let outcome = self.design_at(x).and_then(|design| {
             let quantities = self.quantities();
-            let mut measured = Measured::new(&design, &quantities);
+            let mut measured =
+                Measured::new(&design, &quantities).with_simulation(self.simulation.as_ref());
             let mut values = Vec::with_capacity(quantities.len());
             for q in &quantities {
                 values.push(measured.value(q)?);
@@ -275,8 +281,15 @@ impl Study {
         seed: u64,
     ) -> Result<Experiment, String> {
         use rayon::prelude::*;
-        let coded = doe::plan(method, self.variables.len(), samples, seed)?;
         let bounds = self.bounds();
+        let coded = match method {
+            doe::Method::Cases => self
+                .cases()?
+                .iter()
+                .map(|x| doe::to_coded(x, &bounds))
+                .collect(),
+            _ => doe::plan(method, self.variables.len(), samples, seed)?,
+        };
         let samples = coded
             .par_iter()
             .map(|u| self.evaluate(&doe::to_natural(u, &bounds)))
@@ -286,6 +299,35 @@ impl Study {
             coded,
             samples,
         })
+    }
+
+    /// A case study's points (path units): for each variable with `values`, each value with
+    /// every other variable as designed.
+    ///
+    /// # Errors
+    /// No variable lists values, or a variable's design value cannot be read.
+    pub fn cases(&self) -> Result<Vec<Vec<f64>>, String> {
+        let designed: Vec<f64> = self
+            .variables
+            .iter()
+            .map(|v| {
+                v.target
+                    .get(&self.design)
+                    .ok_or_else(|| format!("{}: the design has no value there", v.target.as_str()))
+            })
+            .collect::<Result<_, _>>()?;
+        let mut points = Vec::new();
+        for (i, v) in self.variables.iter().enumerate() {
+            for value in v.values.iter().flatten() {
+                let mut x = designed.clone();
+                x[i] = *value;
+                points.push(x);
+            }
+        }
+        if points.is_empty() {
+            return Err("a case study needs a variable with values = [...]".into());
+        }
+        Ok(points)
     }
 
     /// The sensitivity of every objective, then every constraint, from the solved samples.

@@ -139,7 +139,8 @@ impl Quantity {
         }
     }
 
-    /// Resolves a metric name: an axle's sweep column, or a `ride.`, `handling.` or `kc.` path.
+    /// Resolves a metric name: an axle's sweep column, or a `ride.`, `handling.`, `kc.` or
+    /// `simulation.` path.
     ///
     /// # Errors
     /// A name that is neither, with what exists.
@@ -149,7 +150,7 @@ impl Quantity {
         range: Option<(f64, f64)>,
         reduce: Option<Reduce>,
     ) -> Result<Quantity, String> {
-        if ["ride.", "handling.", "kc."]
+        if ["ride.", "handling.", "kc.", "simulation."]
             .iter()
             .any(|p| name.starts_with(p))
         {
@@ -162,7 +163,7 @@ impl Quantity {
             Some(("rear", c)) => (AxlePosition::Rear, c),
             _ => {
                 return Err(format!(
-                    "`{name}` is not a metric: write front.<column> or rear.<column> (a sweep CSV column), or a ride., handling. or kc. figure"
+                    "`{name}` is not a metric: write front.<column> or rear.<column> (a sweep CSV column), or a ride., handling., kc. or simulation. figure"
                 ));
             }
         };
@@ -210,6 +211,9 @@ pub struct Measured<'a> {
     /// Each axle's K&C summary (front, rear): one rig per axle and sample, however many
     /// `kc.*` figures the study reads.
     kc: [Option<Result<Vec<KcGradient>, String>>; 2],
+    /// The manoeuvre `simulation.*` figures come from, and its run (one per sample).
+    spec: Option<&'a crate::vehicle::SimulationSpec>,
+    simulation: Option<Result<crate::vehicle::SimulationReport, String>>,
 }
 
 /// The sweep steps (edge units) the study's analysis uses, as the app's defaults.
@@ -254,7 +258,18 @@ impl<'a> Measured<'a> {
             ride: None,
             handling: None,
             kc: [None, None],
+            spec: None,
+            simulation: None,
         }
+    }
+
+    /// The same, reading `simulation.*` figures from `spec`'s run.
+    pub fn with_simulation(
+        mut self,
+        spec: Option<&'a crate::vehicle::SimulationSpec>,
+    ) -> Measured<'a> {
+        self.spec = spec;
+        self
     }
 
     fn analysis(&mut self) -> &Analysis {
@@ -318,9 +333,19 @@ impl<'a> Measured<'a> {
                     crate::compliance::gradients(self.design, axle).map_err(|e| e.to_string()),
                 );
             }
+            Source::Simulation if self.simulation.is_none() => {
+                self.simulation = Some(match self.spec {
+                    Some(spec) => spec.report(self.design).map_err(|e| e.to_string()),
+                    None => {
+                        Err("the study has no [simulation] table to say which manoeuvre".into())
+                    }
+                });
+            }
             _ => {}
         }
         let missing: Result<RideReport, String> = Err("not computed".into());
+        let missing_run: Result<crate::vehicle::SimulationReport, String> =
+            Err("not computed".into());
         let missing_handling: Result<HandlingReport, String> = Err("not computed".into());
         let reports = Reports {
             ride: self.ride.as_ref().unwrap_or(&missing),
@@ -329,6 +354,7 @@ impl<'a> Measured<'a> {
                 self.kc[0].as_ref().unwrap_or(&not_asked),
                 self.kc[1].as_ref().unwrap_or(&not_asked),
             ],
+            simulation: self.simulation.as_ref().unwrap_or(&missing_run),
         };
         figure.value(&reports).map_err(|e| format!("{figure}: {e}"))
     }

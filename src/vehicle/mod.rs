@@ -16,5 +16,5 @@ pub mod run;
 
 pub use dynamics::{Reading, SpeedControl, State, Steering};
 pub use model::{ModelError, ModelOptions, VehicleModel};
-pub use report::{SimulationFigure, SimulationReport};
+pub use report::{SimulationFigure, SimulationReport, SimulationSpec};
 pub use run::{Manoeuvre, Run, RunOptions, Sample, StopReason};

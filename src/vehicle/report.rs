@@ -24,6 +24,47 @@ pub struct SimulationReport {
     pub stopped: Option<(f64, StopReason)>,
 }
 
+/// A manoeuvre as a study or the app asks for it: what it is, the speed, the step and the
+/// tyres (the model's options; the run's largest steer is the manoeuvre's).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimulationSpec {
+    pub manoeuvre: Manoeuvre,
+    /// Speed held (m/s) and integration step (s).
+    pub speed: f64,
+    pub step: f64,
+    pub options: super::model::ModelOptions,
+    /// The property file `options.tyres` was read from, as the study names it.
+    pub tyres_file: Option<String>,
+}
+
+impl SimulationSpec {
+    /// Builds `design`'s model, settles it, runs the manoeuvre and reads its figures.
+    ///
+    /// # Errors
+    /// [`super::model::ModelError`] naming what the design lacks.
+    pub fn report(
+        &self,
+        design: &crate::kinematics::Design,
+    ) -> Result<SimulationReport, super::model::ModelError> {
+        let options = super::model::ModelOptions {
+            max_steer: self.manoeuvre.max_steer(),
+            ..self.options.clone()
+        };
+        let model = VehicleModel::from_design(design, &options)?;
+        let run_options = super::run::RunOptions {
+            step: self.step,
+            ..super::run::RunOptions::at_speed(self.speed)
+        };
+        let run = model.run(&self.manoeuvre, &run_options, None);
+        Ok(SimulationReport::of(
+            &model,
+            &self.manoeuvre,
+            self.speed,
+            &run,
+        ))
+    }
+}
+
 /// The frequency grid of a sweep's response (Hz): 0.1 Hz apart from 0.1 Hz.
 pub const SWEEP_RESOLUTION: f64 = 0.1;
 
