@@ -456,8 +456,10 @@ fn studies_round_trip_through_their_files() {
         let path = entry.expect("entry").path();
         let study: Study = read_study(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let text = write_study(&study, "default");
+        // Read back from the study's own folder: its `[simulation] tyres` is relative to it.
         let again = study_design(&text)
             .unwrap()
+            .in_folder(path.parent().expect("a folder"))
             .study(study.design.clone())
             .expect("reads back");
         assert_eq!(again, study, "{}", path.display());

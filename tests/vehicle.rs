@@ -584,3 +584,64 @@ fn bushings_comply_the_wheels_as_the_kc_rig_says() {
     assert!(expected < -0.4 * rigid.understeer_gradient, "{expected}");
     assert!(close(effect, expected, 0.08, 0.0), "{effect} vs {expected}");
 }
+
+/// The constant-radius test's path-holding driver keeps the car on its circle (the path's
+/// radius u/r within 1 % once turned in) while the speed rises, and the understeer it measures
+/// on linear tyres is the linear model's within 6 % (a steady-state figure, reached
+/// quasi-statically: 0.05 → 0.5 g over 30 s; measured +4 %: on a 40 m circle the front wheels
+/// steer 4°, so their forces' cos δ, the Ackermann split and the drive force's share across
+/// the car, which the linear model's small angles leave out, count). The saloon as designed, its joints ideal and its
+/// tyres without load sensitivity: at 15 km/h a 5 kg wheel's tyre damping, C_α/u, is too stiff
+/// for the 0.5 ms step.
+#[test]
+fn at_constant_radius_the_driver_holds_the_circle_and_measures_the_linear_understeer() {
+    let mut design = preset("saloon");
+    design
+        .vehicle
+        .handling
+        .as_mut()
+        .expect("handling")
+        .load_sensitivity = 0.0;
+    for axle in [design.front.as_mut(), design.rear.as_mut()]
+        .into_iter()
+        .flatten()
+    {
+        axle.compliance = Default::default();
+    }
+    let analysis = Analysis::compute(&design, &AnalysisSettings::default());
+    let linear = rigid_handling_model(&design, &analysis, SPEED)
+        .expect("linear model")
+        .report()
+        .expect("report");
+    let radius = 40.0;
+    let circle = Manoeuvre::ConstantRadius {
+        radius,
+        from_speed: 15.0 / 3.6,
+        to_speed: 50.0 / 3.6,
+        duration: 30.0,
+    };
+    let model = linear_model(&design, circle.max_steer());
+    let run = model.run(&circle, &RunOptions::at_speed(15.0 / 3.6), None);
+    assert!(run.stopped.is_none(), "{:?}", run.stopped);
+    for s in run.samples.iter().filter(|s| s.time > 5.0) {
+        let path = s.reading.speed / s.reading.yaw_rate;
+        assert!(
+            (path / radius - 1.0).abs() < 0.01,
+            "radius {path} at {} s",
+            s.time
+        );
+    }
+    let last = run.samples.last().expect("samples");
+    assert!(
+        last.reading.lateral_acceleration / G > 0.45,
+        "{}",
+        last.reading.lateral_acceleration
+    );
+    let f = response::ramp_figures(&run.samples, model.steering_ratio, model.wheelbase);
+    let understeer = f.understeer_gradient.expect("understeer");
+    assert!(
+        close(understeer, linear.understeer_gradient, 0.06, 0.0),
+        "{understeer} vs {}",
+        linear.understeer_gradient
+    );
+}

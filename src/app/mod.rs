@@ -694,26 +694,9 @@ impl HardpointApp {
                     self.baseline = question;
                 }
             }
-            Command::StudyRun(run) => {
-                self.study_preview = None;
-                let simulation = manoeuvre_run::spec_of(
-                    &self.design,
-                    self.path.as_deref(),
-                    &self.view.ui.manoeuvre,
-                )
-                .ok();
-                self.study
-                    .start(&self.view.study, (&self.design, simulation), run, ctx);
-            }
+            Command::StudyRun(run) => self.start_study(run, ctx),
             Command::StudyCancel => self.study.cancel(),
-            Command::ManoeuvreRun => self.manoeuvre.start(
-                &self.design,
-                self.path.as_deref(),
-                self.baseline.as_ref().map(|(d, _)| d),
-                self.view.ui.manoeuvre,
-                self.derived.revision(),
-                ctx,
-            ),
+            Command::ManoeuvreRun => self.start_manoeuvre(ctx),
             Command::ManoeuvreCancel => self.manoeuvre.cancel(),
             Command::StudyPreview(point) => self.preview_study_point(point),
             Command::StudyApply(point) => match self.study.design_of(point, &self.design) {
@@ -742,6 +725,31 @@ impl HardpointApp {
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             }
         }
+    }
+
+    /// Starts the Study window's run; its `simulation.*` objectives run the Manoeuvre
+    /// window's manoeuvre. (Out of `run`, whose every arm's locals share one frame.)
+    #[inline(never)]
+    fn start_study(&mut self, run: crate::ui::study_ui::StudyRun, ctx: &egui::Context) {
+        self.study_preview = None;
+        let simulation =
+            manoeuvre_run::spec_of(&self.design, self.path.as_deref(), &self.view.ui.manoeuvre)
+                .ok();
+        self.study
+            .start(&self.view.study, (&self.design, simulation), run, ctx);
+    }
+
+    /// Starts the Manoeuvre window's run (and the baseline's beside it).
+    #[inline(never)]
+    fn start_manoeuvre(&mut self, ctx: &egui::Context) {
+        self.manoeuvre.start(
+            &self.design,
+            self.path.as_deref(),
+            self.baseline.as_ref().map(|(d, _)| d),
+            self.view.ui.manoeuvre,
+            self.derived.revision(),
+            ctx,
+        );
     }
 
     /// Overlays (or stops overlaying) a study result point's curves.

@@ -560,6 +560,7 @@ pub enum ManoeuvreArg {
     StepSteer,
     Sine,
     SineSweep,
+    ConstantRadius,
 }
 
 #[derive(Debug, Args)]
@@ -608,6 +609,14 @@ pub struct SimulateArgs {
     pub freq_to_hz: f64,
     #[arg(long, default_value_t = 30.0, value_parser = finite, allow_negative_numbers = true)]
     pub sweep_s: f64,
+    /// Constant radius: the circle's radius (m, + to the left, 5 to 1000), the speed the run
+    /// rises to from --speed-kph (km/h) and over how long (s).
+    #[arg(long, default_value_t = 40.0, value_parser = finite, allow_negative_numbers = true)]
+    pub radius_m: f64,
+    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    pub to_speed_kph: Option<f64>,
+    #[arg(long, default_value_t = 60.0, value_parser = finite, allow_negative_numbers = true)]
+    pub duration_s: f64,
     /// Coast instead of holding the speed with the drive.
     #[arg(long)]
     pub coast: bool,

@@ -20,7 +20,7 @@ fn usage(ok: bool, message: &str) -> Result<(), CliError> {
 }
 
 /// The manoeuvre the options ask for, checked.
-fn manoeuvre(a: &SimulateArgs) -> Result<Manoeuvre, CliError> {
+fn manoeuvre(a: &SimulateArgs, speed: f64) -> Result<Manoeuvre, CliError> {
     let start = a.start_s.unwrap_or(match a.manoeuvre {
         ManoeuvreArg::RampSteer => 4.0,
         _ => 1.0,
@@ -78,6 +78,32 @@ fn manoeuvre(a: &SimulateArgs) -> Result<Manoeuvre, CliError> {
                 steer,
             }
         }
+        ManoeuvreArg::ConstantRadius => {
+            usage(
+                (5.0..=1000.0).contains(&a.radius_m.abs()),
+                "--radius-m must be 5 to 1000 m (+ left, − right)",
+            )?;
+            usage(
+                (10.0..=3600.0).contains(&a.duration_s),
+                "--duration-s must be 10 to 3600 s",
+            )?;
+            // By default up to the speed of 0.8 g on the circle: past most tyres' limit.
+            let to = match a.to_speed_kph {
+                Some(v) if (MIN_SPEED_KPH..=300.0).contains(&v) => kph_to_mps(v),
+                Some(v) => {
+                    return Err(CliError::Usage(format!(
+                        "--to-speed-kph: {v} km/h is not in {MIN_SPEED_KPH} to 300 km/h"
+                    )));
+                }
+                None => (0.8 * crate::units::G * a.radius_m.abs()).sqrt(),
+            };
+            Manoeuvre::ConstantRadius {
+                radius: a.radius_m,
+                from_speed: speed,
+                to_speed: to,
+                duration: a.duration_s,
+            }
+        }
         ManoeuvreArg::SineSweep => {
             usage(
                 a.freq_from_hz > 0.0 && a.freq_from_hz < a.freq_to_hz && a.freq_to_hz <= 10.0,
@@ -104,6 +130,7 @@ fn name(m: ManoeuvreArg) -> &'static str {
         ManoeuvreArg::StepSteer => "step-steer",
         ManoeuvreArg::Sine => "sine",
         ManoeuvreArg::SineSweep => "sine-sweep",
+        ManoeuvreArg::ConstantRadius => "constant-radius",
     }
 }
 
@@ -114,16 +141,11 @@ pub(super) fn simulate(a: SimulateArgs) -> Result<Outcome, CliError> {
     }
     check_outputs(&[("--out", a.out.as_deref())], &inputs)?;
     let (design, path) = load(&a.design.design)?;
-    let manoeuvre = manoeuvre(&a)?;
     usage(
         (0.05..=10.0).contains(&a.dt_ms),
         "--dt-ms must be from 0.05 to 10",
     )?;
     let step = a.dt_ms / 1000.0;
-    usage(
-        manoeuvre.duration() / step <= MAX_STEPS,
-        "the run is longer than 2 million steps; shorten it or give a larger --dt-ms",
-    )?;
     let every = (a.out_every_ms / a.dt_ms).round();
     usage(
         every >= 1.0 && ((every * a.dt_ms) - a.out_every_ms).abs() < 1e-9 * a.out_every_ms.max(1.0),
@@ -136,11 +158,17 @@ pub(super) fn simulate(a: SimulateArgs) -> Result<Outcome, CliError> {
                 "--speed-kph: {v} km/h is not in {MIN_SPEED_KPH} to 300 km/h"
             )));
         }
+        None if a.manoeuvre == ManoeuvreArg::ConstantRadius => kph_to_mps(20.0),
         None => design
             .vehicle
             .handling
             .map_or(kph_to_mps(100.0), |h| h.speed),
     };
+    let manoeuvre = manoeuvre(&a, speed)?;
+    usage(
+        manoeuvre.duration() / step <= MAX_STEPS,
+        "the run is longer than 2 million steps; shorten it or give a larger --dt-ms",
+    )?;
     let mut options = ModelOptions {
         linear_tyres: a.linear_tyres,
         max_steer: manoeuvre.max_steer(),

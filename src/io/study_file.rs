@@ -625,6 +625,9 @@ impl Reader<'_> {
                 "freq_from_hz",
                 "freq_to_hz",
                 "sweep_s",
+                "radius_m",
+                "to_speed_kph",
+                "duration_s",
             ],
         )?;
         let span = table.span().unwrap_or(0..0);
@@ -675,9 +678,31 @@ impl Reader<'_> {
                     steer,
                 }
             }
+            "constant-radius" => {
+                let radius = number("radius_m", 40.0, -1000.0..=1000.0)?;
+                if radius.abs() < 5.0 {
+                    return Err(self.at(
+                        span,
+                        Some("simulation.radius_m"),
+                        "a radius of at least 5 m, + left, − right",
+                    ));
+                }
+                Manoeuvre::ConstantRadius {
+                    radius,
+                    from_speed: kph_to_mps(number("speed_kph", 20.0, 1.0..=300.0)?),
+                    to_speed: kph_to_mps(number(
+                        "to_speed_kph",
+                        (0.8 * crate::units::G * radius.abs()).sqrt() * 3.6,
+                        1.0..=300.0,
+                    )?),
+                    duration: number("duration_s", 60.0, 10.0..=3600.0)?,
+                }
+            }
             other => {
                 return Err(DesignError {
-                    expected: Some("ramp-steer, step-steer, sine or sine-sweep".into()),
+                    expected: Some(
+                        "ramp-steer, step-steer, sine, sine-sweep or constant-radius".into(),
+                    ),
                     ..self.at(
                         self.value(table, "manoeuvre").map_or(span, |v| v.1),
                         Some("simulation.manoeuvre"),
@@ -718,7 +743,15 @@ impl Reader<'_> {
         Ok(crate::vehicle::SimulationSpec {
             tyres_file,
             manoeuvre,
-            speed: kph_to_mps(number("speed_kph", 70.0, 1.0..=300.0)?),
+            speed: kph_to_mps(number(
+                "speed_kph",
+                if name == "constant-radius" {
+                    20.0
+                } else {
+                    70.0
+                },
+                1.0..=300.0,
+            )?),
             step: number("dt_ms", 1.0, 0.05..=10.0)? / 1000.0,
             options,
         })
@@ -993,6 +1026,19 @@ fn write_simulation(out: &mut String, spec: &crate::vehicle::SimulationSpec) {
                 ("freq_to_hz", to),
                 ("sweep_s", sweep),
                 ("steer_deg", rad_to_deg(steer)),
+            ],
+        ),
+        Manoeuvre::ConstantRadius {
+            radius,
+            to_speed,
+            duration,
+            ..
+        } => (
+            "constant-radius",
+            vec![
+                ("radius_m", radius),
+                ("to_speed_kph", mps_to_kph(to_speed)),
+                ("duration_s", duration),
             ],
         ),
         // Straight running has no figures a study reads: written as the shortest ramp.

@@ -194,6 +194,14 @@ fn settings_ui(ui: &mut egui::Ui, s: &mut ManoeuvreSettings) {
                 number(ui, &mut s.frequency_hz, 0.05..=5.0, " Hz");
                 number(ui, &mut s.cycles, 3.0..=50.0, " cycles");
             }
+            ManoeuvreChoice::ConstantRadius => {
+                ui.label("radius");
+                number(ui, &mut s.radius_m, -1000.0..=1000.0, " m");
+                ui.label("speed rising to");
+                number(ui, &mut s.to_speed_kph, 1.0..=300.0, " km/h");
+                ui.label("over");
+                number(ui, &mut s.duration_s, 10.0..=600.0, " s");
+            }
             ManoeuvreChoice::SineSweep => {
                 ui.label("amplitude");
                 number(ui, &mut s.steer_deg, -720.0..=720.0, "°");

@@ -96,14 +96,16 @@ pub enum ManoeuvreChoice {
     StepSteer,
     Sine,
     SineSweep,
+    ConstantRadius,
 }
 
 impl ManoeuvreChoice {
-    pub const ALL: [ManoeuvreChoice; 4] = [
+    pub const ALL: [ManoeuvreChoice; 5] = [
         ManoeuvreChoice::RampSteer,
         ManoeuvreChoice::StepSteer,
         ManoeuvreChoice::Sine,
         ManoeuvreChoice::SineSweep,
+        ManoeuvreChoice::ConstantRadius,
     ];
 
     pub fn label(self) -> &'static str {
@@ -112,6 +114,7 @@ impl ManoeuvreChoice {
             ManoeuvreChoice::StepSteer => "step steer (ISO 7401)",
             ManoeuvreChoice::Sine => "sine",
             ManoeuvreChoice::SineSweep => "sine sweep",
+            ManoeuvreChoice::ConstantRadius => "constant radius",
         }
     }
 }
@@ -133,6 +136,9 @@ pub struct ManoeuvreSettings {
     pub freq_from_hz: f64,
     pub freq_to_hz: f64,
     pub sweep_s: f64,
+    pub radius_m: f64,
+    pub to_speed_kph: f64,
+    pub duration_s: f64,
 }
 
 impl Default for ManoeuvreSettings {
@@ -152,6 +158,9 @@ impl Default for ManoeuvreSettings {
             freq_from_hz: 0.1,
             freq_to_hz: 1.5,
             sweep_s: 30.0,
+            radius_m: 40.0,
+            to_speed_kph: 60.0,
+            duration_s: 60.0,
         }
     }
 }
@@ -181,6 +190,19 @@ impl ManoeuvreSettings {
                 frequency: finite(self.frequency_hz, 0.05, 5.0, 0.5),
                 cycles: finite(self.cycles, 3.0, 50.0, 5.0),
                 steer,
+            },
+            ManoeuvreChoice::ConstantRadius => Manoeuvre::ConstantRadius {
+                radius: {
+                    let r = finite(self.radius_m, -1000.0, 1000.0, 40.0);
+                    if r.abs() < 5.0 {
+                        5.0_f64.copysign(r)
+                    } else {
+                        r
+                    }
+                },
+                from_speed: self.speed(),
+                to_speed: crate::units::kph_to_mps(finite(self.to_speed_kph, 1.0, 300.0, 60.0)),
+                duration: finite(self.duration_s, 10.0, 600.0, 60.0),
             },
             ManoeuvreChoice::SineSweep => {
                 let from = finite(self.freq_from_hz, 0.05, 4.0, 0.1);

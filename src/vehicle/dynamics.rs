@@ -49,11 +49,16 @@ pub const SPIN: usize = 20;
 pub const SLIP_ANGLE: usize = 24;
 pub const SLIP_RATIO: usize = 28;
 pub const SPEED_ERROR: usize = 32;
-pub const STATES: usize = 33;
+/// The driver's states (constant radius only): the steering-wheel angle, its rate and the
+/// curvature error's integral.
+pub const STEER: usize = 33;
+pub const STEER_RATE: usize = 34;
+pub const STEER_INTEGRAL: usize = 35;
+pub const STATES: usize = 36;
 
 /// The state: the sprung CG's world position, roll φ, pitch θ, yaw ψ (R = R_z(ψ) R_y(θ)
 /// R_x(φ)), V and Ω in body axes, the four travels and their rates, the four spins, the tyres'
-/// lagged slip angles and ratios, and the speed controller's integral.
+/// lagged slip angles and ratios, the speed controller's integral and the driver's states.
 pub type State = [f64; STATES];
 
 /// The steering-wheel angle (rad) and its first two derivatives.

@@ -6,6 +6,7 @@
 
 pub mod contact;
 pub mod corner_table;
+pub mod driver;
 pub mod dynamics;
 pub mod hermite;
 pub mod model;

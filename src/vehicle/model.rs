@@ -262,7 +262,23 @@ impl VehicleModel {
                 source,
             })
         };
-        let [fl, fr] = tables(&front, rack_axis)?;
+        // The rack's range halved until the steering linkage reaches it (a run that steers
+        // further stops with the rack at its stop).
+        let mut rack_axis = rack_axis;
+        let [fl, fr] = loop {
+            match tables(&front, rack_axis) {
+                Ok(t) => break t,
+                Err(e) if rack_axis.count <= 5 => return Err(e),
+                Err(_) => {
+                    let nodes = (rack_axis.count - 1) / 4;
+                    rack_axis = Axis {
+                        start: -(nodes as f64) * RACK_STEP,
+                        step: RACK_STEP,
+                        count: 2 * nodes + 1,
+                    };
+                }
+            }
+        };
         let [rl, rr] = tables(&rear, fixed_rack)?;
         let (l, a) = (vehicle.wheelbase, -mass.cg_x);
         let shares = [(l - a) / l, a / l];

@@ -89,7 +89,9 @@ impl SimulationReport {
             stopped: run.stopped.clone(),
         };
         match *manoeuvre {
-            Manoeuvre::RampSteer { .. } | Manoeuvre::Straight { .. } => {
+            Manoeuvre::RampSteer { .. }
+            | Manoeuvre::Straight { .. }
+            | Manoeuvre::ConstantRadius { .. } => {
                 report.ramp = Some(response::ramp_figures(
                     samples,
                     model.steering_ratio,

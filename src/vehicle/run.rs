@@ -5,7 +5,8 @@
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use super::dynamics::{
-    ATTITUDE, POSITION, Reading, SPIN, STATES, SpeedControl, State, Steering, TRAVEL, VELOCITY,
+    ATTITUDE, POSITION, Reading, SPIN, STATES, STEER, SpeedControl, State, Steering, TRAVEL,
+    VELOCITY,
 };
 use super::model::{TyreLaw, VehicleModel};
 
@@ -24,6 +25,15 @@ pub enum Manoeuvre {
         frequency: f64,
         cycles: f64,
         steer: f64,
+    },
+    /// Constant radius: the path-holding driver ([`super::driver`]) on a circle of `radius`
+    /// (m, + to the left) while the speed held rises from `from_speed` to `to_speed` (m/s) over
+    /// `duration` (s).
+    ConstantRadius {
+        radius: f64,
+        from_speed: f64,
+        to_speed: f64,
+        duration: f64,
     },
     /// A linear chirp from `from` to `to` (Hz) over `sweep` seconds, amplitude `steer`, then
     /// [`SWEEP_TAIL`] seconds straight.
@@ -57,6 +67,20 @@ impl Manoeuvre {
                 ..
             } => start + cycles / frequency + 1.0,
             Manoeuvre::SineSweep { start, sweep, .. } => start + sweep + SWEEP_TAIL,
+            Manoeuvre::ConstantRadius { duration, .. } => duration,
+        }
+    }
+
+    /// The speed held at `t` where the manoeuvre sets it (constant radius), else `None`.
+    pub fn speed_at(&self, t: f64) -> Option<f64> {
+        match *self {
+            Manoeuvre::ConstantRadius {
+                from_speed,
+                to_speed,
+                duration,
+                ..
+            } => Some(from_speed + (to_speed - from_speed) * (t / duration).clamp(0.0, 1.0)),
+            _ => None,
         }
     }
 
@@ -68,6 +92,12 @@ impl Manoeuvre {
             Manoeuvre::StepSteer { steer, .. }
             | Manoeuvre::Sine { steer, .. }
             | Manoeuvre::SineSweep { steer, .. } => steer.abs(),
+            // The driver's steer is not known in advance: room for a saloon's L/R (ratio 16,
+            // 3 m) two and a half times over; a linkage that cannot steer so far is tabulated
+            // as far as it can (`VehicleModel::from_design`).
+            Manoeuvre::ConstantRadius { radius, .. } => {
+                (2.5 * 16.0 * 3.0 / radius.abs()).clamp(0.5, 12.0)
+            }
         }
     }
 
@@ -75,7 +105,7 @@ impl Manoeuvre {
     pub fn steering(&self, t: f64) -> Steering {
         use std::f64::consts::TAU;
         match *self {
-            Manoeuvre::Straight { .. } => Steering::default(),
+            Manoeuvre::Straight { .. } | Manoeuvre::ConstantRadius { .. } => Steering::default(),
             Manoeuvre::RampSteer { start, rate, end } => {
                 if t <= start {
                     Steering::default()
@@ -264,7 +294,27 @@ impl VehicleModel {
         h: f64,
         x: &State,
     ) -> (State, Reading) {
-        let f = |t: f64, x: &State| self.derivative(x, &manoeuvre.steering(t), control);
+        let f = |t: f64, x: &State| {
+            let mut control = *control;
+            if let (Some(speed), Some(_)) = (manoeuvre.speed_at(t), control.target) {
+                control.target = Some(speed);
+            }
+            match *manoeuvre {
+                Manoeuvre::ConstantRadius { radius, .. } => {
+                    let (steer, rates) = super::driver::constant_radius(
+                        x,
+                        t,
+                        radius,
+                        self.wheelbase,
+                        self.steering_ratio,
+                    );
+                    let (mut dx, reading) = self.derivative(x, &steer, &control);
+                    dx[STEER..STEER + 3].copy_from_slice(&rates);
+                    (dx, reading)
+                }
+                _ => self.derivative(x, &manoeuvre.steering(t), &control),
+            }
+        };
         let add = |x: &State, k: &State, a: f64| {
             let mut y = *x;
             for (y, k) in y.iter_mut().zip(k) {
@@ -346,12 +396,16 @@ impl VehicleModel {
         let rack_limit = front.r.end().min(-front.r.start);
         for k in 0..=steps {
             let t = k as f64 * h;
-            let steer = manoeuvre.steering(t);
-            let (next, reading) = if k < steps {
-                self.step(manoeuvre, &control, t, h, &x)
-            } else {
-                (x, self.derivative(&x, &steer, &control).1)
+            // The steering-wheel angle: the manoeuvre's, or the driver's own state.
+            let steer = match manoeuvre {
+                Manoeuvre::ConstantRadius { .. } => Steering {
+                    angle: x[STEER],
+                    ..Steering::default()
+                },
+                _ => manoeuvre.steering(t),
             };
+            let (next, reading) =
+                self.step(manoeuvre, &control, t, if k < steps { h } else { 0.0 }, &x);
             if k % options.record_every.max(1) == 0 || k == steps {
                 samples.push(self.sample(t, &x, steer.angle, reading));
             }
