@@ -1147,3 +1147,71 @@ fn the_manoeuvre_window_runs_in_the_background_compares_with_the_baseline_and_pl
     assert!(road_roll.abs() > 0.005, "{road_roll}");
     harness.snapshot("app_manoeuvre_window");
 }
+
+#[test]
+fn a_point_grabbed_off_centre_keeps_its_offset_from_the_pointer() {
+    let mut harness = harness();
+    // The top view, orthographic: a drag moves the point in the horizontal plane, and a
+    // purely vertical drag on screen moves it along x only.
+    harness.key_press(egui::Key::Num7);
+    harness.run_steps(40);
+    let id = PointRef {
+        axle: AxlePosition::Front,
+        side: Side::Left,
+        point: PointId::LcaFront,
+    };
+    let start = on_screen(&harness, id);
+    let point = |app: &HardpointApp| {
+        app.design
+            .front
+            .as_ref()
+            .expect("front")
+            .hardpoints
+            .get(PointId::LcaFront)
+            .expect("point")
+    };
+    let before = point(harness.state());
+    // Pressed 4 px beside the point (within the pick radius), then moved straight up.
+    let grab = start + egui::vec2(4.0, 0.0);
+    harness.drag_at(grab);
+    for dy in [-10.0, -20.0, -30.0] {
+        harness.hover_at(grab + egui::vec2(0.0, dy));
+        harness.run();
+    }
+    harness.drop_at(grab + egui::vec2(0.0, -30.0));
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.view.selected, Some(id), "the grabbed point");
+    let after = point(app);
+    assert!(
+        (after - before).length() > 0.005,
+        "the point moved: {before} -> {after}"
+    );
+    // It did not jump sideways to the pointer: only the coordinate along the drag moved.
+    let moved = after - before;
+    let sideways = if moved.x.abs() > moved.y.abs() {
+        moved.y
+    } else {
+        moved.x
+    };
+    assert!(
+        sideways.abs() < 1.5e-4,
+        "moved {moved} m: {} mm across the drag",
+        sideways * 1e3
+    );
+    assert!(moved.z.abs() < 1e-12, "{moved}");
+}
+
+#[test]
+fn the_view_menus_toggles_keep_it_open() {
+    let mut harness = harness();
+    harness.get_by_label("View").click();
+    harness.run();
+    harness.get_by_label("Labels").click();
+    harness.run();
+    assert!(harness.state().view.ui.labels, "the toggle took");
+    // Still open: the next toggle is there to click.
+    harness.get_by_label("Roll axis").click();
+    harness.run();
+    assert!(harness.state().view.ui.roll_axis);
+}

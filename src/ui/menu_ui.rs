@@ -114,46 +114,52 @@ pub(crate) fn menu_ui(
             ui.separator();
             ui.checkbox(&mut view.ui.symmetric, "Edit left and right together");
         });
-        ui.menu_button("View", |ui| {
-            for (standard, key) in crate::render::StandardView::ALL
-                .into_iter()
-                .zip(["1", "Ctrl+1", "3", "7", "5"])
-            {
-                let title = format!("{} view", super::plot_axes::capitalised(standard.name()));
+        // The View menu stays open while its toggles are clicked (a standard view closes it).
+        egui::containers::menu::MenuButton::new("View")
+            .config(
+                egui::containers::menu::MenuConfig::new()
+                    .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside),
+            )
+            .ui(ui, |ui| {
+                for (standard, key) in crate::render::StandardView::ALL
+                    .into_iter()
+                    .zip(["1", "Ctrl+1", "3", "7", "5"])
+                {
+                    let title = format!("{} view", super::plot_axes::capitalised(standard.name()));
+                    if ui
+                        .add(egui::Button::new(title).shortcut_text(key))
+                        .clicked()
+                    {
+                        view.view_request = Some(super::ViewRequest::Standard(standard));
+                        ui.close();
+                    }
+                }
                 if ui
-                    .add(egui::Button::new(title).shortcut_text(key))
+                    .add(egui::Button::new("Fit to the car").shortcut_text("Home"))
                     .clicked()
                 {
-                    view.view_request = Some(super::ViewRequest::Standard(standard));
+                    view.view_request = Some(super::ViewRequest::Reset);
                     ui.close();
                 }
-            }
-            if ui
-                .add(egui::Button::new("Fit to the car").shortcut_text("Home"))
-                .clicked()
-            {
-                view.view_request = Some(super::ViewRequest::Reset);
-                ui.close();
-            }
-            ui.separator();
-            ui.checkbox(&mut view.ui.steer_axis, "Steer axis");
-            ui.checkbox(&mut view.ui.front_view, "Front-view ICs and roll centre");
-            ui.checkbox(&mut view.ui.side_view, "Side-view IC and anti line");
-            ui.checkbox(&mut view.ui.roll_axis, "Roll axis");
-            ui.checkbox(&mut view.ui.ackermann, "Ackermann (steer, top view)");
-            ui.checkbox(&mut view.ui.labels, "Labels");
-            ui.checkbox(&mut view.ui.hide_wheels, "Hide wheels");
-            ui.checkbox(&mut view.ui.outline_wheels, "Tyres as outlines");
-            ui.checkbox(&mut view.ui.translucent_wheels, "Translucent tyres");
-            ui.checkbox(&mut view.ui.frame_time, "Frame time");
-            ui.separator();
-            ui.checkbox(&mut view.ui.ride_window, "Ride & roll");
-            ui.checkbox(&mut view.ui.handling_window, "Handling");
-            ui.checkbox(&mut view.ui.kc_window, "K&C rig");
-            ui.checkbox(&mut view.ui.gradient_window, "Gradients");
-            ui.checkbox(&mut view.ui.study_window, "Study");
-            ui.checkbox(&mut view.ui.manoeuvre_window, "Manoeuvre");
-        });
+                ui.separator();
+                ui.checkbox(&mut view.ui.steer_axis, "Steer axis");
+                ui.checkbox(&mut view.ui.front_view, "Front-view ICs and roll centre");
+                ui.checkbox(&mut view.ui.side_view, "Side-view IC and anti line");
+                ui.checkbox(&mut view.ui.roll_axis, "Roll axis");
+                ui.checkbox(&mut view.ui.ackermann, "Ackermann (steer, top view)");
+                ui.checkbox(&mut view.ui.labels, "Labels");
+                ui.checkbox(&mut view.ui.hide_wheels, "Hide wheels");
+                ui.checkbox(&mut view.ui.outline_wheels, "Tyres as outlines");
+                ui.checkbox(&mut view.ui.translucent_wheels, "Translucent tyres");
+                ui.checkbox(&mut view.ui.frame_time, "Frame time");
+                ui.separator();
+                ui.checkbox(&mut view.ui.ride_window, "Ride & roll");
+                ui.checkbox(&mut view.ui.handling_window, "Handling");
+                ui.checkbox(&mut view.ui.kc_window, "K&C rig");
+                ui.checkbox(&mut view.ui.gradient_window, "Gradients");
+                ui.checkbox(&mut view.ui.study_window, "Study");
+                ui.checkbox(&mut view.ui.manoeuvre_window, "Manoeuvre");
+            });
         ui.separator();
         let before = view.ui.motion;
         let motion_label = ui.label("Motion");

@@ -394,6 +394,9 @@ pub struct DragState {
     pub point: PointRef,
     /// World position where the drag started (or where fine mode was last switched).
     pub start_world: glam::Vec3,
+    /// Where the pointer was then, on the drag's plane or axis: the point moves by the
+    /// pointer's motion from here, so it keeps its offset from the pointer (never jumps to it).
+    pub grab: glam::Vec3,
     /// The design coordinate (m) of the point then.
     pub start_design: glam::DVec3,
     /// The axis of the gizmo handle the drag started on, if any (else the view plane, or the

@@ -288,9 +288,17 @@ pub(crate) fn viewport_ui(
             view.selected = Some(id);
             view.flight = None;
             if let Some(start_design) = design_point(shown.design, id) {
+                let held = held_axis(ui);
+                let grab = press
+                    .and_then(|p| match axis.or(held) {
+                        Some(a) => drag_along_axis(&view.camera, size, p, at, a),
+                        None => drag_in_view_plane(&view.camera, size, p, at),
+                    })
+                    .unwrap_or(at);
                 view.drag = Some(DragState {
                     point: id,
                     start_world: at,
+                    grab,
                     start_design,
                     axis,
                     fine: ui.input(|i| i.modifiers.shift),
@@ -305,17 +313,7 @@ pub(crate) fn viewport_ui(
             .and_then(|p| pick_nearest(&view.camera, size, to_local(p), &points, 10.0));
         view.selected = picked.map(|i| scene.pickable[i].id);
     }
-    let held_axis = ui.input(|i| {
-        if i.key_down(egui::Key::X) {
-            Some(Vec3::X)
-        } else if i.key_down(egui::Key::Y) {
-            Some(Vec3::Y)
-        } else if i.key_down(egui::Key::Z) {
-            Some(Vec3::Z)
-        } else {
-            None
-        }
-    });
+    let held_axis = held_axis(ui);
     let (shift, ctrl) = ui.input(|i| (i.modifiers.shift, i.modifiers.command));
     if response.dragged_by(egui::PointerButton::Primary) {
         match (view.drag.as_mut(), response.interact_pointer_pos()) {
@@ -479,6 +477,21 @@ pub(crate) fn viewport_ui(
 /// held axis, else in the view plane; a tenth of the motion in fine mode (switching it carries
 /// on from where the point is, at the new gearing); rounded to 0.1 mm (0.01 mm fine) or to
 /// the snap step. `None` when the point would not move.
+/// The axis a held X, Y or Z key constrains a drag to.
+fn held_axis(ui: &egui::Ui) -> Option<Vec3> {
+    ui.input(|i| {
+        if i.key_down(egui::Key::X) {
+            Some(Vec3::X)
+        } else if i.key_down(egui::Key::Y) {
+            Some(Vec3::Y)
+        } else if i.key_down(egui::Key::Z) {
+            Some(Vec3::Z)
+        } else {
+            None
+        }
+    })
+}
+
 fn dragged_to(
     drag: &mut DragState,
     camera: &Camera,
@@ -494,11 +507,11 @@ fn dragged_to(
     }?;
     if fine != drag.fine {
         drag.fine = fine;
-        drag.start_world = world;
+        drag.grab = world;
         drag.start_design = drag.last;
     }
     let gearing = if drag.fine { 0.1 } else { 1.0 };
-    let delta = (world - drag.start_world).as_dvec3() * gearing;
+    let delta = (world - drag.grab).as_dvec3() * gearing;
     let step = snap_mm.unwrap_or(if drag.fine { 0.01 } else { 0.1 });
     let moved = snapped(drag.start_design + delta, step);
     (moved != drag.last).then(|| {
@@ -699,6 +712,7 @@ mod tests {
                 point: PointId::UcaOuter,
             },
             start_world: start.as_vec3(),
+            grab: start.as_vec3(),
             start_design: start,
             axis: None,
             fine: false,
