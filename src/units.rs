@@ -291,9 +291,46 @@ pub fn capitalised(label: &str) -> String {
         .collect()
 }
 
+/// A value as a window shows it: `digits` significant figures in plain notation (3999.1037 →
+/// `3999`, 2.117399 → `2.117`, 0.00012346 → `0.0001235`), e-notation only beyond 1e-4 to 1e7
+/// where plain digits would hide the size; −0 shows as 0.
+pub fn shown(v: f64, digits: usize) -> String {
+    if !v.is_finite() {
+        return if v.is_nan() {
+            "—".into()
+        } else {
+            "∞".into()
+        };
+    }
+    let v = v + 0.0;
+    let magnitude = v.abs();
+    if magnitude == 0.0 {
+        return "0".into();
+    }
+    if !(1e-4..1e7).contains(&magnitude) {
+        return format!("{v:.*e}", digits.saturating_sub(1));
+    }
+    let order = magnitude.log10().floor() as i64;
+    let decimals = (digits as i64 - 1 - order).clamp(0, 9) as usize;
+    format!("{v:.decimals$}")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_shown_value_has_its_significant_figures_and_no_e_notation_when_ordinary() {
+        assert_eq!(shown(3999.1037, 4), "3999");
+        assert_eq!(shown(2117.399, 4), "2117");
+        assert_eq!(shown(7.62101, 4), "7.621");
+        assert_eq!(shown(-0.0123456, 3), "-0.0123");
+        assert_eq!(shown(0.00012346, 4), "0.0001235");
+        assert_eq!(shown(1.5e-6, 3), "1.50e-6");
+        assert_eq!(shown(2.5e8, 2), "2.5e8");
+        assert_eq!(shown(-0.0, 4), "0");
+        assert_eq!(shown(f64::INFINITY, 4), "∞");
+    }
 
     #[test]
     fn conversions_invert_each_other() {

@@ -561,7 +561,7 @@ fn the_kc_window_shows_the_rig_and_a_typed_bushing_rate_is_one_undo_step() {
     let mut harness = harness();
     harness.state_mut().view.ui.kc_window = true;
     harness.run();
-    harness.get_by_label("compliance_steer_deg_per_kn");
+    harness.get_by_label("compliance steer (deg/kN)");
     let steer = |app: &HardpointApp| {
         let figures = app.kc().expect("K&C figures");
         figures.gradients[0].compliant.expect("finite")

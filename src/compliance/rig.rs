@@ -52,6 +52,18 @@ impl KcTest {
         }
     }
 
+    /// The load as a plot's axis names it, with its unit.
+    pub fn load_label(self) -> &'static str {
+        match self {
+            KcTest::Vertical => "Wheel travel, both pads (mm)",
+            KcTest::Roll => "Pad travel, opposite (mm)",
+            KcTest::Lateral => "Lateral force at the patch (N)",
+            KcTest::Braking => "Braking force at the patch (N)",
+            KcTest::Traction => "Traction force at the wheel centre (N)",
+            KcTest::Aligning => "Aligning moment (N·m)",
+        }
+    }
+
     /// The load column of the CSV.
     pub fn load_column(self) -> &'static str {
         match self {

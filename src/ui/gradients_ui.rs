@@ -42,7 +42,8 @@ fn rate(v: Option<f64>, flip: bool) -> String {
         Some(0.0) => "0".into(),
         Some(v) => {
             let v = if flip { -v } else { v };
-            format!("{:+.4e}", v + 0.0)
+            let text = crate::units::shown(v, 4);
+            if v > 0.0 { format!("+{text}") } else { text }
         }
         None => "—".into(),
     }
@@ -98,7 +99,7 @@ pub fn gradients_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Shown<'_>
                             view.ui.gradient_arrow_scale = 0.0;
                         }
                         ui.label(format!("{} ({})", m.metric.label(), m.metric.unit().symbol()));
-                        ui.monospace(format!("{:.4}", m.value + 0.0));
+                        ui.monospace(crate::units::shown(m.value, 5));
                         ui.monospace(rate(m.per_mm[0], false));
                         ui.monospace(rate(m.per_mm[1], flip_y));
                         ui.monospace(rate(m.per_mm[2], false));
@@ -156,7 +157,14 @@ fn summary_ui(ui: &mut egui::Ui, view: &ViewState, g: &PointGradients, flip_y: b
             .iter()
             .filter(|(_, v, _)| v.abs() > 1e-12)
             .take(4)
-            .map(|(m, v, _)| format!("{} {:+.4e} {}", m.label(), v, m.unit().symbol()))
+            .map(|(m, v, _)| {
+                format!(
+                    "{} {} {}",
+                    m.label(),
+                    crate::units::shown(*v, 4),
+                    m.unit().symbol()
+                )
+            })
             .collect();
         ui.monospace(format!("+1 mm in {name}: {}", text.join(", ")));
     }

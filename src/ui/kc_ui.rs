@@ -96,40 +96,48 @@ pub fn kc_ui(
                     .filter(|r| r.in_test(figures.test) && *r != KcReading::Toe)
                     .unwrap_or(KcReading::WheelCenterDy);
                 for reading in [KcReading::Toe, camber, third] {
-                    let name = reading.key();
+                    let name = format!(
+                        "{} ({})",
+                        super::plot_axes::capitalised(reading.label()),
+                        reading.unit().symbol()
+                    );
                     // Readings in deg, mm or N: a span under a thousandth is rounding.
                     let compliant = series(&figures.compliant, reading);
-                    with_min_y_span(with_axes(Plot::new(("kc", name)), true), &compliant, 1e-3)
-                        .width(width)
-                        .height(170.0)
-                        .x_axis_label(figures.test.load_column())
-                        .y_axis_label(name)
-                        .allow_scroll(false)
-                        .show(ui, |plot| {
-                            plot.line(
-                                Line::new("with bushings", PlotPoints::from(compliant.clone()))
-                                    .color(auto_colour(0))
-                                    .width(2.0),
-                            );
+                    with_min_y_span(
+                        with_axes(Plot::new(("kc", reading.key())), true),
+                        &compliant,
+                        1e-3,
+                    )
+                    .width(width)
+                    .height(170.0)
+                    .x_axis_label(figures.test.load_label())
+                    .y_axis_label(name)
+                    .allow_scroll(false)
+                    .show(ui, |plot| {
+                        plot.line(
+                            Line::new("with bushings", PlotPoints::from(compliant.clone()))
+                                .color(auto_colour(0))
+                                .width(2.0),
+                        );
+                        plot.line(
+                            Line::new(
+                                "all-rigid",
+                                PlotPoints::from(series(&figures.rigid, reading)),
+                            )
+                            .color(auto_colour(1))
+                            .style(LineStyle::dashed_loose()),
+                        );
+                        if let Some(b) = baseline {
                             plot.line(
                                 Line::new(
-                                    "all-rigid",
-                                    PlotPoints::from(series(&figures.rigid, reading)),
+                                    "baseline",
+                                    PlotPoints::from(series(&b.compliant, reading)),
                                 )
-                                .color(auto_colour(1))
-                                .style(LineStyle::dashed_loose()),
+                                .color(auto_colour(2))
+                                .style(LineStyle::dotted_dense()),
                             );
-                            if let Some(b) = baseline {
-                                plot.line(
-                                    Line::new(
-                                        "baseline",
-                                        PlotPoints::from(series(&b.compliant, reading)),
-                                    )
-                                    .color(auto_colour(2))
-                                    .style(LineStyle::dotted_dense()),
-                                );
-                            }
-                        });
+                        }
+                    });
                 }
             });
             ui.horizontal(|ui| {
@@ -155,7 +163,7 @@ pub fn kc_ui(
                 ui.label("third plot:");
                 for (k, reading) in KcReading::ALL.iter().enumerate().skip(1) {
                     if reading.in_test(figures.test) {
-                        ui.selectable_value(&mut view.ui.kc_reading, k, reading.key());
+                        ui.selectable_value(&mut view.ui.kc_reading, k, reading.label());
                     }
                 }
             });
@@ -184,7 +192,7 @@ pub fn kc_ui(
 
 /// The gradient table: compliant, all-rigid, and the change from the baseline.
 fn gradients_ui(ui: &mut egui::Ui, gradients: &[KcGradient], baseline: Option<&[KcGradient]>) {
-    let show = |v: Option<f64>| v.map_or("∞".to_owned(), |v| format!("{v:.4}"));
+    let show = |v: Option<f64>| v.map_or("∞".to_owned(), |v| crate::units::shown(v, 4));
     egui::Grid::new("kc gradients")
         .striped(true)
         .num_columns(4)
@@ -199,7 +207,11 @@ fn gradients_ui(ui: &mut egui::Ui, gradients: &[KcGradient], baseline: Option<&[
             }
             ui.end_row();
             for g in gradients {
-                ui.label(g.name());
+                ui.label(format!(
+                    "{} ({})",
+                    g.figure.label(),
+                    g.figure.unit().symbol()
+                ));
                 ui.monospace(show(g.compliant));
                 ui.monospace(show(g.kinematic));
                 let then = baseline
@@ -207,7 +219,7 @@ fn gradients_ui(ui: &mut egui::Ui, gradients: &[KcGradient], baseline: Option<&[
                     .and_then(|o| o.compliant);
                 match (g.compliant, then) {
                     (Some(now), Some(then)) if (now - then).abs() > 1e-9 => {
-                        ui.monospace(format!("Δ {:+.4}", now - then));
+                        ui.monospace(format!("Δ {}", signed(now - then)));
                     }
                     _ => {
                         ui.label("");
@@ -303,4 +315,10 @@ fn bushings_ui(
                 ui.end_row();
             }
         });
+}
+
+/// A change with its sign, as [`crate::units::shown`] writes values.
+fn signed(v: f64) -> String {
+    let text = crate::units::shown(v, 4);
+    if v > 0.0 { format!("+{text}") } else { text }
 }

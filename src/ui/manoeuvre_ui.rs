@@ -226,10 +226,16 @@ fn figures_ui(ui: &mut egui::Ui, r: &SimulationReport, baseline: Option<&Simulat
                     continue;
                 };
                 ui.label(format!("{} ({})", f.label(), f.unit().symbol()));
-                ui.monospace(format!("{now:.4}"));
+                ui.monospace(crate::units::shown(now, 4));
                 match baseline.and_then(|b| f.value(b)) {
                     Some(then) if (now - then).abs() > 1e-9 => {
-                        ui.monospace(format!("Δ {:+.4}", now - then));
+                        let d = now - then;
+                        let text = crate::units::shown(d, 3);
+                        ui.monospace(if d > 0.0 {
+                            format!("Δ +{text}")
+                        } else {
+                            format!("Δ {text}")
+                        });
                     }
                     _ => {
                         ui.label("");
