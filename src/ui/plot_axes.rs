@@ -9,11 +9,15 @@ use crate::units::{step_125_at_least as nice_up, tick_text};
 
 pub(crate) use crate::units::{axis_name, capitalised};
 
+/// The plots' minimum grid-line spacing (points): what egui_plot's `GridInput::base_step_size`
+/// is worth of value, set on every plot by [`with_axes`] (egui_plot's own default is 8).
+pub(crate) const GRID_MIN_PX: f32 = 8.0;
+
 /// Grid marks on 1-2-5 steps at least `min_px` apart, every one labelled (egui_plot labels a
 /// mark once its step spans its axis's label spacing), with unlabelled minor lines between.
-/// `base_step_size` is six points' worth of value (egui_plot's minimum line spacing).
+/// `base_step_size` is [`GRID_MIN_PX`] points' worth of value.
 pub(crate) fn nice_marks(input: &GridInput, min_px: f64) -> Vec<GridMark> {
-    let per_px = input.base_step_size / 6.0;
+    let per_px = input.base_step_size / f64::from(GRID_MIN_PX);
     let (lo, hi) = input.bounds;
     if !(per_px > 0.0 && per_px.is_finite() && lo.is_finite() && hi.is_finite()) {
         return Vec::new();
@@ -45,6 +49,25 @@ pub(crate) fn tick_label(mark: GridMark) -> String {
     tick_text(mark.value, mark.step_size)
 }
 
+/// The least y span a metric's plot shows (docs/definitions.md: a curve that moves less is
+/// drawn nearly flat, not blown up to the plot's height): 0.5° for angles, 5 mm for lengths, 5 %
+/// for anti-geometry, 0.05 for ratios, 0.01 deg/mm for rates of change, a twentieth of the
+/// values' size otherwise.
+pub(crate) fn min_span(unit: crate::units::Unit, points: &[[f64; 2]]) -> f64 {
+    use crate::units::Unit;
+    match unit {
+        Unit::Deg => 0.5,
+        Unit::Mm => 5.0,
+        Unit::Pct => 5.0,
+        Unit::DegPerMm => 0.01,
+        Unit::Si("") => 0.05,
+        _ => {
+            let size = points.iter().map(|p| p[1].abs()).fold(0.0, f64::max);
+            (0.05 * size).max(1e-9)
+        }
+    }
+}
+
 /// `plot` showing at least `min_span` of y around the middle of `points`: a reading that is
 /// constant but for solver rounding (1e-11 deg of toe on an all-rigid axle) draws flat, not as
 /// noise blown up to the plot's height.
@@ -68,6 +91,7 @@ pub(crate) fn with_min_y_span<'a>(plot: Plot<'a>, points: &[[f64; 2]], min_span:
 /// that keeps its own marks), labelled.
 pub(crate) fn with_axes(plot: Plot<'_>, linear_x: bool) -> Plot<'_> {
     let plot = plot
+        .grid_spacing(egui::Rangef::new(GRID_MIN_PX, 300.0))
         .y_grid_spacer(|input| nice_marks(&input, 30.0))
         .y_axis_formatter(|mark, _| tick_label(mark));
     if linear_x {
@@ -121,7 +145,8 @@ mod tests {
     use super::*;
 
     fn marks(lo: f64, hi: f64, pixels: f64, min_px: f64) -> Vec<GridMark> {
-        let base_step_size = (hi - lo) / pixels * 6.0;
+        // What egui_plot hands the spacer: GRID_MIN_PX points' worth of value.
+        let base_step_size = (hi - lo) / pixels * f64::from(GRID_MIN_PX);
         nice_marks(
             &GridInput {
                 bounds: (lo, hi),
@@ -147,6 +172,11 @@ mod tests {
                 "{step}"
             );
             assert!(step / (hi - lo) * px >= 30.0 - 1e-9, "at least 30 px apart");
+            // And no sparser than the next 1-2-5 step needs (so an axis carries its labels).
+            assert!(
+                step / (hi - lo) * px <= 2.5 * 30.0 + 1e-9,
+                "at most 75 px apart"
+            );
             let labels: Vec<String> = all
                 .iter()
                 .filter(|m| m.step_size == step)

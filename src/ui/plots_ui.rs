@@ -8,7 +8,9 @@ use eframe::egui;
 
 use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
 
-use super::plot_axes::{Stroke, auto_colour, axis_name, legend_row, with_axes};
+use super::plot_axes::{
+    Stroke, auto_colour, axis_name, legend_row, min_span, with_axes, with_min_y_span,
+};
 use super::{Command, MotionChoice, Shown, ViewState};
 use crate::kinematics::{Motion, Side, Sweep};
 use crate::metric::{MetricId, exists_in};
@@ -167,55 +169,57 @@ pub(crate) fn plots_ui(
                                         .strong(),
                                 ),
                             );
-                            with_axes(Plot::new(("plot", metric.column())), true)
-                                .width(width)
-                                .height(height)
-                                .x_axis_label(x_name.as_str())
-                                .y_axis_label(if unit.is_empty() { "ratio" } else { unit })
-                                .label_formatter(move |position| {
-                                    let x = match position {
-                                        egui_plot::HoverPosition::NearDataPoint {
-                                            position,
-                                            ..
-                                        }
-                                        | egui_plot::HoverPosition::Elsewhere { position } => {
-                                            position.x
-                                        }
-                                    };
-                                    Some(hover(x))
-                                })
-                                .allow_scroll(false)
-                                .show(ui, |plot| {
+                            let span = min_span(metric.unit(), &now);
+                            with_min_y_span(
+                                with_axes(Plot::new(("plot", metric.column())), true),
+                                &now,
+                                span,
+                            )
+                            .width(width)
+                            .height(height)
+                            .x_axis_label(x_name.as_str())
+                            .y_axis_label(if unit.is_empty() { "ratio" } else { unit })
+                            .label_formatter(move |position| {
+                                let x = match position {
+                                    egui_plot::HoverPosition::NearDataPoint {
+                                        position, ..
+                                    }
+                                    | egui_plot::HoverPosition::Elsewhere { position } => {
+                                        position.x
+                                    }
+                                };
+                                Some(hover(x))
+                            })
+                            .allow_scroll(false)
+                            .show(ui, |plot| {
+                                plot.line(
+                                    Line::new("current", PlotPoints::from(now.clone()))
+                                        .color(auto_colour(0))
+                                        .width(2.0),
+                                );
+                                if let Some(b) = &before {
                                     plot.line(
-                                        Line::new("current", PlotPoints::from(now.clone()))
-                                            .color(auto_colour(0))
-                                            .width(2.0),
+                                        Line::new("baseline", PlotPoints::from(b.clone()))
+                                            .color(auto_colour(1))
+                                            .style(LineStyle::dashed_loose())
+                                            .width(1.5),
                                     );
-                                    if let Some(b) = &before {
-                                        plot.line(
-                                            Line::new("baseline", PlotPoints::from(b.clone()))
-                                                .color(auto_colour(1))
-                                                .style(LineStyle::dashed_loose())
-                                                .width(1.5),
-                                        );
-                                    }
+                                }
+                                plot.vline(VLine::new("pose", marker).color(egui::Color32::GRAY));
+                                for f in &current.failures {
                                     plot.vline(
-                                        VLine::new("pose", marker).color(egui::Color32::GRAY),
+                                        VLine::new("locks", input(motion, f.failed_at))
+                                            .color(egui::Color32::RED),
                                     );
-                                    for f in &current.failures {
-                                        plot.vline(
-                                            VLine::new("locks", input(motion, f.failed_at))
-                                                .color(egui::Color32::RED),
-                                        );
-                                    }
-                                })
-                                .response
-                                .context_menu(|ui| {
-                                    if ui.button("Export plot as SVG…").clicked() {
-                                        commands.push(Command::ExportPlotDialog(metric));
-                                        ui.close();
-                                    }
-                                });
+                                }
+                            })
+                            .response
+                            .context_menu(|ui| {
+                                if ui.button("Export plot as SVG…").clicked() {
+                                    commands.push(Command::ExportPlotDialog(metric));
+                                    ui.close();
+                                }
+                            });
                         });
                     }
                 });
