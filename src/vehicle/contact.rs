@@ -1,7 +1,8 @@
 //! One tyre on the road at a state (docs/definitions.md "Full-vehicle simulation", "Contact"
 //! and "Tyres"): its contact point down the wheel plane's radial line, the knuckle-fixed
 //! contact point's velocity and the slips, the vertical force from the deflection, the forces
-//! from the tyre law; and the compliance offsets of toe and camber that an axle's bushings add.
+//! from the tyre law; and the compliance offsets of toe and camber that an axle's bushings add
+//! (the equations carry them as states that follow the forces, [`super::dynamics::COMPLIANCE`]).
 
 use glam::{DMat3, DVec3};
 
@@ -158,35 +159,5 @@ impl ComplianceOffsets {
         // camber top-out leans a left wheel's top to +y (about −x), a right one's to −y.
         let turn = DMat3::from_rotation_z(-mirror * toe) * DMat3::from_rotation_x(-mirror * camber);
         (turn * spin).normalize()
-    }
-
-    /// The tyre with its wheel complied: the fixed point Δ = offsets(F(Δ)) found from two
-    /// passes, Δ₁ = g(0) and Δ₂ = g(Δ₁), by Aitken's extrapolation Δ* = Δ₁² / (2Δ₁ − Δ₂) per
-    /// component (exact for forces linear in the offsets, as they are within the tyres'
-    /// linear range), then the forces at Δ*. Returns the contact and the complied spin axis.
-    pub fn complied(
-        &self,
-        corner: &Corner,
-        spin: DVec3,
-        motion: &WheelMotion,
-        first: &Contact,
-    ) -> (Contact, DVec3) {
-        let side = corner.side;
-        let d1 = self.offsets(side, first);
-        let second = contact(corner, Self::turned(side, spin, d1), motion);
-        let d2 = self.offsets(side, &second);
-        let aitken = |x1: f64, x2: f64| {
-            let denominator = 2.0 * x1 - x2;
-            if denominator.abs() > 1e-12 * x1.abs().max(1e-300)
-                && (x1 * x1 / denominator).is_finite()
-            {
-                x1 * x1 / denominator
-            } else {
-                x2
-            }
-        };
-        let fixed = (aitken(d1.0, d2.0), aitken(d1.1, d2.1));
-        let axis = Self::turned(side, spin, fixed);
-        (contact(corner, axis, motion), axis)
     }
 }

@@ -54,7 +54,15 @@ pub const SPEED_ERROR: usize = 32;
 pub const STEER: usize = 33;
 pub const STEER_RATE: usize = 34;
 pub const STEER_INTEGRAL: usize = 35;
-pub const STATES: usize = 36;
+/// Each corner's compliance toe and camber (rad), lagging the forces by [`COMPLIANCE_LAG`].
+pub const COMPLIANCE: usize = 36;
+pub const STATES: usize = 44;
+
+/// The compliance offsets follow the forces through a first-order lag of this time constant
+/// (s): the bushings' own damping stands in for the instant fixed point, so each tyre is read
+/// once an evaluation; in a steady state the offsets are the K&C fixed point exactly. 2 ms is a
+/// phase lag of 0.4° at 0.5 Hz.
+pub const COMPLIANCE_LAG: f64 = 0.002;
 
 /// The state: the sprung CG's world position, roll φ, pitch θ, yaw ψ (R = R_z(ψ) R_y(θ)
 /// R_x(φ)), V and Ω in body axes, the four travels and their rates, the four spins, the tyres'
@@ -296,11 +304,18 @@ impl VehicleModel {
                 spin: x[SPIN + i],
                 lagged: (x[SLIP_ANGLE + i], x[SLIP_RATIO + i]),
             };
-            let mut tyre = contact(corner, k.spin, &motion);
-            let mut spin_axis = k.spin;
-            if let Some(offsets) = &corner.compliance {
-                (tyre, spin_axis) = offsets.complied(corner, k.spin, &motion, &tyre);
-            }
+            let (tyre, spin_axis) = match &corner.compliance {
+                Some(offsets) => {
+                    let now = (x[COMPLIANCE + 2 * i], x[COMPLIANCE + 2 * i + 1]);
+                    let axis = super::contact::ComplianceOffsets::turned(corner.side, k.spin, now);
+                    let tyre = contact(corner, axis, &motion);
+                    let (toe, camber) = offsets.offsets(corner.side, &tyre);
+                    dx[COMPLIANCE + 2 * i] = (toe - now.0) / COMPLIANCE_LAG;
+                    dx[COMPLIANCE + 2 * i + 1] = (camber - now.1) / COMPLIANCE_LAG;
+                    (tyre, axis)
+                }
+                None => (contact(corner, k.spin, &motion), k.spin),
+            };
             dx[SLIP_ANGLE + i] = tyre.lag_rates.0;
             dx[SLIP_RATIO + i] = tyre.lag_rates.1;
             force += tyre.force + gravity * corner.unsprung_mass;
