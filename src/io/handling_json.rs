@@ -63,20 +63,7 @@ pub(crate) fn handling_figures(design: &str, report: &HandlingReport) -> Value {
     let mut map = Map::new();
     map.insert("design".into(), json!(design));
     for f in HandlingFigure::ALL {
-        let value = json!(f.value(report));
-        match f.key().split_once('.') {
-            Some((section, key)) => {
-                let entry = map
-                    .entry(section.to_owned())
-                    .or_insert_with(|| Value::Object(Map::new()));
-                if let Some(inner) = entry.as_object_mut() {
-                    inner.insert(key.to_owned(), value);
-                }
-            }
-            None => {
-                map.insert(f.key().to_owned(), value);
-            }
-        }
+        super::json::insert_dotted(&mut map, f.key(), json!(f.value(report)));
     }
     Value::Object(map)
 }

@@ -1,7 +1,25 @@
 //! JSON output: one writer for every command (serde_json, so strings are escaped and a
 //! non-finite number is `null`, which JSON has in place of NaN).
 
-use serde_json::Value;
+use serde_json::{Map, Value};
+
+/// Puts `value` under a registry key: a dotted key (`at_0_5_hz.yaw_rate_gain_per_s`) goes into
+/// the object its first segment names, made where it is missing.
+pub(crate) fn insert_dotted(map: &mut Map<String, Value>, key: &str, value: Value) {
+    match key.split_once('.') {
+        Some((section, inner)) => {
+            let entry = map
+                .entry(section.to_owned())
+                .or_insert_with(|| Value::Object(Map::new()));
+            if let Some(object) = entry.as_object_mut() {
+                object.insert(inner.to_owned(), value);
+            }
+        }
+        None => {
+            map.insert(key.to_owned(), value);
+        }
+    }
+}
 
 /// `value` pretty-printed (two-space indent), with a final newline.
 pub(crate) fn pretty(value: &Value) -> String {

@@ -118,19 +118,7 @@ pub fn report_value(design: &str, manoeuvre: &str, report: &SimulationReport) ->
         let Some(value) = f.value(report) else {
             continue;
         };
-        match f.key().split_once('.') {
-            Some((section, key)) => {
-                let entry = map
-                    .entry(section.to_owned())
-                    .or_insert_with(|| Value::Object(Map::new()));
-                if let Some(inner) = entry.as_object_mut() {
-                    inner.insert(key.to_owned(), json!(value));
-                }
-            }
-            None => {
-                map.insert(f.key().to_owned(), json!(value));
-            }
-        }
+        super::json::insert_dotted(&mut map, f.key(), json!(value));
     }
     if !report.frequency_response.is_empty() {
         let rows: Vec<Value> = report
