@@ -704,7 +704,7 @@ impl AxleModel {
     }
 
     /// The bar's lever and motion ratio as given, or as its points give them at the design
-    /// position ([`crate::kinematics::actuation::bar_linkage`]); `None` where neither.
+    /// position ([`crate::kinematics::corner_metrics::bar_linkage`]); `None` where neither.
     pub fn bar_linkage(&self, arb: &ArbSpec) -> Option<BarLinkage> {
         match arb.linkage {
             Some(given) => Some(given),

@@ -11,7 +11,7 @@
 //! a_i = V̇ + Ω̇ × ρ_i + c_s s̈_i + b_i,
 //! b_i = Ω × (V + Ω × ρ_i) + 2 Ω × (c_s ṡ + c_r ṙ) + c_ss ṡ² + 2 c_sr ṡ ṙ + c_rr ṙ² + c_r r̈
 //! ```
-//! and the partial velocities of m_u are 1 (V), −[ρ_i]× (Ω) and c_s (ṡ_i). Kane's equations
+//! and the partial velocities of m_u are 1 (V), −\[ρ_i\]× (Ω) and c_s (ṡ_i). Kane's equations
 //! give the symmetric mass matrix over (V̇, Ω̇, s̈):
 //!
 //! ```text
