@@ -151,3 +151,68 @@ fn the_shipped_simulation_studies_read_with_their_real_tyres() {
         assert_eq!(study.cases().expect("cases").len(), 9, "{file}");
     }
 }
+
+#[test]
+fn a_case_studys_runs_come_out_in_one_csv_by_case() {
+    let dir = std::env::temp_dir().join(format!("hardpoint-cases-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let study = dir.join("bar.toml");
+    std::fs::write(&study, BAR_STUDY).expect("study");
+    let (out, runs) = (dir.join("cases.csv"), dir.join("runs.csv"));
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args([
+            "study",
+            study.to_str().expect("utf-8"),
+            "doe",
+            "--method",
+            "cases",
+        ])
+        .args([
+            "--out",
+            out.to_str().expect("utf-8"),
+            "--runs",
+            runs.to_str().expect("utf-8"),
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("runs");
+    assert!(
+        status.status.success(),
+        "{}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    let text = std::fs::read_to_string(&runs).expect("runs.csv");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    assert_eq!(
+        header[..3],
+        [
+            "case",
+            "front.arb.diameter_mm",
+            "front.hardpoints.lca_outer.z_mm"
+        ]
+    );
+    assert_eq!(header[3], "time_s");
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    // Two cases of 3 s every 10 ms, their diameters in their rows.
+    for (case, diameter) in [("0", "18"), ("1", "30")] {
+        let of_case: Vec<&Vec<&str>> = rows.iter().filter(|r| r[0] == case).collect();
+        assert_eq!(of_case.len(), 301, "case {case}");
+        assert!(of_case.iter().all(|r| r[1] == diameter));
+    }
+    // --runs without cases is refused before anything runs.
+    let refused = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args([
+            "study",
+            study.to_str().expect("utf-8"),
+            "doe",
+            "--method",
+            "lhs",
+        ])
+        .args(["--runs", runs.to_str().expect("utf-8")])
+        .output()
+        .expect("runs");
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("--method cases"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

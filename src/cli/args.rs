@@ -711,6 +711,10 @@ pub struct DoeArgs {
     /// Write every sample as CSV here (atomically).
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
+    /// With `--method cases` and a `[simulation]`: every case's time history in one CSV
+    /// (a `case` column, the case's variables, then `simulate`'s columns every 10 ms).
+    #[arg(long, value_name = "FILE.csv")]
+    pub runs: Option<PathBuf>,
     /// The samples and the sensitivity as JSON instead of the text report.
     #[arg(long)]
     pub json: bool,

@@ -34,7 +34,7 @@ pub(super) fn run(a: StudyArgs) -> Result<Outcome, CliError> {
         inputs.push(("the study's design file", file.as_path()));
     }
     let outputs = match &a.action {
-        StudyAction::Doe(d) => vec![("--out", d.out.as_deref())],
+        StudyAction::Doe(d) => vec![("--out", d.out.as_deref()), ("--runs", d.runs.as_deref())],
         StudyAction::Optimise(o) => vec![
             ("--out", o.out.as_deref()),
             ("--history", o.history.as_deref()),
@@ -56,6 +56,12 @@ fn doe(study: &Study, path: &Path, a: DoeArgs) -> Result<Outcome, CliError> {
         DoeMethodChoice::CentralComposite => Method::CentralComposite,
         DoeMethodChoice::Cases => Method::Cases,
     };
+    if a.runs.is_some() && (method != Method::Cases || study.simulation.is_none()) {
+        return Err(CliError::Usage(
+            "--runs writes a case study's runs: give --method cases on a study with a [simulation]"
+                .into(),
+        ));
+    }
     let experiment = study
         .experiment(method, a.samples as usize, a.seed)
         .map_err(CliError::Usage)?;
@@ -63,6 +69,18 @@ fn doe(study: &Study, path: &Path, a: DoeArgs) -> Result<Outcome, CliError> {
     if let Some(out) = &a.out {
         let csv = study_report::samples_csv(study, &experiment.samples);
         emit(Some(out), &[path], csv.as_bytes())?;
+    }
+    if let Some(runs) = &a.runs {
+        let cases = study.case_runs().map_err(CliError::Usage)?;
+        let names: Vec<String> = study
+            .variables
+            .iter()
+            .map(crate::study::variable_column)
+            .collect();
+        let step = study.simulation.as_ref().map_or(1e-3, |s| s.step);
+        let every = ((0.01 / step).round() as usize).max(1);
+        let csv = crate::io::simulation::case_runs_csv(&names, &cases, every);
+        emit(Some(runs), &[path], csv.as_bytes())?;
     }
     let text = if a.json {
         study_report::experiment_json(study, &experiment, &table)

@@ -101,6 +101,29 @@ pub fn run_csv(samples: &[Sample], every: usize) -> String {
     out
 }
 
+/// A case study's runs in one CSV: `case`, the case's variables, then [`run_header`]'s columns,
+/// a row every `every`-th sample of each run (a case without a run has none; its reason is
+/// the samples CSV's `failure`).
+pub fn case_runs_csv(
+    variables: &[String],
+    cases: &[(Vec<f64>, Result<crate::vehicle::Run, String>)],
+    every: usize,
+) -> String {
+    let mut out = format!("case,{},{}\n", variables.join(","), run_header());
+    for (case, (x, run)) in cases.iter().enumerate() {
+        let Ok(run) = run else { continue };
+        let prefix: Vec<String> = x
+            .iter()
+            .map(|v| super::number::format_decimal(*v))
+            .collect();
+        let prefix = format!("{case},{}", prefix.join(","));
+        for line in run_csv(&run.samples, every).lines().skip(1) {
+            let _ = writeln!(out, "{prefix},{line}");
+        }
+    }
+    out
+}
+
 /// The report's figures, nested by their dotted prefix, with the run's stop where it stopped.
 pub fn report_value(design: &str, manoeuvre: &str, report: &SimulationReport) -> Value {
     let mut map = Map::new();

@@ -330,6 +330,33 @@ impl Study {
         Ok(points)
     }
 
+    /// Each case's run of the study's `[simulation]` (for `study … doe --method cases --runs`):
+    /// the case's variables (path units) and its run, or why it has none.
+    ///
+    /// # Errors
+    /// The study has no `[simulation]`, or no variable lists values.
+    pub fn case_runs(
+        &self,
+    ) -> Result<Vec<(Vec<f64>, Result<crate::vehicle::Run, String>)>, String> {
+        use rayon::prelude::*;
+        let spec = self
+            .simulation
+            .as_ref()
+            .ok_or("the study has no [simulation] to run")?;
+        let cases = self.cases()?;
+        Ok(cases
+            .into_par_iter()
+            .map(|x| {
+                let run = self.design_at(&x).and_then(|design| {
+                    spec.run(&design)
+                        .map(|(_, run)| run)
+                        .map_err(|e| e.to_string())
+                });
+                (x, run)
+            })
+            .collect())
+    }
+
     /// The sensitivity of every objective, then every constraint, from the solved samples.
     pub fn sensitivity(&self, experiment: &Experiment) -> Vec<Sensitivity> {
         self.quantities()

@@ -46,6 +46,23 @@ impl SimulationSpec {
         &self,
         design: &crate::kinematics::Design,
     ) -> Result<SimulationReport, super::model::ModelError> {
+        let (model, run) = self.run(design)?;
+        Ok(SimulationReport::of(
+            &model,
+            &self.manoeuvre,
+            self.speed,
+            &run,
+        ))
+    }
+
+    /// Builds `design`'s model, settles it and runs the manoeuvre: the model and the run.
+    ///
+    /// # Errors
+    /// As [`SimulationSpec::report`].
+    pub fn run(
+        &self,
+        design: &crate::kinematics::Design,
+    ) -> Result<(VehicleModel, Run), super::model::ModelError> {
         let options = super::model::ModelOptions {
             max_steer: self.manoeuvre.max_steer(),
             ..self.options.clone()
@@ -56,12 +73,7 @@ impl SimulationSpec {
             ..super::run::RunOptions::at_speed(self.speed)
         };
         let run = model.run(&self.manoeuvre, &run_options, None);
-        Ok(SimulationReport::of(
-            &model,
-            &self.manoeuvre,
-            self.speed,
-            &run,
-        ))
+        Ok((model, run))
     }
 }
 
