@@ -106,7 +106,7 @@ pub fn run_csv(samples: &[Sample], every: usize) -> String {
 /// the samples CSV's `failure`).
 pub fn case_runs_csv(
     variables: &[String],
-    cases: &[(Vec<f64>, Result<crate::vehicle::Run, String>)],
+    cases: &[crate::study::CaseRun],
     every: usize,
 ) -> String {
     let mut out = format!("case,{},{}\n", variables.join(","), run_header());

@@ -249,6 +249,9 @@ impl nsga2::Problem for StudyProblem<'_> {
     }
 }
 
+/// A case of a case study (its variables, path units) and its run, or why it has none.
+pub type CaseRun = (Vec<f64>, Result<crate::vehicle::Run, String>);
+
 /// A design of experiments that has run: its plan (coded units) and every sample.
 #[derive(Clone, Debug)]
 pub struct Experiment {
@@ -335,9 +338,7 @@ impl Study {
     ///
     /// # Errors
     /// The study has no `[simulation]`, or no variable lists values.
-    pub fn case_runs(
-        &self,
-    ) -> Result<Vec<(Vec<f64>, Result<crate::vehicle::Run, String>)>, String> {
+    pub fn case_runs(&self) -> Result<Vec<CaseRun>, String> {
         use rayon::prelude::*;
         let spec = self
             .simulation
