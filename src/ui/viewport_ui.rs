@@ -237,29 +237,7 @@ pub(crate) fn viewport_ui(
     let points: Vec<Vec3> = scene.pickable.iter().map(|p| p.position).collect();
     view.view_rect = Some(rect);
 
-    // The camera: a standard view asked for, and the flight to it.
-    if let Some(request) = view.view_request.take().or_else(|| view_keys(ui.ctx())) {
-        start_flight(view, request, &scene, size.x / size.y);
-    }
-    if let Some(mut flight) = view.flight {
-        flight.elapsed += ui.input(|i| i.stable_dt).min(0.1);
-        let t = flight.elapsed / FLIGHT_SECONDS;
-        view.camera = flight.from.toward(&flight.to, t);
-        view.flight = (t < 1.0).then_some(flight);
-        ui.ctx().request_repaint();
-    }
-    // In a roll pose (or the rig's roll test drawn deflected) the road is level on screen and
-    // the body leans; other poses keep the body's ground (an exaggerated lateral deflection's
-    // tilt of the drawn patches is not a road).
-    let kc_roll = shown.kc_pose.is_some() && view.ui.kc_test == super::state::KcTestChoice::Roll;
-    let rolled = if view.playback_shown {
-        true
-    } else if shown.kc_pose.is_some() {
-        kc_roll
-    } else {
-        view.ui.motion.motion() == crate::kinematics::Motion::Roll
-    };
-    view.camera.road_roll = if rolled { scene.road_roll() } else { 0.0 };
+    fly_camera(ui, view, shown, &scene, size);
 
     // Hover and picking: a drag picks where the button went down, not where the drag is
     // recognised (a quick drag moves the point, never the camera).
@@ -390,15 +368,81 @@ pub(crate) fn viewport_ui(
         }
     }
     let painter = ui.painter_at(rect);
-    draw_labels(&painter, rect, view, &scene, size);
+    let keys = Keys {
+        held_axis,
+        fine: shift,
+        snap: ctrl,
+    };
+    draw_overlays(
+        &painter,
+        (rect, size),
+        view,
+        shown,
+        &scene,
+        (selected_at, keys),
+    );
+}
+
+/// The camera: a standard view asked for and the flight to it; the road turned level where the
+/// body leans on it.
+fn fly_camera(ui: &egui::Ui, view: &mut ViewState, shown: &Shown<'_>, scene: &Scene, size: Vec2) {
+    // The camera: a standard view asked for, and the flight to it.
+    if let Some(request) = view.view_request.take().or_else(|| view_keys(ui.ctx())) {
+        start_flight(view, request, scene, size.x / size.y);
+    }
+    if let Some(mut flight) = view.flight {
+        flight.elapsed += ui.input(|i| i.stable_dt).min(0.1);
+        let t = flight.elapsed / FLIGHT_SECONDS;
+        view.camera = flight.from.toward(&flight.to, t);
+        view.flight = (t < 1.0).then_some(flight);
+        ui.ctx().request_repaint();
+    }
+    // In a roll pose (or the rig's roll test drawn deflected) the road is level on screen and
+    // the body leans; other poses keep the body's ground (an exaggerated lateral deflection's
+    // tilt of the drawn patches is not a road).
+    let kc_roll = shown.kc_pose.is_some() && view.ui.kc_test == super::state::KcTestChoice::Roll;
+    let rolled = if view.playback_shown {
+        true
+    } else if shown.kc_pose.is_some() {
+        kc_roll
+    } else {
+        view.ui.motion.motion() == crate::kinematics::Motion::Roll
+    };
+    view.camera.road_roll = if rolled { scene.road_roll() } else { 0.0 };
+}
+
+/// The keys that shape a drag this frame.
+#[derive(Clone, Copy)]
+struct Keys {
+    held_axis: Option<Vec3>,
+    fine: bool,
+    snap: bool,
+}
+
+/// What the view draws over the 3D image: labels, the gizmo, the scale bar, the gradient
+/// arrow, the selected point's coordinates, the standard view's name, the frame time, the hint.
+fn draw_overlays(
+    painter: &egui::Painter,
+    (rect, size): (egui::Rect, Vec2),
+    view: &mut ViewState,
+    shown: &Shown<'_>,
+    scene: &Scene,
+    (selected_at, keys): (Option<(PointRef, Vec3)>, Keys),
+) {
+    let Keys {
+        held_axis,
+        fine: shift,
+        snap: ctrl,
+    } = keys;
+    draw_labels(painter, rect, view, scene, size);
     if let Some((_, at)) = selected_at {
         let active = view.drag.and_then(|d| d.axis);
-        draw_gizmo(&painter, rect, &view.camera, size, at, active);
+        draw_gizmo(painter, rect, &view.camera, size, at, active);
     }
     if let Some((metres, pixels)) = view.camera.scale_bar(size.y, 120.0) {
-        draw_scale_bar(&painter, rect, metres, pixels);
+        draw_scale_bar(painter, rect, metres, pixels);
     }
-    draw_gradient_arrow(&painter, rect, view, shown, &scene, size);
+    draw_gradient_arrow(painter, rect, view, shown, scene, size);
     // The selected point's coordinates, live while it moves.
     if let Some(id) = view.selected
         && let Some(p) = design_point(shown.design, id)
