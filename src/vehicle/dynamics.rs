@@ -224,6 +224,17 @@ fn solve_kane(m: &SMatrix<f64, 10, 10>, f: &SVector<f64, 10>) -> SVector<f64, 10
     out
 }
 
+/// What Kane's equations are assembled from: each corner's unsprung point from the sprung CG
+/// (ρ), its velocity per travel (c_s), its velocity-dependent acceleration (b) and its travel's
+/// generalised force (Q); the external force and moment on the car (body axes); V and Ω.
+struct KaneTerms {
+    centres: [(DVec3, DVec3, DVec3, f64); 4],
+    force: DVec3,
+    moment: DVec3,
+    velocity: DVec3,
+    rate: DVec3,
+}
+
 impl VehicleModel {
     /// The rack (m) and its rates for a steering input (the rear axle's is 0).
     fn rack(&self, steer: &Steering) -> [f64; 3] {
@@ -269,8 +280,6 @@ impl VehicleModel {
 
         let mut force = gravity * self.sprung_mass;
         let mut moment = DVec3::ZERO;
-        let mut mass_matrix = SMatrix::<f64, 10, 10>::zeros();
-        let mut rhs = SVector::<f64, 10>::zeros();
         let mut reading = Reading {
             speed,
             rack: front_rack,
@@ -364,45 +373,16 @@ impl VehicleModel {
         for (i, q_bar) in self.bar_and_heave(x, &kin).into_iter().enumerate() {
             q[i] += q_bar;
         }
-        // Assemble Kane's equations.
-        let total: f64 = total_mass;
-        let sprung_inertia = self.inertia;
-        for a in 0..3 {
-            mass_matrix[(a, a)] = total;
-        }
-        let mut rotational = sprung_inertia;
-        let mut coupling = DMat3::ZERO;
-        let mut rhs_v = force - self.sprung_mass * w.cross(v);
-        let mut rhs_w = moment - w.cross(sprung_inertia * w);
-        for i in 0..4 {
-            let m = self.corners[i].unsprung_mass;
-            let rho = rho_all[i];
-            let cs = kin[i].centre[1];
-            let rx = cross_matrix(rho);
-            coupling += rx * m;
-            rotational -= rx * rx * m;
-            rhs_v -= bias[i] * m;
-            rhs_w -= rho.cross(bias[i]) * m;
-            let rc = rho.cross(cs);
-            for a in 0..3 {
-                mass_matrix[(a, 6 + i)] = m * cs[a];
-                mass_matrix[(6 + i, a)] = m * cs[a];
-                mass_matrix[(3 + a, 6 + i)] = m * rc[a];
-                mass_matrix[(6 + i, 3 + a)] = m * rc[a];
-            }
-            mass_matrix[(6 + i, 6 + i)] = m * cs.length_squared();
-            rhs[6 + i] = q[i] - m * cs.dot(bias[i]);
-        }
-        for a in 0..3 {
-            for b in 0..3 {
-                mass_matrix[(a, 3 + b)] = -coupling.col(b)[a];
-                mass_matrix[(3 + a, b)] = coupling.col(b)[a];
-                mass_matrix[(3 + a, 3 + b)] = rotational.col(b)[a];
-            }
-            rhs[a] = rhs_v[a];
-            rhs[3 + a] = rhs_w[a];
-        }
-        let accel = solve_kane(&mass_matrix, &rhs);
+        let accel = self.kane_accelerations(
+            &KaneTerms {
+                centres: [0, 1, 2, 3].map(|i| (rho_all[i], kin[i].centre[1], bias[i], q[i])),
+                force,
+                moment,
+                velocity: v,
+                rate: w,
+            },
+            total_mass,
+        );
         let v_dot = DVec3::new(accel[0], accel[1], accel[2]);
         for a in 0..3 {
             dx[VELOCITY + a] = accel[a];
@@ -427,6 +407,50 @@ impl VehicleModel {
         reading.sideslip = velocity_world.dot(y_h).atan2(speed);
         reading.yaw_rate = dx[ATTITUDE + 2];
         (dx, reading)
+    }
+
+    /// Kane's equations assembled (the module doc's mass matrix and right-hand side) and
+    /// solved: (V̇, Ω̇, s̈).
+    fn kane_accelerations(&self, terms: &KaneTerms, total_mass: f64) -> SVector<f64, 10> {
+        let total = total_mass;
+        let mut mass_matrix = SMatrix::<f64, 10, 10>::zeros();
+        let mut rhs = SVector::<f64, 10>::zeros();
+        let sprung_inertia = self.inertia;
+        for a in 0..3 {
+            mass_matrix[(a, a)] = total;
+        }
+        let mut rotational = sprung_inertia;
+        let mut coupling = DMat3::ZERO;
+        let (v, w) = (terms.velocity, terms.rate);
+        let mut rhs_v = terms.force - self.sprung_mass * w.cross(v);
+        let mut rhs_w = terms.moment - w.cross(sprung_inertia * w);
+        for (i, &(rho, cs, bias, q)) in terms.centres.iter().enumerate() {
+            let m = self.corners[i].unsprung_mass;
+            let rx = cross_matrix(rho);
+            coupling += rx * m;
+            rotational -= rx * rx * m;
+            rhs_v -= bias * m;
+            rhs_w -= rho.cross(bias) * m;
+            let rc = rho.cross(cs);
+            for a in 0..3 {
+                mass_matrix[(a, 6 + i)] = m * cs[a];
+                mass_matrix[(6 + i, a)] = m * cs[a];
+                mass_matrix[(3 + a, 6 + i)] = m * rc[a];
+                mass_matrix[(6 + i, 3 + a)] = m * rc[a];
+            }
+            mass_matrix[(6 + i, 6 + i)] = m * cs.length_squared();
+            rhs[6 + i] = q - m * cs.dot(bias);
+        }
+        for a in 0..3 {
+            for b in 0..3 {
+                mass_matrix[(a, 3 + b)] = -coupling.col(b)[a];
+                mass_matrix[(3 + a, b)] = coupling.col(b)[a];
+                mass_matrix[(3 + a, 3 + b)] = rotational.col(b)[a];
+            }
+            rhs[a] = rhs_v[a];
+            rhs[3 + a] = rhs_w[a];
+        }
+        solve_kane(&mass_matrix, &rhs)
     }
 
     /// The mechanical energy (J) at a state with the steering held at `steer` (rad): kinetic
