@@ -2,23 +2,12 @@
 //! time history's columns, a run that cannot go on (its rows kept, the reason and the time,
 //! exit 1), the design's own tyre file found beside it, and what a design lacks named by key.
 
-use std::path::PathBuf;
-use std::process::{Command, Output, Stdio};
+mod common;
 
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdin(Stdio::null())
-        .output()
-        .expect("runs")
-}
+use common::hardpoint;
 
-fn folder(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("hardpoint-sim-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir
+fn folder(name: &str) -> std::path::PathBuf {
+    common::fresh_folder("hardpoint-sim", name)
 }
 
 #[test]

@@ -35,6 +35,25 @@ fn linear_limit(name: &str) -> Design {
     design
 }
 
+/// A preset as the rigid linear model compares with it on linear tyres: no load sensitivity,
+/// every joint ideal.
+fn ideal_joints(name: &str) -> Design {
+    let mut design = preset(name);
+    design
+        .vehicle
+        .handling
+        .as_mut()
+        .expect("handling")
+        .load_sensitivity = 0.0;
+    for axle in [design.front.as_mut(), design.rear.as_mut()]
+        .into_iter()
+        .flatten()
+    {
+        axle.compliance = Default::default();
+    }
+    design
+}
+
 /// [`linear_limit`] with the design's bushings kept.
 fn bushed_linear_limit(name: &str) -> Design {
     let mut design = preset(name);
@@ -595,19 +614,7 @@ fn bushings_comply_the_wheels_as_the_kc_rig_says() {
 /// for the 0.5 ms step.
 #[test]
 fn at_constant_radius_the_driver_holds_the_circle_and_measures_the_linear_understeer() {
-    let mut design = preset("saloon");
-    design
-        .vehicle
-        .handling
-        .as_mut()
-        .expect("handling")
-        .load_sensitivity = 0.0;
-    for axle in [design.front.as_mut(), design.rear.as_mut()]
-        .into_iter()
-        .flatten()
-    {
-        axle.compliance = Default::default();
-    }
+    let design = ideal_joints("saloon");
     let analysis = Analysis::compute(&design, &AnalysisSettings::default());
     let linear = rigid_handling_model(&design, &analysis, SPEED)
         .expect("linear model")

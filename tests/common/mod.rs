@@ -220,3 +220,21 @@ pub fn torsional_rate(bar: &hardpoint::kinematics::BarSpec) -> f64 {
         }
     }
 }
+
+/// The `hardpoint` binary run with `args` in the repository root, no standard input.
+pub fn hardpoint(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdin(std::process::Stdio::null())
+        .output()
+        .expect("runs")
+}
+
+/// A fresh temporary folder of this test process's own, named `prefix-name`.
+pub fn fresh_folder(prefix: &str, name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("{prefix}-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
