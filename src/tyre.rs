@@ -261,21 +261,21 @@ impl Pac2002 {
             * ((c(C::QDZ6) + c(C::QDZ7) * dfz) * c(C::LRES) + (c(C::QDZ8) + c(C::QDZ9) * dfz) * gz)
             * r0
             * c(C::LMUY);
-        let residual = |x: f64| dr * (br * x).atan().cos() * cos_alpha;
+        let residual = |x: f64| dr * cos_atan(br * x) * cos_alpha;
         // Combined slip: the weighting functions.
         let shxa = c(C::RHX1);
-        let bxa = c(C::RBX1) * (c(C::RBX2) * kappa).atan().cos() * c(C::LXAL);
+        let bxa = c(C::RBX1) * cos_atan(c(C::RBX2) * kappa) * c(C::LXAL);
         let cxa = c(C::RCX1);
         let exa = (c(C::REX1) + c(C::REX2) * dfz).min(1.0);
         let fx = weight(bxa, cxa, exa, a + shxa, shxa) * fx0;
         let shyk = c(C::RHY1) + c(C::RHY2) * dfz;
-        let byk = c(C::RBY1) * (c(C::RBY2) * (a - c(C::RBY3))).atan().cos() * c(C::LYKA);
+        let byk = c(C::RBY1) * cos_atan(c(C::RBY2) * (a - c(C::RBY3))) * c(C::LYKA);
         let cyk = c(C::RCY1);
         let eyk = (c(C::REY1) + c(C::REY2) * dfz).min(1.0);
         let dvyk = lat.mu_y
             * fz
             * (c(C::RVY1) + c(C::RVY2) * dfz + c(C::RVY3) * g)
-            * (c(C::RVY4) * a).atan().cos();
+            * cos_atan(c(C::RVY4) * a);
         let svyk = dvyk * (c(C::RVY5) * (c(C::RVY6) * kappa).atan()).sin() * c(C::LVYKA);
         let fy = weight(byk, cyk, eyk, kappa + shyk, shyk) * lat.fy0 + svyk;
         // Combined aligning moment at the equivalent slips.
@@ -311,7 +311,7 @@ impl Pac2002 {
         .min(1.0);
         let ky = c(C::PKY1)
             * fz0
-            * (2.0 * (fz / (c(C::PKY2) * fz0)).atan()).sin()
+            * sin_2atan(fz / (c(C::PKY2) * fz0))
             * (1.0 - c(C::PKY3) * gy.abs())
             * c(C::LKY);
         let by = ky / (cy * dy);
@@ -333,7 +333,7 @@ impl Pac2002 {
         let (fz0, dfz) = self.load(fz);
         let r0 = self.unloaded_radius;
         let sigma_alpha = c(C::PTY1)
-            * (2.0 * (fz / (c(C::PTY2) * fz0)).atan()).sin()
+            * sin_2atan(fz / (c(C::PTY2) * fz0))
             * (1.0 - c(C::PKY3) * gamma.sin().abs())
             * r0
             * c(C::LFZO)
@@ -378,6 +378,21 @@ impl LinearTyre {
                 + self.camber_stiffness * state.inclination),
             mz: 0.0,
         }
+    }
+}
+
+/// cos(atan x) = 1/√(1 + x²): one square root for two transcendental calls.
+fn cos_atan(x: f64) -> f64 {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
+/// sin(2 atan x) = 2x/(1 + x²) (the double-angle formula with tan(atan x) = x), no call at all;
+/// for x = ±∞ (a zero PKY2) its limit, 0.
+fn sin_2atan(x: f64) -> f64 {
+    if x.is_infinite() {
+        0.0
+    } else {
+        2.0 * x / (1.0 + x * x)
     }
 }
 
