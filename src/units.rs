@@ -291,6 +291,12 @@ pub fn capitalised(label: &str) -> String {
         .collect()
 }
 
+/// [`shown`] with a `+` on a positive value: a change, as a Δ column writes it.
+pub fn shown_signed(v: f64, digits: usize) -> String {
+    let text = shown(v, digits);
+    if v > 0.0 { format!("+{text}") } else { text }
+}
+
 /// A value as a window shows it: `digits` significant figures in plain notation (3999.1037 →
 /// `3999`, 2.117399 → `2.117`, 0.00012346 → `0.0001235`), e-notation only beyond 1e-4 to 1e7
 /// where plain digits would hide the size; −0 shows as 0.

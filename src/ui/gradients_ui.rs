@@ -42,8 +42,7 @@ fn rate(v: Option<f64>, flip: bool) -> String {
         Some(0.0) => "0".into(),
         Some(v) => {
             let v = if flip { -v } else { v };
-            let text = crate::units::shown(v, 4);
-            if v > 0.0 { format!("+{text}") } else { text }
+            crate::units::shown_signed(v, 4)
         }
         None => "—".into(),
     }

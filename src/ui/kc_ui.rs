@@ -219,7 +219,7 @@ fn gradients_ui(ui: &mut egui::Ui, gradients: &[KcGradient], baseline: Option<&[
                     .and_then(|o| o.compliant);
                 match (g.compliant, then) {
                     (Some(now), Some(then)) if (now - then).abs() > 1e-9 => {
-                        ui.monospace(format!("Δ {}", signed(now - then)));
+                        ui.monospace(format!("Δ {}", crate::units::shown_signed(now - then, 4)));
                     }
                     _ => {
                         ui.label("");
@@ -315,10 +315,4 @@ fn bushings_ui(
                 ui.end_row();
             }
         });
-}
-
-/// A change with its sign, as [`crate::units::shown`] writes values.
-fn signed(v: f64) -> String {
-    let text = crate::units::shown(v, 4);
-    if v > 0.0 { format!("+{text}") } else { text }
 }

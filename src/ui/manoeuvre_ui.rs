@@ -229,13 +229,7 @@ fn figures_ui(ui: &mut egui::Ui, r: &SimulationReport, baseline: Option<&Simulat
                 ui.monospace(crate::units::shown(now, 4));
                 match baseline.and_then(|b| f.value(b)) {
                     Some(then) if (now - then).abs() > 1e-9 => {
-                        let d = now - then;
-                        let text = crate::units::shown(d, 3);
-                        ui.monospace(if d > 0.0 {
-                            format!("Δ +{text}")
-                        } else {
-                            format!("Δ {text}")
-                        });
+                        ui.monospace(format!("Δ {}", crate::units::shown_signed(now - then, 3)));
                     }
                     _ => {
                         ui.label("");

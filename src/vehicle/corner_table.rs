@@ -242,27 +242,24 @@ impl CornerTable {
                     n.dr = dr;
                 }
             }
+            // Quantity k's field `from`, differenced along s into its field `to`.
+            let along_s =
+                |nodes: &mut [Node], from: fn(&Node) -> f64, to: fn(&mut Node) -> &mut f64| {
+                    for j in 0..r.count {
+                        let column: Vec<f64> = (0..s.count)
+                            .map(|i| from(&nodes[Table::index(r.count, QUANTITIES, i, j, k)]))
+                            .collect();
+                        for i in 0..s.count {
+                            *to(&mut nodes[Table::index(r.count, QUANTITIES, i, j, k)]) =
+                                difference(&column, i, s.step);
+                        }
+                    }
+                };
             // ∂²/∂s∂r: the r-derivatives differenced along s.
-            for j in 0..r.count {
-                let column: Vec<f64> = (0..s.count)
-                    .map(|i| nodes[Table::index(r.count, QUANTITIES, i, j, k)].dr)
-                    .collect();
-                for i in 0..s.count {
-                    nodes[Table::index(r.count, QUANTITIES, i, j, k)].dsdr =
-                        difference(&column, i, s.step);
-                }
-            }
+            along_s(&mut nodes, |n| n.dr, |n| &mut n.dsdr);
             // The turn rates carry no exact s-derivative: differenced too.
             if k == TURN_PER_TRAVEL || k == TURN_PER_RACK {
-                for j in 0..r.count {
-                    let column: Vec<f64> = (0..s.count)
-                        .map(|i| nodes[Table::index(r.count, QUANTITIES, i, j, k)].value)
-                        .collect();
-                    for i in 0..s.count {
-                        nodes[Table::index(r.count, QUANTITIES, i, j, k)].ds =
-                            difference(&column, i, s.step);
-                    }
-                }
+                along_s(&mut nodes, |n| n.value, |n| &mut n.ds);
             }
         }
         let levers = corner.levers(&design);

@@ -34,7 +34,7 @@ use nalgebra::{SMatrix, SVector};
 use super::contact::{WheelMotion, contact};
 use super::corner_table::{self, QUANTITIES};
 use super::hermite::Sample;
-use super::model::{Corner, SpringLaw, VehicleModel, radial_down};
+use super::model::{BarLaw, Corner, SpringLaw, VehicleModel, radial_down};
 use crate::kinematics::Side;
 use crate::units::G;
 
@@ -158,14 +158,23 @@ fn vec3(x: &State, at: usize) -> DVec3 {
 /// at the design position, body at rest: how much of the static tyre force the travel
 /// freedom feels (by virtual work).
 pub fn design_contact_lift(corner: &Corner) -> f64 {
-    let at = corner.table.sample(0.0, 0.0);
-    let [c, cs, ..] = corner_table::vector(&at, corner_table::WHEEL_CENTRE);
-    let [a, a_s, ..] = corner_table::vector(&at, corner_table::SPIN_AXIS);
-    let a = a.normalize();
-    let omega_s = a.cross(a_s) + a * at[corner_table::TURN_PER_TRAVEL].value;
-    let down = radial_down(a);
+    let k = kinematics(corner, 0.0, 0.0);
+    let [c, cs, ..] = k.centre;
+    let down = radial_down(k.spin);
     let contact = down * (c.z / -down.z);
-    (cs + omega_s.cross(contact)).z
+    (cs + k.omega_s.cross(contact)).z
+}
+
+/// Corner `i`'s bar lever angle (rad) and its rate per travel (rad/m): the given linkage's
+/// straight line, or the tabulated lever.
+fn bar_angle(bar: &BarLaw, x: &State, k: &Kinematics, i: usize) -> (f64, f64) {
+    match bar.given_angle_per_travel {
+        Some(per) => (per * x[TRAVEL + i], per),
+        None => {
+            let a = k.samples[corner_table::BAR_ANGLE];
+            (a.value, a.ds)
+        }
+    }
 }
 
 /// A corner's kinematics at its travel and the rack, in body axes.
@@ -500,10 +509,7 @@ impl VehicleModel {
         for axle in 0..2 {
             let (l, r) = (2 * axle, 2 * axle + 1);
             if let Some(bar) = self.bars[axle] {
-                let angle = |i: usize| match bar.given_angle_per_travel {
-                    Some(per) => per * x[TRAVEL + i],
-                    None => kin[i].samples[corner_table::BAR_ANGLE].value,
-                };
+                let angle = |i: usize| bar_angle(&bar, x, &kin[i], i).0;
                 energy += 0.5 * bar.rate * (bar.share * (angle(l) - angle(r))).powi(2);
             }
             if let Some(heave) = self.heave[axle] {
@@ -557,14 +563,10 @@ impl VehicleModel {
         for axle in 0..2 {
             let (l, r) = (2 * axle, 2 * axle + 1);
             if let Some(bar) = self.bars[axle] {
-                let angle = |i: usize| match bar.given_angle_per_travel {
-                    Some(per) => (per * x[TRAVEL + i], per),
-                    None => {
-                        let a = kin[i].samples[corner_table::BAR_ANGLE];
-                        (a.value, a.ds)
-                    }
-                };
-                let ((tl, tl_s), (tr, tr_s)) = (angle(l), angle(r));
+                let ((tl, tl_s), (tr, tr_s)) = (
+                    bar_angle(&bar, x, &kin[l], l),
+                    bar_angle(&bar, x, &kin[r], r),
+                );
                 let torque = bar.rate * bar.share * (tl - tr);
                 q[l] -= torque * bar.share * tl_s;
                 q[r] += torque * bar.share * tr_s;
