@@ -21,58 +21,58 @@ fn preset(name: &str) -> Design {
         .expect("parses")
 }
 
-/// The design as the linear model sees it without load sensitivity (the linear tyres have
-/// none) and with rigid tyres (the linear model's roll is the body's on its springs), every
-/// joint ideal (the rigid linear model).
-fn linear_limit(name: &str) -> Design {
-    let mut design = bushed_linear_limit(name);
+/// A preset without load sensitivity (the linear tyres have none).
+fn no_load_sensitivity(name: &str) -> Design {
+    let mut design = preset(name);
+    design
+        .vehicle
+        .handling
+        .as_mut()
+        .expect("handling")
+        .load_sensitivity = 0.0;
+    design
+}
+
+/// Each axle of `design` changed by `change`.
+fn each_axle(
+    mut design: Design,
+    change: impl Fn(&mut hardpoint::kinematics::AxleDesign),
+) -> Design {
     for axle in [design.front.as_mut(), design.rear.as_mut()]
         .into_iter()
         .flatten()
     {
-        axle.compliance = Default::default();
+        change(axle);
     }
     design
+}
+
+/// Every joint ideal (the rigid linear model's).
+fn without_bushings(design: Design) -> Design {
+    each_axle(design, |axle| axle.compliance = Default::default())
 }
 
 /// A preset as the rigid linear model compares with it on linear tyres: no load sensitivity,
 /// every joint ideal.
 fn ideal_joints(name: &str) -> Design {
-    let mut design = preset(name);
-    design
-        .vehicle
-        .handling
-        .as_mut()
-        .expect("handling")
-        .load_sensitivity = 0.0;
-    for axle in [design.front.as_mut(), design.rear.as_mut()]
-        .into_iter()
-        .flatten()
-    {
-        axle.compliance = Default::default();
-    }
-    design
+    without_bushings(no_load_sensitivity(name))
+}
+
+/// The design as the linear model sees it without load sensitivity, with rigid tyres (the
+/// linear model's roll is the body's on its springs) and 5 kg wheels (their own inertia drops
+/// out), every joint ideal (the rigid linear model).
+fn linear_limit(name: &str) -> Design {
+    without_bushings(bushed_linear_limit(name))
 }
 
 /// [`linear_limit`] with the design's bushings kept.
 fn bushed_linear_limit(name: &str) -> Design {
-    let mut design = preset(name);
-    design
-        .vehicle
-        .handling
-        .as_mut()
-        .expect("handling")
-        .load_sensitivity = 0.0;
-    for axle in [design.front.as_mut(), design.rear.as_mut()]
-        .into_iter()
-        .flatten()
-    {
+    each_axle(no_load_sensitivity(name), |axle| {
         let elastics = axle.elastics.as_mut().expect("elastics");
         elastics.tyre_rate = None;
         elastics.unsprung_mass = 5.0;
         elastics.spring_free_length = None;
-    }
-    design
+    })
 }
 
 fn linear_model(design: &Design, max_steer: f64) -> VehicleModel {
@@ -240,13 +240,9 @@ fn the_car_at_rest_stays_at_its_static_attitude() {
 /// deflection along the radial line: they differ at second order in camber rate).
 #[test]
 fn an_undamped_free_vibration_keeps_its_energy() {
-    let mut design = preset("saloon");
-    for axle in [design.front.as_mut(), design.rear.as_mut()]
-        .into_iter()
-        .flatten()
-    {
+    let design = each_axle(preset("saloon"), |axle| {
         axle.elastics.as_mut().expect("elastics").damper = None;
-    }
+    });
     let mut model = linear_model(&design, 0.0);
     // Tyres with no horizontal force at all: slip forces dissipate, even faded at rest.
     for corner in &mut model.corners {
