@@ -124,16 +124,6 @@ fn manoeuvre(a: &SimulateArgs, speed: f64) -> Result<Manoeuvre, CliError> {
     })
 }
 
-fn name(m: ManoeuvreArg) -> &'static str {
-    match m {
-        ManoeuvreArg::RampSteer => "ramp-steer",
-        ManoeuvreArg::StepSteer => "step-steer",
-        ManoeuvreArg::Sine => "sine",
-        ManoeuvreArg::SineSweep => "sine-sweep",
-        ManoeuvreArg::ConstantRadius => "constant-radius",
-    }
-}
-
 pub(super) fn simulate(a: SimulateArgs) -> Result<Outcome, CliError> {
     let mut inputs = vec![("the design", a.design.design.as_path())];
     if let Some(tyres) = &a.tyres {
@@ -199,11 +189,11 @@ pub(super) fn simulate(a: SimulateArgs) -> Result<Outcome, CliError> {
     let text = if a.json {
         crate::io::json::pretty(&simulation::report_value(
             &design.name,
-            name(a.manoeuvre),
+            manoeuvre.name(),
             &report,
         ))
     } else {
-        simulation::report_text(&design.name, name(a.manoeuvre), &report)
+        simulation::report_text(&design.name, manoeuvre.name(), &report)
     };
     emit(None, &[], text.as_bytes())?;
     Ok(match &run.stopped {

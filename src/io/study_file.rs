@@ -981,76 +981,59 @@ fn unit_name(unit: crate::units::Unit) -> &'static str {
 fn write_simulation(out: &mut String, spec: &crate::vehicle::SimulationSpec) {
     use crate::units::{mps_to_kph, rad_to_deg};
     use crate::vehicle::Manoeuvre;
-    let (name, settings): (&str, Vec<(&str, f64)>) = match spec.manoeuvre {
-        Manoeuvre::RampSteer { start, rate, end } => (
-            "ramp-steer",
-            vec![
-                ("start_s", start),
-                ("steer_rate_deg_s", rad_to_deg(rate)),
-                ("end_s", end),
-            ],
-        ),
-        Manoeuvre::StepSteer { start, steer, hold } => (
-            "step-steer",
-            vec![
-                ("start_s", start),
-                ("steer_deg", rad_to_deg(steer)),
-                ("hold_s", hold),
-            ],
-        ),
+    let settings: Vec<(&str, f64)> = match spec.manoeuvre {
+        Manoeuvre::RampSteer { start, rate, end } => vec![
+            ("start_s", start),
+            ("steer_rate_deg_s", rad_to_deg(rate)),
+            ("end_s", end),
+        ],
+        Manoeuvre::StepSteer { start, steer, hold } => vec![
+            ("start_s", start),
+            ("steer_deg", rad_to_deg(steer)),
+            ("hold_s", hold),
+        ],
         Manoeuvre::Sine {
             start,
             frequency,
             cycles,
             steer,
-        } => (
-            "sine",
-            vec![
-                ("start_s", start),
-                ("frequency_hz", frequency),
-                ("cycles", cycles),
-                ("steer_deg", rad_to_deg(steer)),
-            ],
-        ),
+        } => vec![
+            ("start_s", start),
+            ("frequency_hz", frequency),
+            ("cycles", cycles),
+            ("steer_deg", rad_to_deg(steer)),
+        ],
         Manoeuvre::SineSweep {
             start,
             from,
             to,
             sweep,
             steer,
-        } => (
-            "sine-sweep",
-            vec![
-                ("start_s", start),
-                ("freq_from_hz", from),
-                ("freq_to_hz", to),
-                ("sweep_s", sweep),
-                ("steer_deg", rad_to_deg(steer)),
-            ],
-        ),
+        } => vec![
+            ("start_s", start),
+            ("freq_from_hz", from),
+            ("freq_to_hz", to),
+            ("sweep_s", sweep),
+            ("steer_deg", rad_to_deg(steer)),
+        ],
         Manoeuvre::ConstantRadius {
             radius,
             to_speed,
             duration,
             ..
-        } => (
-            "constant-radius",
-            vec![
-                ("radius_m", radius),
-                ("to_speed_kph", mps_to_kph(to_speed)),
-                ("duration_s", duration),
-            ],
-        ),
-        // Straight running has no figures a study reads: written as the shortest ramp.
-        Manoeuvre::Straight { duration } => (
-            "ramp-steer",
-            vec![
-                ("start_s", 0.0),
-                ("steer_rate_deg_s", 0.0),
-                ("end_s", duration),
-            ],
-        ),
+        } => vec![
+            ("radius_m", radius),
+            ("to_speed_kph", mps_to_kph(to_speed)),
+            ("duration_s", duration),
+        ],
+        // Straight running has no figures a study reads: written as a ramp at zero rate.
+        Manoeuvre::Straight { duration } => vec![
+            ("start_s", 0.0),
+            ("steer_rate_deg_s", 0.0),
+            ("end_s", duration),
+        ],
     };
+    let name = spec.manoeuvre.name();
     let _ = writeln!(out, "\n[simulation]\nmanoeuvre = \"{name}\"");
     let _ = writeln!(out, "speed_kph = {}", number(mps_to_kph(spec.speed)));
     let _ = writeln!(out, "dt_ms = {}", number(spec.step * 1000.0));

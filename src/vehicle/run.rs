@@ -54,6 +54,18 @@ pub const SWEEP_TAIL: f64 = 3.0;
 pub const STEP_RISE: f64 = 0.1;
 
 impl Manoeuvre {
+    /// Its name as `simulate --manoeuvre` and a study's `[simulation]` write it (straight
+    /// running, which neither offers, is written as the ramp steer it is at zero rate).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Manoeuvre::Straight { .. } | Manoeuvre::RampSteer { .. } => "ramp-steer",
+            Manoeuvre::StepSteer { .. } => "step-steer",
+            Manoeuvre::Sine { .. } => "sine",
+            Manoeuvre::SineSweep { .. } => "sine-sweep",
+            Manoeuvre::ConstantRadius { .. } => "constant-radius",
+        }
+    }
+
     /// The run's length (s).
     pub fn duration(&self) -> f64 {
         match *self {
