@@ -15,7 +15,7 @@ use crate::kinematics::Design;
 use crate::ui::manoeuvre_ui::{ManoeuvreResult, ManoeuvreStatus};
 use crate::ui::state::ManoeuvreSettings;
 use crate::vehicle::playback::Playback;
-use crate::vehicle::{ModelOptions, RunOptions, SimulationReport, VehicleModel};
+use crate::vehicle::{ModelOptions, SimulationReport};
 
 /// A manoeuvre this long or shorter (s) re-runs as the design changes when "Live" is ticked.
 pub const LIVE_LIMIT_S: f64 = 8.0;
@@ -84,19 +84,16 @@ fn simulate(
     cancel: &AtomicBool,
     progress: Option<&AtomicUsize>,
 ) -> Result<ManoeuvreResult, String> {
-    let manoeuvre = settings.manoeuvre();
-    let options = model_options(design, path, settings)?;
+    let spec = spec_of(design, path, settings)?;
     let tyres = if settings.linear_tyres {
         "linear tyres".to_owned()
     } else {
         "the design's PAC2002 tyres".to_owned()
     };
-    let model = VehicleModel::from_design(design, &options).map_err(|e| e.to_string())?;
-    let speed = settings.speed();
-    let run_options = RunOptions::at_speed(speed);
-    let start = model.settled_state(&run_options);
-    let run = model.run_watched(start, &manoeuvre, &run_options, Some(cancel), progress);
-    let report = SimulationReport::of(&model, &manoeuvre, speed, &run);
+    let (model, run) = spec
+        .run_watched(design, Some(cancel), progress)
+        .map_err(|e| e.to_string())?;
+    let report = SimulationReport::of(&model, &spec.manoeuvre, spec.speed, &run);
     let samples: Vec<_> = run.samples.iter().step_by(10).copied().collect();
     let playback = Playback::of(design, &samples, 5);
     let front = model.corners[0].table.sample(0.0, 0.0);

@@ -6,7 +6,7 @@ use super::args::{ManoeuvreArg, SimulateArgs};
 use super::{CliError, MIN_SPEED_KPH, Outcome, check_outputs, emit, load};
 use crate::io::simulation;
 use crate::units::{deg_to_rad, kph_to_mps};
-use crate::vehicle::{Manoeuvre, ModelOptions, RunOptions, SimulationReport, VehicleModel};
+use crate::vehicle::{Manoeuvre, ModelOptions, SimulationReport, SimulationSpec};
 
 /// The most steps a run may take (2 million: 33 minutes at 1 ms).
 const MAX_STEPS: f64 = 2.0e6;
@@ -171,16 +171,17 @@ pub(super) fn simulate(a: SimulateArgs) -> Result<Outcome, CliError> {
             None => {}
         }
     }
-    let model =
-        VehicleModel::from_design(&design, &options).map_err(|source| CliError::Simulation {
-            path: path.clone(),
-            source,
-        })?;
-    let run_options = RunOptions {
+    let spec = SimulationSpec {
+        manoeuvre,
+        speed,
         step,
-        ..RunOptions::at_speed(speed)
+        options,
+        tyres_file: None,
     };
-    let run = model.run(&manoeuvre, &run_options, None);
+    let (model, run) = spec.run(&design).map_err(|source| CliError::Simulation {
+        path: path.clone(),
+        source,
+    })?;
     let report = SimulationReport::of(&model, &manoeuvre, speed, &run);
     if let Some(out) = &a.out {
         let csv = simulation::run_csv(&run.samples, every as usize);

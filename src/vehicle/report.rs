@@ -63,6 +63,20 @@ impl SimulationSpec {
         &self,
         design: &crate::kinematics::Design,
     ) -> Result<(VehicleModel, Run), super::model::ModelError> {
+        self.run_watched(design, None, None)
+    }
+
+    /// [`SimulationSpec::run`], stopped by `cancel` and writing its share done (per mille)
+    /// into `progress` as it goes.
+    ///
+    /// # Errors
+    /// As [`SimulationSpec::report`].
+    pub fn run_watched(
+        &self,
+        design: &crate::kinematics::Design,
+        cancel: Option<&std::sync::atomic::AtomicBool>,
+        progress: Option<&std::sync::atomic::AtomicUsize>,
+    ) -> Result<(VehicleModel, Run), super::model::ModelError> {
         let options = super::model::ModelOptions {
             max_steer: self.manoeuvre.max_steer(),
             ..self.options.clone()
@@ -72,7 +86,8 @@ impl SimulationSpec {
             step: self.step,
             ..super::run::RunOptions::at_speed(self.speed)
         };
-        let run = model.run(&self.manoeuvre, &run_options, None);
+        let start = model.settled_state(&run_options);
+        let run = model.run_watched(start, &self.manoeuvre, &run_options, cancel, progress);
         Ok((model, run))
     }
 }
