@@ -189,6 +189,7 @@ fn a_subframe_on_very_stiff_mounts_is_no_subframe() {
     front.compliance.subframe = Some(SubframeSpec {
         carries: vec![PointId::LcaFront, PointId::LcaRear],
         mounts: vec![PointId::SubframeFront, PointId::SubframeRear],
+        elastic: None,
     });
     for mount in [PointId::SubframeFront, PointId::SubframeRear] {
         let mut spec = rubber(1e7);

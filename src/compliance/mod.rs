@@ -1,7 +1,9 @@
 //! Compliance: the quasi-static equilibrium of an axle whose joints may be bushings, on a
 //! K&C rig (docs/definitions.md "Compliance and K&C"). Pure: no GUI, no files.
 
+pub mod frame;
 pub(crate) mod jet;
+pub mod modes;
 mod rig;
 mod rig_axle;
 pub(crate) mod system;

@@ -280,6 +280,49 @@ fn side_points(axle: &AxleDesign, side: Side) -> Hardpoints {
     }
 }
 
+/// A bushing's local frame (columns x_b, y_b, z_b, vehicle axes) on `side_of_car`, and its
+/// constant translational and rotational rates along and about those axes (N/m, N·m/rad).
+pub(crate) fn bushing_frame(
+    spec: &BushingSpec,
+    side_of_car: Side,
+    default_axis: DVec3,
+) -> (DMat3, [f64; 3], [f64; 3]) {
+    match spec.form {
+        BushingForm::Axisymmetric {
+            radial,
+            axial,
+            conical,
+            torsional,
+            axis,
+        } => {
+            let x = axis
+                .map_or(default_axis, |a| to_side(side_of_car, a))
+                .normalize();
+            let y = x.any_orthonormal_vector();
+            (
+                DMat3::from_cols(x, y, x.cross(y)),
+                [axial, radial, radial],
+                [torsional, conical, conical],
+            )
+        }
+        BushingForm::Orthotropic {
+            frame_x,
+            frame_y,
+            translational,
+            rotational,
+        } => {
+            let x = to_side(side_of_car, frame_x.normalize());
+            let y0 = to_side(side_of_car, frame_y);
+            let y = (y0 - x * x.dot(y0)).normalize();
+            (
+                DMat3::from_cols(x, y, x.cross(y)),
+                translational,
+                rotational,
+            )
+        }
+    }
+}
+
 /// Mirrors a left-frame vector to the right side (Y → −Y).
 fn to_side(side: Side, v: DVec3) -> DVec3 {
     match side {
@@ -347,40 +390,7 @@ impl Builder<'_> {
         at: DVec3,
         default_axis: DVec3,
     ) -> Bushing {
-        let (frame, t, r) = match spec.form {
-            BushingForm::Axisymmetric {
-                radial,
-                axial,
-                conical,
-                torsional,
-                axis,
-            } => {
-                let x = axis
-                    .map_or(default_axis, |a| to_side(side_of_car, a))
-                    .normalize();
-                let y = x.any_orthonormal_vector();
-                (
-                    DMat3::from_cols(x, y, x.cross(y)),
-                    [axial, radial, radial],
-                    [torsional, conical, conical],
-                )
-            }
-            BushingForm::Orthotropic {
-                frame_x,
-                frame_y,
-                translational,
-                rotational,
-            } => {
-                let x = to_side(side_of_car, frame_x.normalize());
-                let y0 = to_side(side_of_car, frame_y);
-                let y = (y0 - x * x.dot(y0)).normalize();
-                (
-                    DMat3::from_cols(x, y, x.cross(y)),
-                    translational,
-                    rotational,
-                )
-            }
-        };
+        let (frame, t, r) = bushing_frame(spec, side_of_car, default_axis);
         let law = |k: usize, rate: f64| match &spec.curves[k] {
             Some(points) => Stiffness::Curve(points.clone()),
             None => Stiffness::Linear(rate),

@@ -462,13 +462,118 @@ pub enum BushingForm {
     },
 }
 
-/// A subframe: one rigid body for the axle on its mount bushings, carrying body-side points.
+/// A subframe on its mount bushings, carrying body-side points: one rigid body, or elastic
+/// (docs/definitions.md "Flexible subframe").
 #[derive(Clone, Debug, PartialEq)]
 pub struct SubframeSpec {
     /// Body-side points that sit on the subframe (both sides).
     pub carries: Vec<PointId>,
     /// Its mount points (left side; the right ones mirrored), each with a bushing.
     pub mounts: Vec<PointId>,
+    /// Its elasticity: `None` for a rigid body.
+    pub elastic: Option<SubframeElastic>,
+}
+
+/// How a flexible subframe's stiffness is given.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SubframeElastic {
+    /// A frame of members between named nodes, carried points and mounts.
+    Frame(FrameSpec),
+    /// A condensed stiffness matrix from an FE tool.
+    Condensed(CondensedSpec),
+}
+
+/// A subframe's tube frame: its own nodes (left side, mirrored) and members.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FrameSpec {
+    /// Named nodes at their left-side positions (vehicle frame, m); a node at y = 0 is one node.
+    pub nodes: Vec<(String, DVec3)>,
+    pub members: Vec<MemberSpec>,
+}
+
+/// One end of a member: a frame node, a carried point or a mount, on the left (mirrored with
+/// the member) or named `NAME.right`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MemberEnd {
+    pub name: String,
+    pub right: bool,
+}
+
+impl std::fmt::Display for MemberEnd {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.name)?;
+        if self.right {
+            f.write_str(".right")?;
+        }
+        Ok(())
+    }
+}
+
+/// A straight Euler–Bernoulli frame member (SI: m², m⁴, Pa, kg/m³).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MemberSpec {
+    pub from: MemberEnd,
+    pub to: MemberEnd,
+    pub section: Section,
+    /// A vector in the section's local x–y plane (vehicle frame); `None`: the vehicle axis
+    /// least aligned with the member.
+    pub orientation: Option<DVec3>,
+    pub e: f64,
+    pub g: f64,
+    pub density: f64,
+}
+
+/// Steel, the members' default: E (Pa), G (Pa), ρ (kg/m³).
+pub const STEEL: (f64, f64, f64) = (210e9, 81e9, 7850.0);
+
+/// A member's cross-section.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Section {
+    /// A round tube: outer diameter and wall (m).
+    Tube { outer: f64, wall: f64 },
+    /// Given properties: area A (m²), second moments I_y, I_z and torsion constant J (m⁴).
+    General { area: f64, iy: f64, iz: f64, j: f64 },
+}
+
+impl Section {
+    /// (A, I_y, I_z, J): a tube's A = π(D² − d²)/4, I = π(D⁴ − d⁴)/64, J = 2I.
+    pub fn properties(&self) -> (f64, f64, f64, f64) {
+        match *self {
+            Section::Tube { outer, wall } => {
+                let inner = (outer - 2.0 * wall).max(0.0);
+                let area = std::f64::consts::PI * (outer.powi(2) - inner.powi(2)) / 4.0;
+                let i = std::f64::consts::PI * (outer.powi(4) - inner.powi(4)) / 64.0;
+                (area, i, i, 2.0 * i)
+            }
+            Section::General { area, iy, iz, j } => (area, iy, iz, j),
+        }
+    }
+
+    /// The diameter drawn (m): a tube's own, else that of a solid round bar of the same area.
+    pub fn drawn_diameter(&self) -> f64 {
+        match *self {
+            Section::Tube { outer, .. } => outer,
+            Section::General { area, .. } => (4.0 * area / std::f64::consts::PI).sqrt(),
+        }
+    }
+}
+
+/// A condensed stiffness matrix read from a file (Nastran DMIG punch or CSV), already mapped
+/// onto the attachments by name and converted to SI.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CondensedSpec {
+    /// The file as the design names it (relative to the design file).
+    pub file: String,
+    /// The DMIG matrix name to read (`KAAX` by default).
+    pub matrix_name: Option<String>,
+    /// The file's grid ids (or CSV labels) and the attachment each is (`lca_front.left`).
+    pub grids: Vec<(String, String)>,
+    /// The file's length and force units, as a factor to m and to N.
+    pub length_to_m: f64,
+    pub force_to_n: f64,
+    /// The matrix once read: attachment names in the file's order and the square matrix
+    /// (6 dof each, x y z rx ry rz, SI), row-major. `None` until the file is read.
+    pub matrix: Option<(Vec<String>, Vec<f64>)>,
 }
 
 impl AxleDesign {

@@ -44,10 +44,11 @@ pub use corner_metrics::CornerMetrics;
 pub use corner_state::{CornerInput, CornerState, TravelReference};
 pub use design::{
     ACTUATION_POINTS, ActuationSetup, ArbSpec, AxleDesign, AxlePosition, BarKind, BarLinkage,
-    BarSpec, Brakes, BushingForm, BushingSpec, ComplianceSetup, DamperSpec, Design, Drive,
-    ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec,
-    SetupAdjustments, SpringSpec, SubframeSpec, Topology, TyreSize, Vehicle, WheelSetup,
-    sprung_wheel_load, static_tyre_load,
+    BarSpec, Brakes, BushingForm, BushingSpec, ComplianceSetup, CondensedSpec, DamperSpec, Design,
+    Drive, ElasticSetup, FrameSpec, HandlingSetup, Hardpoints, LowerMount, MassProperties,
+    MemberEnd, MemberSpec, PitchSpec, STEEL, Section, SetupAdjustments, SpringSpec,
+    SubframeElastic, SubframeSpec, Topology, TyreSize, Vehicle, WheelSetup, sprung_wheel_load,
+    static_tyre_load,
 };
 pub use points::{Mounting, Part, PointId};
 pub use posed_corner::{LinkKind, PosedCorner, PosedLever, PosedPoint};

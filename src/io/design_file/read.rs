@@ -1120,7 +1120,11 @@ impl Reader<'_> {
                 "a subframe needs at least one mount".into(),
             ));
         }
-        Ok(SubframeSpec { carries, mounts })
+        Ok(SubframeSpec {
+            carries,
+            mounts,
+            elastic: None,
+        })
     }
 
     /// `[axle.kc]`, `[axle.bushings.*]` and the subframe read above, checked together: bushings

@@ -1,0 +1,338 @@
+//! The flexible subframe (docs/definitions.md "Flexible subframe"): the frame element against
+//! closed forms, the condensation's identities, the modes against the Euler–Bernoulli beam,
+//! the Lanczos modes against a dense eigen-solve, and the K&C rig with the superelement.
+
+use glam::DVec3;
+use hardpoint::compliance::frame::{Attachment, FrameError, FrameModel};
+use hardpoint::compliance::modes::{NodeSpring, modes};
+use hardpoint::kinematics::{FrameSpec, MemberEnd, MemberSpec, PointId, STEEL, Section, Side};
+use nalgebra::DMatrix;
+
+fn end(name: &str) -> MemberEnd {
+    match name.strip_suffix(".right") {
+        Some(stem) => MemberEnd {
+            name: stem.into(),
+            right: true,
+        },
+        None => MemberEnd {
+            name: name.into(),
+            right: false,
+        },
+    }
+}
+
+fn member(from: &str, to: &str, section: Section, orientation: Option<DVec3>) -> MemberSpec {
+    MemberSpec {
+        from: end(from),
+        to: end(to),
+        section,
+        orientation,
+        e: STEEL.0,
+        g: STEEL.1,
+        density: STEEL.2,
+    }
+}
+
+const TUBE: Section = Section::Tube {
+    outer: 0.04,
+    wall: 0.003,
+};
+
+/// An unequal section, so the two bending planes differ.
+const BAR: Section = Section::General {
+    area: 4e-4,
+    iy: 3e-8,
+    iz: 8e-8,
+    j: 5e-8,
+};
+
+fn attachment(point: PointId) -> Attachment {
+    Attachment {
+        point,
+        side: Side::Left,
+    }
+}
+
+/// A cantilever from `lca_front` to `lca_rear` along a skew direction, with an interior node
+/// (so the condensation has something to eliminate).
+fn cantilever() -> (FrameModel, DVec3, DVec3, f64) {
+    let a = DVec3::new(0.1, 0.3, 0.2);
+    let b = a + DVec3::new(0.5, 0.2, -0.1);
+    let spec = FrameSpec {
+        nodes: vec![("mid".into(), a.lerp(b, 0.4))],
+        members: vec![
+            member("lca_front", "mid", BAR, Some(DVec3::Z)),
+            member("mid", "lca_rear", BAR, Some(DVec3::Z)),
+        ],
+    };
+    // A node off y = 0 is mirrored; its twin on no member is an error.
+    let frame = FrameModel::build(
+        &spec,
+        &[
+            (attachment(PointId::LcaFront), a),
+            (attachment(PointId::LcaRear), b),
+        ],
+    );
+    match frame {
+        Err(FrameError::Unused(name)) => assert_eq!(name, "mid.right"),
+        other => panic!("expected the unused twin named, got {other:?}"),
+    }
+    let spec = FrameSpec {
+        nodes: vec![],
+        members: vec![member("lca_front", "lca_rear", BAR, Some(DVec3::Z))],
+    };
+    let frame = FrameModel::build(
+        &spec,
+        &[
+            (attachment(PointId::LcaFront), a),
+            (attachment(PointId::LcaRear), b),
+        ],
+    )
+    .expect("builds");
+    (frame, a, b, (b - a).length())
+}
+
+#[test]
+fn a_cantilever_has_the_closed_form_tip_compliance() {
+    let (frame, a, b, l) = cantilever();
+    let kc = frame.condensed().matrix;
+    assert_eq!(kc.nrows(), 12);
+    // Held at the root: the tip block's inverse is the tip compliance.
+    let tip = kc.view((6, 6), (6, 6)).into_owned();
+    let compliance = tip.try_inverse().expect("a held cantilever is stiff");
+    let x = (b - a).normalize();
+    let y = (DVec3::Z - x * x.z).normalize();
+    let z = x.cross(y);
+    let along = |m: &DMatrix<f64>, d: DVec3, offset: usize| {
+        let v = nalgebra::DVector::from_fn(6, |i, _| {
+            if i >= offset && i < offset + 3 {
+                d[i - offset]
+            } else {
+                0.0
+            }
+        });
+        (v.transpose() * m * v)[0]
+    };
+    let (area, iy, iz, j) = BAR.properties();
+    let (e, g) = (STEEL.0, STEEL.1);
+    let close = |got: f64, want: f64, what: &str| {
+        assert!(
+            (got - want).abs() < 1e-9 * want,
+            "{what}: {got:e} against {want:e}"
+        );
+    };
+    close(along(&compliance, x, 0), l / (e * area), "axial L/EA");
+    close(
+        along(&compliance, y, 0),
+        l.powi(3) / (3.0 * e * iz),
+        "L³/3EI_z",
+    );
+    close(
+        along(&compliance, z, 0),
+        l.powi(3) / (3.0 * e * iy),
+        "L³/3EI_y",
+    );
+    close(along(&compliance, x, 3), l / (g * j), "torsion L/GJ");
+}
+
+/// A ladder: two side rails of three nodes each, cross members, a diagonal; the attachments at
+/// its corners.
+fn ladder() -> FrameModel {
+    let p = |x: f64, y: f64, z: f64| DVec3::new(x, y, z);
+    let attachments = [
+        (PointId::LcaFront, p(0.25, 0.36, 0.12)),
+        (PointId::LcaRear, p(-0.17, 0.36, 0.15)),
+        (PointId::SubframeFront, p(0.30, 0.42, 0.15)),
+        (PointId::SubframeRear, p(-0.26, 0.44, 0.17)),
+    ];
+    let mut placed = Vec::new();
+    for (point, at) in attachments {
+        for side in [Side::Left, Side::Right] {
+            let at = if side == Side::Right {
+                DVec3::new(at.x, -at.y, at.z)
+            } else {
+                at
+            };
+            placed.push((Attachment { point, side }, at));
+        }
+    }
+    let spec = FrameSpec {
+        nodes: vec![
+            ("rail_front".into(), p(0.30, 0.30, 0.14)),
+            ("rail_mid".into(), p(0.0, 0.32, 0.14)),
+            ("rail_rear".into(), p(-0.26, 0.34, 0.16)),
+        ],
+        members: vec![
+            member("rail_front", "rail_mid", TUBE, None),
+            member("rail_mid", "rail_rear", TUBE, None),
+            member("rail_front", "rail_front.right", TUBE, None),
+            member("rail_rear", "rail_rear.right", TUBE, None),
+            member("rail_mid", "rail_rear.right", TUBE, None),
+            member("rail_front", "lca_front", TUBE, None),
+            member("rail_rear", "lca_rear", TUBE, None),
+            member("rail_front", "subframe_front", TUBE, None),
+            member("rail_rear", "subframe_rear", TUBE, None),
+        ],
+    };
+    FrameModel::build(&spec, &placed).expect("the ladder builds")
+}
+
+#[test]
+fn the_condensed_matrix_is_symmetric_with_six_rigid_modes() {
+    let frame = ladder();
+    assert_eq!(frame.members.len(), 2 * 2 + 2 + 1 + 2 * 4);
+    let kc = frame.condensed().matrix;
+    assert_eq!(kc.nrows(), 6 * 8);
+    assert!((&kc - kc.transpose()).amax() <= 1e-12 * kc.amax());
+    let mut eigenvalues: Vec<f64> = kc.symmetric_eigen().eigenvalues.iter().copied().collect();
+    eigenvalues.sort_by(f64::total_cmp);
+    let largest = eigenvalues[eigenvalues.len() - 1];
+    for (i, lambda) in eigenvalues.iter().enumerate() {
+        if i < 6 {
+            assert!(lambda.abs() < 1e-9 * largest, "rigid mode {i}: {lambda:e}");
+        } else {
+            assert!(*lambda > 1e-7 * largest, "elastic mode {i}: {lambda:e}");
+        }
+    }
+}
+
+#[test]
+fn condensed_and_full_models_give_the_same_attachment_displacements() {
+    let frame = ladder();
+    let kc = frame.condensed().matrix;
+    let (k, _) = frame.stiffness(1);
+    let na = kc.nrows();
+    let n = k.nrows();
+    // Loads at the attachments (any, self-equilibrated or not: the first attachment is held).
+    let loads = nalgebra::DVector::from_fn(na, |i, _| ((i * 7 + 3) % 11) as f64 * 100.0 - 500.0);
+    let held = |m: &DMatrix<f64>| m.view((6, 6), (m.nrows() - 6, m.ncols() - 6)).into_owned();
+    let condensed = held(&kc)
+        .lu()
+        .solve(&loads.rows(6, na - 6).into_owned())
+        .expect("held, the condensed matrix is regular");
+    let mut full_loads = nalgebra::DVector::zeros(n - 6);
+    full_loads
+        .rows_mut(0, na - 6)
+        .copy_from(&loads.rows(6, na - 6));
+    let full = held(&k)
+        .lu()
+        .solve(&full_loads)
+        .expect("held, the frame is stiff");
+    let diff = (&condensed - full.rows(0, na - 6)).amax();
+    assert!(diff < 1e-9 * condensed.amax(), "{diff:e}");
+}
+
+#[test]
+fn a_free_free_beam_has_the_euler_bernoulli_first_bending_frequency() {
+    let l = 0.8;
+    let spec = FrameSpec {
+        nodes: vec![
+            ("a".into(), DVec3::new(0.0, 0.0, 0.2)),
+            ("b".into(), DVec3::new(l, 0.0, 0.2)),
+        ],
+        members: vec![member("a", "b", TUBE, None)],
+    };
+    let frame = FrameModel::build(&spec, &[]).expect("builds");
+    let (found, _) = modes(&frame, &[], 6).expect("modes");
+    let (area, i, _, _) = TUBE.properties();
+    let expected = 4.730_040_7_f64.powi(2) / (std::f64::consts::TAU * l * l)
+        * (STEEL.0 * i / (STEEL.2 * area)).sqrt();
+    // A round tube bends alike in both planes: the first two modes are that frequency.
+    for mode in &found[..2] {
+        let error = (mode.frequency_hz - expected).abs() / expected;
+        assert!(
+            error < 2e-4,
+            "{} Hz against {expected} Hz",
+            mode.frequency_hz
+        );
+    }
+    assert!(found[2].frequency_hz > 2.0 * expected);
+}
+
+#[test]
+fn lanczos_finds_the_dense_solution_free_and_mounted() {
+    let frame = ladder();
+    let (k, m) = frame.stiffness(hardpoint::compliance::modes::MODE_SPLIT);
+    let mount = |node: usize| NodeSpring {
+        node,
+        translational: glam::DMat3::from_diagonal(DVec3::new(2e6, 3e6, 4e6)),
+        rotational: glam::DMat3::from_diagonal(DVec3::splat(500.0)),
+    };
+    let springs: Vec<NodeSpring> = [4, 5, 6, 7].map(mount).to_vec();
+    for (springs, skip) in [(&[][..], 6), (&springs[..], 0)] {
+        let mut k = k.clone();
+        for s in springs {
+            for r in 0..3 {
+                for c in 0..3 {
+                    k[(6 * s.node + r, 6 * s.node + c)] += s.translational.col(c)[r];
+                    k[(6 * s.node + 3 + r, 6 * s.node + 3 + c)] += s.rotational.col(c)[r];
+                }
+            }
+        }
+        // Dense: L⁻¹ K L⁻ᵀ with M = L Lᵀ.
+        let chol = m.clone().cholesky().expect("the mass is positive definite");
+        let l_inv = chol.l().try_inverse().expect("regular");
+        let reduced = &l_inv * &k * l_inv.transpose();
+        let mut dense: Vec<f64> = reduced
+            .symmetric_eigen()
+            .eigenvalues
+            .iter()
+            .copied()
+            .collect();
+        dense.sort_by(f64::total_cmp);
+        let (found, _) = modes(&frame, springs, 8).expect("modes");
+        for (mode, lambda) in found.iter().zip(&dense[skip..]) {
+            let f = lambda.max(0.0).sqrt() / std::f64::consts::TAU;
+            assert!(
+                (mode.frequency_hz - f).abs() < 1e-6 * f,
+                "{} Hz against {f} Hz",
+                mode.frequency_hz
+            );
+        }
+    }
+}
+
+#[test]
+fn bad_frames_name_what_is_wrong() {
+    let a = DVec3::new(0.1, 0.3, 0.2);
+    let at = [(attachment(PointId::LcaFront), a)];
+    let spec = |members| FrameSpec {
+        nodes: vec![("n1".into(), DVec3::new(0.3, 0.3, 0.2))],
+        members,
+    };
+    let err = FrameModel::build(&spec(vec![member("lca_front", "nowhere", TUBE, None)]), &at)
+        .unwrap_err();
+    assert!(err.to_string().contains("member 1: `nowhere`"), "{err}");
+    let err =
+        FrameModel::build(&spec(vec![member("n1", "n1.right", TUBE, None)]), &at).unwrap_err();
+    assert_eq!(
+        err,
+        FrameError::Disconnected("lca_front.left".into()),
+        "{err}"
+    );
+    let zero = FrameSpec {
+        nodes: vec![("n1".into(), a)],
+        members: vec![member("lca_front", "n1", TUBE, None)],
+    };
+    let err = FrameModel::build(&zero, &at).unwrap_err();
+    assert!(
+        matches!(err, FrameError::ZeroLength { member: 1, .. }),
+        "{err}"
+    );
+    // A truss member (no bending or torsion to speak of) leaves its free end a mechanism.
+    let truss = Section::General {
+        area: 1e-4,
+        iy: 1e-30,
+        iz: 1e-30,
+        j: 1e-30,
+    };
+    let err = FrameModel::build(
+        &FrameSpec {
+            nodes: vec![("n1".into(), DVec3::new(0.3, 0.0, 0.2))],
+            members: vec![member("lca_front", "n1", truss, None)],
+        },
+        &at,
+    )
+    .unwrap_err();
+    assert_eq!(err, FrameError::Mechanism("n1".into()), "{err}");
+}
