@@ -107,6 +107,26 @@ pub(crate) fn rad_per_n_to_deg_per_kn(compliance: f64) -> f64 {
 /// Pascals per gigapascal.
 const PA_PER_GPA: f64 = 1e9;
 
+/// A section's area in mm² to m².
+pub(crate) fn mm2_to_m2(mm2: f64) -> f64 {
+    mm2 / (MM_PER_M * MM_PER_M)
+}
+
+/// A section's area in m² to mm².
+pub(crate) fn m2_to_mm2(m2: f64) -> f64 {
+    m2 * MM_PER_M * MM_PER_M
+}
+
+/// A second moment of area in mm⁴ to m⁴.
+pub(crate) fn mm4_to_m4(mm4: f64) -> f64 {
+    mm4 / MM_PER_M.powi(4)
+}
+
+/// A second moment of area in m⁴ to mm⁴.
+pub(crate) fn m4_to_mm4(m4: f64) -> f64 {
+    m4 * MM_PER_M.powi(4)
+}
+
 /// A modulus in GPa to Pa.
 pub(crate) fn gpa_to_pa(gpa: f64) -> f64 {
     PA_PER_GPA * gpa
@@ -149,6 +169,10 @@ pub enum Unit {
     DegPerKn,
     /// GPa (inside: Pa).
     Gpa,
+    /// mm² (inside: m²).
+    Mm2,
+    /// mm⁴ (inside: m⁴).
+    Mm4,
     /// mm per kN (inside: m/N).
     MmPerKn,
     /// deg per 100 N·m (inside: rad/(N·m)).
@@ -170,6 +194,8 @@ impl Unit {
             Unit::NmPerDeg | Unit::NPerDeg => per_deg_to_per_rad(value),
             Unit::DegPerKn => deg_per_kn_to_rad_per_n(value),
             Unit::Gpa => gpa_to_pa(value),
+            Unit::Mm2 => mm2_to_m2(value),
+            Unit::Mm4 => mm4_to_m4(value),
             Unit::MmPerKn => mm_to_m(value) / N_PER_KN,
             Unit::DegPer100Nm => deg_to_rad(value) / 100.0,
             Unit::DegPerDeg | Unit::Si(_) => value,
@@ -190,6 +216,8 @@ impl Unit {
             Unit::NmPerDeg | Unit::NPerDeg => per_rad_to_per_deg(value),
             Unit::DegPerKn => rad_per_n_to_deg_per_kn(value),
             Unit::Gpa => pa_to_gpa(value),
+            Unit::Mm2 => m2_to_mm2(value),
+            Unit::Mm4 => m4_to_mm4(value),
             Unit::MmPerKn => m_to_mm(value * N_PER_KN),
             Unit::DegPer100Nm => rad_to_deg(value * 100.0),
             Unit::DegPerDeg | Unit::Si(_) => value,
@@ -210,6 +238,8 @@ impl Unit {
             Unit::NPerDeg => "N/deg",
             Unit::DegPerKn => "deg/kN",
             Unit::Gpa => "GPa",
+            Unit::Mm2 => "mm²",
+            Unit::Mm4 => "mm⁴",
             Unit::MmPerKn => "mm/kN",
             Unit::DegPer100Nm => "deg/100 N·m",
             Unit::Si(symbol) => symbol,
@@ -231,6 +261,8 @@ impl Unit {
             Unit::NPerDeg => "n_per_deg",
             Unit::DegPerKn => "deg_per_kn",
             Unit::Gpa => "gpa",
+            Unit::Mm2 => "mm2",
+            Unit::Mm4 => "mm4",
             Unit::MmPerKn => "mm_per_kn",
             Unit::DegPer100Nm => "deg_per_100nm",
             Unit::Si("kg") => "kg",

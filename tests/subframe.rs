@@ -336,3 +336,62 @@ fn bad_frames_name_what_is_wrong() {
     .unwrap_err();
     assert_eq!(err, FrameError::Mechanism("n1".into()), "{err}");
 }
+
+fn flexible_saloon() -> hardpoint::kinematics::Design {
+    hardpoint::io::presets::preset("saloon_flexible_subframe")
+        .expect("shipped")
+        .expect("parses")
+}
+
+/// The figures a K&C summary gives, by name.
+fn kc_figures(design: &hardpoint::kinematics::Design) -> Vec<(&'static str, Option<f64>)> {
+    hardpoint::compliance::gradients(design, hardpoint::kinematics::AxlePosition::Front)
+        .expect("the rig runs")
+        .iter()
+        .map(|g| (g.name(), g.compliant))
+        .collect()
+}
+
+#[test]
+fn stiff_members_give_the_rigid_subframes_kc_results() {
+    let design = flexible_saloon();
+    let mut stiff = design.clone();
+    if let Some(hardpoint::kinematics::SubframeElastic::Frame(frame)) = stiff
+        .front
+        .as_mut()
+        .and_then(|a| a.compliance.subframe.as_mut())
+        .and_then(|s| s.elastic.as_mut())
+    {
+        for m in &mut frame.members {
+            m.e *= 1e6;
+            m.g *= 1e6;
+        }
+    } else {
+        panic!("the preset's front subframe is a frame");
+    }
+    let rigid = kc_figures(&design.with_rigid_subframes());
+    let stiff = kc_figures(&stiff);
+    let flexible = kc_figures(&design);
+    // A million times stiffer members leave a millionth of the frame's share of the compliance:
+    // the rigid subframe's figures to 1e-5 relative.
+    for ((name, r), (_, s)) in rigid.iter().zip(&stiff) {
+        let (r, s) = (r.expect("finite"), s.expect("finite"));
+        assert!(
+            (r - s).abs() <= 1e-5 * r.abs().max(1e-3),
+            "{name}: rigid {r}, stiff members {s}"
+        );
+    }
+    // And the real tubes are softer, laterally and in roll, the compliance camber larger.
+    let get = |table: &[(&str, Option<f64>)], name: &str| {
+        table
+            .iter()
+            .find(|(n, _)| *n == name)
+            .and_then(|(_, v)| *v)
+            .expect("figure")
+    };
+    for name in ["lateral_stiffness_n_per_mm", "roll_stiffness_nm_per_deg"] {
+        assert!(get(&flexible, name) < get(&rigid, name), "{name}");
+    }
+    let camber = "compliance_camber_deg_per_kn";
+    assert!(get(&flexible, camber).abs() > get(&rigid, camber).abs());
+}

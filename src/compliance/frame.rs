@@ -400,6 +400,76 @@ impl FrameModel {
     }
 }
 
+/// The condensed stiffness of `axle`'s subframe: its frame's, or the one imported; `None` for a
+/// rigid subframe (or none).
+///
+/// # Errors
+/// A frame that cannot be built, or an imported matrix that lacks an attachment or is not
+/// square and symmetric.
+pub fn condensed_of_axle(axle: &AxleDesign) -> Result<Option<Condensed>, FrameError> {
+    let Some(elastic) = axle
+        .compliance
+        .subframe
+        .as_ref()
+        .and_then(|s| s.elastic.as_ref())
+    else {
+        return Ok(None);
+    };
+    match elastic {
+        SubframeElastic::Frame(_) => Ok(FrameModel::of_axle(axle)?.map(|f| f.condensed())),
+        SubframeElastic::Condensed(spec) => {
+            let Some((names, values)) = &spec.matrix else {
+                return Err(FrameError::BadMatrix(
+                    format!("`{}`", spec.file),
+                    "not read (a design read without its folder)".into(),
+                ));
+            };
+            let n = 6 * names.len();
+            if values.len() != n * n {
+                return Err(FrameError::BadMatrix(
+                    format!("`{}`", spec.file),
+                    format!("{} values for {} attachments", values.len(), names.len()),
+                ));
+            }
+            let atts = attachments(axle);
+            let mut order = Vec::with_capacity(atts.len());
+            for a in &atts {
+                let name = a.name();
+                let at = names
+                    .iter()
+                    .position(|n| *n == name)
+                    .ok_or(FrameError::MissingAttachment(name))?;
+                order.push(at);
+            }
+            let file = |i: usize| 6 * order[i / 6] + i % 6;
+            let matrix = DMatrix::from_fn(6 * atts.len(), 6 * atts.len(), |r, c| {
+                values[file(r) * n + file(c)]
+            });
+            let scale = matrix.amax().max(1e-300);
+            if (&matrix - matrix.transpose()).amax() > 1e-6 * scale {
+                return Err(FrameError::BadMatrix(
+                    format!("`{}`", spec.file),
+                    "not symmetric".into(),
+                ));
+            }
+            let left = axle.hardpoints.clone();
+            let right = axle.right_hardpoints();
+            let positions = atts
+                .iter()
+                .map(|a| {
+                    let points = if a.side == Side::Left { &left } else { &right };
+                    points.get(a.point).unwrap_or_default()
+                })
+                .collect();
+            Ok(Some(Condensed {
+                attachments: atts,
+                positions,
+                matrix,
+            }))
+        }
+    }
+}
+
 /// Mesh nodes and each member's chain through them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mesh {

@@ -11,7 +11,10 @@
 
 use glam::{DMat3, DVec3};
 
-use super::system::{Bar, Body, Bushing, Joint, Point, Spring, Stiffness, System, Wheel};
+use super::frame::{Attachment, Condensed, condensed_of_axle};
+use super::system::{
+    Bar, Body, Bushing, Joint, Point, Spring, Stiffness, Superelement, System, Wheel,
+};
 use crate::kinematics::{
     AxleDesign, AxleModel, AxlePosition, Brakes, BushingForm, BushingSpec, ComplianceSetup,
     CornerModel, Design, Hardpoints, LowerMount, PointId, Pose, Side, SpringSpec, Topology,
@@ -39,6 +42,11 @@ pub enum KcError {
     Unsupported {
         axle: &'static str,
         what: &'static str,
+    },
+    #[error("{axle} axle: the subframe: {source}")]
+    Subframe {
+        axle: &'static str,
+        source: super::frame::FrameError,
     },
     #[error("{axle} axle: the reference state has no equilibrium: {source}")]
     Reference {
@@ -85,6 +93,8 @@ struct Builder<'a> {
     axle: &'a AxleDesign,
     compliance: &'a ComplianceSetup,
     subframe: Option<usize>,
+    /// A flexible subframe's attachments, each a part of its own.
+    attachments: Vec<(Attachment, usize)>,
     position: AxlePosition,
     owners: Vec<(Side, PointId, Body)>,
     /// The static tyre force each spring's preload carries (N).
@@ -150,22 +160,33 @@ impl KcAxle {
             axle,
             compliance,
             subframe: None,
+            attachments: Vec::new(),
             position,
             owners: Vec::new(),
             static_load,
             rockers: Vec::new(),
         };
         if let Some(sf) = &compliance.subframe {
-            let part = b.part();
-            b.subframe = Some(part);
+            let condensed = if compliant {
+                condensed_of_axle(axle).map_err(|source| KcError::Subframe {
+                    axle: position.name(),
+                    source,
+                })?
+            } else {
+                None
+            };
+            match condensed {
+                Some(condensed) => b.flexible_subframe(condensed),
+                None => b.subframe = Some(b.part()),
+            }
             for side in [Side::Left, Side::Right] {
                 let points = side_points(axle, side);
                 for mount in &sf.mounts {
-                    b.owners.push((side, *mount, Body::Part(part)));
+                    let part = b.side_of(side, *mount);
+                    b.owners.push((side, *mount, part));
                     if let (Some(at), Some(spec)) = (points.get(*mount), compliance.bushing(*mount))
                     {
-                        let bushing =
-                            b.bushing(spec, side, Body::Ground, Body::Part(part), at, DVec3::X);
+                        let bushing = b.bushing(spec, side, Body::Ground, part, at, DVec3::X);
                         b.system.bushings.push(bushing);
                     }
                 }
@@ -368,10 +389,37 @@ impl Builder<'_> {
         self.system.poses.len() - 1
     }
 
-    /// The part a body-side point sits on: the subframe when it carries the point, else the body.
-    fn side_of(&self, point: PointId) -> Body {
+    /// A flexible subframe: a part for each attachment, the superelement between them.
+    fn flexible_subframe(&mut self, condensed: Condensed) {
+        let parts: Vec<usize> = condensed.attachments.iter().map(|_| self.part()).collect();
+        self.attachments = condensed
+            .attachments
+            .iter()
+            .copied()
+            .zip(parts.clone())
+            .collect();
+        let n = 6 * (parts.len() - 1);
+        self.system.superelement = Some(Superelement {
+            reference: parts[0],
+            parts: parts[1..].to_vec(),
+            points: condensed.positions[1..].to_vec(),
+            stiffness: condensed.matrix.view((6, 6), (n, n)).into_owned(),
+        });
+    }
+
+    /// The part a body-side point of `side` sits on: the subframe (or, flexible, its
+    /// attachment's part) when it carries the point, else the body.
+    fn side_of(&self, side: Side, point: PointId) -> Body {
+        if let Some((_, part)) = self
+            .attachments
+            .iter()
+            .find(|(a, _)| a.point == point && a.side == side)
+        {
+            return Body::Part(*part);
+        }
         let carried = self.compliance.subframe.as_ref().is_some_and(|sf| {
             sf.carries.contains(&point)
+                || sf.mounts.contains(&point)
                 || (point == PointId::TierodInner && self.compliance.rack_on_subframe)
         });
         match (carried, self.subframe) {
@@ -438,7 +486,7 @@ impl Builder<'_> {
                         let b = self.bushing(
                             &spec,
                             side,
-                            self.side_of(StrutTop),
+                            self.side_of(side, StrutTop),
                             Body::Part(rod),
                             top,
                             axis,
@@ -450,7 +498,7 @@ impl Builder<'_> {
                         self.owners.push((side, StrutTop, Body::Part(rod)));
                         Body::Part(rod)
                     }
-                    None => self.side_of(StrutTop),
+                    None => self.side_of(side, StrutTop),
                 };
                 self.system.joints.push(Joint::StrutAxis {
                     top: Point {
@@ -506,7 +554,7 @@ impl Builder<'_> {
                 let (upper, lower) = (at(PointId::SpringUpper), at(PointId::SpringLower));
                 self.system.springs.push(Spring {
                     upper: Point {
-                        body: self.side_of(PointId::SpringUpper),
+                        body: self.side_of(side, PointId::SpringUpper),
                         at: upper,
                     },
                     lower: Point {
@@ -537,10 +585,16 @@ impl Builder<'_> {
         for (id, owner) in [
             (PointId::WheelCenter, k),
             (PointId::StrutLower, k),
-            (PointId::StrutTop, self.side_of(PointId::StrutTop)),
-            (PointId::SpringUpper, self.side_of(PointId::SpringUpper)),
+            (PointId::StrutTop, self.side_of(side, PointId::StrutTop)),
+            (
+                PointId::SpringUpper,
+                self.side_of(side, PointId::SpringUpper),
+            ),
             (PointId::SpringLower, spring_lower),
-            (PointId::DamperUpper, self.side_of(PointId::DamperUpper)),
+            (
+                PointId::DamperUpper,
+                self.side_of(side, PointId::DamperUpper),
+            ),
             (PointId::DamperLower, damper_lower),
         ] {
             if points.get(id).is_some() {
@@ -591,26 +645,40 @@ impl Builder<'_> {
         let spec = |p: PointId| self.compliance.bushing(p).cloned();
         match (spec(front_id), spec(rear_id)) {
             (None, None) => {
-                let body = self.side_of(front_id);
+                let body = self.side_of(side, front_id);
+                let rear_body = self.side_of(side, rear_id);
                 self.owners.push((side, front_id, body));
-                self.owners.push((side, rear_id, body));
-                if self.side_of(rear_id) != body {
+                self.owners.push((side, rear_id, rear_body));
+                if rear_body == body {
+                    self.system.joints.push(Joint::Hinge {
+                        part: arm,
+                        side: body,
+                        front,
+                        rear,
+                    });
+                } else if !self.attachments.is_empty() {
+                    // On two attachments of a flexible subframe: two ball joints, the
+                    // attachments free to move apart but for the arm.
+                    for (b, p) in [(body, front), (rear_body, rear)] {
+                        self.system.joints.push(Joint::Ball(
+                            Point { body: b, at: p },
+                            Point {
+                                body: Body::Part(arm),
+                                at: p,
+                            },
+                        ));
+                    }
+                } else {
                     return Err(KcError::SplitHinge {
                         axle: self.position.name(),
                         point: front_id,
                         other: rear_id,
                     });
                 }
-                self.system.joints.push(Joint::Hinge {
-                    part: arm,
-                    side: body,
-                    front,
-                    rear,
-                });
             }
             (front_spec, rear_spec) => {
                 for (id, p, spec) in [(front_id, front, front_spec), (rear_id, rear, rear_spec)] {
-                    let body = self.side_of(id);
+                    let body = self.side_of(side, id);
                     let owner = if spec.is_some() {
                         Body::Part(arm)
                     } else {
@@ -661,8 +729,8 @@ impl Builder<'_> {
         use PointId::*;
         let at = |p: PointId| points.get(p).unwrap_or_default();
         let rocker = self.part();
-        let body = self.side_of(RockerPivot);
-        if self.side_of(RockerAxis) != body {
+        let body = self.side_of(side, RockerPivot);
+        if self.side_of(side, RockerAxis) != body {
             return Err(KcError::SplitHinge {
                 axle: self.position.name(),
                 point: RockerPivot,
@@ -759,7 +827,7 @@ impl Builder<'_> {
     ) {
         let at = |p: PointId| points.get(p).unwrap_or_default();
         let (inner, outer) = (at(inner_id), at(outer_id));
-        let body = self.side_of(inner_id);
+        let body = self.side_of(side, inner_id);
         let (inner_spec, outer_spec) = (
             self.compliance.bushing(inner_id).cloned(),
             self.compliance.bushing(outer_id).cloned(),

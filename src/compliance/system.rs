@@ -202,6 +202,25 @@ impl Joint {
     }
 }
 
+/// A flexible subframe condensed onto its attachments (docs/definitions.md "Flexible
+/// subframe"): each attachment a part of its own; the elastic displacement u_i of attachment i
+/// is its deflection relative to the first attachment's part (position of its point in that
+/// part's frame less its design position, and the rotation vector of R_0ᵀR_i), so every rigid
+/// motion of the whole, however large, strains nothing; energy ½uᵀK_r u, K_r the condensed
+/// matrix without the first attachment's rows and columns (the condensed matrix's six
+/// zero-energy rigid modes make the two energies equal: u can always be taken relative to one
+/// attachment).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Superelement {
+    /// The first attachment's part: the frame the others deflect in.
+    pub reference: usize,
+    /// The other attachments' parts and design points.
+    pub parts: Vec<usize>,
+    pub points: Vec<DVec3>,
+    /// K_r: 6 per attachment after the first (x y z rx ry rz, vehicle axes, SI).
+    pub stiffness: DMatrix<f64>,
+}
+
 /// The whole system and its current state.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct System {
@@ -213,6 +232,7 @@ pub(crate) struct System {
     pub bar: Option<Bar>,
     pub joints: Vec<Joint>,
     pub wheels: Vec<Wheel>,
+    pub superelement: Option<Superelement>,
     /// Constant forces (N, vehicle axes) at part points.
     pub point_loads: Vec<(Point, DVec3)>,
 }
@@ -355,6 +375,7 @@ impl System {
             bar: None,
             joints: Vec::new(),
             wheels: Vec::new(),
+            superelement: None,
             point_loads: Vec::new(),
         }
     }
@@ -483,6 +504,9 @@ impl System {
         let mut potential = 0.0;
         for b in &self.bushings {
             potential += self.add_bushing(&mut asm, b);
+        }
+        if let Some(se) = &self.superelement {
+            potential += self.add_superelement(&mut asm, se);
         }
         for s in &self.springs {
             let (xa, xb) = (self.place(&s.upper), self.place(&s.lower));
@@ -827,15 +851,114 @@ impl System {
                 asm.add_block(a, 3, c, 3, huu * s);
             }
         }
-        // Second-order terms of the relative twist: w₂ = −½ R_iᵀ(ω_i × ω_j),
-        // u₂ = −R_iᵀ(ω_i × (v_j − v_i)).
-        let (skw, sku) = (skew(gw), skew(gu));
-        asm.add_block(b.side, 0, b.part, 0, skw * 0.5);
-        asm.add_block(b.part, 0, b.side, 0, skw.transpose() * 0.5);
-        asm.add_block(b.side, 0, b.part, 3, sku);
-        asm.add_block(b.part, 3, b.side, 0, sku.transpose());
-        asm.add_block(b.side, 0, b.side, 3, -sku);
-        asm.add_block(b.side, 3, b.side, 0, -sku.transpose());
+        add_relative_second_order(asm, b.side, b.part, gw, gu);
+        energy
+    }
+
+    /// The superelement's energy ½uᵀK_r u with its gradient and Hessian (the exact tangent:
+    /// J_iᵀK_ij J_j between attachments, plus each attachment's second-order terms contracted
+    /// with its elastic force, as for a bushing; [`Superelement`]).
+    fn add_superelement(&self, asm: &mut Assembly, se: &Superelement) -> f64 {
+        use nalgebra::{Matrix6, Vector6};
+        let side = self.poses[se.reference];
+        let ri = side.rotation;
+        let q = ri.transpose() * side.translation;
+        let n = se.parts.len();
+        let mut u = DVector::zeros(6 * n);
+        // Per attachment: z (its point in the reference frame), ∂θ/∂w and the θ jets' Hessians.
+        let mut places = Vec::with_capacity(n);
+        for (i, (&part, &at)) in se.parts.iter().zip(&se.points).enumerate() {
+            let pose = self.poses[part];
+            let r_rel = ri.transpose() * pose.rotation;
+            let z = ri.transpose() * pose.point(at);
+            let d = z - q - at;
+            let (theta, rates, hessians) = if asm.hessian {
+                let cols = [r_rel.x_axis, r_rel.y_axis, r_rel.z_axis];
+                let jets = log_rotation(&mat_mul_const(&exp_rotation(), cols));
+                (
+                    DVec3::new(jets[0].value, jets[1].value, jets[2].value),
+                    DMat3::from_cols_array_2d(&[jets[0].grad, jets[1].grad, jets[2].grad])
+                        .transpose(),
+                    jets.map(|j| DMat3::from_cols_array_2d(&j.hess)),
+                )
+            } else {
+                let (theta, jacobian) = rotation_vector_and_jacobian(r_rel);
+                (theta, jacobian, [DMat3::ZERO; 3])
+            };
+            for k in 0..3 {
+                u[6 * i + k] = d[k];
+                u[6 * i + 3 + k] = theta[k];
+            }
+            places.push((z, rates, hessians));
+        }
+        let force = &se.stiffness * &u;
+        let energy = 0.5 * u.dot(&force);
+        // J_i = ∂(d, θ)/∂(w, u): [[−[z]×, I], [∂θ/∂w, 0]].
+        let jacobians: Vec<Matrix6<f64>> = places
+            .iter()
+            .map(|(z, rates, _)| {
+                let mut j = Matrix6::zeros();
+                let sz = -skew(*z);
+                for r in 0..3 {
+                    for c in 0..3 {
+                        j[(r, c)] = sz.col(c)[r];
+                        j[(3 + r, c)] = rates.col(c)[r];
+                    }
+                    j[(r, 3 + r)] = 1.0;
+                }
+                j
+            })
+            .collect();
+        let rot = |m: DMat3| ri * m * ri.transpose();
+        let block = |m: &Matrix6<f64>, r: usize, c: usize| {
+            let col = |k: usize| DVec3::new(m[(r, c + k)], m[(r + 1, c + k)], m[(r + 2, c + k)]);
+            DMat3::from_cols(col(0), col(1), col(2))
+        };
+        for i in 0..n {
+            let g = Vector6::from_iterator(force.rows(6 * i, 6).iter().copied());
+            let (z, _, hessians) = &places[i];
+            let grad = jacobians[i].transpose() * g;
+            let gw = ri * DVec3::new(grad[0], grad[1], grad[2]);
+            let gu = ri * DVec3::new(grad[3], grad[4], grad[5]);
+            let part = Body::Part(se.parts[i]);
+            let reference = Body::Part(se.reference);
+            asm.add_grad(part, gw, gu);
+            asm.add_grad(reference, -gw, -gu);
+            if !asm.hessian {
+                continue;
+            }
+            let gd = DVec3::new(g[0], g[1], g[2]);
+            let geometric = second_variation(*z, gd)
+                + hessians[0] * g[3]
+                + hessians[1] * g[4]
+                + hessians[2] * g[5];
+            for j in 0..n {
+                let kij = se.stiffness.fixed_view::<6, 6>(6 * i, 6 * j).into_owned();
+                let mut h = jacobians[i].transpose() * kij * jacobians[j];
+                if i == j {
+                    for r in 0..3 {
+                        for c in 0..3 {
+                            h[(r, c)] += geometric.col(c)[r];
+                        }
+                    }
+                }
+                let blocks = [
+                    (0, 0, rot(block(&h, 0, 0))),
+                    (0, 3, rot(block(&h, 0, 3))),
+                    (3, 0, rot(block(&h, 3, 0))),
+                    (3, 3, rot(block(&h, 3, 3))),
+                ];
+                let other = Body::Part(se.parts[j]);
+                for (a, sa) in [(part, 1.0), (reference, -1.0)] {
+                    for (c, sc) in [(other, 1.0), (reference, -1.0)] {
+                        for (ro, co, m) in &blocks {
+                            asm.add_block(a, *ro, c, *co, *m * (sa * sc));
+                        }
+                    }
+                }
+            }
+            add_relative_second_order(asm, reference, part, gw, gu);
+        }
         energy
     }
 
@@ -1029,6 +1152,19 @@ fn rotation_vector_and_jacobian(r: DMat3) -> (DVec3, DMat3) {
     };
     let k = skew(theta);
     (theta, DMat3::IDENTITY - k * 0.5 + k * k * c)
+}
+
+/// The second-order terms of a relative twist (w, u) = R_iᵀ(ω_j − ω_i, v_j − v_i) + …
+/// between `side` (i) and `part` (j), w₂ = −½ R_iᵀ(ω_i × ω_j), u₂ = −R_iᵀ(ω_i × (v_j − v_i)),
+/// contracted with the energy's gradient (gw, gu) in vehicle axes.
+fn add_relative_second_order(asm: &mut Assembly, side: Body, part: Body, gw: DVec3, gu: DVec3) {
+    let (skw, sku) = (skew(gw), skew(gu));
+    asm.add_block(side, 0, part, 0, skw * 0.5);
+    asm.add_block(part, 0, side, 0, skw.transpose() * 0.5);
+    asm.add_block(side, 0, part, 3, sku);
+    asm.add_block(part, 3, side, 0, sku.transpose());
+    asm.add_block(side, 0, side, 3, -sku);
+    asm.add_block(side, 3, side, 0, -sku.transpose());
 }
 
 fn outer(a: DVec3, b: DVec3) -> DMat3 {
@@ -1415,6 +1551,97 @@ mod tests {
     /// F at the patch, R below the centre, is a force F at the centre and the brake torque
     /// R·F about the spin axis (docs/definitions.md "Compliance and K&C"): the knuckle turns by R·F/k_ry and
     /// the centre moves by F/k_x. Inboard brakes react that torque in the body: no turn.
+    /// Three parts: the reference and two attachments, a coupled symmetric 12×12 stiffness.
+    fn superelement_system() -> System {
+        let mut s = empty(3);
+        let k = DMatrix::from_fn(12, 12, |r, c| {
+            let (a, b) = (r.min(c) as f64, r.max(c) as f64);
+            let scale = if r < 3 || (6..9).contains(&r) {
+                1e6
+            } else {
+                1e3
+            };
+            let scale = scale
+                * if c < 3 || (6..9).contains(&c) {
+                    1.0
+                } else {
+                    1e-3
+                };
+            if r == c {
+                scale * 10.0 * (1.0 + a)
+            } else {
+                scale * (0.3 * (a - b).sin() + 0.1 * a)
+            }
+        });
+        s.superelement = Some(Superelement {
+            reference: 0,
+            parts: vec![1, 2],
+            points: vec![DVec3::new(0.2, 0.4, 0.1), DVec3::new(-0.3, 0.35, 0.2)],
+            stiffness: k,
+        });
+        s
+    }
+
+    #[test]
+    fn the_superelements_tangent_is_the_second_difference_of_its_energy() {
+        let mut s = superelement_system();
+        for (i, pose) in s.poses.iter_mut().enumerate() {
+            let k = i as f64 + 1.0;
+            *pose = pose.displaced(&crate::kinematics::Twist {
+                omega: DVec3::new(0.01 * k, -0.02 * k, 0.03),
+                velocity_at_origin: DVec3::new(0.002 * k, -0.001, 0.003 * k),
+            });
+        }
+        let lin = s.linearise();
+        let chord = s.linearise_with(false);
+        assert!((&lin.gradient - &chord.gradient).amax() < 1e-9 * lin.gradient.amax());
+        let n = 18;
+        let h = 1e-5;
+        let at = |xi: &[f64]| lagrangian(&s, xi);
+        for i in 0..n {
+            let mut e = vec![0.0; n];
+            e[i] = h;
+            let minus: Vec<f64> = e.iter().map(|x| -x).collect();
+            let g = (at(&e) - at(&minus)) / (2.0 * h);
+            assert!(
+                (lin.gradient[i] - g).abs() < 1e-5 * (1.0 + lin.gradient.amax()),
+                "gradient {i}: {} vs {g}",
+                lin.gradient[i]
+            );
+            for j in 0..n {
+                let mut e = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+                for (v, (si, sj)) in
+                    e.iter_mut()
+                        .zip([(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)])
+                {
+                    v[i] += si * h;
+                    v[j] += sj * h;
+                }
+                let fd = (at(&e[0]) - at(&e[1]) - at(&e[2]) + at(&e[3])) / (4.0 * h * h);
+                let k = lin.hessian[(i, j)];
+                assert!(
+                    (k - fd).abs() < 1e-4 * (1.0 + lin.hessian.amax()),
+                    "K[{i}][{j}] = {k}, difference {fd}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_rigid_motion_of_the_superelement_strains_nothing() {
+        let mut s = superelement_system();
+        let big = crate::kinematics::Twist {
+            omega: DVec3::new(0.4, -0.3, 0.9),
+            velocity_at_origin: DVec3::new(0.2, -0.1, 0.3),
+        };
+        for pose in &mut s.poses {
+            *pose = pose.displaced(&big);
+        }
+        let lin = s.linearise();
+        assert!(lin.potential.abs() < 1e-12, "{}", lin.potential);
+        assert!(lin.gradient.amax() < 1e-6, "{}", lin.gradient.amax());
+    }
+
     #[test]
     fn a_braking_force_at_the_patch_turns_the_knuckle_by_its_brake_torque() {
         let center = DVec3::new(0.0, 0.8, 0.3);

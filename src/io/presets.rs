@@ -13,6 +13,10 @@ pub const PRESETS: &[(&str, &str)] = &[
         include_str!("../../presets/saloon_subframe.toml"),
     ),
     (
+        "saloon_flexible_subframe",
+        include_str!("../../presets/saloon_flexible_subframe.toml"),
+    ),
+    (
         "formula_student",
         include_str!("../../presets/formula_student.toml"),
     ),

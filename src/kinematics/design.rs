@@ -802,6 +802,28 @@ pub struct Design {
 }
 
 impl Design {
+    /// Whether an axle's subframe is elastic (a frame or an imported matrix).
+    pub fn has_flexible_subframe(&self) -> bool {
+        [&self.front, &self.rear].into_iter().flatten().any(|a| {
+            a.compliance
+                .subframe
+                .as_ref()
+                .is_some_and(|s| s.elastic.is_some())
+        })
+    }
+
+    /// The same design with every subframe rigid (its elasticity dropped): what the flexible
+    /// subframe's results are set beside.
+    pub fn with_rigid_subframes(&self) -> Design {
+        let mut out = self.clone();
+        for axle in [&mut out.front, &mut out.rear].into_iter().flatten() {
+            if let Some(sf) = &mut axle.compliance.subframe {
+                sf.elastic = None;
+            }
+        }
+        out
+    }
+
     /// The axle at `position`, if the design has one.
     pub fn axle(&self, position: AxlePosition) -> Option<&AxleDesign> {
         match position {

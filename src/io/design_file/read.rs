@@ -9,17 +9,18 @@ use toml::Spanned;
 
 use super::schema::{
     ArbFile, AxleFile, BrakesName, BushingFile, CurveValue, DamperFile, DesignFile, DriveName,
-    HandlingFile, PointTable, RackName, SetupFile, SpringFile, SubframeFile, TopologyName,
-    VectorValue, VehicleFile, WheelFile,
+    HandlingFile, MemberFile, PointTable, RackName, SetupFile, SpringFile, SubframeFile,
+    TopologyName, VectorValue, VehicleFile, WheelFile,
 };
 use super::{DesignError, FORMAT_VERSION, STEEL_SHEAR_MODULUS_GPA};
 use crate::kinematics::ModelError;
 use crate::kinematics::{
     ActuationSetup, ArbSpec, AxleDesign, AxleModel, AxlePosition, BarKind, BarLinkage, BarSpec,
-    Brakes, BushingForm, BushingSpec, ComplianceSetup, DamperSpec, Design, Drive, ElasticSetup,
-    HandlingSetup, Hardpoints, LowerMount, MassProperties, Part, PitchSpec, PointId,
-    SetupAdjustments, SolveOptions, SpringSpec, SubframeSpec, Topology, TravelReference, TyreSize,
-    Vehicle, WheelSetup, static_tyre_load,
+    Brakes, BushingForm, BushingSpec, ComplianceSetup, CondensedSpec, DamperSpec, Design, Drive,
+    ElasticSetup, FrameSpec, HandlingSetup, Hardpoints, LowerMount, MassProperties, MemberEnd,
+    MemberSpec, Part, PitchSpec, PointId, STEEL, Section, SetupAdjustments, SolveOptions,
+    SpringSpec, SubframeElastic, SubframeSpec, Topology, TravelReference, TyreSize, Vehicle,
+    WheelSetup, static_tyre_load,
 };
 use crate::units::{MAX_COORDINATE_MM, Unit, m_to_mm, point_mm_to_m};
 
@@ -424,7 +425,7 @@ impl Reader<'_> {
             Some(name) => Some(name.get_ref().clone()),
             None => None,
         };
-        Ok(AxleDesign {
+        let axle = AxleDesign {
             chrono_origin,
             tyre_file,
             compliance,
@@ -452,7 +453,9 @@ impl Reader<'_> {
             actuation,
             hardpoints,
             right_overrides,
-        })
+        };
+        self.check_frame(&axle, file, prefix)?;
+        Ok(axle)
     }
 
     /// A `hardpoints` or `right_hardpoints` table: points of the topology, three finite
@@ -1120,11 +1123,286 @@ impl Reader<'_> {
                 "a subframe needs at least one mount".into(),
             ));
         }
+        let elastic = self.subframe_elastic(file, prefix)?;
         Ok(SubframeSpec {
             carries,
             mounts,
-            elastic: None,
+            elastic,
         })
+    }
+
+    /// A subframe's elasticity: a frame (`nodes`, `[[members]]`), a condensed matrix
+    /// (`stiffness_file` with its `grids` and units), or neither (rigid). The frame's topology
+    /// is checked once the axle's points are known ([`Reader::check_frame`]).
+    fn subframe_elastic(
+        &self,
+        file: &SubframeFile,
+        prefix: &str,
+    ) -> Result<Option<SubframeElastic>, DesignError> {
+        let key = |k: &str| format!("{prefix}.subframe.{k}");
+        if let (Some(path), Some(members)) = (&file.stiffness_file, &file.members) {
+            let _ = members;
+            return Err(self.error(
+                path.span(),
+                &key("stiffness_file"),
+                "give the subframe's members or its stiffness file, not both".into(),
+            ));
+        }
+        if let Some(path) = &file.stiffness_file {
+            return Ok(Some(SubframeElastic::Condensed(
+                self.condensed_spec(file, path, prefix)?,
+            )));
+        }
+        if file.grids.is_some() || file.matrix.is_some() {
+            let span = file
+                .grids
+                .as_ref()
+                .map(|g| g.span())
+                .or(file.matrix.as_ref().map(|m| m.span()))
+                .unwrap_or(0..0);
+            return Err(self.error(
+                span,
+                &key("grids"),
+                "grids and matrix name a stiffness file's contents, but there is no stiffness_file"
+                    .into(),
+            ));
+        }
+        let Some(members) = &file.members else {
+            if let Some(nodes) = &file.nodes {
+                return Err(self.error(
+                    nodes.span(),
+                    &key("nodes"),
+                    "the subframe has nodes but no [[members]]".into(),
+                ));
+            }
+            return Ok(None);
+        };
+        let mut spec = FrameSpec::default();
+        if let Some(nodes) = &file.nodes {
+            for (name, value) in nodes.get_ref() {
+                let node_key = key(&format!("nodes.{name}"));
+                if PointId::from_name(name).is_some()
+                    || name.is_empty()
+                    || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+                {
+                    return Err(self.expected(
+                        value.span(),
+                        &node_key,
+                        format!("`{name}` cannot name a node"),
+                        "a name of letters, digits and _ that is not a hardpoint's",
+                    ));
+                }
+                let at = self.coordinates(value, &node_key)?;
+                if at.y < -1e-9 {
+                    return Err(self.expected(
+                        value.span(),
+                        &node_key,
+                        "is on the right (y < 0)".into(),
+                        "left-side nodes (y ≥ 0), mirrored; NAME.right names a twin",
+                    ));
+                }
+                spec.nodes.push((name.clone(), at));
+            }
+        }
+        for (i, member) in members.get_ref().iter().enumerate() {
+            spec.members
+                .push(self.member(member, &key(&format!("members[{}]", i + 1)))?);
+        }
+        Ok(Some(SubframeElastic::Frame(spec)))
+    }
+
+    /// One `[[axle.subframe.members]]`.
+    fn member(&self, table: &Spanned<MemberFile>, key: &str) -> Result<MemberSpec, DesignError> {
+        let m = table.get_ref();
+        let end = |v: &Spanned<String>| {
+            let name = v.get_ref();
+            match name.strip_suffix(".right") {
+                Some(stem) => MemberEnd {
+                    name: stem.to_owned(),
+                    right: true,
+                },
+                None => MemberEnd {
+                    name: name.strip_suffix(".left").unwrap_or(name).to_owned(),
+                    right: false,
+                },
+            }
+        };
+        let general = [&m.area_mm2, &m.iy_mm4, &m.iz_mm4, &m.j_mm4];
+        let section = match (&m.tube, general) {
+            (Some(tube), [None, None, None, None]) => {
+                let &[outer, wall] = tube.get_ref().as_slice() else {
+                    return Err(self.expected(
+                        tube.span(),
+                        &format!("{key}.tube"),
+                        format!("found {} numbers", tube.get_ref().len()),
+                        "[outer diameter, wall] in mm",
+                    ));
+                };
+                let outer = self.number(
+                    &Spanned::new(tube.span(), outer),
+                    &format!("{key}.tube"),
+                    1e-3..1e4,
+                    Unit::Mm,
+                )?;
+                let wall = self.number(
+                    &Spanned::new(tube.span(), wall),
+                    &format!("{key}.tube"),
+                    1e-3..1e4,
+                    Unit::Mm,
+                )?;
+                if 2.0 * wall > outer {
+                    return Err(self.expected(
+                        tube.span(),
+                        &format!("{key}.tube"),
+                        "the wall is thicker than half the diameter".into(),
+                        "[outer diameter, wall] in mm, wall ≤ diameter / 2",
+                    ));
+                }
+                Section::Tube { outer, wall }
+            }
+            (None, [Some(area), Some(iy), Some(iz), Some(j)]) => {
+                let get = |v: &Spanned<f64>, k: &str, unit: Unit| {
+                    self.number(v, &format!("{key}.{k}"), POSITIVE, unit)
+                };
+                Section::General {
+                    area: get(area, "area_mm2", Unit::Mm2)?,
+                    iy: get(iy, "iy_mm4", Unit::Mm4)?,
+                    iz: get(iz, "iz_mm4", Unit::Mm4)?,
+                    j: get(j, "j_mm4", Unit::Mm4)?,
+                }
+            }
+            _ => {
+                return Err(self.expected(
+                    table.span(),
+                    key,
+                    "the member's section is not given (or given twice)".into(),
+                    "tube = [outer diameter, wall] in mm, or all of area_mm2, iy_mm4, iz_mm4, j_mm4",
+                ));
+            }
+        };
+        let material = |v: &Option<Spanned<f64>>, k: &str, unit: Unit, default: f64| {
+            Ok::<f64, DesignError>(
+                self.optional(v, &format!("{key}.{k}"), POSITIVE, unit)?
+                    .unwrap_or(default),
+            )
+        };
+        Ok(MemberSpec {
+            from: end(&m.from),
+            to: end(&m.to),
+            section,
+            orientation: m
+                .orientation
+                .as_ref()
+                .map(|o| self.direction(o, &format!("{key}.orientation")))
+                .transpose()?,
+            e: material(&m.e_gpa, "e_gpa", Unit::Gpa, STEEL.0)?,
+            g: material(&m.g_gpa, "g_gpa", Unit::Gpa, STEEL.1)?,
+            density: material(
+                &m.density_kg_m3,
+                "density_kg_m3",
+                Unit::Si("kg/m³"),
+                STEEL.2,
+            )?,
+        })
+    }
+
+    /// `stiffness_file` with its `matrix`, `grids`, `length_unit` and `force_unit`: the file is
+    /// read later, relative to the design ([`crate::io::read_stiffness_files`]).
+    fn condensed_spec(
+        &self,
+        file: &SubframeFile,
+        path: &Spanned<String>,
+        prefix: &str,
+    ) -> Result<CondensedSpec, DesignError> {
+        let key = |k: &str| format!("{prefix}.subframe.{k}");
+        if path.get_ref().trim().is_empty() {
+            return Err(self.expected(
+                path.span(),
+                &key("stiffness_file"),
+                "is empty".into(),
+                "a DMIG punch or CSV file's path relative to the design",
+            ));
+        }
+        let unit = |v: &Option<Spanned<String>>, k: &str, units: &[(&str, f64)]| {
+            let Some(v) = v else {
+                return Ok(units[0].1);
+            };
+            units
+                .iter()
+                .find(|(n, _)| *n == v.get_ref())
+                .map(|(_, f)| *f)
+                .ok_or_else(|| {
+                    let names: Vec<&str> = units.iter().map(|(n, _)| *n).collect();
+                    self.expected(
+                        v.span(),
+                        &key(k),
+                        format!("`{}` is not a unit this reads", v.get_ref()),
+                        &names.join(", "),
+                    )
+                })
+        };
+        let mut grids = Vec::new();
+        if let Some(table) = &file.grids {
+            for (grid, name) in table.get_ref() {
+                let attachment = name.get_ref();
+                let valid = attachment.rsplit_once('.').is_some_and(|(p, s)| {
+                    PointId::from_name(p).is_some() && (s == "left" || s == "right")
+                });
+                if !valid {
+                    return Err(self.expected(
+                        name.span(),
+                        &key(&format!("grids.{grid}")),
+                        format!("`{attachment}` is not an attachment's name"),
+                        "NAME.left or NAME.right of a point the subframe carries or a mount",
+                    ));
+                }
+                grids.push((grid.clone(), attachment.clone()));
+            }
+        }
+        Ok(CondensedSpec {
+            file: path.get_ref().clone(),
+            matrix_name: file.matrix.as_ref().map(|m| m.get_ref().clone()),
+            grids,
+            length_to_m: unit(
+                &file.length_unit,
+                "length_unit",
+                &[("mm", 1e-3), ("m", 1.0)],
+            )?,
+            force_to_n: unit(&file.force_unit, "force_unit", &[("N", 1.0), ("kN", 1e3)])?,
+            matrix: None,
+        })
+    }
+
+    /// An axle's subframe frame checked once its points are known: every member's ends exist,
+    /// no zero-length member, every node used, all in one piece, no mechanism. The error names
+    /// the member's table (or the subframe's).
+    fn check_frame(
+        &self,
+        axle: &AxleDesign,
+        file: &AxleFile,
+        prefix: &str,
+    ) -> Result<(), DesignError> {
+        let Err(e) = crate::compliance::frame::FrameModel::of_axle(axle) else {
+            return Ok(());
+        };
+        let table = file.subframe.as_ref();
+        let member_span = |member: usize| {
+            table
+                .and_then(|t| t.get_ref().members.as_ref())
+                .and_then(|m| m.get_ref().get(member - 1).map(|m| m.span()))
+        };
+        let (span, key) = match &e {
+            crate::compliance::frame::FrameError::UnknownEnd { member, .. }
+            | crate::compliance::frame::FrameError::ZeroLength { member, .. }
+            | crate::compliance::frame::FrameError::Section { member, .. }
+            | crate::compliance::frame::FrameError::Orientation { member } => (
+                member_span(*member),
+                format!("{prefix}.subframe.members[{member}]"),
+            ),
+            _ => (None, format!("{prefix}.subframe")),
+        };
+        let span = span.or(table.map(|t| t.span())).unwrap_or(0..0);
+        Err(self.error(span, &key, e.to_string()))
     }
 
     /// `[axle.kc]`, `[axle.bushings.*]` and the subframe read above, checked together: bushings

@@ -204,6 +204,32 @@ pub(super) struct BushingFile {
 pub(super) struct SubframeFile {
     pub(super) carries: Spanned<Vec<Spanned<String>>>,
     pub(super) mounts: Spanned<Vec<Spanned<String>>>,
+    /// A tube frame: its own nodes (left side, mm) and its members.
+    pub(super) nodes: Option<PointTable>,
+    pub(super) members: Option<Spanned<Vec<Spanned<MemberFile>>>>,
+    /// Or a condensed matrix from an FE tool (DMIG punch or CSV), relative to the design file.
+    pub(super) stiffness_file: Option<Spanned<String>>,
+    pub(super) matrix: Option<Spanned<String>>,
+    pub(super) grids: Option<Spanned<BTreeMap<String, Spanned<String>>>>,
+    pub(super) length_unit: Option<Spanned<String>>,
+    pub(super) force_unit: Option<Spanned<String>>,
+}
+
+/// `[[axle.subframe.members]]`: ends, a tube or a general section, orientation, material.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct MemberFile {
+    pub(super) from: Spanned<String>,
+    pub(super) to: Spanned<String>,
+    pub(super) tube: Option<VectorValue>,
+    pub(super) area_mm2: Option<Spanned<f64>>,
+    pub(super) iy_mm4: Option<Spanned<f64>>,
+    pub(super) iz_mm4: Option<Spanned<f64>>,
+    pub(super) j_mm4: Option<Spanned<f64>>,
+    pub(super) orientation: Option<VectorValue>,
+    pub(super) e_gpa: Option<Spanned<f64>>,
+    pub(super) g_gpa: Option<Spanned<f64>>,
+    pub(super) density_kg_m3: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]

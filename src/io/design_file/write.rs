@@ -6,9 +6,9 @@ use crate::io::number::{format_decimal, format_mm};
 use glam::DVec3;
 
 use crate::kinematics::{
-    AxleDesign, AxlePosition, BarSpec, Brakes, BushingForm, ComplianceSetup, Design, Drive,
-    ElasticSetup, HandlingSetup, Hardpoints, LowerMount, MassProperties, PitchSpec, PointId,
-    SetupAdjustments, SpringSpec, Topology,
+    AxleDesign, AxlePosition, BarSpec, Brakes, BushingForm, ComplianceSetup, CondensedSpec, Design,
+    Drive, ElasticSetup, FrameSpec, HandlingSetup, Hardpoints, LowerMount, MassProperties,
+    PitchSpec, PointId, STEEL, Section, SetupAdjustments, SpringSpec, SubframeElastic, Topology,
 };
 use crate::units::{
     Unit, mps_to_kph, n_per_m_to_n_per_mm, pa_to_gpa, per_rad_to_per_deg, rad_per_n_to_deg_per_kn,
@@ -226,6 +226,63 @@ fn write_axle(out: &mut String, p: &str, axle: &AxleDesign) {
     }
 }
 
+/// A frame subframe's `[p.subframe.nodes]` and `[[p.subframe.members]]`.
+fn write_frame(out: &mut String, p: &str, frame: &FrameSpec) {
+    if !frame.nodes.is_empty() {
+        let _ = writeln!(out, "\n[{p}.subframe.nodes]");
+        for (name, at) in &frame.nodes {
+            let mm = |v: f64| format_mm(v);
+            let _ = writeln!(out, "{name} = [{}, {}, {}]", mm(at.x), mm(at.y), mm(at.z));
+        }
+    }
+    for m in &frame.members {
+        let _ = writeln!(out, "\n[[{p}.subframe.members]]");
+        let _ = writeln!(out, "from = \"{}\"", m.from);
+        let _ = writeln!(out, "to = \"{}\"", m.to);
+        match m.section {
+            Section::Tube { outer, wall } => {
+                let _ = writeln!(out, "tube = [{}, {}]", format_mm(outer), format_mm(wall));
+            }
+            Section::General { area, iy, iz, j } => {
+                let _ = writeln!(
+                    out,
+                    "area_mm2 = {}",
+                    format_decimal(Unit::Mm2.from_si(area))
+                );
+                let _ = writeln!(out, "iy_mm4 = {}", format_decimal(Unit::Mm4.from_si(iy)));
+                let _ = writeln!(out, "iz_mm4 = {}", format_decimal(Unit::Mm4.from_si(iz)));
+                let _ = writeln!(out, "j_mm4 = {}", format_decimal(Unit::Mm4.from_si(j)));
+            }
+        }
+        if let Some(o) = m.orientation {
+            let _ = writeln!(out, "orientation = {}", vector_text(o));
+        }
+        if (m.e, m.g, m.density) != STEEL {
+            let _ = writeln!(out, "e_gpa = {}", format_decimal(pa_to_gpa(m.e)));
+            let _ = writeln!(out, "g_gpa = {}", format_decimal(pa_to_gpa(m.g)));
+            let _ = writeln!(out, "density_kg_m3 = {}", format_decimal(m.density));
+        }
+    }
+}
+
+/// An imported subframe matrix's keys (the file itself is the FE tool's).
+fn write_condensed(out: &mut String, p: &str, c: &CondensedSpec) {
+    let _ = writeln!(out, "stiffness_file = \"{}\"", c.file.replace('\\', "/"));
+    if let Some(name) = &c.matrix_name {
+        let _ = writeln!(out, "matrix = \"{name}\"");
+    }
+    let length = if c.length_to_m == 1.0 { "m" } else { "mm" };
+    let force = if c.force_to_n == 1.0 { "N" } else { "kN" };
+    let _ = writeln!(out, "length_unit = \"{length}\"");
+    let _ = writeln!(out, "force_unit = \"{force}\"");
+    if !c.grids.is_empty() {
+        let _ = writeln!(out, "\n[{p}.subframe.grids]");
+        for (grid, name) in &c.grids {
+            let _ = writeln!(out, "\"{grid}\" = \"{name}\"");
+        }
+    }
+}
+
 /// A vector as the file writes it: `[x, y, z]`, nine decimals.
 fn vector_text(v: DVec3) -> String {
     format!(
@@ -276,6 +333,11 @@ fn write_compliance(out: &mut String, p: &str, c: &ComplianceSetup) {
         let _ = writeln!(out, "\n[{p}.subframe]");
         let _ = writeln!(out, "carries = [{}]", list(&sf.carries));
         let _ = writeln!(out, "mounts = [{}]", list(&sf.mounts));
+        match &sf.elastic {
+            Some(SubframeElastic::Frame(frame)) => write_frame(out, p, frame),
+            Some(SubframeElastic::Condensed(c)) => write_condensed(out, p, c),
+            None => {}
+        }
     }
 
     for (point, b) in &c.bushings {
