@@ -649,18 +649,19 @@ mod tests {
     fn an_element_is_symmetric_with_six_rigid_modes() {
         let spec = FrameSpec {
             nodes: vec![
-                ("a".into(), DVec3::new(0.1, 0.3, 0.2)),
-                ("b".into(), DVec3::new(0.5, 0.45, 0.1)),
+                ("a".into(), DVec3::new(0.1, 0.0, 0.2)),
+                ("b".into(), DVec3::new(0.5, 0.0, 0.1)),
             ],
             members: vec![tube_member("a", "b")],
         };
         let frame = FrameModel::build(&spec, &[]).expect("builds");
-        // One member mirrored: two members, four nodes; take the first element alone.
+        // Both nodes at y = 0: one member, not mirrored.
+        assert_eq!(frame.members.len(), 1);
         let (k, m) = element_matrices(&frame.members[0], frame.members[0].length);
         assert!((k - k.transpose()).amax() < 1e-6 * k.amax());
         assert!((m - m.transpose()).amax() < 1e-12 * m.amax());
         // A rigid motion (translation and rotation about the origin) strains nothing.
-        let (a, b) = (frame.nodes[0].at, frame.nodes[2].at);
+        let (a, b) = (frame.nodes[0].at, frame.nodes[1].at);
         for twist in [
             [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
             [0.0, 0.0, 0.0, 0.3, -0.2, 0.7],
