@@ -395,3 +395,219 @@ fn stiff_members_give_the_rigid_subframes_kc_results() {
     let camber = "compliance_camber_deg_per_kn";
     assert!(get(&flexible, camber).abs() > get(&rigid, camber).abs());
 }
+
+/// The preset with its frame replaced by `file` (in `folder`), read as the CLI reads a design.
+fn imported(
+    design: &hardpoint::kinematics::Design,
+    folder: &std::path::Path,
+    file: &str,
+    grids: Vec<(String, String)>,
+) -> Result<hardpoint::kinematics::Design, String> {
+    let mut design = design.clone();
+    let sf = design
+        .front
+        .as_mut()
+        .and_then(|a| a.compliance.subframe.as_mut())
+        .expect("a front subframe");
+    sf.elastic = Some(hardpoint::kinematics::SubframeElastic::Condensed(
+        hardpoint::kinematics::CondensedSpec {
+            file: file.into(),
+            matrix_name: None,
+            grids,
+            length_to_m: 1.0,
+            force_to_n: 1.0,
+            matrix: None,
+        },
+    ));
+    let text = hardpoint::io::design_file::write_design(&design);
+    let mut back = hardpoint::io::parse_design(&text).map_err(|e| e.to_string())?;
+    hardpoint::io::stiffness_file::read_stiffness_files(&mut back, folder)
+        .map_err(|e| e.to_string())?;
+    Ok(back)
+}
+
+#[test]
+fn a_dmig_punch_and_a_csv_written_from_the_matrix_read_back_to_it() {
+    use hardpoint::io::stiffness_file::{read_dmig, write_dmig};
+    let design = flexible_saloon();
+    let axle = design.front.as_ref().expect("front");
+    let condensed = hardpoint::compliance::frame::condensed_of_axle(axle)
+        .expect("builds")
+        .expect("flexible");
+    let names: Vec<String> = condensed.attachments.iter().map(|a| a.name()).collect();
+    let punch = write_dmig("KAAX", &names, &condensed.matrix, 101);
+    let folder = std::env::temp_dir().join(format!("hardpoint-dmig-{}", std::process::id()));
+    std::fs::create_dir_all(&folder).expect("temp folder");
+    std::fs::write(folder.join("subframe.pch"), &punch).expect("written");
+    let grids: Vec<(String, String)> = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| ((101 + i).to_string(), n.clone()))
+        .collect();
+    let back = imported(&design, &folder, "subframe.pch", grids.clone()).expect("reads");
+    let read = hardpoint::compliance::frame::condensed_of_axle(back.front.as_ref().expect("front"))
+        .expect("reads")
+        .expect("flexible");
+    let scale = condensed.matrix.amax();
+    assert!((&read.matrix - &condensed.matrix).amax() < 1e-9 * scale);
+    // The same K&C figures as the frame it came from.
+    for ((name, a), (_, b)) in kc_figures(&design).iter().zip(&kc_figures(&back)) {
+        let (a, b) = (a.expect("finite"), b.expect("finite"));
+        assert!(
+            (a - b).abs() <= 1e-7 * a.abs().max(1e-3),
+            "{name}: {a} vs {b}"
+        );
+    }
+    // A CSV labelled by attachment, no grid map.
+    let mut csv = String::from("dof");
+    let label = |i: usize| format!("{}:{}", names[i / 6], i % 6 + 1);
+    for c in 0..condensed.matrix.ncols() {
+        csv.push_str(&format!(",{}", label(c)));
+    }
+    csv.push('\n');
+    for r in 0..condensed.matrix.nrows() {
+        csv.push_str(&label(r));
+        for c in 0..condensed.matrix.ncols() {
+            csv.push_str(&format!(",{:e}", condensed.matrix[(r, c)]));
+        }
+        csv.push('\n');
+    }
+    std::fs::write(folder.join("subframe.csv"), &csv).expect("written");
+    let back = imported(&design, &folder, "subframe.csv", Vec::new()).expect("reads");
+    let read = hardpoint::compliance::frame::condensed_of_axle(back.front.as_ref().expect("front"))
+        .expect("reads")
+        .expect("flexible");
+    assert!((&read.matrix - &condensed.matrix).amax() < 1e-12 * scale);
+    // Small field and free field say the same as large field.
+    let small = "DMIG    KAAX    0       6       2\nDMIG    KAAX    7       2               7       2       1.5+6\n        8       2       -2.5+5\n";
+    let free = "DMIG,KAAX,0,6,2\nDMIG,KAAX,7,2,,7,2,1.5+6\n+,8,2,-2.5+5\n";
+    for text in [small, free] {
+        let terms = read_dmig(text, Some("KAAX")).expect("reads");
+        assert_eq!(terms.len(), 3, "{text}");
+        assert!(
+            terms
+                .iter()
+                .any(|t| t.0 == ("8".into(), 2) && t.1 == ("7".into(), 2) && t.2 == -2.5e5)
+        );
+        assert!(
+            terms
+                .iter()
+                .any(|t| t.0 == ("7".into(), 2) && t.1 == ("8".into(), 2) && t.2 == -2.5e5)
+        );
+    }
+    // Damaged files name the line.
+    let bad_number = punch.replacen("D+08", "Q+08", 1);
+    std::fs::write(folder.join("bad.pch"), &bad_number).expect("written");
+    let err = imported(&design, &folder, "bad.pch", grids.clone()).unwrap_err();
+    assert!(
+        err.contains("bad.pch: line 14") && err.contains("is not a number"),
+        "{err}"
+    );
+    let truncated: String = punch.lines().take(11).collect::<Vec<_>>().join("\n");
+    std::fs::write(folder.join("short.pch"), truncated).expect("written");
+    let err = imported(&design, &folder, "short.pch", grids.clone()).unwrap_err();
+    assert!(err.contains("no DMIG card"), "{err}");
+    let err = imported(&design, &folder, "subframe.pch", grids[1..].to_vec()).unwrap_err();
+    assert!(
+        err.contains("grid 101 is not in the subframe's grids"),
+        "{err}"
+    );
+    let err = imported(&design, &folder, "missing.pch", grids).unwrap_err();
+    assert!(
+        err.contains("missing.pch") && err.contains("cannot read"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&folder);
+}
+
+#[test]
+fn the_subframe_command_reports_attachments_matrix_mass_and_modes() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args([
+            "subframe",
+            "presets/saloon_flexible_subframe.toml",
+            "--axle",
+            "front",
+            "--json",
+        ])
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let attachments = v["attachments"].as_array().expect("attachments");
+    assert_eq!(attachments.len(), 10);
+    assert_eq!(attachments[0], "lca_front.left");
+    assert_eq!(attachments[1], "lca_front.right");
+    assert_eq!(
+        v["dof"],
+        serde_json::json!(["x", "y", "z", "rx", "ry", "rz"])
+    );
+    let matrix = v["matrix_si"].as_array().expect("matrix");
+    assert_eq!(matrix.len(), 60);
+    assert!(
+        matrix
+            .iter()
+            .all(|row| row.as_array().is_some_and(|r| r.len() == 60))
+    );
+    for key in ["modes_free_hz", "modes_mounted_hz"] {
+        let modes = v[key].as_array().expect(key);
+        assert!(modes.len() >= 6, "{key}");
+        let hz: Vec<f64> = modes.iter().filter_map(|m| m.as_f64()).collect();
+        assert!(
+            hz.windows(2).all(|w| w[0] <= w[1] && w[0] > 1.0),
+            "{key}: {hz:?}"
+        );
+    }
+    // The mass by hand: ρ A L of each tube, the mirrored members twice.
+    let design = flexible_saloon();
+    let axle = design.front.as_ref().expect("front");
+    let point = |name: &str, right: bool| -> DVec3 {
+        let nodes = [
+            ("rail_front", DVec3::new(0.300, 0.390, 0.140)),
+            ("rail_mid", DVec3::new(0.040, 0.385, 0.138)),
+            ("rail_rear", DVec3::new(-0.200, 0.392, 0.160)),
+        ];
+        let p = nodes
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, p)| *p)
+            .or_else(|| PointId::from_name(name).and_then(|id| axle.hardpoints.get(id)))
+            .expect("a node or point");
+        if right { DVec3::new(p.x, -p.y, p.z) } else { p }
+    };
+    let tube = |d: f64, t: f64| std::f64::consts::PI * (d * d - (d - 2.0 * t).powi(2)) / 4.0;
+    let rail = tube(0.050, 0.0025);
+    let cross = tube(0.060, 0.003);
+    let bracket = tube(0.040, 0.003);
+    let length = |a: &str, b: &str, right: bool| (point(a, false) - point(b, right)).length();
+    let mass = STEEL.2
+        * (2.0
+            * rail
+            * (length("rail_front", "rail_mid", false) + length("rail_mid", "rail_rear", false))
+            + cross
+                * (length("rail_front", "rail_front", true)
+                    + length("rail_rear", "rail_rear", true))
+            + 2.0
+                * bracket
+                * (length("rail_front", "subframe_front", false)
+                    + length("rail_rear", "subframe_rear", false)
+                    + length("rail_front", "lca_front", false)
+                    + length("rail_rear", "lca_rear", false)
+                    + length("rail_rear", "tierod_inner", false)));
+    let reported = v["mass_kg"].as_f64().expect("mass");
+    assert!(
+        (reported - mass).abs() < 1e-9 * mass,
+        "{reported} vs {mass}"
+    );
+    // A rigid subframe has nothing to report, and says so.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args(["subframe", "presets/saloon_subframe.toml"])
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("the subframe is rigid"));
+}

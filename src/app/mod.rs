@@ -450,7 +450,13 @@ impl HardpointApp {
     pub fn open(&mut self, path: &Path) {
         let result = io::files::read_text(path)
             .map_err(|e| e.to_string())
-            .and_then(|text| io::parse_design(&text).map_err(|e| e.in_file(path).to_string()));
+            .and_then(|text| io::parse_design(&text).map_err(|e| e.in_file(path).to_string()))
+            .and_then(|mut design| {
+                let folder = path.parent().unwrap_or(Path::new("."));
+                io::stiffness_file::read_stiffness_files(&mut design, folder)
+                    .map(|()| design)
+                    .map_err(|e| e.to_string())
+            });
         match result {
             Ok(design) => {
                 self.replace_design(design);

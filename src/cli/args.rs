@@ -56,6 +56,9 @@ pub enum Command {
     Handling(HandlingArgs),
     /// The K&C rig: one test as CSV, or the compliance gradients (text or JSON).
     Kc(KcArgs),
+    /// A flexible subframe: its attachments, condensed stiffness (SI), mass, and free-free and
+    /// mounted natural frequencies with their shapes.
+    Subframe(SubframeArgs),
     /// Steady-state curves of a PAC2002 tyre (`.tir`): forces and aligning moment against slip.
     Tyre(TyreArgs),
     /// A full-vehicle manoeuvre on the design's own linkages and tyres: ramp steer (ISO 4138),
@@ -664,6 +667,21 @@ pub struct KcArgs {
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
     /// The gradients as JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct SubframeArgs {
+    #[command(flatten)]
+    pub design: DesignArg,
+    #[arg(long, value_enum, default_value = "front")]
+    pub axle: AxleArg,
+    /// Also write the condensed matrix as a Nastran DMIG punch (`KAAX`, large field, SI; grid
+    /// ids 1, 2, … in the attachments' order, named in its comments).
+    #[arg(long, value_name = "FILE.pch")]
+    pub dmig: Option<PathBuf>,
+    /// JSON instead of text.
     #[arg(long)]
     pub json: bool,
 }

@@ -158,6 +158,7 @@ pub fn run(command: Command) -> Result<Outcome, CliError> {
         Command::Ride(a) => ride(a),
         Command::Handling(a) => handling(a),
         Command::Kc(a) => kc(a),
+        Command::Subframe(a) => subframe(a),
         Command::Tyre(a) => tyre_curves(a),
         Command::Simulate(a) => simulate::simulate(a),
         Command::Study(a) => study::run(a),
@@ -197,8 +198,11 @@ pub(crate) fn load_with_text(arg: &Path) -> Result<(String, Design, PathBuf), Cl
     } else {
         (files::read_text(arg)?, arg.to_owned())
     };
-    let design = io::parse_design(&text)
+    let mut design = io::parse_design(&text)
         .map_err(|source| CliError::Design(Box::new(source.in_file(&path))))?;
+    let folder = path.parent().unwrap_or(Path::new("."));
+    io::stiffness_file::read_stiffness_files(&mut design, folder)
+        .map_err(|source| CliError::Design(Box::new(source)))?;
     Ok((text, design, path))
 }
 
@@ -856,10 +860,47 @@ fn handling(a: args::HandlingArgs) -> Result<Outcome, CliError> {
     } else {
         None
     };
-    let text = if a.json {
-        crate::io::handling_json::handling_json(&design.name, &report, rigid.as_ref())
+    let rigid_subframe = if design.has_flexible_subframe() {
+        let rigid_design = design.with_rigid_subframes();
+        let model = crate::analysis::handling_model(&rigid_design, &analysis, speed)
+            .map_err(|e| failed(e.to_string()))?;
+        Some(model.report().map_err(|e| failed(e.to_string()))?)
     } else {
-        crate::io::handling_json::handling_text(&design.name, &report, rigid.as_ref())
+        None
+    };
+    let (rigid, rigid_subframe) = (rigid.as_ref(), rigid_subframe.as_ref());
+    let text = if a.json {
+        crate::io::handling_json::handling_json(&design.name, &report, rigid, rigid_subframe)
+    } else {
+        crate::io::handling_json::handling_text(&design.name, &report, rigid, rigid_subframe)
+    };
+    emit(None, &[], text.as_bytes())?;
+    Ok(Outcome::Done)
+}
+
+/// A flexible subframe's attachments, condensed matrix, mass and modes.
+fn subframe(a: args::SubframeArgs) -> Result<Outcome, CliError> {
+    let (design, path) = load(&a.design.design)?;
+    let position = position(a.axle);
+    let failed = |message: String| CliError::Kc {
+        path: path.clone(),
+        message: format!("{} axle: {message}", position.name()),
+    };
+    let axle = design
+        .axle(position)
+        .ok_or_else(|| failed("the design has no such axle".into()))?;
+    let report =
+        crate::compliance::modes::subframe_report(axle).map_err(|e| failed(e.to_string()))?;
+    if let Some(out) = &a.dmig {
+        let c = &report.condensed;
+        let names: Vec<String> = c.attachments.iter().map(|a| a.name()).collect();
+        let punch = io::stiffness_file::write_dmig("KAAX", &names, &c.matrix, 1);
+        emit(Some(out), &[&path], punch.as_bytes())?;
+    }
+    let text = if a.json {
+        io::subframe_report::subframe_json(&design.name, position.name(), &report)
+    } else {
+        io::subframe_report::subframe_text(&design.name, position.name(), &report)
     };
     emit(None, &[], text.as_bytes())?;
     Ok(Outcome::Done)
@@ -877,10 +918,24 @@ fn kc(a: args::KcArgs) -> Result<Outcome, CliError> {
     };
     let Some(choice) = a.test else {
         let table = gradients(&design, position).map_err(|e| failed(e.to_string()))?;
-        let text = if a.json {
-            io::kc_report::gradients_json(position.name(), &table)
+        let flexible = design.axle(position).is_some_and(|a| {
+            a.compliance
+                .subframe
+                .as_ref()
+                .is_some_and(|s| s.elastic.is_some())
+        });
+        let rigid_subframe = if flexible {
+            Some(
+                gradients(&design.with_rigid_subframes(), position)
+                    .map_err(|e| failed(e.to_string()))?,
+            )
         } else {
-            io::kc_report::gradients_text(position.name(), &table)
+            None
+        };
+        let text = if a.json {
+            io::kc_report::gradients_json(position.name(), &table, rigid_subframe.as_deref())
+        } else {
+            io::kc_report::gradients_text(position.name(), &table, rigid_subframe.as_deref())
         };
         emit(a.out.as_deref(), &[&path], text.as_bytes())?;
         return Ok(Outcome::Done);

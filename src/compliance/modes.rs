@@ -365,3 +365,86 @@ fn lanczos(problem: &Structured, want: usize) -> Result<Vec<(f64, DVector<f64>)>
         steps = (2 * steps).min(n);
     }
 }
+
+/// Everything the `subframe` command and the Subframe window show of an axle's subframe: its
+/// attachments and condensed matrix, its mass, its free-free and mounted modes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SubframeReport {
+    pub condensed: super::frame::Condensed,
+    /// The frame (`None` for an imported matrix, which has no mass, hence no modes).
+    pub frame: Option<FrameModel>,
+    pub mass: Option<f64>,
+    pub free: Vec<Mode>,
+    pub mounted: Vec<Mode>,
+    /// The mesh the modes' shapes refer to.
+    pub mesh: Option<Mesh>,
+}
+
+/// How many modes the report lists, free and mounted.
+pub const REPORTED_MODES: usize = 8;
+
+/// Why an axle's subframe cannot be reported.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SubframeError {
+    #[error("the axle has no subframe")]
+    NoSubframe,
+    #[error("the subframe is rigid (no [[members]] and no stiffness_file)")]
+    Rigid,
+    #[error(transparent)]
+    Frame(#[from] super::frame::FrameError),
+    #[error(transparent)]
+    Modes(#[from] ModesError),
+}
+
+/// The report of `axle`'s flexible subframe.
+///
+/// # Errors
+/// No subframe, a rigid one, a frame or matrix that cannot be used, modes not found.
+pub fn subframe_report(
+    axle: &crate::kinematics::AxleDesign,
+) -> Result<SubframeReport, SubframeError> {
+    let sf = axle
+        .compliance
+        .subframe
+        .as_ref()
+        .ok_or(SubframeError::NoSubframe)?;
+    let condensed = super::frame::condensed_of_axle(axle)?.ok_or(SubframeError::Rigid)?;
+    let Some(frame) = FrameModel::of_axle(axle)? else {
+        return Ok(SubframeReport {
+            condensed,
+            frame: None,
+            mass: None,
+            free: Vec::new(),
+            mounted: Vec::new(),
+            mesh: None,
+        });
+    };
+    // The mount bushings at their attachment nodes, rates in vehicle axes (K = F diag(k) Fᵀ).
+    let springs: Vec<NodeSpring> = frame
+        .attachments
+        .iter()
+        .enumerate()
+        .filter(|(_, a)| sf.mounts.contains(&a.point))
+        .filter_map(|(node, a)| {
+            let spec = axle.compliance.bushing(a.point)?;
+            let (f, t, r) = super::rig_axle::bushing_frame(spec, a.side, DVec3::X);
+            let rates =
+                |k: [f64; 3]| f * DMat3::from_diagonal(DVec3::from_array(k)) * f.transpose();
+            Some(NodeSpring {
+                node,
+                translational: rates(t),
+                rotational: rates(r),
+            })
+        })
+        .collect();
+    let (free, mesh) = modes(&frame, &[], REPORTED_MODES)?;
+    let (mounted, _) = modes(&frame, &springs, REPORTED_MODES)?;
+    Ok(SubframeReport {
+        condensed,
+        mass: Some(frame.mass()),
+        frame: Some(frame),
+        free,
+        mounted,
+        mesh: Some(mesh),
+    })
+}

@@ -18,8 +18,16 @@ pub(crate) fn handling_json(
     design: &str,
     report: &HandlingReport,
     rigid: Option<&HandlingReport>,
+    rigid_subframe: Option<&HandlingReport>,
 ) -> String {
-    super::json::pretty(&handling_value(design, report, rigid))
+    let mut value = handling_value(design, report, rigid);
+    if let (Some(r), Some(object)) = (rigid_subframe, value.as_object_mut()) {
+        object.insert(
+            "subframe_effect".into(),
+            json!({"rigid_subframe": indices(r), "flexible": indices(report)}),
+        );
+    }
+    super::json::pretty(&value)
 }
 
 /// The JSON value [`handling_json`] writes.
@@ -84,6 +92,7 @@ pub(crate) fn handling_text(
     design: &str,
     report: &HandlingReport,
     rigid: Option<&HandlingReport>,
+    rigid_subframe: Option<&HandlingReport>,
 ) -> String {
     let h = &report.at_half_hz;
     let mut out = format!(
@@ -143,6 +152,19 @@ pub(crate) fn handling_text(
         let _ = writeln!(
             out,
             "  compliance at 0.5 Hz (all-rigid -> with bushings): f1 yaw-rate gain {:.4} -> {:.4} 1/s, f2 roll {:.3} -> {:.3} deg/g, f3 lateral-acceleration delay {:.4} -> {:.4} s",
+            r.yaw_rate_gain,
+            h.yaw_rate_gain,
+            roll_per_g(r),
+            roll_per_g(h),
+            ResponsePoint::delay(r.lateral_acceleration_phase, r.frequency),
+            ResponsePoint::delay(h.lateral_acceleration_phase, h.frequency)
+        );
+    }
+    if let Some(rigid) = rigid_subframe {
+        let r = &rigid.at_half_hz;
+        let _ = writeln!(
+            out,
+            "  the subframe at 0.5 Hz (rigid -> flexible): f1 yaw-rate gain {:.4} -> {:.4} 1/s, f2 roll {:.3} -> {:.3} deg/g, f3 lateral-acceleration delay {:.4} -> {:.4} s",
             r.yaw_rate_gain,
             h.yaw_rate_gain,
             roll_per_g(r),

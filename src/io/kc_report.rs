@@ -40,39 +40,75 @@ pub fn kc_csv(sweep: &KcSweep) -> String {
     out
 }
 
-/// The gradient table for people.
-pub fn gradients_text(axle: &str, gradients: &[KcGradient]) -> String {
-    let mut out = format!(
-        "{axle} axle K&C gradients (left wheel, slope at zero added load)\n\n  {:<32} {:>12} {:>12}\n",
-        "", "compliant", "all-rigid"
-    );
+/// The gradient table for people; with a flexible subframe, the rigid subframe's figures
+/// (`rigid_subframe`, the same axle with its subframe one rigid body) in a column between.
+pub fn gradients_text(
+    axle: &str,
+    gradients: &[KcGradient],
+    rigid_subframe: Option<&[KcGradient]>,
+) -> String {
+    let mut out = format!("{axle} axle K&C gradients (left wheel, slope at zero added load)\n\n");
+    match rigid_subframe {
+        Some(_) => {
+            let _ = writeln!(
+                out,
+                "  {:<32} {:>12} {:>15} {:>12}",
+                "", "flexible", "rigid subframe", "all-rigid"
+            );
+        }
+        None => {
+            let _ = writeln!(out, "  {:<32} {:>12} {:>12}", "", "compliant", "all-rigid");
+        }
+    }
     // Rounded first, so that a rounding of zero reads 0.0000, not -0.0000.
     let show = |v: Option<f64>| {
         v.map_or("∞".to_owned(), |v| {
             format!("{:.4}", (v * 1e4).round() / 1e4 + 0.0)
         })
     };
-    for g in gradients {
-        let _ = writeln!(
-            out,
-            "  {:<32} {:>12} {:>12}",
-            g.name(),
-            show(g.compliant),
-            show(g.kinematic)
-        );
+    for (i, g) in gradients.iter().enumerate() {
+        match rigid_subframe.and_then(|r| r.get(i)) {
+            Some(r) => {
+                let _ = writeln!(
+                    out,
+                    "  {:<32} {:>12} {:>15} {:>12}",
+                    g.name(),
+                    show(g.compliant),
+                    show(r.compliant),
+                    show(g.kinematic)
+                );
+            }
+            None => {
+                let _ = writeln!(
+                    out,
+                    "  {:<32} {:>12} {:>12}",
+                    g.name(),
+                    show(g.compliant),
+                    show(g.kinematic)
+                );
+            }
+        }
     }
     out
 }
 
 /// The gradient table as JSON: `{"axle": .., "gradients": {name: {"compliant": x,
-/// "kinematic": y_or_null}}}` (null = infinite).
-pub fn gradients_json(axle: &str, gradients: &[KcGradient]) -> String {
+/// "kinematic": y_or_null}}}` (null = infinite), and `"rigid_subframe": z` beside them where the
+/// subframe is flexible.
+pub fn gradients_json(
+    axle: &str,
+    gradients: &[KcGradient],
+    rigid_subframe: Option<&[KcGradient]>,
+) -> String {
     let mut table = Map::new();
-    for g in gradients {
-        table.insert(
-            g.name().to_owned(),
-            json!({"compliant": g.compliant, "kinematic": g.kinematic}),
-        );
+    for (i, g) in gradients.iter().enumerate() {
+        let mut entry = json!({"compliant": g.compliant, "kinematic": g.kinematic});
+        if let (Some(r), Some(object)) =
+            (rigid_subframe.and_then(|r| r.get(i)), entry.as_object_mut())
+        {
+            object.insert("rigid_subframe".into(), json!(r.compliant));
+        }
+        table.insert(g.name().to_owned(), entry);
     }
     super::json::pretty(&json!({"axle": axle, "gradients": Value::Object(table)}))
 }

@@ -468,17 +468,43 @@ fn section_handling(h: &mut String, input: &ReportInput<'_>) {
                         "roll-angle gain at 0.5 Hz (deg/g)",
                         Some(crate::handling::roll_per_g(&r.at_half_hz)),
                     ),
+                    (
+                        "lateral-acceleration delay at 0.5 Hz (s)",
+                        Some(crate::handling::ResponsePoint::delay(
+                            r.at_half_hz.lateral_acceleration_phase,
+                            r.at_half_hz.frequency,
+                        )),
+                    ),
                 ]
             };
+            // A flexible subframe's figures beside the same car's with the subframe rigid.
+            let rigid_subframe = input
+                .design
+                .has_flexible_subframe()
+                .then(|| {
+                    crate::analysis::handling_report(
+                        &input.design.with_rigid_subframes(),
+                        input.analysis,
+                    )
+                    .ok()
+                })
+                .flatten();
             h.push_str("<table>\n<tr><th>figure</th><th>value</th>");
+            if rigid_subframe.is_some() {
+                h.push_str("<th>rigid subframe</th>");
+            }
             if base.is_some() {
                 h.push_str("<th>baseline</th>");
             }
             h.push_str("</tr>\n");
             let base_figures = base.as_ref().map(figures);
+            let rigid_figures = rigid_subframe.as_ref().map(figures);
             for (k, (label, v)) in figures(&report).into_iter().enumerate() {
                 let cell = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.4}"));
                 let _ = write!(h, "<tr><td>{label}</td><td>{}</td>", cell(v));
+                if let Some(r) = &rigid_figures {
+                    let _ = write!(h, "<td>{}</td>", cell(r[k].1));
+                }
                 if let Some(b) = &base_figures {
                     let _ = write!(h, "<td>{}</td>", cell(b[k].1));
                 }
@@ -542,16 +568,36 @@ fn section_kc(h: &mut String, input: &ReportInput<'_>) {
         }
         any = true;
         let _ = writeln!(h, "<h3>{} axle</h3>", capitalised(position.name()));
+        let flexible = axle
+            .compliance
+            .subframe
+            .as_ref()
+            .is_some_and(|s| s.elastic.is_some());
+        let rigid_subframe = flexible
+            .then(|| {
+                crate::compliance::gradients(&input.design.with_rigid_subframes(), position).ok()
+            })
+            .flatten();
         match crate::compliance::gradients(input.design, position) {
             Ok(table) => {
-                h.push_str(
-                    "<table>\n<tr><th>gradient</th><th>with bushings</th><th>all-rigid</th></tr>\n",
+                let middle = if rigid_subframe.is_some() {
+                    "<th>flexible subframe</th><th>rigid subframe</th>"
+                } else {
+                    "<th>with bushings</th>"
+                };
+                let _ = writeln!(
+                    h,
+                    "<table>\n<tr><th>gradient</th>{middle}<th>all-rigid</th></tr>"
                 );
-                for g in &table {
+                for (i, g) in table.iter().enumerate() {
                     let cell = |v: Option<f64>| v.map_or("∞".to_owned(), |v| format!("{v:.4}"));
+                    let rigid = rigid_subframe
+                        .as_ref()
+                        .and_then(|r| r.get(i))
+                        .map_or(String::new(), |r| format!("<td>{}</td>", cell(r.compliant)));
                     let _ = writeln!(
                         h,
-                        "<tr><td>{}</td><td>{}</td><td>{}</td></tr>",
+                        "<tr><td>{}</td><td>{}</td>{rigid}<td>{}</td></tr>",
                         g.name(),
                         cell(g.compliant),
                         cell(g.kinematic)

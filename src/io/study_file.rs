@@ -227,7 +227,9 @@ pub fn read_study_and_design_file(path: &Path) -> Result<(Study, Option<PathBuf>
                 message: format!("the study's design file: {e}"),
                 expected: Some("a design file, relative to the study's folder".into()),
             })?;
-            let design = super::parse_design(&design_text).map_err(|e| e.in_file(&file))?;
+            let mut design = super::parse_design(&design_text).map_err(|e| e.in_file(&file))?;
+            let folder = file.parent().unwrap_or(Path::new("."));
+            super::stiffness_file::read_stiffness_files(&mut design, folder)?;
             (design, Some(file))
         }
     };
