@@ -101,9 +101,10 @@ struct Chain {
     /// The global dof of its first interior node.
     interior_at: usize,
     mass: DMatrix<f64>,
-    /// A_IE (42×12) and the factor of A_II, A = K − σM.
+    /// A_IE (42×12) and A_II⁻¹ (by its Cholesky factor; a matrix–vector product per solve is
+    /// several times cheaper than two triangular solves at this size), A = K − σM.
     coupling: DMatrix<f64>,
-    factor: Cholesky<f64, Dyn>,
+    inverse: DMatrix<f64>,
     /// W = A_II⁻¹ A_IE.
     w: DMatrix<f64>,
 }
@@ -155,8 +156,8 @@ impl Structured {
             let a = &k - &m * sigma;
             let a_ii = a.view((12, 12), (INTERIOR, INTERIOR)).into_owned();
             let coupling = a.view((12, 0), (INTERIOR, 12)).into_owned();
-            let factor = a_ii.cholesky().ok_or(ModesError::Singular)?;
-            let w = factor.solve(&coupling);
+            let inverse = a_ii.cholesky().ok_or(ModesError::Singular)?.inverse();
+            let w = &inverse * &coupling;
             let condensed = a.view((0, 0), (12, 12)).into_owned() - coupling.transpose() * &w;
             let ends = [path[0], path[MODE_SPLIT]];
             for (bi, ni) in ends.into_iter().enumerate() {
@@ -173,7 +174,7 @@ impl Structured {
                 interior_at: junction_dof + INTERIOR * index,
                 mass: m,
                 coupling,
-                factor,
+                inverse,
                 w,
             });
         }
@@ -232,9 +233,7 @@ impl Structured {
             .chains
             .iter()
             .map(|chain| {
-                let y = chain
-                    .factor
-                    .solve(&b.rows(chain.interior_at, INTERIOR).into_owned());
+                let y = &chain.inverse * b.rows(chain.interior_at, INTERIOR);
                 let pushed = chain.coupling.tr_mul(&y);
                 for (e, node) in chain.ends.into_iter().enumerate() {
                     let mut rows = reduced.rows_mut(6 * node, 6);
@@ -263,7 +262,9 @@ impl Structured {
 fn lanczos(problem: &Structured, want: usize) -> Result<Vec<(f64, DVector<f64>)>, ModesError> {
     let n = problem.size;
     let want = want.min(n);
-    let mut steps = (2 * want + 20).max(40).min(n);
+    // Shift-invert converges the lowest modes in a few more steps than there are of them; where
+    // it has not, the run is repeated with twice the steps.
+    let mut steps = (want + 16).max(24).min(n);
     // A fixed pseudo-random start (SplitMix64): no symmetry of the frame is favoured.
     let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
     let mut random = move || {
@@ -273,12 +274,18 @@ fn lanczos(problem: &Structured, want: usize) -> Result<Vec<(f64, DVector<f64>)>
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 - 0.5
     };
-    // Orthogonal (M) to every vector so far: twice is enough (Parlett's "twice is enough").
+    // M-orthogonal to every vector so far by classical Gram–Schmidt, repeated once where the
+    // first pass cancelled most of the vector (Daniel, Gragg, Kaufman & Stewart 1976: "twice
+    // is enough"; the size measured in the plain norm, a cheap proxy for M's).
     let orthogonalise = |v: &mut DVector<f64>, q: &[DVector<f64>], mq: &[DVector<f64>]| {
         for _ in 0..2 {
+            let before = v.norm();
             for (qi, mqi) in q.iter().zip(mq) {
                 let c = mqi.dot(v);
                 v.axpy(-c, qi, 1.0);
+            }
+            if v.norm() > std::f64::consts::FRAC_1_SQRT_2 * before {
+                break;
             }
         }
     };
