@@ -7,7 +7,7 @@
 
 use crate::kinematics::{
     AxleDesign, AxlePosition, BarSpec, BushingForm, Design, ElasticSetup, HandlingSetup,
-    MassProperties, PitchSpec, PointId, SpringSpec,
+    MassProperties, MemberSpec, PitchSpec, PointId, Section, SpringSpec, SubframeElastic,
 };
 use crate::units::Unit;
 
@@ -63,6 +63,65 @@ enum Target {
         point: PointId,
         key: usize,
     },
+    /// One number of a flexible subframe's member (`MEMBER_KEYS[key]`), `member` 0-based
+    /// (the path says `members.1` for the first, as the file's errors count them).
+    Member {
+        axle: AxlePosition,
+        member: usize,
+        key: usize,
+    },
+}
+
+/// A subframe member's numbers as paths name them: a tube's two, a general section's four,
+/// then the material's three.
+const MEMBER_KEYS: [(&str, Unit); 9] = [
+    ("tube_od_mm", Unit::Mm),
+    ("tube_wall_mm", Unit::Mm),
+    ("area_mm2", Unit::Mm2),
+    ("iy_mm4", Unit::Mm4),
+    ("iz_mm4", Unit::Mm4),
+    ("j_mm4", Unit::Mm4),
+    ("e_gpa", Unit::Gpa),
+    ("g_gpa", Unit::Gpa),
+    ("density_kg_m3", Unit::Si("kg/m³")),
+];
+
+/// The keys a member has: its section's, then the material's.
+fn member_keys(m: &MemberSpec) -> impl Iterator<Item = usize> {
+    let section = match m.section {
+        Section::Tube { .. } => 0..2,
+        Section::General { .. } => 2..6,
+    };
+    section.chain(6..9)
+}
+
+/// The number `key` of a member (SI), where its section has it.
+fn member_value(m: &mut MemberSpec, key: usize) -> Option<&mut f64> {
+    match (&mut m.section, key) {
+        (Section::Tube { outer, .. }, 0) => Some(outer),
+        (Section::Tube { wall, .. }, 1) => Some(wall),
+        (Section::General { area, .. }, 2) => Some(area),
+        (Section::General { iy, .. }, 3) => Some(iy),
+        (Section::General { iz, .. }, 4) => Some(iz),
+        (Section::General { j, .. }, 5) => Some(j),
+        (_, 6) => Some(&mut m.e),
+        (_, 7) => Some(&mut m.g),
+        (_, 8) => Some(&mut m.density),
+        _ => None,
+    }
+}
+
+/// A flexible subframe's members, where the axle has a frame.
+fn frame_members(axle: &AxleDesign) -> &[MemberSpec] {
+    match axle
+        .compliance
+        .subframe
+        .as_ref()
+        .and_then(|s| s.elastic.as_ref())
+    {
+        Some(SubframeElastic::Frame(f)) => &f.members,
+        _ => &[],
+    }
 }
 
 /// A bushing's rates as the file names them: the four of an axisymmetric bushing, then the six
@@ -510,6 +569,35 @@ impl DesignPath {
                             key,
                         }
                     }
+                    ["subframe", "members", rest @ ..] => {
+                        let members = frame_members(axle_design);
+                        let numbers = || (1..=members.len()).map(|i| i.to_string()).collect();
+                        let [number, rest @ ..] = rest else {
+                            return Err(fail(3, "a member's number and a key follow", numbers()));
+                        };
+                        let member = number
+                            .parse::<usize>()
+                            .ok()
+                            .filter(|n| (1..=members.len()).contains(n))
+                            .ok_or_else(|| fail(3, "no such member", numbers()))?
+                            - 1;
+                        let keys = || member_keys(&members[member]);
+                        let key =
+                            keys()
+                                .find(|k| [MEMBER_KEYS[*k].0] == rest)
+                                .ok_or_else(|| {
+                                    fail(
+                                        4,
+                                        "no such number of the member",
+                                        keys().map(|k| MEMBER_KEYS[k].0.into()).collect(),
+                                    )
+                                })?;
+                        Target::Member {
+                            axle: position,
+                            member,
+                            key,
+                        }
+                    }
                     [table, rest @ ..] if AXLE_TABLES[1..].contains(table) => {
                         let index = field_index(table, rest, design, Some(position))
                             .map_err(|choices| fail(2, "no such number", choices))?;
@@ -549,6 +637,7 @@ impl DesignPath {
             Target::Field { index, .. } => FIELDS[index].unit,
             Target::Point { .. } => Unit::Mm,
             Target::Bushing { key, .. } => bushing_unit(key),
+            Target::Member { key, .. } => MEMBER_KEYS[key].1,
         }
     }
 
@@ -575,6 +664,10 @@ impl DesignPath {
             Target::Bushing { axle, point, key } => {
                 let mut form = design.axle(axle)?.compliance.bushing(point)?.form;
                 bushing_rate(&mut form, key).map(|v| *v)
+            }
+            Target::Member { axle, member, key } => {
+                let mut m = frame_members(design.axle(axle)?).get(member)?.clone();
+                member_value(&mut m, key).map(|v| *v)
             }
         }?;
         Some(self.unit().from_si(si))
@@ -625,6 +718,18 @@ impl DesignPath {
                 *bushing_rate(&mut bushing.form, key)? = si;
                 Some(())
             }),
+            Target::Member { axle, member, key } => design.axle_mut(axle).and_then(|a| {
+                let Some(SubframeElastic::Frame(f)) = a
+                    .compliance
+                    .subframe
+                    .as_mut()
+                    .and_then(|s| s.elastic.as_mut())
+                else {
+                    return None;
+                };
+                *member_value(f.members.get_mut(member)?, key)? = si;
+                Some(())
+            }),
         };
         done.ok_or_else(|| fail("the design no longer gives this value".into()))
     }
@@ -654,6 +759,15 @@ impl DesignPath {
             for (point, bushing) in &axle.compliance.bushings {
                 for key in bushing_keys(&bushing.form) {
                     paths.push(format!("{p}.bushings.{point}.{}", BUSHING_KEYS[key]));
+                }
+            }
+            for (i, member) in frame_members(axle).iter().enumerate() {
+                for key in member_keys(member) {
+                    paths.push(format!(
+                        "{p}.subframe.members.{}.{}",
+                        i + 1,
+                        MEMBER_KEYS[key].0
+                    ));
                 }
             }
             for table in AXLE_TABLES {

@@ -611,3 +611,97 @@ fn the_subframe_command_reports_attachments_matrix_mass_and_modes() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("the subframe is rigid"));
 }
+
+fn hardpoint_json(args: &[&str]) -> serde_json::Value {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args(args)
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON")
+}
+
+#[test]
+fn kc_handling_and_the_shipped_study_set_the_flexible_subframe_beside_the_rigid_one() {
+    let design = "presets/saloon_flexible_subframe.toml";
+    let kc = hardpoint_json(&["kc", design, "--json"]);
+    let lateral = &kc["gradients"]["lateral_stiffness_n_per_mm"];
+    let (flexible, rigid) = (
+        lateral["compliant"].as_f64().expect("flexible"),
+        lateral["rigid_subframe"].as_f64().expect("rigid subframe"),
+    );
+    assert!(flexible < rigid, "{flexible} vs {rigid}");
+    let handling = hardpoint_json(&["handling", design, "--json"]);
+    let effect = &handling["subframe_effect"];
+    let f1 = |k: &str| effect[k]["f1_yaw_rate_gain_per_s"].as_f64().expect("f1");
+    assert!(f1("flexible") != f1("rigid_subframe"));
+    // The rigid preset has no subframe effect to report.
+    let rigid = hardpoint_json(&["handling", "presets/saloon_subframe.toml", "--json"]);
+    assert!(rigid.get("subframe_effect").is_none());
+    // The shipped NSGA-II study of the flexible subframe's bushings runs.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args([
+            "study",
+            "presets/studies/flexible_subframe_bushings.toml",
+            "optimise",
+            "--population",
+            "8",
+            "--generations",
+            "2",
+        ])
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let front = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        front
+            .lines()
+            .next()
+            .is_some_and(|h| h.contains("handling.at_0_5_hz.lateral_acceleration_delay_s"))
+    );
+    assert!(front.lines().count() > 1);
+}
+
+#[test]
+fn member_sections_are_design_paths() {
+    use hardpoint::design_path::DesignPath;
+    let mut design = flexible_saloon();
+    let path =
+        DesignPath::resolve("front.subframe.members.1.tube_wall_mm", &design).expect("resolves");
+    assert_eq!(path.get(&design), Some(2.5));
+    path.set(&mut design, 3.0).expect("sets");
+    let member = |d: &hardpoint::kinematics::Design| match d
+        .front
+        .as_ref()
+        .and_then(|a| a.compliance.subframe.as_ref())
+        .and_then(|s| s.elastic.as_ref())
+    {
+        Some(hardpoint::kinematics::SubframeElastic::Frame(f)) => f.members[0].section,
+        _ => panic!("a frame"),
+    };
+    assert_eq!(
+        member(&design),
+        Section::Tube {
+            outer: 0.05,
+            wall: 0.003
+        }
+    );
+    assert!(
+        DesignPath::all(&design).contains(&"front.subframe.members.9.density_kg_m3".to_owned())
+    );
+    let err = DesignPath::resolve("front.subframe.members.10.tube_od_mm", &design).unwrap_err();
+    assert!(err.to_string().contains("no such member"), "{err}");
+    let err = DesignPath::resolve("front.subframe.members.1.iy_mm4", &design).unwrap_err();
+    assert!(
+        err.to_string().contains("tube_od_mm, tube_wall_mm"),
+        "{err}"
+    );
+}
