@@ -239,7 +239,7 @@ impl Unit {
             Unit::DegPerKn => "deg/kN",
             Unit::Gpa => "GPa",
             Unit::Mm2 => "mm²",
-            Unit::Mm4 => "mm⁴",
+            Unit::Mm4 => "mm^4",
             Unit::MmPerKn => "mm/kN",
             Unit::DegPer100Nm => "deg/100 N·m",
             Unit::Si(symbol) => symbol,

@@ -1215,3 +1215,94 @@ fn the_view_menus_toggles_keep_it_open() {
     harness.run();
     assert!(harness.state().view.ui.roll_axis);
 }
+
+#[test]
+fn the_subframe_window_lists_the_modes_and_the_view_draws_and_animates_the_tubes() {
+    use hardpoint::kinematics::{Section, SubframeElastic};
+    let mut harness = harness();
+    let cylinders = |app: &HardpointApp| app.scene().cylinders.len();
+    // The rigid saloon subframe, then the same car with its flexible one: 16 tubes more.
+    harness.state_mut().commands.push(Command::NewFromPreset(2));
+    harness.run();
+    let rigid = cylinders(harness.state());
+    harness.state_mut().commands.push(Command::NewFromPreset(3));
+    harness.run();
+    assert!(harness.state().design.has_flexible_subframe());
+    assert_eq!(cylinders(harness.state()) - rigid, 16);
+    let (report, builds) = harness.state().subframe(AxlePosition::Front);
+    let report = report.expect("flexible").as_ref().expect("builds");
+    assert!(report.free.len() >= 6 && report.mounted.len() >= 6);
+    let mass = report.mass.expect("a frame");
+    harness.state_mut().view.ui.subframe_window = true;
+    harness.state_mut().view.ui.kc_window = true;
+    harness.run();
+    harness.get_by_label("free-free (6 rigid modes left out)");
+    assert!(harness.state().kc().expect("K&C").rigid_subframe.is_some());
+    // A point the subframe does not carry moves: nothing of the subframe is recomputed.
+    let uca = PointRef {
+        axle: AxlePosition::Front,
+        side: Side::Left,
+        point: PointId::UcaOuter,
+    };
+    let to = harness
+        .state()
+        .design
+        .front
+        .as_ref()
+        .expect("front")
+        .hardpoints
+        .get(PointId::UcaOuter)
+        .expect("uca")
+        + glam::DVec3::new(0.0, 0.0, 0.005);
+    harness
+        .state_mut()
+        .commands
+        .push(Command::MovePoint { point: uca, to });
+    harness.run();
+    assert_eq!(harness.state().subframe(AxlePosition::Front).1, builds);
+    // Animating the first free mode draws every member in its eight elements.
+    harness.state_mut().view.ui.kc_window = false;
+    harness.state_mut().view.ui.subframe_mode = Some((false, 0));
+    // An animation repaints every frame: step, not settle.
+    harness.run_steps(3);
+    assert_eq!(cylinders(harness.state()) - rigid, 16 * 8);
+    harness.state_mut().view.ui.subframe_mode = None;
+    harness.run_steps(3);
+    harness.run();
+    harness.snapshot("app_subframe_window");
+    // A thicker wall is one undo step, and the frame weighs more.
+    let original = harness.state().design.clone();
+    let mut member = match original
+        .front
+        .as_ref()
+        .and_then(|a| a.compliance.subframe.as_ref())
+        .and_then(|s| s.elastic.as_ref())
+    {
+        Some(SubframeElastic::Frame(f)) => f.members[0].clone(),
+        _ => panic!("a frame"),
+    };
+    member.section = Section::Tube {
+        outer: 0.05,
+        wall: 0.004,
+    };
+    harness.state_mut().commands.push(Command::MemberSection {
+        axle: AxlePosition::Front,
+        member: 0,
+        spec: Box::new(member),
+    });
+    harness.run();
+    let (report, after) = harness.state().subframe(AxlePosition::Front);
+    assert_eq!(after, builds + 1);
+    assert!(
+        report
+            .expect("flexible")
+            .as_ref()
+            .expect("builds")
+            .mass
+            .expect("frame")
+            > mass
+    );
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    assert_eq!(harness.state().design, original, "one undo step");
+}

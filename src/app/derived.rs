@@ -4,17 +4,19 @@
 //! report (while their windows are open, or when asked for).
 
 use crate::analysis::{Analysis, AnalysisSettings, FiguresError};
+use crate::compliance::modes::{SubframeReport, subframe_report};
 use crate::compliance::{KcAxle, KcError, KcTest, gradients_between};
 use crate::gradients::{GradientError, PointGradients, point_gradients};
 use crate::handling::HandlingReport;
-use crate::kinematics::Design;
 use crate::kinematics::Motion;
+use crate::kinematics::{AxleDesign, BushingSpec, Design, Side, SubframeSpec};
 use crate::kinematics::{AxlePosition, PosedCorner};
 use crate::metric::MetricId;
 use crate::render::PointRef;
 use crate::ride::{RidePreset, apply_preset, olley_checks, ride_report};
 use crate::ui::{KcFigures, RideFigures, UiState};
 use crate::units::kph_to_mps;
+use glam::DVec3;
 
 /// The derived figures of one design, with what they were computed from.
 #[derive(Clone, Debug)]
@@ -32,7 +34,13 @@ pub struct Derived {
     kc: (Key, Result<KcFigures, FiguresError>),
     /// The deflected corners the view shows, and what they were computed for (revision, axle,
     /// test, load share, exaggeration).
-    kc_pose: Option<(PoseKey, (AxlePosition, [PosedCorner; 2]))>,
+    kc_pose: Option<(PoseKey, KcPose)>,
+    /// Each axle's flexible subframe (front, rear): its frame, modes and condensed matrix, and
+    /// what they were computed from; recomputed only when that changes (a drag of a point the
+    /// subframe does not carry leaves it be).
+    subframes: [Option<(SubframeKey, Result<SubframeReport, String>)>; 2],
+    /// How many subframe reports have been computed.
+    subframe_builds: u64,
     /// The selected point's gradients, and what they were computed for.
     gradients: Option<(GradientKey, Result<PointGradients, GradientError>)>,
     /// Each axle's rigs (front, rear) for the revision they were built at: built once when
@@ -41,11 +49,42 @@ pub struct Derived {
     rigs: [Option<(u64, Rigs)>; 2],
 }
 
-/// An axle on the K&C rig with its bushings and all-rigid.
+/// An axle on the K&C rig with its bushings and all-rigid, and with its flexible subframe
+/// made rigid where it has one.
 #[derive(Clone, Debug)]
 struct Rigs {
     compliant: Result<KcAxle, KcError>,
     rigid: Result<KcAxle, KcError>,
+    rigid_subframe: Option<Result<KcAxle, KcError>>,
+}
+
+/// The deflected corners the view draws, and a flexible subframe's frame nodes where the rig
+/// moved them (exaggerated alike; empty for none).
+type KcPose = (AxlePosition, [PosedCorner; 2], Vec<DVec3>);
+
+/// What a subframe's report depends on: the subframe, the places of the points it carries and
+/// of its mounts, and the mounts' bushings.
+type SubframeKey = (SubframeSpec, Vec<Option<DVec3>>, Vec<Option<BushingSpec>>);
+
+/// The key of `axle`'s subframe, where it is flexible.
+fn subframe_key(axle: &AxleDesign) -> Option<SubframeKey> {
+    let sf = axle.compliance.subframe.as_ref()?;
+    sf.elastic.as_ref()?;
+    let attachments = crate::compliance::frame::attachments(axle);
+    let right = axle.right_hardpoints();
+    let places = attachments
+        .iter()
+        .map(|a| match a.side {
+            Side::Left => axle.hardpoints.get(a.point),
+            Side::Right => right.get(a.point),
+        })
+        .collect();
+    let mounts = sf
+        .mounts
+        .iter()
+        .map(|m| axle.compliance.bushing(*m).cloned())
+        .collect();
+    Some((sf.clone(), places, mounts))
 }
 
 /// What gradients were computed for: the revision, the point and the curves.
@@ -74,6 +113,8 @@ impl Default for Derived {
             handling: (NEVER, Err(FiguresError::NotShown("Handling"))),
             kc: (NEVER, Err(FiguresError::NotShown("K&C rig"))),
             kc_pose: None,
+            subframes: [None, None],
+            subframe_builds: 0,
             gradients: None,
             rigs: [None, None],
         }
@@ -95,6 +136,7 @@ impl Derived {
             // The ride and handling figures are now stale (kept until recomputed).
             self.revision += 1;
         }
+        self.subframes(design);
         if ui.ride_window {
             self.ride(design, ui, presets);
         }
@@ -123,10 +165,47 @@ impl Derived {
                 Rigs {
                     compliant: KcAxle::from_design(design, position),
                     rigid: KcAxle::rigid(design, position),
+                    rigid_subframe: design
+                        .axle(position)
+                        .and_then(subframe_key)
+                        .map(|_| KcAxle::from_design(&design.with_rigid_subframes(), position)),
                 },
             )
         });
         rigs
+    }
+
+    /// Each axle's flexible subframe report, recomputed where its key changed.
+    fn subframes(&mut self, design: &Design) {
+        for position in [AxlePosition::Front, AxlePosition::Rear] {
+            let slot = &mut self.subframes[position as usize];
+            let Some(key) = design.axle(position).and_then(subframe_key) else {
+                *slot = None;
+                continue;
+            };
+            if slot.as_ref().is_some_and(|(k, _)| *k == key) {
+                continue;
+            }
+            let report = design
+                .axle(position)
+                .map(|axle| subframe_report(axle).map_err(|e| e.to_string()))
+                .unwrap_or_else(|| Err("no such axle".into()));
+            *slot = Some((key, report));
+            self.subframe_builds += 1;
+        }
+    }
+
+    /// How many subframe reports have been computed.
+    pub(crate) fn subframe_builds(&self) -> u64 {
+        self.subframe_builds
+    }
+
+    /// An axle's flexible subframe report, where it has one.
+    pub(crate) fn subframe_cached(
+        &self,
+        position: AxlePosition,
+    ) -> Option<&Result<SubframeReport, String>> {
+        self.subframes[position as usize].as_ref().map(|(_, r)| r)
     }
 
     /// The ride figures for the UI's choice among `presets`, computed now if stale.
@@ -199,8 +278,16 @@ impl Derived {
             .compliant
             .as_ref()
             .ok()
-            .and_then(|rig| rig.posed_at(test, load, exaggeration).ok())
-            .map(|corners| (key, (position, corners)));
+            .and_then(|rig| rig.posed_with_subframe_at(test, load, exaggeration).ok())
+            .map(|(corners, attachments)| {
+                // The frame's nodes follow its attachments (the condensation's recovery).
+                let nodes = self.subframes[position as usize]
+                    .as_ref()
+                    .and_then(|(_, r)| r.as_ref().ok()?.frame.as_ref())
+                    .filter(|_| !attachments.is_empty())
+                    .map_or_else(Vec::new, |f| f.displaced_nodes(&attachments));
+                (key, (position, corners, nodes))
+            });
     }
 
     /// The gradients of `point` (its left twin for a right-side point) for every
@@ -247,7 +334,16 @@ impl Derived {
         self.kc_pose
             .as_ref()
             .filter(|((revision, ..), _)| *revision == self.revision)
-            .map(|(_, (position, corners))| (*position, corners))
+            .map(|(_, (position, corners, _))| (*position, corners))
+    }
+
+    /// The deflected subframe's frame nodes (exaggerated), if computed for the current design.
+    pub(crate) fn kc_subframe_cached(&self) -> Option<&[DVec3]> {
+        self.kc_pose
+            .as_ref()
+            .filter(|((revision, ..), _)| *revision == self.revision)
+            .map(|(_, (_, _, subframe))| subframe.as_slice())
+            .filter(|s| !s.is_empty())
     }
 
     /// The K&C figures, if computed for the current design.
@@ -320,12 +416,18 @@ fn kc_figures(
         .rigid
         .as_ref()
         .map_err(|e| FiguresError::Kc(e.clone()))?;
+    let rigid_subframe = match &rigs.rigid_subframe {
+        Some(Ok(axle)) => Some((run(axle)?, gradients_between(axle, rigid))),
+        Some(Err(e)) => return Err(FiguresError::Kc(e.clone())),
+        None => None,
+    };
     Ok(KcFigures {
         position,
         test,
         compliant: run(compliant)?,
         rigid: run(rigid)?,
         gradients: gradients_between(compliant, rigid),
+        rigid_subframe,
     })
 }
 

@@ -11,7 +11,7 @@ use eframe::egui;
 use crate::analysis::{Analysis, FiguresError};
 use crate::handling::HandlingReport;
 use crate::io::{self, presets::PRESETS};
-use crate::kinematics::{Design, Side};
+use crate::kinematics::{Design, Side, SubframeElastic};
 use crate::render::PointRef;
 use crate::ride::{AxleElastics, RidePreset};
 use crate::ui::{RideFigures, Shown, UiState, ViewState};
@@ -233,6 +233,12 @@ fn shown<'a>(
         study: Some(runs.study),
         manoeuvre: Some(runs.manoeuvre),
         kc_pose: derived.kc_pose_cached().filter(|_| show_kc_pose),
+        kc_subframe: derived.kc_subframe_cached().filter(|_| show_kc_pose),
+        subframes: [
+            crate::kinematics::AxlePosition::Front,
+            crate::kinematics::AxlePosition::Rear,
+        ]
+        .map(|p| derived.subframe_cached(p)),
         baseline_kc: baseline.and_then(|(_, b)| b.kc_cached()?.as_ref().ok()),
         status,
         can_undo,
@@ -385,6 +391,21 @@ impl HardpointApp {
             Some(figures) => figures.as_ref().map_err(Clone::clone),
             None => Err(FiguresError::NotShown("K&C rig")),
         }
+    }
+
+    /// An axle's flexible subframe (frame, modes), and how many times any subframe report has
+    /// been computed (it is recomputed only when its subframe changes).
+    pub fn subframe(
+        &self,
+        position: crate::kinematics::AxlePosition,
+    ) -> (
+        Option<&Result<crate::compliance::modes::SubframeReport, String>>,
+        u64,
+    ) {
+        (
+            self.derived.subframe_cached(position),
+            self.derived.subframe_builds(),
+        )
     }
 
     /// The 3D view's scene as the UI draws it now.
@@ -557,6 +578,21 @@ impl HardpointApp {
                     && let Some(slot) = a.compliance.bushings.iter_mut().find(|(p, _)| *p == point)
                 {
                     slot.1 = *spec;
+                }
+                if self.design != before {
+                    self.note_edit(before);
+                }
+            }
+            Command::MemberSection { axle, member, spec } => {
+                let before = self.design.clone();
+                if let Some(SubframeElastic::Frame(frame)) = self
+                    .design
+                    .axle_mut(axle)
+                    .and_then(|a| a.compliance.subframe.as_mut())
+                    .and_then(|s| s.elastic.as_mut())
+                    && let Some(slot) = frame.members.get_mut(member)
+                {
+                    *slot = *spec;
                 }
                 if self.design != before {
                     self.note_edit(before);

@@ -365,6 +365,53 @@ impl FrameModel {
         Mesh { positions, chains }
     }
 
+    /// Where every node of the frame is when its attachments move by `attachments` (each a
+    /// translation and a rotation vector, small): the interior nodes by the static recovery
+    /// u_i = −K_ii⁻¹ K_ia u_a of the condensation (one element per member). Node positions in
+    /// node order.
+    pub fn displaced_nodes(&self, attachments: &[(DVec3, DVec3)]) -> Vec<DVec3> {
+        let (k, _) = self.stiffness(1);
+        let na = 6 * self.attachments.len();
+        let n = k.nrows();
+        let mut ua = nalgebra::DVector::zeros(na);
+        for (i, (t, r)) in attachments.iter().enumerate().take(self.attachments.len()) {
+            for c in 0..3 {
+                ua[6 * i + c] = t[c];
+                ua[6 * i + 3 + c] = r[c];
+            }
+        }
+        let interior = if n > na {
+            let kia = k.view((na, 0), (n - na, na));
+            let kii = k.view((na, na), (n - na, n - na)).into_owned();
+            kii.cholesky()
+                .map(|c| -c.solve(&(kia * &ua)))
+                .unwrap_or_else(|| nalgebra::DVector::zeros(n - na))
+        } else {
+            nalgebra::DVector::zeros(0)
+        };
+        self.nodes
+            .iter()
+            .enumerate()
+            .map(|(i, node)| {
+                let u = if i < self.attachments.len() {
+                    DVec3::new(ua[6 * i], ua[6 * i + 1], ua[6 * i + 2])
+                } else {
+                    let j = 6 * (i - self.attachments.len());
+                    DVec3::new(interior[j], interior[j + 1], interior[j + 2])
+                };
+                node.at + u
+            })
+            .collect()
+    }
+
+    /// The members as tubes (ends, diameter) with the frame's nodes at `nodes` (node order).
+    pub fn tubes_at(&self, nodes: &[DVec3]) -> Vec<(DVec3, DVec3, f64)> {
+        self.members
+            .iter()
+            .filter_map(|m| Some((*nodes.get(m.from)?, *nodes.get(m.to)?, m.diameter)))
+            .collect()
+    }
+
     /// The stiffness condensed onto the attachments (one element per member, exact for loads at
     /// the nodes): K_c = K_aa − K_ai K_ii⁻¹ K_ia (Guyan 1965).
     pub fn condensed(&self) -> Condensed {

@@ -387,6 +387,23 @@ pub struct SubframeReport {
     pub mesh: Option<Mesh>,
 }
 
+impl SubframeReport {
+    /// The frame node a mode moves most (its name; empty without a frame).
+    pub fn largest_at(&self, mode: &Mode) -> String {
+        let Some(frame) = &self.frame else {
+            return String::new();
+        };
+        (0..frame.nodes.len().min(mode.shape.len()))
+            .max_by(|a, b| {
+                mode.shape[*a]
+                    .0
+                    .length()
+                    .total_cmp(&mode.shape[*b].0.length())
+            })
+            .map_or_else(String::new, |i| frame.nodes[i].name.clone())
+    }
+}
+
 /// How many modes the report lists, free and mounted.
 pub const REPORTED_MODES: usize = 8;
 

@@ -521,10 +521,35 @@ impl KcAxle {
         value: f64,
         exaggeration: f64,
     ) -> Result<[PosedCorner; 2], KcFailure> {
+        Ok(self.posed_with_subframe_at(test, value, exaggeration)?.0)
+    }
+
+    /// [`KcAxle::posed_at`], and a flexible subframe's attachments as they move (each the
+    /// displacement of its point and its rotation vector from the design position, in the
+    /// attachments' order; exaggerated alike; empty for a rigid subframe).
+    ///
+    /// # Errors
+    /// Where no equilibrium is found on the way to the load.
+    pub fn posed_with_subframe_at(
+        &self,
+        test: KcTest,
+        value: f64,
+        exaggeration: f64,
+    ) -> Result<([PosedCorner; 2], Vec<(DVec3, DVec3)>), KcFailure> {
         let system = self.solved_at(test, value)?;
-        Ok(self
+        let corners = self
             .wheels
-            .map(|rig| self.posed_corner(&system, &rig, exaggeration)))
+            .map(|rig| self.posed_corner(&system, &rig, exaggeration));
+        let attachments = self
+            .attachments
+            .iter()
+            .map(|(_, part, at)| {
+                let pose = system.poses[*part];
+                let (theta, _) = super::system::rotation_vector_and_jacobian(pose.rotation);
+                ((pose.point(*at) - *at) * exaggeration, theta * exaggeration)
+            })
+            .collect();
+        Ok((corners, attachments))
     }
 
     fn posed_corner(&self, system: &System, rig: &RigWheel, k: f64) -> PosedCorner {

@@ -85,6 +85,8 @@ pub struct KcAxle {
     pub(crate) links: Vec<(PointId, PointId, crate::kinematics::LinkKind)>,
     /// Both corners' design hardpoints (vehicle frame).
     pub(crate) points: [Hardpoints; 2],
+    /// A flexible subframe's attachments, each with its part and design point.
+    pub(crate) attachments: Vec<(Attachment, usize, DVec3)>,
 }
 
 /// Builds the system while it is assembled.
@@ -237,6 +239,14 @@ impl KcAxle {
             });
         }
         let owners = b.owners;
+        let attachments = b
+            .attachments
+            .iter()
+            .map(|(a, part)| {
+                let at = side_points(axle, a.side).get(a.point).unwrap_or_default();
+                (*a, *part, at)
+            })
+            .collect();
         let links = corner_links(model.left());
         let mut system = b.system;
         // The reference equilibrium by chord iterations (the tangent refactored only when the
@@ -270,6 +280,7 @@ impl KcAxle {
                 side_points(axle, Side::Left),
                 side_points(axle, Side::Right),
             ],
+            attachments,
         })
     }
 

@@ -1133,7 +1133,7 @@ impl Assembly {
 /// J_l⁻¹(θ) = I − ½[θ]× + (1/φ² − (1 + cos φ)/(2 φ sin φ)) [θ]×²,   φ = |θ|
 /// ```
 /// (the coefficient's series 1/12 + φ²/720 below φ = 1e-3).
-fn rotation_vector_and_jacobian(r: DMat3) -> (DVec3, DMat3) {
+pub(crate) fn rotation_vector_and_jacobian(r: DMat3) -> (DVec3, DMat3) {
     let cos_phi = ((r.x_axis.x + r.y_axis.y + r.z_axis.z - 1.0) * 0.5).clamp(-1.0, 1.0);
     let phi = cos_phi.acos();
     let vee = DVec3::new(

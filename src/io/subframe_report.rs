@@ -10,22 +10,6 @@ use crate::compliance::modes::{Mode, SubframeReport};
 /// The dof of each attachment, in the matrix's order.
 pub const DOF: [&str; 6] = ["x", "y", "z", "rx", "ry", "rz"];
 
-/// The frame node a mode moves most (its name), for the text and the Subframe window.
-pub fn largest_at(report: &SubframeReport, mode: &Mode) -> String {
-    let Some(frame) = &report.frame else {
-        return String::new();
-    };
-    let nodes = frame.nodes.len();
-    (0..nodes.min(mode.shape.len()))
-        .max_by(|a, b| {
-            mode.shape[*a]
-                .0
-                .length()
-                .total_cmp(&mode.shape[*b].0.length())
-        })
-        .map_or_else(String::new, |i| frame.nodes[i].name.clone())
-}
-
 /// The report as JSON (keys in README "Flexible subframe").
 pub fn subframe_json(design: &str, axle: &str, report: &SubframeReport) -> String {
     let c = &report.condensed;
@@ -44,7 +28,7 @@ pub fn subframe_json(design: &str, axle: &str, report: &SubframeReport) -> Strin
                 }
                 json!({
                     "frequency_hz": m.frequency_hz,
-                    "largest_at": largest_at(report, m),
+                    "largest_at": report.largest_at(m),
                     "shape": at,
                 })
             })
@@ -117,7 +101,7 @@ pub fn subframe_text(design: &str, axle: &str, report: &SubframeReport) -> Strin
                 "    {:>2}  {:>9.2} Hz   largest at {}",
                 i + 1,
                 m.frequency_hz,
-                largest_at(report, m)
+                report.largest_at(m)
             );
         }
     }

@@ -13,4 +13,4 @@ pub mod scene;
 
 pub use camera::{Camera, Projection, Ray, StandardView};
 pub use gpu::{Offscreen, RenderError, RenderTarget, RgbaImage, SceneRenderer};
-pub use scene::{BushingMark, Construction, PointRef, PosedAxle, Scene, SceneOptions};
+pub use scene::{BushingMark, Construction, PointRef, PosedAxle, Scene, SceneOptions, Tube};

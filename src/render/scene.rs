@@ -61,9 +61,20 @@ pub struct BushingMark {
     pub axis: glam::DVec3,
 }
 
+/// A subframe member (or one element of it) to draw: a tube between two points (vehicle
+/// frame, m) of its diameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tube {
+    pub a: glam::DVec3,
+    pub b: glam::DVec3,
+    pub diameter: f64,
+}
+
 /// What to draw and how.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SceneOptions {
+    /// A flexible subframe's members, as posed (the design, a mode or the rig's deflection).
+    pub tubes: Vec<Tube>,
     /// Bushings, drawn as short sleeves along their axes (the K&C window shows them).
     pub bushings: Vec<BushingMark>,
     pub construction: Construction,
@@ -293,6 +304,9 @@ impl Palette {
     }
     fn frame() -> [f32; 4] {
         srgb(0.62, 0.63, 0.66)
+    }
+    fn subframe() -> [f32; 4] {
+        srgb(0.25, 0.45, 0.62)
     }
     fn knuckle() -> [f32; 4] {
         srgb(0.72, 0.42, 0.18)
@@ -576,6 +590,12 @@ impl Scene {
             max: Vec3::splat(f32::NEG_INFINITY),
             ..Scene::default()
         };
+        for t in &options.tubes {
+            let (a, b) = (v3(t.a), v3(t.b));
+            scene.rod(a, b, (t.diameter * 0.5) as f32, Palette::subframe());
+            scene.include(a);
+            scene.include(b);
+        }
         for b in &options.bushings {
             let (at, axis) = (v3(b.at), v3(b.axis).normalize_or_zero());
             scene.rod(

@@ -61,6 +61,12 @@ pub enum Command {
         point: PointId,
         spec: Box<BushingSpec>,
     },
+    /// Replace a flexible subframe's member (its section or material) on an axle.
+    MemberSection {
+        axle: AxlePosition,
+        member: usize,
+        spec: Box<crate::kinematics::MemberSpec>,
+    },
     /// Put a ride preset's springs, bars and dampers into the design (front, rear).
     ApplyRideSetup(Box<[AxleElastics; 2]>),
     /// The answer to "discard unsaved changes?": run the waiting command, or drop it.

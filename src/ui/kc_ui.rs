@@ -23,6 +23,8 @@ pub struct KcFigures {
     pub compliant: KcSweep,
     pub rigid: KcSweep,
     pub gradients: Vec<KcGradient>,
+    /// With a flexible subframe: the same test and gradients with the subframe rigid.
+    pub rigid_subframe: Option<(KcSweep, Vec<KcGradient>)>,
 }
 
 /// A reading against the load, in edge units (a step without the reading is left out).
@@ -72,9 +74,12 @@ pub fn kc_ui(
             let width = (ui.available_width() / 3.0 - 8.0).max(150.0);
             ui.horizontal(|ui| {
                 let mut items = vec![
-                    (auto_colour(0), Stroke::Solid, "with bushings"),
+                    (auto_colour(0), Stroke::Solid, compliant_label(figures)),
                     (auto_colour(1), Stroke::Dashed, "all-rigid"),
                 ];
+                if figures.rigid_subframe.is_some() {
+                    items.push((auto_colour(3), Stroke::Dashed, "rigid subframe"));
+                }
                 if baseline.is_some() {
                     items.push((auto_colour(2), Stroke::Dotted, "baseline"));
                 }
@@ -115,10 +120,23 @@ pub fn kc_ui(
                     .allow_scroll(false)
                     .show(ui, |plot| {
                         plot.line(
-                            Line::new("with bushings", PlotPoints::from(compliant.clone()))
-                                .color(auto_colour(0))
-                                .width(2.0),
+                            Line::new(
+                                compliant_label(figures),
+                                PlotPoints::from(compliant.clone()),
+                            )
+                            .color(auto_colour(0))
+                            .width(2.0),
                         );
+                        if let Some((sweep, _)) = &figures.rigid_subframe {
+                            plot.line(
+                                Line::new(
+                                    "rigid subframe",
+                                    PlotPoints::from(series(sweep, reading)),
+                                )
+                                .color(auto_colour(3))
+                                .style(LineStyle::dashed_dense()),
+                            );
+                        }
                         plot.line(
                             Line::new(
                                 "all-rigid",
@@ -181,7 +199,7 @@ pub fn kc_ui(
             ui.separator();
             gradients_ui(
                 ui,
-                &figures.gradients,
+                figures,
                 shown.baseline_kc.map(|b| b.gradients.as_slice()),
             );
             ui.separator();
@@ -190,29 +208,42 @@ pub fn kc_ui(
     view.ui.kc_window = open;
 }
 
-/// The gradient table: compliant, all-rigid, and the change from the baseline.
-fn gradients_ui(ui: &mut egui::Ui, gradients: &[KcGradient], baseline: Option<&[KcGradient]>) {
+/// The solid curve's name: the axle as it is.
+fn compliant_label(figures: &KcFigures) -> &'static str {
+    if figures.rigid_subframe.is_some() {
+        "flexible subframe"
+    } else {
+        "with bushings"
+    }
+}
+
+/// The gradient table: compliant, the rigid subframe's (with a flexible one), all-rigid, and
+/// the change from the baseline.
+fn gradients_ui(ui: &mut egui::Ui, figures: &KcFigures, baseline: Option<&[KcGradient]>) {
     let show = |v: Option<f64>| v.map_or("∞".to_owned(), |v| crate::units::shown(v, 4));
+    let rigid_subframe = figures.rigid_subframe.as_ref().map(|(_, g)| g.as_slice());
     egui::Grid::new("kc gradients")
         .striped(true)
-        .num_columns(4)
+        .num_columns(5)
         .show(ui, |ui| {
-            for header in [
-                "gradient (slope at zero load)",
-                "with bushings",
-                "all-rigid",
-                "Δ baseline",
-            ] {
-                ui.strong(header);
+            ui.strong("gradient (slope at zero load)");
+            ui.strong(compliant_label(figures));
+            if rigid_subframe.is_some() {
+                ui.strong("rigid subframe");
             }
+            ui.strong("all-rigid");
+            ui.strong("Δ baseline");
             ui.end_row();
-            for g in gradients {
+            for (i, g) in figures.gradients.iter().enumerate() {
                 ui.label(format!(
                     "{} ({})",
                     g.figure.label(),
                     g.figure.unit().symbol()
                 ));
                 ui.monospace(show(g.compliant));
+                if let Some(r) = rigid_subframe {
+                    ui.monospace(show(r.get(i).and_then(|r| r.compliant)));
+                }
                 ui.monospace(show(g.kinematic));
                 let then = baseline
                     .and_then(|b| b.iter().find(|o| o.figure == g.figure))

@@ -179,6 +179,7 @@ fn view_menu(ui: &mut egui::Ui, view: &mut ViewState) {
     ui.checkbox(&mut view.ui.ride_window, "Ride & roll");
     ui.checkbox(&mut view.ui.handling_window, "Handling");
     ui.checkbox(&mut view.ui.kc_window, "K&C rig");
+    ui.checkbox(&mut view.ui.subframe_window, "Subframe");
     ui.checkbox(&mut view.ui.gradient_window, "Gradients");
     ui.checkbox(&mut view.ui.study_window, "Study");
     ui.checkbox(&mut view.ui.manoeuvre_window, "Manoeuvre");

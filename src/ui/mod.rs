@@ -18,6 +18,7 @@ pub mod readout_ui;
 pub mod ride_ui;
 pub mod state;
 pub mod study_ui;
+pub mod subframe_ui;
 pub mod table_ui;
 pub mod viewport_ui;
 
@@ -56,6 +57,11 @@ pub struct Shown<'a> {
     pub manoeuvre: Option<&'a manoeuvre_ui::ManoeuvreStatus>,
     /// The table's axle deflected on the rig, when the K&C window asks for it.
     pub kc_pose: Option<(AxlePosition, &'a [PosedCorner; 2])>,
+    /// With `kc_pose`, a flexible subframe's frame nodes where the rig moved them (node order,
+    /// exaggerated alike).
+    pub kc_subframe: Option<&'a [glam::DVec3]>,
+    /// Each axle's flexible subframe (front, rear): frame, modes, condensed matrix.
+    pub subframes: [Option<&'a Result<crate::compliance::modes::SubframeReport, String>>; 2],
     /// The last file operation's outcome.
     pub status: &'a str,
     pub can_undo: bool,
@@ -129,6 +135,7 @@ pub(crate) fn main_ui(
     ride_ui::ride_ui(ui.ctx(), view, shown, commands);
     handling_ui::handling_ui(ui.ctx(), view, shown);
     kc_ui::kc_ui(ui.ctx(), view, shown, commands);
+    subframe_ui::subframe_ui(ui.ctx(), view, shown, commands);
     gradients_ui::gradients_ui(ui.ctx(), view, shown);
     study_ui::study_ui(ui.ctx(), view, shown, commands);
     manoeuvre_ui::manoeuvre_ui(ui.ctx(), view, shown, commands);

@@ -292,6 +292,11 @@ pub struct UiState {
     pub kc_pose_shown: bool,
     pub kc_load: f64,
     pub kc_exaggeration: f64,
+    /// The Subframe window is open; the mode it animates in the view (mounted or free-free,
+    /// its index), and the animation's largest displacement (mm).
+    pub subframe_window: bool,
+    pub subframe_mode: Option<(bool, usize)>,
+    pub subframe_amplitude_mm: f64,
     /// The Gradients window is open, and the metric (CSV column) its arrow shows.
     pub gradient_window: bool,
     #[serde(serialize_with = "column_out", deserialize_with = "column_in")]
@@ -355,6 +360,9 @@ impl Default for UiState {
             kc_pose_shown: false,
             kc_load: 1.0,
             kc_exaggeration: 10.0,
+            subframe_window: false,
+            subframe_mode: None,
+            subframe_amplitude_mm: 20.0,
             gradient_window: false,
             gradient_metric: MetricId::BumpSteer,
             gradient_arrow_scale: 0.0,
@@ -536,6 +544,8 @@ pub struct ViewState {
     /// it (the car posed as the simulation moved it).
     pub playback_time: f64,
     pub playback_shown: bool,
+    /// The animated subframe mode's phase (rad), advanced by the Subframe window each frame.
+    pub subframe_phase: f64,
 }
 
 impl ViewState {
@@ -552,6 +562,7 @@ impl ViewState {
             view_rect: None,
             playback_time: 0.0,
             playback_shown: false,
+            subframe_phase: 0.0,
             study: super::study_ui::StudyDraft::default(),
             setup_targets: (0.0, -1.0, 0.0),
         }

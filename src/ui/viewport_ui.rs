@@ -15,7 +15,7 @@ use crate::render::labels::place;
 use crate::render::picking::{drag_along_axis, drag_in_view_plane, pick_nearest};
 use crate::render::scene::LabelKind;
 use crate::render::{
-    BushingMark, Camera, PointRef, PosedAxle, Projection, Scene, SceneOptions, StandardView,
+    BushingMark, Camera, PointRef, PosedAxle, Projection, Scene, SceneOptions, StandardView, Tube,
 };
 use crate::units::Unit;
 use crate::units::m_to_mm;
@@ -83,6 +83,7 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
     Scene::build(
         &posed,
         &SceneOptions {
+            tubes: subframe_tubes(view, shown, positions),
             bushings: if view.ui.kc_window {
                 positions
                     .iter()
@@ -104,6 +105,56 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
             cg: shown.design.vehicle.cg(),
         },
     )
+}
+
+/// The flexible subframes' members as tubes: where the K&C rig deflected them (when the view
+/// shows the rig), as the Subframe window's animated mode moves them (each member in its 8
+/// elements, bending), or at the design position.
+fn subframe_tubes(view: &ViewState, shown: &Shown<'_>, positions: &[AxlePosition]) -> Vec<Tube> {
+    let mut tubes = Vec::new();
+    for position in positions {
+        let Some(Ok(report)) = shown.subframes[*position as usize] else {
+            continue;
+        };
+        let Some(frame) = &report.frame else {
+            continue;
+        };
+        let tube = |(a, b, diameter): (DVec3, DVec3, f64)| Tube { a, b, diameter };
+        let deflected = shown
+            .kc_pose
+            .filter(|(p, _)| p == position)
+            .and(shown.kc_subframe);
+        let animated = view
+            .ui
+            .subframe_mode
+            .filter(|_| view.ui.subframe_window && view.ui.table_axle.position() == *position)
+            .and_then(|(mounted, k)| {
+                if mounted {
+                    &report.mounted
+                } else {
+                    &report.free
+                }
+                .get(k)
+            });
+        match (deflected, animated, &report.mesh) {
+            (Some(nodes), _, _) => tubes.extend(frame.tubes_at(nodes).into_iter().map(tube)),
+            (None, Some(mode), Some(mesh)) => {
+                let scale =
+                    Unit::Mm.to_si(view.ui.subframe_amplitude_mm) * view.subframe_phase.sin();
+                let at = |i: usize| mesh.positions[i] + mode.shape[i].0 * scale;
+                for (member, chain) in frame.members.iter().zip(&mesh.chains) {
+                    for pair in chain.windows(2) {
+                        tubes.push(tube((at(pair[0]), at(pair[1]), member.diameter)));
+                    }
+                }
+            }
+            _ => {
+                let nodes: Vec<DVec3> = frame.nodes.iter().map(|n| n.at).collect();
+                tubes.extend(frame.tubes_at(&nodes).into_iter().map(tube));
+            }
+        }
+    }
+    tubes
 }
 
 /// The points of the first constraint that cannot be met, on the side that failed.
