@@ -25,6 +25,15 @@ fn toml_number(root: &toml::Value, path: &str) -> Option<f64> {
             assert_eq!(i, segments.len() - 1, "{path}");
             break;
         }
+        // An array of tables (a subframe's members) by its 1-based number; a tube's pair.
+        if let (Some(array), Ok(n)) = (value.as_array(), segment.parse::<usize>()) {
+            value = array.get(n.checked_sub(1)?)?;
+            continue;
+        }
+        if let Some(k) = ["tube_od_mm", "tube_wall_mm"].iter().position(|t| t == segment) {
+            value = value.get("tube")?.as_array()?.get(k)?;
+            continue;
+        }
         value = value.get(segment)?;
     }
     value
@@ -41,8 +50,18 @@ fn every_path_reads_the_files_number_and_a_write_lands_at_its_key() {
         for path in &paths {
             let resolved = DesignPath::resolve(path, &design).expect(path);
             let value = resolved.get(&design).expect(path);
-            // A solid bar's inner diameter (0) is the one number the file leaves out.
-            let default = path.ends_with("arb.inner_diameter_mm").then_some(0.0);
+            // A solid bar's inner diameter (0) and a steel member's material are the numbers
+            // the file leaves out.
+            let steel = [("e_gpa", 210.0), ("g_gpa", 81.0), ("density_kg_m3", 7850.0)];
+            let default = path
+                .ends_with("arb.inner_diameter_mm")
+                .then_some(0.0)
+                .or_else(|| {
+                    steel
+                        .iter()
+                        .find(|(k, _)| path.contains(".subframe.members.") && path.ends_with(k))
+                        .map(|(_, v)| *v)
+                });
             let in_file = toml_number(&text, path)
                 .or(default)
                 .unwrap_or_else(|| panic!("{name}: {path}"));

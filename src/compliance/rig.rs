@@ -508,6 +508,10 @@ impl KcAxle {
     }
 }
 
+/// A subframe attachment's motion from the design position: its point's displacement and its
+/// rotation vector (m, rad).
+pub type AttachmentMotion = (DVec3, DVec3);
+
 impl KcAxle {
     /// The corners (left, right; vehicle frame) deflected under `test`'s load at `value` (SI),
     /// each point's displacement from the design position multiplied by `exaggeration` (1 is
@@ -535,7 +539,7 @@ impl KcAxle {
         test: KcTest,
         value: f64,
         exaggeration: f64,
-    ) -> Result<([PosedCorner; 2], Vec<(DVec3, DVec3)>), KcFailure> {
+    ) -> Result<([PosedCorner; 2], Vec<AttachmentMotion>), KcFailure> {
         let system = self.solved_at(test, value)?;
         let corners = self
             .wheels

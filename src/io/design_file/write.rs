@@ -257,9 +257,14 @@ fn write_frame(out: &mut String, p: &str, frame: &FrameSpec) {
         if let Some(o) = m.orientation {
             let _ = writeln!(out, "orientation = {}", vector_text(o));
         }
-        if (m.e, m.g, m.density) != STEEL {
+        // Each material constant only where it is not steel's (the reader's default).
+        if m.e != STEEL.0 {
             let _ = writeln!(out, "e_gpa = {}", format_decimal(pa_to_gpa(m.e)));
+        }
+        if m.g != STEEL.1 {
             let _ = writeln!(out, "g_gpa = {}", format_decimal(pa_to_gpa(m.g)));
+        }
+        if m.density != STEEL.2 {
             let _ = writeln!(out, "density_kg_m3 = {}", format_decimal(m.density));
         }
     }
