@@ -677,3 +677,25 @@ pub enum FiguresError {
     #[error("no baseline is set")]
     NoBaseline,
 }
+
+/// The flexible subframes of `design`'s axles at `positions` as tubes (ends, diameter; vehicle
+/// frame, m) at the design position, for a drawing; a subframe whose frame cannot be built is
+/// left out (its axle's K&C says why).
+pub fn subframe_tubes(
+    design: &Design,
+    positions: &[AxlePosition],
+) -> Vec<(glam::DVec3, glam::DVec3, f64)> {
+    positions
+        .iter()
+        .filter_map(|p| design.axle(*p))
+        .filter_map(|axle| {
+            crate::compliance::frame::FrameModel::of_axle(axle)
+                .ok()
+                .flatten()
+        })
+        .flat_map(|frame| {
+            let nodes: Vec<glam::DVec3> = frame.nodes.iter().map(|n| n.at).collect();
+            frame.tubes_at(&nodes)
+        })
+        .collect()
+}

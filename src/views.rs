@@ -39,6 +39,10 @@ pub fn report_views(design: &Design) -> Vec<ReportView> {
         .filter(|p| design.axle(*p).is_some())
         .collect();
     let solved = crate::analysis::pose_axles(design, &axles, Motion::Bump, 0.0);
+    let tubes: Vec<crate::render::Tube> = crate::analysis::subframe_tubes(design, &axles)
+        .into_iter()
+        .map(|(a, b, diameter)| crate::render::Tube { a, b, diameter })
+        .collect();
     let mut target = Offscreen::with_samples(width, height, 4).map_err(|e| e.to_string());
     views
         .into_iter()
@@ -53,6 +57,7 @@ pub fn report_views(design: &Design) -> Vec<ReportView> {
                         construction,
                         outline_wheels: view != StandardView::Iso,
                         cg: design.vehicle.cg(),
+                        tubes: tubes.clone(),
                         ..SceneOptions::default()
                     },
                 );

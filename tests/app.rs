@@ -1260,6 +1260,27 @@ fn the_subframe_window_lists_the_modes_and_the_view_draws_and_animates_the_tubes
         .push(Command::MovePoint { point: uca, to });
     harness.run();
     assert_eq!(harness.state().subframe(AxlePosition::Front).1, builds);
+    // On the rig, deflected ×50 under the lateral load, the tubes (drawn first) move with the
+    // attachments.
+    let tube_ends = |app: &HardpointApp| {
+        let scene = app.scene();
+        scene
+            .cylinders
+            .iter()
+            .take(16)
+            .map(|c| c.world_from_unit)
+            .collect::<Vec<_>>()
+    };
+    let at_rest = tube_ends(harness.state());
+    {
+        let ui = &mut harness.state_mut().view.ui;
+        ui.kc_pose_shown = true;
+        ui.kc_load = 1.0;
+        ui.kc_exaggeration = 50.0;
+    }
+    harness.run();
+    assert_ne!(tube_ends(harness.state()), at_rest);
+    harness.state_mut().view.ui.kc_pose_shown = false;
     // Animating the first free mode draws every member in its eight elements.
     harness.state_mut().view.ui.kc_window = false;
     harness.state_mut().view.ui.subframe_mode = Some((false, 0));

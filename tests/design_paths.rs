@@ -30,7 +30,10 @@ fn toml_number(root: &toml::Value, path: &str) -> Option<f64> {
             value = array.get(n.checked_sub(1)?)?;
             continue;
         }
-        if let Some(k) = ["tube_od_mm", "tube_wall_mm"].iter().position(|t| t == segment) {
+        if let Some(k) = ["tube_od_mm", "tube_wall_mm"]
+            .iter()
+            .position(|t| t == segment)
+        {
             value = value.get("tube")?.as_array()?.get(k)?;
             continue;
         }

@@ -710,11 +710,20 @@ fn member_sections_are_design_paths() {
 fn the_full_vehicle_ramp_steer_feels_the_flexible_subframe() {
     let gradient = |design: &str| {
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-            .args(["simulate", design, "--manoeuvre", "ramp-steer", "--linear-tyres", "--json"])
+            .args([
+                "simulate",
+                design,
+                "--manoeuvre",
+                "ramp-steer",
+                "--linear-tyres",
+                "--json",
+            ])
             .output()
             .expect("runs");
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
-        v["understeer_gradient_deg_per_g"].as_f64().expect("understeer gradient")
+        v["understeer_gradient_deg_per_g"]
+            .as_f64()
+            .expect("understeer gradient")
     };
     let rigid = gradient("presets/saloon_subframe.toml");
     let flexible = gradient("presets/saloon_flexible_subframe.toml");
@@ -732,9 +741,15 @@ fn a_bad_member_in_a_design_file_is_an_error_naming_its_line() {
         .position(|l| l.contains("lca_frnt"))
         .expect("the edit")
         + 1;
-    assert!(err.message.contains("`lca_frnt` is not a subframe node"), "{err}");
+    assert!(
+        err.message.contains("`lca_frnt` is not a subframe node"),
+        "{err}"
+    );
     assert_eq!(err.key.as_deref(), Some("front.subframe.members[7]"));
-    assert!((line - 2..=line).contains(&err.line), "{err} (the member is at line {line})");
+    assert!(
+        (line - 2..=line).contains(&err.line),
+        "{err} (the member is at line {line})"
+    );
     let unjoined = text.replacen(
         "[[front.subframe.members]]      # to the rack's end\nfrom = \"rail_rear\"\nto = \"tierod_inner\"\ntube = [40, 3]\n",
         "",
@@ -742,7 +757,10 @@ fn a_bad_member_in_a_design_file_is_an_error_naming_its_line() {
     );
     assert_ne!(unjoined, text);
     let err = hardpoint::io::parse_design(&unjoined).unwrap_err();
-    assert!(err.message.contains("does not reach `tierod_inner.left`"), "{err}");
+    assert!(
+        err.message.contains("does not reach `tierod_inner.left`"),
+        "{err}"
+    );
     let thick = text.replacen("tube = [40, 3]", "tube = [40, 30]", 1);
     let err = hardpoint::io::parse_design(&thick).unwrap_err();
     assert!(err.message.contains("thicker than half"), "{err}");

@@ -306,7 +306,7 @@ impl Palette {
         srgb(0.62, 0.63, 0.66)
     }
     fn subframe() -> [f32; 4] {
-        srgb(0.25, 0.45, 0.62)
+        srgb(0.56, 0.47, 0.33)
     }
     fn knuckle() -> [f32; 4] {
         srgb(0.72, 0.42, 0.18)
