@@ -520,24 +520,36 @@ fn a_dmig_punch_and_a_csv_written_from_the_matrix_read_back_to_it() {
     let _ = std::fs::remove_dir_all(&folder);
 }
 
-#[test]
-fn the_subframe_command_reports_attachments_matrix_mass_and_modes() {
+/// The program's standard output for `args`, and whether it succeeded.
+fn hardpoint_run(args: &[&str]) -> (Vec<u8>, bool, String) {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args([
-            "subframe",
-            "presets/saloon_flexible_subframe.toml",
-            "--axle",
-            "front",
-            "--json",
-        ])
+        .args(args)
         .output()
         .expect("runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    (out.stdout, out.status.success(), stderr)
+}
+
+/// The program's output for `args`, which must succeed.
+fn hardpoint(args: &[&str]) -> Vec<u8> {
+    let (out, ok, stderr) = hardpoint_run(args);
+    assert!(ok, "{args:?}: {stderr}");
+    out
+}
+
+fn hardpoint_json(args: &[&str]) -> serde_json::Value {
+    serde_json::from_slice(&hardpoint(args)).expect("JSON")
+}
+
+#[test]
+fn the_subframe_command_reports_attachments_matrix_mass_and_modes() {
+    let v = hardpoint_json(&[
+        "subframe",
+        "presets/saloon_flexible_subframe.toml",
+        "--axle",
+        "front",
+        "--json",
+    ]);
     let attachments = v["attachments"].as_array().expect("attachments");
     assert_eq!(attachments.len(), 10);
     assert_eq!(attachments[0], "lca_front.left");
@@ -604,25 +616,9 @@ fn the_subframe_command_reports_attachments_matrix_mass_and_modes() {
         "{reported} vs {mass}"
     );
     // A rigid subframe has nothing to report, and says so.
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(["subframe", "presets/saloon_subframe.toml"])
-        .output()
-        .expect("runs");
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("the subframe is rigid"));
-}
-
-fn hardpoint_json(args: &[&str]) -> serde_json::Value {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("runs");
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("JSON")
+    let (_, ok, stderr) = hardpoint_run(&["subframe", "presets/saloon_subframe.toml"]);
+    assert!(!ok);
+    assert!(stderr.contains("the subframe is rigid"), "{stderr}");
 }
 
 #[test]
@@ -643,24 +639,16 @@ fn kc_handling_and_the_shipped_study_set_the_flexible_subframe_beside_the_rigid_
     let rigid = hardpoint_json(&["handling", "presets/saloon_subframe.toml", "--json"]);
     assert!(rigid.get("subframe_effect").is_none());
     // The shipped NSGA-II study of the flexible subframe's bushings runs.
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args([
-            "study",
-            "presets/studies/flexible_subframe_bushings.toml",
-            "optimise",
-            "--population",
-            "8",
-            "--generations",
-            "2",
-        ])
-        .output()
-        .expect("runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let front = String::from_utf8_lossy(&out.stdout);
+    let out = hardpoint(&[
+        "study",
+        "presets/studies/flexible_subframe_bushings.toml",
+        "optimise",
+        "--population",
+        "8",
+        "--generations",
+        "2",
+    ]);
+    let front = String::from_utf8_lossy(&out);
     assert!(
         front
             .lines()
@@ -709,18 +697,16 @@ fn member_sections_are_design_paths() {
 #[test]
 fn the_full_vehicle_ramp_steer_feels_the_flexible_subframe() {
     let gradient = |design: &str| {
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-            .args([
-                "simulate",
-                design,
-                "--manoeuvre",
-                "ramp-steer",
-                "--linear-tyres",
-                "--json",
-            ])
-            .output()
-            .expect("runs");
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+        // A run that ends with a wheel lifted exits 1, its figures written all the same.
+        let (out, _, _) = hardpoint_run(&[
+            "simulate",
+            design,
+            "--manoeuvre",
+            "ramp-steer",
+            "--linear-tyres",
+            "--json",
+        ]);
+        let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
         v["understeer_gradient_deg_per_g"]
             .as_f64()
             .expect("understeer gradient")

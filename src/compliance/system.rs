@@ -1372,6 +1372,25 @@ mod tests {
     }
 
     /// The Lagrangian φ + λ·Φ after displacing every part by ξ.
+    /// ∂f/∂x_i at 0 by central differences (tests only: the code's derivatives are exact).
+    fn central_difference(f: &dyn Fn(&[f64]) -> f64, n: usize, i: usize, h: f64) -> f64 {
+        let mut e = vec![0.0; n];
+        e[i] = h;
+        let minus: Vec<f64> = e.iter().map(|x| -x).collect();
+        (f(&e) - f(&minus)) / (2.0 * h)
+    }
+
+    /// ∂²f/∂x_i∂x_j at 0 by the four-point difference.
+    fn mixed_difference(f: &dyn Fn(&[f64]) -> f64, n: usize, i: usize, j: usize, h: f64) -> f64 {
+        let at = |si: f64, sj: f64| {
+            let mut e = vec![0.0; n];
+            e[i] += si * h;
+            e[j] += sj * h;
+            f(&e)
+        };
+        (at(1.0, 1.0) - at(1.0, -1.0) - at(-1.0, 1.0) + at(-1.0, -1.0)) / (4.0 * h * h)
+    }
+
     fn lagrangian(s: &System, xi: &[f64]) -> f64 {
         let mut moved = s.clone();
         for (i, pose) in moved.poses.iter_mut().enumerate() {
@@ -1505,29 +1524,14 @@ mod tests {
         let gradient = &lin.gradient + lin.jacobian.transpose() * lambda;
         let mut worst: f64 = 0.0;
         for i in 0..n {
-            let mut e = vec![0.0; n];
-            e[i] = h;
-            let minus: Vec<f64> = e.iter().map(|x| -x).collect();
-            let g = (at(&e) - at(&minus)) / (2.0 * h);
+            let g = central_difference(&at, n, i, h);
             assert!(
                 (gradient[i] - g).abs() < 1e-4 * (1.0 + g.abs()),
                 "gradient {i}: {} vs {g}",
                 gradient[i]
             );
             for j in 0..n {
-                let mut pp = vec![0.0; n];
-                let mut pm = vec![0.0; n];
-                let mut mp = vec![0.0; n];
-                let mut mm = vec![0.0; n];
-                pp[i] += h;
-                pp[j] += h;
-                pm[i] += h;
-                pm[j] -= h;
-                mp[i] -= h;
-                mp[j] += h;
-                mm[i] -= h;
-                mm[j] -= h;
-                let fd = (at(&pp) - at(&pm) - at(&mp) + at(&mm)) / (4.0 * h * h);
+                let fd = mixed_difference(&at, n, i, j, h);
                 let k = lin.hessian[(i, j)];
                 worst = worst.max((k - fd).abs() / (1.0 + fd.abs()));
                 assert!(
@@ -1599,25 +1603,14 @@ mod tests {
         let h = 1e-5;
         let at = |xi: &[f64]| lagrangian(&s, xi);
         for i in 0..n {
-            let mut e = vec![0.0; n];
-            e[i] = h;
-            let minus: Vec<f64> = e.iter().map(|x| -x).collect();
-            let g = (at(&e) - at(&minus)) / (2.0 * h);
+            let g = central_difference(&at, n, i, h);
             assert!(
                 (lin.gradient[i] - g).abs() < 1e-5 * (1.0 + lin.gradient.amax()),
                 "gradient {i}: {} vs {g}",
                 lin.gradient[i]
             );
             for j in 0..n {
-                let mut e = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-                for (v, (si, sj)) in
-                    e.iter_mut()
-                        .zip([(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)])
-                {
-                    v[i] += si * h;
-                    v[j] += sj * h;
-                }
-                let fd = (at(&e[0]) - at(&e[1]) - at(&e[2]) + at(&e[3])) / (4.0 * h * h);
+                let fd = mixed_difference(&at, n, i, j, h);
                 let k = lin.hessian[(i, j)];
                 assert!(
                     (k - fd).abs() < 1e-4 * (1.0 + lin.hessian.amax()),

@@ -147,24 +147,18 @@ pub(crate) fn handling_text(
         ResponsePoint::delay(h.lateral_acceleration_phase, h.frequency),
         ResponsePoint::delay(h.yaw_rate_phase, h.frequency)
     );
-    if let Some(rigid) = rigid {
-        let r = &rigid.at_half_hz;
+    let comparisons = [
+        (rigid, "compliance at 0.5 Hz (all-rigid -> with bushings)"),
+        (rigid_subframe, "the subframe at 0.5 Hz (rigid -> flexible)"),
+    ];
+    for (other, title) in comparisons {
+        let Some(other) = other else {
+            continue;
+        };
+        let r = &other.at_half_hz;
         let _ = writeln!(
             out,
-            "  compliance at 0.5 Hz (all-rigid -> with bushings): f1 yaw-rate gain {:.4} -> {:.4} 1/s, f2 roll {:.3} -> {:.3} deg/g, f3 lateral-acceleration delay {:.4} -> {:.4} s",
-            r.yaw_rate_gain,
-            h.yaw_rate_gain,
-            roll_per_g(r),
-            roll_per_g(h),
-            ResponsePoint::delay(r.lateral_acceleration_phase, r.frequency),
-            ResponsePoint::delay(h.lateral_acceleration_phase, h.frequency)
-        );
-    }
-    if let Some(rigid) = rigid_subframe {
-        let r = &rigid.at_half_hz;
-        let _ = writeln!(
-            out,
-            "  the subframe at 0.5 Hz (rigid -> flexible): f1 yaw-rate gain {:.4} -> {:.4} 1/s, f2 roll {:.3} -> {:.3} deg/g, f3 lateral-acceleration delay {:.4} -> {:.4} s",
+            "  {title}: f1 yaw-rate gain {:.4} -> {:.4} 1/s, f2 roll {:.3} -> {:.3} deg/g, f3 lateral-acceleration delay {:.4} -> {:.4} s",
             r.yaw_rate_gain,
             h.yaw_rate_gain,
             roll_per_g(r),

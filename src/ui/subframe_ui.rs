@@ -157,6 +157,12 @@ fn members_ui(
         }
         changed
     };
+    // Two numbers side by side, both drawn; whether either changed.
+    let pair = |ui: &mut egui::Ui, values: [(&mut f64, Unit); 2], label: egui::Id| {
+        let [(a, ua), (b, ub)] = values;
+        let first = edit(ui, a, ua, label);
+        edit(ui, b, ub, label) | first
+    };
     if let Some(SubframeElastic::Frame(frame)) = &sf.elastic {
         egui::CollapsingHeader::new(format!("members ({})", frame.members.len()))
             .default_open(true)
@@ -184,15 +190,11 @@ fn members_ui(
                                     let changed = match &mut edited.section {
                                         Section::Tube { outer, wall } => {
                                             ui.label("tube OD / wall mm");
-                                            let a = edit(ui, outer, Unit::Mm, label);
-                                            let b = edit(ui, wall, Unit::Mm, label);
-                                            a | b
+                                            pair(ui, [(outer, Unit::Mm), (wall, Unit::Mm)], label)
                                         }
                                         Section::General { area, iy, .. } => {
                                             ui.label("A mm² / I_y mm^4");
-                                            let a = edit(ui, area, Unit::Mm2, label);
-                                            let b = edit(ui, iy, Unit::Mm4, label);
-                                            a | b
+                                            pair(ui, [(area, Unit::Mm2), (iy, Unit::Mm4)], label)
                                         }
                                     };
                                     if changed {
@@ -226,15 +228,11 @@ fn members_ui(
                         let mut edited = spec.clone();
                         let changed = match &mut edited.form {
                             BushingForm::Axisymmetric { radial, axial, .. } => {
-                                let a = edit(ui, radial, Unit::NPerMm, label);
-                                let b = edit(ui, axial, Unit::NPerMm, label);
-                                a | b
+                                pair(ui, [(radial, Unit::NPerMm), (axial, Unit::NPerMm)], label)
                             }
                             BushingForm::Orthotropic { translational, .. } => {
                                 let [x, y, _] = translational;
-                                let a = edit(ui, x, Unit::NPerMm, label);
-                                let b = edit(ui, y, Unit::NPerMm, label);
-                                a | b
+                                pair(ui, [(x, Unit::NPerMm), (y, Unit::NPerMm)], label)
                             }
                         };
                         if changed {
