@@ -507,9 +507,34 @@ fn a_dmig_punch_and_a_csv_written_from_the_matrix_read_back_to_it() {
     std::fs::write(folder.join("short.pch"), truncated).expect("written");
     let err = imported(&design, &folder, "short.pch", grids.clone()).unwrap_err();
     assert!(err.contains("no DMIG card"), "{err}");
+    // Cut short mid-matrix: what is left is no stiffness, and says so.
+    let half: String = punch.lines().take(900).collect::<Vec<_>>().join("\n");
+    std::fs::write(folder.join("half.pch"), half).expect("written");
+    let design_half = imported(&design, &folder, "half.pch", grids.clone()).expect("reads");
+    let err =
+        hardpoint::compliance::frame::condensed_of_axle(design_half.front.as_ref().expect("front"))
+            .unwrap_err()
+            .to_string();
+    assert!(
+        err.contains("not a stiffness") && err.contains("is the file complete?"),
+        "{err}"
+    );
     let err = imported(&design, &folder, "subframe.pch", grids[1..].to_vec()).unwrap_err();
     assert!(
         err.contains("grid 101 is not in the subframe's grids"),
+        "{err}"
+    );
+    // The file's units are required.
+    let text = hardpoint::io::design_file::write_design(&back);
+    let without: String = text
+        .lines()
+        .filter(|l| !l.starts_with("length_unit"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let err = hardpoint::io::parse_design(&without).unwrap_err();
+    assert_eq!(
+        err.key.as_deref(),
+        Some("front.subframe.length_unit"),
         "{err}"
     );
     let err = imported(&design, &folder, "missing.pch", grids).unwrap_err();

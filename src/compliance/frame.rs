@@ -499,6 +499,27 @@ pub fn condensed_of_axle(axle: &AxleDesign) -> Result<Option<Condensed>, FrameEr
                     "not symmetric".into(),
                 ));
             }
+            // A stiffness: held at one attachment, positive definite (a truncated or garbled
+            // file shows as a negative or zero stiffness here, not as a rig that never settles).
+            let n = matrix.nrows();
+            let held = matrix.view((6, 6), (n - 6, n - 6)).into_owned();
+            let softest = held
+                .clone()
+                .symmetric_eigen()
+                .eigenvalues
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min);
+            if !(softest > 1e-12 * scale) {
+                return Err(FrameError::BadMatrix(
+                    format!("`{}`", spec.file),
+                    format!(
+                        "not a stiffness: held at `{}` it has a {} eigenvalue ({softest:.3e}); is the file complete?",
+                        atts[0].name(),
+                        if softest < 0.0 { "negative" } else { "zero" }
+                    ),
+                ));
+            }
             let left = axle.hardpoints.clone();
             let right = axle.right_hardpoints();
             let positions = atts

@@ -1324,15 +1324,22 @@ impl Reader<'_> {
             ));
         }
         let unit = |v: &Option<Spanned<String>>, k: &str, units: &[(&str, f64)]| {
+            let names: Vec<&str> = units.iter().map(|(n, _)| *n).collect();
+            // Required: an FE model's units are its own (mm-N-t, m-N-kg, …), and a guess
+            // would scale the subframe a thousandfold without a word.
             let Some(v) = v else {
-                return Ok(units[0].1);
+                return Err(self.expected(
+                    path.span(),
+                    &key(k),
+                    format!("the stiffness file's {k} is not given"),
+                    &format!("{k} = one of {}", names.join(", ")),
+                ));
             };
             units
                 .iter()
                 .find(|(n, _)| *n == v.get_ref())
                 .map(|(_, f)| *f)
                 .ok_or_else(|| {
-                    let names: Vec<&str> = units.iter().map(|(n, _)| *n).collect();
                     self.expected(
                         v.span(),
                         &key(k),
