@@ -510,7 +510,7 @@ pub fn condensed_of_axle(axle: &AxleDesign) -> Result<Option<Condensed>, FrameEr
                 .iter()
                 .copied()
                 .fold(f64::INFINITY, f64::min);
-            if !(softest > 1e-12 * scale) {
+            if softest.is_nan() || softest <= 1e-12 * scale {
                 return Err(FrameError::BadMatrix(
                     format!("`{}`", spec.file),
                     format!(
