@@ -524,6 +524,17 @@ fn a_dmig_punch_and_a_csv_written_from_the_matrix_read_back_to_it() {
         err.contains("grid 101 is not in the subframe's grids"),
         "{err}"
     );
+    // A grid mapped to a point the subframe does not carry.
+    let mut strange = grids.clone();
+    strange[0].1 = "uca_front.left".into();
+    let odd = imported(&design, &folder, "subframe.pch", strange).expect("reads");
+    let err = hardpoint::compliance::frame::condensed_of_axle(odd.front.as_ref().expect("front"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("`uca_front.left`, which the subframe neither carries"),
+        "{err}"
+    );
     // The file's units are required.
     let text = hardpoint::io::design_file::write_design(&back);
     let without: String = text

@@ -479,6 +479,14 @@ pub fn condensed_of_axle(axle: &AxleDesign) -> Result<Option<Condensed>, FrameEr
                 ));
             }
             let atts = attachments(axle);
+            if let Some(stranger) = names.iter().find(|n| !atts.iter().any(|a| a.name() == **n)) {
+                return Err(FrameError::BadMatrix(
+                    format!("`{}`", spec.file),
+                    format!(
+                        "it names `{stranger}`, which the subframe neither carries nor mounts on"
+                    ),
+                ));
+            }
             let mut order = Vec::with_capacity(atts.len());
             for a in &atts {
                 let name = a.name();
