@@ -678,9 +678,8 @@ pub enum FiguresError {
     NoBaseline,
 }
 
-/// The flexible subframes of `design`'s axles at `positions` as tubes (ends, diameter; vehicle
-/// frame, m) at the design position, for a drawing; a subframe whose frame cannot be built is
-/// left out (its axle's K&C says why).
+/// The subframes of `design`'s axles at `positions` as tubes (ends, diameter; vehicle frame,
+/// m) at the design position, for a drawing ([`crate::compliance::frame::drawn_frame`]).
 pub fn subframe_tubes(
     design: &Design,
     positions: &[AxlePosition],
@@ -688,14 +687,19 @@ pub fn subframe_tubes(
     positions
         .iter()
         .filter_map(|p| design.axle(*p))
-        .filter_map(|axle| {
-            crate::compliance::frame::FrameModel::of_axle(axle)
-                .ok()
-                .flatten()
-        })
-        .flat_map(|frame| {
-            let nodes: Vec<glam::DVec3> = frame.nodes.iter().map(|n| n.at).collect();
-            frame.tubes_at(&nodes)
-        })
+        .flat_map(crate::compliance::frame::drawn_frame)
+        .collect()
+}
+
+/// The bushings of `design`'s axles at `positions` (where, and their local x axes), for a
+/// drawing ([`crate::compliance::bushing_marks`]).
+pub fn bushing_marks(
+    design: &Design,
+    positions: &[AxlePosition],
+) -> Vec<(glam::DVec3, glam::DVec3)> {
+    positions
+        .iter()
+        .filter_map(|p| design.axle(*p))
+        .flat_map(crate::compliance::bushing_marks)
         .collect()
 }

@@ -43,6 +43,10 @@ pub fn report_views(design: &Design) -> Vec<ReportView> {
         .into_iter()
         .map(|(a, b, diameter)| crate::render::Tube { a, b, diameter })
         .collect();
+    let bushings: Vec<crate::render::BushingMark> = crate::analysis::bushing_marks(design, &axles)
+        .into_iter()
+        .map(|(at, axis)| crate::render::BushingMark { at, axis })
+        .collect();
     let mut target = Offscreen::with_samples(width, height, 4).map_err(|e| e.to_string());
     views
         .into_iter()
@@ -58,6 +62,7 @@ pub fn report_views(design: &Design) -> Vec<ReportView> {
                         outline_wheels: view != StandardView::Iso,
                         cg: design.vehicle.cg(),
                         tubes: tubes.clone(),
+                        bushings: bushings.clone(),
                         ..SceneOptions::default()
                     },
                 );

@@ -1221,10 +1221,12 @@ fn the_subframe_window_lists_the_modes_and_the_view_draws_and_animates_the_tubes
     use hardpoint::kinematics::{Section, SubframeElastic};
     let mut harness = harness();
     let cylinders = |app: &HardpointApp| app.scene().cylinders.len();
-    // The rigid saloon subframe, then the same car with its flexible one: 16 tubes more.
+    // The rigid saloon subframe drawn as a frame through its mounts (a rail a side, two cross
+    // tubes, a tube to each of the 6 carried points: 10), then the same car with its flexible
+    // one's 16 members.
     harness.state_mut().commands.push(Command::NewFromPreset(2));
     harness.run();
-    let rigid = cylinders(harness.state());
+    let rigid = cylinders(harness.state()) - 10;
     harness.state_mut().commands.push(Command::NewFromPreset(3));
     harness.run();
     assert!(harness.state().design.has_flexible_subframe());

@@ -745,6 +745,10 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
             translucent_wheels: a.wheels == args::WheelsChoice::Translucent,
             labels: a.labels,
             cg: design.vehicle.cg(),
+            bushings: crate::analysis::bushing_marks(&design, &axles)
+                .into_iter()
+                .map(|(at, axis)| crate::render::BushingMark { at, axis })
+                .collect(),
             tubes: crate::analysis::subframe_tubes(&design, &axles)
                 .into_iter()
                 .map(|(a, b, diameter)| crate::render::Tube { a, b, diameter })

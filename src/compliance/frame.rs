@@ -546,6 +546,60 @@ pub fn condensed_of_axle(axle: &AxleDesign) -> Result<Option<Condensed>, FrameEr
     }
 }
 
+/// Tube diameter (m) of a rigid subframe's drawn frame.
+const RIGID_DRAWN_DIAMETER: f64 = 0.03;
+
+/// What to draw of `axle`'s subframe (tubes: ends and diameter, vehicle frame, m, at the design
+/// position): a frame's members; for a rigid subframe (or an imported matrix), a frame through
+/// its mounts — each side's mounts front to rear, the foremost and rearmost joined across — with
+/// each carried point joined to its side's nearest mount. Empty without a subframe.
+pub fn drawn_frame(axle: &AxleDesign) -> Vec<(DVec3, DVec3, f64)> {
+    if let Ok(Some(frame)) = FrameModel::of_axle(axle) {
+        let nodes: Vec<DVec3> = frame.nodes.iter().map(|n| n.at).collect();
+        return frame.tubes_at(&nodes);
+    }
+    let Some(sf) = &axle.compliance.subframe else {
+        return Vec::new();
+    };
+    let sides = [
+        (Side::Left, axle.hardpoints.clone()),
+        (Side::Right, axle.right_hardpoints()),
+    ];
+    let mut tubes = Vec::new();
+    let mut ends = Vec::new();
+    for (side, points) in &sides {
+        let mut mounts: Vec<DVec3> = sf.mounts.iter().filter_map(|m| points.get(*m)).collect();
+        mounts.sort_by(|a, b| b.x.total_cmp(&a.x));
+        for pair in mounts.windows(2) {
+            tubes.push((pair[0], pair[1], RIGID_DRAWN_DIAMETER));
+        }
+        for a in attachments(axle)
+            .iter()
+            .filter(|a| a.side == *side && !sf.mounts.contains(&a.point))
+        {
+            let Some(p) = points.get(a.point) else {
+                continue;
+            };
+            let nearest = mounts
+                .iter()
+                .min_by(|m, n| (**m - p).length().total_cmp(&(**n - p).length()));
+            if let Some(m) = nearest
+                && (*m - p).length() > 1e-6
+            {
+                tubes.push((*m, p, RIGID_DRAWN_DIAMETER));
+            }
+        }
+        ends.push((mounts.first().copied(), mounts.last().copied()));
+    }
+    if let [(Some(lf), Some(lr)), (Some(rf), Some(rr))] = ends[..] {
+        tubes.push((lf, rf, RIGID_DRAWN_DIAMETER));
+        if (lr - lf).length() > 1e-6 {
+            tubes.push((lr, rr, RIGID_DRAWN_DIAMETER));
+        }
+    }
+    tubes
+}
+
 /// Mesh nodes and each member's chain through them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mesh {

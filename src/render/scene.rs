@@ -73,9 +73,10 @@ pub struct Tube {
 /// What to draw and how.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SceneOptions {
-    /// A flexible subframe's members, as posed (the design, a mode or the rig's deflection).
+    /// A subframe's tubes: a flexible one's members as posed (the design, a mode or the rig's
+    /// deflection), a rigid one's frame through its mounts.
     pub tubes: Vec<Tube>,
-    /// Bushings, drawn as short sleeves along their axes (the K&C window shows them).
+    /// Bushings, drawn as short sleeves along their axes.
     pub bushings: Vec<BushingMark>,
     pub construction: Construction,
     pub selected: Option<PointRef>,

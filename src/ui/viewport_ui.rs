@@ -84,16 +84,12 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
         &posed,
         &SceneOptions {
             tubes: subframe_tubes(view, shown, positions),
-            bushings: if view.ui.kc_window {
-                positions
-                    .iter()
-                    .filter_map(|p| shown.design.axle(*p))
-                    .flat_map(crate::compliance::bushing_marks)
-                    .map(|(at, axis)| BushingMark { at, axis })
-                    .collect()
-            } else {
-                Vec::new()
-            },
+            bushings: positions
+                .iter()
+                .filter_map(|p| shown.design.axle(*p))
+                .flat_map(crate::compliance::bushing_marks)
+                .map(|(at, axis)| BushingMark { at, axis })
+                .collect(),
             construction: view.ui.construction(),
             selected: view.selected,
             hovered: view.hovered,
@@ -112,14 +108,23 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
 /// elements, bending), or at the design position.
 fn subframe_tubes(view: &ViewState, shown: &Shown<'_>, positions: &[AxlePosition]) -> Vec<Tube> {
     let mut tubes = Vec::new();
+    let tube = |(a, b, diameter): (DVec3, DVec3, f64)| Tube { a, b, diameter };
     for position in positions {
-        let Some(Ok(report)) = shown.subframes[*position as usize] else {
+        let framed = match shown.subframes[*position as usize] {
+            Some(Ok(report)) => report.frame.as_ref().map(|f| (report, f)),
+            _ => None,
+        };
+        let Some((report, frame)) = framed else {
+            // A rigid subframe (or an imported matrix): a frame through its mounts.
+            if let Some(axle) = shown.design.axle(*position) {
+                tubes.extend(
+                    crate::compliance::frame::drawn_frame(axle)
+                        .into_iter()
+                        .map(tube),
+                );
+            }
             continue;
         };
-        let Some(frame) = &report.frame else {
-            continue;
-        };
-        let tube = |(a, b, diameter): (DVec3, DVec3, f64)| Tube { a, b, diameter };
         let deflected = shown
             .kc_pose
             .filter(|(p, _)| p == position)
