@@ -1307,7 +1307,7 @@ impl Reader<'_> {
     }
 
     /// `stiffness_file` with its `matrix`, `grids`, `length_unit` and `force_unit`: the file is
-    /// read later, relative to the design ([`crate::io::read_stiffness_files`]).
+    /// read later, relative to the design ([`crate::io::stiffness_file::read_stiffness_files`]).
     fn condensed_spec(
         &self,
         file: &SubframeFile,
