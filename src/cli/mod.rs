@@ -926,12 +926,9 @@ fn kc(a: args::KcArgs) -> Result<Outcome, CliError> {
     };
     let Some(choice) = a.test else {
         let table = gradients(&design, position).map_err(|e| failed(e.to_string()))?;
-        let flexible = design.axle(position).is_some_and(|a| {
-            a.compliance
-                .subframe
-                .as_ref()
-                .is_some_and(|s| s.elastic.is_some())
-        });
+        let flexible = design
+            .axle(position)
+            .is_some_and(|a| a.has_flexible_subframe());
         let rigid_subframe = if flexible {
             Some(
                 gradients(&design.with_rigid_subframes(), position)

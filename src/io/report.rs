@@ -568,11 +568,7 @@ fn section_kc(h: &mut String, input: &ReportInput<'_>) {
         }
         any = true;
         let _ = writeln!(h, "<h3>{} axle</h3>", capitalised(position.name()));
-        let flexible = axle
-            .compliance
-            .subframe
-            .as_ref()
-            .is_some_and(|s| s.elastic.is_some());
+        let flexible = axle.has_flexible_subframe();
         let rigid_subframe = flexible
             .then(|| {
                 crate::compliance::gradients(&input.design.with_rigid_subframes(), position).ok()

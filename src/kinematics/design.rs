@@ -613,6 +613,14 @@ impl AxleDesign {
         }
     }
 
+    /// Whether the axle's subframe is elastic (a frame or an imported matrix).
+    pub fn has_flexible_subframe(&self) -> bool {
+        self.compliance
+            .subframe
+            .as_ref()
+            .is_some_and(|s| s.elastic.is_some())
+    }
+
     /// The right corner's points in the vehicle frame: mirrored left points with the overrides.
     pub fn right_hardpoints(&self) -> Hardpoints {
         let mut right = self.hardpoints.mirrored();
@@ -804,12 +812,10 @@ pub struct Design {
 impl Design {
     /// Whether an axle's subframe is elastic (a frame or an imported matrix).
     pub fn has_flexible_subframe(&self) -> bool {
-        [&self.front, &self.rear].into_iter().flatten().any(|a| {
-            a.compliance
-                .subframe
-                .as_ref()
-                .is_some_and(|s| s.elastic.is_some())
-        })
+        [&self.front, &self.rear]
+            .into_iter()
+            .flatten()
+            .any(AxleDesign::has_flexible_subframe)
     }
 
     /// The same design with every subframe rigid (its elasticity dropped): what the flexible
