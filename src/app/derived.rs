@@ -9,7 +9,7 @@ use crate::compliance::{KcAxle, KcError, KcTest, gradients_between};
 use crate::gradients::{GradientError, PointGradients, point_gradients};
 use crate::handling::HandlingReport;
 use crate::kinematics::Motion;
-use crate::kinematics::{AxleDesign, BushingSpec, Design, Side, SubframeSpec};
+use crate::kinematics::{AxleDesign, BushingSpec, Design, SubframeSpec};
 use crate::kinematics::{AxlePosition, PosedCorner};
 use crate::metric::MetricId;
 use crate::render::PointRef;
@@ -70,14 +70,9 @@ type SubframeKey = (SubframeSpec, Vec<Option<DVec3>>, Vec<Option<BushingSpec>>);
 fn subframe_key(axle: &AxleDesign) -> Option<SubframeKey> {
     let sf = axle.compliance.subframe.as_ref()?;
     sf.elastic.as_ref()?;
-    let attachments = crate::compliance::frame::attachments(axle);
-    let right = axle.right_hardpoints();
-    let places = attachments
-        .iter()
-        .map(|a| match a.side {
-            Side::Left => axle.hardpoints.get(a.point),
-            Side::Right => right.get(a.point),
-        })
+    let places = crate::compliance::frame::attachment_places(axle)
+        .into_iter()
+        .map(|(_, at)| at)
         .collect();
     let mounts = sf
         .mounts
@@ -167,8 +162,8 @@ impl Derived {
                     rigid: KcAxle::rigid(design, position),
                     rigid_subframe: design
                         .axle(position)
-                        .and_then(subframe_key)
-                        .map(|_| KcAxle::from_design(&design.with_rigid_subframes(), position)),
+                        .is_some_and(AxleDesign::has_flexible_subframe)
+                        .then(|| KcAxle::from_design(&design.with_rigid_subframes(), position)),
                 },
             )
         });

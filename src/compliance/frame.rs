@@ -82,6 +82,22 @@ pub fn attachments(axle: &AxleDesign) -> Vec<Attachment> {
         .collect()
 }
 
+/// The attachments ([`attachments`]) each with its design point (vehicle frame, m; `None`
+/// where the axle lacks the point): the left corner's, or the right's with its overrides.
+pub fn attachment_places(axle: &AxleDesign) -> Vec<(Attachment, Option<DVec3>)> {
+    let right = axle.right_hardpoints();
+    attachments(axle)
+        .into_iter()
+        .map(|a| {
+            let points = match a.side {
+                Side::Left => &axle.hardpoints,
+                Side::Right => &right,
+            };
+            (a, points.get(a.point))
+        })
+        .collect()
+}
+
 /// One node of the frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FrameNode {
@@ -121,6 +137,10 @@ pub struct FrameModel {
     pub nodes: Vec<FrameNode>,
     pub members: Vec<Member>,
     pub attachments: Vec<Attachment>,
+    /// The stiffness with one element per member (the frame's nodes, 6 dof each, vehicle axes,
+    /// SI), assembled once when built: what the checks, the condensation and the recovery of the
+    /// nodes all use.
+    node_stiffness: DMatrix<f64>,
 }
 
 /// A stiffness condensed onto the attachments (vehicle axes, SI, dof x y z rx ry rz each in
@@ -149,15 +169,9 @@ impl FrameModel {
             .and_then(|s| s.elastic.as_ref())
         {
             Some(SubframeElastic::Frame(spec)) => {
-                let atts = attachments(axle);
-                let left = axle.hardpoints.clone();
-                let right = axle.right_hardpoints();
-                let placed: Vec<(Attachment, DVec3)> = atts
-                    .iter()
-                    .filter_map(|a| {
-                        let points = if a.side == Side::Left { &left } else { &right };
-                        points.get(a.point).map(|p| (*a, p))
-                    })
+                let placed: Vec<(Attachment, DVec3)> = attachment_places(axle)
+                    .into_iter()
+                    .filter_map(|(a, at)| Some((a, at?)))
                     .collect();
                 FrameModel::build(spec, &placed).map(Some)
             }
@@ -250,11 +264,13 @@ impl FrameModel {
                 members.push(member(number, m, &nodes, a, b, orientation)?);
             }
         }
-        let frame = FrameModel {
+        let mut frame = FrameModel {
             nodes,
             members,
             attachments: attachments.iter().map(|(a, _)| *a).collect(),
+            node_stiffness: DMatrix::zeros(0, 0),
         };
+        frame.node_stiffness = frame.stiffness(1).0;
         frame.check()?;
         Ok(frame)
     }
@@ -290,7 +306,7 @@ impl FrameModel {
         if let Some(i) = (0..n).find(|i| root(&mut group, *i) != first) {
             return Err(FrameError::Disconnected(self.nodes[i].name.clone()));
         }
-        let k = self.stiffness(1).0;
+        let k = &self.node_stiffness;
         let held = k.view((6, 6), (k.nrows() - 6, k.ncols() - 6)).into_owned();
         // Positive definite, every pivot well above rounding of the stiffest diagonal.
         let stiffest = held.diagonal().amax();
@@ -370,7 +386,7 @@ impl FrameModel {
     /// u_i = −K_ii⁻¹ K_ia u_a of the condensation (one element per member). Node positions in
     /// node order.
     pub fn displaced_nodes(&self, attachments: &[(DVec3, DVec3)]) -> Vec<DVec3> {
-        let (k, _) = self.stiffness(1);
+        let k = &self.node_stiffness;
         let na = 6 * self.attachments.len();
         let n = k.nrows();
         let mut ua = nalgebra::DVector::zeros(na);
@@ -415,7 +431,7 @@ impl FrameModel {
     /// The stiffness condensed onto the attachments (one element per member, exact for loads at
     /// the nodes): K_c = K_aa − K_ai K_ii⁻¹ K_ia (Guyan 1965).
     pub fn condensed(&self) -> Condensed {
-        let (k, _) = self.stiffness(1);
+        let k = &self.node_stiffness;
         let na = 6 * self.attachments.len();
         // The attachments are the first nodes (built so).
         let n = k.nrows();
@@ -528,14 +544,9 @@ pub fn condensed_of_axle(axle: &AxleDesign) -> Result<Option<Condensed>, FrameEr
                     ),
                 ));
             }
-            let left = axle.hardpoints.clone();
-            let right = axle.right_hardpoints();
-            let positions = atts
-                .iter()
-                .map(|a| {
-                    let points = if a.side == Side::Left { &left } else { &right };
-                    points.get(a.point).unwrap_or_default()
-                })
+            let positions = attachment_places(axle)
+                .into_iter()
+                .map(|(_, at)| at.unwrap_or_default())
                 .collect();
             Ok(Some(Condensed {
                 attachments: atts,

@@ -95,8 +95,8 @@ struct Builder<'a> {
     axle: &'a AxleDesign,
     compliance: &'a ComplianceSetup,
     subframe: Option<usize>,
-    /// A flexible subframe's attachments, each a part of its own.
-    attachments: Vec<(Attachment, usize)>,
+    /// A flexible subframe's attachments, each a part of its own, with its design point.
+    attachments: Vec<(Attachment, usize, DVec3)>,
     position: AxlePosition,
     owners: Vec<(Side, PointId, Body)>,
     /// The static tyre force each spring's preload carries (N).
@@ -239,14 +239,7 @@ impl KcAxle {
             });
         }
         let owners = b.owners;
-        let attachments = b
-            .attachments
-            .iter()
-            .map(|(a, part)| {
-                let at = side_points(axle, a.side).get(a.point).unwrap_or_default();
-                (*a, *part, at)
-            })
-            .collect();
+        let attachments = b.attachments;
         let links = corner_links(model.left());
         let mut system = b.system;
         // The reference equilibrium by chord iterations (the tangent refactored only when the
@@ -406,8 +399,9 @@ impl Builder<'_> {
         self.attachments = condensed
             .attachments
             .iter()
-            .copied()
-            .zip(parts.clone())
+            .zip(&parts)
+            .zip(&condensed.positions)
+            .map(|((a, part), at)| (*a, *part, *at))
             .collect();
         let n = 6 * (parts.len() - 1);
         self.system.superelement = Some(Superelement {
@@ -421,10 +415,10 @@ impl Builder<'_> {
     /// The part a body-side point of `side` sits on: the subframe (or, flexible, its
     /// attachment's part) when it carries the point, else the body.
     fn side_of(&self, side: Side, point: PointId) -> Body {
-        if let Some((_, part)) = self
+        if let Some((_, part, _)) = self
             .attachments
             .iter()
-            .find(|(a, _)| a.point == point && a.side == side)
+            .find(|(a, _, _)| a.point == point && a.side == side)
         {
             return Body::Part(*part);
         }
