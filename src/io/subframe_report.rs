@@ -69,8 +69,7 @@ pub fn subframe_text(design: &str, axle: &str, report: &SubframeReport) -> Strin
         }
     }
     let _ = writeln!(out, "\n  attachments ({}):", c.attachments.len());
-    for (a, at) in c.attachments.iter().zip(&c.positions) {
-        let i = c.attachments.iter().position(|b| b == a).unwrap_or(0);
+    for (i, (a, at)) in c.attachments.iter().zip(&c.positions).enumerate() {
         let d = |k: usize| c.matrix[(6 * i + k, 6 * i + k)];
         let _ = writeln!(
             out,

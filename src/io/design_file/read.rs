@@ -1140,8 +1140,7 @@ impl Reader<'_> {
         prefix: &str,
     ) -> Result<Option<SubframeElastic>, DesignError> {
         let key = |k: &str| format!("{prefix}.subframe.{k}");
-        if let (Some(path), Some(members)) = (&file.stiffness_file, &file.members) {
-            let _ = members;
+        if let (Some(path), Some(_)) = (&file.stiffness_file, &file.members) {
             return Err(self.error(
                 path.span(),
                 &key("stiffness_file"),
