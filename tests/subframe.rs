@@ -787,3 +787,48 @@ fn a_bad_member_in_a_design_file_is_an_error_naming_its_line() {
     let err = hardpoint::io::parse_design(&thick).unwrap_err();
     assert!(err.message.contains("thicker than half"), "{err}");
 }
+
+/// The rig's answer does not depend on its path: a test walked in steps of 500 N and one in
+/// steps of 125 N (four times the continuation's predictions, from other equilibria) give the
+/// same equilibria where their loads meet, and the roll test's stiffness (the state's tangent
+/// solved by refinement on older factors) the same at every shared step. Both sides of zero
+/// come back in load order.
+#[test]
+fn the_rig_with_a_flexible_subframe_gives_the_same_equilibria_at_any_step() {
+    use hardpoint::compliance::{KcAxle, KcTest};
+    use hardpoint::kinematics::{AxlePosition, SweepRange};
+    let rig = KcAxle::from_design(&flexible_saloon(), AxlePosition::Front).expect("rig");
+    for (test, half, coarse) in [(KcTest::Lateral, 3000.0, 500.0), (KcTest::Roll, 0.06, 0.01)] {
+        let run = |step: f64| {
+            rig.run(
+                test,
+                &SweepRange {
+                    from: -half,
+                    to: half,
+                    step,
+                },
+            )
+            .expect("runs")
+        };
+        let (a, b) = (run(coarse), run(coarse / 4.0));
+        assert!(a.failures.is_empty() && b.failures.is_empty());
+        assert!(a.steps.windows(2).all(|w| w[0].load < w[1].load));
+        assert_eq!(a.steps.len(), 13);
+        for step in &a.steps {
+            let fine = b
+                .steps
+                .iter()
+                .find(|s| (s.load - step.load).abs() < 1e-9 * half)
+                .expect("a shared load");
+            for (x, y) in [(step.left, fine.left), (step.right, fine.right)] {
+                assert!((x.toe - y.toe).abs() < 1e-9, "{test:?} at {}", step.load);
+                assert!((x.camber - y.camber).abs() < 1e-9);
+                assert!((x.wheel_center_delta - y.wheel_center_delta).length() < 1e-9);
+                assert!((x.vertical_force - y.vertical_force).abs() < 1e-5);
+            }
+            if let (Some(k), Some(kf)) = (step.roll_stiffness, fine.roll_stiffness) {
+                assert!((k - kf).abs() < 1e-7 * k.abs(), "{k} vs {kf}");
+            }
+        }
+    }
+}

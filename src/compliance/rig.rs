@@ -8,9 +8,9 @@ use glam::DVec3;
 use nalgebra::DVector;
 
 use super::rig_axle::{KcAxle, KcError, RigWheel};
-use super::system::{Body, EquilibriumError, Factor, System};
+use super::system::{Body, EquilibriumError, Factor, System, rotation_vector_and_jacobian};
 use crate::kinematics::{AxlePosition, Design, RangeError, Side, SweepRange};
-use crate::kinematics::{PointId, Pose, PosedCorner, PosedPoint};
+use crate::kinematics::{PointId, Pose, PosedCorner, PosedPoint, Twist};
 use crate::units::Unit;
 
 /// One of the rig's tests.
@@ -296,53 +296,51 @@ impl KcAxle {
     pub fn run(&self, test: KcTest, range: &SweepRange) -> Result<KcSweep, RangeError> {
         let values = range.values()?;
         let split = values.partition_point(|v| *v < 0.0);
-        let mut steps = Vec::with_capacity(values.len());
-        let mut failures = Vec::new();
         let (below, above) = values.split_at(split);
-        for side in [above, below] {
-            let ascending = side.first().is_some_and(|v| *v >= 0.0);
-            let ordered: Vec<f64> = if ascending {
-                side.to_vec()
-            } else {
-                side.iter().rev().copied().collect()
-            };
-            let mut system = self.reference.clone();
-            let mut at = 0.0;
-            let mut walked = Vec::new();
-            let mut factor = None;
-            for target in ordered {
-                match self.walk(&mut system, test, at, target, &mut factor) {
-                    Ok(()) => {
-                        at = target;
-                        // The roll stiffness needs the tangent here: factored once, it also
-                        // serves the next step.
-                        if test == KcTest::Roll {
-                            factor = Factor::at(&system).ok();
-                        }
-                        walked.push(self.step(&system, test, target, factor.as_ref()));
-                    }
-                    Err((last, error)) => {
-                        failures.push(KcFailure {
-                            requested: target,
-                            last,
-                            error,
-                        });
-                        break;
-                    }
-                }
-            }
-            if !ascending {
-                walked.reverse();
-                steps.splice(0..0, walked);
-            } else {
-                steps.extend(walked);
-            }
-        }
+        // Each side is its own continuation from the reference state: the two run side by side.
+        let ((mut steps, mut failures), (above, above_failures)) = rayon::join(
+            || self.continued(test, below.iter().rev().copied()),
+            || self.continued(test, above.iter().copied()),
+        );
+        steps.reverse();
+        steps.extend(above);
+        failures.splice(0..0, above_failures);
         Ok(KcSweep {
             test,
             steps,
             failures,
         })
+    }
+
+    /// The steps of `test` through `loads` in order, by continuation from the reference state,
+    /// up to the first load where none is found (that failure beside them).
+    fn continued(
+        &self,
+        test: KcTest,
+        loads: impl Iterator<Item = f64>,
+    ) -> (Vec<KcStep>, Vec<KcFailure>) {
+        let mut system = self.reference.clone();
+        let mut at = 0.0;
+        let mut walked = Vec::new();
+        let mut factor = None;
+        let mut history = Vec::new();
+        for target in loads {
+            match self.walk(&mut system, test, at, target, &mut factor, &mut history) {
+                Ok(()) => {
+                    at = target;
+                    walked.push(self.step(&system, test, target, factor.as_ref()));
+                }
+                Err((last, error)) => {
+                    let failure = KcFailure {
+                        requested: target,
+                        last,
+                        error,
+                    };
+                    return (walked, vec![failure]);
+                }
+            }
+        }
+        (walked, Vec::new())
     }
 
     /// The elastic energy (J: bushings, springs, bar) of the equilibrium under `test`'s load at
@@ -365,7 +363,7 @@ impl KcAxle {
     /// state.
     fn solved_at(&self, test: KcTest, value: f64) -> Result<System, KcFailure> {
         let mut system = self.reference.clone();
-        self.walk(&mut system, test, 0.0, value, &mut None)
+        self.walk(&mut system, test, 0.0, value, &mut None, &mut Vec::new())
             .map_err(|(last, error)| KcFailure {
                 requested: value,
                 last,
@@ -383,6 +381,7 @@ impl KcAxle {
         from: f64,
         to: f64,
         factor: &mut Option<Factor>,
+        history: &mut Vec<Solved>,
     ) -> Result<(), (f64, EquilibriumError)> {
         let mut at = from;
         let mut step = to - from;
@@ -395,10 +394,24 @@ impl KcAxle {
             };
             // Only the poses and multipliers change: they are kept to go back on a failure.
             let saved = (system.poses.clone(), system.multipliers.clone());
-            self.predict(system, test, next - at, factor.as_ref());
+            if history.is_empty() {
+                self.predict(system, test, next - at, factor.as_ref());
+            } else {
+                extrapolate(system, history, at, next);
+            }
             self.loaded(system, test, next);
             match system.solve_reusing(ITERATIONS, factor) {
-                Ok(_) => at = next,
+                Ok(_) => {
+                    if history.len() == 2 {
+                        history.remove(0);
+                    }
+                    history.push(Solved {
+                        poses: saved.0,
+                        multipliers: saved.1,
+                        load: at,
+                    });
+                    at = next;
+                }
                 Err(error) => {
                     (system.poses, system.multipliers) = saved;
                     self.loaded(system, test, at);
@@ -486,8 +499,9 @@ impl KcAxle {
             .wheels
             .map(|w| (w, if w.side == Side::Left { 1.0 } else { -1.0 }));
         let rows = pads.map(|(w, s)| (self.pad_row(&w), s));
+        // The tangent here, refined from the continuation's older factors where it has them.
         let solved = match factor {
-            Some(f) => tangent_with(system, f, &[], &rows),
+            Some(f) => tangent_refined(system, f, &[], &rows),
             None => tangent(system, &[], &rows),
         };
         let Some((dxi, dlambda)) = solved else {
@@ -505,6 +519,66 @@ impl KcAxle {
         let ratio = (zr - zl) / self.track;
         let dphi = (dz[1] - dz[0]) / self.track / (1.0 + ratio * ratio);
         -dm / dphi
+    }
+}
+
+/// An equilibrium passed on the way, kept for the continuation's predictor.
+struct Solved {
+    poses: Vec<Pose>,
+    multipliers: Vec<f64>,
+    load: f64,
+}
+
+/// The twist (ω, v₀) that takes `before` to `after` (R_a = exp([ω]×)R_b, p_a = exp([ω]×)p_b + v₀,
+/// as [`Pose::displaced`] applies it), as six numbers.
+fn twist_between(before: &Pose, after: &Pose) -> [f64; 6] {
+    let turn = after.rotation * before.rotation.transpose();
+    let (omega, _) = rotation_vector_and_jacobian(turn);
+    let v = after.translation - turn * before.translation;
+    [omega.x, omega.y, omega.z, v.x, v.y, v.z]
+}
+
+/// Moves `system`, the equilibrium at load `at`, on to its prediction at `next` from the
+/// equilibria before it (`history`, oldest first, loads distinct from `at` and each other): the
+/// polynomial through them and this one, of degree 1 (the secant) or 2, extrapolated in each
+/// part's increments (twists, [`twist_between`]) and in the multipliers. With increments d₁ over
+/// h₁ and d₂ over h₂ the quadratic's increment over h₃ is
+///
+/// ```text
+/// d₃ = h₃ (d₂/h₂ + b (h₂ + h₃)),   b = (d₂/h₂ − d₁/h₁) / (h₁ + h₂)
+/// ```
+/// (b = 0: the secant). Its error is O(h³) where the secant's is O(h²) and an old tangent's
+/// O(h): Newton then starts within rounding of what a fresh tangent would give, for no
+/// factorisation.
+fn extrapolate(system: &mut System, history: &[Solved], at: f64, next: f64) {
+    let h3 = next - at;
+    let increment = |d1: Option<f64>, h1: f64, d2: f64, h2: f64| -> f64 {
+        let b = d1.map_or(0.0, |d1| (d2 / h2 - d1 / h1) / (h1 + h2));
+        h3 * (d2 / h2 + b * (h2 + h3))
+    };
+    let (older, last) = match history {
+        [last] => (None, last),
+        [.., older, last] => (Some(older), last),
+        [] => return,
+    };
+    let same_shape = |s: &Solved| {
+        s.poses.len() == system.poses.len() && s.multipliers.len() == system.multipliers.len()
+    };
+    if !same_shape(last) || older.is_some_and(|o| !same_shape(o)) {
+        return;
+    }
+    let h2 = at - last.load;
+    let h1 = older.map_or(1.0, |o| last.load - o.load);
+    for (i, now) in system.poses.iter_mut().enumerate() {
+        let d2 = twist_between(&last.poses[i], now);
+        let d1 = older.map(|o| twist_between(&o.poses[i], &last.poses[i]));
+        let d3: [f64; 6] = std::array::from_fn(|k| increment(d1.map(|d| d[k]), h1, d2[k], h2));
+        *now = now.displaced(&Twist::from_array(&d3));
+    }
+    for (i, now) in system.multipliers.iter_mut().enumerate() {
+        let d2 = *now - last.multipliers[i];
+        let d1 = older.map(|o| last.multipliers[i] - o.multipliers[i]);
+        *now += increment(d1, h1, d2, h2);
     }
 }
 
@@ -710,6 +784,37 @@ fn tangent(
     tangent_with(system, &Factor::at(system).ok()?, forces, pads)
 }
 
+/// [`tangent`] by iterative refinement on the factors of an earlier state
+/// ([`Factor::solve_at`]).
+fn tangent_refined(
+    system: &System,
+    factor: &Factor,
+    forces: &[(usize, f64)],
+    pads: &[(usize, f64)],
+) -> Option<(DVector<f64>, DVector<f64>)> {
+    let (n, m) = (6 * system.poses.len(), system.rows());
+    let x = factor.solve_at(system, &tangent_rhs(n + m, n, forces, pads))?;
+    Some((x.rows(0, n).into_owned(), x.rows(n, m).into_owned()))
+}
+
+/// The right-hand side of a tangent solve: generalised force rates at their slots, pad rates at
+/// the pads' rows (after the `n` part unknowns).
+fn tangent_rhs(
+    size: usize,
+    n: usize,
+    forces: &[(usize, f64)],
+    pads: &[(usize, f64)],
+) -> DVector<f64> {
+    let mut rhs = DVector::zeros(size);
+    for &(slot, value) in forces {
+        rhs[slot] += value;
+    }
+    for &(row, value) in pads {
+        rhs[n + row] += value;
+    }
+    rhs
+}
+
 /// [`tangent`] with the state's tangent already factored.
 fn tangent_with(
     system: &System,
@@ -717,16 +822,8 @@ fn tangent_with(
     forces: &[(usize, f64)],
     pads: &[(usize, f64)],
 ) -> Option<(DVector<f64>, DVector<f64>)> {
-    let n = 6 * system.poses.len();
-    let m = system.rows();
-    let mut rhs = DVector::zeros(n + m);
-    for &(slot, value) in forces {
-        rhs[slot] += value;
-    }
-    for &(row, value) in pads {
-        rhs[n + row] += value;
-    }
-    let x = factor.solve(&rhs)?;
+    let (n, m) = (6 * system.poses.len(), system.rows());
+    let x = factor.solve(&tangent_rhs(n + m, n, forces, pads))?;
     Some((x.rows(0, n).into_owned(), x.rows(n, m).into_owned()))
 }
 
@@ -872,5 +969,68 @@ pub fn axle_compliance(axle: &KcAxle) -> Option<AxleCompliance> {
             roll_stiffness: roll,
         }),
         _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DMat3;
+
+    /// A part on a path quadratic in the load: turning about a fixed axis through the origin by
+    /// θ(s) and carried by p(s), one multiplier λ(s). Pure rotation about the origin and pure
+    /// translation compose exactly in [`twist_between`]'s increments only one at a time, so
+    /// each is checked on its own.
+    fn on_path(s: f64, turning: bool) -> (Pose, f64) {
+        let theta = 0.03 * s + 0.011 * s * s;
+        let p = DVec3::new(0.2 - 0.05 * s * s, 0.01 * s, 0.3 + 0.02 * s + 0.004 * s * s);
+        let pose = if turning {
+            Pose {
+                rotation: DMat3::from_axis_angle(DVec3::new(1.0, 2.0, 2.0) / 3.0, theta),
+                translation: DVec3::ZERO,
+            }
+        } else {
+            Pose {
+                rotation: DMat3::IDENTITY,
+                translation: p,
+            }
+        };
+        (pose, 40.0 - 3.0 * s + 0.7 * s * s)
+    }
+
+    #[test]
+    fn the_predictor_is_exact_on_a_quadratic_path_and_the_secant_with_one_equilibrium() {
+        for turning in [false, true] {
+            let solved = |s: f64| {
+                let (pose, lambda) = on_path(s, turning);
+                Solved {
+                    poses: vec![pose],
+                    multipliers: vec![lambda],
+                    load: s,
+                }
+            };
+            // Unequal steps: 0 → 0.5 → 1.5, predicted at 2.25.
+            let history = [solved(0.0), solved(0.5)];
+            let mut system = System::empty(1);
+            let (now, lambda) = on_path(1.5, turning);
+            system.poses[0] = now;
+            system.multipliers = vec![lambda];
+            extrapolate(&mut system, &history, 1.5, 2.25);
+            let (want, want_lambda) = on_path(2.25, turning);
+            let got = system.poses[0];
+            assert!(
+                (got.translation - want.translation).length() < 1e-13,
+                "{turning}"
+            );
+            assert!((got.rotation - want.rotation).abs_diff_eq(DMat3::ZERO, 1e-13));
+            assert!((system.multipliers[0] - want_lambda).abs() < 1e-12);
+            // One equilibrium before: the secant, off by the curvature's ½ b h₃ (h₂ + h₃).
+            system.poses[0] = now;
+            system.multipliers = vec![lambda];
+            extrapolate(&mut system, &history[1..], 1.5, 2.25);
+            let secant = lambda + (lambda - history[1].multipliers[0]) * 0.75;
+            assert!((system.multipliers[0] - secant).abs() < 1e-12);
+            assert!((system.multipliers[0] - want_lambda).abs() > 0.1);
+        }
     }
 }

@@ -1000,6 +1000,8 @@ impl System {
         }
         let mut last = f64::INFINITY;
         let mut last_step = f64::INFINITY;
+        let mut before_last = f64::INFINITY;
+        let mut chord_steps = 0;
         let mut refactor = factor.as_ref().is_none_or(|f| f.size != n + m);
         for iteration in 0..max_iterations {
             let lin = self.linearise_with(refactor);
@@ -1010,8 +1012,17 @@ impl System {
             last = force_norm;
             // Converged: the constraints hold, and the forces balance to 1e-7 N, or (with very
             // stiff elements, where a rounding of the positions is already a large force) the
-            // last step moved nothing by more than 1e-11 m or rad.
-            if iteration > 0 && residual_norm < 1e-12 && (force_norm < 1e-7 || last_step < 1e-11) {
+            // last step moved nothing by more than 1e-11 m or rad. Chord steps shrink
+            // geometrically, by ρ = last/before each: where two have, the step that would come
+            // next (ρ·last) is the test, one linearisation and solve sooner.
+            let next_step = if chord_steps >= 2 {
+                last_step * last_step / before_last
+            } else {
+                f64::INFINITY
+            };
+            let converged = residual_norm < 1e-12 && (force_norm < 1e-7 || last_step < 1e-11)
+                || residual_norm < 1e-10 && last_step < 1e-9 && next_step < 1e-11;
+            if iteration > 0 && converged {
                 return Ok(iteration);
             }
             if refactor {
@@ -1044,6 +1055,8 @@ impl System {
             let step = solution.rows(0, n).amax();
             // An old tangent must at least shrink the steps threefold, or it is renewed.
             refactor = newton || (!fresh && step > last_step / 3.0);
+            chord_steps = if fresh { 0 } else { chord_steps + 1 };
+            before_last = last_step;
             last_step = step;
             self.displace(&solution, !fresh);
         }
@@ -1096,18 +1109,47 @@ impl Factor {
             .filter(|x| x.iter().all(|v| v.is_finite()))
     }
 
+    /// The solution of `system`'s own tangent for `rhs`, by iterative refinement on these
+    /// (older) factors: x ← x + F⁻¹(b − K x), with K the tangent at the state now. It converges
+    /// as the chord steps do, by the factors' closeness, until a correction is below 1e-10 of
+    /// the solution (the residual itself stalls at K's rounding, |K||x|ε); where 30 rounds do
+    /// not get there, the state's tangent is factored and solved afresh. The same solution as
+    /// [`Factor::at`]`(system).solve(rhs)`, for a product and a solve a round instead of a
+    /// factorisation.
+    pub(crate) fn solve_at(&self, system: &System, rhs: &DVector<f64>) -> Option<DVector<f64>> {
+        let lin = system.linearise();
+        let (n, m) = (lin.gradient.len(), lin.residual.len());
+        if self.size == n + m {
+            let kkt = kkt_matrix(&lin, n, m);
+            let mut x = self.solve(rhs)?;
+            for _ in 0..30 {
+                let correction = self.solve(&(rhs - &kkt * &x))?;
+                x += &correction;
+                if correction.amax() <= 1e-10 * x.amax() {
+                    return Some(x);
+                }
+            }
+        }
+        Factor::new(&lin, n, m).ok()?.solve(rhs)
+    }
+
     fn new(lin: &Linearised, n: usize, m: usize) -> Result<Factor, EquilibriumError> {
-        let mut kkt = DMatrix::zeros(n + m, n + m);
-        kkt.view_mut((0, 0), (n, n)).copy_from(&lin.hessian);
-        kkt.view_mut((0, n), (n, m))
-            .copy_from(&lin.jacobian.transpose());
-        kkt.view_mut((n, 0), (m, n)).copy_from(&lin.jacobian);
-        let lu = kkt.lu();
+        let lu = kkt_matrix(lin, n, m).lu();
         if !lu.is_invertible() {
             return Err(EquilibriumError::Singular);
         }
         Ok(Factor { lu, size: n + m })
     }
+}
+
+/// The tangent (KKT) matrix of a linearised state: ∇²L and Gᵀ over G and 0.
+fn kkt_matrix(lin: &Linearised, n: usize, m: usize) -> DMatrix<f64> {
+    let mut kkt = DMatrix::zeros(n + m, n + m);
+    kkt.view_mut((0, 0), (n, n)).copy_from(&lin.hessian);
+    kkt.view_mut((0, n), (n, m))
+        .copy_from(&lin.jacobian.transpose());
+    kkt.view_mut((n, 0), (m, n)).copy_from(&lin.jacobian);
+    kkt
 }
 
 impl Assembly {
@@ -1618,6 +1660,47 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The tangent of a moved state solved by refinement on the factors of the first equals its
+    /// own factorisation's solution; from factors of another size it is that factorisation.
+    #[test]
+    fn a_tangent_refined_on_older_factors_is_the_states_own_solution() {
+        let mut s = superelement_system();
+        s.bushings.push(bushing(
+            Body::Ground,
+            Body::Part(0),
+            DVec3::new(0.1, 0.3, 0.2),
+            DMat3::IDENTITY,
+            [3e6, 4e6, 5e6],
+            [2e4, 3e4, 4e4],
+        ));
+        let old = Factor::at(&s).expect("factors");
+        for (i, pose) in s.poses.iter_mut().enumerate() {
+            let k = i as f64 + 1.0;
+            *pose = pose.displaced(&crate::kinematics::Twist {
+                omega: DVec3::new(0.02 * k, -0.01, 0.015 * k),
+                velocity_at_origin: DVec3::new(0.001, -0.002 * k, 0.001 * k),
+            });
+        }
+        let rhs = DVector::from_fn(18, |r, _| {
+            ((r * 7 % 5) as f64 - 2.0) * 10f64.powi(r as i32 % 3)
+        });
+        let own = Factor::at(&s)
+            .expect("factors")
+            .solve(&rhs)
+            .expect("solves");
+        let refined = old.solve_at(&s, &rhs).expect("solves");
+        assert!(
+            (&refined - &own).amax() < 1e-9 * own.amax(),
+            "{refined} vs {own}"
+        );
+        assert!((&old.solve(&rhs).expect("solves") - &own).amax() > 1e-4 * own.amax());
+        let mut one = empty(1);
+        one.bushings.push(s.bushings[0].clone());
+        let other = Factor::at(&one).expect("factors");
+        let fresh = other.solve_at(&s, &rhs).expect("solves");
+        assert!((&fresh - &own).amax() < 1e-12 * own.amax());
     }
 
     #[test]
