@@ -461,8 +461,12 @@ pub fn subframe_report(
             })
         })
         .collect();
-    let (free, mesh) = modes(&frame, &[], REPORTED_MODES)?;
-    let (mounted, _) = modes(&frame, &springs, REPORTED_MODES)?;
+    // The two sets are independent eigenproblems: solved side by side.
+    let (free, mounted) = rayon::join(
+        || modes(&frame, &[], REPORTED_MODES),
+        || modes(&frame, &springs, REPORTED_MODES),
+    );
+    let ((free, mesh), (mounted, _)) = (free?, mounted?);
     Ok(SubframeReport {
         condensed,
         mass: Some(frame.mass()),
