@@ -563,12 +563,47 @@ fn the_ackermann_construction_draws_each_wheel_axis_at_its_toe_to_the_rear_axle_
                     line.to.x
                 );
             }
+            // The turn centre: on the rear axle's line, at the end of the inner wheel's axis
+            // and of the outer wheel's ideal axis, and of the rear axle's line drawn out to it.
+            let centre = marks(&scene, MarkKind::TurnCentre, AxlePosition::Front);
+            assert_eq!(centre.len(), 1, "{name}: one turn centre");
+            let centre = centre[0].from;
+            let rear = -design.vehicle.wheelbase as f32;
+            assert!((centre.x - rear).abs() < 1e-3, "{name}: {centre}");
+            let (steer_l, steer_r) = (step.metrics.axle.steer_left, step.metrics.axle.steer_right);
+            let turning_left = steer_l + steer_r > 0.0;
+            let inner = if turning_left {
+                Side::Left
+            } else {
+                Side::Right
+            };
+            let wheel_axes = marks(&scene, MarkKind::WheelAxisLine, AxlePosition::Front);
+            let inner_axis = wheel_axes
+                .iter()
+                .find(|m| m.side == Some(inner))
+                .expect("the inner wheel's axis");
+            assert!((inner_axis.to - centre).length() < 1e-4, "{name}");
+            let ideal = marks(&scene, MarkKind::IdealOuterAxis, AxlePosition::Front);
+            assert_eq!(ideal.len(), 1);
+            assert_ne!(ideal[0].side, Some(inner));
+            assert!((ideal[0].to - centre).length() < 1e-4);
+            let rear_line = marks(&scene, MarkKind::RearAxleLine, AxlePosition::Front);
+            assert_eq!(rear_line.len(), 1);
+            assert!((rear_line[0].to - centre).length() < 1e-4);
+            assert!((rear_line[0].from.x - rear).abs() < 1e-3);
+            // Inside the car's half: the line crosses the centreline toward the turn centre.
+            assert!(rear_line[0].from.y * centre.y < 0.0);
+            let (inner_deg, outer_deg) = if turning_left {
+                (steer_l.to_degrees(), steer_r.to_degrees())
+            } else {
+                (-steer_r.to_degrees(), -steer_l.to_degrees())
+            };
+            let text = |t: &str| scene.labels.iter().any(|l| l.text.starts_with(t));
+            assert!(text(&format!("inner {inner_deg:.2} deg")), "{name}");
+            assert!(text(&format!("outer {outer_deg:.2} deg")), "{name}");
             assert!(
-                scene
-                    .labels
-                    .iter()
-                    .any(|l| l.text.starts_with("steer deg: inner")),
-                "{name}: the angles are labelled"
+                text(&format!("turn centre {:.1} m", centre.y.abs())),
+                "{name}"
             );
         }
     }

@@ -429,7 +429,8 @@ pub enum ShowChoice {
     FrontView,
     SideView,
     RollAxis,
-    /// With `--rack`: each front wheel's axis to the rear axle's line, the steer angles.
+    /// With `--rack`: each front wheel's axis to the rear axle's line, the turn centre, the
+    /// outer wheel's ideal axis, the steer angles.
     Ackermann,
 }
 

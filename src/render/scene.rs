@@ -141,6 +141,13 @@ pub enum MarkKind {
     /// Top view: a steered front wheel's axis, from its wheel centre to where it meets the
     /// rear axle's line (Ackermann: both meet there, at the turn centre).
     WheelAxisLine,
+    /// Top view: the outer wheel's ideal (Ackermann) axis, from its centre to the turn centre.
+    IdealOuterAxis,
+    /// Top view: the rear axle's line, from beyond the outer side out to the turn centre.
+    RearAxleLine,
+    /// Top view: the turn centre, where the inner wheel's axis meets the rear axle's line (a
+    /// point).
+    TurnCentre,
     /// A multi-link knuckle's instant screw axis for wheel travel (no arms to extend): a
     /// stretch of it past the wheel centre's nearest point, `from` → `to`.
     ScrewAxis,
@@ -347,6 +354,10 @@ impl Palette {
     }
     fn steer_axis() -> [f32; 4] {
         srgb(0.55, 0.20, 0.70)
+    }
+    /// The ideal axis and the rear axle's line: the steer axes' hue, paler.
+    fn ideal_axis() -> [f32; 4] {
+        srgb(0.78, 0.62, 0.86)
     }
     fn front_view() -> [f32; 4] {
         srgb(0.85, 0.10, 0.55)
@@ -1020,23 +1031,39 @@ impl Scene {
     }
 
     /// The top-view Ackermann construction of a steered front axle: each wheel's axis from its
-    /// centre to the rear axle's line (X = −wheelbase), and the steer angles labelled (inner,
-    /// outer, and the ideal outer, `cot δo − cot δi = t / l`, docs/definitions.md).
+    /// centre to the rear axle's line (X = −wheelbase); the turn centre where the inner wheel's
+    /// axis meets that line, the line drawn out to it, and the outer wheel's ideal axis through
+    /// it (`cot δo − cot δi = t / l`, docs/definitions.md); each wheel named with its steer
+    /// angle, the outer with its ideal beside it, and the turn centre with its distance from
+    /// the rear axle's centre (a label off screen is pinned to the frame's edge with an arrow
+    /// toward it).
     fn ackermann(&mut self, axle: &PosedAxle<'_>, posed: &[(Side, PosedCorner); 2]) {
         let m = &axle.step.metrics.axle;
         if (m.steer_left.abs() + m.steer_right.abs()) < 1e-4 {
             return;
         }
         let rear_x = -(axle.model.context().wheelbase as f32);
-        for (side, corner) in posed {
+        // Where a wheel's axis (from its centre along the spin axis, in plan) reaches the rear
+        // axle's line; beyond 50 m (nearly straight ahead) it is cut there.
+        let on_rear_line = |corner: &PosedCorner| {
             let (wc, spin) = (v3(corner.wheel_center), v3(corner.spin_axis));
-            let d = glam::Vec2::new(spin.x, spin.y);
-            if d.x.abs() < 1e-6 {
+            (spin.x.abs() >= 1e-6).then(|| {
+                let t = ((rear_x - wc.x) / spin.x).clamp(-50.0, 50.0);
+                Vec3::new(wc.x + t * spin.x, wc.y + t * spin.y, wc.z)
+            })
+        };
+        let turning_left = m.steer_left + m.steer_right > 0.0;
+        let (inner_side, inner, outer) = if turning_left {
+            (Side::Left, m.steer_left, m.steer_right)
+        } else {
+            (Side::Right, -m.steer_right, -m.steer_left)
+        };
+        let mut turn_centre = None;
+        for (side, corner) in posed {
+            let wc = v3(corner.wheel_center);
+            let Some(meet) = on_rear_line(corner) else {
                 continue;
-            }
-            // wc + t d reaches X = rear_x; t beyond 50 m (nearly straight ahead) is cut there.
-            let t = ((rear_x - wc.x) / d.x).clamp(-50.0, 50.0);
-            let meet = Vec3::new(wc.x + t * d.x, wc.y + t * d.y, wc.z);
+            };
             self.overlay_line(wc, meet, Palette::steer_axis());
             self.mark(
                 MarkKind::WheelAxisLine,
@@ -1045,25 +1072,53 @@ impl Scene {
                 wc,
                 meet,
             );
+            let (name, angle) = if *side == inner_side {
+                turn_centre = Some(meet);
+                ("inner", inner)
+            } else {
+                ("outer", outer)
+            };
+            let ideal = match (name, m.ackermann_ideal_outer) {
+                ("outer", Ok(o)) => format!(" (ideal {:.2})", rad_to_deg(o)),
+                _ => String::new(),
+            };
+            self.value_label(
+                format!("{name} {:.2} deg{ideal}", rad_to_deg(angle)),
+                wc + Vec3::X * 0.25,
+            );
         }
-        let turning_left = m.steer_left + m.steer_right > 0.0;
-        let (inner, outer) = if turning_left {
-            (m.steer_left, m.steer_right)
-        } else {
-            (-m.steer_right, -m.steer_left)
-        };
-        let ideal = m
-            .ackermann_ideal_outer
-            .map_or(String::new(), |o| format!(" (ideal {:.2})", rad_to_deg(o)));
-        let centre = 0.5 * (v3(posed[0].1.wheel_center) + v3(posed[1].1.wheel_center));
-        self.value_label(
-            format!(
-                "steer deg: inner {:.2}, outer {:.2}{ideal}",
-                rad_to_deg(inner),
-                rad_to_deg(outer)
-            ),
+        let Some(centre) = turn_centre else { return };
+        let outer_corner = posed.iter().find(|(side, _)| *side != inner_side);
+        if let Some((side, corner)) = outer_corner {
+            let wc = v3(corner.wheel_center);
+            self.overlay_line(wc, centre, Palette::ideal_axis());
+            self.mark(
+                MarkKind::IdealOuterAxis,
+                AxlePosition::Front,
+                Some(*side),
+                wc,
+                centre,
+            );
+            // The rear axle's line, from beyond the outer wheel's side out to the turn centre.
+            let far = Vec3::new(rear_x, -centre.y.signum() * wc.y.abs(), centre.z);
+            self.overlay_line(far, centre, Palette::ideal_axis());
+            self.mark(
+                MarkKind::RearAxleLine,
+                AxlePosition::Front,
+                None,
+                far,
+                centre,
+            );
+        }
+        self.overlay_cross(centre, Palette::steer_axis());
+        self.mark(
+            MarkKind::TurnCentre,
+            AxlePosition::Front,
+            None,
+            centre,
             centre,
         );
+        self.value_label(format!("turn centre {:.1} m", centre.y.abs()), centre);
     }
 
     /// The side view of one corner: reaction point → SVIC for braking (and drive, where the
