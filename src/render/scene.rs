@@ -1064,6 +1064,7 @@ impl Scene {
             let Some(meet) = on_rear_line(corner) else {
                 continue;
             };
+            let reached = (meet.x - rear_x).abs() < 1e-3;
             self.overlay_line(wc, meet, Palette::steer_axis());
             self.mark(
                 MarkKind::WheelAxisLine,
@@ -1073,7 +1074,8 @@ impl Scene {
                 meet,
             );
             let (name, angle) = if *side == inner_side {
-                turn_centre = Some(meet);
+                // Nearly straight ahead the axis is cut short of the line: no turn centre.
+                turn_centre = reached.then_some(meet);
                 ("inner", inner)
             } else {
                 ("outer", outer)
