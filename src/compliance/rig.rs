@@ -501,7 +501,7 @@ impl KcAxle {
         let rows = pads.map(|(w, s)| (self.pad_row(&w), s));
         // The tangent here, refined from the continuation's older factors where it has them.
         let solved = match factor {
-            Some(f) => tangent_refined(system, f, &[], &rows),
+            Some(f) => tangent_by(system, &[], &rows, |rhs| f.solve_at(system, rhs)),
             None => tangent(system, &[], &rows),
         };
         let Some((dxi, dlambda)) = solved else {
@@ -784,19 +784,6 @@ fn tangent(
     tangent_with(system, &Factor::at(system).ok()?, forces, pads)
 }
 
-/// [`tangent`] by iterative refinement on the factors of an earlier state
-/// ([`Factor::solve_at`]).
-fn tangent_refined(
-    system: &System,
-    factor: &Factor,
-    forces: &[(usize, f64)],
-    pads: &[(usize, f64)],
-) -> Option<(DVector<f64>, DVector<f64>)> {
-    let (n, m) = (6 * system.poses.len(), system.rows());
-    let x = factor.solve_at(system, &tangent_rhs(n + m, n, forces, pads))?;
-    Some((x.rows(0, n).into_owned(), x.rows(n, m).into_owned()))
-}
-
 /// The right-hand side of a tangent solve: generalised force rates at their slots, pad rates at
 /// the pads' rows (after the `n` part unknowns).
 fn tangent_rhs(
@@ -822,8 +809,19 @@ fn tangent_with(
     forces: &[(usize, f64)],
     pads: &[(usize, f64)],
 ) -> Option<(DVector<f64>, DVector<f64>)> {
+    tangent_by(system, forces, pads, |rhs| factor.solve(rhs))
+}
+
+/// [`tangent`] by `solve` (the state's factors, or older ones refined: [`Factor::solve_at`]),
+/// split into (dξ, dλ).
+fn tangent_by(
+    system: &System,
+    forces: &[(usize, f64)],
+    pads: &[(usize, f64)],
+    solve: impl FnOnce(&DVector<f64>) -> Option<DVector<f64>>,
+) -> Option<(DVector<f64>, DVector<f64>)> {
     let (n, m) = (6 * system.poses.len(), system.rows());
-    let x = factor.solve(&tangent_rhs(n + m, n, forces, pads))?;
+    let x = solve(&tangent_rhs(n + m, n, forces, pads))?;
     Some((x.rows(0, n).into_owned(), x.rows(n, m).into_owned()))
 }
 
