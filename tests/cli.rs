@@ -248,6 +248,63 @@ fn render_writes_a_png_of_the_requested_size() {
     assert_eq!(out.status.code(), Some(2));
 }
 
+/// The side view's default tyres are outlines: the arms behind the tyre show. Counted as the
+/// links' blue (srgb 0.25, 0.45, 0.72, shaded: blue well above red and green), the default
+/// shows as many as `--wheels outline` (the same image) and clearly more than `--wheels solid`;
+/// the iso view's default is solid.
+#[test]
+fn the_orthographic_views_see_through_the_tyres_by_default() {
+    let render = |view: &str, wheels: Option<&str>| {
+        let path = scratch(&format!(
+            "see_through_{view}_{}.png",
+            wheels.unwrap_or("default")
+        ));
+        let mut args = vec![
+            "render",
+            "default",
+            "--out",
+            path.to_str().expect("utf8"),
+            "--width",
+            "480",
+            "--height",
+            "300",
+            "--samples",
+            "1",
+            "--view",
+            view,
+        ];
+        if let Some(w) = wheels {
+            args.extend(["--wheels", w]);
+        }
+        let out = hardpoint(&args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let (_, _, pixels) =
+            hardpoint::io::png_image::decode_png(&std::fs::read(&path).expect("png"))
+                .expect("decodes");
+        pixels
+    };
+    let link_blue = |pixels: &[u8]| {
+        pixels
+            .chunks(4)
+            .filter(|p| {
+                let (r, g, b) = (i32::from(p[0]), i32::from(p[1]), i32::from(p[2]));
+                b > r + 50 && b > g + 15
+            })
+            .count()
+    };
+    let default = render("side", None);
+    assert_eq!(default, render("side", Some("outline")));
+    let (seen, solid) = (
+        link_blue(&default),
+        link_blue(&render("side", Some("solid"))),
+    );
+    assert!(
+        seen > solid + solid / 4 && seen > solid + 200,
+        "arm pixels: {seen} see-through, {solid} solid"
+    );
+    assert_eq!(render("iso", None), render("iso", Some("solid")));
+}
+
 #[test]
 fn kc_writes_a_test_as_csv_and_the_gradients_as_text_or_json() {
     let out = hardpoint(&["kc", "presets/saloon_subframe.toml", "--test", "lateral"]);

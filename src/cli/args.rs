@@ -473,8 +473,10 @@ pub struct RenderArgs {
     /// Construction geometry to draw (comma-separated).
     #[arg(long, value_enum, value_delimiter = ',')]
     pub show: Vec<ShowChoice>,
-    #[arg(long, value_enum, default_value = "solid")]
-    pub wheels: WheelsChoice,
+    /// How the tyres are drawn [default: outline in the front, rear, side and top views,
+    /// solid in iso].
+    #[arg(long, value_enum)]
+    pub wheels: Option<WheelsChoice>,
     /// Multisampling: 4 (print quality) or 1 (fastest).
     #[arg(long, default_value_t = 4, value_parser = samples)]
     pub samples: u32,

@@ -736,13 +736,20 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
             source,
         })?;
     let posed = PosedAxle::kinematic(&solved);
+    // By default the tyres are seen through in the orthographic views, where a solid tyre
+    // would hide the linkage behind it, and solid in the iso view.
+    let wheels = a.wheels.unwrap_or(if view == StandardView::Iso {
+        args::WheelsChoice::Solid
+    } else {
+        args::WheelsChoice::Outline
+    });
     let scene = Scene::build(
         &posed,
         &SceneOptions {
             construction,
-            hide_wheels: a.wheels == args::WheelsChoice::Hidden,
-            outline_wheels: a.wheels == args::WheelsChoice::Outline,
-            translucent_wheels: a.wheels == args::WheelsChoice::Translucent,
+            hide_wheels: wheels == args::WheelsChoice::Hidden,
+            outline_wheels: wheels == args::WheelsChoice::Outline,
+            translucent_wheels: wheels == args::WheelsChoice::Translucent,
             labels: a.labels,
             cg: design.vehicle.cg(),
             bushings: crate::analysis::bushing_marks(&design, &axles)

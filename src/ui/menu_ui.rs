@@ -174,6 +174,10 @@ fn view_menu(ui: &mut egui::Ui, view: &mut ViewState) {
     ui.checkbox(&mut view.ui.hide_wheels, "Hide wheels");
     ui.checkbox(&mut view.ui.outline_wheels, "Tyres as outlines");
     ui.checkbox(&mut view.ui.translucent_wheels, "Translucent tyres");
+    ui.checkbox(
+        &mut view.ui.see_through_orthographic,
+        "See-through tyres in front, side and top views",
+    );
     ui.checkbox(&mut view.ui.frame_time, "Frame time");
     ui.separator();
     ui.checkbox(&mut view.ui.ride_window, "Ride & roll");

@@ -272,6 +272,9 @@ pub struct UiState {
     pub outline_wheels: bool,
     /// Tyres drawn translucent (see-through).
     pub translucent_wheels: bool,
+    /// Tyres drawn as outlines whenever the view is orthographic (front, rear, side, top),
+    /// where a solid tyre hides the linkage behind it, unless a style above is chosen.
+    pub see_through_orthographic: bool,
     /// The step (mm) a Ctrl-drag snaps dragged coordinates to (0 = off).
     pub snap_mm: f64,
     /// Edit left and right together (the right corner mirrors the left).
@@ -348,6 +351,7 @@ impl Default for UiState {
             hide_wheels: false,
             outline_wheels: false,
             translucent_wheels: false,
+            see_through_orthographic: true,
             snap_mm: 1.0,
             symmetric: true,
             recent: Vec::new(),

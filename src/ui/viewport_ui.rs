@@ -95,7 +95,10 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
             hovered: view.hovered,
             labels: view.ui.labels,
             hide_wheels: view.ui.hide_wheels,
-            outline_wheels: view.ui.outline_wheels,
+            outline_wheels: view.ui.outline_wheels
+                || (view.ui.see_through_orthographic
+                    && !view.ui.translucent_wheels
+                    && matches!(view.camera.projection, Projection::Orthographic { .. })),
             translucent_wheels: view.ui.translucent_wheels,
             flagged: flagged_points(shown),
             cg: shown.design.vehicle.cg(),
