@@ -75,6 +75,7 @@ pub fn report_views(design: &Design) -> Vec<ReportView> {
                     &scene.wheels,
                     &camera,
                 );
+                crate::render::labels::stamp_annotations(&mut image, &scene.patches, &camera);
                 crate::io::png_image::encode_png(image.width, image.height, &image.pixels)
                     .map_err(|e| e.to_string())
             })();

@@ -773,6 +773,7 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
     let device_at = started.elapsed();
     let mut image = target.render(&scene, &camera)?;
     crate::render::labels::stamp_labels(&mut image, &scene.labels, &scene.wheels, &camera);
+    crate::render::labels::stamp_annotations(&mut image, &scene.patches, &camera);
     let rendered_at = started.elapsed();
     let png = crate::io::png_image::encode_png(image.width, image.height, &image.pixels)?;
     emit(Some(&a.out), &[&path], &png)?;

@@ -224,6 +224,68 @@ pub(crate) fn stamp_labels(
     }
 }
 
+/// A render's annotations: in an orthographic view a scale bar at the bottom right (a 1-2-5
+/// length about 120 px long, [`Camera::scale_bar`], ticked at both ends, its length above it,
+/// as the app draws it), and each corner's side, `L` or `R` (vehicle left is +Y), under its
+/// contact patch; where patches overlap on screen (front and rear in the front view, left and
+/// right in the side view) only the nearest is marked.
+pub(crate) fn stamp_annotations(image: &mut RgbaImage, patches: &[Vec3], camera: &Camera) {
+    let size = Vec2::new(image.width as f32, image.height as f32);
+    let mut marked: Vec<Vec2> = Vec::new();
+    let mut by_depth: Vec<(Vec2, f32, Vec3)> = patches
+        .iter()
+        .filter_map(|p| {
+            let (at, depth) = camera.project(*p, size)?;
+            Some((at, depth, *p))
+        })
+        .collect();
+    by_depth.sort_by(|a, b| a.1.total_cmp(&b.1));
+    for (at, _, patch) in by_depth {
+        if marked.iter().any(|m| m.distance(at) < 12.0) {
+            continue;
+        }
+        marked.push(at);
+        let text = if patch.y >= 0.0 { "L" } else { "R" };
+        let box_size = font_measure(text);
+        stamp_text(image, at + Vec2::new(-0.5 * box_size.x, 4.0), text);
+    }
+    if let Some((metres, pixels)) = camera.scale_bar(size.y, 120.0) {
+        let (x1, y) = (size.x - 16.0, size.y - 28.0);
+        let x0 = x1 - pixels;
+        fill_rect(image, Vec2::new(x0, y - 1.0), Vec2::new(x1, y + 1.0));
+        for x in [x0, x1] {
+            fill_rect(
+                image,
+                Vec2::new(x - 1.0, y - 5.0),
+                Vec2::new(x + 1.0, y + 5.0),
+            );
+        }
+        let text = format!("{} mm", (metres * 1000.0).round());
+        let box_size = font_measure(&text);
+        stamp_text(
+            image,
+            Vec2::new(0.5 * (x0 + x1 - box_size.x), y - 6.0 - box_size.y),
+            &text,
+        );
+    }
+}
+
+/// Fills the pixels from `min` to `max` (inclusive, clipped to the image) dark grey.
+fn fill_rect(image: &mut RgbaImage, min: Vec2, max: Vec2) {
+    let (w, h) = (image.width as i64, image.height as i64);
+    let (x0, y0) = ((min.x.round() as i64).max(0), (min.y.round() as i64).max(0));
+    let (x1, y1) = (
+        (max.x.round() as i64).min(w - 1),
+        (max.y.round() as i64).min(h - 1),
+    );
+    for y in y0..=y1 {
+        for x in x0..=x1 {
+            let i = ((y * w + x) * 4) as usize;
+            image.pixels[i..i + 3].fill(40);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -269,6 +331,67 @@ mod tests {
         stamp_text(&mut edge, Vec2::new(12.0, 4.0), "WWW");
         stamp_text(&mut edge, Vec2::new(-500.0, -500.0), "X");
         assert!(edge.pixels.chunks(4).any(|p| p[0] != 128));
+    }
+
+    /// The front view (from ahead: vehicle left on the image's right) marks each patch with its
+    /// side, the nearer of two that coincide on screen only, and draws a scale bar in the
+    /// bottom-right corner; the iso view (perspective) draws no scale bar.
+    #[test]
+    fn renders_mark_each_side_under_its_patch_and_carry_a_scale_bar_when_orthographic() {
+        use super::super::camera::StandardView;
+        let (w, h) = (400u32, 400u32);
+        let white = || RgbaImage {
+            width: w,
+            height: h,
+            pixels: vec![255; (w * h * 4) as usize],
+        };
+        let left = Vec3::new(0.0, 0.75, 0.0);
+        let right = Vec3::new(0.0, -0.75, 0.0);
+        let rear_left = Vec3::new(-2.8, 0.75, 0.0);
+        let (min, max) = (Vec3::new(-2.8, -0.9, 0.0), Vec3::new(0.3, 0.9, 0.7));
+        let camera = Camera::standard(StandardView::Front, min, max, w as f32 / h as f32);
+        let mut image = white();
+        stamp_annotations(&mut image, &[left, right, rear_left], &camera);
+        let size = Vec2::new(w as f32, h as f32);
+        let box_of = |patch: Vec3, text: &str| {
+            let (at, _) = camera.project(patch, size).expect("in view");
+            at + Vec2::new(-0.5 * font_measure(text).x, 4.0)
+        };
+        let region = |image: &RgbaImage, at: Vec2, text: &str| {
+            let size = font_measure(text);
+            let mut out = Vec::new();
+            for y in 0..size.y as i64 {
+                for x in 0..size.x as i64 {
+                    let (px, py) = (at.x.round() as i64 + x, at.y.round() as i64 + y);
+                    out.push(image.pixels[((py * i64::from(w) + px) * 4) as usize]);
+                }
+            }
+            out
+        };
+        for (patch, text, other) in [(left, "L", "R"), (right, "R", "L")] {
+            let at = box_of(patch, text);
+            let mut alone = white();
+            stamp_text(&mut alone, at, text);
+            let mut wrong = white();
+            stamp_text(&mut wrong, at, other);
+            assert_eq!(region(&image, at, text), region(&alone, at, text), "{text}");
+            assert_ne!(region(&image, at, text), region(&wrong, at, text), "{text}");
+        }
+        assert!(
+            box_of(left, "L").x > box_of(right, "R").x,
+            "left on the right from ahead"
+        );
+        let dark_corner = |image: &RgbaImage| {
+            (h - 40..h - 20)
+                .flat_map(|y| (w - 150..w - 10).map(move |x| (x, y)))
+                .filter(|(x, y)| image.pixels[((y * w + x) * 4) as usize] < 100)
+                .count()
+        };
+        assert!(dark_corner(&image) > 100, "a scale bar");
+        let iso = Camera::standard(StandardView::Iso, min, max, w as f32 / h as f32);
+        let mut image = white();
+        stamp_annotations(&mut image, &[], &iso);
+        assert_eq!(dark_corner(&image), 0);
     }
 
     #[test]

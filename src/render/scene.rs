@@ -261,8 +261,10 @@ pub struct Scene {
     pub labels: Vec<Label>,
     /// The construction geometry as drawn (also in `cylinders` and `lines`).
     pub marks: Vec<Mark>,
-    /// The tyres as drawn (none when they are hidden).
+    /// The tyres as drawn solid (none when they are hidden or seen through).
     pub wheels: Vec<Wheel>,
+    /// Every drawn corner's contact patch (vehicle left is +Y).
+    pub patches: Vec<Vec3>,
     /// The ground: z = `ground[0]` + `ground[1]` y + `ground[2]` x, fitted through the drawn
     /// contact patches (in bump and roll the ground moves with them, as a rig's pads do).
     pub ground: [f32; 3],
@@ -855,6 +857,7 @@ impl Scene {
             }
         }
         self.include(v3(corner.contact_patch));
+        self.patches.push(v3(corner.contact_patch));
         for point in &corner.points {
             let id = PointRef {
                 axle,
