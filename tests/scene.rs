@@ -170,7 +170,8 @@ fn labels_name_every_point_when_on() {
         },
     );
     assert_eq!(s.labels.len(), s.pickable.len());
-    assert!(s.labels.iter().any(|l| l.text == "tierod_inner"));
+    assert!(s.labels.iter().any(|l| l.text == "front tierod_inner"));
+    assert!(s.labels.iter().any(|l| l.text == "rear lca_outer"));
     assert!(
         scene(&design, 0.0, &SceneOptions::default())
             .labels
@@ -193,7 +194,7 @@ fn labels_name_every_point_when_on() {
     );
     let mut names: Vec<&str> = only.labels.iter().map(|l| l.text.as_str()).collect();
     names.sort_unstable();
-    assert_eq!(names, ["lca_front", "uca_outer"]);
+    assert_eq!(names, ["front lca_front", "front uca_outer"]);
 }
 
 // ---- Construction drawings, ground, labels and framing on every preset ----

@@ -885,7 +885,8 @@ impl Scene {
             });
             if options.labels || options.selected == Some(id) || options.hovered == Some(id) {
                 self.labels.push(Label {
-                    text: point.id.name().to_owned(),
+                    // Named with its axle: `front damper_upper` and `rear damper_upper` differ.
+                    text: format!("{} {}", id.axle.name(), point.id.name()),
                     position,
                     kind: LabelKind::Point(id),
                 });
