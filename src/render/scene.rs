@@ -306,6 +306,10 @@ impl Palette {
     fn spring() -> [f32; 4] {
         srgb(0.82, 0.18, 0.18)
     }
+    /// The heave spring: magenta, apart from the corners' red coil-overs.
+    fn heave_spring() -> [f32; 4] {
+        srgb(0.80, 0.20, 0.62)
+    }
     fn damper() -> [f32; 4] {
         srgb(0.18, 0.18, 0.20)
     }
@@ -447,7 +451,7 @@ impl Scene {
 
     /// A coil spring from seat to seat: a helix of 6 turns, 35 mm in radius, of 8 mm wire,
     /// with the closed end coils flat on the seats.
-    fn coil(&mut self, lower: Vec3, upper: Vec3) {
+    fn coil(&mut self, lower: Vec3, upper: Vec3, color: [f32; 4]) {
         let axis = upper - lower;
         let length = axis.length();
         if length < 1e-4 || !length.is_finite() {
@@ -467,7 +471,7 @@ impl Scene {
                 + (u * angle.cos() + w * angle.sin()) * radius
         };
         for k in 0..turns * per_turn {
-            self.rod(at(k), at(k + 1), 0.004, Palette::spring());
+            self.rod(at(k), at(k + 1), 0.004, color);
         }
     }
 
@@ -523,7 +527,7 @@ impl Scene {
         }
         if let Some(end) = corner.heave_end {
             let end = v3(end);
-            self.coil(end, Vec3::new(end.x, 0.0, end.z));
+            self.coil(end, Vec3::new(end.x, 0.0, end.z), Palette::heave_spring());
         }
         if let Some((inner, outer)) = corner.shaft {
             self.rod(v3(inner), v3(outer), 0.012, Palette::shaft());
@@ -784,7 +788,7 @@ impl Scene {
             self.rod(wc, v3(*p), 0.011, Palette::knuckle());
         }
         if let Some((upper, lower)) = corner.spring {
-            self.coil(v3(lower), v3(upper));
+            self.coil(v3(lower), v3(upper), Palette::spring());
         }
         if let Some((upper, lower)) = corner.damper {
             self.damper(v3(lower), v3(upper));
