@@ -376,6 +376,29 @@ metrics! {
     ),
 }
 
+/// [`MetricId::plot_window_mm`]'s half-width (mm).
+pub const FAR_POINT_WINDOW_MM: f64 = 20_000.0;
+
+/// A plotted series clipped to ±`half` in y: every point with its y clamped to the window, and
+/// the points that were clamped (where they are drawn, on the edge). Non-finite values are left
+/// to the caller (a gap).
+pub fn clipped_to_window(points: &[[f64; 2]], half: f64) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+    let mut beyond = Vec::new();
+    let inside = points
+        .iter()
+        .map(|&[x, y]| {
+            if y.abs() > half {
+                let edge = [x, half.copysign(y)];
+                beyond.push(edge);
+                edge
+            } else {
+                [x, y]
+            }
+        })
+        .collect();
+    (inside, beyond)
+}
+
 impl MetricId {
     fn info(self) -> &'static MetricInfo {
         &TABLE[self as usize]
@@ -412,6 +435,21 @@ impl MetricId {
             WheelCenterZ | ContactPatchZ | FvicZ | SvicZ => Some(2),
             _ => None,
         }
+    }
+
+    /// The half-width of the window a plot of this metric shows (its plotted unit, mm), for
+    /// the metrics that run to infinity where a construction's lines become parallel: the
+    /// instant centres' coordinates and swing arms (parallel arms) and the turning radius
+    /// (straight ahead, R = l / sin δo). Beyond ±20 m a centre is as good as at infinity for
+    /// the geometry; a curve is drawn clipped at the window's edge, each clipped point marked
+    /// (docs/definitions.md "Plots"). `None` for every other metric: its plot fits its values.
+    pub fn plot_window_mm(self) -> Option<f64> {
+        use MetricId::*;
+        matches!(
+            self,
+            FvicY | FvicZ | SvicX | SvicZ | Fvsa | Svsa | TurningRadius
+        )
+        .then_some(FAR_POINT_WINDOW_MM)
     }
 
     pub(crate) fn is_lateral_coordinate(self) -> bool {

@@ -1329,3 +1329,14 @@ fn the_subframe_window_lists_the_modes_and_the_view_draws_and_animates_the_tubes
     harness.run();
     assert_eq!(harness.state().design, original, "one undo step");
 }
+
+/// Steer mode draws its plots: the turning radius, infinite straight ahead and undefined at
+/// the centre (a gap), within its window, titled so; no line gets a NaN point (egui asserts
+/// on one in debug builds: this test panicked before the gaps were split out).
+#[test]
+fn the_steer_plots_draw_the_turning_radius_within_its_window() {
+    let mut harness = harness();
+    harness.state_mut().view.ui.motion = hardpoint::ui::MotionChoice::Steer;
+    harness.run_steps(3);
+    let _ = harness.get_by_label_contains("Turning radius (mm) (drawn within 20 m)");
+}

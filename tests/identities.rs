@@ -466,6 +466,39 @@ fn ackermann_ideal_angle_satisfies_the_cot_relation() {
     }
 }
 
+/// The turning radius runs to infinity straight ahead (R = l / sin δo): its plot is drawn
+/// within ±20 m, the values inside as they are, every one beyond on the edge and listed.
+#[test]
+fn the_turning_radius_plot_is_drawn_within_its_window() {
+    use hardpoint::kinematics::Side;
+    use hardpoint::metric::{FAR_POINT_WINDOW_MM, MetricId, clipped_to_window};
+    let (_, design) = presets().into_iter().next().expect("preset");
+    let model = axle(&design, AxlePosition::Front);
+    let sweep = sweep(&model, Motion::Steer, -40.0, 40.0, 0.5, WC);
+    let metric = MetricId::TurningRadius;
+    assert_eq!(metric.plot_window_mm(), Some(FAR_POINT_WINDOW_MM));
+    assert_eq!(MetricId::Camber.plot_window_mm(), None);
+    let raw: Vec<[f64; 2]> = sweep
+        .steps
+        .iter()
+        .filter_map(|s| Some([s.input, metric.value(s, Side::Left, 1.5).ok()?]))
+        .collect();
+    let far = raw.iter().filter(|p| p[1].abs() > 20_000.0).count();
+    let near = raw.iter().filter(|p| p[1].abs() < 10_000.0).count();
+    assert!(far > 0 && near > 0, "{far} beyond 20 m, {near} within 10 m");
+    let (drawn, beyond) = clipped_to_window(&raw, FAR_POINT_WINDOW_MM);
+    assert_eq!(beyond.len(), far);
+    for (d, r) in drawn.iter().zip(&raw) {
+        assert_eq!(d[0], r[0]);
+        if r[1].abs() <= 20_000.0 {
+            assert_eq!(d[1], r[1]);
+        } else {
+            assert_eq!(d[1], 20_000.0f64.copysign(r[1]));
+            assert!(beyond.contains(d));
+        }
+    }
+}
+
 #[test]
 fn a_right_side_override_moves_only_the_right_wheel() {
     let (_, mut design) = presets().into_iter().next().expect("preset");

@@ -895,13 +895,14 @@ impl HardpointApp {
         use crate::ui::plots_ui::{input_name, series};
         let position = self.view.ui.table_axle.position();
         let motion = self.view.ui.motion.motion();
+        // As the plot area draws it: a metric that runs to infinity within its window.
         let curve = |analysis: &crate::analysis::Analysis| {
             let axle = analysis.axle(position)?;
-            Some(series(
-                axle.sweep(motion)?,
-                metric,
-                axle.model.static_track(),
-            ))
+            let points = series(axle.sweep(motion)?, metric, axle.model.static_track());
+            Some(match metric.plot_window_mm() {
+                Some(half) => crate::metric::clipped_to_window(&points, half).0,
+                None => points,
+            })
         };
         let current = curve(&self.derived.analysis)?;
         let baseline = self

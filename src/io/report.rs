@@ -206,13 +206,19 @@ fn section_hardpoints(h: &mut String, input: &ReportInput<'_>) {
 }
 
 /// A metric's curve over a sweep (x in the motion's unit, y in the metric's), left wheel.
+/// A metric's curve over a sweep (left wheel, edge units), a metric that runs to infinity
+/// clamped to its plot window as the app draws it ([`MetricId::plot_window_mm`]).
 fn curve(sweep: &Sweep, metric: MetricId, track: f64) -> Vec<(f64, f64)> {
+    let half = metric.plot_window_mm().unwrap_or(f64::INFINITY);
     sweep
         .steps
         .iter()
         .filter_map(|s| {
             let y = metric.value(s, Side::Left, track).ok()?;
-            Some((sweep.motion.input_unit().from_si(s.input), y))
+            Some((
+                sweep.motion.input_unit().from_si(s.input),
+                y.clamp(-half, half),
+            ))
         })
         .collect()
 }

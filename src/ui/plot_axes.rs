@@ -49,7 +49,7 @@ pub(crate) fn tick_label(mark: GridMark) -> String {
     tick_text(mark.value, mark.step_size)
 }
 
-/// The least y span a metric's plot shows (docs/definitions.md: a curve that moves less is
+/// The least y span a metric's plot shows (docs/definitions.md "Plots": a curve that moves less is
 /// drawn nearly flat, not blown up to the plot's height): 0.5° for angles, 5 mm for lengths, 5 %
 /// for anti-geometry, 0.05 for ratios, 0.01 deg/mm for rates of change, a twentieth of the
 /// values' size otherwise.

@@ -6,14 +6,14 @@
 
 use eframe::egui;
 
-use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
+use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoints, Points, VLine};
 
 use super::plot_axes::{
     Stroke, auto_colour, axis_name, legend_row, min_span, with_axes, with_min_y_span,
 };
 use super::{Command, MotionChoice, Shown, ViewState};
 use crate::kinematics::{Motion, Side, Sweep};
-use crate::metric::{MetricId, exists_in};
+use crate::metric::{MetricId, clipped_to_window, exists_in};
 
 /// The input of a step in the motion's edge unit.
 fn input(motion: Motion, value: f64) -> f64 {
@@ -30,6 +30,16 @@ pub(crate) fn series(sweep: &Sweep, metric: MetricId, track: f64) -> Vec<[f64; 2
             let y = metric.value(s, Side::Left, track).unwrap_or(f64::NAN);
             [input(sweep.motion, s.input), y]
         })
+        .collect()
+}
+
+/// A series' runs of finite points: what a line is drawn through, a gap (a metric undefined at
+/// a step, NaN) breaking it. A line never gets a NaN point (egui's positions must be numbers).
+pub(crate) fn finite_runs(points: &[[f64; 2]]) -> Vec<Vec<[f64; 2]>> {
+    points
+        .split(|p| !(p[0].is_finite() && p[1].is_finite()))
+        .filter(|run| !run.is_empty())
+        .map(<[[f64; 2]]>::to_vec)
         .collect()
 }
 
@@ -148,26 +158,41 @@ pub(crate) fn plots_ui(
             for row in plots.chunks(columns) {
                 ui.horizontal(|ui| {
                     for &metric in row {
-                        let now = series(current, metric, track);
-                        let before = baseline.map(|(b, t)| series(b, metric, t));
+                        let raw_now = series(current, metric, track);
+                        let raw_before = baseline.map(|(b, t)| series(b, metric, t));
+                        // A metric that runs to infinity is drawn inside its window, each
+                        // clipped point marked on the edge; the hover reads the true values.
+                        let clip = |s: &Vec<[f64; 2]>| match metric.plot_window_mm() {
+                            Some(half) => clipped_to_window(s, half),
+                            None => (s.clone(), Vec::new()),
+                        };
+                        let (now, beyond) = clip(&raw_now);
+                        let before = raw_before.as_ref().map(|b| clip(b).0);
                         let unit = metric.unit().symbol();
                         let hover = |x: f64| {
-                            let mut text =
-                                format!("{x:.1} {x_unit}\ncurrent {:.4} {unit}", value_at(&now, x));
-                            if let Some(b) = &before {
+                            let mut text = format!(
+                                "{x:.1} {x_unit}\ncurrent {:.4} {unit}",
+                                value_at(&raw_now, x)
+                            );
+                            if let Some(b) = &raw_before {
                                 text.push_str(&format!("\nbaseline {:.4} {unit}", value_at(b, x)));
                             }
                             text
+                        };
+                        let title = match metric.plot_window_mm() {
+                            Some(half) if !beyond.is_empty() => format!(
+                                "{} (drawn within {} m)",
+                                axis_name(metric.label(), metric.unit()),
+                                half / 1000.0
+                            ),
+                            _ => axis_name(metric.label(), metric.unit()),
                         };
                         // Titled above, the unit on the axis: a long name never runs into the
                         // next plot or off the axis.
                         ui.vertical(|ui| {
                             ui.add_sized(
                                 [width, 14.0],
-                                egui::Label::new(
-                                    egui::RichText::new(axis_name(metric.label(), metric.unit()))
-                                        .strong(),
-                                ),
+                                egui::Label::new(egui::RichText::new(title).strong()),
                             );
                             let span = min_span(metric.unit(), &now);
                             with_min_y_span(
@@ -192,18 +217,37 @@ pub(crate) fn plots_ui(
                             })
                             .allow_scroll(false)
                             .show(ui, |plot| {
-                                plot.line(
-                                    Line::new("current", PlotPoints::from(now.clone()))
-                                        .color(auto_colour(0))
-                                        .width(2.0),
-                                );
-                                if let Some(b) = &before {
+                                for run in finite_runs(&now) {
                                     plot.line(
-                                        Line::new("baseline", PlotPoints::from(b.clone()))
+                                        Line::new("current", PlotPoints::from(run))
+                                            .color(auto_colour(0))
+                                            .width(2.0),
+                                    );
+                                }
+                                for run in before.as_deref().map(finite_runs).unwrap_or_default() {
+                                    plot.line(
+                                        Line::new("baseline", PlotPoints::from(run))
                                             .color(auto_colour(1))
                                             .style(LineStyle::dashed_loose())
                                             .width(1.5),
                                     );
+                                }
+                                for (shape, sign) in
+                                    [(MarkerShape::Up, 1.0), (MarkerShape::Down, -1.0)]
+                                {
+                                    let edge: Vec<[f64; 2]> = beyond
+                                        .iter()
+                                        .filter(|p| p[1] * sign > 0.0)
+                                        .copied()
+                                        .collect();
+                                    if !edge.is_empty() {
+                                        plot.points(
+                                            Points::new("beyond the window", edge)
+                                                .shape(shape)
+                                                .radius(3.5)
+                                                .color(auto_colour(0)),
+                                        );
+                                    }
                                 }
                                 plot.vline(VLine::new("pose", marker).color(egui::Color32::GRAY));
                                 for f in &current.failures {
@@ -238,6 +282,16 @@ mod tests {
 
     #[test]
     fn hover_values_interpolate_and_break_at_gaps() {
+        assert_eq!(
+            finite_runs(&[
+                [0.0, 1.0],
+                [1.0, f64::NAN],
+                [2.0, 2.0],
+                [3.0, 4.0],
+                [4.0, f64::INFINITY]
+            ]),
+            vec![vec![[0.0, 1.0]], vec![[2.0, 2.0], [3.0, 4.0]]]
+        );
         let points = [[0.0, 1.0], [10.0, 3.0], [20.0, f64::NAN]];
         assert!((value_at(&points, 5.0) - 2.0).abs() < 1e-12);
         assert!(value_at(&points, 15.0).is_nan());
