@@ -14,15 +14,24 @@ pub(crate) use crate::units::{axis_name, capitalised};
 pub(crate) const GRID_MIN_PX: f32 = 8.0;
 
 /// Grid marks on 1-2-5 steps at least `min_px` apart, every one labelled (egui_plot labels a
-/// mark once its step spans its axis's label spacing), with unlabelled minor lines between.
-/// `base_step_size` is [`GRID_MIN_PX`] points' worth of value.
-pub(crate) fn nice_marks(input: &GridInput, min_px: f64) -> Vec<GridMark> {
+/// mark once its step spans its axis's label spacing), with unlabelled minor lines between;
+/// where that leaves fewer than three labelled marks on a short axis, finer 1-2-5 steps down
+/// to `floor_px` apart. `base_step_size` is [`GRID_MIN_PX`] points' worth of value.
+pub(crate) fn nice_marks(input: &GridInput, min_px: f64, floor_px: f64) -> Vec<GridMark> {
     let per_px = input.base_step_size / f64::from(GRID_MIN_PX);
     let (lo, hi) = input.bounds;
     if !(per_px > 0.0 && per_px.is_finite() && lo.is_finite() && hi.is_finite()) {
         return Vec::new();
     }
-    let step = nice_up(per_px * min_px);
+    let majors = |step: f64| (hi / step).floor() - (lo / step).ceil() + 1.0;
+    let mut step = nice_up(per_px * min_px);
+    while majors(step) < 3.0 {
+        let finer = step_125_below(step);
+        if finer / per_px < floor_px - 1e-9 {
+            break;
+        }
+        step = finer;
+    }
     let mantissa = (step / 10f64.powf(step.log10().floor())).round();
     let minor = step / if mantissa == 2.0 { 2.0 } else { 5.0 };
     let mut marks = Vec::new();
@@ -42,6 +51,22 @@ pub(crate) fn nice_marks(input: &GridInput, min_px: f64) -> Vec<GridMark> {
     }
     marks
 }
+
+/// The 1-2-5 step below `step` (itself a 1-2-5 step): 5 → 2, 2 → 1, 1 → 0.5.
+fn step_125_below(step: f64) -> f64 {
+    let decade = 10f64.powf(step.log10().floor());
+    let mantissa = (step / decade).round();
+    decade
+        * match mantissa as u32 {
+            5 => 2.0,
+            2 => 1.0,
+            _ => 0.5,
+        }
+}
+
+/// The y axis's least label spacing (points): a label for marks this far apart and more (egui_plot's
+/// own default hides them below 20 points and fades them in to 30); a label is 14 high.
+const Y_LABEL_MIN_PX: f32 = 15.0;
 
 /// A tick's label with as many decimals as its step needs (0.05 → two), so that neighbouring
 /// ticks never read the same.
@@ -92,10 +117,13 @@ pub(crate) fn with_min_y_span<'a>(plot: Plot<'a>, points: &[[f64; 2]], min_span:
 pub(crate) fn with_axes(plot: Plot<'_>, linear_x: bool) -> Plot<'_> {
     let plot = plot
         .grid_spacing(egui::Rangef::new(GRID_MIN_PX, 300.0))
-        .y_grid_spacer(|input| nice_marks(&input, 30.0))
+        .custom_y_axes(vec![
+            egui_plot::AxisHints::new_y().label_spacing(Y_LABEL_MIN_PX..=Y_LABEL_MIN_PX + 2.0),
+        ])
+        .y_grid_spacer(|input| nice_marks(&input, 30.0, f64::from(Y_LABEL_MIN_PX) + 1.0))
         .y_axis_formatter(|mark, _| tick_label(mark));
     if linear_x {
-        plot.x_grid_spacer(|input| nice_marks(&input, 80.0))
+        plot.x_grid_spacer(|input| nice_marks(&input, 80.0, 80.0))
             .x_axis_formatter(|mark, _| tick_label(mark))
     } else {
         plot
@@ -153,7 +181,24 @@ mod tests {
                 base_step_size,
             },
             min_px,
+            16.0,
         )
+    }
+
+    /// A short axis (a plot 70 points tall) still carries three labelled marks, on a finer
+    /// 1-2-5 step no closer than the labels allow.
+    #[test]
+    fn a_short_axis_carries_three_labelled_marks() {
+        for (lo, hi, px) in [(0.0, 45.0, 70.0), (-1.7, 1.9, 60.0), (9.8e3, 2.02e4, 75.0)] {
+            let all = marks(lo, hi, px, 30.0);
+            let step = all.iter().map(|m| m.step_size).fold(0.0, f64::max);
+            let labelled = all.iter().filter(|m| m.step_size == step).count();
+            assert!(
+                labelled >= 3,
+                "{lo}..{hi} over {px} px: {labelled} labelled"
+            );
+            assert!(step / (hi - lo) * px >= 16.0 - 1e-9, "at least 16 px apart");
+        }
     }
 
     #[test]
