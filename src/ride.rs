@@ -782,13 +782,44 @@ pub struct RidePreset {
     pub max_pitch_to_bounce_ratio: f64,
 }
 
-/// One criterion, with the number it was judged on.
+/// One criterion, with the number it was judged on and the bound it was judged against.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Check {
     pub name: String,
     pub pass: bool,
     pub value: f64,
+    /// The bound's number: the least or greatest value that passes, or the target.
     pub limit: f64,
+    pub bound: Bound,
+}
+
+/// How a check's value is held to its number.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Bound {
+    AtLeast,
+    AtMost,
+    /// Within the tolerance either side of the target.
+    Within(f64),
+}
+
+impl Check {
+    /// The bound as people read it: `at least 1.100`, `at most 2.730`, `target 0.570 ± 0.020`.
+    pub fn bound_text(&self) -> String {
+        match self.bound {
+            Bound::AtLeast => format!("at least {:.3}", self.limit),
+            Bound::AtMost => format!("at most {:.3}", self.limit),
+            Bound::Within(tolerance) => format!("target {:.3} ± {tolerance:.3}", self.limit),
+        }
+    }
+
+    /// The bound's kind as a key: `at_least`, `at_most`, `within`.
+    pub fn bound_key(&self) -> &'static str {
+        match self.bound {
+            Bound::AtLeast => "at_least",
+            Bound::AtMost => "at_most",
+            Bound::Within(_) => "within",
+        }
+    }
 }
 
 /// Olley's criteria and the preset's targets, judged on a report (frequencies in Hz, roll
@@ -798,11 +829,12 @@ pub struct Check {
 /// and front load-transfer share at their targets (±5 %, ±0.02); damping ratios at target
 /// (±0.02) where the design has dampers.
 pub fn olley_checks(report: &RideReport, mass: &MassData, preset: &RidePreset) -> Vec<Check> {
-    let check = |name: &str, pass: bool, value: f64, limit: f64| Check {
+    let check = |name: &str, pass: bool, value: f64, limit: f64, bound: Bound| Check {
         name: name.to_owned(),
         pass,
         value,
         limit,
+        bound,
     };
     let (lo, hi) = preset.front_frequency;
     let f = report.front.ride_frequency;
@@ -818,48 +850,56 @@ pub fn olley_checks(report: &RideReport, mass: &MassData, preset: &RidePreset) -
             f >= lo - 1e-9,
             f,
             lo,
+            Bound::AtLeast,
         ),
         check(
             "front ride frequency at most the band's high end (Hz)",
             f <= hi + 1e-9,
             f,
             hi,
+            Bound::AtMost,
         ),
         check(
             "rear/front ride frequency ratio at least the preset's",
             ratio >= preset.rear_to_front_ratio - 5e-3,
             ratio,
             preset.rear_to_front_ratio,
+            Bound::AtLeast,
         ),
         check(
             "pitch/bounce frequency ratio at most the preset's",
             closeness <= preset.max_pitch_to_bounce_ratio,
             closeness,
             preset.max_pitch_to_bounce_ratio,
+            Bound::AtMost,
         ),
         check(
             "pitch centre behind the front axle (x_mm)",
             node <= 0.0,
             m_to_mm(node),
             0.0,
+            Bound::AtMost,
         ),
         check(
             "pitch centre ahead of the rear axle (x_mm)",
             node >= -mass.wheelbase,
             m_to_mm(node),
             m_to_mm(-mass.wheelbase),
+            Bound::AtLeast,
         ),
         check(
             "roll gradient at most 5 % above target (deg/g)",
             gradient <= target * 1.05,
             gradient,
             target * 1.05,
+            Bound::AtMost,
         ),
         check(
             "front lateral load-transfer share within 0.02 of target",
             (report.front_load_transfer_share - preset.front_load_transfer_share).abs() <= 0.02,
             report.front_load_transfer_share,
             preset.front_load_transfer_share,
+            Bound::Within(0.02),
         ),
     ];
     for (axle, ride) in [("front", &report.front), ("rear", &report.rear)] {
@@ -869,6 +909,7 @@ pub fn olley_checks(report: &RideReport, mass: &MassData, preset: &RidePreset) -
                 (zeta - preset.damping_ratio).abs() <= 0.02,
                 zeta,
                 preset.damping_ratio,
+                Bound::Within(0.02),
             ));
         }
     }

@@ -102,6 +102,24 @@ fn ride_json_values_satisfy_the_hand_identities() {
     );
     let checks = json["olley_checks"].as_array().expect("checks");
     assert!(!checks.is_empty());
+    // A check "within" a tolerance of its target passes where the value is that close; the
+    // others hold the value to their limit from one side. The text says which.
+    for c in checks {
+        let (value, limit) = (num(&c["value"]), num(&c["limit"]));
+        match c["bound"].as_str().expect("bound") {
+            "within" => {
+                let tolerance = num(&c["tolerance"]);
+                assert_eq!(c["pass"] == true, (value - limit).abs() <= tolerance, "{c}");
+                assert!(
+                    c["name"].as_str().expect("name").contains("of target"),
+                    "{c}"
+                );
+            }
+            "at_least" => assert!(c["tolerance"].is_null() && c["pass"] == (value >= limit - 5e-3)),
+            "at_most" => assert!(c["tolerance"].is_null() && c["pass"] == (value <= limit + 1e-9)),
+            other => panic!("bound {other}"),
+        }
+    }
     assert!(
         checks.iter().all(|c| c["pass"] == true),
         "an applied preset meets its checks: {checks:?}"

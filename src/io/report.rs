@@ -423,7 +423,7 @@ fn section_ride(h: &mut String, input: &ReportInput<'_>) {
             }
             let _ = writeln!(
                 h,
-                "</table>\n<h3>Checks against {}</h3>\n<table>\n<tr><th>check</th><th>value</th><th>limit</th><th></th></tr>",
+                "</table>\n<h3>Checks against {}</h3>\n<table>\n<tr><th>check</th><th>value</th><th>bound</th><th></th></tr>",
                 escape(&preset)
             );
             for c in &checks {
@@ -434,10 +434,10 @@ fn section_ride(h: &mut String, input: &ReportInput<'_>) {
                 };
                 let _ = writeln!(
                     h,
-                    "<tr><td>{}</td><td>{:.3}</td><td>{:.3}</td><td class=\"{class}\">{word}</td></tr>",
+                    "<tr><td>{}</td><td>{:.3}</td><td>{}</td><td class=\"{class}\">{word}</td></tr>",
                     escape(&c.name),
                     c.value,
-                    c.limit
+                    escape(&c.bound_text())
                 );
             }
             h.push_str("</table>\n");

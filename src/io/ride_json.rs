@@ -58,7 +58,14 @@ pub(crate) fn ride_value(
 ) -> Value {
     let checks: Vec<Value> = checks
         .iter()
-        .map(|c| json!({"name": c.name, "pass": c.pass, "value": c.value, "limit": c.limit}))
+        .map(|c| {
+            let tolerance = match c.bound {
+                crate::ride::Bound::Within(t) => Some(t),
+                _ => None,
+            };
+            json!({"name": c.name, "pass": c.pass, "value": c.value, "limit": c.limit,
+                "bound": c.bound_key(), "tolerance": tolerance})
+        })
         .collect();
     // The design and preset, the car's figures (the registry's order), the checks, the axles.
     let mut map = Map::new();
@@ -155,11 +162,11 @@ pub(crate) fn ride_text(
     for c in checks {
         let _ = writeln!(
             out,
-            "    [{}] {}: {:.3} (limit {:.3})",
+            "    [{}] {}: {:.3} ({})",
             if c.pass { "pass" } else { "FAIL" },
             c.name,
             c.value,
-            c.limit
+            c.bound_text()
         );
     }
     out

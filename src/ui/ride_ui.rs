@@ -80,7 +80,7 @@ pub(crate) fn ride_ui(
             let color = if check.pass { egui::Color32::from_rgb(40, 150, 60) } else { egui::Color32::from_rgb(200, 40, 40) };
             ui.colored_label(
                 color,
-                format!("{} {}: {:.3} (limit {:.3})", if check.pass { "pass" } else { "FAIL" }, check.name, check.value, check.limit),
+                format!("{} {}: {:.3} ({})", if check.pass { "pass" } else { "FAIL" }, check.name, check.value, check.bound_text()),
             );
         }
     });
