@@ -1,5 +1,5 @@
 //! The curves: each chosen metric against the motion's input for the chosen axle (left wheel),
-//! with the baseline dashed, a vertical marker at the current pose, and a red marker where a
+//! with the baseline dashed, a vertical marker at the current pose, and a dashed amber marker where a
 //! sweep stops short. Each motion keeps its own choice of plots; axes carry 1-2-5 ticks and
 //! human names with units; one legend above the plots, never over a curve; hovering reads out
 //! every curve at the cursor.
@@ -14,6 +14,9 @@ use super::plot_axes::{
 use super::{Command, MotionChoice, Shown, ViewState};
 use crate::kinematics::{Motion, Side, Sweep};
 use crate::metric::{MetricId, clipped_to_window, exists_in};
+
+/// Where a sweep locks: amber and dashed, apart from the red-brown current curve.
+const LOCK_COLOUR: egui::Color32 = egui::Color32::from_rgb(235, 160, 0);
 
 /// The input of a step in the motion's edge unit.
 fn input(motion: Motion, value: f64) -> f64 {
@@ -107,7 +110,7 @@ pub(crate) fn plots_ui(
             items.push((auto_colour(1), Stroke::Dashed, "baseline"));
         }
         items.push((egui::Color32::GRAY, Stroke::Solid, "pose"));
-        items.push((egui::Color32::RED, Stroke::Solid, "locks"));
+        items.push((LOCK_COLOUR, Stroke::Dashed, "locks"));
         legend_row(ui, &items);
     });
     let Some(solved) = shown.analysis.axle(position) else {
@@ -253,7 +256,8 @@ pub(crate) fn plots_ui(
                                 for f in &current.failures {
                                     plot.vline(
                                         VLine::new("locks", input(motion, f.failed_at))
-                                            .color(egui::Color32::RED),
+                                            .color(LOCK_COLOUR)
+                                            .style(LineStyle::dashed_dense()),
                                     );
                                 }
                             })

@@ -70,7 +70,7 @@ pub(crate) fn ride_ui(
             for (label, figure) in crate::ride::axle_figures(report) {
                 ui.label(label);
                 for axle in [&report.front, &report.rear] {
-                    ui.monospace(figure.value(axle).map_or("—".to_owned(), |v| format!("{v:.3}")));
+                    ui.monospace(figure.value(axle).map_or("—".to_owned(), |v| crate::units::shown(v, 4)));
                 }
                 ui.end_row();
             }
