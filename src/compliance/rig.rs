@@ -415,7 +415,10 @@ impl KcAxle {
                 Err(error) => {
                     (system.poses, system.multipliers) = saved;
                     self.loaded(system, test, at);
+                    // A halved step starts from the last equilibrium itself, predicted by
+                    // nothing (as robust as Newton gets); the history builds up again.
                     *factor = None;
+                    history.clear();
                     halvings += 1;
                     if halvings > HALVINGS {
                         return Err((at, error));

@@ -1112,25 +1112,40 @@ impl Factor {
     /// The solution of `system`'s own tangent for `rhs`, by iterative refinement on these
     /// (older) factors: x ← x + F⁻¹(b − K x), with K the tangent at the state now. It converges
     /// as the chord steps do, by the factors' closeness, until a correction is below 1e-10 of
-    /// the solution (the residual itself stalls at K's rounding, |K||x|ε); where 30 rounds do
-    /// not get there, the state's tangent is factored and solved afresh. The same solution as
+    /// the solution (the residual itself stalls at K's rounding, |K||x|ε); where the factors
+    /// are too far off for that (a correction that does not shrink, or 30 rounds), the state's
+    /// tangent is factored and solved afresh. The same solution as
     /// [`Factor::at`]`(system).solve(rhs)`, for a product and a solve a round instead of a
     /// factorisation.
     pub(crate) fn solve_at(&self, system: &System, rhs: &DVector<f64>) -> Option<DVector<f64>> {
         let lin = system.linearise();
         let (n, m) = (lin.gradient.len(), lin.residual.len());
-        if self.size == n + m {
-            let kkt = kkt_matrix(&lin, n, m);
-            let mut x = self.solve(rhs)?;
-            for _ in 0..30 {
-                let correction = self.solve(&(rhs - &kkt * &x))?;
-                x += &correction;
-                if correction.amax() <= 1e-10 * x.amax() {
-                    return Some(x);
-                }
-            }
+        if let Some(x) = (self.size == n + m)
+            .then(|| self.refined(&kkt_matrix(&lin, n, m), rhs))
+            .flatten()
+        {
+            return Some(x);
         }
         Factor::new(&lin, n, m).ok()?.solve(rhs)
+    }
+
+    /// [`Factor::solve_at`]'s refinement against `kkt`; `None` where it does not converge.
+    fn refined(&self, kkt: &DMatrix<f64>, rhs: &DVector<f64>) -> Option<DVector<f64>> {
+        let mut x = self.solve(rhs)?;
+        let mut last = f64::INFINITY;
+        for _ in 0..30 {
+            let correction = self.solve(&(rhs - kkt * &x))?;
+            let size = correction.amax();
+            if size >= last {
+                return None;
+            }
+            x += &correction;
+            if size <= 1e-10 * x.amax() {
+                return Some(x);
+            }
+            last = size;
+        }
+        None
     }
 
     fn new(lin: &Linearised, n: usize, m: usize) -> Result<Factor, EquilibriumError> {
@@ -1701,6 +1716,19 @@ mod tests {
         let other = Factor::at(&one).expect("factors");
         let fresh = other.solve_at(&s, &rhs).expect("solves");
         assert!((&fresh - &own).amax() < 1e-12 * own.amax());
+        // Factors of a far softer system: the refinement would diverge; it is given up.
+        let mut soft = s.clone();
+        soft.bushings[0] = bushing(
+            Body::Ground,
+            Body::Part(0),
+            DVec3::new(0.1, 0.3, 0.2),
+            DMat3::IDENTITY,
+            [3e3, 4e3, 5e3],
+            [2e1, 3e1, 4e1],
+        );
+        let far = Factor::at(&soft).expect("factors");
+        let fallback = far.solve_at(&s, &rhs).expect("solves");
+        assert!((&fallback - &own).amax() < 1e-9 * own.amax());
     }
 
     #[test]
