@@ -1681,16 +1681,23 @@ mod tests {
     /// own factorisation's solution; from factors of another size it is that factorisation.
     #[test]
     fn a_tangent_refined_on_older_factors_is_the_states_own_solution() {
-        let mut s = superelement_system();
-        s.bushings.push(bushing(
-            Body::Ground,
-            Body::Part(0),
-            DVec3::new(0.1, 0.3, 0.2),
-            DMat3::IDENTITY,
-            [3e6, 4e6, 5e6],
-            [2e4, 3e4, 4e4],
-        ));
+        // The reference part held to the ground by a bushing of `scale` times these rates.
+        let held = |scale: f64| {
+            let mut s = superelement_system();
+            s.bushings.push(bushing(
+                Body::Ground,
+                Body::Part(0),
+                DVec3::new(0.1, 0.3, 0.2),
+                DMat3::IDENTITY,
+                [3e6, 4e6, 5e6].map(|k| k * scale),
+                [2e4, 3e4, 4e4].map(|k| k * scale),
+            ));
+            s
+        };
+        let mut s = held(1.0);
         let old = Factor::at(&s).expect("factors");
+        // Factors of a far softer system: a refinement on them would diverge.
+        let far = Factor::at(&held(1e-3)).expect("factors");
         for (i, pose) in s.poses.iter_mut().enumerate() {
             let k = i as f64 + 1.0;
             *pose = pose.displaced(&crate::kinematics::Twist {
@@ -1716,17 +1723,7 @@ mod tests {
         let other = Factor::at(&one).expect("factors");
         let fresh = other.solve_at(&s, &rhs).expect("solves");
         assert!((&fresh - &own).amax() < 1e-12 * own.amax());
-        // Factors of a far softer system: the refinement would diverge; it is given up.
-        let mut soft = s.clone();
-        soft.bushings[0] = bushing(
-            Body::Ground,
-            Body::Part(0),
-            DVec3::new(0.1, 0.3, 0.2),
-            DMat3::IDENTITY,
-            [3e3, 4e3, 5e3],
-            [2e1, 3e1, 4e1],
-        );
-        let far = Factor::at(&soft).expect("factors");
+        // From the softer system's factors the refinement is given up and the state factored.
         let fallback = far.solve_at(&s, &rhs).expect("solves");
         assert!((&fallback - &own).amax() < 1e-9 * own.amax());
     }
