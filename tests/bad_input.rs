@@ -1,5 +1,8 @@
 //! Malformed files and impossible geometry: each gets its documented message.
 
+mod common;
+
+use common::line_of;
 use hardpoint::io::{parse_design, parse_hardpoint_table, presets::PRESETS};
 use hardpoint::kinematics::{
     AxleModel, AxlePosition, Motion, SolveOptions, SweepRange, SweepSpec, Topology, TravelReference,
@@ -7,14 +10,6 @@ use hardpoint::kinematics::{
 
 fn saloon() -> &'static str {
     PRESETS[0].1
-}
-
-/// The line (1-based) where `needle` first appears in `text`.
-fn line_of(text: &str, needle: &str) -> usize {
-    text.lines()
-        .position(|l| l.contains(needle))
-        .expect("needle in text")
-        + 1
 }
 
 fn error_of(text: &str) -> String {
@@ -292,12 +287,6 @@ fn hardpoint_table_errors_name_the_line_and_field() {
 #[test]
 fn errors_the_toml_parser_finds_name_the_key_and_line() {
     let saloon = saloon();
-    let line_of = |text: &str, needle: &str| {
-        text.lines()
-            .position(|l| l.contains(needle))
-            .expect("the damaged line")
-            + 1
-    };
     for (damaged, needle, key) in [
         (
             saloon.replacen("wheelbase_mm = 2800", "wheelbase_mm = \"long\"", 1),

@@ -1,6 +1,8 @@
 //! Ride and roll on the shipped designs: the presets meet their own checks, the command line
 //! gives the documented JSON, bad elastic data gets a clear error.
 
+mod common;
+
 use hardpoint::analysis::{Analysis, AnalysisSettings, ride_inputs};
 use hardpoint::io::parse_design;
 use hardpoint::io::presets::PRESETS;
@@ -133,11 +135,7 @@ fn bad_elastic_data_gets_a_clear_error() {
     let err = parse_design(&negative)
         .expect_err("negative rate")
         .to_string();
-    let line = negative
-        .lines()
-        .position(|l| l.contains("-42"))
-        .expect("line")
-        + 1;
+    let line = common::line_of(&negative, "-42");
     assert!(
         err.contains("front.spring.rate_n_per_mm") && err.contains(&format!("line {line}")),
         "{err}"

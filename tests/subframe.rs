@@ -2,6 +2,8 @@
 //! closed forms, the condensation's identities, the modes against the Euler–Bernoulli beam,
 //! the Lanczos modes against a dense eigen-solve, and the K&C rig with the superelement.
 
+mod common;
+
 use glam::DVec3;
 use hardpoint::compliance::frame::{Attachment, FrameError, FrameModel};
 use hardpoint::compliance::modes::{NodeSpring, modes};
@@ -758,11 +760,7 @@ fn a_bad_member_in_a_design_file_is_an_error_naming_its_line() {
     let text = include_str!("../presets/saloon_flexible_subframe.toml");
     let broken = text.replacen("to = \"lca_front\"", "to = \"lca_frnt\"", 1);
     let err = hardpoint::io::parse_design(&broken).unwrap_err();
-    let line = broken
-        .lines()
-        .position(|l| l.contains("lca_frnt"))
-        .expect("the edit")
-        + 1;
+    let line = common::line_of(&broken, "lca_frnt");
     assert!(
         err.message.contains("`lca_frnt` is not a subframe node"),
         "{err}"

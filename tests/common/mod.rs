@@ -8,6 +8,14 @@ use hardpoint::kinematics::{
     TravelReference, Vehicle, WheelSetup,
 };
 
+/// The line (1-based) where `needle` first appears in `text`.
+pub fn line_of(text: &str, needle: &str) -> usize {
+    text.lines()
+        .position(|l| l.contains(needle))
+        .expect("needle in text")
+        + 1
+}
+
 /// A front double-wishbone axle from points in metres, zero camber and toe, R = 0.3 m.
 pub fn double_wishbone(points: &[(&str, [f64; 3])]) -> Design {
     let mut hardpoints = Hardpoints::default();
