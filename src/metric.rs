@@ -379,21 +379,19 @@ metrics! {
 /// [`MetricId::plot_window_mm`]'s half-width (mm).
 pub const FAR_POINT_WINDOW_MM: f64 = 20_000.0;
 
-/// A plotted series clipped to ±`half` in y: every point with its y clamped to the window, and
-/// the points that were clamped (where they are drawn, on the edge). Non-finite values are left
-/// to the caller (a gap).
-pub fn clipped_to_window(points: &[[f64; 2]], half: f64) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+/// `metric`'s plotted series as drawn: every point with its y clamped to the metric's window
+/// ([`MetricId::drawn_value`]), and the points that were clamped (where they are drawn, on the
+/// edge). Non-finite values are left to the caller (a gap).
+pub fn clipped_to_window(metric: MetricId, points: &[[f64; 2]]) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
     let mut beyond = Vec::new();
     let inside = points
         .iter()
         .map(|&[x, y]| {
-            if y.abs() > half {
-                let edge = [x, half.copysign(y)];
-                beyond.push(edge);
-                edge
-            } else {
-                [x, y]
+            let drawn = [x, metric.drawn_value(y)];
+            if drawn[1] != y && !y.is_nan() {
+                beyond.push(drawn);
             }
+            drawn
         })
         .collect();
     (inside, beyond)
@@ -450,6 +448,12 @@ impl MetricId {
             FvicY | FvicZ | SvicX | SvicZ | Fvsa | Svsa | TurningRadius
         )
         .then_some(FAR_POINT_WINDOW_MM)
+    }
+
+    /// Where a plot draws the value `y` (its plotted unit): clamped to the window where the
+    /// metric has one ([`MetricId::plot_window_mm`]), else `y` itself.
+    pub fn drawn_value(self, y: f64) -> f64 {
+        self.plot_window_mm().map_or(y, |half| y.clamp(-half, half))
     }
 
     pub(crate) fn is_lateral_coordinate(self) -> bool {

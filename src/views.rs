@@ -8,6 +8,24 @@ use crate::render::{
     Camera, Construction, Offscreen, PosedAxle, Scene, SceneOptions, StandardView,
 };
 
+/// The parts of `design`'s axles at `positions` that a drawing adds to the linkage at the
+/// design position: the subframes as tubes and the bushings as sleeves (what `render` and the
+/// report's views draw).
+pub(crate) fn drawn_parts(
+    design: &Design,
+    positions: &[AxlePosition],
+) -> (Vec<crate::render::Tube>, Vec<crate::render::BushingMark>) {
+    let tubes = crate::analysis::subframe_tubes(design, positions)
+        .into_iter()
+        .map(|(a, b, diameter)| crate::render::Tube { a, b, diameter })
+        .collect();
+    let bushings = crate::analysis::bushing_marks(design, positions)
+        .into_iter()
+        .map(|(at, axis)| crate::render::BushingMark { at, axis })
+        .collect();
+    (tubes, bushings)
+}
+
 /// The report's four views at the design position: iso; front with the roll-centre
 /// construction; side with the anti lines; top. A view that cannot be drawn (no GPU adapter, a
 /// geometry that does not pose) says why instead.
@@ -39,14 +57,7 @@ pub fn report_views(design: &Design) -> Vec<ReportView> {
         .filter(|p| design.axle(*p).is_some())
         .collect();
     let solved = crate::analysis::pose_axles(design, &axles, Motion::Bump, 0.0);
-    let tubes: Vec<crate::render::Tube> = crate::analysis::subframe_tubes(design, &axles)
-        .into_iter()
-        .map(|(a, b, diameter)| crate::render::Tube { a, b, diameter })
-        .collect();
-    let bushings: Vec<crate::render::BushingMark> = crate::analysis::bushing_marks(design, &axles)
-        .into_iter()
-        .map(|(at, axis)| crate::render::BushingMark { at, axis })
-        .collect();
+    let (tubes, bushings) = drawn_parts(design, &axles);
     let mut target = Offscreen::with_samples(width, height, 4).map_err(|e| e.to_string());
     views
         .into_iter()

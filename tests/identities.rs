@@ -486,7 +486,7 @@ fn the_turning_radius_plot_is_drawn_within_its_window() {
     let far = raw.iter().filter(|p| p[1].abs() > 20_000.0).count();
     let near = raw.iter().filter(|p| p[1].abs() < 10_000.0).count();
     assert!(far > 0 && near > 0, "{far} beyond 20 m, {near} within 10 m");
-    let (drawn, beyond) = clipped_to_window(&raw, FAR_POINT_WINDOW_MM);
+    let (drawn, beyond) = clipped_to_window(metric, &raw);
     assert_eq!(beyond.len(), far);
     for (d, r) in drawn.iter().zip(&raw) {
         assert_eq!(d[0], r[0]);

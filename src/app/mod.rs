@@ -899,10 +899,7 @@ impl HardpointApp {
         let curve = |analysis: &crate::analysis::Analysis| {
             let axle = analysis.axle(position)?;
             let points = series(axle.sweep(motion)?, metric, axle.model.static_track());
-            Some(match metric.plot_window_mm() {
-                Some(half) => crate::metric::clipped_to_window(&points, half).0,
-                None => points,
-            })
+            Some(crate::metric::clipped_to_window(metric, &points).0)
         };
         let current = curve(&self.derived.analysis)?;
         let baseline = self

@@ -743,6 +743,7 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
     } else {
         args::WheelsChoice::Outline
     });
+    let (tubes, bushings) = crate::views::drawn_parts(&design, &axles);
     let scene = Scene::build(
         &posed,
         &SceneOptions {
@@ -752,14 +753,8 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
             translucent_wheels: wheels == args::WheelsChoice::Translucent,
             labels: a.labels,
             cg: design.vehicle.cg(),
-            bushings: crate::analysis::bushing_marks(&design, &axles)
-                .into_iter()
-                .map(|(at, axis)| crate::render::BushingMark { at, axis })
-                .collect(),
-            tubes: crate::analysis::subframe_tubes(&design, &axles)
-                .into_iter()
-                .map(|(a, b, diameter)| crate::render::Tube { a, b, diameter })
-                .collect(),
+            bushings,
+            tubes,
             ..SceneOptions::default()
         },
     );

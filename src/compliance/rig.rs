@@ -298,13 +298,16 @@ impl KcAxle {
         let split = values.partition_point(|v| *v < 0.0);
         let (below, above) = values.split_at(split);
         // Each side is its own continuation from the reference state: the two run side by side.
-        let ((mut steps, mut failures), (above, above_failures)) = rayon::join(
+        let ((mut steps, below_failure), (above, above_failure)) = rayon::join(
             || self.continued(test, below.iter().rev().copied()),
             || self.continued(test, above.iter().copied()),
         );
         steps.reverse();
         steps.extend(above);
-        failures.splice(0..0, above_failures);
+        let failures = [above_failure, below_failure]
+            .into_iter()
+            .flatten()
+            .collect();
         Ok(KcSweep {
             test,
             steps,
@@ -318,7 +321,7 @@ impl KcAxle {
         &self,
         test: KcTest,
         loads: impl Iterator<Item = f64>,
-    ) -> (Vec<KcStep>, Vec<KcFailure>) {
+    ) -> (Vec<KcStep>, Option<KcFailure>) {
         let mut system = self.reference.clone();
         let mut at = 0.0;
         let mut walked = Vec::new();
@@ -336,11 +339,11 @@ impl KcAxle {
                         last,
                         error,
                     };
-                    return (walked, vec![failure]);
+                    return (walked, Some(failure));
                 }
             }
         }
-        (walked, Vec::new())
+        (walked, None)
     }
 
     /// The elastic energy (J: bushings, springs, bar) of the equilibrium under `test`'s load at

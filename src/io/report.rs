@@ -209,7 +209,6 @@ fn section_hardpoints(h: &mut String, input: &ReportInput<'_>) {
 /// A metric's curve over a sweep (left wheel, edge units), a metric that runs to infinity
 /// clamped to its plot window as the app draws it ([`MetricId::plot_window_mm`]).
 fn curve(sweep: &Sweep, metric: MetricId, track: f64) -> Vec<(f64, f64)> {
-    let half = metric.plot_window_mm().unwrap_or(f64::INFINITY);
     sweep
         .steps
         .iter()
@@ -217,7 +216,7 @@ fn curve(sweep: &Sweep, metric: MetricId, track: f64) -> Vec<(f64, f64)> {
             let y = metric.value(s, Side::Left, track).ok()?;
             Some((
                 sweep.motion.input_unit().from_si(s.input),
-                y.clamp(-half, half),
+                metric.drawn_value(y),
             ))
         })
         .collect()

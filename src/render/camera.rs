@@ -293,6 +293,20 @@ impl Camera {
         Some((metres, metres / per_px))
     }
 
+    /// Where a frame of `size` pixels draws its scale bar ([`Camera::scale_bar`], about 120 px):
+    /// at the bottom right, 16 px in and 28 px up, with its length written above it. The app's
+    /// view and the offscreen renders draw the same bar.
+    pub fn scale_bar_in(&self, size: Vec2) -> Option<ScaleBar> {
+        let (metres, pixels) = self.scale_bar(size.y, 120.0)?;
+        let right = size.x - 16.0;
+        Some(ScaleBar {
+            left: right - pixels,
+            right,
+            y: size.y - 28.0,
+            text: format!("{} mm", crate::units::m_to_mm(f64::from(metres)).round()),
+        })
+    }
+
     /// Zooms by `factor` (> 1 = closer) keeping the scene under `pixel` where it is: the
     /// target moves toward the point of the target's view plane under the pixel.
     pub(crate) fn zoom_at(&mut self, factor: f32, pixel: Vec2, size: Vec2) {
@@ -316,6 +330,16 @@ impl Camera {
             Projection::Orthographic { height } => *height /= factor,
         }
     }
+}
+
+/// A scale bar placed in a frame (pixels, origin top-left): from `left` to `right` at height
+/// `y`, ticked at both ends, `text` its length.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScaleBar {
+    pub left: f32,
+    pub right: f32,
+    pub y: f32,
+    pub text: String,
 }
 
 /// The 1-2-5 step (1, 2 or 5 × 10ⁿ) nearest below `value` (> 0).

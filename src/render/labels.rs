@@ -224,9 +224,9 @@ pub(crate) fn stamp_labels(
     }
 }
 
-/// A render's annotations: in an orthographic view a scale bar at the bottom right (a 1-2-5
-/// length about 120 px long, [`Camera::scale_bar`], ticked at both ends, its length above it,
-/// as the app draws it), and each corner's side, `L` or `R` (vehicle left is +Y), under its
+/// A render's annotations: in an orthographic view a scale bar where the app draws it
+/// ([`Camera::scale_bar_in`]: a 1-2-5 length about 120 px long at the bottom right, ticked at
+/// both ends, its length above it), and each corner's side, `L` or `R` (vehicle left is +Y), under its
 /// contact patch; where patches overlap on screen (front and rear in the front view, left and
 /// right in the side view) only the nearest is marked.
 pub(crate) fn stamp_annotations(image: &mut RgbaImage, patches: &[Vec3], camera: &Camera) {
@@ -249,9 +249,8 @@ pub(crate) fn stamp_annotations(image: &mut RgbaImage, patches: &[Vec3], camera:
         let box_size = font_measure(text);
         stamp_text(image, at + Vec2::new(-0.5 * box_size.x, 4.0), text);
     }
-    if let Some((metres, pixels)) = camera.scale_bar(size.y, 120.0) {
-        let (x1, y) = (size.x - 16.0, size.y - 28.0);
-        let x0 = x1 - pixels;
+    if let Some(bar) = camera.scale_bar_in(size) {
+        let (x0, x1, y) = (bar.left, bar.right, bar.y);
         fill_rect(image, Vec2::new(x0, y - 1.0), Vec2::new(x1, y + 1.0));
         for x in [x0, x1] {
             fill_rect(
@@ -260,12 +259,11 @@ pub(crate) fn stamp_annotations(image: &mut RgbaImage, patches: &[Vec3], camera:
                 Vec2::new(x + 1.0, y + 5.0),
             );
         }
-        let text = format!("{} mm", (metres * 1000.0).round());
-        let box_size = font_measure(&text);
+        let box_size = font_measure(&bar.text);
         stamp_text(
             image,
             Vec2::new(0.5 * (x0 + x1 - box_size.x), y - 6.0 - box_size.y),
-            &text,
+            &bar.text,
         );
     }
 }

@@ -11,6 +11,6 @@ pub mod mesh;
 pub mod picking;
 pub mod scene;
 
-pub use camera::{Camera, Projection, Ray, StandardView};
+pub use camera::{Camera, Projection, Ray, ScaleBar, StandardView};
 pub use gpu::{Offscreen, RenderError, RenderTarget, RgbaImage, SceneRenderer};
 pub use scene::{BushingMark, Construction, PointRef, PosedAxle, Scene, SceneOptions, Tube};

@@ -1081,21 +1081,17 @@ impl Scene {
                 wc,
                 meet,
             );
-            let (name, angle) = if *side == inner_side {
+            let text = if *side == inner_side {
                 // Nearly straight ahead the axis is cut short of the line: no turn centre.
                 turn_centre = reached.then_some(meet);
-                ("inner", inner)
+                format!("inner {:.2} deg", rad_to_deg(inner))
             } else {
-                ("outer", outer)
+                let ideal = m
+                    .ackermann_ideal_outer
+                    .map_or(String::new(), |o| format!(" (ideal {:.2})", rad_to_deg(o)));
+                format!("outer {:.2} deg{ideal}", rad_to_deg(outer))
             };
-            let ideal = match (name, m.ackermann_ideal_outer) {
-                ("outer", Ok(o)) => format!(" (ideal {:.2})", rad_to_deg(o)),
-                _ => String::new(),
-            };
-            self.value_label(
-                format!("{name} {:.2} deg{ideal}", rad_to_deg(angle)),
-                wc + Vec3::X * 0.25,
-            );
+            self.value_label(text, wc + Vec3::X * 0.25);
         }
         let Some(centre) = turn_centre else { return };
         let outer_corner = posed.iter().find(|(side, _)| *side != inner_side);

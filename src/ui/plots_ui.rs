@@ -165,12 +165,8 @@ pub(crate) fn plots_ui(
                         let raw_before = baseline.map(|(b, t)| series(b, metric, t));
                         // A metric that runs to infinity is drawn inside its window, each
                         // clipped point marked on the edge; the hover reads the true values.
-                        let clip = |s: &Vec<[f64; 2]>| match metric.plot_window_mm() {
-                            Some(half) => clipped_to_window(s, half),
-                            None => (s.clone(), Vec::new()),
-                        };
-                        let (now, beyond) = clip(&raw_now);
-                        let before = raw_before.as_ref().map(|b| clip(b).0);
+                        let (now, beyond) = clipped_to_window(metric, &raw_now);
+                        let before = raw_before.as_ref().map(|b| clipped_to_window(metric, b).0);
                         let unit = metric.unit().symbol();
                         let hover = |x: f64| {
                             let mut text = format!(

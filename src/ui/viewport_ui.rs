@@ -15,10 +15,10 @@ use crate::render::labels::place;
 use crate::render::picking::{drag_along_axis, drag_in_view_plane, pick_nearest};
 use crate::render::scene::LabelKind;
 use crate::render::{
-    BushingMark, Camera, PointRef, PosedAxle, Projection, Scene, SceneOptions, StandardView, Tube,
+    BushingMark, Camera, PointRef, PosedAxle, Projection, ScaleBar, Scene, SceneOptions,
+    StandardView, Tube,
 };
 use crate::units::Unit;
-use crate::units::m_to_mm;
 
 /// Draws a scene into a texture the UI can show: the app's GPU resources.
 pub trait ViewPainter {
@@ -498,8 +498,8 @@ fn draw_overlays(
         let active = view.drag.and_then(|d| d.axis);
         draw_gizmo(painter, rect, &view.camera, size, at, active);
     }
-    if let Some((metres, pixels)) = view.camera.scale_bar(size.y, 120.0) {
-        draw_scale_bar(painter, rect, metres, pixels);
+    if let Some(bar) = view.camera.scale_bar_in(size) {
+        draw_scale_bar(painter, rect, &bar);
     }
     draw_gradient_arrow(painter, rect, view, shown, scene, size);
     // The selected point's coordinates, live while it moves.
@@ -721,11 +721,14 @@ fn draw_gizmo(
     }
 }
 
-/// A scale bar at the bottom right of an orthographic view.
-fn draw_scale_bar(painter: &egui::Painter, rect: egui::Rect, metres: f32, pixels: f32) {
-    let y = rect.bottom() - 28.0;
-    let x1 = rect.right() - 16.0;
-    let x0 = x1 - pixels;
+/// A scale bar at the bottom right of an orthographic view, where [`Camera::scale_bar_in`]
+/// places it in the view's rectangle.
+fn draw_scale_bar(painter: &egui::Painter, rect: egui::Rect, bar: &ScaleBar) {
+    let (x0, x1, y) = (
+        rect.left() + bar.left,
+        rect.left() + bar.right,
+        rect.top() + bar.y,
+    );
     let stroke = egui::Stroke::new(2.0, egui::Color32::from_gray(40));
     painter.line_segment([egui::pos2(x0, y), egui::pos2(x1, y)], stroke);
     for x in [x0, x1] {
@@ -734,7 +737,7 @@ fn draw_scale_bar(painter: &egui::Painter, rect: egui::Rect, metres: f32, pixels
     painter.text(
         egui::pos2(0.5 * (x0 + x1), y - 6.0),
         egui::Align2::CENTER_BOTTOM,
-        format!("{} mm", m_to_mm(f64::from(metres)).round()),
+        &bar.text,
         egui::FontId::proportional(11.0),
         egui::Color32::from_gray(40),
     );
