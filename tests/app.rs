@@ -928,8 +928,18 @@ fn a_plot_exports_as_svg_with_its_curve_and_the_baseline() {
     let svg = std::fs::read_to_string(&file).expect("written");
     assert!(svg.starts_with("<svg"), "{}", &svg[..svg.len().min(80)]);
     assert!(svg.contains("Camber to body (deg)") && svg.contains("Wheel travel (mm)"));
-    assert_eq!(svg.matches("<polyline").count(), 2, "current and baseline");
-    assert!(svg.contains("stroke-dasharray"), "the baseline dashed");
+    // Each curve named once in the legend; the current solid (one line in its red), the
+    // baseline dashed (many short lines in its blue).
+    let named = |name: &str| svg.lines().filter(|l| l.trim() == name).count();
+    assert_eq!(named("current"), 1, "current in the legend");
+    assert_eq!(named("baseline"), 1, "baseline in the legend");
+    let lines_in = |colour: &str| {
+        svg.lines()
+            .filter(|l| l.starts_with("<polyline") && l.contains(colour))
+            .count()
+    };
+    assert_eq!(lines_in("#C82828"), 2, "the current curve and its legend swatch");
+    assert!(lines_in("#3C6EC8") > 10, "the baseline dashed");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -891,7 +891,7 @@ impl HardpointApp {
     /// One plot as the plot area shows it (the chosen axle and motion, left wheel, with the
     /// baseline dashed), as SVG.
     pub(crate) fn plot_svg(&self, metric: crate::metric::MetricId) -> Option<String> {
-        use crate::io::plot_svg::{SvgPlot, SvgSeries, plot_svg};
+        use crate::io::report_plot::{Curve, LinePlot, line_plot_svg};
         use crate::ui::plots_ui::{input_name, series};
         let position = self.view.ui.table_axle.position();
         let motion = self.view.ui.motion.motion();
@@ -899,25 +899,19 @@ impl HardpointApp {
         let curve = |analysis: &crate::analysis::Analysis| {
             let axle = analysis.axle(position)?;
             let points = series(axle.sweep(motion)?, metric, axle.model.static_track());
-            Some(crate::metric::clipped_to_window(metric, &points).0)
+            let drawn = crate::metric::clipped_to_window(metric, &points).0;
+            Some(drawn.into_iter().map(|[x, y]| (x, y)).collect::<Vec<_>>())
         };
-        let current = curve(&self.derived.analysis)?;
-        let baseline = self
-            .study_preview
-            .as_ref()
-            .or(self.baseline.as_ref())
-            .and_then(|(_, b)| curve(&b.analysis));
-        let mut lines = vec![SvgSeries {
+        let mut curves = vec![Curve {
             name: "current",
-            points: &current,
-            colour: "#c0392b",
+            points: curve(&self.derived.analysis)?,
             dashed: false,
         }];
-        if let Some(b) = &baseline {
-            lines.push(SvgSeries {
+        let baseline = self.study_preview.as_ref().or(self.baseline.as_ref());
+        if let Some(points) = baseline.and_then(|(_, b)| curve(&b.analysis)) {
+            curves.push(Curve {
                 name: "baseline",
-                points: b,
-                colour: "#2e6fd8",
+                points,
                 dashed: true,
             });
         }
@@ -926,13 +920,15 @@ impl HardpointApp {
             position.name(),
             crate::ui::plot_axes::axis_name(metric.label(), metric.unit())
         );
-        Some(plot_svg(&SvgPlot {
+        line_plot_svg(&LinePlot {
             title: &title,
             x_name: &input_name(motion),
             y_name: metric.unit().symbol(),
-            series: &lines,
-            markers: &[(self.view.ui.pose_value, "gray")],
-        }))
+            curves: &curves,
+            marker: Some((self.view.ui.pose_value, "pose")),
+            log_x: false,
+        })
+        .ok()
     }
 
     /// Renders the current view offscreen as PNG bytes (File ▸ Export view), through the same

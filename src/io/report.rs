@@ -12,7 +12,7 @@ use std::fmt::Write as _;
 
 use base64::Engine as _;
 
-use super::report_plot::{Curve, line_plot_svg};
+use super::report_plot::{Curve, LinePlot, line_plot_svg};
 use crate::analysis::Analysis;
 use crate::kinematics::{AxlePosition, Design, Motion, Side, Sweep};
 use crate::metric::{DEFAULT_PLOTS_BUMP, DEFAULT_PLOTS_ROLL, DEFAULT_PLOTS_STEER, MetricId, Scope};
@@ -268,8 +268,14 @@ fn section_curves(h: &mut String, input: &ReportInput<'_>) {
                 let title = axis_name(metric.label(), metric.unit());
                 let x = axis_name(motion.input_label(), motion.input_unit());
                 let y = metric.unit().symbol();
-                let design_position = Some((0.0, "design position"));
-                match line_plot_svg(&title, &x, y, &curves, design_position, false) {
+                match line_plot_svg(&LinePlot {
+                    title: &title,
+                    x_name: &x,
+                    y_name: y,
+                    curves: &curves,
+                    marker: Some((0.0, "design position")),
+                    log_x: false,
+                }) {
                     Ok(svg) => {
                         let _ = writeln!(h, "<figure>{}</figure>", strip_xml_prolog(&svg));
                     }
@@ -278,7 +284,7 @@ fn section_curves(h: &mut String, input: &ReportInput<'_>) {
                             h,
                             "<p class=\"note\">{}: {}</p>",
                             escape(&title),
-                            escape(&e)
+                            escape(&e.to_string())
                         );
                     }
                 }
@@ -544,14 +550,24 @@ fn section_handling(h: &mut String, input: &ReportInput<'_>) {
                     });
                 }
                 let name = format!("{title} ({unit})");
-                let marker = Some((0.5, "0.5 Hz"));
-                match line_plot_svg(&name, "Frequency (Hz)", unit, &curves, marker, true) {
+                match line_plot_svg(&LinePlot {
+                    title: &name,
+                    x_name: "Frequency (Hz)",
+                    y_name: unit,
+                    curves: &curves,
+                    marker: Some((0.5, "0.5 Hz")),
+                    log_x: true,
+                }) {
                     Ok(svg) => {
                         let _ = writeln!(h, "<figure>{}</figure>", strip_xml_prolog(&svg));
                     }
                     Err(e) => {
-                        let _ =
-                            writeln!(h, "<p class=\"note\">{}: {}</p>", escape(&name), escape(&e));
+                        let _ = writeln!(
+                            h,
+                            "<p class=\"note\">{}: {}</p>",
+                            escape(&name),
+                            escape(&e.to_string())
+                        );
                     }
                 }
             }

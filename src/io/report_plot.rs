@@ -1,48 +1,67 @@
-//! The design report's line plots as SVG, drawn with plotters (its SVG backend): axes with
-//! their names and units, the current design solid, the baseline dashed, the design position
-//! marked, a legend.
+//! Line plots as SVG, drawn with plotters (its SVG backend): the one SVG plotting path, for the
+//! design report and the app's File ▸ Export plot. Axes with their names and units, the current
+//! design solid, the baseline dashed, a marked position (the design position, the pose, 0.5 Hz),
+//! a legend.
 
 use plotters::prelude::*;
 
-/// One curve of a plot: `(x, y)` in the axes' units; undefined points are left out.
+/// One curve of a plot: `(x, y)` in the axes' units; a non-finite point breaks the line there
+/// (a gap, as the app draws it: the turning radius straight ahead).
 pub(crate) struct Curve<'a> {
     pub name: &'a str,
     pub points: Vec<(f64, f64)>,
     pub dashed: bool,
 }
 
+/// A plot to draw.
+pub(crate) struct LinePlot<'a> {
+    pub title: &'a str,
+    pub x_name: &'a str,
+    pub y_name: &'a str,
+    pub curves: &'a [Curve<'a>],
+    /// A grey vertical line at this x, named in the legend.
+    pub marker: Option<(f64, &'a str)>,
+    /// x drawn on a log10 scale and labelled in its own units.
+    pub log_x: bool,
+}
+
+/// What plotters reported while drawing (an empty or degenerate range is widened, never an
+/// error).
+#[derive(Debug, thiserror::Error)]
+#[error("the plot could not be drawn: {0}")]
+pub(crate) struct PlotError(String);
+
+fn failed(e: impl std::fmt::Display) -> PlotError {
+    PlotError(e.to_string())
+}
+
 /// Colours of the current design and the baseline, as the app draws them.
 const CURRENT: RGBColor = RGBColor(200, 40, 40);
 const BASELINE: RGBColor = RGBColor(60, 110, 200);
+const MARKER: RGBColor = RGBColor(150, 150, 150);
 
-/// A plot of `curves` against `x_name` (with `log_x`, x is drawn on a log10 scale and labelled
-/// in its own units); `marker` draws a grey vertical line at that x, named in the legend (the
-/// design position, 0.5 Hz).
-///
-/// # Errors
-/// What plotters reports (an empty or degenerate range is widened, never an error).
-pub(crate) fn line_plot_svg(
-    title: &str,
-    x_name: &str,
-    y_name: &str,
-    curves: &[Curve<'_>],
-    marker: Option<(f64, &str)>,
-    log_x: bool,
-) -> Result<String, String> {
-    let to_x = |x: f64| if log_x { x.log10() } else { x };
-    let series: Vec<Vec<(f64, f64)>> = curves
-        .iter()
-        .map(|c| {
-            c.points
-                .iter()
-                .filter(|(x, y)| x.is_finite() && y.is_finite() && (!log_x || *x > 0.0))
-                .map(|(x, y)| (to_x(*x), *y))
-                .collect()
-        })
-        .collect();
-    let all = series.iter().flatten();
+/// `points` cut into runs of finite points (on a log axis x positive too, and mapped to log10).
+fn finite_runs(points: &[(f64, f64)], log_x: bool) -> Vec<Vec<(f64, f64)>> {
+    let mut runs = vec![Vec::new()];
+    for &(x, y) in points {
+        if x.is_finite() && y.is_finite() && (!log_x || x > 0.0) {
+            let x = if log_x { x.log10() } else { x };
+            if let Some(run) = runs.last_mut() {
+                run.push((x, y));
+            }
+        } else if runs.last().is_some_and(|run| !run.is_empty()) {
+            runs.push(Vec::new());
+        }
+    }
+    runs.retain(|run| !run.is_empty());
+    runs
+}
+
+/// The drawn ranges of x and y: x to the data, y padded 8 %; a single value is widened by one
+/// unit either way, no data gives −1..1 (y padded as ever).
+fn ranges<'a>(points: impl Iterator<Item = &'a (f64, f64)>) -> ([f64; 2], [f64; 2]) {
     let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    for (x, y) in all {
+    for (x, y) in points {
         x0 = x0.min(*x);
         x1 = x1.max(*x);
         y0 = y0.min(*y);
@@ -55,71 +74,86 @@ pub(crate) fn line_plot_svg(
         (x0, x1) = (x0 - 1.0, x1 + 1.0);
     }
     let pad = ((y1 - y0) * 0.08).max(1e-9 * y1.abs().max(1.0));
-    let (y0, y1) = if y1 - y0 < 1e-12 {
-        (y0 - 1.0, y1 + 1.0)
+    let y = if y1 - y0 < 1e-12 {
+        [y0 - 1.0, y1 + 1.0]
     } else {
-        (y0 - pad, y1 + pad)
+        [y0 - pad, y1 + pad]
     };
+    ([x0, x1], y)
+}
+
+/// The SVG text of `plot`.
+///
+/// # Errors
+/// What plotters reports.
+pub(crate) fn line_plot_svg(plot: &LinePlot<'_>) -> Result<String, PlotError> {
+    let series: Vec<Vec<Vec<(f64, f64)>>> = plot
+        .curves
+        .iter()
+        .map(|c| finite_runs(&c.points, plot.log_x))
+        .collect();
+    let ([x0, x1], [y0, y1]) = ranges(series.iter().flatten().flatten());
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (600, 320)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        root.fill(&WHITE).map_err(failed)?;
         let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 18))
+            .caption(plot.title, ("sans-serif", 18))
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(60)
             .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(|e| e.to_string())?;
+            .map_err(failed)?;
+        let log_x = plot.log_x;
         let x_label = |v: &f64| {
             let v = if log_x { 10f64.powf(*v) } else { *v };
-            crate::units::tick_text(
-                v,
-                if log_x {
-                    v.abs() / 4.0
-                } else {
-                    (x1 - x0) / 8.0
-                },
-            )
+            let step = if log_x {
+                v.abs() / 4.0
+            } else {
+                (x1 - x0) / 8.0
+            };
+            crate::units::tick_text(v, step)
         };
         let y_label = |v: &f64| crate::units::tick_text(*v, (y1 - y0) / 8.0);
         chart
             .configure_mesh()
-            .x_desc(x_name)
-            .y_desc(y_name)
+            .x_desc(plot.x_name)
+            .y_desc(plot.y_name)
             .x_label_formatter(&x_label)
             .y_label_formatter(&y_label)
             .light_line_style(RGBColor(238, 238, 238))
             .x_max_light_lines(2)
             .y_max_light_lines(2)
             .draw()
-            .map_err(|e| e.to_string())?;
-        if let Some((m, name)) = marker.filter(|m| m.0.is_finite()) {
-            let m = to_x(m);
+            .map_err(failed)?;
+        if let Some((m, name)) = plot.marker.filter(|m| m.0.is_finite()) {
+            let m = if log_x { m.log10() } else { m };
             chart
-                .draw_series(LineSeries::new([(m, y0), (m, y1)], RGBColor(150, 150, 150)))
-                .map_err(|e| e.to_string())?
+                .draw_series(LineSeries::new([(m, y0), (m, y1)], MARKER))
+                .map_err(failed)?
                 .label(name)
-                .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RGBColor(150, 150, 150)));
+                .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], MARKER));
         }
-        for (k, (curve, points)) in curves.iter().zip(&series).enumerate() {
-            let colour = if curve.dashed {
-                BASELINE
-            } else if k == 0 {
-                CURRENT
-            } else {
-                BLACK
+        for (k, (curve, runs)) in plot.curves.iter().zip(&series).enumerate() {
+            let colour = match (curve.dashed, k) {
+                (true, _) => BASELINE,
+                (false, 0) => CURRENT,
+                (false, _) => BLACK,
             };
             let style = colour.stroke_width(2);
-            let drawn = if curve.dashed {
-                chart.draw_series(DashedLineSeries::new(points.iter().copied(), 6, 4, style))
-            } else {
-                chart.draw_series(LineSeries::new(points.iter().copied(), style))
-            };
-            drawn
-                .map_err(|e| e.to_string())?
-                .label(curve.name)
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], style));
+            for (r, run) in runs.iter().enumerate() {
+                let drawn = if curve.dashed {
+                    chart.draw_series(DashedLineSeries::new(run.iter().copied(), 6, 4, style))
+                } else {
+                    chart.draw_series(LineSeries::new(run.iter().copied(), style))
+                }
+                .map_err(failed)?;
+                if r == 0 {
+                    drawn
+                        .label(curve.name)
+                        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], style));
+                }
+            }
         }
         chart
             .configure_series_labels()
@@ -127,8 +161,60 @@ pub(crate) fn line_plot_svg(
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(200, 200, 200))
             .draw()
-            .map_err(|e| e.to_string())?;
-        root.present().map_err(|e| e.to_string())?;
+            .map_err(failed)?;
+        root.present().map_err(failed)?;
     }
     Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_gap_breaks_the_line_and_a_log_axis_drops_what_it_cannot_draw() {
+        let nan = f64::NAN;
+        let points = [(1.0, 1.0), (2.0, 2.0), (3.0, nan), (4.0, 4.0), (5.0, 5.0)];
+        assert_eq!(
+            finite_runs(&points, false),
+            vec![vec![(1.0, 1.0), (2.0, 2.0)], vec![(4.0, 4.0), (5.0, 5.0)]]
+        );
+        let runs = finite_runs(&[(0.0, 1.0), (10.0, 2.0), (100.0, 3.0)], true);
+        assert_eq!(runs, vec![vec![(1.0, 2.0), (2.0, 3.0)]]);
+    }
+
+    #[test]
+    fn a_single_value_is_widened_and_no_data_draws_a_unit_frame() {
+        let (x, y) = ranges([(2.0, 3.0)].iter());
+        assert_eq!((x, y), ([1.0, 3.0], [2.0, 4.0]));
+        let (x, y) = ranges([].iter());
+        assert_eq!(x, [-1.0, 1.0]);
+        assert!((y[0] + 1.16).abs() < 1e-12 && (y[1] - 1.16).abs() < 1e-12, "{y:?}");
+    }
+
+    #[test]
+    fn each_curve_is_named_once_in_the_legend_however_many_runs_it_has() {
+        let curves = [Curve {
+            name: "current",
+            points: vec![
+                (0.0, 0.0),
+                (1.0, 1.0),
+                (2.0, f64::NAN),
+                (3.0, 1.0),
+                (4.0, 0.0),
+            ],
+            dashed: false,
+        }];
+        let svg = line_plot_svg(&LinePlot {
+            title: "t",
+            x_name: "x",
+            y_name: "y",
+            curves: &curves,
+            marker: None,
+            log_x: false,
+        })
+        .expect("draws");
+        let named = svg.lines().filter(|l| l.trim() == "current").count();
+        assert_eq!(named, 1, "{svg}");
+    }
 }
