@@ -938,7 +938,11 @@ fn a_plot_exports_as_svg_with_its_curve_and_the_baseline() {
             .filter(|l| l.starts_with("<polyline") && l.contains(colour))
             .count()
     };
-    assert_eq!(lines_in("#C82828"), 2, "the current curve and its legend swatch");
+    assert_eq!(
+        lines_in("#C82828"),
+        2,
+        "the current curve and its legend swatch"
+    );
     assert!(lines_in("#3C6EC8") > 10, "the baseline dashed");
     let _ = std::fs::remove_dir_all(&dir);
 }

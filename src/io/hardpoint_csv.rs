@@ -34,6 +34,8 @@ pub enum TableError {
         "line {line}: expected the header `{HEADER}` (or `{HEADER_WITH_SIDE}`), found `{found}`"
     )]
     Header { line: usize, found: String },
+    #[error(transparent)]
+    Csv(#[from] super::csv_rows::CsvError),
     #[error("line {line}: expected {expected} fields ({header}), found {found}")]
     FieldCount {
         line: usize,
@@ -88,6 +90,7 @@ impl TableError {
             | TableError::UnknownPoint { line, .. }
             | TableError::Duplicate { line, .. }
             | TableError::Convention { line, .. } => Some(*line),
+            TableError::Csv(e) => Some(e.line),
             TableError::Missing(_) | TableError::Empty => None,
         }
     }
@@ -217,31 +220,22 @@ pub fn parse_hardpoint_table_in(
 
 /// The rows of a table as written (coordinates taken as they stand).
 fn parse_iso_rows(text: &str, topology: Topology) -> Result<HardpointTable, TableError> {
-    let mut rows = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let records = super::csv_rows::records(text)?;
+    let mut rows = records.iter().map(|r| (r.line, r.cells()));
     let (header_line, header) = rows.next().ok_or(TableError::Empty)?;
-    let normalised: String = header
-        .split(',')
-        .map(str::trim)
-        .collect::<Vec<_>>()
-        .join(",");
-    let (columns, header_text) = match normalised.as_str() {
+    let (columns, header_text) = match header.join(",").as_str() {
         HEADER => (4, HEADER),
         HEADER_WITH_SIDE => (5, HEADER_WITH_SIDE),
         _ => {
             return Err(TableError::Header {
                 line: header_line,
-                found: header.to_owned(),
+                found: header.join(","),
             });
         }
     };
     let mut table = HardpointTable::default();
     let mut first_seen = BTreeMap::new();
-    for (line, row) in rows {
-        let fields: Vec<&str> = row.split(',').map(str::trim).collect();
+    for (line, fields) in rows {
         if fields.len() != columns {
             return Err(TableError::FieldCount {
                 line,

@@ -4,6 +4,7 @@
 pub mod adams;
 pub mod chrono;
 pub mod convention;
+pub mod csv_rows;
 pub mod design_edit;
 pub mod design_file;
 pub mod files;

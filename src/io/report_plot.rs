@@ -189,7 +189,10 @@ mod tests {
         assert_eq!((x, y), ([1.0, 3.0], [2.0, 4.0]));
         let (x, y) = ranges([].iter());
         assert_eq!(x, [-1.0, 1.0]);
-        assert!((y[0] + 1.16).abs() < 1e-12 && (y[1] - 1.16).abs() < 1e-12, "{y:?}");
+        assert!(
+            (y[0] + 1.16).abs() < 1e-12 && (y[1] - 1.16).abs() < 1e-12,
+            "{y:?}"
+        );
     }
 
     #[test]

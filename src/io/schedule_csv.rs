@@ -34,6 +34,8 @@ pub const MAX_ROWS: usize = 100_000;
 pub enum ScheduleError {
     #[error("the schedule is empty: no header")]
     Empty,
+    #[error(transparent)]
+    Csv(#[from] super::csv_rows::CsvError),
     #[error("the schedule has a header and no rows")]
     NoRows,
     #[error("line {line}: the schedule has more than {MAX_ROWS} rows")]
@@ -75,14 +77,11 @@ pub fn parse_schedule(
     position: AxlePosition,
     wheelbase: f64,
 ) -> Result<(Vec<AxleInputs>, Vec<usize>), ScheduleError> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let records = super::csv_rows::records(text)?;
+    let mut lines = records.iter().map(|r| (r.line, r.cells()));
     let (header_line, header) = lines.next().ok_or(ScheduleError::Empty)?;
     let mut columns: Vec<&'static str> = Vec::new();
-    for name in header.split(',').map(str::trim) {
+    for name in header {
         let Some(&column) = SCHEDULE_COLUMNS.iter().find(|c| **c == name) else {
             return Err(ScheduleError::UnknownColumn {
                 line: header_line,
@@ -108,11 +107,10 @@ pub fn parse_schedule(
     let arm = axle_x + 0.5 * wheelbase;
     let mut rows = Vec::new();
     let mut row_lines = Vec::new();
-    for (line, row) in lines {
+    for (line, fields) in lines {
         if rows.len() == MAX_ROWS {
             return Err(ScheduleError::TooMany { line });
         }
-        let fields: Vec<&str> = row.split(',').map(str::trim).collect();
         if fields.len() != columns.len() {
             return Err(ScheduleError::FieldCount {
                 line,

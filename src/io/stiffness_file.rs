@@ -200,11 +200,9 @@ pub fn read_dmig(text: &str, name: Option<&str>) -> Result<Vec<Term>, StiffnessF
 /// # Errors
 /// A label that is not `GRID:COMPONENT`, a row of the wrong length, a cell that is not a number.
 pub fn read_matrix_csv(text: &str) -> Result<Vec<Term>, StiffnessFileError> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty());
-    let (_, header) = lines.next().ok_or_else(|| error(0, "the file is empty"))?;
+    let records = super::csv_rows::records(text).map_err(|e| error(e.line, e.message))?;
+    let mut lines = records.iter().map(|r| (r.line, r.cells()));
+    let (header_line, header) = lines.next().ok_or_else(|| error(0, "the file is empty"))?;
     let label = |cell: &str, line: usize| -> Result<(String, u8), StiffnessFileError> {
         let (grid, c) = cell
             .trim()
@@ -219,14 +217,12 @@ pub fn read_matrix_csv(text: &str) -> Result<Vec<Term>, StiffnessFileError> {
         Ok((grid.trim().to_owned(), c))
     };
     let columns = header
-        .split(',')
+        .iter()
         .skip(1)
-        .map(|c| label(c, 1))
+        .map(|c| label(c, header_line))
         .collect::<Result<Vec<_>, _>>()?;
     let mut terms = Vec::new();
-    for (i, row) in lines {
-        let line = i + 1;
-        let cells: Vec<&str> = row.split(',').collect();
+    for (line, cells) in lines {
         if cells.len() != columns.len() + 1 {
             return Err(error(
                 line,

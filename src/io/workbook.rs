@@ -197,8 +197,14 @@ fn motion_name(motion: Motion) -> &'static str {
 
 /// A CSV's rows as cells: numbers as numbers, the rest as text, the header bold and frozen.
 fn write_csv(sheet: &mut Worksheet, csv: &str, bold: &Format) -> Result<(), WorkbookError> {
-    for (r, line) in csv.lines().enumerate() {
-        for (c, field) in line.split(',').enumerate() {
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(csv.as_bytes());
+    // The program's own CSV, written just before: a record that does not split is written as
+    // far as it went.
+    for (r, record) in reader.records().map_while(Result::ok).enumerate() {
+        for (c, field) in record.iter().enumerate() {
             let (r, c) = (r as u32, c as u16);
             if r == 0 {
                 sheet
