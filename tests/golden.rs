@@ -1,10 +1,9 @@
 //! Text goldens: one sweep CSV and the JSON of each command that writes JSON, byte for byte,
 //! so a change of any output (a column, a number, its format) is seen in review.
-//! `UPDATE_GOLDENS=1 cargo test --test golden` rewrites them; a mismatch leaves `NAME.new`
-//! beside the golden. The numbers themselves are tested against hand calculations elsewhere
+//! They are insta snapshots: `INSTA_UPDATE=always cargo test --test golden` rewrites them; a
+//! mismatch prints the diff and leaves `NAME.snap.new` beside the golden. The numbers themselves are tested against hand calculations elsewhere
 //! (identities.rs, ride.rs, handling.rs); these guard the files users keep.
 
-use std::path::PathBuf;
 use std::process::Command;
 
 fn run(args: &[&str]) -> Vec<u8> {
@@ -26,36 +25,15 @@ fn run(args: &[&str]) -> Vec<u8> {
     out.stdout
 }
 
+/// `actual` against its snapshot `tests/golden/NAME.snap` (insta: a mismatch shows the diff and
+/// leaves `NAME.snap.new`; `INSTA_UPDATE=always` rewrites them).
 fn check(name: &str, actual: &[u8]) {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/golden")
-        .join(name);
-    let update = matches!(
-        std::env::var("UPDATE_GOLDENS").as_deref(),
-        Ok("1" | "true" | "yes")
-    );
-    if update {
-        std::fs::write(&path, actual).expect("writes golden");
-        return;
-    }
-    let expected = std::fs::read(&path)
-        .unwrap_or_else(|_| panic!("no golden {}: run with UPDATE_GOLDENS=1", path.display()));
-    if expected != actual {
-        let new = path.with_extension(format!(
-            "{}.new",
-            path.extension().and_then(|e| e.to_str()).unwrap_or("")
-        ));
-        std::fs::write(&new, actual).expect("writes");
-        let first = expected
-            .split(|b| *b == b'\n')
-            .zip(actual.split(|b| *b == b'\n'))
-            .position(|(a, b)| a != b)
-            .map_or(0, |i| i + 1);
-        panic!(
-            "{name} differs from its golden (first at line {first}); see {}",
-            new.display()
-        );
-    }
+    let text = String::from_utf8(actual.to_vec()).expect("the program writes UTF-8");
+    let mut settings = insta::Settings::clone_current();
+    settings.set_snapshot_path("golden");
+    settings.set_prepend_module_to_snapshot(false);
+    settings.set_omit_expression(true);
+    settings.bind(|| insta::assert_snapshot!(name, text));
 }
 
 #[test]
