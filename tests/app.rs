@@ -437,6 +437,40 @@ fn opening_a_file_starts_a_new_history_so_undo_cannot_save_the_old_design_over_i
 }
 
 #[test]
+fn save_rewrites_the_opened_file_in_place_keeping_its_comments() {
+    let dir = std::env::temp_dir().join(format!("hardpoint-save-comments-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("saloon.toml");
+    let text = hardpoint::io::presets::PRESETS[0].1.replacen(
+        "uca_outer = [",
+        "# moved in review\nuca_outer = [",
+        1,
+    );
+    std::fs::write(&file, &text).expect("writes");
+    let mut harness = harness();
+    harness
+        .state_mut()
+        .commands
+        .push(Command::Open(file.clone()));
+    harness.run();
+    type_into_table(&mut harness, "uca_outer", 2, "470");
+    harness.state_mut().commands.push(Command::Save);
+    harness.run();
+    let saved = std::fs::read_to_string(&file).expect("reads");
+    assert!(
+        saved.contains("# moved in review\nuca_outer = [") && saved.contains(", 470]"),
+        "{saved}"
+    );
+    let comments = |t: &str| t.lines().filter(|l| l.contains('#')).count();
+    assert_eq!(comments(&saved), comments(&text), "every comment kept");
+    assert_eq!(
+        hardpoint::io::parse_design(&saved).expect("parses"),
+        harness.state().design
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn ranges_set_the_swept_ranges() {
     let mut harness = harness();
     harness.state_mut().view.ui.bump_range_mm = 50.0;

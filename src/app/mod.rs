@@ -515,8 +515,15 @@ impl HardpointApp {
 
     /// Saves to `path` atomically ([`io::files::write_atomically`]), so a crash or a full disk
     /// never leaves half a design; on failure the design stays unsaved and the status says why.
+    /// The file the design came from (or was last saved to) is rewritten in place
+    /// ([`io::design_edit::merged_design`]): its comments, order and untouched numbers stay.
     pub(crate) fn save_to(&mut self, path: &Path) {
-        let text = io::write_design(&self.design);
+        let text = self
+            .path
+            .as_deref()
+            .and_then(|from| std::fs::read_to_string(from).ok())
+            .and_then(|previous| io::design_edit::merged_design(&previous, &self.design).ok())
+            .unwrap_or_else(|| io::write_design(&self.design));
         match io::files::write_atomically(path, text.as_bytes()) {
             Ok(()) => {
                 self.saved = self.design.clone();

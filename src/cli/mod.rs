@@ -530,7 +530,7 @@ fn sweep(a: args::SweepArgs) -> Result<Outcome, CliError> {
 /// design; prints the adjustment.
 fn setup(a: args::SetupArgs) -> Result<Outcome, CliError> {
     use crate::kinematics::setup::{solve_camber, solve_ride_height, solve_toe};
-    let (mut design, path) = load(&a.design.design)?;
+    let (source_text, mut design, path) = load_with_text(&a.design.design)?;
     let position = position(a.axle);
     let failed = |e: crate::kinematics::setup::SetupError| CliError::Exchange {
         path: path.clone(),
@@ -589,7 +589,10 @@ fn setup(a: args::SetupArgs) -> Result<Outcome, CliError> {
         AxlePosition::Front => design.front = Some(axle),
         AxlePosition::Rear => design.rear = Some(axle),
     }
-    emit(Some(&a.out), &[&path], io::write_design(&design).as_bytes())?;
+    // The input's text rewritten where the set-up changed it (its comments kept).
+    let text = io::design_edit::merged_design(&source_text, &design)
+        .unwrap_or_else(|_| io::write_design(&design));
+    emit(Some(&a.out), &[&path], text.as_bytes())?;
     let _ = writeln!(std::io::stdout(), "{line}");
     Ok(Outcome::Done)
 }

@@ -17,7 +17,7 @@ mod schema;
 mod write;
 
 pub use read::parse_design;
-pub use write::write_design;
+pub use write::{design_document, write_design};
 
 /// Shear modulus of spring steel (GPa), when a bar does not give its own.
 pub(crate) const STEEL_SHEAR_MODULUS_GPA: f64 = 79.3;
