@@ -33,7 +33,7 @@ pub fn design_document(design: &Design) -> DocumentMut {
     let mut doc = DocumentMut::new();
     doc.insert(
         "format_version",
-        Item::Value(Value::from(i64::from(FORMAT_VERSION))),
+        Item::Value(Value::from(FORMAT_VERSION)),
     );
     doc.insert("name", Item::Value(Value::from(design.name.as_str())));
     let v = &design.vehicle;
