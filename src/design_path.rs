@@ -6,7 +6,7 @@
 //! and out in the path's edge unit (mm, deg, N/mm, ...), converted through [`Unit`].
 
 use crate::kinematics::{
-    AxleDesign, AxlePosition, BarSpec, BushingForm, Design, ElasticSetup, HandlingSetup,
+    AxleDesign, AxlePosition, BarSpec, BushingRate, Design, ElasticSetup, HandlingSetup,
     MassProperties, MemberSpec, PitchSpec, PointId, Section, SpringSpec, SubframeElastic,
 };
 use crate::units::Unit;
@@ -57,11 +57,11 @@ enum Target {
         point: PointId,
         axis: usize,
     },
-    /// One rate of the bushing at a hardpoint (`BUSHING_KEYS[key]`).
+    /// One rate of the bushing at a hardpoint.
     Bushing {
         axle: AxlePosition,
         point: PointId,
-        key: usize,
+        rate: BushingRate,
     },
     /// One number of a flexible subframe's member (`MEMBER_KEYS[key]`), `member` 0-based
     /// (the path says `members.1` for the first, as the file's errors count them).
@@ -121,67 +121,6 @@ fn frame_members(axle: &AxleDesign) -> &[MemberSpec] {
     {
         Some(SubframeElastic::Frame(f)) => &f.members,
         _ => &[],
-    }
-}
-
-/// A bushing's rates as the file names them: the four of an axisymmetric bushing, then the six
-/// components of an orthotropic one (`translational_n_per_mm.x` ...).
-const BUSHING_KEYS: [&str; 10] = [
-    "radial_n_per_mm",
-    "axial_n_per_mm",
-    "conical_nm_per_deg",
-    "torsional_nm_per_deg",
-    "translational_n_per_mm.x",
-    "translational_n_per_mm.y",
-    "translational_n_per_mm.z",
-    "rotational_nm_per_deg.x",
-    "rotational_nm_per_deg.y",
-    "rotational_nm_per_deg.z",
-];
-
-/// The unit of `BUSHING_KEYS[key]`.
-fn bushing_unit(key: usize) -> Unit {
-    match key {
-        0 | 1 | 4..=6 => Unit::NPerMm,
-        _ => Unit::NmPerDeg,
-    }
-}
-
-/// The rate `BUSHING_KEYS[key]` of a bushing (SI), if its form has it.
-fn bushing_rate(form: &mut BushingForm, key: usize) -> Option<&mut f64> {
-    match (form, key) {
-        (
-            BushingForm::Axisymmetric {
-                radial,
-                axial,
-                conical,
-                torsional,
-                ..
-            },
-            0..=3,
-        ) => Some([radial, axial, conical, torsional].into_iter().nth(key)?),
-        (
-            BushingForm::Orthotropic {
-                translational,
-                rotational,
-                ..
-            },
-            4..=9,
-        ) => Some(
-            translational
-                .iter_mut()
-                .chain(rotational.iter_mut())
-                .nth(key - 4)?,
-        ),
-        _ => None,
-    }
-}
-
-/// The keys of `BUSHING_KEYS` a bushing has.
-fn bushing_keys(form: &BushingForm) -> impl Iterator<Item = usize> {
-    match form {
-        BushingForm::Axisymmetric { .. } => 0..4,
-        BushingForm::Orthotropic { .. } => 4..10,
     }
 }
 
@@ -553,20 +492,16 @@ impl DesignPath {
                             .and_then(|p| Some((p, axle_design.compliance.bushing(p)?)))
                             .ok_or_else(|| fail(2, "no bushing at such a point", given()))?;
                         let key = rest.join(".");
-                        let key = bushing_keys(&bushing.form)
-                            .find(|k| BUSHING_KEYS[*k] == key)
-                            .ok_or_else(|| {
-                                let keys = bushing_keys(&bushing.form);
-                                fail(
-                                    3,
-                                    "no such rate",
-                                    keys.map(|k| BUSHING_KEYS[k].into()).collect(),
-                                )
+                        let rates = BushingRate::of(&bushing.form);
+                        let rate =
+                            *rates.iter().find(|r| r.path_key() == key).ok_or_else(|| {
+                                let keys = rates.iter().map(|r| r.path_key().into()).collect();
+                                fail(3, "no such rate", keys)
                             })?;
                         Target::Bushing {
                             axle: position,
                             point,
-                            key,
+                            rate,
                         }
                     }
                     ["subframe", "members", rest @ ..] => {
@@ -636,7 +571,7 @@ impl DesignPath {
         match self.target {
             Target::Field { index, .. } => FIELDS[index].unit,
             Target::Point { .. } => Unit::Mm,
-            Target::Bushing { key, .. } => bushing_unit(key),
+            Target::Bushing { rate, .. } => rate.unit(),
             Target::Member { key, .. } => MEMBER_KEYS[key].1,
         }
     }
@@ -661,9 +596,8 @@ impl DesignPath {
                 };
                 Some(points.get(point)?[axis])
             }
-            Target::Bushing { axle, point, key } => {
-                let mut form = design.axle(axle)?.compliance.bushing(point)?.form;
-                bushing_rate(&mut form, key).map(|v| *v)
+            Target::Bushing { axle, point, rate } => {
+                rate.get(&design.axle(axle)?.compliance.bushing(point)?.form)
             }
             Target::Member { axle, member, key } => {
                 let mut m = frame_members(design.axle(axle)?).get(member)?.clone();
@@ -709,13 +643,13 @@ impl DesignPath {
                 points.set(point, p);
                 Some(())
             }),
-            Target::Bushing { axle, point, key } => design.axle_mut(axle).and_then(|a| {
+            Target::Bushing { axle, point, rate } => design.axle_mut(axle).and_then(|a| {
                 let (_, bushing) = a
                     .compliance
                     .bushings
                     .iter_mut()
                     .find(|(p, _)| *p == point)?;
-                *bushing_rate(&mut bushing.form, key)? = si;
+                *rate.get_mut(&mut bushing.form)? = si;
                 Some(())
             }),
             Target::Member { axle, member, key } => design.axle_mut(axle).and_then(|a| {
@@ -757,8 +691,8 @@ impl DesignPath {
                 }
             }
             for (point, bushing) in &axle.compliance.bushings {
-                for key in bushing_keys(&bushing.form) {
-                    paths.push(format!("{p}.bushings.{point}.{}", BUSHING_KEYS[key]));
+                for rate in BushingRate::of(&bushing.form) {
+                    paths.push(format!("{p}.bushings.{point}.{}", rate.path_key()));
                 }
             }
             for (i, member) in frame_members(axle).iter().enumerate() {

@@ -462,6 +462,157 @@ pub enum BushingForm {
     },
 }
 
+/// One rate of a bushing as the design file, design paths and the K&C window name it: the four
+/// of an axisymmetric bushing, the six components of an orthotropic one. The one place a
+/// bushing rate's key and unit are spelled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BushingRate {
+    Radial,
+    Axial,
+    Conical,
+    Torsional,
+    TranslationalX,
+    TranslationalY,
+    TranslationalZ,
+    RotationalX,
+    RotationalY,
+    RotationalZ,
+}
+
+impl BushingRate {
+    /// Every rate: the axisymmetric four, then the orthotropic six.
+    pub const ALL: [BushingRate; 10] = [
+        BushingRate::Radial,
+        BushingRate::Axial,
+        BushingRate::Conical,
+        BushingRate::Torsional,
+        BushingRate::TranslationalX,
+        BushingRate::TranslationalY,
+        BushingRate::TranslationalZ,
+        BushingRate::RotationalX,
+        BushingRate::RotationalY,
+        BushingRate::RotationalZ,
+    ];
+
+    /// The rates `form` has.
+    pub fn of(form: &BushingForm) -> &'static [BushingRate] {
+        match form {
+            BushingForm::Axisymmetric { .. } => &Self::ALL[..4],
+            BushingForm::Orthotropic { .. } => &Self::ALL[4..],
+        }
+    }
+
+    /// The K&C window's bushing table's four columns: what each shows of an axisymmetric
+    /// bushing and of an orthotropic one (radial / x, axial / y, conical / rz, torsional / rx).
+    pub const COLUMNS: [(BushingRate, BushingRate); 4] = [
+        (BushingRate::Radial, BushingRate::TranslationalX),
+        (BushingRate::Axial, BushingRate::TranslationalY),
+        (BushingRate::Conical, BushingRate::RotationalZ),
+        (BushingRate::Torsional, BushingRate::RotationalX),
+    ];
+
+    /// The rates of `form` in [`BushingRate::COLUMNS`].
+    pub fn shown(form: &BushingForm) -> [BushingRate; 4] {
+        let axisymmetric = matches!(form, BushingForm::Axisymmetric { .. });
+        Self::COLUMNS.map(|(a, o)| if axisymmetric { a } else { o })
+    }
+
+    /// Its short name: `radial`, `x`, `rz`.
+    pub fn name(self) -> &'static str {
+        use BushingRate::*;
+        match self {
+            Radial => "radial",
+            Axial => "axial",
+            Conical => "conical",
+            Torsional => "torsional",
+            TranslationalX => "x",
+            TranslationalY => "y",
+            TranslationalZ => "z",
+            RotationalX => "rx",
+            RotationalY => "ry",
+            RotationalZ => "rz",
+        }
+    }
+
+    /// The key in the file (an orthotropic component's array: `translational_n_per_mm`).
+    pub fn file_key(self) -> &'static str {
+        use BushingRate::*;
+        match self {
+            Radial => "radial_n_per_mm",
+            Axial => "axial_n_per_mm",
+            Conical => "conical_nm_per_deg",
+            Torsional => "torsional_nm_per_deg",
+            TranslationalX | TranslationalY | TranslationalZ => "translational_n_per_mm",
+            RotationalX | RotationalY | RotationalZ => "rotational_nm_per_deg",
+        }
+    }
+
+    /// The key in a design path: the file key, an orthotropic component with its axis
+    /// (`translational_n_per_mm.x`).
+    pub fn path_key(self) -> &'static str {
+        use BushingRate::*;
+        match self {
+            TranslationalX => "translational_n_per_mm.x",
+            TranslationalY => "translational_n_per_mm.y",
+            TranslationalZ => "translational_n_per_mm.z",
+            RotationalX => "rotational_nm_per_deg.x",
+            RotationalY => "rotational_nm_per_deg.y",
+            RotationalZ => "rotational_nm_per_deg.z",
+            other => other.file_key(),
+        }
+    }
+
+    /// The unit the file, the paths and the window give it in (SI inside: N/m, N·m/rad).
+    pub fn unit(self) -> crate::units::Unit {
+        use BushingRate::*;
+        match self {
+            Radial | Axial | TranslationalX | TranslationalY | TranslationalZ => {
+                crate::units::Unit::NPerMm
+            }
+            _ => crate::units::Unit::NmPerDeg,
+        }
+    }
+
+    /// The rate in `form` (SI), where the form has it.
+    pub fn get(self, form: &BushingForm) -> Option<f64> {
+        let mut form = *form;
+        self.get_mut(&mut form).map(|v| *v)
+    }
+
+    /// The rate in `form` (SI) to edit, where the form has it.
+    pub fn get_mut(self, form: &mut BushingForm) -> Option<&mut f64> {
+        use BushingRate::*;
+        match form {
+            BushingForm::Axisymmetric {
+                radial,
+                axial,
+                conical,
+                torsional,
+                ..
+            } => match self {
+                Radial => Some(radial),
+                Axial => Some(axial),
+                Conical => Some(conical),
+                Torsional => Some(torsional),
+                _ => None,
+            },
+            BushingForm::Orthotropic {
+                translational,
+                rotational,
+                ..
+            } => match self {
+                TranslationalX => Some(&mut translational[0]),
+                TranslationalY => Some(&mut translational[1]),
+                TranslationalZ => Some(&mut translational[2]),
+                RotationalX => Some(&mut rotational[0]),
+                RotationalY => Some(&mut rotational[1]),
+                RotationalZ => Some(&mut rotational[2]),
+                _ => None,
+            },
+        }
+    }
+}
+
 /// A subframe on its mount bushings, carrying body-side points: one rigid body, or elastic
 /// (docs/definitions.md "Flexible subframe").
 #[derive(Clone, Debug, PartialEq)]
@@ -844,5 +995,51 @@ impl Design {
             AxlePosition::Front => self.front.as_mut(),
             AxlePosition::Rear => self.rear.as_mut(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_bushing_rate_reaches_its_own_number_and_only_its_forms() {
+        let axisymmetric = BushingForm::Axisymmetric {
+            radial: 1.0,
+            axial: 2.0,
+            conical: 3.0,
+            torsional: 4.0,
+            axis: None,
+        };
+        let orthotropic = BushingForm::Orthotropic {
+            frame_x: DVec3::X,
+            frame_y: DVec3::Y,
+            translational: [5.0, 6.0, 7.0],
+            rotational: [8.0, 9.0, 10.0],
+        };
+        for form in [axisymmetric, orthotropic] {
+            let mut values: Vec<f64> = BushingRate::ALL
+                .iter()
+                .filter_map(|r| r.get(&form))
+                .collect();
+            values.sort_by(f64::total_cmp);
+            let start = if values[0] == 1.0 { 1.0 } else { 5.0 };
+            let expected: Vec<f64> = (0..values.len()).map(|k| start + k as f64).collect();
+            assert_eq!(values, expected, "each number once");
+            assert_eq!(values.len(), BushingRate::of(&form).len());
+            for rate in BushingRate::shown(&form) {
+                assert!(BushingRate::of(&form).contains(&rate));
+            }
+        }
+        // Each path key is its own; an orthotropic array's key is shared by its three.
+        for (i, a) in BushingRate::ALL.iter().enumerate() {
+            for b in &BushingRate::ALL[i + 1..] {
+                assert_ne!(a.path_key(), b.path_key());
+            }
+        }
+        assert_eq!(
+            BushingRate::TranslationalZ.file_key(),
+            BushingRate::TranslationalX.file_key()
+        );
     }
 }

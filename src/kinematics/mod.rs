@@ -44,9 +44,9 @@ pub use corner_metrics::CornerMetrics;
 pub use corner_state::{CornerInput, CornerState, TravelReference};
 pub use design::{
     ACTUATION_POINTS, ActuationSetup, ArbSpec, AxleDesign, AxlePosition, BarKind, BarLinkage,
-    BarSpec, Brakes, BushingForm, BushingSpec, ComplianceSetup, CondensedSpec, DamperSpec, Design,
-    Drive, ElasticSetup, FrameSpec, HandlingSetup, Hardpoints, LowerMount, MassProperties,
-    MemberEnd, MemberSpec, PitchSpec, STEEL, Section, SetupAdjustments, SpringSpec,
+    BarSpec, Brakes, BushingForm, BushingRate, BushingSpec, ComplianceSetup, CondensedSpec,
+    DamperSpec, Design, Drive, ElasticSetup, FrameSpec, HandlingSetup, Hardpoints, LowerMount,
+    MassProperties, MemberEnd, MemberSpec, PitchSpec, STEEL, Section, SetupAdjustments, SpringSpec,
     SubframeElastic, SubframeSpec, Topology, TyreSize, Vehicle, WheelSetup, sprung_wheel_load,
     static_tyre_load,
 };

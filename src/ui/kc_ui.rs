@@ -12,8 +12,7 @@ use super::plot_axes::{Stroke, auto_colour, legend_row, with_axes, with_min_y_sp
 use super::state::KcTestChoice;
 use super::{Command, Shown, ViewState};
 use crate::compliance::{KcGradient, KcReading, KcSweep, KcTest};
-use crate::kinematics::{AxlePosition, BushingForm, BushingSpec};
-use crate::units::Unit;
+use crate::kinematics::{AxlePosition, BushingRate, BushingSpec};
 
 /// What the window shows for one axle and test.
 #[derive(Clone, Debug)]
@@ -282,21 +281,21 @@ fn bushings_ui(
         .striped(true)
         .num_columns(5)
         .show(ui, |ui| {
-            for header in [
-                "bushing",
-                "radial / x N/mm",
-                "axial / y N/mm",
-                "conical / rz N·m/deg",
-                "torsional / rx N·m/deg",
-            ] {
-                ui.strong(header);
+            ui.strong("bushing");
+            for (axisymmetric, orthotropic) in BushingRate::COLUMNS {
+                let (a, o) = (axisymmetric.name(), orthotropic.name());
+                ui.strong(format!("{a} / {o} {}", axisymmetric.unit().symbol()));
             }
             ui.end_row();
             for (point, spec) in &axle.compliance.bushings {
                 let label = ui.label(point.name()).id;
                 let mut edited = spec.clone();
                 let mut changed = false;
-                let mut rate = |ui: &mut egui::Ui, value: &mut f64, unit: Unit| {
+                for rate in BushingRate::shown(&spec.form) {
+                    let unit = rate.unit();
+                    let Some(value) = rate.get_mut(&mut edited.form) else {
+                        continue;
+                    };
                     let mut edge = unit.from_si(*value);
                     let speed = edge.abs().max(1.0) * 0.005;
                     let response = ui
@@ -310,30 +309,6 @@ fn bushings_ui(
                     if response.changed() && edge.is_finite() && edge > 0.0 {
                         *value = unit.to_si(edge);
                         changed = true;
-                    }
-                };
-                match &mut edited.form {
-                    BushingForm::Axisymmetric {
-                        radial,
-                        axial,
-                        conical,
-                        torsional,
-                        ..
-                    } => {
-                        rate(ui, radial, Unit::NPerMm);
-                        rate(ui, axial, Unit::NPerMm);
-                        rate(ui, conical, Unit::NmPerDeg);
-                        rate(ui, torsional, Unit::NmPerDeg);
-                    }
-                    BushingForm::Orthotropic {
-                        translational,
-                        rotational,
-                        ..
-                    } => {
-                        rate(ui, &mut translational[0], Unit::NPerMm);
-                        rate(ui, &mut translational[1], Unit::NPerMm);
-                        rate(ui, &mut rotational[2], Unit::NmPerDeg);
-                        rate(ui, &mut rotational[0], Unit::NmPerDeg);
                     }
                 }
                 if changed {

@@ -16,11 +16,11 @@ use super::{DesignError, FORMAT_VERSION, STEEL_SHEAR_MODULUS_GPA};
 use crate::kinematics::ModelError;
 use crate::kinematics::{
     ActuationSetup, ArbSpec, AxleDesign, AxleModel, AxlePosition, BarKind, BarLinkage, BarSpec,
-    Brakes, BushingForm, BushingSpec, ComplianceSetup, CondensedSpec, DamperSpec, Design, Drive,
-    ElasticSetup, FrameSpec, HandlingSetup, Hardpoints, LowerMount, MassProperties, MemberEnd,
-    MemberSpec, Part, PitchSpec, PointId, STEEL, Section, SetupAdjustments, SolveOptions,
-    SpringSpec, SubframeElastic, SubframeSpec, Topology, TravelReference, TyreSize, Vehicle,
-    WheelSetup, static_tyre_load,
+    Brakes, BushingForm, BushingRate, BushingSpec, ComplianceSetup, CondensedSpec, DamperSpec,
+    Design, Drive, ElasticSetup, FrameSpec, HandlingSetup, Hardpoints, LowerMount, MassProperties,
+    MemberEnd, MemberSpec, Part, PitchSpec, PointId, STEEL, Section, SetupAdjustments,
+    SolveOptions, SpringSpec, SubframeElastic, SubframeSpec, Topology, TravelReference, TyreSize,
+    Vehicle, WheelSetup, static_tyre_load,
 };
 use crate::units::{MAX_COORDINATE_MM, Unit, m_to_mm, point_mm_to_m};
 
@@ -1500,8 +1500,8 @@ impl Reader<'_> {
     /// One `[axle.bushings.POINT]` table: the axisymmetric rates or the orthotropic ones.
     fn bushing(&self, table: &Spanned<BushingFile>, key: &str) -> Result<BushingSpec, DesignError> {
         let b = table.get_ref();
-        let rate = |v: &Spanned<f64>, k: &str, unit: Unit| {
-            self.number(v, &format!("{key}.{k}"), POSITIVE, unit)
+        let rate = |v: &Spanned<f64>, r: BushingRate| {
+            self.number(v, &format!("{key}.{}", r.file_key()), POSITIVE, r.unit())
         };
         let no_frame = b.frame_x.is_none() && b.frame_y.is_none();
         let form = match (
@@ -1513,10 +1513,10 @@ impl Reader<'_> {
                 if no_frame =>
             {
                 BushingForm::Axisymmetric {
-                    radial: rate(radial, "radial_n_per_mm", Unit::NPerMm)?,
-                    axial: rate(axial, "axial_n_per_mm", Unit::NPerMm)?,
-                    conical: rate(conical, "conical_nm_per_deg", Unit::NmPerDeg)?,
-                    torsional: rate(torsional, "torsional_nm_per_deg", Unit::NmPerDeg)?,
+                    radial: rate(radial, BushingRate::Radial)?,
+                    axial: rate(axial, BushingRate::Axial)?,
+                    conical: rate(conical, BushingRate::Conical)?,
+                    torsional: rate(torsional, BushingRate::Torsional)?,
                     axis: b
                         .axis
                         .as_ref()
@@ -1545,16 +1545,8 @@ impl Reader<'_> {
                 BushingForm::Orthotropic {
                     frame_x,
                     frame_y,
-                    translational: self.rates(
-                        translational,
-                        &format!("{key}.translational_n_per_mm"),
-                        Unit::NPerMm,
-                    )?,
-                    rotational: self.rates(
-                        rotational,
-                        &format!("{key}.rotational_nm_per_deg"),
-                        Unit::NmPerDeg,
-                    )?,
+                    translational: self.rates(translational, key, BushingRate::TranslationalX)?,
+                    rotational: self.rates(rotational, key, BushingRate::RotationalX)?,
                 }
             }
             _ => {
@@ -1604,8 +1596,14 @@ impl Reader<'_> {
         })
     }
 
-    /// Three positive rates `[x, y, z]`.
-    fn rates(&self, v: &VectorValue, key: &str, unit: Unit) -> Result<[f64; 3], DesignError> {
+    /// Three positive rates `[x, y, z]`: the array of `first` and the two after it.
+    fn rates(
+        &self,
+        v: &VectorValue,
+        bushing: &str,
+        first: BushingRate,
+    ) -> Result<[f64; 3], DesignError> {
+        let (key, unit) = (&format!("{bushing}.{}", first.file_key()), first.unit());
         let &[x, y, z] = v.get_ref().as_slice() else {
             return Err(self.expected(
                 v.span(),

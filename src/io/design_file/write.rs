@@ -9,10 +9,10 @@ use crate::io::number::{format_decimal, format_mm};
 use glam::DVec3;
 
 use crate::kinematics::{
-    AxleDesign, AxlePosition, BarSpec, Brakes, BushingForm, ComplianceSetup, CondensedSpec, Design,
-    Drive, ElasticSetup, FrameSpec, HandlingSetup, Hardpoints, LowerMount, MassProperties,
-    MemberSpec, PitchSpec, PointId, STEEL, Section, SetupAdjustments, SpringSpec, SubframeElastic,
-    Topology,
+    AxleDesign, AxlePosition, BarSpec, Brakes, BushingForm, BushingRate, ComplianceSetup,
+    CondensedSpec, Design, Drive, ElasticSetup, FrameSpec, HandlingSetup, Hardpoints, LowerMount,
+    MassProperties, MemberSpec, PitchSpec, PointId, STEEL, Section, SetupAdjustments, SpringSpec,
+    SubframeElastic, Topology,
 };
 use crate::units::{
     Unit, mps_to_kph, n_per_m_to_n_per_mm, pa_to_gpa, per_rad_to_per_deg, rad_per_n_to_deg_per_kn,
@@ -31,10 +31,7 @@ pub fn write_design(design: &Design) -> String {
 /// each axle's tables.
 pub fn design_document(design: &Design) -> DocumentMut {
     let mut doc = DocumentMut::new();
-    doc.insert(
-        "format_version",
-        Item::Value(Value::from(FORMAT_VERSION)),
-    );
+    doc.insert("format_version", Item::Value(Value::from(FORMAT_VERSION)));
     doc.insert("name", Item::Value(Value::from(design.name.as_str())));
     let v = &design.vehicle;
     let mut vehicle = table();
@@ -375,43 +372,30 @@ fn compliance_tables(axle: &mut Table, c: &ComplianceSetup) {
 
 /// One `[p.bushings.POINT]`: its rates (N/mm, N·m/deg) and any load–deflection curves.
 fn bushing_table(b: &crate::kinematics::BushingSpec) -> Table {
-    let per_mm = |k: f64| dec(n_per_m_to_n_per_mm(k));
-    let per_deg = |k: f64| dec(per_rad_to_per_deg(k));
+    let rate = |r: BushingRate| dec(r.unit().from_si(r.get(&b.form).unwrap_or(f64::NAN)));
     let mut t = table();
     match b.form {
-        BushingForm::Axisymmetric {
-            radial,
-            axial,
-            conical,
-            torsional,
-            axis,
-        } => {
-            put(&mut t, "radial_n_per_mm", per_mm(radial));
-            put(&mut t, "axial_n_per_mm", per_mm(axial));
-            put(&mut t, "conical_nm_per_deg", per_deg(conical));
-            put(&mut t, "torsional_nm_per_deg", per_deg(torsional));
+        BushingForm::Axisymmetric { axis, .. } => {
+            for &r in BushingRate::of(&b.form) {
+                put(&mut t, r.file_key(), rate(r));
+            }
             if let Some(axis) = axis {
                 put(&mut t, "axis", vector(axis));
             }
         }
         BushingForm::Orthotropic {
-            frame_x,
-            frame_y,
-            translational,
-            rotational,
+            frame_x, frame_y, ..
         } => {
             put(&mut t, "frame_x", vector(frame_x));
             put(&mut t, "frame_y", vector(frame_y));
-            put(
-                &mut t,
-                "translational_n_per_mm",
-                array(translational.map(per_mm)),
-            );
-            put(
-                &mut t,
-                "rotational_nm_per_deg",
-                array(rotational.map(per_deg)),
-            );
+            // Each array's three components, x, y, z.
+            for components in BushingRate::of(&b.form).chunks(3) {
+                put(
+                    &mut t,
+                    components[0].file_key(),
+                    array(components.iter().map(|&r| rate(r))),
+                );
+            }
         }
     }
     let names = [
