@@ -142,6 +142,25 @@ pub(crate) fn fraction_to_pct(fraction: f64) -> f64 {
     100.0 * fraction
 }
 
+/// Milliseconds per second.
+const MS_PER_S: f64 = 1000.0;
+
+/// A time step in ms to seconds.
+pub(crate) fn ms_to_s(ms: f64) -> f64 {
+    ms / MS_PER_S
+}
+
+/// A time in seconds to ms.
+pub(crate) fn s_to_ms(s: f64) -> f64 {
+    s * MS_PER_S
+}
+
+/// A lateral-acceleration gain in (m/s²)/rad of steering-wheel angle to g per 100° (the
+/// figure handling papers quote).
+pub(crate) fn mps2_per_rad_to_g_per_100deg(gain: f64) -> f64 {
+    gain / G * deg_to_rad(100.0)
+}
+
 /// The unit of a number at the edge (files, CSV, UI), and its conversion from and to the SI
 /// value inside. Each conversion is the function above for it, so a value converted through
 /// a `Unit` is bit-for-bit the one converted directly.

@@ -111,8 +111,9 @@ impl DragBench {
         let now = Instant::now();
         let dragging = self.frame > WARM_UP && self.frame <= WARM_UP + self.frames;
         if dragging && let Some(last) = self.last_frame {
-            self.frame_ms
-                .push(now.duration_since(last).as_secs_f64() * 1e3);
+            self.frame_ms.push(crate::units::s_to_ms(
+                now.duration_since(last).as_secs_f64(),
+            ));
         }
         self.last_frame = Some(now);
         let button = |pos, pressed| egui::Event::PointerButton {

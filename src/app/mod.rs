@@ -132,7 +132,7 @@ impl FrameClock {
         if let Some(last) = self.last {
             Self::push(
                 &mut self.frame_ms,
-                now.duration_since(last).as_secs_f64() * 1e3,
+                crate::units::s_to_ms(now.duration_since(last).as_secs_f64()),
             );
         }
         self.last = Some(now);
@@ -1145,7 +1145,7 @@ impl eframe::App for HardpointApp {
         }
         let solve_started = std::time::Instant::now();
         self.refresh();
-        let solve_ms = solve_started.elapsed().as_secs_f64() * 1e3;
+        let solve_ms = crate::units::s_to_ms(solve_started.elapsed().as_secs_f64());
         FrameClock::push(&mut self.clock.solve_ms, solve_ms);
         if self.view.ui.frame_time {
             ctx.request_repaint();
@@ -1156,7 +1156,9 @@ impl eframe::App for HardpointApp {
             let point = bench.point();
             let moved = crate::ui::viewport_ui::design_point(&self.design, point)
                 .zip(crate::ui::viewport_ui::design_point(&self.saved, point))
-                .map_or(0.0, |(now, then)| (now - then).length() * 1e3);
+                .map_or(0.0, |(now, then)| {
+                    crate::units::m_to_mm((now - then).length())
+                });
             if let Some(figures) = bench.finished(moved) {
                 use std::io::Write as _;
                 let _ = std::io::stdout().write_all(figures.to_text().as_bytes());

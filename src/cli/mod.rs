@@ -780,10 +780,10 @@ fn render(a: args::RenderArgs) -> Result<Outcome, CliError> {
             std::io::stderr(),
             "adapter: {}; load+solve {:.1} ms, device {:.1} ms, render+readback {:.1} ms, total {:.1} ms",
             target.adapter_name,
-            solved_at.as_secs_f64() * 1e3,
-            (device_at - solved_at).as_secs_f64() * 1e3,
-            (rendered_at - device_at).as_secs_f64() * 1e3,
-            started.elapsed().as_secs_f64() * 1e3
+            crate::units::s_to_ms(solved_at.as_secs_f64()),
+            crate::units::s_to_ms((device_at - solved_at).as_secs_f64()),
+            crate::units::s_to_ms((rendered_at - device_at).as_secs_f64()),
+            crate::units::s_to_ms(started.elapsed().as_secs_f64())
         );
     }
     Ok(Outcome::Done)

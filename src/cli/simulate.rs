@@ -135,7 +135,7 @@ pub(super) fn simulate(a: SimulateArgs) -> Result<Outcome, CliError> {
         (0.05..=10.0).contains(&a.dt_ms),
         "--dt-ms must be from 0.05 to 10",
     )?;
-    let step = a.dt_ms / 1000.0;
+    let step = crate::units::ms_to_s(a.dt_ms);
     let every = (a.out_every_ms / a.dt_ms).round();
     usage(
         every >= 1.0 && ((every * a.dt_ms) - a.out_every_ms).abs() < 1e-9 * a.out_every_ms.max(1.0),

@@ -316,7 +316,7 @@ pub fn parse_adams(text: &str, topology: Topology) -> Result<AdamsTable, AdamsEr
                         format!("`{name}`: `{token}` is not a number"),
                     )
                 })?;
-            if (value / per_metre * 1e3).abs() > MAX_COORDINATE_MM {
+            if crate::units::m_to_mm(value / per_metre).abs() > MAX_COORDINATE_MM {
                 return Err(error(
                     line,
                     Some(k + 1),

@@ -152,7 +152,7 @@ pub fn report_value(design: &str, manoeuvre: &str, report: &SimulationReport) ->
                     "frequency_hz": p.frequency,
                     "yaw_rate_gain_per_s": p.yaw_rate_gain,
                     "yaw_rate_phase_deg": p.yaw_rate_phase,
-                    "lateral_acceleration_gain_g_per_100deg": p.lateral_acceleration_gain / G * 100f64.to_radians(),
+                    "lateral_acceleration_gain_g_per_100deg": crate::units::mps2_per_rad_to_g_per_100deg(p.lateral_acceleration_gain),
                     "lateral_acceleration_phase_deg": p.lateral_acceleration_phase,
                     "roll_angle_gain_deg_per_deg": p.roll_angle_gain,
                     "roll_angle_phase_deg": p.roll_angle_phase,

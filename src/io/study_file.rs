@@ -694,7 +694,7 @@ impl Reader<'_> {
                     from_speed: kph_to_mps(number("speed_kph", 20.0, 1.0..=300.0)?),
                     to_speed: kph_to_mps(number(
                         "to_speed_kph",
-                        (0.8 * crate::units::G * radius.abs()).sqrt() * 3.6,
+                        crate::units::mps_to_kph((0.8 * crate::units::G * radius.abs()).sqrt()),
                         1.0..=300.0,
                     )?),
                     duration: number("duration_s", 60.0, 10.0..=3600.0)?,
@@ -754,7 +754,7 @@ impl Reader<'_> {
                 },
                 1.0..=300.0,
             )?),
-            step: number("dt_ms", 1.0, 0.05..=10.0)? / 1000.0,
+            step: crate::units::ms_to_s(number("dt_ms", 1.0, 0.05..=10.0)?),
             options,
         })
     }
@@ -1038,7 +1038,7 @@ fn write_simulation(out: &mut String, spec: &crate::vehicle::SimulationSpec) {
     let name = spec.manoeuvre.name();
     let _ = writeln!(out, "\n[simulation]\nmanoeuvre = \"{name}\"");
     let _ = writeln!(out, "speed_kph = {}", number(mps_to_kph(spec.speed)));
-    let _ = writeln!(out, "dt_ms = {}", number(spec.step * 1000.0));
+    let _ = writeln!(out, "dt_ms = {}", number(crate::units::s_to_ms(spec.step)));
     for (key, value) in settings {
         let _ = writeln!(out, "{key} = {}", number(value));
     }

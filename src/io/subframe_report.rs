@@ -1,6 +1,7 @@
 //! The `subframe` command's output (README "Flexible subframe"): the attachments, the condensed
 //! matrix in SI, the mass and the free-free and mounted modes, as text or JSON.
 
+use crate::units::m_to_mm;
 use std::fmt::Write as _;
 
 use serde_json::{Value, json};
@@ -75,9 +76,9 @@ pub fn subframe_text(design: &str, axle: &str, report: &SubframeReport) -> Strin
             out,
             "    {:<24} at [{:.1}, {:.1}, {:.1}] mm   diagonal {:.3e} {:.3e} {:.3e} N/m, {:.3e} {:.3e} {:.3e} N·m/rad",
             a.name(),
-            at.x * 1e3,
-            at.y * 1e3,
-            at.z * 1e3,
+            m_to_mm(at.x),
+            m_to_mm(at.y),
+            m_to_mm(at.z),
             d(0),
             d(1),
             d(2),

@@ -107,7 +107,7 @@ pub(crate) fn manoeuvre_ui(
             ui.label(format!(
                 "{} at {:.0} km/h on {}",
                 current.settings.choice.label(),
-                current.settings.speed().max(0.0) * 3.6,
+                crate::units::mps_to_kph(current.settings.speed().max(0.0)),
                 current.tyres
             ));
             if let Some((time, reason)) = &current.report.stopped {
@@ -302,7 +302,9 @@ fn time_plots(ui: &mut egui::Ui, runs: &[(&ManoeuvreResult, bool)], now: f64) {
         ("Yaw rate (deg/s)", |s| rad_to_deg(s.reading.yaw_rate)),
         ("Roll (deg)", |s| rad_to_deg(s.roll)),
         ("Sideslip (deg)", |s| rad_to_deg(s.reading.sideslip)),
-        ("Speed (km/h)", |s| s.reading.speed * 3.6),
+        ("Speed (km/h)", |s| {
+            crate::units::mps_to_kph(s.reading.speed)
+        }),
     ];
     for pair in plots.chunks(2) {
         ui.horizontal(|ui| {
@@ -409,7 +411,7 @@ fn bode_plots(ui: &mut egui::Ui, runs: &[(&ManoeuvreResult, bool)]) {
         ("Yaw rate (1/s)", |p| p.yaw_rate_gain, |p| p.yaw_rate_phase),
         (
             "Lateral acceleration (g/100°)",
-            |p| p.lateral_acceleration_gain / G * 100f64.to_radians(),
+            |p| crate::units::mps2_per_rad_to_g_per_100deg(p.lateral_acceleration_gain),
             |p| p.lateral_acceleration_phase,
         ),
         (

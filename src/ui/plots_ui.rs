@@ -182,7 +182,7 @@ pub(crate) fn plots_ui(
                             Some(half) if !beyond.is_empty() => format!(
                                 "{} (drawn within {} m)",
                                 axis_name(metric.label(), metric.unit()),
-                                half / 1000.0
+                                crate::units::mm_to_m(half)
                             ),
                             _ => axis_name(metric.label(), metric.unit()),
                         };

@@ -160,7 +160,7 @@ fn delay(p: &ResponsePoint, phase: f64) -> f64 {
 
 /// Lateral acceleration per steering-wheel angle in g per 100°.
 fn lateral_gain(p: &ResponsePoint) -> f64 {
-    p.lateral_acceleration_gain / G * (100.0f64).to_radians()
+    crate::units::mps2_per_rad_to_g_per_100deg(p.lateral_acceleration_gain)
 }
 
 figure_table! {
