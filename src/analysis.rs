@@ -244,7 +244,7 @@ fn analyse(
 pub fn ride_report(
     design: &Design,
     analysis: &Analysis,
-) -> Result<crate::ride::RideReport, String> {
+) -> Result<crate::ride::RideReport, ReportError> {
     ride_report_and_mass(design, analysis).map(|(report, _)| report)
 }
 
@@ -255,14 +255,13 @@ pub fn ride_report(
 pub fn ride_report_and_mass(
     design: &Design,
     analysis: &Analysis,
-) -> Result<(crate::ride::RideReport, crate::ride::MassData), String> {
-    let (mass, elastics, geometry) = ride_inputs(design, analysis).map_err(|e| e.to_string())?;
+) -> Result<(crate::ride::RideReport, crate::ride::MassData), ReportError> {
+    let (mass, elastics, geometry) = ride_inputs(design, analysis)?;
     let report = crate::ride::ride_report(
         &mass,
         [&elastics[0], &elastics[1]],
         [&geometry[0], &geometry[1]],
-    )
-    .map_err(|e| e.to_string())?;
+    )?;
     Ok((report, mass))
 }
 
@@ -274,13 +273,12 @@ pub fn ride_report_and_mass(
 pub fn handling_report(
     design: &Design,
     analysis: &Analysis,
-) -> Result<crate::handling::HandlingReport, String> {
+) -> Result<crate::handling::HandlingReport, ReportError> {
     let speed = design
         .vehicle
         .handling
         .map_or(crate::units::kph_to_mps(100.0), |h| h.speed);
-    let model = handling_model(design, analysis, speed).map_err(|e| e.to_string())?;
-    model.report().map_err(|e| e.to_string())
+    Ok(handling_model(design, analysis, speed)?.report()?)
 }
 
 #[cfg(test)]
@@ -346,6 +344,20 @@ mod tests {
             "{problems:?}"
         );
     }
+}
+
+/// Why a design's ride or handling report cannot be computed: what the design lacks, or why
+/// the model built from it has no answer.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ReportError {
+    #[error(transparent)]
+    RideInputs(#[from] RideInputError),
+    #[error(transparent)]
+    Ride(#[from] crate::ride::RideError),
+    #[error(transparent)]
+    HandlingInputs(#[from] HandlingInputError),
+    #[error(transparent)]
+    Handling(#[from] crate::handling::HandlingError),
 }
 
 /// Why the ride and roll figures cannot be computed for a design.

@@ -7,12 +7,13 @@
 //! the report and the studies index it; a path is parsed only where it comes from outside (a
 //! study file).
 
-use crate::compliance::{KcFigure, KcGradient};
+use crate::analysis::ReportError;
+use crate::compliance::{KcError, KcFigure, KcGradient};
 use crate::handling::{HandlingFigure, HandlingReport};
 use crate::kinematics::AxlePosition;
 use crate::ride::{AxleRideFigure, RideFigure, RideReport};
 use crate::units::Unit;
-use crate::vehicle::{SimulationFigure, SimulationReport};
+use crate::vehicle::{ModelError, SimulationFigure, SimulationReport, StopReason};
 
 /// A figure of a design's reports.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -31,13 +32,55 @@ pub enum Figure {
 }
 
 /// The reports a figure is read from, each computed once where it is first asked for (or why
-/// it could not be).
+/// it could not be); `None` where it was not computed.
 pub struct Reports<'a> {
-    pub ride: &'a Result<RideReport, String>,
-    pub handling: &'a Result<HandlingReport, String>,
+    pub ride: Option<&'a Result<RideReport, ReportError>>,
+    pub handling: Option<&'a Result<HandlingReport, ReportError>>,
     /// Each axle's K&C summary (front, rear).
-    pub kc: [&'a Result<Vec<KcGradient>, String>; 2],
-    pub simulation: &'a Result<SimulationReport, String>,
+    pub kc: [Option<&'a Result<Vec<KcGradient>, KcError>>; 2],
+    /// The manoeuvre's run: `Err(None)` where nothing says which manoeuvre.
+    pub simulation: Option<&'a Result<SimulationReport, Option<ModelError>>>,
+}
+
+/// A figure path that names none, or why a figure has no value for a design. The messages
+/// list what exists where a path went wrong.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FigureError {
+    #[error("no `{key}` here; there are {known}")]
+    NoSuchKey { key: String, known: String },
+    #[error("kc.{rest}: write kc.front.<gradient> or kc.rear.<gradient>")]
+    NoKcAxle { rest: String },
+    #[error("kc.{rest}: no such gradient; there are {known}")]
+    NoSuchGradient { rest: String, known: String },
+    #[error("`{0}` is not a ride., handling., kc. or simulation. figure")]
+    NoSuchGroup(String),
+    #[error(transparent)]
+    Report(#[from] ReportError),
+    #[error(transparent)]
+    Kc(#[from] KcError),
+    #[error(transparent)]
+    Simulation(#[from] ModelError),
+    #[error("the study has no [simulation] table to say which manoeuvre")]
+    NoManoeuvre,
+    #[error("not computed")]
+    NotComputed,
+    #[error("undefined for this design (infinite or absent)")]
+    Undefined,
+    #[error("infinite for this design")]
+    Infinite,
+    #[error("the run stopped at {time:.2} s: {reason}")]
+    Stopped { time: f64, reason: StopReason },
+    #[error("not a figure of this manoeuvre")]
+    NotOfManoeuvre,
+}
+
+/// The report behind an `Option<&Result<R, E>>` of [`Reports`], or why there is none.
+fn report<R, E: Clone + Into<FigureError>>(slot: Option<&Result<R, E>>) -> Result<&R, FigureError> {
+    match slot {
+        Some(Ok(report)) => Ok(report),
+        Some(Err(e)) => Err(e.clone().into()),
+        None => Err(FigureError::NotComputed),
+    }
 }
 
 impl Figure {
@@ -99,7 +142,7 @@ impl Figure {
     ///
     /// # Errors
     /// A path that names none, with what there is at the level where it went wrong.
-    pub fn parse(path: &str) -> Result<Figure, String> {
+    pub fn parse(path: &str) -> Result<Figure, FigureError> {
         let axle = |name: &str| match name {
             "front" => Some(AxlePosition::Front),
             "rear" => Some(AxlePosition::Rear),
@@ -117,53 +160,48 @@ impl Figure {
                 match axle_figure {
                     Some((a, key)) => AxleRideFigure::from_key(key)
                         .map(|f| Figure::RideAxle(a, f))
-                        .ok_or_else(|| {
-                            format!(
-                                "no `{key}` here; there are {}",
-                                listing(&mut AxleRideFigure::ALL.iter().map(|f| f.key()))
-                            )
+                        .ok_or_else(|| FigureError::NoSuchKey {
+                            key: key.to_owned(),
+                            known: listing(&mut AxleRideFigure::ALL.iter().map(|f| f.key())),
                         }),
-                    None => Err(format!(
-                        "no `{rest}` here; there are {}, front, rear",
-                        listing(&mut RideFigure::ALL.iter().map(|f| f.key()))
-                    )),
+                    None => Err(FigureError::NoSuchKey {
+                        key: rest.to_owned(),
+                        known: listing(
+                            &mut RideFigure::ALL
+                                .iter()
+                                .map(|f| f.key())
+                                .chain(["front", "rear"]),
+                        ),
+                    }),
                 }
             }
             "handling" => HandlingFigure::from_key(rest)
                 .map(Figure::Handling)
-                .ok_or_else(|| {
-                    format!(
-                        "no `{rest}` here; there are {}",
-                        listing(&mut HandlingFigure::ALL.iter().map(|f| f.key()))
-                    )
+                .ok_or_else(|| FigureError::NoSuchKey {
+                    key: rest.to_owned(),
+                    known: listing(&mut HandlingFigure::ALL.iter().map(|f| f.key())),
                 }),
             "kc" => {
                 let Some((a, key)) = rest.split_once('.').and_then(|(a, k)| Some((axle(a)?, k)))
                 else {
-                    return Err(format!(
-                        "kc.{rest}: write kc.front.<gradient> or kc.rear.<gradient>"
-                    ));
+                    return Err(FigureError::NoKcAxle {
+                        rest: rest.to_owned(),
+                    });
                 };
                 KcFigure::from_key(key)
                     .map(|f| Figure::Kc(a, f))
-                    .ok_or_else(|| {
-                        format!(
-                            "kc.{rest}: no such gradient; there are {}",
-                            listing(&mut KcFigure::ALL.iter().map(|f| f.key()))
-                        )
+                    .ok_or_else(|| FigureError::NoSuchGradient {
+                        rest: rest.to_owned(),
+                        known: listing(&mut KcFigure::ALL.iter().map(|f| f.key())),
                     })
             }
             "simulation" => SimulationFigure::from_key(rest)
                 .map(Figure::Simulation)
-                .ok_or_else(|| {
-                    format!(
-                        "no `{rest}` here; there are {}",
-                        listing(&mut SimulationFigure::ALL.iter().map(|f| f.key()))
-                    )
+                .ok_or_else(|| FigureError::NoSuchKey {
+                    key: rest.to_owned(),
+                    known: listing(&mut SimulationFigure::ALL.iter().map(|f| f.key())),
                 }),
-            _ => Err(format!(
-                "`{path}` is not a ride., handling., kc. or simulation. figure"
-            )),
+            _ => Err(FigureError::NoSuchGroup(path.to_owned())),
         }
     }
 
@@ -182,34 +220,38 @@ impl Figure {
     /// # Errors
     /// Why the report is missing, or that the figure is undefined for this design (infinite
     /// or absent).
-    pub fn value(self, reports: &Reports<'_>) -> Result<f64, String> {
-        let undefined = || "undefined for this design (infinite or absent)".to_owned();
+    pub fn value(self, reports: &Reports<'_>) -> Result<f64, FigureError> {
+        let undefined = || FigureError::Undefined;
         match self {
-            Figure::Ride(f) => f.value(reports.ride.as_ref()?).ok_or_else(undefined),
+            Figure::Ride(f) => f.value(report(reports.ride)?).ok_or_else(undefined),
             Figure::RideAxle(a, f) => {
-                let report = reports.ride.as_ref()?;
+                let report = report(reports.ride)?;
                 let axle = match a {
                     AxlePosition::Front => &report.front,
                     AxlePosition::Rear => &report.rear,
                 };
                 f.value(axle).ok_or_else(undefined)
             }
-            Figure::Handling(f) => f.value(reports.handling.as_ref()?).ok_or_else(undefined),
-            Figure::Kc(a, f) => {
-                let table = reports.kc[a as usize].as_ref()?;
-                table
-                    .iter()
-                    .find(|g| g.figure == f)
-                    .and_then(|g| g.compliant)
-                    .ok_or_else(|| "infinite for this design".to_owned())
-            }
+            Figure::Handling(f) => f.value(report(reports.handling)?).ok_or_else(undefined),
+            Figure::Kc(a, f) => report(reports.kc[a as usize])?
+                .iter()
+                .find(|g| g.figure == f)
+                .and_then(|g| g.compliant)
+                .ok_or(FigureError::Infinite),
             Figure::Simulation(f) => {
-                let report = reports.simulation.as_ref()?;
+                let report = match reports.simulation {
+                    Some(Ok(report)) => report,
+                    Some(Err(Some(e))) => return Err(e.clone().into()),
+                    Some(Err(None)) => return Err(FigureError::NoManoeuvre),
+                    None => return Err(FigureError::NotComputed),
+                };
                 if let Some((time, reason)) = &report.stopped {
-                    return Err(format!("the run stopped at {time:.2} s: {reason}"));
+                    return Err(FigureError::Stopped {
+                        time: *time,
+                        reason: reason.clone(),
+                    });
                 }
-                f.value(report)
-                    .ok_or_else(|| "not a figure of this manoeuvre".to_owned())
+                f.value(report).ok_or(FigureError::NotOfManoeuvre)
             }
         }
     }
@@ -253,11 +295,13 @@ mod tests {
 
     #[test]
     fn a_wrong_path_says_what_there_is() {
-        let e = Figure::parse("handling.at_0_5_hz.nothing").unwrap_err();
+        let e = Figure::parse("handling.at_0_5_hz.nothing")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("at_0_5_hz.yaw_rate_gain_per_s"), "{e}");
-        let e = Figure::parse("kc.front.nothing").unwrap_err();
+        let e = Figure::parse("kc.front.nothing").unwrap_err().to_string();
         assert!(e.contains("compliance_steer_deg_per_kn"), "{e}");
-        let e = Figure::parse("ride.front.nothing").unwrap_err();
+        let e = Figure::parse("ride.front.nothing").unwrap_err().to_string();
         assert!(e.contains("ride_frequency_hz"), "{e}");
     }
 }

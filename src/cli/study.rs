@@ -247,7 +247,7 @@ fn write_pick(
         .design_at(&sample.x)
         .map_err(|message| CliError::Study {
             path: path.to_owned(),
-            message,
+            message: message.to_string(),
         })?;
     let text = crate::io::write_design(&design);
     emit(Some(write), &[path], text.as_bytes())

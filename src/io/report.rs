@@ -391,7 +391,11 @@ fn section_ride(h: &mut String, input: &ReportInput<'_>) {
         .and_then(|b| super::report_values::ride_report(b.design, b.analysis).ok());
     match report {
         Err(why) => {
-            let _ = writeln!(h, "<p class=\"note\">Not computed: {}</p>", escape(&why));
+            let _ = writeln!(
+                h,
+                "<p class=\"note\">Not computed: {}</p>",
+                escape(&why.to_string())
+            );
         }
         Ok((report, checks, preset)) => {
             let _ = writeln!(
@@ -459,7 +463,11 @@ fn section_handling(h: &mut String, input: &ReportInput<'_>) {
         .and_then(|b| crate::analysis::handling_report(b.design, b.analysis).ok());
     match crate::analysis::handling_report(input.design, input.analysis) {
         Err(why) => {
-            let _ = writeln!(h, "<p class=\"note\">Not computed: {}</p>", escape(&why));
+            let _ = writeln!(
+                h,
+                "<p class=\"note\">Not computed: {}</p>",
+                escape(&why.to_string())
+            );
         }
         Ok(report) => {
             let figures = |r: &crate::handling::HandlingReport| {

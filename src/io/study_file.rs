@@ -840,7 +840,7 @@ impl Reader<'_> {
         };
         let metric_span = self.value(table, "metric").map_or(span, |v| v.1);
         Quantity::parse(&metric, motion, range, reduce)
-            .map_err(|e| self.at(metric_span, Some(&join(prefix, "metric")), &e))
+            .map_err(|e| self.at(metric_span, Some(&join(prefix, "metric")), &e.to_string()))
     }
 
     /// `[[x, y], ...]` with x increasing.

@@ -47,7 +47,11 @@ pub fn samples_csv(study: &Study, samples: &[Sample]) -> String {
     let mut out = format!("{},feasible,failure\n", header(study, "sample"));
     for (i, s) in samples.iter().enumerate() {
         let feasible = study.costs(s).is_feasible();
-        let failure = s.outcome.as_ref().err().map_or(String::new(), |e| field(e));
+        let failure = s
+            .outcome
+            .as_ref()
+            .err()
+            .map_or(String::new(), |e| field(&e.to_string()));
         let _ = writeln!(
             out,
             "{i},{},{feasible},{failure}",
@@ -199,7 +203,7 @@ pub fn experiment_json(study: &Study, experiment: &Experiment, table: &[Sensitiv
                            "feasible": study.costs(s).is_feasible(), "failure": null})
                 }
                 Err(e) => {
-                    json!({"variables": variables, "values": null, "feasible": false, "failure": e})
+                    json!({"variables": variables, "values": null, "feasible": false, "failure": e.to_string()})
                 }
             }
         })

@@ -284,7 +284,7 @@ fn write_summary(
 /// A report's JSON as `key, value` rows (nested keys dotted, arrays indexed), or its reason.
 fn write_figures(
     sheet: &mut Worksheet,
-    value: Result<Value, String>,
+    value: Result<Value, super::report_values::ReportValueError>,
     bold: &Format,
 ) -> Result<(), WorkbookError> {
     let value = match value {

@@ -17,7 +17,7 @@ pub mod rng;
 
 use crate::design_path::DesignPath;
 use crate::kinematics::Design;
-pub use quantity::{Measured, Quantity, Reduce};
+pub use quantity::{CurveError, Measured, Quantity, QuantityError, Reduce};
 
 /// A number of the design the study varies, between bounds in its path's unit.
 #[derive(Clone, Debug, PartialEq)]
@@ -140,7 +140,22 @@ pub struct Values {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sample {
     pub x: Vec<f64>,
-    pub outcome: Result<Values, String>,
+    pub outcome: Result<Values, SampleError>,
+}
+
+/// Why a study's point gave nothing: the design cannot take its variables, fails the design's
+/// checks, or does not give a quantity.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SampleError {
+    #[error(transparent)]
+    Path(#[from] crate::design_path::PathError),
+    /// The reason [`DesignCheck`] gives (the design file's own checks).
+    #[error("not a valid design: {0}")]
+    Invalid(String),
+    #[error(transparent)]
+    Quantity(#[from] QuantityError),
+    #[error(transparent)]
+    Run(#[from] crate::vehicle::ModelError),
 }
 
 impl Study {
@@ -148,14 +163,12 @@ impl Study {
     ///
     /// # Errors
     /// A value the design cannot take (not finite).
-    pub fn design_at(&self, x: &[f64]) -> Result<Design, String> {
+    pub fn design_at(&self, x: &[f64]) -> Result<Design, SampleError> {
         let mut design = self.design.clone();
         for (v, &value) in self.variables.iter().zip(x) {
-            v.target
-                .set(&mut design, value)
-                .map_err(|e| e.to_string())?;
+            v.target.set(&mut design, value)?;
         }
-        (self.check.0)(&design).map_err(|e| format!("not a valid design: {e}"))?;
+        (self.check.0)(&design).map_err(SampleError::Invalid)?;
         Ok(design)
     }
 
@@ -250,7 +263,7 @@ impl nsga2::Problem for StudyProblem<'_> {
 }
 
 /// A case of a case study (its variables, path units) and its run, or why it has none.
-pub type CaseRun = (Vec<f64>, Result<crate::vehicle::Run, String>);
+pub type CaseRun = (Vec<f64>, Result<crate::vehicle::Run, SampleError>);
 
 /// A design of experiments that has run: its plan (coded units) and every sample.
 #[derive(Clone, Debug)]
@@ -348,11 +361,9 @@ impl Study {
         Ok(cases
             .into_par_iter()
             .map(|x| {
-                let run = self.design_at(&x).and_then(|design| {
-                    spec.run(&design)
-                        .map(|(_, run)| run)
-                        .map_err(|e| e.to_string())
-                });
+                let run = self
+                    .design_at(&x)
+                    .and_then(|design| Ok(spec.run(&design).map(|(_, run)| run)?));
                 (x, run)
             })
             .collect())

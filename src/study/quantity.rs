@@ -1,9 +1,9 @@
 //! What a study measures on a design: a sweep column of either axle reduced to one number over
 //! a range, or a figure of the ride, handling or K&C reports (README "Studies").
 
-use crate::analysis::{Analysis, AnalysisSettings};
-use crate::compliance::KcGradient;
-use crate::figure::{Figure, Reports, Source};
+use crate::analysis::{Analysis, AnalysisSettings, ReportError};
+use crate::compliance::{KcError, KcGradient};
+use crate::figure::{Figure, FigureError, Reports, Source};
 use crate::handling::HandlingReport;
 use crate::kinematics::{AxlePosition, Design, Motion, Side, Sweep, SweepRange};
 use crate::metric::MetricId;
@@ -149,46 +149,40 @@ impl Quantity {
         motion: Option<Motion>,
         range: Option<(f64, f64)>,
         reduce: Option<Reduce>,
-    ) -> Result<Quantity, String> {
+    ) -> Result<Quantity, QuantityError> {
         if ["ride.", "handling.", "kc.", "simulation."]
             .iter()
             .any(|p| name.starts_with(p))
         {
-            return Figure::parse(name)
-                .map(Quantity::Figure)
-                .map_err(|e| format!("{name}: {e}"));
+            return Figure::parse(name).map(Quantity::Figure).map_err(|error| {
+                QuantityError::NoSuchFigure {
+                    name: name.to_owned(),
+                    error,
+                }
+            });
         }
         let (axle, column) = match name.split_once('.') {
             Some(("front", c)) => (AxlePosition::Front, c),
             Some(("rear", c)) => (AxlePosition::Rear, c),
-            _ => {
-                return Err(format!(
-                    "`{name}` is not a metric: write front.<column> or rear.<column> (a sweep CSV column), or a ride., handling., kc. or simulation. figure"
-                ));
-            }
+            _ => return Err(QuantityError::NotAMetric(name.to_owned())),
         };
         let (side, column) = match column.strip_prefix("right_") {
             Some(c) => (Side::Right, c),
             None => (Side::Left, column),
         };
-        let metric = MetricId::from_column(column).ok_or_else(|| {
-            let known: Vec<&str> = MetricId::ALL.iter().map(|m| m.column()).collect();
-            format!(
-                "`{column}` is not a sweep column; the columns are {}",
-                known.join(", ")
-            )
+        let metric = MetricId::from_column(column).ok_or_else(|| QuantityError::NoSuchColumn {
+            column: column.to_owned(),
         })?;
         let motion = motion.unwrap_or(Motion::Bump);
         if !crate::metric::exists_in(metric, motion) {
-            return Err(format!("a {} sweep has no `{column}`", motion.name()));
+            return Err(QuantityError::NotInMotion {
+                motion,
+                column: column.to_owned(),
+            });
         }
-        let range =
-            range.ok_or("a sweep metric needs a range (range_mm, or range_deg for roll)")?;
+        let range = range.ok_or(QuantityError::NoRange)?;
         if !(range.0.is_finite() && range.1.is_finite() && range.0 <= range.1) {
-            return Err(format!(
-                "the range must run from a lower to a higher number (got {} to {})",
-                range.0, range.1
-            ));
+            return Err(QuantityError::BadRange(range.0, range.1));
         }
         Ok(Quantity::Sweep {
             axle,
@@ -201,19 +195,66 @@ impl Quantity {
     }
 }
 
+/// A metric name that names no quantity, or why a design does not give a quantity's value.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum QuantityError {
+    #[error("{name}: {error}")]
+    NoSuchFigure { name: String, error: FigureError },
+    #[error(
+        "`{0}` is not a metric: write front.<column> or rear.<column> (a sweep CSV column), or a ride., handling., kc. or simulation. figure"
+    )]
+    NotAMetric(String),
+    #[error("`{column}` is not a sweep column; the columns are {}", MetricId::ALL.iter().map(|m| m.column()).collect::<Vec<_>>().join(", "))]
+    NoSuchColumn { column: String },
+    #[error("a {} sweep has no `{column}`", motion.name())]
+    NotInMotion { motion: Motion, column: String },
+    #[error("a sweep metric needs a range (range_mm, or range_deg for roll)")]
+    NoRange,
+    #[error("the range must run from a lower to a higher number (got {0} to {1})")]
+    BadRange(f64, f64),
+    /// The analysis has no such axle: its first problem, where it has one.
+    #[error("{}", problem.clone().unwrap_or_else(|| format!("the design has no {} axle", axle.name())))]
+    NoAxle {
+        axle: AxlePosition,
+        problem: Option<String>,
+    },
+    #[error("the {} axle has no {} sweep", axle.name(), motion.name())]
+    NoSweep { axle: AxlePosition, motion: Motion },
+    #[error("{name}: {reason}")]
+    Curve { name: String, reason: CurveError },
+    #[error("{name}: the value is outside the swept range")]
+    OutsideRange { name: String },
+    #[error("{figure}: {error}")]
+    Figure { figure: Figure, error: FigureError },
+}
+
+/// Why a sweep gives no curve over a quantity's range.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CurveError {
+    /// The mechanism locks inside the range (the sweep's own message).
+    #[error("{0}")]
+    Locks(String),
+    #[error("{reason} at {at}")]
+    Undefined { reason: &'static str, at: String },
+    #[error("no solved step in the range")]
+    NoStep,
+}
+
 /// A design being measured: the analysis and reports each computed once, when first needed.
 pub struct Measured<'a> {
     design: &'a Design,
     settings: AnalysisSettings,
     analysis: Option<Analysis>,
-    ride: Option<Result<RideReport, String>>,
-    handling: Option<Result<HandlingReport, String>>,
+    ride: Option<Result<RideReport, ReportError>>,
+    handling: Option<Result<HandlingReport, ReportError>>,
     /// Each axle's K&C summary (front, rear): one rig per axle and sample, however many
     /// `kc.*` figures the study reads.
-    kc: [Option<Result<Vec<KcGradient>, String>>; 2],
+    kc: [Option<Result<Vec<KcGradient>, KcError>>; 2],
     /// The manoeuvre `simulation.*` figures come from, and its run (one per sample).
     spec: Option<&'a crate::vehicle::SimulationSpec>,
-    simulation: Option<Result<crate::vehicle::SimulationReport, String>>,
+    /// `Err(None)`: the study says no manoeuvre.
+    simulation:
+        Option<Result<crate::vehicle::SimulationReport, Option<crate::vehicle::ModelError>>>,
 }
 
 /// The sweep steps (edge units) the study's analysis uses, as the app's defaults.
@@ -283,7 +324,7 @@ impl<'a> Measured<'a> {
     /// # Errors
     /// The mechanism locks inside the range, the metric is undefined there (an instant centre
     /// at infinity), or the report cannot be computed for this design.
-    pub fn value(&mut self, quantity: &Quantity) -> Result<f64, String> {
+    pub fn value(&mut self, quantity: &Quantity) -> Result<f64, QuantityError> {
         match quantity {
             Quantity::Sweep {
                 axle,
@@ -295,29 +336,29 @@ impl<'a> Measured<'a> {
             } => {
                 let name = quantity.name();
                 let analysis = self.analysis();
-                let solved = analysis.axle(*axle).ok_or_else(|| {
-                    analysis
-                        .problems()
-                        .first()
-                        .cloned()
-                        .unwrap_or_else(|| format!("the design has no {} axle", axle.name()))
+                let solved = analysis.axle(*axle).ok_or_else(|| QuantityError::NoAxle {
+                    axle: *axle,
+                    problem: analysis.problems().first().cloned(),
                 })?;
-                let sweep = solved.sweep(*motion).ok_or_else(|| {
-                    format!("the {} axle has no {} sweep", axle.name(), motion.name())
+                let sweep = solved.sweep(*motion).ok_or(QuantityError::NoSweep {
+                    axle: *axle,
+                    motion: *motion,
                 })?;
                 let curve = curve(sweep, *metric, *side, solved.model.static_track(), *range)
-                    .map_err(|e| format!("{name}: {e}"))?;
+                    .map_err(|reason| QuantityError::Curve {
+                        name: name.clone(),
+                        reason,
+                    })?;
                 reduce
                     .apply(&curve)
-                    .ok_or_else(|| format!("{name}: the value is outside the swept range"))
+                    .ok_or(QuantityError::OutsideRange { name })
             }
             Quantity::Figure(figure) => self.figure_value(*figure),
         }
     }
 
     /// A `ride.`, `handling.` or `kc.` figure, its report computed on first use.
-    fn figure_value(&mut self, figure: Figure) -> Result<f64, String> {
-        let not_asked: Result<Vec<KcGradient>, String> = Err("not computed".into());
+    fn figure_value(&mut self, figure: Figure) -> Result<f64, QuantityError> {
         match figure.source() {
             Source::Ride if self.ride.is_none() => {
                 self.ride = Some(crate::analysis::ride_report(self.design, self.analysis()));
@@ -329,34 +370,25 @@ impl<'a> Measured<'a> {
                 ));
             }
             Source::Kc(axle) if self.kc[axle as usize].is_none() => {
-                self.kc[axle as usize] = Some(
-                    crate::compliance::gradients(self.design, axle).map_err(|e| e.to_string()),
-                );
+                self.kc[axle as usize] = Some(crate::compliance::gradients(self.design, axle));
             }
             Source::Simulation if self.simulation.is_none() => {
                 self.simulation = Some(match self.spec {
-                    Some(spec) => spec.report(self.design).map_err(|e| e.to_string()),
-                    None => {
-                        Err("the study has no [simulation] table to say which manoeuvre".into())
-                    }
+                    Some(spec) => spec.report(self.design).map_err(Some),
+                    None => Err(None),
                 });
             }
             _ => {}
         }
-        let missing: Result<RideReport, String> = Err("not computed".into());
-        let missing_run: Result<crate::vehicle::SimulationReport, String> =
-            Err("not computed".into());
-        let missing_handling: Result<HandlingReport, String> = Err("not computed".into());
         let reports = Reports {
-            ride: self.ride.as_ref().unwrap_or(&missing),
-            handling: self.handling.as_ref().unwrap_or(&missing_handling),
-            kc: [
-                self.kc[0].as_ref().unwrap_or(&not_asked),
-                self.kc[1].as_ref().unwrap_or(&not_asked),
-            ],
-            simulation: self.simulation.as_ref().unwrap_or(&missing_run),
+            ride: self.ride.as_ref(),
+            handling: self.handling.as_ref(),
+            kc: [self.kc[0].as_ref(), self.kc[1].as_ref()],
+            simulation: self.simulation.as_ref(),
         };
-        figure.value(&reports).map_err(|e| format!("{figure}: {e}"))
+        figure
+            .value(&reports)
+            .map_err(|error| QuantityError::Figure { figure, error })
     }
 }
 
@@ -367,7 +399,7 @@ fn curve(
     side: Side,
     track: f64,
     range: (f64, f64),
-) -> Result<Vec<(f64, f64)>, String> {
+) -> Result<Vec<(f64, f64)>, CurveError> {
     let unit = sweep.motion.input_unit();
     let tolerance = 1e-9 * (range.1 - range.0).abs().max(1.0);
     // The sweep was run over at least this range: a failure inside it is a lock.
@@ -375,7 +407,7 @@ fn curve(
         let at = unit.from_si(f.last_valid);
         at > range.0 + tolerance && at < range.1 - tolerance
     }) {
-        return Err(f.to_string());
+        return Err(CurveError::Locks(f.to_string()));
     }
     let mut out = Vec::new();
     for step in &sweep.steps {
@@ -383,17 +415,16 @@ fn curve(
         if x < range.0 - tolerance || x > range.1 + tolerance {
             continue;
         }
-        let y = metric.value(step, side, track).map_err(|u| {
-            format!(
-                "{} at {}",
-                u.reason(),
-                sweep.motion.describe_input(step.input)
-            )
-        })?;
+        let y = metric
+            .value(step, side, track)
+            .map_err(|u| CurveError::Undefined {
+                reason: u.reason(),
+                at: sweep.motion.describe_input(step.input),
+            })?;
         out.push((x, y));
     }
     if out.is_empty() {
-        return Err("no solved step in the range".into());
+        return Err(CurveError::NoStep);
     }
     Ok(out)
 }
