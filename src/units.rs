@@ -137,6 +137,24 @@ pub(crate) fn pa_to_gpa(pa: f64) -> f64 {
     pa / PA_PER_GPA
 }
 
+/// Metres per inch (exact, by definition).
+const M_PER_INCH: f64 = 0.0254;
+
+/// A length in inches (a tyre's rim, a flotation size) to metres.
+pub(crate) fn inch_to_m(inch: f64) -> f64 {
+    inch * M_PER_INCH
+}
+
+/// A length in metres to inches.
+pub(crate) fn m_to_inch(m: f64) -> f64 {
+    m / M_PER_INCH
+}
+
+/// Per cent to a fraction (1 = all).
+pub(crate) fn pct_to_fraction(pct: f64) -> f64 {
+    pct / 100.0
+}
+
 /// A fraction (1 = all) to per cent.
 pub(crate) fn fraction_to_pct(fraction: f64) -> f64 {
     100.0 * fraction

@@ -295,7 +295,7 @@ fn run_doe(
         draft.seed,
     ) {
         Ok(c) => c,
-        Err(e) => return e,
+        Err(e) => return e.to_string(),
     };
     let bounds = study.bounds();
     let mut samples = Vec::with_capacity(coded.len());

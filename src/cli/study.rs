@@ -64,14 +64,16 @@ fn doe(study: &Study, path: &Path, a: DoeArgs) -> Result<Outcome, CliError> {
     }
     let experiment = study
         .experiment(method, a.samples as usize, a.seed)
-        .map_err(CliError::Usage)?;
+        .map_err(|e| CliError::Usage(e.to_string()))?;
     let table = study.sensitivity(&experiment);
     if let Some(out) = &a.out {
         let csv = study_report::samples_csv(study, &experiment.samples);
         emit(Some(out), &[path], csv.as_bytes())?;
     }
     if let Some(runs) = &a.runs {
-        let cases = study.case_runs().map_err(CliError::Usage)?;
+        let cases = study
+            .case_runs()
+            .map_err(|e| CliError::Usage(e.to_string()))?;
         let names: Vec<String> = study
             .variables
             .iter()

@@ -202,9 +202,7 @@ pub fn parse_adams(text: &str, topology: Topology) -> Result<AdamsTable, AdamsEr
                         ),
                     ));
                 }
-                Some(Err(word)) => {
-                    return Err(error(line, None, format!("unknown convention `{word}`")));
-                }
+                Some(Err(unknown)) => return Err(error(line, None, unknown.to_string())),
             }
             continue;
         }

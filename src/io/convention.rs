@@ -89,10 +89,10 @@ impl Convention {
 
     /// The convention a stamp line (as [`Convention::stamp`] writes it, after any comment
     /// marker) names; `None` if the line is no stamp, `Some(Err(word))` for an unknown name.
-    pub fn read_stamp(line: &str) -> Option<Result<Convention, String>> {
+    pub fn read_stamp(line: &str) -> Option<Result<Convention, ConventionError>> {
         let rest = line.trim().strip_prefix("convention:")?;
         let word = rest.split_whitespace().next().unwrap_or("");
-        Some(Convention::from_name(word).ok_or_else(|| word.to_owned()))
+        Some(Convention::from_name(word).ok_or_else(|| ConventionError::Unknown(word.to_owned())))
     }
 }
 
@@ -107,19 +107,38 @@ impl std::fmt::Display for Convention {
 /// # Errors
 /// The message when they differ, or when a file states none but another than ISO was asked
 /// for (an unstamped table is ISO 8855, the program's own).
-pub fn agree(stated: Option<Convention>, asked: Option<Convention>) -> Result<Convention, String> {
+pub fn agree(
+    stated: Option<Convention>,
+    asked: Option<Convention>,
+) -> Result<Convention, ConventionError> {
     match (stated, asked) {
-        (Some(s), Some(a)) if s != a => Err(format!(
-            "the file says it is in the {s} convention ({}), but {a} was asked for: convert it or ask for {s}",
-            s.axes()
-        )),
+        (Some(stated), Some(asked)) if stated != asked => {
+            Err(ConventionError::Differs { stated, asked })
+        }
         (Some(s), _) => Ok(s),
         (None, Some(Convention::Iso) | None) => Ok(Convention::Iso),
-        (None, Some(a)) => Err(format!(
-            "the file does not say its convention, so it is read as iso (the program's own), but {a} was asked for: add the line `# {}` to say so",
-            a.stamp()
-        )),
+        (None, Some(asked)) => Err(ConventionError::Unstated { asked }),
     }
+}
+
+/// A convention a file names that is none, or one that is not what was asked for.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ConventionError {
+    #[error("unknown convention `{0}`; expected iso, lotus, adams or sae")]
+    Unknown(String),
+    #[error(
+        "the file says it is in the {stated} convention ({}), but {asked} was asked for: convert it or ask for {stated}",
+        stated.axes()
+    )]
+    Differs {
+        stated: Convention,
+        asked: Convention,
+    },
+    #[error(
+        "the file does not say its convention, so it is read as iso (the program's own), but {asked} was asked for: add the line `# {}` to say so",
+        asked.stamp()
+    )]
+    Unstated { asked: Convention },
 }
 
 #[cfg(test)]
@@ -152,11 +171,12 @@ mod tests {
         assert!(
             agree(None, Some(Adams))
                 .unwrap_err()
+                .to_string()
                 .contains("# convention: adams")
         );
         assert_eq!(
             Convention::read_stamp("convention: vvase"),
-            Some(Err("vvase".into()))
+            Some(Err(ConventionError::Unknown("vvase".into())))
         );
         assert_eq!(Convention::read_stamp("name,x_mm"), None);
     }

@@ -191,22 +191,19 @@ pub fn parse_hardpoint_table_in(
         };
         match Convention::read_stamp(comment) {
             Some(Ok(c)) => stated = Some((i + 1, c)),
-            Some(Err(word)) => {
+            Some(Err(unknown)) => {
                 return Err(TableError::Convention {
                     line: i + 1,
-                    message: format!(
-                        "unknown convention `{word}`; expected iso, lotus, adams or sae"
-                    ),
+                    message: unknown.to_string(),
                 });
             }
             None => {}
         }
     }
-    let convention =
-        agree(stated.map(|s| s.1), asked).map_err(|message| TableError::Convention {
-            line: stated.map_or(1, |s| s.0),
-            message,
-        })?;
+    let convention = agree(stated.map(|s| s.1), asked).map_err(|error| TableError::Convention {
+        line: stated.map_or(1, |s| s.0),
+        message: error.to_string(),
+    })?;
     let mut table = parse_iso_rows(text, topology)?;
     if convention != Convention::Iso {
         for points in [&mut table.left, &mut table.right] {

@@ -211,7 +211,7 @@ pub fn experiment_json(study: &Study, experiment: &Experiment, table: &[Sensitiv
     let sensitivity: Vec<Value> = table
         .iter()
         .map(|s| match &s.fit {
-            Err(e) => json!({"quantity": s.column, "fit": null, "failure": e}),
+            Err(e) => json!({"quantity": s.column, "fit": null, "failure": e.to_string()}),
             Ok(fit) => {
                 let effects: Vec<Value> = s
                     .ranking

@@ -9,22 +9,26 @@
 //! The unloaded radius: metric `rim/2 + width · aspect`, flotation `diameter/2`.
 
 use crate::kinematics::TyreSize;
-use crate::units::{m_to_mm, mm_to_m};
+use crate::units::{inch_to_m, m_to_inch, m_to_mm, mm_to_m, pct_to_fraction};
 
-const INCH: f64 = 0.0254;
+/// A text that is no tyre size, for the caller to place at its key and line.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum TyreSizeError {
+    #[error(
+        "`{0}` is not a tyre size: expected ISO metric `205/55 R16` or flotation `20.5x7.0-13`"
+    )]
+    NotASize(String),
+    #[error("`{0}`: the tyre's diameter is no larger than its rim's")]
+    SmallerThanRim(String),
+}
 
 /// The size `text` names.
 ///
 /// # Errors
-/// A message saying which form was expected, for the caller to place at its key and line.
-pub fn parse_tyre_size(text: &str) -> Result<TyreSize, String> {
-    let expected = || {
-        format!(
-            "`{text}` is not a tyre size: expected ISO metric `205/55 R16` or flotation \
-             `20.5x7.0-13`"
-        )
-    };
-    let number = |s: &str| -> Result<f64, String> {
+/// [`TyreSizeError`] saying which form was expected.
+pub fn parse_tyre_size(text: &str) -> Result<TyreSize, TyreSizeError> {
+    let expected = || TyreSizeError::NotASize(text.to_owned());
+    let number = |s: &str| -> Result<f64, TyreSizeError> {
         s.trim()
             .parse::<f64>()
             .ok()
@@ -44,8 +48,8 @@ pub fn parse_tyre_size(text: &str) -> Result<TyreSize, String> {
             .unwrap_or(rest.len());
         TyreSize::Metric {
             width: mm_to_m(number(width)?),
-            aspect: number(aspect)? / 100.0,
-            rim: number(&rest[..rim_end])? * INCH,
+            aspect: pct_to_fraction(number(aspect)?),
+            rim: inch_to_m(number(&rest[..rim_end])?),
         }
     } else {
         let compact = compact.replace('×', "X");
@@ -55,15 +59,13 @@ pub fn parse_tyre_size(text: &str) -> Result<TyreSize, String> {
             .or_else(|| rest.split_once('R'))
             .ok_or_else(expected)?;
         TyreSize::Flotation {
-            diameter: number(diameter)? * INCH,
-            width: number(width)? * INCH,
-            rim: number(rim)? * INCH,
+            diameter: inch_to_m(number(diameter)?),
+            width: inch_to_m(number(width)?),
+            rim: inch_to_m(number(rim)?),
         }
     };
     if size.unloaded_radius() * 2.0 <= size.rim() {
-        return Err(format!(
-            "`{text}`: the tyre's diameter is no larger than its rim's"
-        ));
+        return Err(TyreSizeError::SmallerThanRim(text.to_owned()));
     }
     Ok(size)
 }
@@ -75,8 +77,8 @@ pub fn format_tyre_size(size: &TyreSize) -> String {
         TyreSize::Metric { width, aspect, rim } => format!(
             "{}/{} R{}",
             format_decimal(m_to_mm(width)),
-            format_decimal(aspect * 100.0),
-            format_decimal(rim / INCH)
+            format_decimal(crate::units::fraction_to_pct(aspect)),
+            format_decimal(m_to_inch(rim))
         ),
         TyreSize::Flotation {
             diameter,
@@ -84,9 +86,9 @@ pub fn format_tyre_size(size: &TyreSize) -> String {
             rim,
         } => format!(
             "{}x{}-{}",
-            format_decimal(diameter / INCH),
-            format_decimal(width / INCH),
-            format_decimal(rim / INCH)
+            format_decimal(m_to_inch(diameter)),
+            format_decimal(m_to_inch(width)),
+            format_decimal(m_to_inch(rim))
         ),
     }
 }
@@ -130,7 +132,7 @@ mod tests {
             "-205/55 R16",
             "205/0 R16",
         ] {
-            let err = parse_tyre_size(bad).unwrap_err();
+            let err = parse_tyre_size(bad).unwrap_err().to_string();
             assert!(err.contains("tyre") || err.contains("rim"), "{bad}: {err}");
         }
     }

@@ -62,21 +62,18 @@ pub fn plan(
     variables: usize,
     samples: usize,
     seed: u64,
-) -> Result<Vec<Vec<f64>>, String> {
+) -> Result<Vec<Vec<f64>>, DoeError> {
     let too_many = |n: f64| {
-        (n > MAX_POINTS as f64).then(|| {
-            format!(
-                "a {} plan of {variables} variables has {n} points; at most {MAX_POINTS} are allowed",
-                method.name()
-            )
+        (n > MAX_POINTS as f64).then_some(DoeError::TooManyPoints {
+            method,
+            variables,
+            points: n,
         })
     };
     match method {
         Method::LatinHypercube => {
             if samples == 0 || samples > MAX_POINTS {
-                return Err(format!(
-                    "--samples must be 1 to {MAX_POINTS} (got {samples})"
-                ));
+                return Err(DoeError::Samples(samples));
             }
             let mut rng = Rng::new(seed);
             let strata: Vec<Vec<usize>> =
@@ -118,9 +115,7 @@ pub fn plan(
             }
             Ok(points)
         }
-        Method::Cases => {
-            Err("a case study's points are its variables' values: run it through the study".into())
-        }
+        Method::Cases => Err(DoeError::CasesHaveNoPlan),
         Method::CentralComposite => {
             if let Some(e) = too_many(2f64.powi(variables as i32) + 2.0 * variables as f64 + 1.0) {
                 return Err(e);
@@ -256,7 +251,7 @@ fn row(u: &[f64], terms: Terms) -> Vec<f64> {
 ///
 /// # Errors
 /// Fewer points than the linear model's coefficients, or points that do not span them.
-pub fn fit(points: &[Vec<f64>], y: &[f64]) -> Result<Surface, String> {
+pub fn fit(points: &[Vec<f64>], y: &[f64]) -> Result<Surface, DoeError> {
     let k = points.first().map_or(0, Vec::len);
     for terms in [Terms::Full, Terms::Quadratic, Terms::Linear] {
         // One variable has no interactions: its full model is the quadratic one.
@@ -275,7 +270,9 @@ pub fn fit(points: &[Vec<f64>], y: &[f64]) -> Result<Surface, String> {
             continue;
         }
         let yv = DVector::from_column_slice(y);
-        let b = svd.solve(&yv, 1e-12 * largest)?;
+        let b = svd
+            .solve(&yv, 1e-12 * largest)
+            .map_err(|e| DoeError::Solve(e.to_owned()))?;
         let residual = &x * &b - &yv;
         let mean = yv.mean();
         let ss_tot: f64 = yv.iter().map(|v| (v - mean).powi(2)).sum();
@@ -310,11 +307,30 @@ pub fn fit(points: &[Vec<f64>], y: &[f64]) -> Result<Surface, String> {
             points: points.len(),
         });
     }
-    Err(format!(
-        "{} solved points cannot fit even a linear surface in {k} variables (at least {} needed, spread over every variable)",
-        points.len(),
-        k + 1
-    ))
+    Err(DoeError::TooFewPoints {
+        points: points.len(),
+        variables: k,
+    })
+}
+
+/// A plan that cannot be made, or a surface that cannot be fitted.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum DoeError {
+    #[error("a {} plan of {variables} variables has {points} points; at most {MAX_POINTS} are allowed", method.name())]
+    TooManyPoints {
+        method: Method,
+        variables: usize,
+        points: f64,
+    },
+    #[error("a case study's points are its variables' values: run it through the study")]
+    CasesHaveNoPlan,
+    #[error("--samples must be 1 to {MAX_POINTS} (got {0})")]
+    Samples(usize),
+    #[error("{points} solved points cannot fit even a linear surface in {variables} variables (at least {} needed, spread over every variable)", variables + 1)]
+    TooFewPoints { points: usize, variables: usize },
+    /// The least-squares solve failed (nalgebra's reason).
+    #[error("the least-squares fit failed: {0}")]
+    Solve(String),
 }
 
 /// Effects normalised to shares of their sum, and the variables ranked by effect (largest

@@ -143,6 +143,19 @@ pub struct Sample {
     pub outcome: Result<Values, SampleError>,
 }
 
+/// Why a study cannot run as asked.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum StudyError {
+    #[error(transparent)]
+    Plan(#[from] doe::DoeError),
+    #[error("{0}: the design has no value there")]
+    NoValue(String),
+    #[error("a case study needs a variable with values = [...]")]
+    NoCases,
+    #[error("the study has no [simulation] to run")]
+    NoSimulation,
+}
+
 /// Why a study's point gave nothing: the design cannot take its variables, fails the design's
 /// checks, or does not give a quantity.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -278,7 +291,7 @@ pub struct Experiment {
 #[derive(Clone, Debug)]
 pub struct Sensitivity {
     pub column: String,
-    pub fit: Result<doe::Surface, String>,
+    pub fit: Result<doe::Surface, doe::DoeError>,
     pub effects: Vec<f64>,
     pub shares: Vec<f64>,
     /// Variable indices, largest effect first.
@@ -295,7 +308,7 @@ impl Study {
         method: doe::Method,
         samples: usize,
         seed: u64,
-    ) -> Result<Experiment, String> {
+    ) -> Result<Experiment, StudyError> {
         use rayon::prelude::*;
         let bounds = self.bounds();
         let coded = match method {
@@ -322,14 +335,14 @@ impl Study {
     ///
     /// # Errors
     /// No variable lists values, or a variable's design value cannot be read.
-    pub fn cases(&self) -> Result<Vec<Vec<f64>>, String> {
+    pub fn cases(&self) -> Result<Vec<Vec<f64>>, StudyError> {
         let designed: Vec<f64> = self
             .variables
             .iter()
             .map(|v| {
                 v.target
                     .get(&self.design)
-                    .ok_or_else(|| format!("{}: the design has no value there", v.target.as_str()))
+                    .ok_or_else(|| StudyError::NoValue(v.target.as_str().to_owned()))
             })
             .collect::<Result<_, _>>()?;
         let mut points = Vec::new();
@@ -341,7 +354,7 @@ impl Study {
             }
         }
         if points.is_empty() {
-            return Err("a case study needs a variable with values = [...]".into());
+            return Err(StudyError::NoCases);
         }
         Ok(points)
     }
@@ -351,12 +364,9 @@ impl Study {
     ///
     /// # Errors
     /// The study has no `[simulation]`, or no variable lists values.
-    pub fn case_runs(&self) -> Result<Vec<CaseRun>, String> {
+    pub fn case_runs(&self) -> Result<Vec<CaseRun>, StudyError> {
         use rayon::prelude::*;
-        let spec = self
-            .simulation
-            .as_ref()
-            .ok_or("the study has no [simulation] to run")?;
+        let spec = self.simulation.as_ref().ok_or(StudyError::NoSimulation)?;
         let cases = self.cases()?;
         Ok(cases
             .into_par_iter()

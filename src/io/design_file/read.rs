@@ -744,7 +744,7 @@ impl Reader<'_> {
             (Some(text), [None, None, None]) => {
                 crate::io::tyre_size::parse_tyre_size(text.get_ref())
                     .map(Some)
-                    .map_err(|message| self.error(text.span(), &key("tyre"), message))
+                    .map_err(|e| self.error(text.span(), &key("tyre"), e.to_string()))
             }
             (None, [Some(width), Some(aspect), Some(rim)]) => {
                 let size = TyreSize::Metric {
