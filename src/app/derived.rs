@@ -4,7 +4,7 @@
 //! report (while their windows are open, or when asked for).
 
 use crate::analysis::{Analysis, AnalysisSettings, FiguresError};
-use crate::compliance::modes::{SubframeReport, subframe_report};
+use crate::compliance::modes::{SubframeError, SubframeReport, subframe_report};
 use crate::compliance::{KcAxle, KcError, KcTest, gradients_between};
 use crate::gradients::{GradientError, PointGradients, point_gradients};
 use crate::handling::HandlingReport;
@@ -38,7 +38,7 @@ pub struct Derived {
     /// Each axle's flexible subframe (front, rear): its frame, modes and condensed matrix, and
     /// what they were computed from; recomputed only when that changes (a drag of a point the
     /// subframe does not carry leaves it be).
-    subframes: [Option<(SubframeKey, Result<SubframeReport, String>)>; 2],
+    subframes: [Option<(SubframeKey, Result<SubframeReport, SubframeError>)>; 2],
     /// How many subframe reports have been computed.
     subframe_builds: u64,
     /// The selected point's gradients, and what they were computed for.
@@ -183,8 +183,7 @@ impl Derived {
             }
             let report = design
                 .axle(position)
-                .map(|axle| subframe_report(axle).map_err(|e| e.to_string()))
-                .unwrap_or_else(|| Err("no such axle".into()));
+                .map_or(Err(SubframeError::NoAxle), subframe_report);
             *slot = Some((key, report));
             self.subframe_builds += 1;
         }
@@ -199,7 +198,7 @@ impl Derived {
     pub(crate) fn subframe_cached(
         &self,
         position: AxlePosition,
-    ) -> Option<&Result<SubframeReport, String>> {
+    ) -> Option<&Result<SubframeReport, SubframeError>> {
         self.subframes[position as usize].as_ref().map(|(_, r)| r)
     }
 

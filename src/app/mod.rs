@@ -399,7 +399,12 @@ impl HardpointApp {
         &self,
         position: crate::kinematics::AxlePosition,
     ) -> (
-        Option<&Result<crate::compliance::modes::SubframeReport, String>>,
+        Option<
+            &Result<
+                crate::compliance::modes::SubframeReport,
+                crate::compliance::modes::SubframeError,
+            >,
+        >,
         u64,
     ) {
         (

@@ -143,6 +143,7 @@ pub fn study_of(
 /// Whether the study's design with `v` at `bound` (the others as designed) passes the design's
 /// own checks.
 fn study_bound_ok(study: &Study, v: &Variable, bound: f64) -> Result<(), String> {
+    // The window's message: which variable, at which bound.
     study
         .check
         .at(&study.design, &v.target, bound)

@@ -410,6 +410,8 @@ pub const REPORTED_MODES: usize = 8;
 /// Why an axle's subframe cannot be reported.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SubframeError {
+    #[error("the design has no such axle")]
+    NoAxle,
     #[error("the axle has no subframe")]
     NoSubframe,
     #[error("the subframe is rigid (no [[members]] and no stiffness_file)")]

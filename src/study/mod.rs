@@ -101,7 +101,26 @@ pub struct Study {
 /// A design's value checks: the key and why, where it fails. Two studies compare equal
 /// whatever their checks (a function's address says nothing of what it checks).
 #[derive(Clone, Copy)]
-pub struct DesignCheck(pub fn(&Design) -> Result<(), String>);
+pub struct DesignCheck(pub fn(&Design) -> Result<(), InvalidDesign>);
+
+/// What a design's checks found wrong: the key (`front.spring.rate_n_per_mm`), why, and what
+/// was expected.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{}{message}{}", key.as_ref().map_or(String::new(), |k| format!("{k}: ")), expected.as_ref().map_or(String::new(), |e| format!(" (expected {e})")))]
+pub struct InvalidDesign {
+    pub key: Option<String>,
+    pub message: String,
+    pub expected: Option<String>,
+}
+
+/// Why a design does not take a variable's value.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CheckError {
+    #[error(transparent)]
+    Path(#[from] crate::design_path::PathError),
+    #[error(transparent)]
+    Invalid(#[from] InvalidDesign),
+}
 
 impl PartialEq for DesignCheck {
     fn eq(&self, _: &DesignCheck) -> bool {
@@ -115,10 +134,10 @@ impl DesignCheck {
     ///
     /// # Errors
     /// The path cannot take the value, or the checks' reason.
-    pub fn at(self, design: &Design, target: &DesignPath, value: f64) -> Result<(), String> {
+    pub fn at(self, design: &Design, target: &DesignPath, value: f64) -> Result<(), CheckError> {
         let mut at = design.clone();
-        target.set(&mut at, value).map_err(|e| e.to_string())?;
-        (self.0)(&at)
+        target.set(&mut at, value)?;
+        Ok((self.0)(&at)?)
     }
 }
 
@@ -164,7 +183,7 @@ pub enum SampleError {
     Path(#[from] crate::design_path::PathError),
     /// The reason [`DesignCheck`] gives (the design file's own checks).
     #[error("not a valid design: {0}")]
-    Invalid(String),
+    Invalid(InvalidDesign),
     #[error(transparent)]
     Quantity(#[from] QuantityError),
     #[error(transparent)]

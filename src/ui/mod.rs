@@ -61,7 +61,12 @@ pub struct Shown<'a> {
     /// exaggerated alike).
     pub kc_subframe: Option<&'a [glam::DVec3]>,
     /// Each axle's flexible subframe (front, rear): frame, modes, condensed matrix.
-    pub subframes: [Option<&'a Result<crate::compliance::modes::SubframeReport, String>>; 2],
+    pub subframes: [Option<
+        &'a Result<
+            crate::compliance::modes::SubframeReport,
+            crate::compliance::modes::SubframeError,
+        >,
+    >; 2],
     /// The last file operation's outcome.
     pub status: &'a str,
     pub can_undo: bool,

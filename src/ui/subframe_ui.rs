@@ -30,7 +30,7 @@ pub fn subframe_ui(
             let report = match shown.subframes[position as usize] {
                 Some(Ok(report)) => report,
                 Some(Err(e)) => {
-                    ui.colored_label(egui::Color32::from_rgb(190, 30, 30), e);
+                    ui.colored_label(egui::Color32::from_rgb(190, 30, 30), e.to_string());
                     return;
                 }
                 None => {

@@ -19,6 +19,8 @@ mod write;
 pub use read::parse_design;
 pub use write::{design_document, write_design};
 
+use crate::study::InvalidDesign;
+
 /// Shear modulus of spring steel (GPa), when a bar does not give its own.
 pub(crate) const STEEL_SHEAR_MODULUS_GPA: f64 = 79.3;
 
@@ -74,19 +76,12 @@ impl std::error::Error for DesignError {}
 ///
 /// # Errors
 /// What the design file reader says of it.
-pub fn check_design(design: &crate::kinematics::Design) -> Result<(), String> {
+pub fn check_design(design: &crate::kinematics::Design) -> Result<(), InvalidDesign> {
     parse_design(&write_design(design))
         .map(|_| ())
-        .map_err(|e| {
-            let mut out = String::new();
-            if let Some(key) = &e.key {
-                out.push_str(key);
-                out.push_str(": ");
-            }
-            out.push_str(&e.message);
-            if let Some(expected) = &e.expected {
-                out.push_str(&format!(" (expected {expected})"));
-            }
-            out
+        .map_err(|e| InvalidDesign {
+            key: e.key.clone(),
+            message: e.message.clone(),
+            expected: e.expected.clone(),
         })
 }
