@@ -556,65 +556,35 @@ impl HardpointApp {
 
     /// Runs one command; commands that would discard unsaved changes ask first.
     pub fn run(&mut self, command: Command, ctx: &egui::Context) {
-        if Self::discards_changes(&command) {
-            if self.is_modified() && !self.discard_confirmed {
-                self.pending_discard = Some(command);
-                return;
-            }
-            // Confirmed (or nothing to lose): this command uses up the confirmation; an
-            // Open dialog passes it on to the Open it runs.
-            if !matches!(command, Command::OpenDialog) {
-                self.discard_confirmed = false;
-            }
-        }
+        let Some(command) = self.unless_it_asks_first(command) else {
+            return;
+        };
         match command {
-            Command::MovePoint { point, to } => {
-                // A drag sends one move per pointer event: the whole design is copied only for
-                // the undo step its first move opens; a change is told from the axle's points.
-                let points = |d: &Design| {
-                    d.axle(point.axle)
-                        .map(|a| (a.hardpoints.clone(), a.right_overrides.clone()))
-                };
-                let moved_from = points(&self.design);
-                let before = (!self.edit_open).then(|| self.design.clone());
-                move_point(&mut self.design, point, to, self.view.ui.symmetric);
-                if points(&self.design) != moved_from
-                    && let Some(before) = before
-                {
-                    self.note_edit(before);
-                }
-            }
+            Command::MovePoint { point, to } => self.move_point(point, to),
             Command::SetBushing { axle, point, spec } => {
-                let before = self.design.clone();
-                if let Some(a) = self.design.axle_mut(axle)
-                    && let Some(slot) = a.compliance.bushings.iter_mut().find(|(p, _)| *p == point)
-                {
-                    slot.1 = *spec;
-                }
-                if self.design != before {
-                    self.note_edit(before);
-                }
+                self.edit_with(|design| {
+                    if let Some(a) = design.axle_mut(axle)
+                        && let Some(slot) =
+                            a.compliance.bushings.iter_mut().find(|(p, _)| *p == point)
+                    {
+                        slot.1 = *spec;
+                    }
+                });
             }
             Command::MemberSection { axle, member, spec } => {
-                let before = self.design.clone();
-                if let Some(SubframeElastic::Frame(frame)) = self
-                    .design
-                    .axle_mut(axle)
-                    .and_then(|a| a.compliance.subframe.as_mut())
-                    .and_then(|s| s.elastic.as_mut())
-                    && let Some(slot) = frame.members.get_mut(member)
-                {
-                    *slot = *spec;
-                }
-                if self.design != before {
-                    self.note_edit(before);
-                }
+                self.edit_with(|design| {
+                    if let Some(SubframeElastic::Frame(frame)) = design
+                        .axle_mut(axle)
+                        .and_then(|a| a.compliance.subframe.as_mut())
+                        .and_then(|s| s.elastic.as_mut())
+                        && let Some(slot) = frame.members.get_mut(member)
+                    {
+                        *slot = *spec;
+                    }
+                });
             }
             Command::ApplyRideSetup(elastics) => {
-                let before = self.design.clone();
-                apply_ride_setup(&mut self.design, &elastics);
-                if self.design != before {
-                    self.note_edit(before);
+                if self.edit_with(|design| apply_ride_setup(design, &elastics)) {
                     // A button press is a whole edit of its own.
                     self.close_edit();
                 }
@@ -631,18 +601,7 @@ impl HardpointApp {
                     self.run(waiting, ctx);
                 }
             }
-            Command::NewFromPreset(i) => {
-                if let Some((name, text)) = PRESETS.get(i) {
-                    match io::parse_design(text) {
-                        Ok(design) => {
-                            self.replace_design(design);
-                            self.path = None;
-                            self.status = format!("new design from preset {name}");
-                        }
-                        Err(e) => self.status = format!("preset {name}: {e}"),
-                    }
-                }
-            }
+            Command::NewFromPreset(i) => self.new_from_preset(i),
             Command::Open(path) => self.open(&path),
             Command::OpenDialog => match (self.picker)(Dialog::OpenDesign) {
                 Some(path) => self.run(Command::Open(path), ctx),
@@ -653,22 +612,10 @@ impl HardpointApp {
                 None => self.run(Command::SaveAsDialog, ctx),
             },
             Command::SaveAsDialog => {
-                if let Some(path) = (self.picker)(Dialog::SaveDesign) {
-                    self.save_to(&path);
-                }
+                self.with_picked(Dialog::SaveDesign, |app, path| app.save_to(path))
             }
             Command::ExportHardpointsDialog => {
-                if let Some(path) = (self.picker)(Dialog::ExportCsv) {
-                    let position = self.view.ui.table_axle.position();
-                    match self.design.axle(position) {
-                        Some(axle) => self.write_export(
-                            &path,
-                            io::write_hardpoint_table(&axle.hardpoints, &axle.right_overrides)
-                                .as_bytes(),
-                        ),
-                        None => self.status = format!("the design has no {} axle", position.name()),
-                    }
-                }
+                self.with_picked(Dialog::ExportCsv, |app, path| app.export_hardpoints(path))
             }
             Command::ExportReportDialog => {
                 if let Some(path) = (self.picker)(Dialog::ExportHtml) {
@@ -677,70 +624,26 @@ impl HardpointApp {
                 }
             }
             Command::SetUp { axle, target } => self.set_up(axle, target),
-            Command::ImportDialog(kind) => {
-                if let Some(path) = (self.picker)(Dialog::OpenForeign(kind)) {
-                    self.import_foreign(kind, &path);
-                }
-            }
-            Command::ExportDialog(kind) => {
-                if let Some(path) = (self.picker)(Dialog::SaveForeign(kind)) {
-                    self.export_foreign(kind, &path);
-                }
-            }
+            Command::ImportDialog(kind) => self
+                .with_picked(Dialog::OpenForeign(kind), |app, path| {
+                    app.import_foreign(kind, path)
+                }),
+            Command::ExportDialog(kind) => self
+                .with_picked(Dialog::SaveForeign(kind), |app, path| {
+                    app.export_foreign(kind, path)
+                }),
             Command::ExportCurvesDialog => {
-                if let Some(path) = (self.picker)(Dialog::ExportCsv) {
-                    let position = self.view.ui.table_axle.position();
-                    let motion = self.view.ui.motion.motion();
-                    match self
-                        .derived
-                        .analysis
-                        .axle(position)
-                        .and_then(|a| Some((a, a.sweep(motion)?)))
-                    {
-                        Some((a, sweep)) => {
-                            let csv = io::write_sweep_csv(sweep, a.model.static_track());
-                            self.write_export(&path, csv.as_bytes());
-                        }
-                        None => {
-                            self.status = format!(
-                                "no {} axle {} results to export",
-                                position.name(),
-                                motion.input_column()
-                            )
-                        }
-                    }
-                }
+                self.with_picked(Dialog::ExportCsv, |app, path| app.export_curves(path))
             }
             Command::ExportPlotDialog(metric) => {
-                if let Some(path) = (self.picker)(Dialog::ExportSvg) {
-                    match self.plot_svg(metric) {
-                        Some(svg) => self.write_export(&path, svg.as_bytes()),
-                        None => self.status = format!("no {} curve to export", metric.label()),
-                    }
-                }
+                self.with_picked(Dialog::ExportSvg, |app, path| app.export_plot(path, metric))
             }
             Command::ExportViewDialog => {
-                if let Some(path) = (self.picker)(Dialog::ExportPng) {
-                    match self.render_png(1600, 1000) {
-                        Ok(png) => self.write_export(&path, &png),
-                        Err(e) => self.status = format!("not exported: {e}"),
-                    }
-                }
+                self.with_picked(Dialog::ExportPng, |app, path| app.export_view(path))
             }
             Command::Undo => self.undo(),
             Command::Redo => self.redo(),
-            Command::SetBaseline => {
-                self.baseline = Some((self.design.clone(), self.derived.clone()));
-                let file = self.path.as_ref().and_then(|p| p.file_name()).map_or_else(
-                    || "the unsaved design".to_owned(),
-                    |f| f.to_string_lossy().into_owned(),
-                );
-                self.baseline_name = format!("{file}, {} edits in", self.undo.len());
-                self.status = format!(
-                    "baseline set ({}): plots show it dashed, the readout the change",
-                    self.baseline_name
-                );
-            }
+            Command::SetBaseline => self.set_baseline(),
             Command::ClearBaseline => self.baseline = None,
             Command::KeepBaseline(keep) => {
                 let question = self.baseline_question.take();
@@ -753,31 +656,164 @@ impl HardpointApp {
             Command::ManoeuvreRun => self.start_manoeuvre(ctx),
             Command::ManoeuvreCancel => self.manoeuvre.cancel(),
             Command::StudyPreview(point) => self.preview_study_point(point),
-            Command::StudyApply(point) => match self.study.design_of(point, &self.design) {
-                Ok(design) => {
-                    let before = std::mem::replace(&mut self.design, design);
-                    self.close_edit();
-                    self.note_edit(before);
-                    self.close_edit();
-                    self.study_preview = None;
-                    self.status = format!("applied study point {point} (Undo restores the design)");
-                }
-                Err(e) => self.status = e,
-            },
+            Command::StudyApply(point) => self.apply_study_point(point),
             Command::StudyOpenDialog => {
-                if let Some(path) = (self.picker)(Dialog::OpenStudy) {
-                    self.open_study(&path);
-                }
+                self.with_picked(Dialog::OpenStudy, |app, path| app.open_study(path))
             }
             Command::StudySaveDialog => {
-                if let Some(path) = (self.picker)(Dialog::SaveStudy) {
-                    self.save_study(&path);
-                }
+                self.with_picked(Dialog::SaveStudy, |app, path| app.save_study(path))
             }
             Command::Quit => {
                 self.quitting = true;
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             }
+        }
+    }
+
+    /// `command`, or `None` where it would discard unsaved changes and must ask first (it
+    /// waits in `pending_discard`). A confirmed command uses the confirmation up; an Open
+    /// dialog passes it on to the Open it runs.
+    fn unless_it_asks_first(&mut self, command: Command) -> Option<Command> {
+        if Self::discards_changes(&command) {
+            if self.is_modified() && !self.discard_confirmed {
+                self.pending_discard = Some(command);
+                return None;
+            }
+            if !matches!(command, Command::OpenDialog) {
+                self.discard_confirmed = false;
+            }
+        }
+        Some(command)
+    }
+
+    /// A drag sends one move per pointer event: the whole design is copied only for the undo
+    /// step its first move opens; a change is told from the axle's points.
+    fn move_point(&mut self, point: PointRef, to: glam::DVec3) {
+        let points = |d: &Design| {
+            d.axle(point.axle)
+                .map(|a| (a.hardpoints.clone(), a.right_overrides.clone()))
+        };
+        let moved_from = points(&self.design);
+        let before = (!self.edit_open).then(|| self.design.clone());
+        move_point(&mut self.design, point, to, self.view.ui.symmetric);
+        if points(&self.design) != moved_from
+            && let Some(before) = before
+        {
+            self.note_edit(before);
+        }
+    }
+
+    /// Runs `then` on the path the file dialog `dialog` picks, if it picks one.
+    fn with_picked(&mut self, dialog: Dialog, then: impl FnOnce(&mut Self, &Path)) {
+        if let Some(path) = (self.picker)(dialog) {
+            then(self, &path);
+        }
+    }
+
+    /// File ▸ New from the preset numbered `i`.
+    fn new_from_preset(&mut self, i: usize) {
+        if let Some((name, text)) = PRESETS.get(i) {
+            match io::parse_design(text) {
+                Ok(design) => {
+                    self.replace_design(design);
+                    self.path = None;
+                    self.status = format!("new design from preset {name}");
+                }
+                Err(e) => self.status = format!("preset {name}: {e}"),
+            }
+        }
+    }
+
+    /// A plot's Export as SVG.
+    fn export_plot(&mut self, path: &Path, metric: crate::metric::MetricId) {
+        match self.plot_svg(metric) {
+            Some(svg) => self.write_export(path, svg.as_bytes()),
+            None => self.status = format!("no {} curve to export", metric.label()),
+        }
+    }
+
+    /// File ▸ Export view: the view as PNG.
+    fn export_view(&mut self, path: &Path) {
+        match self.render_png(1600, 1000) {
+            Ok(png) => self.write_export(path, &png),
+            Err(e) => self.status = format!("not exported: {e}"),
+        }
+    }
+
+    /// Applies `change` to the design as one undo step where it changes anything; whether it
+    /// did.
+    fn edit_with(&mut self, change: impl FnOnce(&mut Design)) -> bool {
+        let before = self.design.clone();
+        change(&mut self.design);
+        let changed = self.design != before;
+        if changed {
+            self.note_edit(before);
+        }
+        changed
+    }
+
+    /// File ▸ Export hardpoints: the table axle's points as CSV.
+    fn export_hardpoints(&mut self, path: &Path) {
+        let position = self.view.ui.table_axle.position();
+        match self.design.axle(position) {
+            Some(axle) => {
+                let csv = io::write_hardpoint_table(&axle.hardpoints, &axle.right_overrides);
+                self.write_export(path, csv.as_bytes());
+            }
+            None => self.status = format!("the design has no {} axle", position.name()),
+        }
+    }
+
+    /// File ▸ Export curves: the table axle's sweep in the chosen motion as CSV.
+    fn export_curves(&mut self, path: &Path) {
+        let position = self.view.ui.table_axle.position();
+        let motion = self.view.ui.motion.motion();
+        let solved = self
+            .derived
+            .analysis
+            .axle(position)
+            .and_then(|a| Some((a, a.sweep(motion)?)));
+        match solved {
+            Some((a, sweep)) => {
+                let csv = io::write_sweep_csv(sweep, a.model.static_track());
+                self.write_export(path, csv.as_bytes());
+            }
+            None => {
+                self.status = format!(
+                    "no {} axle {} results to export",
+                    position.name(),
+                    motion.input_column()
+                )
+            }
+        }
+    }
+
+    /// The current design becomes the baseline the plots draw dashed.
+    fn set_baseline(&mut self) {
+        self.baseline = Some((self.design.clone(), self.derived.clone()));
+        let file = self.path.as_ref().and_then(|p| p.file_name()).map_or_else(
+            || "the unsaved design".to_owned(),
+            |f| f.to_string_lossy().into_owned(),
+        );
+        self.baseline_name = format!("{file}, {} edits in", self.undo.len());
+        self.status = format!(
+            "baseline set ({}): plots show it dashed, the readout the change",
+            self.baseline_name
+        );
+    }
+
+    /// The study's point `point` becomes the design, as one undo step of its own.
+    fn apply_study_point(&mut self, point: usize) {
+        match self.study.design_of(point, &self.design) {
+            Ok(design) => {
+                let before = std::mem::replace(&mut self.design, design);
+                self.close_edit();
+                self.note_edit(before);
+                self.close_edit();
+                self.study_preview = None;
+                self.status = format!("applied study point {point} (Undo restores the design)");
+            }
+            Err(e) => self.status = e,
         }
     }
 
