@@ -80,39 +80,7 @@ pub(crate) fn plots_ui(
 ) {
     let position = view.ui.table_axle.position();
     let motion = view.ui.motion.motion();
-    ui.horizontal(|ui| {
-        ui.menu_button("Choose plots…", |ui| {
-            egui::ScrollArea::vertical()
-                .max_height(400.0)
-                .show(ui, |ui| {
-                    let chosen = plots_of(view);
-                    for metric in MetricId::plottable_in(motion) {
-                        let mut on = chosen.contains(&metric);
-                        let name = axis_name(metric.label(), metric.unit());
-                        if ui.checkbox(&mut on, name).changed() {
-                            if on {
-                                chosen.push(metric);
-                            } else {
-                                chosen.retain(|p| *p != metric);
-                            }
-                        }
-                    }
-                });
-        });
-        ui.label(format!(
-            "{} axle, left wheel, against {} (right-click a plot to export it)",
-            position.name(),
-            input_name(motion).to_lowercase()
-        ));
-        ui.separator();
-        let mut items = vec![(auto_colour(0), Stroke::Solid, "current")];
-        if shown.baseline.is_some() {
-            items.push((auto_colour(1), Stroke::Dashed, "baseline"));
-        }
-        items.push((egui::Color32::GRAY, Stroke::Solid, "pose"));
-        items.push((LOCK_COLOUR, Stroke::Dashed, "locks"));
-        legend_row(ui, &items);
-    });
+    plots_header(ui, view, shown);
     let Some(solved) = shown.analysis.axle(position) else {
         ui.label("— no curves: the axle cannot be solved (see the status line)");
         return;
@@ -153,122 +121,199 @@ pub(crate) fn plots_ui(
         .copied()
         .filter(|m| exists_in(*m, motion) && has(*m))
         .collect();
-    let x_name = input_name(motion);
-    let x_unit = motion.input_unit().symbol();
+    let frame = PlotFrame {
+        current,
+        baseline,
+        track,
+        marker,
+        width,
+        height,
+        x_name: input_name(motion),
+        x_unit: motion.input_unit().symbol(),
+    };
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {
             for row in plots.chunks(columns) {
                 ui.horizontal(|ui| {
                     for &metric in row {
-                        let raw_now = series(current, metric, track);
-                        let raw_before = baseline.map(|(b, t)| series(b, metric, t));
-                        // A metric that runs to infinity is drawn inside its window, each
-                        // clipped point marked on the edge; the hover reads the true values.
-                        let (now, beyond) = clipped_to_window(metric, &raw_now);
-                        let before = raw_before.as_ref().map(|b| clipped_to_window(metric, b).0);
-                        let unit = metric.unit().symbol();
-                        let hover = |x: f64| {
-                            let mut text = format!(
-                                "{x:.1} {x_unit}\ncurrent {:.4} {unit}",
-                                value_at(&raw_now, x)
-                            );
-                            if let Some(b) = &raw_before {
-                                text.push_str(&format!("\nbaseline {:.4} {unit}", value_at(b, x)));
-                            }
-                            text
-                        };
-                        let title = match metric.plot_window_mm() {
-                            Some(half) if !beyond.is_empty() => format!(
-                                "{} (drawn within {} m)",
-                                axis_name(metric.label(), metric.unit()),
-                                crate::units::mm_to_m(half)
-                            ),
-                            _ => axis_name(metric.label(), metric.unit()),
-                        };
-                        // Titled above, the unit on the axis: a long name never runs into the
-                        // next plot or off the axis.
-                        ui.vertical(|ui| {
-                            ui.add_sized(
-                                [width, 14.0],
-                                egui::Label::new(egui::RichText::new(title).strong()),
-                            );
-                            let span = min_span(metric.unit(), &now);
-                            with_min_y_span(
-                                with_axes(Plot::new(("plot", metric.column())), true),
-                                &now,
-                                span,
-                            )
-                            .width(width)
-                            .height(height)
-                            .x_axis_label(x_name.as_str())
-                            .y_axis_label(if unit.is_empty() { "ratio" } else { unit })
-                            .label_formatter(move |position| {
-                                let x = match position {
-                                    egui_plot::HoverPosition::NearDataPoint {
-                                        position, ..
-                                    }
-                                    | egui_plot::HoverPosition::Elsewhere { position } => {
-                                        position.x
-                                    }
-                                };
-                                Some(hover(x))
-                            })
-                            .allow_scroll(false)
-                            .show(ui, |plot| {
-                                for run in finite_runs(&now) {
-                                    plot.line(
-                                        Line::new("current", PlotPoints::from(run))
-                                            .color(auto_colour(0))
-                                            .width(2.0),
-                                    );
-                                }
-                                for run in before.as_deref().map(finite_runs).unwrap_or_default() {
-                                    plot.line(
-                                        Line::new("baseline", PlotPoints::from(run))
-                                            .color(auto_colour(1))
-                                            .style(LineStyle::dashed_loose())
-                                            .width(1.5),
-                                    );
-                                }
-                                for (shape, sign) in
-                                    [(MarkerShape::Up, 1.0), (MarkerShape::Down, -1.0)]
-                                {
-                                    let edge: Vec<[f64; 2]> = beyond
-                                        .iter()
-                                        .filter(|p| p[1] * sign > 0.0)
-                                        .copied()
-                                        .collect();
-                                    if !edge.is_empty() {
-                                        plot.points(
-                                            Points::new("beyond the window", edge)
-                                                .shape(shape)
-                                                .radius(3.5)
-                                                .color(auto_colour(0)),
-                                        );
-                                    }
-                                }
-                                plot.vline(VLine::new("pose", marker).color(egui::Color32::GRAY));
-                                for f in &current.failures {
-                                    plot.vline(
-                                        VLine::new("locks", input(motion, f.failed_at))
-                                            .color(LOCK_COLOUR)
-                                            .style(LineStyle::dashed_dense()),
-                                    );
-                                }
-                            })
-                            .response
-                            .context_menu(|ui| {
-                                if ui.button("Export plot as SVG…").clicked() {
-                                    commands.push(Command::ExportPlotDialog(metric));
-                                    ui.close();
-                                }
-                            });
-                        });
+                        metric_plot(ui, &frame, metric, commands);
                     }
                 });
             }
         });
+}
+
+/// The bar above the plots: the plot chooser, what they show, the legend.
+fn plots_header(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_>) {
+    let position = view.ui.table_axle.position();
+    let motion = view.ui.motion.motion();
+    ui.horizontal(|ui| {
+        ui.menu_button("Choose plots…", |ui| {
+            egui::ScrollArea::vertical()
+                .max_height(400.0)
+                .show(ui, |ui| {
+                    let chosen = plots_of(view);
+                    for metric in MetricId::plottable_in(motion) {
+                        let mut on = chosen.contains(&metric);
+                        let name = axis_name(metric.label(), metric.unit());
+                        if ui.checkbox(&mut on, name).changed() {
+                            if on {
+                                chosen.push(metric);
+                            } else {
+                                chosen.retain(|p| *p != metric);
+                            }
+                        }
+                    }
+                });
+        });
+        ui.label(format!(
+            "{} axle, left wheel, against {} (right-click a plot to export it)",
+            position.name(),
+            input_name(motion).to_lowercase()
+        ));
+        ui.separator();
+        let mut items = vec![(auto_colour(0), Stroke::Solid, "current")];
+        if shown.baseline.is_some() {
+            items.push((auto_colour(1), Stroke::Dashed, "baseline"));
+        }
+        items.push((egui::Color32::GRAY, Stroke::Solid, "pose"));
+        items.push((LOCK_COLOUR, Stroke::Dashed, "locks"));
+        legend_row(ui, &items);
+    });
+}
+
+/// What every plot of the grid shares: the sweeps, the pose marker, the size, the x axis.
+struct PlotFrame<'a> {
+    current: &'a Sweep,
+    baseline: Option<(&'a Sweep, f64)>,
+    track: f64,
+    marker: f64,
+    width: f32,
+    height: f32,
+    x_name: String,
+    x_unit: &'static str,
+}
+
+/// One metric's plot: its title, the current and baseline curves, the points beyond its
+/// window, the pose and lock markers, and its context menu.
+fn metric_plot(
+    ui: &mut egui::Ui,
+    frame: &PlotFrame<'_>,
+    metric: MetricId,
+    commands: &mut Vec<Command>,
+) {
+    let x_unit = frame.x_unit;
+    let raw_now = series(frame.current, metric, frame.track);
+    let raw_before = frame.baseline.map(|(b, t)| series(b, metric, t));
+    // A metric that runs to infinity is drawn inside its window, each
+    // clipped point marked on the edge; the hover reads the true values.
+    let (now, beyond) = clipped_to_window(metric, &raw_now);
+    let before = raw_before.as_ref().map(|b| clipped_to_window(metric, b).0);
+    let unit = metric.unit().symbol();
+    let hover = |x: f64| {
+        let mut text = format!(
+            "{x:.1} {x_unit}\ncurrent {:.4} {unit}",
+            value_at(&raw_now, x)
+        );
+        if let Some(b) = &raw_before {
+            text.push_str(&format!("\nbaseline {:.4} {unit}", value_at(b, x)));
+        }
+        text
+    };
+    let title = match metric.plot_window_mm() {
+        Some(half) if !beyond.is_empty() => format!(
+            "{} (drawn within {} m)",
+            axis_name(metric.label(), metric.unit()),
+            crate::units::mm_to_m(half)
+        ),
+        _ => axis_name(metric.label(), metric.unit()),
+    };
+    // Titled above, the unit on the axis: a long name never runs into the
+    // next plot or off the axis.
+    ui.vertical(|ui| {
+        ui.add_sized(
+            [frame.width, 14.0],
+            egui::Label::new(egui::RichText::new(title).strong()),
+        );
+        let span = min_span(metric.unit(), &now);
+        with_min_y_span(
+            with_axes(Plot::new(("plot", metric.column())), true),
+            &now,
+            span,
+        )
+        .width(frame.width)
+        .height(frame.height)
+        .x_axis_label(frame.x_name.as_str())
+        .y_axis_label(if unit.is_empty() { "ratio" } else { unit })
+        .label_formatter(move |position| {
+            let x = match position {
+                egui_plot::HoverPosition::NearDataPoint { position, .. }
+                | egui_plot::HoverPosition::Elsewhere { position } => position.x,
+            };
+            Some(hover(x))
+        })
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            draw_curves(plot, frame, &now, before.as_deref(), &beyond)
+        })
+        .response
+        .context_menu(|ui| {
+            if ui.button("Export plot as SVG…").clicked() {
+                commands.push(Command::ExportPlotDialog(metric));
+                ui.close();
+            }
+        });
+    });
+}
+
+/// A plot's lines: the current curve and the baseline by finite runs, the points clipped to
+/// the window on its edges, the pose and each lock.
+fn draw_curves(
+    plot: &mut egui_plot::PlotUi<'_>,
+    frame: &PlotFrame<'_>,
+    now: &[[f64; 2]],
+    before: Option<&[[f64; 2]]>,
+    beyond: &[[f64; 2]],
+) {
+    for run in finite_runs(now) {
+        plot.line(
+            Line::new("current", PlotPoints::from(run))
+                .color(auto_colour(0))
+                .width(2.0),
+        );
+    }
+    for run in before.map(finite_runs).unwrap_or_default() {
+        plot.line(
+            Line::new("baseline", PlotPoints::from(run))
+                .color(auto_colour(1))
+                .style(LineStyle::dashed_loose())
+                .width(1.5),
+        );
+    }
+    for (shape, sign) in [(MarkerShape::Up, 1.0), (MarkerShape::Down, -1.0)] {
+        let edge: Vec<[f64; 2]> = beyond
+            .iter()
+            .filter(|p| p[1] * sign > 0.0)
+            .copied()
+            .collect();
+        if !edge.is_empty() {
+            plot.points(
+                Points::new("beyond the window", edge)
+                    .shape(shape)
+                    .radius(3.5)
+                    .color(auto_colour(0)),
+            );
+        }
+    }
+    plot.vline(VLine::new("pose", frame.marker).color(egui::Color32::GRAY));
+    for f in &frame.current.failures {
+        plot.vline(
+            VLine::new("locks", input(frame.current.motion, f.failed_at))
+                .color(LOCK_COLOUR)
+                .style(LineStyle::dashed_dense()),
+        );
+    }
 }
 
 /// How many rows of plots share the visible height: two, or fewer when there are fewer.
