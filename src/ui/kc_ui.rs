@@ -84,106 +84,8 @@ pub fn kc_ui(
                 }
                 legend_row(ui, &items);
             });
-            ui.horizontal(|ui| {
-                // In roll the camber is read against the road, as K&C rigs quote it (the
-                // camber to the body stays a choice for the third plot).
-                let camber = if figures.test == KcTest::Roll {
-                    KcReading::CamberToRoad
-                } else {
-                    KcReading::Camber
-                };
-                // The third plot: the reading chosen (an index into the registry), or the
-                // wheel centre's dy where this test lacks it.
-                let third = KcReading::ALL
-                    .get(view.ui.kc_reading)
-                    .copied()
-                    .filter(|r| r.in_test(figures.test) && *r != KcReading::Toe)
-                    .unwrap_or(KcReading::WheelCenterDy);
-                for reading in [KcReading::Toe, camber, third] {
-                    let name = format!(
-                        "{} ({})",
-                        super::plot_axes::capitalised(reading.label()),
-                        reading.unit().symbol()
-                    );
-                    // Readings in deg, mm or N: a span under a thousandth is rounding.
-                    let compliant = series(&figures.compliant, reading);
-                    with_min_y_span(
-                        with_axes(Plot::new(("kc", reading.key())), true),
-                        &compliant,
-                        1e-3,
-                    )
-                    .width(width)
-                    .height(170.0)
-                    .x_axis_label(figures.test.load_label())
-                    .y_axis_label(name)
-                    .allow_scroll(false)
-                    .show(ui, |plot| {
-                        plot.line(
-                            Line::new(
-                                compliant_label(figures),
-                                PlotPoints::from(compliant.clone()),
-                            )
-                            .color(auto_colour(0))
-                            .width(2.0),
-                        );
-                        if let Some((sweep, _)) = &figures.rigid_subframe {
-                            plot.line(
-                                Line::new(
-                                    "rigid subframe",
-                                    PlotPoints::from(series(sweep, reading)),
-                                )
-                                .color(auto_colour(3))
-                                .style(LineStyle::dashed_dense()),
-                            );
-                        }
-                        plot.line(
-                            Line::new(
-                                "all-rigid",
-                                PlotPoints::from(series(&figures.rigid, reading)),
-                            )
-                            .color(auto_colour(1))
-                            .style(LineStyle::dashed_loose()),
-                        );
-                        if let Some(b) = baseline {
-                            plot.line(
-                                Line::new(
-                                    "baseline",
-                                    PlotPoints::from(series(&b.compliant, reading)),
-                                )
-                                .color(auto_colour(2))
-                                .style(LineStyle::dotted_dense()),
-                            );
-                        }
-                    });
-                }
-            });
-            ui.horizontal(|ui| {
-                ui.checkbox(&mut view.ui.kc_pose_shown, "show deflected in the view");
-                let unit = figures.test.unit();
-                let half = unit.from_si(figures.test.default_range().to);
-                let mut load = view.ui.kc_load.clamp(-1.0, 1.0) * half;
-                if ui
-                    .add(
-                        egui::Slider::new(&mut load, -half..=half)
-                            .suffix(format!(" {}", unit.symbol()))
-                            .text("at load"),
-                    )
-                    .changed()
-                {
-                    view.ui.kc_load = load / half;
-                }
-                for k in [1.0, 10.0, 50.0] {
-                    ui.selectable_value(&mut view.ui.kc_exaggeration, k, format!("×{k}"));
-                }
-            });
-            ui.horizontal(|ui| {
-                ui.label("third plot:");
-                for (k, reading) in KcReading::ALL.iter().enumerate().skip(1) {
-                    if reading.in_test(figures.test) {
-                        ui.selectable_value(&mut view.ui.kc_reading, k, reading.label());
-                    }
-                }
-            });
+            reading_plots(ui, view, figures, baseline, width);
+            load_controls(ui, view, figures);
             for f in figures
                 .compliant
                 .failures
@@ -205,6 +107,115 @@ pub fn kc_ui(
             bushings_ui(ui, view, shown, commands);
         });
     view.ui.kc_window = open;
+}
+
+/// The toe, camber and chosen third reading against the test's load: compliant, all-rigid,
+/// rigid subframe and baseline.
+fn reading_plots(
+    ui: &mut egui::Ui,
+    view: &ViewState,
+    figures: &KcFigures,
+    baseline: Option<&KcFigures>,
+    width: f32,
+) {
+    ui.horizontal(|ui| {
+        // In roll the camber is read against the road, as K&C rigs quote it (the
+        // camber to the body stays a choice for the third plot).
+        let camber = if figures.test == KcTest::Roll {
+            KcReading::CamberToRoad
+        } else {
+            KcReading::Camber
+        };
+        // The third plot: the reading chosen (an index into the registry), or the
+        // wheel centre's dy where this test lacks it.
+        let third = KcReading::ALL
+            .get(view.ui.kc_reading)
+            .copied()
+            .filter(|r| r.in_test(figures.test) && *r != KcReading::Toe)
+            .unwrap_or(KcReading::WheelCenterDy);
+        for reading in [KcReading::Toe, camber, third] {
+            let name = format!(
+                "{} ({})",
+                super::plot_axes::capitalised(reading.label()),
+                reading.unit().symbol()
+            );
+            // Readings in deg, mm or N: a span under a thousandth is rounding.
+            let compliant = series(&figures.compliant, reading);
+            with_min_y_span(
+                with_axes(Plot::new(("kc", reading.key())), true),
+                &compliant,
+                1e-3,
+            )
+            .width(width)
+            .height(170.0)
+            .x_axis_label(figures.test.load_label())
+            .y_axis_label(name)
+            .allow_scroll(false)
+            .show(ui, |plot| {
+                plot.line(
+                    Line::new(
+                        compliant_label(figures),
+                        PlotPoints::from(compliant.clone()),
+                    )
+                    .color(auto_colour(0))
+                    .width(2.0),
+                );
+                if let Some((sweep, _)) = &figures.rigid_subframe {
+                    plot.line(
+                        Line::new("rigid subframe", PlotPoints::from(series(sweep, reading)))
+                            .color(auto_colour(3))
+                            .style(LineStyle::dashed_dense()),
+                    );
+                }
+                plot.line(
+                    Line::new(
+                        "all-rigid",
+                        PlotPoints::from(series(&figures.rigid, reading)),
+                    )
+                    .color(auto_colour(1))
+                    .style(LineStyle::dashed_loose()),
+                );
+                if let Some(b) = baseline {
+                    plot.line(
+                        Line::new("baseline", PlotPoints::from(series(&b.compliant, reading)))
+                            .color(auto_colour(2))
+                            .style(LineStyle::dotted_dense()),
+                    );
+                }
+            });
+        }
+    });
+}
+
+/// The deflected view's load and exaggeration, and the third plot's reading.
+fn load_controls(ui: &mut egui::Ui, view: &mut ViewState, figures: &KcFigures) {
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut view.ui.kc_pose_shown, "show deflected in the view");
+        let unit = figures.test.unit();
+        let half = unit.from_si(figures.test.default_range().to);
+        let mut load = view.ui.kc_load.clamp(-1.0, 1.0) * half;
+        if ui
+            .add(
+                egui::Slider::new(&mut load, -half..=half)
+                    .suffix(format!(" {}", unit.symbol()))
+                    .text("at load"),
+            )
+            .changed()
+        {
+            view.ui.kc_load = load / half;
+        }
+        for k in [1.0, 10.0, 50.0] {
+            ui.selectable_value(&mut view.ui.kc_exaggeration, k, format!("×{k}"));
+        }
+    });
+    ui.horizontal(|ui| {
+        ui.label("third plot:");
+        for (k, reading) in KcReading::ALL.iter().enumerate().skip(1) {
+            if reading.in_test(figures.test) {
+                ui.selectable_value(&mut view.ui.kc_reading, k, reading.label());
+            }
+        }
+    });
 }
 
 /// The solid curve's name: the axle as it is.
