@@ -309,40 +309,15 @@ pub(crate) fn viewport_ui(
         .and_then(|id| scene.pickable.iter().find(|p| p.id == id))
         .map(|p| (p.id, p.position));
     if response.drag_started_by(egui::PointerButton::Primary) {
-        let press = ui
-            .input(|i| i.pointer.press_origin())
-            .or(response.interact_pointer_pos())
-            .map(to_local);
-        let on_handle = press.zip(selected_at).and_then(|(p, (id, at))| {
-            handle_under(&view.camera, size, at, p).map(|axis| (id, at, Some(axis)))
-        });
-        let picked = on_handle.or_else(|| {
-            press
-                .and_then(|p| pick_nearest(&view.camera, size, p, &points, 10.0))
-                .map(|i| (scene.pickable[i].id, scene.pickable[i].position, None))
-        });
-        if let Some((id, at, axis)) = picked {
-            view.selected = Some(id);
-            view.flight = None;
-            if let Some(start_design) = design_point(shown.design, id) {
-                let held = held_axis(ui);
-                let grab = press
-                    .and_then(|p| match axis.or(held) {
-                        Some(a) => drag_along_axis(&view.camera, size, p, at, a),
-                        None => drag_in_view_plane(&view.camera, size, p, at),
-                    })
-                    .unwrap_or(at);
-                view.drag = Some(DragState {
-                    point: id,
-                    start_world: at,
-                    grab,
-                    start_design,
-                    axis,
-                    fine: ui.input(|i| i.modifiers.shift),
-                    last: start_design,
-                });
-            }
-        }
+        let interact = response.interact_pointer_pos();
+        start_drag(
+            ui,
+            view,
+            shown,
+            &scene,
+            (to_local, size),
+            (selected_at, interact),
+        );
     }
     if response.clicked() {
         let picked = response
@@ -350,6 +325,83 @@ pub(crate) fn viewport_ui(
             .and_then(|p| pick_nearest(&view.camera, size, to_local(p), &points, 10.0));
         view.selected = picked.map(|i| scene.pickable[i].id);
     }
+    let held_axis = held_axis(ui);
+    let (shift, ctrl) = ui.input(|i| (i.modifiers.shift, i.modifiers.command));
+    move_with_pointer(ui, view, &response, (to_local, size), commands);
+    paint_scene(ui, painter, &scene, &view.camera, rect);
+    let painter = ui.painter_at(rect);
+    let keys = Keys {
+        held_axis,
+        fine: shift,
+        snap: ctrl,
+    };
+    draw_overlays(
+        &painter,
+        (rect, size),
+        view,
+        shown,
+        &scene,
+        (selected_at, keys),
+    );
+}
+
+/// A primary-button drag begins: on the selected point's handle (along its axis), else on the
+/// point nearest where the button went down (or, failing that, where the pointer interacts);
+/// the point is selected and its drag state set.
+fn start_drag(
+    ui: &egui::Ui,
+    view: &mut ViewState,
+    shown: &Shown<'_>,
+    scene: &Scene,
+    (to_local, size): (impl Fn(egui::Pos2) -> Vec2, Vec2),
+    (selected_at, interact): (Option<(PointRef, Vec3)>, Option<egui::Pos2>),
+) {
+    let points: Vec<Vec3> = scene.pickable.iter().map(|p| p.position).collect();
+    let press = ui
+        .input(|i| i.pointer.press_origin())
+        .or(interact)
+        .map(to_local);
+    let on_handle = press.zip(selected_at).and_then(|(p, (id, at))| {
+        handle_under(&view.camera, size, at, p).map(|axis| (id, at, Some(axis)))
+    });
+    let picked = on_handle.or_else(|| {
+        press
+            .and_then(|p| pick_nearest(&view.camera, size, p, &points, 10.0))
+            .map(|i| (scene.pickable[i].id, scene.pickable[i].position, None))
+    });
+    if let Some((id, at, axis)) = picked {
+        view.selected = Some(id);
+        view.flight = None;
+        if let Some(start_design) = design_point(shown.design, id) {
+            let held = held_axis(ui);
+            let grab = press
+                .and_then(|p| match axis.or(held) {
+                    Some(a) => drag_along_axis(&view.camera, size, p, at, a),
+                    None => drag_in_view_plane(&view.camera, size, p, at),
+                })
+                .unwrap_or(at);
+            view.drag = Some(DragState {
+                point: id,
+                start_world: at,
+                grab,
+                start_design,
+                axis,
+                fine: ui.input(|i| i.modifiers.shift),
+                last: start_design,
+            });
+        }
+    }
+}
+
+/// What the pointer does to the view: a drag moves the grabbed point (or orbits the camera
+/// where none is grabbed), the secondary or middle button pans, the wheel zooms at the pointer.
+fn move_with_pointer(
+    ui: &egui::Ui,
+    view: &mut ViewState,
+    response: &egui::Response,
+    (to_local, size): (impl Fn(egui::Pos2) -> Vec2, Vec2),
+    commands: &mut Vec<Command>,
+) {
     let held_axis = held_axis(ui);
     let (shift, ctrl) = ui.input(|i| (i.modifiers.shift, i.modifiers.command));
     if response.dragged_by(egui::PointerButton::Primary) {
@@ -397,14 +449,22 @@ pub(crate) fn viewport_ui(
             view.flight = None;
         }
     }
+}
 
-    // Drawing: the texture, or a note where there is no GPU.
+/// The view's texture (or, without a GPU, a note saying so) in `rect`.
+fn paint_scene(
+    ui: &egui::Ui,
+    painter: Option<&mut dyn ViewPainter>,
+    scene: &Scene,
+    camera: &Camera,
+    rect: egui::Rect,
+) {
     let pixels_per_point = ui.ctx().pixels_per_point();
     match painter {
         Some(painter) => {
             let id = painter.paint(
-                &scene,
-                &view.camera,
+                scene,
+                camera,
                 (rect.width() * pixels_per_point) as u32,
                 (rect.height() * pixels_per_point) as u32,
             );
@@ -426,20 +486,6 @@ pub(crate) fn viewport_ui(
             );
         }
     }
-    let painter = ui.painter_at(rect);
-    let keys = Keys {
-        held_axis,
-        fine: shift,
-        snap: ctrl,
-    };
-    draw_overlays(
-        &painter,
-        (rect, size),
-        view,
-        shown,
-        &scene,
-        (selected_at, keys),
-    );
 }
 
 /// The camera: a standard view asked for and the flight to it; the road turned level where the
