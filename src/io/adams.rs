@@ -157,6 +157,171 @@ fn unquote(token: &str) -> &str {
     token.trim().trim_matches(|c| c == '\'' || c == '"')
 }
 
+/// A `$` comment line: a convention stamp, if it is one, must be Adams's.
+fn check_stamp(comment: &str, line: usize) -> Result<(), AdamsError> {
+    match Convention::read_stamp(comment) {
+        Some(Ok(Convention::Adams)) | None => Ok(()),
+        Some(Ok(other)) => Err(error(
+            line,
+            None,
+            format!(
+                "the file says it is in the {other} convention, but Adams/Car files are in Adams axes ({})",
+                Convention::Adams.axes()
+            ),
+        )),
+        Some(Err(unknown)) => Err(error(line, None, unknown.to_string())),
+    }
+}
+
+/// A `[UNITS]` line `KEY = 'value'`: the length unit (units per metre) where it is LENGTH.
+fn units_line(trimmed: &str, line: usize) -> Result<Option<f64>, AdamsError> {
+    let Some((key, value)) = trimmed.split_once('=') else {
+        return Err(error(
+            line,
+            None,
+            format!("`{trimmed}`: a [UNITS] line is KEY = 'value'"),
+        ));
+    };
+    let value = unquote(value);
+    if value.is_empty() || key.trim().is_empty() {
+        return Err(error(
+            line,
+            None,
+            format!("`{trimmed}`: a [UNITS] line is KEY = 'value'"),
+        ));
+    }
+    if !key.trim().eq_ignore_ascii_case("LENGTH") {
+        return Ok(None);
+    }
+    length_unit(value).map(Some).ok_or_else(|| {
+        error(
+            line,
+            None,
+            format!("LENGTH = '{value}': expected mm, cm or meter"),
+        )
+    })
+}
+
+/// Every point the topology needs has a row.
+fn check_complete(table: &AdamsTable, topology: Topology, last: usize) -> Result<(), AdamsError> {
+    let missing: Vec<&str> = topology
+        .required_points()
+        .iter()
+        .filter(|p| table.left.get(**p).is_none())
+        .map(|p| p.name())
+        .collect();
+    if !missing.is_empty() {
+        Err(error(
+            last,
+            None,
+            format!(
+                "no row for {} (a {} needs it)",
+                missing.join(", "),
+                topology.file_name()
+            ),
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+/// One hardpoint row as read: its name (without `hpl_`/`hpr_`), whether it is the right
+/// side's, its point in metres (Adams axes).
+struct Row {
+    name: String,
+    /// Its name's column, 1-based.
+    name_column: usize,
+    right: bool,
+    xyz: [f64; 3],
+}
+
+/// A hardpoint row by the table's `layout` (or the bare `name [symmetry] x y z`).
+fn hardpoint_row(
+    trimmed: &str,
+    line: usize,
+    layout: Option<Layout>,
+    per_metre: f64,
+) -> Result<Row, AdamsError> {
+    let tokens: Vec<&str> = trimmed
+        .split(|c: char| c.is_whitespace() || c == ',')
+        .filter(|t| !t.is_empty())
+        .collect();
+    let row = match layout {
+        Some(l) if tokens.len() == l.fields => l,
+        Some(l) => {
+            return Err(error(
+                line,
+                Some(tokens.len().min(l.fields) + 1),
+                format!(
+                    "{} fields where the header names {}: `{trimmed}`",
+                    tokens.len(),
+                    l.fields
+                ),
+            ));
+        }
+        None => Layout::bare(tokens.len()).ok_or_else(|| {
+            error(
+                line,
+                None,
+                format!(
+                    "expected a hardpoint row (name [symmetry] x y z), found {} fields: `{trimmed}`",
+                    tokens.len()
+                ),
+            )
+        })?,
+    };
+    let name = unquote(tokens[row.name]);
+    let (name, prefixed_right) = match (name.strip_prefix("hpl_"), name.strip_prefix("hpr_")) {
+        (Some(n), _) => (n, false),
+        (_, Some(n)) => (n, true),
+        _ => (name, false),
+    };
+    let right = match row
+        .symmetry
+        .map(|k| (k, unquote(tokens[k]).to_ascii_lowercase()))
+    {
+        None => prefixed_right,
+        Some((_, s)) if s == "left/right" || s == "left" || s == "single" => prefixed_right,
+        Some((_, s)) if s == "right" => true,
+        Some((k, s)) => {
+            return Err(error(
+                line,
+                Some(k + 1),
+                format!("`{name}`: symmetry `{s}` (expected left/right, left, right or single)"),
+            ));
+        }
+    };
+    let mut xyz = [0.0; 3];
+    for (axis, &k) in row.xyz.iter().enumerate() {
+        let token = tokens[k];
+        let value = unquote(token)
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| {
+                error(
+                    line,
+                    Some(k + 1),
+                    format!("`{name}`: `{token}` is not a number"),
+                )
+            })?;
+        if crate::units::m_to_mm(value / per_metre).abs() > MAX_COORDINATE_MM {
+            return Err(error(
+                line,
+                Some(k + 1),
+                format!("`{name}`: {value} is beyond ±100 m"),
+            ));
+        }
+        xyz[axis] = value / per_metre;
+    }
+    Ok(Row {
+        name: name.to_owned(),
+        name_column: row.name + 1,
+        right,
+        xyz,
+    })
+}
+
 /// Reads the hardpoints of an Adams subsystem or hardpoint table for `topology`.
 ///
 /// Rows are read by the table's header (`{hardpoint_name symmetry x_value y_value z_value}`,
@@ -190,20 +355,7 @@ pub fn parse_adams(text: &str, topology: Topology) -> Result<AdamsTable, AdamsEr
             continue;
         }
         if let Some(comment) = trimmed.strip_prefix('$') {
-            match Convention::read_stamp(comment) {
-                Some(Ok(Convention::Adams)) | None => {}
-                Some(Ok(other)) => {
-                    return Err(error(
-                        line,
-                        None,
-                        format!(
-                            "the file says it is in the {other} convention, but Adams/Car files are in Adams axes ({})",
-                            Convention::Adams.axes()
-                        ),
-                    ));
-                }
-                Some(Err(unknown)) => return Err(error(line, None, unknown.to_string())),
-            }
+            check_stamp(comment, line)?;
             continue;
         }
         if let Some(name) = trimmed.strip_prefix('[').and_then(|s| s.strip_suffix(']')) {
@@ -211,29 +363,8 @@ pub fn parse_adams(text: &str, topology: Topology) -> Result<AdamsTable, AdamsEr
             continue;
         }
         if section == "UNITS" {
-            let Some((key, value)) = trimmed.split_once('=') else {
-                return Err(error(
-                    line,
-                    None,
-                    format!("`{trimmed}`: a [UNITS] line is KEY = 'value'"),
-                ));
-            };
-            let value = unquote(value);
-            if value.is_empty() || key.trim().is_empty() {
-                return Err(error(
-                    line,
-                    None,
-                    format!("`{trimmed}`: a [UNITS] line is KEY = 'value'"),
-                ));
-            }
-            if key.trim().eq_ignore_ascii_case("LENGTH") {
-                per_metre = length_unit(value).ok_or_else(|| {
-                    error(
-                        line,
-                        None,
-                        format!("LENGTH = '{value}': expected mm, cm or meter"),
-                    )
-                })?;
+            if let Some(unit) = units_line(trimmed, line)? {
+                per_metre = unit;
             }
             continue;
         }
@@ -249,80 +380,13 @@ pub fn parse_adams(text: &str, topology: Topology) -> Result<AdamsTable, AdamsEr
             layout = Some(Layout::from_header(inner, line)?);
             continue;
         }
-        let tokens: Vec<&str> = trimmed
-            .split(|c: char| c.is_whitespace() || c == ',')
-            .filter(|t| !t.is_empty())
-            .collect();
-        let row = match layout {
-            Some(l) if tokens.len() == l.fields => l,
-            Some(l) => {
-                return Err(error(
-                    line,
-                    Some(tokens.len().min(l.fields) + 1),
-                    format!(
-                        "{} fields where the header names {}: `{trimmed}`",
-                        tokens.len(),
-                        l.fields
-                    ),
-                ));
-            }
-            None => Layout::bare(tokens.len()).ok_or_else(|| {
-                error(
-                    line,
-                    None,
-                    format!(
-                        "expected a hardpoint row (name [symmetry] x y z), found {} fields: `{trimmed}`",
-                        tokens.len()
-                    ),
-                )
-            })?,
-        };
-        let name = unquote(tokens[row.name]);
-        let (name, prefixed_right) = match (name.strip_prefix("hpl_"), name.strip_prefix("hpr_")) {
-            (Some(n), _) => (n, false),
-            (_, Some(n)) => (n, true),
-            _ => (name, false),
-        };
-        let right = match row
-            .symmetry
-            .map(|k| (k, unquote(tokens[k]).to_ascii_lowercase()))
-        {
-            None => prefixed_right,
-            Some((_, s)) if s == "left/right" || s == "left" || s == "single" => prefixed_right,
-            Some((_, s)) if s == "right" => true,
-            Some((k, s)) => {
-                return Err(error(
-                    line,
-                    Some(k + 1),
-                    format!(
-                        "`{name}`: symmetry `{s}` (expected left/right, left, right or single)"
-                    ),
-                ));
-            }
-        };
-        let mut xyz = [0.0; 3];
-        for (axis, &k) in row.xyz.iter().enumerate() {
-            let token = tokens[k];
-            let value = unquote(token)
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| {
-                    error(
-                        line,
-                        Some(k + 1),
-                        format!("`{name}`: `{token}` is not a number"),
-                    )
-                })?;
-            if crate::units::m_to_mm(value / per_metre).abs() > MAX_COORDINATE_MM {
-                return Err(error(
-                    line,
-                    Some(k + 1),
-                    format!("`{name}`: {value} is beyond ±100 m"),
-                ));
-            }
-            xyz[axis] = value / per_metre;
-        }
+        let Row {
+            name,
+            name_column,
+            right,
+            xyz,
+        } = hardpoint_row(trimmed, line, layout, per_metre)?;
+        let name = name.as_str();
         rows += 1;
         if right {
             // The right side of a symmetric pair is the mirror of the left: nothing to add.
@@ -338,7 +402,7 @@ pub fn parse_adams(text: &str, topology: Topology) -> Result<AdamsTable, AdamsEr
         if let Some(first) = first_seen.insert(id, line) {
             return Err(error(
                 line,
-                Some(row.name + 1),
+                Some(name_column),
                 format!("`{id}` appears twice (first on line {first})"),
             ));
         }
@@ -354,23 +418,7 @@ pub fn parse_adams(text: &str, topology: Topology) -> Result<AdamsTable, AdamsEr
             "no hardpoint rows: expected a [HARDPOINT] block or an hpl_ table".into(),
         ));
     }
-    let missing: Vec<&str> = topology
-        .required_points()
-        .iter()
-        .filter(|p| table.left.get(**p).is_none())
-        .map(|p| p.name())
-        .collect();
-    if !missing.is_empty() {
-        return Err(error(
-            last,
-            None,
-            format!(
-                "no row for {} (a {} needs it)",
-                missing.join(", "),
-                topology.file_name()
-            ),
-        ));
-    }
+    check_complete(&table, topology, last)?;
     Ok(table)
 }
 
