@@ -89,29 +89,9 @@ pub fn parse_tir(text: &str) -> Result<Pac2002, TirError> {
                 .ok_or_else(|| error(line, Some(&key), format!("`{value}` is not a number")))
         };
         match (section.as_str(), key.as_str()) {
-            ("UNITS", "LENGTH") => {
-                length = match value.to_ascii_lowercase().as_str() {
-                    "meter" | "meters" | "metre" | "m" => 1.0,
-                    "mm" | "millimeter" | "millimeters" => 1e-3,
-                    other => {
-                        return Err(error(
-                            line,
-                            Some(&key),
-                            format!("`{other}`: expected meter or mm"),
-                        ));
-                    }
-                };
-            }
-            ("UNITS", "FORCE") => expect_unit(value, &["newton", "n"], line, &key)?,
-            ("UNITS", "ANGLE") => expect_unit(
-                value,
-                &["radian", "radians", "rad", "deg", "degree", "degrees"],
-                line,
-                &key,
-            )?,
-            ("UNITS", "MASS") => expect_unit(value, &["kg", "kilogram"], line, &key)?,
-            ("UNITS", "TIME") => {
-                expect_unit(value, &["second", "seconds", "s", "sec"], line, &key)?
+            ("UNITS", "LENGTH") => length = length_unit(value, line, &key)?,
+            ("UNITS", "FORCE" | "ANGLE" | "MASS" | "TIME") => {
+                expect_unit(value, accepted_units(&key), line, &key)?;
             }
             ("MODEL", "PROPERTY_FILE_FORMAT") => {
                 if !value.eq_ignore_ascii_case("PAC2002") {
@@ -125,19 +105,7 @@ pub fn parse_tir(text: &str) -> Result<Pac2002, TirError> {
                 }
                 format_line = Some(line);
             }
-            ("MODEL", "TYRESIDE") => {
-                side = match value.to_ascii_uppercase().as_str() {
-                    "LEFT" | "SYMMETRIC" => Side::Left,
-                    "RIGHT" => Side::Right,
-                    other => {
-                        return Err(error(
-                            line,
-                            Some(&key),
-                            format!("`{other}`: expected LEFT or RIGHT"),
-                        ));
-                    }
-                };
-            }
+            ("MODEL", "TYRESIDE") => side = tyre_side(value, line, &key)?,
             ("DIMENSION", "UNLOADED_RADIUS") => radius = Some((number()? * length, line)),
             ("DIMENSION", "WIDTH") => tyre.width = number()? * length,
             ("VERTICAL", "FNOMIN") => nominal = Some((number()?, line)),
@@ -154,6 +122,36 @@ pub fn parse_tir(text: &str) -> Result<Pac2002, TirError> {
         }
     }
     let end = text.lines().count().max(1);
+    tyre.side = side;
+    checked(
+        tyre,
+        Found {
+            format_line,
+            radius,
+            nominal,
+            stiffness,
+        },
+        end,
+    )
+}
+
+/// The keys a file must give, found where (line), for [`checked`].
+struct Found {
+    format_line: Option<usize>,
+    radius: Option<(f64, usize)>,
+    nominal: Option<(f64, usize)>,
+    stiffness: Option<(f64, usize)>,
+}
+
+/// `tyre` with the sizes found set, each checked (positive, present), `end` the file's last
+/// line (where a missing key is reported).
+fn checked(mut tyre: Pac2002, found: Found, end: usize) -> Result<Pac2002, TirError> {
+    let Found {
+        format_line,
+        radius,
+        nominal,
+        stiffness,
+    } = found;
     if format_line.is_none() {
         return Err(error(
             end,
@@ -178,8 +176,44 @@ pub fn parse_tir(text: &str) -> Result<Pac2002, TirError> {
             "the nominal load's scale must be positive",
         ));
     }
-    tyre.side = side;
     Ok(tyre)
+}
+
+/// `[UNITS] LENGTH`: metres per the file's length unit.
+fn length_unit(value: &str, line: usize, key: &str) -> Result<f64, TirError> {
+    match value.to_ascii_lowercase().as_str() {
+        "meter" | "meters" | "metre" | "m" => Ok(1.0),
+        "mm" | "millimeter" | "millimeters" => Ok(crate::units::mm_to_m(1.0)),
+        other => Err(error(
+            line,
+            Some(key),
+            format!("`{other}`: expected meter or mm"),
+        )),
+    }
+}
+
+/// The names `[UNITS] FORCE`, `ANGLE`, `MASS` and `TIME` may give: SI only (angles in radians
+/// or degrees, the coefficients being dimensionless either way).
+fn accepted_units(key: &str) -> &'static [&'static str] {
+    match key {
+        "FORCE" => &["newton", "n"],
+        "ANGLE" => &["radian", "radians", "rad", "deg", "degree", "degrees"],
+        "MASS" => &["kg", "kilogram"],
+        _ => &["second", "seconds", "s", "sec"],
+    }
+}
+
+/// `[MODEL] TYRESIDE`: the side the coefficients are for.
+fn tyre_side(value: &str, line: usize, key: &str) -> Result<Side, TirError> {
+    match value.to_ascii_uppercase().as_str() {
+        "LEFT" | "SYMMETRIC" => Ok(Side::Left),
+        "RIGHT" => Ok(Side::Right),
+        other => Err(error(
+            line,
+            Some(key),
+            format!("`{other}`: expected LEFT or RIGHT"),
+        )),
+    }
 }
 
 fn expect_unit(value: &str, accepted: &[&str], line: usize, key: &str) -> Result<(), TirError> {
