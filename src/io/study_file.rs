@@ -605,8 +605,7 @@ impl Reader<'_> {
         folder: &Path,
         (design, design_file): (&Design, Option<&Path>),
     ) -> Result<crate::vehicle::SimulationSpec, DesignError> {
-        use crate::units::{deg_to_rad, kph_to_mps};
-        use crate::vehicle::Manoeuvre;
+        use crate::units::kph_to_mps;
         let prefix = "simulation";
         self.only(
             table,
@@ -632,28 +631,65 @@ impl Reader<'_> {
                 "duration_s",
             ],
         )?;
-        let span = table.span().unwrap_or(0..0);
-        let number = |key: &str,
-                      default: f64,
-                      range: std::ops::RangeInclusive<f64>|
-         -> Result<f64, DesignError> {
-            let v = self.number(table, key, prefix)?.unwrap_or(default);
-            if range.contains(&v) {
-                Ok(v)
-            } else {
-                let at = table.get(key).and_then(Item::span).unwrap_or(span.clone());
-                Err(self.at(
-                    at,
-                    Some(&join(prefix, key)),
-                    &format!("{v} is outside {} to {}", range.start(), range.end()),
-                ))
-            }
-        };
+        let number =
+            |key: &str, default: f64, range| self.simulation_number(table, key, default, range);
         let name = self.string(table, "manoeuvre", prefix)?;
+        let manoeuvre = self.manoeuvre(table, &name)?;
+        let (options, tyres_file) = self.tyre_options(table, folder, (design, design_file))?;
+        Ok(crate::vehicle::SimulationSpec {
+            tyres_file,
+            manoeuvre,
+            speed: kph_to_mps(number(
+                "speed_kph",
+                if name == "constant-radius" {
+                    20.0
+                } else {
+                    70.0
+                },
+                1.0..=300.0,
+            )?),
+            step: crate::units::ms_to_s(number("dt_ms", 1.0, 0.05..=10.0)?),
+            options,
+        })
+    }
+
+    /// A number of `[simulation]` within `range` (`default` where the table leaves it out).
+    fn simulation_number(
+        &self,
+        table: &Table,
+        key: &str,
+        default: f64,
+        range: std::ops::RangeInclusive<f64>,
+    ) -> Result<f64, DesignError> {
+        let prefix = "simulation";
+        let v = self.number(table, key, prefix)?.unwrap_or(default);
+        if range.contains(&v) {
+            return Ok(v);
+        }
+        let span = table.span().unwrap_or(0..0);
+        let at = table.get(key).and_then(Item::span).unwrap_or(span);
+        Err(self.at(
+            at,
+            Some(&join(prefix, key)),
+            &format!("{v} is outside {} to {}", range.start(), range.end()),
+        ))
+    }
+
+    /// The manoeuvre `name` of `[simulation]`, with its keys.
+    fn manoeuvre(
+        &self,
+        table: &Table,
+        name: &str,
+    ) -> Result<crate::vehicle::Manoeuvre, DesignError> {
+        use crate::units::{deg_to_rad, kph_to_mps};
+        use crate::vehicle::Manoeuvre;
+        let span = table.span().unwrap_or(0..0);
+        let number =
+            |key: &str, default: f64, range| self.simulation_number(table, key, default, range);
         let default_start = if name == "ramp-steer" { 4.0 } else { 1.0 };
         let start = number("start_s", default_start, 0.0..=600.0)?;
         let steer = deg_to_rad(number("steer_deg", 20.0, -720.0..=720.0)?);
-        let manoeuvre = match name.as_str() {
+        let manoeuvre = match name {
             "ramp-steer" => Manoeuvre::RampSteer {
                 start,
                 rate: deg_to_rad(number("steer_rate_deg_s", 10.0, -1000.0..=1000.0)?),
@@ -713,6 +749,19 @@ impl Reader<'_> {
                 });
             }
         };
+        Ok(manoeuvre)
+    }
+
+    /// The tyres `[simulation]` runs on: linear, one property file for every wheel, or each
+    /// axle's own (the design's `tyre_file`); and the one file named, if one is.
+    fn tyre_options(
+        &self,
+        table: &Table,
+        folder: &Path,
+        (design, design_file): (&Design, Option<&Path>),
+    ) -> Result<(crate::vehicle::ModelOptions, Option<String>), DesignError> {
+        let prefix = "simulation";
+        let span = table.span().unwrap_or(0..0);
         let linear_tyres = match table.get("linear_tyres") {
             None => false,
             Some(item) => item.as_bool().ok_or_else(|| {
@@ -742,21 +791,7 @@ impl Reader<'_> {
                 )
             })?;
         }
-        Ok(crate::vehicle::SimulationSpec {
-            tyres_file,
-            manoeuvre,
-            speed: kph_to_mps(number(
-                "speed_kph",
-                if name == "constant-radius" {
-                    20.0
-                } else {
-                    70.0
-                },
-                1.0..=300.0,
-            )?),
-            step: crate::units::ms_to_s(number("dt_ms", 1.0, 0.05..=10.0)?),
-            options,
-        })
+        Ok((options, tyres_file))
     }
 
     /// The metric, motion, range and reduction of an objective or constraint.
