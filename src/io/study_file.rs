@@ -260,6 +260,14 @@ struct Reader<'a> {
     text: &'a str,
 }
 
+/// What a variable's table gives: `min…`, `max…`, `scale`, `values`.
+type GivenBounds<'a> = (
+    Option<f64>,
+    Option<f64>,
+    Option<(f64, f64)>,
+    Option<&'a [f64]>,
+);
+
 impl Reader<'_> {
     fn at(&self, span: Range<usize>, key: Option<&str>, message: &str) -> DesignError {
         DesignError {
@@ -436,27 +444,12 @@ impl Reader<'_> {
             }
         };
         let (min_key, max_key) = (with_unit("min"), with_unit("max"));
-        let bound_keys: Vec<&str> = table
-            .iter()
-            .map(|(k, _)| k)
-            .filter(|k| k.starts_with("min") || k.starts_with("max"))
-            .collect();
-        for key in &bound_keys {
-            if *key != min_key && *key != max_key {
-                let at = table.get(key).and_then(Item::span).unwrap_or(span.clone());
-                return Err(DesignError {
-                    expected: Some(format!(
-                        "{min_key} and {max_key} ({target_text} is in {})",
-                        unit_name(target.unit())
-                    )),
-                    ..self.at(
-                        at,
-                        Some(&join(prefix, key)),
-                        "the bound's key does not carry the variable's unit",
-                    )
-                });
-            }
-        }
+        self.bound_keys_in_unit(
+            table,
+            (prefix, span.clone()),
+            (&min_key, &max_key),
+            (&target_text, target.unit()),
+        )?;
         self.only(
             table,
             prefix,
@@ -467,57 +460,12 @@ impl Reader<'_> {
         let max = self.number(table, &max_key, prefix)?;
         let scale = self.pair(table, "scale", prefix)?;
         let values = self.values(table, prefix)?;
-        let (lo, hi) = match (min, max, scale, &values) {
-            (None, None, None, Some(list)) => (
-                list.iter().copied().fold(f64::INFINITY, f64::min),
-                list.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-            ),
-            (_, _, _, Some(_)) => {
-                return Err(DesignError {
-                    expected: Some(format!(
-                        "values = [...], or {min_key} and {max_key}, or scale"
-                    )),
-                    ..self.at(
-                        span,
-                        Some(&join(prefix, "values")),
-                        "a list of values is instead of bounds, not beside them",
-                    )
-                });
-            }
-            (Some(lo), Some(hi), None, None) => (lo, hi),
-            (None, None, Some((a, b)), None) => {
-                if value == 0.0 {
-                    return Err(self.at(span, Some(&join(prefix, "scale")), &format!("{target_text} is 0 in the design, so a scale gives no range: give {min_key} and {max_key}")));
-                }
-                if a >= b {
-                    return Err(self.at(
-                        span,
-                        Some(&join(prefix, "scale")),
-                        &format!("{target_text}: scale = [{a}, {b}] must run from the lower factor to the higher"),
-                    ));
-                }
-                let (x, y) = (value * a, value * b);
-                (x.min(y), x.max(y))
-            }
-            (None, None, None, None) => {
-                return Err(DesignError {
-                    expected: Some(format!(
-                        "{min_key} and {max_key}, or scale = [low, high], or values = [...]"
-                    )),
-                    ..self.at(span, Some(prefix), "no bounds")
-                });
-            }
-            _ => {
-                return Err(DesignError {
-                    expected: Some(format!("{min_key} and {max_key}, or scale = [low, high]")),
-                    ..self.at(
-                        span,
-                        Some(prefix),
-                        "give both bounds, or a scale, not a mix",
-                    )
-                });
-            }
-        };
+        let (lo, hi) = self.variable_range(
+            (min, max, scale, values.as_deref()),
+            value,
+            (&min_key, &max_key, &target_text),
+            (prefix, span.clone()),
+        )?;
         if lo >= hi {
             return Err(self.at(
                 span,
@@ -534,29 +482,25 @@ impl Reader<'_> {
                 &format!("bounds beyond ±{} mm", crate::units::MAX_COORDINATE_MM),
             ));
         }
-        // Each bound (the others as designed) must be a design the file reader accepts: a
-        // scale that makes a rate negative is refused here, not sampled. A case study's every
-        // value is checked so.
         let values_key = "values".to_owned();
         let checked_values: Vec<(f64, &String)> = match &values {
             Some(list) => list.iter().map(|v| (*v, &values_key)).collect(),
             None => vec![(lo, &min_key), (hi, &max_key)],
         };
-        for (bound, key) in checked_values {
-            let checked = crate::study::DesignCheck(super::check_design).at(design, &target, bound);
-            if let Err(why) = checked {
-                let which = if scale.is_some() {
-                    "scale"
-                } else {
-                    key.as_str()
-                };
-                return Err(self.at(
-                    span,
-                    Some(&join(prefix, which)),
-                    &format!("{target_text} = {bound} is not a valid design: {why}"),
-                ));
+        let which = |key: &str| {
+            if scale.is_some() {
+                "scale".to_owned()
+            } else {
+                key.to_owned()
             }
-        }
+        };
+        self.bounds_are_designs(
+            design,
+            (&target, &target_text),
+            &checked_values,
+            (prefix, span),
+            which,
+        )?;
         Ok(Variable {
             target,
             min: lo,
@@ -564,6 +508,126 @@ impl Reader<'_> {
             scale,
             values,
         })
+    }
+
+    /// A variable's range from its bounds, its scale of the design value, or its list of
+    /// values (exactly one of them).
+    fn variable_range(
+        &self,
+        (min, max, scale, values): GivenBounds<'_>,
+        value: f64,
+        (min_key, max_key, target_text): (&str, &str, &str),
+        (prefix, span): (&str, Range<usize>),
+    ) -> Result<(f64, f64), DesignError> {
+        let range = match (min, max, scale, values) {
+            (None, None, None, Some(list)) => (
+                list.iter().copied().fold(f64::INFINITY, f64::min),
+                list.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            ),
+            (_, _, _, Some(_)) => {
+                return Err(DesignError {
+                    expected: Some(format!(
+                        "values = [...], or {min_key} and {max_key}, or scale"
+                    )),
+                    ..self.at(
+                        span.clone(),
+                        Some(&join(prefix, "values")),
+                        "a list of values is instead of bounds, not beside them",
+                    )
+                });
+            }
+            (Some(lo), Some(hi), None, None) => (lo, hi),
+            (None, None, Some((a, b)), None) => {
+                if value == 0.0 {
+                    return Err(self.at(span.clone(), Some(&join(prefix, "scale")), &format!("{target_text} is 0 in the design, so a scale gives no range: give {min_key} and {max_key}")));
+                }
+                if a >= b {
+                    return Err(self.at(
+                        span.clone(),
+                        Some(&join(prefix, "scale")),
+                        &format!("{target_text}: scale = [{a}, {b}] must run from the lower factor to the higher"),
+                    ));
+                }
+                let (x, y) = (value * a, value * b);
+                (x.min(y), x.max(y))
+            }
+            (None, None, None, None) => {
+                return Err(DesignError {
+                    expected: Some(format!(
+                        "{min_key} and {max_key}, or scale = [low, high], or values = [...]"
+                    )),
+                    ..self.at(span.clone(), Some(prefix), "no bounds")
+                });
+            }
+            _ => {
+                return Err(DesignError {
+                    expected: Some(format!("{min_key} and {max_key}, or scale = [low, high]")),
+                    ..self.at(
+                        span.clone(),
+                        Some(prefix),
+                        "give both bounds, or a scale, not a mix",
+                    )
+                });
+            }
+        };
+        Ok(range)
+    }
+
+    /// Every `min…`/`max…` key of a variable's table is the one its target's unit names
+    /// (`min_mm`, `max_n_per_mm`).
+    fn bound_keys_in_unit(
+        &self,
+        table: &Table,
+        (prefix, span): (&str, Range<usize>),
+        (min_key, max_key): (&str, &str),
+        (target_text, unit): (&str, crate::units::Unit),
+    ) -> Result<(), DesignError> {
+        let bound_keys: Vec<&str> = table
+            .iter()
+            .map(|(k, _)| k)
+            .filter(|k| k.starts_with("min") || k.starts_with("max"))
+            .collect();
+        for key in &bound_keys {
+            if *key != min_key && *key != max_key {
+                let at = table.get(key).and_then(Item::span).unwrap_or(span.clone());
+                return Err(DesignError {
+                    expected: Some(format!(
+                        "{min_key} and {max_key} ({target_text} is in {})",
+                        unit_name(unit)
+                    )),
+                    ..self.at(
+                        at,
+                        Some(&join(prefix, key)),
+                        "the bound's key does not carry the variable's unit",
+                    )
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Each bound (the others as designed) must be a design the file reader accepts: a scale
+    /// that makes a rate negative is refused here, not sampled; a case study's every value is
+    /// checked so. `which` names the key a failing bound came from.
+    fn bounds_are_designs(
+        &self,
+        design: &Design,
+        (target, target_text): (&DesignPath, &str),
+        checked_values: &[(f64, &String)],
+        (prefix, span): (&str, Range<usize>),
+        which: impl Fn(&str) -> String,
+    ) -> Result<(), DesignError> {
+        for &(bound, key) in checked_values {
+            let checked = crate::study::DesignCheck(super::check_design).at(design, target, bound);
+            if let Err(why) = checked {
+                return Err(self.at(
+                    span.clone(),
+                    Some(&join(prefix, &which(key))),
+                    &format!("{target_text} = {bound} is not a valid design: {why}"),
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// `values = [a, b, ...]`: at least two different finite numbers.
