@@ -55,65 +55,12 @@ pub fn write_workbook(
 ) -> Result<Vec<u8>, WorkbookError> {
     let mut book = Workbook::new();
     let bold = Format::new().set_bold();
-    let about = book.add_worksheet().set_name("about").map_err(xlsx_error)?;
-    let rows = [
-        ("design", design.name.clone()),
-        ("hardpoints", convention.stamp()),
-        (
-            "other sheets",
-            "vehicle frame ISO 8855 (X forward, Y left, Z up), mm and degrees; units in every column name".into(),
-        ),
-        ("written by", format!("Hardpoint {}", env!("CARGO_PKG_VERSION"))),
-    ];
-    for (r, (key, value)) in rows.iter().enumerate() {
-        about
-            .write_string_with_format(r as u32, 0, *key, &bold)
-            .map_err(xlsx_error)?;
-        about.write_string(r as u32, 1, value).map_err(xlsx_error)?;
-    }
-    about.set_column_width(1, 80).map_err(xlsx_error)?;
+    write_about(&mut book, design, convention, &bold)?;
     for position in [AxlePosition::Front, AxlePosition::Rear] {
         let Some(axle) = design.axle(position) else {
             continue;
         };
-        let sheet = book
-            .add_worksheet()
-            .set_name(hardpoint_sheet(position))
-            .map_err(xlsx_error)?;
-        sheet
-            .write_string(0, 0, convention.stamp())
-            .map_err(xlsx_error)?;
-        let header = ["name", "x_mm", "y_mm", "z_mm", "side", "moves with"];
-        for (c, h) in header.iter().enumerate() {
-            sheet
-                .write_string_with_format(1, c as u16, *h, &bold)
-                .map_err(xlsx_error)?;
-        }
-        let mut row = 2;
-        for (side, points) in [
-            (Side::Left, &axle.hardpoints),
-            (Side::Right, &axle.right_overrides),
-        ] {
-            for (id, p) in points.iter() {
-                let p = convention.from_iso(p);
-                sheet.write_string(row, 0, id.name()).map_err(xlsx_error)?;
-                for (k, v) in p.to_array().into_iter().enumerate() {
-                    // The 9-decimal rule, as in every file: read back exactly.
-                    let mm: f64 = format_mm(v).parse().unwrap_or(f64::NAN);
-                    sheet
-                        .write_number(row, 1 + k as u16, mm)
-                        .map_err(xlsx_error)?;
-                }
-                sheet
-                    .write_string(row, 4, side.name())
-                    .map_err(xlsx_error)?;
-                sheet
-                    .write_string(row, 5, axle.moves_with(id))
-                    .map_err(xlsx_error)?;
-                row += 1;
-            }
-        }
-        sheet.set_freeze_panes(2, 0).map_err(xlsx_error)?;
+        write_hardpoints(&mut book, axle, position, convention, &bold)?;
     }
     for position in [AxlePosition::Front, AxlePosition::Rear] {
         let Some(solved) = analysis.axle(position) else {
@@ -151,40 +98,130 @@ pub fn write_workbook(
         if axle.compliance.is_rigid() {
             continue;
         }
-        let sheet = book
-            .add_worksheet()
-            .set_name(format!("{} K&C", position.name()))
-            .map_err(xlsx_error)?;
-        match crate::compliance::gradients(design, position) {
-            Ok(table) => {
-                for (c, h) in ["gradient", "with bushings", "all-rigid"]
-                    .iter()
-                    .enumerate()
-                {
-                    sheet
-                        .write_string_with_format(0, c as u16, *h, &bold)
-                        .map_err(xlsx_error)?;
-                }
-                for (r, g) in table.iter().enumerate() {
-                    let r = r as u32 + 1;
-                    sheet.write_string(r, 0, g.name()).map_err(xlsx_error)?;
-                    for (c, v) in [(1, g.compliant), (2, g.kinematic)] {
-                        match v {
-                            Some(v) => sheet.write_number(r, c, v).map_err(xlsx_error)?,
-                            None => sheet.write_string(r, c, "∞").map_err(xlsx_error)?,
-                        };
-                    }
-                }
-                sheet.set_column_width(0, 34).map_err(xlsx_error)?;
-            }
-            Err(e) => {
-                sheet
-                    .write_string(0, 0, e.to_string())
-                    .map_err(xlsx_error)?;
-            }
-        }
+        write_kc(&mut book, design, position, &bold)?;
     }
     book.save_to_buffer().map_err(xlsx_error)
+}
+
+/// The `about` sheet: the design, the hardpoints' convention, the other sheets' frame, the
+/// program.
+fn write_about(
+    book: &mut Workbook,
+    design: &Design,
+    convention: Convention,
+    bold: &Format,
+) -> Result<(), WorkbookError> {
+    let about = book.add_worksheet().set_name("about").map_err(xlsx_error)?;
+    let rows = [
+        ("design", design.name.clone()),
+        ("hardpoints", convention.stamp()),
+        (
+            "other sheets",
+            "vehicle frame ISO 8855 (X forward, Y left, Z up), mm and degrees; units in every column name".into(),
+        ),
+        ("written by", format!("Hardpoint {}", env!("CARGO_PKG_VERSION"))),
+    ];
+    for (r, (key, value)) in rows.iter().enumerate() {
+        about
+            .write_string_with_format(r as u32, 0, *key, bold)
+            .map_err(xlsx_error)?;
+        about.write_string(r as u32, 1, value).map_err(xlsx_error)?;
+    }
+    about.set_column_width(1, 80).map_err(xlsx_error)?;
+    Ok(())
+}
+
+/// An axle's hardpoint sheet: the convention stamp, then one row a point (left, then right
+/// overrides) with its side and what it moves with.
+fn write_hardpoints(
+    book: &mut Workbook,
+    axle: &crate::kinematics::AxleDesign,
+    position: AxlePosition,
+    convention: Convention,
+    bold: &Format,
+) -> Result<(), WorkbookError> {
+    let sheet = book
+        .add_worksheet()
+        .set_name(hardpoint_sheet(position))
+        .map_err(xlsx_error)?;
+    sheet
+        .write_string(0, 0, convention.stamp())
+        .map_err(xlsx_error)?;
+    let header = ["name", "x_mm", "y_mm", "z_mm", "side", "moves with"];
+    for (c, h) in header.iter().enumerate() {
+        sheet
+            .write_string_with_format(1, c as u16, *h, bold)
+            .map_err(xlsx_error)?;
+    }
+    let mut row = 2;
+    for (side, points) in [
+        (Side::Left, &axle.hardpoints),
+        (Side::Right, &axle.right_overrides),
+    ] {
+        for (id, p) in points.iter() {
+            let p = convention.from_iso(p);
+            sheet.write_string(row, 0, id.name()).map_err(xlsx_error)?;
+            for (k, v) in p.to_array().into_iter().enumerate() {
+                // The 9-decimal rule, as in every file: read back exactly.
+                let mm: f64 = format_mm(v).parse().unwrap_or(f64::NAN);
+                sheet
+                    .write_number(row, 1 + k as u16, mm)
+                    .map_err(xlsx_error)?;
+            }
+            sheet
+                .write_string(row, 4, side.name())
+                .map_err(xlsx_error)?;
+            sheet
+                .write_string(row, 5, axle.moves_with(id))
+                .map_err(xlsx_error)?;
+            row += 1;
+        }
+    }
+    sheet.set_freeze_panes(2, 0).map_err(xlsx_error)?;
+    Ok(())
+}
+
+/// An axle's K&C sheet: each gradient with bushings and all-rigid (∞ where infinite), or why
+/// the rig cannot run.
+fn write_kc(
+    book: &mut Workbook,
+    design: &Design,
+    position: AxlePosition,
+    bold: &Format,
+) -> Result<(), WorkbookError> {
+    let sheet = book
+        .add_worksheet()
+        .set_name(format!("{} K&C", position.name()))
+        .map_err(xlsx_error)?;
+    match crate::compliance::gradients(design, position) {
+        Ok(table) => {
+            for (c, h) in ["gradient", "with bushings", "all-rigid"]
+                .iter()
+                .enumerate()
+            {
+                sheet
+                    .write_string_with_format(0, c as u16, *h, bold)
+                    .map_err(xlsx_error)?;
+            }
+            for (r, g) in table.iter().enumerate() {
+                let r = r as u32 + 1;
+                sheet.write_string(r, 0, g.name()).map_err(xlsx_error)?;
+                for (c, v) in [(1, g.compliant), (2, g.kinematic)] {
+                    match v {
+                        Some(v) => sheet.write_number(r, c, v).map_err(xlsx_error)?,
+                        None => sheet.write_string(r, c, "∞").map_err(xlsx_error)?,
+                    };
+                }
+            }
+            sheet.set_column_width(0, 34).map_err(xlsx_error)?;
+        }
+        Err(e) => {
+            sheet
+                .write_string(0, 0, e.to_string())
+                .map_err(xlsx_error)?;
+        }
+    }
+    Ok(())
 }
 
 fn motion_name(motion: Motion) -> &'static str {
