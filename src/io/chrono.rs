@@ -531,7 +531,6 @@ pub fn write_chrono(
 ) -> Result<String, ChronoError> {
     let topology = axle.topology;
     let points = &axle.hardpoints;
-    let wc = points.get(PointId::WheelCenter).unwrap_or_default();
     // Chrono's MultiLink joins links 1 and 2 at one upright point (its upper arm): an axle
     // whose two outer points differ cannot be written as one without moving a link.
     if topology == Topology::FiveLink
@@ -551,34 +550,7 @@ pub fn write_chrono(
     }
     // The template's JSON, parsed once: its fields kept, its spindle the frame, its spring
     // curve kept while the design has the curve's slope.
-    let mut template_curve_rate = None;
-    let (mut root, origin) = match template {
-        Some(text) => {
-            let root = parse_json(text)?;
-            let t = suspension_of(&root)?;
-            if t.topology != topology {
-                return Err(at(
-                    "/Template",
-                    format!(
-                        "the template is a {}, the axle a {}",
-                        template_name(t.topology),
-                        template_name(topology)
-                    ),
-                ));
-            }
-            let spindle = t.points.get(PointId::WheelCenter).unwrap_or_default();
-            if root.pointer("/Spring/Spring Curve Data").is_some() {
-                template_curve_rate = t.spring_rate;
-            }
-            (root, wc - spindle)
-        }
-        // Without a template: the origin the import remembered, else the wheel centre's X
-        // and Z on the centreline.
-        None => (
-            estimated_bodies(axle, name),
-            axle.chrono_origin.unwrap_or(DVec3::new(wc.x, 0.0, wc.z)),
-        ),
-    };
+    let (mut root, origin, template_curve_rate) = template_root(axle, name, template)?;
     let local = |id: PointId| points.get(id).map(|p| p - origin);
     let Some(object) = root.as_object_mut() else {
         return Err(at("", "the template is not an object"));
@@ -626,36 +598,91 @@ pub fn write_chrono(
         set_point(object, "Shock", lower, local(PointId::DamperLower));
     }
     if let Some(e) = &axle.elastics {
-        let spring = object
-            .entry("Spring".to_owned())
-            .or_insert_with(|| Value::Object(Map::new()));
-        // A template's curve stays while the design keeps its slope at zero (the rate it was
-        // imported as); a changed rate replaces it with a linear coefficient.
-        let kept_curve = match (e.spring, template_curve_rate) {
-            (Some(SpringSpec::AtSpring(k)), Some(slope)) => (slope - k).abs() <= 1e-9 * slope.abs(),
-            _ => false,
-        };
-        if let (Some(spring), Some(SpringSpec::AtSpring(k)), false) =
-            (spring.as_object_mut(), e.spring, kept_curve)
-        {
-            spring.remove("Spring Curve Data");
-            spring.insert("Spring Coefficient".into(), json!(k));
-            if let Some(free) = e.spring_free_length {
-                spring.insert("Free Length".into(), json!(nine_decimals(free)));
-            }
-        }
-        if let Some(d) = e.damper {
-            let shock = object
-                .entry("Shock".to_owned())
-                .or_insert_with(|| Value::Object(Map::new()));
-            if let Some(shock) = shock.as_object_mut() {
-                shock.insert("Damping Coefficient".into(), json!(d.rate));
-            }
-        }
+        write_elastics(object, e, template_curve_rate);
     }
     let mut text = serde_json::to_string_pretty(&root).map_err(|e| at("", e.to_string()))?;
     text.push('\n');
     Ok(text)
+}
+
+/// The JSON to write into: the template's (its fields kept; its spindle the frame, and the
+/// rate of its spring curve), or bodies estimated from the axle with the origin its import
+/// remembered (else the wheel centre's X and Z on the centreline).
+fn template_root(
+    axle: &AxleDesign,
+    name: &str,
+    template: Option<&str>,
+) -> Result<(Value, DVec3, Option<f64>), ChronoError> {
+    let topology = axle.topology;
+    let wc = axle
+        .hardpoints
+        .get(PointId::WheelCenter)
+        .unwrap_or_default();
+    let mut template_curve_rate = None;
+    let (root, origin) = match template {
+        Some(text) => {
+            let root = parse_json(text)?;
+            let t = suspension_of(&root)?;
+            if t.topology != topology {
+                return Err(at(
+                    "/Template",
+                    format!(
+                        "the template is a {}, the axle a {}",
+                        template_name(t.topology),
+                        template_name(topology)
+                    ),
+                ));
+            }
+            let spindle = t.points.get(PointId::WheelCenter).unwrap_or_default();
+            if root.pointer("/Spring/Spring Curve Data").is_some() {
+                template_curve_rate = t.spring_rate;
+            }
+            (root, wc - spindle)
+        }
+        // Without a template: the origin the import remembered, else the wheel centre's X
+        // and Z on the centreline.
+        None => (
+            estimated_bodies(axle, name),
+            axle.chrono_origin.unwrap_or(DVec3::new(wc.x, 0.0, wc.z)),
+        ),
+    };
+    Ok((root, origin, template_curve_rate))
+}
+
+/// The spring's rate and free length and the shock's damping: a template's curve stays while
+/// the design keeps its slope at zero (the rate it was imported as); a changed rate replaces it
+/// with a linear coefficient.
+fn write_elastics(
+    object: &mut Map<String, Value>,
+    e: &crate::kinematics::ElasticSetup,
+    template_curve_rate: Option<f64>,
+) {
+    let spring = object
+        .entry("Spring".to_owned())
+        .or_insert_with(|| Value::Object(Map::new()));
+    // A template's curve stays while the design keeps its slope at zero (the rate it was
+    // imported as); a changed rate replaces it with a linear coefficient.
+    let kept_curve = match (e.spring, template_curve_rate) {
+        (Some(SpringSpec::AtSpring(k)), Some(slope)) => (slope - k).abs() <= 1e-9 * slope.abs(),
+        _ => false,
+    };
+    if let (Some(spring), Some(SpringSpec::AtSpring(k)), false) =
+        (spring.as_object_mut(), e.spring, kept_curve)
+    {
+        spring.remove("Spring Curve Data");
+        spring.insert("Spring Coefficient".into(), json!(k));
+        if let Some(free) = e.spring_free_length {
+            spring.insert("Free Length".into(), json!(nine_decimals(free)));
+        }
+    }
+    if let Some(d) = e.damper {
+        let shock = object
+            .entry("Shock".to_owned())
+            .or_insert_with(|| Value::Object(Map::new()));
+        if let Some(shock) = shock.as_object_mut() {
+            shock.insert("Damping Coefficient".into(), json!(d.rate));
+        }
+    }
 }
 
 /// The bodies Chrono needs, estimated (see [`write_chrono`]).
