@@ -470,119 +470,141 @@ fn section_handling(h: &mut String, input: &ReportInput<'_>) {
             );
         }
         Ok(report) => {
-            let figures = |r: &crate::handling::HandlingReport| {
-                [
-                    ("speed (km/h)", Some(crate::units::mps_to_kph(r.speed))),
-                    (
-                        "understeer gradient (deg/g)",
-                        Some(rad_to_deg(r.understeer_gradient) * crate::ride::G),
-                    ),
-                    ("yaw-rate gain, steady (1/s)", Some(r.yaw_rate_gain)),
-                    ("yaw-rate resonance (Hz)", r.yaw_rate_resonance),
-                    (
-                        "yaw-rate gain at 0.5 Hz (1/s)",
-                        Some(r.at_half_hz.yaw_rate_gain),
-                    ),
-                    (
-                        "roll-angle gain at 0.5 Hz (deg/g)",
-                        Some(crate::handling::roll_per_g(&r.at_half_hz)),
-                    ),
-                    (
-                        "lateral-acceleration delay at 0.5 Hz (s)",
-                        Some(crate::handling::ResponsePoint::delay(
-                            r.at_half_hz.lateral_acceleration_phase,
-                            r.at_half_hz.frequency,
-                        )),
-                    ),
-                ]
-            };
-            // A flexible subframe's figures beside the same car's with the subframe rigid.
-            let rigid_subframe = input
-                .design
-                .has_flexible_subframe()
-                .then(|| {
-                    crate::analysis::handling_report(
-                        &input.design.with_rigid_subframes(),
-                        input.analysis,
-                    )
-                    .ok()
-                })
-                .flatten();
-            h.push_str("<table>\n<tr><th>figure</th><th>value</th>");
-            if rigid_subframe.is_some() {
-                h.push_str("<th>rigid subframe</th>");
-            }
-            if base.is_some() {
-                h.push_str("<th>baseline</th>");
-            }
-            h.push_str("</tr>\n");
-            let base_figures = base.as_ref().map(figures);
-            let rigid_figures = rigid_subframe.as_ref().map(figures);
-            for (k, (label, v)) in figures(&report).into_iter().enumerate() {
-                let cell = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.4}"));
-                let _ = write!(h, "<tr><td>{label}</td><td>{}</td>", cell(v));
-                if let Some(r) = &rigid_figures {
-                    let _ = write!(h, "<td>{}</td>", cell(r[k].1));
-                }
-                if let Some(b) = &base_figures {
-                    let _ = write!(h, "<td>{}</td>", cell(b[k].1));
-                }
-                h.push_str("</tr>\n");
-            }
-            h.push_str("</table>\n<div class=\"plots\">\n");
-            type Gain = fn(&crate::handling::ResponsePoint) -> f64;
-            let gains: [(&str, &str, Gain); 3] = [
-                ("Yaw-rate gain", "1/s", |p| p.yaw_rate_gain),
-                ("Lateral acceleration gain", "(m/s²)/rad", |p| {
-                    p.lateral_acceleration_gain
-                }),
-                ("Roll angle gain", "deg/deg", |p| p.roll_angle_gain),
-            ];
-            for (title, unit, gain) in gains {
-                let points = |r: &crate::handling::HandlingReport| {
-                    r.response
-                        .iter()
-                        .map(|p| (p.frequency, gain(p)))
-                        .collect::<Vec<_>>()
-                };
-                let mut curves = vec![Curve {
-                    name: "current",
-                    points: points(&report),
-                    dashed: false,
-                }];
-                if let Some(b) = &base {
-                    curves.push(Curve {
-                        name: "baseline",
-                        points: points(b),
-                        dashed: true,
-                    });
-                }
-                let name = format!("{title} ({unit})");
-                match line_plot_svg(&LinePlot {
-                    title: &name,
-                    x_name: "Frequency (Hz)",
-                    y_name: unit,
-                    curves: &curves,
-                    marker: Some((0.5, "0.5 Hz")),
-                    log_x: true,
-                }) {
-                    Ok(svg) => {
-                        let _ = writeln!(h, "<figure>{}</figure>", strip_xml_prolog(&svg));
-                    }
-                    Err(e) => {
-                        let _ = writeln!(
-                            h,
-                            "<p class=\"note\">{}: {}</p>",
-                            escape(&name),
-                            escape(&e.to_string())
-                        );
-                    }
-                }
-            }
+            handling_table(h, input, &report, base.as_ref());
+            h.push_str("<div class=\"plots\">\n");
+            response_plots(h, &report, base.as_ref());
             h.push_str("</div>\n<p class=\"note\">The grey line marks 0.5 Hz.</p>\n");
         }
     }
     h.push_str("</section>\n");
+}
+
+/// The handling figures the table lists, each with its label and unit.
+fn handling_figures(r: &crate::handling::HandlingReport) -> [(&'static str, Option<f64>); 7] {
+    [
+        ("speed (km/h)", Some(crate::units::mps_to_kph(r.speed))),
+        (
+            "understeer gradient (deg/g)",
+            Some(rad_to_deg(r.understeer_gradient) * crate::ride::G),
+        ),
+        ("yaw-rate gain, steady (1/s)", Some(r.yaw_rate_gain)),
+        ("yaw-rate resonance (Hz)", r.yaw_rate_resonance),
+        (
+            "yaw-rate gain at 0.5 Hz (1/s)",
+            Some(r.at_half_hz.yaw_rate_gain),
+        ),
+        (
+            "roll-angle gain at 0.5 Hz (deg/g)",
+            Some(crate::handling::roll_per_g(&r.at_half_hz)),
+        ),
+        (
+            "lateral-acceleration delay at 0.5 Hz (s)",
+            Some(crate::handling::ResponsePoint::delay(
+                r.at_half_hz.lateral_acceleration_phase,
+                r.at_half_hz.frequency,
+            )),
+        ),
+    ]
+}
+
+/// The handling figures' table: the design's, beside it the same car's with its flexible
+/// subframe rigid, and the baseline's.
+fn handling_table(
+    h: &mut String,
+    input: &ReportInput<'_>,
+    report: &crate::handling::HandlingReport,
+    base: Option<&crate::handling::HandlingReport>,
+) {
+    let figures = handling_figures;
+    // A flexible subframe's figures beside the same car's with the subframe rigid.
+    let rigid_subframe = input
+        .design
+        .has_flexible_subframe()
+        .then(|| {
+            crate::analysis::handling_report(&input.design.with_rigid_subframes(), input.analysis)
+                .ok()
+        })
+        .flatten();
+    h.push_str("<table>\n<tr><th>figure</th><th>value</th>");
+    if rigid_subframe.is_some() {
+        h.push_str("<th>rigid subframe</th>");
+    }
+    if base.is_some() {
+        h.push_str("<th>baseline</th>");
+    }
+    h.push_str("</tr>\n");
+    let base_figures = base.map(figures);
+    let rigid_figures = rigid_subframe.as_ref().map(figures);
+    for (k, (label, v)) in figures(report).into_iter().enumerate() {
+        let cell = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.4}"));
+        let _ = write!(h, "<tr><td>{label}</td><td>{}</td>", cell(v));
+        if let Some(r) = &rigid_figures {
+            let _ = write!(h, "<td>{}</td>", cell(r[k].1));
+        }
+        if let Some(b) = &base_figures {
+            let _ = write!(h, "<td>{}</td>", cell(b[k].1));
+        }
+        h.push_str("</tr>\n");
+    }
+    h.push_str("</table>\n");
+}
+
+/// The yaw-rate, lateral-acceleration and roll gains against frequency (log), the baseline
+/// dashed.
+fn response_plots(
+    h: &mut String,
+    report: &crate::handling::HandlingReport,
+    base: Option<&crate::handling::HandlingReport>,
+) {
+    type Gain = fn(&crate::handling::ResponsePoint) -> f64;
+    let gains: [(&str, &str, Gain); 3] = [
+        ("Yaw-rate gain", "1/s", |p| p.yaw_rate_gain),
+        ("Lateral acceleration gain", "(m/s²)/rad", |p| {
+            p.lateral_acceleration_gain
+        }),
+        ("Roll angle gain", "deg/deg", |p| p.roll_angle_gain),
+    ];
+    for (title, unit, gain) in gains {
+        let points = |r: &crate::handling::HandlingReport| {
+            r.response
+                .iter()
+                .map(|p| (p.frequency, gain(p)))
+                .collect::<Vec<_>>()
+        };
+        let mut curves = vec![Curve {
+            name: "current",
+            points: points(report),
+            dashed: false,
+        }];
+        if let Some(b) = base {
+            curves.push(Curve {
+                name: "baseline",
+                points: points(b),
+                dashed: true,
+            });
+        }
+        let name = format!("{title} ({unit})");
+        match line_plot_svg(&LinePlot {
+            title: &name,
+            x_name: "Frequency (Hz)",
+            y_name: unit,
+            curves: &curves,
+            marker: Some((0.5, "0.5 Hz")),
+            log_x: true,
+        }) {
+            Ok(svg) => {
+                let _ = writeln!(h, "<figure>{}</figure>", strip_xml_prolog(&svg));
+            }
+            Err(e) => {
+                let _ = writeln!(
+                    h,
+                    "<p class=\"note\">{}: {}</p>",
+                    escape(&name),
+                    escape(&e.to_string())
+                );
+            }
+        }
+    }
 }
 
 fn section_kc(h: &mut String, input: &ReportInput<'_>) {
