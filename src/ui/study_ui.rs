@@ -669,8 +669,23 @@ fn results_ui(
                 );
             }
         });
-    // The point nearest the pointer (within 12 px) is previewed; a click keeps it.
-    let hovered = response.response.hover_pos().and_then(|pointer| {
+    let hovered = nearest_point(&response, status, coords);
+    if let Some(i) = hovered
+        && status.preview != Some(i)
+    {
+        commands.push(Command::StudyPreview(Some(i)));
+    }
+    preview_row(ui, status, commands);
+}
+
+/// The study point nearest the pointer on the scatter, within 12 px (it is previewed; a click
+/// keeps it).
+fn nearest_point(
+    response: &egui_plot::PlotResponse<()>,
+    status: &StudyStatus,
+    coords: impl Fn(&StudyPoint) -> [f64; 2],
+) -> Option<usize> {
+    response.response.hover_pos().and_then(|pointer| {
         status
             .points
             .iter()
@@ -688,12 +703,11 @@ fn results_ui(
             .filter(|(_, d)| *d < 12.0)
             .min_by(|p, q| p.1.total_cmp(&q.1))
             .map(|(i, _)| i)
-    });
-    if let Some(i) = hovered
-        && status.preview != Some(i)
-    {
-        commands.push(Command::StudyPreview(Some(i)));
-    }
+    })
+}
+
+/// The previewed point's variables, with Apply and Clear.
+fn preview_row(ui: &mut egui::Ui, status: &StudyStatus, commands: &mut Vec<Command>) {
     ui.horizontal(|ui| {
         if let Some(i) = status.preview.filter(|i| *i < status.points.len()) {
             let p = &status.points[i];
