@@ -7,7 +7,7 @@ use eframe::egui;
 
 use super::{Command, Shown, ViewState};
 use crate::compliance::modes::{Mode, SubframeReport};
-use crate::kinematics::{BushingForm, MemberSpec, Section, SubframeElastic};
+use crate::kinematics::{BushingRate, MemberSpec, Section, SubframeElastic};
 use crate::units::Unit;
 
 /// The window, when View ▸ Subframe is on.
@@ -140,29 +140,6 @@ fn members_ui(
     let Some(sf) = &axle.compliance.subframe else {
         return;
     };
-    let edit = |ui: &mut egui::Ui, value: &mut f64, unit: Unit, label: egui::Id| {
-        let mut edge = unit.from_si(*value);
-        let speed = edge.abs().max(0.1) * 0.005;
-        let response = ui
-            .add(
-                egui::DragValue::new(&mut edge)
-                    .speed(speed)
-                    .range(1e-3..=1e9)
-                    .max_decimals(3),
-            )
-            .labelled_by(label);
-        let changed = response.changed() && edge.is_finite() && edge > 0.0;
-        if changed {
-            *value = unit.to_si(edge);
-        }
-        changed
-    };
-    // Two numbers side by side, both drawn; whether either changed.
-    let pair = |ui: &mut egui::Ui, values: [(&mut f64, Unit); 2], label: egui::Id| {
-        let [(a, ua), (b, ub)] = values;
-        let first = edit(ui, a, ua, label);
-        edit(ui, b, ub, label) | first
-    };
     if let Some(SubframeElastic::Frame(frame)) = &sf.elastic {
         egui::CollapsingHeader::new(format!("members ({})", frame.members.len()))
             .default_open(true)
@@ -170,80 +147,129 @@ fn members_ui(
                 egui::ScrollArea::vertical()
                     .max_height(220.0)
                     .show(ui, |ui| {
-                        egui::Grid::new("subframe members")
-                            .striped(true)
-                            .show(ui, |ui| {
-                                for h in ["member", "section", "", ""] {
-                                    ui.strong(h);
-                                }
-                                ui.end_row();
-                                for (i, member) in frame.members.iter().enumerate() {
-                                    let label = ui
-                                        .label(format!(
-                                            "{} {} to {}",
-                                            i + 1,
-                                            member.from,
-                                            member.to
-                                        ))
-                                        .id;
-                                    let mut edited: MemberSpec = member.clone();
-                                    let changed = match &mut edited.section {
-                                        Section::Tube { outer, wall } => {
-                                            ui.label("tube OD / wall mm");
-                                            pair(ui, [(outer, Unit::Mm), (wall, Unit::Mm)], label)
-                                        }
-                                        Section::General { area, iy, .. } => {
-                                            ui.label("A mm² / I_y mm^4");
-                                            pair(ui, [(area, Unit::Mm2), (iy, Unit::Mm4)], label)
-                                        }
-                                    };
-                                    if changed {
-                                        commands.push(Command::MemberSection {
-                                            axle: position,
-                                            member: i,
-                                            spec: Box::new(edited),
-                                        });
-                                    }
-                                    ui.end_row();
-                                }
-                            });
+                        members_grid(ui, position, &frame.members, commands)
                     });
             });
     }
     egui::CollapsingHeader::new("mounts")
         .default_open(true)
         .show(ui, |ui| {
-            egui::Grid::new("subframe mounts")
-                .striped(true)
-                .show(ui, |ui| {
-                    for h in ["mount", "radial / x N/mm", "axial / y N/mm"] {
-                        ui.strong(h);
+            mounts_grid(ui, position, axle, &sf.mounts, commands)
+        });
+}
+
+/// A positive number edited in `unit` (SI inside); whether it changed.
+fn positive_edit(ui: &mut egui::Ui, value: &mut f64, unit: Unit, label: egui::Id) -> bool {
+    let mut edge = unit.from_si(*value);
+    let speed = edge.abs().max(0.1) * 0.005;
+    let response = ui
+        .add(
+            egui::DragValue::new(&mut edge)
+                .speed(speed)
+                .range(1e-3..=1e9)
+                .max_decimals(3),
+        )
+        .labelled_by(label);
+    let changed = response.changed() && edge.is_finite() && edge > 0.0;
+    if changed {
+        *value = unit.to_si(edge);
+    }
+    changed
+}
+
+/// Two numbers side by side, both drawn; whether either changed.
+fn edit_pair(ui: &mut egui::Ui, values: [(&mut f64, Unit); 2], label: egui::Id) -> bool {
+    let [(a, ua), (b, ub)] = values;
+    let first = positive_edit(ui, a, ua, label);
+    positive_edit(ui, b, ub, label) | first
+}
+
+/// Each member's ends and its section's two numbers, editable.
+fn members_grid(
+    ui: &mut egui::Ui,
+    position: crate::kinematics::AxlePosition,
+    members: &[MemberSpec],
+    commands: &mut Vec<Command>,
+) {
+    egui::Grid::new("subframe members")
+        .striped(true)
+        .show(ui, |ui| {
+            for h in ["member", "section", "", ""] {
+                ui.strong(h);
+            }
+            ui.end_row();
+            for (i, member) in members.iter().enumerate() {
+                let name = format!("{} {} to {}", i + 1, member.from, member.to);
+                let label = ui.label(name).id;
+                let mut edited: MemberSpec = member.clone();
+                let changed = match &mut edited.section {
+                    Section::Tube { outer, wall } => {
+                        ui.label("tube OD / wall mm");
+                        edit_pair(ui, [(outer, Unit::Mm), (wall, Unit::Mm)], label)
                     }
-                    ui.end_row();
-                    for mount in &sf.mounts {
-                        let Some(spec) = axle.compliance.bushing(*mount) else {
-                            continue;
-                        };
-                        let label = ui.label(mount.name()).id;
-                        let mut edited = spec.clone();
-                        let changed = match &mut edited.form {
-                            BushingForm::Axisymmetric { radial, axial, .. } => {
-                                pair(ui, [(radial, Unit::NPerMm), (axial, Unit::NPerMm)], label)
-                            }
-                            BushingForm::Orthotropic { translational, .. } => {
-                                let [x, y, _] = translational;
-                                pair(ui, [(x, Unit::NPerMm), (y, Unit::NPerMm)], label)
-                            }
-                        };
-                        if changed {
-                            commands.push(Command::SetBushing {
-                                axle: position,
-                                point: *mount,
-                                spec: Box::new(edited),
-                            });
+                    Section::General { area, iy, .. } => {
+                        ui.label("A mm² / I_y mm^4");
+                        edit_pair(ui, [(area, Unit::Mm2), (iy, Unit::Mm4)], label)
+                    }
+                };
+                if changed {
+                    commands.push(Command::MemberSection {
+                        axle: position,
+                        member: i,
+                        spec: Box::new(edited),
+                    });
+                }
+                ui.end_row();
+            }
+        });
+}
+
+/// Each mount bushing's first two rates (radial and axial, or x and y), editable.
+fn mounts_grid(
+    ui: &mut egui::Ui,
+    position: crate::kinematics::AxlePosition,
+    axle: &crate::kinematics::AxleDesign,
+    mounts: &[crate::kinematics::PointId],
+    commands: &mut Vec<Command>,
+) {
+    egui::Grid::new("subframe mounts")
+        .striped(true)
+        .show(ui, |ui| {
+            ui.strong("mount");
+            for (axisymmetric, orthotropic) in &BushingRate::COLUMNS[..2] {
+                let (a, o) = (axisymmetric.name(), orthotropic.name());
+                ui.strong(format!("{a} / {o} {}", axisymmetric.unit().symbol()));
+            }
+            ui.end_row();
+            for mount in mounts {
+                let Some(spec) = axle.compliance.bushing(*mount) else {
+                    continue;
+                };
+                let label = ui.label(mount.name()).id;
+                let mut edited = spec.clone();
+                let [first, second, ..] = BushingRate::shown(&spec.form);
+                let mut form = edited.form;
+                let (mut a, mut b) = (first.get(&form), second.get(&form));
+                let changed = match (&mut a, &mut b) {
+                    (Some(a), Some(b)) => {
+                        edit_pair(ui, [(a, first.unit()), (b, second.unit())], label)
+                    }
+                    _ => false,
+                };
+                if changed {
+                    for (rate, value) in [(first, a), (second, b)] {
+                        if let (Some(slot), Some(v)) = (rate.get_mut(&mut form), value) {
+                            *slot = v;
                         }
-                        ui.end_row();
                     }
-                });
+                    edited.form = form;
+                    commands.push(Command::SetBushing {
+                        axle: position,
+                        point: *mount,
+                        spec: Box::new(edited),
+                    });
+                }
+                ui.end_row();
+            }
         });
 }
