@@ -91,25 +91,9 @@ pub(crate) fn table_ui(
                         select = Some(id);
                     }
                     ui.label(axle.moves_with(id.point));
-                    let mut changed = false;
-                    for k in 0..3 {
-                        let mut mm = Unit::Mm.from_si(point[k]);
-                        let response = ui
-                            .add(
-                                egui::DragValue::new(&mut mm)
-                                    .speed(0.5)
-                                    .fixed_decimals(2)
-                                    // The same bound as design files: ±100 m.
-                                    .range(-MAX_COORDINATE_MM..=MAX_COORDINATE_MM),
-                            )
-                            .labelled_by(label.id);
-                        if response.changed() && mm.is_finite() {
-                            point[k] = Unit::Mm.to_si(mm);
-                            changed = true;
-                        }
-                        if response.gained_focus() || response.drag_started() {
-                            select = Some(id);
-                        }
+                    let (changed, focused) = coordinates_row(ui, &mut point, label.id);
+                    if focused {
+                        select = Some(id);
                     }
                     if changed {
                         commands.push(Command::MovePoint {
@@ -124,6 +108,32 @@ pub(crate) fn table_ui(
     if let Some(id) = select {
         view.selected = Some(id);
     }
+}
+
+/// A point's x, y and z (mm), editable within the design files' ±100 m; whether any changed,
+/// and whether one took the focus (or began a drag).
+fn coordinates_row(ui: &mut egui::Ui, point: &mut glam::DVec3, label: egui::Id) -> (bool, bool) {
+    let (mut changed, mut focused) = (false, false);
+    for k in 0..3 {
+        let mut mm = Unit::Mm.from_si(point[k]);
+        let response = ui
+            .add(
+                egui::DragValue::new(&mut mm)
+                    .speed(0.5)
+                    .fixed_decimals(2)
+                    // The same bound as design files: ±100 m.
+                    .range(-MAX_COORDINATE_MM..=MAX_COORDINATE_MM),
+            )
+            .labelled_by(label);
+        if response.changed() && mm.is_finite() {
+            point[k] = Unit::Mm.to_si(mm);
+            changed = true;
+        }
+        if response.gained_focus() || response.drag_started() {
+            focused = true;
+        }
+    }
+    (changed, focused)
 }
 
 /// The axle's adjustments, and "Set toe to …", "Set camber to …", "Set ride height to …":
