@@ -177,18 +177,24 @@ fn modes_ui(ui: &mut egui::Ui, report: &RideReport, mass: &MassData) {
         describe("pitch", &report.pitch),
         pitch_colour,
     );
-    // A 1 m scale bar along the car (the shapes' heights are normalised).
     let per_metre = rect.width() / (x_front - x_rear) as f32;
+    metre_bar(&painter, rect, per_metre);
+}
+
+/// A 1 m scale bar along the car in the top right of `rect` (the shapes' heights are
+/// normalised), `per_metre` points to the metre.
+fn metre_bar(painter: &egui::Painter, rect: egui::Rect, per_metre: f32) {
     let (x1, y) = (rect.right() - 10.0, rect.top() + 10.0);
     let stroke = egui::Stroke::new(2.0, egui::Color32::from_gray(90));
     painter.line_segment([egui::pos2(x1 - per_metre, y), egui::pos2(x1, y)], stroke);
     for x in [x1 - per_metre, x1] {
         painter.line_segment([egui::pos2(x, y - 4.0), egui::pos2(x, y + 4.0)], stroke);
     }
-    text(
+    painter.text(
         egui::pos2(x1 - 0.5 * per_metre, y + 6.0),
         egui::Align2::CENTER_TOP,
-        "1 m (heights normalised)".to_owned(),
-        grey,
+        "1 m (heights normalised)",
+        egui::FontId::proportional(11.0),
+        egui::Color32::from_gray(120),
     );
 }
