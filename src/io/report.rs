@@ -268,26 +268,17 @@ fn section_curves(h: &mut String, input: &ReportInput<'_>) {
                 let title = axis_name(metric.label(), metric.unit());
                 let x = axis_name(motion.input_label(), motion.input_unit());
                 let y = metric.unit().symbol();
-                match line_plot_svg(&LinePlot {
-                    title: &title,
-                    x_name: &x,
-                    y_name: y,
-                    curves: &curves,
-                    marker: Some((0.0, "design position")),
-                    log_x: false,
-                }) {
-                    Ok(svg) => {
-                        let _ = writeln!(h, "<figure>{}</figure>", strip_xml_prolog(&svg));
-                    }
-                    Err(e) => {
-                        let _ = writeln!(
-                            h,
-                            "<p class=\"note\">{}: {}</p>",
-                            escape(&title),
-                            escape(&e.to_string())
-                        );
-                    }
-                }
+                embed_plot(
+                    h,
+                    &LinePlot {
+                        title: &title,
+                        x_name: &x,
+                        y_name: y,
+                        curves: &curves,
+                        marker: Some((0.0, "design position")),
+                        log_x: false,
+                    },
+                );
             }
             h.push_str("</div>\n");
         }
@@ -584,25 +575,33 @@ fn response_plots(
             });
         }
         let name = format!("{title} ({unit})");
-        match line_plot_svg(&LinePlot {
-            title: &name,
-            x_name: "Frequency (Hz)",
-            y_name: unit,
-            curves: &curves,
-            marker: Some((0.5, "0.5 Hz")),
-            log_x: true,
-        }) {
-            Ok(svg) => {
-                let _ = writeln!(h, "<figure>{}</figure>", strip_xml_prolog(&svg));
-            }
-            Err(e) => {
-                let _ = writeln!(
-                    h,
-                    "<p class=\"note\">{}: {}</p>",
-                    escape(&name),
-                    escape(&e.to_string())
-                );
-            }
+        embed_plot(
+            h,
+            &LinePlot {
+                title: &name,
+                x_name: "Frequency (Hz)",
+                y_name: unit,
+                curves: &curves,
+                marker: Some((0.5, "0.5 Hz")),
+                log_x: true,
+            },
+        );
+    }
+}
+
+/// `plot` as an inline SVG figure, or a note naming it and why it could not be drawn.
+fn embed_plot(h: &mut String, plot: &LinePlot<'_>) {
+    match line_plot_svg(plot) {
+        Ok(svg) => {
+            let _ = writeln!(h, "<figure>{}</figure>", strip_xml_prolog(&svg));
+        }
+        Err(e) => {
+            let _ = writeln!(
+                h,
+                "<p class=\"note\">{}: {}</p>",
+                escape(plot.title),
+                escape(&e.to_string())
+            );
         }
     }
 }

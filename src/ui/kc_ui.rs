@@ -307,20 +307,7 @@ fn bushings_ui(
                     let Some(value) = rate.get_mut(&mut edited.form) else {
                         continue;
                     };
-                    let mut edge = unit.from_si(*value);
-                    let speed = edge.abs().max(1.0) * 0.005;
-                    let response = ui
-                        .add(
-                            egui::DragValue::new(&mut edge)
-                                .speed(speed)
-                                .range(1e-3..=1e7)
-                                .max_decimals(2),
-                        )
-                        .labelled_by(label);
-                    if response.changed() && edge.is_finite() && edge > 0.0 {
-                        *value = unit.to_si(edge);
-                        changed = true;
-                    }
+                    changed |= super::subframe_ui::positive_edit(ui, value, unit, label);
                 }
                 if changed {
                     commands.push(Command::SetBushing {

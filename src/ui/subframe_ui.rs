@@ -159,7 +159,12 @@ fn members_ui(
 }
 
 /// A positive number edited in `unit` (SI inside); whether it changed.
-fn positive_edit(ui: &mut egui::Ui, value: &mut f64, unit: Unit, label: egui::Id) -> bool {
+pub(super) fn positive_edit(
+    ui: &mut egui::Ui,
+    value: &mut f64,
+    unit: Unit,
+    label: egui::Id,
+) -> bool {
     let mut edge = unit.from_si(*value);
     let speed = edge.abs().max(0.1) * 0.005;
     let response = ui
