@@ -80,12 +80,13 @@ fn put(t: &mut Table, key: &str, value: Value) {
     t.insert(key, Item::Value(value));
 }
 
-/// A number as written (`230` an integer, `190.75` a float, as a person writes them).
+/// A number as written (`230` an integer, `190.75` a float, as a person writes them). Built
+/// directly, not parsed: a study checks every sample's design through the writer.
 fn number(text: String) -> Value {
-    text.parse::<Value>()
-        .ok()
-        .filter(|v| v.is_integer() || v.is_float())
-        .unwrap_or_else(|| Value::from(text.parse::<f64>().unwrap_or(f64::NAN)))
+    match text.parse::<i64>() {
+        Ok(i) if !text.contains('.') => Value::from(i),
+        _ => Value::from(text.parse::<f64>().unwrap_or(f64::NAN)),
+    }
 }
 
 /// A length in metres, written in mm to the nanometre.
