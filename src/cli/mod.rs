@@ -922,7 +922,7 @@ fn subframe(a: args::SubframeArgs) -> Result<Outcome, CliError> {
 
 /// The K&C rig: a test as CSV (exit 1 when it stops short), or the gradient table.
 fn kc(a: args::KcArgs) -> Result<Outcome, CliError> {
-    use crate::compliance::{KcAxle, KcTest, gradients};
+    use crate::compliance::{KcAxle, KcTest};
     use args::KcTestChoice;
     let (design, path) = load(&a.design.design)?;
     let position = position(a.axle);
@@ -931,25 +931,7 @@ fn kc(a: args::KcArgs) -> Result<Outcome, CliError> {
         message,
     };
     let Some(choice) = a.test else {
-        let table = gradients(&design, position).map_err(|e| failed(e.to_string()))?;
-        let flexible = design
-            .axle(position)
-            .is_some_and(|a| a.has_flexible_subframe());
-        let rigid_subframe = if flexible {
-            Some(
-                gradients(&design.with_rigid_subframes(), position)
-                    .map_err(|e| failed(e.to_string()))?,
-            )
-        } else {
-            None
-        };
-        let text = if a.json {
-            io::kc_report::gradients_json(position.name(), &table, rigid_subframe.as_deref())
-        } else {
-            io::kc_report::gradients_text(position.name(), &table, rigid_subframe.as_deref())
-        };
-        emit(a.out.as_deref(), &[&path], text.as_bytes())?;
-        return Ok(Outcome::Done);
+        return kc_gradients(&a, &design, &path, position);
     };
     let test = match choice {
         KcTestChoice::Vertical => KcTest::Vertical,
@@ -959,6 +941,74 @@ fn kc(a: args::KcArgs) -> Result<Outcome, CliError> {
         KcTestChoice::Traction => KcTest::Traction,
         KcTestChoice::Aligning => KcTest::Aligning,
     };
+    let unit = test.unit();
+    let range = kc_range(&a, test)?;
+    let rig = KcAxle::from_design(&design, position).map_err(|e| failed(e.to_string()))?;
+    let sweep = rig
+        .run(test, &range)
+        .map_err(|e| CliError::Usage(format!("--from/--to/--step: {e}")))?;
+    emit(
+        a.out.as_deref(),
+        &[&path],
+        io::kc_report::kc_csv(&sweep).as_bytes(),
+    )?;
+    for f in &sweep.failures {
+        warn(&format!(
+            "{} axle, {} test: no equilibrium at {} {} (the last at {} {}): {}",
+            position.name(),
+            test.name(),
+            unit.from_si(f.requested),
+            unit.symbol(),
+            unit.from_si(f.last),
+            unit.symbol(),
+            f.error
+        ));
+    }
+    Ok(if sweep.failures.is_empty() {
+        Outcome::Done
+    } else {
+        Outcome::Partial
+    })
+}
+
+/// `kc` without `--test`: the axle's gradients (and, with a flexible subframe, the same axle's
+/// with it rigid) as text or JSON.
+fn kc_gradients(
+    a: &args::KcArgs,
+    design: &Design,
+    path: &Path,
+    position: AxlePosition,
+) -> Result<Outcome, CliError> {
+    use crate::compliance::gradients;
+    let failed = |message: String| CliError::Kc {
+        path: path.to_owned(),
+        message,
+    };
+    let table = gradients(design, position).map_err(|e| failed(e.to_string()))?;
+    let flexible = design
+        .axle(position)
+        .is_some_and(|a| a.has_flexible_subframe());
+    let rigid_subframe = if flexible {
+        Some(
+            gradients(&design.with_rigid_subframes(), position)
+                .map_err(|e| failed(e.to_string()))?,
+        )
+    } else {
+        None
+    };
+    let text = if a.json {
+        io::kc_report::gradients_json(position.name(), &table, rigid_subframe.as_deref())
+    } else {
+        io::kc_report::gradients_text(position.name(), &table, rigid_subframe.as_deref())
+    };
+    emit(a.out.as_deref(), &[path], text.as_bytes())?;
+    Ok(Outcome::Done)
+}
+
+/// The load range `kc --test` sweeps: the test's default where a bound is not given, each
+/// bound within the rig's reach, at most 10 000 steps.
+fn kc_range(a: &args::KcArgs, test: crate::compliance::KcTest) -> Result<SweepRange, CliError> {
+    use crate::compliance::KcTest;
     let unit = test.unit();
     let default = test.default_range();
     let edge = |v: Option<f64>, d: f64| v.map_or(d, |v| unit.to_si(v));
@@ -998,32 +1048,7 @@ fn kc(a: args::KcArgs) -> Result<Outcome, CliError> {
             unit.symbol()
         )));
     }
-    let rig = KcAxle::from_design(&design, position).map_err(|e| failed(e.to_string()))?;
-    let sweep = rig
-        .run(test, &range)
-        .map_err(|e| CliError::Usage(format!("--from/--to/--step: {e}")))?;
-    emit(
-        a.out.as_deref(),
-        &[&path],
-        io::kc_report::kc_csv(&sweep).as_bytes(),
-    )?;
-    for f in &sweep.failures {
-        warn(&format!(
-            "{} axle, {} test: no equilibrium at {} {} (the last at {} {}): {}",
-            position.name(),
-            test.name(),
-            unit.from_si(f.requested),
-            unit.symbol(),
-            unit.from_si(f.last),
-            unit.symbol(),
-            f.error
-        ));
-    }
-    Ok(if sweep.failures.is_empty() {
-        Outcome::Done
-    } else {
-        Outcome::Partial
-    })
+    Ok(range)
 }
 
 /// A metric for people: a number to `decimals`, or `—` and the reason.
