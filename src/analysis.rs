@@ -672,13 +672,7 @@ pub fn handling_model_with(
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum FiguresError {
     #[error(transparent)]
-    RideInput(#[from] RideInputError),
-    #[error(transparent)]
-    Ride(#[from] crate::ride::RideError),
-    #[error(transparent)]
-    HandlingInput(#[from] HandlingInputError),
-    #[error(transparent)]
-    Handling(#[from] crate::handling::HandlingError),
+    Report(#[from] ReportError),
     #[error("no ride preset is available")]
     NoRidePreset,
     #[error(transparent)]

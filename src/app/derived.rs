@@ -3,6 +3,7 @@
 //! pose, whenever the design or the sweep settings change), and the ride figures and handling
 //! report (while their windows are open, or when asked for).
 
+use crate::analysis::ReportError;
 use crate::analysis::{Analysis, AnalysisSettings, FiguresError};
 use crate::compliance::modes::{SubframeError, SubframeReport, subframe_report};
 use crate::compliance::{KcAxle, KcError, KcTest, gradients_between};
@@ -367,10 +368,11 @@ fn ride_figures(
     preset: Option<&RidePreset>,
 ) -> Result<RideFigures, FiguresError> {
     let preset = preset.ok_or(FiguresError::NoRidePreset)?;
-    let (mass, elastics, geometry) = crate::analysis::ride_inputs(design, analysis)?;
+    let (mass, elastics, geometry) =
+        crate::analysis::ride_inputs(design, analysis).map_err(ReportError::from)?;
     let elastics = [&elastics[0], &elastics[1]];
     let geometry = [&geometry[0], &geometry[1]];
-    let report = ride_report(&mass, elastics, geometry)?;
+    let report = ride_report(&mass, elastics, geometry).map_err(ReportError::from)?;
     Ok(RideFigures {
         checks: olley_checks(&report, &mass, preset),
         setup: apply_preset(&mass, elastics, geometry, preset),
@@ -433,6 +435,7 @@ fn handling_report(
     compliance: [Option<crate::compliance::AxleCompliance>; 2],
 ) -> Result<HandlingReport, FiguresError> {
     let speed = kph_to_mps(speed_kph.clamp(1.0, 500.0));
-    let model = crate::analysis::handling_model_with(design, analysis, speed, compliance)?;
-    Ok(model.report()?)
+    let model = crate::analysis::handling_model_with(design, analysis, speed, compliance)
+        .map_err(ReportError::from)?;
+    Ok(model.report().map_err(ReportError::from)?)
 }
