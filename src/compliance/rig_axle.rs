@@ -89,6 +89,43 @@ pub struct KcAxle {
     pub(crate) attachments: Vec<(Attachment, usize, DVec3)>,
 }
 
+/// The load the springs carry: the rig's own `static_load_n`, or (to settle springs of known
+/// free length) the sprung weight on the wheel from the car's mass: the static tyre force less
+/// the unsprung weight, which the rig's rigid parts do not feel, so the rig settles where
+/// `setup::solve_ride_height` puts the car.
+fn spring_load(design: &Design, position: AxlePosition, axle: &AxleDesign) -> f64 {
+    let free_length = axle
+        .elastics
+        .is_some_and(|e| e.spring_free_length.is_some());
+    match (axle.compliance.static_load, axle.elastics) {
+        (given, _) if given > 0.0 || !free_length => given,
+        (_, Some(e)) => {
+            crate::kinematics::sprung_wheel_load(&design.vehicle, position, &e, &axle.compliance)
+                .unwrap_or(0.0)
+        }
+        (_, None) => 0.0,
+    }
+}
+
+/// What the rig does not model yet: a spring or damper on a link, a torsion bar.
+fn refuse_unsupported(axle: &AxleDesign, position: AxlePosition) -> Result<(), KcError> {
+    let on_link = |m| matches!(m, LowerMount::Link(_));
+    let what = if on_link(axle.spring_lower_on) || on_link(axle.damper_lower_on) {
+        "a spring or damper on a link"
+    } else if axle
+        .elastics
+        .is_some_and(|e| matches!(e.spring, Some(SpringSpec::TorsionBar(_))))
+    {
+        "a torsion bar"
+    } else {
+        return Ok(());
+    };
+    Err(KcError::Unsupported {
+        axle: position.name(),
+        what,
+    })
+}
+
 /// Builds the system while it is assembled.
 struct Builder<'a> {
     system: System,
@@ -139,24 +176,7 @@ impl KcAxle {
             ..ComplianceSetup::default()
         };
         let compliance = if compliant { &axle.compliance } else { &rigid };
-        // The load the springs carry: the rig's own `static_load_n`, or (to settle springs of
-        // known free length) the sprung weight on the wheel from the car's mass: the static
-        // tyre force less the unsprung weight, which the rig's rigid parts do not feel, so the
-        // rig settles where `setup::solve_ride_height` puts the car.
-        let free_length = axle
-            .elastics
-            .is_some_and(|e| e.spring_free_length.is_some());
-        let static_load = match (axle.compliance.static_load, axle.elastics) {
-            (given, _) if given > 0.0 || !free_length => given,
-            (_, Some(e)) => crate::kinematics::sprung_wheel_load(
-                &design.vehicle,
-                position,
-                &e,
-                &axle.compliance,
-            )
-            .unwrap_or(0.0),
-            (_, None) => 0.0,
-        };
+        let static_load = spring_load(design, position, axle);
         let mut b = Builder {
             system: System::empty(0),
             axle,
@@ -168,48 +188,10 @@ impl KcAxle {
             static_load,
             rockers: Vec::new(),
         };
-        if let Some(sf) = &compliance.subframe {
-            let condensed = if compliant {
-                condensed_of_axle(axle).map_err(|source| KcError::Subframe {
-                    axle: position.name(),
-                    source,
-                })?
-            } else {
-                None
-            };
-            match condensed {
-                Some(condensed) => b.flexible_subframe(condensed),
-                None => b.subframe = Some(b.part()),
-            }
-            for side in [Side::Left, Side::Right] {
-                let points = side_points(axle, side);
-                for mount in &sf.mounts {
-                    let part = b.side_of(side, *mount);
-                    b.owners.push((side, *mount, part));
-                    if let (Some(at), Some(spec)) = (points.get(*mount), compliance.bushing(*mount))
-                    {
-                        let bushing = b.bushing(spec, side, Body::Ground, part, at, DVec3::X);
-                        b.system.bushings.push(bushing);
-                    }
-                }
-            }
+        if compliance.subframe.is_some() {
+            b.subframe_on_mounts(compliant)?;
         }
-        let on_link = |m| matches!(m, LowerMount::Link(_));
-        if on_link(axle.spring_lower_on) || on_link(axle.damper_lower_on) {
-            return Err(KcError::Unsupported {
-                axle: position.name(),
-                what: "a spring or damper on a link",
-            });
-        }
-        if axle
-            .elastics
-            .is_some_and(|e| matches!(e.spring, Some(SpringSpec::TorsionBar(_))))
-        {
-            return Err(KcError::Unsupported {
-                axle: position.name(),
-                what: "a torsion bar",
-            });
-        }
+        refuse_unsupported(axle, position)?;
         let ratios = motion_ratios(&model);
         let mut wheels = Vec::new();
         for (side, corner, ratio) in [
@@ -225,18 +207,7 @@ impl KcAxle {
             b.heave_spring(rate, left, right);
         }
         if let Some(rate) = bar_rate(axle, &model) {
-            let [l, r] = [&wheels[0], &wheels[1]];
-            b.system.bar = Some(Bar {
-                left: Point {
-                    body: Body::Part(b.system.wheels[l.wheel].knuckle),
-                    at: l.design_center,
-                },
-                right: Point {
-                    body: Body::Part(b.system.wheels[r.wheel].knuckle),
-                    at: r.design_center,
-                },
-                rate,
-            });
+            b.bar(rate, [&wheels[0], &wheels[1]]);
         }
         let owners = b.owners;
         let attachments = b.attachments;
@@ -458,6 +429,55 @@ impl Builder<'_> {
         }
     }
 
+    /// The subframe, rigid or (compliant, with a stiffness) flexible, on its mount bushings
+    /// (left and mirrored right), owning the points it lists.
+    fn subframe_on_mounts(&mut self, compliant: bool) -> Result<(), KcError> {
+        let Some(sf) = &self.compliance.subframe else {
+            return Ok(());
+        };
+        let condensed = if compliant {
+            condensed_of_axle(self.axle).map_err(|source| KcError::Subframe {
+                axle: self.position.name(),
+                source,
+            })?
+        } else {
+            None
+        };
+        match condensed {
+            Some(condensed) => self.flexible_subframe(condensed),
+            None => self.subframe = Some(self.part()),
+        }
+        for side in [Side::Left, Side::Right] {
+            let points = side_points(self.axle, side);
+            for mount in &sf.mounts {
+                let part = self.side_of(side, *mount);
+                self.owners.push((side, *mount, part));
+                if let (Some(at), Some(spec)) =
+                    (points.get(*mount), self.compliance.bushing(*mount))
+                {
+                    let bushing = self.bushing(spec, side, Body::Ground, part, at, DVec3::X);
+                    self.system.bushings.push(bushing);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The anti-roll bar between the two knuckles at their wheel centres.
+    fn bar(&mut self, rate: f64, [l, r]: [&RigWheel; 2]) {
+        self.system.bar = Some(Bar {
+            left: Point {
+                body: Body::Part(self.system.wheels[l.wheel].knuckle),
+                at: l.design_center,
+            },
+            right: Point {
+                body: Body::Part(self.system.wheels[r.wheel].knuckle),
+                at: r.design_center,
+            },
+            rate,
+        });
+    }
+
     /// One corner: its knuckle, arms or links, tie rod, strut, spring and pad.
     /// `ratio`: the spring's motion ratio per wheel-centre and per contact-patch travel.
     fn corner(
@@ -467,111 +487,180 @@ impl Builder<'_> {
         ratio: Option<(f64, f64)>,
     ) -> Result<RigWheel, KcError> {
         let points = side_points(self.axle, side);
-        let at = |p: PointId| points.get(p).unwrap_or_default();
         let knuckle = self.part();
-        let mut arms = [None, None];
-        match self.axle.topology {
-            Topology::DoubleWishbone => {
-                use PointId::*;
-                arms[0] = Some(self.arm(side, &points, knuckle, [LcaFront, LcaRear, LcaOuter])?);
-                arms[1] = Some(self.arm(side, &points, knuckle, [UcaFront, UcaRear, UcaOuter])?);
-                self.link(side, &points, knuckle, TierodInner, TierodOuter);
-            }
-            Topology::MacPherson => {
-                use PointId::*;
-                arms[0] = Some(self.arm(side, &points, knuckle, [LcaFront, LcaRear, LcaOuter])?);
-                self.link(side, &points, knuckle, TierodInner, TierodOuter);
-                let (top, lower) = (at(StrutTop), at(StrutLower));
-                let axis = (top - lower).normalize();
-                // With a top-mount bushing the piston rod is a part: the bushing to the body
-                // (its torsion holds the rod's spin), a cylindrical joint to the strut tube.
-                let top_body = match self.compliance.bushing(StrutTop).cloned() {
-                    Some(spec) => {
-                        let rod = self.part();
-                        let b = self.bushing(
-                            &spec,
-                            side,
-                            self.side_of(side, StrutTop),
-                            Body::Part(rod),
-                            top,
-                            axis,
-                        );
-                        self.system.bushings.push(b);
-                        self.system
-                            .joints
-                            .push(Joint::Parallel { rod, knuckle, axis });
-                        self.owners.push((side, StrutTop, Body::Part(rod)));
-                        Body::Part(rod)
-                    }
-                    None => self.side_of(side, StrutTop),
-                };
-                self.system.joints.push(Joint::StrutAxis {
-                    top: Point {
-                        body: top_body,
-                        at: top,
-                    },
-                    knuckle,
-                    lower,
-                    axis,
-                });
-            }
-            Topology::FiveLink => {
-                for n in 1..=5 {
-                    if let Some((inner, outer)) = PointId::link(n) {
-                        self.link(side, &points, knuckle, inner, outer);
-                    }
-                }
-            }
-        }
+        let arms = self.linkage(side, &points, knuckle)?;
         let rocker = match points.get(PointId::RockerPivot) {
             Some(_) => Some(self.rocker(side, &points, knuckle, arms)?),
             None => None,
         };
-        if let (Some(_), Some(elastics), Some((mr_wc, mr_cp))) =
-            (corner.spring(), self.axle.elastics, ratio)
-            && let Some(spec) = elastics.spring
-        {
-            // A wheel rate k_w is k_w / MR² at the spring; the preload P = F_z / MR_cp carries
-            // the static load through the all-rigid mechanism (virtual work F_z δz_cp = P δ(−L)).
-            let rate = match spec {
-                SpringSpec::AtSpring(k) => Some(k),
-                SpringSpec::AtWheel(k) => (mr_wc.abs() > 1e-6).then(|| k / (mr_wc * mr_wc)),
-                // Refused before the build (`KcError::Unsupported`); it has no spring points.
-                SpringSpec::TorsionBar(_) => None,
-            };
-            let (upper, lower) = (at(PointId::SpringUpper), at(PointId::SpringLower));
-            let preload = match (elastics.spring_free_length, rate) {
-                // A free length: the spring's own force at the design length; the rig then
-                // finds where it carries the static load.
-                (Some(free), Some(k)) => k * (free - (upper - lower).length()),
-                _ if mr_cp.abs() > 1e-6 => self.static_load / mr_cp,
-                _ => 0.0,
-            };
-            let lower_body = match (self.axle.topology, self.axle.spring_lower_on) {
-                (Topology::MacPherson, _) | (_, LowerMount::Knuckle) => Some(knuckle),
-                (_, LowerMount::Lca) => arms[0],
-                (_, LowerMount::Uca) => arms[1],
-                (_, LowerMount::Rocker) => rocker,
-                // Refused before the build (`KcError::Unsupported`).
-                (_, LowerMount::Link(_)) => None,
-            };
-            if let (Some(rate), Some(lower_body)) = (rate, lower_body) {
-                let (upper, lower) = (at(PointId::SpringUpper), at(PointId::SpringLower));
-                self.system.springs.push(Spring {
-                    upper: Point {
-                        body: self.side_of(side, PointId::SpringUpper),
-                        at: upper,
-                    },
-                    lower: Point {
-                        body: Body::Part(lower_body),
-                        at: lower,
-                    },
-                    rate,
-                    preload,
-                    length: (upper - lower).length(),
-                });
+        if corner.spring().is_some() {
+            self.coil_spring(
+                side,
+                &points,
+                ratio,
+                [Some(knuckle), arms[0], arms[1], rocker],
+            );
+        }
+        self.record_owners(side, &points, knuckle, arms, rocker);
+        let center = points.get(PointId::WheelCenter).unwrap_or_default();
+        let spin = to_side(side, corner.spin_axis());
+        let patch = to_side(side, corner.contact_patch(&Pose::IDENTITY));
+        self.system.wheels.push(Wheel {
+            knuckle,
+            center,
+            spin,
+            radius: corner.tyre_radius(),
+            pad_z: patch.z,
+            patch_force: DVec3::ZERO,
+            center_force: DVec3::ZERO,
+            moment: DVec3::ZERO,
+            inboard_brakes: self.axle.brakes == Brakes::Inboard,
+        });
+        Ok(RigWheel {
+            wheel: self.system.wheels.len() - 1,
+            side,
+            design_center: center,
+            design_patch: patch,
+            design_spin: spin,
+            tyre_width: self
+                .axle
+                .wheel
+                .tyre
+                .map_or(crate::kinematics::DEFAULT_TYRE_WIDTH, |t| t.width()),
+        })
+    }
+
+    /// The corner's linkage by topology: arms (lower, upper, where it has them), links, tie rod
+    /// and, on a MacPherson, the strut.
+    fn linkage(
+        &mut self,
+        side: Side,
+        points: &Hardpoints,
+        knuckle: usize,
+    ) -> Result<[Option<usize>; 2], KcError> {
+        use PointId::*;
+        let mut arms = [None, None];
+        match self.axle.topology {
+            Topology::DoubleWishbone => {
+                arms[0] = Some(self.arm(side, points, knuckle, [LcaFront, LcaRear, LcaOuter])?);
+                arms[1] = Some(self.arm(side, points, knuckle, [UcaFront, UcaRear, UcaOuter])?);
+                self.link(side, points, knuckle, TierodInner, TierodOuter);
+            }
+            Topology::MacPherson => {
+                arms[0] = Some(self.arm(side, points, knuckle, [LcaFront, LcaRear, LcaOuter])?);
+                self.link(side, points, knuckle, TierodInner, TierodOuter);
+                self.strut(side, points, knuckle);
+            }
+            Topology::FiveLink => {
+                for n in 1..=5 {
+                    if let Some((inner, outer)) = PointId::link(n) {
+                        self.link(side, points, knuckle, inner, outer);
+                    }
+                }
             }
         }
+        Ok(arms)
+    }
+
+    /// A MacPherson strut: the knuckle's strut axis through the top mount. With a top-mount
+    /// bushing the piston rod is a part: the bushing to the body (its torsion holds the rod's
+    /// spin), a cylindrical joint to the strut tube.
+    fn strut(&mut self, side: Side, points: &Hardpoints, knuckle: usize) {
+        let at = |p: PointId| points.get(p).unwrap_or_default();
+        let (top, lower) = (at(PointId::StrutTop), at(PointId::StrutLower));
+        let axis = (top - lower).normalize();
+        let top_body = match self.compliance.bushing(PointId::StrutTop).cloned() {
+            Some(spec) => {
+                let rod = self.part();
+                let mount = self.side_of(side, PointId::StrutTop);
+                let b = self.bushing(&spec, side, mount, Body::Part(rod), top, axis);
+                self.system.bushings.push(b);
+                self.system
+                    .joints
+                    .push(Joint::Parallel { rod, knuckle, axis });
+                self.owners.push((side, PointId::StrutTop, Body::Part(rod)));
+                Body::Part(rod)
+            }
+            None => self.side_of(side, PointId::StrutTop),
+        };
+        self.system.joints.push(Joint::StrutAxis {
+            top: Point {
+                body: top_body,
+                at: top,
+            },
+            knuckle,
+            lower,
+            axis,
+        });
+    }
+
+    /// The corner's coil spring, preloaded to carry the static load. `parts`: the knuckle, the
+    /// lower and upper arms and the rocker (where the corner has them), which the spring's
+    /// lower end may sit on.
+    fn coil_spring(
+        &mut self,
+        side: Side,
+        points: &Hardpoints,
+        ratio: Option<(f64, f64)>,
+        [knuckle, lca, uca, rocker]: [Option<usize>; 4],
+    ) {
+        let (Some(elastics), Some((mr_wc, mr_cp))) = (self.axle.elastics, ratio) else {
+            return;
+        };
+        let Some(spec) = elastics.spring else {
+            return;
+        };
+        // A wheel rate k_w is k_w / MR² at the spring; the preload P = F_z / MR_cp carries the
+        // static load through the all-rigid mechanism (virtual work F_z δz_cp = P δ(−L)).
+        let rate = match spec {
+            SpringSpec::AtSpring(k) => Some(k),
+            SpringSpec::AtWheel(k) => (mr_wc.abs() > 1e-6).then(|| k / (mr_wc * mr_wc)),
+            // Refused before the build (`KcError::Unsupported`); it has no spring points.
+            SpringSpec::TorsionBar(_) => None,
+        };
+        let at = |p: PointId| points.get(p).unwrap_or_default();
+        let (upper, lower) = (at(PointId::SpringUpper), at(PointId::SpringLower));
+        let preload = match (elastics.spring_free_length, rate) {
+            // A free length: the spring's own force at the design length; the rig then finds
+            // where it carries the static load.
+            (Some(free), Some(k)) => k * (free - (upper - lower).length()),
+            _ if mr_cp.abs() > 1e-6 => self.static_load / mr_cp,
+            _ => 0.0,
+        };
+        let lower_body = match (self.axle.topology, self.axle.spring_lower_on) {
+            (Topology::MacPherson, _) | (_, LowerMount::Knuckle) => knuckle,
+            (_, LowerMount::Lca) => lca,
+            (_, LowerMount::Uca) => uca,
+            (_, LowerMount::Rocker) => rocker,
+            // Refused before the build (`KcError::Unsupported`).
+            (_, LowerMount::Link(_)) => None,
+        };
+        if let (Some(rate), Some(lower_body)) = (rate, lower_body) {
+            self.system.springs.push(Spring {
+                upper: Point {
+                    body: self.side_of(side, PointId::SpringUpper),
+                    at: upper,
+                },
+                lower: Point {
+                    body: Body::Part(lower_body),
+                    at: lower,
+                },
+                rate,
+                preload,
+                length: (upper - lower).length(),
+            });
+        }
+    }
+
+    /// For drawing: the part each of the corner's strut, spring and damper points moves with.
+    fn record_owners(
+        &mut self,
+        side: Side,
+        points: &Hardpoints,
+        knuckle: usize,
+        arms: [Option<usize>; 2],
+        rocker: Option<usize>,
+    ) {
         let k = Body::Part(knuckle);
         let mount = |on: LowerMount| match on {
             LowerMount::Knuckle => k,
@@ -606,32 +695,6 @@ impl Builder<'_> {
                 self.owners.push((side, id, owner));
             }
         }
-        let center = at(PointId::WheelCenter);
-        let spin = to_side(side, corner.spin_axis());
-        let patch = to_side(side, corner.contact_patch(&Pose::IDENTITY));
-        self.system.wheels.push(Wheel {
-            knuckle,
-            center,
-            spin,
-            radius: corner.tyre_radius(),
-            pad_z: patch.z,
-            patch_force: DVec3::ZERO,
-            center_force: DVec3::ZERO,
-            moment: DVec3::ZERO,
-            inboard_brakes: self.axle.brakes == Brakes::Inboard,
-        });
-        Ok(RigWheel {
-            wheel: self.system.wheels.len() - 1,
-            side,
-            design_center: center,
-            design_patch: patch,
-            design_spin: spin,
-            tyre_width: self
-                .axle
-                .wheel
-                .tyre
-                .map_or(crate::kinematics::DEFAULT_TYRE_WIDTH, |t| t.width()),
-        })
     }
 
     /// A control arm as a part: inner joints a hinge (both ideal), a ball and a bushing, or two

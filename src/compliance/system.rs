@@ -191,6 +191,38 @@ pub(crate) enum Joint {
     },
 }
 
+/// The constraint rows as they are assembled: each row's value, its gradient (a Jacobian row)
+/// and, times its multiplier, its Hessian added to the geometric stiffness.
+struct ConstraintRows<'a> {
+    residual: DVector<f64>,
+    jacobian: DMatrix<f64>,
+    hessian: DMatrix<f64>,
+    multipliers: &'a [f64],
+    row: usize,
+    want_hessian: bool,
+}
+
+impl ConstraintRows<'_> {
+    /// An empty assembly for one row's gradient (and Hessian, when wanted).
+    fn scratch(&self) -> Assembly {
+        Assembly::new(self.jacobian.ncols(), self.want_hessian)
+    }
+
+    /// The next row: `value`, and its gradient and Hessian from `scratch`.
+    fn push(&mut self, value: f64, scratch: Assembly) {
+        let row = self.row;
+        self.residual[row] = value;
+        for c in 0..self.jacobian.ncols() {
+            self.jacobian[(row, c)] = scratch.gradient[c];
+        }
+        let lambda = self.multipliers.get(row).copied().unwrap_or(0.0);
+        if lambda != 0.0 {
+            scratch.scatter(lambda, &mut self.hessian);
+        }
+        self.row += 1;
+    }
+}
+
 impl Joint {
     fn rows(&self) -> usize {
         match self {
@@ -568,204 +600,176 @@ impl System {
     fn constraints(
         &self,
         gradient: DVector<f64>,
-        mut hessian: DMatrix<f64>,
+        hessian: DMatrix<f64>,
         m: usize,
         want_hessian: bool,
     ) -> Linearised {
         let n = 6 * self.parts();
-        let mut residual = DVector::zeros(m);
-        let mut jacobian = DMatrix::zeros(m, n);
-        let mut row = 0;
-        // One row: value, and its gradient through a scratch assembly whose Hessian (times the
-        // multiplier) goes into the main one.
-        let add_row = |row: usize,
-                       value: f64,
-                       scratch: Assembly,
-                       residual: &mut DVector<f64>,
-                       jacobian: &mut DMatrix<f64>,
-                       hessian: &mut DMatrix<f64>| {
-            residual[row] = value;
-            for c in 0..n {
-                jacobian[(row, c)] = scratch.gradient[c];
-            }
-            let lambda = self.multipliers.get(row).copied().unwrap_or(0.0);
-            if lambda != 0.0 {
-                scratch.scatter(lambda, hessian);
-            }
+        let mut rows = ConstraintRows {
+            residual: DVector::zeros(m),
+            jacobian: DMatrix::zeros(m, n),
+            hessian,
+            multipliers: &self.multipliers,
+            row: 0,
+            want_hessian,
         };
-        let scratch = || Assembly::new(n, want_hessian);
         for joint in &self.joints {
             match joint {
-                Joint::Ball(a, b) => {
-                    let (xa, xb) = (self.place(a), self.place(b));
-                    for k in 0..3 {
-                        let e = DVec3::from_array(std::array::from_fn(|i| f64::from(i == k)));
-                        let mut s = scratch();
-                        s.point_grad(b.body, xb, e);
-                        s.point_grad(a.body, xa, -e);
-                        add_row(
-                            row,
-                            (xb - xa)[k],
-                            s,
-                            &mut residual,
-                            &mut jacobian,
-                            &mut hessian,
-                        );
-                        row += 1;
-                    }
-                }
-                Joint::Rod(a, b, length) => {
-                    let (xa, xb) = (self.place(a), self.place(b));
-                    let d = xb - xa;
-                    let l = d.length();
-                    let dir = d / l;
-                    let h = (DMat3::IDENTITY - outer(dir, dir)) / l;
-                    let mut s = scratch();
-                    s.point_grad(b.body, xb, dir);
-                    s.point_grad(a.body, xa, -dir);
-                    s.point_pair(b.body, xb, b.body, xb, h);
-                    s.point_pair(a.body, xa, a.body, xa, h);
-                    s.point_pair_sym(b.body, xb, a.body, xa, -h);
-                    add_row(
-                        row,
-                        l - length,
-                        s,
-                        &mut residual,
-                        &mut jacobian,
-                        &mut hessian,
-                    );
-                    row += 1;
-                }
+                Joint::Ball(a, b) => self.ball_rows(&mut rows, a, b),
+                Joint::Rod(a, b, length) => self.rod_rows(&mut rows, a, b, *length),
                 Joint::Hinge {
                     part,
                     side,
                     front,
                     rear,
-                } => {
-                    let arm = Body::Part(*part);
-                    let side_pose = self.pose(*side);
-                    let here = |p: DVec3| self.poses[*part].point(p);
-                    let there = |p: DVec3| side_pose.point(p);
-                    for k in 0..3 {
-                        let e = DVec3::from_array(std::array::from_fn(|i| f64::from(i == k)));
-                        let mut s = scratch();
-                        s.point_grad(arm, here(*front), e);
-                        s.point_grad(*side, there(*front), -e);
-                        let value = (here(*front) - there(*front))[k];
-                        add_row(row, value, s, &mut residual, &mut jacobian, &mut hessian);
-                        row += 1;
-                    }
-                    // The rear point stays on the pivot axis: its offset from the side's rear
-                    // point has no component along the side-fixed normals n₁, n₂.
-                    let axis = (*rear - *front).normalize();
-                    let n1 = axis.any_orthonormal_vector();
-                    let n2 = axis.cross(n1);
-                    for n0 in [n1, n2] {
-                        let normal = side_pose.vector(n0);
-                        let offset = here(*rear) - there(*rear);
-                        let mut s = scratch();
-                        s.point_grad(arm, here(*rear), normal);
-                        s.point_grad(*side, there(*rear), -normal);
-                        // The side-fixed normal turns with the side: offset·δn.
-                        if let Body::Part(_) = side {
-                            s.add_grad(*side, normal.cross(offset), DVec3::ZERO);
-                            s.add_block(*side, 0, *side, 0, second_variation(normal, offset));
-                            s.point_pair_vector(arm, here(*rear), *side, normal, DMat3::IDENTITY);
-                            s.point_pair_vector(
-                                *side,
-                                there(*rear),
-                                *side,
-                                normal,
-                                -DMat3::IDENTITY,
-                            );
-                        }
-                        add_row(
-                            row,
-                            offset.dot(normal),
-                            s,
-                            &mut residual,
-                            &mut jacobian,
-                            &mut hessian,
-                        );
-                        row += 1;
-                    }
-                }
+                } => self.hinge_rows(&mut rows, *part, *side, *front, *rear),
                 Joint::Parallel { rod, knuckle, axis } => {
-                    // f = u·w, u = R_rod a (the rod's axis), w = R_k nᵢ (a knuckle normal):
-                    // ∂f/∂ω_rod = u × w, ∂f/∂ω_k = w × u; second variations S(u, w), S(w, u);
-                    // cross term (ω_rod × u)·(ω_k × w) = ω_rodᵀ [u]×ᵀ[w]× ω_k.
-                    let (r, k) = (Body::Part(*rod), Body::Part(*knuckle));
-                    let u = self.poses[*rod].vector(*axis);
-                    let n1 = axis.any_orthonormal_vector();
-                    let n2 = axis.cross(n1);
-                    for n0 in [n1, n2] {
-                        let w = self.poses[*knuckle].vector(n0);
-                        let mut s = scratch();
-                        s.add_grad(r, u.cross(w), DVec3::ZERO);
-                        s.add_grad(k, w.cross(u), DVec3::ZERO);
-                        s.add_block(r, 0, r, 0, second_variation(u, w));
-                        s.add_block(k, 0, k, 0, second_variation(w, u));
-                        let cross = skew(u).transpose() * skew(w);
-                        s.add_block(r, 0, k, 0, cross);
-                        s.add_block(k, 0, r, 0, cross.transpose());
-                        add_row(row, u.dot(w), s, &mut residual, &mut jacobian, &mut hessian);
-                        row += 1;
-                    }
+                    self.parallel_rows(&mut rows, *rod, *knuckle, *axis)
                 }
                 Joint::StrutAxis {
                     top,
                     knuckle,
                     lower,
                     axis,
-                } => {
-                    let k = Body::Part(*knuckle);
-                    let pose = self.poses[*knuckle];
-                    let t = self.place(top);
-                    let l = pose.point(*lower);
-                    let n1 = axis.any_orthonormal_vector();
-                    let n2 = axis.cross(n1);
-                    for n0 in [n1, n2] {
-                        let n = pose.vector(n0);
-                        let offset = t - l;
-                        let mut s = scratch();
-                        s.point_grad(top.body, t, n);
-                        s.point_grad(k, l, -n);
-                        s.add_grad(k, n.cross(offset), DVec3::ZERO);
-                        s.add_block(k, 0, k, 0, second_variation(n, offset));
-                        s.point_pair_vector(top.body, t, k, n, DMat3::IDENTITY);
-                        s.point_pair_vector(k, l, k, n, -DMat3::IDENTITY);
-                        add_row(
-                            row,
-                            offset.dot(n),
-                            s,
-                            &mut residual,
-                            &mut jacobian,
-                            &mut hessian,
-                        );
-                        row += 1;
-                    }
-                }
+                } => self.strut_axis_rows(&mut rows, top, *knuckle, *lower, *axis),
             }
         }
         for w in &self.wheels {
-            let mut s = scratch();
+            let mut s = rows.scratch();
             let z = self.patch_functional(&mut s, w, DVec3::Z);
-            add_row(
-                row,
-                z - w.pad_z,
-                s,
-                &mut residual,
-                &mut jacobian,
-                &mut hessian,
-            );
-            row += 1;
+            rows.push(z - w.pad_z, s);
         }
         Linearised {
             gradient,
-            hessian,
-            residual,
-            jacobian,
+            hessian: rows.hessian,
+            residual: rows.residual,
+            jacobian: rows.jacobian,
             potential: 0.0,
+        }
+    }
+
+    /// A ball joint's three rows: the points' offset, component by component.
+    fn ball_rows(&self, rows: &mut ConstraintRows, a: &Point, b: &Point) {
+        let (xa, xb) = (self.place(a), self.place(b));
+        for k in 0..3 {
+            let e = DVec3::from_array(std::array::from_fn(|i| f64::from(i == k)));
+            let mut s = rows.scratch();
+            s.point_grad(b.body, xb, e);
+            s.point_grad(a.body, xa, -e);
+            rows.push((xb - xa)[k], s);
+        }
+    }
+
+    /// A rod's row: its length's error, with the distance's Hessian (I − d̂d̂ᵀ)/l.
+    fn rod_rows(&self, rows: &mut ConstraintRows, a: &Point, b: &Point, length: f64) {
+        let (xa, xb) = (self.place(a), self.place(b));
+        let d = xb - xa;
+        let l = d.length();
+        let dir = d / l;
+        let h = (DMat3::IDENTITY - outer(dir, dir)) / l;
+        let mut s = rows.scratch();
+        s.point_grad(b.body, xb, dir);
+        s.point_grad(a.body, xa, -dir);
+        s.point_pair(b.body, xb, b.body, xb, h);
+        s.point_pair(a.body, xa, a.body, xa, h);
+        s.point_pair_sym(b.body, xb, a.body, xa, -h);
+        rows.push(l - length, s);
+    }
+
+    /// A hinge's five rows: the front points coincide (3), the rear point stays on the pivot
+    /// axis (2).
+    fn hinge_rows(
+        &self,
+        rows: &mut ConstraintRows,
+        part: usize,
+        side: Body,
+        front: DVec3,
+        rear: DVec3,
+    ) {
+        let arm = Body::Part(part);
+        let side_pose = self.pose(side);
+        let here = |p: DVec3| self.poses[part].point(p);
+        let there = |p: DVec3| side_pose.point(p);
+        for k in 0..3 {
+            let e = DVec3::from_array(std::array::from_fn(|i| f64::from(i == k)));
+            let mut s = rows.scratch();
+            s.point_grad(arm, here(front), e);
+            s.point_grad(side, there(front), -e);
+            rows.push((here(front) - there(front))[k], s);
+        }
+        // The rear point stays on the pivot axis: its offset from the side's rear point has no
+        // component along the side-fixed normals n₁, n₂.
+        let axis = (rear - front).normalize();
+        let n1 = axis.any_orthonormal_vector();
+        let n2 = axis.cross(n1);
+        for n0 in [n1, n2] {
+            let normal = side_pose.vector(n0);
+            let offset = here(rear) - there(rear);
+            let mut s = rows.scratch();
+            s.point_grad(arm, here(rear), normal);
+            s.point_grad(side, there(rear), -normal);
+            // The side-fixed normal turns with the side: offset·δn.
+            if let Body::Part(_) = side {
+                s.add_grad(side, normal.cross(offset), DVec3::ZERO);
+                s.add_block(side, 0, side, 0, second_variation(normal, offset));
+                s.point_pair_vector(arm, here(rear), side, normal, DMat3::IDENTITY);
+                s.point_pair_vector(side, there(rear), side, normal, -DMat3::IDENTITY);
+            }
+            rows.push(offset.dot(normal), s);
+        }
+    }
+
+    /// Two parallel axes' two rows.
+    ///
+    /// f = u·w, u = R_rod a (the rod's axis), w = R_k nᵢ (a knuckle normal): ∂f/∂ω_rod = u × w,
+    /// ∂f/∂ω_k = w × u; second variations S(u, w), S(w, u); cross term
+    /// (ω_rod × u)·(ω_k × w) = ω_rodᵀ [u]×ᵀ[w]× ω_k.
+    fn parallel_rows(&self, rows: &mut ConstraintRows, rod: usize, knuckle: usize, axis: DVec3) {
+        let (r, k) = (Body::Part(rod), Body::Part(knuckle));
+        let u = self.poses[rod].vector(axis);
+        let n1 = axis.any_orthonormal_vector();
+        let n2 = axis.cross(n1);
+        for n0 in [n1, n2] {
+            let w = self.poses[knuckle].vector(n0);
+            let mut s = rows.scratch();
+            s.add_grad(r, u.cross(w), DVec3::ZERO);
+            s.add_grad(k, w.cross(u), DVec3::ZERO);
+            s.add_block(r, 0, r, 0, second_variation(u, w));
+            s.add_block(k, 0, k, 0, second_variation(w, u));
+            let cross = skew(u).transpose() * skew(w);
+            s.add_block(r, 0, k, 0, cross);
+            s.add_block(k, 0, r, 0, cross.transpose());
+            rows.push(u.dot(w), s);
+        }
+    }
+
+    /// The strut axis's two rows: the top mount's offset from the axis has no component along
+    /// the knuckle-fixed normals.
+    fn strut_axis_rows(
+        &self,
+        rows: &mut ConstraintRows,
+        top: &Point,
+        knuckle: usize,
+        lower: DVec3,
+        axis: DVec3,
+    ) {
+        let k = Body::Part(knuckle);
+        let pose = self.poses[knuckle];
+        let t = self.place(top);
+        let l = pose.point(lower);
+        let n1 = axis.any_orthonormal_vector();
+        let n2 = axis.cross(n1);
+        for n0 in [n1, n2] {
+            let n = pose.vector(n0);
+            let offset = t - l;
+            let mut s = rows.scratch();
+            s.point_grad(top.body, t, n);
+            s.point_grad(k, l, -n);
+            s.add_grad(k, n.cross(offset), DVec3::ZERO);
+            s.add_block(k, 0, k, 0, second_variation(n, offset));
+            s.point_pair_vector(top.body, t, k, n, DMat3::IDENTITY);
+            s.point_pair_vector(k, l, k, n, -DMat3::IDENTITY);
+            rows.push(offset.dot(n), s);
         }
     }
 

@@ -106,6 +106,123 @@ impl GrowingBuffer {
     }
 }
 
+/// The uniform buffer of [`Globals`], its layout (binding 0, both stages) and its bind group.
+fn globals_binding(
+    device: &wgpu::Device,
+) -> (wgpu::Buffer, wgpu::BindGroupLayout, wgpu::BindGroup) {
+    let globals = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("hardpoint globals"),
+        size: std::mem::size_of::<Globals>() as u64,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("hardpoint globals"),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        }],
+    });
+    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("hardpoint globals"),
+        layout: &layout,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: globals.as_entire_binding(),
+        }],
+    });
+    (globals, layout, bind_group)
+}
+
+/// How a pipeline uses the depth buffer and blends.
+#[derive(Clone, Copy)]
+enum Depth {
+    /// Opaque parts: depth tested and written, colour replaced.
+    Tested,
+    /// Translucent meshes: depth tested, not written, alpha-blended.
+    Translucent,
+    /// Construction lines over the parts: no depth test, none written.
+    Overlay,
+}
+
+/// What every pipeline of a [`SceneRenderer`] shares: the device, the layout, the target format
+/// and its multisampling.
+struct PipelineFactory<'a> {
+    device: &'a wgpu::Device,
+    layout: wgpu::PipelineLayout,
+    format: wgpu::TextureFormat,
+    multisample: wgpu::MultisampleState,
+}
+
+impl PipelineFactory<'_> {
+    /// A pipeline of `module`'s `vs_main` and `fs_main` (triangles culled back-facing).
+    fn build(
+        &self,
+        label: &str,
+        module: &wgpu::ShaderModule,
+        buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
+        topology: wgpu::PrimitiveTopology,
+        depth: Depth,
+    ) -> wgpu::RenderPipeline {
+        let (depth_write, compare, blend) = match depth {
+            Depth::Tested => (true, wgpu::CompareFunction::Less, wgpu::BlendState::REPLACE),
+            Depth::Translucent => (
+                false,
+                wgpu::CompareFunction::Less,
+                wgpu::BlendState::ALPHA_BLENDING,
+            ),
+            Depth::Overlay => (
+                false,
+                wgpu::CompareFunction::Always,
+                wgpu::BlendState::REPLACE,
+            ),
+        };
+        self.device
+            .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&self.layout),
+                vertex: wgpu::VertexState {
+                    module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    buffers,
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology,
+                    cull_mode: (topology == wgpu::PrimitiveTopology::TriangleList)
+                        .then_some(wgpu::Face::Back),
+                    ..wgpu::PrimitiveState::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(depth_write),
+                    depth_compare: Some(compare),
+                    stencil: wgpu::StencilState::default(),
+                    bias: wgpu::DepthBiasState::default(),
+                }),
+                multisample: self.multisample,
+                fragment: Some(wgpu::FragmentState {
+                    module,
+                    entry_point: Some("fs_main"),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: self.format,
+                        blend: Some(blend),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+    }
+}
+
 /// The pipelines and buffers that draw a scene. Create one per target format; `prepare` with
 /// each new scene or camera, then `paint` inside a render pass with a depth attachment.
 pub struct SceneRenderer {
@@ -145,38 +262,21 @@ impl SceneRenderer {
     /// Pipelines for a colour target of `format` with `samples` samples and a
     /// `DEPTH_FORMAT` depth attachment.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> SceneRenderer {
-        let globals = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("hardpoint globals"),
-            size: std::mem::size_of::<Globals>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("hardpoint globals"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("hardpoint globals"),
-            layout: &layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: globals.as_entire_binding(),
-            }],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("hardpoint"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
+        let (globals, layout, bind_group) = globals_binding(device);
+        let pipelines = PipelineFactory {
+            device,
+            layout: device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("hardpoint"),
+                bind_group_layouts: &[Some(&layout)],
+                immediate_size: 0,
+            }),
+            format,
+            multisample: wgpu::MultisampleState {
+                count: samples,
+                mask: !0,
+                alpha_to_coverage_enabled: false,
+            },
+        };
         let shader = |label, source: &'static str| {
             device.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some(label),
@@ -190,77 +290,6 @@ impl SceneRenderer {
             2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4
         ];
         let line_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4];
-        let tested = wgpu::DepthStencilState {
-            format: DEPTH_FORMAT,
-            depth_write_enabled: Some(true),
-            depth_compare: Some(wgpu::CompareFunction::Less),
-            stencil: wgpu::StencilState::default(),
-            bias: wgpu::DepthBiasState::default(),
-        };
-        let depth = Some(tested.clone());
-        let target = [Some(wgpu::ColorTargetState {
-            format,
-            blend: Some(wgpu::BlendState::REPLACE),
-            write_mask: wgpu::ColorWrites::ALL,
-        })];
-        let multisample = wgpu::MultisampleState {
-            count: samples,
-            mask: !0,
-            alpha_to_coverage_enabled: false,
-        };
-        // Construction lines are drawn over the parts: no depth test, no depth written.
-        let overlay_depth = Some(wgpu::DepthStencilState {
-            format: DEPTH_FORMAT,
-            depth_write_enabled: Some(false),
-            depth_compare: Some(wgpu::CompareFunction::Always),
-            stencil: wgpu::StencilState::default(),
-            bias: wgpu::DepthBiasState::default(),
-        });
-        let translucent_depth = Some(wgpu::DepthStencilState {
-            depth_write_enabled: Some(false),
-            ..tested
-        });
-        let blended = [Some(wgpu::ColorTargetState {
-            format,
-            blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-            write_mask: wgpu::ColorWrites::ALL,
-        })];
-        let pipeline = |label,
-                        module: &wgpu::ShaderModule,
-                        buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
-                        topology,
-                        depth: &Option<wgpu::DepthStencilState>,
-                        target: &[Option<wgpu::ColorTargetState>]| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(label),
-                layout: Some(&pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module,
-                    entry_point: Some("vs_main"),
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    buffers,
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology,
-                    cull_mode: if topology == wgpu::PrimitiveTopology::TriangleList {
-                        Some(wgpu::Face::Back)
-                    } else {
-                        None
-                    },
-                    ..wgpu::PrimitiveState::default()
-                },
-                depth_stencil: depth.clone(),
-                multisample,
-                fragment: Some(wgpu::FragmentState {
-                    module,
-                    entry_point: Some("fs_main"),
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    targets: target,
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        };
         let mesh_layout = [
             Some(wgpu::VertexBufferLayout {
                 array_stride: std::mem::size_of::<Vertex>() as u64,
@@ -273,49 +302,43 @@ impl SceneRenderer {
                 attributes: &instance_attributes,
             }),
         ];
-        let mesh_pipeline = pipeline(
-            "hardpoint meshes",
-            &mesh_shader,
-            &mesh_layout,
-            wgpu::PrimitiveTopology::TriangleList,
-            &depth,
-            &target,
-        );
-        let translucent_pipeline = pipeline(
-            "hardpoint translucent meshes",
-            &mesh_shader,
-            &mesh_layout,
-            wgpu::PrimitiveTopology::TriangleList,
-            &translucent_depth,
-            &blended,
-        );
         let line_layout = [Some(wgpu::VertexBufferLayout {
             array_stride: std::mem::size_of::<LineVertex>() as u64,
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &line_attributes,
         })];
-        let line_pipeline = pipeline(
-            "hardpoint lines",
-            &line_shader,
-            &line_layout,
-            wgpu::PrimitiveTopology::LineList,
-            &depth,
-            &target,
-        );
-        let overlay_pipeline = pipeline(
-            "hardpoint construction",
-            &line_shader,
-            &line_layout,
-            wgpu::PrimitiveTopology::LineList,
-            &overlay_depth,
-            &target,
-        );
+        let triangles = wgpu::PrimitiveTopology::TriangleList;
+        let lines = wgpu::PrimitiveTopology::LineList;
         SceneRenderer {
             encode_srgb: !format.is_srgb(),
-            mesh_pipeline,
-            translucent_pipeline,
-            line_pipeline,
-            overlay_pipeline,
+            mesh_pipeline: pipelines.build(
+                "hardpoint meshes",
+                &mesh_shader,
+                &mesh_layout,
+                triangles,
+                Depth::Tested,
+            ),
+            translucent_pipeline: pipelines.build(
+                "hardpoint translucent meshes",
+                &mesh_shader,
+                &mesh_layout,
+                triangles,
+                Depth::Translucent,
+            ),
+            line_pipeline: pipelines.build(
+                "hardpoint lines",
+                &line_shader,
+                &line_layout,
+                lines,
+                Depth::Tested,
+            ),
+            overlay_pipeline: pipelines.build(
+                "hardpoint construction",
+                &line_shader,
+                &line_layout,
+                lines,
+                Depth::Overlay,
+            ),
             globals,
             bind_group,
             sphere: GpuMesh::new(device, &unit_sphere(8, 14), "sphere"),

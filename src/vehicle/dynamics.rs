@@ -236,6 +236,44 @@ fn solve_kane(m: &SMatrix<f64, 10, 10>, f: &SVector<f64, 10>) -> SVector<f64, 10
 /// What Kane's equations are assembled from: each corner's unsprung point from the sprung CG
 /// (ρ), its velocity per travel (c_s), its velocity-dependent acceleration (b) and its travel's
 /// generalised force (Q); the external force and moment on the car (body axes); V and Ω.
+/// The sprung body's motion a corner sees: its attitude, velocity and rate (body axes),
+/// gravity in body axes, and the drive torque the axles share (N·m).
+struct BodyMotion {
+    rotation: DMat3,
+    velocity: DVec3,
+    rate: DVec3,
+    gravity: DVec3,
+    drive_torque: f64,
+}
+
+/// What one corner adds to the equations of motion.
+struct CornerTerms {
+    /// Tyre force and unsprung weight on the car (body axes).
+    force: DVec3,
+    /// Their moment about the sprung CG.
+    moment: DVec3,
+    /// The travel's generalised force Q_i.
+    q: f64,
+    /// The wheel centre's acceleration bias b_i.
+    bias: DVec3,
+    /// The wheel centre from the sprung CG.
+    rho: DVec3,
+    reading: CornerReading,
+}
+
+/// The Euler angles' rates (roll, pitch, yaw) from the body rates Ω (Z-Y-X angles):
+/// φ̇ = p + (q sin φ + r cos φ) tan θ, θ̇ = q cos φ − r sin φ, ψ̇ = (q sin φ + r cos φ)/cos θ.
+fn euler_rates(x: &State, w: DVec3) -> [f64; 3] {
+    let (phi, theta) = (x[ATTITUDE], x[ATTITUDE + 1]);
+    let (p, q, r) = (w.x, w.y, w.z);
+    let turn = q * phi.sin() + r * phi.cos();
+    [
+        p + turn * theta.tan(),
+        q * phi.cos() - r * phi.sin(),
+        turn / theta.cos(),
+    ]
+}
+
 struct KaneTerms {
     centres: [(DVec3, DVec3, DVec3, f64); 4],
     force: DVec3,
@@ -277,14 +315,7 @@ impl VehicleModel {
         let total_mass =
             self.sprung_mass + self.corners.iter().map(|c| c.unsprung_mass).sum::<f64>();
         let speed_error = control.target.map_or(0.0, |u| u - speed);
-        let drive_torque = match control.target {
-            Some(_) => {
-                total_mass
-                    * self.corners[0].design_radial_length
-                    * (control.proportional * speed_error + control.integral * x[SPEED_ERROR])
-            }
-            None => 0.0,
-        };
+        let drive_torque = self.drive_torque(control, total_mass, speed_error, x[SPEED_ERROR]);
         dx[SPEED_ERROR] = speed_error;
 
         let mut force = gravity * self.sprung_mass;
@@ -295,89 +326,33 @@ impl VehicleModel {
             drive_torque,
             ..Reading::default()
         };
-        let mut q = [0.0; 4];
         let kin: [Kinematics; 4] = std::array::from_fn(|i| {
             let rack = if i < 2 { front_rack } else { 0.0 };
             kinematics(&self.corners[i], x[TRAVEL + i], rack)
         });
+        let body = BodyMotion {
+            rotation: rot,
+            velocity: v,
+            rate: w,
+            gravity,
+            drive_torque,
+        };
+        let mut q = [0.0; 4];
         let mut rho_all = [DVec3::ZERO; 4];
         let mut bias = [DVec3::ZERO; 4];
-        for (i, corner) in self.corners.iter().enumerate() {
-            let (rd, rdd) = if i < 2 {
+        for i in 0..4 {
+            let rack_rates = if i < 2 {
                 (front_rack_rate, front_rack_acc)
             } else {
                 (0.0, 0.0)
             };
-            let (s, sd) = (x[TRAVEL + i], x[TRAVEL_RATE + i]);
-            let k = &kin[i];
-            let [c, cs, cr, css, csr, crr] = k.centre;
-            let rho = c - self.cg;
-            let relative = cs * sd + cr * rd;
-            let motion = WheelMotion {
-                rotation: rot,
-                centre_world: vec3(x, POSITION) + rot * rho,
-                rho,
-                centre_velocity: v + w.cross(rho) + relative,
-                knuckle_rate: w + k.omega_s * sd + k.omega_r * rd,
-                spin: x[SPIN + i],
-                lagged: (x[SLIP_ANGLE + i], x[SLIP_RATIO + i]),
-            };
-            let (tyre, spin_axis) = match &corner.compliance {
-                Some(offsets) => {
-                    let now = (x[COMPLIANCE + 2 * i], x[COMPLIANCE + 2 * i + 1]);
-                    let axis = super::contact::ComplianceOffsets::turned(corner.side, k.spin, now);
-                    let tyre = contact(corner, axis, &motion);
-                    let (toe, camber) = offsets.offsets(corner.side, &tyre);
-                    dx[COMPLIANCE + 2 * i] = (toe - now.0) / COMPLIANCE_LAG;
-                    dx[COMPLIANCE + 2 * i + 1] = (camber - now.1) / COMPLIANCE_LAG;
-                    (tyre, axis)
-                }
-                None => (contact(corner, k.spin, &motion), k.spin),
-            };
-            dx[SLIP_ANGLE + i] = tyre.lag_rates.0;
-            dx[SLIP_RATIO + i] = tyre.lag_rates.1;
-            force += tyre.force + gravity * corner.unsprung_mass;
-            moment += tyre.point.cross(tyre.force)
-                + tyre.moment
-                + rho.cross(gravity * corner.unsprung_mass);
-            // The wheel's spin: drive torque, the tyre's torque about a⁺.
-            let wheel_torque = corner.drive_share * drive_torque;
-            dx[SPIN + i] = (wheel_torque + tyre.spin_torque) / corner.spin_inertia;
-            // The travel's generalised force.
-            let along_travel = cs + k.omega_s.cross(tyre.arm);
-            q[i] = tyre.force.dot(along_travel)
-                + tyre.moment.dot(k.omega_s)
-                + corner.unsprung_mass * gravity.dot(cs)
-                + wheel_torque * k.samples[corner_table::TURN_PER_TRAVEL].value
-                + self.corner_elastic(i, k, (s, sd), rd);
-            bias[i] = w.cross(v + w.cross(rho))
-                + 2.0 * w.cross(relative)
-                + css * sd * sd
-                + 2.0 * csr * sd * rd
-                + crr * rd * rd
-                + cr * rdd;
-            rho_all[i] = rho;
-            let camber = match corner.side {
-                Side::Left => -tyre.inclination,
-                Side::Right => tyre.inclination,
-            };
-            let h = spin_axis.cross(DVec3::Z);
-            let steer = h.y.atan2(h.x);
-            reading.corners[i] = CornerReading {
-                travel: s,
-                fz: tyre.fz,
-                fx: tyre.fx,
-                fy: tyre.fy,
-                mz: tyre.mz,
-                slip_angle: tyre.slip_angle,
-                slip_ratio: tyre.slip_ratio,
-                camber_to_road: camber,
-                toe: match corner.side {
-                    Side::Left => -steer,
-                    Side::Right => steer,
-                },
-                contact: tyre.point_world,
-            };
+            let terms = self.corner_terms(i, x, &body, &kin[i], rack_rates, &mut dx);
+            force += terms.force;
+            moment += terms.moment;
+            q[i] = terms.q;
+            bias[i] = terms.bias;
+            rho_all[i] = terms.rho;
+            reading.corners[i] = terms.reading;
         }
         for (i, q_bar) in self.bar_and_heave(x, &kin).into_iter().enumerate() {
             q[i] += q_bar;
@@ -401,21 +376,126 @@ impl VehicleModel {
             dx[TRAVEL + i] = x[TRAVEL_RATE + i];
             dx[TRAVEL_RATE + i] = accel[6 + i];
         }
-        let p_world = velocity_world;
+        let attitude_rates = euler_rates(x, w);
         for a in 0..3 {
-            dx[POSITION + a] = p_world[a];
+            dx[POSITION + a] = velocity_world[a];
+            dx[ATTITUDE + a] = attitude_rates[a];
         }
-        let (phi, theta) = (x[ATTITUDE], x[ATTITUDE + 1]);
-        let (p, qr, r) = (w.x, w.y, w.z);
-        dx[ATTITUDE] = p + (qr * phi.sin() + r * phi.cos()) * theta.tan();
-        dx[ATTITUDE + 1] = qr * phi.cos() - r * phi.sin();
-        dx[ATTITUDE + 2] = (qr * phi.sin() + r * phi.cos()) / theta.cos();
         let acceleration = rot * (v_dot + w.cross(v));
         reading.lateral_acceleration = acceleration.dot(y_h);
         reading.longitudinal_acceleration = acceleration.dot(x_h);
         reading.sideslip = velocity_world.dot(y_h).atan2(speed);
         reading.yaw_rate = dx[ATTITUDE + 2];
         (dx, reading)
+    }
+
+    /// The drive torque the speed controller asks of the driven wheels (N·m): the car's mass
+    /// times the design radius times the PI law on the speed error (m/s) and its integral; none
+    /// without a target speed.
+    fn drive_torque(
+        &self,
+        control: &SpeedControl,
+        total_mass: f64,
+        speed_error: f64,
+        integral: f64,
+    ) -> f64 {
+        match control.target {
+            Some(_) => {
+                total_mass
+                    * self.corners[0].design_radial_length
+                    * (control.proportional * speed_error + control.integral * integral)
+            }
+            None => 0.0,
+        }
+    }
+
+    /// Corner `i`'s tyre, its share of the body's force and moment, its travel's generalised
+    /// force and acceleration bias (module docs), and its reading; the rates of its tyre lags,
+    /// spin and compliance offsets written into `dx`.
+    fn corner_terms(
+        &self,
+        i: usize,
+        x: &State,
+        body: &BodyMotion,
+        k: &Kinematics,
+        (rd, rdd): (f64, f64),
+        dx: &mut State,
+    ) -> CornerTerms {
+        let corner = &self.corners[i];
+        let (rot, v, w, gravity) = (body.rotation, body.velocity, body.rate, body.gravity);
+        let (s, sd) = (x[TRAVEL + i], x[TRAVEL_RATE + i]);
+        let [c, cs, cr, css, csr, crr] = k.centre;
+        let rho = c - self.cg;
+        let relative = cs * sd + cr * rd;
+        let motion = WheelMotion {
+            rotation: rot,
+            centre_world: vec3(x, POSITION) + rot * rho,
+            rho,
+            centre_velocity: v + w.cross(rho) + relative,
+            knuckle_rate: w + k.omega_s * sd + k.omega_r * rd,
+            spin: x[SPIN + i],
+            lagged: (x[SLIP_ANGLE + i], x[SLIP_RATIO + i]),
+        };
+        let (tyre, spin_axis) = match &corner.compliance {
+            Some(offsets) => {
+                let now = (x[COMPLIANCE + 2 * i], x[COMPLIANCE + 2 * i + 1]);
+                let axis = super::contact::ComplianceOffsets::turned(corner.side, k.spin, now);
+                let tyre = contact(corner, axis, &motion);
+                let (toe, camber) = offsets.offsets(corner.side, &tyre);
+                dx[COMPLIANCE + 2 * i] = (toe - now.0) / COMPLIANCE_LAG;
+                dx[COMPLIANCE + 2 * i + 1] = (camber - now.1) / COMPLIANCE_LAG;
+                (tyre, axis)
+            }
+            None => (contact(corner, k.spin, &motion), k.spin),
+        };
+        dx[SLIP_ANGLE + i] = tyre.lag_rates.0;
+        dx[SLIP_RATIO + i] = tyre.lag_rates.1;
+        // The wheel's spin: drive torque, the tyre's torque about a⁺.
+        let wheel_torque = corner.drive_share * body.drive_torque;
+        dx[SPIN + i] = (wheel_torque + tyre.spin_torque) / corner.spin_inertia;
+        // The travel's generalised force.
+        let along_travel = cs + k.omega_s.cross(tyre.arm);
+        let q = tyre.force.dot(along_travel)
+            + tyre.moment.dot(k.omega_s)
+            + corner.unsprung_mass * gravity.dot(cs)
+            + wheel_torque * k.samples[corner_table::TURN_PER_TRAVEL].value
+            + self.corner_elastic(i, k, (s, sd), rd);
+        let bias = w.cross(v + w.cross(rho))
+            + 2.0 * w.cross(relative)
+            + css * sd * sd
+            + 2.0 * csr * sd * rd
+            + crr * rd * rd
+            + cr * rdd;
+        let camber = match corner.side {
+            Side::Left => -tyre.inclination,
+            Side::Right => tyre.inclination,
+        };
+        let h = spin_axis.cross(DVec3::Z);
+        let steer = h.y.atan2(h.x);
+        CornerTerms {
+            force: tyre.force + gravity * corner.unsprung_mass,
+            moment: tyre.point.cross(tyre.force)
+                + tyre.moment
+                + rho.cross(gravity * corner.unsprung_mass),
+            q,
+            bias,
+            rho,
+            reading: CornerReading {
+                travel: s,
+                fz: tyre.fz,
+                fx: tyre.fx,
+                fy: tyre.fy,
+                mz: tyre.mz,
+                slip_angle: tyre.slip_angle,
+                slip_ratio: tyre.slip_ratio,
+                camber_to_road: camber,
+                toe: match corner.side {
+                    Side::Left => -steer,
+                    Side::Right => steer,
+                },
+                contact: tyre.point_world,
+            },
+        }
     }
 
     /// Kane's equations assembled (the module doc's mass matrix and right-hand side) and

@@ -11,7 +11,8 @@ use glam::{DMat3, DVec3};
 use super::corner_table::{self, CornerTable, TableError};
 use super::hermite::Axis;
 use crate::kinematics::{
-    AxleDesign, AxleModel, AxlePosition, Design, Drive, ElasticSetup, Side, SpringSpec,
+    AxleDesign, AxleModel, AxlePosition, Design, Drive, ElasticSetup, HandlingSetup,
+    MassProperties, Side, SpringSpec,
 };
 use crate::tyre::{LinearTyre, Pac2002};
 use crate::units::G;
@@ -194,6 +195,88 @@ fn elastics_of(axle: &AxleDesign, position: AxlePosition) -> Result<&ElasticSetu
     })
 }
 
+/// The rack axis of `nodes` `RACK_STEP`s either side of centre.
+fn rack_axis(nodes: usize) -> Axis {
+    Axis {
+        start: -(nodes as f64) * RACK_STEP,
+        step: RACK_STEP,
+        count: 2 * nodes + 1,
+    }
+}
+
+/// The front corners' tables over the rack's ±`rack_reach` (m), the range halved until the
+/// steering linkage reaches it (a run that steers further stops with the rack at its stop).
+fn front_tables(front: &AxleModel, rack_reach: f64) -> Result<[CornerTable; 2], ModelError> {
+    let mut rack = rack_axis((rack_reach / RACK_STEP).ceil() as usize);
+    loop {
+        match axle_tables(front, rack) {
+            Ok(t) => return Ok(t),
+            Err(e) if rack.count <= 5 => return Err(e),
+            Err(_) => rack = rack_axis((rack.count - 1) / 4),
+        }
+    }
+}
+
+/// Both corners' tables of `axle` over `rack`, over the widest of `TRAVEL_RANGES` the linkage
+/// reaches; the narrowest's error where none does.
+fn axle_tables(axle: &AxleModel, rack: Axis) -> Result<[CornerTable; 2], ModelError> {
+    let build = |reach: f64| {
+        let n = (reach / TRAVEL_STEP).round() as usize;
+        let s = Axis {
+            start: -(n as f64) * TRAVEL_STEP,
+            step: TRAVEL_STEP,
+            count: 2 * n + 1,
+        };
+        CornerTable::build(axle, Side::Left, s, rack)
+            .and_then(|l| Ok([l, CornerTable::build(axle, Side::Right, s, rack)?]))
+    };
+    let mut outcome = build(TRAVEL_RANGES[0]);
+    for reach in &TRAVEL_RANGES[1..] {
+        if outcome.is_ok() {
+            break;
+        }
+        outcome = build(*reach);
+    }
+    outcome.map_err(|source| ModelError::Table {
+        axle: axle.position().name(),
+        source,
+    })
+}
+
+/// The sprung body's inertia about its CG (body axes): roll and pitch as the design gives
+/// them; yaw the design's whole-car yaw inertia less the unsprung masses' own about the CG
+/// (the corners carry those); the roll–yaw product from `[handling]`.
+fn sprung_inertia(
+    corners: &[Corner; 4],
+    cg: DVec3,
+    mass: &MassProperties,
+    handling: &HandlingSetup,
+) -> Result<DMat3, ModelError> {
+    let unsprung_yaw: f64 = corners
+        .iter()
+        .map(|c| {
+            let centre =
+                corner_table::vector(&c.table.sample(0.0, 0.0), corner_table::WHEEL_CENTRE)[0];
+            c.unsprung_mass * ((centre.x - cg.x).powi(2) + centre.y.powi(2))
+        })
+        .sum();
+    let yaw = handling.yaw_inertia - unsprung_yaw;
+    if yaw <= 0.0 {
+        return Err(ModelError::Missing {
+            key: "handling.yaw_inertia_kg_m2",
+            what: "a yaw inertia larger than the unsprung masses' own about the CG",
+        });
+    }
+    let roll = mass.roll_inertia.unwrap_or(0.0);
+    let pitch = mass.pitch_inertia();
+    let ixz = handling.roll_yaw_product;
+    Ok(DMat3::from_cols(
+        DVec3::new(roll, 0.0, -ixz),
+        DVec3::new(0.0, pitch, 0.0),
+        DVec3::new(-ixz, 0.0, yaw),
+    ))
+}
+
 impl VehicleModel {
     /// Builds the model of `design`.
     ///
@@ -227,59 +310,13 @@ impl VehicleModel {
         let steer_rate = mean_steer_per_rack(&front)?;
         let rack_per_steer = 1.0 / (handling.steering_ratio * steer_rate);
         let rack_reach = (rack_per_steer * options.max_steer).abs() * 1.1 + RACK_STEP;
-        let nodes = (rack_reach / RACK_STEP).ceil() as usize;
-        let rack_axis = Axis {
-            start: -(nodes as f64) * RACK_STEP,
-            step: RACK_STEP,
-            count: 2 * nodes + 1,
-        };
+        let [fl, fr] = front_tables(&front, rack_reach)?;
         let fixed_rack = Axis {
             start: -RACK_STEP,
             step: RACK_STEP,
             count: 2,
         };
-        let tables = |axle: &AxleModel, rack: Axis| -> Result<[CornerTable; 2], ModelError> {
-            let build = |reach: f64| {
-                let n = (reach / TRAVEL_STEP).round() as usize;
-                let s = Axis {
-                    start: -(n as f64) * TRAVEL_STEP,
-                    step: TRAVEL_STEP,
-                    count: 2 * n + 1,
-                };
-                CornerTable::build(axle, Side::Left, s, rack)
-                    .and_then(|l| Ok([l, CornerTable::build(axle, Side::Right, s, rack)?]))
-            };
-            // The widest range the linkage reaches; the narrowest's error where none does.
-            let mut outcome = build(TRAVEL_RANGES[0]);
-            for reach in &TRAVEL_RANGES[1..] {
-                if outcome.is_ok() {
-                    break;
-                }
-                outcome = build(*reach);
-            }
-            outcome.map_err(|source| ModelError::Table {
-                axle: axle.position().name(),
-                source,
-            })
-        };
-        // The rack's range halved until the steering linkage reaches it (a run that steers
-        // further stops with the rack at its stop).
-        let mut rack_axis = rack_axis;
-        let [fl, fr] = loop {
-            match tables(&front, rack_axis) {
-                Ok(t) => break t,
-                Err(e) if rack_axis.count <= 5 => return Err(e),
-                Err(_) => {
-                    let nodes = (rack_axis.count - 1) / 4;
-                    rack_axis = Axis {
-                        start: -(nodes as f64) * RACK_STEP,
-                        step: RACK_STEP,
-                        count: 2 * nodes + 1,
-                    };
-                }
-            }
-        };
-        let [rl, rr] = tables(&rear, fixed_rack)?;
+        let [rl, rr] = axle_tables(&rear, fixed_rack)?;
         let (l, a) = (vehicle.wheelbase, -mass.cg_x);
         let shares = [(l - a) / l, a / l];
         let front_axle = axle_of(design, AxlePosition::Front)?;
@@ -315,29 +352,7 @@ impl VehicleModel {
         let bars = [front_bar, rear_bar];
         let heave = [front_heave, rear_heave];
         let cg = DVec3::new(mass.cg_x, 0.0, vehicle.cg_height);
-        let unsprung_yaw: f64 = corners
-            .iter()
-            .map(|c| {
-                let centre =
-                    corner_table::vector(&c.table.sample(0.0, 0.0), corner_table::WHEEL_CENTRE)[0];
-                c.unsprung_mass * ((centre.x - cg.x).powi(2) + centre.y.powi(2))
-            })
-            .sum();
-        let yaw = handling.yaw_inertia - unsprung_yaw;
-        if yaw <= 0.0 {
-            return Err(ModelError::Missing {
-                key: "handling.yaw_inertia_kg_m2",
-                what: "a yaw inertia larger than the unsprung masses' own about the CG",
-            });
-        }
-        let roll = mass.roll_inertia.unwrap_or(0.0);
-        let pitch = mass.pitch_inertia();
-        let ixz = handling.roll_yaw_product;
-        let inertia = DMat3::from_cols(
-            DVec3::new(roll, 0.0, -ixz),
-            DVec3::new(0.0, pitch, 0.0),
-            DVec3::new(-ixz, 0.0, yaw),
-        );
+        let inertia = sprung_inertia(&corners, cg, &mass, &handling)?;
         let mut model = VehicleModel {
             corners,
             bars,
