@@ -423,6 +423,104 @@ const AXLE_TABLES: [&str; 5] = ["", "wheel", "spring", "arb", "damper"];
 /// The coordinate keys of a point.
 const AXES: [&str; 3] = ["x", "y", "z"];
 
+/// A path being resolved, for its errors: the segments up to the one that fails, and what the
+/// design has there.
+struct Failing<'a> {
+    path: &'a str,
+    segments: &'a [&'a str],
+}
+
+impl Failing<'_> {
+    /// The error at segment `depth`.
+    fn at(&self, depth: usize, problem: &str, choices: Vec<String>) -> PathError {
+        PathError {
+            path: self.path.to_owned(),
+            problem: problem.to_owned(),
+            prefix: self.segments[..depth.min(self.segments.len())].join("."),
+            choices,
+        }
+    }
+
+    /// `rest` = `POINT.AXIS` after an axle's `hardpoints` (or `right_hardpoints`): a point the
+    /// table gives and its coordinate's index.
+    fn point(
+        &self,
+        axle: &AxleDesign,
+        right: bool,
+        rest: &[&str],
+    ) -> Result<(PointId, usize), PathError> {
+        let points = if right {
+            &axle.right_overrides
+        } else {
+            &axle.hardpoints
+        };
+        let given = || points.iter().map(|(p, _)| p.name().to_owned()).collect();
+        let [name, rest @ ..] = rest else {
+            return Err(self.at(2, "a point and a coordinate follow", given()));
+        };
+        let point = PointId::from_name(name)
+            .filter(|p| points.get(*p).is_some())
+            .ok_or_else(|| self.at(2, "no such point", given()))?;
+        let axis = match rest {
+            [axis] => AXES.iter().position(|a| a == axis),
+            _ => None,
+        }
+        .ok_or_else(|| self.at(3, "a coordinate follows", AXES.map(String::from).to_vec()))?;
+        Ok((point, axis))
+    }
+
+    /// `rest` = `POINT.RATE` after an axle's `bushings`: a bushing the axle has and one of its
+    /// form's rates.
+    fn bushing(
+        &self,
+        axle: &AxleDesign,
+        rest: &[&str],
+    ) -> Result<(PointId, BushingRate), PathError> {
+        let bushings = &axle.compliance.bushings;
+        let given = || bushings.iter().map(|(p, _)| p.name().to_owned()).collect();
+        let [name, rest @ ..] = rest else {
+            return Err(self.at(2, "a bushing's point and a rate follow", given()));
+        };
+        let (point, bushing) = PointId::from_name(name)
+            .and_then(|p| Some((p, axle.compliance.bushing(p)?)))
+            .ok_or_else(|| self.at(2, "no bushing at such a point", given()))?;
+        let key = rest.join(".");
+        let rates = BushingRate::of(&bushing.form);
+        let rate = *rates.iter().find(|r| r.path_key() == key).ok_or_else(|| {
+            let keys = rates.iter().map(|r| r.path_key().into()).collect();
+            self.at(3, "no such rate", keys)
+        })?;
+        Ok((point, rate))
+    }
+
+    /// `rest` = `N.KEY` after an axle's `subframe.members`: a member's index (from 0) and the
+    /// index of its key in `MEMBER_KEYS`.
+    fn member(&self, axle: &AxleDesign, rest: &[&str]) -> Result<(usize, usize), PathError> {
+        let members = frame_members(axle);
+        let numbers = || (1..=members.len()).map(|i| i.to_string()).collect();
+        let [number, rest @ ..] = rest else {
+            return Err(self.at(3, "a member's number and a key follow", numbers()));
+        };
+        let member = number
+            .parse::<usize>()
+            .ok()
+            .filter(|n| (1..=members.len()).contains(n))
+            .ok_or_else(|| self.at(3, "no such member", numbers()))?
+            - 1;
+        let keys = || member_keys(&members[member]);
+        let key = keys()
+            .find(|k| [MEMBER_KEYS[*k].0] == rest)
+            .ok_or_else(|| {
+                self.at(
+                    4,
+                    "no such number of the member",
+                    keys().map(|k| MEMBER_KEYS[k].0.into()).collect(),
+                )
+            })?;
+        Ok((member, key))
+    }
+}
+
 impl DesignPath {
     /// Resolves `path` against `design`: the value must exist in it.
     ///
@@ -431,17 +529,15 @@ impl DesignPath {
     /// design has there.
     pub fn resolve(path: &str, design: &Design) -> Result<DesignPath, PathError> {
         let segments: Vec<&str> = path.split('.').collect();
-        let fail = |depth: usize, problem: &str, choices: Vec<String>| PathError {
-            path: path.to_owned(),
-            problem: problem.to_owned(),
-            prefix: segments[..depth.min(segments.len())].join("."),
-            choices,
+        let fail = Failing {
+            path,
+            segments: &segments,
         };
         let target = match segments.as_slice() {
             ["vehicle" | "handling", rest @ ..] => {
                 let table = segments[0];
                 let index = field_index(table, rest, design, None)
-                    .map_err(|choices| fail(1, "no such number", choices))?;
+                    .map_err(|choices| fail.at(1, "no such number", choices))?;
                 Target::Field { index, axle: None }
             }
             [axle @ ("front" | "rear"), rest @ ..] => {
@@ -452,29 +548,11 @@ impl DesignPath {
                 };
                 let axle_design = design
                     .axle(position)
-                    .ok_or_else(|| fail(0, "the design has no such axle", top_level(design)))?;
+                    .ok_or_else(|| fail.at(0, "the design has no such axle", top_level(design)))?;
                 match rest {
                     [table @ ("hardpoints" | "right_hardpoints"), rest @ ..] => {
                         let right = *table == "right_hardpoints";
-                        let points = if right {
-                            &axle_design.right_overrides
-                        } else {
-                            &axle_design.hardpoints
-                        };
-                        let given = || points.iter().map(|(p, _)| p.name().to_owned()).collect();
-                        let [name, rest @ ..] = rest else {
-                            return Err(fail(2, "a point and a coordinate follow", given()));
-                        };
-                        let point = PointId::from_name(name)
-                            .filter(|p| points.get(*p).is_some())
-                            .ok_or_else(|| fail(2, "no such point", given()))?;
-                        let axis = match rest {
-                            [axis] => AXES.iter().position(|a| a == axis),
-                            _ => None,
-                        }
-                        .ok_or_else(|| {
-                            fail(3, "a coordinate follows", AXES.map(String::from).to_vec())
-                        })?;
+                        let (point, axis) = fail.point(axle_design, right, rest)?;
                         Target::Point {
                             axle: position,
                             right,
@@ -483,21 +561,7 @@ impl DesignPath {
                         }
                     }
                     ["bushings", rest @ ..] => {
-                        let bushings = &axle_design.compliance.bushings;
-                        let given = || bushings.iter().map(|(p, _)| p.name().to_owned()).collect();
-                        let [name, rest @ ..] = rest else {
-                            return Err(fail(2, "a bushing's point and a rate follow", given()));
-                        };
-                        let (point, bushing) = PointId::from_name(name)
-                            .and_then(|p| Some((p, axle_design.compliance.bushing(p)?)))
-                            .ok_or_else(|| fail(2, "no bushing at such a point", given()))?;
-                        let key = rest.join(".");
-                        let rates = BushingRate::of(&bushing.form);
-                        let rate =
-                            *rates.iter().find(|r| r.path_key() == key).ok_or_else(|| {
-                                let keys = rates.iter().map(|r| r.path_key().into()).collect();
-                                fail(3, "no such rate", keys)
-                            })?;
+                        let (point, rate) = fail.bushing(axle_design, rest)?;
                         Target::Bushing {
                             axle: position,
                             point,
@@ -505,28 +569,7 @@ impl DesignPath {
                         }
                     }
                     ["subframe", "members", rest @ ..] => {
-                        let members = frame_members(axle_design);
-                        let numbers = || (1..=members.len()).map(|i| i.to_string()).collect();
-                        let [number, rest @ ..] = rest else {
-                            return Err(fail(3, "a member's number and a key follow", numbers()));
-                        };
-                        let member = number
-                            .parse::<usize>()
-                            .ok()
-                            .filter(|n| (1..=members.len()).contains(n))
-                            .ok_or_else(|| fail(3, "no such member", numbers()))?
-                            - 1;
-                        let keys = || member_keys(&members[member]);
-                        let key =
-                            keys()
-                                .find(|k| [MEMBER_KEYS[*k].0] == rest)
-                                .ok_or_else(|| {
-                                    fail(
-                                        4,
-                                        "no such number of the member",
-                                        keys().map(|k| MEMBER_KEYS[k].0.into()).collect(),
-                                    )
-                                })?;
+                        let (member, key) = fail.member(axle_design, rest)?;
                         Target::Member {
                             axle: position,
                             member,
@@ -535,7 +578,7 @@ impl DesignPath {
                     }
                     [table, rest @ ..] if AXLE_TABLES[1..].contains(table) => {
                         let index = field_index(table, rest, design, Some(position))
-                            .map_err(|choices| fail(2, "no such number", choices))?;
+                            .map_err(|choices| fail.at(2, "no such number", choices))?;
                         Target::Field {
                             index,
                             axle: Some(position),
@@ -544,7 +587,7 @@ impl DesignPath {
                     keys => {
                         let index =
                             field_index("", keys, design, Some(position)).map_err(|_| {
-                                fail(1, "no such table or number", axle_keys(design, position))
+                                fail.at(1, "no such table or number", axle_keys(design, position))
                             })?;
                         Target::Field {
                             index,
@@ -553,7 +596,7 @@ impl DesignPath {
                     }
                 }
             }
-            _ => return Err(fail(0, "no such table", top_level(design))),
+            _ => return Err(fail.at(0, "no such table", top_level(design))),
         };
         Ok(DesignPath {
             text: path.to_owned(),

@@ -183,6 +183,102 @@ fn per_mm(plus: Option<f64>, minus: Option<f64>) -> Option<f64> {
     Some((plus? - minus?) / (2.0 * H) * mm_to_m(1.0))
 }
 
+/// The axle rebuilt with `point` moved ±`H` along each axis (both corners solved where the
+/// base model solves both).
+fn moved_models(
+    design: &Design,
+    base: &AxleModel,
+    position: AxlePosition,
+    point: PointId,
+) -> Result<Vec<Moved>, GradientError> {
+    let name = position.name();
+    (0..3)
+        .map(|axis| {
+            let build = |delta: f64| {
+                let d = moved(design, position, point, axis, delta);
+                let a = d.axle(position).ok_or(GradientError::NoAxle(name))?;
+                AxleModel::from_design(&d, position, a)
+                    .map(|m| {
+                        if base.is_symmetric() {
+                            m
+                        } else {
+                            m.solving_both_corners()
+                        }
+                    })
+                    .map_err(|e| GradientError::Model(point, e.to_string()))
+            };
+            Ok(Moved {
+                plus: build(H)?,
+                minus: build(-H)?,
+            })
+        })
+        .collect()
+}
+
+/// The moved axles of one point, with their design steps, for central differences.
+struct MovedAxles<'a> {
+    base: &'a AxleModel,
+    models: Vec<Moved>,
+    /// Each axis's (plus, minus) design step; `None` where either cannot be solved.
+    design_moved: Vec<Option<[SweepStep; 2]>>,
+    settings: &'a AnalysisSettings,
+    options: SolveOptions,
+}
+
+impl MovedAxles<'_> {
+    /// d(metric)/d(coordinate `axis`) per mm from the moved axles' steps (plus, minus).
+    fn per_mm(&self, axis: usize, [plus, minus]: [&SweepStep; 2], metric: MetricId) -> Option<f64> {
+        let m = &self.models[axis];
+        let value = |step: &SweepStep, model: &AxleModel| {
+            metric.value(step, Side::Left, model.static_track()).ok()
+        };
+        per_mm(value(plus, &m.plus), value(minus, &m.minus))
+    }
+
+    /// The RMS of `metric` over the sweep `steps` and its gradient, d RMS = Σ y dy / (n RMS);
+    /// `None` where the metric is undefined at any step.
+    fn curve_gradient(
+        &self,
+        steps: &[SweepStep],
+        metric: MetricId,
+        motion: Motion,
+        track: f64,
+    ) -> Option<CurveGradient> {
+        let values: Vec<f64> = steps
+            .iter()
+            .filter_map(|s| metric.value(s, Side::Left, track).ok())
+            .collect();
+        if values.len() != steps.len() || values.is_empty() {
+            return None;
+        }
+        let n = values.len() as f64;
+        let rms = (values.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+        let per_mm = std::array::from_fn(|axis| {
+            let design_steps = self.design_moved[axis].as_ref()?;
+            let m = &self.models[axis];
+            let mut sum = 0.0;
+            for (s, y) in steps.iter().zip(&values) {
+                let [plus, minus] = moved_steps(
+                    self.base,
+                    m,
+                    s,
+                    Some(design_steps),
+                    self.settings,
+                    &self.options,
+                )?;
+                sum += y * self.per_mm(axis, [&plus, &minus], metric)?;
+            }
+            Some(if rms > 0.0 { sum / (n * rms) } else { 0.0 })
+        });
+        Some(CurveGradient {
+            metric,
+            motion,
+            rms,
+            per_mm,
+        })
+    }
+}
+
 /// The gradients of `point` on the `position` axle of `design`, whose analysis (with
 /// `settings`) is `analysis`; `curves` are the (metric, motion) curves whose RMS to
 /// differentiate.
@@ -212,34 +308,19 @@ pub fn point_gradients(
         .design_step()
         .ok_or(GradientError::Unsolved(name))?;
     let options = SolveOptions::default();
-    let mut models = Vec::with_capacity(3);
-    for axis in 0..3 {
-        let build = |delta: f64| {
-            let d = moved(design, position, point, axis, delta);
-            let a = d.axle(position).ok_or(GradientError::NoAxle(name))?;
-            AxleModel::from_design(&d, position, a)
-                .map(|m| {
-                    if base.is_symmetric() {
-                        m
-                    } else {
-                        m.solving_both_corners()
-                    }
-                })
-                .map_err(|e| GradientError::Model(point, e.to_string()))
-        };
-        models.push(Moved {
-            plus: build(H)?,
-            minus: build(-H)?,
-        });
-    }
-    let track = base.static_track();
-    let design_moved: Vec<Option<[SweepStep; 2]>> = models
+    let models = moved_models(design, base, position, point)?;
+    let design_moved = models
         .iter()
         .map(|m| moved_steps(base, m, design_step, None, settings, &options))
         .collect();
-    let value_at = |step: &SweepStep, model: &AxleModel, metric: MetricId| {
-        metric.value(step, Side::Left, model.static_track()).ok()
+    let moved = MovedAxles {
+        base,
+        models,
+        design_moved,
+        settings,
+        options,
     };
+    let track = base.static_track();
     let metrics = MetricId::ALL
         .iter()
         .copied()
@@ -247,12 +328,8 @@ pub fn point_gradients(
         .filter_map(|metric| {
             let value = metric.value(design_step, Side::Left, track).ok()?;
             let per_mm = std::array::from_fn(|axis| {
-                let [plus, minus] = design_moved[axis].as_ref()?;
-                let m = &models[axis];
-                per_mm(
-                    value_at(plus, &m.plus, metric),
-                    value_at(minus, &m.minus, metric),
-                )
+                let [plus, minus] = moved.design_moved[axis].as_ref()?;
+                moved.per_mm(axis, [plus, minus], metric)
             });
             Some(MetricGradient {
                 metric,
@@ -264,39 +341,7 @@ pub fn point_gradients(
     let curves = curves
         .iter()
         .filter_map(|&(metric, motion)| {
-            let sweep = solved.sweep(motion)?;
-            let values: Vec<f64> = sweep
-                .steps
-                .iter()
-                .filter_map(|s| metric.value(s, Side::Left, track).ok())
-                .collect();
-            if values.len() != sweep.steps.len() || values.is_empty() {
-                return None;
-            }
-            let n = values.len() as f64;
-            let rms = (values.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
-            // d RMS = Σ y dy / (n RMS).
-            let per_mm = std::array::from_fn(|axis| {
-                let design_steps = design_moved[axis].as_ref()?;
-                let m = &models[axis];
-                let mut sum = 0.0;
-                for (s, y) in sweep.steps.iter().zip(&values) {
-                    let [plus, minus] =
-                        moved_steps(base, m, s, Some(design_steps), settings, &options)?;
-                    let dy = per_mm(
-                        value_at(&plus, &m.plus, metric),
-                        value_at(&minus, &m.minus, metric),
-                    )?;
-                    sum += y * dy;
-                }
-                Some(if rms > 0.0 { sum / (n * rms) } else { 0.0 })
-            });
-            Some(CurveGradient {
-                metric,
-                motion,
-                rms,
-                per_mm,
-            })
+            moved.curve_gradient(&solved.sweep(motion)?.steps, metric, motion, track)
         })
         .collect();
     Ok(PointGradients {

@@ -352,85 +352,8 @@ pub fn ride_report(
     }
     let b = wheelbase - a;
     let axle_mass = [m * b / wheelbase, m * a / wheelbase];
-    let names = ["front", "rear"];
-    let mut partial = Vec::with_capacity(2);
-    for k in 0..2 {
-        let (e, g) = (elastics[k], geometry[k]);
-        if g.spring_motion_ratio.abs() < 1e-3 {
-            return Err(RideError::ZeroMotionRatio {
-                axle: names[k],
-                value: g.spring_motion_ratio,
-            });
-        }
-        positive("unsprung_mass_kg", e.unsprung_mass, same)?;
-        if let Some(kt) = e.tyre_rate {
-            positive("tyre_rate_n_per_mm", kt, n_per_m_to_n_per_mm)?;
-        }
-        let wheel_rate = match e.spring {
-            SpringRate::AtSpring(k) => {
-                positive("spring.rate_n_per_mm", k, n_per_m_to_n_per_mm)?
-                    * g.spring_motion_ratio.powi(2)
-            }
-            SpringRate::AtWheel(k) => {
-                positive("spring.wheel_rate_n_per_mm", k, n_per_m_to_n_per_mm)?
-            }
-            // Virtual work: the bar stores ½ K_θ θ², θ = (dθ/dz) z, so K_w = K_θ (dθ/dz)².
-            SpringRate::TorsionBar(k) => {
-                positive("spring.torsion_bar_nm_per_deg", k, |v| {
-                    crate::units::Unit::NmPerDeg.from_si(v)
-                })? * g.spring_motion_ratio.powi(2)
-            }
-        };
-        let heave_wheel_rate = match &e.heave {
-            Some(h) => {
-                positive("heave.rate_n_per_mm", h.rate, n_per_m_to_n_per_mm)?;
-                h.wheel_rate()
-            }
-            None => 0.0,
-        };
-        let ride_rate = in_series(wheel_rate + heave_wheel_rate, e.tyre_rate);
-        let corner = axle_mass[k] / 2.0;
-        let critical = 2.0 * (ride_rate * corner).sqrt();
-        let optimal = (corner * wheel_rate / 2.0).sqrt()
-            * e.tyre_rate
-                .map_or(1.0, |kt| ((kt + 2.0 * wheel_rate) / kt).sqrt());
-        let arb_rate = match &e.arb {
-            Some(arb) => {
-                positive(
-                    "arb.torsional_rate_nm_per_deg",
-                    arb.torsional_rate,
-                    per_rad_to_per_deg,
-                )?;
-                positive("arb.lever_arm_mm", arb.lever_arm, m_to_mm)?;
-                positive("arb.motion_ratio", arb.motion_ratio, same)?;
-                arb.roll_rate(g.track)
-            }
-            None => 0.0,
-        };
-        let damper_mr = g.damper_motion_ratio.filter(|mr| mr.abs() > 1e-3);
-        partial.push(AxleRide {
-            spring_motion_ratio: g.spring_motion_ratio,
-            wheel_rate,
-            heave_wheel_rate,
-            ride_rate,
-            corner_sprung_mass: corner,
-            ride_frequency: (ride_rate / corner).sqrt() / (2.0 * PI),
-            roll_centre_height: g.roll_centre_height,
-            roll_rate_springs: wheel_rate * g.track * g.track / 2.0,
-            roll_rate_arb: arb_rate,
-            critical_damping: critical,
-            optimal_damping_wheel: optimal,
-            optimal_damping_damper: damper_mr.map(|mr| optimal / (mr * mr)),
-            damping_ratio: match (e.damper_rate, damper_mr) {
-                (Some(c), Some(mr)) => Some(c * mr * mr / critical),
-                _ => None,
-            },
-            load_transfer_elastic: 0.0,
-            load_transfer_geometric: axle_mass[k] * G * g.roll_centre_height / g.track,
-            load_transfer_unsprung: 2.0 * e.unsprung_mass * G * g.wheel_centre_height / g.track,
-        });
-    }
-    let (mut front, mut rear) = (partial[0], partial[1]);
+    let mut front = axle_ride("front", elastics[0], geometry[0], axle_mass[0])?;
+    let mut rear = axle_ride("rear", elastics[1], geometry[1], axle_mass[1])?;
 
     let (bounce, pitch) = bounce_and_pitch(
         m,
@@ -467,6 +390,87 @@ pub fn ride_report(
         roll_gradient,
         front_load_transfer_share: share,
         roll_arm,
+    })
+}
+
+/// One axle's ride figures (see [`ride_report`]) but its elastic load transfer, which needs
+/// the whole car's roll gradient. `axle_mass`: the axle's share of the sprung mass (kg).
+fn axle_ride(
+    axle: &'static str,
+    e: &AxleElastics,
+    g: &AxleGeometry,
+    axle_mass: f64,
+) -> Result<AxleRide, RideError> {
+    if g.spring_motion_ratio.abs() < 1e-3 {
+        return Err(RideError::ZeroMotionRatio {
+            axle,
+            value: g.spring_motion_ratio,
+        });
+    }
+    positive("unsprung_mass_kg", e.unsprung_mass, same)?;
+    if let Some(kt) = e.tyre_rate {
+        positive("tyre_rate_n_per_mm", kt, n_per_m_to_n_per_mm)?;
+    }
+    let wheel_rate = match e.spring {
+        SpringRate::AtSpring(k) => {
+            positive("spring.rate_n_per_mm", k, n_per_m_to_n_per_mm)?
+                * g.spring_motion_ratio.powi(2)
+        }
+        SpringRate::AtWheel(k) => positive("spring.wheel_rate_n_per_mm", k, n_per_m_to_n_per_mm)?,
+        // Virtual work: the bar stores ½ K_θ θ², θ = (dθ/dz) z, so K_w = K_θ (dθ/dz)².
+        SpringRate::TorsionBar(k) => {
+            positive("spring.torsion_bar_nm_per_deg", k, |v| {
+                crate::units::Unit::NmPerDeg.from_si(v)
+            })? * g.spring_motion_ratio.powi(2)
+        }
+    };
+    let heave_wheel_rate = match &e.heave {
+        Some(h) => {
+            positive("heave.rate_n_per_mm", h.rate, n_per_m_to_n_per_mm)?;
+            h.wheel_rate()
+        }
+        None => 0.0,
+    };
+    let ride_rate = in_series(wheel_rate + heave_wheel_rate, e.tyre_rate);
+    let corner = axle_mass / 2.0;
+    let critical = 2.0 * (ride_rate * corner).sqrt();
+    let optimal = (corner * wheel_rate / 2.0).sqrt()
+        * e.tyre_rate
+            .map_or(1.0, |kt| ((kt + 2.0 * wheel_rate) / kt).sqrt());
+    let arb_rate = match &e.arb {
+        Some(arb) => {
+            positive(
+                "arb.torsional_rate_nm_per_deg",
+                arb.torsional_rate,
+                per_rad_to_per_deg,
+            )?;
+            positive("arb.lever_arm_mm", arb.lever_arm, m_to_mm)?;
+            positive("arb.motion_ratio", arb.motion_ratio, same)?;
+            arb.roll_rate(g.track)
+        }
+        None => 0.0,
+    };
+    let damper_mr = g.damper_motion_ratio.filter(|mr| mr.abs() > 1e-3);
+    Ok(AxleRide {
+        spring_motion_ratio: g.spring_motion_ratio,
+        wheel_rate,
+        heave_wheel_rate,
+        ride_rate,
+        corner_sprung_mass: corner,
+        ride_frequency: (ride_rate / corner).sqrt() / (2.0 * PI),
+        roll_centre_height: g.roll_centre_height,
+        roll_rate_springs: wheel_rate * g.track * g.track / 2.0,
+        roll_rate_arb: arb_rate,
+        critical_damping: critical,
+        optimal_damping_wheel: optimal,
+        optimal_damping_damper: damper_mr.map(|mr| optimal / (mr * mr)),
+        damping_ratio: match (e.damper_rate, damper_mr) {
+            (Some(c), Some(mr)) => Some(c * mr * mr / critical),
+            _ => None,
+        },
+        load_transfer_elastic: 0.0,
+        load_transfer_geometric: axle_mass * G * g.roll_centre_height / g.track,
+        load_transfer_unsprung: 2.0 * e.unsprung_mass * G * g.wheel_centre_height / g.track,
     })
 }
 

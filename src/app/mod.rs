@@ -11,7 +11,9 @@ use eframe::egui;
 use crate::analysis::{Analysis, FiguresError};
 use crate::handling::HandlingReport;
 use crate::io::{self, presets::PRESETS};
-use crate::kinematics::{Design, Side, SubframeElastic};
+use crate::kinematics::{
+    AxlePosition, BushingSpec, Design, MemberSpec, PointId, Side, SubframeElastic,
+};
 use crate::render::PointRef;
 use crate::ride::{AxleElastics, RidePreset};
 use crate::ui::{RideFigures, Shown, UiState, ViewState};
@@ -561,46 +563,12 @@ impl HardpointApp {
         };
         match command {
             Command::MovePoint { point, to } => self.move_point(point, to),
-            Command::SetBushing { axle, point, spec } => {
-                self.edit_with(|design| {
-                    if let Some(a) = design.axle_mut(axle)
-                        && let Some(slot) =
-                            a.compliance.bushings.iter_mut().find(|(p, _)| *p == point)
-                    {
-                        slot.1 = *spec;
-                    }
-                });
-            }
+            Command::SetBushing { axle, point, spec } => self.set_bushing(axle, point, *spec),
             Command::MemberSection { axle, member, spec } => {
-                self.edit_with(|design| {
-                    if let Some(SubframeElastic::Frame(frame)) = design
-                        .axle_mut(axle)
-                        .and_then(|a| a.compliance.subframe.as_mut())
-                        .and_then(|s| s.elastic.as_mut())
-                        && let Some(slot) = frame.members.get_mut(member)
-                    {
-                        *slot = *spec;
-                    }
-                });
+                self.set_member_section(axle, member, *spec)
             }
-            Command::ApplyRideSetup(elastics) => {
-                if self.edit_with(|design| apply_ride_setup(design, &elastics)) {
-                    // A button press is a whole edit of its own.
-                    self.close_edit();
-                }
-                self.status =
-                    "applied the ride preset's springs, bars and dampers (undo with Ctrl+Z)".into();
-            }
-            Command::Discard(confirmed) => {
-                if let Some(waiting) = self.pending_discard.take()
-                    && confirmed
-                {
-                    // The command runs once without asking; the edits stay marked unsaved
-                    // until it actually replaces the design.
-                    self.discard_confirmed = true;
-                    self.run(waiting, ctx);
-                }
-            }
+            Command::ApplyRideSetup(elastics) => self.apply_ride_setup(&elastics),
+            Command::Discard(confirmed) => self.answer_discard(confirmed, ctx),
             Command::NewFromPreset(i) => self.new_from_preset(i),
             Command::Open(path) => self.open(&path),
             Command::OpenDialog => match (self.picker)(Dialog::OpenDesign) {
@@ -667,6 +635,52 @@ impl HardpointApp {
                 self.quitting = true;
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             }
+        }
+    }
+
+    /// Replaces the bushing at `point` of an axle (an axle or point without one: no edit).
+    fn set_bushing(&mut self, axle: AxlePosition, point: PointId, spec: BushingSpec) {
+        self.edit_with(|design| {
+            if let Some(a) = design.axle_mut(axle)
+                && let Some(slot) = a.compliance.bushings.iter_mut().find(|(p, _)| *p == point)
+            {
+                slot.1 = spec;
+            }
+        });
+    }
+
+    /// Replaces member `member` of an axle's flexible subframe.
+    fn set_member_section(&mut self, axle: AxlePosition, member: usize, spec: MemberSpec) {
+        self.edit_with(|design| {
+            if let Some(SubframeElastic::Frame(frame)) = design
+                .axle_mut(axle)
+                .and_then(|a| a.compliance.subframe.as_mut())
+                .and_then(|s| s.elastic.as_mut())
+                && let Some(slot) = frame.members.get_mut(member)
+            {
+                *slot = spec;
+            }
+        });
+    }
+
+    /// Puts a ride preset's springs, bars and dampers into the design, as an edit of its own.
+    fn apply_ride_setup(&mut self, elastics: &[AxleElastics; 2]) {
+        if self.edit_with(|design| apply_ride_setup(design, elastics)) {
+            // A button press is a whole edit of its own.
+            self.close_edit();
+        }
+        self.status =
+            "applied the ride preset's springs, bars and dampers (undo with Ctrl+Z)".into();
+    }
+
+    /// The answer to "discard unsaved changes?": the waiting command runs once without asking
+    /// (the edits stay marked unsaved until it actually replaces the design), or is dropped.
+    fn answer_discard(&mut self, confirmed: bool, ctx: &egui::Context) {
+        if let Some(waiting) = self.pending_discard.take()
+            && confirmed
+        {
+            self.discard_confirmed = true;
+            self.run(waiting, ctx);
         }
     }
 

@@ -67,18 +67,93 @@ pub struct PosedLever {
     pub carried: Vec<DVec3>,
 }
 
+/// A posed corner's named points, each once (the first position given wins).
+struct NamedPoints(Vec<PosedPoint>);
+
+impl NamedPoints {
+    fn push(&mut self, id: PointId, position: DVec3) {
+        if !self.0.iter().any(|p| p.id == id) {
+            self.0.push(PosedPoint { id, position });
+        }
+    }
+}
+
+/// The actuation as drawn: pushrod, rocker, drop link, bar lever and heave-spring end.
+struct PosedActuation {
+    pushrod: Option<(DVec3, DVec3)>,
+    rocker: Option<PosedLever>,
+    drop_link: Option<(DVec3, DVec3)>,
+    bar: Option<PosedLever>,
+    heave_end: Option<DVec3>,
+}
+
 impl CornerModel {
     /// Every part of the corner at `state`.
     pub fn posed(&self, state: &CornerState) -> PosedCorner {
         let pose = &state.pose;
-        let mut points = Vec::with_capacity(16);
+        let mut points = NamedPoints(Vec::with_capacity(16));
+        let (links, mut knuckle_points) = self.posed_links(state, &mut points);
+        let wheel_center = pose.point(self.wheel_center);
+        points.push(PointId::WheelCenter, wheel_center);
+        knuckle_points.push(wheel_center);
+        // A lever that cannot be assembled here is drawn where it was at the design position.
+        let levers = self.levers(state);
+        let at = |carrier: &Carrier, p: DVec3| levers.carried(carrier, p).map_or(p, |m| m.0);
+        let ends = |strut: &Strut| (strut.upper, at(&strut.mount, strut.lower));
+        let spring = self.spring.as_ref().map(ends);
+        if let Some((upper, lower)) = spring {
+            points.push(PointId::SpringUpper, upper);
+            points.push(PointId::SpringLower, lower);
+        }
+        // A MacPherson strut is its own damper: its points are already named.
+        let damper = self.damper.as_ref().map(ends);
+        if let (Some((upper, lower)), None) = (damper, &self.strut_axis) {
+            points.push(PointId::DamperUpper, upper);
+            points.push(PointId::DamperLower, lower);
+        }
+        let actuation = self.posed_actuation(&at, levers.rocker.ok(), levers.bar.ok(), &mut points);
+        let shaft = self.shaft.as_ref().map(|s| {
+            let outer = pose.point(s.outer);
+            points.push(PointId::CvInner, s.inner);
+            points.push(PointId::CvOuter, outer);
+            (s.inner, outer)
+        });
+        let torsion_bar = self
+            .rocker
+            .as_ref()
+            .filter(|_| self.torsion_bar)
+            .map(|r| (r.pivot, r.axis_point.unwrap_or(r.pivot + r.axis * 0.06)));
+        PosedCorner {
+            torsion_bar,
+            pushrod: actuation.pushrod,
+            rocker: actuation.rocker,
+            drop_link: actuation.drop_link,
+            bar: actuation.bar,
+            shaft,
+            heave_end: actuation.heave_end,
+            points: points.0,
+            links,
+            knuckle_points,
+            wheel_center,
+            spin_axis: pose.vector(self.spin_axis),
+            contact_patch: self.contact_patch(pose),
+            tyre_radius: self.tyre_radius,
+            tyre_width: self.tyre_width,
+            spring,
+            damper,
+        }
+    }
+
+    /// The rods (links and tie rod, the rack moving a steering link's inner end) and a
+    /// MacPherson strut as drawn, and the knuckle points they reach.
+    fn posed_links(
+        &self,
+        state: &CornerState,
+        points: &mut NamedPoints,
+    ) -> (Vec<(DVec3, DVec3, LinkKind)>, Vec<DVec3>) {
+        let pose = &state.pose;
         let mut links = Vec::with_capacity(6);
         let mut knuckle_points = Vec::with_capacity(6);
-        let push = |points: &mut Vec<PosedPoint>, id, position| {
-            if !points.iter().any(|p: &PosedPoint| p.id == id) {
-                points.push(PosedPoint { id, position });
-            }
-        };
         for rod in &self.rods {
             let inner = if rod.rack_driven {
                 rod.body + DVec3::Y * state.input.rack
@@ -87,8 +162,8 @@ impl CornerModel {
             };
             let outer = pose.point(rod.knuckle);
             let [inner_point, outer_point] = rod.ends;
-            push(&mut points, inner_point, inner);
-            push(&mut points, outer_point, outer);
+            points.push(inner_point, inner);
+            points.push(outer_point, outer);
             if !knuckle_points.contains(&outer) {
                 knuckle_points.push(outer);
             }
@@ -101,50 +176,44 @@ impl CornerModel {
         }
         if let Some(strut) = &self.strut_axis {
             let lower = pose.point(strut.lower);
-            push(&mut points, PointId::StrutTop, strut.top);
-            push(&mut points, PointId::StrutLower, lower);
+            points.push(PointId::StrutTop, strut.top);
+            points.push(PointId::StrutLower, lower);
             knuckle_points.push(lower);
             links.push((lower, strut.top, LinkKind::Strut));
         }
-        let wheel_center = pose.point(self.wheel_center);
-        push(&mut points, PointId::WheelCenter, wheel_center);
-        knuckle_points.push(wheel_center);
-        // A lever that cannot be assembled here is drawn where it was at the design position.
-        let levers = self.levers(state);
-        let at = |carrier: &Carrier, p: DVec3| levers.carried(carrier, p).map_or(p, |m| m.0);
-        let ends = |strut: &Strut| (strut.upper, at(&strut.mount, strut.lower));
-        let spring = self.spring.as_ref().map(ends);
-        if let Some((upper, lower)) = spring {
-            push(&mut points, PointId::SpringUpper, upper);
-            push(&mut points, PointId::SpringLower, lower);
-        }
-        // A MacPherson strut is its own damper: its points are already named.
-        let damper = self.damper.as_ref().map(ends);
-        if let (Some((upper, lower)), None) = (damper, &self.strut_axis) {
-            push(&mut points, PointId::DamperUpper, upper);
-            push(&mut points, PointId::DamperLower, lower);
-        }
-        let rocker_at = levers.rocker.unwrap_or(LeverState::DESIGN);
+        (links, knuckle_points)
+    }
+
+    /// Pushrod, rocker, drop link, bar lever and heave end at the levers' states (`None`: the
+    /// design position); `at` places a point on its carrier.
+    fn posed_actuation(
+        &self,
+        at: &dyn Fn(&Carrier, DVec3) -> DVec3,
+        rocker_state: Option<LeverState>,
+        bar_state: Option<LeverState>,
+        points: &mut NamedPoints,
+    ) -> PosedActuation {
+        let rocker_at = rocker_state.unwrap_or(LeverState::DESIGN);
         let pushrod = self.rocker.as_ref().map(|r| {
             let outer = at(&r.driver_on, r.driver);
             let inner = r.carry(r.tip, &rocker_at).0;
-            push(&mut points, PointId::PushrodOuter, outer);
-            push(&mut points, PointId::PushrodInner, inner);
-            push(&mut points, PointId::RockerPivot, r.pivot);
+            points.push(PointId::PushrodOuter, outer);
+            points.push(PointId::PushrodInner, inner);
+            points.push(PointId::RockerPivot, r.pivot);
             if let Some(a) = r.axis_point {
-                push(&mut points, PointId::RockerAxis, a);
+                points.push(PointId::RockerAxis, a);
             }
             (outer, inner)
         });
         let drop_link = self.bar.as_ref().map(|b| {
             let lower = at(&b.driver_on, b.driver);
-            let bar_at = levers.bar.unwrap_or(LeverState::DESIGN);
+            let bar_at = bar_state.unwrap_or(LeverState::DESIGN);
             let upper = b.carry(b.tip, &bar_at).0;
-            push(&mut points, PointId::ArbLinkLower, lower);
-            push(&mut points, PointId::ArbLinkUpper, upper);
-            push(&mut points, PointId::ArbPivot, b.pivot);
+            points.push(PointId::ArbLinkLower, lower);
+            points.push(PointId::ArbLinkUpper, upper);
+            points.push(PointId::ArbPivot, b.pivot);
             if let Some(a) = b.axis_point {
-                push(&mut points, PointId::ArbAxis, a);
+                points.push(PointId::ArbAxis, a);
             }
             (lower, upper)
         });
@@ -158,7 +227,7 @@ impl CornerModel {
             });
         let heave_end = self.heave_end.map(|h| at(&Carrier::Rocker, h));
         if let Some(h) = heave_end {
-            push(&mut points, PointId::HeaveLeft, h);
+            points.push(PointId::HeaveLeft, h);
         }
         let rocker = self.rocker.as_ref().zip(pushrod).map(|(r, (_, inner))| {
             let mut carried = vec![inner];
@@ -178,35 +247,12 @@ impl CornerModel {
                 carried,
             }
         });
-        let shaft = self.shaft.as_ref().map(|s| {
-            let outer = pose.point(s.outer);
-            push(&mut points, PointId::CvInner, s.inner);
-            push(&mut points, PointId::CvOuter, outer);
-            (s.inner, outer)
-        });
-        let torsion_bar = self
-            .rocker
-            .as_ref()
-            .filter(|_| self.torsion_bar)
-            .map(|r| (r.pivot, r.axis_point.unwrap_or(r.pivot + r.axis * 0.06)));
-        PosedCorner {
-            torsion_bar,
+        PosedActuation {
             pushrod,
             rocker,
             drop_link,
             bar,
-            shaft,
             heave_end,
-            points,
-            links,
-            knuckle_points,
-            wheel_center,
-            spin_axis: pose.vector(self.spin_axis),
-            contact_patch: self.contact_patch(pose),
-            tyre_radius: self.tyre_radius,
-            tyre_width: self.tyre_width,
-            spring,
-            damper,
         }
     }
 }

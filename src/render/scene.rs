@@ -4,7 +4,10 @@
 
 use glam::{DVec3, Mat4, Quat, Vec3};
 
-use crate::kinematics::{AxleModel, AxlePosition, LinkKind, PointId, PosedCorner, Side, SweepStep};
+use crate::kinematics::corner_metrics::SteerAxis;
+use crate::kinematics::{
+    AxleModel, AxlePosition, CornerMetrics, LinkKind, PointId, PosedCorner, Side, SweepStep,
+};
 use crate::units::{m_to_mm, rad_to_deg};
 
 /// Per-instance data of a mesh: its transform from the unit mesh and a linear-RGB colour.
@@ -794,7 +797,14 @@ impl Scene {
             self.damper(v3(lower), v3(upper));
         }
         self.actuation(corner);
-        // The wheel: a tyre of the loaded radius, and a rim proud of both faces.
+        self.wheel(corner, options);
+        self.points(axle, side, corner, options);
+    }
+
+    /// The wheel: a tyre of the loaded radius and a rim proud of both faces (solid, translucent
+    /// or as outlines, as `options` says), its extent and its contact patch included in the box.
+    fn wheel(&mut self, corner: &PosedCorner, options: &SceneOptions) {
+        let wc = v3(corner.wheel_center);
         let spin = v3(corner.spin_axis).normalize_or_zero();
         let radius = corner.tyre_radius as f32;
         let tyre_width = corner.tyre_width as f32;
@@ -862,6 +872,17 @@ impl Scene {
         }
         self.include(v3(corner.contact_patch));
         self.patches.push(v3(corner.contact_patch));
+    }
+
+    /// The corner's hardpoints as pickable spheres (flagged, selected and hovered ones larger),
+    /// labelled with their axle where labels are on.
+    fn points(
+        &mut self,
+        axle: AxlePosition,
+        side: Side,
+        corner: &PosedCorner,
+        options: &SceneOptions,
+    ) {
         for point in &corner.points {
             let id = PointRef {
                 axle,
@@ -948,78 +969,13 @@ impl Scene {
         let c = options.construction;
         for (metrics, corner, side, mirror) in sides {
             let cp = v3(corner.contact_patch);
-            let flip = |y: f64| y as f32 * mirror;
-            let point = |id: PointId| {
-                corner
-                    .points
-                    .iter()
-                    .find(|p| p.id == id)
-                    .map(|p| v3(p.position))
-            };
             if c.steer_axis
                 && let Ok(axis) = metrics.steer_axis
             {
-                let point = Vec3::new(axis.point.x as f32, flip(axis.point.y), axis.point.z as f32);
-                let dir = Vec3::new(
-                    axis.direction.x as f32,
-                    flip(axis.direction.y),
-                    axis.direction.z as f32,
-                );
-                let to_ground = (cp.z - point.z) / dir.z;
-                let to_top = (wc_top(corner) - point.z) / dir.z;
-                self.overlay_line(
-                    point + dir * to_ground,
-                    point + dir * to_top,
-                    Palette::steer_axis(),
-                );
-                self.sphere(
-                    point + dir * to_ground,
-                    JOINT_RADIUS * 0.6,
-                    Palette::steer_axis(),
-                );
+                self.steer_axis(&axis, cp, wc_top(corner), mirror);
             }
             if c.front_view {
-                let ic = metrics
-                    .fvic
-                    .ok()
-                    .map(|(y, z)| Vec3::new(cp.x, flip(y), z as f32));
-                // From the patch through the FVIC and the roll centre, to the farther one.
-                let far = [ic, roll_centre.map(|rc| Vec3::new(cp.x, rc.y, rc.z))]
-                    .into_iter()
-                    .flatten()
-                    .max_by(|a, b| (*a - cp).length().total_cmp(&(*b - cp).length()));
-                if let Some(far) = far {
-                    self.overlay_line(cp, far, Palette::front_view());
-                    self.mark(MarkKind::PatchToCentre, position, Some(side), cp, far);
-                }
-                if let Some(ic) = ic {
-                    self.sphere(ic, JOINT_RADIUS * 0.7, Palette::front_view());
-                    self.overlay_cross(ic, Palette::front_view());
-                    self.mark(MarkKind::FrontViewCentre, position, Some(side), ic, ic);
-                    for joint in [PointId::LcaOuter, PointId::UcaOuter, PointId::StrutTop] {
-                        if let Some(at) = point(joint) {
-                            self.overlay_line(at, ic, Palette::arm_line());
-                            self.mark(MarkKind::ArmToCentre, position, Some(side), at, ic);
-                        }
-                    }
-                    if axle.model.left().strut_axis().is_none()
-                        && point(PointId::LcaOuter).is_none()
-                    {
-                        let state = match side {
-                            Side::Left => &axle.step.state.left,
-                            Side::Right => &axle.step.state.right,
-                        };
-                        self.screw_axis(position, side, corner, state, mirror);
-                    }
-                    if side == Side::Left
-                        && let Ok(fvsa) = metrics.fvsa
-                    {
-                        self.value_label(
-                            format!("{} IC: swing arm {:.0} mm", position.name(), m_to_mm(fvsa)),
-                            ic,
-                        );
-                    }
-                }
+                self.front_view(axle, corner, metrics, side, roll_centre);
             }
             if c.side_view {
                 self.side_view(axle, corner, metrics, side, options.cg);
@@ -1036,6 +992,96 @@ impl Scene {
             }
         }
         roll_centre
+    }
+
+    /// The steering axis from the ground to the wheel's top, with its ground point marked.
+    /// `axis` is in the corner's own frame (left-hand), `mirror` −1 puts it on the right.
+    fn steer_axis(&mut self, axis: &SteerAxis, cp: Vec3, top: f32, mirror: f32) {
+        let flip = |y: f64| y as f32 * mirror;
+        let point = Vec3::new(axis.point.x as f32, flip(axis.point.y), axis.point.z as f32);
+        let dir = Vec3::new(
+            axis.direction.x as f32,
+            flip(axis.direction.y),
+            axis.direction.z as f32,
+        );
+        let to_ground = (cp.z - point.z) / dir.z;
+        let to_top = (top - point.z) / dir.z;
+        self.overlay_line(
+            point + dir * to_ground,
+            point + dir * to_top,
+            Palette::steer_axis(),
+        );
+        self.sphere(
+            point + dir * to_ground,
+            JOINT_RADIUS * 0.6,
+            Palette::steer_axis(),
+        );
+    }
+
+    /// One side's front-view construction: the line from the contact patch through its FVIC
+    /// and the roll centre, the arms' outer joints to the FVIC (or the screw axis where the
+    /// corner has no arms), and the FVIC labelled with its swing arm.
+    fn front_view(
+        &mut self,
+        axle: &PosedAxle<'_>,
+        corner: &PosedCorner,
+        metrics: &CornerMetrics,
+        side: Side,
+        roll_centre: Option<Vec3>,
+    ) {
+        let position = axle.model.position();
+        let mirror = match side {
+            Side::Left => 1.0f32,
+            Side::Right => -1.0f32,
+        };
+        let cp = v3(corner.contact_patch);
+        let point = |id: PointId| {
+            corner
+                .points
+                .iter()
+                .find(|p| p.id == id)
+                .map(|p| v3(p.position))
+        };
+        let ic = metrics
+            .fvic
+            .ok()
+            .map(|(y, z)| Vec3::new(cp.x, y as f32 * mirror, z as f32));
+        // From the patch through the FVIC and the roll centre, to the farther one.
+        let far = [ic, roll_centre.map(|rc| Vec3::new(cp.x, rc.y, rc.z))]
+            .into_iter()
+            .flatten()
+            .max_by(|a, b| (*a - cp).length().total_cmp(&(*b - cp).length()));
+        if let Some(far) = far {
+            self.overlay_line(cp, far, Palette::front_view());
+            self.mark(MarkKind::PatchToCentre, position, Some(side), cp, far);
+        }
+        let Some(ic) = ic else {
+            return;
+        };
+        self.sphere(ic, JOINT_RADIUS * 0.7, Palette::front_view());
+        self.overlay_cross(ic, Palette::front_view());
+        self.mark(MarkKind::FrontViewCentre, position, Some(side), ic, ic);
+        for joint in [PointId::LcaOuter, PointId::UcaOuter, PointId::StrutTop] {
+            if let Some(at) = point(joint) {
+                self.overlay_line(at, ic, Palette::arm_line());
+                self.mark(MarkKind::ArmToCentre, position, Some(side), at, ic);
+            }
+        }
+        if axle.model.left().strut_axis().is_none() && point(PointId::LcaOuter).is_none() {
+            let state = match side {
+                Side::Left => &axle.step.state.left,
+                Side::Right => &axle.step.state.right,
+            };
+            self.screw_axis(position, side, corner, state, mirror);
+        }
+        if side == Side::Left
+            && let Ok(fvsa) = metrics.fvsa
+        {
+            self.value_label(
+                format!("{} IC: swing arm {:.0} mm", position.name(), m_to_mm(fvsa)),
+                ic,
+            );
+        }
     }
 
     /// The top-view Ackermann construction of a steered front axle: each wheel's axis from its

@@ -141,6 +141,51 @@ fn difference(values: &[f64], i: usize, step: f64) -> f64 {
     }
 }
 
+/// The bicubic table's nodes from the values solved at each node, `values[i·r.count + j][k]` =
+/// (value, exact ∂/∂s, exact ∂/∂r) of quantity k at (s_i, r_j): the r-derivatives exact where
+/// the solver gives them, else central differences; ∂²/∂s∂r the r-derivatives differenced along
+/// s; the turn rates' s-derivatives differenced.
+fn hermite_nodes(values: &[[(f64, f64, f64); QUANTITIES]], s: Axis, r: Axis) -> Vec<Node> {
+    let mut nodes = vec![Node::default(); s.count * r.count * QUANTITIES];
+    for k in 0..QUANTITIES {
+        for i in 0..s.count {
+            let row: Vec<f64> = (0..r.count).map(|j| values[i * r.count + j][k].0).collect();
+            for j in 0..r.count {
+                let (value, ds, exact_dr) = values[i * r.count + j][k];
+                let dr = if exact_in_r(k) {
+                    exact_dr
+                } else {
+                    difference(&row, j, r.step)
+                };
+                let n = &mut nodes[Table::index(r.count, QUANTITIES, i, j, k)];
+                n.value = value;
+                n.ds = ds;
+                n.dr = dr;
+            }
+        }
+        // Quantity k's field `from`, differenced along s into its field `to`.
+        let along_s =
+            |nodes: &mut [Node], from: fn(&Node) -> f64, to: fn(&mut Node) -> &mut f64| {
+                for j in 0..r.count {
+                    let column: Vec<f64> = (0..s.count)
+                        .map(|i| from(&nodes[Table::index(r.count, QUANTITIES, i, j, k)]))
+                        .collect();
+                    for i in 0..s.count {
+                        *to(&mut nodes[Table::index(r.count, QUANTITIES, i, j, k)]) =
+                            difference(&column, i, s.step);
+                    }
+                }
+            };
+        // ∂²/∂s∂r: the r-derivatives differenced along s.
+        along_s(&mut nodes, |n| n.dr, |n| &mut n.dsdr);
+        // The turn rates carry no exact s-derivative: differenced too.
+        if k == TURN_PER_TRAVEL || k == TURN_PER_RACK {
+            along_s(&mut nodes, |n| n.value, |n| &mut n.ds);
+        }
+    }
+    nodes
+}
+
 impl CornerTable {
     /// Tabulates `side` of `axle` over `s` × `r` (vehicle rack travel), every node reached by
     /// continuation from the design position along s at zero rack, then along r.
@@ -225,43 +270,7 @@ impl CornerTable {
                 values[i * r.count + j] = node_values(corner, &state, side);
             }
         }
-        let mut nodes = vec![Node::default(); s.count * r.count * QUANTITIES];
-        for k in 0..QUANTITIES {
-            for i in 0..s.count {
-                let row: Vec<f64> = (0..r.count).map(|j| values[i * r.count + j][k].0).collect();
-                for j in 0..r.count {
-                    let (value, ds, exact_dr) = values[i * r.count + j][k];
-                    let dr = if exact_in_r(k) {
-                        exact_dr
-                    } else {
-                        difference(&row, j, r.step)
-                    };
-                    let n = &mut nodes[Table::index(r.count, QUANTITIES, i, j, k)];
-                    n.value = value;
-                    n.ds = ds;
-                    n.dr = dr;
-                }
-            }
-            // Quantity k's field `from`, differenced along s into its field `to`.
-            let along_s =
-                |nodes: &mut [Node], from: fn(&Node) -> f64, to: fn(&mut Node) -> &mut f64| {
-                    for j in 0..r.count {
-                        let column: Vec<f64> = (0..s.count)
-                            .map(|i| from(&nodes[Table::index(r.count, QUANTITIES, i, j, k)]))
-                            .collect();
-                        for i in 0..s.count {
-                            *to(&mut nodes[Table::index(r.count, QUANTITIES, i, j, k)]) =
-                                difference(&column, i, s.step);
-                        }
-                    }
-                };
-            // ∂²/∂s∂r: the r-derivatives differenced along s.
-            along_s(&mut nodes, |n| n.dr, |n| &mut n.dsdr);
-            // The turn rates carry no exact s-derivative: differenced too.
-            if k == TURN_PER_TRAVEL || k == TURN_PER_RACK {
-                along_s(&mut nodes, |n| n.value, |n| &mut n.ds);
-            }
-        }
+        let nodes = hermite_nodes(&values, s, r);
         let levers = corner.levers(&design);
         Ok(CornerTable {
             side,

@@ -347,57 +347,12 @@ impl Reader<'_> {
             .map(|sf| self.subframe(sf, prefix, topology))
             .transpose()?;
         let mounts = subframe.as_ref().map_or(&[][..], |s| s.mounts.as_slice());
-        let hardpoints = self.points(
-            &file.hardpoints,
-            &format!("{prefix}.hardpoints"),
-            topology,
-            mounts,
-        )?;
-        if let Some(missing) = topology
-            .required_points()
-            .iter()
-            .find(|id| hardpoints.get(**id).is_none())
-        {
-            return Err(self.error(
-                file.hardpoints.span(),
-                &format!("{prefix}.hardpoints"),
-                format!(
-                    "missing point `{missing}` (a {} needs it)",
-                    topology.file_name()
-                ),
-            ));
-        }
-        let right_overrides = match &file.right_hardpoints {
-            Some(table) => self.points(
-                table,
-                &format!("{prefix}.right_hardpoints"),
-                topology,
-                mounts,
-            )?,
-            None => Hardpoints::default(),
-        };
+        let (hardpoints, right_overrides) = self.axle_points(file, prefix, topology, mounts)?;
         let default_mount = AxleDesign::default_lower_mount(topology);
         let mount = |name: &Option<Spanned<String>>, key: &str, default| {
             self.mount(name, &format!("{prefix}.{key}"), default)
         };
-        let actuation = ActuationSetup {
-            pushrod_on: mount(&file.pushrod_on, "pushrod_on", LowerMount::Lca)?,
-            arb_link_on: mount(&file.arb_link_on, "arb_link_on", LowerMount::Lca)?,
-            bar_kind: match &file.arb_type {
-                None => BarKind::U,
-                Some(t) => match t.get_ref().as_str() {
-                    "u" => BarKind::U,
-                    "t" => BarKind::T,
-                    other => {
-                        return Err(self.error(
-                            t.span(),
-                            &format!("{prefix}.arb_type"),
-                            format!("must be \"u\" (U-bar) or \"t\" (T-bar), got `{other}`"),
-                        ));
-                    }
-                },
-            },
-        };
+        let actuation = self.actuation(file, prefix)?;
         let compliance = self.compliance(file, prefix, topology, &hardpoints, subframe)?;
         let elastics = self.elastics(file, prefix, &hardpoints)?;
         let tyre_load = static_tyre_load(vehicle, position, elastics.as_ref(), &compliance)
@@ -412,19 +367,7 @@ impl Reader<'_> {
                 )
             })
             .transpose()?;
-        let key = |k: &str| format!("{prefix}.wheel.{k}");
-        let tyre_file = match &file.wheel.get_ref().tyre_file {
-            Some(name) if name.get_ref().trim().is_empty() => {
-                return Err(self.expected(
-                    name.span(),
-                    &key("tyre_file"),
-                    "is empty".to_owned(),
-                    "a property file's path relative to the design, e.g. \"tyres/front.tir\"",
-                ));
-            }
-            Some(name) => Some(name.get_ref().clone()),
-            None => None,
-        };
+        let tyre_file = self.tyre_file(file, prefix)?;
         let axle = AxleDesign {
             chrono_origin,
             tyre_file,
@@ -456,6 +399,88 @@ impl Reader<'_> {
         };
         self.check_frame(&axle, file, prefix)?;
         Ok(axle)
+    }
+
+    /// An axle's `hardpoints` (every point its topology needs) and `right_hardpoints`.
+    fn axle_points(
+        &self,
+        file: &AxleFile,
+        prefix: &str,
+        topology: Topology,
+        mounts: &[PointId],
+    ) -> Result<(Hardpoints, Hardpoints), DesignError> {
+        let hardpoints = self.points(
+            &file.hardpoints,
+            &format!("{prefix}.hardpoints"),
+            topology,
+            mounts,
+        )?;
+        if let Some(missing) = topology
+            .required_points()
+            .iter()
+            .find(|id| hardpoints.get(**id).is_none())
+        {
+            return Err(self.error(
+                file.hardpoints.span(),
+                &format!("{prefix}.hardpoints"),
+                format!(
+                    "missing point `{missing}` (a {} needs it)",
+                    topology.file_name()
+                ),
+            ));
+        }
+        let right_overrides = match &file.right_hardpoints {
+            Some(table) => self.points(
+                table,
+                &format!("{prefix}.right_hardpoints"),
+                topology,
+                mounts,
+            )?,
+            None => Hardpoints::default(),
+        };
+        Ok((hardpoints, right_overrides))
+    }
+
+    /// Where the pushrod and the bar's drop link sit, and the bar's kind (`arb_type`).
+    fn actuation(&self, file: &AxleFile, prefix: &str) -> Result<ActuationSetup, DesignError> {
+        let mount = |name: &Option<Spanned<String>>, key: &str, default| {
+            self.mount(name, &format!("{prefix}.{key}"), default)
+        };
+        Ok(ActuationSetup {
+            pushrod_on: mount(&file.pushrod_on, "pushrod_on", LowerMount::Lca)?,
+            arb_link_on: mount(&file.arb_link_on, "arb_link_on", LowerMount::Lca)?,
+            bar_kind: match &file.arb_type {
+                None => BarKind::U,
+                Some(t) => match t.get_ref().as_str() {
+                    "u" => BarKind::U,
+                    "t" => BarKind::T,
+                    other => {
+                        return Err(self.error(
+                            t.span(),
+                            &format!("{prefix}.arb_type"),
+                            format!("must be \"u\" (U-bar) or \"t\" (T-bar), got `{other}`"),
+                        ));
+                    }
+                },
+            },
+        })
+    }
+
+    /// `[axle.wheel] tyre_file`: a property file's path, not empty, where given.
+    fn tyre_file(&self, file: &AxleFile, prefix: &str) -> Result<Option<String>, DesignError> {
+        let key = |k: &str| format!("{prefix}.wheel.{k}");
+        Ok(match &file.wheel.get_ref().tyre_file {
+            Some(name) if name.get_ref().trim().is_empty() => {
+                return Err(self.expected(
+                    name.span(),
+                    &key("tyre_file"),
+                    "is empty".to_owned(),
+                    "a property file's path relative to the design, e.g. \"tyres/front.tir\"",
+                ));
+            }
+            Some(name) => Some(name.get_ref().clone()),
+            None => None,
+        })
     }
 
     /// A `hardpoints` or `right_hardpoints` table: points of the topology, three finite
