@@ -398,9 +398,7 @@ pub fn ride_inputs(
     ),
     RideInputError,
 > {
-    use crate::kinematics::SpringSpec;
-    use crate::kinematics::{Undefined, corner_metrics::bar_linkage};
-    use crate::ride::{AntiRollBar, AxleElastics, AxleGeometry, HeaveSpring, MassData, SpringRate};
+    use crate::ride::MassData;
     let mass = design.vehicle.mass.ok_or(RideInputError::NoMass)?;
     let mass_data = MassData {
         mass: mass.mass,
@@ -409,97 +407,105 @@ pub fn ride_inputs(
         pitch_inertia: mass.pitch_inertia(),
         wheelbase: design.vehicle.wheelbase,
     };
-    let mut elastics = Vec::with_capacity(2);
-    let mut geometry = Vec::with_capacity(2);
-    for position in [AxlePosition::Front, AxlePosition::Rear] {
-        let name = position.name();
-        let axle = design.axle(position).ok_or(RideInputError::OneAxle)?;
-        let e = axle.elastics.ok_or(RideInputError::NoElastics(name))?;
-        let spring = match e.spring.ok_or(RideInputError::NoSpring(name))? {
-            SpringSpec::AtSpring(k) => SpringRate::AtSpring(k),
-            SpringSpec::AtWheel(k) => SpringRate::AtWheel(k),
-            SpringSpec::TorsionBar(k) => SpringRate::TorsionBar(k),
-        };
-        let solved = analysis
-            .axle(position)
-            .ok_or_else(|| RideInputError::Geometry {
-                axle: name,
-                message: analysis.problems().first().cloned().unwrap_or_default(),
-            })?;
-        let step = solved
-            .bump
-            .design_step()
-            .ok_or_else(|| RideInputError::Geometry {
-                axle: name,
-                message: "no design-position step".into(),
-            })?;
-        let m = &step.metrics;
-        let geometry_error = |what: &str, u: Undefined| RideInputError::Geometry {
+    let [front, rear] =
+        [AxlePosition::Front, AxlePosition::Rear].map(|p| axle_ride_inputs(design, analysis, p));
+    let ((fe, fg), (re, rg)) = (front?, rear?);
+    Ok((mass_data, [fe, re], [fg, rg]))
+}
+
+/// One axle's ride inputs (see [`ride_inputs`]): its elastics and its geometry at the design
+/// position.
+fn axle_ride_inputs(
+    design: &Design,
+    analysis: &Analysis,
+    position: AxlePosition,
+) -> Result<(crate::ride::AxleElastics, crate::ride::AxleGeometry), RideInputError> {
+    use crate::kinematics::SpringSpec;
+    use crate::kinematics::{Undefined, corner_metrics::bar_linkage};
+    use crate::ride::{AntiRollBar, AxleElastics, AxleGeometry, HeaveSpring, SpringRate};
+    let name = position.name();
+    let axle = design.axle(position).ok_or(RideInputError::OneAxle)?;
+    let e = axle.elastics.ok_or(RideInputError::NoElastics(name))?;
+    let spring = match e.spring.ok_or(RideInputError::NoSpring(name))? {
+        SpringSpec::AtSpring(k) => SpringRate::AtSpring(k),
+        SpringSpec::AtWheel(k) => SpringRate::AtWheel(k),
+        SpringSpec::TorsionBar(k) => SpringRate::TorsionBar(k),
+    };
+    let solved = analysis
+        .axle(position)
+        .ok_or_else(|| RideInputError::Geometry {
             axle: name,
-            message: format!("{what}: {u}"),
-        };
-        // The bar's lever and motion ratio: as given, or from its points' kinematics.
-        let arb = e
-            .arb
-            .map(|arb| -> Result<AntiRollBar, RideInputError> {
-                let linkage = bar_linkage(&arb, solved.model.left(), &m.left)
-                    .map_err(|u| geometry_error("anti-roll bar", u))?;
-                Ok(AntiRollBar {
-                    torsional_rate: arb.bar.torsional_rate(),
-                    lever_arm: linkage.lever_arm,
-                    motion_ratio: linkage.motion_ratio,
-                })
+            message: analysis.problems().first().cloned().unwrap_or_default(),
+        })?;
+    let step = solved
+        .bump
+        .design_step()
+        .ok_or_else(|| RideInputError::Geometry {
+            axle: name,
+            message: "no design-position step".into(),
+        })?;
+    let m = &step.metrics;
+    let geometry_error = |what: &str, u: Undefined| RideInputError::Geometry {
+        axle: name,
+        message: format!("{what}: {u}"),
+    };
+    // The bar's lever and motion ratio: as given, or from its points' kinematics.
+    let arb = e
+        .arb
+        .map(|arb| -> Result<AntiRollBar, RideInputError> {
+            let linkage = bar_linkage(&arb, solved.model.left(), &m.left)
+                .map_err(|u| geometry_error("anti-roll bar", u))?;
+            Ok(AntiRollBar {
+                torsional_rate: arb.bar.torsional_rate(),
+                lever_arm: linkage.lever_arm,
+                motion_ratio: linkage.motion_ratio,
             })
-            .transpose()?;
-        let heave = e
-            .heave_rate
-            .map(|rate| -> Result<HeaveSpring, RideInputError> {
-                Ok(HeaveSpring {
-                    rate,
-                    motion_ratio: m
-                        .axle
-                        .heave_motion_ratio
-                        .map_err(|u| geometry_error("heave spring", u))?,
-                })
+        })
+        .transpose()?;
+    let heave = e
+        .heave_rate
+        .map(|rate| -> Result<HeaveSpring, RideInputError> {
+            Ok(HeaveSpring {
+                rate,
+                motion_ratio: m
+                    .axle
+                    .heave_motion_ratio
+                    .map_err(|u| geometry_error("heave spring", u))?,
             })
-            .transpose()?;
-        elastics.push(AxleElastics {
-            unsprung_mass: e.unsprung_mass,
-            tyre_rate: e.tyre_rate,
-            spring,
-            arb,
-            heave,
-            damper_rate: e.damper.map(|d| d.rate),
-        });
-        let spring_mr = match (m.left.spring_motion_ratio, spring) {
-            // The bar twists with the rocker: its ratio is the rocker's rate (rad/m).
-            (_, SpringRate::TorsionBar(_)) => m
-                .left
-                .actuation
-                .rocker
-                .map_err(|u| geometry_error("torsion bar", u))?
-                .rate
-                .abs(),
-            (Ok(mr), _) => mr,
-            (Err(_), SpringRate::AtWheel(_)) => 1.0,
-            (Err(_), SpringRate::AtSpring(_)) => return Err(RideInputError::NoMotionRatio(name)),
-        };
-        geometry.push(AxleGeometry {
-            spring_motion_ratio: spring_mr,
-            damper_motion_ratio: m.left.damper_motion_ratio.ok(),
-            roll_centre_height: m.axle.roll_centre_z.map_err(|u| RideInputError::Geometry {
-                axle: name,
-                message: format!("roll centre: {u}"),
-            })?,
-            track: solved.model.static_track(),
-            wheel_centre_height: m.left.wheel_center.z - m.left.contact_patch.z,
-        });
-    }
-    Ok((
-        mass_data,
-        [elastics[0], elastics[1]],
-        [geometry[0], geometry[1]],
-    ))
+        })
+        .transpose()?;
+    let elastics = AxleElastics {
+        unsprung_mass: e.unsprung_mass,
+        tyre_rate: e.tyre_rate,
+        spring,
+        arb,
+        heave,
+        damper_rate: e.damper.map(|d| d.rate),
+    };
+    let spring_mr = match (m.left.spring_motion_ratio, spring) {
+        // The bar twists with the rocker: its ratio is the rocker's rate (rad/m).
+        (_, SpringRate::TorsionBar(_)) => m
+            .left
+            .actuation
+            .rocker
+            .map_err(|u| geometry_error("torsion bar", u))?
+            .rate
+            .abs(),
+        (Ok(mr), _) => mr,
+        (Err(_), SpringRate::AtWheel(_)) => 1.0,
+        (Err(_), SpringRate::AtSpring(_)) => return Err(RideInputError::NoMotionRatio(name)),
+    };
+    let geometry = AxleGeometry {
+        spring_motion_ratio: spring_mr,
+        damper_motion_ratio: m.left.damper_motion_ratio.ok(),
+        roll_centre_height: m.axle.roll_centre_z.map_err(|u| RideInputError::Geometry {
+            axle: name,
+            message: format!("roll centre: {u}"),
+        })?,
+        track: solved.model.static_track(),
+        wheel_centre_height: m.left.wheel_center.z - m.left.contact_patch.z,
+    };
+    Ok((elastics, geometry))
 }
 
 /// Why the handling model cannot be built for a design.
@@ -554,6 +560,37 @@ pub fn rigid_handling_model(
     speed: f64,
 ) -> Result<crate::handling::HandlingModel, HandlingInputError> {
     handling_model_with(design, analysis, speed, [None, None])
+}
+
+/// An axle's effective cornering stiffness (both tyres, N/rad): the tyres' own, reduced by
+/// load sensitivity at 0.4 g of the axle's load transfer, in series with its steer compliance
+/// (the design's `[handling]` value where given, else the K&C rig's) and, with the rig, its
+/// compliance camber through the camber stiffness.
+fn axle_cornering_stiffness(
+    h: &crate::kinematics::HandlingSetup,
+    position: AxlePosition,
+    ride: &crate::ride::AxleRide,
+    unsprung_mass: f64,
+    kc: Option<crate::compliance::AxleCompliance>,
+) -> f64 {
+    let static_load = (ride.corner_sprung_mass + unsprung_mass) * crate::ride::G;
+    let transfer = 0.4 * ride.load_transfer();
+    let (c0, compliance) = match position {
+        AxlePosition::Front => (2.0 * h.front_cornering_stiffness, h.front_steer_compliance),
+        AxlePosition::Rear => (2.0 * h.rear_cornering_stiffness, h.rear_steer_compliance),
+    };
+    let loaded = c0 * (1.0 - h.load_sensitivity * (transfer / static_load).powi(2)).max(0.05);
+    match kc {
+        Some(kc) => {
+            let steer = if compliance != 0.0 {
+                compliance
+            } else {
+                kc.steer
+            };
+            loaded / (1.0 + loaded * steer - 2.0 * h.camber_stiffness * kc.camber)
+        }
+        None => loaded / (1.0 + loaded * compliance),
+    }
 }
 
 /// The handling model with each axle's K&C figures where given. A compliant axle's effective
@@ -618,25 +655,13 @@ pub fn handling_model_with(
         let roll_camber_force =
             h.camber_stiffness * (-(t / 2.0) * (l.camber_gain + r.camber_gain) - 2.0);
         let ride = if k == 0 { &report.front } else { &report.rear };
-        let static_load = (ride.corner_sprung_mass + elastics[k].unsprung_mass) * crate::ride::G;
-        let transfer = 0.4 * ride.load_transfer();
-        let (c0, compliance) = if k == 0 {
-            (2.0 * h.front_cornering_stiffness, h.front_steer_compliance)
-        } else {
-            (2.0 * h.rear_cornering_stiffness, h.rear_steer_compliance)
-        };
-        let loaded = c0 * (1.0 - h.load_sensitivity * (transfer / static_load).powi(2)).max(0.05);
-        let cornering_stiffness = match compliance_of[k] {
-            Some(kc) => {
-                let steer = if compliance != 0.0 {
-                    compliance
-                } else {
-                    kc.steer
-                };
-                loaded / (1.0 + loaded * steer - 2.0 * h.camber_stiffness * kc.camber)
-            }
-            None => loaded / (1.0 + loaded * compliance),
-        };
+        let cornering_stiffness = axle_cornering_stiffness(
+            &h,
+            position,
+            ride,
+            elastics[k].unsprung_mass,
+            compliance_of[k],
+        );
         if let (Some(c), Some(mr)) = (elastics[k].damper_rate, geometry[k].damper_motion_ratio) {
             damping += c * mr * mr * t * t / 2.0;
         }

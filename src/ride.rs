@@ -969,6 +969,91 @@ pub enum PresetError {
     },
 }
 
+/// One axle's springs and dampers for `preset`: the ride rate of the `frequency` (Hz), the
+/// wheel rate it needs in series with the tyre, less the heave spring's share, as the same kind
+/// of spring as the design's; the dampers at the preset's damping ratio (see [`apply_preset`]).
+fn preset_springs(
+    out: &mut AxleElastics,
+    axle: &'static str,
+    ride: &AxleRide,
+    geometry: &AxleGeometry,
+    frequency: f64,
+    preset: &RidePreset,
+) -> Result<(), PresetError> {
+    let m_s = ride.corner_sprung_mass;
+    let ride_rate = (2.0 * PI * frequency).powi(2) * m_s;
+    let wheel_rate = match out.tyre_rate {
+        Some(kt) if kt <= ride_rate * 1.001 => {
+            return Err(PresetError::TyreTooSoft {
+                axle,
+                ride_n_per_mm: n_per_m_to_n_per_mm(ride_rate),
+                tyre_n_per_mm: n_per_m_to_n_per_mm(kt),
+            });
+        }
+        Some(kt) => ride_rate * kt / (kt - ride_rate),
+        None => ride_rate,
+    };
+    // The heave spring keeps its rate; the corner springs give the rest of the wheel rate.
+    let heave = ride.heave_wheel_rate;
+    if heave >= wheel_rate {
+        return Err(PresetError::HeaveTooStiff {
+            axle,
+            heave_n_per_mm: n_per_m_to_n_per_mm(heave),
+            wheel_n_per_mm: n_per_m_to_n_per_mm(wheel_rate),
+        });
+    }
+    let wheel_rate = wheel_rate - heave;
+    // The same kind of spring as the design's, sized for the rest of the wheel rate.
+    let at_spring = wheel_rate / geometry.spring_motion_ratio.powi(2);
+    out.spring = match out.spring {
+        SpringRate::TorsionBar(_) => SpringRate::TorsionBar(at_spring),
+        SpringRate::AtSpring(_) | SpringRate::AtWheel(_) => SpringRate::AtSpring(at_spring),
+    };
+    out.damper_rate = geometry
+        .damper_motion_ratio
+        .filter(|mr| mr.abs() > 1e-3)
+        .map(|mr| preset.damping_ratio * 2.0 * (ride_rate * m_s).sqrt() / (mr * mr));
+    Ok(())
+}
+
+/// The bar that supplies `demand` of an axle's roll rate `needed` (N·m/rad) at its track (m),
+/// on the design bar's lever and motion ratio (0.2 m and 0.6 where it has none), and its
+/// size; none where the springs already give it.
+fn preset_bar(
+    demand: f64,
+    needed: f64,
+    lever: Option<(f64, f64)>,
+    track: f64,
+) -> (Option<AntiRollBar>, Option<BarSize>) {
+    if demand <= 1e-9 * needed {
+        return (None, None);
+    }
+    let (lever_arm, motion_ratio) = lever.unwrap_or((0.2, 0.6));
+    let torsional_rate = demand / (motion_ratio * track / lever_arm).powi(2);
+    let bar = AntiRollBar {
+        torsional_rate,
+        lever_arm,
+        motion_ratio,
+    };
+    let size = BarSize {
+        roll_rate: demand,
+        torsional_rate,
+        solid_diameter: AntiRollBar::diameter_for(
+            torsional_rate,
+            0.0,
+            BAR_LENGTH,
+            STEEL_SHEAR_MODULUS,
+        ),
+        tube_diameter: AntiRollBar::diameter_for(
+            torsional_rate,
+            0.8,
+            BAR_LENGTH,
+            STEEL_SHEAR_MODULUS,
+        ),
+    };
+    (Some(bar), Some(size))
+}
+
 /// The springs, bars and dampers that meet `preset` on this geometry and mass.
 ///
 /// Springs: target ride frequency f (front: the band's middle; rear: f × ratio) gives the ride
@@ -1002,39 +1087,14 @@ pub fn apply_preset(
     let rides = [&current.front, &current.rear];
     let mut out = [*elastics[0], *elastics[1]];
     for k in 0..2 {
-        let m_s = rides[k].corner_sprung_mass;
-        let ride_rate = (2.0 * PI * frequencies[k]).powi(2) * m_s;
-        let wheel_rate = match elastics[k].tyre_rate {
-            Some(kt) if kt <= ride_rate * 1.001 => {
-                return Err(PresetError::TyreTooSoft {
-                    axle: names[k],
-                    ride_n_per_mm: n_per_m_to_n_per_mm(ride_rate),
-                    tyre_n_per_mm: n_per_m_to_n_per_mm(kt),
-                });
-            }
-            Some(kt) => ride_rate * kt / (kt - ride_rate),
-            None => ride_rate,
-        };
-        // The heave spring keeps its rate; the corner springs give the rest of the wheel rate.
-        let heave = rides[k].heave_wheel_rate;
-        if heave >= wheel_rate {
-            return Err(PresetError::HeaveTooStiff {
-                axle: names[k],
-                heave_n_per_mm: n_per_m_to_n_per_mm(heave),
-                wheel_n_per_mm: n_per_m_to_n_per_mm(wheel_rate),
-            });
-        }
-        let wheel_rate = wheel_rate - heave;
-        // The same kind of spring as the design's, sized for the rest of the wheel rate.
-        let at_spring = wheel_rate / geometry[k].spring_motion_ratio.powi(2);
-        out[k].spring = match out[k].spring {
-            SpringRate::TorsionBar(_) => SpringRate::TorsionBar(at_spring),
-            SpringRate::AtSpring(_) | SpringRate::AtWheel(_) => SpringRate::AtSpring(at_spring),
-        };
-        out[k].damper_rate = geometry[k]
-            .damper_motion_ratio
-            .filter(|mr| mr.abs() > 1e-3)
-            .map(|mr| preset.damping_ratio * 2.0 * (ride_rate * m_s).sqrt() / (mr * mr));
+        preset_springs(
+            &mut out[k],
+            names[k],
+            rides[k],
+            geometry[k],
+            frequencies[k],
+            preset,
+        )?;
     }
     // Roll: springs as chosen; the bars make up the target roll rate, split so the front takes
     // the target share of the load transfer. Bars only add stiffness, so where the springs
@@ -1063,39 +1123,12 @@ pub fn apply_preset(
     });
     let total = target_total.max(springs[0] / x).max(springs[1] / (1.0 - x));
     let needed = [x * total, (1.0 - x) * total];
-    let mut bars = [None, None];
-    for k in 0..2 {
-        let demand = needed[k] - springs[k];
-        if demand <= 1e-9 * needed[k] {
-            out[k].arb = None;
-            continue;
-        }
-        let (lever_arm, motion_ratio) = elastics[k]
-            .arb
-            .map_or((0.2, 0.6), |b| (b.lever_arm, b.motion_ratio));
-        let torsional_rate = demand / (motion_ratio * geometry[k].track / lever_arm).powi(2);
-        out[k].arb = Some(AntiRollBar {
-            torsional_rate,
-            lever_arm,
-            motion_ratio,
-        });
-        bars[k] = Some(BarSize {
-            roll_rate: demand,
-            torsional_rate,
-            solid_diameter: AntiRollBar::diameter_for(
-                torsional_rate,
-                0.0,
-                BAR_LENGTH,
-                STEEL_SHEAR_MODULUS,
-            ),
-            tube_diameter: AntiRollBar::diameter_for(
-                torsional_rate,
-                0.8,
-                BAR_LENGTH,
-                STEEL_SHEAR_MODULUS,
-            ),
-        });
-    }
+    let bars = std::array::from_fn(|k| {
+        let lever = elastics[k].arb.map(|b| (b.lever_arm, b.motion_ratio));
+        let (arb, size) = preset_bar(needed[k] - springs[k], needed[k], lever, geometry[k].track);
+        out[k].arb = arb;
+        size
+    });
     Ok(PresetSetup {
         elastics: out,
         bars,

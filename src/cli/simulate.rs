@@ -78,32 +78,7 @@ fn manoeuvre(a: &SimulateArgs, speed: f64) -> Result<Manoeuvre, CliError> {
                 steer,
             }
         }
-        ManoeuvreArg::ConstantRadius => {
-            usage(
-                (5.0..=1000.0).contains(&a.radius_m.abs()),
-                "--radius-m must be 5 to 1000 m (+ left, − right)",
-            )?;
-            usage(
-                (10.0..=3600.0).contains(&a.duration_s),
-                "--duration-s must be 10 to 3600 s",
-            )?;
-            // By default up to the speed of 0.8 g on the circle: past most tyres' limit.
-            let to = match a.to_speed_kph {
-                Some(v) if (MIN_SPEED_KPH..=300.0).contains(&v) => kph_to_mps(v),
-                Some(v) => {
-                    return Err(CliError::Usage(format!(
-                        "--to-speed-kph: {v} km/h is not in {MIN_SPEED_KPH} to 300 km/h"
-                    )));
-                }
-                None => (0.8 * crate::units::G * a.radius_m.abs()).sqrt(),
-            };
-            Manoeuvre::ConstantRadius {
-                radius: a.radius_m,
-                from_speed: speed,
-                to_speed: to,
-                duration: a.duration_s,
-            }
-        }
+        ManoeuvreArg::ConstantRadius => constant_radius(a, speed)?,
         ManoeuvreArg::SineSweep => {
             usage(
                 a.freq_from_hz > 0.0 && a.freq_from_hz < a.freq_to_hz && a.freq_to_hz <= 10.0,
@@ -121,6 +96,34 @@ fn manoeuvre(a: &SimulateArgs, speed: f64) -> Result<Manoeuvre, CliError> {
                 steer,
             }
         }
+    })
+}
+
+/// A constant-radius manoeuvre from `speed` (m/s) up to `--to-speed-kph`, checked.
+fn constant_radius(a: &SimulateArgs, speed: f64) -> Result<Manoeuvre, CliError> {
+    usage(
+        (5.0..=1000.0).contains(&a.radius_m.abs()),
+        "--radius-m must be 5 to 1000 m (+ left, − right)",
+    )?;
+    usage(
+        (10.0..=3600.0).contains(&a.duration_s),
+        "--duration-s must be 10 to 3600 s",
+    )?;
+    // By default up to the speed of 0.8 g on the circle: past most tyres' limit.
+    let to = match a.to_speed_kph {
+        Some(v) if (MIN_SPEED_KPH..=300.0).contains(&v) => kph_to_mps(v),
+        Some(v) => {
+            return Err(CliError::Usage(format!(
+                "--to-speed-kph: {v} km/h is not in {MIN_SPEED_KPH} to 300 km/h"
+            )));
+        }
+        None => (0.8 * crate::units::G * a.radius_m.abs()).sqrt(),
+    };
+    Ok(Manoeuvre::ConstantRadius {
+        radius: a.radius_m,
+        from_speed: speed,
+        to_speed: to,
+        duration: a.duration_s,
     })
 }
 

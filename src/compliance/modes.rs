@@ -274,30 +274,56 @@ fn lanczos(problem: &Structured, want: usize) -> Result<Vec<(f64, DVector<f64>)>
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 - 0.5
     };
-    // M-orthogonal to every vector so far by classical Gram–Schmidt, repeated once where the
-    // first pass cancelled most of the vector (Daniel, Gragg, Kaufman & Stewart 1976: "twice
-    // is enough"; the size measured in the plain norm, a cheap proxy for M's).
-    let orthogonalise = |v: &mut DVector<f64>, q: &[DVector<f64>], mq: &[DVector<f64>]| {
-        for _ in 0..2 {
-            let before = v.norm();
-            for (qi, mqi) in q.iter().zip(mq) {
-                let c = mqi.dot(v);
-                v.axpy(-c, qi, 1.0);
-            }
-            if v.norm() > std::f64::consts::FRAC_1_SQRT_2 * before {
-                break;
-            }
-        }
-    };
     loop {
+        let chain = LanczosChain::run(problem, steps, &mut random)?;
+        if let Some(pairs) = chain.ritz_pairs(want, n, steps == n) {
+            return Ok(pairs);
+        }
+        steps = (2 * steps).min(n);
+    }
+}
+
+/// M-orthogonalises `v` to every vector so far by classical Gram–Schmidt, repeated once where
+/// the first pass cancelled most of the vector (Daniel, Gragg, Kaufman & Stewart 1976: "twice
+/// is enough"; the size measured in the plain norm, a cheap proxy for M's).
+fn orthogonalise(v: &mut DVector<f64>, q: &[DVector<f64>], mq: &[DVector<f64>]) {
+    for _ in 0..2 {
+        let before = v.norm();
+        for (qi, mqi) in q.iter().zip(mq) {
+            let c = mqi.dot(v);
+            v.axpy(-c, qi, 1.0);
+        }
+        if v.norm() > std::f64::consts::FRAC_1_SQRT_2 * before {
+            break;
+        }
+    }
+}
+
+/// A shift-inverted Lanczos run with full reorthogonalisation: the M-orthonormal basis q and
+/// the tridiagonal T (diagonal α, off-diagonal β), with the coupling to the next vector.
+struct LanczosChain {
+    q: Vec<DVector<f64>>,
+    alpha: Vec<f64>,
+    /// beta[j − 1] couples q_{j−1} and q_j.
+    beta: Vec<f64>,
+    beta_last: f64,
+}
+
+impl LanczosChain {
+    /// `steps` steps from a random start drawn from `random`.
+    fn run(
+        problem: &Structured,
+        steps: usize,
+        random: &mut dyn FnMut() -> f64,
+    ) -> Result<LanczosChain, ModesError> {
+        let n = problem.size;
         let mut q: Vec<DVector<f64>> = Vec::with_capacity(steps);
         let mut mq: Vec<DVector<f64>> = Vec::with_capacity(steps);
         let mut alpha: Vec<f64> = Vec::with_capacity(steps);
-        // beta[j − 1] couples q_{j−1} and q_j.
         let mut beta: Vec<f64> = Vec::with_capacity(steps);
         let mut next = DVector::from_fn(n, |_, _| random());
-        let mut beta_last = 0.0;
-        for j in 0..=steps {
+        // Steps j = 0, 1, …; the last (j = steps) only measures the coupling onward.
+        for j in 0.. {
             orthogonalise(&mut next, &q, &mq);
             let mut mnext = problem.mass_times(&next);
             let mut norm = next.dot(&mnext).max(0.0).sqrt();
@@ -313,8 +339,12 @@ fn lanczos(problem: &Structured, want: usize) -> Result<Vec<(f64, DVector<f64>)>
                 norm = next.dot(&mnext).max(0.0).sqrt();
             }
             if j == steps {
-                beta_last = coupling;
-                break;
+                return Ok(LanczosChain {
+                    q,
+                    alpha,
+                    beta,
+                    beta_last: coupling,
+                });
             }
             if !(norm > 0.0 && norm.is_finite()) {
                 return Err(ModesError::Singular);
@@ -335,6 +365,13 @@ fn lanczos(problem: &Structured, want: usize) -> Result<Vec<(f64, DVector<f64>)>
             mq.push(mqj);
             next = w;
         }
+        Err(ModesError::Singular)
+    }
+
+    /// The lowest `want` eigenpairs from T's Ritz pairs (λ = σ + 1/θ, largest θ first), or
+    /// `None` while any has not converged (residual |β_last s_k| > 1e-10 θ) unless `last`.
+    fn ritz_pairs(&self, want: usize, n: usize, last: bool) -> Option<Vec<(f64, DVector<f64>)>> {
+        let (alpha, beta) = (&self.alpha, &self.beta);
         let k = alpha.len();
         let t = DMatrix::from_fn(k, k, |r, c| {
             if r == c {
@@ -353,23 +390,25 @@ fn lanczos(problem: &Structured, want: usize) -> Result<Vec<(f64, DVector<f64>)>
         order.sort_by(|a, b| eigen.eigenvalues[*b].total_cmp(&eigen.eigenvalues[*a]));
         let converged = order.iter().take(want).all(|&i| {
             let theta = eigen.eigenvalues[i];
-            theta > 0.0 && (beta_last * eigen.eigenvectors[(k - 1, i)]).abs() <= 1e-10 * theta
+            theta > 0.0 && (self.beta_last * eigen.eigenvectors[(k - 1, i)]).abs() <= 1e-10 * theta
         });
-        if converged || steps == n {
-            return Ok(order
+        if !(converged || last) {
+            return None;
+        }
+        Some(
+            order
                 .into_iter()
                 .take(want)
                 .map(|i| {
                     let theta = eigen.eigenvalues[i];
                     let mut x = DVector::zeros(n);
-                    for (qj, sj) in q.iter().zip(eigen.eigenvectors.column(i).iter()) {
+                    for (qj, sj) in self.q.iter().zip(eigen.eigenvectors.column(i).iter()) {
                         x.axpy(*sj, qj, 1.0);
                     }
                     (SHIFT + 1.0 / theta, x)
                 })
-                .collect());
-        }
-        steps = (2 * steps).min(n);
+                .collect(),
+        )
     }
 }
 

@@ -191,6 +191,39 @@ pub(crate) enum Joint {
     },
 }
 
+/// A part's rotation relative to the reference, `r_rel`: its rotation vector θ, ∂θ/∂w (the
+/// part's small rotation w) and, when `hessian`, the Hessians of θ's three components (from
+/// the jets of log(R exp(w))); zero Hessians otherwise.
+fn relative_rotation(r_rel: DMat3, hessian: bool) -> (DVec3, DMat3, [DMat3; 3]) {
+    if hessian {
+        let cols = [r_rel.x_axis, r_rel.y_axis, r_rel.z_axis];
+        let jets = log_rotation(&mat_mul_const(&exp_rotation(), cols));
+        (
+            DVec3::new(jets[0].value, jets[1].value, jets[2].value),
+            DMat3::from_cols_array_2d(&[jets[0].grad, jets[1].grad, jets[2].grad]).transpose(),
+            jets.map(|j| DMat3::from_cols_array_2d(&j.hess)),
+        )
+    } else {
+        let (theta, jacobian) = rotation_vector_and_jacobian(r_rel);
+        (theta, jacobian, [DMat3::ZERO; 3])
+    }
+}
+
+/// An attachment's J = ∂(d, θ)/∂(w, u) = [[−[z]×, I], [∂θ/∂w, 0]] (z its point in the
+/// reference frame, `rates` = ∂θ/∂w).
+fn attachment_jacobian(z: DVec3, rates: DMat3) -> nalgebra::Matrix6<f64> {
+    let mut j = nalgebra::Matrix6::zeros();
+    let sz = -skew(z);
+    for r in 0..3 {
+        for c in 0..3 {
+            j[(r, c)] = sz.col(c)[r];
+            j[(3 + r, c)] = rates.col(c)[r];
+        }
+        j[(r, 3 + r)] = 1.0;
+    }
+    j
+}
+
 /// The constraint rows as they are assembled: each row's value, its gradient (a Jacobian row)
 /// and, times its multiplier, its Hessian added to the geometric stiffness.
 struct ConstraintRows<'a> {
@@ -873,22 +906,10 @@ impl System {
         let mut places = Vec::with_capacity(n);
         for (i, (&part, &at)) in se.parts.iter().zip(&se.points).enumerate() {
             let pose = self.poses[part];
-            let r_rel = ri.transpose() * pose.rotation;
             let z = ri.transpose() * pose.point(at);
             let d = z - q - at;
-            let (theta, rates, hessians) = if asm.hessian {
-                let cols = [r_rel.x_axis, r_rel.y_axis, r_rel.z_axis];
-                let jets = log_rotation(&mat_mul_const(&exp_rotation(), cols));
-                (
-                    DVec3::new(jets[0].value, jets[1].value, jets[2].value),
-                    DMat3::from_cols_array_2d(&[jets[0].grad, jets[1].grad, jets[2].grad])
-                        .transpose(),
-                    jets.map(|j| DMat3::from_cols_array_2d(&j.hess)),
-                )
-            } else {
-                let (theta, jacobian) = rotation_vector_and_jacobian(r_rel);
-                (theta, jacobian, [DMat3::ZERO; 3])
-            };
+            let (theta, rates, hessians) =
+                relative_rotation(ri.transpose() * pose.rotation, asm.hessian);
             for k in 0..3 {
                 u[6 * i + k] = d[k];
                 u[6 * i + 3 + k] = theta[k];
@@ -900,18 +921,7 @@ impl System {
         // J_i = ∂(d, θ)/∂(w, u): [[−[z]×, I], [∂θ/∂w, 0]].
         let jacobians: Vec<Matrix6<f64>> = places
             .iter()
-            .map(|(z, rates, _)| {
-                let mut j = Matrix6::zeros();
-                let sz = -skew(*z);
-                for r in 0..3 {
-                    for c in 0..3 {
-                        j[(r, c)] = sz.col(c)[r];
-                        j[(3 + r, c)] = rates.col(c)[r];
-                    }
-                    j[(r, 3 + r)] = 1.0;
-                }
-                j
-            })
+            .map(|(z, rates, _)| attachment_jacobian(*z, *rates))
             .collect();
         let rot = |m: DMat3| ri * m * ri.transpose();
         let block = |m: &Matrix6<f64>, r: usize, c: usize| {
@@ -1471,11 +1481,10 @@ mod tests {
                 .sum::<f64>()
     }
 
-    #[test]
-    fn the_tangent_stiffness_is_the_second_difference_of_the_lagrangian() {
-        // Two parts, off equilibrium: a bushing with a turned frame and a curve, a second
-        // bushing between the parts, a spring, a ball joint, a rod, a hinge, a strut axis and a
-        // wheel with its pad and loads; every multiplier non-zero.
+    /// Three parts, off equilibrium once posed: a bushing with a turned frame and a curve, a
+    /// second bushing between the parts, a spring, a ball joint, a rod, a hinge, a strut axis
+    /// and a wheel with its pad and loads.
+    fn every_kind_of_element() -> System {
         let frame = DMat3::from_euler(glam::EulerRot::XYZ, 0.3, -0.2, 0.5);
         let mut s = empty(3);
         s.bushings.push(Bushing {
@@ -1568,6 +1577,13 @@ mod tests {
             moment: DVec3::ZERO,
             inboard_brakes: false,
         });
+        s
+    }
+
+    #[test]
+    fn the_tangent_stiffness_is_the_second_difference_of_the_lagrangian() {
+        // Every kind of element, off equilibrium, every multiplier non-zero.
+        let mut s = every_kind_of_element();
         // Off the design position, every part turned and moved a little.
         for (i, pose) in s.poses.iter_mut().enumerate() {
             let k = i as f64 + 1.0;

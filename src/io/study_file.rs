@@ -1149,6 +1149,51 @@ fn write_simulation(out: &mut String, spec: &crate::vehicle::SimulationSpec) {
     }
 }
 
+/// An objective's or constraint's quantity: its metric and, for a sweep, the motion, range
+/// and reduction.
+fn write_quantity(out: &mut String, q: &Quantity) {
+    let _ = writeln!(out, "metric = {}", toml_edit::value(q.name()));
+    if let Quantity::Sweep {
+        motion,
+        range,
+        reduce,
+        ..
+    } = q
+    {
+        let key = if *motion == Motion::Roll {
+            "range_deg"
+        } else {
+            "range_mm"
+        };
+        let _ = writeln!(
+            out,
+            "motion = \"{}\"\n{key} = [{}, {}]",
+            motion.name(),
+            number(range.0),
+            number(range.1)
+        );
+        let name = match reduce {
+            Reduce::ValueAt(at) => {
+                let _ = writeln!(out, "at = {}", number(*at));
+                "value_at"
+            }
+            Reduce::Rms => "rms",
+            Reduce::MaxAbs => "max_abs",
+            Reduce::Slope => "slope",
+            Reduce::Span => "span",
+            Reduce::RmsErrorTo(curve) => {
+                let points: Vec<String> = curve
+                    .iter()
+                    .map(|(x, y)| format!("[{}, {}]", number(*x), number(*y)))
+                    .collect();
+                let _ = writeln!(out, "target_curve = [{}]", points.join(", "));
+                "rms_error_to"
+            }
+        };
+        let _ = writeln!(out, "reduce = \"{name}\"");
+    }
+}
+
 /// A study as TOML (what [`study_design`] reads back), naming its design as `design`.
 pub fn write_study(study: &Study, design: &str) -> String {
     let mut out = format!("design = {}\n", toml_edit::value(design));
@@ -1189,51 +1234,9 @@ pub fn write_study(study: &Study, design: &str) -> String {
             }
         }
     }
-    let quantity = |out: &mut String, q: &Quantity| {
-        let _ = writeln!(out, "metric = {}", toml_edit::value(q.name()));
-        if let Quantity::Sweep {
-            motion,
-            range,
-            reduce,
-            ..
-        } = q
-        {
-            let key = if *motion == Motion::Roll {
-                "range_deg"
-            } else {
-                "range_mm"
-            };
-            let _ = writeln!(
-                out,
-                "motion = \"{}\"\n{key} = [{}, {}]",
-                motion.name(),
-                number(range.0),
-                number(range.1)
-            );
-            let name = match reduce {
-                Reduce::ValueAt(at) => {
-                    let _ = writeln!(out, "at = {}", number(*at));
-                    "value_at"
-                }
-                Reduce::Rms => "rms",
-                Reduce::MaxAbs => "max_abs",
-                Reduce::Slope => "slope",
-                Reduce::Span => "span",
-                Reduce::RmsErrorTo(curve) => {
-                    let points: Vec<String> = curve
-                        .iter()
-                        .map(|(x, y)| format!("[{}, {}]", number(*x), number(*y)))
-                        .collect();
-                    let _ = writeln!(out, "target_curve = [{}]", points.join(", "));
-                    "rms_error_to"
-                }
-            };
-            let _ = writeln!(out, "reduce = \"{name}\"");
-        }
-    };
     for o in &study.objectives {
         out.push_str("\n[[objective]]\n");
-        quantity(&mut out, &o.quantity);
+        write_quantity(&mut out, &o.quantity);
         let _ = match o.goal {
             Goal::Minimise => writeln!(out, "goal = \"minimise\""),
             Goal::Maximise => writeln!(out, "goal = \"maximise\""),
@@ -1242,7 +1245,7 @@ pub fn write_study(study: &Study, design: &str) -> String {
     }
     for c in &study.constraints {
         out.push_str("\n[[constraint]]\n");
-        quantity(&mut out, &c.quantity);
+        write_quantity(&mut out, &c.quantity);
         if let Some(lo) = c.min {
             let _ = writeln!(out, "min = {}", number(lo));
         }

@@ -13,6 +13,7 @@ use super::corner_levers::Levers;
 use super::corner_state::CornerState;
 use super::design::{ArbSpec, AxlePosition, BarLinkage, Brakes, Drive};
 use super::links::{Arm, Moving, Strut};
+use super::rigid_motion::Twist;
 use super::solver::SolveOptions;
 use super::undefined::{Metric, Undefined};
 
@@ -165,10 +166,7 @@ impl CornerMetrics {
         let kingpin_offset =
             steer_axis.map(|a| wheel_center.y - axis_at_height(&a, wheel_center.z).y);
 
-        let toward_other_axle = match context.position {
-            AxlePosition::Front => -1.0,
-            AxlePosition::Rear => 1.0,
-        };
+        let toward_other_axle = toward_other_axle(context.position);
         let patch_velocity = twist.velocity_of(contact_patch);
         let far = 1.0 / options.min_rotation_rate;
         let v = patch_velocity;
@@ -179,29 +177,7 @@ impl CornerMetrics {
         let fvsa = fvic.map(|(y, _)| contact_patch.y - y);
         let svsa = svic.map(|(x, _)| (x - contact_patch.x) * toward_other_axle);
 
-        // Side view: the line from the reaction point r to the SVIC, homogeneous so it is
-        // defined with the SVIC at infinity too (ω_y → 0 leaves the path normal (v_z, −v_x)):
-        //   ω_y (SVIC − r) = ω_y (cp − r) + (v_z, −v_x)      (x, z components)
-        // tan θ is its slope, + when the SVIC is above r on the side toward the other axle.
-        let anti = |point: DVec3, share: f64| -> Metric {
-            let run = twist.omega.y * (contact_patch.x - point.x) + patch_velocity.z;
-            let rise = twist.omega.y * (contact_patch.z - point.z) - patch_velocity.x;
-            if run.abs() < 1e-12 {
-                return Err(Undefined::VerticalForceLine);
-            }
-            let tan_theta = toward_other_axle * rise / run;
-            Ok(share * tan_theta * context.wheelbase / context.cg_height)
-        };
-        let brake_point = match context.brakes {
-            Brakes::Outboard => contact_patch,
-            Brakes::Inboard => wheel_center,
-        };
-        let anti_brake = anti(brake_point, context.brake_share);
-        let anti_drive = match context.drive {
-            Drive::None => Err(Undefined::NotDriven),
-            Drive::HalfShaft => anti(wheel_center, context.drive_share),
-            Drive::SolidAxle => anti(contact_patch, context.drive_share),
-        };
+        let (anti_brake, anti_drive) = anti_geometry(context, twist, contact_patch, wheel_center);
 
         CornerMetrics {
             wheel_center,
@@ -244,6 +220,51 @@ impl CornerMetrics {
             actuation: ActuationMetrics::at(model, state, &levers, spin),
         }
     }
+}
+
+/// +1 or −1: the sign of X toward the other axle (−X from the front axle, +X from the rear).
+fn toward_other_axle(position: AxlePosition) -> f64 {
+    match position {
+        AxlePosition::Front => -1.0,
+        AxlePosition::Rear => 1.0,
+    }
+}
+
+/// Anti-dive/lift under braking and anti-squat/lift under drive (docs/definitions.md
+/// "anti-geometry"), from the side view of the path of the reaction point: the contact patch,
+/// or the wheel centre for inboard brakes and half-shaft drive.
+///
+/// The line from the reaction point r to the SVIC, homogeneous so it is defined with the SVIC
+/// at infinity too (ω_y → 0 leaves the path normal (v_z, −v_x)):
+/// `ω_y (SVIC − r) = ω_y (cp − r) + (v_z, −v_x)` (x, z components). tan θ is its slope, +
+/// when the SVIC is above r on the side toward the other axle; anti = share · tan θ · L / h.
+fn anti_geometry(
+    context: &CornerContext,
+    twist: &Twist,
+    contact_patch: DVec3,
+    wheel_center: DVec3,
+) -> (Metric, Metric) {
+    let toward_other_axle = toward_other_axle(context.position);
+    let patch_velocity = twist.velocity_of(contact_patch);
+    let anti = |point: DVec3, share: f64| -> Metric {
+        let run = twist.omega.y * (contact_patch.x - point.x) + patch_velocity.z;
+        let rise = twist.omega.y * (contact_patch.z - point.z) - patch_velocity.x;
+        if run.abs() < 1e-12 {
+            return Err(Undefined::VerticalForceLine);
+        }
+        let tan_theta = toward_other_axle * rise / run;
+        Ok(share * tan_theta * context.wheelbase / context.cg_height)
+    };
+    let brake_point = match context.brakes {
+        Brakes::Outboard => contact_patch,
+        Brakes::Inboard => wheel_center,
+    };
+    let anti_drive = match context.drive {
+        Drive::None => Err(Undefined::NotDriven),
+        Drive::HalfShaft => anti(wheel_center, context.drive_share),
+        Drive::SolidAxle => anti(contact_patch, context.drive_share),
+    };
+    (anti(brake_point, context.brake_share), anti_drive)
 }
 
 /// The steer axis (docs/definitions.md): through the ball joints (double wishbone), from the lower

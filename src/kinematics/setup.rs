@@ -22,7 +22,7 @@ use super::axle::{AxleError, AxleModel, Side};
 use super::corner::{CornerModel, ModelError};
 use super::corner_state::TravelReference;
 use super::design::{
-    AxleDesign, AxlePosition, Design, SetupAdjustments, SpringSpec, sprung_wheel_load,
+    AxleDesign, AxlePosition, Design, ElasticSetup, SetupAdjustments, SpringSpec, sprung_wheel_load,
 };
 use super::points::PointId;
 use super::solver::SolveOptions;
@@ -225,6 +225,69 @@ pub fn solve_camber(
     )
 }
 
+/// A coil spring's rate as the design gives it (N/m).
+#[derive(Clone, Copy)]
+enum CoilRate {
+    AtSpring(f64),
+    AtWheel(f64),
+}
+
+/// What [`solve_ride_height`] needs of an axle: its elastics, a coil spring's rate and free
+/// length (m), and the sprung load on the wheel (N).
+struct RideHeightData {
+    elastics: ElasticSetup,
+    spring: CoilRate,
+    free_length: f64,
+    sprung_load: f64,
+}
+
+/// The axle at `position` and its [`RideHeightData`], or what it lacks.
+fn ride_height_data(
+    design: &Design,
+    position: AxlePosition,
+) -> Result<(&AxleDesign, RideHeightData), SetupError> {
+    let axle = design
+        .axle(position)
+        .ok_or(SetupError::NoAxle(position.name()))?;
+    let elastics = axle.elastics.ok_or(SetupError::RideHeightData(
+        "the axle's springs (unsprung_mass_kg, [spring])",
+    ))?;
+    let spring = elastics
+        .spring
+        .ok_or(SetupError::RideHeightData("a spring ([spring])"))?;
+    let spring = match spring {
+        SpringSpec::AtSpring(k) => CoilRate::AtSpring(k),
+        SpringSpec::AtWheel(k) => CoilRate::AtWheel(k),
+        SpringSpec::TorsionBar(_) => {
+            return Err(SetupError::RideHeightData(
+                "a coil spring: a torsion bar's preload angle is not modelled",
+            ));
+        }
+    };
+    let free = elastics
+        .spring_free_length
+        .ok_or(SetupError::RideHeightData(
+            "the spring's free length ([spring] free_length_mm)",
+        ))?;
+    let sprung = sprung_wheel_load(&design.vehicle, position, &elastics, &axle.compliance).ok_or(
+        SetupError::RideHeightData(
+            "the static load (vehicle.mass_kg and cg_x_mm, or kc.static_load_n)",
+        ),
+    )?;
+    if axle.hardpoints.get(PointId::RockerPivot).is_none() {
+        return Err(SetupError::NoPushrod);
+    }
+    Ok((
+        axle,
+        RideHeightData {
+            elastics,
+            spring,
+            free_length: free,
+            sprung_load: sprung,
+        },
+    ))
+}
+
 /// The pushrod length change (m) at which the corner springs carry the static load with the
 /// body `height` (m, + = up) above its design position, and the axle with it set.
 ///
@@ -248,33 +311,8 @@ pub fn solve_ride_height(
     position: AxlePosition,
     height: f64,
 ) -> Result<(f64, AxleDesign), SetupError> {
-    let axle = design
-        .axle(position)
-        .ok_or(SetupError::NoAxle(position.name()))?;
-    let elastics = axle.elastics.ok_or(SetupError::RideHeightData(
-        "the axle's springs (unsprung_mass_kg, [spring])",
-    ))?;
-    let spring = elastics
-        .spring
-        .ok_or(SetupError::RideHeightData("a spring ([spring])"))?;
-    if matches!(spring, SpringSpec::TorsionBar(_)) {
-        return Err(SetupError::RideHeightData(
-            "a coil spring: a torsion bar's preload angle is not modelled",
-        ));
-    }
-    let free = elastics
-        .spring_free_length
-        .ok_or(SetupError::RideHeightData(
-            "the spring's free length ([spring] free_length_mm)",
-        ))?;
-    let sprung = sprung_wheel_load(&design.vehicle, position, &elastics, &axle.compliance).ok_or(
-        SetupError::RideHeightData(
-            "the static load (vehicle.mass_kg and cg_x_mm, or kc.static_load_n)",
-        ),
-    )?;
-    if axle.hardpoints.get(PointId::RockerPivot).is_none() {
-        return Err(SetupError::NoPushrod);
-    }
+    let (axle, data) = ride_height_data(design, position)?;
+    let elastics = data.elastics;
     let options = SolveOptions::default();
     let residual = |axle: &AxleDesign| -> Result<f64, SetupError> {
         let set_up = baked(axle)?;
@@ -323,12 +361,11 @@ pub fn solve_ride_height(
             .posed(&step.state.left)
             .spring
             .ok_or(SetupError::RideHeightData("the spring's points"))?;
-        let rate = match spring {
-            SpringSpec::AtSpring(k) => k,
-            SpringSpec::AtWheel(k) => k / (mr * mr),
-            SpringSpec::TorsionBar(_) => unreachable!("refused above"),
+        let rate = match data.spring {
+            CoilRate::AtSpring(k) => k,
+            CoilRate::AtWheel(k) => k / (mr * mr),
         };
-        let needed = free - (sprung - heave_share) / mr / rate;
+        let needed = data.free_length - (data.sprung_load - heave_share) / mr / rate;
         Ok((upper - lower).length() - needed)
     };
     let start = axle.setup.pushrod;

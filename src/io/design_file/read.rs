@@ -968,57 +968,7 @@ impl Reader<'_> {
                 POSITIVE,
                 Unit::NmPerDeg,
             )?),
-            (None, Some(d)) => {
-                let length = arb.active_length_mm.as_ref().ok_or_else(|| {
-                    self.error(
-                        d.span(),
-                        &key("active_length_mm"),
-                        "required with diameter_mm".into(),
-                    )
-                })?;
-                // A bar a person can build: 1 to 300 mm across, 10 mm to 5 m long, a bore
-                // smaller than the bar; outside that the rate (∝ d⁴) means nothing.
-                let diameter = self.number(d, &key("diameter_mm"), 1.0..300.0, Unit::Mm)?;
-                let inner_diameter = self
-                    .optional(
-                        &arb.inner_diameter_mm,
-                        &key("inner_diameter_mm"),
-                        0.0..300.0,
-                        Unit::Mm,
-                    )?
-                    .unwrap_or(0.0);
-                if inner_diameter >= diameter
-                    && let Some(inner) = &arb.inner_diameter_mm
-                {
-                    return Err(self.error(
-                        inner.span(),
-                        &key("inner_diameter_mm"),
-                        format!(
-                            "{} mm is not smaller than the bar's diameter_mm ({} mm)",
-                            Unit::Mm.from_si(inner_diameter),
-                            Unit::Mm.from_si(diameter)
-                        ),
-                    ));
-                }
-                BarSpec::Round {
-                    diameter,
-                    inner_diameter,
-                    active_length: self.number(
-                        length,
-                        &key("active_length_mm"),
-                        10.0..5000.0,
-                        Unit::Mm,
-                    )?,
-                    shear_modulus: self
-                        .optional(
-                            &arb.shear_modulus_gpa,
-                            &key("shear_modulus_gpa"),
-                            1.0..500.0,
-                            Unit::Gpa,
-                        )?
-                        .unwrap_or(Unit::Gpa.to_si(STEEL_SHEAR_MODULUS_GPA)),
-                }
-            }
+            (None, Some(d)) => self.round_bar(arb, d, prefix)?,
             _ => {
                 return Err(self.expected(
                     arb_span.span(),
@@ -1061,6 +1011,61 @@ impl Reader<'_> {
             }
         };
         Ok(ArbSpec { bar, linkage })
+    }
+
+    /// A round bar's `diameter_mm` (`d`), with `active_length_mm`, a bore smaller than the bar
+    /// and the material's `shear_modulus_gpa` (steel's where not given).
+    fn round_bar(
+        &self,
+        arb: &ArbFile,
+        d: &Spanned<f64>,
+        prefix: &str,
+    ) -> Result<BarSpec, DesignError> {
+        let key = |k: &str| format!("{prefix}.arb.{k}");
+        let length = arb.active_length_mm.as_ref().ok_or_else(|| {
+            self.error(
+                d.span(),
+                &key("active_length_mm"),
+                "required with diameter_mm".into(),
+            )
+        })?;
+        // A bar a person can build: 1 to 300 mm across, 10 mm to 5 m long, a bore
+        // smaller than the bar; outside that the rate (∝ d⁴) means nothing.
+        let diameter = self.number(d, &key("diameter_mm"), 1.0..300.0, Unit::Mm)?;
+        let inner_diameter = self
+            .optional(
+                &arb.inner_diameter_mm,
+                &key("inner_diameter_mm"),
+                0.0..300.0,
+                Unit::Mm,
+            )?
+            .unwrap_or(0.0);
+        if inner_diameter >= diameter
+            && let Some(inner) = &arb.inner_diameter_mm
+        {
+            return Err(self.error(
+                inner.span(),
+                &key("inner_diameter_mm"),
+                format!(
+                    "{} mm is not smaller than the bar's diameter_mm ({} mm)",
+                    Unit::Mm.from_si(inner_diameter),
+                    Unit::Mm.from_si(diameter)
+                ),
+            ));
+        }
+        Ok(BarSpec::Round {
+            diameter,
+            inner_diameter,
+            active_length: self.number(length, &key("active_length_mm"), 10.0..5000.0, Unit::Mm)?,
+            shear_modulus: self
+                .optional(
+                    &arb.shear_modulus_gpa,
+                    &key("shear_modulus_gpa"),
+                    1.0..500.0,
+                    Unit::Gpa,
+                )?
+                .unwrap_or(Unit::Gpa.to_si(STEEL_SHEAR_MODULUS_GPA)),
+        })
     }
 
     /// `[axle.damper]`: a rate, optionally split into bump and rebound.
