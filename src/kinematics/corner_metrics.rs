@@ -13,7 +13,6 @@ use super::corner_levers::Levers;
 use super::corner_state::CornerState;
 use super::design::{ArbSpec, AxlePosition, BarLinkage, Brakes, Drive};
 use super::links::{Arm, Moving, Strut};
-use super::rigid_motion::Twist;
 use super::solver::SolveOptions;
 use super::undefined::{Metric, Undefined};
 
@@ -177,7 +176,7 @@ impl CornerMetrics {
         let fvsa = fvic.map(|(y, _)| contact_patch.y - y);
         let svsa = svic.map(|(x, _)| (x - contact_patch.x) * toward_other_axle);
 
-        let (anti_brake, anti_drive) = anti_geometry(context, twist, contact_patch, wheel_center);
+        let (anti_brake, anti_drive) = anti_geometry(context, state, contact_patch, wheel_center);
 
         CornerMetrics {
             wheel_center,
@@ -240,10 +239,11 @@ fn toward_other_axle(position: AxlePosition) -> f64 {
 /// when the SVIC is above r on the side toward the other axle; anti = share · tan θ · L / h.
 fn anti_geometry(
     context: &CornerContext,
-    twist: &Twist,
+    state: &CornerState,
     contact_patch: DVec3,
     wheel_center: DVec3,
 ) -> (Metric, Metric) {
+    let twist = &state.per_travel;
     let toward_other_axle = toward_other_axle(context.position);
     let patch_velocity = twist.velocity_of(contact_patch);
     let anti = |point: DVec3, share: f64| -> Metric {
