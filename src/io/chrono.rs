@@ -438,28 +438,37 @@ pub fn apply_to_axle(suspension: &ChronoSuspension, origin: DVec3, axle: &mut Ax
     }
 }
 
+/// Why a Chrono suspension cannot be put into a design.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ImportError {
+    /// The built-in design, whose axle a design without one borrows, does not read.
+    #[error("the built-in design: {0}")]
+    DefaultDesign(#[from] crate::io::DesignError),
+    #[error("no {0} axle to import into")]
+    NoAxle(&'static str),
+    #[error("the tyre radius must be positive (got {radius_mm} mm)")]
+    TyreRadius { radius_mm: f64 },
+}
+
 /// Puts a Chrono suspension into `design` at `position` (the axle there is replaced as
 /// [`apply_to_axle`] says; a design without that axle gets the built-in design's, then
 /// replaced): the spindle at the axle's station (X = 0 front, −wheelbase rear) and the tyre's
 /// loaded radius (`tyre_radius`, default the axle's) above the ground.
 ///
 /// # Errors
-/// A tyre radius that is not positive.
+/// [`ImportError`]: a tyre radius that is not positive.
 pub fn import_into(
     design: &mut Design,
     position: AxlePosition,
     suspension: &ChronoSuspension,
     tyre_radius: Option<f64>,
-) -> Result<(), String> {
+) -> Result<(), ImportError> {
     let station = match position {
         AxlePosition::Front => 0.0,
         AxlePosition::Rear => -design.vehicle.wheelbase,
     };
     if design.axle(position).is_none() {
-        let template = super::presets::default_design()
-            .map_err(|e| e.to_string())?
-            .axle(position)
-            .cloned();
+        let template = super::presets::default_design()?.axle(position).cloned();
         match position {
             AxlePosition::Front => design.front = template,
             AxlePosition::Rear => design.rear = template,
@@ -468,19 +477,18 @@ pub fn import_into(
     let snapshot = design.clone();
     let axle = design
         .axle_mut(position)
-        .ok_or_else(|| format!("no {} axle to import into", position.name()))?;
+        .ok_or(ImportError::NoAxle(position.name()))?;
     let radius = tyre_radius.unwrap_or(axle.wheel.tyre_loaded_radius);
     if !(radius > 0.0 && radius.is_finite()) {
-        return Err(format!(
-            "the tyre radius must be positive (got {} mm)",
-            m_to_mm(radius)
-        ));
+        return Err(ImportError::TyreRadius {
+            radius_mm: m_to_mm(radius),
+        });
     }
     axle.wheel.tyre_loaded_radius = radius;
     let bar = frozen_bar_linkage(&snapshot, position);
     let axle = design
         .axle_mut(position)
-        .ok_or_else(|| format!("no {} axle to import into", position.name()))?;
+        .ok_or(ImportError::NoAxle(position.name()))?;
     apply_to_axle(suspension, import_origin(suspension, station, radius), axle);
     if let (Some(linkage), Some(arb)) = (bar, axle.elastics.as_mut().and_then(|e| e.arb.as_mut())) {
         arb.linkage = Some(linkage);
