@@ -905,6 +905,37 @@ fn the_view_keys_fly_the_camera_to_standard_views_which_persist() {
     ));
 }
 
+/// End on, both axles would lie one over the other: the front and rear views show the table's
+/// axle only, the side view both.
+#[test]
+fn the_front_view_shows_only_the_table_axle() {
+    let mut harness = harness();
+    let axles = |harness: &Harness<'_, HardpointApp>| {
+        let mut axles: Vec<AxlePosition> = harness
+            .state()
+            .scene()
+            .pickable
+            .iter()
+            .map(|p| p.id.axle)
+            .collect();
+        axles.dedup();
+        axles
+    };
+    harness.key_press(egui::Key::Num1);
+    harness.run_steps(40);
+    assert_eq!(axles(&harness), [AxlePosition::Front]);
+    harness.state_mut().view.ui.table_axle = hardpoint::ui::AxleChoice::Rear;
+    harness.run_steps(2);
+    assert_eq!(axles(&harness), [AxlePosition::Rear]);
+    harness.key_press(egui::Key::Num3);
+    harness.run_steps(40);
+    assert_eq!(
+        harness.state().view.ui.standard_view,
+        Some(StandardView::Side)
+    );
+    assert_eq!(axles(&harness), [AxlePosition::Front, AxlePosition::Rear]);
+}
+
 #[test]
 fn new_or_open_asks_whether_to_keep_the_baseline() {
     let mut harness = harness();

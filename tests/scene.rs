@@ -686,3 +686,82 @@ fn translucent_tyres_are_drawn_see_through_and_hide_nothing() {
         "a see-through tyre hides no point or label"
     );
 }
+
+/// A standard view draws only its own construction: the front-view instant centres and roll
+/// centres in a front view, the side-view lines in a side view, the Ackermann construction in a
+/// top view; an iso view everything that is on.
+#[test]
+fn each_standard_view_draws_only_its_own_construction() {
+    use hardpoint::render::StandardView;
+    let design = default_design();
+    let all = all_construction(&design);
+    let count = |view: Option<StandardView>, kind: MarkKind| {
+        let options = SceneOptions {
+            construction: all.construction.in_view(view),
+            ..all.clone()
+        };
+        let (s, _) = posed_scene(&design, Motion::Steer, 0.02, &options);
+        s.marks.iter().filter(|m| m.kind == kind).count()
+    };
+    for (view, front, side, top) in [
+        (Some(StandardView::Front), true, false, false),
+        (Some(StandardView::Rear), true, false, false),
+        (Some(StandardView::Side), false, true, false),
+        (Some(StandardView::Top), false, false, true),
+        (Some(StandardView::Iso), true, true, true),
+        (None, true, true, true),
+    ] {
+        assert_eq!(
+            count(view, MarkKind::FrontViewCentre) > 0,
+            front,
+            "{view:?}"
+        );
+        assert_eq!(count(view, MarkKind::AntiBrakeLine) > 0, side, "{view:?}");
+        assert_eq!(count(view, MarkKind::TurnCentre) > 0, top, "{view:?}");
+    }
+}
+
+/// In bump the two front-view instant centres mirror each other: one label. In roll they
+/// differ, and each is labelled with its side and its own swing arm.
+#[test]
+fn both_instant_centres_are_labelled_in_roll() {
+    let design = default_design();
+    let options = SceneOptions {
+        construction: Construction {
+            front_view: true,
+            ..Construction::default()
+        },
+        ..SceneOptions::default()
+    };
+    let ic_labels = |motion, input| {
+        let (s, steps) = posed_scene(&design, motion, input, &options);
+        let front = steps
+            .iter()
+            .find(|(p, _)| *p == AxlePosition::Front)
+            .map(|(_, step)| step.metrics)
+            .expect("front");
+        let texts: Vec<String> = s
+            .labels
+            .iter()
+            .filter(|l| l.text.starts_with("front") && l.text.contains("IC"))
+            .map(|l| l.text.clone())
+            .collect();
+        (texts, front)
+    };
+    let (bump, _) = ic_labels(Motion::Bump, 0.0);
+    assert_eq!(bump.len(), 1, "{bump:?}");
+    let (roll, m) = ic_labels(Motion::Roll, 3f64.to_radians());
+    let swing = |side: Result<f64, _>| format!("{:.0} mm", side.expect("IC") * 1000.0);
+    let (left, right) = (swing(m.left.fvsa), swing(m.right.fvsa));
+    assert_ne!(left, right, "rolled 3°, the two swing arms differ");
+    assert!(
+        roll.iter()
+            .any(|t| t.contains("left IC") && t.ends_with(&left)),
+        "{roll:?}"
+    );
+    assert!(
+        roll.iter()
+            .any(|t| t.contains("right IC") && t.ends_with(&right)),
+        "{roll:?}"
+    );
+}

@@ -57,6 +57,35 @@ pub struct Construction {
     pub ackermann: bool,
 }
 
+impl Construction {
+    /// What of the construction switched on a standard view can show (`None`: an orbited or
+    /// iso view shows all of it): a front or rear view the front-view construction, the roll
+    /// centres and the steer axis; a side view the side-view construction, the roll axis and
+    /// the steer axis; a top view the Ackermann construction and the steer axis.
+    pub fn in_view(self, view: Option<crate::render::StandardView>) -> Construction {
+        use crate::render::StandardView::*;
+        match view {
+            Some(Front | Rear) => Construction {
+                side_view: false,
+                ackermann: false,
+                ..self
+            },
+            Some(Side) => Construction {
+                front_view: false,
+                ackermann: false,
+                ..self
+            },
+            Some(Top) => Construction {
+                front_view: false,
+                side_view: false,
+                roll_axis: false,
+                ..self
+            },
+            Some(Iso) | None => self,
+        }
+    }
+}
+
 /// A bushing to draw: where it is and its local x axis (vehicle frame, m).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BushingMark {
@@ -1074,13 +1103,26 @@ impl Scene {
             };
             self.screw_axis(position, side, corner, state, mirror);
         }
-        if side == Side::Left
-            && let Ok(fvsa) = metrics.fvsa
-        {
-            self.value_label(
-                format!("{} IC: swing arm {:.0} mm", position.name(), m_to_mm(fvsa)),
-                ic,
-            );
+        // One label where the two sides mirror each other (to the label's 1 mm), each side's
+        // named where they differ (in roll).
+        let m = &axle.step.metrics;
+        let mirrored = match (m.left.fvsa, m.right.fvsa) {
+            (Ok(l), Ok(r)) => (m_to_mm(l) - m_to_mm(r)).abs() < 0.5,
+            _ => false,
+        };
+        if let Ok(fvsa) = metrics.fvsa {
+            let fvsa = m_to_mm(fvsa);
+            let axle = position.name();
+            match (mirrored, side) {
+                (true, Side::Left) => {
+                    self.value_label(format!("{axle} IC: swing arm {fvsa:.0} mm"), ic)
+                }
+                (true, Side::Right) => {}
+                (false, _) => self.value_label(
+                    format!("{axle} {} IC: swing arm {fvsa:.0} mm", side.name()),
+                    ic,
+                ),
+            }
         }
     }
 

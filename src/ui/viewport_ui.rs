@@ -58,9 +58,16 @@ fn playback_axles<'a>(
 /// The axles shown, each posed: the current solution, or where an axle cannot be solved,
 /// nothing for it (the status line says why; the table keeps the edit).
 pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
+    // A front or rear view of both axles would lay one over the other: it shows the table's.
+    let end_on = matches!(
+        view.ui.standard_view,
+        Some(StandardView::Front | StandardView::Rear)
+    );
+    let table_axle = [view.ui.table_axle.position()];
     let positions: &[AxlePosition] = match view.ui.shown {
         AxlesShown::Front => &[AxlePosition::Front],
         AxlesShown::Rear => &[AxlePosition::Rear],
+        AxlesShown::Both if end_on => &table_axle,
         AxlesShown::Both => &[AxlePosition::Front, AxlePosition::Rear],
     };
     let posed: Vec<PosedAxle<'_>> = match playback_axles(view, shown, positions) {
@@ -90,7 +97,7 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
                 .flat_map(crate::compliance::bushing_marks)
                 .map(|(at, axis)| BushingMark { at, axis })
                 .collect(),
-            construction: view.ui.construction(),
+            construction: view.ui.construction().in_view(view.ui.standard_view),
             selected: view.selected,
             hovered: view.hovered,
             labels: view.ui.labels,
