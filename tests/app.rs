@@ -744,6 +744,7 @@ fn the_study_window_runs_in_the_background_and_applies_a_point_as_one_undo_step(
             path: "front.hardpoints.tierod_inner.z".into(),
             min: 185.0,
             max: 195.0,
+            values: String::new(),
         });
         view.study.objectives.push(ObjectiveDraft {
             quantity: QuantityDraft {
@@ -823,6 +824,85 @@ fn the_study_window_runs_in_the_background_and_applies_a_point_as_one_undo_step(
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     harness.run_steps(3);
     assert_eq!(harness.state().design, original, "one undo step");
+}
+
+/// A case study in the Study window: each listed bar diameter run once under the Manoeuvre
+/// window's ramp steer, the runs overlaid by name, and the thicker bar rolling the car less at
+/// the same lateral acceleration.
+#[test]
+fn the_study_window_runs_a_case_study_and_overlays_its_runs() {
+    use hardpoint::ui::state::{ManoeuvreChoice, ManoeuvreSettings};
+    use hardpoint::ui::study_ui::{DoeChoice, GoalChoice, ObjectiveDraft, QuantityDraft, StudyRun};
+    let mut harness = harness();
+    {
+        let view = &mut harness.state_mut().view;
+        view.ui.study_window = true;
+        view.ui.manoeuvre = ManoeuvreSettings {
+            choice: ManoeuvreChoice::RampSteer,
+            speed_kph: 70.0,
+            linear_tyres: true,
+            start_s: 0.3,
+            steer_rate_deg_s: 20.0,
+            end_s: 2.5,
+            ..ManoeuvreSettings::default()
+        };
+        view.study
+            .variables
+            .push(hardpoint::ui::study_ui::VariableDraft {
+                path: "front.arb.diameter_mm".into(),
+                min: 14.0,
+                max: 34.0,
+                values: "16, 30".into(),
+            });
+        view.study.objectives.push(ObjectiveDraft {
+            quantity: QuantityDraft {
+                metric: "simulation.roll_gradient_deg_per_g".into(),
+                motion: hardpoint::ui::MotionChoice::Bump,
+                from: 0.0,
+                to: 0.0,
+                reduce: hardpoint::ui::study_ui::ReduceChoice::Rms,
+                at: 0.0,
+            },
+            goal: GoalChoice::Minimise,
+            target: 0.0,
+        });
+        view.study.doe = DoeChoice::Cases;
+    }
+    harness
+        .state_mut()
+        .commands
+        .push(Command::StudyRun(StudyRun::Doe));
+    until_the_study_ends(&mut harness);
+    let status = &harness.state().study.status;
+    assert_eq!(status.points.len(), 2, "{}", status.message);
+    let curves = status.case_curves.as_ref().expect("the runs overlaid");
+    assert_eq!(curves.cases.len(), 2);
+    assert_eq!(curves.cases[0].0, "front.arb.diameter_mm = 16 mm");
+    assert_eq!(curves.cases[1].0, "front.arb.diameter_mm = 30 mm");
+    // Roll at the largest lateral acceleration both runs reach, by nearest sample.
+    let roll_at = |k: usize, ay: f64| {
+        let points = curves.cases[k].1.as_ref().expect("ran");
+        points
+            .iter()
+            .min_by(|a, b| (a[0] - ay).abs().total_cmp(&(b[0] - ay).abs()))
+            .map(|p| p[1])
+            .expect("samples")
+    };
+    let reach = |k: usize| {
+        curves.cases[k]
+            .1
+            .as_ref()
+            .expect("ran")
+            .iter()
+            .map(|p| p[0].abs())
+            .fold(0.0, f64::max)
+    };
+    let ay = 0.8 * reach(0).min(reach(1));
+    assert!(ay > 0.1, "the ramp reached {ay} g");
+    let (soft, stiff) = (roll_at(0, ay).abs(), roll_at(1, ay).abs());
+    assert!(stiff < soft, "roll at {ay:.2} g: {soft} vs {stiff} deg");
+    harness.run_steps(3);
+    harness.snapshot("app_study_case_runs");
 }
 
 /// Where a point is on screen, from the viewport's rect and the app's camera.

@@ -18,8 +18,8 @@ use crate::study::{
 };
 use crate::ui::MotionChoice;
 use crate::ui::study_ui::{
-    ConstraintDraft, GoalChoice, ObjectiveDraft, QuantityDraft, ReduceChoice, StudyDraft,
-    StudyPoint, StudyRun, StudyStatus, VariableDraft, goal_of,
+    CaseCurves, ConstraintDraft, DoeChoice, GoalChoice, ObjectiveDraft, QuantityDraft,
+    ReduceChoice, StudyDraft, StudyPoint, StudyRun, StudyStatus, VariableDraft, goal_of,
 };
 
 /// What the worker thread reports.
@@ -31,6 +31,7 @@ enum Report {
         points: Option<Vec<StudyPoint>>,
     },
     Doe(Vec<StudyPoint>, Vec<Sensitivity>),
+    Cases(CaseCurves),
     Finished(String),
 }
 
@@ -65,12 +66,14 @@ pub fn study_of(
                 v.path
             ));
         }
+        let values =
+            values_of(&v.values).map_err(|e| format!("variable {} ({}): {e}", i + 1, v.path))?;
         variables.push(Variable {
             target,
             min: v.min,
             max: v.max,
             scale: None,
-            values: None,
+            values,
         });
     }
     let quantity = |q: &QuantityDraft, what: &str| {
@@ -140,6 +143,89 @@ pub fn study_of(
     Ok(study)
 }
 
+/// A variable's case values as typed: numbers separated by commas (or spaces); none where
+/// the text is blank.
+fn values_of(text: &str) -> Result<Option<Vec<f64>>, String> {
+    let fields: Vec<&str> = text
+        .split([',', ' ', ';'])
+        .map(str::trim)
+        .filter(|f| !f.is_empty())
+        .collect();
+    if fields.is_empty() {
+        return Ok(None);
+    }
+    fields
+        .iter()
+        .map(|f| match f.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            _ => Err(format!("values: `{f}` is not a number")),
+        })
+        .collect::<Result<Vec<f64>, String>>()
+        .map(Some)
+}
+
+/// Each case's name, in the order [`Study::cases`] runs them: the variable and its value.
+fn case_names(study: &Study) -> Vec<String> {
+    let mut names = Vec::new();
+    for v in &study.variables {
+        let unit = v.target.unit().symbol();
+        for value in v.values.iter().flatten() {
+            names.push(
+                format!("{} = {value} {unit}", v.target.as_str())
+                    .trim_end()
+                    .to_owned(),
+            );
+        }
+    }
+    names
+}
+
+/// A case study's runs as one overlay: the ramp steer and constant radius the body's roll
+/// against lateral acceleration (their figure), the others yaw rate against time.
+fn case_curves(study: &Study, runs: &[crate::study::CaseRun]) -> Option<CaseCurves> {
+    use crate::units::{G, rad_to_deg};
+    use crate::vehicle::Manoeuvre;
+    let spec = study.simulation.as_ref()?;
+    let against_ay = matches!(
+        spec.manoeuvre,
+        Manoeuvre::RampSteer { .. } | Manoeuvre::ConstantRadius { .. }
+    );
+    let (x_label, y_label) = if against_ay {
+        ("Lateral acceleration (g)", "Roll (deg)")
+    } else {
+        ("Time (s)", "Yaw rate (deg/s)")
+    };
+    // Every 10th sample (10 ms at the usual 1 ms step): enough for a curve on screen.
+    let cases = case_names(study)
+        .into_iter()
+        .zip(runs)
+        .map(|(name, (_, run))| {
+            let curve = run
+                .as_ref()
+                .map(|run| {
+                    run.samples
+                        .iter()
+                        .step_by(10)
+                        .map(|s| {
+                            if against_ay {
+                                [s.reading.lateral_acceleration / G, rad_to_deg(s.roll)]
+                            } else {
+                                [s.time, rad_to_deg(s.reading.yaw_rate)]
+                            }
+                        })
+                        .collect()
+                })
+                .map_err(|e| e.to_string());
+            (name, curve)
+        })
+        .collect();
+    Some(CaseCurves {
+        x_label: x_label.into(),
+        y_label: y_label.into(),
+        cases,
+    })
+}
+
 /// Whether the study's design with `v` at `bound` (the others as designed) passes the design's
 /// own checks.
 fn study_bound_ok(study: &Study, v: &Variable, bound: f64) -> Result<(), String> {
@@ -204,6 +290,13 @@ pub fn draft_of(study: &Study, base: &StudyDraft) -> Result<StudyDraft, String> 
                 path: v.target.as_str().to_owned(),
                 min: v.min,
                 max: v.max,
+                values: v
+                    .values
+                    .iter()
+                    .flatten()
+                    .map(|x| x.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", "),
             })
             .collect(),
         objectives: study
@@ -233,6 +326,12 @@ pub fn draft_of(study: &Study, base: &StudyDraft) -> Result<StudyDraft, String> 
                 })
             })
             .collect::<Result<_, String>>()?,
+        // A study that lists values is a case study: it opens ready to run its cases.
+        doe: if study.variables.iter().any(|v| v.values.is_some()) {
+            DoeChoice::Cases
+        } else {
+            base.doe
+        },
         ..base.clone()
     })
 }
@@ -289,16 +388,26 @@ fn run_doe(
     wake: &egui::Context,
 ) -> String {
     use rayon::prelude::*;
-    let coded = match doe::plan(
-        draft.doe.method(),
-        study.variables.len(),
-        draft.samples as usize,
-        draft.seed,
-    ) {
-        Ok(c) => c,
-        Err(e) => return e.to_string(),
-    };
     let bounds = study.bounds();
+    let cases = draft.doe == DoeChoice::Cases;
+    let plan = if cases {
+        study
+            .cases()
+            .map(|points| points.iter().map(|x| doe::to_coded(x, &bounds)).collect())
+            .map_err(|e| e.to_string())
+    } else {
+        doe::plan(
+            draft.doe.method(),
+            study.variables.len(),
+            draft.samples as usize,
+            draft.seed,
+        )
+        .map_err(|e| e.to_string())
+    };
+    let coded: Vec<Vec<f64>> = match plan {
+        Ok(c) => c,
+        Err(e) => return e,
+    };
     let mut samples = Vec::with_capacity(coded.len());
     for chunk in coded.chunks(16) {
         if cancel.load(Ordering::SeqCst) {
@@ -335,6 +444,17 @@ fn run_doe(
         .filter(|s| s.outcome.is_err())
         .count();
     let _ = send.send(Report::Doe(points, sensitivity));
+    // A case study with a manoeuvre: each case's run, overlaid (run again: the samples above
+    // keep only their figures).
+    if cases
+        && done == coded.len()
+        && !cancel.load(Ordering::SeqCst)
+        && let Ok(runs) = study.case_runs()
+        && let Some(curves) = case_curves(study, &runs)
+    {
+        let _ = send.send(Report::Cases(curves));
+        wake.request_repaint();
+    }
     format!(
         "{} plan: {done} of {} samples, {failed} could not be evaluated",
         draft.doe.method().name(),
@@ -469,6 +589,7 @@ impl StudyRunner {
                     self.status.points = points;
                     self.status.sensitivity = sensitivity;
                 }
+                Report::Cases(curves) => self.status.case_curves = Some(curves),
                 Report::Finished(message) => {
                     self.status.running = false;
                     self.status.message = if self.cancel.load(Ordering::SeqCst) {

@@ -89,12 +89,14 @@ pub struct ConstraintDraft {
     pub max: Option<f64>,
 }
 
-/// A variable being edited: a design path and its bounds (path units).
+/// A variable being edited: a design path, its bounds and, for a case study, the values it
+/// takes one by one (path units; as typed, comma-separated; empty: none).
 #[derive(Clone, Debug, PartialEq)]
 pub struct VariableDraft {
     pub path: String,
     pub min: f64,
     pub max: f64,
+    pub values: String,
 }
 
 /// A DOE plan as the window offers it.
@@ -104,14 +106,17 @@ pub enum DoeChoice {
     FullFactorial,
     OneAtATime,
     CentralComposite,
+    /// One run per listed value of each variable, the others as designed.
+    Cases,
 }
 
 impl DoeChoice {
-    pub const ALL: [DoeChoice; 4] = [
+    pub const ALL: [DoeChoice; 5] = [
         DoeChoice::LatinHypercube,
         DoeChoice::FullFactorial,
         DoeChoice::OneAtATime,
         DoeChoice::CentralComposite,
+        DoeChoice::Cases,
     ];
 
     pub fn method(self) -> crate::study::doe::Method {
@@ -121,6 +126,7 @@ impl DoeChoice {
             DoeChoice::FullFactorial => Method::FullFactorial,
             DoeChoice::OneAtATime => Method::OneAtATime,
             DoeChoice::CentralComposite => Method::CentralComposite,
+            DoeChoice::Cases => Method::Cases,
         }
     }
 }
@@ -198,7 +204,21 @@ pub struct StudyStatus {
     pub sensitivity: Vec<Sensitivity>,
     /// The point whose curves the plots overlay, and the one Apply would use.
     pub preview: Option<usize>,
+    /// A case study's runs of its `[simulation]`, overlaid (empty otherwise).
+    pub case_curves: Option<CaseCurves>,
 }
+
+/// A case study's runs as one plot: each case's curve named by its variable's value.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CaseCurves {
+    pub x_label: String,
+    pub y_label: String,
+    /// Each case's name (`front.arb.diameter_mm = 18`) and curve, or why it has none.
+    pub cases: Vec<(String, CaseCurve)>,
+}
+
+/// One case's curve (x, y), or why its run failed.
+pub type CaseCurve = Result<Vec<[f64; 2]>, String>;
 
 /// The metric names the list offers: each axle's sweep columns, then the report figures.
 fn metric_names(shown: &Shown<'_>) -> Vec<String> {
@@ -280,6 +300,7 @@ fn file_row_ui(ui: &mut egui::Ui, commands: &mut Vec<Command>) {
 fn variables_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_>) {
     ui.strong("Variables");
     let draft = &mut view.study;
+    let cases = draft.doe == DoeChoice::Cases;
     let mut remove = None;
     egui::Grid::new("study variables")
         .striped(true)
@@ -292,6 +313,13 @@ fn variables_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_>) {
                 ui.add(egui::DragValue::new(&mut v.min).speed(0.1).prefix("min "));
                 ui.add(egui::DragValue::new(&mut v.max).speed(0.1).prefix("max "));
                 ui.label(unit);
+                if cases {
+                    ui.add_sized(
+                        [170.0, 20.0],
+                        egui::TextEdit::singleline(&mut v.values)
+                            .hint_text("values, e.g. 18, 24, 30"),
+                    );
+                }
                 if ui.small_button("remove").clicked() {
                     remove = Some(i);
                 }
@@ -371,6 +399,7 @@ fn add_variable(draft: &mut StudyDraft, shown: &Shown<'_>, path: String, half_ra
             path,
             min: value - half,
             max: value + half,
+            values: String::new(),
         });
     }
 }
@@ -586,6 +615,48 @@ fn run_ui(ui: &mut egui::Ui, view: &mut ViewState, shown: &Shown<'_>, commands: 
     }
 }
 
+/// A case study's runs overlaid, one colour per case, the legend (above the plot, off the
+/// data) naming each by its value; a case whose run failed is listed with why.
+fn case_curves_ui(ui: &mut egui::Ui, curves: &CaseCurves) {
+    use super::plot_axes::{Stroke, auto_colour, legend_row, with_axes};
+    ui.strong(format!(
+        "Case runs: {} against {}",
+        curves.y_label, curves.x_label
+    ));
+    let items: Vec<(egui::Color32, Stroke, &str)> = curves
+        .cases
+        .iter()
+        .enumerate()
+        .filter(|(_, (_, curve))| curve.is_ok())
+        .map(|(i, (name, _))| (auto_colour(i), Stroke::Solid, name.as_str()))
+        .collect();
+    ui.horizontal_wrapped(|ui| legend_row(ui, &items));
+    for (name, curve) in &curves.cases {
+        if let Err(e) = curve {
+            ui.label(format!("{name}: no run ({e})"));
+        }
+    }
+    with_axes(Plot::new("study case runs"), true)
+        .height(220.0)
+        .x_axis_label(curves.x_label.clone())
+        .y_axis_label(curves.y_label.clone())
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            for (i, (name, curve)) in curves.cases.iter().enumerate() {
+                if let Ok(points) = curve {
+                    plot.line(
+                        egui_plot::Line::new(
+                            name.clone(),
+                            egui_plot::PlotPoints::from(points.clone()),
+                        )
+                        .color(auto_colour(i))
+                        .width(2.0),
+                    );
+                }
+            }
+        });
+}
+
 fn results_ui(
     ui: &mut egui::Ui,
     view: &mut ViewState,
@@ -594,6 +665,9 @@ fn results_ui(
 ) {
     if !status.sensitivity.is_empty() {
         tornado_ui(ui, view, status);
+    }
+    if let Some(curves) = &status.case_curves {
+        case_curves_ui(ui, curves);
     }
     if status.points.is_empty() || status.objectives.is_empty() {
         return;
