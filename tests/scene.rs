@@ -765,3 +765,103 @@ fn both_instant_centres_are_labelled_in_roll() {
         "{roll:?}"
     );
 }
+
+/// Where an arm's pivot axis pierces the transverse plane through its outer joint, marked in
+/// the front view: the point lies on the axis and in that plane, and the line from the joint to
+/// it is the arm's front-view line, normal to the joint's front-view motion (exactly: both lie
+/// in the arm's plane, whose normal the joint moves along). Every preset, bump and roll.
+#[test]
+fn pivot_pierce_points_lie_on_the_axes_and_the_arm_line_is_normal_to_the_joint_motion() {
+    use PointId::*;
+    let mut checked = 0;
+    for (name, design) in presets() {
+        for (motion, input) in poses() {
+            let (scene, steps) = posed_scene(&design, motion, input, &all_construction(&design));
+            for (axle, step) in &steps {
+                let pierces = marks(&scene, MarkKind::PivotPierce, *axle);
+                let at = |point| {
+                    scene
+                        .pickable
+                        .iter()
+                        .find(|p| {
+                            p.id.axle == *axle && p.id.side == Side::Left && p.id.point == point
+                        })
+                        .map(|p| p.position)
+                };
+                for [front, rear, outer] in
+                    [[LcaFront, LcaRear, LcaOuter], [UcaFront, UcaRear, UcaOuter]]
+                {
+                    let (Some(f), Some(r), Some(joint)) = (at(front), at(rear), at(outer)) else {
+                        continue;
+                    };
+                    let pierce = pierces
+                        .iter()
+                        .filter(|m| m.side == Some(Side::Left))
+                        .map(|m| m.from)
+                        .find(|p| (p.x - joint.x).abs() < 1e-5)
+                        .unwrap_or_else(|| {
+                            panic!("{name} {axle:?} {outer}: no pierce point marked")
+                        });
+                    // On the axis: (p − f) parallel to (r − f).
+                    let off_axis = (pierce - f).cross((r - f).normalize()).length();
+                    assert!(
+                        off_axis < 1e-4,
+                        "{name} {axle:?} {outer}: {off_axis} m off the axis"
+                    );
+                    // Normal to the joint's motion in the front view (the left corner's twist is
+                    // in the vehicle frame).
+                    let v = step.state.left.per_travel.velocity_of(joint.as_dvec3());
+                    let line = (pierce - joint).as_dvec3();
+                    let (v_yz, line_yz) = (
+                        glam::DVec2::new(v.y, v.z).normalize(),
+                        glam::DVec2::new(line.y, line.z).normalize(),
+                    );
+                    assert!(
+                        v_yz.dot(line_yz).abs() < 2e-3,
+                        "{name} {axle:?} {motion:?} {outer}: cos {} between the joint's motion and its line",
+                        v_yz.dot(line_yz)
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 20, "{checked}");
+}
+
+/// The side view draws each arm's outer joint (and a MacPherson's strut top) to the side-view
+/// instant centre, from the joint as drawn to the centre as marked.
+#[test]
+fn the_side_view_joins_each_outer_joint_to_the_side_view_centre() {
+    use PointId::*;
+    let mut checked = 0;
+    for (name, design) in presets() {
+        let (scene, _) = posed_scene(&design, Motion::Bump, 0.04, &all_construction(&design));
+        for mark in &scene.marks {
+            if mark.kind != MarkKind::SideArmToCentre {
+                continue;
+            }
+            let centre = scene
+                .marks
+                .iter()
+                .find(|m| {
+                    m.kind == MarkKind::SideViewCentre && m.axle == mark.axle && m.side == mark.side
+                })
+                .unwrap_or_else(|| panic!("{name}: a line without its centre"));
+            assert_eq!(mark.to, centre.from, "{name}");
+            let joint = scene.pickable.iter().find(|p| {
+                p.id.axle == mark.axle
+                    && Some(p.id.side) == mark.side
+                    && [LcaOuter, UcaOuter, StrutTop].contains(&p.id.point)
+                    && (p.position - mark.from).length() < 1e-6
+            });
+            assert!(
+                joint.is_some(),
+                "{name}: a side-view arm line not from an outer joint"
+            );
+            checked += 1;
+        }
+    }
+    // Two lines a corner on the double wishbones (4 corners each), at least one on the others.
+    assert!(checked >= 16, "{checked}");
+}

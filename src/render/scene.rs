@@ -185,6 +185,31 @@ pub enum MarkKind {
     ScrewAxis,
     /// Where that axis pierces the front-view plane through the contact patch (a point).
     ScrewAxisTrace,
+    /// Front view: where an arm's inclined pivot axis pierces the transverse plane through its
+    /// outer joint (a point): the arm's front-view line runs from the joint through it, which
+    /// is why that line leaves the drawn arm.
+    PivotPierce,
+    /// Side view: an arm's outer joint (or the strut's top) → the side-view instant centre.
+    SideArmToCentre,
+}
+
+/// A posed corner's point `id`, where it has one.
+fn posed_point(corner: &PosedCorner, id: PointId) -> Option<Vec3> {
+    corner
+        .points
+        .iter()
+        .find(|p| p.id == id)
+        .map(|p| v3(p.position))
+}
+
+/// Where the line through `front` and `rear` (a pivot axis) crosses the transverse plane
+/// X = `x`; `None` for an axis (nearly) in such a plane.
+fn pierce_transverse(front: Vec3, rear: Vec3, x: f32) -> Option<Vec3> {
+    let d = rear - front;
+    if d.x.abs() < 1e-3 * d.length() {
+        return None;
+    }
+    Some(front + d * ((x - front.x) / d.x))
 }
 
 /// A construction line (or point) of one axle, in the vehicle frame (m).
@@ -1064,13 +1089,7 @@ impl Scene {
             Side::Right => -1.0f32,
         };
         let cp = v3(corner.contact_patch);
-        let point = |id: PointId| {
-            corner
-                .points
-                .iter()
-                .find(|p| p.id == id)
-                .map(|p| v3(p.position))
-        };
+        let point = |id: PointId| posed_point(corner, id);
         let ic = metrics
             .fvic
             .ok()
@@ -1094,6 +1113,15 @@ impl Scene {
             if let Some(at) = point(joint) {
                 self.overlay_line(at, ic, Palette::arm_line());
                 self.mark(MarkKind::ArmToCentre, position, Some(side), at, ic);
+            }
+        }
+        use PointId::*;
+        for [front, rear, outer] in [[LcaFront, LcaRear, LcaOuter], [UcaFront, UcaRear, UcaOuter]] {
+            if let (Some(f), Some(r), Some(joint)) = (point(front), point(rear), point(outer))
+                && let Some(at) = pierce_transverse(f, r, joint.x)
+            {
+                self.overlay_cross(at, Palette::arm_line());
+                self.mark(MarkKind::PivotPierce, position, Some(side), at, at);
             }
         }
         if axle.model.left().strut_axis().is_none() && point(PointId::LcaOuter).is_none() {
@@ -1236,6 +1264,13 @@ impl Scene {
         self.sphere(ic, JOINT_RADIUS * 0.7, Palette::side_view());
         self.overlay_cross(ic, Palette::side_view());
         self.mark(MarkKind::SideViewCentre, position, Some(side), ic, ic);
+        // The arms' side-view lines: each outer joint (the strut's top) to the SVIC.
+        for joint in [PointId::LcaOuter, PointId::UcaOuter, PointId::StrutTop] {
+            if let Some(at) = posed_point(corner, joint) {
+                self.overlay_line(at, ic, Palette::arm_line());
+                self.mark(MarkKind::SideArmToCentre, position, Some(side), at, ic);
+            }
+        }
         let (toward_other, brake_name, drive_name) = match position {
             AxlePosition::Front => (-1.0f32, "anti-dive", "anti-lift (drive)"),
             AxlePosition::Rear => (1.0f32, "anti-lift", "anti-squat"),
