@@ -501,13 +501,18 @@ fn the_car_fills_most_of_the_frame_in_every_standard_view_whatever_its_centres()
                 lo = lo.min(px);
                 hi = hi.max(px);
             }
+            // Each tyre by both faces' outer circles (what the image shows of it).
             for w in &scene.wheels {
-                for s in [-1.0f32, 1.0] {
-                    let (px, _) = camera
-                        .project(w.centre + glam::Vec3::Z * w.radius * s, size)
-                        .expect("in front");
-                    lo = lo.min(px);
-                    hi = hi.max(px);
+                let u = w.axis.any_orthonormal_vector();
+                let v = w.axis.cross(u);
+                for face in [-w.half_width, w.half_width] {
+                    for k in 0..24 {
+                        let t = k as f32 / 24.0 * std::f32::consts::TAU;
+                        let at = w.centre + w.axis * face + (u * t.cos() + v * t.sin()) * w.radius;
+                        let (px, _) = camera.project(at, size).expect("in front");
+                        lo = lo.min(px);
+                        hi = hi.max(px);
+                    }
                 }
             }
             let fill = ((hi.x - lo.x) / size.x).max((hi.y - lo.y) / size.y);
@@ -515,6 +520,22 @@ fn the_car_fills_most_of_the_frame_in_every_standard_view_whatever_its_centres()
                 fill >= 0.6,
                 "{name} {view:?}: the car fills {:.0} %",
                 fill * 100.0
+            );
+            // Centred: the margins either side differ by under a tenth of the frame, and the
+            // perspective view filled as well (aimed at the box's centre it once left a quarter
+            // of the frame empty on the far side and filled 63 %).
+            if view == StandardView::Iso {
+                assert!(
+                    fill >= 0.8,
+                    "{name} iso: the car fills {:.0} %",
+                    fill * 100.0
+                );
+            }
+            let (left, right) = (lo.x / size.x, 1.0 - hi.x / size.x);
+            let (top, bottom) = (lo.y / size.y, 1.0 - hi.y / size.y);
+            assert!(
+                (left - right).abs() < 0.1 && (top - bottom).abs() < 0.1,
+                "{name} {view:?}: margins left {left:.2} right {right:.2} top {top:.2} bottom {bottom:.2}"
             );
         }
     }

@@ -121,6 +121,7 @@ impl Camera {
                     d.max(c.dot(back) + (c.dot(right).abs() / tan_h).max(c.dot(up).abs() / tan_v))
                 });
                 self.distance = needed * 1.05;
+                self.centre_in_perspective(min, max, aspect);
             }
             Projection::Orthographic { height } => {
                 // The box's extent across the view, not its diagonal: views are axis-aligned.
@@ -131,6 +132,41 @@ impl Camera {
                 *height = (2.0 * h).max(2.0 * w / aspect.max(1e-3)) * 1.1;
                 self.distance = radius * 4.0 + 1.0;
             }
+        }
+    }
+
+    /// In perspective the box's near corners project larger than its far ones, so a camera
+    /// aimed at the box's centre leaves a band empty on the far side: the target is moved
+    /// across the view to the projected box's centre and the distance scaled until the box
+    /// spans 1/1.05 of the frame's larger half-extent (a few fixed-point steps; each projects
+    /// the eight corners).
+    fn centre_in_perspective(&mut self, min: Vec3, max: Vec3, aspect: f32) {
+        let Projection::Perspective { fov_y } = self.projection else {
+            return;
+        };
+        let tan_v = (fov_y * 0.5).tan();
+        let tan_h = tan_v * aspect.max(1e-3);
+        for _ in 0..8 {
+            let clip = self.clip_from_world(aspect);
+            let (mut lo, mut hi) = (Vec2::splat(f32::MAX), Vec2::splat(f32::MIN));
+            for c in box_corners(min, max) {
+                let p = clip * c.extend(1.0);
+                if p.w <= 1e-4 {
+                    return;
+                }
+                let ndc = Vec2::new(p.x, p.y) / p.w;
+                lo = lo.min(ndc);
+                hi = hi.max(ndc);
+            }
+            let centre = (lo + hi) * 0.5;
+            let extent = ((hi - lo) * 0.5).max_element();
+            if !(extent.is_finite() && extent > 1e-3) {
+                return;
+            }
+            self.target += self.right() * (centre.x * self.distance * tan_h)
+                + self.up() * (centre.y * self.distance * tan_v);
+            // Square root: a damped step (the near corners grow faster than 1/distance).
+            self.distance *= (extent * 1.05).sqrt();
         }
     }
 

@@ -436,6 +436,9 @@ pub enum ViewRequest {
     Standard(StandardView),
     /// Fit the current standard view (or the iso view) to the car again.
     Reset,
+    /// The same at once, without the flight: the first frame of a session with no camera
+    /// persisted, which until then looks at a typical car's box.
+    Fit,
 }
 
 /// How long the camera takes to reach a standard view (s).
@@ -516,11 +519,13 @@ impl UiState {
                 },
                 road_roll: 0.0,
             },
+            // A typical car's box before the first frame measures the real one, fitted for a
+            // square view: any wider viewport (the window's is about 5:4) shows all of it.
             None => Camera::standard(
                 StandardView::Iso,
                 glam::Vec3::new(-3.2, -1.0, 0.0),
                 glam::Vec3::new(0.4, 1.0, 0.8),
-                1.6,
+                1.0,
             ),
         }
     }
@@ -557,11 +562,11 @@ impl ViewState {
     pub fn new(ui: UiState) -> ViewState {
         ViewState {
             camera: ui.camera(),
+            view_request: ui.camera.is_none().then_some(ViewRequest::Fit),
             ui,
             selected: None,
             hovered: None,
             drag: None,
-            view_request: None,
             flight: None,
             view_rect: None,
             playback_time: 0.0,

@@ -250,7 +250,7 @@ fn handle_under(camera: &Camera, size: Vec2, at: Vec3, pixel: Vec2) -> Option<Ve
 fn start_flight(view: &mut ViewState, request: ViewRequest, scene: &Scene, aspect: f32) {
     let standard = match request {
         ViewRequest::Standard(v) => v,
-        ViewRequest::Reset => view.ui.standard_view.unwrap_or(StandardView::Iso),
+        ViewRequest::Reset | ViewRequest::Fit => view.ui.standard_view.unwrap_or(StandardView::Iso),
     };
     view.ui.standard_view = Some(standard);
     let to = Camera::standard(standard, scene.min, scene.max, aspect);
@@ -301,9 +301,12 @@ pub(crate) fn viewport_ui(
     let to_local = |p: egui::Pos2| Vec2::new(p.x - rect.min.x, p.y - rect.min.y);
     let scene = scene_of(view, shown);
     let points: Vec<Vec3> = scene.pickable.iter().map(|p| p.position).collect();
+    // The layout has settled once the view is the size it was last frame (the side panels
+    // take their widths in the first frames).
+    let settled = view.view_rect.is_some_and(|r| r.size() == rect.size());
     view.view_rect = Some(rect);
 
-    fly_camera(ui, view, shown, &scene, size);
+    fly_camera(ui, view, shown, &scene, (size, settled));
 
     // Hover and picking: a drag picks where the button went down, not where the drag is
     // recognised (a quick drag moves the point, never the camera).
@@ -497,10 +500,27 @@ fn paint_scene(
 
 /// The camera: a standard view asked for and the flight to it; the road turned level where the
 /// body leans on it.
-fn fly_camera(ui: &egui::Ui, view: &mut ViewState, shown: &Shown<'_>, scene: &Scene, size: Vec2) {
+fn fly_camera(
+    ui: &egui::Ui,
+    view: &mut ViewState,
+    shown: &Shown<'_>,
+    scene: &Scene,
+    (size, settled): (Vec2, bool),
+) {
     // The camera: a standard view asked for, and the flight to it.
-    if let Some(request) = view.view_request.take().or_else(|| view_keys(ui.ctx())) {
-        start_flight(view, request, scene, size.x / size.y);
+    match view.view_request.take().or_else(|| view_keys(ui.ctx())) {
+        // Nothing drawn yet (no box to fit), or the layout still moving: wait for a frame
+        // that has both.
+        Some(ViewRequest::Fit) if !(settled && scene.min.is_finite() && scene.max.is_finite()) => {
+            view.view_request = Some(ViewRequest::Fit);
+            ui.ctx().request_repaint();
+        }
+        Some(ViewRequest::Fit) => {
+            let standard = view.ui.standard_view.unwrap_or(StandardView::Iso);
+            view.camera = Camera::standard(standard, scene.min, scene.max, size.x / size.y);
+        }
+        Some(request) => start_flight(view, request, scene, size.x / size.y),
+        None => {}
     }
     if let Some(mut flight) = view.flight {
         flight.elapsed += ui.input(|i| i.stable_dt).min(0.1);
