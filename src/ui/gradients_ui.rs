@@ -111,7 +111,11 @@ pub fn gradients_ui(ctx: &egui::Context, view: &mut ViewState, shown: &Shown<'_>
                     egui::Grid::new("curve gradients").striped(true).show(ui, |ui| {
                         for c in &g.curves {
                             ui.label(format!("{} ({})", c.metric.label(), c.motion.name()));
-                            ui.monospace(format!("RMS {:.4}", c.rms));
+                            ui.monospace(format!(
+                                "RMS {} {}",
+                                crate::units::shown(c.rms, 4),
+                                c.metric.unit().symbol()
+                            ));
                             ui.monospace(rate(c.per_mm[0], false));
                             ui.monospace(rate(c.per_mm[1], flip_y));
                             ui.monospace(rate(c.per_mm[2], false));

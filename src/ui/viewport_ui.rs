@@ -855,8 +855,9 @@ fn draw_gradient_arrow(
             end + egui::vec2(6.0, 0.0),
             egui::Align2::LEFT_CENTER,
             format!(
-                "+{}: {rate:.3e} {} per mm",
+                "+{}: {} {} per mm",
                 metric.label(),
+                crate::units::shown(rate, 4),
                 metric.unit().symbol()
             ),
             egui::FontId::proportional(12.0),
