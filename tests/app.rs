@@ -731,6 +731,15 @@ fn until_the_study_ends(harness: &mut Harness<'_, HardpointApp>) {
     }
 }
 
+/// Runs the Study window's DOE and waits for it to end.
+fn run_the_doe(harness: &mut Harness<'_, HardpointApp>) {
+    harness
+        .state_mut()
+        .commands
+        .push(Command::StudyRun(hardpoint::ui::study_ui::StudyRun::Doe));
+    until_the_study_ends(harness);
+}
+
 #[test]
 fn the_study_window_runs_in_the_background_and_applies_a_point_as_one_undo_step() {
     use hardpoint::ui::study_ui::{
@@ -772,11 +781,7 @@ fn the_study_window_runs_in_the_background_and_applies_a_point_as_one_undo_step(
         });
         view.study.doe = DoeChoice::OneAtATime;
     }
-    harness
-        .state_mut()
-        .commands
-        .push(Command::StudyRun(StudyRun::Doe));
-    until_the_study_ends(&mut harness);
+    run_the_doe(&mut harness);
     let status = &harness.state().study.status;
     assert_eq!(status.points.len(), 3, "{}", status.message);
     assert_eq!(status.sensitivity.len(), 2);
@@ -832,7 +837,7 @@ fn the_study_window_runs_in_the_background_and_applies_a_point_as_one_undo_step(
 #[test]
 fn the_study_window_runs_a_case_study_and_overlays_its_runs() {
     use hardpoint::ui::state::{ManoeuvreChoice, ManoeuvreSettings};
-    use hardpoint::ui::study_ui::{DoeChoice, GoalChoice, ObjectiveDraft, QuantityDraft, StudyRun};
+    use hardpoint::ui::study_ui::{DoeChoice, GoalChoice, ObjectiveDraft, QuantityDraft};
     let mut harness = harness();
     {
         let view = &mut harness.state_mut().view;
@@ -868,11 +873,7 @@ fn the_study_window_runs_a_case_study_and_overlays_its_runs() {
         });
         view.study.doe = DoeChoice::Cases;
     }
-    harness
-        .state_mut()
-        .commands
-        .push(Command::StudyRun(StudyRun::Doe));
-    until_the_study_ends(&mut harness);
+    run_the_doe(&mut harness);
     let status = &harness.state().study.status;
     assert_eq!(status.points.len(), 2, "{}", status.message);
     let curves = status.case_curves.as_ref().expect("the runs overlaid");
