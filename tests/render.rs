@@ -257,3 +257,31 @@ fn the_comparison_catches_a_moved_point_and_a_lost_object() {
         fraction * 100.0
     );
 }
+
+/// While a point is dragged the view draws coarser spheres and cylinders: the same scene, the
+/// facets coarser. Nearly every pixel is the same (the parts are where they were, only their
+/// outlines and shading change), but not all of them (the coarse meshes are really used).
+#[test]
+fn low_detail_draws_the_same_scene_with_coarser_facets() {
+    let design = hardpoint::io::presets::default_design().expect("default");
+    let draw = |low_detail| {
+        render(
+            &design,
+            &[AxlePosition::Front, AxlePosition::Rear],
+            Motion::Bump,
+            0.0,
+            StandardView::Iso,
+            SceneOptions {
+                low_detail,
+                ..SceneOptions::default()
+            },
+        )
+    };
+    let (full, coarse) = (draw(false), draw(true));
+    let (differing, _) = compare(&full, &coarse);
+    assert!(
+        differing > 0.001 && differing < 0.05,
+        "{:.2} % of pixels differ",
+        differing * 100.0
+    );
+}

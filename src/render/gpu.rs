@@ -238,6 +238,11 @@ pub struct SceneRenderer {
     bind_group: wgpu::BindGroup,
     sphere: GpuMesh,
     cylinder: GpuMesh,
+    /// The same, coarser, for a scene drawn in low detail (while dragging).
+    coarse_sphere: GpuMesh,
+    coarse_cylinder: GpuMesh,
+    /// Whether the prepared scene is drawn with the coarse meshes.
+    coarse: bool,
     instances: GrowingBuffer,
     lines: GrowingBuffer,
     sphere_count: u32,
@@ -343,6 +348,9 @@ impl SceneRenderer {
             bind_group,
             sphere: GpuMesh::new(device, &unit_sphere(8, 14), "sphere"),
             cylinder: GpuMesh::new(device, &unit_cylinder(24), "cylinder"),
+            coarse_sphere: GpuMesh::new(device, &unit_sphere(5, 8), "coarse sphere"),
+            coarse_cylinder: GpuMesh::new(device, &unit_cylinder(10), "coarse cylinder"),
+            coarse: false,
             instances: GrowingBuffer::new(device, "hardpoint instances"),
             lines: GrowingBuffer::new(device, "hardpoint lines"),
             sphere_count: 0,
@@ -386,6 +394,7 @@ impl SceneRenderer {
         lines.extend_from_slice(&scene.overlay);
         self.lines
             .write(device, queue, bytemuck::cast_slice(&lines));
+        self.coarse = scene.low_detail;
         self.sphere_count = scene.spheres.len() as u32;
         self.cylinder_count = scene.cylinders.len() as u32;
         self.translucent_count = scene.translucent.len() as u32;
@@ -427,10 +436,15 @@ impl SceneRenderer {
         }
         pass.set_pipeline(&self.mesh_pipeline);
         pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
+        let (sphere, cylinder) = if self.coarse {
+            (&self.coarse_sphere, &self.coarse_cylinder)
+        } else {
+            (&self.sphere, &self.cylinder)
+        };
         for (mesh, range) in [
-            (&self.sphere, 0..self.sphere_count),
+            (sphere, 0..self.sphere_count),
             (
-                &self.cylinder,
+                cylinder,
                 self.sphere_count..self.sphere_count + self.cylinder_count,
             ),
         ] {
@@ -444,10 +458,10 @@ impl SceneRenderer {
         if self.translucent_count > 0 {
             let start = self.sphere_count + self.cylinder_count;
             pass.set_pipeline(&self.translucent_pipeline);
-            pass.set_vertex_buffer(0, self.cylinder.vertices.slice(..));
-            pass.set_index_buffer(self.cylinder.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.set_vertex_buffer(0, cylinder.vertices.slice(..));
+            pass.set_index_buffer(cylinder.indices.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(
-                0..self.cylinder.index_count,
+                0..cylinder.index_count,
                 0,
                 start..start + self.translucent_count,
             );

@@ -125,6 +125,8 @@ pub struct SceneOptions {
     /// The sprung CG (vehicle frame, m), where the design gives it: marked in the side view
     /// with its 100 % anti lines drawn to it.
     pub cg: Option<DVec3>,
+    /// Draw coarser meshes (while a point is dragged: the frame matters more than the facets).
+    pub low_detail: bool,
 }
 
 /// A text label at a world position (drawn by the UI layer, which has fonts, and stamped
@@ -328,6 +330,8 @@ pub struct Scene {
     /// Bounding box of the car (not the grid, not far-off centres), for fitting the camera.
     pub min: Vec3,
     pub max: Vec3,
+    /// The renderer draws coarser spheres and cylinders ([`SceneOptions::low_detail`]).
+    pub low_detail: bool,
 }
 
 /// An sRGB colour (0..1 per channel) as linear RGB, the shaders' working space.
@@ -663,6 +667,7 @@ impl Scene {
         let mut scene = Scene {
             min: Vec3::splat(f32::INFINITY),
             max: Vec3::splat(f32::NEG_INFINITY),
+            low_detail: options.low_detail,
             ..Scene::default()
         };
         for t in &options.tubes {

@@ -109,6 +109,9 @@ pub(crate) fn scene_of(view: &ViewState, shown: &Shown<'_>) -> Scene {
             translucent_wheels: view.ui.translucent_wheels,
             flagged: flagged_points(shown),
             cg: shown.design.vehicle.cg(),
+            // While a point is dragged the frame rate matters more than the facets; full
+            // detail again on release.
+            low_detail: view.drag.is_some(),
         },
     )
 }
