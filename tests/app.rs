@@ -141,9 +141,15 @@ fn dragging_a_point_with_z_held_moves_it_along_z_only_and_is_one_undo_step() {
         harness.hover_at(start + egui::vec2(0.0, -4.0 * k as f32));
         harness.run();
     }
+    // Mid-drag the frame is drawn cheaply: coarse meshes, no anti-aliasing feather.
+    assert!(harness.state().scene().low_detail);
+    assert!(!harness.ctx.tessellation_options(|t| t.feathering));
     harness.drop_at(start + egui::vec2(0.0, -40.0));
     harness.key_up(egui::Key::Z);
     harness.run();
+    // Released: full detail again.
+    assert!(!harness.state().scene().low_detail);
+    assert!(harness.ctx.tessellation_options(|t| t.feathering));
     let app = harness.state();
     let before = original
         .front

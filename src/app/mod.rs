@@ -1158,6 +1158,12 @@ impl eframe::App for HardpointApp {
             self.pending_discard = Some(Command::Quit);
         }
         crate::ui::shortcuts_ui(&ctx, &mut self.commands);
+        // While a point is dragged, egui's shapes without their anti-aliasing feather: fewer
+        // pixels for a software rasteriser to blend each frame; smooth again on release.
+        let feathering = self.view.drag.is_none();
+        if ctx.tessellation_options(|t| t.feathering) != feathering {
+            ctx.tessellation_options_mut(|t| t.feathering = feathering);
+        }
         // The view state is the UI's own; the rest it only reads.
         let flags = self.flags();
         self.study.poll();
