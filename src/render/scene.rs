@@ -648,6 +648,23 @@ impl Scene {
         }
     }
 
+    /// A dashed line over the parts (an arm's line to its instant centre, told apart from the
+    /// solid patch lines by its dashes, not only its colour): dashes and gaps 20 mm each, at
+    /// most 100 dashes (longer on a far-off centre's line).
+    fn overlay_dashed(&mut self, a: Vec3, b: Vec3, color: [f32; 4]) {
+        if !(a.is_finite() && b.is_finite()) {
+            return;
+        }
+        let pieces = ((b - a).length() / 0.02).ceil().clamp(1.0, 200.0) as usize;
+        for k in (0..pieces).step_by(2) {
+            let (t0, t1) = (
+                k as f32 / pieces as f32,
+                ((k + 1) as f32 / pieces as f32).min(1.0),
+            );
+            self.overlay_line(a.lerp(b, t0), a.lerp(b, t1), color);
+        }
+    }
+
     /// A centre of the construction: a cross over the parts, 30 mm across.
     fn overlay_cross(&mut self, at: Vec3, color: [f32; 4]) {
         for d in [Vec3::X, Vec3::Y, Vec3::Z] {
@@ -1116,7 +1133,7 @@ impl Scene {
         self.mark(MarkKind::FrontViewCentre, position, Some(side), ic, ic);
         for joint in [PointId::LcaOuter, PointId::UcaOuter, PointId::StrutTop] {
             if let Some(at) = point(joint) {
-                self.overlay_line(at, ic, Palette::arm_line());
+                self.overlay_dashed(at, ic, Palette::arm_line());
                 self.mark(MarkKind::ArmToCentre, position, Some(side), at, ic);
             }
         }
@@ -1272,7 +1289,7 @@ impl Scene {
         // The arms' side-view lines: each outer joint (the strut's top) to the SVIC.
         for joint in [PointId::LcaOuter, PointId::UcaOuter, PointId::StrutTop] {
             if let Some(at) = posed_point(corner, joint) {
-                self.overlay_line(at, ic, Palette::arm_line());
+                self.overlay_dashed(at, ic, Palette::arm_line());
                 self.mark(MarkKind::SideArmToCentre, position, Some(side), at, ic);
             }
         }
