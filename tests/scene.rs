@@ -886,3 +886,44 @@ fn the_side_view_joins_each_outer_joint_to_the_side_view_centre() {
     // Two lines a corner on the double wishbones (4 corners each), at least one on the others.
     assert!(checked >= 16, "{checked}");
 }
+
+/// A rocker is drawn as a plate at its real size: triangles from its pivot to the points it
+/// carries (the pushrod's inner end, the spring's and bar link's ends), 8 mm thick.
+#[test]
+fn a_rocker_is_a_plate_through_its_pivot_and_the_points_it_carries() {
+    let design = presets()
+        .into_iter()
+        .find(|(name, _)| *name == "formula_student")
+        .map(|(_, d)| d)
+        .expect("the Formula Student preset");
+    let (scene, _) = posed_scene(&design, Motion::Bump, 0.03, &SceneOptions::default());
+    assert!(scene.plates.len() >= 4, "{} plates", scene.plates.len());
+    let near_a_point = |p: glam::Vec3, ids: &[PointId]| {
+        scene
+            .pickable
+            .iter()
+            .any(|q| ids.contains(&q.id.point) && (q.position - p).length() < 1e-5)
+    };
+    for plate in &scene.plates {
+        let m = glam::Mat4::from_cols_array_2d(&plate.world_from_unit);
+        let corner = |x: f32, y: f32| m.transform_point3(glam::Vec3::new(x, y, 0.0));
+        assert!(near_a_point(corner(0.0, 0.0), &[PointId::RockerPivot]));
+        for c in [corner(1.0, 0.0), corner(0.0, 1.0)] {
+            assert!(
+                near_a_point(
+                    c,
+                    &[
+                        PointId::PushrodInner,
+                        PointId::SpringLower,
+                        PointId::DamperLower,
+                        PointId::ArbLinkLower,
+                        PointId::HeaveLeft,
+                    ]
+                ),
+                "a plate corner at {c} is no carried point"
+            );
+        }
+        let thickness = m.transform_vector3(glam::Vec3::Z).length();
+        assert!((thickness - 0.008).abs() < 1e-6, "{thickness}");
+    }
+}

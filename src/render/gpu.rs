@@ -8,7 +8,7 @@ use std::borrow::Cow;
 use wgpu::util::DeviceExt;
 
 use super::camera::Camera;
-use super::mesh::{Mesh, Vertex, unit_cylinder, unit_sphere};
+use super::mesh::{Mesh, Vertex, unit_cylinder, unit_prism, unit_sphere};
 use super::scene::{Instance, LineVertex, Scene};
 
 /// Depth buffer format.
@@ -243,6 +243,9 @@ pub struct SceneRenderer {
     coarse_cylinder: GpuMesh,
     /// Whether the prepared scene is drawn with the coarse meshes.
     coarse: bool,
+    /// Flat plates (rockers), each an affine image of a unit triangular prism.
+    prism: GpuMesh,
+    plate_count: u32,
     instances: GrowingBuffer,
     lines: GrowingBuffer,
     sphere_count: u32,
@@ -351,6 +354,8 @@ impl SceneRenderer {
             coarse_sphere: GpuMesh::new(device, &unit_sphere(5, 8), "coarse sphere"),
             coarse_cylinder: GpuMesh::new(device, &unit_cylinder(10), "coarse cylinder"),
             coarse: false,
+            prism: GpuMesh::new(device, &unit_prism(), "plate"),
+            plate_count: 0,
             instances: GrowingBuffer::new(device, "hardpoint instances"),
             lines: GrowingBuffer::new(device, "hardpoint lines"),
             sphere_count: 0,
@@ -382,10 +387,14 @@ impl SceneRenderer {
         };
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
         let mut instances = Vec::with_capacity(
-            scene.spheres.len() + scene.cylinders.len() + scene.translucent.len(),
+            scene.spheres.len()
+                + scene.cylinders.len()
+                + scene.plates.len()
+                + scene.translucent.len(),
         );
         instances.extend_from_slice(&scene.spheres);
         instances.extend_from_slice(&scene.cylinders);
+        instances.extend_from_slice(&scene.plates);
         instances.extend_from_slice(&scene.translucent);
         self.instances
             .write(device, queue, bytemuck::cast_slice(&instances));
@@ -397,6 +406,7 @@ impl SceneRenderer {
         self.coarse = scene.low_detail;
         self.sphere_count = scene.spheres.len() as u32;
         self.cylinder_count = scene.cylinders.len() as u32;
+        self.plate_count = scene.plates.len() as u32;
         self.translucent_count = scene.translucent.len() as u32;
         self.line_vertex_count = scene.lines.len() as u32;
         self.overlay_vertex_count = scene.overlay.len() as u32;
@@ -441,12 +451,11 @@ impl SceneRenderer {
         } else {
             (&self.sphere, &self.cylinder)
         };
+        let solids = self.sphere_count + self.cylinder_count;
         for (mesh, range) in [
             (sphere, 0..self.sphere_count),
-            (
-                cylinder,
-                self.sphere_count..self.sphere_count + self.cylinder_count,
-            ),
+            (cylinder, self.sphere_count..solids),
+            (&self.prism, solids..solids + self.plate_count),
         ] {
             if range.is_empty() {
                 continue;
@@ -456,7 +465,7 @@ impl SceneRenderer {
             pass.draw_indexed(0..mesh.index_count, 0, range);
         }
         if self.translucent_count > 0 {
-            let start = self.sphere_count + self.cylinder_count;
+            let start = solids + self.plate_count;
             pass.set_pipeline(&self.translucent_pipeline);
             pass.set_vertex_buffer(0, cylinder.vertices.slice(..));
             pass.set_index_buffer(cylinder.indices.slice(..), wgpu::IndexFormat::Uint32);

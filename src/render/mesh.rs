@@ -91,6 +91,51 @@ pub(crate) fn unit_cylinder(segments: u32) -> Mesh {
     mesh
 }
 
+/// A triangular plate of unit thickness: the triangle (0, 0), (1, 0), (0, 1) from z = −½ to ½,
+/// its faces and its three sides flat-shaded. An instance's transform maps the triangle's two
+/// edges and the thickness onto any plate (a rocker drawn at its real size).
+pub(crate) fn unit_prism() -> Mesh {
+    let mut mesh = Mesh::default();
+    let corners = [[0.0f32, 0.0], [1.0, 0.0], [0.0, 1.0]];
+    let quad = |mesh: &mut Mesh, points: [[f32; 3]; 4], normal: [f32; 3]| {
+        let start = mesh.vertices.len() as u32;
+        for position in points {
+            mesh.vertices.push(Vertex { position, normal });
+        }
+        mesh.indices
+            .extend_from_slice(&[start, start + 1, start + 2, start, start + 2, start + 3]);
+    };
+    // The two faces (the top counter-clockwise from +z, the bottom from −z).
+    for (z, order) in [(0.5f32, [0usize, 1, 2]), (-0.5, [0, 2, 1])] {
+        let start = mesh.vertices.len() as u32;
+        for k in order {
+            mesh.vertices.push(Vertex {
+                position: [corners[k][0], corners[k][1], z],
+                normal: [0.0, 0.0, z.signum()],
+            });
+        }
+        mesh.indices
+            .extend_from_slice(&[start, start + 1, start + 2]);
+    }
+    // The sides: edge P → Q (counter-clockwise), its outward normal (dy, −dx).
+    for k in 0..3 {
+        let (p, q) = (corners[k], corners[(k + 1) % 3]);
+        let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
+        let length = (dx * dx + dy * dy).sqrt();
+        quad(
+            &mut mesh,
+            [
+                [p[0], p[1], -0.5],
+                [q[0], q[1], -0.5],
+                [q[0], q[1], 0.5],
+                [p[0], p[1], 0.5],
+            ],
+            [dy / length, -dx / length, 0.0],
+        );
+    }
+    mesh
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -121,7 +166,23 @@ mod tests {
             (v - std::f32::consts::PI).abs() < 0.01,
             "cylinder volume {v}"
         );
-        for m in [&sphere, &cylinder] {
+        // The plate: half a unit square's area, unit thick; every face's normal points away
+        // from its centre (1/3, 1/3, 0).
+        let prism = unit_prism();
+        let v = volume(&prism);
+        assert!((v - 0.5).abs() < 1e-6, "prism volume {v}");
+        let centre = glam::Vec3::new(1.0 / 3.0, 1.0 / 3.0, 0.0);
+        for t in prism.indices.chunks(3) {
+            let vertex = |i: u32| prism.vertices[i as usize];
+            let mid = t
+                .iter()
+                .map(|i| glam::Vec3::from_array(vertex(*i).position))
+                .sum::<glam::Vec3>()
+                / 3.0;
+            let normal = glam::Vec3::from_array(vertex(t[0]).normal);
+            assert!(normal.dot(mid - centre) > 0.0, "an inward normal at {mid}");
+        }
+        for m in [&sphere, &cylinder, &prism] {
             assert!(m.indices.iter().all(|i| (*i as usize) < m.vertices.len()));
         }
     }

@@ -311,6 +311,8 @@ impl<'a> PosedAxle<'a> {
 pub struct Scene {
     pub spheres: Vec<Instance>,
     pub cylinders: Vec<Instance>,
+    /// Flat plates (rockers): each a unit triangular prism's image ([`Scene::plate`]).
+    pub plates: Vec<Instance>,
     /// Cylinders drawn see-through after the rest (translucent tyres): blended, no depth write.
     pub translucent: Vec<Instance>,
     pub lines: Vec<LineVertex>,
@@ -499,6 +501,27 @@ impl Scene {
         }
     }
 
+    /// A flat plate on the triangle a, b, c, `thickness` thick (m): the unit prism's triangle
+    /// mapped onto the edges b − a and c − a, its thickness along their normal (so the map's
+    /// determinant is positive and the faces keep their winding). A degenerate triangle: none.
+    fn plate(&mut self, [a, b, c]: [Vec3; 3], thickness: f32, color: [f32; 4]) {
+        let (e1, e2) = (b - a, c - a);
+        let normal = e1.cross(e2);
+        if !(normal.length() > 1e-8 && a.is_finite() && b.is_finite() && c.is_finite()) {
+            return;
+        }
+        let m = glam::Mat4::from_cols(
+            e1.extend(0.0),
+            e2.extend(0.0),
+            (normal.normalize() * thickness).extend(0.0),
+            a.extend(1.0),
+        );
+        self.plates.push(Instance {
+            world_from_unit: m.to_cols_array_2d(),
+            color,
+        });
+    }
+
     fn line(&mut self, a: Vec3, b: Vec3, color: [f32; 4]) {
         self.lines.push(LineVertex {
             position: a.to_array(),
@@ -544,9 +567,9 @@ impl Scene {
         if let Some((outer, inner)) = corner.pushrod {
             self.rod(v3(outer), v3(inner), 0.008, Palette::pushrod());
         }
-        for (lever, colour) in [
-            (&corner.rocker, Palette::rocker()),
-            (&corner.bar, Palette::bar()),
+        for (lever, colour, plate) in [
+            (&corner.rocker, Palette::rocker(), true),
+            (&corner.bar, Palette::bar(), false),
         ] {
             let Some(lever) = lever else { continue };
             let (pivot, along) = (v3(lever.axis.0), v3(lever.axis.1));
@@ -560,6 +583,9 @@ impl Scene {
             }
             for pair in lever.carried.windows(2) {
                 self.rod(v3(pair[0]), v3(pair[1]), 0.005, colour);
+            }
+            if plate {
+                self.rocker_plate(pivot, axis, &lever.carried);
             }
         }
         if let (Some((lower, upper)), Some(bar)) = (corner.drop_link, &corner.bar) {
@@ -592,6 +618,28 @@ impl Scene {
         }
         if let Some((inner, outer)) = corner.shaft {
             self.rod(v3(inner), v3(outer), 0.012, Palette::shaft());
+        }
+    }
+
+    /// The rocker as a plate at its real size: triangles from the pivot to each pair of the
+    /// points it carries next to each other around its axis, 8 mm thick.
+    fn rocker_plate(&mut self, pivot: Vec3, axis: Vec3, carried: &[glam::DVec3]) {
+        let Some(first) = carried.first().map(|p| v3(*p)) else {
+            return;
+        };
+        let across = |p: Vec3| {
+            let d = p - pivot;
+            d - axis * axis.dot(d)
+        };
+        let reference = across(first).normalize_or_zero();
+        let angle = |p: Vec3| {
+            let d = across(p);
+            axis.dot(reference.cross(d)).atan2(reference.dot(d))
+        };
+        let mut points: Vec<Vec3> = carried.iter().map(|p| v3(*p)).collect();
+        points.sort_by(|a, b| angle(*a).total_cmp(&angle(*b)));
+        for pair in points.windows(2) {
+            self.plate([pivot, pair[0], pair[1]], 0.008, Palette::rocker());
         }
     }
 
