@@ -285,3 +285,79 @@ fn low_detail_draws_the_same_scene_with_coarser_facets() {
         differing * 100.0
     );
 }
+
+/// The subframe preset renders as the saloon does but for its subframe: with the same camera,
+/// the two images differ, and they differ where each of the subframe's members is drawn.
+#[test]
+fn the_subframe_preset_differs_from_the_saloon_where_its_subframe_is() {
+    use hardpoint::render::{BushingMark, Tube};
+    let axles = [AxlePosition::Front];
+    let scene_of = |design: &Design| {
+        let solved =
+            hardpoint::analysis::pose_axles(design, &axles, Motion::Bump, 0.0).expect("poses");
+        let options = SceneOptions {
+            tubes: hardpoint::analysis::subframe_tubes(design, &axles)
+                .into_iter()
+                .map(|(a, b, diameter)| Tube { a, b, diameter })
+                .collect(),
+            bushings: hardpoint::analysis::bushing_marks(design, &axles)
+                .into_iter()
+                .map(|(at, axis)| BushingMark { at, axis })
+                .collect(),
+            ..SceneOptions::default()
+        };
+        (
+            Scene::build(&PosedAxle::kinematic(&solved), &options),
+            options.tubes,
+        )
+    };
+    let (plain, none) = scene_of(&preset("saloon"));
+    let subframe_design = preset("saloon_subframe");
+    let (framed, tubes) = scene_of(&subframe_design);
+    assert!(
+        none.is_empty() && !tubes.is_empty(),
+        "{} tubes",
+        tubes.len()
+    );
+    let camera = Camera::standard(
+        StandardView::Iso,
+        plain.min.min(framed.min),
+        plain.max.max(framed.max),
+        WIDTH as f32 / HEIGHT as f32,
+    );
+    let mut target = Offscreen::new(WIDTH, HEIGHT).expect("a software adapter");
+    let a = target.render(&plain, &camera).expect("renders").pixels;
+    let b = target.render(&framed, &camera).expect("renders").pixels;
+    let (fraction, _) = compare(&a, &b);
+    assert!(fraction > 0.003, "{:.2} % differ", fraction * 100.0);
+    // Around each member's midpoint (3 px either way) some pixel differs.
+    let size = glam::Vec2::new(WIDTH as f32, HEIGHT as f32);
+    let differs_near = |p: glam::Vec2| {
+        (-3i32..=3).any(|dy| {
+            (-3i32..=3).any(|dx| {
+                let (x, y) = (p.x as i32 + dx, p.y as i32 + dy);
+                if x < 0 || y < 0 || x >= WIDTH as i32 || y >= HEIGHT as i32 {
+                    return false;
+                }
+                let i = 4 * (y as usize * WIDTH as usize + x as usize);
+                a[i..i + 3]
+                    .iter()
+                    .zip(&b[i..i + 3])
+                    .any(|(p, q)| p.abs_diff(*q) > 24)
+            })
+        })
+    };
+    let mut seen = 0;
+    for t in &tubes {
+        let mid = ((t.a + t.b) * 0.5).as_vec3();
+        if let Some((px, _)) = camera.project(mid, size) {
+            // A member hidden behind a tyre or another part cannot show: count the ones that do.
+            seen += usize::from(differs_near(px));
+        }
+    }
+    assert!(
+        seen * 2 >= tubes.len(),
+        "{seen} of {} members show where they are",
+        tubes.len()
+    );
+}
