@@ -311,7 +311,7 @@ impl<'a> PosedAxle<'a> {
 pub struct Scene {
     pub spheres: Vec<Instance>,
     pub cylinders: Vec<Instance>,
-    /// Flat plates (rockers): each a unit triangular prism's image ([`Scene::plate`]).
+    /// Flat plates (rockers): each a unit triangular prism mapped onto a triangle of the plate.
     pub plates: Vec<Instance>,
     /// Cylinders drawn see-through after the rest (translucent tyres): blended, no depth write.
     pub translucent: Vec<Instance>,
