@@ -82,6 +82,37 @@ fn ranges<'a>(points: impl Iterator<Item = &'a (f64, f64)>) -> ([f64; 2], [f64; 
     ([x0, x1], y)
 }
 
+/// The legend as one row above the chart: a sample of each line (dashed for the baseline)
+/// and its name, left to right.
+fn draw_legend<DB: DrawingBackend>(
+    row: &DrawingArea<DB, plotters::coord::Shift>,
+    entries: &[(&str, RGBColor, bool)],
+) -> Result<(), PlotError> {
+    let mut x = 70;
+    let y = 12;
+    for &(name, colour, dashed) in entries {
+        let style = colour.stroke_width(2);
+        if dashed {
+            for start in [x, x + 10] {
+                row.draw(&PathElement::new([(start, y), (start + 6, y)], style))
+                    .map_err(failed)?;
+            }
+        } else {
+            row.draw(&PathElement::new([(x, y), (x + 20, y)], style))
+                .map_err(failed)?;
+        }
+        row.draw(&Text::new(
+            name.to_owned(),
+            (x + 26, y - 7),
+            ("sans-serif", 13).into_font().color(&BLACK),
+        ))
+        .map_err(failed)?;
+        // About 7 px a character at 13 px, and a gap.
+        x += 26 + 7 * name.chars().count() as i32 + 18;
+    }
+    Ok(())
+}
+
 /// The SVG text of `plot`.
 ///
 /// # Errors
@@ -97,8 +128,12 @@ pub(crate) fn line_plot_svg(plot: &LinePlot<'_>) -> Result<String, PlotError> {
     {
         let root = SVGBackend::with_string(&mut svg, (600, 320)).into_drawing_area();
         root.fill(&WHITE).map_err(failed)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(plot.title, ("sans-serif", 18))
+        // The title, then the legend's row, then the chart: the legend never covers the data.
+        let below_title = root
+            .titled(plot.title, ("sans-serif", 18))
+            .map_err(failed)?;
+        let (legend_row, chart_area) = below_title.split_vertically(24);
+        let mut chart = ChartBuilder::on(&chart_area)
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(60)
@@ -126,13 +161,14 @@ pub(crate) fn line_plot_svg(plot: &LinePlot<'_>) -> Result<String, PlotError> {
             .y_max_light_lines(2)
             .draw()
             .map_err(failed)?;
+        // (name, colour, dashed) of each legend entry, in drawing order.
+        let mut legend: Vec<(&str, RGBColor, bool)> = Vec::new();
         if let Some((m, name)) = plot.marker.filter(|m| m.0.is_finite()) {
             let m = if log_x { m.log10() } else { m };
             chart
                 .draw_series(LineSeries::new([(m, y0), (m, y1)], MARKER))
-                .map_err(failed)?
-                .label(name)
-                .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], MARKER));
+                .map_err(failed)?;
+            legend.push((name, MARKER, false));
         }
         for (k, (curve, runs)) in plot.curves.iter().zip(&series).enumerate() {
             let colour = match (curve.dashed, k) {
@@ -141,27 +177,17 @@ pub(crate) fn line_plot_svg(plot: &LinePlot<'_>) -> Result<String, PlotError> {
                 (false, _) => BLACK,
             };
             let style = colour.stroke_width(2);
-            for (r, run) in runs.iter().enumerate() {
-                let drawn = if curve.dashed {
+            for run in runs {
+                if curve.dashed {
                     chart.draw_series(DashedLineSeries::new(run.iter().copied(), 6, 4, style))
                 } else {
                     chart.draw_series(LineSeries::new(run.iter().copied(), style))
                 }
                 .map_err(failed)?;
-                if r == 0 {
-                    drawn
-                        .label(curve.name)
-                        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], style));
-                }
             }
+            legend.push((curve.name, colour, curve.dashed));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(200, 200, 200))
-            .draw()
-            .map_err(failed)?;
+        draw_legend(&legend_row, &legend)?;
         root.present().map_err(failed)?;
     }
     Ok(svg)
@@ -219,5 +245,81 @@ mod tests {
         .expect("draws");
         let named = svg.lines().filter(|l| l.trim() == "current").count();
         assert_eq!(named, 1, "{svg}");
+    }
+
+    /// The legend is a row between the title and the chart: every name's text ends above the
+    /// chart's top (it never covers a curve's end, as a legend in the plot's corner did).
+    #[test]
+    fn the_legend_sits_above_the_data() {
+        let curves = [
+            Curve {
+                name: "current",
+                points: vec![(0.0, 0.0), (1.0, 5.0), (2.0, 10.0)],
+                dashed: false,
+            },
+            Curve {
+                name: "baseline",
+                points: vec![(0.0, 1.0), (2.0, 9.0)],
+                dashed: true,
+            },
+        ];
+        let svg = line_plot_svg(&LinePlot {
+            title: "t",
+            x_name: "x",
+            y_name: "y",
+            curves: &curves,
+            marker: Some((1.0, "design")),
+            log_x: false,
+        })
+        .expect("draws");
+        let lines: Vec<&str> = svg.lines().collect();
+        let attribute = |line: &str, name: &str| -> Option<f64> {
+            let start = line.find(&format!(" {name}=\""))? + name.len() + 3;
+            let end = start + line[start..].find('"')?;
+            line[start..end].parse().ok()
+        };
+        // Each legend name's text element, and its y.
+        let text_y = |name: &str| {
+            let at = lines
+                .iter()
+                .position(|l| l.trim() == name)
+                .unwrap_or_else(|| panic!("no legend text {name}: {svg}"));
+            lines[..at]
+                .iter()
+                .rev()
+                .find_map(|l| l.contains("<text").then(|| attribute(l, "y")).flatten())
+                .expect("the text's y")
+        };
+        // The chart's top: where the y axis (the tall vertical line) starts.
+        let chart_top = lines
+            .iter()
+            .filter(|l| l.contains("<polyline") && l.contains("points=\""))
+            .filter_map(|l| {
+                let start = l.find("points=\"")? + 8;
+                let end = start + l[start..].find('"')?;
+                let points: Vec<(f64, f64)> = l[start..end]
+                    .split_whitespace()
+                    .filter_map(|p| {
+                        let (x, y) = p.split_once(',')?;
+                        Some((x.parse().ok()?, y.parse().ok()?))
+                    })
+                    .collect();
+                match points.as_slice() {
+                    [(x0, y0), (x1, y1)] if x0 == x1 && (y1 - y0).abs() > 100.0 => {
+                        Some(y0.min(*y1))
+                    }
+                    _ => None,
+                }
+            })
+            .fold(f64::INFINITY, f64::min);
+        assert!(chart_top.is_finite(), "no y axis: {svg}");
+        // Each name's text (about 11 px tall from its y) ends above the chart.
+        for name in ["current", "baseline", "design"] {
+            let y = text_y(name);
+            assert!(
+                y + 11.0 < chart_top,
+                "{name} at y {y}, the chart from {chart_top}: {svg}"
+            );
+        }
     }
 }

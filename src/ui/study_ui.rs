@@ -6,7 +6,7 @@
 //! (one undo step). Studies save and open as TOML (README "Studies").
 
 use eframe::egui;
-use egui_plot::{Bar, BarChart, Legend, MarkerShape, Plot, PlotPoint, Points};
+use egui_plot::{Bar, BarChart, MarkerShape, Plot, PlotPoint, Points};
 
 use super::{Command, MotionChoice, Shown, ViewState};
 use crate::design_path::DesignPath;
@@ -721,25 +721,41 @@ fn results_ui(
         .preview
         .and_then(|i| status.points.get(i))
         .map(coords);
+    // The legend above the plot, off the data (egui_plot's sits in a corner over it).
+    use super::plot_axes::{Stroke, auto_colour, legend_row};
+    let (meets, violates, shown_colour) = (auto_colour(0), auto_colour(1), auto_colour(2));
+    let mut items = vec![(meets, Stroke::Dotted, "meets the constraints")];
+    if !infeasible.is_empty() {
+        items.push((violates, Stroke::Dotted, "violates a constraint (crosses)"));
+    }
+    if preview.is_some() {
+        items.push((shown_colour, Stroke::Solid, "shown (diamond)"));
+    }
+    ui.horizontal_wrapped(|ui| legend_row(ui, &items));
     let response = Plot::new("study scatter")
         .height(260.0)
-        .legend(Legend::default())
         .x_axis_label(x_label)
         .y_axis_label(y_label)
         .show(ui, |plot| {
-            plot.points(Points::new("meets the constraints", feasible).radius(3.0));
+            plot.points(
+                Points::new("meets the constraints", feasible)
+                    .radius(3.0)
+                    .color(meets),
+            );
             if !infeasible.is_empty() {
                 plot.points(
                     Points::new("violates a constraint", infeasible)
                         .radius(2.0)
-                        .shape(MarkerShape::Cross),
+                        .shape(MarkerShape::Cross)
+                        .color(violates),
                 );
             }
             if let Some(p) = preview {
                 plot.points(
                     Points::new("shown", vec![p])
                         .radius(6.0)
-                        .shape(MarkerShape::Diamond),
+                        .shape(MarkerShape::Diamond)
+                        .color(shown_colour),
                 );
             }
         });
