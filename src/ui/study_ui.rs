@@ -721,6 +721,25 @@ fn results_ui(
         .preview
         .and_then(|i| status.points.get(i))
         .map(coords);
+    let response = scatter_plot(ui, (x_label, y_label), feasible, infeasible, preview);
+    let hovered = nearest_point(&response, status, coords);
+    if let Some(i) = hovered
+        && status.preview != Some(i)
+    {
+        commands.push(Command::StudyPreview(Some(i)));
+    }
+    preview_row(ui, status, commands);
+}
+
+/// The scatter of the study's points (those that violate a constraint as crosses, the one
+/// shown as a diamond), its legend above it.
+fn scatter_plot(
+    ui: &mut egui::Ui,
+    (x_label, y_label): (String, String),
+    feasible: Vec<[f64; 2]>,
+    infeasible: Vec<[f64; 2]>,
+    preview: Option<[f64; 2]>,
+) -> egui_plot::PlotResponse<()> {
     // The legend above the plot, off the data (egui_plot's sits in a corner over it).
     use super::plot_axes::{Stroke, auto_colour, legend_row};
     let (meets, violates, shown_colour) = (auto_colour(0), auto_colour(1), auto_colour(2));
@@ -732,7 +751,7 @@ fn results_ui(
         items.push((shown_colour, Stroke::Solid, "shown (diamond)"));
     }
     ui.horizontal_wrapped(|ui| legend_row(ui, &items));
-    let response = Plot::new("study scatter")
+    Plot::new("study scatter")
         .height(260.0)
         .x_axis_label(x_label)
         .y_axis_label(y_label)
@@ -758,14 +777,7 @@ fn results_ui(
                         .color(shown_colour),
                 );
             }
-        });
-    let hovered = nearest_point(&response, status, coords);
-    if let Some(i) = hovered
-        && status.preview != Some(i)
-    {
-        commands.push(Command::StudyPreview(Some(i)));
-    }
-    preview_row(ui, status, commands);
+        })
 }
 
 /// The study point nearest the pointer on the scatter, within 12 px (it is previewed; a click
