@@ -166,18 +166,19 @@ fn values_of(text: &str) -> Result<Option<Vec<f64>>, String> {
 
 /// Each case's name, in the order [`Study::cases`] runs them: the variable and its value.
 fn case_names(study: &Study) -> Vec<String> {
-    let mut names = Vec::new();
-    for v in &study.variables {
-        let unit = v.target.unit().symbol();
-        for value in v.values.iter().flatten() {
-            names.push(
-                format!("{} = {value} {unit}", v.target.as_str())
-                    .trim_end()
-                    .to_owned(),
-            );
-        }
-    }
-    names
+    study
+        .case_values()
+        .map(|(i, value)| {
+            let v = &study.variables[i];
+            format!(
+                "{} = {value} {}",
+                v.target.as_str(),
+                v.target.unit().symbol()
+            )
+            .trim_end()
+            .to_owned()
+        })
+        .collect()
 }
 
 /// A case study's runs as one overlay: the ramp steer and constant radius the body's roll
@@ -390,23 +391,9 @@ fn run_doe(
     use rayon::prelude::*;
     let bounds = study.bounds();
     let cases = draft.doe == DoeChoice::Cases;
-    let plan = if cases {
-        study
-            .cases()
-            .map(|points| points.iter().map(|x| doe::to_coded(x, &bounds)).collect())
-            .map_err(|e| e.to_string())
-    } else {
-        doe::plan(
-            draft.doe.method(),
-            study.variables.len(),
-            draft.samples as usize,
-            draft.seed,
-        )
-        .map_err(|e| e.to_string())
-    };
-    let coded: Vec<Vec<f64>> = match plan {
+    let coded = match study.plan(draft.doe.method(), draft.samples as usize, draft.seed) {
         Ok(c) => c,
-        Err(e) => return e,
+        Err(e) => return e.to_string(),
     };
     let mut samples = Vec::with_capacity(coded.len());
     for chunk in coded.chunks(16) {

@@ -89,16 +89,20 @@ pub struct KcAxle {
     pub(crate) attachments: Vec<(Attachment, usize, DVec3)>,
 }
 
+/// Whether the axle's springs have a free length (the rig then settles where they carry the
+/// load, rather than preloading them to carry it at the design position).
+fn springs_of_free_length(axle: &AxleDesign) -> bool {
+    axle.elastics
+        .is_some_and(|e| e.spring_free_length.is_some())
+}
+
 /// The load the springs carry: the rig's own `static_load_n`, or (to settle springs of known
 /// free length) the sprung weight on the wheel from the car's mass: the static tyre force less
 /// the unsprung weight, which the rig's rigid parts do not feel, so the rig settles where
 /// `setup::solve_ride_height` puts the car.
 fn spring_load(design: &Design, position: AxlePosition, axle: &AxleDesign) -> f64 {
-    let free_length = axle
-        .elastics
-        .is_some_and(|e| e.spring_free_length.is_some());
     match (axle.compliance.static_load, axle.elastics) {
-        (given, _) if given > 0.0 || !free_length => given,
+        (given, _) if given > 0.0 || !springs_of_free_length(axle) => given,
         (_, Some(e)) => {
             crate::kinematics::sprung_wheel_load(&design.vehicle, position, &e, &axle.compliance)
                 .unwrap_or(0.0)
@@ -223,10 +227,7 @@ impl KcAxle {
                 source,
             })?;
         let wheels = [wheels[0], wheels[1]];
-        if axle
-            .elastics
-            .is_some_and(|e| e.spring_free_length.is_some())
-        {
+        if springs_of_free_length(axle) {
             settle(&mut system, &wheels, static_load).map_err(|source| KcError::Reference {
                 axle: position.name(),
                 source,

@@ -654,9 +654,6 @@ impl Scene {
     /// axis, the uprights between the lower and upper arms' pivots, and cross members joining
     /// the left and right pivots.
     fn frame(&mut self, posed: &[(Side, PosedCorner); 2]) {
-        let point = |c: &PosedCorner, id: PointId| {
-            c.points.iter().find(|p| p.id == id).map(|p| v3(p.position))
-        };
         let pairs = [
             (PointId::LcaFront, PointId::LcaRear),
             (PointId::UcaFront, PointId::UcaRear),
@@ -666,7 +663,7 @@ impl Scene {
         ];
         for (_, corner) in posed {
             for (a, b) in pairs {
-                if let (Some(a), Some(b)) = (point(corner, a), point(corner, b)) {
+                if let (Some(a), Some(b)) = (posed_point(corner, a), posed_point(corner, b)) {
                     self.rod(a, b, 0.005, Palette::frame());
                 }
             }
@@ -678,7 +675,8 @@ impl Scene {
             PointId::UcaRear,
             PointId::StrutTop,
         ] {
-            if let (Some(l), Some(r)) = (point(&posed[0].1, id), point(&posed[1].1, id)) {
+            if let (Some(l), Some(r)) = (posed_point(&posed[0].1, id), posed_point(&posed[1].1, id))
+            {
                 self.rod(l, r, 0.005, Palette::frame());
             }
         }

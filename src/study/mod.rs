@@ -330,14 +330,7 @@ impl Study {
     ) -> Result<Experiment, StudyError> {
         use rayon::prelude::*;
         let bounds = self.bounds();
-        let coded = match method {
-            doe::Method::Cases => self
-                .cases()?
-                .iter()
-                .map(|x| doe::to_coded(x, &bounds))
-                .collect(),
-            _ => doe::plan(method, self.variables.len(), samples, seed)?,
-        };
+        let coded = self.plan(method, samples, seed)?;
         let samples = coded
             .par_iter()
             .map(|u| self.evaluate(&doe::to_natural(u, &bounds)))
@@ -347,6 +340,37 @@ impl Study {
             coded,
             samples,
         })
+    }
+
+    /// The plan's points in coded units: a case study's cases ([`Study::cases`]), or
+    /// [`doe::plan`]'s.
+    ///
+    /// # Errors
+    /// A plan that cannot be made, or a case study without cases.
+    pub fn plan(
+        &self,
+        method: doe::Method,
+        samples: usize,
+        seed: u64,
+    ) -> Result<Vec<Vec<f64>>, StudyError> {
+        Ok(match method {
+            doe::Method::Cases => {
+                let bounds = self.bounds();
+                self.cases()?
+                    .iter()
+                    .map(|x| doe::to_coded(x, &bounds))
+                    .collect()
+            }
+            _ => doe::plan(method, self.variables.len(), samples, seed)?,
+        })
+    }
+
+    /// Each case as (variable index, value), in the order [`Study::cases`] runs them.
+    pub fn case_values(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+        self.variables
+            .iter()
+            .enumerate()
+            .flat_map(|(i, v)| v.values.iter().flatten().map(move |value| (i, *value)))
     }
 
     /// A case study's points (path units): for each variable with `values`, each value with
@@ -364,14 +388,14 @@ impl Study {
                     .ok_or_else(|| StudyError::NoValue(v.target.as_str().to_owned()))
             })
             .collect::<Result<_, _>>()?;
-        let mut points = Vec::new();
-        for (i, v) in self.variables.iter().enumerate() {
-            for value in v.values.iter().flatten() {
+        let points: Vec<Vec<f64>> = self
+            .case_values()
+            .map(|(i, value)| {
                 let mut x = designed.clone();
-                x[i] = *value;
-                points.push(x);
-            }
-        }
+                x[i] = value;
+                x
+            })
+            .collect();
         if points.is_empty() {
             return Err(StudyError::NoCases);
         }
